@@ -1,0 +1,34 @@
+// Locating ../shared/data for tests that need real motion capture. Tests that need it call
+// MOTIONSEG_REQUIRE_DATA() and are skipped, with a message saying so, where it is absent.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace motionseg::test {
+
+// $MOTIONSEG_DATA, else the shared/data folder beside the checkout.
+inline std::string sharedDataDir() {
+  if (const char* env = std::getenv("MOTIONSEG_DATA")) return env;
+  return MOTIONSEG_SHARED_DATA;
+}
+
+inline bool haveSharedData() {
+  return std::filesystem::exists(sharedDataDir() + "/SOURCES.md");
+}
+
+inline std::string dataPath(const std::string& relative) { return sharedDataDir() + "/" + relative; }
+
+// Path of the native CLI built beside the tests.
+inline std::string cliPath() { return MOTIONSEG_CLI; }
+
+}  // namespace motionseg::test
+
+#define MOTIONSEG_REQUIRE_DATA()                                                        \
+  do {                                                                                  \
+    if (!::motionseg::test::haveSharedData())                                           \
+      GTEST_SKIP() << "needs ../shared/data (not found at "                             \
+                   << ::motionseg::test::sharedDataDir() << "); set MOTIONSEG_DATA";     \
+  } while (0)

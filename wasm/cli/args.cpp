@@ -1,0 +1,70 @@
+#include "args.h"
+
+#include <cerrno>
+#include <cstdlib>
+
+#include "motionseg/error.h"
+
+namespace motionseg::cli {
+
+std::string Args::get(const std::string& name, const std::string& fallback) const {
+  auto it = flags.find(name);
+  return it == flags.end() ? fallback : it->second;
+}
+
+std::string Args::require(const std::string& name) const {
+  auto it = flags.find(name);
+  if (it == flags.end() || it->second.empty())
+    throw InputError("arguments", 0, "missing --" + name);
+  return it->second;
+}
+
+int Args::getInt(const std::string& name, int fallback) const {
+  auto it = flags.find(name);
+  if (it == flags.end()) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  long value = std::strtol(it->second.c_str(), &end, 10);
+  if (it->second.empty() || *end != '\0' || errno == ERANGE || value < -2147483647L ||
+      value > 2147483647L)
+    throw InputError("arguments", 0, "--" + name + " expects an integer, got '" + it->second + "'");
+  return int(value);
+}
+
+double Args::getDouble(const std::string& name, double fallback) const {
+  auto it = flags.find(name);
+  if (it == flags.end()) return fallback;
+  char* end = nullptr;
+  double value = std::strtod(it->second.c_str(), &end);
+  if (it->second.empty() || *end != '\0')
+    throw InputError("arguments", 0, "--" + name + " expects a number, got '" + it->second + "'");
+  return value;
+}
+
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& switches) {
+  Args args;
+  for (int i = first; i < argc; ++i) {
+    std::string token = argv[i];
+    if (token.rfind("--", 0) == 0 && token.size() > 2) {
+      std::string name = token.substr(2);
+      auto eq = name.find('=');
+      if (eq != std::string::npos) {
+        args.flags[name.substr(0, eq)] = name.substr(eq + 1);
+        continue;
+      }
+      bool isSwitch = false;
+      for (const auto& s : switches) isSwitch |= (s == name);
+      if (isSwitch) {
+        args.flags[name] = "";
+      } else {
+        if (i + 1 >= argc) throw InputError("arguments", 0, "--" + name + " expects a value");
+        args.flags[name] = argv[++i];
+      }
+    } else {
+      args.positional.push_back(token);
+    }
+  }
+  return args;
+}
+
+}  // namespace motionseg::cli

@@ -1,0 +1,31 @@
+// Command-line arguments: one positional MOTION and --flag value pairs.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+namespace motionseg::cli {
+
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> flags;  // "--k 5" -> flags["k"] = "5"; "--progress" -> ""
+
+  bool has(const std::string& name) const { return flags.count(name) != 0; }
+  std::string get(const std::string& name, const std::string& fallback = "") const;
+  // Throws InputError("arguments", 0, ...) when missing or not an integer / number.
+  int getInt(const std::string& name, int fallback) const;
+  double getDouble(const std::string& name, double fallback) const;
+  std::string require(const std::string& name) const;
+};
+
+// Flags that take no value.
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& switches);
+
+int commandInfo(const Args& args);
+int commandPositions(const Args& args);
+int commandSynth(const Args& args);
+int commandSegment(const Args& args);
+int commandEval(const Args& args);
+int commandBench(const Args& args);
+
+}  // namespace motionseg::cli

@@ -1,0 +1,29 @@
+// Errors for bad input: every one names the file, the 1-based line (0 when no line applies)
+// and what was expected. what() is "file:line: message", the exact text the CLI prints.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace motionseg {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, const std::string& message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string message_;
+};
+
+// Hard limits on what the loaders accept, so absurd headers cannot exhaust memory.
+// (Stated in the README.)
+constexpr int kMaxJoints = 1024;
+constexpr long kMaxFrames = 2'000'000;
+constexpr long long kMaxMotionValues = 200'000'000;  // frames x channels
+constexpr std::size_t kMaxFileBytes = std::size_t(1) << 30;  // 1 GiB
+
+}  // namespace motionseg

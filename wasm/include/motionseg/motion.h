@@ -1,0 +1,52 @@
+// The motion model shared by every loader and stage.
+//
+// Conventions
+// - Units: lengths in the file's own units (BVH offsets as written; ASF lengths times
+//   nothing — the :units length factor is recorded, not applied). Angles in radians inside.
+// - Frames: 0-based indices here; CSV files use 1-based inclusive (see labels.h).
+// - Rest frames are world-aligned: a joint whose rotation is identity keeps its rest
+//   offset direction in world axes. A joint's local rotation maps its child offsets and
+//   its tip from rest into its parent's frame: world_j = world_parent * local_j.
+// - Joint origin: the point the joint rotates about (BVH joint position, ASF bone's
+//   proximal end). Tip: the bone's distal end, origin + world_j * tip (BVH: the first
+//   child's offset or the End Site; ASF: direction * length).
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace motionseg {
+
+struct Joint {
+  std::string name;
+  int parent = -1;                            // index into Motion::joints; -1 for the root
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // rest origin relative to the parent's origin
+  Eigen::Vector3d tip = Eigen::Vector3d::Zero();     // rest distal end relative to this origin
+  bool hasTip = false;                        // false: a joint with no bone of its own (zero length)
+};
+
+struct Motion {
+  std::string format;      // "bvh" or "asf/amc"
+  std::string sourceName;  // file name as given to the loader, used in messages
+  std::vector<Joint> joints;  // parents precede children; joints[0] is the root
+  double fps = 120.0;
+  int frameCount = 0;
+  double lengthUnit = 1.0;  // ASF ":units length" (1 for BVH): file length = metres-ish * this
+
+  // Per frame f and joint j at [f * joints.size() + j]:
+  std::vector<Eigen::Quaterniond> rotations;  // unit local rotation
+  std::vector<Eigen::Vector3d> translations;  // origin relative to the parent's origin, in the
+                                              // parent's frame (= offset unless the joint has
+                                              // position channels; the root's is its world position)
+
+  int jointCount() const { return int(joints.size()); }
+  const Eigen::Quaterniond& rotation(int frame, int joint) const {
+    return rotations[std::size_t(frame) * joints.size() + joint];
+  }
+  const Eigen::Vector3d& translation(int frame, int joint) const {
+    return translations[std::size_t(frame) * joints.size() + joint];
+  }
+  int findJoint(const std::string& name) const;  // -1 when absent
+};
+
+}  // namespace motionseg

@@ -1,0 +1,77 @@
+// The whole segmentation framework of Zan, Liu & Xing (2019), from a loaded motion to
+// labelled segments, with the intermediate results that explain each cut.
+//
+// Frames in every Segment are ORIGINAL frame numbers: 0-based, end exclusive. Segments
+// cover [0, frames) in order, without gaps or overlaps.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "motionseg/motion.h"
+
+namespace motionseg {
+
+struct SegmentationParams {
+  int knn = 5;              // K: neighbours for CFSFDP density and allocation (paper: 5)
+  int nmax = 60;            // longest ACA segment, in reduced frames (paper: 60)
+  int clusters = 0;         // 0: found by CFSFDP (the paper); > 0 forces k
+  int downsample = 0;       // keep every n-th frame before merging; 0 = automatic (fps-based)
+  double mergeThreshold = -1;  // merge consecutive frames closer than this (feature units);
+                               // < 0 = automatic, 0 = no merging
+  int maxRun = 5;           // most original-rate samples one reduced frame may stand for
+  double bandwidthScale = 1.0;  // multiplies the data-driven Gaussian kernel sigma (Eq. 9)
+  int maxIterations = 20;   // ACA coordinate-descent iterations at most
+  double velocityWeight = -1;   // weight of the velocity group vs centre distances; < 0 = balanced
+};
+
+struct Segment {
+  int start = 0;    // first frame, 0-based
+  int end = 0;      // one past the last frame
+  int cluster = 0;  // 0-based cluster id
+};
+
+struct StageTimings {
+  double features = 0, cfsfdp = 0, aca = 0, total = 0;  // milliseconds
+};
+
+struct SegmentationResult {
+  int frames = 0;
+  double fps = 0;
+  SegmentationParams params;   // the parameters used, automatic values resolved
+
+  int k = 0;                       // clusters in the final (ACA) result
+  std::vector<Segment> segments;   // final result
+  int initialK = 0;                // clusters found by CFSFDP
+  std::vector<Segment> initialSegments;
+
+  // Timing reduction: reduced frame r stands for original frames
+  // [reducedStart[r], reducedStart[r + 1]) (the last one ends at `frames`).
+  std::vector<int> reducedStart;
+  std::vector<double> reducedWeight;  // how many original-rate samples each stands for
+
+  // CFSFDP decision graph, per reduced frame, normalised to [0, 1].
+  std::vector<double> rho, delta, weight;
+  std::vector<int> centers;           // reduced-frame indices of the chosen centres
+  std::vector<double> sortedWeights;  // weights in descending order (Fig. 5)
+  std::vector<double> inflectionRatio;  // Eq. 7's ratio per rank (Fig. 6)
+  int inflection = 0;                 // rank of the inflection point: centres = ranks [0, inflection)
+
+  std::vector<double> energy;         // ACA energy J_aca after initialisation and each iteration
+
+  // Frame-similarity (Gaussian kernel) matrix on a grid of similaritySize x similaritySize
+  // reduced frames, row-major; similarityFrames[i] is the original frame of grid row i.
+  int similaritySize = 0;
+  std::vector<float> similarity;
+  std::vector<int> similarityFrames;
+
+  StageTimings timings;
+};
+
+// stage: "features", "cfsfdp", "aca"; fraction in [0, 1], reaching 1 at the end of each stage.
+using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
+
+SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
+                                 const ProgressFn& progress = {});
+
+}  // namespace motionseg

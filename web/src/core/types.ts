@@ -1,0 +1,134 @@
+// Types shared by the WASM wrapper, the Web Worker protocol and the UI.
+// Frames are 0-based with `end` exclusive, in original (unreduced) frame numbers.
+
+export interface JointInfo {
+  name: string;
+  parent: number; // -1 for the root
+}
+
+export interface MotionInfo {
+  format: 'bvh' | 'asf/amc';
+  frames: number;
+  fps: number;
+  joints: JointInfo[];
+  keyJoints: Record<string, string>; // paper name (lhumerus, ...) -> joint name
+}
+
+/** A file handed to the loader: BVH alone, or an ASF with one AMC. */
+export interface MotionFile {
+  name: string;
+  data: string | Uint8Array;
+}
+
+/** World positions for every frame, file units: [frame][joint][xyz] flattened. */
+export interface MotionFrames {
+  origins: Float32Array; // joint origins
+  tips: Float32Array; // bone distal ends (equal to origins for joints without a bone)
+}
+
+export interface Segment {
+  start: number;
+  end: number;
+  cluster: number;
+}
+
+/** Keys are the CLI flag names (motionseg segment --k 5 --nmax 60 ...). */
+export interface SegmentParams {
+  k?: number; // CFSFDP neighbours K (paper: 5)
+  nmax?: number; // longest ACA segment in reduced frames (paper: 60)
+  clusters?: number; // 0 = automatic (CFSFDP), > 0 forces k
+  downsample?: number; // 0 = automatic
+  merge?: number; // merge threshold, < 0 automatic, 0 off
+  'max-run'?: number;
+  bandwidth?: number; // kernel bandwidth scale
+  iterations?: number; // ACA iterations at most
+  'velocity-weight'?: number; // < 0 balanced
+}
+
+/** What the teaching plots show; arrays index reduced frames unless stated. */
+export interface Teaching {
+  reducedStart: Int32Array; // original first frame of each reduced frame
+  reducedWeight: Float64Array;
+  rho: Float64Array;
+  delta: Float64Array;
+  weight: Float64Array;
+  centers: Int32Array; // reduced frame indices
+  sortedWeights: Float64Array;
+  inflectionRatio: Float64Array;
+  inflection: number;
+  energy: Float64Array; // per ACA iteration (index 0: after initialisation)
+  similaritySize: number;
+  similarity: Float32Array; // similaritySize^2, row-major
+  similarityFrames: Int32Array; // original frame of each grid row
+}
+
+export interface SegmentationResult {
+  frames: number;
+  fps: number;
+  k: number;
+  segments: Segment[];
+  initial: { k: number; segments: Segment[] };
+  params: Required<SegmentParams>;
+  timings_ms: { parse: number; features: number; cfsfdp: number; aca: number; total: number };
+  teaching: Teaching;
+}
+
+export interface Scores {
+  accuracy: number;
+  precision: number;
+  recall: number;
+  k: number;
+  k_true: number;
+  cuts: number;
+  true_cuts: number;
+  correct_cuts: number;
+  cluster_to_label: number[]; // per reported cluster: index into labels, -1 unmatched
+  labels: string[];
+}
+
+export interface TruthSegment {
+  start: number;
+  end: number;
+  label: string;
+}
+
+export interface Progress {
+  stage: string; // "features" | "cfsfdp" | "aca"
+  fraction: number; // 0..1
+}
+
+/** A motion loaded in the worker, with everything the viewer needs to draw it. */
+export interface LoadedMotion {
+  id: number;
+  name: string; // the motion file's name (the AMC's for ASF/AMC)
+  info: MotionInfo;
+  frames: MotionFrames;
+}
+
+/**
+ * The UI's door to the WASM module. The browser implementation runs the module in a Web Worker
+ * (web/src/core/client.ts: createWorkerClient()); cancel() terminates the worker and starts a new
+ * one from the cached compiled module, reloading the motions the client holds from their files,
+ * and rejects the pending calls with an Error whose name is 'CancelledError'.
+ * Errors from bad files reject with Error(message) where message is "file:line: message".
+ */
+export interface MotionsegClient {
+  loadMotion(files: MotionFile[]): Promise<LoadedMotion>; // one BVH, or one ASF + one AMC
+  synth(seed?: number): Promise<{ bvh: string; labels: string }>; // the built-in sample
+  segment(
+    motionId: number,
+    params: SegmentParams,
+    onProgress?: (progress: Progress) => void,
+  ): Promise<SegmentationResult>;
+  evaluate(
+    segments: Segment[],
+    truthCsv: string,
+    truthName: string,
+    frames: number,
+    fps: number,
+  ): Promise<Scores>;
+  parseLabels(csv: string, name: string): Promise<TruthSegment[]>;
+  releaseMotion(motionId: number): Promise<void>;
+  cancel(): void;
+  dispose(): void;
+}
