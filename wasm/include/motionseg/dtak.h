@@ -1,9 +1,14 @@
 // Frame kernel and Dynamic Time Alignment Kernel (paper Section 7.2, Eqs. 9, 12-13).
+// Frame numbers are REDUCED frames (0-based, end exclusive) unless stated otherwise.
 #pragma once
 #include <Eigen/Core>
 #include <vector>
 
 namespace motionseg {
+
+// Most reduced frames gaussianKernel accepts: the n x n float matrix then takes at most
+// 576 MB (12000^2 * 4 bytes), leaving room under the 1 GB budget (and wasm32's 4 GB).
+constexpr int kMaxKernelFrames = 12000;
 
 // Gaussian similarity between reduced frames (Eq. 9), symmetric, values in [0, 1].
 // Stored as float (n x n, row-major) to halve memory; computed in double.
@@ -13,16 +18,26 @@ struct FrameKernel {
   float operator()(int i, int j) const { return values[std::size_t(i) * n + j]; }
 };
 
-// features: one column per reduced frame. sigma: the Gaussian bandwidth in feature units.
+// features: one column per reduced frame. sigma: the Gaussian bandwidth in feature units
+// (> 0): k_ij = exp(-|x_i - x_j|^2 / (2 sigma^2)), k_ii = 1. Pairwise distances are summed
+// in a fixed order, so native and WASM builds give the same bits. Throws InputError("motion",
+// 0, ...) when there are more than kMaxKernelFrames columns, std::invalid_argument when
+// sigma <= 0 or a feature is not finite.
 FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma);
 
 // DTAK of two sequences given their cross kernel k (rows: X frames, columns: Y frames):
 // u_11 = 2 k_11, u_ij = max(u_{i-1,j} + k_ij, u_{i-1,j-1} + 2 k_ij, u_{i,j-1} + k_ij),
-// tau = u_{nx,ny} / (nx + ny).
+// tau = u_{nx,ny} / (nx + ny). An empty side gives 0.
 double dtak(const Eigen::MatrixXd& crossKernel);
 
 // DTAK between segments [xStart, xEnd) and [yStart, yEnd) of one reduced sequence.
-// weights (may be empty = all 1): how many original-rate samples each reduced frame stands for.
+// weights (may be empty = all 1; else one positive value per reduced frame): how many
+// original-rate samples each reduced frame stands for. Weighted recursion, with a = w(x_i)
+// and b = w(y_j):
+//   u_ij = max(u_{i-1,j} + a k_ij, u_{i-1,j-1} + (a + b) k_ij, u_{i,j-1} + b k_ij),
+//   u_11 = (a + b) k_11, tau = u_{nx,ny} / (sum of x weights + sum of y weights).
+// A step is weighted by the frames it advances over, so tau is the weighted mean of k along
+// the best path, in [0, 1], and equals Eqs. 12-13 when every weight is 1.
 double segmentDtak(const FrameKernel& kernel, const std::vector<double>& weights, int xStart,
                    int xEnd, int yStart, int yEnd);
 

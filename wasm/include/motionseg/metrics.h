@@ -8,9 +8,15 @@
 
 namespace motionseg {
 
+// Cuts. A cut at c (0-based) is the boundary where a new segment starts at frame c, i.e.
+// between frames c-1 and c; 1 <= c <= frames-1. A segment [start, end) ends at cut `end`.
+//
 // One labelled interval of a ground truth. Frames 0-based, end exclusive (the CSV is
-// 1-based inclusive). endCutLo/endCutHi: the range (original frames, inclusive) in which a
-// reported cut counts as matching this segment's end boundary; -1 when the file gives none.
+// 1-based inclusive, so the CSV's end_frame equals `end`). endCutLo/endCutHi: the range of
+// cuts (inclusive) in which a reported cut counts as matching this segment's end boundary;
+// -1 when the file gives none. From the CSV's end_boundary_lo/hi (1-based frames the segment
+// may end on, which are numerically the cut indices) as the hull of {lo, end_frame, hi},
+// since some source triples are unordered.
 struct TruthSegment {
   int start = 0;
   int end = 0;
@@ -20,9 +26,13 @@ struct TruthSegment {
 };
 
 // CSV "start_frame,end_frame,label" (1-based inclusive; a header line and extra columns are
-// allowed; end_boundary_lo/end_boundary_hi columns, when present, fill endCut*).
+// allowed; end_boundary_lo/end_boundary_hi columns, when present, fill endCut*). Without a
+// header the first three columns are start, end, label. Blank lines and lines starting with
+// '#' are skipped. The rows must partition the sequence from frame 1 on, in order (no gaps,
+// no overlaps); otherwise, and on any malformed field, throws InputError(fileName, line, ...).
 std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::string& fileName);
-// The inverse: "start_frame,end_frame,label" with a header line, 1-based inclusive.
+// The inverse: "start_frame,end_frame,label" with a header line, 1-based inclusive; the
+// columns end_boundary_lo,end_boundary_hi are added when any segment has a cut range.
 std::string writeLabelsCsv(const std::vector<TruthSegment>& truth);
 
 struct Scores {
@@ -38,8 +48,20 @@ struct Scores {
   std::vector<std::string> labels;  // distinct true labels in order of first appearance
 };
 
-// frames: length of the sequence. tolerance: cut tolerance in frames where the truth gives no
-// transition range (default: half a second at fps).
+// frames: length of the sequence; the truth must cover exactly [0, frames) and result must be
+// a partition of [0, frames) (else InputError("labels", 0, ...) / std::invalid_argument).
+//
+// Accuracy: frame confusion matrix C[cluster][label]; the one-to-one assignment of clusters to
+// labels maximising the matched frames (Hungarian method on the rectangular matrix, so k and
+// k_true may differ and frames of unmatched clusters count as wrong); accuracy = matched/frames.
+//
+// Cuts: reported cuts are the segment starts where the cluster changes (adjacent segments of
+// one cluster are one behaviour); true cuts are the boundaries between consecutive truth
+// rows. A reported cut r may match a true cut t when r lies in t's [endCutLo, endCutHi] if
+// the truth gives a range, else when |r - t| <= round(0.5 * fps). Each true cut matches at
+// most one reported cut and vice versa; the number of correct cuts is the maximum matching.
+// Edge cases: precision = 1 when no cut is reported and none is true, 0 when none is reported
+// but some are true; recall = 1 when there are no true cuts.
 Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
                 int frames, double fps);
 

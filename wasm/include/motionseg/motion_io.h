@@ -30,6 +30,10 @@ Motion loadMotion(std::string_view text, const std::string& fileName,
 // Reads a whole file with the size limit of error.h; throws InputError(path, 0, ...).
 std::string readFile(const std::string& path);
 
+// Reads motionPath (and asfPath unless empty) and calls loadMotion: what every CLI command
+// that takes "MOTION [--asf ASF]" does. Messages name the paths as given.
+Motion loadMotionFiles(const std::string& motionPath, const std::string& asfPath = {});
+
 // BVH writer (used by synth): writes motion with ZYX rotation channels, 6 on the root.
 std::string writeBvh(const Motion& motion);
 

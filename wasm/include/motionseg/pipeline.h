@@ -19,7 +19,8 @@ struct SegmentationParams {
   int downsample = 0;       // keep every n-th frame before merging; 0 = automatic (fps-based)
   double mergeThreshold = -1;  // merge consecutive frames closer than this (feature units);
                                // < 0 = automatic, 0 = no merging
-  int maxRun = 5;           // most original-rate samples one reduced frame may stand for
+  int maxRun = 5;           // most downsampled blocks one reduced frame may stand for, i.e. at
+                            // most maxRun * downsample original-rate samples
   double bandwidthScale = 1.0;  // multiplies the data-driven Gaussian kernel sigma (Eq. 9)
   int maxIterations = 20;   // ACA coordinate-descent iterations at most
   double velocityWeight = -1;   // weight of the velocity group vs centre distances; < 0 = balanced

@@ -15,14 +15,22 @@ nlohmann::json infoJson(const Motion& motion);
 // {frame, joints:[{name, position:[x,y,z]}]}: world joint origins, file units
 nlohmann::json positionsJson(const Motion& motion, int frame);
 
-// Reads parameters (the keys of SegmentationParams) from JSON; throws InputError("parameters",
-// 0, ...) on an unknown key or an out-of-range value.
+// Reads parameters from a JSON object whose keys are the CLI flag names: "k" (knn, 1..100),
+// "nmax" (1..1000), "clusters" (0..100), "downsample" (0..1000), "merge" (mergeThreshold),
+// "max-run" (1..1000), "bandwidth" (bandwidthScale, > 0), "iterations" (maxIterations,
+// 0..1000), "velocity-weight"; values are numbers or numeric strings (integers where the field
+// is an int); missing keys keep the defaults; null = all defaults. Throws
+// InputError("parameters", 0, ...) on an unknown key, a non-number or an out-of-range value.
 SegmentationParams paramsFromJson(const nlohmann::json& json);
-nlohmann::json paramsToJson(const SegmentationParams& params);
+nlohmann::json paramsToJson(const SegmentationParams& params);  // the same keys, all present
 
-// {frames, fps, k, segments:[{start,end,cluster}], initial:{k, segments}, params, timings_ms}
+// {frames, fps, k, segments:[{start,end,cluster}], initial:{k, segments}, params,
+//  reduced_frames, energy:[J per iteration], timings_ms:{parse, features, cfsfdp, aca, total}}
+// Frames are original, 0-based, end exclusive; total = parse + the whole pipeline.
 nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs);
-// {accuracy, precision, recall, k, k_true, ..., initial:{...}}
+// {accuracy, precision, recall, k, k_true, cuts, true_cuts, correct_cuts,
+//  cluster_to_label:[index into labels or -1, per cluster id], labels:[...],
+//  initial:{the same keys for the CFSFDP segmentation}}
 nlohmann::json evaluationJson(const Scores& final, const Scores& initial);
 
 }  // namespace motionseg

@@ -1,0 +1,277 @@
+// End-to-end cases for tests/e2e/run.mjs. Each case gets a fresh page at 1280x720; the runner
+// fails a case that logged a console error. Cases with needsData read /work/shared/data in place
+// (never copied) and are skipped without it.
+
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+const STATUS_DONE = /^\d+ segments?, \d+ clusters?, \d+(\.\d+)? s/;
+
+function assert(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+/** Waits until the status says a segmentation of `motion` finished. */
+async function waitSegmented(page, motion, timeout = 120_000) {
+  const status = page.getByTestId('status');
+  await page.waitForSelector(`[data-testid="status"][data-state="done"][data-motion="${motion}"]`, { timeout });
+  const text = (await status.textContent()).trim();
+  assert(STATUS_DONE.test(text), `status should read "N segments, K clusters, T s", got "${text}"`);
+  return text;
+}
+
+async function openSample(page, baseUrl) {
+  await page.goto(baseUrl);
+  await waitSegmented(page, 'sample.bvh');
+}
+
+async function rows(page) {
+  return page.getByTestId('segment-row').count();
+}
+
+/** [start, end] of every segment row (0-based, end exclusive, as the table shows them). */
+async function rowRanges(page) {
+  return page.$$eval('[data-testid="segment-row"]', (trs) =>
+    trs.map((tr) => [Number(tr.querySelector('[data-field="start"]').textContent), Number(tr.querySelector('[data-field="end"]').textContent)]),
+  );
+}
+
+async function frameCounter(page) {
+  const text = await page.getByTestId('frame-counter').textContent();
+  const m = /frame (\d+) \/ (\d+)/.exec(text);
+  assert(m, `frame counter should read "frame F / N", got "${text}"`);
+  return { frame: Number(m[1]), last: Number(m[2]) };
+}
+
+/** Pixels of the WebGL canvas that something was drawn on (the background is transparent). */
+async function paintedPixels(page) {
+  return page.evaluate(() => {
+    const gl = document.querySelector('#viewer canvas');
+    const c = document.createElement('canvas');
+    c.width = gl.width;
+    c.height = gl.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(gl, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let painted = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i] > 0) painted++;
+    return painted;
+  });
+}
+
+export const cases = [
+  {
+    name: 'opens on the built-in sample, segmented and scored',
+    async run({ page, baseUrl, artefacts }) {
+      await openSample(page, baseUrl);
+      const n = await rows(page);
+      assert(n >= 2, `the sample should have several segment rows, got ${n}`);
+      const ranges = await rowRanges(page);
+      assert(ranges[0][0] === 0, 'the first segment starts at frame 0');
+      for (let i = 1; i < ranges.length; i++) assert(ranges[i][0] === ranges[i - 1][1], `segments ${i} and ${i + 1} must touch`);
+      const { last } = await frameCounter(page);
+      assert(ranges[ranges.length - 1][1] === last + 1, 'the segments cover every frame');
+      const metrics = await page.getByTestId('metrics').textContent();
+      assert(/accuracy/.test(metrics) && /Final \(ACA\)/.test(metrics) && /Initial \(CFSFDP\)/.test(metrics), `metrics should show initial and final scores, got "${metrics}"`);
+      assert((await page.locator('.uplot').count()) === 3, 'three uPlot plots (decision graph, weights, energy)');
+      await page.waitForTimeout(300);
+      const painted = await paintedPixels(page);
+      assert(painted > 500, `the skeleton should be drawn in the WebGL canvas (${painted} painted pixels)`);
+      // The viewer and the timeline fit the first screen at 1280x720.
+      const timelineBox = await page.getByTestId('timeline').boundingBox();
+      assert(timelineBox && timelineBox.y + timelineBox.height <= 720, `the timeline should be visible without scrolling (bottom at ${timelineBox?.y + timelineBox?.height})`);
+      await page.screenshot({ path: join(artefacts, 'studio-sample-1280x720.png') });
+      await page.screenshot({ path: join(artefacts, 'studio-sample-full.png'), fullPage: true });
+    },
+  },
+  {
+    name: 'keyboard: space plays, K pauses, arrows step, ] jumps to the next cut',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      await page.locator('body').click({ position: { x: 5, y: 700 } });
+      const before = (await frameCounter(page)).frame;
+      await page.keyboard.press('Space');
+      await page.waitForTimeout(400);
+      await page.keyboard.press('k');
+      const played = (await frameCounter(page)).frame;
+      assert(played > before, `Space should play (frame ${before} -> ${played})`);
+      await page.keyboard.press('ArrowRight');
+      assert((await frameCounter(page)).frame === played + 1, 'ArrowRight steps one frame');
+      await page.keyboard.press('ArrowLeft');
+      await page.keyboard.press('ArrowLeft');
+      assert((await frameCounter(page)).frame === played - 1, 'ArrowLeft steps back one frame');
+      await page.keyboard.press('Home');
+      await page.keyboard.press(']');
+      const ranges = await rowRanges(page);
+      assert((await frameCounter(page)).frame === ranges[1][0], `] should jump to the first cut (${ranges[1][0]})`);
+      await page.keyboard.press('[');
+      assert((await frameCounter(page)).frame === 0, '[ should jump back to the start');
+      // L twice: forward at 2x.
+      await page.keyboard.press('l');
+      await page.keyboard.press('l');
+      assert((await page.locator('#speed-value').textContent()).startsWith('2.0'), 'L L plays at 2x');
+      await page.keyboard.press('k');
+    },
+  },
+  {
+    name: 'timeline: click seeks, hover shows the segment, wheel zooms',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const canvas = page.locator('#timeline-canvas');
+      const box = await canvas.boundingBox();
+      await page.mouse.click(box.x + 78 + (box.width - 78) * 0.5, box.y + 40);
+      const { frame, last } = await frameCounter(page);
+      assert(Math.abs(frame - last / 2) <= last * 0.02, `a click in the middle seeks to the middle (${frame} of ${last})`);
+      await page.mouse.move(box.x + 78 + (box.width - 78) * 0.25, box.y + 40);
+      const tip = page.locator('#timeline-tooltip');
+      await tip.waitFor({ state: 'visible' });
+      assert(/frames \d+–\d+/.test(await tip.textContent()), 'the tooltip gives the segment frames');
+      await page.mouse.wheel(0, -400);
+      await page.waitForTimeout(100);
+      // Zoomed in: the full motion no longer fits, so the axis shows finer ticks; check via a second click.
+      await page.mouse.click(box.x + box.width - 2, box.y + 40);
+      const zoomed = (await frameCounter(page)).frame;
+      assert(zoomed < last - 5, `after zooming in, the right edge is no longer the last frame (${zoomed} of ${last})`);
+    },
+  },
+  {
+    name: 'edits: merge, split at the playhead, rename a cluster',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const n = await rows(page);
+      await page.getByTestId('merge').first().click();
+      assert((await rows(page)) === n - 1, 'merge removes one row');
+      let ranges = await rowRanges(page);
+      const mid = Math.floor((ranges[0][0] + ranges[0][1]) / 2);
+      await page.locator('[data-testid="segment-row"]').first().click(); // seek to its start
+      for (let i = 0; i < mid; i++) {
+        if (i > 40) break;
+        await page.keyboard.press('ArrowRight');
+      }
+      const at = (await frameCounter(page)).frame;
+      await page.getByTestId('split').click();
+      assert((await rows(page)) === n, 'split adds one row');
+      ranges = await rowRanges(page);
+      assert(ranges.some((r) => r[0] === at), `a segment now starts at the playhead (${at})`);
+      assert(/\(edited\)/.test(await page.getByTestId('status').textContent()), 'the status says the result was edited');
+      const label = page.getByTestId('segment-label').first();
+      await label.fill('warm-up');
+      await label.press('Enter');
+      const labels = await page.$$eval('[data-testid="segment-label"]', (els) => els.map((e) => e.value));
+      assert(labels.filter((l) => l === 'warm-up').length >= 2, `renaming a cluster renames all its segments (${labels.join(', ')})`);
+    },
+  },
+  {
+    name: 'loads a BVH from the shared data and segments it',
+    needsData: true,
+    async run({ page, baseUrl, data, artefacts }) {
+      await openSample(page, baseUrl);
+      await page.getByTestId('file-input').setInputFiles(data('bvh11_cmu131/131_01.bvh'));
+      const status = await waitSegmented(page, '131_01.bvh');
+      assert((await rows(page)) >= 1, 'segment rows for 131_01.bvh');
+      const { last } = await frameCounter(page);
+      assert(last === 993, `131_01.bvh has 994 frames (counter says last ${last})`);
+      const options = await page.getByTestId('motion-select').locator('option').allTextContents();
+      assert(options.length === 2 && options.some((o) => o.startsWith('sample.bvh')), `both motions are listed: ${options}`);
+      await page.waitForTimeout(300);
+      assert((await paintedPixels(page)) > 500, 'the CMU skeleton is drawn');
+      await page.screenshot({ path: join(artefacts, 'studio-131_01.png') });
+      console.log(`    131_01.bvh: ${status}`);
+    },
+  },
+  {
+    name: 'loads an ASF + AMC pair and segments it',
+    needsData: true,
+    async run({ page, baseUrl, data, artefacts }) {
+      await openSample(page, baseUrl);
+      await page.getByTestId('file-input').setInputFiles([data('hdm05_ca_sheet04/HDM_bk.asf'), data('hdm05_ca_sheet04/HDM_bk_walk.amc')]);
+      const status = await waitSegmented(page, 'HDM_bk_walk.amc');
+      assert((await rows(page)) >= 1, 'segment rows for HDM_bk_walk.amc');
+      assert((await frameCounter(page)).last === 541, 'HDM_bk_walk.amc has 542 frames');
+      const selected = await page.getByTestId('motion-select').evaluate((s) => s.selectedOptions[0].textContent);
+      assert(/HDM_bk_walk\.amc .*asf\/amc/.test(selected), `the AMC is the motion shown: ${selected}`);
+      await page.waitForTimeout(300);
+      assert((await paintedPixels(page)) > 500, 'the HDM05 skeleton is drawn');
+      await page.screenshot({ path: join(artefacts, 'studio-HDM_bk_walk.png') });
+      console.log(`    HDM_bk_walk.amc: ${status}`);
+    },
+  },
+  {
+    name: 'a truncated file shows its error and keeps the previous motion',
+    async run({ page, baseUrl, data, dataDir }) {
+      await openSample(page, baseUrl);
+      const before = await rowRanges(page);
+      let text;
+      try {
+        text = readFileSync(data('bvh11_cmu131/131_01.bvh'), 'utf8');
+      } catch {
+        // Without the shared data, a small BVH stands in (the case needs no real capture).
+        text = `HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n\tEnd Site\n\t{\n\t\tOFFSET 0 10 0\n\t}\n}\nMOTION\nFrames: 50\nFrame Time: 0.0333333\n${'0 0 0 0 0 0\n'.repeat(50)}`;
+        console.log(`    (no ${dataDir}: using a generated BVH)`);
+      }
+      const cut = text.slice(0, Math.floor(text.length * 0.6));
+      await page.getByTestId('file-input').setInputFiles({ name: 'truncated.bvh', mimeType: 'text/plain', buffer: Buffer.from(cut) });
+      const error = page.getByTestId('error');
+      await error.waitFor({ state: 'visible', timeout: 30_000 });
+      const message = (await error.textContent()).trim();
+      assert(/truncated\.bvh:\d+: \S/.test(message), `the error should read "truncated.bvh:line: message", got "${message}"`);
+      const selected = await page.getByTestId('motion-select').evaluate((s) => s.selectedOptions[0].textContent);
+      assert(selected.startsWith('sample.bvh'), `the sample is still shown (${selected})`);
+      assert((await page.getByTestId('motion-select').locator('option').count()) === 1, 'no broken motion was added');
+      assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'the segments are unchanged');
+      console.log(`    error shown: ${message.split('\n')[0].slice(0, 120)}`);
+    },
+  },
+  {
+    name: 'export CSV re-imports as the same segments (and scores 100 %)',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const ranges = await rowRanges(page);
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-csv').click()]);
+      assert(download.suggestedFilename() === 'sample-segments.csv', `file name ${download.suggestedFilename()}`);
+      const csv = readFileSync(await download.path(), 'utf8');
+      const lines = csv.trim().split('\n');
+      assert(lines[0] === 'start_frame,end_frame,label,start_s,end_s', `CSV header: ${lines[0]}`);
+      const exported = lines.slice(1).map((l) => l.split(',')).map((c) => [Number(c[0]) - 1, Number(c[1])]);
+      assert(JSON.stringify(exported) === JSON.stringify(ranges), 'the CSV holds the table rows (1-based inclusive)');
+      await page.getByTestId('labels-input').setInputFiles({ name: 'sample-segments.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
+      const finalRow = page.locator('[data-testid="metrics"] tr[data-stage="final"]');
+      await page.waitForFunction(() => document.querySelector('[data-testid="metrics"]')?.textContent.includes('sample-segments.csv'));
+      const cells = await finalRow.locator('td').allTextContents();
+      assert(cells.slice(0, 3).every((c) => c === '100.0 %'), `the result scored against its own export is perfect: ${cells}`);
+
+      const [json] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-json').click()]);
+      const doc = JSON.parse(readFileSync(await json.path(), 'utf8'));
+      assert(JSON.stringify(doc.segments.map((s) => [s.start, s.end])) === JSON.stringify(ranges), 'the JSON holds the table rows (0-based, end exclusive)');
+      assert(typeof doc.segments[0].start_s === 'number' && doc.fps > 0, 'the JSON has seconds and fps');
+      const [png] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-png').click()]);
+      const bytes = readFileSync(await png.path());
+      assert(bytes.subarray(1, 4).toString() === 'PNG' && bytes.length > 1000, 'the timeline PNG is an image');
+    },
+  },
+  {
+    name: 'run with new parameters; cancel keeps the previous result',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const before = await rowRanges(page);
+      await page.locator('#param-clusters').fill('2');
+      await page.getByTestId('run').click();
+      await page.waitForSelector('[data-testid="status"][data-state="done"]');
+      const k = Number(/(\d+) clusters?/.exec(await page.getByTestId('status').textContent())[1]);
+      assert(k === 2, `forcing 2 clusters gives 2 clusters (got ${k})`);
+      // Cancel: the run may finish before the click lands on a fast machine; both end states are checked.
+      await page.locator('#param-clusters').fill('0');
+      await page.getByTestId('run').click();
+      await page.getByTestId('cancel').click({ timeout: 2000 }).catch(() => {});
+      await page.waitForSelector('[data-testid="status"]:is([data-state="done"], [data-state="cancelled"])');
+      const state = await page.getByTestId('status').getAttribute('data-state');
+      assert((await rows(page)) >= 1, 'segments are still listed');
+      if (state === 'cancelled') {
+        assert(/Cancelled/.test(await page.getByTestId('status').textContent()), 'status says cancelled');
+        await page.getByTestId('run').click();
+        await page.waitForSelector('[data-testid="status"][data-state="done"]');
+      }
+      assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'running the defaults again gives the first result (deterministic)');
+    },
+  },
+];

@@ -1,0 +1,148 @@
+#!/usr/bin/env node
+// End-to-end runner: builds the studio (vite build), serves dist/ from a tiny static server on a
+// free port, drives Debian's Chromium through playwright-core, and runs the cases in cases.mjs.
+// Prints one line per case and a final "N passed, N failed"; exits 1 when any case failed.
+//
+//   node tests/e2e/run.mjs [--no-build] [--only <substring>] [--headed]
+//
+// Environment: MOTIONSEG_DATA (default ../shared/data beside the checkout) for the cases that
+// need real motion capture (they are skipped, with a message, when it is absent);
+// CHROMIUM (default /usr/bin/chromium).
+
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
+import { createServer } from 'node:http';
+import { tmpdir } from 'node:os';
+import { extname, join, normalize, resolve, sep } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { cases } from './cases.mjs';
+
+const repo = resolve(fileURLToPath(new URL('../..', import.meta.url)));
+const dist = join(repo, 'dist');
+const artefacts = join(repo, 'test-results');
+const dataDir = process.env.MOTIONSEG_DATA ?? resolve(repo, '../shared/data');
+const args = process.argv.slice(2);
+const flag = (name) => args.includes(name);
+const only = args.includes('--only') ? args[args.indexOf('--only') + 1] : null;
+
+function build() {
+  console.log('e2e: building the studio (vite build)');
+  const result = spawnSync('npx', ['vite', 'build', '--config', 'web/vite.config.ts', '--logLevel', 'warn'], {
+    cwd: repo,
+    stdio: 'inherit',
+  });
+  if (result.status !== 0) {
+    console.error('e2e: vite build failed');
+    console.log('0 passed, 1 failed');
+    process.exit(1);
+  }
+}
+
+const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+  '.json': 'application/json',
+  '.ico': 'image/x-icon',
+};
+
+/** Serves dist/ read-only on 127.0.0.1 and a free port. */
+function serve(root) {
+  const server = createServer((req, res) => {
+    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    let file = normalize(join(root, path));
+    if (!file.startsWith(root + sep) && file !== root) {
+      res.writeHead(403).end();
+      return;
+    }
+    if (existsSync(file) && statSync(file).isDirectory()) file = join(file, 'index.html');
+    if (!existsSync(file)) {
+      res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
+      return;
+    }
+    res.writeHead(200, { 'content-type': MIME[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+    res.end(readFileSync(file));
+  });
+  return new Promise((resolvePort) => server.listen(0, '127.0.0.1', () => resolvePort(server)));
+}
+
+async function main() {
+  if (!flag('--no-build')) build();
+  if (!existsSync(join(dist, 'index.html'))) {
+    console.error(`e2e: ${dist}/index.html is missing; run without --no-build`);
+    console.log('0 passed, 1 failed');
+    process.exit(1);
+  }
+  mkdirSync(artefacts, { recursive: true });
+  const server = await serve(dist);
+  const baseUrl = `http://127.0.0.1:${server.address().port}/`;
+  const profile = mkdtempSync(join(tmpdir(), 'motionseg-e2e-'));
+  const haveData = existsSync(join(dataDir, 'SOURCES.md'));
+  if (!haveData) console.log(`e2e: no motion-capture data at ${dataDir}; cases that need it are skipped (set MOTIONSEG_DATA)`);
+
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: !flag('--headed'),
+    acceptDownloads: true,
+    viewport: { width: 1280, height: 720 },
+    args: [
+      '--no-sandbox',
+      '--disable-gpu',
+      '--disable-quic',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+    ],
+  });
+
+  let passed = 0;
+  let failed = 0;
+  let skipped = 0;
+  const selected = cases.filter((c) => !only || c.name.includes(only));
+  for (const testCase of selected) {
+    if (testCase.needsData && !haveData) {
+      skipped++;
+      console.log(`- ${testCase.name} (skipped: needs ${dataDir}, set MOTIONSEG_DATA)`);
+      continue;
+    }
+    const page = await context.newPage();
+    const consoleErrors = [];
+    page.on('console', (message) => {
+      if (message.type() === 'error') consoleErrors.push(message.text());
+    });
+    page.on('pageerror', (error) => consoleErrors.push(`uncaught: ${error.message}`));
+    const started = Date.now();
+    try {
+      await testCase.run({ page, baseUrl, dataDir, artefacts, data: (rel) => join(dataDir, rel) });
+      if (consoleErrors.length) throw new Error(`console errors:\n    ${consoleErrors.join('\n    ')}`);
+      passed++;
+      console.log(`✓ ${testCase.name} (${Date.now() - started} ms)`);
+    } catch (error) {
+      failed++;
+      console.log(`✗ ${testCase.name} (${Date.now() - started} ms)\n    ${String(error?.stack ?? error).split('\n').slice(0, 6).join('\n    ')}`);
+      const shot = join(artefacts, `failed-${testCase.name.replace(/[^\w]+/g, '_')}.png`);
+      await page.screenshot({ path: shot, fullPage: true }).catch(() => {});
+      console.log(`    screenshot: ${shot}`);
+    } finally {
+      await page.close().catch(() => {});
+    }
+  }
+  await context.close();
+  server.close();
+  rmSync(profile, { recursive: true, force: true });
+  if (skipped) console.log(`${skipped} skipped`);
+  console.log(`${passed} passed, ${failed} failed`);
+  process.exit(failed ? 1 : 0);
+}
+
+main().catch((error) => {
+  console.error(error);
+  console.log('0 passed, 1 failed');
+  process.exit(1);
+});

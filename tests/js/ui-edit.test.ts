@@ -1,0 +1,93 @@
+import { describe, expect, it } from 'vitest';
+import {
+  compactClusters,
+  coversExactly,
+  defaultClusterNames,
+  mergeWithNext,
+  moveCut,
+  setCluster,
+  splitAt,
+} from '../../web/src/app/segment-edit';
+
+const base = [
+  { start: 0, end: 100, cluster: 0 },
+  { start: 100, end: 250, cluster: 1 },
+  { start: 250, end: 400, cluster: 2 },
+];
+
+describe('cut editing', () => {
+  it('drags a cut and keeps the coverage', () => {
+    const moved = moveCut(base, 1, 130);
+    expect(moved[0]).toEqual({ start: 0, end: 130, cluster: 0 });
+    expect(moved[1]).toEqual({ start: 130, end: 250, cluster: 1 });
+    expect(coversExactly(moved, 400)).toBe(true);
+    expect(base[0].end).toBe(100); // input untouched
+  });
+
+  it('clamps a dragged cut so no segment vanishes', () => {
+    expect(moveCut(base, 1, -50)[0]).toEqual({ start: 0, end: 1, cluster: 0 });
+    expect(moveCut(base, 1, 10_000)[1]).toEqual({ start: 249, end: 250, cluster: 1 });
+    expect(moveCut(base, 2, 100, 10)[1].end).toBe(110);
+    expect(moveCut(base, 0, 50)).toEqual(base); // no cut before the first segment
+    expect(coversExactly(moveCut(base, 2, 10_000), 400)).toBe(true);
+  });
+
+  it('merges with the next segment, keeping the first cluster', () => {
+    const merged = mergeWithNext(base, 0);
+    expect(merged).toEqual([
+      { start: 0, end: 250, cluster: 0 },
+      { start: 250, end: 400, cluster: 2 },
+    ]);
+    expect(coversExactly(merged, 400)).toBe(true);
+    expect(mergeWithNext(base, 2)).toEqual(base); // the last one has no next
+  });
+
+  it('splits at the playhead', () => {
+    const split = splitAt(base, 180);
+    expect(split).toHaveLength(4);
+    expect(split[1]).toEqual({ start: 100, end: 180, cluster: 1 });
+    expect(split[2]).toEqual({ start: 180, end: 250, cluster: 1 });
+    expect(coversExactly(split, 400)).toBe(true);
+    expect(splitAt(base, 100)).toEqual(base); // already a cut
+    expect(splitAt(base, 400)).toEqual(base); // outside
+  });
+
+  it('detects broken coverage', () => {
+    expect(coversExactly(base, 400)).toBe(true);
+    expect(coversExactly(base, 401)).toBe(false);
+    expect(coversExactly([{ start: 0, end: 10, cluster: 0 }, { start: 11, end: 20, cluster: 0 }], 20)).toBe(false);
+    expect(coversExactly([{ start: 0, end: 0, cluster: 0 }], 0)).toBe(false);
+    expect(coversExactly([], 0)).toBe(true);
+  });
+
+  it('random edit sequences always keep the coverage', () => {
+    let seed = 3;
+    const rand = (n: number) => ((seed = (seed * 1103515245 + 12345) % 2147483648) % n);
+    let segs = base.map((s) => ({ ...s }));
+    for (let i = 0; i < 500; i++) {
+      const op = rand(3);
+      if (op === 0) segs = splitAt(segs, rand(400));
+      else if (op === 1 && segs.length > 1) segs = mergeWithNext(segs, rand(segs.length - 1));
+      else if (segs.length > 1) segs = moveCut(segs, 1 + rand(segs.length - 1), rand(400));
+      expect(coversExactly(segs, 400)).toBe(true);
+    }
+  });
+});
+
+describe('clusters and names', () => {
+  it('reassigns a segment to another cluster', () => {
+    expect(setCluster(base, 1, 0)[1].cluster).toBe(0);
+  });
+
+  it('compacts cluster ids after merges and carries the names', () => {
+    const merged = mergeWithNext(base, 0); // cluster 1 disappears
+    const compact = compactClusters(merged, ['walk', 'jump', 'kick']);
+    expect(compact.segments.map((s) => s.cluster)).toEqual([0, 1]);
+    expect(compact.names).toEqual(['walk', 'kick']);
+  });
+
+  it('names clusters after their matched truth labels, once each', () => {
+    expect(defaultClusterNames(3, [1, -1, 1], ['walk', 'jump'])).toEqual(['jump', 'cluster 2', 'cluster 3']);
+    expect(defaultClusterNames(2)).toEqual(['cluster 1', 'cluster 2']);
+  });
+});

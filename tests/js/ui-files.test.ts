@@ -1,0 +1,63 @@
+import { describe, expect, it } from 'vitest';
+import { fileKind, planLoad } from '../../web/src/app/file-plan';
+
+const f = (name: string) => ({ name });
+const names = (files: { name: string }[]) => files.map((x) => x.name);
+
+describe('planLoad', () => {
+  it('recognises kinds case-insensitively', () => {
+    expect(fileKind('A.BVH')).toBe('bvh');
+    expect(fileKind('x.Asf')).toBe('asf');
+    expect(fileKind('x.amc')).toBe('amc');
+    expect(fileKind('x.csv')).toBe('labels');
+    expect(fileKind('x.json')).toBe('labels');
+    expect(fileKind('x.c3d')).toBe('unknown');
+    expect(fileKind('noext')).toBe('unknown');
+  });
+
+  it('makes one motion per BVH', () => {
+    const plan = planLoad([f('a.bvh'), f('b.bvh')]);
+    expect(plan.motions.map((m) => names(m.files))).toEqual([['a.bvh'], ['b.bvh']]);
+    expect(plan.errors).toEqual([]);
+  });
+
+  it('pairs one ASF with N AMC files into N motions, skeleton first', () => {
+    const plan = planLoad([f('HDM_bk_walk.amc'), f('HDM_bk.asf'), f('HDM_bk_kick.amc')]);
+    expect(plan.motions.map((m) => names(m.files))).toEqual([
+      ['HDM_bk.asf', 'HDM_bk_walk.amc'],
+      ['HDM_bk.asf', 'HDM_bk_kick.amc'],
+    ]);
+    expect(plan.skeleton?.name).toBe('HDM_bk.asf');
+  });
+
+  it('pairs by the longest name prefix when several skeletons are dropped', () => {
+    const plan = planLoad([f('86.asf'), f('HDM_bk.asf'), f('86_01.amc'), f('HDM_bk_walk.amc'), f('13_29.amc')]);
+    expect(plan.motions.map((m) => names(m.files))).toEqual([
+      ['86.asf', '86_01.amc'],
+      ['HDM_bk.asf', 'HDM_bk_walk.amc'],
+    ]);
+    expect(plan.errors).toHaveLength(1);
+    expect(plan.errors[0]).toMatch(/^13_29\.amc: several \.asf/);
+  });
+
+  it('uses a skeleton remembered from an earlier drop, and says when there is none', () => {
+    const remembered = f('86.asf');
+    expect(names(planLoad([f('86_09.amc')], remembered).motions[0].files)).toEqual(['86.asf', '86_09.amc']);
+    const plan = planLoad([f('86_09.amc')]);
+    expect(plan.motions).toEqual([]);
+    expect(plan.errors[0]).toMatch(/^86_09\.amc: an \.amc file needs its \.asf skeleton/);
+  });
+
+  it('assigns labels to the motion whose name they start with, else the first, else the current one', () => {
+    const plan = planLoad([f('86.asf'), f('86_01.amc'), f('86_09.amc'), f('86_09_zhou.csv'), f('truth.csv')]);
+    expect(plan.labels.map((l) => [l.file.name, l.motion])).toEqual([
+      ['86_09_zhou.csv', 1],
+      ['truth.csv', 0],
+    ]);
+    expect(planLoad([f('labels.csv')]).labels[0].motion).toBeNull();
+  });
+
+  it('rejects unknown files by name', () => {
+    expect(planLoad([f('take.c3d')]).errors[0]).toMatch(/^take\.c3d: unsupported file type/);
+  });
+});

@@ -1,0 +1,139 @@
+import { describe, expect, it } from 'vitest';
+import {
+  clampView,
+  cutFrames,
+  followPlayhead,
+  frameAtX,
+  frameToX,
+  fullView,
+  hitCut,
+  MIN_SPAN,
+  nextCut,
+  panBy,
+  previousCut,
+  segmentIndexAt,
+  tickStep,
+  ticks,
+  tierAt,
+  tierLayout,
+  xToFrame,
+  zoomAt,
+} from '../../web/src/app/timeline-model';
+import { lastAtOrBefore, reducedFrameOf, weightRank } from '../../web/src/app/teaching-map';
+
+const segments = [
+  { start: 0, end: 100, cluster: 0 },
+  { start: 100, end: 250, cluster: 1 },
+  { start: 250, end: 400, cluster: 0 },
+];
+
+describe('view geometry', () => {
+  it('maps frames to pixels and back', () => {
+    const view = { start: 100, end: 300 };
+    expect(frameToX(view, 400, 200)).toBe(200);
+    expect(xToFrame(view, 400, 200)).toBe(200);
+    expect(frameAtX(view, 400, -50, 400)).toBe(75);
+    expect(frameAtX({ start: 0, end: 400 }, 400, -50, 400)).toBe(0);
+    expect(frameAtX(view, 1000, 5000, 400)).toBe(399);
+  });
+
+  it('zooms around the anchor, keeping it under the same pixel', () => {
+    const view = fullView(1000);
+    const zoomed = zoomAt(view, 1000, 250, 0.5);
+    expect(zoomed.end - zoomed.start).toBe(500);
+    expect(frameToX(zoomed, 800, 250)).toBeCloseTo(frameToX(view, 800, 250));
+  });
+
+  it('never zooms beyond the motion or below the minimum span', () => {
+    expect(zoomAt(fullView(1000), 1000, 500, 4)).toEqual({ start: 0, end: 1000 });
+    const tiny = zoomAt(fullView(1000), 1000, 999, 1e-6);
+    expect(tiny.end - tiny.start).toBe(MIN_SPAN);
+    expect(tiny.end).toBeLessThanOrEqual(1000);
+    expect(clampView({ start: NaN, end: NaN }, 50)).toEqual({ start: 0, end: 50 });
+  });
+
+  it('pans within bounds', () => {
+    const view = { start: 0, end: 100 };
+    expect(panBy(view, 1000, 50)).toEqual({ start: 50, end: 150 });
+    expect(panBy(view, 1000, -50)).toEqual({ start: 0, end: 100 });
+    expect(panBy(view, 1000, 5000)).toEqual({ start: 900, end: 1000 });
+  });
+
+  it('follows the playhead by paging when it leaves the view', () => {
+    const view = { start: 0, end: 100 };
+    expect(followPlayhead(view, 1000, 50)).toBe(view);
+    const next = followPlayhead(view, 1000, 120);
+    expect(next.end - next.start).toBe(100);
+    expect(120).toBeGreaterThanOrEqual(next.start);
+    expect(120).toBeLessThan(next.end);
+    const back = followPlayhead({ start: 500, end: 600 }, 1000, 10);
+    expect(back.start).toBeLessThanOrEqual(10);
+    expect(followPlayhead(fullView(1000), 1000, 999)).toEqual(fullView(1000));
+  });
+});
+
+describe('hit testing and cuts', () => {
+  it('lists cuts and finds the segment under a frame', () => {
+    expect(cutFrames(segments)).toEqual([100, 250]);
+    expect(segmentIndexAt(segments, 0)).toBe(0);
+    expect(segmentIndexAt(segments, 99)).toBe(0);
+    expect(segmentIndexAt(segments, 100)).toBe(1);
+    expect(segmentIndexAt(segments, 399)).toBe(2);
+    expect(segmentIndexAt(segments, 400)).toBe(-1);
+    expect(segmentIndexAt(segments, -1)).toBe(-1);
+  });
+
+  it('picks the nearest cut within the pixel tolerance', () => {
+    const view = fullView(400); // 1 px per frame at width 400
+    expect(hitCut(segments, view, 400, 103, 5)).toBe(1);
+    expect(hitCut(segments, view, 400, 246, 5)).toBe(2);
+    expect(hitCut(segments, view, 400, 180, 5)).toBe(-1);
+    expect(hitCut(segments, view, 400, 0, 5)).toBe(-1); // the start of the motion is no cut
+  });
+
+  it('jumps to the previous and next cut', () => {
+    expect(nextCut(segments, 0)).toBe(100);
+    expect(nextCut(segments, 100)).toBe(250);
+    expect(nextCut(segments, 300)).toBeNull();
+    expect(previousCut(segments, 300)).toBe(250);
+    expect(previousCut(segments, 250)).toBe(100);
+    expect(previousCut(segments, 50)).toBe(0);
+  });
+
+  it('stacks tiers and finds the tier under y', () => {
+    const boxes = tierLayout(['final', 'initial', 'truth'], 118, 18, 4);
+    expect(boxes.map((b) => b.name)).toEqual(['final', 'initial', 'truth']);
+    expect(boxes[1].y).toBeGreaterThan(boxes[0].y + boxes[0].height - 1);
+    expect(tierAt(boxes, boxes[2].y + 1)?.name).toBe('truth');
+    expect(tierAt(boxes, 2)).toBeNull();
+  });
+
+  it('chooses readable tick steps', () => {
+    const step = tickStep({ start: 0, end: 1200 }, 600, 120, 70);
+    expect(step.unit).toBe('s');
+    expect((600 / 1200) * step.frames).toBeGreaterThanOrEqual(70);
+    expect(ticks({ start: 5, end: 30 }, 10)).toEqual([10, 20, 30]);
+    expect(ticks({ start: 0, end: 10 }, 0)).toEqual([]);
+  });
+});
+
+describe('reduced frames', () => {
+  it('maps an original frame to the last reduced frame starting at or before it', () => {
+    const starts = [0, 4, 9, 10, 20];
+    expect(reducedFrameOf(starts, 0)).toBe(0);
+    expect(reducedFrameOf(starts, 3)).toBe(0);
+    expect(reducedFrameOf(starts, 4)).toBe(1);
+    expect(reducedFrameOf(starts, 9)).toBe(2);
+    expect(reducedFrameOf(starts, 19)).toBe(3);
+    expect(reducedFrameOf(starts, 500)).toBe(4);
+    expect(lastAtOrBefore([], 5)).toBe(-1);
+    expect(lastAtOrBefore(new Int32Array([2, 8]), 1)).toBe(0);
+  });
+
+  it('ranks a weight in the descending weight curve', () => {
+    const sorted = [0.9, 0.5, 0.5, 0.1];
+    expect(weightRank(sorted, 0.9)).toBe(0);
+    expect(weightRank(sorted, 0.5)).toBe(1);
+    expect(weightRank(sorted, 0.1)).toBe(3);
+  });
+});

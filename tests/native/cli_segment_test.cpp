@@ -1,0 +1,292 @@
+// The parameter JSON and documents of report_segmentation.cpp, and the `segment`, `eval` and
+// `bench` commands run as a user would run them.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "motionseg/error.h"
+#include "motionseg/report.h"
+#include "test_data.h"
+
+using namespace motionseg;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Output {
+  int exit = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("motionseg_cli_segment_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+Output run(const std::string& arguments) {
+  const fs::path err = scratch() / "stderr.txt";
+  const std::string command = "'" + test::cliPath() + "' " + arguments + " 2>'" + err.string() + "'";
+  Output output;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return output;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.out.append(buffer, n);
+  int status = pclose(pipe);
+  output.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  output.err = slurp(err);
+  return output;
+}
+
+// A short synthetic motion and its truth, written once per test run.
+const std::pair<std::string, std::string>& synthFiles() {
+  static const std::pair<std::string, std::string> files = [] {
+    const std::string bvh = (scratch() / "synth.bvh").string(), csv = (scratch() / "synth.csv").string();
+    Output o = run("synth --out '" + bvh + "' --labels '" + csv + "' --seed 3 --frames 2400");
+    EXPECT_EQ(o.exit, 0) << o.err;
+    return std::make_pair(bvh, csv);
+  }();
+  return files;
+}
+
+void expectPartition(const nlohmann::json& segments, int frames) {
+  int expected = 0;
+  for (const auto& s : segments) {
+    ASSERT_EQ(s["start"].get<int>(), expected);
+    ASSERT_GT(s["end"].get<int>(), expected);
+    ASSERT_GE(s["cluster"].get<int>(), 0);
+    expected = s["end"].get<int>();
+  }
+  ASSERT_EQ(expected, frames);
+}
+
+}  // namespace
+
+TEST(Params, FromJsonReadsFlagNamesNumbersAndStrings) {
+  SegmentationParams p = paramsFromJson({{"k", 7},
+                                         {"nmax", "40"},
+                                         {"clusters", 3},
+                                         {"downsample", "2"},
+                                         {"merge", "0.25"},
+                                         {"max-run", 4},
+                                         {"bandwidth", 1.5},
+                                         {"iterations", "0"},
+                                         {"velocity-weight", 0.5}});
+  EXPECT_EQ(p.knn, 7);
+  EXPECT_EQ(p.nmax, 40);
+  EXPECT_EQ(p.clusters, 3);
+  EXPECT_EQ(p.downsample, 2);
+  EXPECT_DOUBLE_EQ(p.mergeThreshold, 0.25);
+  EXPECT_EQ(p.maxRun, 4);
+  EXPECT_DOUBLE_EQ(p.bandwidthScale, 1.5);
+  EXPECT_EQ(p.maxIterations, 0);
+  EXPECT_DOUBLE_EQ(p.velocityWeight, 0.5);
+  // Round trip, and defaults for what is missing.
+  SegmentationParams back = paramsFromJson(paramsToJson(p));
+  EXPECT_EQ(back.knn, 7);
+  EXPECT_DOUBLE_EQ(back.mergeThreshold, 0.25);
+  SegmentationParams defaults = paramsFromJson(nlohmann::json::object());
+  EXPECT_EQ(defaults.knn, SegmentationParams{}.knn);
+  EXPECT_EQ(defaults.nmax, SegmentationParams{}.nmax);
+  EXPECT_EQ(paramsToJson(SegmentationParams{}).size(), 9u);
+}
+
+TEST(Params, FromJsonRefusesWhatItCannotUse) {
+  auto message = [](const nlohmann::json& json) -> std::string {
+    try {
+      paramsFromJson(json);
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.file(), "parameters");
+      EXPECT_EQ(error.line(), 0);
+      return error.message();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(message({{"knn", 5}}).find("unknown parameter 'knn'"), std::string::npos);
+  EXPECT_NE(message({{"k", 0}}).find("k must be in 1..100"), std::string::npos);
+  EXPECT_NE(message({{"k", 2.5}}).find("k expects an integer"), std::string::npos);
+  EXPECT_NE(message({{"nmax", "sixty"}}).find("nmax expects a number, got 'sixty'"), std::string::npos);
+  EXPECT_NE(message({{"nmax", ""}}).find("expects a number"), std::string::npos);
+  EXPECT_NE(message({{"nmax", true}}).find("expects a number"), std::string::npos);
+  EXPECT_NE(message({{"bandwidth", 0}}).find("bandwidth must be greater than 0"), std::string::npos);
+  EXPECT_NE(message({{"iterations", -1}}).find("iterations must be in 0..1000"), std::string::npos);
+  EXPECT_NE(message({{"nmax", 1e12}}).find("nmax must be in"), std::string::npos);
+  EXPECT_NE(message({{"merge", "nan"}}).find("expects a number"), std::string::npos);
+  EXPECT_NE(message(nlohmann::json::array()).find("expected an object"), std::string::npos);
+}
+
+TEST(Report, SegmentationAndEvaluationDocuments) {
+  SegmentationResult r;
+  r.frames = 10;
+  r.fps = 120;
+  r.k = 2;
+  r.segments = {{0, 4, 0}, {4, 10, 1}};
+  r.initialK = 1;
+  r.initialSegments = {{0, 10, 0}};
+  r.reducedStart = {0, 2, 4, 6};
+  r.energy = {3.0, 2.0};
+  r.timings = {1.0, 2.0, 3.0, 6.5};
+  nlohmann::json j = segmentationJson(r, 0.5);
+  EXPECT_EQ(j["frames"], 10);
+  EXPECT_EQ(j["k"], 2);
+  EXPECT_EQ(j["segments"][1], nlohmann::json({{"start", 4}, {"end", 10}, {"cluster", 1}}));
+  EXPECT_EQ(j["initial"]["k"], 1);
+  EXPECT_EQ(j["initial"]["segments"].size(), 1u);
+  EXPECT_EQ(j["params"]["nmax"], 60);
+  EXPECT_EQ(j["reduced_frames"], 4);
+  EXPECT_DOUBLE_EQ(j["timings_ms"]["parse"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(j["timings_ms"]["aca"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(j["timings_ms"]["total"].get<double>(), 7.0);
+
+  Scores f;
+  f.accuracy = 0.75;
+  f.k = 2;
+  f.kTrue = 3;
+  f.clusterToLabel = {2, -1};
+  f.labels = {"a", "b", "c"};
+  Scores i;
+  i.accuracy = 0.5;
+  nlohmann::json e = evaluationJson(f, i);
+  EXPECT_DOUBLE_EQ(e["accuracy"].get<double>(), 0.75);
+  EXPECT_EQ(e["k_true"], 3);
+  EXPECT_EQ(e["cluster_to_label"], nlohmann::json({2, -1}));
+  EXPECT_EQ(e["labels"][2], "c");
+  EXPECT_DOUBLE_EQ(e["initial"]["accuracy"].get<double>(), 0.5);
+  for (const char* key : {"precision", "recall", "cuts", "true_cuts", "correct_cuts"}) {
+    EXPECT_TRUE(e.contains(key)) << key;
+    EXPECT_TRUE(e["initial"].contains(key)) << key;
+  }
+}
+
+TEST(CliSegment, SegmentsASynthSampleDeterministically) {
+  const auto& [bvh, csv] = synthFiles();
+  Output a = run("segment '" + bvh + "' --nmax 40");
+  ASSERT_EQ(a.exit, 0) << a.err;
+  nlohmann::json j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["frames"], 2400);
+  EXPECT_DOUBLE_EQ(j["fps"].get<double>(), 120.0);
+  EXPECT_EQ(j["params"]["nmax"], 40);
+  expectPartition(j["segments"], 2400);
+  expectPartition(j["initial"]["segments"], 2400);
+  EXPECT_GE(j["k"].get<int>(), 1);
+  EXPECT_TRUE(a.err.empty()) << "no progress unless asked: " << a.err;
+  Output b = run("segment '" + bvh + "' --nmax=40");
+  ASSERT_EQ(b.exit, 0) << b.err;
+  nlohmann::json k = nlohmann::json::parse(b.out);
+  EXPECT_EQ(j["segments"], k["segments"]);
+  EXPECT_EQ(j["initial"], k["initial"]);
+}
+
+TEST(CliSegment, ProgressBarOnlyWhenAsked) {
+  const auto& [bvh, csv] = synthFiles();
+  Output o = run("segment '" + bvh + "' --progress");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  EXPECT_NE(o.err.find("features"), std::string::npos);
+  EXPECT_NE(o.err.find("aca"), std::string::npos);
+  EXPECT_NE(o.err.find("100%"), std::string::npos);
+  EXPECT_NO_THROW(nlohmann::json::parse(o.out));  // stdout stays clean JSON
+}
+
+TEST(CliSegment, EvalScoresTheSynthSample) {
+  const auto& [bvh, csv] = synthFiles();
+  Output o = run("eval '" + bvh + "' --labels '" + csv + "'");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  nlohmann::json e = nlohmann::json::parse(o.out);
+  for (const char* key : {"accuracy", "precision", "recall"}) {
+    EXPECT_GE(e[key].get<double>(), 0.0);
+    EXPECT_LE(e[key].get<double>(), 1.0);
+    EXPECT_GE(e["initial"][key].get<double>(), 0.0);
+  }
+  EXPECT_GE(e["k_true"].get<int>(), 2);
+  EXPECT_GT(e["true_cuts"].get<int>(), 0);
+  // Clean behaviours with exact truth: the pipeline must do clearly better than chance.
+  EXPECT_GT(e["accuracy"].get<double>(), 0.5);
+}
+
+TEST(CliSegment, BadInvocationsExitTwoWithOneLine) {
+  const auto& [bvh, csv] = synthFiles();
+  Output unknown = run("segment '" + bvh + "' --knn 5");
+  EXPECT_EQ(unknown.exit, 2);
+  EXPECT_EQ(unknown.err.rfind("parameters:0: unknown parameter 'knn'", 0), 0u) << unknown.err;
+  Output range = run("segment '" + bvh + "' --k 0");
+  EXPECT_EQ(range.exit, 2);
+  EXPECT_EQ(range.err.rfind("parameters:0: k must be in 1..100", 0), 0u) << range.err;
+  Output noFile = run("segment");
+  EXPECT_EQ(noFile.exit, 2);
+  EXPECT_EQ(noFile.err.rfind("arguments:0: segment expects one MOTION file", 0), 0u) << noFile.err;
+  Output noLabels = run("eval '" + bvh + "'");
+  EXPECT_EQ(noLabels.exit, 2);
+  EXPECT_EQ(noLabels.err, "arguments:0: missing --labels\n");
+  const std::string badCsv = (scratch() / "bad.csv").string();
+  std::ofstream(badCsv) << "start_frame,end_frame,label\n1,100,a\n90,2400,b\n";
+  Output bad = run("eval '" + bvh + "' --labels '" + badCsv + "'");
+  EXPECT_EQ(bad.exit, 2);
+  EXPECT_EQ(bad.err.rfind(badCsv + ":3: segment starts at frame 90", 0), 0u) << bad.err;
+  const std::string shortCsv = (scratch() / "short.csv").string();
+  std::ofstream(shortCsv) << "1,100,a\n101,2000,b\n";
+  Output mismatch = run("eval '" + bvh + "' --labels '" + shortCsv + "'");
+  EXPECT_EQ(mismatch.exit, 2);
+  EXPECT_NE(mismatch.err.find("the labels cover frames 1..2000"), std::string::npos) << mismatch.err;
+}
+
+TEST(CliSegment, RealCmuSequenceAgainstZhouLabels) {
+  MOTIONSEG_REQUIRE_DATA();
+  Output o = run("eval '" + test::dataPath("cmu86_zhou_aca/86_09.amc") + "' --asf '" +
+                 test::dataPath("cmu86_zhou_aca/86.asf") + "' --labels '" +
+                 test::dataPath("cmu86_zhou_aca/86_09_zhou.csv") + "'");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  nlohmann::json e = nlohmann::json::parse(o.out);
+  EXPECT_EQ(e["k_true"], 4);  // walk, look_around, clap, stand_and_clap
+  EXPECT_EQ(e["true_cuts"], 4);
+  EXPECT_GT(e["accuracy"].get<double>(), 0.5);
+}
+
+TEST(CliBench, RunsAManifestAndWritesTables) {
+  const fs::path dir = scratch() / "bench";
+  fs::create_directories(dir);
+  synthFiles();
+  std::ofstream(dir / "manifest.json") << nlohmann::json{
+      {"data", scratch().string()},
+      {"params", {{"nmax", 40}}},
+      {"sequences",
+       {{{"name", "file_pair"}, {"motion", "synth.bvh"}, {"labels", "synth.csv"}},
+        {{"name", "built_in"}, {"synth", {{"seed", 2}, {"frames", 1200}}}, {"average", false}},
+        {{"name", "missing"}, {"motion", "absent.bvh"}, {"labels", "synth.csv"}}}}}
+                                                       .dump();
+  Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --out '" +
+                 (dir / "out").string() + "'");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  ASSERT_EQ(results["sequences"].size(), 3u);
+  const auto& pair = results["sequences"][0];
+  EXPECT_EQ(pair["frames"], 2400);
+  EXPECT_GT(pair["reduced_frames"].get<int>(), 0);
+  EXPECT_LT(pair["reduced_frames"].get<int>(), 2400);
+  EXPECT_GT(pair["peak_rss_mb"].get<double>(), 1.0);
+  EXPECT_EQ(pair["params"]["nmax"], 40);
+  EXPECT_TRUE(pair["final"].contains("accuracy"));
+  EXPECT_EQ(results["sequences"][1]["frames"], 1200);
+  EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("absent.bvh"), std::string::npos);
+  EXPECT_EQ(results["average"]["sequences"], 1);  // only the file pair
+  EXPECT_DOUBLE_EQ(results["average"]["accuracy"].get<double>(), pair["final"]["accuracy"].get<double>());
+  const std::string table = slurp(dir / "out" / "results.md");
+  EXPECT_NE(table.find("| file_pair | 2400 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("built_in (*)"), std::string::npos);
+  EXPECT_NE(table.find("**average**"), std::string::npos);
+}

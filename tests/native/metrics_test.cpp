@@ -1,0 +1,203 @@
+// Accuracy (Hungarian), precision and recall on hand-made cases.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "../../wasm/src/hungarian.h"
+#include "motionseg/error.h"
+#include "motionseg/metrics.h"
+
+using namespace motionseg;
+
+namespace {
+
+double totalGain(const std::vector<double>& gain, int cols, const std::vector<int>& assignment) {
+  double total = 0;
+  for (int r = 0; r < int(assignment.size()); ++r)
+    if (assignment[r] >= 0) total += gain[std::size_t(r) * cols + assignment[r]];
+  return total;
+}
+
+// Best total over all one-to-one assignments, by enumerating permutations of the larger side.
+double bruteForceBest(const std::vector<double>& gain, int rows, int cols) {
+  int n = std::max(rows, cols);
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  double best = -1;
+  do {
+    double total = 0;
+    for (int r = 0; r < rows; ++r)
+      if (perm[r] < cols) total += gain[std::size_t(r) * cols + perm[r]];
+    best = std::max(best, total);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return best;
+}
+
+std::vector<TruthSegment> truthOf(std::vector<std::pair<int, std::string>> ends) {
+  std::vector<TruthSegment> truth;
+  int start = 0;
+  for (auto& [end, label] : ends) {
+    truth.push_back({start, end, label, -1, -1});
+    start = end;
+  }
+  return truth;
+}
+
+}  // namespace
+
+TEST(Hungarian, SquareHandMade) {
+  // Greedy would take 9 (0,0) then 1 (1,1) = 10; the optimum is 8 + 7 = 15.
+  std::vector<double> gain = {9, 8, 7, 1};
+  auto assignment = maximumAssignment(gain, 2, 2);
+  EXPECT_EQ(assignment, (std::vector<int>{1, 0}));
+  EXPECT_EQ(totalGain(gain, 2, assignment), 15);
+}
+
+TEST(Hungarian, MoreRowsThanColumnsLeavesRowsOut) {
+  std::vector<double> gain = {1, 0,  //
+                              5, 1,  //
+                              0, 4};
+  auto assignment = maximumAssignment(gain, 3, 2);
+  EXPECT_EQ(assignment, (std::vector<int>{-1, 0, 1}));
+}
+
+TEST(Hungarian, MoreColumnsThanRows) {
+  std::vector<double> gain = {3, 10, 2,  //
+                              1, 9, 0};
+  auto assignment = maximumAssignment(gain, 2, 3);
+  EXPECT_EQ(totalGain(gain, 3, assignment), 12);  // 10 + 1 or 3 + 9
+  EXPECT_NE(assignment[0], assignment[1]);
+}
+
+TEST(Hungarian, MatchesBruteForceOnPseudoRandomMatrices) {
+  unsigned state = 12345;
+  auto next = [&] { return (state = state * 1103515245u + 12345u) >> 16; };
+  for (int trial = 0; trial < 200; ++trial) {
+    int rows = 1 + int(next() % 6), cols = 1 + int(next() % 6);
+    std::vector<double> gain(std::size_t(rows) * cols);
+    for (double& g : gain) g = double(next() % 50);
+    auto assignment = maximumAssignment(gain, rows, cols);
+    ASSERT_EQ(int(assignment.size()), rows);
+    std::vector<int> used;
+    for (int a : assignment)
+      if (a >= 0) used.push_back(a);
+    std::sort(used.begin(), used.end());
+    EXPECT_EQ(std::adjacent_find(used.begin(), used.end()), used.end()) << "column used twice";
+    EXPECT_EQ(int(used.size()), std::min(rows, cols));
+    EXPECT_DOUBLE_EQ(totalGain(gain, cols, assignment), bruteForceBest(gain, rows, cols))
+        << rows << "x" << cols << " trial " << trial;
+  }
+}
+
+TEST(Evaluate, PerfectSegmentationWithPermutedClusterIds) {
+  auto truth = truthOf({{100, "walk"}, {250, "jump"}, {400, "walk"}});
+  std::vector<Segment> result = {{0, 100, 7}, {100, 250, 2}, {250, 400, 7}};
+  Scores s = evaluate(result, truth, 400, 120);
+  EXPECT_DOUBLE_EQ(s.accuracy, 1.0);
+  EXPECT_EQ(s.k, 2);
+  EXPECT_EQ(s.kTrue, 2);
+  EXPECT_EQ(s.labels, (std::vector<std::string>{"walk", "jump"}));
+  EXPECT_EQ(s.clusterToLabel[7], 0);
+  EXPECT_EQ(s.clusterToLabel[2], 1);
+  EXPECT_EQ(s.clusterToLabel[0], -1);  // id not used
+  EXPECT_EQ(s.cuts, 2);
+  EXPECT_EQ(s.trueCuts, 2);
+  EXPECT_EQ(s.correctCuts, 2);
+  EXPECT_DOUBLE_EQ(s.precision, 1.0);
+  EXPECT_DOUBLE_EQ(s.recall, 1.0);
+}
+
+TEST(Evaluate, MoreClustersThanLabelsCountsUnmatchedFramesWrong) {
+  auto truth = truthOf({{100, "a"}, {200, "b"}});
+  // Cluster 2 covers 30 frames of "b"; only two clusters can be matched one-to-one.
+  std::vector<Segment> result = {{0, 100, 0}, {100, 170, 1}, {170, 200, 2}};
+  Scores s = evaluate(result, truth, 200, 120);
+  EXPECT_DOUBLE_EQ(s.accuracy, 170.0 / 200.0);
+  EXPECT_EQ(s.k, 3);
+  EXPECT_EQ(s.clusterToLabel, (std::vector<int>{0, 1, -1}));
+}
+
+TEST(Evaluate, FewerClustersThanLabels) {
+  auto truth = truthOf({{50, "a"}, {100, "b"}, {200, "c"}});
+  std::vector<Segment> result = {{0, 200, 0}};
+  Scores s = evaluate(result, truth, 200, 120);
+  EXPECT_DOUBLE_EQ(s.accuracy, 0.5);  // the single cluster takes "c", the largest
+  EXPECT_EQ(s.clusterToLabel, (std::vector<int>{2}));
+  EXPECT_EQ(s.cuts, 0);
+  EXPECT_DOUBLE_EQ(s.precision, 0.0);  // nothing reported although cuts exist
+  EXPECT_DOUBLE_EQ(s.recall, 0.0);
+}
+
+TEST(Evaluate, CutToleranceIsHalfASecond) {
+  auto truth = truthOf({{600, "a"}, {1200, "b"}, {1800, "c"}});
+  // 600 +- 60 at 120 fps: 660 is inside; 1261 is one frame too late.
+  std::vector<Segment> result = {{0, 660, 0}, {660, 1261, 1}, {1261, 1800, 2}};
+  Scores s = evaluate(result, truth, 1800, 120);
+  EXPECT_EQ(s.correctCuts, 1);
+  EXPECT_DOUBLE_EQ(s.precision, 0.5);
+  EXPECT_DOUBLE_EQ(s.recall, 0.5);
+  // At 30 fps the tolerance is 15 frames.
+  Scores slow = evaluate({{0, 610, 0}, {610, 1800, 1}}, truth, 1800, 30);
+  EXPECT_EQ(slow.correctCuts, 1);
+  Scores slowMiss = evaluate({{0, 616, 0}, {616, 1800, 1}}, truth, 1800, 30);
+  EXPECT_EQ(slowMiss.correctCuts, 0);
+}
+
+TEST(Evaluate, TransitionRangeReplacesTheTolerance) {
+  auto truth = truthOf({{550, "walk"}, {1150, "jump"}, {1980, "walk"}});
+  truth[0].endCutLo = 500;
+  truth[0].endCutHi = 600;
+  truth[1].endCutLo = 1140;
+  truth[1].endCutHi = 1151;
+  // 505 inside [500,600] although 45 frames from 550; 1130 is outside [1140,1151].
+  Scores s = evaluate({{0, 505, 0}, {505, 1130, 1}, {1130, 1980, 0}}, truth, 1980, 120);
+  EXPECT_EQ(s.correctCuts, 1);
+  EXPECT_EQ(s.trueCuts, 2);
+}
+
+TEST(Evaluate, EachTrueCutMatchesAtMostOneReportedCut) {
+  auto truth = truthOf({{600, "a"}, {1200, "b"}});
+  // Three reported cuts near 600, one true cut: one correct.
+  Scores s = evaluate({{0, 590, 0}, {590, 600, 1}, {600, 610, 0}, {610, 1200, 1}}, truth, 1200, 120);
+  EXPECT_EQ(s.cuts, 3);
+  EXPECT_EQ(s.correctCuts, 1);
+  EXPECT_DOUBLE_EQ(s.precision, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.recall, 1.0);
+}
+
+TEST(Evaluate, OptimalCutMatchingBeatsGreedy) {
+  // Overlapping ranges: reported 560 fits both true cuts, 640 only the first. Greedy by
+  // distance would give 560 to the first (distance 0) and leave 640 unmatched.
+  auto truth = truthOf({{560, "a"}, {600, "b"}, {1000, "c"}});
+  truth[0].endCutLo = 500;
+  truth[0].endCutHi = 700;
+  truth[1].endCutLo = 550;
+  truth[1].endCutHi = 580;
+  Scores s = evaluate({{0, 560, 0}, {560, 640, 1}, {640, 1000, 2}}, truth, 1000, 120);
+  EXPECT_EQ(s.correctCuts, 2);
+}
+
+TEST(Evaluate, SameClusterNeighboursAreNotACut) {
+  auto truth = truthOf({{100, "a"}, {200, "b"}});
+  Scores s = evaluate({{0, 40, 0}, {40, 100, 0}, {100, 200, 1}}, truth, 200, 120);
+  EXPECT_EQ(s.cuts, 1);
+  EXPECT_EQ(s.correctCuts, 1);
+}
+
+TEST(Evaluate, NoCutsAnywhere) {
+  auto truth = truthOf({{100, "a"}});
+  Scores s = evaluate({{0, 100, 0}}, truth, 100, 120);
+  EXPECT_DOUBLE_EQ(s.accuracy, 1.0);
+  EXPECT_DOUBLE_EQ(s.precision, 1.0);
+  EXPECT_DOUBLE_EQ(s.recall, 1.0);
+  Scores extra = evaluate({{0, 50, 0}, {50, 100, 1}}, truth, 100, 120);
+  EXPECT_DOUBLE_EQ(extra.precision, 0.0);
+  EXPECT_DOUBLE_EQ(extra.recall, 1.0);
+}
+
+TEST(Evaluate, LengthMismatchIsAnInputError) {
+  auto truth = truthOf({{100, "a"}});
+  EXPECT_THROW(evaluate({{0, 120, 0}}, truth, 120, 120), InputError);
+  EXPECT_THROW(evaluate({{0, 50, 0}}, truth, 100, 120), std::invalid_argument);
+}

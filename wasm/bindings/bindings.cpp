@@ -1,0 +1,278 @@
+// embind declarations of the motionseg module. The functions here only translate between JS
+// values and the core's API (wasm/include/motionseg); the JSON they return is the core's
+// report.h output, dumped as the native CLI dumps it, so `node bin/motionseg.mjs` prints the
+// same bytes as build/native/motionseg.
+//
+// Every function returns a JS Error object instead of throwing (see convert.h); post.js wraps
+// them so that callers of the module see ordinary throwing functions. The TypeScript
+// declarations of the result are web/src/core/motionseg_core.d.ts.
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+#include <malloc.h>
+
+#include <nlohmann/json.hpp>
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "convert.h"
+#include "motionseg/error.h"
+#include "motionseg/kinematics.h"
+#include "motionseg/metrics.h"
+#include "motionseg/motion.h"
+#include "motionseg/motion_io.h"
+#include "motionseg/pipeline.h"
+#include "motionseg/report.h"
+#include "motionseg/synth.h"
+
+namespace motionseg::wasm {
+namespace {
+
+using emscripten::val;
+
+// As the CLI prints every document (wasm/cli): compact, strict UTF-8 (invalid bytes in a joint
+// name fail the same way in both).
+std::string dumpJson(const nlohmann::json& json) { return json.dump(); }
+
+// A loaded motion owned by JS: embind gives JS a handle that must be delete()d.
+class MotionHandle {
+ public:
+  explicit MotionHandle(Motion motion) : motion_(std::move(motion)) {}
+
+  const Motion& motion() const { return motion_; }
+  int frameCount() const { return motion_.frameCount; }
+  int jointCount() const { return motion_.jointCount(); }
+  double fps() const { return motion_.fps; }
+  std::string format() const { return motion_.format; }
+  std::string sourceName() const { return motion_.sourceName; }
+
+  val info() const {
+    return guarded([&] { return jsString(dumpJson(infoJson(motion_))); });
+  }
+
+  // Same bytes as `motionseg positions MOTION --frame N`.
+  val positionsJson(int frame) const {
+    return guarded([&] { return jsString(dumpJson(motionseg::positionsJson(motion_, frame))); });
+  }
+
+  val restHeight() const {
+    return guarded([&] { return val(motionseg::restHeight(motion_)); });
+  }
+
+  // World joint origins and bone tips of every frame, [frame][joint][xyz] flattened, file
+  // units, as float (the viewer's precision). One FK pass fills both.
+  val worldPositions() const {
+    return guarded([&] {
+      const std::size_t joints = motion_.joints.size();
+      const std::size_t values = std::size_t(motion_.frameCount) * joints * 3;
+      std::vector<float> origins(values), tips(values);
+      Pose pose;
+      std::size_t at = 0;
+      for (int frame = 0; frame < motion_.frameCount; ++frame) {
+        forwardKinematics(motion_, frame, pose);
+        for (std::size_t j = 0; j < joints; ++j, at += 3) {
+          for (int axis = 0; axis < 3; ++axis) {
+            origins[at + axis] = float(pose.origins[j][axis]);
+            tips[at + axis] = float(pose.tips[j][axis]);
+          }
+        }
+      }
+      val result = val::object();
+      result.set("origins", float32Array(origins));
+      result.set("tips", float32Array(tips));
+      return result;
+    });
+  }
+
+ private:
+  Motion motion_;
+};
+
+// text/asfText: the files' bytes (a Uint8Array, so Latin-1 comments pass through untouched)
+// or JS strings (encoded as UTF-8). asfText empty: BVH, or the loader asks for an ASF.
+val loadMotion(const std::string& text, const std::string& fileName, const std::string& asfText,
+               const std::string& asfName) {
+  return guarded([&] {
+    Motion motion = motionseg::loadMotion(text, fileName, asfText, asfName);
+    // By value: embind moves it into a heap object that the JS handle owns until delete().
+    return val(MotionHandle(std::move(motion)));
+  });
+}
+
+SegmentationParams parseParams(const std::string& paramsText) {
+  nlohmann::json json = paramsText.empty()
+                            ? nlohmann::json::object()
+                            : nlohmann::json::parse(paramsText, nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded() || !json.is_object())
+    throw InputError("parameters", 0, "expected a JSON object of segmentation parameters");
+  return paramsFromJson(json);
+}
+
+// Resolved defaults, as the CLI reports them: {k, nmax, ...}.
+val defaultParams() {
+  return guarded([&] { return jsString(dumpJson(paramsToJson(SegmentationParams{}))); });
+}
+
+// Checks parameters without running anything (the CLI checks them before the slow load) and
+// returns them with every default filled in.
+val checkParams(const std::string& paramsText) {
+  return guarded([&] { return jsString(dumpJson(paramsToJson(parseParams(paramsText)))); });
+}
+
+// paramsText: JSON object with the keys of paramsToJson (the CLI flag names), values numbers
+// or strings (the CLI passes its flags' text); "" = defaults.
+// parseMs: the caller's load time, reported in timings_ms.parse as the CLI does.
+// onProgress: undefined, or post.js's guard around the caller's callback, which returns true
+// when the caller's callback threw (the pipeline is then abandoned, and post.js rethrows).
+val segment(const MotionHandle& handle, const std::string& paramsText, double parseMs,
+            val onProgress) {
+  return guarded([&] {
+    const SegmentationParams params = parseParams(paramsText);
+    ProgressFn progress;
+    if (!onProgress.isUndefined() && !onProgress.isNull()) {
+      progress = [&onProgress](const std::string& stage, double fraction) {
+        if (onProgress(jsString(stage), fraction).as<bool>()) throw ProgressCallbackFailed{};
+      };
+    }
+    const SegmentationResult result = segmentMotion(handle.motion(), params, progress);
+
+    val out = val::object();
+    out.set("json", jsString(dumpJson(segmentationJson(result, parseMs))));
+    val teaching = val::object();
+    teaching.set("reducedStart", int32Array(result.reducedStart));
+    teaching.set("reducedWeight", float64Array(result.reducedWeight));
+    teaching.set("rho", float64Array(result.rho));
+    teaching.set("delta", float64Array(result.delta));
+    teaching.set("weight", float64Array(result.weight));
+    teaching.set("centers", int32Array(result.centers));
+    teaching.set("sortedWeights", float64Array(result.sortedWeights));
+    teaching.set("inflectionRatio", float64Array(result.inflectionRatio));
+    teaching.set("inflection", result.inflection);
+    teaching.set("energy", float64Array(result.energy));
+    teaching.set("similaritySize", result.similaritySize);
+    teaching.set("similarity", float32Array(result.similarity));
+    teaching.set("similarityFrames", int32Array(result.similarityFrames));
+    out.set("teaching", teaching);
+    return out;
+  });
+}
+
+// Segments must tile [0, frames) in order, as the pipeline produces them; anything else is
+// a caller's mistake reported, not scored.
+void requireTiling(const std::vector<Segment>& segments, int frames, const std::string& what) {
+  int next = 0;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    if (segments[i].start != next || segments[i].end <= segments[i].start)
+      throw InputError(what, 0,
+                       "segment " + std::to_string(i) + " [" + std::to_string(segments[i].start) +
+                           ", " + std::to_string(segments[i].end) +
+                           ") does not continue the previous one at frame " + std::to_string(next));
+    next = segments[i].end;
+  }
+  if (next != frames)
+    throw InputError(what, 0,
+                     "segments end at frame " + std::to_string(next) + ", expected " +
+                         std::to_string(frames));
+}
+
+// The `eval` document: scores of the final and the initial segments (JSON arrays of
+// {start, end, cluster}, original frames) against a labels CSV.
+val evaluate(const std::string& segmentsJson, const std::string& initialSegmentsJson,
+             const std::string& truthCsv, const std::string& truthName, int frames, double fps) {
+  return guarded([&] {
+    if (frames <= 0 || frames > kMaxFrames)
+      throw InputError("segments", 0, "frames out of range (" + std::to_string(frames) + ")");
+    if (!(fps > 0)) throw InputError("segments", 0, "fps must be positive");
+    const std::vector<Segment> final = segmentsFromJson(segmentsJson, "segments");
+    const std::vector<Segment> initial = segmentsFromJson(initialSegmentsJson, "initial segments");
+    requireTiling(final, frames, "segments");
+    requireTiling(initial, frames, "initial segments");
+    const std::vector<TruthSegment> truth = parseLabelsCsv(truthCsv, truthName);
+    return jsString(dumpJson(
+        evaluationJson(motionseg::evaluate(final, truth, frames, fps),
+                       motionseg::evaluate(initial, truth, frames, fps))));
+  });
+}
+
+// [{start, end, label}], 0-based, end exclusive (the CSV is 1-based inclusive).
+val parseLabels(const std::string& csv, const std::string& name) {
+  return guarded([&] {
+    nlohmann::json out = nlohmann::json::array();
+    for (const TruthSegment& segment : parseLabelsCsv(csv, name))
+      out.push_back({{"start", segment.start}, {"end", segment.end}, {"label", segment.label}});
+    return jsString(out.dump());
+  });
+}
+
+// The built-in sample: the texts `motionseg synth` writes, and its stdout summary for files
+// named bvhPath and labelsPath (built as wasm/cli/cmd_synth.cpp builds it).
+// seedText: decimal digits, 0..2^64-1 (a string, since a JS number cannot hold every seed).
+// frames: 0 = the default length.
+val synth(const std::string& seedText, int frames, const std::string& bvhPath,
+          const std::string& labelsPath) {
+  return guarded([&] {
+    bool digitsOnly = !seedText.empty() && seedText.size() <= 20;
+    for (char c : seedText) digitsOnly = digitsOnly && c >= '0' && c <= '9';
+    errno = 0;
+    char* end = nullptr;
+    const unsigned long long seed = digitsOnly ? std::strtoull(seedText.c_str(), &end, 10) : 0;
+    if (!digitsOnly || errno == ERANGE || *end != '\0')
+      throw InputError("synth", 0,
+                       "the seed must be an integer from 0 to 18446744073709551615, got '" +
+                           seedText + "'");
+    SynthOptions options;
+    options.seed = uint64_t(seed);
+    options.frames = frames;
+    const SynthSample sample = synthesize(options);
+
+    nlohmann::json labels = nlohmann::json::array();
+    std::set<std::string> seen;
+    for (const TruthSegment& segment : sample.truth)
+      if (seen.insert(segment.label).second) labels.push_back(segment.label);
+    const nlohmann::json summary = {{"bvh", bvhPath},
+                                    {"labels", labelsPath},
+                                    {"seed", options.seed},
+                                    {"frames", sample.motion.frameCount},
+                                    {"fps", sample.motion.fps},
+                                    {"joints", sample.motion.jointCount()},
+                                    {"segments", sample.truth.size()},
+                                    {"behaviours", labels}};
+    val out = val::object();
+    out.set("bvh", jsString(writeBvh(sample.motion)));
+    out.set("labels", jsString(writeLabelsCsv(sample.truth)));
+    out.set("summary", jsString(dumpJson(summary)));
+    return out;
+  });
+}
+
+// Bytes handed out by malloc and not yet freed: the leak test watches it.
+double heapBytesInUse() { return double(mallinfo().uordblks); }
+
+}  // namespace
+}  // namespace motionseg::wasm
+
+EMSCRIPTEN_BINDINGS(motionseg) {
+  using namespace emscripten;
+  using namespace motionseg::wasm;
+  class_<MotionHandle>("Motion")
+      .function("frameCount", &MotionHandle::frameCount)
+      .function("jointCount", &MotionHandle::jointCount)
+      .function("fps", &MotionHandle::fps)
+      .function("format", &MotionHandle::format)
+      .function("sourceName", &MotionHandle::sourceName)
+      .function("info", &MotionHandle::info)
+      .function("positionsJson", &MotionHandle::positionsJson)
+      .function("restHeight", &MotionHandle::restHeight)
+      .function("worldPositions", &MotionHandle::worldPositions);
+  function("loadMotion", &loadMotion);
+  function("defaultParams", &defaultParams);
+  function("checkParams", &checkParams);
+  function("segment", &segment);
+  function("evaluate", &evaluate);
+  function("parseLabels", &parseLabels);
+  function("synth", &synth);
+  function("heapBytesInUse", &heapBytesInUse);
+}

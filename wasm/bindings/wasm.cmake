@@ -1,0 +1,72 @@
+# The WebAssembly module: the core plus the embind bindings, built by Emscripten into
+# web/generated/motionseg_core.{mjs,wasm} (gitignored), where the web app, the Web Worker,
+# the Vitest suite and bin/motionseg.mjs all load it from.
+#
+# One ES module for browsers, workers and Node 20: ENVIRONMENT=web,worker keeps Node-only code
+# (which breaks in Emscripten 3.1.6's ES6 output: "__dirname is not defined") out of the glue;
+# Node callers pass the .wasm bytes as `wasmBinary` instead of letting the glue fetch them.
+
+# nlohmann_json's package config points at /usr/include, and putting that directory on an
+# Emscripten compile line makes the host's libc headers shadow the sysroot's. Give the target
+# a directory that holds nothing but the nlohmann headers instead.
+get_target_property(MOTIONSEG_JSON_INCLUDES nlohmann_json::nlohmann_json INTERFACE_INCLUDE_DIRECTORIES)
+set(MOTIONSEG_JSON_ONLY_INCLUDE ${CMAKE_BINARY_DIR}/nlohmann-only-include)
+foreach(dir IN LISTS MOTIONSEG_JSON_INCLUDES)
+  if(EXISTS ${dir}/nlohmann/json.hpp AND NOT EXISTS ${MOTIONSEG_JSON_ONLY_INCLUDE}/nlohmann)
+    file(MAKE_DIRECTORY ${MOTIONSEG_JSON_ONLY_INCLUDE})
+    file(CREATE_LINK ${dir}/nlohmann ${MOTIONSEG_JSON_ONLY_INCLUDE}/nlohmann SYMBOLIC)
+  endif()
+endforeach()
+if(NOT EXISTS ${MOTIONSEG_JSON_ONLY_INCLUDE}/nlohmann/json.hpp)
+  message(FATAL_ERROR "nlohmann/json.hpp not found in nlohmann_json's include directories "
+                      "(${MOTIONSEG_JSON_INCLUDES}); pass -Dnlohmann_json_DIR=/usr/share/cmake/nlohmann_json")
+endif()
+set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES ${MOTIONSEG_JSON_ONLY_INCLUDE})
+
+# Exceptions must be on in the core too: the bindings catch InputError thrown deep inside the
+# loaders and the pipeline, and only code compiled with -fexceptions has the landing pads that
+# run destructors on the way out (otherwise every rejected file would leak its buffers).
+set(MOTIONSEG_WASM_CORE_EXCEPTIONS ALL CACHE STRING "Core sources compiled with -fexceptions: ALL or NONE")
+if(MOTIONSEG_WASM_CORE_EXCEPTIONS STREQUAL "ALL")
+  target_compile_options(motionseg_core PUBLIC -fexceptions)
+endif()
+
+# -O3 measured faster than -O2 on the segment benchmark (scripts/bench-wasm.mjs). -msimd128 is
+# left out: Eigen 3.4 has no WebAssembly SIMD backend and clang's autovectorisation alone did
+# not measure faster (see the report in scripts/bench-wasm.mjs's header).
+set(MOTIONSEG_WASM_OPT -O3 CACHE STRING "Optimisation flags for the WebAssembly module (compile and link)")
+separate_arguments(MOTIONSEG_WASM_OPT_LIST UNIX_COMMAND "${MOTIONSEG_WASM_OPT}")
+target_compile_options(motionseg_core PRIVATE ${MOTIONSEG_WASM_OPT_LIST})
+
+set(MOTIONSEG_WASM_OUTPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/web/generated CACHE PATH
+    "Where the glue (.mjs) and the .wasm are written (benchmark variants use other folders)")
+file(GLOB MOTIONSEG_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/*.cpp)
+set(MOTIONSEG_POST_JS ${CMAKE_CURRENT_LIST_DIR}/post.js)
+
+# The hand-written declarations of the module, beside the glue so TypeScript finds them.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/web/src/core/motionseg_core.d.ts
+               ${MOTIONSEG_WASM_OUTPUT_DIR}/motionseg_core.d.mts COPYONLY)
+
+add_executable(motionseg_wasm ${MOTIONSEG_BINDING_SOURCES})
+target_link_libraries(motionseg_wasm PRIVATE motionseg_core)
+target_compile_options(motionseg_wasm PRIVATE ${MOTIONSEG_WASM_OPT_LIST} -Wall -Wextra)
+set_target_properties(motionseg_wasm PROPERTIES
+  OUTPUT_NAME motionseg_core
+  SUFFIX ".mjs"
+  RUNTIME_OUTPUT_DIRECTORY ${MOTIONSEG_WASM_OUTPUT_DIR}
+  LINK_DEPENDS ${MOTIONSEG_POST_JS})
+target_link_options(motionseg_wasm PRIVATE
+  ${MOTIONSEG_WASM_OPT_LIST}
+  -fexceptions
+  --bind
+  -sMODULARIZE=1
+  -sEXPORT_ES6=1
+  -sEXPORT_NAME=createMotionsegCore
+  -sENVIRONMENT=web,worker
+  -sALLOW_MEMORY_GROWTH=1
+  -sINITIAL_MEMORY=16MB
+  -sMAXIMUM_MEMORY=2GB
+  -sFILESYSTEM=0
+  -sEXPORTED_RUNTIME_METHODS=[]
+  --post-js ${MOTIONSEG_POST_JS})

@@ -1,0 +1,422 @@
+// `motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]`:
+// runs the sequences of a manifest through the whole pipeline and scores them against their
+// ground truth; writes DIR/results.json and DIR/results.md (generated, never edited).
+//
+// Manifest (JSON): {"data": DIR relative to the manifest, "params": {flag: value},
+//   "sequences": [ENTRY...]}, each ENTRY {"name", "params"?: {...}, "average"?: bool} plus one of
+//   "motion" (+ "asf"?) and "labels": a file pair under the data folder;
+//   "join": {"asf", "folder", "cuts_csv", "cuts": [file...]}: cuts of one actor played one after
+//           the other, each re-aligned to where the previous ended; the truth is the cuts;
+//   "synth": {"seed", "frames"}: the built-in synthetic sample (synth.h) and its truth.
+// Data folder: --data, else $MOTIONSEG_DATA, else the manifest's "data".
+//
+// Each sequence runs in a child process (fork), so its peak memory (ru_maxrss from wait4) is
+// its own and not the maximum over the sequences run before it.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "motionseg/error.h"
+#include "motionseg/metrics.h"
+#include "motionseg/motion_io.h"
+#include "motionseg/report.h"
+#include "motionseg/synth.h"
+
+namespace motionseg::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+struct Sequence {
+  Motion motion;
+  std::vector<TruthSegment> truth;
+};
+
+// Heading of a root orientation about the vertical (Y, as in CMU and HDM05 ASF/AMC): the
+// direction the rest +Z axis points to, on the ground plane (+X if +Z points straight up/down).
+double heading(const Eigen::Quaterniond& rotation) {
+  Eigen::Vector3d forward = rotation * Eigen::Vector3d::UnitZ();
+  if (std::hypot(forward.x(), forward.z()) < 1e-6) forward = rotation * Eigen::Vector3d::UnitX();
+  return std::atan2(forward.x(), forward.z());
+}
+
+// Appends frames [from, to) of cut to joined. The cut's root is turned about the vertical and
+// moved on the ground plane so that its first frame stands where, and faces where, the previous
+// cut's last frame did; heights are kept.
+void appendAligned(Motion& joined, const Motion& cut, int from, int to) {
+  const std::size_t J = cut.joints.size();
+  Eigen::Quaterniond turn = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d pivot = cut.translation(from, 0), target = pivot;
+  if (joined.frameCount > 0) {
+    const int last = joined.frameCount - 1;
+    const Eigen::Vector3d& end = joined.translation(last, 0);
+    turn = Eigen::AngleAxisd(heading(joined.rotation(last, 0)) - heading(cut.rotation(from, 0)),
+                             Eigen::Vector3d::UnitY());
+    target = {end.x(), pivot.y(), end.z()};
+  }
+  for (int f = from; f < to; ++f) {
+    for (std::size_t j = 0; j < J; ++j) {
+      Eigen::Quaterniond rotation = cut.rotation(f, int(j));
+      Eigen::Vector3d translation = cut.translation(f, int(j));
+      if (j == 0) {
+        rotation = (turn * rotation).normalized();
+        translation = turn * (translation - pivot) + target;
+      }
+      joined.rotations.push_back(rotation);
+      joined.translations.push_back(translation);
+    }
+    ++joined.frameCount;
+  }
+}
+
+std::string requireString(const nlohmann::json& object, const char* key, const std::string& where) {
+  if (!object.contains(key) || !object[key].is_string())
+    throw InputError(where, 0, std::string("expected a string \"") + key + "\"");
+  return object[key].get<std::string>();
+}
+
+Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::string& where) {
+  const fs::path folder = data / requireString(join, "folder", where);
+  const std::string csvPath = (data / requireString(join, "cuts_csv", where)).string();
+  const std::string asfPath = (data / requireString(join, "asf", where)).string();
+  if (!join.contains("cuts") || !join["cuts"].is_array() || join["cuts"].size() < 2)
+    throw InputError(where, 0, "expected \"cuts\": an array of at least two AMC file names");
+
+  // cuts_labels.csv: file,actor,label,frames,start_frame,end_frame,origin_folder
+  struct CutInfo {
+    std::string actor, label;
+    int start = 0, end = 0;
+  };
+  std::map<std::string, CutInfo> cuts;
+  {
+    const std::string text = readFile(csvPath);
+    std::size_t position = 0;
+    int line = 0;
+    while (position < text.size()) {
+      std::size_t newline = text.find('\n', position);
+      if (newline == std::string::npos) newline = text.size();
+      std::string row = text.substr(position, newline - position);
+      position = newline + 1;
+      ++line;
+      if (!row.empty() && row.back() == '\r') row.pop_back();
+      if (line == 1 || row.empty()) continue;
+      std::vector<std::string> fields;
+      std::size_t at = 0;
+      while (true) {
+        std::size_t comma = row.find(',', at);
+        fields.push_back(row.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+      }
+      if (fields.size() < 6) throw InputError(csvPath, line, "expected file,actor,label,frames,start_frame,end_frame");
+      CutInfo info{fields[1], fields[2], std::atoi(fields[4].c_str()), std::atoi(fields[5].c_str())};
+      if (info.start < 1 || info.end < info.start)
+        throw InputError(csvPath, line, "expected 1 <= start_frame <= end_frame");
+      cuts[fields[0]] = info;
+    }
+  }
+
+  const AsfHandle asf = parseAsf(readFile(asfPath), asfPath);
+  Sequence sequence;
+  std::string actor;
+  for (const auto& entry : join["cuts"]) {
+    if (!entry.is_string()) throw InputError(where, 0, "expected cut file names as strings");
+    const std::string name = entry.get<std::string>();
+    auto info = cuts.find(name);
+    if (info == cuts.end()) throw InputError(csvPath, 0, "no row for cut '" + name + "'");
+    if (actor.empty()) actor = info->second.actor;
+    if (info->second.actor != actor)
+      throw InputError(where, 0, "cut '" + name + "' is by actor " + info->second.actor +
+                                     ", the others by " + actor + ": one actor per sequence");
+    const std::string path = (folder / name).string();
+    const Motion cut = parseAmc(asf, readFile(path), path);
+    if (cut.frameCount < info->second.end)
+      throw InputError(path, 0, "has " + std::to_string(cut.frameCount) + " frames, cuts_labels.csv says " +
+                                    std::to_string(info->second.end));
+    if (sequence.motion.frameCount == 0) {
+      sequence.motion = cut;
+      sequence.motion.rotations.clear();
+      sequence.motion.translations.clear();
+      sequence.motion.frameCount = 0;
+    } else if (cut.joints.size() != sequence.motion.joints.size() || cut.fps != sequence.motion.fps) {
+      throw InputError(path, 0, "skeleton or frame rate differs from the previous cuts");
+    }
+    const int start = sequence.motion.frameCount;
+    appendAligned(sequence.motion, cut, info->second.start - 1, info->second.end);
+    sequence.truth.push_back({start, sequence.motion.frameCount, info->second.label, -1, -1});
+  }
+  return sequence;
+}
+
+Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const std::string& where,
+                      double& parseMs) {
+  const auto started = Clock::now();
+  Sequence sequence;
+  if (entry.contains("join")) {
+    sequence = joinCuts(entry["join"], data, where);
+    sequence.motion.sourceName = requireString(entry, "name", where);
+  } else if (entry.contains("synth")) {
+    const nlohmann::json& synth = entry["synth"];
+    SynthOptions options;
+    options.seed = synth.value("seed", uint64_t(1));
+    options.frames = synth.value("frames", 0);
+    SynthSample sample = synthesize(options);
+    sequence.motion = std::move(sample.motion);
+    sequence.truth = std::move(sample.truth);
+  } else {
+    const std::string motion = (data / requireString(entry, "motion", where)).string();
+    const std::string asf = entry.contains("asf") ? (data / requireString(entry, "asf", where)).string() : "";
+    const std::string labels = (data / requireString(entry, "labels", where)).string();
+    sequence.truth = parseLabelsCsv(readFile(labels), labels);
+    sequence.motion = loadMotionFiles(motion, asf);
+    if (sequence.truth.back().end != sequence.motion.frameCount)
+      throw InputError(labels, 0, "the labels cover " + std::to_string(sequence.truth.back().end) +
+                                      " frames, the motion has " + std::to_string(sequence.motion.frameCount));
+  }
+  parseMs = msSince(started);
+  return sequence;
+}
+
+nlohmann::json scoresJson(const Scores& s) {
+  return {{"accuracy", s.accuracy}, {"precision", s.precision}, {"recall", s.recall},
+          {"k", s.k},               {"k_true", s.kTrue},        {"cuts", s.cuts},
+          {"true_cuts", s.trueCuts}, {"correct_cuts", s.correctCuts}};
+}
+
+// Runs one manifest entry (in the child process).
+nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& baseParams, const fs::path& data,
+                           const std::string& where) {
+  nlohmann::json paramsJson = baseParams;
+  if (entry.contains("params")) {
+    if (!entry["params"].is_object()) throw InputError(where, 0, "expected \"params\" to be an object");
+    for (auto it = entry["params"].begin(); it != entry["params"].end(); ++it) paramsJson[it.key()] = it.value();
+  }
+  const SegmentationParams params = paramsFromJson(paramsJson);
+  double parseMs = 0;
+  const Sequence sequence = loadSequence(entry, data, where, parseMs);
+  const SegmentationResult result = segmentMotion(sequence.motion, params);
+  const Scores final = evaluate(result.segments, sequence.truth, result.frames, result.fps);
+  const Scores initial = evaluate(result.initialSegments, sequence.truth, result.frames, result.fps);
+  return {{"frames", result.frames},
+          {"reduced_frames", result.reducedStart.size()},
+          {"fps", result.fps},
+          {"final", scoresJson(final)},
+          {"initial", scoresJson(initial)},
+          {"aca_iterations", result.energy.empty() ? 0 : int(result.energy.size()) - 1},
+          {"params", paramsToJson(result.params)},
+          {"timings_ms",
+           {{"parse", parseMs},
+            {"features", result.timings.features},
+            {"cfsfdp", result.timings.cfsfdp},
+            {"aca", result.timings.aca},
+            {"total", parseMs + result.timings.total}}}};
+}
+
+// fork, run, collect the child's JSON through a pipe and its peak memory through wait4.
+nlohmann::json runInChild(const nlohmann::json& entry, const nlohmann::json& baseParams, const fs::path& data,
+                          const std::string& where) {
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("bench: pipe failed");
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("bench: fork failed");
+  if (pid == 0) {
+    close(fds[0]);
+    nlohmann::json out;
+    try {
+      out = runSequence(entry, baseParams, data, where);
+    } catch (const InputError& error) {
+      out = {{"error", error.what()}};
+    } catch (const std::bad_alloc&) {
+      out = {{"error", "out of memory"}};
+    } catch (const std::exception& error) {
+      out = {{"error", std::string("internal error: ") + error.what()}};
+    }
+    const std::string text = out.dump();
+    std::size_t written = 0;
+    while (written < text.size()) {
+      ssize_t n = write(fds[1], text.data() + written, text.size() - written);
+      if (n <= 0) break;
+      written += std::size_t(n);
+    }
+    close(fds[1]);
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string text;
+  char buffer[65536];
+  ssize_t n;
+  while ((n = read(fds[0], buffer, sizeof buffer)) > 0) text.append(buffer, std::size_t(n));
+  close(fds[0]);
+  int status = 0;
+  struct rusage usage {};
+  wait4(pid, &status, 0, &usage);
+  nlohmann::json out;
+  if (!WIFEXITED(status) || text.empty())
+    out = {{"error", "the child process died (signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0) + ")"}};
+  else
+    out = nlohmann::json::parse(text);
+  out["peak_rss_mb"] = double(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
+  return out;
+}
+
+std::string fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+std::string markdown(const nlohmann::json& report) {
+  std::string md = "# motionseg bench\n\n";
+  md += "Generated by `motionseg bench` on " + report["date"].get<std::string>() + " from `" +
+        report["manifest"].get<std::string>() + "`. Do not edit: run the bench again.\n\n";
+  md += "Accuracy, precision and recall as in metrics.h (Hungarian-matched frame accuracy; cuts within "
+        "the truth's transition range, else within 0.5 s). Final = after ACA, initial = CFSFDP. "
+        "Peak memory: " + report["peak_memory"].get<std::string>() + ".\n\n";
+  md += "| sequence | frames | reduced | k found / true | accuracy | precision | recall | initial acc. | "
+        "initial prec. | initial rec. | parse ms | features ms | cfsfdp ms | aca ms | total ms | peak MB |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& row : report["sequences"]) {
+    const std::string name = row["name"].get<std::string>() + (row["average"].get<bool>() ? "" : " (*)");
+    if (row.contains("error")) {
+      md += "| " + name + " | error: " + row["error"].get<std::string>() + " |||||||||||||||\n";
+      continue;
+    }
+    const auto& f = row["final"];
+    const auto& i = row["initial"];
+    const auto& t = row["timings_ms"];
+    md += "| " + name + " | " + std::to_string(row["frames"].get<int>()) + " | " +
+          std::to_string(row["reduced_frames"].get<int>()) + " | " + std::to_string(f["k"].get<int>()) + " / " +
+          std::to_string(f["k_true"].get<int>()) + " | " + fixed(f["accuracy"], 3) + " | " +
+          fixed(f["precision"], 3) + " | " + fixed(f["recall"], 3) + " | " + fixed(i["accuracy"], 3) + " | " +
+          fixed(i["precision"], 3) + " | " + fixed(i["recall"], 3) + " | " + fixed(t["parse"], 0) + " | " +
+          fixed(t["features"], 0) + " | " + fixed(t["cfsfdp"], 0) + " | " + fixed(t["aca"], 0) + " | " +
+          fixed(t["total"], 0) + " | " + fixed(row["peak_rss_mb"], 0) + " |\n";
+  }
+  const auto& a = report["average"];
+  if (a["sequences"].get<int>() > 0) {
+    md += "| **average** (" + std::to_string(a["sequences"].get<int>()) + ") | | | | **" +
+          fixed(a["accuracy"], 3) + "** | **" + fixed(a["precision"], 3) + "** | **" + fixed(a["recall"], 3) +
+          "** | " + fixed(a["initial_accuracy"], 3) + " | " + fixed(a["initial_precision"], 3) + " | " +
+          fixed(a["initial_recall"], 3) + " | | | | " + fixed(a["aca_ms"], 0) + " | " + fixed(a["total_ms"], 0) +
+          " | |\n";
+  }
+  md += "\n(*) not in the average.\n";
+  return md;
+}
+
+}  // namespace
+
+int commandBench(const Args& args) {
+  if (args.has("help")) {
+    std::puts("usage: motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]");
+    return 0;
+  }
+  const std::string manifestPath = args.get("manifest", "bench/manifest.json");
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(readFile(manifestPath));
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(manifestPath, 0, std::string("expected JSON: ") + error.what());
+  }
+  if (!manifest.is_object() || !manifest.contains("sequences") || !manifest["sequences"].is_array())
+    throw InputError(manifestPath, 0, "expected an object with a \"sequences\" array");
+  const fs::path manifestDir = fs::absolute(fs::path(manifestPath)).parent_path();
+  fs::path data;
+  if (args.has("data")) data = args.get("data");
+  else if (const char* env = std::getenv("MOTIONSEG_DATA")) data = env;
+  else data = manifestDir / manifest.value("data", std::string("../../shared/data"));
+  data = data.lexically_normal();
+  const fs::path out = args.has("out") ? fs::path(args.get("out")) : manifestDir / "results";
+  const nlohmann::json baseParams = manifest.value("params", nlohmann::json::object());
+  paramsFromJson(baseParams);  // fail now, not in every child
+  const std::string only = args.get("only");
+
+  nlohmann::json rows = nlohmann::json::array();
+  double sums[8] = {0};
+  int averaged = 0;
+  for (std::size_t index = 0; index < manifest["sequences"].size(); ++index) {
+    const nlohmann::json& entry = manifest["sequences"][index];
+    const std::string where = manifestPath + " sequence " + std::to_string(index + 1);
+    const std::string name = requireString(entry, "name", where);
+    if (!only.empty() && name != only) continue;
+    std::fprintf(stderr, "bench: %s ...", name.c_str());
+    std::fflush(stderr);
+    const auto started = Clock::now();
+    nlohmann::json row = runInChild(entry, baseParams, data, where);
+    row["name"] = name;
+    row["average"] = entry.value("average", true) && !row.contains("error");
+    if (row.contains("error")) {
+      std::fprintf(stderr, " %s\n", row["error"].get<std::string>().c_str());
+    } else {
+      std::fprintf(stderr, " accuracy %.3f, precision %.3f, recall %.3f, k %d/%d, %.2f s, %.0f MB\n",
+                   row["final"]["accuracy"].get<double>(), row["final"]["precision"].get<double>(),
+                   row["final"]["recall"].get<double>(), row["final"]["k"].get<int>(),
+                   row["final"]["k_true"].get<int>(), msSince(started) / 1000.0, row["peak_rss_mb"].get<double>());
+    }
+    if (row["average"].get<bool>()) {
+      ++averaged;
+      sums[0] += row["final"]["accuracy"].get<double>();
+      sums[1] += row["final"]["precision"].get<double>();
+      sums[2] += row["final"]["recall"].get<double>();
+      sums[3] += row["initial"]["accuracy"].get<double>();
+      sums[4] += row["initial"]["precision"].get<double>();
+      sums[5] += row["initial"]["recall"].get<double>();
+      sums[6] += row["timings_ms"]["aca"].get<double>();
+      sums[7] += row["timings_ms"]["total"].get<double>();
+    }
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty()) throw InputError("arguments", 0, "no sequence named '" + only + "' in " + manifestPath);
+
+  const double d = averaged > 0 ? averaged : 1;
+  char date[32];
+  std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  nlohmann::json report = {
+      {"generated_by", "motionseg bench"},
+      {"date", date},
+      {"manifest", manifestPath},
+      {"data", data.string()},
+      {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
+      {"sequences", rows},
+      {"average",
+       {{"sequences", averaged},
+        {"accuracy", sums[0] / d},
+        {"precision", sums[1] / d},
+        {"recall", sums[2] / d},
+        {"initial_accuracy", sums[3] / d},
+        {"initial_precision", sums[4] / d},
+        {"initial_recall", sums[5] / d},
+        {"aca_ms", sums[6] / d},
+        {"total_ms", sums[7] / d}}}};
+  std::error_code error;
+  fs::create_directories(out, error);
+  if (error) throw InputError(out.string(), 0, "cannot create the output folder: " + error.message());
+  const std::string jsonPath = (out / "results.json").string(), mdPath = (out / "results.md").string();
+  std::ofstream(jsonPath) << report.dump(2) << "\n";
+  std::ofstream(mdPath) << markdown(report);
+  if (!fs::exists(jsonPath) || !fs::exists(mdPath)) throw InputError(out.string(), 0, "cannot write the results");
+  std::printf("%s\n", nlohmann::json({{"results", jsonPath}, {"table", mdPath}, {"average", report["average"]}}).dump().c_str());
+  return 0;
+}
+
+}  // namespace motionseg::cli

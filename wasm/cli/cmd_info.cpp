@@ -1,0 +1,44 @@
+// `motionseg info` and `motionseg positions`: the loaders' view of a file, as compact JSON
+// on one line (nlohmann dump() plus a newline, like every command).
+#include <cstdio>
+
+#include "args.h"
+#include "motionseg/error.h"
+#include "motionseg/motion_io.h"
+#include "motionseg/report.h"
+
+namespace motionseg::cli {
+
+namespace {
+
+const std::string& motionArgument(const Args& args, const char* command) {
+  if (args.positional.size() != 1)
+    throw InputError("arguments", 0,
+                     std::string(command) + " expects one MOTION file (BVH, or AMC with --asf ASF), got " +
+                         std::to_string(args.positional.size()));
+  return args.positional[0];
+}
+
+void print(const nlohmann::json& document) {
+  const std::string text = document.dump() + "\n";
+  std::fwrite(text.data(), 1, text.size(), stdout);
+}
+
+}  // namespace
+
+int commandInfo(const Args& args) {
+  const Motion motion = loadMotionFiles(motionArgument(args, "info"), args.get("asf"));
+  print(infoJson(motion));
+  return 0;
+}
+
+int commandPositions(const Args& args) {
+  const std::string& path = motionArgument(args, "positions");
+  const int frame = args.getInt("frame", -1);
+  if (!args.has("frame")) throw InputError("arguments", 0, "positions needs --frame N (0-based)");
+  const Motion motion = loadMotionFiles(path, args.get("asf"));
+  print(positionsJson(motion, frame));
+  return 0;
+}
+
+}  // namespace motionseg::cli

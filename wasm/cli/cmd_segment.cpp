@@ -1,0 +1,118 @@
+// `motionseg segment MOTION [--asf ASF] [params]`: the segmentation JSON (report.h).
+// `motionseg eval MOTION [--asf ASF] --labels TRUTH.csv [params]`: scores of the final (ACA)
+// and initial (CFSFDP) segmentations against the truth.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "args.h"
+#include "motionseg/error.h"
+#include "motionseg/metrics.h"
+#include "motionseg/motion_io.h"
+#include "motionseg/report.h"
+#include "segment_options.h"
+
+namespace motionseg::cli {
+
+nlohmann::json paramsJsonFromFlags(const Args& args) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [name, value] : args.flags)
+    if (name != "asf" && name != "labels" && name != "progress" && name != "help") params[name] = value;
+  return params;
+}
+
+ProgressFn progressBar(bool enabled) {
+  if (!enabled) return {};
+  auto last = std::make_shared<std::pair<std::string, int>>("", -1);
+  return [last](const std::string& stage, double fraction) {
+    const int percent = int(std::floor(std::clamp(fraction, 0.0, 1.0) * 100.0));
+    if (stage == last->first && percent == last->second) return;
+    *last = {stage, percent};
+    constexpr int kWidth = 30;
+    const int filled = percent * kWidth / 100;
+    std::fprintf(stderr, "\r%-8s [%s%s] %3d%%", stage.c_str(), std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '-').c_str(), percent);
+    std::fflush(stderr);
+  };
+}
+
+void finishProgressBar(bool enabled) {
+  if (enabled) std::fputs("\n", stderr);
+}
+
+namespace {
+
+const std::string& motionPath(const Args& args, const char* command) {
+  if (args.positional.size() != 1)
+    throw InputError("arguments", 0,
+                     std::string(command) + " expects one MOTION file (BVH, or AMC with --asf ASF), got " +
+                         std::to_string(args.positional.size()));
+  return args.positional[0];
+}
+
+void print(const nlohmann::json& document) {
+  const std::string text = document.dump() + "\n";
+  std::fwrite(text.data(), 1, text.size(), stdout);
+}
+
+struct Run {
+  Motion motion;
+  SegmentationResult result;
+  double parseMs = 0;
+};
+
+Run loadAndSegment(const Args& args, const char* command) {
+  const std::string& path = motionPath(args, command);
+  // Parameters are checked before the (slow) load, so a typo fails at once.
+  const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args));
+  Run run;
+  const auto started = std::chrono::steady_clock::now();
+  run.motion = loadMotionFiles(path, args.get("asf"));
+  run.parseMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  const bool progress = args.has("progress");
+  run.result = segmentMotion(run.motion, params, progressBar(progress));
+  finishProgressBar(progress);
+  return run;
+}
+
+}  // namespace
+
+int commandSegment(const Args& args) {
+  if (args.has("help")) {
+    std::puts("usage: motionseg segment MOTION [--asf ASF] [--progress] [--k 5] [--nmax 60] [--clusters 0]\n"
+              "         [--downsample 0] [--merge -1] [--max-run 5] [--bandwidth 1] [--iterations 20]\n"
+              "         [--velocity-weight -1]\n"
+              "prints {frames, fps, k, segments:[{start,end,cluster}], initial, params, timings_ms}");
+    return 0;
+  }
+  Run run = loadAndSegment(args, "segment");
+  print(segmentationJson(run.result, run.parseMs));
+  return 0;
+}
+
+int commandEval(const Args& args) {
+  if (args.has("help")) {
+    std::puts("usage: motionseg eval MOTION [--asf ASF] --labels TRUTH.csv [segment options]\n"
+              "prints {accuracy, precision, recall, k, k_true, cuts, true_cuts, correct_cuts, ...,\n"
+              "        initial:{the same for the CFSFDP segmentation}}");
+    return 0;
+  }
+  motionPath(args, "eval");
+  const std::string labelsPath = args.require("labels");
+  // The truth is read first: a bad CSV should not cost a whole segmentation.
+  const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
+  Run run = loadAndSegment(args, "eval");
+  if (truth.back().end != run.result.frames)
+    throw InputError(labelsPath, 0,
+                     "the labels cover frames 1.." + std::to_string(truth.back().end) + " but " +
+                         args.positional[0] + " has " + std::to_string(run.result.frames) + " frames");
+  const Scores final = evaluate(run.result.segments, truth, run.result.frames, run.result.fps);
+  const Scores initial = evaluate(run.result.initialSegments, truth, run.result.frames, run.result.fps);
+  print(evaluationJson(final, initial));
+  return 0;
+}
+
+}  // namespace motionseg::cli

@@ -1,0 +1,96 @@
+// `motionseg synth --out FILE.bvh --labels FILE.csv [--seed N] [--frames N]`: writes the
+// built-in synthetic sample and its ground truth, then a one-line JSON summary on stdout.
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "args.h"
+#include "motionseg/error.h"
+#include "motionseg/metrics.h"
+#include "motionseg/motion_io.h"
+#include "motionseg/synth.h"
+
+namespace motionseg::cli {
+
+namespace {
+
+const char* kSynthUsage =
+    "usage: motionseg synth --out FILE.bvh --labels FILE.csv [--seed N] [--frames N]\n"
+    "  --seed N     any integer 0..18446744073709551615 (default 1); the same seed gives\n"
+    "               the same bytes on every platform\n"
+    "  --frames N   length at 120 fps, 1200..36000 (default 3600 = 30 s)\n";
+
+// The whole unsigned 64-bit range, decimal only: a seed is an identifier, not a quantity.
+uint64_t parseSeed(const std::string& text) {
+  bool digitsOnly = !text.empty() && text.size() <= 20;
+  for (char c : text) digitsOnly = digitsOnly && c >= '0' && c <= '9';
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long value = digitsOnly ? std::strtoull(text.c_str(), &end, 10) : 0;
+  if (!digitsOnly || errno == ERANGE || *end != '\0')
+    throw InputError("arguments", 0,
+                     "--seed expects an integer from 0 to 18446744073709551615, got '" + text + "'");
+  return uint64_t(value);
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (!file) throw InputError(path, 0, std::string("cannot create the file: ") + std::strerror(errno));
+  file.write(text.data(), std::streamsize(text.size()));
+  file.close();
+  if (!file) throw InputError(path, 0, std::string("cannot write the file: ") + std::strerror(errno));
+}
+
+}  // namespace
+
+int commandSynth(const Args& args) {
+  if (args.has("help")) {
+    std::fputs(kSynthUsage, stdout);
+    return 0;
+  }
+  // A mistyped option (--frame, --seeds) would otherwise be ignored without a word.
+  const std::set<std::string> known = {"out", "labels", "seed", "frames"};
+  for (const auto& [name, value] : args.flags)
+    if (!known.count(name)) throw InputError("arguments", 0, "synth: unknown option --" + name);
+  if (!args.positional.empty())
+    throw InputError("arguments", 0, "synth takes no MOTION file, got '" + args.positional[0] + "'");
+
+  const std::string bvhPath = args.require("out");
+  const std::string labelsPath = args.require("labels");
+  if (bvhPath == labelsPath)
+    throw InputError("arguments", 0, "--out and --labels name the same file '" + bvhPath + "'");
+  SynthOptions options;
+  if (args.has("seed")) options.seed = parseSeed(args.get("seed"));
+  options.frames = args.getInt("frames", 0);
+  if (args.has("frames") && (options.frames < kSynthMinFrames || options.frames > kSynthMaxFrames))
+    throw InputError("arguments", 0,
+                     "--frames must be between " + std::to_string(kSynthMinFrames) + " and " +
+                         std::to_string(kSynthMaxFrames) + ", got " + args.get("frames"));
+
+  const SynthSample sample = synthesize(options);
+  writeTextFile(bvhPath, writeBvh(sample.motion));
+  writeTextFile(labelsPath, writeLabelsCsv(sample.truth));
+
+  nlohmann::json labels = nlohmann::json::array();
+  std::set<std::string> seen;
+  for (const TruthSegment& segment : sample.truth)
+    if (seen.insert(segment.label).second) labels.push_back(segment.label);
+  const nlohmann::json summary = {{"bvh", bvhPath},
+                                  {"labels", labelsPath},
+                                  {"seed", options.seed},
+                                  {"frames", sample.motion.frameCount},
+                                  {"fps", sample.motion.fps},
+                                  {"joints", sample.motion.jointCount()},
+                                  {"segments", sample.truth.size()},
+                                  {"behaviours", labels}};
+  const std::string text = summary.dump() + "\n";
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  return 0;
+}
+
+}  // namespace motionseg::cli

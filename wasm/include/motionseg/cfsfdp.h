@@ -1,0 +1,67 @@
+// Initial segmentation by the paper's optimised density-peak clustering (Section 6):
+// CFSFDP (Rodriguez & Laio 2014) with kNN density (Eq. 2), centre weight rho * delta (Eq. 5),
+// the number of clusters from the inflection point of the sorted weights (Eqs. 6-7,
+// Algorithm 1) and allocation of the other points (Algorithm 2); then frame labels become
+// segments (G, E).
+//
+// Points are columns of a matrix (here: reduced frames, 0-based). Distances are Euclidean.
+// Everything is deterministic: ties in density, distance and weight go to the lower index.
+// Memory is O(n * K): no n x n matrix is kept (distances are recomputed row by row).
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "motionseg/pipeline.h"
+
+namespace motionseg {
+
+struct CfsfdpOptions {
+  int knn = 5;          // K of Eq. 2 and of the allocation
+  int clusters = 0;     // 0: from the inflection point; > 0: the `clusters` highest weights
+  int maxClusters = 20;  // the inflection point is searched among the first ranks only
+  // Eq. 7 ratios below this mean no rank stands out: one cluster (the ratio is undefined for
+  // rank 1, so the paper alone could never answer k = 1).
+  double singleClusterRatio = 0.5;
+  // Min-max normalise each feature row to [0, 1] before measuring distances (FKNN-DPC):
+  // exp(-d) in Eq. 2 depends on the scale of d.
+  bool normalizeFeatures = true;
+  // Allocation. false (default): the original CFSFDP rule, each point takes the label of its
+  // nearest denser point (a walk uphill in density). true: FKNN-DPC, labels spread from the
+  // centres through kNN links no longer than the mean kNN distance, then the rest by a kNN
+  // vote weighted with exp(-d). On motion the kNN graph is a chain through time (consecutive
+  // frames are each other's neighbours, transitions included), so spreading leaks from one
+  // behaviour into the next; measured on CMU 86_01 with the true k it cost ~0.4 accuracy.
+  bool knnAllocation = false;
+};
+
+struct CfsfdpResult {
+  // Per point, each min-max normalised to [0, 1] (all 0 when constant).
+  std::vector<double> rho, delta, weight;
+  std::vector<int> nearestHigher;    // nearest point of higher density; -1 for the densest
+  std::vector<int> order;            // points by weight, descending
+  std::vector<double> sortedWeights;  // weight[order[r]]
+  std::vector<double> inflectionRatio;  // Eq. 7 per 0-based rank r (x = r + 1); 0 where undefined
+  int inflection = 1;                 // number of centres: ranks [0, inflection)
+  std::vector<int> centers;           // point indices, by rank
+  std::vector<int> labels;            // cluster per point, 0-based, in rank order of centres
+};
+
+// Eq. 7 over sorted (descending) weights: the rank x maximising k_x^1 / k_1^{x-1} (ranks
+// 1-based as in the paper), i.e. where the next drop is steepest relative to the average drop
+// so far. Returns the number of centres x (>= 1), searching x in [2, maxClusters]; ratios, if
+// given, receives the ratio per 0-based rank (rank x-1 holds Eq. 7 at x).
+int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
+                   double singleClusterRatio, std::vector<double>* ratios = nullptr);
+
+CfsfdpResult cfsfdp(const Eigen::MatrixXd& points, const CfsfdpOptions& options);
+
+// Consecutive equal labels become segments (0-based, end exclusive, covering all points).
+// Segments whose weight (sum of `weights` over their points; empty = 1 each) is below
+// minWeight are absorbed by a neighbour, shortest first: by the neighbour whose cluster
+// mean (in `points`) is nearer to the segment's mean, the earlier one on a tie. Cluster ids
+// are then renumbered 0.. in order of first appearance.
+std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
+                                      const std::vector<double>& weights, double minWeight,
+                                      const Eigen::MatrixXd& points);
+
+}  // namespace motionseg

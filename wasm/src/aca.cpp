@@ -1,0 +1,436 @@
+// Aligned Cluster Analysis (paper Section 7.3-7.4); the model and the guarantees are stated in
+// aca.h. This file is about doing the dynamic programme in O(n^2 nmax) time and O(n nmax)
+// memory.
+//
+// The DP sweeps the end frame v of the last segment. For a candidate segment [s, v) it needs
+// tau([s,v), S_j) for every segment S_j of the current segmentation. The DTAK table of
+// [s, v) against S_j is the table of [s, v-1) against S_j plus one row (the row of frame
+// v-1), so for each live start s one row per S_j is kept. The current segments are
+// contiguous and cover [0, n), so "one row per S_j" is one buffer over all n frames, in
+// which the recursion restarts at each segment's first frame. The buffers of the nmax live
+// starts are interleaved (index y * lanes + lane) so that, for one column y, all starts are
+// updated by one short loop without dependencies between its iterations (the compiler can
+// vectorise it), while the dependency along y stays in registers.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "motionseg/aca.h"
+
+namespace motionseg {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct FrameWeights {
+  std::vector<double> w;       // per reduced frame
+  std::vector<double> prefix;  // prefix[i] = sum of w[0..i)
+  double range(int start, int end) const { return prefix[end] - prefix[start]; }
+};
+
+FrameWeights frameWeights(const FrameKernel& kernel, const std::vector<double>& weights) {
+  if (kernel.n < 0 || kernel.values.size() != std::size_t(kernel.n) * std::size_t(kernel.n))
+    throw std::invalid_argument("ACA: the kernel is not n x n");
+  if (!weights.empty() && int(weights.size()) != kernel.n)
+    throw std::invalid_argument("ACA: one weight per reduced frame expected");
+  FrameWeights fw;
+  fw.w.assign(kernel.n, 1.0);
+  fw.prefix.assign(kernel.n + 1, 0.0);
+  for (int i = 0; i < kernel.n; ++i) {
+    if (!weights.empty()) {
+      if (!(weights[i] > 0) || !std::isfinite(weights[i]))
+        throw std::invalid_argument("ACA: weights must be positive and finite");
+      fw.w[i] = weights[i];
+    }
+    fw.prefix[i + 1] = fw.prefix[i] + fw.w[i];
+  }
+  return fw;
+}
+
+void checkOptions(const AcaOptions& options) {
+  // Splitting an over-long initial segment into equal parts keeps them >= nmin only when
+  // nmax >= 2 nmin (or nmin is 1).
+  if (options.nmin < 1 || options.nmax < std::max(1, options.nmin == 1 ? 1 : 2 * options.nmin))
+    throw std::invalid_argument("ACA: expected 1 <= nmin and nmax >= 2 * nmin (or nmin = 1), got nmin " +
+                                std::to_string(options.nmin) + ", nmax " +
+                                std::to_string(options.nmax));
+  if (options.maxIterations < 0) throw std::invalid_argument("ACA: maxIterations must be >= 0");
+  if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
+    throw std::invalid_argument("ACA: tolerance must be >= 0");
+}
+
+void checkPartition(const std::vector<Segment>& segments, int n, const char* what) {
+  int expected = 0;
+  for (const auto& segment : segments) {
+    if (segment.start != expected || segment.end <= segment.start || segment.cluster < 0)
+      throw std::invalid_argument(std::string("ACA: ") + what +
+                                  " is not an ordered partition of [0, n) with cluster ids >= 0");
+    expected = segment.end;
+  }
+  if (expected != n)
+    throw std::invalid_argument(std::string("ACA: ") + what + " ends at " +
+                                std::to_string(expected) + ", expected n = " + std::to_string(n));
+}
+
+// tau between two ranges, with a caller-owned row buffer (same recursion as segmentDtak).
+double rangeDtak(const FrameKernel& kernel, const FrameWeights& fw, int xStart, int xEnd,
+                 int yStart, int yEnd, std::vector<double>& row) {
+  const int ny = yEnd - yStart;
+  row.resize(ny);
+  const double* w = fw.w.data();
+  for (int x = xStart; x < xEnd; ++x) {
+    const double a = w[x];
+    const float* kernelRow = &kernel.values[std::size_t(x) * kernel.n + yStart];
+    double left, diagonal;
+    {
+      const double k = kernelRow[0], b = w[yStart];
+      diagonal = row[0];
+      left = row[0] = (x == xStart) ? (a + b) * k : diagonal + a * k;
+    }
+    for (int j = 1; j < ny; ++j) {
+      const double k = kernelRow[j], b = w[yStart + j];
+      const double up = row[j];
+      const double value = (x == xStart) ? left + b * k
+                                         : std::max({up + a * k, diagonal + (a + b) * k, left + b * k});
+      diagonal = up;
+      row[j] = left = value;
+    }
+  }
+  return row[ny - 1] / (fw.range(xStart, xEnd) + fw.range(yStart, yEnd));
+}
+
+// Per cluster of a segmentation: members, sum of tau_ii, and sum over ordered member pairs of
+// tau_ij (the last term of Eq. 15 times m_c^2). Clusters are indexed densely by ascending id.
+struct ClusterStats {
+  std::vector<int> ids;        // cluster id of each dense index
+  std::vector<int> dense;      // per segment: its dense cluster index
+  std::vector<int> count;      // m_c
+  std::vector<double> selfSum, pairSum;
+  double energy() const {
+    double total = 0;
+    for (std::size_t c = 0; c < ids.size(); ++c) total += selfSum[c] - pairSum[c] / count[c];
+    return total;
+  }
+};
+
+ClusterStats clusterStats(const FrameKernel& kernel, const FrameWeights& fw,
+                          const std::vector<Segment>& segments) {
+  ClusterStats stats;
+  for (const auto& segment : segments) stats.ids.push_back(segment.cluster);
+  std::sort(stats.ids.begin(), stats.ids.end());
+  stats.ids.erase(std::unique(stats.ids.begin(), stats.ids.end()), stats.ids.end());
+  const int k = int(stats.ids.size());
+  stats.count.assign(k, 0);
+  stats.selfSum.assign(k, 0.0);
+  stats.pairSum.assign(k, 0.0);
+  for (const auto& segment : segments) {
+    int c = int(std::lower_bound(stats.ids.begin(), stats.ids.end(), segment.cluster) - stats.ids.begin());
+    stats.dense.push_back(c);
+    ++stats.count[c];
+  }
+  std::vector<double> row;
+  const int m = int(segments.size());
+  for (int i = 0; i < m; ++i) {
+    const Segment& a = segments[i];
+    for (int j = i; j < m; ++j) {
+      if (stats.dense[j] != stats.dense[i]) continue;
+      const Segment& b = segments[j];
+      double tau = rangeDtak(kernel, fw, a.start, a.end, b.start, b.end, row);
+      if (i == j) {
+        stats.selfSum[stats.dense[i]] += tau;
+        stats.pairSum[stats.dense[i]] += tau;
+      } else {
+        stats.pairSum[stats.dense[i]] += 2 * tau;  // tau is symmetric
+      }
+    }
+  }
+  return stats;
+}
+
+// selfTau[s * lanes + (L - 1)] = tau([s, s+L), [s, s+L)) for L <= lanes. The self table is
+// symmetric, so growing [s, s+L-1) by one frame adds one row whose last entry needs only
+// that row and the previous one: one row buffer per start.
+std::vector<double> selfDtakTable(const FrameKernel& kernel, const FrameWeights& fw, int lanes) {
+  const int n = kernel.n;
+  std::vector<double> table(std::size_t(n) * lanes, 0.0);
+  std::vector<double> row(lanes);
+  const double* w = fw.w.data();
+  for (int s = 0; s < n; ++s) {
+    const int longest = std::min(lanes, n - s);
+    for (int length = 1; length <= longest; ++length) {
+      const int t = s + length - 1;  // the frame being added, both as row and as column
+      const double a = w[t];
+      const float* kernelRow = &kernel.values[std::size_t(t) * n];
+      if (length == 1) {
+        row[0] = 2 * a * kernelRow[t];
+      } else {
+        double oldPrevious = row[0];  // row[j - 1] before it was overwritten
+        row[0] = row[0] + a * kernelRow[s];
+        for (int j = 1; j < length - 1; ++j) {
+          const double k = kernelRow[s + j], b = w[s + j];
+          const double up = row[j];
+          row[j] = std::max({up + a * k, oldPrevious + (a + b) * k, row[j - 1] + b * k});
+          oldPrevious = up;
+        }
+        // Diagonal cell: its upper neighbour is, by symmetry, the cell just computed on its left.
+        const double k = kernelRow[t];
+        const double side = row[length - 2];
+        row[length - 1] = std::max({side + a * k, oldPrevious + 2 * a * k, side + a * k});
+      }
+      table[std::size_t(s) * lanes + length - 1] = row[length - 1] / (2 * fw.range(s, t + 1));
+    }
+  }
+  return table;
+}
+
+// Adds the row of frame x (weight a, kernel row kernelRow) to the tables of every live start
+// against every segment. The hot loop of ACA: n * lanes cells per end frame. Only exact IEEE
+// operations (add, multiply, max; contraction is off), so the wider AVX2 clone gives the
+// same bits as the baseline and as WASM.
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void advanceTables(double* table, int lanes, const Segment* centres, int m, const float* kernelRow,
+                   const double* w, double a, double* __restrict above, const double* __restrict corner) {
+  for (int j = 0; j < m; ++j) {
+    const int first = centres[j].start, end = centres[j].end;
+    {
+      const double kv = kernelRow[first], b = w[first];
+      const double vertical = a * kv, diagonal = (a + b) * kv;
+      double* __restrict row = table + std::size_t(first) * lanes;
+      for (int l = 0; l < lanes; ++l) {
+        const double old = row[l];
+        row[l] = std::max(old + vertical, corner[l] + diagonal);
+        above[l] = old;
+      }
+    }
+    for (int y = first + 1; y < end; ++y) {
+      const double kv = kernelRow[y], b = w[y];
+      const double vertical = a * kv, diagonal = (a + b) * kv, horizontal = b * kv;
+      double* __restrict row = table + std::size_t(y) * lanes;
+      const double* __restrict left = row - lanes;
+      for (int l = 0; l < lanes; ++l) {
+        const double old = row[l];
+        row[l] = std::max(std::max(old + vertical, above[l] + diagonal), left[l] + horizontal);
+        above[l] = old;
+      }
+    }
+  }
+}
+
+struct Sweep {
+  const FrameKernel& kernel;
+  const FrameWeights& fw;
+  const std::vector<double>& selfTau;
+  int lanes;
+};
+
+// The DP of Eq. 17 against the centres of `centres` (stats = clusterStats(centres)).
+AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres,
+                         const ClusterStats& stats, int nmin, int nmax,
+                         const std::function<void(double)>& progress, double progressFrom,
+                         double progressSpan) {
+  const FrameKernel& kernel = sweep.kernel;
+  const FrameWeights& fw = sweep.fw;
+  const int n = kernel.n, lanes = sweep.lanes;
+  const int k = int(stats.ids.size());
+  const int m = int(centres.size());
+  const int shortest = std::min(nmin, n);
+  std::vector<double> inverseCount(k), constant(k);
+  for (int c = 0; c < k; ++c) {
+    inverseCount[c] = 1.0 / stats.count[c];
+    constant[c] = stats.pairSum[c] * inverseCount[c] * inverseCount[c];
+  }
+  std::vector<double> segmentWeight(m);
+  for (int j = 0; j < m; ++j) segmentWeight[j] = fw.range(centres[j].start, centres[j].end);
+
+  // All buffers are allocated once per sweep; nothing is allocated per candidate.
+  std::vector<double> table(std::size_t(n) * lanes, -kInf);
+  std::vector<double> previousOld(lanes), seed(lanes, -kInf);
+  std::vector<double> candidateWeight(lanes, 1.0), accumulated(std::size_t(k) * lanes);
+  std::vector<double> best(n + 1, kInf);
+  std::vector<int> bestStart(n + 1, -1), bestCluster(n + 1, -1);
+  best[0] = 0;
+  const double* w = fw.w.data();
+
+  for (int v = 1; v <= n; ++v) {
+    const int x = v - 1;
+    const double a = w[x];
+    const float* kernelRow = &kernel.values[std::size_t(x) * n];
+    // The lane of start s = x begins a fresh table: no row above it (its stale column is
+    // cleared to -inf, n strided writes against n * lanes cell updates), and its first cell of
+    // each segment is the corner u_11 (seed 0).
+    const int freshLane = x % lanes;
+    const int previousFresh = (x + lanes - 1) % lanes;
+    seed[previousFresh] = -kInf;
+    seed[freshLane] = 0;
+    for (int y = 0; y < n; ++y) table[std::size_t(y) * lanes + freshLane] = -kInf;
+
+    advanceTables(table.data(), lanes, centres.data(), m, kernelRow, w, a, previousOld.data(), seed.data());
+
+    const int firstStart = std::max(0, v - nmax), lastStart = v - shortest;
+    if (lastStart >= firstStart) {
+      for (int s = std::max(0, v - lanes); s < v; ++s) candidateWeight[s % lanes] = fw.range(s, v);
+      std::fill(accumulated.begin(), accumulated.end(), 0.0);
+      for (int j = 0; j < m; ++j) {
+        const double* last = &table[std::size_t(centres[j].end - 1) * lanes];
+        double* sum = &accumulated[std::size_t(stats.dense[j]) * lanes];
+        const double weightJ = segmentWeight[j];
+        for (int l = 0; l < lanes; ++l) sum[l] += last[l] / (candidateWeight[l] + weightJ);
+      }
+      for (int s = firstStart; s <= lastStart; ++s) {
+        if (best[s] == kInf) continue;
+        const int lane = s % lanes;
+        const double self = sweep.selfTau[std::size_t(s) * lanes + (v - s - 1)];
+        double bestCost = kInf;
+        int bestC = -1;
+        for (int c = 0; c < k; ++c) {
+          const double cost = self - 2 * accumulated[std::size_t(c) * lanes + lane] * inverseCount[c] + constant[c];
+          if (cost < bestCost) {
+            bestCost = cost;
+            bestC = c;
+          }
+        }
+        const double total = best[s] + bestCost;
+        if (total < best[v]) {
+          best[v] = total;
+          bestStart[v] = s;
+          bestCluster[v] = bestC;
+        }
+      }
+    }
+    if (progress && (v % 256 == 0 || v == n)) progress(progressFrom + progressSpan * v / n);
+  }
+  if (!(best[n] < kInf)) throw std::logic_error("ACA: no feasible segmentation");
+
+  AcaStep step;
+  step.objective = best[n];
+  for (int v = n; v > 0; v = bestStart[v])
+    step.segments.push_back({bestStart[v], v, stats.ids[bestCluster[v]]});
+  std::reverse(step.segments.begin(), step.segments.end());
+  return step;
+}
+
+// Makes the initial segmentation feasible: lengths in [nmin, nmax].
+std::vector<Segment> feasibleInitial(const std::vector<Segment>& initial, int n, int nmin, int nmax) {
+  if (n < nmin) return {{0, n, initial.front().cluster}};
+  std::vector<Segment> joined;
+  for (const auto& segment : initial) {
+    if (!joined.empty() && segment.end - segment.start < nmin) joined.back().end = segment.end;
+    else joined.push_back(segment);
+  }
+  if (joined.size() > 1 && joined[0].end - joined[0].start < nmin) {
+    joined[1].start = 0;
+    joined.erase(joined.begin());
+  }
+  std::vector<Segment> split;
+  for (const auto& segment : joined) {
+    const int length = segment.end - segment.start;
+    const int parts = (length + nmax - 1) / nmax;
+    const int base = length / parts, longer = length % parts;  // nmax >= 2 nmin keeps base >= nmin
+    int start = segment.start;
+    for (int p = 0; p < parts; ++p) {
+      const int end = start + base + (p < longer ? 1 : 0);
+      split.push_back({start, end, segment.cluster});
+      start = end;
+    }
+  }
+  return split;
+}
+
+bool sameSegmentation(const std::vector<Segment>& a, const std::vector<Segment>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].start != b[i].start || a[i].end != b[i].end || a[i].cluster != b[i].cluster) return false;
+  return true;
+}
+
+}  // namespace
+
+double acaEnergy(const FrameKernel& kernel, const std::vector<double>& weights,
+                 const std::vector<Segment>& segments) {
+  FrameWeights fw = frameWeights(kernel, weights);
+  checkPartition(segments, kernel.n, "the segmentation");
+  return clusterStats(kernel, fw, segments).energy();
+}
+
+AcaStep acaDynamicProgramming(const FrameKernel& kernel, const std::vector<double>& weights,
+                              const std::vector<Segment>& centres, const AcaOptions& options,
+                              const std::function<void(double)>& progress) {
+  checkOptions(options);
+  FrameWeights fw = frameWeights(kernel, weights);
+  checkPartition(centres, kernel.n, "the centre segmentation");
+  if (kernel.n == 0) return {};
+  const int lanes = std::min(options.nmax, kernel.n);
+  std::vector<double> selfTau = selfDtakTable(kernel, fw, lanes);
+  ClusterStats stats = clusterStats(kernel, fw, centres);
+  return dynamicProgramme({kernel, fw, selfTau, lanes}, centres, stats, options.nmin, options.nmax,
+                          progress, 0.0, 1.0);
+}
+
+AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<double>& weights,
+                                 const std::vector<Segment>& initial, const AcaOptions& options,
+                                 const std::function<void(double)>& progress) {
+  checkOptions(options);
+  FrameWeights fw = frameWeights(kernel, weights);
+  checkPartition(initial, kernel.n, "the initial segmentation");
+  AcaResult result;
+  if (kernel.n == 0) return result;
+  const int lanes = std::min(options.nmax, kernel.n);
+  std::vector<double> selfTau = selfDtakTable(kernel, fw, lanes);
+  const Sweep sweep{kernel, fw, selfTau, lanes};
+
+  std::vector<Segment> current = feasibleInitial(initial, kernel.n, options.nmin, options.nmax);
+  ClusterStats stats = clusterStats(kernel, fw, current);
+  double energy = stats.energy();
+  result.energy.push_back(energy);
+  std::vector<Segment> best = current;
+  double bestEnergy = energy;
+  const double span = options.maxIterations > 0 ? 1.0 / options.maxIterations : 1.0;
+  for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
+    AcaStep step = dynamicProgramme(sweep, current, stats, options.nmin, options.nmax, progress,
+                                    iteration * span, span);
+    ClusterStats nextStats = clusterStats(kernel, fw, step.segments);
+    const double nextEnergy = nextStats.energy();
+    result.energy.push_back(nextEnergy);
+    result.iterations = iteration + 1;
+    if (nextEnergy < bestEnergy) {
+      best = step.segments;
+      bestEnergy = nextEnergy;
+    }
+    // Late iterations move a few boundaries by a frame or two for a gain far below what
+    // changes a score, so a fall smaller than options.tolerance * |J| counts as stopped.
+    const bool falling =
+        nextEnergy < energy - std::max(options.tolerance, 1e-12) * std::max(1e-12, std::abs(energy));
+    if (sameSegmentation(step.segments, current) || !falling) break;
+    current = std::move(step.segments);
+    stats = std::move(nextStats);
+    energy = nextEnergy;
+  }
+
+  std::vector<int> ids;
+  for (const auto& segment : best) ids.push_back(segment.cluster);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (auto& segment : best)
+    segment.cluster = int(std::lower_bound(ids.begin(), ids.end(), segment.cluster) - ids.begin());
+  result.k = int(ids.size());
+  result.segments = std::move(best);
+  if (progress) progress(1.0);
+  return result;
+}
+
+std::vector<Segment> mergeSameClusterRuns(const std::vector<Segment>& segments) {
+  std::vector<Segment> merged;
+  for (const auto& segment : segments) {
+    if (!merged.empty() && merged.back().cluster == segment.cluster && merged.back().end == segment.start)
+      merged.back().end = segment.end;
+    else
+      merged.push_back(segment);
+  }
+  return merged;
+}
+
+}  // namespace motionseg

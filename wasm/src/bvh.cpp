@@ -1,0 +1,380 @@
+// BVH (Biovision hierarchy) reader.
+//
+// Grammar accepted (keywords case-insensitive, any whitespace and line endings):
+//   HIERARCHY
+//   ROOT name { body }            exactly one ROOT
+//   body := OFFSET x y z | CHANNELS n name*n | JOINT name { body } | End Site { OFFSET x y z }
+//   MOTION
+//   Frames: N
+//   Frame Time: seconds
+//   N lines of (total channel count) numbers, in hierarchy order.
+//
+// Semantics follow three.js's BVHLoader, the de-facto reference for files in the wild:
+// rotation channels compose in the order listed (R = R1 * R2 * R3 acting on column vectors),
+// angles are degrees, and position channels replace the joint's OFFSET, per listed component.
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "motionseg/error.h"
+#include "motionseg/motion_io.h"
+#include "text_scan.h"
+
+namespace motionseg {
+
+namespace {
+
+using detail::equalsIgnoreCase;
+using detail::LineScanner;
+using detail::quoteToken;
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+// Channel kinds: 0..2 = X/Y/Z position, 3..5 = X/Y/Z rotation.
+int channelKind(std::string_view name) {
+  static const char* names[6] = {"Xposition", "Yposition", "Zposition",
+                                 "Xrotation", "Yrotation", "Zrotation"};
+  for (int k = 0; k < 6; ++k)
+    if (equalsIgnoreCase(name, names[k])) return k;
+  return -1;
+}
+
+struct JointChannels {
+  int first = 0;                // index of the joint's first value within a frame line
+  std::vector<int> kinds;       // channelKind per channel, in file order
+};
+
+// Token stream over the hierarchy: crosses line breaks, remembers where each token was.
+class HierarchyTokens {
+ public:
+  explicit HierarchyTokens(LineScanner& scanner) : s_(scanner) {}
+
+  // Next token anywhere ahead; empty at the end of the text.
+  std::string_view next() {
+    for (;;) {
+      if (started_) {
+        std::string_view t = s_.token();
+        if (!t.empty()) return t;
+      }
+      if (!s_.nextLine()) return {};
+      started_ = true;
+    }
+  }
+  // A name: the rest of the current line (names may hold spaces). A trailing "{" written on
+  // the same line is split off and reported through braceFollows.
+  std::string_view name(bool& braceFollows) {
+    std::string_view rest = s_.restOfLine();
+    braceFollows = false;
+    if (!rest.empty() && rest.back() == '{') {
+      braceFollows = true;
+      rest.remove_suffix(1);
+      while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t')) rest.remove_suffix(1);
+    }
+    return rest;
+  }
+  void restOfLine() { s_.restOfLine(); }
+  double number(const char* what) {
+    std::string_view t = next();
+    if (t.empty()) s_.fail(std::string("expected ") + what + ", found the end of the file");
+    double value;
+    if (!detail::parseDouble(t, value))
+      s_.fail(std::string("expected ") + what + " (a finite decimal number), found " +
+              quoteToken(t));
+    return value;
+  }
+  void expect(std::string_view keyword, const std::string& context) {
+    std::string_view t = next();
+    if (!equalsIgnoreCase(t, keyword))
+      s_.fail("expected '" + std::string(keyword) + "' " + context + ", found " +
+              (t.empty() ? std::string("the end of the file") : quoteToken(t)));
+  }
+  [[noreturn]] void fail(const std::string& message) { s_.fail(message); }
+  int line() const { return s_.line(); }
+
+ private:
+  LineScanner& s_;
+  bool started_ = false;
+};
+
+struct OpenNode {
+  int joint;        // the joint whose body this is, or the owner of an End Site
+  bool endSite;     // true inside "End Site { }"
+  int openLine;     // for "unclosed" messages
+  bool sawOffset = false;
+  bool sawChannels = false;
+};
+
+// Snaps 1/frameTime to an integral rate when the file's rounded frame time ("0.0083333",
+// ".033333") is the only reason it misses one, so 120 fps files report 120, not 120.0005.
+double framesPerSecond(double frameTime) {
+  const double fps = 1.0 / frameTime;
+  const double nearest = std::round(fps);
+  if (nearest >= 1.0 && std::abs(fps - nearest) <= 1e-4 * nearest) return nearest;
+  return fps;
+}
+
+// Reads "Frames: N" / "Frame Time: t": the label may be split across tokens and the value
+// may be glued to the colon ("Frames:994").
+std::string_view readLabelled(LineScanner& s, std::initializer_list<const char*> words,
+                              const char* label) {
+  // Find the first non-blank line.
+  while (s.lineDone()) {
+    if (!s.nextLine()) s.fail(std::string("expected '") + label + "', found the end of the file");
+  }
+  std::string_view t;
+  std::size_t i = 0;
+  for (const char* word : words) {
+    t = s.token();
+    std::string_view w(word);
+    const bool last = ++i == words.size();
+    if (last && t.size() > w.size() && equalsIgnoreCase(t.substr(0, w.size()), w))
+      return t.substr(w.size());  // value glued on: "Frames:994"
+    if (!equalsIgnoreCase(t, w))
+      s.fail(std::string("expected '") + label + "', found " +
+             (t.empty() ? std::string("the end of the line") : quoteToken(t)));
+  }
+  t = s.token();
+  if (t.empty()) s.fail(std::string("expected a value after '") + label + "'");
+  return t;
+}
+
+}  // namespace
+
+Motion parseBvh(std::string_view text, const std::string& fileName) {
+  // A UTF-8 byte order mark is invisible in editors; accept it rather than report garbage.
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (text.size() > kMaxFileBytes)
+    throw InputError(fileName, 0, "file is larger than the 1 GiB limit");
+
+  Motion motion;
+  motion.format = "bvh";
+  motion.sourceName = fileName;
+  motion.lengthUnit = 1.0;
+
+  LineScanner scanner(text, fileName);
+  HierarchyTokens tokens(scanner);
+
+  std::string_view first = tokens.next();
+  if (first.empty()) throw InputError(fileName, 1, "empty file: expected 'HIERARCHY' (a BVH file)");
+  if (!equalsIgnoreCase(first, "HIERARCHY"))
+    tokens.fail("expected 'HIERARCHY' at the start of a BVH file, found " + quoteToken(first));
+
+  std::vector<JointChannels> channels;
+  std::vector<bool> tipFromChild;  // per joint: tip already set by its first child
+  std::vector<OpenNode> stack;
+  int channelCount = 0;
+
+  auto openJoint = [&](int parent, const char* keyword) {
+    bool braceFollows = false;
+    std::string_view name = tokens.name(braceFollows);
+    if (name.empty()) tokens.fail(std::string("expected a joint name after ") + keyword);
+    if (int(motion.joints.size()) >= kMaxJoints)
+      tokens.fail("more than " + std::to_string(kMaxJoints) + " joints (the loader's limit)");
+    Joint joint;
+    joint.name = std::string(name);
+    joint.parent = parent;
+    motion.joints.push_back(std::move(joint));
+    channels.emplace_back();
+    channels.back().first = channelCount;
+    tipFromChild.push_back(false);
+    const int openLine = tokens.line();
+    if (!braceFollows) tokens.expect("{", "after " + std::string(keyword) + " " + std::string(name));
+    stack.push_back({int(motion.joints.size()) - 1, false, openLine});
+  };
+
+  std::string_view t = tokens.next();
+  if (!equalsIgnoreCase(t, "ROOT"))
+    tokens.fail("expected 'ROOT' after HIERARCHY, found " +
+                (t.empty() ? std::string("the end of the file") : quoteToken(t)));
+  openJoint(-1, "ROOT");
+
+  while (!stack.empty()) {
+    t = tokens.next();
+    OpenNode& node = stack.back();
+    const std::string& owner = motion.joints[node.joint].name;
+    const std::string where = node.endSite ? "the End Site of " + owner : "joint " + owner;
+    if (t.empty())
+      tokens.fail("file ends inside " + where + " (opened at line " +
+                  std::to_string(node.openLine) + "): expected '}'");
+    if (equalsIgnoreCase(t, "OFFSET")) {
+      if (node.sawOffset) tokens.fail("second OFFSET in " + where);
+      node.sawOffset = true;
+      Eigen::Vector3d offset;
+      offset.x() = tokens.number("the OFFSET x value");
+      offset.y() = tokens.number("the OFFSET y value");
+      offset.z() = tokens.number("the OFFSET z value");
+      Joint& joint = motion.joints[node.joint];
+      if (node.endSite) {
+        // The End Site marks where the bone ends; a child joint, when there is one, wins.
+        if (!tipFromChild[node.joint]) joint.tip = offset;
+      } else {
+        joint.offset = offset;
+        if (joint.parent >= 0 && !tipFromChild[joint.parent]) {
+          motion.joints[joint.parent].tip = offset;
+          tipFromChild[joint.parent] = true;
+        }
+      }
+    } else if (equalsIgnoreCase(t, "CHANNELS")) {
+      if (node.endSite) tokens.fail("CHANNELS inside an End Site (of " + owner + ")");
+      if (node.sawChannels) tokens.fail("second CHANNELS line in " + where);
+      node.sawChannels = true;
+      std::string_view countToken = tokens.next();
+      long long count = 0;
+      if (!detail::parseInteger(countToken, 0, 6, count))
+        tokens.fail("expected the channel count of " + owner +
+                    " (an integer from 0 to 6: X/Y/Z position and rotation), found " +
+                    (countToken.empty() ? std::string("the end of the file") : quoteToken(countToken)));
+      JointChannels& jc = channels[node.joint];
+      jc.first = channelCount;
+      bool seen[6] = {false, false, false, false, false, false};
+      for (long long c = 0; c < count; ++c) {
+        std::string_view name = tokens.next();
+        const int kind = channelKind(name);
+        if (kind < 0)
+          tokens.fail("expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
+                      "Yrotation or Zrotation) for " + owner + ", found " +
+                      (name.empty() ? std::string("the end of the file") : quoteToken(name)));
+        if (seen[kind]) tokens.fail("channel " + std::string(name) + " listed twice for " + owner);
+        seen[kind] = true;
+        jc.kinds.push_back(kind);
+      }
+      channelCount += int(count);
+    } else if (equalsIgnoreCase(t, "JOINT")) {
+      if (node.endSite) tokens.fail("JOINT inside an End Site (of " + owner + ")");
+      const int parent = node.joint;  // node may dangle after push_back
+      openJoint(parent, "JOINT");
+    } else if (equalsIgnoreCase(t, "End")) {
+      if (node.endSite) tokens.fail("End Site inside an End Site (of " + owner + ")");
+      tokens.expect("Site", "after 'End'");
+      // Some exporters name the End Site ("End Site Head_end"); the name carries nothing.
+      bool braceFollows = false;
+      tokens.name(braceFollows);
+      const int openLine = tokens.line();
+      const int jointIndex = node.joint;
+      if (!braceFollows) tokens.expect("{", "after End Site");
+      stack.push_back({jointIndex, true, openLine});
+    } else if (t == "}") {
+      if (!node.sawOffset) tokens.fail(where + " has no OFFSET");
+      stack.pop_back();
+    } else if (equalsIgnoreCase(t, "ROOT")) {
+      tokens.fail("ROOT inside " + where + ": expected '}' first");
+    } else {
+      tokens.fail("expected OFFSET, CHANNELS, JOINT, End Site or '}' in " + where + ", found " +
+                  quoteToken(t));
+    }
+  }
+
+  t = tokens.next();
+  if (equalsIgnoreCase(t, "ROOT"))
+    tokens.fail("a second ROOT: files with several skeletons are not supported (one ROOT per file)");
+  if (!equalsIgnoreCase(t, "MOTION"))
+    tokens.fail("expected 'MOTION' after the hierarchy, found " +
+                (t.empty() ? std::string("the end of the file") : quoteToken(t)));
+  scanner.expectLineEnd("MOTION");
+
+  for (Joint& joint : motion.joints) joint.hasTip = joint.tip.squaredNorm() > 0.0;
+
+  // Frames: N and Frame Time: t, each on its own line.
+  if (!scanner.nextLine()) scanner.fail("expected 'Frames:' after MOTION, found the end of the file");
+  long long frames = 0;
+  {
+    std::string_view value = readLabelled(scanner, {"Frames:"}, "Frames:");
+    if (!detail::parseInteger(value, 0, kMaxFrames, frames))
+      scanner.fail("expected the frame count after 'Frames:' (an integer from 0 to " +
+                   std::to_string(kMaxFrames) + "), found " + quoteToken(value));
+    scanner.expectLineEnd("the frame count");
+  }
+  const int framesLine = scanner.line();
+  if (!scanner.nextLine()) scanner.fail("expected 'Frame Time:' after Frames:, found the end of the file");
+  {
+    std::string_view value = readLabelled(scanner, {"Frame", "Time:"}, "Frame Time:");
+    double frameTime = 0;
+    if (!detail::parseDouble(value, frameTime) || !(frameTime > 0.0))
+      scanner.fail("expected the frame time in seconds after 'Frame Time:' (a positive number), found " +
+                   quoteToken(value));
+    scanner.expectLineEnd("the frame time");
+    motion.fps = framesPerSecond(frameTime);
+  }
+  if (frames * (long long)channelCount > kMaxMotionValues)
+    throw InputError(fileName, framesLine,
+                     std::to_string(frames) + " frames of " + std::to_string(channelCount) +
+                         " channels exceed the loader's limit of " +
+                         std::to_string(kMaxMotionValues) + " values");
+
+  const std::size_t jointCount = motion.joints.size();
+  // Reserve only what the rest of the file can hold (each value needs at least 2 bytes), so
+  // a header claiming a huge frame count cannot make us allocate before the data runs out.
+  {
+    const std::size_t perFrameBytes = 2 * std::size_t(channelCount > 0 ? channelCount : 1);
+    const std::size_t plausible = scanner.bytesLeft() / perFrameBytes + 1;
+    const std::size_t reserveFrames = std::min<std::size_t>(std::size_t(frames), plausible);
+    motion.rotations.reserve(reserveFrames * jointCount);
+    motion.translations.reserve(reserveFrames * jointCount);
+  }
+
+  static const Eigen::Vector3d kAxes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                           Eigen::Vector3d::UnitZ()};
+  std::vector<double> values(static_cast<std::size_t>(channelCount));
+  long long frame = 0;
+  int lastDataLine = framesLine + 1;
+  while (frame < frames) {
+    if (channelCount == 0) {
+      // Nothing to read: every frame is the rest pose.
+    } else {
+      bool haveLine = false;
+      while (scanner.nextLine()) {
+        if (!scanner.lineDone()) {
+          haveLine = true;
+          break;
+        }
+      }
+      if (!haveLine)
+        throw InputError(fileName, lastDataLine,
+                         "file ends after " + std::to_string(frame) + " of the " +
+                             std::to_string(frames) + " frames declared by 'Frames:' (line " +
+                             std::to_string(framesLine) + ")");
+      lastDataLine = scanner.line();
+      for (int c = 0; c < channelCount; ++c) {
+        std::string_view token = scanner.token();
+        if (token.empty())
+          scanner.fail("frame " + std::to_string(frame + 1) + " has " + std::to_string(c) +
+                       " values; the hierarchy declares " + std::to_string(channelCount) +
+                       " channels");
+        if (!detail::parseDouble(token, values[std::size_t(c)]))
+          scanner.fail("expected a finite decimal number for channel " + std::to_string(c + 1) +
+                       " of frame " + std::to_string(frame + 1) + ", found " + quoteToken(token));
+      }
+      if (!scanner.lineDone())
+        scanner.fail("frame " + std::to_string(frame + 1) + " has more than the " +
+                     std::to_string(channelCount) + " values the hierarchy declares");
+    }
+    for (std::size_t j = 0; j < jointCount; ++j) {
+      const JointChannels& jc = channels[j];
+      Eigen::Vector3d translation = motion.joints[j].offset;
+      Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+      for (std::size_t c = 0; c < jc.kinds.size(); ++c) {
+        const double v = values[std::size_t(jc.first) + c];
+        const int kind = jc.kinds[c];
+        if (kind < 3) {
+          translation[kind] = v;
+        } else {
+          rotation = rotation * Eigen::Quaterniond(Eigen::AngleAxisd(v * kDegToRad, kAxes[kind - 3]));
+        }
+      }
+      rotation.normalize();
+      motion.rotations.push_back(rotation);
+      motion.translations.push_back(translation);
+    }
+    ++frame;
+  }
+  while (scanner.nextLine()) {
+    if (!scanner.lineDone())
+      scanner.fail("data after the " + std::to_string(frames) +
+                   " frames declared by 'Frames:' (line " + std::to_string(framesLine) + ")");
+  }
+  motion.frameCount = int(frames);
+  return motion;
+}
+
+}  // namespace motionseg

@@ -1,0 +1,291 @@
+// Optimised density-peak clustering and the initial segmentation (paper Section 6), see cfsfdp.h.
+#include "motionseg/cfsfdp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numeric>
+
+#include "motionseg/features.h"
+
+namespace motionseg {
+namespace {
+
+struct Neighbour {
+  double distance;
+  int index;
+  bool operator<(const Neighbour& o) const {
+    return distance < o.distance || (distance == o.distance && index < o.index);
+  }
+};
+
+// Min-max normalisation to [0, 1] of a vector; a constant vector becomes all 0.
+void normaliseUnit(std::vector<double>& v) {
+  if (v.empty()) return;
+  auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  const double min = *lo, range = *hi - *lo;
+  for (double& x : v) x = range > 0 ? (x - min) / range : 0.0;
+}
+
+Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
+  Eigen::MatrixXd out = points;
+  for (Eigen::Index r = 0; r < out.rows(); ++r) {
+    const double lo = out.row(r).minCoeff(), hi = out.row(r).maxCoeff();
+    if (hi > lo)
+      out.row(r) = (out.row(r).array() - lo) / (hi - lo);
+    else
+      out.row(r).setZero();
+  }
+  return out;
+}
+
+}  // namespace
+
+int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
+                   double singleClusterRatio, std::vector<double>* ratios) {
+  const int n = int(sortedWeights.size());
+  if (ratios) ratios->assign(n, 0.0);
+  if (n <= 2) return std::min(n, 1);
+  const double* w = sortedWeights.data();  // w[r] is the paper's w_{r+1}
+  const double tiny = 1e-12;
+  const double cap = 1e6;  // a drop after an exactly flat start: "infinitely" clear
+  int best = 1;
+  double bestRatio = -1;
+  const int last = std::min(maxClusters, n - 1);
+  for (int x = 2; x <= last; ++x) {
+    const double next = w[x] - w[x - 1];                  // k_x^1
+    const double average = (w[x - 1] - w[0]) / (x - 1);   // k_1^{x-1}
+    double ratio;
+    if (average > -tiny)
+      ratio = next < -tiny ? cap : 0.0;
+    else
+      ratio = std::min(cap, next / average);
+    if (ratios) (*ratios)[x - 1] = ratio;
+    if (ratio > bestRatio) {
+      bestRatio = ratio;
+      best = x;
+    }
+  }
+  return bestRatio < singleClusterRatio ? 1 : best;
+}
+
+CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) {
+  const int n = int(input.cols());
+  CfsfdpResult out;
+  if (n == 0) {
+    out.inflection = 0;
+    return out;
+  }
+  const Eigen::MatrixXd points = options.normalizeFeatures ? normaliseRows(input) : input;
+  const int K = std::max(0, std::min(options.knn, n - 1));
+
+  // kNN lists, one row of distances at a time (O(n K) memory).
+  std::vector<Neighbour> knn(std::size_t(n) * K);
+  std::vector<Neighbour> row(n > 1 ? n - 1 : 0);
+  out.rho.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    int m = 0;
+    for (int j = 0; j < n; ++j)
+      if (j != i) row[m++] = {frameDistance(points, i, j), j};
+    std::partial_sort(row.begin(), row.begin() + K, row.end());
+    for (int k = 0; k < K; ++k) {
+      knn[std::size_t(i) * K + k] = row[k];
+      out.rho[i] += std::exp(-row[k].distance);  // Eq. 2
+    }
+  }
+
+  // Density order: higher rho first, lower index on ties, so "denser than" is a strict order.
+  std::vector<int> byDensity(n);
+  std::iota(byDensity.begin(), byDensity.end(), 0);
+  std::stable_sort(byDensity.begin(), byDensity.end(),
+                   [&](int a, int b) { return out.rho[a] > out.rho[b]; });
+
+  // Eqs. 3-4: distance to the nearest denser point; the densest gets its largest distance.
+  out.delta.assign(n, 0.0);
+  out.nearestHigher.assign(n, -1);
+  for (int rank = 1; rank < n; ++rank) {
+    const int i = byDensity[rank];
+    double best = std::numeric_limits<double>::infinity();
+    int bestIndex = -1;
+    for (int r = 0; r < rank; ++r) {
+      const int j = byDensity[r];
+      const double d = frameDistance(points, i, j);
+      if (d < best || (d == best && j < bestIndex)) {
+        best = d;
+        bestIndex = j;
+      }
+    }
+    out.delta[i] = best;
+    out.nearestHigher[i] = bestIndex;
+  }
+  {
+    const int top = byDensity[0];
+    double farthest = 0;
+    for (int j = 0; j < n; ++j) farthest = std::max(farthest, frameDistance(points, top, j));
+    out.delta[top] = farthest;
+  }
+
+  // Eq. 5 on the normalised decision graph.
+  normaliseUnit(out.rho);
+  normaliseUnit(out.delta);
+  out.weight.resize(n);
+  for (int i = 0; i < n; ++i) out.weight[i] = out.rho[i] * out.delta[i];
+  if (n == 1) out.weight[0] = 1;
+  out.order.resize(n);
+  std::iota(out.order.begin(), out.order.end(), 0);
+  std::stable_sort(out.order.begin(), out.order.end(),
+                   [&](int a, int b) { return out.weight[a] > out.weight[b]; });
+  out.sortedWeights.resize(n);
+  for (int r = 0; r < n; ++r) out.sortedWeights[r] = out.weight[out.order[r]];
+
+  // Algorithm 1 (or the forced count).
+  const int found = findInflection(out.sortedWeights, options.maxClusters,
+                                   options.singleClusterRatio, &out.inflectionRatio);
+  out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
+  // The densest point must lead a cluster, or the fallback below could not reach every point.
+  // It always has rho = delta = 1, hence rank 0, unless weights are all equal; make sure.
+  out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
+  if (std::find(out.centers.begin(), out.centers.end(), byDensity[0]) == out.centers.end())
+    out.centers.back() = byDensity[0];
+
+  // Allocation, FKNN-DPC style. (a) Labels spread from the centres through kNN links no longer
+  // than the mean kNN distance, so they flow along dense regions and stop at gaps.
+  out.labels.assign(n, -1);
+  std::deque<int> queue;
+  for (int c = 0; c < int(out.centers.size()); ++c) {
+    out.labels[out.centers[c]] = c;
+    queue.push_back(out.centers[c]);
+  }
+  double meanKnn = 0;
+  for (const Neighbour& nb : knn) meanKnn += nb.distance;
+  if (!knn.empty()) meanKnn /= double(knn.size());
+  if (!options.knnAllocation) queue.clear();
+  while (!queue.empty()) {
+    const int i = queue.front();
+    queue.pop_front();
+    for (int k = 0; k < K; ++k) {
+      const Neighbour& nb = knn[std::size_t(i) * K + k];
+      if (out.labels[nb.index] < 0 && nb.distance <= meanKnn) {
+        out.labels[nb.index] = out.labels[i];
+        queue.push_back(nb.index);
+      }
+    }
+  }
+  // (b) The rest by kNN vote weighted with exp(-d), repeated while it assigns anything.
+  const int clusters = int(out.centers.size());
+  std::vector<double> votes(clusters);
+  for (bool changed = options.knnAllocation; changed;) {
+    changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (out.labels[i] >= 0) continue;
+      std::fill(votes.begin(), votes.end(), 0.0);
+      bool any = false;
+      for (int k = 0; k < K; ++k) {
+        const Neighbour& nb = knn[std::size_t(i) * K + k];
+        if (out.labels[nb.index] >= 0) {
+          votes[out.labels[nb.index]] += std::exp(-nb.distance);
+          any = true;
+        }
+      }
+      if (!any) continue;
+      out.labels[i] = int(std::max_element(votes.begin(), votes.end()) - votes.begin());
+      changed = true;
+    }
+  }
+  // (c) Points in kNN components without a centre: the classic rule, the label of the
+  // nearest denser point (processed in density order, so that one is already labelled).
+  for (int rank = 0; rank < n; ++rank) {
+    const int i = byDensity[rank];
+    if (out.labels[i] < 0) out.labels[i] = out.nearestHigher[i] >= 0 ? out.labels[out.nearestHigher[i]] : 0;
+  }
+  return out;
+}
+
+std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
+                                      const std::vector<double>& weights, double minWeight,
+                                      const Eigen::MatrixXd& points) {
+  const int n = int(labels.size());
+  std::vector<Segment> runs;
+  for (int i = 0; i < n;) {
+    int e = i + 1;
+    while (e < n && labels[e] == labels[i]) ++e;
+    runs.push_back({i, e, labels[i]});
+    i = e;
+  }
+  if (runs.empty()) return runs;
+  auto pointWeight = [&](int i) { return weights.empty() ? 1.0 : weights[i]; };
+
+  int maxLabel = 0;
+  for (int l : labels) maxLabel = std::max(maxLabel, l);
+  const Eigen::Index dims = points.rows();
+  const bool haveFeatures = points.cols() == n && dims > 0;
+  // Weighted feature sums per cluster and per run, kept up to date as runs change cluster.
+  Eigen::MatrixXd clusterSum = Eigen::MatrixXd::Zero(dims, maxLabel + 1);
+  std::vector<double> clusterWeight(maxLabel + 1, 0.0);
+  std::vector<Eigen::VectorXd> runSum(runs.size(), Eigen::VectorXd::Zero(dims));
+  std::vector<double> runWeight(runs.size(), 0.0);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    for (int i = runs[r].start; i < runs[r].end; ++i) {
+      runWeight[r] += pointWeight(i);
+      if (haveFeatures) runSum[r] += points.col(i) * pointWeight(i);
+    }
+    clusterSum.col(runs[r].cluster) += runSum[r];
+    clusterWeight[runs[r].cluster] += runWeight[r];
+  }
+
+  auto distanceToCluster = [&](std::size_t r, int cluster) {
+    if (!haveFeatures || clusterWeight[cluster] <= 0) return 0.0;
+    Eigen::VectorXd mean = runSum[r] / runWeight[r];
+    // The cluster's mean without this run's own frames.
+    const double w = clusterWeight[cluster] - (runs[r].cluster == cluster ? runWeight[r] : 0.0);
+    if (w <= 0) return std::numeric_limits<double>::infinity();
+    Eigen::VectorXd other = (clusterSum.col(cluster) - (runs[r].cluster == cluster ? runSum[r] : Eigen::VectorXd::Zero(dims))) / w;
+    return (mean - other).norm();
+  };
+
+  while (runs.size() > 1) {
+    std::size_t shortest = 0;
+    for (std::size_t r = 1; r < runs.size(); ++r)
+      if (runWeight[r] < runWeight[shortest]) shortest = r;
+    if (runWeight[shortest] >= minWeight) break;
+    std::size_t into;
+    if (shortest == 0)
+      into = 1;
+    else if (shortest + 1 == runs.size())
+      into = shortest - 1;
+    else
+      into = distanceToCluster(shortest, runs[shortest + 1].cluster) <
+                     distanceToCluster(shortest, runs[shortest - 1].cluster)
+                 ? shortest + 1
+                 : shortest - 1;
+    // Move the run's frames to the neighbour's cluster, then join it (and, if the run sat
+    // between two runs of that cluster, the other side too).
+    const int from = runs[shortest].cluster, to = runs[into].cluster;
+    clusterSum.col(from) -= runSum[shortest];
+    clusterWeight[from] -= runWeight[shortest];
+    clusterSum.col(to) += runSum[shortest];
+    clusterWeight[to] += runWeight[shortest];
+    std::size_t lo = std::min(shortest, into), hi = std::max(shortest, into);
+    if (lo > 0 && runs[lo - 1].cluster == to) --lo;
+    if (hi + 1 < runs.size() && runs[hi + 1].cluster == to) ++hi;
+    for (std::size_t r = lo + 1; r <= hi; ++r) {
+      runSum[lo] += runSum[r];
+      runWeight[lo] += runWeight[r];
+    }
+    runs[lo] = {runs[lo].start, runs[hi].end, to};
+    runs.erase(runs.begin() + lo + 1, runs.begin() + hi + 1);
+    runSum.erase(runSum.begin() + lo + 1, runSum.begin() + hi + 1);
+    runWeight.erase(runWeight.begin() + lo + 1, runWeight.begin() + hi + 1);
+  }
+
+  std::vector<int> renumber(maxLabel + 1, -1);
+  int next = 0;
+  for (Segment& s : runs) {
+    if (renumber[s.cluster] < 0) renumber[s.cluster] = next++;
+    s.cluster = renumber[s.cluster];
+  }
+  return runs;
+}
+
+}  // namespace motionseg

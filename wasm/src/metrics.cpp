@@ -1,0 +1,130 @@
+// Scores of a segmentation against ground truth (paper Section 8.2, Eqs. 18-21); the exact
+// definitions, edge cases included, are in metrics.h.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "hungarian.h"
+#include "motionseg/error.h"
+#include "motionseg/metrics.h"
+
+namespace motionseg {
+namespace {
+
+void requirePartition(const std::vector<Segment>& result, int frames) {
+  int expected = 0;
+  for (const auto& segment : result) {
+    if (segment.start != expected || segment.end <= segment.start || segment.cluster < 0)
+      throw std::invalid_argument("evaluate: the segments do not partition [0, frames) in order");
+    expected = segment.end;
+  }
+  if (expected != frames)
+    throw std::invalid_argument("evaluate: the segments end at frame " + std::to_string(expected) +
+                                " but the sequence has " + std::to_string(frames));
+}
+
+// Maximum bipartite matching by augmenting paths (Kuhn); adjacency lists in ascending order,
+// so the matching found is deterministic.
+int maximumMatching(const std::vector<std::vector<int>>& adjacency, int rightCount) {
+  std::vector<int> matchOfRight(rightCount, -1);
+  std::vector<char> visited;
+  std::function<bool(int)> augment = [&](int left) {
+    for (int right : adjacency[left]) {
+      if (visited[right]) continue;
+      visited[right] = 1;
+      if (matchOfRight[right] < 0 || augment(matchOfRight[right])) {
+        matchOfRight[right] = left;
+        return true;
+      }
+    }
+    return false;
+  };
+  int matched = 0;
+  for (int left = 0; left < int(adjacency.size()); ++left) {
+    visited.assign(rightCount, 0);
+    if (augment(left)) ++matched;
+  }
+  return matched;
+}
+
+}  // namespace
+
+Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
+                int frames, double fps) {
+  if (frames <= 0) throw std::invalid_argument("evaluate: the sequence has no frames");
+  requirePartition(result, frames);
+  if (truth.empty() || truth.front().start != 0)
+    throw InputError("labels", 0, "the labels must start at frame 1");
+  for (std::size_t i = 1; i < truth.size(); ++i)
+    if (truth[i].start != truth[i - 1].end || truth[i].end <= truth[i].start)
+      throw InputError("labels", 0, "the labels must partition the sequence");
+  if (truth.back().end != frames)
+    throw InputError("labels", 0,
+                     "the labels cover frames 1.." + std::to_string(truth.back().end) +
+                         " but the motion has " + std::to_string(frames) + " frames");
+
+  Scores scores;
+  std::map<std::string, int> labelIndex;
+  std::vector<int> truthLabel;
+  for (const auto& segment : truth) {
+    auto inserted = labelIndex.emplace(segment.label, int(scores.labels.size()));
+    if (inserted.second) scores.labels.push_back(segment.label);
+    truthLabel.push_back(inserted.first->second);
+  }
+  scores.kTrue = int(scores.labels.size());
+
+  int clusterSlots = 0;
+  for (const auto& segment : result) clusterSlots = std::max(clusterSlots, segment.cluster + 1);
+  std::vector<char> present(clusterSlots, 0);
+  for (const auto& segment : result) present[segment.cluster] = 1;
+  for (char p : present) scores.k += p;
+
+  // Eq. 18: frames shared by each (cluster, label) pair, by sweeping both partitions at once.
+  std::vector<double> confusion(std::size_t(clusterSlots) * scores.kTrue, 0.0);
+  std::size_t r = 0, t = 0;
+  for (int frame = 0; frame < frames;) {
+    int until = std::min(result[r].end, truth[t].end);
+    confusion[std::size_t(result[r].cluster) * scores.kTrue + truthLabel[t]] += until - frame;
+    frame = until;
+    if (result[r].end == frame) ++r;
+    if (truth[t].end == frame) ++t;
+  }
+  // Eq. 19 with a one-to-one (possibly rectangular) assignment.
+  std::vector<int> assignment = maximumAssignment(confusion, clusterSlots, scores.kTrue);
+  double matched = 0;
+  scores.clusterToLabel.assign(clusterSlots, -1);
+  for (int c = 0; c < clusterSlots; ++c) {
+    if (!present[c] || assignment[c] < 0) continue;
+    scores.clusterToLabel[c] = assignment[c];
+    matched += confusion[std::size_t(c) * scores.kTrue + assignment[c]];
+  }
+  scores.accuracy = matched / frames;
+
+  // Eqs. 20-21.
+  std::vector<int> reported;
+  for (std::size_t i = 1; i < result.size(); ++i)
+    if (result[i].cluster != result[i - 1].cluster) reported.push_back(result[i].start);
+  const int tolerance = int(std::lround(0.5 * fps));
+  std::vector<std::vector<int>> candidates(truth.size() - 1);
+  for (std::size_t i = 0; i + 1 < truth.size(); ++i) {
+    const TruthSegment& ending = truth[i];
+    bool hasRange = ending.endCutLo >= 0 && ending.endCutHi >= 0;
+    int lo = hasRange ? ending.endCutLo : ending.end - tolerance;
+    int hi = hasRange ? ending.endCutHi : ending.end + tolerance;
+    for (int j = 0; j < int(reported.size()); ++j)
+      if (reported[j] >= lo && reported[j] <= hi) candidates[i].push_back(j);
+  }
+  scores.cuts = int(reported.size());
+  scores.trueCuts = int(truth.size()) - 1;
+  scores.correctCuts = maximumMatching(candidates, scores.cuts);
+  scores.precision = scores.cuts > 0 ? double(scores.correctCuts) / scores.cuts
+                                     : (scores.trueCuts == 0 ? 1.0 : 0.0);
+  scores.recall = scores.trueCuts > 0 ? double(scores.correctCuts) / scores.trueCuts : 1.0;
+  return scores;
+}
+
+}  // namespace motionseg

@@ -1,0 +1,101 @@
+// Choosing a loader and reading files.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "motionseg/error.h"
+#include "motionseg/motion_io.h"
+#include "text_scan.h"
+
+namespace motionseg {
+
+namespace {
+
+bool endsWithIgnoreCase(const std::string& name, std::string_view suffix) {
+  return name.size() >= suffix.size() &&
+         detail::equalsIgnoreCase(std::string_view(name).substr(name.size() - suffix.size()), suffix);
+}
+
+bool isSeparator(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+// First whitespace-separated token, ignoring a UTF-8 byte order mark and '#' comment lines.
+std::string_view firstToken(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::size_t i = 0;
+  for (;;) {
+    while (i < text.size() && isSeparator(text[i])) ++i;
+    if (i >= text.size() || text[i] != '#') break;
+    while (i < text.size() && text[i] != '\n' && text[i] != '\r') ++i;
+  }
+  std::size_t end = i;
+  while (end < text.size() && !isSeparator(text[end])) ++end;
+  return text.substr(i, end - i);
+}
+
+bool looksLikeAsf(std::string_view text) {
+  const std::string_view head = text.substr(0, 4096);
+  return head.find(":bonedata") != std::string_view::npos || head.find(":root") != std::string_view::npos;
+}
+
+}  // namespace
+
+Motion loadMotion(std::string_view text, const std::string& fileName, std::string_view asfText,
+                  const std::string& asfName) {
+  const std::string_view first = firstToken(text);
+  if (detail::equalsIgnoreCase(first, "HIERARCHY") || endsWithIgnoreCase(fileName, ".bvh"))
+    return parseBvh(text, fileName);
+  const bool haveAsf = !asfName.empty() || !asfText.empty();
+  if (!haveAsf) {
+    if (looksLikeAsf(text) || endsWithIgnoreCase(fileName, ".asf"))
+      throw InputError(fileName, 0,
+                       "this is an ASF skeleton: give the AMC motion as MOTION and this file with --asf");
+    if (endsWithIgnoreCase(fileName, ".amc") || (!first.empty() && first[0] == ':'))
+      throw InputError(fileName, 0, "an AMC motion needs its ASF skeleton (--asf FILE.asf)");
+    throw InputError(fileName, 0,
+                     "not a motion file: expected a BVH file (starting with HIERARCHY) or an AMC "
+                     "file with its ASF skeleton (--asf)");
+  }
+  const AsfHandle asf = parseAsf(asfText, asfName.empty() ? std::string("skeleton.asf") : asfName);
+  return parseAmc(asf, text, fileName);
+}
+
+std::string readFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, "is a directory, expected a file");
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);
+    if (n == 0) break;
+    // Checked while reading rather than from the size up front, so pipes and growing files
+    // are bounded too.
+    if (text.size() + n > kMaxFileBytes) {
+      std::fclose(file);
+      throw InputError(path, 0, "file is larger than the 1 GiB limit");
+    }
+    if (text.empty()) {
+      const auto size = std::filesystem::file_size(path, ec);
+      if (!ec && size <= kMaxFileBytes) text.reserve(std::size_t(size));
+    }
+    text.append(buffer, n);
+  }
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) throw InputError(path, 0, "read error");
+  return text;
+}
+
+Motion loadMotionFiles(const std::string& motionPath, const std::string& asfPath) {
+  const std::string motionText = readFile(motionPath);
+  if (asfPath.empty()) return loadMotion(motionText, motionPath);
+  const std::string asfText = readFile(asfPath);
+  return loadMotion(motionText, motionPath, asfText, asfPath);
+}
+
+}  // namespace motionseg

@@ -1,0 +1,216 @@
+// segmentMotion (pipeline.h): features -> timing reduction -> CFSFDP -> ACA -> original frames.
+#include "motionseg/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "motionseg/aca.h"
+#include "motionseg/cfsfdp.h"
+#include "motionseg/dtak.h"
+#include "motionseg/error.h"
+#include "motionseg/features.h"
+#include "motionseg/key_joints.h"
+#include "motionseg/reduction.h"
+
+namespace motionseg {
+namespace {
+
+// Initial segments shorter than this are absorbed by a neighbour: no behaviour in a capture
+// is shorter than about a second, while CFSFDP labels flicker for a few frames where a
+// pose is shared by two behaviours (the stance between walking and punching).
+constexpr double kMinInitialSegmentSeconds = 0.5;
+// Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
+// frames (as Zhou's ACA sets it), so it follows the data's own scale.
+constexpr double kBandwidthFraction = 0.02;
+// Rows sampled for that mean, which bounds its cost on long sequences at O(rows * n).
+constexpr int kBandwidthRows = 800;
+constexpr int kSimilarityGrid = 256;
+// Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
+// cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
+constexpr double kContextSeconds = 1.0;
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+double kernelBandwidth(const Eigen::MatrixXd& features) {
+  const int n = int(features.cols());
+  if (n < 2) return 1;
+  const int m = std::max(1, int(std::ceil(kBandwidthFraction * (n - 1))));
+  const int stride = std::max(1, (n + kBandwidthRows - 1) / kBandwidthRows);
+  std::vector<double> row(n - 1);
+  double sum = 0;
+  int rows = 0;
+  for (int i = 0; i < n; i += stride) {
+    int c = 0;
+    for (int j = 0; j < n; ++j)
+      if (j != i) row[c++] = frameDistance(features, i, j);
+    std::nth_element(row.begin(), row.begin() + (m - 1), row.end());
+    double s = 0;
+    for (int k = 0; k < m; ++k) s += row[k];
+    sum += s / m;
+    ++rows;
+  }
+  const double sigma = sum / rows;
+  // A motion that never moves has all distances 0; any bandwidth gives the same kernel.
+  return sigma > 1e-12 && std::isfinite(sigma) ? sigma : 1.0;
+}
+
+// Reduced-frame segments to original frames, consecutive segments of one cluster joined and
+// cluster ids renumbered in order of first appearance.
+std::vector<Segment> toOriginal(const std::vector<Segment>& reduced, const TimingReduction& red,
+                                int frames) {
+  std::vector<Segment> out;
+  for (const Segment& s : reduced) {
+    const int a = reducedToOriginal(red, s.start, frames), b = reducedToOriginal(red, s.end, frames);
+    if (b <= a) continue;
+    if (!out.empty() && out.back().cluster == s.cluster)
+      out.back().end = b;
+    else
+      out.push_back({a, b, s.cluster});
+  }
+  std::vector<int> renumber;
+  int next = 0;
+  for (Segment& s : out) {
+    if (s.cluster >= int(renumber.size())) renumber.resize(s.cluster + 1, -1);
+    if (renumber[s.cluster] < 0) renumber[s.cluster] = next++;
+    s.cluster = renumber[s.cluster];
+  }
+  return out;
+}
+
+int distinctClusters(const std::vector<Segment>& segments) {
+  int k = 0;
+  for (const Segment& s : segments) k = std::max(k, s.cluster + 1);
+  return k;
+}
+
+void validate(const SegmentationParams& p) {
+  auto fail = [](const std::string& what) { throw InputError("parameters", 0, what); };
+  if (p.knn < 1) fail("knn must be at least 1");
+  if (p.nmax < 1) fail("nmax must be at least 1");
+  if (p.clusters < 0) fail("clusters must be 0 (automatic) or more");
+  if (p.downsample < 0) fail("downsample must be 0 (automatic) or more");
+  if (!std::isfinite(p.mergeThreshold)) fail("mergeThreshold must be a number");
+  if (p.maxRun < 1) fail("maxRun must be at least 1");
+  if (!(p.bandwidthScale > 0) || !std::isfinite(p.bandwidthScale))
+    fail("bandwidthScale must be greater than 0");
+  if (p.maxIterations < 0) fail("maxIterations must be 0 or more");
+  if (!std::isfinite(p.velocityWeight)) fail("velocityWeight must be a number");
+}
+
+}  // namespace
+
+SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
+                                 const ProgressFn& progress) {
+  validate(params);
+  const auto started = Clock::now();
+  auto report = [&](const char* stage, double fraction) {
+    if (progress) progress(stage, std::clamp(fraction, 0.0, 1.0));
+  };
+
+  SegmentationResult result;
+  result.frames = std::max(0, motion.frameCount);
+  result.fps = motion.fps;
+  result.params = params;
+  const int frames = result.frames;
+
+  // 1-3. Key joints, features of every original frame, timing reduction.
+  auto t = Clock::now();
+  report("features", 0);
+  const KeyJoints keys = resolveKeyJoints(motion);
+  const RawFeatures raw =
+      extractRawFeatures(motion, keys, {}, [&](double f) { report("features", 0.9 * f); });
+  const double velocityWeight = params.velocityWeight < 0 ? 1.0 : params.velocityWeight;
+  const Eigen::MatrixXd features = combineFeatures(raw, velocityWeight);
+  const TimingReduction red =
+      reduceTiming(features, motion.fps, {params.downsample, params.mergeThreshold, params.maxRun});
+  result.params.downsample = red.step;
+  result.params.mergeThreshold = red.mergeThreshold;
+  result.params.velocityWeight = velocityWeight;
+  result.reducedStart = red.start;
+  result.reducedWeight = red.weight;
+  const int n = red.reducedCount();
+  const Eigen::MatrixXd context =
+      reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds));
+  report("features", 1);
+  result.timings.features = millisecondsSince(t);
+
+  // 4. Initial segmentation.
+  t = Clock::now();
+  report("cfsfdp", 0);
+  std::vector<Segment> initialReduced;
+  if (n >= 2) {
+    CfsfdpOptions options;
+    options.knn = params.knn;
+    options.clusters = params.clusters;
+    const CfsfdpResult dp = cfsfdp(context, options);
+    result.rho = dp.rho;
+    result.delta = dp.delta;
+    result.weight = dp.weight;
+    result.centers = dp.centers;
+    result.sortedWeights = dp.sortedWeights;
+    result.inflectionRatio = dp.inflectionRatio;
+    result.inflection = dp.inflection;
+    report("cfsfdp", 0.8);
+    initialReduced = labelsToSegments(dp.labels, red.weight,
+                                      kMinInitialSegmentSeconds * (motion.fps > 0 ? motion.fps : 120.0),
+                                      context);
+  } else if (n == 1) {
+    result.rho = result.delta = result.weight = result.sortedWeights = {1.0};
+    result.inflectionRatio = {0.0};
+    result.centers = {0};
+    result.inflection = 1;
+    initialReduced = {{0, 1, 0}};
+  }
+  result.initialSegments = toOriginal(initialReduced, red, frames);
+  result.initialK = distinctClusters(result.initialSegments);
+  report("cfsfdp", 1);
+  result.timings.cfsfdp = millisecondsSince(t);
+
+  // 5. ACA from the initial segmentation, on the Gaussian frame kernel.
+  t = Clock::now();
+  report("aca", 0);
+  if (n >= 2) {
+    // ACA compares frames with the frame features, not the context: DTAK aligns the
+    // within-cycle detail, which is what places a cut on the right frame.
+    const double sigma = kernelBandwidth(red.features) * params.bandwidthScale;
+    const FrameKernel kernel = gaussianKernel(red.features, sigma);
+    report("aca", 0.05);
+    AcaOptions options;
+    options.nmax = params.nmax;
+    options.maxIterations = params.maxIterations;
+    const AcaResult aca = alignedClusterAnalysis(kernel, red.weight, initialReduced, options,
+                                                 [&](double f) { report("aca", 0.05 + 0.95 * f); });
+    result.energy = aca.energy;
+    result.segments = toOriginal(aca.segments, red, frames);
+
+    // The similarity matrix for display, on an evenly spaced grid of reduced frames.
+    const int size = std::min(n, kSimilarityGrid);
+    result.similaritySize = size;
+    result.similarity.resize(std::size_t(size) * size);
+    result.similarityFrames.resize(size);
+    for (int i = 0; i < size; ++i) {
+      const int ri = int((long long)i * n / size);
+      result.similarityFrames[i] = red.start[ri];
+      for (int j = 0; j < size; ++j) result.similarity[std::size_t(i) * size + j] = kernel(ri, int((long long)j * n / size));
+    }
+  } else {
+    result.segments = result.initialSegments;
+    if (n == 1) {
+      result.similaritySize = 1;
+      result.similarity = {1.0f};
+      result.similarityFrames = {0};
+      result.energy = {0.0};
+    }
+  }
+  result.k = distinctClusters(result.segments);
+  report("aca", 1);
+  result.timings.aca = millisecondsSince(t);
+  result.timings.total = millisecondsSince(started);
+  return result;
+}
+
+}  // namespace motionseg

@@ -1,0 +1,152 @@
+// The segmentation documents of report.h: parameters in and out, `segment` and `eval` output.
+// The native CLI and the Node CLI (through WASM) both print these, so they exist only here.
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "motionseg/error.h"
+#include "motionseg/report.h"
+
+namespace motionseg {
+namespace {
+
+// Parameter names are the CLI flag names. Ranges are what the pipeline can run in bounded
+// time and memory (e.g. nmax sizes an n x nmax buffer), not what is sensible; the README says
+// what is sensible.
+struct IntParam {
+  const char* key;
+  int SegmentationParams::*field;
+  int lo, hi;
+};
+struct RealParam {
+  const char* key;
+  double SegmentationParams::*field;
+  double lo, hi;
+  bool loExclusive;
+};
+
+constexpr IntParam kIntParams[] = {
+    {"k", &SegmentationParams::knn, 1, 100},
+    {"nmax", &SegmentationParams::nmax, 1, 1000},
+    {"clusters", &SegmentationParams::clusters, 0, 100},
+    {"downsample", &SegmentationParams::downsample, 0, 1000},
+    {"max-run", &SegmentationParams::maxRun, 1, 1000},
+    {"iterations", &SegmentationParams::maxIterations, 0, 1000},
+};
+// merge and velocity-weight: a negative value means "automatic".
+constexpr RealParam kRealParams[] = {
+    {"merge", &SegmentationParams::mergeThreshold, -1e300, 1e300, false},
+    {"bandwidth", &SegmentationParams::bandwidthScale, 0, 1e6, true},
+    {"velocity-weight", &SegmentationParams::velocityWeight, -1e300, 1e6, false},
+};
+
+[[noreturn]] void fail(const std::string& message) { throw InputError("parameters", 0, message); }
+
+double numberOf(const std::string& key, const nlohmann::json& value) {
+  if (value.is_number()) return value.get<double>();
+  if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    char* end = nullptr;
+    errno = 0;
+    double parsed = std::strtod(text.c_str(), &end);
+    const bool blank = text.find_first_not_of(" \t") == std::string::npos;
+    if (!blank && *end == '\0' && errno != ERANGE && std::isfinite(parsed)) return parsed;
+    fail(key + " expects a number, got '" + text + "'");
+  }
+  fail(key + " expects a number, got " + value.dump());
+}
+
+std::string show(double value) {
+  nlohmann::json j = value;
+  return j.dump();
+}
+
+nlohmann::json segmentsJson(const std::vector<Segment>& segments) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Segment& s : segments) out.push_back({{"start", s.start}, {"end", s.end}, {"cluster", s.cluster}});
+  return out;
+}
+
+nlohmann::json scoresJson(const Scores& s) {
+  return {{"accuracy", s.accuracy},
+          {"precision", s.precision},
+          {"recall", s.recall},
+          {"k", s.k},
+          {"k_true", s.kTrue},
+          {"cuts", s.cuts},
+          {"true_cuts", s.trueCuts},
+          {"correct_cuts", s.correctCuts},
+          {"cluster_to_label", s.clusterToLabel},
+          {"labels", s.labels}};
+}
+
+}  // namespace
+
+SegmentationParams paramsFromJson(const nlohmann::json& json) {
+  SegmentationParams params;
+  if (json.is_null()) return params;
+  if (!json.is_object()) fail("expected an object of parameters, got " + json.dump());
+  for (auto it = json.begin(); it != json.end(); ++it) {
+    const std::string& key = it.key();
+    bool known = false;
+    for (const IntParam& p : kIntParams) {
+      if (key != p.key) continue;
+      known = true;
+      const double value = numberOf(key, it.value());
+      if (value != std::floor(value)) fail(key + " expects an integer, got " + show(value));
+      if (value < p.lo || value > p.hi)
+        fail(key + " must be in " + std::to_string(p.lo) + ".." + std::to_string(p.hi) + ", got " + show(value));
+      params.*p.field = int(value);
+    }
+    for (const RealParam& p : kRealParams) {
+      if (key != p.key) continue;
+      known = true;
+      const double value = numberOf(key, it.value());
+      if ((p.loExclusive ? value <= p.lo : value < p.lo) || value > p.hi)
+        fail(key + " must be " + (p.loExclusive ? "greater than " : "at least ") + show(p.lo) +
+             " and at most " + show(p.hi) + ", got " + show(value));
+      params.*p.field = value;
+    }
+    if (!known) {
+      std::string names;
+      for (const IntParam& p : kIntParams) names += std::string(names.empty() ? "" : ", ") + p.key;
+      for (const RealParam& p : kRealParams) names += std::string(", ") + p.key;
+      fail("unknown parameter '" + key + "' (known: " + names + ")");
+    }
+  }
+  return params;
+}
+
+nlohmann::json paramsToJson(const SegmentationParams& params) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const IntParam& p : kIntParams) out[p.key] = params.*p.field;
+  for (const RealParam& p : kRealParams) out[p.key] = params.*p.field;
+  return out;
+}
+
+nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs) {
+  return {{"frames", result.frames},
+          {"fps", result.fps},
+          {"k", result.k},
+          {"segments", segmentsJson(result.segments)},
+          {"initial", {{"k", result.initialK}, {"segments", segmentsJson(result.initialSegments)}}},
+          {"params", paramsToJson(result.params)},
+          {"reduced_frames", result.reducedStart.size()},
+          {"energy", result.energy},
+          // total: loading the file plus the whole pipeline.
+          {"timings_ms",
+           {{"parse", parseMs},
+            {"features", result.timings.features},
+            {"cfsfdp", result.timings.cfsfdp},
+            {"aca", result.timings.aca},
+            {"total", parseMs + result.timings.total}}}};
+}
+
+nlohmann::json evaluationJson(const Scores& final, const Scores& initial) {
+  nlohmann::json out = scoresJson(final);
+  out["initial"] = scoresJson(initial);
+  return out;
+}
+
+}  // namespace motionseg

@@ -1,0 +1,78 @@
+// Internal to the loaders: a byte-level line and token scanner over a whole file held in
+// memory, and strict number parsing. Hand-rolled because motion files run to megabytes of
+// numbers and iostreams per token are an order of magnitude too slow; strict because a
+// silently misread value shifts every later channel.
+//
+// Lines are 1-based. "\n", "\r\n" and a lone "\r" all end a line. Tokens are separated by
+// spaces, tabs, vertical tabs and form feeds; any other byte (Latin-1, NUL, ...) is part of a
+// token, so garbage reaches the format check and is reported rather than skipped.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "motionseg/error.h"
+
+namespace motionseg::detail {
+
+// Printable rendering of a token for messages: at most 40 bytes, non-ASCII as \xNN.
+std::string quoteToken(std::string_view token);
+
+// Strict decimal number: [+-]digits[.digits][(e|E)[+-]digits], at least one mantissa digit
+// (".5" and "5." are accepted), result finite. No hex, no "nan"/"inf", no trailing bytes.
+// Returns false instead of throwing so callers can word the message.
+bool parseDouble(std::string_view token, double& value);
+
+// Strict decimal integer with optional sign, within [minValue, maxValue].
+bool parseInteger(std::string_view token, long long minValue, long long maxValue,
+                  long long& value);
+
+// ASCII case-insensitive equality.
+bool equalsIgnoreCase(std::string_view a, std::string_view b);
+
+class LineScanner {
+ public:
+  // commentChar: a byte that starts a comment running to the end of the line (0: none).
+  LineScanner(std::string_view text, const std::string& fileName, char commentChar = 0)
+      : text_(text), file_(fileName), comment_(commentChar) {}
+
+  // Moves to the next line; false at the end of the text. The first call moves to line 1.
+  bool nextLine();
+  // Next token on the current line, empty when the line (or its comment) ends.
+  std::string_view token();
+  // True when the current line holds no more tokens (only spaces or a comment).
+  bool lineDone();
+  // The remainder of the current line without surrounding spaces (comments are not cut:
+  // names may contain any byte).
+  std::string_view restOfLine();
+  // Restarts tokenising the current line from its first byte.
+  void rewindLine() { cursor_ = lineStart_; }
+  // The whole current line as written (without its line break).
+  std::string_view lineText() const { return text_.substr(lineStart_, lineEnd_ - lineStart_); }
+  // The number of the current line (1-based; 0 before the first nextLine()).
+  int line() const { return line_; }
+  const std::string& file() const { return file_; }
+  // Bytes from the start of the current line to the end of the text (for size checks).
+  std::size_t bytesLeft() const { return text_.size() - lineStart_; }
+
+  [[noreturn]] void fail(const std::string& message) const { throw InputError(file_, line_, message); }
+
+  // The next token on this line as a finite number; what names it in the error message.
+  double number(const char* what);
+  // The next token on this line as an integer in [minValue, maxValue].
+  long long integer(const char* what, long long minValue, long long maxValue);
+  // Fails unless the line holds nothing more.
+  void expectLineEnd(const char* after);
+
+ private:
+  std::string_view text_;
+  std::string file_;
+  char comment_;
+  std::size_t lineStart_ = 0;  // start of the current line
+  std::size_t lineEnd_ = 0;    // end of the current line's content (before the line break)
+  std::size_t next_ = 0;       // start of the following line
+  std::size_t cursor_ = 0;     // scan position within the current line
+  int line_ = 0;
+};
+
+}  // namespace motionseg::detail

@@ -1,0 +1,107 @@
+// Decides what a set of dropped or picked files means, before anything is read:
+//  - each .bvh is one motion;
+//  - each .amc is one motion, paired with an .asf skeleton: the one dropped with it whose name is
+//    the longest prefix of the AMC's name (HDM_bk.asf for HDM_bk_walk.amc, 86.asf for 86_01.amc),
+//    else the only .asf dropped, else the skeleton remembered from an earlier drop;
+//  - .csv / .json are ground-truth labels: for the motion dropped with them whose name they start
+//    with, else the first motion of this drop, else the motion already shown.
+// Pure (works on anything with a `name`) so it can be tested in Node.
+
+export type FileKind = 'bvh' | 'asf' | 'amc' | 'labels' | 'unknown';
+
+export function fileKind(name: string): FileKind {
+  const ext = /\.([^.]+)$/.exec(name)?.[1]?.toLowerCase();
+  if (ext === 'bvh') return 'bvh';
+  if (ext === 'asf') return 'asf';
+  if (ext === 'amc') return 'amc';
+  if (ext === 'csv' || ext === 'json' || ext === 'txt') return 'labels';
+  return 'unknown';
+}
+
+export function stem(name: string): string {
+  return name.replace(/^.*[\\/]/, '').replace(/\.[^.]+$/, '').toLowerCase();
+}
+
+export interface PlannedMotion<T> {
+  /** [bvh] or [asf, amc], the order loadMotion() expects. */
+  files: T[];
+  name: string;
+}
+
+export interface PlannedLabels<T> {
+  file: T;
+  /** Index into `motions` of this plan, or null for the motion already shown. */
+  motion: number | null;
+}
+
+export interface LoadPlan<T> {
+  motions: PlannedMotion<T>[];
+  labels: PlannedLabels<T>[];
+  /** Problems found from names alone, one message per file ("file: message"). */
+  errors: string[];
+  /** The skeleton to remember for AMC files dropped later. */
+  skeleton: T | null;
+}
+
+export function planLoad<T extends { name: string }>(files: readonly T[], rememberedSkeleton: T | null = null): LoadPlan<T> {
+  const motions: PlannedMotion<T>[] = [];
+  const labels: T[] = [];
+  const errors: string[] = [];
+  const asfs = files.filter((f) => fileKind(f.name) === 'asf');
+
+  const skeletonFor = (amc: T): T | null => {
+    const s = stem(amc.name);
+    let best: T | null = null;
+    for (const asf of asfs) {
+      const a = stem(asf.name);
+      if (s.startsWith(a) && (!best || a.length > stem(best.name).length)) best = asf;
+    }
+    if (best) return best;
+    if (asfs.length === 1) return asfs[0];
+    if (asfs.length === 0) return rememberedSkeleton;
+    return null; // several skeletons and none matches by name: refuse to guess
+  };
+
+  for (const f of files) {
+    switch (fileKind(f.name)) {
+      case 'bvh':
+        motions.push({ files: [f], name: f.name });
+        break;
+      case 'amc': {
+        const asf = skeletonFor(f);
+        if (asf) motions.push({ files: [asf, f], name: f.name });
+        else if (asfs.length > 1) {
+          errors.push(`${f.name}: several .asf skeletons were dropped and none has a name this file starts with; drop it with its own .asf`);
+        } else {
+          errors.push(`${f.name}: an .amc file needs its .asf skeleton; drop or pick both together`);
+        }
+        break;
+      }
+      case 'asf':
+        break;
+      case 'labels':
+        labels.push(f);
+        break;
+      default:
+        errors.push(`${f.name}: unsupported file type (expected .bvh, .asf + .amc, or labels .csv/.json)`);
+    }
+  }
+
+  const plannedLabels = labels.map((file) => {
+    const s = stem(file.name);
+    let motion: number | null = null;
+    let bestLength = -1;
+    motions.forEach((m, i) => {
+      const ms = stem(m.name);
+      if (s.startsWith(ms) && ms.length > bestLength) {
+        motion = i;
+        bestLength = ms.length;
+      }
+    });
+    if (motion === null && motions.length > 0) motion = 0;
+    return { file, motion };
+  });
+
+  const skeleton = asfs.length ? asfs[asfs.length - 1] : rememberedSkeleton;
+  return { motions, labels: plannedLabels, errors, skeleton };
+}

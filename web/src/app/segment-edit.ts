@@ -1,0 +1,93 @@
+// Hand edits of a segmentation. Every function returns a new list and keeps the invariant the
+// engine guarantees: segments are sorted, contiguous and cover [0, frames) exactly, each at least
+// one frame long. Frames are 0-based original frames, end exclusive.
+
+import type { Segment } from '../core/types';
+
+/** True when `segments` tile [0, frames) without gaps, overlaps or empty segments. */
+export function coversExactly(segments: readonly Segment[], frames: number): boolean {
+  if (segments.length === 0) return frames === 0;
+  if (segments[0].start !== 0 || segments[segments.length - 1].end !== frames) return false;
+  for (let i = 0; i < segments.length; i++) {
+    if (segments[i].end <= segments[i].start) return false;
+    if (i > 0 && segments[i].start !== segments[i - 1].end) return false;
+  }
+  return true;
+}
+
+/** Where the cut at the start of segment `index` may go: keeps both neighbours >= minLength. */
+export function cutRange(segments: readonly Segment[], index: number, minLength = 1): { lo: number; hi: number } | null {
+  if (index <= 0 || index >= segments.length) return null;
+  return { lo: segments[index - 1].start + minLength, hi: segments[index].end - minLength };
+}
+
+/** Moves the cut at the start of segment `index` to `frame`, clamped so no segment vanishes. */
+export function moveCut(segments: readonly Segment[], index: number, frame: number, minLength = 1): Segment[] {
+  const range = cutRange(segments, index, minLength);
+  if (!range || range.lo > range.hi) return segments.map((s) => ({ ...s }));
+  const at = Math.min(range.hi, Math.max(range.lo, Math.round(frame)));
+  return segments.map((s, i) => {
+    if (i === index - 1) return { ...s, end: at };
+    if (i === index) return { ...s, start: at };
+    return { ...s };
+  });
+}
+
+/** Joins segment `index` with the one after it; the result keeps the first one's cluster. */
+export function mergeWithNext(segments: readonly Segment[], index: number): Segment[] {
+  if (index < 0 || index >= segments.length - 1) return segments.map((s) => ({ ...s }));
+  const out = segments.map((s) => ({ ...s }));
+  out[index].end = out[index + 1].end;
+  out.splice(index + 1, 1);
+  return out;
+}
+
+/**
+ * Cuts the segment containing `frame` so a new segment starts at `frame`; both halves keep the
+ * cluster. No change when `frame` already starts a segment or lies outside the motion.
+ */
+export function splitAt(segments: readonly Segment[], frame: number): Segment[] {
+  const out = segments.map((s) => ({ ...s }));
+  const f = Math.round(frame);
+  const i = out.findIndex((s) => f > s.start && f < s.end);
+  if (i < 0) return out;
+  out.splice(i + 1, 0, { start: f, end: out[i].end, cluster: out[i].cluster });
+  out[i].end = f;
+  return out;
+}
+
+/** Assigns segment `index` to `cluster` (an existing id, or the next free one for a new cluster). */
+export function setCluster(segments: readonly Segment[], index: number, cluster: number): Segment[] {
+  return segments.map((s, i) => (i === index ? { ...s, cluster } : { ...s }));
+}
+
+/**
+ * Renumbers clusters 0..k-1 in order of first appearance and drops ids no segment uses any more
+ * (after merges), carrying the names along. Keeps colours stable for clusters that survive.
+ */
+export function compactClusters(
+  segments: readonly Segment[],
+  names: readonly string[],
+): { segments: Segment[]; names: string[]; oldToNew: Map<number, number> } {
+  const used = [...new Set(segments.map((s) => s.cluster))].sort((a, b) => a - b);
+  const oldToNew = new Map(used.map((c, i) => [c, i]));
+  return {
+    segments: segments.map((s) => ({ ...s, cluster: oldToNew.get(s.cluster)! })),
+    names: used.map((c) => names[c] ?? `cluster ${c + 1}`),
+    oldToNew,
+  };
+}
+
+/** Default display names: the matched truth label when there is one, else "cluster N" (1-based). */
+export function defaultClusterNames(k: number, clusterToLabel?: readonly number[], labels?: readonly string[]): string[] {
+  const names: string[] = [];
+  const used = new Set<string>();
+  for (let c = 0; c < k; c++) {
+    const l = clusterToLabel?.[c] ?? -1;
+    const label = labels && l >= 0 && l < labels.length ? labels[l] : undefined;
+    const name = label && !used.has(label) ? label : `cluster ${c + 1}`;
+    used.add(name);
+    names.push(name);
+  }
+  return names;
+}

@@ -1,0 +1,132 @@
+// Application state and a minimal observable store. Views subscribe and redraw what changed
+// (they compare the fields they use by reference; every update replaces what it changes).
+
+import type { LoadedMotion, Scores, Segment, SegmentationResult, SegmentParams, TruthSegment } from '../core/types';
+import { colourSlots, type ColourSlots } from './colors';
+import { distinctLabels, truthAsSegments } from './export-format';
+import { defaultClusterNames } from './segment-edit';
+import { initialPlayback, type PlaybackState } from './playback';
+import { fullView, type TimelineView } from './timeline-model';
+
+export interface Truth {
+  name: string;
+  /** CSV text handed to evaluate() (the file itself, or a JSON import rewritten as CSV). */
+  csv: string;
+  segments: TruthSegment[];
+}
+
+export interface MotionEntry {
+  motion: LoadedMotion;
+  params: SegmentParams;
+  result: SegmentationResult | null;
+  /** The final segmentation as shown: the engine's, then any hand edits. */
+  segments: Segment[];
+  /** Names the user gave, per final cluster ('' or missing = the default, see clusterNames()). */
+  names: string[];
+  truth: Truth | null;
+  scores: { final: Scores; initial: Scores } | null;
+  edited: boolean;
+}
+
+export interface AppState {
+  motions: MotionEntry[];
+  currentId: number | null;
+  playback: PlaybackState;
+  view: TimelineView;
+  /** Frame under the pointer in the timeline or a plot; highlighted everywhere. */
+  hoverFrame: number | null;
+  followRoot: boolean;
+  busy: { task: string; stage: string; fraction: number; cancellable: boolean } | null;
+  status: string;
+  errors: string[];
+}
+
+export type Listener = (state: AppState, previous: AppState) => void;
+
+export class Store {
+  private current: AppState;
+  private listeners = new Set<Listener>();
+
+  constructor(initial?: Partial<AppState>) {
+    this.current = {
+      motions: [],
+      currentId: null,
+      playback: initialPlayback(),
+      view: fullView(1),
+      hoverFrame: null,
+      followRoot: false,
+      busy: null,
+      status: 'Loading the sample…',
+      errors: [],
+      ...initial,
+    };
+  }
+
+  get state(): AppState {
+    return this.current;
+  }
+
+  set(patch: Partial<AppState>): void {
+    const previous = this.current;
+    this.current = { ...previous, ...patch };
+    for (const listener of this.listeners) listener(this.current, previous);
+  }
+
+  /** Replaces the entry of motion `id` with `update(entry)`. */
+  updateMotion(id: number, update: (entry: MotionEntry) => MotionEntry): void {
+    this.set({ motions: this.current.motions.map((m) => (m.motion.id === id ? update(m) : m)) });
+  }
+
+  subscribe(listener: Listener): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+}
+
+export function currentEntry(state: AppState): MotionEntry | null {
+  return state.motions.find((m) => m.motion.id === state.currentId) ?? null;
+}
+
+/** Colour slots for the three tiers of an entry (see colors.ts). */
+export function entryColours(entry: MotionEntry): ColourSlots {
+  const truthLabels = entry.truth ? (entry.scores?.final.labels ?? distinctLabels(entry.truth.segments)) : [];
+  return colourSlots({
+    final: entry.segments,
+    initial: entry.result?.initial.segments ?? [],
+    truthLabels,
+    finalToLabel: entry.scores?.final.cluster_to_label,
+    initialToLabel: entry.scores?.initial.cluster_to_label,
+  });
+}
+
+/** Truth intervals as tier segments whose cluster indexes the label order evaluate() uses. */
+export function truthTier(entry: MotionEntry): Segment[] {
+  if (!entry.truth) return [];
+  const labels = entry.scores?.final.labels;
+  if (!labels) return truthAsSegments(entry.truth.segments);
+  const index = new Map(labels.map((l, i) => [l, i]));
+  return entry.truth.segments.map((t) => ({ start: t.start, end: t.end, cluster: index.get(t.label) ?? -1 }));
+}
+
+/** Display name per final cluster: the user's, else the matched truth label, else "cluster N". */
+export function clusterNames(entry: MotionEntry): string[] {
+  const k = Math.max(0, ...entry.segments.map((s) => s.cluster + 1), entry.names.length);
+  const defaults = defaultClusterNames(k, entry.scores?.final.cluster_to_label, entry.scores?.final.labels);
+  return defaults.map((name, c) => entry.names[c]?.trim() || name);
+}
+
+/** Names for the initial tier: the matched truth label, else "initial N". */
+export function initialNames(entry: MotionEntry): string[] {
+  const k = Math.max(0, ...(entry.result?.initial.segments ?? []).map((s) => s.cluster + 1));
+  const map = entry.scores?.initial.cluster_to_label;
+  const labels = entry.scores?.initial.labels ?? [];
+  return Array.from({ length: k }, (_, c) => (map && map[c] >= 0 && labels[map[c]]) || `initial ${c + 1}`);
+}
+
+export function statusText(entry: MotionEntry): string {
+  if (!entry.result) return `${entry.motion.name}: ${entry.motion.info.frames} frames, not segmented yet`;
+  const k = new Set(entry.segments.map((s) => s.cluster)).size;
+  const seconds = (entry.result.timings_ms.total / 1000).toFixed(1);
+  const n = entry.segments.length;
+  return `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${seconds} s${entry.edited ? ' (edited)' : ''}`;
+}

@@ -1,0 +1,236 @@
+// The WASM module, wrapped for TypeScript: loading in browsers, workers and Node, classes that
+// free their native memory, and parsed results in the shapes of types.ts.
+//
+// Frames are 0-based with `end` exclusive, in original frame numbers; positions are in the
+// motion file's own length units.
+
+import createMotionsegCore from '../../generated/motionseg_core.mjs';
+import type { RawModule, RawModuleOptions, RawMotion, RawText } from './motionseg_core';
+import type {
+  MotionFile,
+  MotionFrames,
+  MotionInfo,
+  Scores,
+  Segment,
+  SegmentationResult,
+  SegmentParams,
+  TruthSegment,
+} from './types';
+
+export interface LoadModuleOptions {
+  /** The .wasm bytes; in Node they are read from web/generated/ when not given. */
+  wasmBinary?: ArrayBuffer | Uint8Array;
+  /** An already compiled module (e.g. handed to a worker): skips fetching and compiling. */
+  wasmModule?: WebAssembly.Module;
+  /** Where the browser fetches the .wasm from (default: the file Vite emits for the build). */
+  wasmUrl?: string | URL;
+}
+
+const isNode =
+  typeof process !== 'undefined' && typeof process.versions === 'object' && !!process.versions.node;
+
+/** URL of the .wasm next to the glue; Vite rewrites this pattern to the emitted asset. */
+export function defaultWasmUrl(): URL {
+  return new URL('../../generated/motionseg_core.wasm', import.meta.url);
+}
+
+/** Reads the .wasm in Node (the glue's own loader would try fetch() and fail there). */
+export async function readWasmBinary(url: URL = defaultWasmUrl()): Promise<Uint8Array> {
+  // A computed specifier keeps bundlers from trying to pull node:fs into the browser build.
+  const fsModule = 'node:fs/promises';
+  const fs = (await import(/* @vite-ignore */ fsModule)) as typeof import('node:fs/promises');
+  return new Uint8Array(await fs.readFile(url));
+}
+
+/** Compiles the .wasm once, e.g. on the main thread to hand to (and re-create) workers. */
+export async function compileWasm(options: { wasmUrl?: string | URL } = {}): Promise<WebAssembly.Module> {
+  const url = new URL(options.wasmUrl ?? defaultWasmUrl(), isNode ? undefined : globalThis.location?.href);
+  if (isNode && url.protocol === 'file:') return WebAssembly.compile(await readWasmBinary(url));
+  const response = fetch(url);
+  try {
+    return await WebAssembly.compileStreaming(response);
+  } catch {
+    // Servers that send the .wasm without application/wasm defeat compileStreaming.
+    return WebAssembly.compile(await (await fetch(url)).arrayBuffer());
+  }
+}
+
+export async function loadModule(options: LoadModuleOptions = {}): Promise<MotionsegModule> {
+  const rawOptions: RawModuleOptions = {};
+  // The glue cannot report a failed custom instantiation; this promise carries it instead.
+  let failInstantiation: (error: unknown) => void = () => {};
+  const instantiationFailed = new Promise<never>((_, reject) => (failInstantiation = reject));
+  if (options.wasmModule) {
+    const compiled = options.wasmModule;
+    rawOptions.instantiateWasm = (imports, receiveInstance) => {
+      WebAssembly.instantiate(compiled, imports).then(
+        (instance) => receiveInstance(instance, compiled),
+        failInstantiation,
+      );
+      return {}; // asynchronous: the exports arrive through receiveInstance
+    };
+  } else if (options.wasmBinary) {
+    rawOptions.wasmBinary = options.wasmBinary;
+  } else if (isNode && !options.wasmUrl) {
+    rawOptions.wasmBinary = await readWasmBinary();
+  } else {
+    const url = String(options.wasmUrl ?? defaultWasmUrl());
+    rawOptions.locateFile = (path) => (path.endsWith('.wasm') ? url : path);
+  }
+  const raw = await Promise.race([createMotionsegCore(rawOptions), instantiationFailed]);
+  return new MotionsegModule(raw);
+}
+
+/** SegmentParams keys are the CLI flag names, which are also the core's JSON keys. */
+export function paramsJson(params: SegmentParams = {}): string {
+  const clean: Record<string, number> = {};
+  for (const [key, value] of Object.entries(params)) {
+    if (value === undefined) continue;
+    clean[key] = value as number;
+  }
+  return JSON.stringify(clean);
+}
+
+function segmentsJson(segments: readonly Segment[]): string {
+  return JSON.stringify(segments.map((s) => ({ start: s.start, end: s.end, cluster: s.cluster })));
+}
+
+function now(): number {
+  return globalThis.performance ? globalThis.performance.now() : Date.now();
+}
+
+/** The first few kilobytes of a file as text (Latin-1 keeps every byte), for sniffing. */
+function head(file: MotionFile, chars = 4096): string {
+  if (typeof file.data === 'string') return file.data.slice(0, chars);
+  return new TextDecoder('latin1').decode(file.data.subarray(0, chars));
+}
+
+function isAsf(file: MotionFile): boolean {
+  if (/\.asf$/i.test(file.name)) return true;
+  if (/\.(amc|bvh)$/i.test(file.name)) return false;
+  return /^\s*:(bonedata|hierarchy|root)\b/im.test(head(file));
+}
+
+/** Which of the files is the skeleton (ASF) and which the motion (BVH or AMC). */
+export function pickFiles(files: readonly MotionFile[]): { motion: MotionFile; asf?: MotionFile } {
+  if (files.length === 1 && !isAsf(files[0])) return { motion: files[0] };
+  if (files.length === 2) {
+    const asfIndex = isAsf(files[0]) ? 0 : isAsf(files[1]) ? 1 : -1;
+    if (asfIndex >= 0 && !isAsf(files[1 - asfIndex]))
+      return { motion: files[1 - asfIndex], asf: files[asfIndex] };
+  }
+  const names = files.map((f) => f.name).join(', ') || 'none';
+  throw new Error(`motionseg: expected one BVH, or one ASF and one AMC (got ${names})`);
+}
+
+export interface SegmentOptions {
+  onProgress?: (stage: string, fraction: number) => void;
+  /** Reported as timings_ms.parse (the motion's load time by default). */
+  parseMs?: number;
+}
+
+export class MotionsegModule {
+  constructor(readonly raw: RawModule) {}
+
+  /** One BVH, or an ASF with one AMC (told apart by extension, then by content). */
+  loadMotion(files: readonly MotionFile[]): Motion {
+    const { motion, asf } = pickFiles(files);
+    return this.load(motion.data, motion.name, asf?.data ?? '', asf?.name ?? '');
+  }
+
+  load(text: RawText, name: string, asfText: RawText = '', asfName = ''): Motion {
+    const start = now();
+    const raw = this.raw.loadMotion(text, name, asfText, asfName);
+    return new Motion(raw, now() - start);
+  }
+
+  segment(motion: Motion, params: SegmentParams = {}, options: SegmentOptions = {}): SegmentationResult {
+    const { json, teaching } = this.raw.segment(
+      motion.raw,
+      paramsJson(params),
+      options.parseMs ?? motion.loadMs,
+      options.onProgress,
+    );
+    return { ...(JSON.parse(json) as Omit<SegmentationResult, 'teaching'>), teaching };
+  }
+
+  /** Scores of `segments` (and of `initial`, default the same segments) against a labels CSV. */
+  evaluate(
+    segments: readonly Segment[],
+    truthCsv: RawText,
+    truthName: string,
+    frames: number,
+    fps: number,
+    initial: readonly Segment[] = segments,
+  ): Scores & { initial: Scores } {
+    return JSON.parse(
+      this.raw.evaluate(segmentsJson(segments), segmentsJson(initial), truthCsv, truthName, frames, fps),
+    ) as Scores & { initial: Scores };
+  }
+
+  parseLabels(csv: RawText, name: string): TruthSegment[] {
+    return JSON.parse(this.raw.parseLabels(csv, name)) as TruthSegment[];
+  }
+
+  /** The built-in labelled sample (seed: a non-negative integer). frames 0 = the default length. */
+  synth(seed: number | bigint = 1, frames = 0): { bvh: string; labels: string } {
+    if (typeof seed === 'number' && !Number.isSafeInteger(seed))
+      throw new Error(`synth:0: the seed must be an integer from 0 to 18446744073709551615, got '${seed}'`);
+    const { bvh, labels } = this.raw.synth(String(seed), frames, 'synth.bvh', 'synth.csv');
+    return { bvh, labels };
+  }
+
+  defaultParams(): Required<SegmentParams> {
+    return JSON.parse(this.raw.defaultParams()) as Required<SegmentParams>;
+  }
+
+  heapBytesInUse(): number {
+    return this.raw.heapBytesInUse();
+  }
+}
+
+/** A loaded motion. Owns native memory: call dispose() when done (using it after throws). */
+export class Motion {
+  private cachedInfo?: MotionInfo;
+
+  constructor(
+    readonly raw: RawMotion,
+    readonly loadMs = 0,
+  ) {}
+
+  get frameCount(): number {
+    return this.raw.frameCount();
+  }
+  get fps(): number {
+    return this.raw.fps();
+  }
+  get name(): string {
+    return this.raw.sourceName();
+  }
+
+  info(): MotionInfo {
+    this.cachedInfo ??= JSON.parse(this.raw.info()) as MotionInfo;
+    return this.cachedInfo;
+  }
+
+  /** World joint origins and bone tips of every frame (fresh arrays, owned by the caller). */
+  frames(): MotionFrames {
+    return this.raw.worldPositions();
+  }
+
+  positions(frame: number): { frame: number; joints: { name: string; position: [number, number, number] }[] } {
+    return JSON.parse(this.raw.positionsJson(frame));
+  }
+
+  restHeight(): number {
+    return this.raw.restHeight();
+  }
+
+  get disposed(): boolean {
+    return this.raw.isDeleted();
+  }
+
+  dispose(): void {
+    if (!this.raw.isDeleted()) this.raw.delete();
+  }
+}

@@ -1,0 +1,117 @@
+// Hand-written declarations of the raw Emscripten/embind module web/generated/motionseg_core.mjs
+// (Emscripten 3.1.6 cannot emit them). The build copies this file beside the glue as
+// motionseg_core.d.mts; tests/js/module.test.ts checks that every member declared here exists
+// at run time. C++ side: wasm/bindings/bindings.cpp (each function is documented there) and the
+// core headers in wasm/include/motionseg.
+//
+// Conventions: frames 0-based, segment `end` exclusive, original frame numbers; positions in
+// the file's own length units. JSON strings are the exact documents the native CLI prints.
+// Every function throws an Error whose message is the CLI's stderr line ("file:line: message").
+// Objects of class RawMotion own wasm memory: call delete() exactly once.
+
+/** File bytes (Latin-1 and other non-UTF-8 text is passed through untouched) or a JS string. */
+export type RawText = string | Uint8Array;
+
+export interface RawMotion {
+  frameCount(): number;
+  jointCount(): number;
+  fps(): number;
+  format(): string; // "bvh" | "asf/amc"
+  sourceName(): string;
+  /** `motionseg info` JSON. */
+  info(): string;
+  /** `motionseg positions --frame N` JSON (world joint origins). */
+  positionsJson(frame: number): string;
+  /** Height of the rest skeleton along its longest axis, file units. */
+  restHeight(): number;
+  /** World joint origins and bone tips for every frame: [frame][joint][xyz] flattened. */
+  worldPositions(): { origins: Float32Array; tips: Float32Array };
+  delete(): void;
+  isDeleted(): boolean;
+}
+
+export interface RawTeaching {
+  reducedStart: Int32Array;
+  reducedWeight: Float64Array;
+  rho: Float64Array;
+  delta: Float64Array;
+  weight: Float64Array;
+  centers: Int32Array;
+  sortedWeights: Float64Array;
+  inflectionRatio: Float64Array;
+  inflection: number;
+  energy: Float64Array;
+  similaritySize: number;
+  similarity: Float32Array;
+  similarityFrames: Int32Array;
+}
+
+export interface RawModule {
+  Motion: { prototype: RawMotion };
+  /**
+   * Loads a BVH (asfText empty) or an AMC with its ASF. fileName/asfName appear in errors.
+   */
+  loadMotion(text: RawText, fileName: string, asfText: RawText, asfName: string): RawMotion;
+  /** Default parameters as `segment` reports them in "params". */
+  defaultParams(): string;
+  /** Checks a parameter JSON object (as for segment) and returns it with defaults filled in. */
+  checkParams(paramsJson: string): string;
+  /**
+   * Runs the whole pipeline. paramsJson: object with the CLI flag names as keys ("" = defaults).
+   * parseMs goes into timings_ms.parse. onProgress(stage, fraction): stages "features",
+   * "cfsfdp", "aca", fraction reaching 1 at the end of each; if it throws, segmentation stops
+   * and segment() rethrows that error.
+   */
+  segment(
+    motion: RawMotion,
+    paramsJson: string,
+    parseMs: number,
+    onProgress?: (stage: string, fraction: number) => void,
+  ): { json: string; teaching: RawTeaching };
+  /**
+   * `motionseg eval` JSON: scores of segmentsJson (final) and initialSegmentsJson (the
+   * "initial" member), both JSON arrays of {start, end, cluster} tiling [0, frames).
+   */
+  evaluate(
+    segmentsJson: string,
+    initialSegmentsJson: string,
+    truthCsv: RawText,
+    truthName: string,
+    frames: number,
+    fps: number,
+  ): string;
+  /** JSON array of {start, end, label} (0-based, end exclusive). */
+  parseLabels(csv: RawText, name: string): string;
+  /**
+   * The built-in sample, as `motionseg synth --seed S --frames N --out bvhPath --labels
+   * labelsPath` writes it, with that command's stdout summary. seed: decimal digits
+   * (0..2^64-1); frames 0 = default length; the paths only appear in the summary.
+   */
+  synth(
+    seed: string,
+    frames: number,
+    bvhPath: string,
+    labelsPath: string,
+  ): { bvh: string; labels: string; summary: string };
+  /** Bytes currently allocated by malloc (leak checks). */
+  heapBytesInUse(): number;
+  /** The wasm memory; its length grows (never shrinks) with ALLOW_MEMORY_GROWTH. */
+  HEAP8: Int8Array;
+}
+
+export interface RawModuleOptions {
+  /** The .wasm bytes (Node: read with fs; the glue's own fetch cannot load files there). */
+  wasmBinary?: ArrayBuffer | Uint8Array;
+  /** Resolves the .wasm URL in browsers and workers. */
+  locateFile?: (path: string, prefix: string) => string;
+  /** Custom instantiation, e.g. from an already compiled WebAssembly.Module. */
+  instantiateWasm?: (
+    imports: WebAssembly.Imports,
+    receiveInstance: (instance: WebAssembly.Instance, module?: WebAssembly.Module) => void,
+  ) => object | false;
+  print?: (text: string) => void;
+  printErr?: (text: string) => void;
+}
+
+declare const createMotionsegCore: (options?: RawModuleOptions) => Promise<RawModule>;
+export default createMotionsegCore;

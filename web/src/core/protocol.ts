@@ -1,0 +1,44 @@
+// Messages between the page (client.ts) and the module Web Worker (worker.ts). Every request
+// carries an id; the worker answers it with exactly one 'result' or 'error', preceded by any
+// number of 'progress' messages for that id. Requests are handled one at a time, in order.
+
+import type { MotionFile, SegmentParams, Segment } from './types';
+
+export type Request =
+  | { id: number; type: 'init'; wasmModule?: WebAssembly.Module; wasmUrl?: string }
+  | { id: number; type: 'loadMotion'; motionId: number; files: MotionFile[] }
+  | { id: number; type: 'synth'; seed?: number; frames?: number }
+  | { id: number; type: 'segment'; motionId: number; params: SegmentParams }
+  | {
+      id: number;
+      type: 'evaluate';
+      segments: Segment[];
+      truthCsv: string;
+      truthName: string;
+      frames: number;
+      fps: number;
+    }
+  | { id: number; type: 'parseLabels'; csv: string; name: string }
+  | { id: number; type: 'releaseMotion'; motionId: number };
+
+export type Reply =
+  | { id: number; type: 'result'; value: unknown }
+  | { id: number; type: 'error'; name: string; message: string }
+  | { id: number; type: 'progress'; stage: string; fraction: number };
+
+/** What handleMessage answers with; transfer lists buffers to move rather than copy. */
+export type Post = (reply: Reply, transfer?: Transferable[]) => void;
+
+/** The part of the Web Worker API the client uses (so tests can stand in for a Worker). */
+export interface WorkerLike {
+  postMessage(message: Request, transfer?: Transferable[]): void;
+  terminate(): void;
+  onmessage: ((event: { data: Reply }) => void) | null;
+  onerror: ((event: { message?: string; error?: unknown }) => void) | null;
+}
+
+export function cancelledError(message = 'motionseg: cancelled'): Error {
+  const error = new Error(message);
+  error.name = 'CancelledError';
+  return error;
+}

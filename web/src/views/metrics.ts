@@ -1,0 +1,62 @@
+// Accuracy, precision and recall of the initial (CFSFDP) and final (ACA) segmentations against
+// the loaded ground truth (paper Section 8.2: Hungarian-matched frame accuracy; a cut is correct
+// when it falls in a true transition's tolerance window).
+
+import type { Scores } from '../core/types';
+
+const pct = (v: number) => `${(v * 100).toFixed(1)} %`;
+
+export function renderMetrics(
+  container: HTMLElement,
+  scores: { final: Scores; initial: Scores } | null,
+  truthName: string | null,
+  pending: boolean,
+): void {
+  container.replaceChildren();
+  if (!truthName) {
+    const p = document.createElement('p');
+    p.className = 'hint';
+    p.textContent = 'Load a labels CSV (start_frame,end_frame,label) to score the result.';
+    container.append(p);
+    return;
+  }
+  if (!scores) {
+    const p = document.createElement('p');
+    p.className = 'hint';
+    p.textContent = pending ? `Scoring against ${truthName}…` : `Truth: ${truthName} (run the segmentation to score it)`;
+    container.append(p);
+    return;
+  }
+  const table = document.createElement('table');
+  const head = table.createTHead().insertRow();
+  for (const h of ['', 'accuracy', 'precision', 'recall', 'k']) {
+    const th = document.createElement('th');
+    th.scope = 'col';
+    th.textContent = h;
+    head.append(th);
+  }
+  const body = table.createTBody();
+  for (const [name, s] of [['initial', scores.initial], ['final', scores.final]] as const) {
+    const row = body.insertRow();
+    row.dataset.stage = name;
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = name === 'initial' ? 'Initial (CFSFDP)' : 'Final (ACA)';
+    row.append(th);
+    for (const [key, text] of [
+      ['accuracy', pct(s.accuracy)],
+      ['precision', pct(s.precision)],
+      ['recall', pct(s.recall)],
+      ['k', String(s.k)],
+    ] as const) {
+      const td = row.insertCell();
+      td.dataset.metric = key;
+      td.textContent = text;
+    }
+  }
+  const note = document.createElement('p');
+  note.className = 'note';
+  const f = scores.final;
+  note.textContent = `${truthName}: ${f.k_true} labels, ${f.true_cuts} true cuts; final result ${f.correct_cuts} of ${f.cuts} cuts correct.`;
+  container.append(table, note);
+}

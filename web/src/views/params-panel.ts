@@ -1,0 +1,115 @@
+// The parameters form: every knob of the pipeline with its default and a one-line explanation,
+// the Run button, and the progress bar with the stage name and Cancel while the worker runs.
+
+import type { Progress, SegmentParams } from '../core/types';
+
+interface Field {
+  key: keyof SegmentParams;
+  label: string;
+  explain: string;
+  min: number;
+  max: number;
+  step: number;
+  value: number; // default
+}
+
+/** Defaults are the paper's (K = 5, n_max = 60) or "automatic" where the engine chooses. */
+export const PARAM_FIELDS: readonly Field[] = [
+  { key: 'k', label: 'K neighbours', explain: 'CFSFDP density uses the K nearest frames; larger K smooths the decision graph (paper: 5).', min: 1, max: 50, step: 1, value: 5 },
+  { key: 'nmax', label: 'n_max', explain: 'Longest ACA segment, in reduced frames; longer behaviours are cut into pieces (paper: 60).', min: 2, max: 1000, step: 1, value: 60 },
+  { key: 'downsample', label: 'Downsample', explain: 'Keep every n-th frame before merging; 0 chooses from the frame rate.', min: 0, max: 60, step: 1, value: 0 },
+  { key: 'merge', label: 'Merge threshold', explain: 'Merge consecutive frames closer than this (feature units); −1 automatic, 0 off.', min: -1, max: 100, step: 0.01, value: -1 },
+  { key: 'bandwidth', label: 'Kernel bandwidth', explain: 'Scales the Gaussian kernel width (Eq. 9); smaller = sharper similarity, more clusters.', min: 0.05, max: 20, step: 0.05, value: 1 },
+  { key: 'clusters', label: 'Clusters', explain: '0 lets CFSFDP find k at the inflection point; a number forces k.', min: 0, max: 40, step: 1, value: 0 },
+];
+
+export function defaultParams(): SegmentParams {
+  return Object.fromEntries(PARAM_FIELDS.map((f) => [f.key, f.value])) as SegmentParams;
+}
+
+export interface ParamsCallbacks {
+  run(params: SegmentParams): void;
+  cancel(): void;
+}
+
+export class ParamsPanel {
+  private inputs = new Map<keyof SegmentParams, HTMLInputElement>();
+
+  constructor(
+    private form: HTMLFormElement,
+    container: HTMLElement,
+    private progress: { box: HTMLElement; stage: HTMLElement; bar: HTMLProgressElement; cancel: HTMLButtonElement },
+    private callbacks: ParamsCallbacks,
+  ) {
+    for (const field of PARAM_FIELDS) {
+      const id = `param-${field.key}`;
+      const label = document.createElement('label');
+      label.htmlFor = id;
+      label.textContent = field.label;
+      const input = document.createElement('input');
+      input.type = 'number';
+      input.id = id;
+      input.name = field.key;
+      input.min = String(field.min);
+      input.max = String(field.max);
+      input.step = String(field.step);
+      input.value = String(field.value);
+      input.required = true;
+      const explain = document.createElement('p');
+      explain.className = 'explain';
+      explain.id = `${id}-explain`;
+      explain.textContent = explain.title = field.explain;
+      input.setAttribute('aria-describedby', explain.id);
+      container.append(label, input, explain);
+      this.inputs.set(field.key, input);
+    }
+    form.addEventListener('submit', (e) => {
+      e.preventDefault();
+      if (!form.reportValidity()) return;
+      this.callbacks.run(this.read());
+    });
+    progress.cancel.addEventListener('click', () => this.callbacks.cancel());
+  }
+
+  read(): SegmentParams {
+    const params: SegmentParams = {};
+    for (const field of PARAM_FIELDS) {
+      const value = Number(this.inputs.get(field.key)!.value);
+      (params as Record<string, number>)[field.key] = Number.isFinite(value) ? value : field.value;
+    }
+    return params;
+  }
+
+  /** Shows the parameters a motion was (or will be) segmented with. */
+  show(params: SegmentParams): void {
+    for (const field of PARAM_FIELDS) {
+      const value = params[field.key];
+      this.inputs.get(field.key)!.value = String(typeof value === 'number' ? value : field.value);
+    }
+  }
+
+  reset(): void {
+    this.show(defaultParams());
+  }
+
+  /** Busy state: the stage and fraction of the running job, or null when idle. */
+  setBusy(busy: { task: string; stage: string; fraction: number; cancellable: boolean } | null): void {
+    const run = this.form.querySelector<HTMLButtonElement>('#run')!;
+    run.disabled = busy !== null;
+    this.progress.box.hidden = busy === null;
+    if (!busy) return;
+    this.progress.stage.textContent = busy.stage ? `${busy.task}: ${stageName(busy.stage)}` : busy.task;
+    this.progress.bar.value = Math.min(1, Math.max(0, busy.fraction));
+    this.progress.cancel.hidden = !busy.cancellable;
+  }
+}
+
+/** Progress stage names as the pipeline reports them, spelled out for the user. */
+export function stageName(stage: Progress['stage'] | string): string {
+  switch (stage) {
+    case 'features': return 'features (joint distances and velocities)';
+    case 'cfsfdp': return 'initial segmentation (CFSFDP)';
+    case 'aca': return 'refinement (ACA)';
+    default: return stage;
+  }
+}

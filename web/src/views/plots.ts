@@ -1,0 +1,381 @@
+// Teaching plots, linked to the timeline through one "hovered frame" (an original frame):
+//  - decision graph: rho against delta per reduced frame, cluster centres highlighted;
+//  - centre weights sorted high to low, with the inflection point that sets k;
+//  - the frame-similarity matrix with the result's cuts and cluster strips;
+//  - ACA energy per iteration.
+// The reduced frame of original frame f is the last r with reducedStart[r] <= f.
+// Hovering a point reports the original frame it stands for (its reducedStart).
+
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import type { Segment, SegmentationResult } from '../core/types';
+import { slotColour } from '../app/colors';
+import { ascendingOrder, lastAtOrBefore, reducedFrameOf, weightRank } from '../app/teaching-map';
+
+const AXIS_STROKE = '#93a4b3';
+const GRID = { stroke: '#24323f', width: 1 };
+const CENTRE = '#ffd166';
+const HOVER = '#ff5c5c';
+
+export interface PlotsModel {
+  result: SegmentationResult;
+  segments: readonly Segment[];
+  slots: readonly number[];
+}
+
+export class TeachingPlots {
+  private model: PlotsModel | null = null;
+  private hoverFrame: number | null = null;
+  private decision: uPlot | null = null;
+  private weights: uPlot | null = null;
+  private energy: uPlot | null = null;
+  private decisionOrder: number[] = []; // plot index -> reduced frame (sorted by rho)
+  private decisionPos: number[] = []; // reduced frame -> plot index
+  private weightOrder: number[] = []; // rank -> reduced frame
+  private shownRanks = 0;
+  private simCanvas = document.createElement('canvas');
+  private simImage: HTMLCanvasElement | null = null;
+
+  constructor(
+    private els: { decision: HTMLElement; weights: HTMLElement; similarity: HTMLElement; energy: HTMLElement },
+    private onHover: (frame: number | null) => void,
+  ) {
+    els.similarity.append(this.simCanvas);
+    this.simCanvas.setAttribute('role', 'img');
+    this.simCanvas.setAttribute('aria-label', 'Frame similarity matrix');
+    this.simCanvas.addEventListener('mousemove', (e) => this.onSimilarityMove(e));
+    this.simCanvas.addEventListener('mouseleave', () => this.onHover(null));
+    new ResizeObserver(() => this.resize()).observe(els.decision);
+  }
+
+  setModel(model: PlotsModel | null): void {
+    const resultChanged = model?.result !== this.model?.result;
+    this.model = model;
+    if (resultChanged) this.build();
+    else this.drawSimilarity();
+  }
+
+  highlight(frame: number | null): void {
+    if (frame === this.hoverFrame) return;
+    this.hoverFrame = frame;
+    this.decision?.redraw(false, false);
+    this.weights?.redraw(false, false);
+    this.drawSimilarity();
+  }
+
+  private size(el: HTMLElement): { width: number; height: number } {
+    // uPlot's height excludes its title line, which sits above the canvas.
+    return { width: Math.max(200, el.clientWidth), height: Math.max(130, el.clientHeight - 26) };
+  }
+
+  private resize(): void {
+    for (const [plot, el] of [[this.decision, this.els.decision], [this.weights, this.els.weights], [this.energy, this.els.energy]] as const) {
+      if (plot) plot.setSize(this.size(el));
+    }
+    this.drawSimilarity();
+  }
+
+  private destroy(): void {
+    for (const p of [this.decision, this.weights, this.energy]) p?.destroy();
+    this.decision = this.weights = this.energy = null;
+    for (const el of [this.els.decision, this.els.weights, this.els.energy]) el.replaceChildren();
+    this.simImage = null;
+  }
+
+  private empty(el: HTMLElement, text: string): void {
+    const p = document.createElement('p');
+    p.className = 'empty';
+    p.textContent = text;
+    el.replaceChildren(p);
+  }
+
+  private build(): void {
+    this.destroy();
+    const model = this.model;
+    if (!model) {
+      for (const el of [this.els.decision, this.els.weights, this.els.energy]) this.empty(el, 'Run a segmentation to see this plot.');
+      this.drawSimilarity();
+      return;
+    }
+    const t = model.result.teaching;
+    this.buildDecision(t);
+    this.buildWeights(t);
+    this.buildEnergy(t);
+    this.buildSimilarityImage(t);
+    this.drawSimilarity();
+  }
+
+  private axes(xLabel: string, yLabel: string): uPlot.Axis[] {
+    const base = { stroke: AXIS_STROKE, grid: GRID, ticks: { stroke: GRID.stroke }, font: '11px system-ui', labelFont: '11px system-ui', labelSize: 16 };
+    return [{ ...base, label: xLabel }, { ...base, label: yLabel, size: 44 }];
+  }
+
+  private buildDecision(t: SegmentationResult['teaching']): void {
+    const n = t.rho.length;
+    if (n === 0) return this.empty(this.els.decision, 'No decision graph for this result.');
+    this.decisionOrder = ascendingOrder(t.rho);
+    this.decisionPos = new Array(n);
+    this.decisionOrder.forEach((r, i) => (this.decisionPos[r] = i));
+    const isCentre = new Set(Array.from(t.centers));
+    const xs = this.decisionOrder.map((r) => t.rho[r]);
+    const others = this.decisionOrder.map((r) => (isCentre.has(r) ? null : t.delta[r]));
+    const centres = this.decisionOrder.map((r) => (isCentre.has(r) ? t.delta[r] : null));
+    const opts: uPlot.Options = {
+      ...this.size(this.els.decision),
+      title: `Decision graph (${isCentre.size} centres of ${n} frames)`,
+      legend: { show: false },
+      cursor: { x: false, y: false, points: { show: false }, drag: { x: false, y: false } },
+      scales: { x: { time: false, range: [0, 1.02] }, y: { range: [0, 1.05] } },
+      axes: this.axes('ρ (local density)', 'δ (distance)'),
+      series: [
+        {},
+        { stroke: '#6f8799', paths: () => null, points: { show: true, space: 0, size: 4, fill: '#6f8799', stroke: '#6f8799' } },
+        { stroke: CENTRE, paths: () => null, points: { show: true, space: 0, size: 9, fill: CENTRE, stroke: '#0f161d' } },
+      ],
+      hooks: {
+        draw: [
+          (u) => {
+            const r = this.hoverReduced();
+            if (r === null || r >= n) return;
+            ring(u, t.rho[r], t.delta[r]);
+          },
+        ],
+      },
+    };
+    this.decision = new uPlot(opts, [xs, others, centres] as uPlot.AlignedData, this.els.decision);
+    this.hookNearest(this.decision, (x, y) => {
+      let best = -1;
+      let bestD = 144; // 12 px squared
+      for (let i = 0; i < n; i++) {
+        const dx = this.decision!.valToPos(xs[i], 'x') - x;
+        const dy = this.decision!.valToPos(t.delta[this.decisionOrder[i]], 'y') - y;
+        const d = dx * dx + dy * dy;
+        if (d < bestD) {
+          bestD = d;
+          best = i;
+        }
+      }
+      return best < 0 ? null : t.reducedStart[this.decisionOrder[best]];
+    });
+  }
+
+  private buildWeights(t: SegmentationResult['teaching']): void {
+    const n = t.sortedWeights.length;
+    if (n === 0) return this.empty(this.els.weights, 'No weights for this result.');
+    // Only the head of the curve is informative; the long flat tail would squash it.
+    this.shownRanks = Math.min(n, Math.max(30, t.inflection * 4));
+    this.weightOrder = ascendingOrder(Array.from(t.weight, (w) => -w));
+    const xs = Array.from({ length: this.shownRanks }, (_, i) => i + 1);
+    const ys = xs.map((_, i) => t.sortedWeights[i]);
+    const centres = xs.map((_, i) => (i < t.inflection ? t.sortedWeights[i] : null));
+    const opts: uPlot.Options = {
+      ...this.size(this.els.weights),
+      title: `Sorted weights w = ρ·δ (inflection → k = ${t.inflection})`,
+      legend: { show: false },
+      cursor: { x: false, y: false, points: { show: false }, drag: { x: false, y: false } },
+      scales: { x: { time: false } },
+      axes: this.axes('rank', 'weight'),
+      series: [
+        {},
+        { stroke: '#4aa3ff', width: 1.5, points: { show: true, space: 0, size: 3, fill: '#4aa3ff' } },
+        { stroke: CENTRE, paths: () => null, points: { show: true, space: 0, size: 8, fill: CENTRE, stroke: '#0f161d' } },
+      ],
+      hooks: {
+        draw: [
+          (u) => {
+            // The inflection point: between the last centre and the first non-centre.
+            const ctx = u.ctx;
+            const x = u.valToPos(t.inflection + 0.5, 'x', true);
+            ctx.save();
+            ctx.strokeStyle = HOVER;
+            ctx.setLineDash([5, 4]);
+            ctx.lineWidth = devicePixelRatio;
+            ctx.beginPath();
+            ctx.moveTo(x, u.bbox.top);
+            ctx.lineTo(x, u.bbox.top + u.bbox.height);
+            ctx.stroke();
+            ctx.setLineDash([]);
+            ctx.fillStyle = HOVER;
+            ctx.font = `${11 * devicePixelRatio}px system-ui`;
+            ctx.fillText('inflection', x + 4 * devicePixelRatio, u.bbox.top + 12 * devicePixelRatio);
+            ctx.restore();
+            const r = this.hoverReduced();
+            if (r === null || r >= t.weight.length) return;
+            const rank = weightRank(t.sortedWeights, t.weight[r]);
+            if (rank < this.shownRanks) ring(u, rank + 1, t.sortedWeights[rank]);
+          },
+        ],
+      },
+    };
+    this.weights = new uPlot(opts, [xs, ys, centres] as uPlot.AlignedData, this.els.weights);
+    this.hookNearest(this.weights, (x) => {
+      const rank = Math.round(this.weights!.posToVal(x, 'x')) - 1;
+      if (rank < 0 || rank >= this.shownRanks || rank >= this.weightOrder.length) return null;
+      return t.reducedStart[this.weightOrder[rank]];
+    });
+  }
+
+  private buildEnergy(t: SegmentationResult['teaching']): void {
+    const n = t.energy.length;
+    if (n === 0) return this.empty(this.els.energy, 'ACA reported no iterations.');
+    const xs = Array.from({ length: n }, (_, i) => i);
+    const opts: uPlot.Options = {
+      ...this.size(this.els.energy),
+      title: `ACA energy per iteration (${n - 1} iteration${n === 2 ? '' : 's'})`,
+      legend: { show: false },
+      cursor: { points: { show: true }, drag: { x: false, y: false } },
+      scales: { x: { time: false } },
+      axes: this.axes('iteration (0 = initial segmentation)', 'J'),
+      series: [{}, { stroke: '#009e73', width: 2, points: { show: true, space: 0, size: 6, fill: '#009e73' } }],
+    };
+    this.energy = new uPlot(opts, [xs, Array.from(t.energy)] as uPlot.AlignedData, this.els.energy);
+  }
+
+  /** Reports the frame nearest the mouse in a plot (css px inside the plotting area). */
+  private hookNearest(u: uPlot, nearest: (x: number, y: number) => number | null): void {
+    u.over.addEventListener('mousemove', (e) => {
+      const frame = nearest(e.offsetX, e.offsetY);
+      this.onHover(frame);
+    });
+    u.over.addEventListener('mouseleave', () => this.onHover(null));
+  }
+
+  private hoverReduced(): number | null {
+    const model = this.model;
+    if (!model || this.hoverFrame === null) return null;
+    const r = reducedFrameOf(model.result.teaching.reducedStart, this.hoverFrame);
+    return r < 0 ? null : r;
+  }
+
+  // ---- similarity matrix ----
+
+  private buildSimilarityImage(t: SegmentationResult['teaching']): void {
+    const n = t.similaritySize;
+    if (n <= 0 || t.similarity.length < n * n) {
+      this.simImage = null;
+      return;
+    }
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (const v of t.similarity) {
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+    const span = hi > lo ? hi - lo : 1;
+    const image = document.createElement('canvas');
+    image.width = image.height = n;
+    const ctx = image.getContext('2d')!;
+    const data = ctx.createImageData(n, n);
+    for (let i = 0; i < n * n; i++) {
+      const [r, g, b] = heat((t.similarity[i] - lo) / span);
+      data.data[i * 4] = r;
+      data.data[i * 4 + 1] = g;
+      data.data[i * 4 + 2] = b;
+      data.data[i * 4 + 3] = 255;
+    }
+    ctx.putImageData(data, 0, 0);
+    this.simImage = image;
+  }
+
+  private drawSimilarity(): void {
+    const canvas = this.simCanvas;
+    const el = this.els.similarity;
+    const dpr = window.devicePixelRatio || 1;
+    const side = Math.max(120, Math.min(el.clientWidth, el.clientHeight || 220));
+    canvas.style.width = canvas.style.height = `${side}px`;
+    canvas.width = canvas.height = Math.round(side * dpr);
+    const ctx = canvas.getContext('2d')!;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.fillStyle = '#16212b';
+    ctx.fillRect(0, 0, side, side);
+    const model = this.model;
+    if (!model || !this.simImage) {
+      ctx.fillStyle = AXIS_STROKE;
+      ctx.font = '12px system-ui';
+      ctx.fillText(model ? 'No similarity matrix for this result.' : 'Run a segmentation to see this plot.', 8, 20);
+      return;
+    }
+    const t = model.result.teaching;
+    const n = t.similaritySize;
+    const strip = 7;
+    const size = side - strip - 1;
+    const cell = size / n;
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(this.simImage, strip + 1, strip + 1, size, size);
+    const rowOf = (frame: number) => lastAtOrBefore(t.similarityFrames, frame);
+    // Cluster strips and cut lines from the (possibly edited) result.
+    for (const s of model.segments) {
+      const a = rowOf(s.start);
+      const b = s.end >= model.result.frames ? n : rowOf(s.end);
+      ctx.fillStyle = slotColour(model.slots[s.cluster] ?? -1);
+      ctx.fillRect(strip + 1 + a * cell, 0, Math.max(1, (b - a) * cell), strip);
+      ctx.fillRect(0, strip + 1 + a * cell, strip, Math.max(1, (b - a) * cell));
+    }
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.75)';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    for (let k = 1; k < model.segments.length; k++) {
+      const p = strip + 1 + rowOf(model.segments[k].start) * cell;
+      ctx.moveTo(p, strip + 1);
+      ctx.lineTo(p, side);
+      ctx.moveTo(strip + 1, p);
+      ctx.lineTo(side, p);
+    }
+    ctx.stroke();
+    if (this.hoverFrame !== null) {
+      const p = strip + 1 + (rowOf(this.hoverFrame) + 0.5) * cell;
+      ctx.strokeStyle = HOVER;
+      ctx.beginPath();
+      ctx.moveTo(p, 0);
+      ctx.lineTo(p, side);
+      ctx.moveTo(0, p);
+      ctx.lineTo(side, p);
+      ctx.stroke();
+    }
+  }
+
+  private onSimilarityMove(e: MouseEvent): void {
+    const model = this.model;
+    if (!model || !this.simImage) return;
+    const t = model.result.teaching;
+    const n = t.similaritySize;
+    const side = this.simCanvas.clientWidth;
+    const strip = 7;
+    const cell = (side - strip - 1) / n;
+    // The column under the pointer picks the frame (rows and columns index the same frames).
+    const col = Math.floor((e.offsetX - strip - 1) / cell);
+    if (col < 0 || col >= n) return this.onHover(null);
+    this.onHover(t.similarityFrames[col]);
+  }
+}
+
+/** Draws a ring around a data point (the hovered frame). */
+function ring(u: uPlot, x: number, y: number): void {
+  const ctx = u.ctx;
+  const px = u.valToPos(x, 'x', true);
+  const py = u.valToPos(y, 'y', true);
+  ctx.save();
+  ctx.strokeStyle = HOVER;
+  ctx.lineWidth = 2 * devicePixelRatio;
+  ctx.beginPath();
+  ctx.arc(px, py, 7 * devicePixelRatio, 0, Math.PI * 2);
+  ctx.stroke();
+  ctx.restore();
+}
+
+/** A dark-to-bright ramp (black, purple, orange, pale yellow), readable on the dark theme. */
+function heat(v: number): [number, number, number] {
+  const stops: [number, number, number][] = [
+    [8, 8, 24],
+    [84, 22, 110],
+    [190, 55, 82],
+    [250, 150, 40],
+    [252, 240, 170],
+  ];
+  const x = Math.min(1, Math.max(0, v)) * (stops.length - 1);
+  const i = Math.min(stops.length - 2, Math.floor(x));
+  const f = x - i;
+  const a = stops[i];
+  const b = stops[i + 1];
+  return [a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f];
+}

@@ -1,0 +1,148 @@
+// The segment list: one row per final segment with start, end, duration, cluster (colour and a
+// select to reassign it), the cluster's label (editing it renames every segment of that cluster)
+// and actions (play this segment, loop it, merge it with the next one).
+// Frames are shown as the JSON export writes them: 0-based, end exclusive.
+
+import type { Segment } from '../core/types';
+import { slotColour } from '../app/colors';
+
+export interface SegmentTableModel {
+  segments: readonly Segment[];
+  names: readonly string[]; // display name per cluster id
+  slots: readonly number[]; // palette slot per cluster id
+  fps: number;
+}
+
+export interface SegmentTableCallbacks {
+  seek(frame: number): void;
+  play(index: number): void;
+  loop(index: number): void;
+  merge(index: number): void;
+  rename(cluster: number, name: string): void;
+  reassign(index: number, cluster: number): void;
+}
+
+export class SegmentTable {
+  private model: SegmentTableModel | null = null;
+  private current = -1;
+
+  constructor(private body: HTMLTableSectionElement, private callbacks: SegmentTableCallbacks) {}
+
+  render(model: SegmentTableModel | null): void {
+    this.model = model;
+    this.current = -1;
+    this.body.replaceChildren();
+    if (!model) return;
+    const clusters = [...new Set(model.segments.map((s) => s.cluster))].sort((a, b) => a - b);
+    const nextCluster = clusters.length ? clusters[clusters.length - 1] + 1 : 0;
+    const fragment = document.createDocumentFragment();
+    model.segments.forEach((s, i) => {
+      const tr = document.createElement('tr');
+      tr.dataset.testid = 'segment-row';
+      tr.dataset.index = String(i);
+      const name = model.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
+
+      const cell = (text: string, cls = 'num') => {
+        const td = document.createElement('td');
+        td.textContent = text;
+        td.className = cls;
+        tr.append(td);
+        return td;
+      };
+      cell(String(i + 1));
+      const start = cell(String(s.start));
+      start.dataset.field = 'start';
+      const end = cell(String(s.end));
+      end.dataset.field = 'end';
+      cell(`${((s.end - s.start) / model.fps).toFixed(2)} s`);
+
+      const clusterCell = document.createElement('td');
+      const swatch = document.createElement('span');
+      swatch.className = 'swatch';
+      swatch.style.background = slotColour(model.slots[s.cluster] ?? -1);
+      const select = document.createElement('select');
+      select.setAttribute('aria-label', `Cluster of segment ${i + 1}`);
+      for (const c of [...clusters, nextCluster]) {
+        const option = document.createElement('option');
+        option.value = String(c);
+        option.textContent = c === nextCluster ? `${c + 1} (new)` : String(c + 1);
+        option.selected = c === s.cluster;
+        select.append(option);
+      }
+      select.addEventListener('change', () => this.callbacks.reassign(i, Number(select.value)));
+      clusterCell.append(swatch, select);
+      tr.append(clusterCell);
+
+      const labelCell = document.createElement('td');
+      const input = document.createElement('input');
+      input.type = 'text';
+      input.value = name;
+      input.dataset.testid = 'segment-label';
+      input.setAttribute('aria-label', `Label of cluster ${s.cluster + 1} (segment ${i + 1})`);
+      input.addEventListener('change', () => {
+        const value = input.value.trim();
+        if (value && value !== name) this.callbacks.rename(s.cluster, value);
+        else input.value = name;
+      });
+      input.addEventListener('keydown', (e) => {
+        if (e.key === 'Enter') input.blur();
+        if (e.key === 'Escape') {
+          input.value = name;
+          input.blur();
+        }
+      });
+      labelCell.append(input);
+      tr.append(labelCell);
+
+      const actions = document.createElement('td');
+      const group = document.createElement('div');
+      group.className = 'actions';
+      group.append(
+        button('▶', `Play segment ${i + 1}`, () => this.callbacks.play(i)),
+        button('⟳', `Loop segment ${i + 1}`, () => this.callbacks.loop(i)),
+      );
+      const merge = button('Merge ↓', `Merge segment ${i + 1} with the next one`, () => this.callbacks.merge(i));
+      merge.dataset.testid = 'merge';
+      merge.disabled = i === model.segments.length - 1;
+      group.append(merge);
+      actions.append(group);
+      tr.append(actions);
+
+      // Clicking a row's numbers seeks to its start (the controls handle their own clicks).
+      tr.addEventListener('click', (e) => {
+        if ((e.target as HTMLElement).closest('button, input, select')) return;
+        this.callbacks.seek(s.start);
+      });
+      fragment.append(tr);
+    });
+    this.body.append(fragment);
+  }
+
+  /** Highlights the row of the segment under the playhead and keeps it in view. */
+  setCurrent(index: number): void {
+    if (index === this.current || !this.model) return;
+    const rows = this.body.rows;
+    rows[this.current]?.classList.remove('current');
+    this.current = index;
+    const row = rows[index];
+    if (row) {
+      row.classList.add('current');
+      const wrap = this.body.closest('.table-wrap') as HTMLElement | null;
+      if (wrap) {
+        const top = row.offsetTop - wrap.scrollTop;
+        if (top < 24 || top > wrap.clientHeight - row.offsetHeight) wrap.scrollTop = row.offsetTop - wrap.clientHeight / 2;
+      }
+    }
+  }
+}
+
+function button(text: string, label: string, onClick: () => void): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.className = 'small';
+  b.textContent = text;
+  b.title = label;
+  b.setAttribute('aria-label', label);
+  b.addEventListener('click', onClick);
+  return b;
+}

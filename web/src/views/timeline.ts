@@ -1,0 +1,360 @@
+// The segment timeline, drawn on a canvas: an axis, one tier per segmentation (result, initial
+// CFSFDP stage, ground truth), cut ticks, the playhead, the hovered frame and the loop range.
+// Pointer: click/drag seeks; dragging a cut on the result tier moves it; Shift+drag selects a loop
+// range; wheel zooms around the pointer, Shift+wheel (or a horizontal wheel) pans. The geometry
+// lives in app/timeline-model.ts; this file only draws and translates events.
+
+import type { Segment } from '../core/types';
+import { slotColour } from '../app/colors';
+import {
+  frameAtX,
+  frameToX,
+  hitCut,
+  panBy,
+  segmentIndexAt,
+  tickStep,
+  ticks,
+  tierAt,
+  tierLayout,
+  xToFrame,
+  zoomAt,
+  type TierBox,
+  type TimelineView,
+} from '../app/timeline-model';
+
+export interface Tier {
+  id: 'final' | 'initial' | 'truth';
+  title: string;
+  segments: readonly Segment[];
+  /** Palette slot per cluster id. */
+  slots: readonly number[];
+  /** Display name per cluster id (labels for the truth). */
+  names: readonly string[];
+  /** Cuts can be dragged on this tier. */
+  editable?: boolean;
+}
+
+export interface TimelineModel {
+  frames: number;
+  fps: number;
+  view: TimelineView;
+  tiers: Tier[];
+  playhead: number;
+  hoverFrame: number | null;
+  range: { start: number; end: number } | null;
+}
+
+export interface TimelineCallbacks {
+  seek(frame: number): void;
+  hover(frame: number | null): void;
+  viewChange(view: TimelineView): void;
+  /** A cut is being dragged (done = false) or was dropped (done = true). */
+  moveCut(segmentIndex: number, frame: number, done: boolean): void;
+  selectRange(start: number, end: number): void;
+}
+
+const GUTTER = 78; // px for tier titles at the left
+const AXIS = 18;
+
+type Drag =
+  | { kind: 'seek' }
+  | { kind: 'cut'; index: number }
+  | { kind: 'range'; anchor: number };
+
+export class Timeline {
+  private ctx: CanvasRenderingContext2D;
+  private model: TimelineModel | null = null;
+  private drag: Drag | null = null;
+  private queued = false;
+  private boxes: TierBox[] = [];
+  private pointerX: number | null = null;
+  private pointerY: number | null = null;
+
+  constructor(
+    private canvas: HTMLCanvasElement,
+    private tooltip: HTMLElement,
+    private callbacks: TimelineCallbacks,
+  ) {
+    this.ctx = canvas.getContext('2d')!;
+    new ResizeObserver(() => this.requestDraw()).observe(canvas);
+    canvas.addEventListener('pointerdown', (e) => this.onPointerDown(e));
+    canvas.addEventListener('pointermove', (e) => this.onPointerMove(e));
+    canvas.addEventListener('pointerup', (e) => this.onPointerUp(e));
+    canvas.addEventListener('pointercancel', () => (this.drag = null));
+    canvas.addEventListener('pointerleave', () => {
+      this.pointerX = this.pointerY = null;
+      this.tooltip.hidden = true;
+      if (!this.drag) this.callbacks.hover(null);
+    });
+    canvas.addEventListener('wheel', (e) => this.onWheel(e), { passive: false });
+  }
+
+  update(model: TimelineModel): void {
+    this.model = model;
+    this.requestDraw();
+  }
+
+  /** Width of the tier area in CSS pixels. */
+  private get width(): number {
+    return Math.max(1, this.canvas.clientWidth - GUTTER);
+  }
+
+  private requestDraw(): void {
+    if (this.queued) return;
+    this.queued = true;
+    requestAnimationFrame(() => {
+      this.queued = false;
+      this.draw(true);
+    });
+  }
+
+  /** The timeline as a PNG, drawn without the hover marker. */
+  toPng(): Promise<Blob | null> {
+    this.draw(false);
+    return new Promise((resolve) => this.canvas.toBlob((blob) => {
+      this.draw(true);
+      resolve(blob);
+    }, 'image/png'));
+  }
+
+  private draw(withHover: boolean): void {
+    const { canvas, ctx } = this;
+    const dpr = window.devicePixelRatio || 1;
+    const cssW = canvas.clientWidth;
+    const cssH = canvas.clientHeight;
+    if (canvas.width !== Math.round(cssW * dpr) || canvas.height !== Math.round(cssH * dpr)) {
+      canvas.width = Math.round(cssW * dpr);
+      canvas.height = Math.round(cssH * dpr);
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.fillStyle = '#16212b';
+    ctx.fillRect(0, 0, cssW, cssH);
+    const model = this.model;
+    if (!model || model.frames <= 0) return;
+    const w = this.width;
+    const view = model.view;
+    const x = (f: number) => GUTTER + frameToX(view, w, f);
+    this.boxes = tierLayout(model.tiers.map((t) => t.id), cssH - 2, AXIS, 4);
+
+    // Axis with ticks in seconds (frames when zoomed far in).
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textBaseline = 'middle';
+    const step = tickStep(view, w, model.fps);
+    ctx.strokeStyle = '#2b3b4a';
+    ctx.fillStyle = '#93a4b3';
+    for (const f of ticks(view, step.frames)) {
+      const px = Math.round(x(f)) + 0.5;
+      ctx.beginPath();
+      ctx.moveTo(px, AXIS - 5);
+      ctx.lineTo(px, cssH);
+      ctx.stroke();
+      const label = step.unit === 's' ? `${+(f / model.fps).toFixed(2)} s` : `${Math.round(f)}`;
+      ctx.fillText(label, px + 3, AXIS / 2);
+    }
+
+    // Loop range under the tiers.
+    if (model.range) {
+      ctx.fillStyle = 'rgba(255, 209, 102, 0.13)';
+      const x0 = Math.max(GUTTER, x(model.range.start));
+      const x1 = Math.min(GUTTER + w, x(model.range.end));
+      if (x1 > x0) ctx.fillRect(x0, AXIS, x1 - x0, cssH - AXIS);
+    }
+
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(GUTTER, 0, w, cssH);
+    ctx.clip();
+    model.tiers.forEach((tier, i) => {
+      const box = this.boxes[i];
+      for (const s of tier.segments) {
+        const x0 = x(s.start);
+        const x1 = x(s.end);
+        if (x1 < GUTTER || x0 > GUTTER + w) continue;
+        ctx.fillStyle = slotColour(tier.slots[s.cluster] ?? -1);
+        ctx.fillRect(x0, box.y, Math.max(1, x1 - x0), box.height);
+        // Name inside the block when it fits.
+        const name = tier.names[s.cluster] ?? '';
+        const room = x1 - x0 - 8;
+        if (room > 30 && box.height >= 14) {
+          ctx.fillStyle = 'rgba(0, 0, 0, 0.78)';
+          ctx.font = '11px system-ui, sans-serif';
+          ctx.fillText(fit(ctx, name, room), Math.max(x0, GUTTER) + 4, box.y + box.height / 2);
+        }
+      }
+      // Cut ticks: dark separators, taller on the editable tier.
+      ctx.fillStyle = tier.editable ? '#ffffff' : '#0f161d';
+      for (let k = 1; k < tier.segments.length; k++) {
+        const px = x(tier.segments[k].start);
+        if (px < GUTTER - 2 || px > GUTTER + w + 2) continue;
+        ctx.fillRect(Math.round(px) - 1, box.y - (tier.editable ? 2 : 0), 2, box.height + (tier.editable ? 4 : 0));
+      }
+    });
+
+    // Hovered frame and playhead on top.
+    if (withHover && model.hoverFrame !== null) {
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.55)';
+      ctx.fillRect(Math.round(x(model.hoverFrame)), AXIS, 1, cssH - AXIS);
+    }
+    const ph = Math.round(x(model.playhead));
+    ctx.fillStyle = '#ff5c5c';
+    ctx.fillRect(ph - 1, AXIS - 4, 2, cssH - AXIS + 4);
+    ctx.beginPath();
+    ctx.moveTo(ph - 5, AXIS - 8);
+    ctx.lineTo(ph + 5, AXIS - 8);
+    ctx.lineTo(ph, AXIS - 2);
+    ctx.fill();
+    ctx.restore();
+
+    // Tier titles in the gutter.
+    ctx.fillStyle = '#16212b';
+    ctx.fillRect(0, 0, GUTTER, cssH);
+    ctx.font = '600 11px system-ui, sans-serif';
+    model.tiers.forEach((tier, i) => {
+      const box = this.boxes[i];
+      ctx.fillStyle = '#e3e9ee';
+      ctx.fillText(tier.title, 8, box.y + box.height / 2);
+    });
+    ctx.fillStyle = '#93a4b3';
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.fillText(`${model.frames} fr`, 8, AXIS / 2);
+  }
+
+  private local(e: PointerEvent | WheelEvent): { x: number; y: number } {
+    const r = this.canvas.getBoundingClientRect();
+    return { x: e.clientX - r.left - GUTTER, y: e.clientY - r.top };
+  }
+
+  private onPointerDown(e: PointerEvent): void {
+    const model = this.model;
+    if (!model || e.button !== 0) return;
+    const { x, y } = this.local(e);
+    if (x < 0) return;
+    this.canvas.setPointerCapture(e.pointerId);
+    const frame = frameAtX(model.view, this.width, x, model.frames);
+    const tier = tierAt(this.boxes, y);
+    const tierModel = model.tiers.find((t) => t.id === tier?.name);
+    if (e.shiftKey) {
+      this.drag = { kind: 'range', anchor: frame };
+      return;
+    }
+    if (tierModel?.editable) {
+      const cut = hitCut(tierModel.segments as Segment[], model.view, this.width, x, 5);
+      if (cut > 0) {
+        this.drag = { kind: 'cut', index: cut };
+        return;
+      }
+    }
+    this.drag = { kind: 'seek' };
+    this.callbacks.seek(frame);
+  }
+
+  private onPointerMove(e: PointerEvent): void {
+    const model = this.model;
+    if (!model) return;
+    const { x, y } = this.local(e);
+    this.pointerX = x;
+    this.pointerY = y;
+    const exact = xToFrame(model.view, this.width, x);
+    const frame = frameAtX(model.view, this.width, x, model.frames);
+    if (this.drag?.kind === 'seek') this.callbacks.seek(frame);
+    else if (this.drag?.kind === 'cut') this.callbacks.moveCut(this.drag.index, Math.round(exact), false);
+    else if (this.drag?.kind === 'range') this.callbacks.selectRange(Math.min(this.drag.anchor, frame), Math.max(this.drag.anchor, frame) + 1);
+
+    if (x < 0) {
+      this.tooltip.hidden = true;
+      this.callbacks.hover(null);
+      this.canvas.style.cursor = 'default';
+      return;
+    }
+    this.callbacks.hover(frame);
+    const tier = tierAt(this.boxes, y);
+    const tierModel = model.tiers.find((t) => t.id === tier?.name);
+    const overCut = tierModel?.editable && hitCut(tierModel.segments as Segment[], model.view, this.width, x, 5) > 0;
+    this.canvas.style.cursor = this.drag?.kind === 'cut' || overCut ? 'ew-resize' : 'crosshair';
+    this.showTooltip(tierModel ?? null, frame, x, y);
+  }
+
+  private onPointerUp(e: PointerEvent): void {
+    const model = this.model;
+    const drag = this.drag;
+    this.drag = null;
+    if (!model || !drag) return;
+    if (this.canvas.hasPointerCapture(e.pointerId)) this.canvas.releasePointerCapture(e.pointerId);
+    const { x } = this.local(e);
+    if (drag.kind === 'cut') this.callbacks.moveCut(drag.index, Math.round(xToFrame(model.view, this.width, x)), true);
+    if (drag.kind === 'range') {
+      const frame = frameAtX(model.view, this.width, x, model.frames);
+      this.callbacks.selectRange(Math.min(drag.anchor, frame), Math.max(drag.anchor, frame) + 1);
+    }
+  }
+
+  private onWheel(e: WheelEvent): void {
+    const model = this.model;
+    if (!model) return;
+    e.preventDefault();
+    const { x } = this.local(e);
+    const w = this.width;
+    const horizontal = Math.abs(e.deltaX) > Math.abs(e.deltaY);
+    const delta = horizontal ? e.deltaX : e.deltaY;
+    let view: TimelineView;
+    if (e.shiftKey || horizontal) {
+      const framesPerPx = (model.view.end - model.view.start) / w;
+      view = panBy(model.view, model.frames, delta * framesPerPx);
+    } else {
+      const anchor = xToFrame(model.view, w, Math.max(0, x));
+      view = zoomAt(model.view, model.frames, anchor, Math.exp(delta * 0.0015));
+    }
+    this.callbacks.viewChange(view);
+  }
+
+  private showTooltip(tier: Tier | null, frame: number, x: number, y: number): void {
+    const model = this.model!;
+    if (!tier) {
+      this.tooltip.hidden = true;
+      return;
+    }
+    const i = segmentIndexAt(tier.segments, frame);
+    if (i < 0) {
+      this.tooltip.hidden = true;
+      return;
+    }
+    const s = tier.segments[i];
+    const sec = (f: number) => (f / model.fps).toFixed(2);
+    const name = tier.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
+    this.tooltip.textContent =
+      `${tier.title} #${i + 1}: ${name}\n` +
+      `frames ${s.start}–${s.end - 1} (${s.end - s.start} fr)\n` +
+      `${sec(s.start)} s – ${sec(s.end)} s, ${sec(s.end - s.start)} s`;
+    this.tooltip.style.whiteSpace = 'pre';
+    this.tooltip.hidden = false;
+    const parentWidth = this.canvas.clientWidth;
+    const tipWidth = this.tooltip.offsetWidth;
+    const left = Math.min(GUTTER + x + 12, parentWidth - tipWidth - 4);
+    this.tooltip.style.left = `${Math.max(4, left)}px`;
+    this.tooltip.style.top = `${Math.max(2, y - 56)}px`;
+  }
+
+  /** For keyboard zoom: zooms around the playhead. */
+  zoomBy(factor: number): void {
+    const model = this.model;
+    if (!model) return;
+    this.callbacks.viewChange(zoomAt(model.view, model.frames, model.playhead, factor));
+  }
+
+  get pointer(): { x: number | null; y: number | null } {
+    return { x: this.pointerX, y: this.pointerY };
+  }
+}
+
+/** Truncates text with an ellipsis to fit `width` pixels. */
+function fit(ctx: CanvasRenderingContext2D, text: string, width: number): string {
+  if (ctx.measureText(text).width <= width) return text;
+  let lo = 0;
+  let hi = text.length;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (ctx.measureText(text.slice(0, mid) + '…').width <= width) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo > 0 ? text.slice(0, lo) + '…' : '';
+}
