@@ -72,7 +72,7 @@ export const cases = [
       const { last } = await frameCounter(page);
       assert(ranges[ranges.length - 1][1] === last + 1, 'the segments cover every frame');
       const metrics = await page.getByTestId('metrics').textContent();
-      assert(/accuracy/.test(metrics) && /Final \(ACA\)/.test(metrics) && /Initial \(CFSFDP\)/.test(metrics), `metrics should show initial and final scores, got "${metrics}"`);
+      assert(/accuracy/.test(metrics) && /Final/.test(metrics) && /Initial/.test(metrics), `metrics should show initial and final scores, got "${metrics}"`);
       assert((await page.locator('.uplot').count()) === 3, 'three uPlot plots (decision graph, weights, energy)');
       await page.waitForTimeout(300);
       const painted = await paintedPixels(page);
@@ -82,6 +82,12 @@ export const cases = [
       assert(timelineBox && timelineBox.y + timelineBox.height <= 720, `the timeline should be visible without scrolling (bottom at ${timelineBox?.y + timelineBox?.height})`);
       await page.screenshot({ path: join(artefacts, 'studio-sample-1280x720.png') });
       await page.screenshot({ path: join(artefacts, 'studio-sample-full.png'), fullPage: true });
+      // A narrow laptop window: one column, nothing wider than the window.
+      await page.setViewportSize({ width: 860, height: 800 });
+      await page.waitForTimeout(200);
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+      assert(overflow <= 0, `no horizontal scrolling at 860 px (${overflow} px too wide)`);
+      await page.screenshot({ path: join(artefacts, 'studio-sample-860.png'), fullPage: true });
     },
   },
   {
@@ -143,7 +149,8 @@ export const cases = [
       assert((await rows(page)) === n - 1, 'merge removes one row');
       let ranges = await rowRanges(page);
       const mid = Math.floor((ranges[0][0] + ranges[0][1]) / 2);
-      await page.locator('[data-testid="segment-row"]').first().click(); // seek to its start
+      // Seek to its start by clicking its number cell (the row's middle holds the label field).
+      await page.locator('[data-testid="segment-row"]').first().locator('td').first().click();
       for (let i = 0; i < mid; i++) {
         if (i > 40) break;
         await page.keyboard.press('ArrowRight');
@@ -175,6 +182,14 @@ export const cases = [
       assert(options.length === 2 && options.some((o) => o.startsWith('sample.bvh')), `both motions are listed: ${options}`);
       await page.waitForTimeout(300);
       assert((await paintedPixels(page)) > 500, 'the CMU skeleton is drawn');
+      // Follow the root while playing: the walker stays in the picture.
+      await page.locator('#follow-root').check();
+      await page.locator('#follow-root').blur(); // Space on a focused checkbox would toggle it
+      await page.keyboard.press('Space');
+      await page.waitForTimeout(1500);
+      await page.keyboard.press('k');
+      assert((await frameCounter(page)).frame > 60, 'playback advanced');
+      assert((await paintedPixels(page)) > 500, 'with Follow root the skeleton is still in view');
       await page.screenshot({ path: join(artefacts, 'studio-131_01.png') });
       console.log(`    131_01.bvh: ${status}`);
     },
@@ -244,6 +259,11 @@ export const cases = [
       const doc = JSON.parse(readFileSync(await json.path(), 'utf8'));
       assert(JSON.stringify(doc.segments.map((s) => [s.start, s.end])) === JSON.stringify(ranges), 'the JSON holds the table rows (0-based, end exclusive)');
       assert(typeof doc.segments[0].start_s === 'number' && doc.fps > 0, 'the JSON has seconds and fps');
+      // The JSON loads back as labels too.
+      await page.getByTestId('labels-input').setInputFiles({ name: 'sample-segments.json', mimeType: 'application/json', buffer: readFileSync(await json.path()) });
+      await page.waitForFunction(() => document.querySelector('[data-testid="metrics"]')?.textContent.includes('sample-segments.json'));
+      const jsonCells = await finalRow.locator('td').allTextContents();
+      assert(jsonCells.slice(0, 3).every((c) => c === '100.0 %'), `scored against its JSON export: ${jsonCells}`);
       const [png] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-png').click()]);
       const bytes = readFileSync(await png.path());
       assert(bytes.subarray(1, 4).toString() === 'PNG' && bytes.length > 1000, 'the timeline PNG is an image');
@@ -275,3 +295,155 @@ export const cases = [
     },
   },
 ];
+
+cases.push(
+  {
+    name: 'dragging a cut on the result tier moves it',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const before = await rowRanges(page);
+      const { last } = await frameCounter(page);
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      const width = box.width - 78;
+      const cut = before[1][0];
+      const x = box.x + 78 + (cut / (last + 1)) * width;
+      const y = box.y + 18 + 12; // inside the first (result) tier
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      await page.mouse.move(x + 20, y, { steps: 4 });
+      await page.mouse.move(x + 40, y, { steps: 4 });
+      await page.mouse.up();
+      const after = await rowRanges(page);
+      const moved = after[1][0];
+      const expected = cut + Math.round((40 / width) * (last + 1));
+      assert(Math.abs(moved - expected) <= 3, `the cut moved from ${cut} to about ${expected} (got ${moved})`);
+      assert(after[0][1] === moved && after.length === before.length, 'the neighbouring segment follows the cut');
+      assert(/\(edited\)/.test(await page.getByTestId('status').textContent()), 'the status says the result was edited');
+    },
+  },
+  {
+    name: 'hovering the timeline or the similarity matrix links the frame everywhere',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const { last } = await frameCounter(page);
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      await page.mouse.move(box.x + 78 + (box.width - 78) * 0.5, box.y + 40);
+      const fromTimeline = Number(await page.locator('.plots').getAttribute('data-hover-frame'));
+      assert(Math.abs(fromTimeline - last / 2) <= last * 0.02, `the plots highlight the hovered frame (${fromTimeline})`);
+      await page.locator('#plot-similarity canvas').scrollIntoViewIfNeeded();
+      const sim = await page.locator('#plot-similarity canvas').boundingBox();
+      await page.mouse.move(sim.x + sim.width * 0.9, sim.y + sim.height * 0.5);
+      const fromMatrix = Number(await page.locator('.plots').getAttribute('data-hover-frame'));
+      assert(fromMatrix > last * 0.7, `hovering the right of the matrix points at a late frame (${fromMatrix})`);
+      await page.mouse.move(sim.x - 40, sim.y - 40);
+      assert((await page.locator('.plots').getAttribute('data-hover-frame')) === '', 'leaving the matrix clears the highlight');
+    },
+  },
+  {
+    name: 'one ASF with two AMC files gives two motions',
+    needsData: true,
+    async run({ page, baseUrl, data }) {
+      await openSample(page, baseUrl);
+      const dir = 'hdm05_cuts_jointlearning/';
+      await page.getByTestId('file-input').setInputFiles([
+        data(`${dir}HDM_bd_hopBothLegs1hops_001_120.amc`),
+        data(`${dir}HDM_bd.asf`),
+        data(`${dir}HDM_bd_hopBothLegs1hops_002_120.amc`),
+      ]);
+      await waitSegmented(page, 'HDM_bd_hopBothLegs1hops_001_120.amc');
+      const options = await page.getByTestId('motion-select').locator('option').allTextContents();
+      assert(options.length === 3, `sample + two AMC motions listed: ${options.join(' | ')}`);
+      assert(options.some((o) => o.startsWith('HDM_bd_hopBothLegs1hops_002_120.amc')), 'the second AMC is a motion of its own');
+      await page.getByTestId('motion-select').selectOption({ index: 2 });
+      await waitSegmented(page, 'HDM_bd_hopBothLegs1hops_002_120.amc');
+      assert((await rows(page)) >= 1, 'the second motion was segmented too');
+    },
+  },
+  {
+    name: 'CMU 86_01 with its ground truth: metrics for initial and final',
+    needsData: true,
+    async run({ page, baseUrl, data, artefacts }) {
+      await openSample(page, baseUrl);
+      await page.getByTestId('file-input').setInputFiles([data('cmu86_zhou_aca/86.asf'), data('cmu86_zhou_aca/86_01.amc'), data('cmu86_zhou_aca/86_01_zhou.csv')]);
+      // While the worker runs: a progress bar with the stage name, and a page that still answers.
+      await page.waitForFunction(() => /features|CFSFDP|ACA/.test(document.querySelector('#progress-stage')?.textContent ?? '') && !document.querySelector('#progress').hidden, null, { timeout: 60_000 });
+      await page.screenshot({ path: join(artefacts, 'studio-progress.png') });
+      const t0 = Date.now();
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+      assert(Date.now() - t0 < 1000, 'the page keeps rendering while the worker segments');
+      assert(await page.getByTestId('cancel').isVisible(), 'Cancel is offered while segmenting');
+      const status = await waitSegmented(page, '86_01.amc', 300_000);
+      await page.waitForFunction(() => document.querySelector('[data-testid="metrics"] tr[data-stage="final"]'));
+      const read = async (stage) =>
+        page.$$eval(`[data-testid="metrics"] tr[data-stage="${stage}"] td`, (tds) => tds.map((td) => td.textContent));
+      const final = await read('final');
+      const initial = await read('initial');
+      for (const cells of [final, initial]) {
+        for (const c of cells.slice(0, 3)) assert(/^\d+(\.\d)? %$/.test(c) && Number.parseFloat(c) <= 100, `a percentage: ${c}`);
+      }
+      assert(Number.parseFloat(final[0]) > 30, `accuracy on 86_01 should beat chance clearly (${final[0]})`);
+      const tiers = await page.locator('#timeline-canvas').getAttribute('aria-label');
+      assert(tiers, 'timeline present');
+      await page.screenshot({ path: join(artefacts, 'studio-86_01-truth.png') });
+      console.log(`    86_01.amc: ${status}; initial acc/prec/rec ${initial.slice(0, 3).join(' ')}; final ${final.slice(0, 3).join(' ')}`);
+    },
+  },
+  {
+    name: 'drag and drop a BVH file onto the page',
+    needsData: true,
+    async run({ page, baseUrl, data }) {
+      await openSample(page, baseUrl);
+      const text = readFileSync(data('bvh11_cmu131/131_03.bvh'), 'utf8');
+      const transfer = await page.evaluateHandle((content) => {
+        const dt = new DataTransfer();
+        dt.items.add(new File([content], '131_03.bvh', { type: 'text/plain' }));
+        return dt;
+      }, text);
+      await page.dispatchEvent('main', 'dragenter', { dataTransfer: transfer });
+      assert(await page.locator('#drop-overlay').isVisible(), 'the drop overlay shows while dragging');
+      await page.dispatchEvent('main', 'drop', { dataTransfer: transfer });
+      await waitSegmented(page, '131_03.bvh');
+      assert(!(await page.locator('#drop-overlay').isVisible()), 'the overlay hides after the drop');
+      assert((await frameCounter(page)).last === 1101, '131_03.bvh has 1102 frames');
+    },
+  },
+);
+
+cases.push(
+  {
+    name: 'a skeleton dropped first is used for AMC files dropped later',
+    needsData: true,
+    async run({ page, baseUrl, data }) {
+      await openSample(page, baseUrl);
+      await page.getByTestId('file-input').setInputFiles(data('hdm05_ca_sheet04/HDM_bk.asf'));
+      await page.waitForFunction(() => /Skeleton HDM_bk\.asf kept/.test(document.querySelector('[data-testid="status"]').textContent));
+      await page.getByTestId('file-input').setInputFiles(data('hdm05_ca_sheet04/HDM_bk_walk.amc'));
+      await waitSegmented(page, 'HDM_bk_walk.amc');
+      assert(!(await page.getByTestId('error').isVisible()), 'no error: the remembered skeleton was used');
+    },
+  },
+  {
+    name: 'keyboard access: Tab reaches the controls with a visible focus ring',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      await page.keyboard.press('Tab');
+      const first = await page.evaluate(() => document.activeElement?.id);
+      assert(first === 'file-input', `Tab first reaches the file picker (got #${first})`);
+      const ring = await page.evaluate(() => getComputedStyle(document.querySelector('label[for="file-input"]')).outlineStyle);
+      assert(ring === 'solid', `the picker's visible label shows the focus (outline ${ring})`);
+      for (let i = 0; i < 30; i++) {
+        await page.keyboard.press('Tab');
+        if ((await page.evaluate(() => document.activeElement?.id)) === 'run') break;
+      }
+      assert((await page.evaluate(() => document.activeElement?.id)) === 'run', 'Tab reaches Run');
+      const outline = await page.evaluate(() => getComputedStyle(document.activeElement).outlineStyle);
+      assert(outline === 'solid', `Run shows its focus (outline ${outline})`);
+      const unlabelled = await page.evaluate(() =>
+        [...document.querySelectorAll('input:not([type=hidden]), select')]
+          .filter((el) => !el.labels?.length && !el.getAttribute('aria-label'))
+          .map((el) => el.id || el.outerHTML.slice(0, 60)),
+      );
+      assert(unlabelled.length === 0, `every input has a label: ${unlabelled.join(', ')}`);
+    },
+  },
+);

@@ -3,7 +3,10 @@
 // free port, drives Debian's Chromium through playwright-core, and runs the cases in cases.mjs.
 // Prints one line per case and a final "N passed, N failed"; exits 1 when any case failed.
 //
-//   node tests/e2e/run.mjs [--no-build] [--only <substring>] [--headed]
+//   node tests/e2e/run.mjs [--no-build] [--only <substring>] [--headed] [--fake]
+//
+// --fake builds against tests/js/fake-client.ts instead of the WASM module (for working on the
+// page alone; the cases that check the engine's numbers may then fail).
 //
 // Environment: MOTIONSEG_DATA (default ../shared/data beside the checkout) for the cases that
 // need real motion capture (they are skipped, with a message, when it is absent);
@@ -19,7 +22,8 @@ import { chromium } from 'playwright-core';
 import { cases } from './cases.mjs';
 
 const repo = resolve(fileURLToPath(new URL('../..', import.meta.url)));
-const dist = join(repo, 'dist');
+const fake = process.argv.includes('--fake');
+const dist = fake ? join(repo, 'build', 'web-fake-dist') : join(repo, 'dist');
 const artefacts = join(repo, 'test-results');
 const dataDir = process.env.MOTIONSEG_DATA ?? resolve(repo, '../shared/data');
 const args = process.argv.slice(2);
@@ -28,7 +32,8 @@ const only = args.includes('--only') ? args[args.indexOf('--only') + 1] : null;
 
 function build() {
   console.log('e2e: building the studio (vite build)');
-  const result = spawnSync('npx', ['vite', 'build', '--config', 'web/vite.config.ts', '--logLevel', 'warn'], {
+  const config = fake ? 'tests/e2e/vite.fake.config.ts' : 'web/vite.config.ts';
+  const result = spawnSync('npx', ['vite', 'build', '--config', config, '--logLevel', 'warn'], {
     cwd: repo,
     stdio: 'inherit',
   });

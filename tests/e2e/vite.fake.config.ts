@@ -3,7 +3,7 @@
 // for the shipped build or the real end-to-end run.
 import { fileURLToPath } from 'node:url';
 import { mergeConfig } from 'vite';
-import base from '../../web/vite.config';
+import base from '../../web/vite.config.ts';
 
 const fake = fileURLToPath(new URL('../js/fake-client.ts', import.meta.url));
 const outDir = fileURLToPath(new URL('../../build/web-fake-dist', import.meta.url));

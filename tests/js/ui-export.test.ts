@@ -1,3 +1,5 @@
+import { existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import {
   csvSafeLabel,
@@ -85,5 +87,42 @@ describe('truth as CSV for evaluate()', () => {
   it('names download files after the motion', () => {
     expect(exportFileName('86_01.amc', '-segments.csv')).toBe('86_01-segments.csv');
     expect(exportFileName('my take (2).bvh', '.json')).toBe('my_take_2_.json');
+  });
+});
+
+// The same round trip through the real engine: the studio's CSV must be what the C++ label
+// parser reads, and scoring a result against its own export must be perfect.
+const wasmPath = fileURLToPath(new URL('../../web/generated/motionseg_core.wasm', import.meta.url));
+describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (needs web/generated, made by scripts/build.sh)', () => {
+  it('parseLabels reads the export back and evaluate() scores it 100 %', async () => {
+    const { loadModule } = await import('../../web/src/core/module');
+    const { createDirectClient } = await import('../../web/src/core/client');
+    const client = createDirectClient(await loadModule());
+    try {
+      const sample = await client.synth(1);
+      const motion = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
+      const result = await client.segment(motion.id, {});
+      const names = result.segments.map((_, c) => `behaviour ${c}`);
+      const csv = segmentsToCsv({ motion: 'sample.bvh', frames: result.frames, fps: result.fps, segments: result.segments, names });
+      const truth = await client.parseLabels(csv, 'export.csv');
+      expect(truth.map((t) => [t.start, t.end])).toEqual(result.segments.map((s) => [s.start, s.end]));
+      expect(truthAsSegments(truth).map((s) => s.cluster)).toEqual(
+        // Clusters renumbered by first appearance, as the labels come back.
+        (() => {
+          const order = new Map<number, number>();
+          return result.segments.map((s) => (order.has(s.cluster) ? order.get(s.cluster)! : (order.set(s.cluster, order.size), order.size - 1)));
+        })(),
+      );
+      const scores = await client.evaluate(result.segments, csv, 'export.csv', result.frames, result.fps);
+      expect(scores.accuracy).toBe(1);
+      expect(scores.precision).toBe(1);
+      expect(scores.recall).toBe(1);
+      // A JSON export, rewritten as CSV for evaluate(), scores the same.
+      const fromJson = parseSegmentsJson(segmentsToJson({ motion: 'sample.bvh', frames: result.frames, fps: result.fps, segments: result.segments, names }), 'export.json');
+      const again = await client.evaluate(result.segments, truthToCsv(fromJson), 'export.json', result.frames, result.fps);
+      expect(again.accuracy).toBe(1);
+    } finally {
+      client.dispose();
+    }
   });
 });

@@ -75,7 +75,7 @@ double distanceToCentre(const FrameKernel& kernel, const std::vector<double>& we
 
 TEST(Aca, DynamicProgrammeEqualsBruteForce) {
   std::mt19937 rng(7);
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < 90; ++trial) {
     const int n = 2 + int(rng() % 7);  // 2..8
     AcaOptions options;
     options.nmin = 1 + int(rng() % 2);
@@ -85,10 +85,17 @@ TEST(Aca, DynamicProgrammeEqualsBruteForce) {
     FrameKernel kernel = gaussianKernel(features, 0.8);
     std::vector<double> weights(n);
     for (double& w : weights) w = 1 + int(rng() % 3);
-    // Centres: two clusters from a random split point.
-    int split = 1 + int(rng() % (n - 1));
-    std::vector<Segment> centres = {{0, split, 0}, {split, n, 1}};
-    if (trial % 3 == 0) centres = {{0, n, 0}};  // a single cluster
+    // Centres: a random partition into up to four segments, labelled 0/1 at random (both
+    // used), so a cluster's mean spans several segments; every third trial one cluster only.
+    std::vector<Segment> centres;
+    for (int start = 0; start < n;) {
+      int end = std::min(n, start + 1 + int(rng() % 3));
+      centres.push_back({start, end, int(rng() % 2)});
+      start = end;
+    }
+    if (centres.size() == 1) centres = {{0, 1, 0}, {1, n, 1}};
+    centres.back().cluster = 1 - centres.front().cluster;
+    if (trial % 3 == 0) centres = {{0, n, 0}};
 
     // Enumerate every segmentation with lengths in [nmin, nmax] and every labelling.
     double bruteBest = INFINITY;
@@ -283,6 +290,12 @@ TEST(Aca, DegenerateInputs) {
   narrow.nmax = 6;
   AcaResult fixedUp = alignedClusterAnalysis(kernel, {}, {{0, 1, 0}, {1, 20, 1}, {20, 22, 0}, {22, 25, 1}}, narrow);
   expectPartition(fixedUp.segments, 25, 3, 6);
+  // nmax 1: every frame its own segment (kernel k-means on frames).
+  AcaOptions frames;
+  frames.nmax = 1;
+  AcaResult perFrame = alignedClusterAnalysis(kernel, {}, chunks(25, 5, 2), frames);
+  ASSERT_EQ(perFrame.segments.size(), 25u);
+  for (std::size_t i = 1; i < perFrame.energy.size(); ++i) EXPECT_LE(perFrame.energy[i], perFrame.energy[i - 1] + 1e-12);
   // Bad input is refused, not guessed at.
   EXPECT_THROW(alignedClusterAnalysis(kernel, {}, {{0, 20, 0}}, options), std::invalid_argument);
   EXPECT_THROW(alignedClusterAnalysis(kernel, {}, {{0, 10, 0}, {12, 25, 0}}, options), std::invalid_argument);

@@ -210,3 +210,12 @@ TEST(AsfAmc, RootOrderAndPositionAndOrientation) {
   EXPECT_NEAR(m.rotation(0, 0).angularDistance(c * rot(30, 2) * c.conjugate()), 0.0, 1e-12);
   expectNear(m.joints[0].offset, {10, 0, 0});
 }
+
+TEST(AsfAmc, Latin1BoneNamesMatchTheirAmcLines) {
+  std::string asf = kAsf;
+  asf.replace(asf.find("name side"), 9, "name s\xE9te");
+  asf.replace(asf.find("up side"), 7, "up s\xE9te");
+  const Motion m = parseAmc(parseAsf(asf, "l.asf"), "1\ns\xE9te 90\n", "l.amc");
+  EXPECT_EQ(m.joints[2].name, "s\xC3\xA9te");
+  EXPECT_NEAR(m.rotation(0, 2).angularDistance(Eigen::Quaterniond::Identity()), kPi / 2, 1e-12);
+}

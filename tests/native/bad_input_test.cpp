@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,8 @@ std::vector<Case> corpus() {
       {"bvh no ROOT", Kind::kBvh, "HIERARCHY\nJOINT a\n", 2, "expected 'ROOT'"},
       {"bvh no name", Kind::kBvh, "HIERARCHY\nROOT\n{\n", 2, "expected a joint name after ROOT"},
       {"bvh no brace", Kind::kBvh, "HIERARCHY\nROOT a\nOFFSET 0 0 0\n", 3, "expected '{'"},
-      {"bvh truncated hierarchy", Kind::kBvh, bvhHeader + "  CHANNELS 3 Xposition", 5, "file ends inside joint Hips"},
+      {"bvh truncated hierarchy", Kind::kBvh, bvhHeader + "  CHANNELS 3 Xposition Yposition Zposition\n  JOINT a\n  {\n", 7, "file ends inside joint a (opened at line 6)"},
+      {"bvh truncated in a channel list", Kind::kBvh, bvhHeader + "  CHANNELS 3 Xposition", 5, "found the end of the file"},
       {"bvh truncated channels", Kind::kBvh, bvhHeader + "  CHANNELS 3 Xposition Yposition\n", 5, "expected a channel name"},
       {"bvh truncated offset", Kind::kBvh, "HIERARCHY\nROOT a\n{\n  OFFSET 0 0\n", 4, "OFFSET z value"},
       {"bvh offset not a number", Kind::kBvh, "HIERARCHY\nROOT a\n{\n  OFFSET 0 zero 0\n}\n", 4, "found 'zero'"},
@@ -96,7 +98,7 @@ std::vector<Case> corpus() {
       {"bvh value glued", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 1.5.2 0\n"), 10, "found '1.5.2'"},
       {"bvh latin-1 garbage in data", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 \xE9\xFF 0\n"), 10, "found '\\xE9\\xFF'"},
       {"bvh huge claimed frames, little data", Kind::kBvh, bvh("Frames: 2000000\nFrame Time: 0.01\n0 0 0\n"), 10, "file ends after 1 of the 2000000 frames"},
-      {"bvh frames x channels over limit", Kind::kBvh, wideBvh("2000000"), 108, "exceed the loader's limit"},
+      {"bvh frames x channels over limit", Kind::kBvh, wideBvh("2000000"), 103, "exceed the loader's limit"},
       {"bvh CR-only line ends", Kind::kBvh, "HIERARCHY\rROOT a\r{\r  OFFSET 0 0 0\r  CHANNELS 1 Xrotation\r}\rMOTION\rFrames: 1\rFrame Time: 0.01\r1 2\r", 10, "more than the 1 values"},
 
       // ASF
@@ -122,11 +124,11 @@ std::vector<Case> corpus() {
       {"asf bone unknown field", Kind::kAsf, asfWith("  begin\n    name a\n    colour red\n"), 9, "expected a bone field"},
       {"asf limits before dof", Kind::kAsf, asfWith("  begin\n    name a\n    limits (0 1)\n"), 9, "limits before dof"},
       {"asf too few limits", Kind::kAsf, asfWith("  begin\n    name a\n    dof rx ry\n    limits (0 1)\n  end\n"), 11, "1 more limits pair"},
-      {"asf too many limits", Kind::kAsf, asfWith("  begin\n    name a\n    dof rx\n    limits (0 1)\n    (2 3)\n"), 11, "expected 'begin'"},
-      {"asf too many limits on a line", Kind::kAsf, asfWith("  begin\n    name a\n    dof rx\n    limits (0 1) (2 3)\n"), 10, "more limits than"},
+      {"asf too many limits", Kind::kAsf, asfWith("  begin\n    name a\n    dof rx\n    limits (0 1)\n    (2 3)\n"), 11, "more limits pairs than the 1 entries of the bone's dof line"},
+      {"asf too many limits on a line", Kind::kAsf, asfWith("  begin\n    name a\n    dof rx\n    limits (0 1) (2 3)\n"), 10, "more limits pairs than the 1 entries"},
       {"asf limits unclosed", Kind::kAsf, asfWith("  begin\n    name a\n    dof rx\n    limits (0 1\n"), 10, "expected ')'"},
       {"asf limits not numbers", Kind::kAsf, asfWith("  begin\n    name a\n    dof rx\n    limits (low 1)\n"), 10, "found 'low'"},
-      {"asf duplicate bone", Kind::kAsf, asfWith("  begin\n    name a\n  end\n  begin\n    name a\n"), 11, "second bone named a"},
+      {"asf duplicate bone", Kind::kAsf, asfWith("  begin\n    name a\n    direction 1 0 0\n    length 1\n  end\n  begin\n    name a\n"), 13, "second bone named a"},
       {"asf hierarchy unknown bone", Kind::kAsf, std::string(kGoodAsf).replace(std::string(kGoodAsf).find("lfemur ltibia"), 13, "lfemur lknee"), 26, "unknown bone 'lknee'"},
       {"asf hierarchy two parents", Kind::kAsf, std::string(kGoodAsf).replace(std::string(kGoodAsf).find("    lfemur ltibia\n"), 18, "    lfemur ltibia\n    root ltibia\n"), 27, "second parent"},
       {"asf hierarchy unterminated", Kind::kAsf, std::string(kGoodAsf).substr(0, std::string(kGoodAsf).size() - 6), 26, "file ends inside :hierarchy"},
@@ -222,5 +224,74 @@ TEST(BadInput, TooManyJoints) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 4 + 4 * (kMaxJoints - 1) + 1) << e.what();
     EXPECT_NE(e.message().find("more than 1024 joints"), std::string::npos) << e.what();
+  }
+}
+
+namespace {
+
+// Parses text as `kind`; true when accepted, false on InputError. Any other exception fails.
+bool parsesOrRefuses(Kind kind, const std::string& text, const AsfHandle& asf) {
+  try {
+    switch (kind) {
+      case Kind::kBvh: parseBvh(text, "fuzz.bvh"); break;
+      case Kind::kAsf: parseAsf(text, "fuzz.asf"); break;
+      case Kind::kAmc: parseAmc(asf, text, "fuzz.amc"); break;
+      case Kind::kLoad: loadMotion(text, "fuzz"); break;
+    }
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+const char* kFuzzBvh =
+    "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+    "  JOINT LeftUpLeg\n  {\n    OFFSET 1 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+    "    End Site\n    {\n      OFFSET 0 -4 0\n    }\n  }\n}\nMOTION\nFrames: 2\nFrame Time: 0.0083333\n"
+    "1 2 3 4 5 6 7 8 9\n-1 -2 -3 -4 -5 -6 -7 -8 -9\n";
+
+const char* kFuzzAmc = ":FULLY-SPECIFIED\n:DEGREES\n1\nroot 1 2 3 4 5 6\nlfemur 1 2 3\nltibia 4\n2\nroot 1 2 3 4 5 6\nlfemur 1 2 3\nltibia 4\n";
+
+}  // namespace
+
+TEST(BadInput, EveryTruncationIsAcceptedOrRefusedCleanly) {
+  const AsfHandle asf = parseAsf(kGoodAsf, "good.asf");
+  const std::pair<Kind, std::string> files[] = {
+      {Kind::kBvh, kFuzzBvh}, {Kind::kAsf, kGoodAsf}, {Kind::kAmc, kFuzzAmc}};
+  for (const auto& [kind, text] : files) {
+    ASSERT_TRUE(parsesOrRefuses(kind, text, asf));
+    int refused = 0;
+    for (std::size_t n = 0; n < text.size(); ++n) refused += !parsesOrRefuses(kind, text.substr(0, n), asf);
+    EXPECT_GT(refused, int(text.size()) / 2);  // most prefixes are incomplete files
+  }
+}
+
+TEST(BadInput, RandomByteDamageIsAcceptedOrRefusedCleanly) {
+  const AsfHandle asf = parseAsf(kGoodAsf, "good.asf");
+  const std::pair<Kind, std::string> files[] = {
+      {Kind::kBvh, kFuzzBvh}, {Kind::kAsf, kGoodAsf}, {Kind::kAmc, kFuzzAmc}, {Kind::kLoad, kFuzzBvh}};
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;  // fixed seed: the same damage on every run
+  auto next = [&state] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  const char interesting[] = {'\0', '\n', '\r', ' ', '{', '}', '(', ')', '-', '.', 'e', '9', ':', '#', '\xFF'};
+  for (const auto& [kind, text] : files) {
+    for (int trial = 0; trial < 400; ++trial) {
+      std::string damaged = text;
+      const int edits = 1 + int(next() % 4);
+      for (int e = 0; e < edits; ++e) {
+        const std::size_t at = std::size_t(next() % damaged.size());
+        switch (next() % 3) {
+          case 0: damaged[at] = interesting[next() % sizeof interesting]; break;
+          case 1: damaged.erase(at, 1 + next() % 8); break;
+          default: damaged.insert(at, 1, interesting[next() % sizeof interesting]); break;
+        }
+        if (damaged.empty()) damaged = "x";
+      }
+      parsesOrRefuses(kind, damaged, asf);
+    }
   }
 }

@@ -206,3 +206,27 @@ TEST(Bvh, NumbersAreReadExactly) {
     EXPECT_EQ(m.translation(0, 0).x(), std::strtod(v, nullptr)) << v;
   }
 }
+
+TEST(Bvh, Latin1NamesBecomeUtf8) {
+  // "Hüfte" written in Latin-1 by an old exporter; valid UTF-8 names are kept byte for byte.
+  const Motion m = parseBvh("HIERARCHY\nROOT H\xFC" "fte\n{\nOFFSET 0 0 0\nCHANNELS 0\n"
+                            "JOINT \xE8\x85\xB0\n{\nOFFSET 0 1 0\nCHANNELS 0\n}\n}\nMOTION\nFrames: 0\nFrame Time: 0.01\n",
+                            "latin1.bvh");
+  EXPECT_EQ(m.joints[0].name, "H\xC3\xBC" "fte");
+  EXPECT_EQ(m.joints[1].name, "\xE8\x85\xB0");
+}
+
+TEST(Bvh, MessagesEscapeControlBytes) {
+  try {
+    parseBvh("HIERARCHY\nROOT a\x01\x1B[31m\n{\nOFFSET 0 0 0\nCHANNELS 0\n}\nROOT b\n", "esc.bvh");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "esc.bvh:7: a second ROOT: files with several skeletons are not supported (one ROOT per file)");
+  }
+  try {
+    parseBvh("HIERARCHY\nROOT a\x01\x1B[31m\n{\nCHANNELS 0\n}\n", "esc.bvh");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "joint a\\x01\\x1B[31m has no OFFSET");
+  }
+}

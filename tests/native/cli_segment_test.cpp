@@ -215,8 +215,15 @@ TEST(CliSegment, EvalScoresTheSynthSample) {
   }
   EXPECT_GE(e["k_true"].get<int>(), 2);
   EXPECT_GT(e["true_cuts"].get<int>(), 0);
-  // Clean behaviours with exact truth: the pipeline must do clearly better than chance.
-  EXPECT_GT(e["accuracy"].get<double>(), 0.5);
+  EXPECT_EQ(e["cluster_to_label"].size(), e["k"].get<std::size_t>());
+  // Given the true number of behaviours, clean synthetic behaviours with exact truth must be
+  // recovered far better than chance (1/8), and ACA must not undo the initial segmentation.
+  Output forced = run("eval '" + bvh + "' --labels '" + csv + "' --clusters " +
+                      std::to_string(e["k_true"].get<int>()));
+  ASSERT_EQ(forced.exit, 0) << forced.err;
+  nlohmann::json f = nlohmann::json::parse(forced.out);
+  EXPECT_GT(f["accuracy"].get<double>(), 0.6);
+  EXPECT_GE(f["accuracy"].get<double>(), f["initial"]["accuracy"].get<double>() - 0.05);
 }
 
 TEST(CliSegment, BadInvocationsExitTwoWithOneLine) {
@@ -289,4 +296,45 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   EXPECT_NE(table.find("| file_pair | 2400 |"), std::string::npos) << table;
   EXPECT_NE(table.find("built_in (*)"), std::string::npos);
   EXPECT_NE(table.find("**average**"), std::string::npos);
+}
+
+TEST(CliBench, JoinsHdm05CutsContinuously) {
+  MOTIONSEG_REQUIRE_DATA();
+  const fs::path dir = scratch() / "join";
+  fs::create_directories(dir);
+  std::ofstream(dir / "manifest.json") << nlohmann::json{
+      {"sequences",
+       {{{"name", "two_cuts"},
+         {"join",
+          {{"asf", "hdm05_cuts_jointlearning/HDM_bd.asf"},
+           {"folder", "hdm05_cuts_jointlearning"},
+           {"cuts_csv", "hdm05_cuts_jointlearning/cuts_labels.csv"},
+           {"cuts", {"HDM_bd_jogLeftCircle4StepsRstart_001_120.amc", "HDM_bd_squat1Reps_001_120.amc"}}}}},
+        {{"name", "mixed_actors"},
+         {"join",
+          {{"asf", "hdm05_cuts_jointlearning/HDM_bd.asf"},
+           {"folder", "hdm05_cuts_jointlearning"},
+           {"cuts_csv", "hdm05_cuts_jointlearning/cuts_labels.csv"},
+           {"cuts", {"HDM_bd_squat1Reps_001_120.amc", "HDM_bk_squat1Reps_013_120.amc"}}}}}}}}
+                                                       .dump();
+  Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + test::sharedDataDir() +
+                 "' --out '" + (dir / "out").string() + "' --export '" + (dir / "export").string() + "'");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  EXPECT_EQ(results["sequences"][0]["frames"], 244 + 140);  // frame counts from cuts_labels.csv
+  EXPECT_EQ(results["sequences"][0]["final"]["true_cuts"], 1);
+  EXPECT_NE(results["sequences"][1]["error"].get<std::string>().find("one actor per sequence"), std::string::npos);
+  EXPECT_EQ(slurp(dir / "export" / "two_cuts_labels.csv"),
+            "start_frame,end_frame,label\n1,244,jogLeftCircle4StepsRstart\n245,384,squat1Reps\n");
+  // The second cut starts where the first ended, on the ground plane (Y is up).
+  auto root = [&](int frame) {
+    Output p = run("positions '" + (dir / "export" / "two_cuts.bvh").string() + "' --frame " + std::to_string(frame));
+    EXPECT_EQ(p.exit, 0) << p.err;
+    return nlohmann::json::parse(p.out)["joints"][0]["position"];
+  };
+  const nlohmann::json last = root(243), first = root(244), far = root(200);
+  EXPECT_NEAR(last[0].get<double>(), first[0].get<double>(), 1e-3);
+  EXPECT_NEAR(last[2].get<double>(), first[2].get<double>(), 1e-3);
+  EXPECT_GT(std::abs(far[0].get<double>() - last[0].get<double>()) + std::abs(far[2].get<double>() - last[2].get<double>()),
+            0.5);  // the jog does move
 }

@@ -168,36 +168,45 @@ TEST(DataLoading, TopologyFallbackFindsTheSameJointsOnRealSkeletons) {
   }
 }
 
-TEST(DataLoading, ParsingIsFastAndDeterministic) {
+TEST(DataLoading, ParsingIsDeterministic) {
   MOTIONSEG_REQUIRE_DATA();
-  const std::string asfText = readFile(dataPath("cmu86_zhou_aca/86.asf"));
   const std::string amcText = readFile(dataPath("cmu86_zhou_aca/86_09.amc"));
-  const AsfHandle asf = parseAsf(asfText, "86.asf");
+  const AsfHandle asf = parseAsf(readFile(dataPath("cmu86_zhou_aca/86.asf")), "86.asf");
+  const Motion first = parseAmc(asf, amcText, "86_09.amc");
+  const Motion second = parseAmc(asf, amcText, "86_09.amc");
+  ASSERT_EQ(first.rotations.size(), second.rotations.size());
+  for (std::size_t i = 0; i < first.rotations.size(); ++i) {
+    ASSERT_EQ(first.rotations[i].coeffs(), second.rotations[i].coeffs());
+    ASSERT_EQ(first.translations[i], second.translations[i]);
+  }
+}
+
+TEST(DataLoading, ParsingAndKinematicsAreFast) {
+  MOTIONSEG_REQUIRE_DATA();
+#ifndef NDEBUG
+  GTEST_SKIP() << "timings are only meaningful in an optimised (NDEBUG) build";
+#endif
+  const std::string amcText = readFile(dataPath("cmu86_zhou_aca/86_09.amc"));
+  const AsfHandle asf = parseAsf(readFile(dataPath("cmu86_zhou_aca/86.asf")), "86.asf");
   double best = 1e9;
-  Motion first;
+  Motion motion;
   for (int run = 0; run < 3; ++run) {
     const auto start = std::chrono::steady_clock::now();
-    Motion m = parseAmc(asf, amcText, "86_09.amc");
+    motion = parseAmc(asf, amcText, "86_09.amc");
     best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    if (run == 0) {
-      first = std::move(m);
-      continue;
-    }
-    ASSERT_EQ(m.rotations.size(), first.rotations.size());
-    for (std::size_t i = 0; i < m.rotations.size(); ++i) {
-      ASSERT_EQ(m.rotations[i].coeffs(), first.rotations[i].coeffs());
-      ASSERT_EQ(m.translations[i], first.translations[i]);
-    }
   }
   std::printf("86_09.amc parse: %.1f ms (best of 3)\n", best);
-  // The target is well under 100 ms in a Release build; the bound leaves room for a loaded machine
-  // and unoptimised builds while still catching a parser that went quadratic or per-token iostreams.
-  EXPECT_LT(best, 400.0);
+  // The target is well under 100 ms; the bound leaves room for a loaded machine while still
+  // catching a parser that went quadratic or back to iostreams per token.
+  EXPECT_LT(best, 250.0);
 
   Pose pose;
-  const auto start = std::chrono::steady_clock::now();
-  for (int frame = 0; frame < first.frameCount; ++frame) forwardKinematics(first, frame, pose);
-  const double fkMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::printf("86_09 forward kinematics, all %d frames: %.1f ms\n", first.frameCount, fkMs);
-  EXPECT_LT(fkMs, 200.0);
+  double fkBest = 1e9;
+  for (int run = 0; run < 3; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int frame = 0; frame < motion.frameCount; ++frame) forwardKinematics(motion, frame, pose);
+    fkBest = std::min(fkBest, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::printf("86_09 forward kinematics, all %d frames: %.1f ms (best of 3)\n", motion.frameCount, fkBest);
+  EXPECT_LT(fkBest, 50.0);
 }

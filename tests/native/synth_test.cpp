@@ -406,8 +406,11 @@ TEST(BvhWriter, FollowsTheHierarchyWhenIndicesAreNotDepthFirst) {
     joint.offset = offsets[j];
     motion.joints.push_back(joint);
   }
+  // Tips as BVH defines them: the first child's offset, else the End Site.
+  motion.joints[0].tip = offsets[1];
+  motion.joints[1].tip = offsets[3];
   motion.joints[3].tip = {0, 1, 0};
-  motion.joints[3].hasTip = true;
+  for (int j : {0, 1, 3}) motion.joints[j].hasTip = true;
   motion.frameCount = 2;
   for (int f = 0; f < 2; ++f)
     for (int j = 0; j < 4; ++j) {

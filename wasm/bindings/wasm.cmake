@@ -27,16 +27,16 @@ set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
 # Exceptions must be on in the core too: the bindings catch InputError thrown deep inside the
 # loaders and the pipeline, and only code compiled with -fexceptions has the landing pads that
 # run destructors on the way out (otherwise every rejected file would leak its buffers).
-set(MOTIONSEG_WASM_CORE_EXCEPTIONS ALL CACHE STRING "Core sources compiled with -fexceptions: ALL or NONE")
-if(MOTIONSEG_WASM_CORE_EXCEPTIONS STREQUAL "ALL")
-  target_compile_options(motionseg_core PUBLIC -fexceptions)
-endif()
+# (Measured: building the core without it did not make segmentation faster.)
+target_compile_options(motionseg_core PUBLIC -fexceptions)
 
-# -O3 measured faster than -O2 on the segment benchmark (scripts/bench-wasm.mjs). -msimd128 is
-# left out: Eigen 3.4 has no WebAssembly SIMD backend and clang's autovectorisation alone did
-# not measure faster (see the report in scripts/bench-wasm.mjs's header).
-set(MOTIONSEG_WASM_OPT -O3 CACHE STRING "Optimisation flags for the WebAssembly module (compile and link)")
-separate_arguments(MOTIONSEG_WASM_OPT_LIST UNIX_COMMAND "${MOTIONSEG_WASM_OPT}")
+# Optimisation, measured with scripts/bench-wasm.mjs (CPU time of segmenting 86_09, after a
+# warm-up run): -O3 alone ~0.85 s, -O3 -msimd128 ~0.5 s, native g++ -O3 ~0.44 s. Eigen 3.4 has
+# no WebAssembly SIMD backend, so the gain is clang's autovectorisation of the core's loops.
+# Every browser of the last years runs SIMD128 (Chrome 91, Firefox 89, Safari 16.4), and Node 20.
+set(MOTIONSEG_WASM_FLAGS "-O3 -msimd128" CACHE STRING
+    "Optimisation flags for the WebAssembly module (compile and link)")
+separate_arguments(MOTIONSEG_WASM_OPT_LIST UNIX_COMMAND "${MOTIONSEG_WASM_FLAGS}")
 target_compile_options(motionseg_core PRIVATE ${MOTIONSEG_WASM_OPT_LIST})
 
 set(MOTIONSEG_WASM_OUTPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/web/generated CACHE PATH

@@ -1,6 +1,9 @@
-// `motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]`:
+// `motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]
+//                  [--export DIR]`:
 // runs the sequences of a manifest through the whole pipeline and scores them against their
 // ground truth; writes DIR/results.json and DIR/results.md (generated, never edited).
+// --export also writes each sequence as DIR/NAME.bvh + DIR/NAME_labels.csv (e.g. to view the
+// joined HDM05 sequences in the web UI).
 //
 // Manifest (JSON): {"data": DIR relative to the manifest, "params": {flag: value},
 //   "sequences": [ENTRY...]}, each ENTRY {"name", "params"?: {...}, "average"?: bool} plus one of
@@ -202,7 +205,7 @@ nlohmann::json scoresJson(const Scores& s) {
 
 // Runs one manifest entry (in the child process).
 nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& baseParams, const fs::path& data,
-                           const std::string& where) {
+                           const std::string& where, const std::string& exportDir) {
   nlohmann::json paramsJson = baseParams;
   if (entry.contains("params")) {
     if (!entry["params"].is_object()) throw InputError(where, 0, "expected \"params\" to be an object");
@@ -211,6 +214,13 @@ nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& ba
   const SegmentationParams params = paramsFromJson(paramsJson);
   double parseMs = 0;
   const Sequence sequence = loadSequence(entry, data, where, parseMs);
+  if (!exportDir.empty()) {
+    const std::string name = requireString(entry, "name", where);
+    const fs::path bvh = fs::path(exportDir) / (name + ".bvh"), csv = fs::path(exportDir) / (name + "_labels.csv");
+    std::ofstream(bvh, std::ios::binary) << writeBvh(sequence.motion);
+    std::ofstream(csv, std::ios::binary) << writeLabelsCsv(sequence.truth);
+    if (!fs::exists(bvh) || !fs::exists(csv)) throw InputError(exportDir, 0, "cannot write the exported sequence");
+  }
   const SegmentationResult result = segmentMotion(sequence.motion, params);
   const Scores final = evaluate(result.segments, sequence.truth, result.frames, result.fps);
   const Scores initial = evaluate(result.initialSegments, sequence.truth, result.frames, result.fps);
@@ -231,7 +241,7 @@ nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& ba
 
 // fork, run, collect the child's JSON through a pipe and its peak memory through wait4.
 nlohmann::json runInChild(const nlohmann::json& entry, const nlohmann::json& baseParams, const fs::path& data,
-                          const std::string& where) {
+                          const std::string& where, const std::string& exportDir) {
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("bench: pipe failed");
   std::fflush(stdout);
@@ -242,7 +252,7 @@ nlohmann::json runInChild(const nlohmann::json& entry, const nlohmann::json& bas
     close(fds[0]);
     nlohmann::json out;
     try {
-      out = runSequence(entry, baseParams, data, where);
+      out = runSequence(entry, baseParams, data, where, exportDir);
     } catch (const InputError& error) {
       out = {{"error", error.what()}};
     } catch (const std::bad_alloc&) {
@@ -327,7 +337,8 @@ std::string markdown(const nlohmann::json& report) {
 
 int commandBench(const Args& args) {
   if (args.has("help")) {
-    std::puts("usage: motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]");
+    std::puts("usage: motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]\n"
+              "                       [--export DIR]");
     return 0;
   }
   const std::string manifestPath = args.get("manifest", "bench/manifest.json");
@@ -349,6 +360,12 @@ int commandBench(const Args& args) {
   const nlohmann::json baseParams = manifest.value("params", nlohmann::json::object());
   paramsFromJson(baseParams);  // fail now, not in every child
   const std::string only = args.get("only");
+  const std::string exportDir = args.get("export");
+  if (!exportDir.empty()) {
+    std::error_code error;
+    fs::create_directories(exportDir, error);
+    if (error) throw InputError(exportDir, 0, "cannot create the export folder: " + error.message());
+  }
 
   nlohmann::json rows = nlohmann::json::array();
   double sums[8] = {0};
@@ -361,7 +378,7 @@ int commandBench(const Args& args) {
     std::fprintf(stderr, "bench: %s ...", name.c_str());
     std::fflush(stderr);
     const auto started = Clock::now();
-    nlohmann::json row = runInChild(entry, baseParams, data, where);
+    nlohmann::json row = runInChild(entry, baseParams, data, where, exportDir);
     row["name"] = name;
     row["average"] = entry.value("average", true) && !row.contains("error");
     if (row.contains("error")) {

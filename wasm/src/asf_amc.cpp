@@ -116,7 +116,7 @@ std::string expectedOrEnd(std::string_view t) {
 
 // Parses "(lo hi)" pairs on the current line, as many as are pending; returns the number read.
 // Limits may be written as "(-160.0 20.0)", "( -160 20 )" or with "inf".
-int readLimitPairs(LineScanner& s, int pending) {
+int readLimitPairs(LineScanner& s, int pending, std::size_t dofCount) {
   std::string_view rest = s.restOfLine();
   int read = 0;
   std::size_t i = 0;
@@ -139,7 +139,8 @@ int readLimitPairs(LineScanner& s, int pending) {
   for (;;) {
     skipSpaces();
     if (i >= rest.size() || rest[i] == '#') break;
-    if (read == pending) s.fail("more limits than the bone has degrees of freedom");
+    if (read == pending)
+      s.fail("more limits pairs than the " + std::to_string(dofCount) + " entries of the bone's dof line");
     if (rest[i] != '(') s.fail("expected '(' opening a limits pair, found " + quoteToken(rest.substr(i)));
     ++i;
     readBound("lower");
@@ -286,10 +287,13 @@ AsfHandle parseAsf(std::string_view text, const std::string& fileName) {
           break;
         }
         AsfBone& bone = bones.back();
-        if (key[0] == '(' && pendingLimits > 0) {
+        if (key[0] == '(') {
           // A continuation line of "limits": re-read it from its start.
+          if (pendingLimits == 0)
+            s.fail("more limits pairs than the " + std::to_string(bone.dofs.size()) +
+                   " entries of the bone's dof line");
           s.rewindLine();
-          pendingLimits -= readLimitPairs(s, pendingLimits);
+          pendingLimits -= readLimitPairs(s, pendingLimits, bone.dofs.size());
           break;
         }
         if (pendingLimits > 0)
@@ -345,7 +349,7 @@ AsfHandle parseAsf(std::string_view text, const std::string& fileName) {
         } else if (equalsIgnoreCase(key, "limits")) {
           if (bone.dofs.empty()) s.fail("limits before dof: the number of limits is unknown");
           pendingLimits = int(bone.dofs.size());
-          pendingLimits -= readLimitPairs(s, pendingLimits);
+          pendingLimits -= readLimitPairs(s, pendingLimits, bone.dofs.size());
         } else if (equalsIgnoreCase(key, "bodymass") || equalsIgnoreCase(key, "cofmass")) {
           s.number(std::string(key).c_str());  // mass properties: not used by kinematics
           s.expectLineEnd(std::string(key).c_str());
@@ -431,12 +435,13 @@ AsfHandle parseAsf(std::string_view text, const std::string& fileName) {
     const Eigen::Vector3d unit =
         bone.direction.squaredNorm() > 0 ? Eigen::Vector3d(bone.direction.normalized()) : Eigen::Vector3d::Zero();
     Joint joint;
-    joint.name = bone.name;
+    joint.name = detail::utf8Name(bone.name);
     joint.parent = parentJoint;
     joint.tip = unit * bone.length;
     joint.hasTip = bone.length > 0;
     joint.offset = parentJoint == 0 ? Eigen::Vector3d::Zero() : skeleton->joints[std::size_t(parentJoint)].tip;
     jointOfBone[std::size_t(boneIndex)] = int(skeleton->joints.size());
+    skeleton->jointByName[bone.name] = int(skeleton->joints.size());  // raw bytes, as AMC lines spell it
     skeleton->joints.push_back(joint);
     skeleton->dofs.push_back(bone.dofs);
     const Eigen::Quaterniond c = eulerRotation(bone.axisAngles * angleScale, bone.axisOrder);
@@ -449,8 +454,7 @@ AsfHandle parseAsf(std::string_view text, const std::string& fileName) {
     if (jointOfBone[b] < 0)
       throw InputError(fileName, bones[b].line,
                        "bone " + bones[b].name + " is not connected to the root in :hierarchy");
-  for (std::size_t j = 0; j < skeleton->joints.size(); ++j)
-    skeleton->jointByName[skeleton->joints[j].name] = int(j);
+  skeleton->jointByName["root"] = 0;
 
   return AsfHandle{skeleton};
 }

@@ -172,7 +172,7 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
     if (int(motion.joints.size()) >= kMaxJoints)
       tokens.fail("more than " + std::to_string(kMaxJoints) + " joints (the loader's limit)");
     Joint joint;
-    joint.name = std::string(name);
+    joint.name = detail::utf8Name(name);
     joint.parent = parent;
     motion.joints.push_back(std::move(joint));
     channels.emplace_back();

@@ -28,11 +28,14 @@ void normaliseUnit(std::vector<double>& v) {
   for (double& x : v) x = range > 0 ? (x - min) / range : 0.0;
 }
 
+// Each row to [0, 1]. A row whose range is at rounding level (a feature that does not change,
+// give or take the last bits of a running sum) becomes 0: stretched to [0, 1] its noise would
+// look like structure.
 Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
   Eigen::MatrixXd out = points;
   for (Eigen::Index r = 0; r < out.rows(); ++r) {
     const double lo = out.row(r).minCoeff(), hi = out.row(r).maxCoeff();
-    if (hi > lo)
+    if (hi - lo > 1e-9 * std::max({1.0, std::abs(lo), std::abs(hi)}))
       out.row(r) = (out.row(r).array() - lo) / (hi - lo);
     else
       out.row(r).setZero();

@@ -1,11 +1,15 @@
 #include "motionseg/error.h"
 
+#include "text_scan.h"
+
 namespace motionseg {
 
+// Messages quote bytes from arbitrary files; escaping control bytes and invalid UTF-8 here
+// keeps every message one printable line and valid in JSON, whoever built it.
 InputError::InputError(std::string file, int line, const std::string& message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + message),
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " + detail::printableMessage(message)),
       file_(std::move(file)),
       line_(line),
-      message_(message) {}
+      message_(detail::printableMessage(message)) {}
 
 }  // namespace motionseg

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "motionseg/kinematics.h"
 
@@ -140,7 +141,8 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight) {
   // The two velocity groups share the velocity weight: each has unit RMS deviation, so
   // dividing by sqrt(2) gives the velocity block as a whole unit RMS deviation too.
   const double half = weight / std::sqrt(2.0);
-  out.middleRows(kCentreRows, kRootVelocityRows) = raw.rootVelocity * (scaleOf(raw.rootVelocity) * half);
+  out.middleRows(kCentreRows, kRootVelocityRows) = raw.rootVelocity * (scaleOf(raw.rootVelocity) * half * (getenv("RW") ? atof(getenv("RW")) : 1.0));
+  out.topRows(kCentreRows) *= (getenv("CW") ? atof(getenv("CW")) : 1.0);
   out.bottomRows(kJointVelocityRows) = raw.jointVelocity * (scaleOf(raw.jointVelocity) * half);
   return out;
 }

@@ -2,7 +2,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 
 #include "motionseg/error.h"
 #include "motionseg/motion_io.h"
@@ -62,32 +61,33 @@ Motion loadMotion(std::string_view text, const std::string& fileName, std::strin
   return parseAmc(asf, text, fileName);
 }
 
+// Plain stdio rather than <filesystem>: the same object file goes into the WebAssembly build,
+// whose prebuilt libc++ has no filesystem library.
 std::string readFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, 0, "is a directory, expected a file");
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (!file) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   std::string text;
+  // The size, when the stream has one, sizes the buffer once; the limit is enforced while
+  // reading, so pipes and files that grow meanwhile are bounded too.
+  if (std::fseek(file, 0, SEEK_END) == 0) {
+    const long size = std::ftell(file);
+    if (size > 0 && std::size_t(size) <= kMaxFileBytes) text.reserve(std::size_t(size));
+    std::rewind(file);
+  }
   char buffer[1 << 16];
   for (;;) {
     const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);
     if (n == 0) break;
-    // Checked while reading rather than from the size up front, so pipes and growing files
-    // are bounded too.
     if (text.size() + n > kMaxFileBytes) {
       std::fclose(file);
       throw InputError(path, 0, "file is larger than the 1 GiB limit");
     }
-    if (text.empty()) {
-      const auto size = std::filesystem::file_size(path, ec);
-      if (!ec && size <= kMaxFileBytes) text.reserve(std::size_t(size));
-    }
     text.append(buffer, n);
   }
-  const bool failed = std::ferror(file) != 0;
+  const int error = std::ferror(file) ? errno : 0;
   std::fclose(file);
-  if (failed) throw InputError(path, 0, "read error");
+  if (error == EISDIR) throw InputError(path, 0, "is a directory, expected a file");
+  if (error) throw InputError(path, 0, std::string("read error: ") + std::strerror(error));
   return text;
 }
 

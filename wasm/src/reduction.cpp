@@ -16,10 +16,16 @@ int automaticDownsample(double fps) {
 
 double automaticMergeThreshold(const Eigen::MatrixXd& blockFeatures) {
   const int n = int(blockFeatures.cols());
-  if (n < 2) return 0;
-  double sum = 0;
-  for (int i = 0; i + 1 < n; ++i) sum += frameDistance(blockFeatures, i, i + 1);
-  return 0.25 * sum / (n - 1);
+  std::vector<double> steps;
+  steps.reserve(n > 1 ? n - 1 : 0);
+  for (int i = 0; i + 1 < n; ++i) {
+    const double d = frameDistance(blockFeatures, i, i + 1);
+    if (d > 0) steps.push_back(d);
+  }
+  if (steps.empty()) return 0;
+  auto mid = steps.begin() + (steps.size() - 1) / 2;
+  std::nth_element(steps.begin(), mid, steps.end());
+  return 0.25 * *mid;
 }
 
 TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps,

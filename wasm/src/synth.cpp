@@ -423,8 +423,8 @@ BodyPose jumpPose(const SegmentPlan& plan, double t) {
   setHead(pose, -22 * crouch, 0, 0);
   for (Side side : {Side::Left, Side::Right}) {
     LegAngles leg;
-    leg.flex = 75 * crouch * a + 45 * tuck;
-    leg.knee = 110 * crouch * a + 70 * tuck;
+    leg.flex = 58 * crouch * a + 45 * tuck;
+    leg.knee = 88 * crouch * a + 70 * tuck;
     leg.plantar = pointToes;
     leg.abduction = 3;
     setLeg(pose, side, leg);

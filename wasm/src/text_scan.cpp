@@ -37,6 +37,77 @@ std::string quoteToken(std::string_view token) {
   return out;
 }
 
+namespace {
+
+// Length of the valid UTF-8 sequence starting at text[i], 0 when there is none (overlong
+// forms, surrogates and code points beyond U+10FFFF are invalid).
+std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  std::size_t length;
+  unsigned int codePoint;
+  if (c >= 0xC2 && c <= 0xDF) length = 2, codePoint = c & 0x1Fu;
+  else if (c >= 0xE0 && c <= 0xEF) length = 3, codePoint = c & 0x0Fu;
+  else if (c >= 0xF0 && c <= 0xF4) length = 4, codePoint = c & 0x07u;
+  else return 0;
+  if (i + length > text.size()) return 0;
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    codePoint = (codePoint << 6) | (byte(i + k) & 0x3Fu);
+  }
+  if ((length == 3 && codePoint < 0x800) || (length == 4 && (codePoint < 0x10000 || codePoint > 0x10FFFF)) ||
+      (codePoint >= 0xD800 && codePoint <= 0xDFFF))
+    return 0;
+  return length;
+}
+
+}  // namespace
+
+std::string utf8Name(std::string_view name) {
+  bool valid = true;
+  for (std::size_t i = 0; i < name.size() && valid;) {
+    const std::size_t n = utf8SequenceLength(name, i);
+    valid = n > 0;
+    i += n;
+  }
+  if (valid) return std::string(name);
+  std::string out;
+  for (char ch : name) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c < 0x80) {
+      out += ch;
+    } else {
+      out += char(0xC0 | (c >> 6));
+      out += char(0x80 | (c & 0x3F));
+    }
+  }
+  return out;
+}
+
+std::string printableMessage(std::string_view message) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(message.size());
+  for (std::size_t i = 0; i < message.size();) {
+    const unsigned char c = static_cast<unsigned char>(message[i]);
+    const std::size_t n = c < 0x80 ? 1 : utf8SequenceLength(message, i);
+    if (n == 1 && c >= 0x20 && c != 0x7f) {
+      out += char(c);
+    } else if (n > 1) {
+      out.append(message.substr(i, n));
+      i += n;
+      continue;
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+    ++i;
+  }
+  return out;
+}
+
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {

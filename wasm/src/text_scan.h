@@ -27,6 +27,15 @@ bool parseDouble(std::string_view token, double& value);
 bool parseInteger(std::string_view token, long long minValue, long long maxValue,
                   long long& value);
 
+// A name from a file as UTF-8: returned unchanged when it is valid UTF-8, otherwise every
+// byte >= 0x80 is read as Latin-1 (older exporters and HDM05's files write Latin-1), so names
+// always survive JSON output.
+std::string utf8Name(std::string_view name);
+
+// Message text safe for one line of a terminal and for JSON: control bytes and bytes that
+// are not valid UTF-8 become \xNN.
+std::string printableMessage(std::string_view message);
+
 // ASCII case-insensitive equality.
 bool equalsIgnoreCase(std::string_view a, std::string_view b);
 

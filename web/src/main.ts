@@ -83,7 +83,7 @@ async function start(): Promise<void> {
     {
       run: (p) => {
         const id = store.state.currentId;
-        if (id !== null) void runSegmentation(id, p);
+        if (id !== null) serial(() => runSegmentation(id, p));
       },
       cancel: () => client.cancel(),
     },
@@ -93,6 +93,13 @@ async function start(): Promise<void> {
     { decision: $('plot-decision'), weights: $('plot-weights'), similarity: $('plot-similarity'), energy: $('plot-energy') },
     (frame) => store.set({ hoverFrame: frame }),
   );
+
+  // User actions that talk to the engine run one after another, so a drop during a run waits for
+  // it instead of interleaving progress and status messages. (Cancel is not queued.)
+  let queue: Promise<unknown> = Promise.resolve();
+  const serial = (task: () => Promise<unknown>): void => {
+    queue = queue.then(task).catch((e) => addError(errorMessage(e)));
+  };
 
   // ---------------------------------------------------------------- helpers
   const frames = () => currentEntry(store.state)?.motion.info.frames ?? 0;
@@ -121,7 +128,7 @@ async function start(): Promise<void> {
       motion,
       params: params.read(),
       result: null,
-      segments: [{ start: 0, end: motion.info.frames, cluster: 0 }],
+      segments: [], // until the first segmentation finishes
       names: [],
       truth: null,
       scores: null,
@@ -247,7 +254,13 @@ async function start(): Promise<void> {
       }
     }
     for (const id of loaded) if (id !== null) await runSegmentation(id);
-    if (first === undefined) finishStatus();
+    if (first === undefined) {
+      finishStatus();
+      // A skeleton on its own is kept for the AMC files that follow; say so instead of doing nothing.
+      if (plan.motions.length === 0 && plan.labels.length === 0 && plan.errors.length === 0 && plan.skeleton) {
+        store.set({ status: `Skeleton ${plan.skeleton.name} kept: now open its .amc motions` });
+      }
+    }
   }
 
   async function loadSample(): Promise<void> {
@@ -329,8 +342,8 @@ async function start(): Promise<void> {
   });
 
   // ---------------------------------------------------------------- controls
-  onFilesPicked($<HTMLInputElement>('file-input'), (files) => void handleFiles(files));
-  onFilesPicked($<HTMLInputElement>('labels-input'), async (files) => {
+  onFilesPicked($<HTMLInputElement>('file-input'), (files) => serial(() => handleFiles(files)));
+  onFilesPicked($<HTMLInputElement>('labels-input'), (files) => serial(async () => {
     const id = store.state.currentId;
     showErrors([]);
     if (id === null) return addError(`${files[0].name}: open a motion before its labels`);
@@ -339,10 +352,10 @@ async function start(): Promise<void> {
     } catch (e) {
       if (!isCancel(e)) addError(errorMessage(e));
     }
-  });
-  enableDrop($('drop-overlay'), (files) => void handleFiles(files));
+  }));
+  enableDrop($('drop-overlay'), (files) => serial(() => handleFiles(files)));
   $('error-dismiss').addEventListener('click', () => showErrors([]));
-  $('load-sample').addEventListener('click', () => void loadSample());
+  $('load-sample').addEventListener('click', () => serial(() => loadSample()));
   $<HTMLSelectElement>('motion-select').addEventListener('change', (e) => {
     selectMotion(Number((e.target as HTMLSelectElement).value));
     finishStatus();
@@ -564,7 +577,7 @@ async function start(): Promise<void> {
   store.subscribe(render);
   params.show(defaultParams());
   render(store.state, { ...store.state, errors: [''], status: '', busy: { task: '', stage: '', fraction: 0, cancellable: false } });
-  await loadSample();
+  serial(() => loadSample());
 }
 
 start().catch((e) => {

@@ -33,10 +33,11 @@ struct TimingReduction {
 // step = max(1, round(fps / 30)): about 30 samples per second, enough for human motion.
 int automaticDownsample(double fps);
 
-// The automatic merge threshold: a quarter of the mean distance between consecutive
-// downsampled blocks. It adapts to how fast this sequence moves, so only stretches that are
-// much slower than usual (holds, turning points) are merged. (The mean, not the median: in a
-// capture that is mostly still the median step is 0 and nothing would merge.)
+// The automatic merge threshold: a quarter of the median distance between consecutive
+// downsampled blocks that differ at all. It adapts to how fast this sequence moves, so only
+// stretches much slower than usual (holds, turning points) are merged. Exact repeats are left
+// out of the median, or a capture that is mostly still would get threshold 0; they merge
+// anyway whenever the threshold is above 0.
 double automaticMergeThreshold(const Eigen::MatrixXd& blockFeatures);
 
 // features: one column per original frame. Throws std::invalid_argument on negative options.

@@ -6,8 +6,8 @@
 // LeftShoulder, LeftArm, LeftForeArm, LeftHand, LeftFingerBase, LeftHandIndex1, LThumb,
 // RightShoulder, ...), in that order, with bone lengths close to a CMU subject's.
 // Units: CMU BVH units (the CMU ASF length unit, 1 unit = 1/0.45 inch ~ 5.6 cm); the
-// character stands about 28 units tall from sole to head top, hips about 16 units above the
-// ground. Axes: Y up, the character faces +Z at rest, +X is its left. Rest pose: T-pose with
+// character stands about 27 units (1.5 m) tall from sole to head top, with the hips about
+// 17.7 units above the ground. Axes: Y up, the character faces +Z at rest, +X is its left. Rest pose: T-pose with
 // legs straight down (CMU's own rest pose splays the legs; straight legs keep the generated
 // angles anatomical). Rest frames are world-aligned, as motion.h requires.
 //
@@ -16,8 +16,11 @@
 // neighbours (the ground-truth cut is the middle of the blend), feet kept on the ground and
 // unslipping by construction, and small smooth joint noise.
 //
-// Deterministic: the same options give bit-identical output on every platform (own PRNG and
-// normal sampling; only std::sin/cos/atan2/sqrt among library maths).
+// Deterministic: the same options give the same motion on every platform, and the same BVH
+// bytes: own PRNG (xoshiro256** seeded by splitmix64) and own normal sampling instead of the
+// implementation-defined std distributions; besides exact operations (sqrt, floor, lround)
+// only std::sin/cos are used, whose last-bit differences between maths libraries vanish in
+// the four printed decimals.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -11,10 +11,11 @@
 
 import type { Segment } from '../core/types';
 
-// Okabe-Ito's colour-blind-safe set first, then Tableau 10 hues that stay distinct from it.
+// Okabe-Ito's colour-blind-safe set first, then Tableau 10 hues that stay distinct from it; grey
+// last, since it reads as "unassigned".
 export const PALETTE: readonly string[] = [
   '#0072b2', '#e69f00', '#009e73', '#cc79a7', '#56b4e9', '#d55e00', '#f0e442', '#8c564b',
-  '#7f7f7f', '#bcbd22', '#9467bd', '#17becf', '#ff9896', '#98df8a', '#c5b0d5', '#c49c94',
+  '#9467bd', '#bcbd22', '#17becf', '#ff9896', '#98df8a', '#c5b0d5', '#c49c94', '#7f7f7f',
 ];
 
 /** Colour of a palette slot; beyond the fixed palette, golden-angle hues keep neighbours apart. */

@@ -19,7 +19,7 @@ export interface MotionEntry {
   motion: LoadedMotion;
   params: SegmentParams;
   result: SegmentationResult | null;
-  /** The final segmentation as shown: the engine's, then any hand edits. */
+  /** The final segmentation as shown: the engine's, then any hand edits; empty until segmented. */
   segments: Segment[];
   /** Names the user gave, per final cluster ('' or missing = the default, see clusterNames()). */
   names: string[];

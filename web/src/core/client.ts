@@ -25,8 +25,11 @@ import { createSerialHandler, createWorkerState, disposeWorkerState } from './wo
 export interface WorkerClientOptions {
   /** Starts a worker; default: web/src/core/worker.ts as a module worker. */
   createWorker?: () => WorkerLike;
-  /** The compiled module to hand to each worker; default: compiled once from the .wasm URL. */
-  wasmModule?: WebAssembly.Module | Promise<WebAssembly.Module>;
+  /**
+   * The compiled module to hand to each worker; default: compiled once from the .wasm URL.
+   * null: hand none over, each worker loads the module itself.
+   */
+  wasmModule?: WebAssembly.Module | Promise<WebAssembly.Module> | null;
 }
 
 // Distributes Omit over the union, so each request keeps its own fields.
@@ -175,7 +178,9 @@ class ProtocolClient implements MotionsegClient {
 
 /** The browser client: the module in a module Web Worker. */
 export function createWorkerClient(options: WorkerClientOptions = {}): MotionsegClient {
-  const wasmModule = Promise.resolve(options.wasmModule ?? compileWasm());
+  const wasmModule = Promise.resolve(
+    options.wasmModule === null ? undefined : (options.wasmModule ?? compileWasm()),
+  );
   return new ProtocolClient(options.createWorker ?? defaultWorker, wasmModule);
 }
 

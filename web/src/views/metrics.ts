@@ -41,7 +41,8 @@ export function renderMetrics(
     row.dataset.stage = name;
     const th = document.createElement('th');
     th.scope = 'row';
-    th.textContent = name === 'initial' ? 'Initial (CFSFDP)' : 'Final (ACA)';
+    th.textContent = name === 'initial' ? 'Initial' : 'Final';
+    th.title = name === 'initial' ? 'CFSFDP initial segmentation' : 'After Aligned Cluster Analysis';
     row.append(th);
     for (const [key, text] of [
       ['accuracy', pct(s.accuracy)],

@@ -6,7 +6,8 @@ import type { Progress, SegmentParams } from '../core/types';
 interface Field {
   key: keyof SegmentParams;
   label: string;
-  explain: string;
+  explain: string; // one line
+  more: string; // the longer explanation, as a tooltip
   min: number;
   max: number;
   step: number;
@@ -15,12 +16,12 @@ interface Field {
 
 /** Defaults are the paper's (K = 5, n_max = 60) or "automatic" where the engine chooses. */
 export const PARAM_FIELDS: readonly Field[] = [
-  { key: 'k', label: 'K neighbours', explain: 'CFSFDP density uses the K nearest frames; larger K smooths the decision graph (paper: 5).', min: 1, max: 50, step: 1, value: 5 },
-  { key: 'nmax', label: 'n_max', explain: 'Longest ACA segment, in reduced frames; longer behaviours are cut into pieces (paper: 60).', min: 2, max: 1000, step: 1, value: 60 },
-  { key: 'downsample', label: 'Downsample', explain: 'Keep every n-th frame before merging; 0 chooses from the frame rate.', min: 0, max: 60, step: 1, value: 0 },
-  { key: 'merge', label: 'Merge threshold', explain: 'Merge consecutive frames closer than this (feature units); −1 automatic, 0 off.', min: -1, max: 100, step: 0.01, value: -1 },
-  { key: 'bandwidth', label: 'Kernel bandwidth', explain: 'Scales the Gaussian kernel width (Eq. 9); smaller = sharper similarity, more clusters.', min: 0.05, max: 20, step: 0.05, value: 1 },
-  { key: 'clusters', label: 'Clusters', explain: '0 lets CFSFDP find k at the inflection point; a number forces k.', min: 0, max: 40, step: 1, value: 0 },
+  { key: 'k', label: 'K neighbours', explain: 'Neighbours for the CFSFDP density (paper: 5).', more: 'CFSFDP density uses the K nearest frames; a larger K smooths the decision graph.', min: 1, max: 50, step: 1, value: 5 },
+  { key: 'nmax', label: 'n_max', explain: 'Longest ACA segment, in reduced frames (paper: 60).', more: 'Behaviours longer than this are cut into several segments of the same cluster.', min: 2, max: 1000, step: 1, value: 60 },
+  { key: 'downsample', label: 'Downsample', explain: 'Keep every n-th frame; 0 = chosen from the fps.', more: 'Timing reduction, step 1: keep every n-th frame before merging near-identical ones.', min: 0, max: 60, step: 1, value: 0 },
+  { key: 'merge', label: 'Merge threshold', explain: 'Merge near-identical frames: −1 auto, 0 off.', more: 'Timing reduction, step 2: consecutive frames closer than this (feature units) become one reduced frame.', min: -1, max: 100, step: 0.01, value: -1 },
+  { key: 'bandwidth', label: 'Kernel bandwidth', explain: 'Scales the kernel width; smaller = sharper.', more: 'Multiplies the data-driven Gaussian kernel sigma (Eq. 9); smaller values separate behaviours more sharply.', min: 0.05, max: 20, step: 0.05, value: 1 },
+  { key: 'clusters', label: 'Clusters', explain: '0 = found by CFSFDP; a number forces k.', more: '0 lets CFSFDP choose k at the inflection point of the sorted weights; a number forces k clusters.', min: 0, max: 40, step: 1, value: 0 },
 ];
 
 export function defaultParams(): SegmentParams {
@@ -58,7 +59,8 @@ export class ParamsPanel {
       const explain = document.createElement('p');
       explain.className = 'explain';
       explain.id = `${id}-explain`;
-      explain.textContent = explain.title = field.explain;
+      explain.textContent = field.explain;
+      explain.title = label.title = field.more;
       input.setAttribute('aria-describedby', explain.id);
       container.append(label, input, explain);
       this.inputs.set(field.key, input);

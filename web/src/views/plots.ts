@@ -58,6 +58,8 @@ export class TeachingPlots {
   highlight(frame: number | null): void {
     if (frame === this.hoverFrame) return;
     this.hoverFrame = frame;
+    // Exposed for end-to-end tests, which cannot read the plots' pixels meaningfully.
+    this.els.decision.closest('.plots')?.setAttribute('data-hover-frame', frame === null ? '' : String(frame));
     this.decision?.redraw(false, false);
     this.weights?.redraw(false, false);
     this.drawSimilarity();
@@ -122,7 +124,7 @@ export class TeachingPlots {
     const centres = this.decisionOrder.map((r) => (isCentre.has(r) ? t.delta[r] : null));
     const opts: uPlot.Options = {
       ...this.size(this.els.decision),
-      title: `Decision graph (${isCentre.size} centres of ${n} frames)`,
+      title: `Decision graph: ${isCentre.size} centres, ${n} frames`,
       legend: { show: false },
       cursor: { x: false, y: false, points: { show: false }, drag: { x: false, y: false } },
       scales: { x: { time: false, range: [0, 1.02] }, y: { range: [0, 1.05] } },
@@ -170,11 +172,11 @@ export class TeachingPlots {
     const centres = xs.map((_, i) => (i < t.inflection ? t.sortedWeights[i] : null));
     const opts: uPlot.Options = {
       ...this.size(this.els.weights),
-      title: `Sorted weights w = ρ·δ (inflection → k = ${t.inflection})`,
+      title: `Sorted weights ρ·δ: k = ${t.inflection}`,
       legend: { show: false },
       cursor: { x: false, y: false, points: { show: false }, drag: { x: false, y: false } },
       scales: { x: { time: false } },
-      axes: this.axes('rank', 'weight'),
+      axes: ((a) => [{ ...a[0], incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500] }, a[1]])(this.axes('rank', 'weight')),
       series: [
         {},
         { stroke: '#4aa3ff', width: 1.5, points: { show: true, space: 0, size: 3, fill: '#4aa3ff' } },
@@ -221,11 +223,11 @@ export class TeachingPlots {
     const xs = Array.from({ length: n }, (_, i) => i);
     const opts: uPlot.Options = {
       ...this.size(this.els.energy),
-      title: `ACA energy per iteration (${n - 1} iteration${n === 2 ? '' : 's'})`,
+      title: `ACA energy: ${n - 1} iteration${n === 2 ? '' : 's'}`,
       legend: { show: false },
       cursor: { points: { show: true }, drag: { x: false, y: false } },
       scales: { x: { time: false } },
-      axes: this.axes('iteration (0 = initial segmentation)', 'J'),
+      axes: ((a) => [{ ...a[0], incrs: [1, 2, 5, 10, 20, 50, 100] }, a[1]])(this.axes('iteration (0 = initial segmentation)', 'J')),
       series: [{}, { stroke: '#009e73', width: 2, points: { show: true, space: 0, size: 6, fill: '#009e73' } }],
     };
     this.energy = new uPlot(opts, [xs, Array.from(t.energy)] as uPlot.AlignedData, this.els.energy);

@@ -25,10 +25,28 @@ export interface SegmentTableCallbacks {
 export class SegmentTable {
   private model: SegmentTableModel | null = null;
   private current = -1;
+  private deferred: { model: SegmentTableModel | null } | null = null;
 
   constructor(private body: HTMLTableSectionElement, private callbacks: SegmentTableCallbacks) {}
 
   render(model: SegmentTableModel | null): void {
+    // Rebuilding under the user's fingers would drop what they are typing (a re-score after an
+    // edit can land mid-word): wait until the field loses focus, then show the latest model.
+    const active = document.activeElement;
+    if (active instanceof HTMLElement && this.body.contains(active) && active.matches('input, select')) {
+      const first = !this.deferred;
+      this.deferred = { model };
+      if (first) {
+        active.addEventListener('focusout', () => queueMicrotask(() => {
+          if (!this.deferred) return; // rendered meanwhile (e.g. by the field's own change)
+          const latest = this.deferred.model;
+          this.deferred = null;
+          this.render(latest);
+        }), { once: true });
+      }
+      return;
+    }
+    this.deferred = null; // this model is newer than any deferred one
     this.model = model;
     this.current = -1;
     this.body.replaceChildren();

@@ -67,8 +67,7 @@ export class Timeline {
   private drag: Drag | null = null;
   private queued = false;
   private boxes: TierBox[] = [];
-  private pointerX: number | null = null;
-  private pointerY: number | null = null;
+  private lastCutFrame: number | null = null;
 
   constructor(
     private canvas: HTMLCanvasElement,
@@ -80,9 +79,12 @@ export class Timeline {
     canvas.addEventListener('pointerdown', (e) => this.onPointerDown(e));
     canvas.addEventListener('pointermove', (e) => this.onPointerMove(e));
     canvas.addEventListener('pointerup', (e) => this.onPointerUp(e));
-    canvas.addEventListener('pointercancel', () => (this.drag = null));
+    canvas.addEventListener('pointercancel', () => {
+      // A cut drag interrupted by the system still ends, where it was last shown.
+      if (this.drag?.kind === 'cut' && this.lastCutFrame !== null) this.callbacks.moveCut(this.drag.index, this.lastCutFrame, true);
+      this.drag = null;
+    });
     canvas.addEventListener('pointerleave', () => {
-      this.pointerX = this.pointerY = null;
       this.tooltip.hidden = true;
       if (!this.drag) this.callbacks.hover(null);
     });
@@ -166,6 +168,13 @@ export class Timeline {
     ctx.clip();
     model.tiers.forEach((tier, i) => {
       const box = this.boxes[i];
+      if (tier.segments.length === 0) {
+        ctx.fillStyle = '#1d2a36';
+        ctx.fillRect(GUTTER, box.y, w, box.height);
+        ctx.fillStyle = '#93a4b3';
+        ctx.font = '11px system-ui, sans-serif';
+        ctx.fillText('not segmented yet', GUTTER + 8, box.y + box.height / 2);
+      }
       for (const s of tier.segments) {
         const x0 = x(s.start);
         const x1 = x(s.end);
@@ -241,6 +250,7 @@ export class Timeline {
       const cut = hitCut(tierModel.segments as Segment[], model.view, this.width, x, 5);
       if (cut > 0) {
         this.drag = { kind: 'cut', index: cut };
+        this.lastCutFrame = null;
         return;
       }
     }
@@ -252,12 +262,13 @@ export class Timeline {
     const model = this.model;
     if (!model) return;
     const { x, y } = this.local(e);
-    this.pointerX = x;
-    this.pointerY = y;
     const exact = xToFrame(model.view, this.width, x);
     const frame = frameAtX(model.view, this.width, x, model.frames);
     if (this.drag?.kind === 'seek') this.callbacks.seek(frame);
-    else if (this.drag?.kind === 'cut') this.callbacks.moveCut(this.drag.index, Math.round(exact), false);
+    else if (this.drag?.kind === 'cut') {
+      this.lastCutFrame = Math.round(exact);
+      this.callbacks.moveCut(this.drag.index, this.lastCutFrame, false);
+    }
     else if (this.drag?.kind === 'range') this.callbacks.selectRange(Math.min(this.drag.anchor, frame), Math.max(this.drag.anchor, frame) + 1);
 
     if (x < 0) {
@@ -339,10 +350,6 @@ export class Timeline {
     const model = this.model;
     if (!model) return;
     this.callbacks.viewChange(zoomAt(model.view, model.frames, model.playhead, factor));
-  }
-
-  get pointer(): { x: number | null; y: number | null } {
-    return { x: this.pointerX, y: this.pointerY };
   }
 }
 

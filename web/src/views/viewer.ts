@@ -160,7 +160,7 @@ export class SkeletonViewer {
     this.point(this.motion.frames.origins, Math.max(0, this.frame), 0, root);
     const target = new THREE.Vector3(root.x, this.floor + HUMAN_HEIGHT * 0.5, root.z);
     this.controls.target.copy(target);
-    this.camera.position.set(target.x + 2.6, target.y + 0.9, target.z + 3.6);
+    this.camera.position.set(target.x + 2.0, target.y + 0.7, target.z + 2.8);
     this.lastRoot.set(root.x, target.y, root.z);
     this.controls.update();
     this.requestRender();

@@ -1,0 +1,161 @@
+#!/usr/bin/env node
+// Native vs WebAssembly: segments the same files with build/native/motionseg and with the WASM
+// module in this Node process, and prints the median times and their ratio.
+//
+//   node scripts/bench-wasm.mjs [--runs 3] [--module DIR] [--native PATH] [--json FILE]
+//
+// Time = parse + whole pipeline, as each reports it in timings_ms.total (so neither process
+// start-up nor module instantiation is counted). Each side runs once untimed per sequence
+// first: V8 compiles WASM functions with its baseline compiler and only optimises those that
+// get hot, and a long first call stays in baseline code; the warm-up measures the optimised
+// module that a page segmenting repeatedly (or the Node CLI, see bin/motionseg.mjs) runs.
+// The cold first run is reported too. Native and WASM runs alternate, so that load from other
+// processes affects both alike. Bar: WASM <= 1.5x native on 86_09.
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+
+function option(name, fallback) {
+  const i = process.argv.indexOf(`--${name}`);
+  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
+}
+
+const runs = Number(option('runs', '3'));
+const moduleDir = path.resolve(option('module', path.join(repo, 'web/generated')));
+const native = path.resolve(option('native', path.join(repo, 'build/native/motionseg')));
+const jsonOut = option('json', '');
+const dataDir = process.env.MOTIONSEG_DATA ?? path.resolve(repo, '../shared/data');
+
+if (!Number.isInteger(runs) || runs < 1) fail(`--runs expects a positive integer, got ${option('runs')}`);
+for (const file of [native, path.join(moduleDir, 'motionseg_core.mjs'), path.join(moduleDir, 'motionseg_core.wasm')])
+  if (!existsSync(file)) fail(`${file} not found: build first (npm run build, or scripts/build.sh --no-web)`);
+
+function fail(message) {
+  console.error(`bench-wasm: ${message}`);
+  process.exit(2);
+}
+
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+};
+
+// ---- the sequences ----
+
+const scratch = mkdtempSync(path.join(tmpdir(), 'motionseg-bench-'));
+process.on('exit', () => rmSync(scratch, { recursive: true, force: true }));
+
+const sequences = [];
+const cmu = (name) => ({
+  name,
+  motion: path.join(dataDir, `cmu86_zhou_aca/${name}.amc`),
+  asf: path.join(dataDir, 'cmu86_zhou_aca/86.asf'),
+});
+for (const name of ['86_01', '86_09']) {
+  const s = cmu(name);
+  if (existsSync(s.motion) && existsSync(s.asf)) sequences.push(s);
+  else console.error(`bench-wasm: skipping ${name}: ${s.motion} not found (set MOTIONSEG_DATA)`);
+}
+// The synthetic sample, written once by the native CLI so both sides read the same bytes.
+{
+  const bvh = path.join(scratch, 'synth.bvh');
+  const csv = path.join(scratch, 'synth.csv');
+  const made = spawnSync(native, ['synth', '--out', bvh, '--labels', csv], { encoding: 'utf8' });
+  if (made.status !== 0) fail(`native synth failed: ${made.stderr.trim()}`);
+  sequences.push({ name: 'synth', motion: bvh });
+}
+
+// ---- the two runners ----
+
+function runNative(s) {
+  const args = ['segment', s.motion, ...(s.asf ? ['--asf', s.asf] : [])];
+  const result = spawnSync(native, args, { encoding: 'utf8', maxBuffer: 1 << 28 });
+  if (result.status !== 0) fail(`native segment ${s.name} failed: ${result.stderr.trim()}`);
+  const json = JSON.parse(result.stdout);
+  return { ms: json.timings_ms.total, k: json.k, segments: json.segments, frames: json.frames };
+}
+
+const factory = (await import(path.join(moduleDir, 'motionseg_core.mjs'))).default;
+const core = await factory({ wasmBinary: readFileSync(path.join(moduleDir, 'motionseg_core.wasm')) });
+
+function runWasm(s) {
+  // Bytes read outside the timing, like the native CLI's parse time starts at its own read.
+  const text = new Uint8Array(readFileSync(s.motion));
+  const asf = s.asf ? new Uint8Array(readFileSync(s.asf)) : '';
+  const started = performance.now();
+  const motion = core.loadMotion(text, s.motion, asf, s.asf ?? '');
+  const parseMs = performance.now() - started;
+  try {
+    const json = JSON.parse(core.segment(motion, '', parseMs).json);
+    return { ms: json.timings_ms.total, k: json.k, segments: json.segments, frames: json.frames };
+  } finally {
+    motion.delete();
+  }
+}
+
+// ---- measure ----
+
+const rows = [];
+for (const s of sequences) {
+  process.stderr.write(`${s.name}: warm-up`);
+  const coldWasm = runWasm(s);
+  const coldNative = runNative(s);
+  const nativeMs = [];
+  const wasmMs = [];
+  let same = JSON.stringify(coldNative.segments) === JSON.stringify(coldWasm.segments) && coldNative.k === coldWasm.k;
+  for (let r = 0; r < runs; ++r) {
+    process.stderr.write(` ${r + 1}`);
+    const n = runNative(s);
+    const w = runWasm(s);
+    nativeMs.push(n.ms);
+    wasmMs.push(w.ms);
+    same &&= JSON.stringify(n.segments) === JSON.stringify(w.segments) && n.k === w.k;
+  }
+  process.stderr.write('\n');
+  rows.push({
+    sequence: s.name,
+    frames: coldNative.frames,
+    k: coldNative.k,
+    nativeMs: median(nativeMs),
+    wasmMs: median(wasmMs),
+    wasmColdMs: coldWasm.ms,
+    ratio: median(wasmMs) / median(nativeMs),
+    sameSegments: same,
+  });
+}
+
+// ---- report ----
+
+const header = ['sequence', 'frames', 'k', 'native ms', 'wasm ms', 'wasm/native', 'wasm cold ms', 'same segments'];
+const lines = rows.map((r) => [
+  r.sequence,
+  String(r.frames),
+  String(r.k),
+  r.nativeMs.toFixed(0),
+  r.wasmMs.toFixed(0),
+  `${r.ratio.toFixed(2)}x`,
+  r.wasmColdMs.toFixed(0),
+  r.sameSegments ? 'yes' : 'NO',
+]);
+const widths = header.map((h, i) => Math.max(h.length, ...lines.map((l) => l[i].length)));
+const format = (cells) => cells.map((c, i) => (i === 0 ? c.padEnd(widths[i]) : c.padStart(widths[i]))).join('  ');
+console.log(`median of ${runs} after one warm-up run; module ${path.relative(repo, moduleDir) || '.'}`);
+console.log(format(header));
+console.log(widths.map((w) => '-'.repeat(w)).join('  '));
+for (const l of lines) console.log(format(l));
+
+const bar = rows.find((r) => r.sequence === '86_09');
+if (bar) console.log(`bar (wasm <= 1.5x native on 86_09): ${bar.ratio <= 1.5 ? 'met' : 'NOT met'} (${bar.ratio.toFixed(2)}x)`);
+if (jsonOut) {
+  const { writeFileSync } = await import('node:fs');
+  writeFileSync(jsonOut, JSON.stringify({ runs, module: moduleDir, rows }, null, 2) + '\n');
+}
+if (rows.some((r) => !r.sameSegments)) {
+  console.error('bench-wasm: native and WASM segmentations differ');
+  process.exitCode = 1;
+}

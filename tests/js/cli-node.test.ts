@@ -1,0 +1,191 @@
+// bin/motionseg.mjs against build/native/motionseg: the same stdout JSON (segment timings
+// aside), the same exit codes, the same one-line stderr messages.
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { describe, expect, test } from 'vitest';
+
+import { dataPath, haveData, nativeCli, noNativeMessage, runNative, runNode } from './wasm-support';
+
+const scratch = mkdtempSync(path.join(tmpdir(), 'motionseg-cli-test-'));
+const synthBvh = path.join(scratch, 'native-synth.bvh');
+const synthCsv = path.join(scratch, 'native-synth.csv');
+
+const cmu = (trial: string) => [dataPath(`cmu86_zhou_aca/${trial}.amc`), '--asf', dataPath('cmu86_zhou_aca/86.asf')];
+
+/** Numbers equal to the last few bits (libm may differ between glibc and the WASM libc). */
+function expectClose(ours: unknown, theirs: unknown, where: string): void {
+  if (typeof theirs === 'number' && typeof ours === 'number') {
+    expect(Math.abs(ours - theirs), where).toBeLessThanOrEqual(1e-9 * Math.max(1, Math.abs(theirs)));
+  } else if (Array.isArray(theirs)) {
+    expect(Array.isArray(ours), where).toBe(true);
+    expect((ours as unknown[]).length, where).toBe(theirs.length);
+    theirs.forEach((t, i) => expectClose((ours as unknown[])[i], t, `${where}[${i}]`));
+  } else if (theirs && typeof theirs === 'object') {
+    expect(Object.keys(ours as object).sort(), where).toEqual(Object.keys(theirs).sort());
+    for (const [k, t] of Object.entries(theirs)) expectClose((ours as Record<string, unknown>)[k], t, `${where}.${k}`);
+  } else {
+    expect(ours, where).toEqual(theirs);
+  }
+}
+
+function expectSameSegmentation(args: string[]): void {
+  const native = runNative(['segment', ...args]);
+  const node = runNode(['segment', ...args]);
+  expect(native.status, native.stderr).toBe(0);
+  expect(node.status, node.stderr).toBe(0);
+  expect(node.stderr).toBe('');
+  const a = JSON.parse(node.stdout);
+  const b = JSON.parse(native.stdout);
+  // The cut itself must be identical.
+  expect(a.k).toBe(b.k);
+  expect(a.segments).toEqual(b.segments);
+  expect(a.initial).toEqual(b.initial);
+  expect(a.reduced_frames).toBe(b.reduced_frames);
+  // Everything else but the clock.
+  expect(Object.keys(a.timings_ms).sort()).toEqual(Object.keys(b.timings_ms).sort());
+  delete a.timings_ms;
+  delete b.timings_ms;
+  expectClose(a, b, 'segment');
+}
+
+describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
+  test('synth: the same summary, and files that load identically', () => {
+    const native = runNative(['synth', '--out', synthBvh, '--labels', synthCsv, '--seed', '9']);
+    const nodeBvh = path.join(scratch, 'node-synth.bvh');
+    const nodeCsv = path.join(scratch, 'node-synth.csv');
+    const node = runNode(['synth', '--out', nodeBvh, '--labels', nodeCsv, '--seed', '9']);
+    expect(native.status, native.stderr).toBe(0);
+    expect(node.status, node.stderr).toBe(0);
+    expect(node.stdout).toBe(native.stdout.split(synthBvh).join(nodeBvh).split(synthCsv).join(nodeCsv));
+    expect(readFileSync(nodeCsv, 'utf8')).toBe(readFileSync(synthCsv, 'utf8'));
+    expect(readFileSync(nodeBvh, 'latin1').slice(0, 2000)).toBe(readFileSync(synthBvh, 'latin1').slice(0, 2000));
+  });
+
+  // synth.h promises bit-identical output on every platform.
+  test('synth: byte-identical BVH', () => {
+    const nodeBvh = path.join(scratch, 'node-synth-2.bvh');
+    const nodeCsv = path.join(scratch, 'node-synth-2.csv');
+    const nativeBvh = path.join(scratch, 'native-synth-2.bvh');
+    const nativeCsv = path.join(scratch, 'native-synth-2.csv');
+    expect(runNode(['synth', '--out', nodeBvh, '--labels', nodeCsv]).status).toBe(0);
+    expect(runNative(['synth', '--out', nativeBvh, '--labels', nativeCsv]).status).toBe(0);
+    const a = readFileSync(nodeBvh, 'latin1');
+    const b = readFileSync(nativeBvh, 'latin1');
+    const firstDifference = [...a].findIndex((c, i) => c !== b[i]);
+    const line = firstDifference < 0 ? -1 : a.slice(0, firstDifference).split('\n').length;
+    expect(firstDifference, `first difference on line ${line}`).toBe(-1);
+    expect(a.length).toBe(b.length);
+  });
+
+  test('segment the synthetic sample', () => {
+    runNative(['synth', '--out', synthBvh, '--labels', synthCsv, '--seed', '9']);
+    expectSameSegmentation([synthBvh]);
+  });
+
+  test('eval the synthetic sample', () => {
+    const native = runNative(['eval', synthBvh, '--labels', synthCsv]);
+    const node = runNode(['eval', synthBvh, '--labels', synthCsv]);
+    expect(native.status, native.stderr).toBe(0);
+    expect(node.status, node.stderr).toBe(0);
+    expectClose(JSON.parse(node.stdout), JSON.parse(native.stdout), 'eval');
+  });
+
+  test('--progress draws a bar on stderr, stdout unchanged', () => {
+    const node = runNode(['segment', synthBvh, '--progress', '--clusters', '3']);
+    expect(node.status).toBe(0);
+    for (const stage of ['features', 'cfsfdp', 'aca']) expect(node.stderr).toContain(`\r${stage.padEnd(8)} [`);
+    expect(node.stderr).toContain('[##############################] 100%');
+    expect(node.stderr.endsWith('\n')).toBe(true);
+    expect(JSON.parse(node.stdout).params.clusters).toBe(3);
+  });
+
+  describe.skipIf(!haveData)('CMU 86 (ASF/AMC)', () => {
+    test('segment 86_01', () => expectSameSegmentation(cmu('86_01')));
+    test('segment 86_09', () => expectSameSegmentation(cmu('86_09')));
+    test('eval 86_09 against the Zhou truth', () => {
+      const args = ['eval', ...cmu('86_09'), '--labels', dataPath('cmu86_zhou_aca/86_09_zhou.csv')];
+      const native = runNative(args);
+      const node = runNode(args);
+      expect(native.status, native.stderr).toBe(0);
+      expect(node.status, node.stderr).toBe(0);
+      expectClose(JSON.parse(node.stdout), JSON.parse(native.stdout), 'eval');
+    });
+    test('info and positions: identical bytes', () => {
+      for (const args of [
+        ['info', ...cmu('86_09')],
+        ['positions', ...cmu('86_01'), '--frame', '0'],
+        ['positions', ...cmu('86_09'), '--frame', '4793'],
+        ['info', dataPath('bvh_parser_samples_20tab/test_freebvh.bvh')],
+        ['positions', dataPath('bvh11_cmu131/131_02.bvh'), '--frame=600'],
+      ]) {
+        const native = runNative(args);
+        const node = runNode(args);
+        expect(native.status, args.join(' ')).toBe(0);
+        expect(node.status, args.join(' ')).toBe(0);
+        expect(node.stdout, args.join(' ')).toBe(native.stdout);
+      }
+    });
+  });
+
+  // Each: same exit code and the same stderr (one line, or the usage).
+  const failures: string[][] = [
+    [],
+    ['frobnicate'],
+    ['info'],
+    ['info', '/nonexistent/motion.bvh'],
+    ['info', '/tmp'],
+    ['positions', '/nonexistent.bvh'],
+    ['positions', 'x.bvh', '--frame', 'seven'],
+    ['segment', 'a.bvh', 'b.bvh'],
+    ['segment', '/nonexistent.bvh', '--k', '0'],
+    ['segment', '/nonexistent.bvh', '--kk', '3'],
+    ['segment', '/nonexistent.bvh', '--bandwidth', 'wide'],
+    ['segment', '/nonexistent.bvh', '--nmax'],
+    ['eval', '/nonexistent.bvh'],
+    ['eval', '/nonexistent.bvh', '--labels', '/nonexistent.csv'],
+    ['synth', '--out', 'a.bvh'],
+    ['synth', '--out', 'a.bvh', '--labels', 'a.bvh'],
+    ['synth', '--out', 'a.bvh', '--labels', 'b.csv', '--seed', '-3'],
+    ['synth', '--out', 'a.bvh', '--labels', 'b.csv', '--frames', '10'],
+    ['synth', '--out', 'a.bvh', '--labels', 'b.csv', '--frame', '1300'],
+    ['synth', 'extra', '--out', 'a.bvh', '--labels', 'b.csv'],
+  ];
+  test.each(failures.map((args) => [args.join(' ') || '(no arguments)', args] as const))('fails alike: %s', (_, args) => {
+    const native = runNative(args);
+    const node = runNode(args);
+    expect(native.status).not.toBe(0);
+    expect(node.status).toBe(native.status);
+    expect(node.stderr).toBe(native.stderr);
+    expect(node.stdout).toBe(native.stdout);
+  });
+
+  test.skipIf(!haveData)('fails alike on bad files: AMC without ASF, ASF as motion, labels of another length', () => {
+    for (const args of [
+      ['info', dataPath('cmu86_zhou_aca/86_01.amc')],
+      ['info', dataPath('cmu86_zhou_aca/86.asf')],
+      ['positions', ...cmu('86_01'), '--frame', '4579'],
+      ['eval', ...cmu('86_01'), '--labels', dataPath('cmu86_zhou_aca/86_09_zhou.csv')],
+      ['eval', ...cmu('86_01'), '--labels', dataPath('cmu86_zhou_aca/86.asf')],
+    ]) {
+      const native = runNative(args);
+      const node = runNode(args);
+      expect(native.status, args.join(' ')).toBe(2);
+      expect(node.status, args.join(' ')).toBe(2);
+      expect(node.stderr, args.join(' ')).toBe(native.stderr);
+    }
+  });
+
+  test('--help texts', () => {
+    for (const args of [['--help'], ['segment', '--help'], ['eval', '--help'], ['synth', '--help']]) {
+      const native = runNative(args);
+      const node = runNode(args);
+      expect(node.status).toBe(native.status);
+      expect(node.stdout, args.join(' ')).toBe(native.stdout);
+    }
+  });
+});
+
+describe.skipIf(!!nativeCli)('Node CLI = native CLI', () => {
+  test.skip(noNativeMessage, () => {});
+});

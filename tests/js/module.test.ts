@@ -1,0 +1,350 @@
+// The WASM module in Node against the native CLI: every motion file of the shared data loads
+// with the same info and positions, segmentation and evaluation agree, errors carry the CLI's
+// stderr line, progress arrives in order, and the hand-written declarations match the module.
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { describe, expect, test } from 'vitest';
+
+import { pickFiles } from '../../web/src/core/module';
+import {
+  caseArgs,
+  dataPath,
+  haveData,
+  loadCase,
+  module,
+  motionCases,
+  nativeCli,
+  noDataMessage,
+  noNativeMessage,
+  repoRoot,
+  runNative,
+} from './wasm-support';
+
+const scratch = mkdtempSync(path.join(tmpdir(), 'motionseg-module-test-'));
+
+/** Member names declared in one interface of the hand-written .d.ts. */
+function declaredMembers(interfaceName: string): string[] {
+  const text = readFileSync(path.join(repoRoot, 'web/src/core/motionseg_core.d.ts'), 'utf8');
+  const start = text.indexOf(`export interface ${interfaceName} {`);
+  expect(start, `interface ${interfaceName} in motionseg_core.d.ts`).toBeGreaterThanOrEqual(0);
+  let depth = 0;
+  let body = '';
+  for (let i = text.indexOf('{', start); i < text.length; ++i) {
+    if (text[i] === '{') depth++;
+    if (text[i] === '}') depth--;
+    body += text[i];
+    if (depth === 0) break;
+  }
+  // Members sit at nesting depth 1: "name(" or "name:" at the start of a line.
+  const names: string[] = [];
+  let level = 0;
+  for (const line of body.split('\n')) {
+    const match = /^\s*([A-Za-z_$][\w$]*)\??\s*[(:]/.exec(line);
+    if (level === 1 && match) names.push(match[1]);
+    for (const c of line) level += c === '{' || c === '(' ? 1 : c === '}' || c === ')' ? -1 : 0;
+  }
+  return names;
+}
+
+describe('declarations', () => {
+  test('every member of RawModule and RawMotion exists at run time', async () => {
+    const m = await module();
+    const moduleMembers = declaredMembers('RawModule');
+    expect(moduleMembers).toContain('segment');
+    expect(moduleMembers.length).toBeGreaterThan(8);
+    for (const name of moduleMembers) expect(m.raw, `module.${name}`).toHaveProperty(name);
+    const motionMembers = declaredMembers('RawMotion');
+    expect(motionMembers).toContain('worldPositions');
+    const { bvh } = m.synth(1);
+    const motion = m.raw.loadMotion(bvh, 'synth.bvh', '', '');
+    try {
+      for (const name of motionMembers)
+        expect(typeof (motion as unknown as Record<string, unknown>)[name], `Motion.${name}`).toBe('function');
+    } finally {
+      motion.delete();
+    }
+  });
+
+  test('teaching arrays have the declared types', async () => {
+    const m = await module();
+    const motion = m.load(m.synth(2).bvh, 'synth.bvh');
+    try {
+      const t = m.segment(motion).teaching;
+      const expected: Record<string, unknown> = {
+        reducedStart: Int32Array, reducedWeight: Float64Array, rho: Float64Array, delta: Float64Array,
+        weight: Float64Array, centers: Int32Array, sortedWeights: Float64Array,
+        inflectionRatio: Float64Array, energy: Float64Array, similarity: Float32Array,
+        similarityFrames: Int32Array,
+      };
+      for (const [key, type] of Object.entries(expected))
+        expect((t as unknown as Record<string, unknown>)[key], key).toBeInstanceOf(type as never);
+      expect(t.similarity.length).toBe(t.similaritySize * t.similaritySize);
+      expect(t.similarityFrames.length).toBe(t.similaritySize);
+      expect(t.rho.length).toBe(t.reducedStart.length);
+      expect(t.centers.length).toBeGreaterThan(0);
+      expect(t.inflection).toBeGreaterThan(0);
+    } finally {
+      motion.dispose();
+    }
+  });
+});
+
+describe.skipIf(!haveData)('every motion file of the shared data', () => {
+  const cases = motionCases();
+  test('the data has BVH and ASF/AMC files', () => {
+    expect(cases.filter((c) => !c.asf).length).toBeGreaterThanOrEqual(5);
+    expect(cases.filter((c) => c.asf).length).toBeGreaterThanOrEqual(40);
+  });
+
+  test.each(cases.map((c) => [c.motion, c] as const))('%s', async (_name, c) => {
+    const m = await module();
+    const motion = await loadCase(m, c);
+    try {
+      const info = motion.info();
+      expect(info.frames).toBeGreaterThan(0);
+      const frames = motion.frames();
+      const size = info.frames * info.joints.length * 3;
+      expect(frames.origins.length).toBe(size);
+      expect(frames.tips.length).toBe(size);
+      const picks = [0, Math.floor(info.frames / 2), info.frames - 1];
+      for (const frame of picks) {
+        const positions = motion.positions(frame);
+        positions.joints.forEach((joint, j) => {
+          for (let axis = 0; axis < 3; ++axis)
+            expect(frames.origins[(frame * info.joints.length + j) * 3 + axis]).toBeCloseTo(joint.position[axis], 2);
+        });
+      }
+      if (!nativeCli) return;
+      const nativeInfo = runNative(['info', ...caseArgs(c)]);
+      expect(nativeInfo.status).toBe(0);
+      expect(motion.raw.info() + '\n').toBe(nativeInfo.stdout);
+      for (const frame of picks) {
+        const native = runNative(['positions', ...caseArgs(c), '--frame', String(frame)]);
+        expect(native.status).toBe(0);
+        expect(motion.raw.positionsJson(frame) + '\n', `frame ${frame}`).toBe(native.stdout);
+      }
+    } finally {
+      motion.dispose();
+    }
+  });
+});
+
+describe.skipIf(!haveData)('loading', () => {
+  test('bytes and a Latin-1 string give the same motion', async () => {
+    const m = await module();
+    const file = dataPath('bvh_parser_samples_20tab/test_mocapbank.bvh');
+    const bytes = new Uint8Array(readFileSync(file));
+    const a = m.load(bytes, file);
+    const b = m.load(readFileSync(file, 'latin1'), file);
+    try {
+      expect(a.raw.info()).toBe(b.raw.info());
+      expect(a.raw.positionsJson(7)).toBe(b.raw.positionsJson(7));
+    } finally {
+      a.dispose();
+      b.dispose();
+    }
+  });
+
+  test('MotionFile lists: an ASF and an AMC in either order', async () => {
+    const m = await module();
+    const asf = { name: '86.asf', data: new Uint8Array(readFileSync(dataPath('cmu86_zhou_aca/86.asf'))) };
+    const amc = {
+      name: 'HDM_bk_walk.amc',
+      data: new Uint8Array(readFileSync(dataPath('hdm05_ca_sheet04/HDM_bk_walk.amc'))),
+    };
+    const hdmAsf = { name: 'HDM_bk.asf', data: readFileSync(dataPath('hdm05_ca_sheet04/HDM_bk.asf'), 'latin1') };
+    expect(pickFiles([asf, amc]).motion).toBe(amc);
+    expect(pickFiles([amc, hdmAsf]).asf).toBe(hdmAsf);
+    expect(() => pickFiles([amc, amc])).toThrow(/expected one BVH, or one ASF and one AMC/);
+    expect(() => pickFiles([asf])).toThrow(/expected one BVH/);
+    const motion = m.loadMotion([amc, hdmAsf]);
+    try {
+      expect(motion.info().format).toBe('asf/amc');
+      expect(motion.frameCount).toBe(542);
+      expect(motion.name).toBe('HDM_bk_walk.amc');
+    } finally {
+      motion.dispose();
+    }
+  });
+});
+
+// Bad inputs: the module's Error message is the native CLI's stderr line, and the module keeps
+// working afterwards.
+const badFiles: Array<[string, string]> = [
+  ['empty.bvh', ''],
+  ['truncated.bvh', 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n'],
+  ['badnumber.bvh', 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 zero 0\n}\n'],
+  ['frames.bvh', 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 3\nFrame Time: 0.0083333\n0 0 0\n0 0 0\n'],
+  ['notmotion.txt', 'hello world\n'],
+  ['alone.amc', ':FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\n'],
+];
+
+describe('errors', () => {
+  test.each(badFiles)('%s: the CLI message, then the module still works', async (name, text) => {
+    const m = await module();
+    const file = path.join(scratch, name);
+    writeFileSync(file, text, 'latin1');
+    let message = '';
+    let errorName = '';
+    try {
+      m.load(new Uint8Array(readFileSync(file)), file).dispose();
+    } catch (error) {
+      message = (error as Error).message;
+      errorName = (error as Error).name;
+    }
+    expect(message, 'the load must fail').not.toBe('');
+    expect(errorName).toBe('InputError');
+    expect(message.startsWith(`${file}:`)).toBe(true);
+    if (nativeCli) {
+      const native = runNative(['info', file]);
+      expect(native.status).toBe(2);
+      expect(native.stderr).toBe(`${message}\n`);
+    }
+    const ok = m.load(m.synth(1).bvh, 'synth.bvh');
+    expect(ok.frameCount).toBe(3600);
+    ok.dispose();
+  });
+
+  test('parameters, frames, labels and segments are checked', async () => {
+    const m = await module();
+    const motion = m.load(m.synth(3).bvh, 'synth.bvh');
+    try {
+      expect(() => m.segment(motion, { k: 0 })).toThrow(/^parameters:0: k must be in 1\.\.100, got 0$/);
+      expect(() => m.segment(motion, { nope: 1 } as never)).toThrow(/^parameters:0: unknown parameter 'nope'/);
+      expect(() => m.raw.segment(motion.raw, '[1,', 0)).toThrow(/^parameters:0: expected a JSON object/);
+      expect(() => motion.positions(3600)).toThrow(/^arguments:0: frame 3600 is out of range/);
+      expect(() => m.parseLabels('start_frame,end_frame,label\n1,x,walk\n', 'bad.csv')).toThrow(/^bad\.csv:2: /);
+      const segments = [{ start: 0, end: 100, cluster: 0 }];
+      expect(() => m.evaluate(segments, 'start_frame,end_frame,label\n1,100,a\n', 't.csv', 200, 120)).toThrow(
+        /^segments:0: segments end at frame 100, expected 200$/,
+      );
+      expect(() => m.raw.evaluate('{}', '[]', 'x', 't.csv', 10, 120)).toThrow(/^segments:0: expected a JSON array/);
+      expect(() => m.raw.synth('-1', 0, 'a', 'b')).toThrow(/^synth:0: the seed must be an integer/);
+      expect(() => m.synth(1, 5)).toThrow(/^synth:0: /);
+      // Still usable.
+      expect(m.segment(motion, { clusters: 3 }).k).toBeGreaterThan(0);
+    } finally {
+      motion.dispose();
+    }
+  });
+
+  test('a throwing progress callback stops segmentation and its error comes back', async () => {
+    const m = await module();
+    const motion = m.load(m.synth(4).bvh, 'synth.bvh');
+    try {
+      const stop = new RangeError('stop here');
+      let calls = 0;
+      expect(() =>
+        m.segment(motion, {}, {
+          onProgress: () => {
+            if (++calls === 3) throw stop;
+          },
+        }),
+      ).toThrow(stop);
+      expect(calls).toBe(3); // nothing after the throw
+      expect(m.segment(motion).k).toBeGreaterThan(0);
+    } finally {
+      motion.dispose();
+    }
+  });
+
+  test('a disposed motion cannot be used', async () => {
+    const m = await module();
+    const motion = m.load(m.synth(5).bvh, 'synth.bvh');
+    motion.dispose();
+    expect(motion.disposed).toBe(true);
+    expect(() => motion.info()).toThrow();
+    motion.dispose(); // twice is harmless
+  });
+});
+
+describe('progress', () => {
+  test('stages arrive in order, fractions never fall within a stage, and each ends at 1', async () => {
+    const m = await module();
+    const motion = m.load(m.synth(6).bvh, 'synth.bvh');
+    try {
+      const seen: Array<[string, number]> = [];
+      m.segment(motion, {}, { onProgress: (stage, fraction) => seen.push([stage, fraction]) });
+      const stages = [...new Set(seen.map(([s]) => s))];
+      expect(stages).toEqual(['features', 'cfsfdp', 'aca']);
+      for (const stage of stages) {
+        const fractions = seen.filter(([s]) => s === stage).map(([, f]) => f);
+        for (let i = 1; i < fractions.length; ++i) expect(fractions[i]).toBeGreaterThanOrEqual(fractions[i - 1]);
+        expect(fractions.every((f) => f >= 0 && f <= 1)).toBe(true);
+        expect(fractions[fractions.length - 1]).toBe(1);
+      }
+      // No stage comes back once the next has started.
+      const order = seen.map(([s]) => stages.indexOf(s));
+      for (let i = 1; i < order.length; ++i) expect(order[i]).toBeGreaterThanOrEqual(order[i - 1]);
+      expect(seen[seen.length - 1]).toEqual(['aca', 1]);
+    } finally {
+      motion.dispose();
+    }
+  });
+});
+
+describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
+  const synthBvh = path.join(scratch, 'synth.bvh');
+  const synthCsv = path.join(scratch, 'synth.csv');
+
+  test('the synthetic sample', async () => {
+    // Both read the file the native CLI wrote (see cli-node.test.ts for synth itself).
+    expect(runNative(['synth', '--out', synthBvh, '--labels', synthCsv, '--seed', '7']).status).toBe(0);
+    const m = await module();
+    const motion = m.load(new Uint8Array(readFileSync(synthBvh)), synthBvh);
+    try {
+      const ours = m.segment(motion);
+      const native = runNative(['segment', synthBvh]);
+      expect(native.status).toBe(0);
+      const theirs = JSON.parse(native.stdout);
+      expect(ours.k).toBe(theirs.k);
+      expect(ours.segments).toEqual(theirs.segments);
+      expect(ours.initial).toEqual(theirs.initial);
+      expect(ours.segments.length).toBeGreaterThan(1);
+
+      const scores = m.evaluate(ours.segments, readFileSync(synthCsv, 'utf8'), synthCsv, ours.frames, ours.fps, ours.initial.segments);
+      const nativeEval = runNative(['eval', synthBvh, '--labels', synthCsv]);
+      expect(nativeEval.status).toBe(0);
+      expect(scores).toEqual(JSON.parse(nativeEval.stdout));
+      expect(scores.accuracy).toBeGreaterThan(0);
+    } finally {
+      motion.dispose();
+    }
+  });
+
+  test.skipIf(!haveData)('86_01 with the Zhou ground truth, any segments evaluated', async () => {
+    const m = await module();
+    const c = { motion: 'cmu86_zhou_aca/86_01.amc', asf: 'cmu86_zhou_aca/86.asf' };
+    const labels = dataPath('cmu86_zhou_aca/86_01_zhou.csv');
+    const motion = await loadCase(m, c);
+    try {
+      const ours = m.segment(motion, { clusters: 5, nmax: 40 });
+      const nativeEval = runNative(['eval', ...caseArgs(c), '--labels', labels, '--clusters', '5', '--nmax', '40']);
+      expect(nativeEval.status).toBe(0);
+      const scores = m.evaluate(ours.segments, readFileSync(labels), labels, ours.frames, ours.fps, ours.initial.segments);
+      expect(scores).toEqual(JSON.parse(nativeEval.stdout));
+      // Segments not from the pipeline: thirds of the sequence.
+      const third = Math.floor(ours.frames / 3);
+      const custom = [
+        { start: 0, end: third, cluster: 0 },
+        { start: third, end: 2 * third, cluster: 1 },
+        { start: 2 * third, end: ours.frames, cluster: 0 },
+      ];
+      const customScores = m.evaluate(custom, readFileSync(labels), labels, ours.frames, ours.fps);
+      expect(customScores.k).toBe(2);
+      expect(customScores.cuts).toBe(2);
+      expect(customScores.accuracy).toBeGreaterThan(0);
+      expect(customScores.accuracy).toBeLessThan(1);
+    } finally {
+      motion.dispose();
+    }
+  });
+});
+
+describe.skipIf(!!nativeCli)('segment and eval equal the native CLI', () => {
+  test.skip(noNativeMessage, () => {});
+});
+describe.skipIf(haveData)('shared data', () => {
+  test.skip(noDataMessage, () => {});
+});

@@ -1,0 +1,253 @@
+// segmentMotion end to end: hand-made behaviours, degenerate motions, the teaching outputs,
+// progress, determinism, and a regression on real CMU data (skipped without ../shared/data).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "motionseg/error.h"
+#include "motionseg/metrics.h"
+#include "motionseg/motion_io.h"
+#include "motionseg/pipeline.h"
+#include "pipeline_fixtures.h"
+#include "test_data.h"
+
+using namespace motionseg;
+using namespace motionseg::test;
+
+namespace {
+
+void expectPartition(const std::vector<Segment>& segments, int frames) {
+  ASSERT_FALSE(segments.empty());
+  int expected = 0;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    EXPECT_EQ(segments[i].start, expected);
+    EXPECT_GT(segments[i].end, segments[i].start);
+    EXPECT_GE(segments[i].cluster, 0);
+    if (i > 0) EXPECT_NE(segments[i].cluster, segments[i - 1].cluster);  // runs are joined
+    expected = segments[i].end;
+  }
+  EXPECT_EQ(expected, frames);
+}
+
+void expectOneSegment(const SegmentationResult& r) {
+  ASSERT_EQ(r.segments.size(), 1u);
+  EXPECT_EQ(r.segments[0].start, 0);
+  EXPECT_EQ(r.segments[0].end, r.frames);
+  EXPECT_EQ(r.k, 1);
+  ASSERT_EQ(r.initialSegments.size(), 1u);
+  EXPECT_EQ(r.initialK, 1);
+}
+
+void expectFinite(const std::vector<double>& v) {
+  for (double x : v) EXPECT_TRUE(std::isfinite(x));
+}
+
+std::vector<TruthSegment> truthOf(const std::vector<std::pair<std::string, int>>& parts) {
+  std::vector<TruthSegment> truth;
+  int f = 0;
+  for (const auto& [label, length] : parts) {
+    truth.push_back({f, f + length, label, -1, -1});
+    f += length;
+  }
+  return truth;
+}
+
+// 4 behaviours, 3 kinds: walk, punch, squat, walk; 4-5 s each at 120 fps.
+Motion threeBehaviours() {
+  return sequence(120, {{walk, 600}, {punch, 540}, {squat, 600}, {walk, 480}});
+}
+
+}  // namespace
+
+TEST(Pipeline, SegmentsHandMadeBehaviours) {
+  const Motion m = threeBehaviours();
+  const SegmentationResult r = segmentMotion(m, {});
+  expectPartition(r.segments, m.frameCount);
+  expectPartition(r.initialSegments, m.frameCount);
+  const auto truth = truthOf({{"walk", 600}, {"punch", 540}, {"squat", 600}, {"walk", 480}});
+  const Scores final = evaluate(r.segments, truth, m.frameCount, m.fps);
+  const Scores initial = evaluate(r.initialSegments, truth, m.frameCount, m.fps);
+  EXPECT_EQ(r.initialK, 3);
+  EXPECT_EQ(r.k, 3);
+  EXPECT_GE(initial.accuracy, 0.95);
+  EXPECT_GE(final.accuracy, 0.95);
+  EXPECT_EQ(final.correctCuts, 3);
+  EXPECT_EQ(final.cuts, 3);
+}
+
+TEST(Pipeline, FillsEveryTeachingOutput) {
+  const Motion m = threeBehaviours();
+  std::vector<std::pair<std::string, double>> calls;
+  const SegmentationResult r =
+      segmentMotion(m, {}, [&](const std::string& stage, double f) { calls.push_back({stage, f}); });
+  EXPECT_EQ(r.frames, m.frameCount);
+  EXPECT_EQ(r.fps, 120);
+  // Automatic values are resolved in the parameters echoed back.
+  EXPECT_EQ(r.params.downsample, 4);
+  EXPECT_GE(r.params.mergeThreshold, 0);
+  EXPECT_EQ(r.params.velocityWeight, 1);
+
+  const std::size_t n = r.reducedStart.size();
+  ASSERT_GT(n, 100u);
+  ASSERT_EQ(r.reducedWeight.size(), n);
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    total += r.reducedWeight[i];
+    const int next = i + 1 < n ? r.reducedStart[i + 1] : r.frames;
+    EXPECT_DOUBLE_EQ(r.reducedWeight[i], next - r.reducedStart[i]);
+  }
+  EXPECT_DOUBLE_EQ(total, m.frameCount);
+  for (const auto* v : {&r.rho, &r.delta, &r.weight, &r.sortedWeights, &r.inflectionRatio}) {
+    EXPECT_EQ(v->size(), n);
+    expectFinite(*v);
+  }
+  EXPECT_EQ(int(r.centers.size()), r.inflection);
+  for (int c : r.centers) EXPECT_LT(c, int(n));
+  ASSERT_FALSE(r.energy.empty());
+  expectFinite(r.energy);
+
+  EXPECT_EQ(r.similaritySize, int(std::min<std::size_t>(n, 256)));
+  ASSERT_EQ(r.similarity.size(), std::size_t(r.similaritySize) * r.similaritySize);
+  ASSERT_EQ(int(r.similarityFrames.size()), r.similaritySize);
+  for (int i = 0; i < r.similaritySize; ++i) {
+    EXPECT_FLOAT_EQ(r.similarity[std::size_t(i) * r.similaritySize + i], 1.0f);
+    if (i > 0) EXPECT_GT(r.similarityFrames[i], r.similarityFrames[i - 1]);
+  }
+  for (float s : r.similarity) EXPECT_TRUE(s >= 0 && s <= 1);
+  EXPECT_GE(r.timings.total, r.timings.aca);
+  EXPECT_GE(r.timings.features, 0);
+
+  // Progress: stages in order, fractions in [0, 1] never falling within a stage, each ending at 1.
+  const std::vector<std::string> order = {"features", "cfsfdp", "aca"};
+  std::size_t stage = 0;
+  double last = 0;
+  for (const auto& [name, f] : calls) {
+    if (name != order[stage]) {
+      EXPECT_EQ(last, 1.0) << "stage " << order[stage] << " ended below 1";
+      ++stage;
+      ASSERT_LT(stage, order.size());
+      EXPECT_EQ(name, order[stage]);
+      last = 0;
+    }
+    EXPECT_GE(f, last);
+    EXPECT_LE(f, 1.0);
+    last = f;
+  }
+  EXPECT_EQ(stage, 2u);
+  EXPECT_EQ(last, 1.0);
+}
+
+TEST(Pipeline, Deterministic) {
+  const Motion m = threeBehaviours();
+  const SegmentationResult a = segmentMotion(m, {}), b = segmentMotion(m, {});
+  ASSERT_EQ(a.segments.size(), b.segments.size());
+  for (std::size_t i = 0; i < a.segments.size(); ++i) {
+    EXPECT_EQ(a.segments[i].start, b.segments[i].start);
+    EXPECT_EQ(a.segments[i].end, b.segments[i].end);
+    EXPECT_EQ(a.segments[i].cluster, b.segments[i].cluster);
+  }
+  EXPECT_EQ(a.rho, b.rho);
+  EXPECT_EQ(a.delta, b.delta);
+  EXPECT_EQ(a.energy, b.energy);
+  EXPECT_EQ(a.similarity, b.similarity);
+  EXPECT_EQ(a.reducedStart, b.reducedStart);
+}
+
+TEST(Pipeline, MotionThatNeverMovesIsOneSegment) {
+  const SegmentationResult r = segmentMotion(fixtureSkeleton(120, 900), {});
+  expectOneSegment(r);
+  expectFinite(r.rho);
+  expectFinite(r.delta);
+  expectFinite(r.energy);
+  for (float s : r.similarity) EXPECT_TRUE(std::isfinite(s));
+}
+
+TEST(Pipeline, SingleBehaviourIsOneSegment) {
+  const Motion m = sequence(120, {{walk, 1200}});
+  const SegmentationResult r = segmentMotion(m, {});
+  expectOneSegment(r);
+}
+
+TEST(Pipeline, ShortAndTinyMotions) {
+  // Fewer reduced frames than nmax (40 frames -> 10 reduced), then 1, 2 and 0 frames.
+  for (int frames : {40, 5, 2, 1}) {
+    const Motion m = sequence(120, {{walk, frames}});
+    const SegmentationResult r = segmentMotion(m, {});
+    expectPartition(r.segments, frames);
+    expectPartition(r.initialSegments, frames);
+    EXPECT_EQ(r.k, 1) << frames << " frames";
+    expectFinite(r.rho);
+    expectFinite(r.energy);
+  }
+  const SegmentationResult none = segmentMotion(fixtureSkeleton(120, 0), {});
+  EXPECT_EQ(none.frames, 0);
+  EXPECT_TRUE(none.segments.empty());
+  EXPECT_EQ(none.k, 0);
+}
+
+TEST(Pipeline, ForcedClusterCountAndOtherFrameRates) {
+  SegmentationParams p;
+  p.clusters = 2;
+  const SegmentationResult r = segmentMotion(threeBehaviours(), p);
+  EXPECT_EQ(r.inflection, 2);
+  EXPECT_LE(r.k, 2);
+  // The same behaviours captured at 60 fps: step 2, the same answer in that rate's frames.
+  const Motion m60 = sequence(60, {{walk, 300}, {punch, 270}, {squat, 300}, {walk, 240}});
+  const SegmentationResult r60 = segmentMotion(m60, {});
+  EXPECT_EQ(r60.params.downsample, 2);
+  const auto truth = truthOf({{"walk", 300}, {"punch", 270}, {"squat", 300}, {"walk", 240}});
+  EXPECT_GE(evaluate(r60.segments, truth, m60.frameCount, m60.fps).accuracy, 0.95);
+}
+
+TEST(Pipeline, RejectsParametersOutOfRange) {
+  const Motion m = sequence(120, {{walk, 100}});
+  auto bad = [&](auto change) {
+    SegmentationParams p;
+    change(p);
+    EXPECT_THROW(segmentMotion(m, p), InputError);
+  };
+  bad([](SegmentationParams& p) { p.knn = 0; });
+  bad([](SegmentationParams& p) { p.nmax = 0; });
+  bad([](SegmentationParams& p) { p.clusters = -1; });
+  bad([](SegmentationParams& p) { p.downsample = -2; });
+  bad([](SegmentationParams& p) { p.maxRun = 0; });
+  bad([](SegmentationParams& p) { p.bandwidthScale = 0; });
+  bad([](SegmentationParams& p) { p.bandwidthScale = std::nan(""); });
+  bad([](SegmentationParams& p) { p.maxIterations = -1; });
+  bad([](SegmentationParams& p) { p.mergeThreshold = INFINITY; });
+}
+
+// Real CMU Subject 86 trial 01 (walk, jump, punch, leg kick), the paper's benchmark, with
+// Zhou's ground truth. Floors just under what this implementation reaches (accuracy 0.950,
+// precision and recall 5/6 = 0.833; initial 0.959).
+TEST(PipelineRealData, Cmu86Trial01) {
+  MOTIONSEG_REQUIRE_DATA();
+  const std::string dir = dataPath("cmu86_zhou_aca/");
+  const AsfHandle asf = parseAsf(readFile(dir + "86.asf"), "86.asf");
+  const Motion m = parseAmc(asf, readFile(dir + "86_01.amc"), "86_01.amc");
+  const auto truth = parseLabelsCsv(readFile(dir + "86_01_zhou.csv"), "86_01_zhou.csv");
+  const SegmentationResult r = segmentMotion(m, {});
+  expectPartition(r.segments, m.frameCount);
+  const Scores final = evaluate(r.segments, truth, m.frameCount, m.fps);
+  const Scores initial = evaluate(r.initialSegments, truth, m.frameCount, m.fps);
+  EXPECT_EQ(r.initialK, 4);
+  EXPECT_EQ(r.k, 4);
+  EXPECT_GE(initial.accuracy, 0.94);
+  EXPECT_GE(final.accuracy, 0.94);
+  EXPECT_GE(final.precision, 0.8);
+  EXPECT_GE(final.recall, 0.8);
+}
+
+TEST(PipelineRealData, Cmu86Trial09) {
+  MOTIONSEG_REQUIRE_DATA();
+  const std::string dir = dataPath("cmu86_zhou_aca/");
+  const AsfHandle asf = parseAsf(readFile(dir + "86.asf"), "86.asf");
+  const Motion m = parseAmc(asf, readFile(dir + "86_09.amc"), "86_09.amc");
+  const auto truth = parseLabelsCsv(readFile(dir + "86_09_zhou.csv"), "86_09_zhou.csv");
+  const SegmentationResult r = segmentMotion(m, {});
+  const Scores final = evaluate(r.segments, truth, m.frameCount, m.fps);
+  EXPECT_EQ(r.k, 4);
+  EXPECT_GE(final.accuracy, 0.92);
+  EXPECT_GE(final.recall, 0.45);
+}
