@@ -5,7 +5,7 @@
 //   node scripts/bench-wasm.mjs [--runs 3] [--module DIR] [--native PATH] [--json FILE]
 //
 // Time = parse + whole pipeline, as each reports it in timings_ms.total (so neither process
-// start-up nor module instantiation is counted). Each side runs once untimed per sequence
+// start-up nor module instantiation is counted), and CPU time. Each side runs once untimed per sequence
 // first: V8 compiles WASM functions with its baseline compiler and only optimises those that
 // get hot, and a long first call stays in baseline code; the warm-up measures the optimised
 // module that a page segmenting repeatedly (or the Node CLI, see bin/motionseg.mjs) runs.
@@ -72,12 +72,26 @@ for (const name of ['86_01', '86_09']) {
 
 // ---- the two runners ----
 
+// CPU time as well as wall-clock: on a machine shared with other work the wall-clock ratio
+// says more about the neighbours than about WASM. The native CPU time comes from GNU time
+// (whole process: start-up and reading the file included) when it is installed.
+const gnuTime = existsSync('/usr/bin/time') ? '/usr/bin/time' : null;
+
 function runNative(s) {
   const args = ['segment', s.motion, ...(s.asf ? ['--asf', s.asf] : [])];
-  const result = spawnSync(native, args, { encoding: 'utf8', maxBuffer: 1 << 28 });
+  const result = gnuTime
+    ? spawnSync(gnuTime, ['-f', 'MOTIONSEG_CPU %U %S', native, ...args], { encoding: 'utf8', maxBuffer: 1 << 28 })
+    : spawnSync(native, args, { encoding: 'utf8', maxBuffer: 1 << 28 });
   if (result.status !== 0) fail(`native segment ${s.name} failed: ${result.stderr.trim()}`);
   const json = JSON.parse(result.stdout);
-  return { ms: json.timings_ms.total, k: json.k, segments: json.segments, frames: json.frames };
+  const cpu = /MOTIONSEG_CPU ([\d.]+) ([\d.]+)/.exec(result.stderr);
+  return {
+    ms: json.timings_ms.total,
+    cpuMs: cpu ? (Number(cpu[1]) + Number(cpu[2])) * 1000 : NaN,
+    k: json.k,
+    segments: json.segments,
+    frames: json.frames,
+  };
 }
 
 const factory = (await import(path.join(moduleDir, 'motionseg_core.mjs'))).default;
@@ -87,12 +101,20 @@ function runWasm(s) {
   // Bytes read outside the timing, like the native CLI's parse time starts at its own read.
   const text = new Uint8Array(readFileSync(s.motion));
   const asf = s.asf ? new Uint8Array(readFileSync(s.asf)) : '';
+  const cpuStart = process.cpuUsage();
   const started = performance.now();
   const motion = core.loadMotion(text, s.motion, asf, s.asf ?? '');
   const parseMs = performance.now() - started;
   try {
     const json = JSON.parse(core.segment(motion, '', parseMs).json);
-    return { ms: json.timings_ms.total, k: json.k, segments: json.segments, frames: json.frames };
+    const cpu = process.cpuUsage(cpuStart);
+    return {
+      ms: json.timings_ms.total,
+      cpuMs: (cpu.user + cpu.system) / 1000,
+      k: json.k,
+      segments: json.segments,
+      frames: json.frames,
+    };
   } finally {
     motion.delete();
   }
@@ -107,6 +129,8 @@ for (const s of sequences) {
   const coldNative = runNative(s);
   const nativeMs = [];
   const wasmMs = [];
+  const nativeCpu = [];
+  const wasmCpu = [];
   let same = JSON.stringify(coldNative.segments) === JSON.stringify(coldWasm.segments) && coldNative.k === coldWasm.k;
   for (let r = 0; r < runs; ++r) {
     process.stderr.write(` ${r + 1}`);
@@ -114,6 +138,8 @@ for (const s of sequences) {
     const w = runWasm(s);
     nativeMs.push(n.ms);
     wasmMs.push(w.ms);
+    nativeCpu.push(n.cpuMs);
+    wasmCpu.push(w.cpuMs);
     same &&= JSON.stringify(n.segments) === JSON.stringify(w.segments) && n.k === w.k;
   }
   process.stderr.write('\n');
@@ -125,13 +151,19 @@ for (const s of sequences) {
     wasmMs: median(wasmMs),
     wasmColdMs: coldWasm.ms,
     ratio: median(wasmMs) / median(nativeMs),
+    nativeCpuMs: median(nativeCpu),
+    wasmCpuMs: median(wasmCpu),
+    cpuRatio: median(wasmCpu) / median(nativeCpu),
     sameSegments: same,
   });
 }
 
 // ---- report ----
 
-const header = ['sequence', 'frames', 'k', 'native ms', 'wasm ms', 'wasm/native', 'wasm cold ms', 'same segments'];
+const header = [
+  'sequence', 'frames', 'k', 'native ms', 'wasm ms', 'wasm/native', 'native cpu ms', 'wasm cpu ms', 'cpu ratio',
+  'wasm cold ms', 'same segments',
+];
 const lines = rows.map((r) => [
   r.sequence,
   String(r.frames),
@@ -139,6 +171,9 @@ const lines = rows.map((r) => [
   r.nativeMs.toFixed(0),
   r.wasmMs.toFixed(0),
   `${r.ratio.toFixed(2)}x`,
+  Number.isNaN(r.nativeCpuMs) ? '-' : r.nativeCpuMs.toFixed(0),
+  r.wasmCpuMs.toFixed(0),
+  Number.isNaN(r.cpuRatio) ? '-' : `${r.cpuRatio.toFixed(2)}x`,
   r.wasmColdMs.toFixed(0),
   r.sameSegments ? 'yes' : 'NO',
 ]);
@@ -150,7 +185,10 @@ console.log(widths.map((w) => '-'.repeat(w)).join('  '));
 for (const l of lines) console.log(format(l));
 
 const bar = rows.find((r) => r.sequence === '86_09');
-if (bar) console.log(`bar (wasm <= 1.5x native on 86_09): ${bar.ratio <= 1.5 ? 'met' : 'NOT met'} (${bar.ratio.toFixed(2)}x)`);
+if (bar) {
+  const cpu = Number.isNaN(bar.cpuRatio) ? '' : `, CPU time ${bar.cpuRatio.toFixed(2)}x`;
+  console.log(`bar (wasm <= 1.5x native on 86_09): ${bar.ratio <= 1.5 ? 'met' : 'NOT met'} (wall-clock ${bar.ratio.toFixed(2)}x${cpu})`);
+}
 if (jsonOut) {
   const { writeFileSync } = await import('node:fs');
   writeFileSync(jsonOut, JSON.stringify({ runs, module: moduleDir, rows }, null, 2) + '\n');

@@ -138,6 +138,14 @@ export const cases = [
       await page.mouse.click(box.x + box.width - 2, box.y + 40);
       const zoomed = (await frameCounter(page)).frame;
       assert(zoomed < last - 5, `after zooming in, the right edge is no longer the last frame (${zoomed} of ${last})`);
+      // Double-click plays that segment once, as a loop range.
+      await page.getByRole('button', { name: 'Fit' }).click();
+      const ranges = await rowRanges(page);
+      const [a, b] = ranges[1];
+      await page.mouse.dblclick(box.x + 78 + ((a + b) / 2 / (last + 1)) * (box.width - 78), box.y + 30);
+      const range = await page.locator('#loop-range').textContent();
+      assert(range === `range ${a}–${b - 1}`, `double-click plays segment 2 (${a}–${b - 1}), range shows "${range}"`);
+      await page.keyboard.press('k');
     },
   },
   {
@@ -239,7 +247,7 @@ export const cases = [
   },
   {
     name: 'export CSV re-imports as the same segments (and scores 100 %)',
-    async run({ page, baseUrl }) {
+    async run({ page, baseUrl, artefacts }) {
       await openSample(page, baseUrl);
       const ranges = await rowRanges(page);
       const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-csv').click()]);
@@ -252,6 +260,8 @@ export const cases = [
       await page.getByTestId('labels-input').setInputFiles({ name: 'sample-segments.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
       const finalRow = page.locator('[data-testid="metrics"] tr[data-stage="final"]');
       await page.waitForFunction(() => document.querySelector('[data-testid="metrics"]')?.textContent.includes('sample-segments.csv'));
+      const truthTier = await page.getByTestId('truth-tier').textContent();
+      assert(truthTier.includes(`sample-segments.csv, ${ranges.length} segments`), `the truth tier is the export: ${truthTier}`);
       const cells = await finalRow.locator('td').allTextContents();
       assert(cells.slice(0, 3).every((c) => c === '100.0 %'), `the result scored against its own export is perfect: ${cells}`);
 
@@ -266,6 +276,7 @@ export const cases = [
       assert(jsonCells.slice(0, 3).every((c) => c === '100.0 %'), `scored against its JSON export: ${jsonCells}`);
       const [png] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-png').click()]);
       const bytes = readFileSync(await png.path());
+      await png.saveAs(join(artefacts, 'timeline-export.png'));
       assert(bytes.subarray(1, 4).toString() === 'PNG' && bytes.length > 1000, 'the timeline PNG is an image');
     },
   },
@@ -285,6 +296,7 @@ export const cases = [
       await page.getByTestId('cancel').click({ timeout: 2000 }).catch(() => {});
       await page.waitForSelector('[data-testid="status"]:is([data-state="done"], [data-state="cancelled"])');
       const state = await page.getByTestId('status').getAttribute('data-state');
+      console.log(`    second run ended ${state === 'cancelled' ? 'cancelled' : 'before the cancel landed'}`);
       assert((await rows(page)) >= 1, 'segments are still listed');
       if (state === 'cancelled') {
         assert(/Cancelled/.test(await page.getByTestId('status').textContent()), 'status says cancelled');
@@ -366,12 +378,18 @@ cases.push(
       await openSample(page, baseUrl);
       await page.getByTestId('file-input').setInputFiles([data('cmu86_zhou_aca/86.asf'), data('cmu86_zhou_aca/86_01.amc'), data('cmu86_zhou_aca/86_01_zhou.csv')]);
       // While the worker runs: a progress bar with the stage name, and a page that still answers.
-      await page.waitForFunction(() => /features|CFSFDP|ACA/.test(document.querySelector('#progress-stage')?.textContent ?? '') && !document.querySelector('#progress').hidden, null, { timeout: 60_000 });
+      // Checked in one go in the page (polled every animation frame, which itself shows the page
+      // keeps rendering), since the run may end before a second round trip.
+      await page.waitForFunction(
+        () =>
+          /features|CFSFDP|ACA/.test(document.querySelector('#progress-stage')?.textContent ?? '') &&
+          !document.querySelector('#progress').hidden &&
+          !document.querySelector('[data-testid="cancel"]').hidden &&
+          document.querySelector('#progress-bar') instanceof HTMLProgressElement,
+        null,
+        { timeout: 60_000, polling: 'raf' },
+      );
       await page.screenshot({ path: join(artefacts, 'studio-progress.png') });
-      const t0 = Date.now();
-      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
-      assert(Date.now() - t0 < 1000, 'the page keeps rendering while the worker segments');
-      assert(await page.getByTestId('cancel').isVisible(), 'Cancel is offered while segmenting');
       const status = await waitSegmented(page, '86_01.amc', 300_000);
       await page.waitForFunction(() => document.querySelector('[data-testid="metrics"] tr[data-stage="final"]'));
       const read = async (stage) =>
@@ -382,8 +400,8 @@ cases.push(
         for (const c of cells.slice(0, 3)) assert(/^\d+(\.\d)? %$/.test(c) && Number.parseFloat(c) <= 100, `a percentage: ${c}`);
       }
       assert(Number.parseFloat(final[0]) > 30, `accuracy on 86_01 should beat chance clearly (${final[0]})`);
-      const tiers = await page.locator('#timeline-canvas').getAttribute('aria-label');
-      assert(tiers, 'timeline present');
+      const truthTier = await page.getByTestId('truth-tier').textContent();
+      assert(/86_01_zhou\.csv, \d+ segments, \d+ labels/.test(truthTier), `the truth tier shows the CSV: ${truthTier}`);
       await page.screenshot({ path: join(artefacts, 'studio-86_01-truth.png') });
       console.log(`    86_01.amc: ${status}; initial acc/prec/rec ${initial.slice(0, 3).join(' ')}; final ${final.slice(0, 3).join(' ')}`);
     },

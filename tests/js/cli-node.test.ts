@@ -111,19 +111,39 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
       expect(node.status, node.stderr).toBe(0);
       expectClose(JSON.parse(node.stdout), JSON.parse(native.stdout), 'eval');
     });
-    test('info and positions: identical bytes', () => {
+    test('info: identical bytes; positions: identical but for the last bits', () => {
       for (const args of [
         ['info', ...cmu('86_09')],
-        ['positions', ...cmu('86_01'), '--frame', '0'],
-        ['positions', ...cmu('86_09'), '--frame', '4793'],
         ['info', dataPath('bvh_parser_samples_20tab/test_freebvh.bvh')],
-        ['positions', dataPath('bvh11_cmu131/131_02.bvh'), '--frame=600'],
+        ['info', dataPath('bvh11_cmu131/131_03.bvh')],
       ]) {
         const native = runNative(args);
         const node = runNode(args);
         expect(native.status, args.join(' ')).toBe(0);
         expect(node.status, args.join(' ')).toBe(0);
         expect(node.stdout, args.join(' ')).toBe(native.stdout);
+      }
+      // glibc's and the WASM libc's sin/cos can differ in the last ulp, and so the printed
+      // doubles; skeletons here are ~30 units tall, so 1e-9 is far below anything visible.
+      for (const args of [
+        ['positions', ...cmu('86_01'), '--frame', '0'],
+        ['positions', ...cmu('86_09'), '--frame', '4793'],
+        ['positions', dataPath('bvh11_cmu131/131_02.bvh'), '--frame=600'],
+        ['positions', dataPath('bvh_parser_samples_20tab/test_mocapbank.bvh'), '--frame', '454'],
+      ]) {
+        const native = runNative(args);
+        const node = runNode(args);
+        expect(native.status, args.join(' ')).toBe(0);
+        expect(node.status, args.join(' ')).toBe(0);
+        const a = JSON.parse(node.stdout);
+        const b = JSON.parse(native.stdout);
+        expect(a.frame).toBe(b.frame);
+        expect(a.joints.map((j: { name: string }) => j.name)).toEqual(b.joints.map((j: { name: string }) => j.name));
+        a.joints.forEach((joint: { position: number[] }, j: number) =>
+          joint.position.forEach((v, axis) =>
+            expect(Math.abs(v - b.joints[j].position[axis]), `${args.join(' ')} joint ${j}`).toBeLessThanOrEqual(1e-9),
+          ),
+        );
       }
     });
   });

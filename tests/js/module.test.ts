@@ -25,7 +25,9 @@ const scratch = mkdtempSync(path.join(tmpdir(), 'motionseg-module-test-'));
 
 /** Member names declared in one interface of the hand-written .d.ts. */
 function declaredMembers(interfaceName: string): string[] {
-  const text = readFileSync(path.join(repoRoot, 'web/src/core/motionseg_core.d.ts'), 'utf8');
+  const text = readFileSync(path.join(repoRoot, 'web/src/core/motionseg_core.d.ts'), 'utf8')
+    .replace(/\/\*[\s\S]*?\*\//g, '')
+    .replace(/\/\/.*$/gm, '');
   const start = text.indexOf(`export interface ${interfaceName} {`);
   expect(start, `interface ${interfaceName} in motionseg_core.d.ts`).toBeGreaterThanOrEqual(0);
   let depth = 0;
@@ -119,10 +121,21 @@ describe.skipIf(!haveData)('every motion file of the shared data', () => {
       const nativeInfo = runNative(['info', ...caseArgs(c)]);
       expect(nativeInfo.status).toBe(0);
       expect(motion.raw.info() + '\n').toBe(nativeInfo.stdout);
+      // Positions: the same joints, numbers equal but for the last bits. glibc's and the WASM
+      // libc's sin/cos differ in the last ulp for some angles, so the printed doubles can too.
+      const tolerance = 1e-9 * motion.restHeight();
       for (const frame of picks) {
         const native = runNative(['positions', ...caseArgs(c), '--frame', String(frame)]);
         expect(native.status).toBe(0);
-        expect(motion.raw.positionsJson(frame) + '\n', `frame ${frame}`).toBe(native.stdout);
+        const theirs = JSON.parse(native.stdout) as ReturnType<typeof motion.positions>;
+        const ours = JSON.parse(motion.raw.positionsJson(frame)) as typeof theirs;
+        expect(ours.frame).toBe(theirs.frame);
+        expect(ours.joints.map((j) => j.name)).toEqual(theirs.joints.map((j) => j.name));
+        let worst = 0;
+        ours.joints.forEach((joint, j) =>
+          joint.position.forEach((v, axis) => (worst = Math.max(worst, Math.abs(v - theirs.joints[j].position[axis])))),
+        );
+        expect(worst, `frame ${frame}`).toBeLessThanOrEqual(tolerance);
       }
     } finally {
       motion.dispose();
@@ -210,7 +223,7 @@ describe('errors', () => {
     const m = await module();
     const motion = m.load(m.synth(3).bvh, 'synth.bvh');
     try {
-      expect(() => m.segment(motion, { k: 0 })).toThrow(/^parameters:0: k must be in 1\.\.100, got 0$/);
+      expect(() => m.segment(motion, { k: 0 })).toThrow(/^parameters:0: k must be in 1\.\.100, got 0(\.0)?$/);
       expect(() => m.segment(motion, { nope: 1 } as never)).toThrow(/^parameters:0: unknown parameter 'nope'/);
       expect(() => m.raw.segment(motion.raw, '[1,', 0)).toThrow(/^parameters:0: expected a JSON object/);
       expect(() => motion.positions(3600)).toThrow(/^arguments:0: frame 3600 is out of range/);

@@ -1,6 +1,7 @@
 // The parameter JSON and documents of report_segmentation.cpp, and the `segment`, `eval` and
 // `bench` commands run as a user would run them.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -254,6 +255,14 @@ TEST(CliSegment, BadInvocationsExitTwoWithOneLine) {
 
 TEST(CliSegment, RealCmuSequenceAgainstZhouLabels) {
   MOTIONSEG_REQUIRE_DATA();
+  // CPU time of the child rather than wall time, so a busy machine does not fail the budget.
+  auto childCpuSeconds = [] {
+    struct rusage usage {};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+           1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  };
+  const double cpuBefore = childCpuSeconds();
   Output o = run("eval '" + test::dataPath("cmu86_zhou_aca/86_09.amc") + "' --asf '" +
                  test::dataPath("cmu86_zhou_aca/86.asf") + "' --labels '" +
                  test::dataPath("cmu86_zhou_aca/86_09_zhou.csv") + "'");
@@ -262,6 +271,19 @@ TEST(CliSegment, RealCmuSequenceAgainstZhouLabels) {
   EXPECT_EQ(e["k_true"], 4);  // walk, look_around, clap, stand_and_clap
   EXPECT_EQ(e["true_cuts"], 4);
   EXPECT_GT(e["accuracy"].get<double>(), 0.5);
+  // The budget: the whole pipeline on 86_09 (4794 frames) within 1 s on one core; this
+  // includes loading the AMC and scoring.
+  EXPECT_LT(childCpuSeconds() - cpuBefore, 1.0);
+
+  // ACA's energy on real features never rises from one iteration to the next.
+  Output seg = run("segment '" + test::dataPath("cmu86_zhou_aca/86_09.amc") + "' --asf '" +
+                   test::dataPath("cmu86_zhou_aca/86.asf") + "'");
+  ASSERT_EQ(seg.exit, 0) << seg.err;
+  const nlohmann::json energy = nlohmann::json::parse(seg.out)["energy"];
+  ASSERT_GE(energy.size(), 2u);
+  for (std::size_t i = 1; i < energy.size(); ++i)
+    EXPECT_LE(energy[i].get<double>(), energy[i - 1].get<double>() + 1e-9) << "iteration " << i;
+  EXPECT_LT(energy.back().get<double>(), energy.front().get<double>());
 }
 
 TEST(CliBench, RunsAManifestAndWritesTables) {

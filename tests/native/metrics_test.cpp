@@ -118,6 +118,19 @@ TEST(Evaluate, MoreClustersThanLabelsCountsUnmatchedFramesWrong) {
   EXPECT_EQ(s.clusterToLabel, (std::vector<int>{0, 1, -1}));
 }
 
+TEST(Evaluate, ZeroOverlapPairingIsNotReportedAsAMatch) {
+  auto truth = truthOf({{100, "a"}, {110, "b"}});
+  // Cluster 0: 50 of "a" and all 10 of "b"; cluster 1: 50 of "a". Best pairing 0->b, 1->a.
+  Scores s = evaluate({{0, 50, 0}, {50, 100, 1}, {100, 110, 0}}, truth, 110, 120);
+  EXPECT_EQ(s.clusterToLabel, (std::vector<int>{1, 0}));
+  EXPECT_DOUBLE_EQ(s.accuracy, 60.0 / 110.0);
+  // Cluster 0: 60 of "a" and 10 of "b"; cluster 1: 40 of "a". Best pairing 0->a (60) and
+  // 1->b, which shares no frame: reported as unmatched.
+  Scores t = evaluate({{0, 60, 0}, {60, 100, 1}, {100, 110, 0}}, truth, 110, 120);
+  EXPECT_EQ(t.clusterToLabel, (std::vector<int>{0, -1}));
+  EXPECT_DOUBLE_EQ(t.accuracy, 60.0 / 110.0);
+}
+
 TEST(Evaluate, FewerClustersThanLabels) {
   auto truth = truthOf({{50, "a"}, {100, "b"}, {200, "c"}});
   std::vector<Segment> result = {{0, 200, 0}};

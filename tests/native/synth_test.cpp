@@ -477,6 +477,34 @@ TEST(BvhWriter, RefusesWhatBvhCannotHold) {
   EXPECT_NE(writeError(noRate).find("frame rate"), std::string::npos);
 }
 
+// Real captures through the writer: an ASF/AMC (other channel orders, rotated bone axes,
+// DOF-limited joints) and a BVH whose arms use Z X Y channels must come back unchanged.
+void expectSameWorld(const Motion& motion, const Motion& loaded, double tolerance) {
+  ASSERT_EQ(loaded.frameCount, motion.frameCount);
+  ASSERT_EQ(loaded.jointCount(), motion.jointCount());
+  Pose a, b;
+  double worst = 0;
+  for (int f = 0; f < motion.frameCount; f += 7) {
+    forwardKinematics(motion, f, a);
+    forwardKinematics(loaded, f, b);
+    for (int j = 0; j < motion.jointCount(); ++j) {
+      const int k = loaded.findJoint(motion.joints[j].name);
+      ASSERT_GE(k, 0) << motion.joints[j].name;
+      worst = std::max(worst, (a.origins[j] - b.origins[k]).norm());
+    }
+  }
+  EXPECT_LT(worst, tolerance);
+}
+
+TEST(BvhWriter, RewritesRealCaptures) {
+  MOTIONSEG_REQUIRE_DATA();
+  const Motion amc = loadMotionFiles(test::dataPath("cmu86_zhou_aca/86_01.amc"),
+                                     test::dataPath("cmu86_zhou_aca/86.asf"));
+  expectSameWorld(amc, parseBvh(writeBvh(amc), "86_01.bvh"), 1e-3 * restHeight(amc));
+  const Motion bvh = loadMotionFiles(test::dataPath("bvh11_cmu131/131_01.bvh"));
+  expectSameWorld(bvh, parseBvh(writeBvh(bvh), "131_01.bvh"), 1e-3);
+}
+
 // ---------------------------------------------------------------------------------------
 // CLI
 

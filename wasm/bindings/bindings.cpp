@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "convert.h"
@@ -91,13 +92,16 @@ class MotionHandle {
   Motion motion_;
 };
 
-// text/asfText: the files' bytes (a Uint8Array, so Latin-1 comments pass through untouched)
-// or JS strings (encoded as UTF-8). asfText empty: BVH, or the loader asks for an ASF.
-val loadMotion(const std::string& text, const std::string& fileName, const std::string& asfText,
-               const std::string& asfName) {
+// Loads a BVH (asfSize 0) or an AMC with its ASF from bytes the caller placed in the wasm heap:
+// [text, text + textSize) and [asf, asf + asfSize), any encoding (Latin-1 comments pass
+// through). post.js's loadMotion copies the file there with one set() (embind's std::string
+// conversion is a JS loop per byte, then a second copy in C++) and frees it afterwards.
+val loadMotionBytes(std::uintptr_t text, std::size_t textSize, const std::string& fileName,
+                    std::uintptr_t asf, std::size_t asfSize, const std::string& asfName) {
   return guarded([&] {
-    Motion motion = motionseg::loadMotion(text, fileName, asfText, asfName);
-    // By value: embind moves it into a heap object that the JS handle owns until delete().
+    const std::string_view motionText(reinterpret_cast<const char*>(text), textSize);
+    const std::string_view asfText(reinterpret_cast<const char*>(asf), asfSize);
+    Motion motion = motionseg::loadMotion(motionText, fileName, asfText, asfName);
     return val(MotionHandle(std::move(motion)));
   });
 }
@@ -267,7 +271,7 @@ EMSCRIPTEN_BINDINGS(motionseg) {
       .function("positionsJson", &MotionHandle::positionsJson)
       .function("restHeight", &MotionHandle::restHeight)
       .function("worldPositions", &MotionHandle::worldPositions);
-  function("loadMotion", &loadMotion);
+  function("loadMotionBytes", &loadMotionBytes);
   function("defaultParams", &defaultParams);
   function("checkParams", &checkParams);
   function("segment", &segment);

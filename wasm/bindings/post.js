@@ -15,12 +15,47 @@ addOnPostRun(function motionsegWrapBindings() {
       return unwrap(raw.apply(this, arguments));
     };
   }
-  ['loadMotion', 'defaultParams', 'checkParams', 'evaluate', 'parseLabels', 'synth'].forEach(function (name) {
+  ['defaultParams', 'checkParams', 'evaluate', 'parseLabels', 'synth'].forEach(function (name) {
     throwing(Module, name);
   });
   ['info', 'positionsJson', 'restHeight', 'worldPositions'].forEach(function (name) {
     throwing(Module['Motion'].prototype, name);
   });
+
+  // Motion files are large (megabytes): their bytes go into the heap with one set() and are
+  // read there in place, instead of through embind's std::string conversion (a JS loop per
+  // byte, then a second copy in C++).
+  var loadMotionBytes = Module['loadMotionBytes'];
+  delete Module['loadMotionBytes'];
+  var encoder = new TextEncoder();
+  function toBytes(data) {
+    if (typeof data === 'string') return encoder.encode(data);
+    if (data instanceof ArrayBuffer) return new Uint8Array(data);
+    if (data instanceof Uint8Array) return data;
+    throw new TypeError('motionseg: file data must be a string, a Uint8Array or an ArrayBuffer');
+  }
+  function copyIn(bytes) {
+    var pointer = bytes.length ? Module['_malloc'](bytes.length) : 0;
+    if (bytes.length && !pointer) throw new Error('motionseg: out of memory');
+    if (bytes.length) HEAPU8.set(bytes, pointer); // the current view: malloc may have grown memory
+    return pointer;
+  }
+  Module['loadMotion'] = function loadMotion(text, fileName, asfText, asfName) {
+    var motionBytes = toBytes(text);
+    var asfBytes = toBytes(asfText === undefined ? '' : asfText);
+    var motionPointer = 0;
+    var asfPointer = 0;
+    try {
+      motionPointer = copyIn(motionBytes);
+      asfPointer = copyIn(asfBytes);
+      return unwrap(
+        loadMotionBytes(motionPointer, motionBytes.length, fileName, asfPointer, asfBytes.length, asfName || ''),
+      );
+    } finally {
+      if (motionPointer) Module['_free'](motionPointer);
+      if (asfPointer) Module['_free'](asfPointer);
+    }
+  };
 
   var rawSegment = Module['segment'];
   Module['segment'] = function segment(motion, paramsJson, parseMs, onProgress) {

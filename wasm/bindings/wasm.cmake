@@ -68,5 +68,6 @@ target_link_options(motionseg_wasm PRIVATE
   -sINITIAL_MEMORY=16MB
   -sMAXIMUM_MEMORY=2GB
   -sFILESYSTEM=0
+  -sEXPORTED_FUNCTIONS=[_malloc,_free]
   -sEXPORTED_RUNTIME_METHODS=[]
   --post-js ${MOTIONSEG_POST_JS})

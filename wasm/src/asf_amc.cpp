@@ -13,12 +13,14 @@
 // Lengths stay in file units (the `:units length` factor is recorded in Motion::lengthUnit).
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
 
 #include "motionseg/error.h"
 #include "motionseg/motion_io.h"
+#include "fixed_order_math.h"
 #include "text_scan.h"
 
 namespace motionseg {
@@ -69,15 +71,11 @@ bool parseAxisOrder(std::string_view token, std::array<int, 3>& order) {
   return true;
 }
 
-Eigen::Quaterniond axisRotation(int axis, double radians) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(radians, Eigen::Vector3d::Unit(axis)));
-}
-
 // Rotation of Euler angles (radians, indexed by axis) applied in the given order.
 Eigen::Quaterniond eulerRotation(const Eigen::Vector3d& angles, const std::array<int, 3>& order) {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  for (int axis : order) q = axisRotation(axis, angles[axis]) * q;
-  return q.normalized();
+  for (int axis : order) q = detail::fixedProduct(detail::fixedAxisRotation(axis, angles[axis]), q);
+  return detail::fixedNormalized(q);
 }
 
 }  // namespace
@@ -92,7 +90,7 @@ struct AsfBone {
   std::vector<int> dofs;
   int parent = -2;  // -2 unset, -1 the root, else bone index
   std::vector<int> children;
-  bool sawName = false, sawDirection = false, sawLength = false, sawAxis = false;
+  bool sawName = false, sawDirection = false, sawLength = false;  // axis may be omitted: 0 0 0 XYZ
 };
 
 struct AsfSkeleton {
@@ -334,7 +332,6 @@ AsfHandle parseAsf(std::string_view text, const std::string& fileName) {
             s.fail("expected the axis order (a permutation of XYZ) after the three axis angles, found " +
                    expectedOrEnd(order));
           s.expectLineEnd("the axis order");
-          bone.sawAxis = true;
         } else if (equalsIgnoreCase(key, "dof")) {
           if (!bone.dofs.empty()) s.fail("second dof line for bone " + bone.name);
           bool seen[7] = {false, false, false, false, false, false, false};
@@ -428,12 +425,13 @@ AsfHandle parseAsf(std::string_view text, const std::string& fileName) {
     auto [boneIndex, parentJoint] = stack.back();
     stack.pop_back();
     const AsfBone& bone = bones[std::size_t(boneIndex)];
-    if (bone.direction.squaredNorm() == 0.0 && bone.length > 0)
+    if (bone.direction.x() == 0.0 && bone.direction.y() == 0.0 && bone.direction.z() == 0.0 && bone.length > 0)
       throw InputError(fileName, bone.line, "bone " + bone.name + " has a zero direction");
     // Directions are unit vectors written to ~6 digits; normalising makes every bone exactly
     // its stated length.
+    const double directionLength = detail::fixedNorm(bone.direction);
     const Eigen::Vector3d unit =
-        bone.direction.squaredNorm() > 0 ? Eigen::Vector3d(bone.direction.normalized()) : Eigen::Vector3d::Zero();
+        directionLength > 0 ? Eigen::Vector3d(bone.direction / directionLength) : Eigen::Vector3d::Zero();
     Joint joint;
     joint.name = detail::utf8Name(bone.name);
     joint.parent = parentJoint;
@@ -496,7 +494,7 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
           const double v = values[j * 7 + d];
           const int kind = dofs[d];
           if (kind <= kRz) {
-            m = axisRotation(kind, v * angleScale) * m;  // first listed is applied first
+            m = detail::fixedProduct(detail::fixedAxisRotation(kind, v * angleScale), m);  // first listed applied first
           } else if (kind <= kTz) {
             shift[kind - kTx] = v;
           }
@@ -504,13 +502,14 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
           // lengths the features rely on, and no CMU or HDM05 file uses it.
         }
       }
-      Eigen::Quaterniond local = (sk.axis[j] * m * sk.axisInverse[j]).normalized();
+      const Eigen::Quaterniond local =
+          detail::fixedNormalized(detail::fixedProduct(detail::fixedProduct(sk.axis[j], m), sk.axisInverse[j]));
       motion.rotations.push_back(local);
       if (j == 0) {
         motion.translations.push_back(sk.rootPosition + shift);
       } else {
         // Translation dofs move the bone along its own axes (C frame), applied after its rotation.
-        motion.translations.push_back(sk.joints[j].offset + sk.axis[j] * shift);
+        motion.translations.push_back(sk.joints[j].offset + detail::fixedRotate(sk.axis[j], shift));
       }
     }
     std::fill(seen.begin(), seen.end(), 0);

@@ -19,6 +19,7 @@
 
 #include "motionseg/error.h"
 #include "motionseg/motion_io.h"
+#include "fixed_order_math.h"
 #include "text_scan.h"
 
 namespace motionseg {
@@ -313,8 +314,6 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
     motion.translations.reserve(reserveFrames * jointCount);
   }
 
-  static const Eigen::Vector3d kAxes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                           Eigen::Vector3d::UnitZ()};
   std::vector<double> values(static_cast<std::size_t>(channelCount));
   long long frame = 0;
   int lastDataLine = framesLine + 1;
@@ -359,10 +358,10 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
         if (kind < 3) {
           translation[kind] = v;
         } else {
-          rotation = rotation * Eigen::Quaterniond(Eigen::AngleAxisd(v * kDegToRad, kAxes[kind - 3]));
+          rotation = detail::fixedProduct(rotation, detail::fixedAxisRotation(kind - 3, v * kDegToRad));
         }
       }
-      rotation.normalize();
+      rotation = detail::fixedNormalized(rotation);
       motion.rotations.push_back(rotation);
       motion.translations.push_back(translation);
     }

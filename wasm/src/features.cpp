@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 #include "motionseg/kinematics.h"
 
@@ -141,8 +140,7 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight) {
   // The two velocity groups share the velocity weight: each has unit RMS deviation, so
   // dividing by sqrt(2) gives the velocity block as a whole unit RMS deviation too.
   const double half = weight / std::sqrt(2.0);
-  out.middleRows(kCentreRows, kRootVelocityRows) = raw.rootVelocity * (scaleOf(raw.rootVelocity) * half * (getenv("RW") ? atof(getenv("RW")) : 1.0));
-  out.topRows(kCentreRows) *= (getenv("CW") ? atof(getenv("CW")) : 1.0);
+  out.middleRows(kCentreRows, kRootVelocityRows) = raw.rootVelocity * (scaleOf(raw.rootVelocity) * half);
   out.bottomRows(kJointVelocityRows) = raw.jointVelocity * (scaleOf(raw.jointVelocity) * half);
   return out;
 }

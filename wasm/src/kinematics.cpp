@@ -1,6 +1,8 @@
 // Forward kinematics over the parents-first joint order of Motion: one pass, no recursion.
 #include "motionseg/kinematics.h"
 
+#include "fixed_order_math.h"
+
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -26,10 +28,11 @@ void forwardKinematics(const Motion& motion, int frame, Pose& pose) {
       const std::size_t p = std::size_t(joint.parent);
       // A product of unit quaternions drifts from unit length by about one ulp per level,
       // negligible for skeletons tens of joints deep, so no renormalisation here.
-      pose.orientations[j] = pose.orientations[p] * local[j];
-      pose.origins[j] = pose.origins[p] + pose.orientations[p] * translation[j];
+      // Written-out products rather than Eigen's operators: same bits natively and in WASM.
+      pose.orientations[j] = detail::fixedProduct(pose.orientations[p], local[j]);
+      pose.origins[j] = pose.origins[p] + detail::fixedRotate(pose.orientations[p], translation[j]);
     }
-    pose.tips[j] = joint.hasTip ? Eigen::Vector3d(pose.origins[j] + pose.orientations[j] * joint.tip)
+    pose.tips[j] = joint.hasTip ? Eigen::Vector3d(pose.origins[j] + detail::fixedRotate(pose.orientations[j], joint.tip))
                                 : pose.origins[j];
   }
 }

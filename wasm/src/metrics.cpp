@@ -99,8 +99,10 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
   scores.clusterToLabel.assign(clusterSlots, -1);
   for (int c = 0; c < clusterSlots; ++c) {
     if (!present[c] || assignment[c] < 0) continue;
-    scores.clusterToLabel[c] = assignment[c];
-    matched += confusion[std::size_t(c) * scores.kTrue + assignment[c]];
+    const double shared = confusion[std::size_t(c) * scores.kTrue + assignment[c]];
+    // A pairing that shares no frame is an artefact of one-to-one matching, not a meaning.
+    if (shared > 0) scores.clusterToLabel[c] = assignment[c];
+    matched += shared;
   }
   scores.accuracy = matched / frames;
 

@@ -314,7 +314,7 @@ struct GaitStyle {
   double elbowSwing;   // extra flexion at the front of the swing
 };
 
-constexpr GaitStyle kWalkStyle{0.6, 21, 2, 12, 58, 20, 3, 4, 18, 0, 12, 14};
+constexpr GaitStyle kWalkStyle{0.6, 21, 2, 12, 52, 20, 3, 4, 18, 0, 12, 14};
 constexpr GaitStyle kJogStyle{0.38, 24, 6, 32, 95, 28, 9, 6, 28, 8, 80, 15};
 
 // Hip flexion over one leg's stride (u = 0 at heel strike). In stance the thigh sweeps back
@@ -343,9 +343,10 @@ LegAngles gaitLeg(const GaitStyle& style, double u, double amplitude) {
   const double d = style.duty;
   LegAngles leg;
   leg.flex = style.hipBias + hipFlexion(u, d, style.hipSwing * amplitude);
-  // The knee starts folding just before toe-off and is straight again before heel strike.
+  // The knee starts folding before toe-off, is bent most as the thigh passes ahead of the
+  // body (about 3/4 into the stride, as in measured gait) and is straight at heel strike.
   leg.knee = 3 + style.stanceKnee * bump(u, 0, d) +
-             style.swingKnee * amplitude * bump(u, d - 0.1, 0.97);
+             style.swingKnee * amplitude * bump(u, d - 0.1, 1.0);
   leg.plantar = keyed({{0, -10}, {0.12, 0}, {d - 0.15, 0}, {d + 0.03, style.pushOff},
                        {d + 0.18, -2}, {0.9, -8}, {1, -10}},
                       u);

@@ -65,6 +65,7 @@ async function start(): Promise<void> {
     viewChange: (view) => store.set({ view }),
     moveCut: (index, frame, done) => dragCut(index, frame, done),
     selectRange: (start, end) => setPlayback({ ...store.state.playback, range: { start, end } }),
+    playSegment: (start, end) => setPlayback(playRange(store.state.playback, start, end, false)),
   });
 
   const table = new SegmentTable($<HTMLTableSectionElement>('segment-rows'), {
@@ -174,18 +175,19 @@ async function start(): Promise<void> {
     }
   }
 
-  let evaluation = 0;
+  const evaluations = new Map<number, number>(); // motion id -> latest scoring request
   async function evaluateEntry(id: number): Promise<void> {
     const entry = store.state.motions.find((m) => m.motion.id === id);
     if (!entry?.truth || !entry.result) return;
-    const ticket = ++evaluation;
+    const ticket = (evaluations.get(id) ?? 0) + 1;
+    evaluations.set(id, ticket);
     const { truth, motion } = entry;
     try {
       const [final, initial] = await Promise.all([
         client.evaluate(entry.segments, truth.csv, truth.name, motion.info.frames, motion.info.fps),
         client.evaluate(entry.result.initial.segments, truth.csv, truth.name, motion.info.frames, motion.info.fps),
       ]);
-      if (ticket !== evaluation) return; // a newer edit is being scored
+      if (ticket !== evaluations.get(id)) return; // a newer edit is being scored
       store.updateMotion(id, (m) => (m.segments === entry.segments && m.truth === truth ? { ...m, scores: { final, initial } } : m));
     } catch (e) {
       if (!isCancel(e)) addError(errorMessage(e));
@@ -512,6 +514,7 @@ async function start(): Promise<void> {
         table.render(null);
         plots.setModel(null);
       }
+      renderTierLegend(entry);
       renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
       for (const id of ['export-json', 'export-csv', 'export-png']) $<HTMLButtonElement>(id).disabled = !entry?.result;
       $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
@@ -572,6 +575,23 @@ async function start(): Promise<void> {
       errorList.replaceChildren(...state.errors.map((m) => Object.assign(document.createElement('li'), { textContent: m })));
       errorBox.hidden = state.errors.length === 0;
     }
+  }
+
+  /** The tiers in words: the canvas is not readable by screen readers (or tests). */
+  function renderTierLegend(entry: MotionEntry | null): void {
+    const line = (id: string, title: string, text: string | null) => {
+      const li = $(id);
+      li.replaceChildren();
+      if (text === null) return;
+      const b = document.createElement('b');
+      b.textContent = `${title}: `;
+      li.append(b, text);
+    };
+    const count = (segments: readonly { cluster: number }[], noun: string) =>
+      `${segments.length} segments, ${new Set(segments.map((s) => s.cluster)).size} ${noun}`;
+    line('tier-final', entry?.edited ? 'Result (edited)' : 'Result', entry?.result ? count(entry.segments, 'clusters') : entry ? 'not segmented yet' : null);
+    line('tier-initial', 'CFSFDP initial', entry?.result ? count(entry.result.initial.segments, 'clusters') : null);
+    line('tier-truth', 'Truth', entry?.truth ? `${entry.truth.name}, ${entry.truth.segments.length} segments, ${new Set(entry.truth.segments.map((t) => t.label)).size} labels` : null);
   }
 
   store.subscribe(render);

@@ -44,7 +44,8 @@ struct Scores {
   int cuts = 0;          // reported cuts
   int trueCuts = 0;
   int correctCuts = 0;
-  std::vector<int> clusterToLabel;  // per reported cluster: index into labels, -1 if unmatched
+  std::vector<int> clusterToLabel;  // per cluster id: index into labels, -1 if unmatched
+                                    // (or matched to a label it shares no frame with)
   std::vector<std::string> labels;  // distinct true labels in order of first appearance
 };
 

@@ -13,6 +13,9 @@ namespace motionseg {
 // BVH. Channels in any order per joint; position channels replace the joint's OFFSET
 // (as three.js's BVHLoader does); rotations compose in channel order (R = R1 * R2 * R3).
 // Several ROOTs are refused.
+// Also: angles in the file are degrees; a joint's tip is its first child's OFFSET, else its
+// End Site; fps = 1 / Frame Time, snapped to the nearest integer when within 1e-4 relative
+// (".0083333" gives 120); one frame per line, exactly as many values as channels.
 Motion parseBvh(std::string_view text, const std::string& fileName);
 
 // ASF skeleton, kept opaque so several AMC files can share one parse.
@@ -20,6 +23,14 @@ struct AsfSkeleton;
 struct AsfHandle {
   std::shared_ptr<const AsfSkeleton> skeleton;
 };
+// Acclaim conventions: a bone's local rotation is C * M * C^-1 (C from `axis`, its order naming
+// the axis applied first; M from the AMC values in `dof` order, first listed applied first);
+// Joint::tip = unit direction * length, Joint::offset = the parent bone's tip (0 for the
+// root's children); root translation = `position` + TX TY TZ. Joints: "root" then the bones
+// depth-first in :hierarchy order. AMC frames must be numbered 1, 2, 3, ...; a bone missing
+// from a frame is at rest (all its dof values 0); an unknown bone is an error; the `l` (length)
+// dof is read and ignored. fps is 120 (CMU/HDM05) unless a "# Sampling rate: N" comment says
+// otherwise. Names that are not valid UTF-8 are read as Latin-1 (also in BVH).
 AsfHandle parseAsf(std::string_view text, const std::string& fileName);
 Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& fileName);
 

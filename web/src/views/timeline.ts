@@ -51,6 +51,8 @@ export interface TimelineCallbacks {
   /** A cut is being dragged (done = false) or was dropped (done = true). */
   moveCut(segmentIndex: number, frame: number, done: boolean): void;
   selectRange(start: number, end: number): void;
+  /** Double-click on a segment of a tier: play it once. */
+  playSegment(start: number, end: number): void;
 }
 
 const GUTTER = 78; // px for tier titles at the left
@@ -89,6 +91,15 @@ export class Timeline {
       if (!this.drag) this.callbacks.hover(null);
     });
     canvas.addEventListener('wheel', (e) => this.onWheel(e), { passive: false });
+    canvas.addEventListener('dblclick', (e) => {
+      const model = this.model;
+      if (!model) return;
+      const { x, y } = this.local(e);
+      const tier = model.tiers.find((t) => t.id === tierAt(this.boxes, y)?.name);
+      if (!tier || x < 0) return;
+      const s = tier.segments[segmentIndexAt(tier.segments, frameAtX(model.view, this.width, x, model.frames))];
+      if (s) this.callbacks.playSegment(s.start, s.end);
+    });
   }
 
   update(model: TimelineModel): void {
@@ -228,7 +239,7 @@ export class Timeline {
     ctx.fillText(`${model.frames} fr`, 8, AXIS / 2);
   }
 
-  private local(e: PointerEvent | WheelEvent): { x: number; y: number } {
+  private local(e: MouseEvent): { x: number; y: number } {
     const r = this.canvas.getBoundingClientRect();
     return { x: e.clientX - r.left - GUTTER, y: e.clientY - r.top };
   }
@@ -332,8 +343,9 @@ export class Timeline {
     const s = tier.segments[i];
     const sec = (f: number) => (f / model.fps).toFixed(2);
     const name = tier.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
+    const id = tier.id === 'truth' ? '' : ` (cluster ${s.cluster + 1})`;
     this.tooltip.textContent =
-      `${tier.title} #${i + 1}: ${name}\n` +
+      `${tier.title} #${i + 1}: ${name}${id}\n` +
       `frames ${s.start}–${s.end - 1} (${s.end - s.start} fr)\n` +
       `${sec(s.start)} s – ${sec(s.end)} s, ${sec(s.end - s.start)} s`;
     this.tooltip.style.whiteSpace = 'pre';

@@ -1,0 +1,84 @@
+// Internal to the loaders and forward kinematics: quaternion arithmetic written out with a
+// fixed order of IEEE operations, and a sine/cosine built only from +, -, *, /.
+//
+// Why: the native build and the WebAssembly build must give the same bits. Eigen picks SSE
+// kernels natively (its double quaternion product groups the terms differently from its
+// scalar code, which is what WebAssembly gets), and glibc's and musl's sin/cos differ in the
+// last bit for some arguments. Basic IEEE operations in a fixed order (with no FMA
+// contraction, see CMakeLists.txt) are the same everywhere.
+#pragma once
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace motionseg::detail {
+
+// sin and cos of x (radians), within about 1 ulp for |x| up to ~1e5 and deterministic for
+// any finite x. Cody-Waite reduction by pi/2, then minimax polynomials on [-pi/4, pi/4]
+// (coefficients as published with fdlibm, Sun Microsystems 1993).
+inline void fixedSinCos(double x, double& sine, double& cosine) {
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
+  constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi
+  const double k = std::nearbyint(x * kTwoOverPi);  // exact, rounding mode is to-nearest
+  const double r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
+  const double z = r * r;
+  const double s = r + r * z *
+                           (-1.66666666666666324348e-01 +
+                            z * (8.33333333332248946124e-03 +
+                                 z * (-1.98412698298579493134e-04 +
+                                      z * (2.75573137070700676789e-06 +
+                                           z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+  const double c = 1.0 - 0.5 * z +
+                   z * z *
+                       (4.16666666666666019037e-02 +
+                        z * (-1.38888888888741095749e-03 +
+                             z * (2.48015872894767294178e-05 +
+                                  z * (-2.75573143513906633035e-07 +
+                                       z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  // Quadrant: k mod 4, computed on the double so huge k cannot overflow an integer.
+  const double quadrant = k - 4.0 * std::floor(k * 0.25);
+  if (quadrant == 0.0) sine = s, cosine = c;
+  else if (quadrant == 1.0) sine = c, cosine = -s;
+  else if (quadrant == 2.0) sine = -s, cosine = -c;
+  else sine = -c, cosine = s;
+}
+
+// Rotation by `radians` about the x (0), y (1) or z (2) axis.
+inline Eigen::Quaterniond fixedAxisRotation(int axis, double radians) {
+  double s, c;
+  fixedSinCos(0.5 * radians, s, c);
+  Eigen::Quaterniond q(c, 0.0, 0.0, 0.0);
+  q.coeffs()[axis] = s;  // coeffs() is (x, y, z, w)
+  return q;
+}
+
+// a * b (apply b, then a).
+inline Eigen::Quaterniond fixedProduct(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return Eigen::Quaterniond(a.w() * b.w() - a.x() * b.x() - a.y() * b.y() - a.z() * b.z(),
+                            a.w() * b.x() + a.x() * b.w() + a.y() * b.z() - a.z() * b.y(),
+                            a.w() * b.y() + a.y() * b.w() + a.z() * b.x() - a.x() * b.z(),
+                            a.w() * b.z() + a.z() * b.w() + a.x() * b.y() - a.y() * b.x());
+}
+
+inline Eigen::Quaterniond fixedNormalized(const Eigen::Quaterniond& q) {
+  const double n = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+  return Eigen::Quaterniond(q.w() / n, q.x() / n, q.y() / n, q.z() / n);
+}
+
+// q v q^-1 for a unit q: v + 2w (u x v) + 2 u x (u x v), u = q's vector part.
+inline Eigen::Vector3d fixedRotate(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
+  const double tx = 2.0 * (q.y() * v.z() - q.z() * v.y());
+  const double ty = 2.0 * (q.z() * v.x() - q.x() * v.z());
+  const double tz = 2.0 * (q.x() * v.y() - q.y() * v.x());
+  return Eigen::Vector3d(v.x() + q.w() * tx + (q.y() * tz - q.z() * ty),
+                         v.y() + q.w() * ty + (q.z() * tx - q.x() * tz),
+                         v.z() + q.w() * tz + (q.x() * ty - q.y() * tx));
+}
+
+inline double fixedNorm(const Eigen::Vector3d& v) { return std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z()); }
+
+inline Eigen::Vector3d fixedAdd(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return Eigen::Vector3d(a.x() + b.x(), a.y() + b.y(), a.z() + b.z());
+}
+
+}  // namespace motionseg::detail
