@@ -13,7 +13,7 @@
 // CHROMIUM (default /usr/bin/chromium).
 
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve, sep } from 'node:path';
@@ -84,6 +84,8 @@ async function main() {
     process.exit(1);
   }
   mkdirSync(artefacts, { recursive: true });
+  // Screenshots of failures from an earlier run would be mistaken for this run's.
+  for (const name of readdirSync(artefacts)) if (/^failed-.*\.png$/.test(name)) rmSync(join(artefacts, name));
   const server = await serve(dist);
   const baseUrl = `http://127.0.0.1:${server.address().port}/`;
   const profile = mkdtempSync(join(tmpdir(), 'motionseg-e2e-'));

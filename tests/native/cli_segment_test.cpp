@@ -308,6 +308,7 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   EXPECT_GT(pair["reduced_frames"].get<int>(), 0);
   EXPECT_LT(pair["reduced_frames"].get<int>(), 2400);
   EXPECT_GT(pair["peak_rss_mb"].get<double>(), 1.0);
+  EXPECT_GT(pair["cpu_s"].get<double>(), 0.0);
   EXPECT_EQ(pair["params"]["nmax"], 40);
   EXPECT_TRUE(pair["final"].contains("accuracy"));
   EXPECT_EQ(results["sequences"][1]["frames"], 1200);

@@ -285,6 +285,9 @@ nlohmann::json runInChild(const nlohmann::json& entry, const nlohmann::json& bas
   else
     out = nlohmann::json::parse(text);
   out["peak_rss_mb"] = double(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
+  // CPU time of the child: unlike the wall-clock stage times, not inflated by a busy machine.
+  out["cpu_s"] = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                 1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   return out;
 }
 
@@ -300,14 +303,15 @@ std::string markdown(const nlohmann::json& report) {
         report["manifest"].get<std::string>() + "`. Do not edit: run the bench again.\n\n";
   md += "Accuracy, precision and recall as in metrics.h (Hungarian-matched frame accuracy; cuts within "
         "the truth's transition range, else within 0.5 s). Final = after ACA, initial = CFSFDP. "
+        "Times are wall-clock per stage; CPU s is the child process's user + system time. "
         "Peak memory: " + report["peak_memory"].get<std::string>() + ".\n\n";
   md += "| sequence | frames | reduced | k found / true | accuracy | precision | recall | initial acc. | "
-        "initial prec. | initial rec. | parse ms | features ms | cfsfdp ms | aca ms | total ms | peak MB |\n";
-  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "initial prec. | initial rec. | parse ms | features ms | cfsfdp ms | aca ms | total ms | CPU s | peak MB |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& row : report["sequences"]) {
     const std::string name = row["name"].get<std::string>() + (row["average"].get<bool>() ? "" : " (*)");
     if (row.contains("error")) {
-      md += "| " + name + " | error: " + row["error"].get<std::string>() + " |||||||||||||||\n";
+      md += "| " + name + " | error: " + row["error"].get<std::string>() + " ||||||||||||||||\n";
       continue;
     }
     const auto& f = row["final"];
@@ -319,7 +323,7 @@ std::string markdown(const nlohmann::json& report) {
           fixed(f["precision"], 3) + " | " + fixed(f["recall"], 3) + " | " + fixed(i["accuracy"], 3) + " | " +
           fixed(i["precision"], 3) + " | " + fixed(i["recall"], 3) + " | " + fixed(t["parse"], 0) + " | " +
           fixed(t["features"], 0) + " | " + fixed(t["cfsfdp"], 0) + " | " + fixed(t["aca"], 0) + " | " +
-          fixed(t["total"], 0) + " | " + fixed(row["peak_rss_mb"], 0) + " |\n";
+          fixed(t["total"], 0) + " | " + fixed(row["cpu_s"], 2) + " | " + fixed(row["peak_rss_mb"], 0) + " |\n";
   }
   const auto& a = report["average"];
   if (a["sequences"].get<int>() > 0) {
@@ -327,7 +331,7 @@ std::string markdown(const nlohmann::json& report) {
           fixed(a["accuracy"], 3) + "** | **" + fixed(a["precision"], 3) + "** | **" + fixed(a["recall"], 3) +
           "** | " + fixed(a["initial_accuracy"], 3) + " | " + fixed(a["initial_precision"], 3) + " | " +
           fixed(a["initial_recall"], 3) + " | | | | " + fixed(a["aca_ms"], 0) + " | " + fixed(a["total_ms"], 0) +
-          " | |\n";
+          " | | |\n";
   }
   md += "\n(*) not in the average.\n";
   return md;

@@ -152,8 +152,10 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   if (std::find(out.centers.begin(), out.centers.end(), byDensity[0]) == out.centers.end())
     out.centers.back() = byDensity[0];
 
-  // Allocation, FKNN-DPC style. (a) Labels spread from the centres through kNN links no longer
-  // than the mean kNN distance, so they flow along dense regions and stop at gaps.
+  // Allocation (see CfsfdpOptions::knnAllocation). With the FKNN-DPC option: (a) labels
+  // spread from the centres through kNN links no longer than the mean kNN distance, so they
+  // flow along dense regions and stop at gaps; (b) a kNN vote. (c), for whatever is left (by
+  // default everything but the centres), is the original nearest-denser rule.
   out.labels.assign(n, -1);
   std::deque<int> queue;
   for (int c = 0; c < int(out.centers.size()); ++c) {
@@ -196,8 +198,8 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
       changed = true;
     }
   }
-  // (c) Points in kNN components without a centre: the classic rule, the label of the
-  // nearest denser point (processed in density order, so that one is already labelled).
+  // (c) The label of the nearest denser point, in density order so that one is already
+  // labelled (the densest point is a centre).
   for (int rank = 0; rank < n; ++rank) {
     const int i = byDensity[rank];
     if (out.labels[i] < 0) out.labels[i] = out.nearestHigher[i] >= 0 ? out.labels[out.nearestHigher[i]] : 0;
