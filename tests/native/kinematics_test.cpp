@@ -1,7 +1,10 @@
 // Forward kinematics on tiny hand-made skeletons whose answers can be worked out by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 #include <stdexcept>
 
 #include "motionseg/kinematics.h"
@@ -102,4 +105,21 @@ TEST(Kinematics, RestHeightAndReuseOfStorage) {
   EXPECT_EQ(pose.orientations.size(), 2u);
   EXPECT_THROW(forwardKinematics(m, 1, pose), std::out_of_range);
   EXPECT_THROW(forwardKinematics(m, -1, pose), std::out_of_range);
+}
+
+TEST(Kinematics, RotationsMatchTheLibraryTrigonometryClosely) {
+  // The loaders build rotations with their own fixed-order sine/cosine (so native and WASM agree
+  // bit for bit); it must agree with the C library to within a few ulp over the angles files use.
+  std::string text = "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Zrotation\n}\nMOTION\nFrames: 3893\nFrame Time: 0.01\n";
+  std::vector<double> angles;
+  for (int i = 0; i < 3893; ++i) angles.push_back(-720.0 + 0.37 * i);
+  for (double a : angles) text += std::to_string(a) + "\n";
+  const Motion m = parseBvh(text, "angles.bvh");
+  double worst = 0;
+  for (int f = 0; f < m.frameCount; ++f) {
+    const double a = std::strtod(std::to_string(angles[std::size_t(f)]).c_str(), nullptr) * kPi / 180.0;
+    const Eigen::Quaterniond& q = m.rotation(f, 0);
+    worst = std::max({worst, std::abs(q.w() - std::cos(a / 2)), std::abs(q.z() - std::sin(a / 2))});
+  }
+  EXPECT_LT(worst, 4e-16);
 }

@@ -26,9 +26,10 @@ namespace motionseg {
 
 struct AcaOptions {
   int nmax = 60;          // longest segment, reduced frames (>= 2 * nmin, or >= 1 when nmin is 1)
-  int nmin = 1;           // shortest segment, reduced frames (>= 1); a sequence shorter than
-                          // nmin becomes one segment
   int maxIterations = 20;
+  // Added after the lead's two fields, so {nmax, maxIterations} keeps its meaning:
+  int nmin = 1;             // shortest segment, reduced frames (>= 1); a sequence shorter than
+                            // nmin becomes one segment
   double tolerance = 1e-4;  // stop when J falls by less than tolerance * |J| in an iteration
 };
 
@@ -45,6 +46,7 @@ struct AcaResult {
 // initial: a segmentation of [0, kernel.n) (e.g. from CFSFDP), cluster ids >= 0; segments
 // longer than nmax are split into equal parts and ones shorter than nmin are joined to their
 // left neighbour (the first one to its right) before the first iteration.
+// kernel: symmetric, as gaussianKernel builds it (the self-DTAK table relies on it).
 // weights: one positive value per reduced frame, or empty for all 1.
 // progress(fraction in [0, 1]) is called during the DP sweeps.
 // Throws std::invalid_argument on inconsistent input (initial not a partition, bad options).

@@ -35,11 +35,14 @@ export function defaultWasmUrl(): URL {
 }
 
 /** Reads the .wasm in Node (the glue's own loader would try fetch() and fail there). */
-export async function readWasmBinary(url: URL = defaultWasmUrl()): Promise<Uint8Array> {
+export async function readWasmBinary(url: URL = defaultWasmUrl()): Promise<Uint8Array<ArrayBuffer>> {
   // A computed specifier keeps bundlers from trying to pull node:fs into the browser build.
   const fsModule = 'node:fs/promises';
   const fs = (await import(/* @vite-ignore */ fsModule)) as typeof import('node:fs/promises');
-  return new Uint8Array(await fs.readFile(url));
+  const data = await fs.readFile(url);
+  const bytes = new Uint8Array(data.byteLength); // a plain ArrayBuffer, as WebAssembly wants
+  bytes.set(data);
+  return bytes;
 }
 
 /** Compiles the .wasm once, e.g. on the main thread to hand to (and re-create) workers. */
