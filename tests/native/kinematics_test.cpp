@@ -117,7 +117,7 @@ TEST(Kinematics, RotationsMatchTheLibraryTrigonometryClosely) {
   const Motion m = parseBvh(text, "angles.bvh");
   double worst = 0;
   for (int f = 0; f < m.frameCount; ++f) {
-    const double a = std::strtod(std::to_string(angles[std::size_t(f)]).c_str(), nullptr) * kPi / 180.0;
+    const double a = std::strtod(std::to_string(angles[std::size_t(f)]).c_str(), nullptr) * (kPi / 180.0);
     const Eigen::Quaterniond& q = m.rotation(f, 0);
     worst = std::max({worst, std::abs(q.w() - std::cos(a / 2)), std::abs(q.z() - std::sin(a / 2))});
   }

@@ -1,7 +1,8 @@
 // embind declarations of the motionseg module. The functions here only translate between JS
 // values and the core's API (wasm/include/motionseg); the JSON they return is the core's
 // report.h output, dumped as the native CLI dumps it, so `node bin/motionseg.mjs` prints the
-// same bytes as build/native/motionseg.
+// same documents as build/native/motionseg (byte for byte, except that numbers computed with
+// sin/cos may differ in their last bit: glibc's and the WASM libc's are not the same code).
 //
 // Every function returns a JS Error object instead of throwing (see convert.h); post.js wraps
 // them so that callers of the module see ordinary throwing functions. The TypeScript
@@ -54,7 +55,7 @@ class MotionHandle {
     return guarded([&] { return jsString(dumpJson(infoJson(motion_))); });
   }
 
-  // Same bytes as `motionseg positions MOTION --frame N`.
+  // The document of `motionseg positions MOTION --frame N`: world joint origins, file units.
   val positionsJson(int frame) const {
     return guarded([&] { return jsString(dumpJson(motionseg::positionsJson(motion_, frame))); });
   }
