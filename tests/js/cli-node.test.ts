@@ -206,6 +206,4 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
   });
 });
 
-describe.skipIf(!!nativeCli)('Node CLI = native CLI', () => {
-  test.skip(noNativeMessage, () => {});
-});
+if (!nativeCli) describe('Node CLI = native CLI', () => test.skip(noNativeMessage, () => {}));

@@ -122,6 +122,4 @@ describe.skipIf(!haveData)('FK equals three.js BVHLoader', () => {
   });
 });
 
-describe.skipIf(haveData)('FK equals three.js BVHLoader', () => {
-  test.skip(noDataMessage, () => {});
-});
+if (!haveData) describe('FK equals three.js BVHLoader', () => test.skip(noDataMessage, () => {}));

@@ -355,9 +355,5 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
   });
 });
 
-describe.skipIf(!!nativeCli)('segment and eval equal the native CLI', () => {
-  test.skip(noNativeMessage, () => {});
-});
-describe.skipIf(haveData)('shared data', () => {
-  test.skip(noDataMessage, () => {});
-});
+if (!nativeCli) describe('segment and eval equal the native CLI', () => test.skip(noNativeMessage, () => {}));
+if (!haveData) describe('shared data', () => test.skip(noDataMessage, () => {}));

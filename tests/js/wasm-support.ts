@@ -1,7 +1,7 @@
 // Shared by the module tests: where the data, the native CLI and the Node CLI are, and the
 // list of every motion file in the shared data with the skeleton it needs.
 import { spawnSync } from 'node:child_process';
-import { existsSync, readdirSync } from 'node:fs';
+import { existsSync, readdirSync, statSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -16,12 +16,17 @@ export const noDataMessage = `needs the shared motion-capture data (not found at
 
 export const dataPath = (relative: string) => path.join(dataDir, relative);
 
-/** The native CLI the lead's scripts build, or the one built beside the WASM module. */
-export const nativeCli = [
-  process.env.MOTIONSEG_NATIVE_CLI,
-  path.join(repoRoot, 'build/native/motionseg'),
-  path.join(repoRoot, 'build/wasm-native/motionseg'),
-].find((candidate): candidate is string => !!candidate && existsSync(candidate));
+/**
+ * $MOTIONSEG_NATIVE_CLI, else the newer of build/native/motionseg (scripts/build.sh) and
+ * build/wasm-native/motionseg: comparing against a stale binary would report differences
+ * that are only the sources moving on.
+ */
+export const nativeCli: string | undefined =
+  process.env.MOTIONSEG_NATIVE_CLI ??
+  ['build/native/motionseg', 'build/wasm-native/motionseg']
+    .map((relative) => path.join(repoRoot, relative))
+    .filter((candidate) => existsSync(candidate))
+    .sort((a, b) => statSync(b).mtimeMs - statSync(a).mtimeMs)[0];
 export const noNativeMessage = 'needs the native CLI (build/native/motionseg; run scripts/build.sh)';
 
 export const nodeCli = path.join(repoRoot, 'bin/motionseg.mjs');

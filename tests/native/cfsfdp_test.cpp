@@ -127,16 +127,27 @@ TEST(Cfsfdp, DecisionGraphIsNormalisedAndConsistent) {
 
 TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   // Three clear peaks, then a slow tail: the next drop after rank 3 is by far the steepest
-  // relative to the average drop before it (Eq. 7: 0.7 / 0.1 = 7 at x = 3).
+  // relative to the average drop before it (Eq. 7 on log weights: log(0.8 / 0.1) against the
+  // mean log drop log(1 / 0.8) / 2 at x = 3).
   std::vector<double> ratios;
   const std::vector<double> w = {1.0, 0.9, 0.8, 0.1, 0.09, 0.08, 0.07, 0.06};
   EXPECT_EQ(findInflection(w, 20, 0.5, &ratios), 3);
   ASSERT_EQ(ratios.size(), w.size());
-  EXPECT_EQ(ratios[0], 0);                 // undefined at x = 1
-  EXPECT_NEAR(ratios[1], 0.1 / 0.1, 1e-12);  // x = 2: (w3 - w2) / (w2 - w1)
-  EXPECT_NEAR(ratios[2], 0.7 / 0.1, 1e-12);  // x = 3
-  EXPECT_NEAR(ratios[3], 0.01 / 0.3, 1e-12);  // x = 4
-  EXPECT_EQ(ratios.back(), 0);             // no slope after the last rank
+  EXPECT_EQ(ratios[0], 0);  // undefined at x = 1
+  EXPECT_NEAR(ratios[1], std::log(0.9 / 0.8) / std::log(1 / 0.9), 1e-12);          // x = 2
+  EXPECT_NEAR(ratios[2], std::log(0.8 / 0.1) / (std::log(1 / 0.8) / 2), 1e-12);    // x = 3
+  EXPECT_NEAR(ratios[3], std::log(0.1 / 0.09) / (std::log(1 / 0.1) / 3), 1e-12);   // x = 4
+  EXPECT_EQ(ratios.back(), 0);  // no slope after the last rank
+
+  // The same ratio counts the same wherever it lies. A 0.36 -> 0.25 drop after rank 9 is a
+  // bigger step (x 0.69) than 0.79 -> 0.6 after rank 3 (x 0.76), but smaller in absolute terms:
+  // the linear rule (1.81 at x = 3 against 1.38 at x = 9) answers 3, the log one 9.
+  const std::vector<double> lateGap = {1.0, 0.8, 0.79, 0.6, 0.55, 0.5, 0.45, 0.40, 0.36, 0.25, 0.24, 0.23};
+  EXPECT_EQ(findInflection(lateGap, 20, 0.5), 9);
+  // Ranks at the weight floor are not candidates: a drop to an exact 0 is where min-max
+  // normalisation put the least dense point, not a gap.
+  EXPECT_EQ(findInflection({1.0, 0.9, 0.3, 0.28, 0.26, 0.0, 0.0}, 20, 0.5, &ratios), 2);
+  EXPECT_EQ(ratios[4], 0);  // x = 5, the drop to 0 (which would score 16.5), is not evaluated
 
   // The search stops at maxClusters.
   const std::vector<double> late = {1.0, 0.95, 0.9, 0.85, 0.8, 0.1, 0.05};
@@ -144,9 +155,14 @@ TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   EXPECT_LE(findInflection(late, 4, 0.5), 4);  // only x in [2, 4] is searched
   // One peak: every later drop is shallower than the first: one cluster.
   EXPECT_EQ(findInflection({1.0, 0.1, 0.09, 0.085, 0.08}, 20, 0.5), 1);
-  // A flat start then a drop: "infinitely" clear, finite ratio.
+  // A flat start then a drop (into the floor, so the linear rule answers): "infinitely"
+  // clear, finite ratios.
   EXPECT_EQ(findInflection({1.0, 1.0, 0.0, 0.0}, 20, 0.5, &ratios), 2);
-  EXPECT_TRUE(std::isfinite(ratios[1]));
+  for (double r : ratios) EXPECT_TRUE(std::isfinite(r));
+  // A drop within a plateau is no drop at all (ratio 0 at x = 2).
+  EXPECT_EQ(findInflection({1.0, 0.9, 0.9, 0.5}, 20, 0.5, &ratios), 3);
+  EXPECT_EQ(ratios[1], 0);
+  EXPECT_NEAR(ratios[2], std::log(0.9 / 0.5) / (std::log(1 / 0.9) / 2), 1e-12);
   // Nothing to go on.
   EXPECT_EQ(findInflection({0, 0, 0, 0}, 20, 0.5), 1);
   EXPECT_EQ(findInflection({}, 20, 0.5), 0);

@@ -30,10 +30,13 @@ set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
 # (Measured: building the core without it did not make segmentation faster.)
 target_compile_options(motionseg_core PUBLIC -fexceptions)
 
-# Optimisation, measured with scripts/bench-wasm.mjs (CPU time of segmenting 86_09, after a
-# warm-up run): -O3 alone ~0.85 s, -O3 -msimd128 ~0.5 s, native g++ -O3 ~0.44 s. Eigen 3.4 has
-# no WebAssembly SIMD backend, so the gain is clang's autovectorisation of the core's loops.
-# Every browser of the last years runs SIMD128 (Chrome 91, Firefox 89, Safari 16.4), and Node 20.
+# Optimisation, measured with scripts/bench-wasm.mjs and by CPU time of segmenting 86_09 after
+# a warm-up run, all variants built from the same sources: -O3 alone ~0.85 s; -O3 -msimd128
+# ~0.4 s (kept); -O2 -msimd128, or adding -mbulk-memory -mnontrapping-fptoint: no measurable
+# change; adding -flto: slower (~0.48 s). Native g++ -O3 ~0.22 s: its ACA inner loop has an
+# AVX2 clone (4 doubles per instruction) where SIMD128 holds 2. Eigen 3.4 has no WebAssembly
+# SIMD backend, so the gain is clang's autovectorisation. SIMD128 runs in every current
+# browser (Chrome 91+, Firefox 89+, Safari 16.4+) and in Node 20.
 set(MOTIONSEG_WASM_FLAGS "-O3 -msimd128" CACHE STRING
     "Optimisation flags for the WebAssembly module (compile and link)")
 separate_arguments(MOTIONSEG_WASM_OPT_LIST UNIX_COMMAND "${MOTIONSEG_WASM_FLAGS}")

@@ -50,27 +50,44 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
   const int n = int(sortedWeights.size());
   if (ratios) ratios->assign(n, 0.0);
   if (n <= 2) return std::min(n, 1);
-  const double* w = sortedWeights.data();  // w[r] is the paper's w_{r+1}
+  // Log weights, floored: min-max normalisation gives the least dense (or least isolated)
+  // point a weight of exactly 0, whose log would be an infinitely deep "gap".
+  std::vector<double> logWeight(n);
+  for (int r = 0; r < n; ++r) logWeight[r] = std::log(std::max(sortedWeights[r], kWeightFloor));
+  const double* lw = logWeight.data();  // lw[r] is log of the paper's w_{r+1}
   const double tiny = 1e-12;
   const double cap = 1e6;  // a drop after an exactly flat start: "infinitely" clear
-  int best = 1;
-  double bestRatio = -1;
+  // Eq. 7 proper: the next drop over the average drop so far (both as positive numbers).
+  auto eq7 = [&](double next, double average) {
+    if (average < tiny) return next > tiny ? cap : 0.0;
+    return std::min(cap, next / average);
+  };
+  const double* w = sortedWeights.data();  // w[r] is the paper's w_{r+1}
+  int best = 1, bestLinear = 1;
+  double bestRatio = -1, bestLinearRatio = -1;
   const int last = std::min(maxClusters, n - 1);
   for (int x = 2; x <= last; ++x) {
-    const double next = w[x] - w[x - 1];                  // k_x^1
-    const double average = (w[x - 1] - w[0]) / (x - 1);   // k_1^{x-1}
-    double ratio;
-    if (average > -tiny)
-      ratio = next < -tiny ? cap : 0.0;
-    else
-      ratio = std::min(cap, next / average);
+    const double linear = eq7(w[x - 1] - w[x], (w[0] - w[x - 1]) / (x - 1));
+    if (linear > bestLinearRatio) {
+      bestLinearRatio = linear;
+      bestLinear = x;
+    }
+    // A drop to (or within) the floor is where min-max normalisation put the least dense or
+    // least isolated point, not a gap between behaviours.
+    if (w[x] <= kWeightFloor) continue;
+    const double ratio = eq7(lw[x - 1] - lw[x], (lw[0] - lw[x - 1]) / (x - 1));
     if (ratios) (*ratios)[x - 1] = ratio;
     if (ratio > bestRatio) {
       bestRatio = ratio;
       best = x;
     }
   }
-  return bestRatio < singleClusterRatio ? 1 : best;
+  // Whether there is more than one cluster at all is the linear rule's call: on one blob the
+  // log ratios of the smooth tail reach ~0.9 (small weights, noisy ratios), while the linear
+  // ones stay low; with two or more behaviours both see a clear drop.
+  if (bestLinearRatio < singleClusterRatio) return 1;
+  // Every candidate drop was into the floor (tiny inputs): only the linear rule can tell.
+  return bestRatio < 0 ? bestLinear : best;
 }
 
 CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) {

@@ -12,6 +12,7 @@
 #include "motionseg/features.h"
 #include "motionseg/key_joints.h"
 #include "motionseg/reduction.h"
+#include "motionseg/refine.h"
 
 namespace motionseg {
 namespace {
@@ -29,6 +30,13 @@ constexpr int kSimilarityGrid = 256;
 // Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
 // cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
 constexpr double kContextSeconds = 1.0;
+// Shortest ACA segment. With nmin = 1 the dynamic programme may carve one-frame segments out
+// of a transition and stop after one sweep; a quarter second is shorter than any behaviour
+// yet long enough to stop that (measured 0.25/0.5/0.75 s: 0.25 s best, also the cheapest).
+constexpr double kMinAcaSegmentSeconds = 0.25;
+// How far the post-ACA refinement (refine.h) may move a cut either way. Measured 0.25, 0.5,
+// 1 and 1.5 s over CMU 86, Subject 13 and synthetic sequences: 1 s and 1.5 s best, alike.
+constexpr double kRefineReachSeconds = 1.0;
 
 using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point t) {
@@ -182,10 +190,16 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     AcaOptions options;
     options.nmax = params.nmax;
     options.maxIterations = params.maxIterations;
+    const double rate = motion.fps > 0 ? motion.fps : 120.0;
+    options.nmin = std::max(1, int(std::lround(kMinAcaSegmentSeconds * rate / red.step)));
+    // AcaOptions needs nmax >= 2 nmin; a user's short nmax wins over the default nmin.
+    if (options.nmax < 2 * options.nmin) options.nmin = std::max(1, options.nmax / 2);
     const AcaResult aca = alignedClusterAnalysis(kernel, red.weight, initialReduced, options,
                                                  [&](double f) { report("aca", 0.05 + 0.95 * f); });
     result.energy = aca.energy;
-    result.segments = toOriginal(aca.segments, red, frames);
+    std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
+    refineCuts(kernel, red.weight, red.start, kRefineReachSeconds * rate, behaviours);
+    result.segments = toOriginal(behaviours, red, frames);
 
     // The similarity matrix for display, on an evenly spaced grid of reduced frames.
     const int size = std::min(n, kSimilarityGrid);

@@ -19,8 +19,8 @@ struct CfsfdpOptions {
   int knn = 5;          // K of Eq. 2 and of the allocation
   int clusters = 0;     // 0: from the inflection point; > 0: the `clusters` highest weights
   int maxClusters = 20;  // the inflection point is searched among the first ranks only
-  // Eq. 7 ratios below this mean no rank stands out: one cluster (the ratio is undefined for
-  // rank 1, so the paper alone could never answer k = 1).
+  // Linear Eq. 7 ratios below this mean no rank stands out: one cluster (the ratio is
+  // undefined for rank 1, so the paper alone could never answer k = 1). See findInflection.
   double singleClusterRatio = 0.5;
   // Min-max normalise each feature row to [0, 1] before measuring distances (FKNN-DPC):
   // exp(-d) in Eq. 2 depends on the scale of d.
@@ -40,16 +40,27 @@ struct CfsfdpResult {
   std::vector<int> nearestHigher;    // nearest point of higher density; -1 for the densest
   std::vector<int> order;            // points by weight, descending
   std::vector<double> sortedWeights;  // weight[order[r]]
-  std::vector<double> inflectionRatio;  // Eq. 7 per 0-based rank r (x = r + 1); 0 where undefined
+  std::vector<double> inflectionRatio;  // Eq. 7 (log scale) per 0-based rank r (x = r + 1); 0 where undefined
   int inflection = 1;                 // number of centres: ranks [0, inflection)
   std::vector<int> centers;           // point indices, by rank
   std::vector<int> labels;            // cluster per point, 0-based, in rank order of centres
 };
 
-// Eq. 7 over sorted (descending) weights: the rank x maximising k_x^1 / k_1^{x-1} (ranks
-// 1-based as in the paper), i.e. where the next drop is steepest relative to the average drop
-// so far. Returns the number of centres x (>= 1), searching x in [2, maxClusters]; ratios, if
-// given, receives the ratio per 0-based rank (rank x-1 holds Eq. 7 at x).
+// Eq. 7 over sorted (descending) weights, on a log scale: the rank x maximising
+// k_x^1 / k_1^{x-1} computed on log w (ranks 1-based as in the paper), i.e. where the next
+// drop is steepest relative to the average drop so far, drops measured as RATIOS of weights.
+// Why logs: with the linear weights of the paper, one far second peak (w_2 close to 1) or one
+// strong first drop (w_1 = 1 against w_2 = 0.55) sets an average drop that no later gap can
+// beat, so the rule answered 2 or 3 on sequences of 8 behaviours; a ratio of weights is the
+// same gap wherever on the curve it lies. Measured on CMU 86, Subject 13 and 12 synthetic
+// sequences, it never chose worse than the linear rule and fixed 3 of them.
+// Weights are floored at kWeightFloor; a drop INTO the floor is not a candidate (when every
+// drop is, as on a handful of points, the linear rule's answer is returned).
+// Returns the number of centres x (>= 1), searching x in [2, maxClusters]; 1 when no LINEAR
+// Eq. 7 ratio (the paper's, as published) reaches singleClusterRatio: deep in the tail of a
+// single cloud the log ratios are noisy, the linear ones are not. ratios, if given, receives
+// the log-scale ratio per 0-based rank (rank x-1 holds it at x; 0 where not evaluated).
+constexpr double kWeightFloor = 1e-3;
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
                    double singleClusterRatio, std::vector<double>* ratios = nullptr);
 
