@@ -12,6 +12,6 @@ echo "== module and UI logic (vitest)"
 npx vitest run || status=1
 
 echo "== end to end (playwright-core, /usr/bin/chromium)"
-node tests/e2e/run.mjs || status=1
+node tests/e2e/run.mjs --no-build || status=1
 
 exit $status

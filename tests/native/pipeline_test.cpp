@@ -9,6 +9,7 @@
 #include "motionseg/metrics.h"
 #include "motionseg/motion_io.h"
 #include "motionseg/pipeline.h"
+#include "motionseg/synth.h"
 #include "pipeline_fixtures.h"
 #include "test_data.h"
 
@@ -218,36 +219,76 @@ TEST(Pipeline, RejectsParametersOutOfRange) {
   bad([](SegmentationParams& p) { p.mergeThreshold = INFINITY; });
 }
 
-// Real CMU Subject 86 trial 01 (walk, jump, punch, leg kick), the paper's benchmark, with
-// Zhou's ground truth. Floors just under what this implementation reaches (accuracy 0.950,
-// precision and recall 5/6 = 0.833; initial 0.959).
-TEST(PipelineRealData, Cmu86Trial01) {
-  MOTIONSEG_REQUIRE_DATA();
-  const std::string dir = dataPath("cmu86_zhou_aca/");
-  const AsfHandle asf = parseAsf(readFile(dir + "86.asf"), "86.asf");
-  const Motion m = parseAmc(asf, readFile(dir + "86_01.amc"), "86_01.amc");
-  const auto truth = parseLabelsCsv(readFile(dir + "86_01_zhou.csv"), "86_01_zhou.csv");
+// Real CMU Subject 86 trials 01 (walk, jump, punch, leg kick) and 09 (walk, look around,
+// clap, stand and clap), the paper's benchmark, with Zhou's ground truth, and Subject 13
+// (Fox & Hughes' labels). Floors just under what this implementation reaches (final / initial):
+//   86_01 k 4/4, accuracy 0.956, precision = recall = 5/6 (initial 0.959)
+//   86_09 k 4/4, accuracy 0.947, precision = recall = 3/4 (initial 0.860)
+//   13_29 k 10 vs 6, accuracy 0.678; 13_30 k 5/5, 0.942; 13_31 k 7 vs 6, 0.830
+namespace {
+Scores evaluateOn(const std::string& motionPath, const std::string& labelsPath, int* k = nullptr,
+                  Scores* initial = nullptr) {
+  const std::string asfPath = dataPath("cmu86_zhou_aca/86.asf");
+  const AsfHandle asf = parseAsf(readFile(asfPath), asfPath);
+  const Motion m = parseAmc(asf, readFile(motionPath), motionPath);
+  const auto truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
   const SegmentationResult r = segmentMotion(m, {});
   expectPartition(r.segments, m.frameCount);
-  const Scores final = evaluate(r.segments, truth, m.frameCount, m.fps);
-  const Scores initial = evaluate(r.initialSegments, truth, m.frameCount, m.fps);
-  EXPECT_EQ(r.initialK, 4);
-  EXPECT_EQ(r.k, 4);
-  EXPECT_GE(initial.accuracy, 0.94);
-  EXPECT_GE(final.accuracy, 0.94);
+  expectPartition(r.initialSegments, m.frameCount);
+  if (k) *k = r.k;
+  if (initial) *initial = evaluate(r.initialSegments, truth, m.frameCount, m.fps);
+  return evaluate(r.segments, truth, m.frameCount, m.fps);
+}
+}  // namespace
+
+TEST(PipelineRealData, Cmu86Trial01) {
+  MOTIONSEG_REQUIRE_DATA();
+  int k = 0;
+  Scores initial;
+  const Scores final = evaluateOn(dataPath("cmu86_zhou_aca/86_01.amc"),
+                                  dataPath("cmu86_zhou_aca/86_01_zhou.csv"), &k, &initial);
+  EXPECT_EQ(initial.k, 4);
+  EXPECT_EQ(k, 4);
+  EXPECT_GE(initial.accuracy, 0.95);
+  EXPECT_GE(final.accuracy, 0.95);
   EXPECT_GE(final.precision, 0.8);
   EXPECT_GE(final.recall, 0.8);
 }
 
 TEST(PipelineRealData, Cmu86Trial09) {
   MOTIONSEG_REQUIRE_DATA();
-  const std::string dir = dataPath("cmu86_zhou_aca/");
-  const AsfHandle asf = parseAsf(readFile(dir + "86.asf"), "86.asf");
-  const Motion m = parseAmc(asf, readFile(dir + "86_09.amc"), "86_09.amc");
-  const auto truth = parseLabelsCsv(readFile(dir + "86_09_zhou.csv"), "86_09_zhou.csv");
-  const SegmentationResult r = segmentMotion(m, {});
-  const Scores final = evaluate(r.segments, truth, m.frameCount, m.fps);
-  EXPECT_EQ(r.k, 4);
-  EXPECT_GE(final.accuracy, 0.92);
-  EXPECT_GE(final.recall, 0.45);
+  int k = 0;
+  const Scores final = evaluateOn(dataPath("cmu86_zhou_aca/86_09.amc"),
+                                  dataPath("cmu86_zhou_aca/86_09_zhou.csv"), &k);
+  EXPECT_EQ(k, 4);
+  EXPECT_GE(final.accuracy, 0.94);
+  EXPECT_GE(final.precision, 0.7);
+  EXPECT_GE(final.recall, 0.7);
+}
+
+TEST(PipelineRealData, Cmu13FoxHughes) {
+  MOTIONSEG_REQUIRE_DATA();
+  const std::pair<const char*, double> trials[] = {{"13_29", 0.66}, {"13_30", 0.93}, {"13_31", 0.81}};
+  for (const auto& [trial, floor] : trials) {
+    const Scores final = evaluateOn(dataPath(std::string("mocap6_fox_hughes/amc/") + trial + ".amc"),
+                                    dataPath(std::string("mocap6_fox_hughes/") + trial + "_labels_120fps.csv"));
+    EXPECT_GE(final.accuracy, floor) << trial;
+  }
+}
+
+// The built-in sample is what users see first: every seed should segment well, whatever the
+// order of its behaviours.
+TEST(Pipeline, SynthSampleSegmentsForEverySeed) {
+  double sum = 0;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SynthOptions options;
+    options.seed = seed;
+    const SynthSample sample = synthesize(options);
+    const SegmentationResult r = segmentMotion(sample.motion, {});
+    const Scores s = evaluate(r.segments, sample.truth, sample.motion.frameCount, sample.motion.fps);
+    EXPECT_GE(s.accuracy, 0.75) << "seed " << seed;
+    EXPECT_GE(r.k, 6) << "seed " << seed;  // 8 behaviours; the first pass found 2-3 on seed 3
+    sum += s.accuracy;
+  }
+  EXPECT_GE(sum / 5, 0.82);
 }

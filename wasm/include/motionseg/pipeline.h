@@ -3,6 +3,11 @@
 //
 // Frames in every Segment are ORIGINAL frame numbers: 0-based, end exclusive. Segments
 // cover [0, frames) in order, without gaps or overlaps.
+//
+// Stages: features (features.h) -> timing reduction (reduction.h) -> CFSFDP on the behaviour
+// context, k from Eq. 7 on log weights (cfsfdp.h) -> ACA on the frame kernel with segments of
+// 0.25 s to nmax reduced frames (aca.h) -> cut refinement within +-1 s, a post-step that is
+// not in the paper (refine.h). `energy` is ACA's trace: it does not include the refinement.
 #pragma once
 #include <functional>
 #include <string>
@@ -42,7 +47,7 @@ struct SegmentationResult {
   SegmentationParams params;   // the parameters used, automatic values resolved
 
   int k = 0;                       // clusters in the final (ACA) result
-  std::vector<Segment> segments;   // final result
+  std::vector<Segment> segments;   // final result: ACA's, cuts refined (refine.h)
   int initialK = 0;                // clusters found by CFSFDP
   std::vector<Segment> initialSegments;
 
