@@ -298,8 +298,9 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
         {{"name", "built_in"}, {"synth", {{"seed", 2}, {"frames", 1200}}}, {"average", false}},
         {{"name", "missing"}, {"motion", "absent.bvh"}, {"labels", "synth.csv"}}}}}
                                                        .dump();
-  Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --out '" +
-                 (dir / "out").string() + "'");
+  // --data explicitly: $MOTIONSEG_DATA would otherwise take precedence over the manifest's.
+  Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" +
+                 scratch().string() + "' --out '" + (dir / "out").string() + "'");
   ASSERT_EQ(o.exit, 0) << o.err;
   nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
   ASSERT_EQ(results["sequences"].size(), 3u);

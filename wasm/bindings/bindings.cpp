@@ -15,7 +15,6 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdlib>
-#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -233,18 +232,7 @@ val synth(const std::string& seedText, int frames, const std::string& bvhPath,
     options.frames = frames;
     const SynthSample sample = synthesize(options);
 
-    nlohmann::json labels = nlohmann::json::array();
-    std::set<std::string> seen;
-    for (const TruthSegment& segment : sample.truth)
-      if (seen.insert(segment.label).second) labels.push_back(segment.label);
-    const nlohmann::json summary = {{"bvh", bvhPath},
-                                    {"labels", labelsPath},
-                                    {"seed", options.seed},
-                                    {"frames", sample.motion.frameCount},
-                                    {"fps", sample.motion.fps},
-                                    {"joints", sample.motion.jointCount()},
-                                    {"segments", sample.truth.size()},
-                                    {"behaviours", labels}};
+    const nlohmann::json summary = synthSummaryJson(sample, options.seed, bvhPath, labelsPath);
     val out = val::object();
     out.set("bvh", jsString(writeBvh(sample.motion)));
     out.set("labels", jsString(writeLabelsCsv(sample.truth)));

@@ -1,7 +1,9 @@
 #include "args.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 
 #include "motionseg/error.h"
 
@@ -39,6 +41,19 @@ double Args::getDouble(const std::string& name, double fallback) const {
   if (it->second.empty() || *end != '\0')
     throw InputError("arguments", 0, "--" + name + " expects a number, got '" + it->second + "'");
   return value;
+}
+
+const std::string& motionArgument(const Args& args, const char* command) {
+  if (args.positional.size() != 1)
+    throw InputError("arguments", 0,
+                     std::string(command) + " expects one MOTION file (BVH, or AMC with --asf ASF), got " +
+                         std::to_string(args.positional.size()));
+  return args.positional[0];
+}
+
+void printJson(const nlohmann::json& document) {
+  const std::string text = document.dump() + "\n";
+  std::fwrite(text.data(), 1, text.size(), stdout);
 }
 
 Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& switches) {

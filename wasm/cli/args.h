@@ -1,6 +1,7 @@
 // Command-line arguments: one positional MOTION and --flag value pairs.
 #pragma once
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ struct Args {
 
 // Flags that take no value.
 Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& switches);
+
+// The single MOTION positional argument of a command; InputError("arguments", 0, ...) otherwise.
+const std::string& motionArgument(const Args& args, const char* command);
+// Prints a JSON document as one compact line on stdout (the format of every command).
+void printJson(const nlohmann::json& document);
 
 int commandInfo(const Args& args);
 int commandPositions(const Args& args);

@@ -231,12 +231,7 @@ nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& ba
           {"initial", scoresJson(initial)},
           {"aca_iterations", result.energy.empty() ? 0 : int(result.energy.size()) - 1},
           {"params", paramsToJson(result.params)},
-          {"timings_ms",
-           {{"parse", parseMs},
-            {"features", result.timings.features},
-            {"cfsfdp", result.timings.cfsfdp},
-            {"aca", result.timings.aca},
-            {"total", parseMs + result.timings.total}}}};
+          {"timings_ms", timingsJson(result, parseMs)}};
 }
 
 // fork, run, collect the child's JSON through a pipe and its peak memory through wait4.

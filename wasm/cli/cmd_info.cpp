@@ -9,26 +9,9 @@
 
 namespace motionseg::cli {
 
-namespace {
-
-const std::string& motionArgument(const Args& args, const char* command) {
-  if (args.positional.size() != 1)
-    throw InputError("arguments", 0,
-                     std::string(command) + " expects one MOTION file (BVH, or AMC with --asf ASF), got " +
-                         std::to_string(args.positional.size()));
-  return args.positional[0];
-}
-
-void print(const nlohmann::json& document) {
-  const std::string text = document.dump() + "\n";
-  std::fwrite(text.data(), 1, text.size(), stdout);
-}
-
-}  // namespace
-
 int commandInfo(const Args& args) {
   const Motion motion = loadMotionFiles(motionArgument(args, "info"), args.get("asf"));
-  print(infoJson(motion));
+  printJson(infoJson(motion));
   return 0;
 }
 
@@ -37,7 +20,7 @@ int commandPositions(const Args& args) {
   const int frame = args.getInt("frame", -1);
   if (!args.has("frame")) throw InputError("arguments", 0, "positions needs --frame N (0-based)");
   const Motion motion = loadMotionFiles(path, args.get("asf"));
-  print(positionsJson(motion, frame));
+  printJson(positionsJson(motion, frame));
   return 0;
 }
 

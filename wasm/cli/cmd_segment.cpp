@@ -45,19 +45,6 @@ void finishProgressBar(bool enabled) {
 
 namespace {
 
-const std::string& motionPath(const Args& args, const char* command) {
-  if (args.positional.size() != 1)
-    throw InputError("arguments", 0,
-                     std::string(command) + " expects one MOTION file (BVH, or AMC with --asf ASF), got " +
-                         std::to_string(args.positional.size()));
-  return args.positional[0];
-}
-
-void print(const nlohmann::json& document) {
-  const std::string text = document.dump() + "\n";
-  std::fwrite(text.data(), 1, text.size(), stdout);
-}
-
 struct Run {
   Motion motion;
   SegmentationResult result;
@@ -65,7 +52,7 @@ struct Run {
 };
 
 Run loadAndSegment(const Args& args, const char* command) {
-  const std::string& path = motionPath(args, command);
+  const std::string& path = motionArgument(args, command);
   // Parameters are checked before the (slow) load, so a typo fails at once.
   const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args));
   Run run;
@@ -89,7 +76,7 @@ int commandSegment(const Args& args) {
     return 0;
   }
   Run run = loadAndSegment(args, "segment");
-  print(segmentationJson(run.result, run.parseMs));
+  printJson(segmentationJson(run.result, run.parseMs));
   return 0;
 }
 
@@ -100,7 +87,7 @@ int commandEval(const Args& args) {
               "        initial:{the same for the CFSFDP segmentation}}");
     return 0;
   }
-  motionPath(args, "eval");
+  motionArgument(args, "eval");
   const std::string labelsPath = args.require("labels");
   // The truth is read first: a bad CSV should not cost a whole segmentation.
   const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
@@ -111,7 +98,7 @@ int commandEval(const Args& args) {
                          args.positional[0] + " has " + std::to_string(run.result.frames) + " frames");
   const Scores final = evaluate(run.result.segments, truth, run.result.frames, run.result.fps);
   const Scores initial = evaluate(run.result.initialSegments, truth, run.result.frames, run.result.fps);
-  print(evaluationJson(final, initial));
+  printJson(evaluationJson(final, initial));
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include "motionseg/error.h"
 #include "motionseg/metrics.h"
 #include "motionseg/motion_io.h"
+#include "motionseg/report.h"
 #include "motionseg/synth.h"
 
 namespace motionseg::cli {
@@ -76,20 +77,7 @@ int commandSynth(const Args& args) {
   writeTextFile(bvhPath, writeBvh(sample.motion));
   writeTextFile(labelsPath, writeLabelsCsv(sample.truth));
 
-  nlohmann::json labels = nlohmann::json::array();
-  std::set<std::string> seen;
-  for (const TruthSegment& segment : sample.truth)
-    if (seen.insert(segment.label).second) labels.push_back(segment.label);
-  const nlohmann::json summary = {{"bvh", bvhPath},
-                                  {"labels", labelsPath},
-                                  {"seed", options.seed},
-                                  {"frames", sample.motion.frameCount},
-                                  {"fps", sample.motion.fps},
-                                  {"joints", sample.motion.jointCount()},
-                                  {"segments", sample.truth.size()},
-                                  {"behaviours", labels}};
-  const std::string text = summary.dump() + "\n";
-  std::fwrite(text.data(), 1, text.size(), stdout);
+  printJson(synthSummaryJson(sample, options.seed, bvhPath, labelsPath));
   return 0;
 }
 

@@ -185,36 +185,75 @@ std::vector<double> selfDtakTable(const FrameKernel& kernel, const FrameWeights&
   return table;
 }
 
-// Adds the row of frame x (weight a, kernel row kernelRow) to the tables of every live start
-// against every segment. The hot loop of ACA: n * lanes cells per end frame. Only exact IEEE
-// operations (add, multiply, max; contraction is off), so the wider AVX2 clone gives the
-// same bits as the baseline and as WASM.
+// The table layout and the hot loop of ACA (n * lanes cells per end frame).
+//
+// Lanes (live starts) are grouped in blocks of kBlock; a block's cells for all n frames are
+// contiguous, frame-major: cell (y, lane) is at ((lane / kBlock) * n + y) * kBlock + lane % kBlock.
+// advanceTables walks one block down all frames with the block's previous-frame values (the
+// "above" and "left" neighbours of the recursion) held in vector registers, so each cell costs
+// one load and one store; interleaving all lanes per frame instead needed two more memory
+// accesses per cell (the neighbours' buffer), which WebAssembly pays for in instructions.
+// kBlock = 8 doubles is two AVX2 registers natively, four SIMD128 registers in WebAssembly,
+// and leaves registers free for the three broadcast coefficients.
+constexpr int kBlock = 8;
+#if defined(__GNUC__) && !defined(__clang__)
+// The helpers below are inlined into both clones; there is no call whose ABI could differ.
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+typedef double Lanes4 __attribute__((vector_size(32), aligned(8)));
+
+inline Lanes4 loadLanes(const double* p) {
+  Lanes4 v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void storeLanes(double* p, Lanes4 v) { __builtin_memcpy(p, &v, sizeof v); }
+inline Lanes4 broadcast(double x) { return Lanes4{x, x, x, x}; }
+// std::max per lane: b when a < b, else a (the same operand on ties and NaNs as std::max).
+inline Lanes4 maxLanes(Lanes4 a, Lanes4 b) { return a < b ? b : a; }
+
+// Per reduced frame y, the three increments of the recursion for the row of frame x
+// (weights a = w[x], b = w[y], kernel value k): from above a*k, diagonal (a+b)*k, from the
+// left b*k. Computed once per end frame instead of once per block.
+struct Step3 {
+  double vertical, diagonal, horizontal;
+};
+
+// Adds the row of frame x to the tables of every live start against every segment; `steps`
+// holds its increments, `corner` the seed of each lane's first cell per segment (0 for the
+// start just opened, -inf otherwise). Only exact IEEE operations (add, multiply, max;
+// contraction is off), so the AVX2 clone, the baseline and WebAssembly give the same bits.
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void advanceTables(double* table, int lanes, const Segment* centres, int m, const float* kernelRow,
-                   const double* w, double a, double* __restrict above, const double* __restrict corner) {
-  for (int j = 0; j < m; ++j) {
-    const int first = centres[j].start, end = centres[j].end;
-    {
-      const double kv = kernelRow[first], b = w[first];
-      const double vertical = a * kv, diagonal = (a + b) * kv;
-      double* __restrict row = table + std::size_t(first) * lanes;
-      for (int l = 0; l < lanes; ++l) {
-        const double old = row[l];
-        row[l] = std::max(old + vertical, corner[l] + diagonal);
-        above[l] = old;
+void advanceTables(double* table, int blocks, int n, const Segment* centres, int m, const Step3* steps,
+                   const double* corner) {
+  for (int block = 0; block < blocks; ++block) {
+    double* column = table + std::size_t(block) * std::size_t(n) * kBlock;
+    const Lanes4 cornerLo = loadLanes(corner + block * kBlock), cornerHi = loadLanes(corner + block * kBlock + 4);
+    for (int j = 0; j < m; ++j) {
+      const int first = centres[j].start, end = centres[j].end;
+      double* cell = column + std::size_t(first) * kBlock;
+      Lanes4 aboveLo = loadLanes(cell), aboveHi = loadLanes(cell + 4);
+      Lanes4 leftLo, leftHi;
+      {
+        const Lanes4 vertical = broadcast(steps[first].vertical), diagonal = broadcast(steps[first].diagonal);
+        leftLo = maxLanes(aboveLo + vertical, cornerLo + diagonal);
+        leftHi = maxLanes(aboveHi + vertical, cornerHi + diagonal);
+        storeLanes(cell, leftLo);
+        storeLanes(cell + 4, leftHi);
       }
-    }
-    for (int y = first + 1; y < end; ++y) {
-      const double kv = kernelRow[y], b = w[y];
-      const double vertical = a * kv, diagonal = (a + b) * kv, horizontal = b * kv;
-      double* __restrict row = table + std::size_t(y) * lanes;
-      const double* __restrict left = row - lanes;
-      for (int l = 0; l < lanes; ++l) {
-        const double old = row[l];
-        row[l] = std::max(std::max(old + vertical, above[l] + diagonal), left[l] + horizontal);
-        above[l] = old;
+      for (int y = first + 1; y < end; ++y) {
+        cell += kBlock;
+        const Lanes4 vertical = broadcast(steps[y].vertical), diagonal = broadcast(steps[y].diagonal),
+                     horizontal = broadcast(steps[y].horizontal);
+        const Lanes4 oldLo = loadLanes(cell), oldHi = loadLanes(cell + 4);
+        leftLo = maxLanes(maxLanes(oldLo + vertical, aboveLo + diagonal), leftLo + horizontal);
+        leftHi = maxLanes(maxLanes(oldHi + vertical, aboveHi + diagonal), leftHi + horizontal);
+        storeLanes(cell, leftLo);
+        storeLanes(cell + 4, leftHi);
+        aboveLo = oldLo;
+        aboveHi = oldHi;
       }
     }
   }
@@ -246,10 +285,16 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
   std::vector<double> segmentWeight(m);
   for (int j = 0; j < m; ++j) segmentWeight[j] = fw.range(centres[j].start, centres[j].end);
 
-  // All buffers are allocated once per sweep; nothing is allocated per candidate.
-  std::vector<double> table(std::size_t(n) * lanes, -kInf);
-  std::vector<double> previousOld(lanes), seed(lanes, -kInf);
-  std::vector<double> candidateWeight(lanes, 1.0), accumulated(std::size_t(k) * lanes);
+  // All buffers are allocated once per sweep; nothing is allocated per candidate. Lanes
+  // beyond `lanes` (padding to whole blocks) stay -inf and are never read.
+  const int blocks = (lanes + kBlock - 1) / kBlock, padded = blocks * kBlock;
+  const auto cellIndex = [n](int y, int lane) {
+    return (std::size_t(lane / kBlock) * std::size_t(n) + std::size_t(y)) * kBlock + std::size_t(lane % kBlock);
+  };
+  std::vector<double> table(std::size_t(n) * padded, -kInf);
+  std::vector<double> seed(padded, -kInf);
+  std::vector<Step3> steps(n);
+  std::vector<double> candidateWeight(padded, 1.0), accumulated(std::size_t(k) * padded);
   std::vector<double> best(n + 1, kInf);
   std::vector<int> bestStart(n + 1, -1), bestCluster(n + 1, -1);
   best[0] = 0;
@@ -266,19 +311,28 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
     const int previousFresh = (x + lanes - 1) % lanes;
     seed[previousFresh] = -kInf;
     seed[freshLane] = 0;
-    for (int y = 0; y < n; ++y) table[std::size_t(y) * lanes + freshLane] = -kInf;
+    for (int y = 0; y < n; ++y) table[cellIndex(y, freshLane)] = -kInf;
+    for (int y = 0; y < n; ++y) {
+      const double kv = kernelRow[y], b = w[y];
+      steps[y] = {a * kv, (a + b) * kv, b * kv};
+    }
 
-    advanceTables(table.data(), lanes, centres.data(), m, kernelRow, w, a, previousOld.data(), seed.data());
+    advanceTables(table.data(), blocks, n, centres.data(), m, steps.data(), seed.data());
 
     const int firstStart = std::max(0, v - nmax), lastStart = v - shortest;
     if (lastStart >= firstStart) {
       for (int s = std::max(0, v - lanes); s < v; ++s) candidateWeight[s % lanes] = fw.range(s, v);
       std::fill(accumulated.begin(), accumulated.end(), 0.0);
       for (int j = 0; j < m; ++j) {
-        const double* last = &table[std::size_t(centres[j].end - 1) * lanes];
-        double* sum = &accumulated[std::size_t(stats.dense[j]) * lanes];
+        double* sum = &accumulated[std::size_t(stats.dense[j]) * padded];
         const double weightJ = segmentWeight[j];
-        for (int l = 0; l < lanes; ++l) sum[l] += last[l] / (candidateWeight[l] + weightJ);
+        for (int block = 0; block < blocks; ++block) {
+          const double* last = &table[cellIndex(centres[j].end - 1, block * kBlock)];
+          for (int l = 0; l < kBlock; ++l) {
+            const int lane = block * kBlock + l;
+            sum[lane] += last[l] / (candidateWeight[lane] + weightJ);
+          }
+        }
       }
       for (int s = firstStart; s <= lastStart; ++s) {
         if (best[s] == kInf) continue;
@@ -287,7 +341,7 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
         double bestCost = kInf;
         int bestC = -1;
         for (int c = 0; c < k; ++c) {
-          const double cost = self - 2 * accumulated[std::size_t(c) * lanes + lane] * inverseCount[c] + constant[c];
+          const double cost = self - 2 * accumulated[std::size_t(c) * padded + lane] * inverseCount[c] + constant[c];
           if (cost < bestCost) {
             bestCost = cost;
             bestC = c;

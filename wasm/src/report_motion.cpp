@@ -1,4 +1,5 @@
 // The motion documents of report.h: what `motionseg info` and `positions` print.
+#include <set>
 #include <string>
 
 #include "motionseg/error.h"
@@ -43,6 +44,26 @@ nlohmann::json positionsJson(const Motion& motion, int frame) {
     joints.push_back({{"name", motion.joints[j].name}, {"position", {p.x(), p.y(), p.z()}}});
   }
   return {{"frame", frame}, {"joints", std::move(joints)}};
+}
+
+}  // namespace motionseg
+
+namespace motionseg {
+
+nlohmann::json synthSummaryJson(const SynthSample& sample, uint64_t seed, const std::string& bvhName,
+                                const std::string& labelsName) {
+  nlohmann::json behaviours = nlohmann::json::array();
+  std::set<std::string> seen;
+  for (const TruthSegment& segment : sample.truth)
+    if (seen.insert(segment.label).second) behaviours.push_back(segment.label);
+  return {{"bvh", bvhName},
+          {"labels", labelsName},
+          {"seed", seed},
+          {"frames", sample.motion.frameCount},
+          {"fps", sample.motion.fps},
+          {"joints", sample.motion.jointCount()},
+          {"segments", sample.truth.size()},
+          {"behaviours", std::move(behaviours)}};
 }
 
 }  // namespace motionseg

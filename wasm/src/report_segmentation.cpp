@@ -134,13 +134,16 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
           {"params", paramsToJson(result.params)},
           {"reduced_frames", result.reducedStart.size()},
           {"energy", result.energy},
-          // total: loading the file plus the whole pipeline.
-          {"timings_ms",
-           {{"parse", parseMs},
-            {"features", result.timings.features},
-            {"cfsfdp", result.timings.cfsfdp},
-            {"aca", result.timings.aca},
-            {"total", parseMs + result.timings.total}}}};
+          {"timings_ms", timingsJson(result, parseMs)}};
+}
+
+nlohmann::json timingsJson(const SegmentationResult& result, double parseMs) {
+  // total: loading the file plus the whole pipeline.
+  return {{"parse", parseMs},
+          {"features", result.timings.features},
+          {"cfsfdp", result.timings.cfsfdp},
+          {"aca", result.timings.aca},
+          {"total", parseMs + result.timings.total}};
 }
 
 nlohmann::json evaluationJson(const Scores& final, const Scores& initial) {

@@ -7,6 +7,7 @@
 #include "motionseg/metrics.h"
 #include "motionseg/motion.h"
 #include "motionseg/pipeline.h"
+#include "motionseg/synth.h"
 
 namespace motionseg {
 
@@ -14,6 +15,11 @@ namespace motionseg {
 nlohmann::json infoJson(const Motion& motion);
 // {frame, joints:[{name, position:[x,y,z]}]}: world joint origins, file units
 nlohmann::json positionsJson(const Motion& motion, int frame);
+
+// What `motionseg synth` prints: {bvh, labels, seed, frames, fps, joints, segments, behaviours}
+// (bvh and labels: the names the two files were written under).
+nlohmann::json synthSummaryJson(const SynthSample& sample, uint64_t seed, const std::string& bvhName,
+                                const std::string& labelsName);
 
 // Reads parameters from a JSON object whose keys are the CLI flag names: "k" (knn, 1..100),
 // "nmax" (1..1000), "clusters" (0..100), "downsample" (0..1000), "merge" (mergeThreshold),
@@ -28,6 +34,8 @@ nlohmann::json paramsToJson(const SegmentationParams& params);  // the same keys
 //  reduced_frames, energy:[J per iteration], timings_ms:{parse, features, cfsfdp, aca, total}}
 // Frames are original, 0-based, end exclusive; total = parse + the whole pipeline.
 nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs);
+// {parse, features, cfsfdp, aca, total} in milliseconds; total = parseMs + the whole pipeline.
+nlohmann::json timingsJson(const SegmentationResult& result, double parseMs);
 // {accuracy, precision, recall, k, k_true, cuts, true_cuts, correct_cuts,
 //  cluster_to_label:[index into labels or -1, per cluster id], labels:[...],
 //  initial:{the same keys for the CFSFDP segmentation}}
