@@ -8,6 +8,9 @@ status=0
 echo "== native tests (ctest)"
 ctest --test-dir build/native --output-on-failure -j2 || status=1
 
+echo "== type check (tsc)"
+npx tsc -p web/tsconfig.json --noEmit || status=1
+
 echo "== module and UI logic (vitest)"
 npx vitest run || status=1
 
