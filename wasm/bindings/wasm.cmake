@@ -33,10 +33,12 @@ target_compile_options(motionseg_core PUBLIC -fexceptions)
 # Optimisation, measured with scripts/bench-wasm.mjs and by CPU time of segmenting 86_09 after
 # a warm-up run, all variants built from the same sources: -O3 alone ~0.85 s; -O3 -msimd128
 # ~0.4 s (kept); -O2 -msimd128, or adding -mbulk-memory -mnontrapping-fptoint: no measurable
-# change; adding -flto: slower (~0.48 s). Native g++ -O3 ~0.22 s: its ACA inner loop has an
-# AVX2 clone (4 doubles per instruction) where SIMD128 holds 2. Eigen 3.4 has no WebAssembly
-# SIMD backend, so the gain is clang's autovectorisation. SIMD128 runs in every current
-# browser (Chrome 91+, Firefox 89+, Safari 16.4+) and in Node 20.
+# change; adding -flto: slower (~0.48 s). Eigen 3.4 has no WebAssembly SIMD backend, so the
+# gain is clang's autovectorisation and the vector types in aca.cpp. SIMD128 runs in every
+# current browser (Chrome 91+, Firefox 89+, Safari 16.4+) and in Node 20.
+# What closed the rest of the gap to native (86_09 from 1.65x to ~1.3x) was in the sources:
+# float32 cells and register-blocked lanes in the ACA table (aca.cpp), and noexcept scanning
+# functions (text_scan.h), which removed ~440,000 exception-trampoline calls per 86_09 load.
 set(MOTIONSEG_WASM_FLAGS "-O3 -msimd128" CACHE STRING
     "Optimisation flags for the WebAssembly module (compile and link)")
 separate_arguments(MOTIONSEG_WASM_OPT_LIST UNIX_COMMAND "${MOTIONSEG_WASM_FLAGS}")

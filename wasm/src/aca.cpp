@@ -8,14 +8,13 @@
 // v-1), so for each live start s one row per S_j is kept. The current segments are
 // contiguous and cover [0, n), so "one row per S_j" is one buffer over all n frames, in
 // which the recursion restarts at each segment's first frame. The buffers of the nmax live
-// starts are interleaved (index y * lanes + lane) so that, for one column y, all starts are
-// updated by one short loop without dependencies between its iterations (the compiler can
-// vectorise it), while the dependency along y stays in registers.
+// starts are updated together, many starts per SIMD instruction (see advanceTables).
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "motionseg/aca.h"
 
@@ -187,37 +186,107 @@ std::vector<double> selfDtakTable(const FrameKernel& kernel, const FrameWeights&
 
 // The table layout and the hot loop of ACA (n * lanes cells per end frame).
 //
-// Lanes (live starts) are grouped in blocks of kBlock; a block's cells for all n frames are
-// contiguous, frame-major: cell (y, lane) is at ((lane / kBlock) * n + y) * kBlock + lane % kBlock.
+// Cells are float32: the loop is bound by vector width, and float doubles the lanes per
+// instruction (4 per SIMD128 register, 8 per AVX2 register) and halves the table's cache
+// footprint. A cell is a sum along one alignment path, at most 2 * nmax increments, so its
+// rounding error stays below ~1e-5 relative; tau is divided and summed in double. Checked
+// on every sequence of bench/manifest.json: the segmentations and scores are the same as with
+// double cells, and they ran 1.05-2.7x faster natively (whole pipeline).
+// Float add, multiply and max are exact IEEE operations, so native and WebAssembly agree bit
+// for bit.
+//
+// Lanes (live starts) are grouped in blocks of `width`; a block's cells for all n frames are
+// contiguous, frame-major: cell (y, lane) is at ((lane / width) * n + y) * width + lane % width.
 // advanceTables walks one block down all frames with the block's previous-frame values (the
 // "above" and "left" neighbours of the recursion) held in vector registers, so each cell costs
-// one load and one store; interleaving all lanes per frame instead needed two more memory
-// accesses per cell (the neighbours' buffer), which WebAssembly pays for in instructions.
-// kBlock = 8 doubles is two AVX2 registers natively, four SIMD128 registers in WebAssembly,
-// and leaves registers free for the three broadcast coefficients.
-constexpr int kBlock = 8;
+// one load and one store (interleaving all lanes per frame needed a neighbours' buffer: two
+// more memory accesses per cell). The recursion along y is a chain of dependent add+max, so a
+// block needs several independent vectors to keep the FP units busy, but not more than there
+// are registers: kVectors 32-byte vectors, measured best at 8 natively (8 AVX2 registers; 64
+// lanes, one block for the default nmax 60) and 4 in WebAssembly (8 SIMD128 registers; V8
+// spills beyond that).
+using Cell = float;
 #if defined(__GNUC__) && !defined(__clang__)
 // The helpers below are inlined into both clones; there is no call whose ABI could differ.
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
-typedef double Lanes4 __attribute__((vector_size(32), aligned(8)));
+typedef Cell CellVector __attribute__((vector_size(32), aligned(alignof(Cell))));
+constexpr int kPerVector = int(sizeof(CellVector) / sizeof(Cell));
+#if defined(__wasm__)
+constexpr int kVectors = 4;
+#else
+constexpr int kVectors = 8;
+#endif
 
-inline Lanes4 loadLanes(const double* p) {
-  Lanes4 v;
+inline CellVector loadCells(const Cell* p) {
+  CellVector v;
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
-inline void storeLanes(double* p, Lanes4 v) { __builtin_memcpy(p, &v, sizeof v); }
-inline Lanes4 broadcast(double x) { return Lanes4{x, x, x, x}; }
+inline void storeCells(Cell* p, CellVector v) { __builtin_memcpy(p, &v, sizeof v); }
+template <std::size_t... I>
+inline CellVector broadcastLanes(Cell x, std::index_sequence<I...>) {
+  return CellVector{((void)I, x)...};
+}
+inline CellVector broadcast(Cell x) { return broadcastLanes(x, std::make_index_sequence<kPerVector>()); }
 // std::max per lane: b when a < b, else a (the same operand on ties and NaNs as std::max).
-inline Lanes4 maxLanes(Lanes4 a, Lanes4 b) { return a < b ? b : a; }
+inline CellVector maxCells(CellVector a, CellVector b) { return a < b ? b : a; }
 
 // Per reduced frame y, the three increments of the recursion for the row of frame x
 // (weights a = w[x], b = w[y], kernel value k): from above a*k, diagonal (a+b)*k, from the
-// left b*k. Computed once per end frame instead of once per block.
-struct Step3 {
-  double vertical, diagonal, horizontal;
+// left b*k. Computed once per end frame instead of once per block. Three arrays rather than
+// one array of triples: GCC merges adjacent scalar loads of a struct into one short vector
+// and then builds the broadcasts through the stack.
+struct Steps {
+  const Cell* vertical;
+  const Cell* diagonal;
+  const Cell* horizontal;
 };
+
+// One block width's worth of advanceTables (Vectors vectors per block), inlined into each
+// clone of advanceTables so that every clone gets its own instruction set's code.
+template <int Vectors>
+__attribute__((always_inline)) inline void advanceBlocks(Cell* table, int blocks, int n, const Segment* centres,
+                                                         int m, Steps steps, const Cell* corner) {
+  constexpr int width = Vectors * kPerVector;
+  for (int block = 0; block < blocks; ++block) {
+    Cell* column = table + std::size_t(block) * std::size_t(n) * width;
+    CellVector seed[Vectors];
+    for (int i = 0; i < Vectors; ++i) seed[i] = loadCells(corner + block * width + kPerVector * i);
+    for (int j = 0; j < m; ++j) {
+      const int first = centres[j].start, end = centres[j].end;
+      Cell* cell = column + std::size_t(first) * width;
+      CellVector above[Vectors], left[Vectors];
+      {
+        const CellVector vertical = broadcast(steps.vertical[first]), diagonal = broadcast(steps.diagonal[first]);
+        for (int i = 0; i < Vectors; ++i) {
+          above[i] = loadCells(cell + kPerVector * i);
+          left[i] = maxCells(above[i] + vertical, seed[i] + diagonal);
+          storeCells(cell + kPerVector * i, left[i]);
+        }
+      }
+      for (int y = first + 1; y < end; ++y) {
+        cell += width;
+        const CellVector vertical = broadcast(steps.vertical[y]), diagonal = broadcast(steps.diagonal[y]),
+                         horizontal = broadcast(steps.horizontal[y]);
+        for (int i = 0; i < Vectors; ++i) {
+          const CellVector old = loadCells(cell + kPerVector * i);
+          left[i] = maxCells(maxCells(old + vertical, above[i] + diagonal), left[i] + horizontal);
+          storeCells(cell + kPerVector * i, left[i]);
+          above[i] = old;
+        }
+      }
+    }
+  }
+}
+
+// Vectors per block for `lanes` live starts: the fewest that hold them all in one block
+// (a short nmax should not pay for 64 lanes), else kVectors and several blocks.
+int vectorsPerBlock(int lanes) {
+  for (int vectors = 1; vectors < kVectors; vectors *= 2)
+    if (vectors * kPerVector >= lanes) return vectors;
+  return kVectors;
+}
 
 // Adds the row of frame x to the tables of every live start against every segment; `steps`
 // holds its increments, `corner` the seed of each lane's first cell per segment (0 for the
@@ -226,36 +295,13 @@ struct Step3 {
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void advanceTables(double* table, int blocks, int n, const Segment* centres, int m, const Step3* steps,
-                   const double* corner) {
-  for (int block = 0; block < blocks; ++block) {
-    double* column = table + std::size_t(block) * std::size_t(n) * kBlock;
-    const Lanes4 cornerLo = loadLanes(corner + block * kBlock), cornerHi = loadLanes(corner + block * kBlock + 4);
-    for (int j = 0; j < m; ++j) {
-      const int first = centres[j].start, end = centres[j].end;
-      double* cell = column + std::size_t(first) * kBlock;
-      Lanes4 aboveLo = loadLanes(cell), aboveHi = loadLanes(cell + 4);
-      Lanes4 leftLo, leftHi;
-      {
-        const Lanes4 vertical = broadcast(steps[first].vertical), diagonal = broadcast(steps[first].diagonal);
-        leftLo = maxLanes(aboveLo + vertical, cornerLo + diagonal);
-        leftHi = maxLanes(aboveHi + vertical, cornerHi + diagonal);
-        storeLanes(cell, leftLo);
-        storeLanes(cell + 4, leftHi);
-      }
-      for (int y = first + 1; y < end; ++y) {
-        cell += kBlock;
-        const Lanes4 vertical = broadcast(steps[y].vertical), diagonal = broadcast(steps[y].diagonal),
-                     horizontal = broadcast(steps[y].horizontal);
-        const Lanes4 oldLo = loadLanes(cell), oldHi = loadLanes(cell + 4);
-        leftLo = maxLanes(maxLanes(oldLo + vertical, aboveLo + diagonal), leftLo + horizontal);
-        leftHi = maxLanes(maxLanes(oldHi + vertical, aboveHi + diagonal), leftHi + horizontal);
-        storeLanes(cell, leftLo);
-        storeLanes(cell + 4, leftHi);
-        aboveLo = oldLo;
-        aboveHi = oldHi;
-      }
-    }
+void advanceTables(Cell* table, int vectors, int blocks, int n, const Segment* centres, int m, Steps steps,
+                   const Cell* corner) {
+  switch (vectors) {
+    case 1: advanceBlocks<1>(table, blocks, n, centres, m, steps, corner); break;
+    case 2: advanceBlocks<2>(table, blocks, n, centres, m, steps, corner); break;
+    case 4: advanceBlocks<4>(table, blocks, n, centres, m, steps, corner); break;
+    default: advanceBlocks<kVectors>(table, blocks, n, centres, m, steps, corner); break;
   }
 }
 
@@ -287,13 +333,15 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
 
   // All buffers are allocated once per sweep; nothing is allocated per candidate. Lanes
   // beyond `lanes` (padding to whole blocks) stay -inf and are never read.
-  const int blocks = (lanes + kBlock - 1) / kBlock, padded = blocks * kBlock;
-  const auto cellIndex = [n](int y, int lane) {
-    return (std::size_t(lane / kBlock) * std::size_t(n) + std::size_t(y)) * kBlock + std::size_t(lane % kBlock);
+  const int vectors = vectorsPerBlock(lanes), width = vectors * kPerVector;
+  const int blocks = (lanes + width - 1) / width, padded = blocks * width;
+  const auto cellIndex = [n, width](int y, int lane) {
+    return (std::size_t(lane / width) * std::size_t(n) + std::size_t(y)) * width + std::size_t(lane % width);
   };
-  std::vector<double> table(std::size_t(n) * padded, -kInf);
-  std::vector<double> seed(padded, -kInf);
-  std::vector<Step3> steps(n);
+  constexpr Cell kCellInf = std::numeric_limits<Cell>::infinity();
+  std::vector<Cell> table(std::size_t(n) * padded, -kCellInf);
+  std::vector<Cell> seed(padded, -kCellInf);
+  std::vector<Cell> vertical(n), diagonal(n), horizontal(n);
   std::vector<double> candidateWeight(padded, 1.0), accumulated(std::size_t(k) * padded);
   std::vector<double> best(n + 1, kInf);
   std::vector<int> bestStart(n + 1, -1), bestCluster(n + 1, -1);
@@ -309,15 +357,18 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
     // each segment is the corner u_11 (seed 0).
     const int freshLane = x % lanes;
     const int previousFresh = (x + lanes - 1) % lanes;
-    seed[previousFresh] = -kInf;
+    seed[previousFresh] = -kCellInf;
     seed[freshLane] = 0;
-    for (int y = 0; y < n; ++y) table[cellIndex(y, freshLane)] = -kInf;
+    for (int y = 0; y < n; ++y) table[cellIndex(y, freshLane)] = -kCellInf;
     for (int y = 0; y < n; ++y) {
       const double kv = kernelRow[y], b = w[y];
-      steps[y] = {a * kv, (a + b) * kv, b * kv};
+      vertical[y] = Cell(a * kv);
+      diagonal[y] = Cell((a + b) * kv);
+      horizontal[y] = Cell(b * kv);
     }
 
-    advanceTables(table.data(), blocks, n, centres.data(), m, steps.data(), seed.data());
+    const Steps steps{vertical.data(), diagonal.data(), horizontal.data()};
+    advanceTables(table.data(), vectors, blocks, n, centres.data(), m, steps, seed.data());
 
     const int firstStart = std::max(0, v - nmax), lastStart = v - shortest;
     if (lastStart >= firstStart) {
@@ -327,9 +378,9 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
         double* sum = &accumulated[std::size_t(stats.dense[j]) * padded];
         const double weightJ = segmentWeight[j];
         for (int block = 0; block < blocks; ++block) {
-          const double* last = &table[cellIndex(centres[j].end - 1, block * kBlock)];
-          for (int l = 0; l < kBlock; ++l) {
-            const int lane = block * kBlock + l;
+          const Cell* last = &table[cellIndex(centres[j].end - 1, block * width)];
+          for (int l = 0; l < width; ++l) {
+            const int lane = block * width + l;
             sum[lane] += last[l] / (candidateWeight[lane] + weightJ);
           }
         }
@@ -365,6 +416,27 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
     step.segments.push_back({bestStart[v], v, stats.ids[bestCluster[v]]});
   std::reverse(step.segments.begin(), step.segments.end());
   return step;
+}
+
+// The objective of Eq. 17 for `segments` against the fixed centres, in double throughout.
+// The DP's own sum went through float cells (see advanceTables), ~1e-7 relative; callers of
+// the single step get the exact value of the segmentation it chose.
+double stepObjective(const FrameKernel& kernel, const FrameWeights& fw, const std::vector<double>& selfTau,
+                     int lanes, const std::vector<Segment>& centres, const ClusterStats& stats,
+                     const std::vector<Segment>& segments) {
+  std::vector<double> row;
+  double total = 0;
+  for (const Segment& segment : segments) {
+    const int c = int(std::lower_bound(stats.ids.begin(), stats.ids.end(), segment.cluster) - stats.ids.begin());
+    double cross = 0;
+    for (std::size_t j = 0; j < centres.size(); ++j)
+      if (stats.dense[j] == c)
+        cross += rangeDtak(kernel, fw, segment.start, segment.end, centres[j].start, centres[j].end, row);
+    const double inverseCount = 1.0 / stats.count[c];
+    const double self = selfTau[std::size_t(segment.start) * lanes + (segment.end - segment.start - 1)];
+    total += self - 2 * cross * inverseCount + stats.pairSum[c] * inverseCount * inverseCount;
+  }
+  return total;
 }
 
 // Makes the initial segmentation feasible: lengths in [nmin, nmax].
@@ -420,8 +492,10 @@ AcaStep acaDynamicProgramming(const FrameKernel& kernel, const std::vector<doubl
   const int lanes = std::min(options.nmax, kernel.n);
   std::vector<double> selfTau = selfDtakTable(kernel, fw, lanes);
   ClusterStats stats = clusterStats(kernel, fw, centres);
-  return dynamicProgramme({kernel, fw, selfTau, lanes}, centres, stats, options.nmin, options.nmax,
-                          progress, 0.0, 1.0);
+  AcaStep step = dynamicProgramme({kernel, fw, selfTau, lanes}, centres, stats, options.nmin, options.nmax,
+                                  progress, 0.0, 1.0);
+  step.objective = stepObjective(kernel, fw, selfTau, lanes, centres, stats, step.segments);
+  return step;
 }
 
 AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<double>& weights,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "motionseg/error.h"
 
@@ -25,18 +26,32 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
   const int d = int(features.rows());
   kernel.values.assign(std::size_t(n) * n, 0.0f);
   const double scale = -1.0 / (2.0 * sigma * sigma);
-  const double* data = features.data();  // column-major: frame i's features are contiguous
+  // Feature-major copy (row r holds feature r of every frame), so that the distances from
+  // frame i to all later frames are built one feature at a time over contiguous memory, many
+  // frames per SIMD instruction. Each distance still sums its features in order 0..d-1, so
+  // the values are the same as a frame-by-frame loop's (which no compiler may vectorise
+  // without reassociating the sum).
+  std::vector<double> byFeature(std::size_t(d) * n);
+  for (int j = 0; j < n; ++j)
+    for (int r = 0; r < d; ++r) byFeature[std::size_t(r) * n + j] = features(r, j);
+  std::vector<double> squared(n);
   for (int i = 0; i < n; ++i) {
     kernel.values[std::size_t(i) * n + i] = 1.0f;
-    const double* a = data + std::size_t(i) * d;
-    for (int j = i + 1; j < n; ++j) {
-      const double* b = data + std::size_t(j) * d;
-      double squared = 0;
-      for (int r = 0; r < d; ++r) {
-        double diff = a[r] - b[r];
-        squared += diff * diff;
+    if (i + 1 == n) break;
+    double* sum = squared.data() + i + 1;
+    const int count = n - i - 1;
+    std::fill(sum, sum + count, 0.0);
+    for (int r = 0; r < d; ++r) {
+      const double* row = byFeature.data() + std::size_t(r) * n + i;
+      const double a = row[0];
+      const double* b = row + 1;
+      for (int j = 0; j < count; ++j) {
+        const double diff = a - b[j];
+        sum[j] += diff * diff;
       }
-      float value = float(std::exp(squared * scale));
+    }
+    for (int j = i + 1; j < n; ++j) {
+      const float value = float(std::exp(squared[j] * scale));
       kernel.values[std::size_t(i) * n + j] = value;
       kernel.values[std::size_t(j) * n + i] = value;
     }

@@ -108,7 +108,7 @@ std::string printableMessage(std::string_view message) {
   return out;
 }
 
-bool equalsIgnoreCase(std::string_view a, std::string_view b) {
+bool equalsIgnoreCase(std::string_view a, std::string_view b) noexcept {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     char x = a[i], y = b[i];
@@ -119,7 +119,7 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   return true;
 }
 
-bool parseDouble(std::string_view token, double& value) {
+bool parseDouble(std::string_view token, double& value) noexcept {
   // Validate the whole syntax first, collecting the significant digits as we go, so that
   // the common short values ("-10.2994", ".0083333") take Clinger's exact fast path: a
   // mantissa below 2^53 times an exactly representable power of ten is one correctly
@@ -195,26 +195,33 @@ bool parseDouble(std::string_view token, double& value) {
     }
   }
   // Slow path: strtod needs a terminated buffer; the syntax is already known to be valid.
+  // malloc rather than std::string for long tokens, which cannot throw here: should a
+  // (megabyte-long) number not fit in memory it is reported as not a number.
   char small[64];
-  std::string large;
+  char* large = nullptr;
   const char* begin;
   if (n < sizeof small) {
     std::memcpy(small, token.data(), n);
     small[n] = '\0';
     begin = small;
   } else {
-    large.assign(token);
-    begin = large.c_str();
+    large = static_cast<char*>(std::malloc(n + 1));
+    if (!large) return false;
+    std::memcpy(large, token.data(), n);
+    large[n] = '\0';
+    begin = large;
   }
   char* end = nullptr;
   const double result = std::strtod(begin, &end);
-  if (end != begin + n || !std::isfinite(result)) return false;
+  const bool whole = end == begin + n;
+  std::free(large);
+  if (!whole || !std::isfinite(result)) return false;
   value = result;
   return true;
 }
 
 bool parseInteger(std::string_view token, long long minValue, long long maxValue,
-                  long long& value) {
+                  long long& value) noexcept {
   std::size_t i = 0;
   bool negative = false;
   if (i < token.size() && (token[i] == '+' || token[i] == '-')) negative = token[i++] == '-';
@@ -231,7 +238,7 @@ bool parseInteger(std::string_view token, long long minValue, long long maxValue
   return true;
 }
 
-bool LineScanner::nextLine() {
+bool LineScanner::nextLine() noexcept {
   if (next_ >= text_.size() && line_ > 0) return false;
   if (line_ == 0 && text_.empty()) return false;
   lineStart_ = next_;
@@ -255,7 +262,7 @@ bool LineScanner::nextLine() {
   return true;
 }
 
-std::string_view LineScanner::token() {
+std::string_view LineScanner::token() noexcept {
   while (cursor_ < lineEnd_ && isSpace(text_[cursor_])) ++cursor_;
   if (cursor_ >= lineEnd_ || (comment_ && text_[cursor_] == comment_)) {
     cursor_ = lineEnd_;
@@ -263,19 +270,19 @@ std::string_view LineScanner::token() {
   }
   const std::size_t begin = cursor_;
   while (cursor_ < lineEnd_ && !isSpace(text_[cursor_])) ++cursor_;
-  return text_.substr(begin, cursor_ - begin);
+  return {text_.data() + begin, cursor_ - begin};
 }
 
-bool LineScanner::lineDone() {
+bool LineScanner::lineDone() noexcept {
   while (cursor_ < lineEnd_ && isSpace(text_[cursor_])) ++cursor_;
   return cursor_ >= lineEnd_ || (comment_ && text_[cursor_] == comment_);
 }
 
-std::string_view LineScanner::restOfLine() {
+std::string_view LineScanner::restOfLine() noexcept {
   while (cursor_ < lineEnd_ && isSpace(text_[cursor_])) ++cursor_;
   std::size_t end = lineEnd_;
   while (end > cursor_ && isSpace(text_[end - 1])) --end;
-  std::string_view rest = text_.substr(cursor_, end - cursor_);
+  const std::string_view rest(text_.data() + cursor_, end - cursor_);
   cursor_ = lineEnd_;
   return rest;
 }

@@ -6,6 +6,11 @@
 // Lines are 1-based. "\n", "\r\n" and a lone "\r" all end a line. Tokens are separated by
 // spaces, tabs, vertical tabs and form feeds; any other byte (Latin-1, NUL, ...) is part of a
 // token, so garbage reaches the format check and is reported rather than skipped.
+//
+// The scanning and number functions are noexcept: they run once per token of files with
+// millions of tokens, and in WebAssembly every call that may throw, made from a function with
+// objects to destroy, goes through a JavaScript exception trampoline (Emscripten's invoke_*),
+// about as costly as the parse itself.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -21,11 +26,11 @@ std::string quoteToken(std::string_view token);
 // Strict decimal number: [+-]digits[.digits][(e|E)[+-]digits], at least one mantissa digit
 // (".5" and "5." are accepted), result finite. No hex, no "nan"/"inf", no trailing bytes.
 // Returns false instead of throwing so callers can word the message.
-bool parseDouble(std::string_view token, double& value);
+bool parseDouble(std::string_view token, double& value) noexcept;
 
 // Strict decimal integer with optional sign, within [minValue, maxValue].
 bool parseInteger(std::string_view token, long long minValue, long long maxValue,
-                  long long& value);
+                  long long& value) noexcept;
 
 // A name from a file as UTF-8: returned unchanged when it is valid UTF-8, otherwise every
 // byte >= 0x80 is read as Latin-1 (older exporters and HDM05's files write Latin-1), so names
@@ -37,7 +42,7 @@ std::string utf8Name(std::string_view name);
 std::string printableMessage(std::string_view message);
 
 // ASCII case-insensitive equality.
-bool equalsIgnoreCase(std::string_view a, std::string_view b);
+bool equalsIgnoreCase(std::string_view a, std::string_view b) noexcept;
 
 class LineScanner {
  public:
@@ -46,23 +51,23 @@ class LineScanner {
       : text_(text), file_(fileName), comment_(commentChar) {}
 
   // Moves to the next line; false at the end of the text. The first call moves to line 1.
-  bool nextLine();
+  bool nextLine() noexcept;
   // Next token on the current line, empty when the line (or its comment) ends.
-  std::string_view token();
+  std::string_view token() noexcept;
   // True when the current line holds no more tokens (only spaces or a comment).
-  bool lineDone();
+  bool lineDone() noexcept;
   // The remainder of the current line without surrounding spaces (comments are not cut:
   // names may contain any byte).
-  std::string_view restOfLine();
+  std::string_view restOfLine() noexcept;
   // Restarts tokenising the current line from its first byte.
-  void rewindLine() { cursor_ = lineStart_; }
+  void rewindLine() noexcept { cursor_ = lineStart_; }
   // The whole current line as written (without its line break).
-  std::string_view lineText() const { return text_.substr(lineStart_, lineEnd_ - lineStart_); }
+  std::string_view lineText() const noexcept { return {text_.data() + lineStart_, lineEnd_ - lineStart_}; }
   // The number of the current line (1-based; 0 before the first nextLine()).
-  int line() const { return line_; }
+  int line() const noexcept { return line_; }
   const std::string& file() const { return file_; }
   // Bytes from the start of the current line to the end of the text (for size checks).
-  std::size_t bytesLeft() const { return text_.size() - lineStart_; }
+  std::size_t bytesLeft() const noexcept { return text_.size() - lineStart_; }
 
   [[noreturn]] void fail(const std::string& message) const { throw InputError(file_, line_, message); }
 
