@@ -163,8 +163,8 @@ TEST(Aca, EnergyNeverRisesOnRandomData) {
     for (std::size_t i = 1; i < result.energy.size(); ++i)
       EXPECT_LE(result.energy[i], result.energy[i - 1] + 1e-9) << "seed " << seed << " iteration " << i;
     expectPartition(result.segments, n, options.nmin, options.nmax);
-    EXPECT_NEAR(acaEnergy(kernel, weights, result.segments),
-                *std::min_element(result.energy.begin(), result.energy.end()), 1e-9);
+    // The result is the last kept iteration, so its energy closes the trace.
+    EXPECT_NEAR(acaEnergy(kernel, weights, result.segments), result.energy.back(), 1e-9);
     EXPECT_LT(result.energy.back(), result.energy.front());
     EXPECT_GE(result.k, 1);
     EXPECT_LE(result.k, 4);

@@ -515,18 +515,19 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
   double energy = stats.energy();
   result.energy.push_back(energy);
   std::vector<Segment> best = current;
-  double bestEnergy = energy;
   const double span = options.maxIterations > 0 ? 1.0 / options.maxIterations : 1.0;
   for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
     AcaStep step = dynamicProgramme(sweep, current, stats, options.nmin, options.nmax, progress,
                                     iteration * span, span);
     ClusterStats nextStats = clusterStats(kernel, fw, step.segments);
     const double nextEnergy = nextStats.energy();
-    result.energy.push_back(nextEnergy);
     result.iterations = iteration + 1;
-    if (nextEnergy < bestEnergy) {
+    // An iteration is kept only if it lowers J: the trace and the result never rise, even
+    // where the centre update does not help (DTAK's Gram matrix need not be positive
+    // semi-definite, and the kernel is stored as float).
+    if (nextEnergy < energy) {
       best = step.segments;
-      bestEnergy = nextEnergy;
+      result.energy.push_back(nextEnergy);
     }
     // Late iterations move a few boundaries by a frame or two for a gain far below what
     // changes a score, so a fall smaller than options.tolerance * |J| counts as stopped.

@@ -10,10 +10,12 @@
 // One iteration: the centres z_c are the cluster means of the current segmentation (as
 // memberships, since psi is implicit); a dynamic programme over segment end points finds the
 // segmentation E and labels G (each candidate segment takes its nearest centre) minimising the
-// sum of distances to those fixed centres; then the centres are recomputed. Neither step can
-// raise J, so J never rises. Stops when the segmentation no longer changes, when J stops
-// falling (by more than tolerance * |J|), or after maxIterations; returns the segmentation of
-// lowest energy.
+// sum of distances to those fixed centres; then the centres are recomputed. The DP cannot
+// raise J; the centre update lowers it only where DTAK's Gram matrix is positive semi-definite,
+// which DTAK does not guarantee, so an iteration that would raise J is rejected and the descent
+// stops there: J never rises. Stops also when the segmentation no longer changes, when J stops
+// falling (by more than tolerance * |J|), or after maxIterations; returns the last kept
+// (lowest-energy) segmentation.
 // Cost per iteration O(n^2 * nmax) time, O(n * nmax) memory besides the kernel.
 #pragma once
 #include <functional>
@@ -39,7 +41,8 @@ struct AcaResult {
                                   // mergeSameClusterRuns)
   int k = 0;                      // clusters still populated (ids renumbered 0..k-1, keeping
                                   // the order of the initial ids)
-  std::vector<double> energy;     // J_aca of the initial segmentation, then after each iteration
+  std::vector<double> energy;     // J_aca of the initial segmentation, then after each kept
+                                  // iteration: non-increasing, its last entry is the result's
   int iterations = 0;             // dynamic-programming sweeps run
 };
 
