@@ -30,7 +30,7 @@ if ((${#missing[@]})); then
   echo "motionseg: installing ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  apt-get install -y -qq "${missing[@]}"
 fi
 
 node_major=$(node -p 'process.versions.node.split(".")[0]')
