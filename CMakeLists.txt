@@ -20,6 +20,10 @@ target_include_directories(motionseg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/was
 target_link_libraries(motionseg_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 # Same floating-point results natively and in WASM: no fused multiply-add contraction, no fast-math.
 target_compile_options(motionseg_core PUBLIC -ffp-contract=off)
+# Eigen has no WebAssembly SIMD backend, so its reductions run scalar there; running them
+# scalar natively too keeps their summation order, and so the bits, the same on both. The hot
+# loops (kernel distances, the ACA tables) are written out and vectorised by the compiler.
+target_compile_definitions(motionseg_core PUBLIC EIGEN_DONT_VECTORIZE)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(motionseg_core PRIVATE -Wall -Wextra)
 endif()

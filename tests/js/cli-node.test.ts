@@ -13,22 +13,6 @@ const synthCsv = path.join(scratch, 'native-synth.csv');
 
 const cmu = (trial: string) => [dataPath(`cmu86_zhou_aca/${trial}.amc`), '--asf', dataPath('cmu86_zhou_aca/86.asf')];
 
-/** Numbers equal to the last few bits (libm may differ between glibc and the WASM libc). */
-function expectClose(ours: unknown, theirs: unknown, where: string): void {
-  if (typeof theirs === 'number' && typeof ours === 'number') {
-    expect(Math.abs(ours - theirs), where).toBeLessThanOrEqual(1e-9 * Math.max(1, Math.abs(theirs)));
-  } else if (Array.isArray(theirs)) {
-    expect(Array.isArray(ours), where).toBe(true);
-    expect((ours as unknown[]).length, where).toBe(theirs.length);
-    theirs.forEach((t, i) => expectClose((ours as unknown[])[i], t, `${where}[${i}]`));
-  } else if (theirs && typeof theirs === 'object') {
-    expect(Object.keys(ours as object).sort(), where).toEqual(Object.keys(theirs).sort());
-    for (const [k, t] of Object.entries(theirs)) expectClose((ours as Record<string, unknown>)[k], t, `${where}.${k}`);
-  } else {
-    expect(ours, where).toEqual(theirs);
-  }
-}
-
 function expectSameSegmentation(args: string[]): void {
   const native = runNative(['segment', ...args]);
   const node = runNode(['segment', ...args]);
@@ -46,7 +30,8 @@ function expectSameSegmentation(args: string[]): void {
   expect(Object.keys(a.timings_ms).sort()).toEqual(Object.keys(b.timings_ms).sort());
   delete a.timings_ms;
   delete b.timings_ms;
-  expectClose(a, b, 'segment');
+  // Same bits natively and in WASM (Eigen runs scalar on both; see CMakeLists.txt).
+  expect(a).toEqual(b);
 }
 
 describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
@@ -88,7 +73,7 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
     const node = runNode(['eval', synthBvh, '--labels', synthCsv]);
     expect(native.status, native.stderr).toBe(0);
     expect(node.status, node.stderr).toBe(0);
-    expectClose(JSON.parse(node.stdout), JSON.parse(native.stdout), 'eval');
+    expect(node.stdout).toBe(native.stdout);
   });
 
   test('--progress draws a bar on stderr, stdout unchanged', () => {
@@ -109,9 +94,9 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
       const node = runNode(args);
       expect(native.status, native.stderr).toBe(0);
       expect(node.status, node.stderr).toBe(0);
-      expectClose(JSON.parse(node.stdout), JSON.parse(native.stdout), 'eval');
+      expect(node.stdout).toBe(native.stdout);
     });
-    test('info: identical bytes; positions: identical but for the last bits', () => {
+    test('info and positions: identical bytes', () => {
       for (const args of [
         ['info', ...cmu('86_09')],
         ['info', dataPath('bvh_parser_samples_20tab/test_freebvh.bvh')],
@@ -123,8 +108,6 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
         expect(node.status, args.join(' ')).toBe(0);
         expect(node.stdout, args.join(' ')).toBe(native.stdout);
       }
-      // glibc's and the WASM libc's sin/cos can differ in the last ulp, and so the printed
-      // doubles; skeletons here are ~30 units tall, so 1e-9 is far below anything visible.
       for (const args of [
         ['positions', ...cmu('86_01'), '--frame', '0'],
         ['positions', ...cmu('86_09'), '--frame', '4793'],
@@ -135,15 +118,8 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
         const node = runNode(args);
         expect(native.status, args.join(' ')).toBe(0);
         expect(node.status, args.join(' ')).toBe(0);
-        const a = JSON.parse(node.stdout);
-        const b = JSON.parse(native.stdout);
-        expect(a.frame).toBe(b.frame);
-        expect(a.joints.map((j: { name: string }) => j.name)).toEqual(b.joints.map((j: { name: string }) => j.name));
-        a.joints.forEach((joint: { position: number[] }, j: number) =>
-          joint.position.forEach((v, axis) =>
-            expect(Math.abs(v - b.joints[j].position[axis]), `${args.join(' ')} joint ${j}`).toBeLessThanOrEqual(1e-9),
-          ),
-        );
+        // Forward kinematics uses fixed-order arithmetic and its own sin/cos (fixed_order_math.h).
+        expect(node.stdout, args.join(' ')).toBe(native.stdout);
       }
     });
   });
