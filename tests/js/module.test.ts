@@ -121,21 +121,11 @@ describe.skipIf(!haveData)('every motion file of the shared data', () => {
       const nativeInfo = runNative(['info', ...caseArgs(c)]);
       expect(nativeInfo.status).toBe(0);
       expect(motion.raw.info() + '\n').toBe(nativeInfo.stdout);
-      // Positions: the same joints, numbers equal but for the last bits. glibc's and the WASM
-      // libc's sin/cos differ in the last ulp for some angles, so the printed doubles can too.
-      const tolerance = 1e-9 * motion.restHeight();
+      // Positions: the same bytes as the native CLI (FK uses fixed-order arithmetic).
       for (const frame of picks) {
         const native = runNative(['positions', ...caseArgs(c), '--frame', String(frame)]);
         expect(native.status).toBe(0);
-        const theirs = JSON.parse(native.stdout) as ReturnType<typeof motion.positions>;
-        const ours = JSON.parse(motion.raw.positionsJson(frame)) as typeof theirs;
-        expect(ours.frame).toBe(theirs.frame);
-        expect(ours.joints.map((j) => j.name)).toEqual(theirs.joints.map((j) => j.name));
-        let worst = 0;
-        ours.joints.forEach((joint, j) =>
-          joint.position.forEach((v, axis) => (worst = Math.max(worst, Math.abs(v - theirs.joints[j].position[axis])))),
-        );
-        expect(worst, `frame ${frame}`).toBeLessThanOrEqual(tolerance);
+        expect(motion.raw.positionsJson(frame) + '\n', `frame ${frame}`).toBe(native.stdout);
       }
     } finally {
       motion.dispose();

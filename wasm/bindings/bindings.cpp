@@ -1,8 +1,7 @@
 // embind declarations of the motionseg module. The functions here only translate between JS
 // values and the core's API (wasm/include/motionseg); the JSON they return is the core's
 // report.h output, dumped as the native CLI dumps it, so `node bin/motionseg.mjs` prints the
-// same documents as build/native/motionseg (byte for byte, except that numbers computed with
-// sin/cos may differ in their last bit: glibc's and the WASM libc's are not the same code).
+// same documents as build/native/motionseg, byte for byte (tests/js/cli-node.test.ts).
 //
 // Every function returns a JS Error object instead of throwing (see convert.h); post.js wraps
 // them so that callers of the module see ordinary throwing functions. The TypeScript
