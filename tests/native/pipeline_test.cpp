@@ -2,6 +2,7 @@
 // progress, determinism, and a regression on real CMU data (skipped without ../shared/data).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -199,6 +200,32 @@ TEST(Pipeline, ForcedClusterCountAndOtherFrameRates) {
   EXPECT_EQ(r60.params.downsample, 2);
   const auto truth = truthOf({{"walk", 300}, {"punch", 270}, {"squat", 300}, {"walk", 240}});
   EXPECT_GE(evaluate(r60.segments, truth, m60.frameCount, m60.fps).accuracy, 0.95);
+}
+
+// The automatic k is searched up to one cluster per 1.5 s of capture: on a 6 s capture of
+// short actions no rank past 4 is a candidate, while an 18.5 s one is searched further.
+TEST(Pipeline, ClusterSearchIsBoundedByTheCaptureLength) {
+  const Motion shortCapture =
+      sequence(120, {{walk, 150}, {punch, 150}, {squat, 150}, {stand, 150}, {walk, 150}});
+  const SegmentationResult r = segmentMotion(shortCapture, {});
+  ASSERT_GT(r.inflectionRatio.size(), 10u);
+  EXPECT_LE(r.inflection, 4);
+  EXPECT_LE(r.initialK, 4);
+  for (std::size_t rank = 4; rank < r.inflectionRatio.size(); ++rank)
+    EXPECT_EQ(r.inflectionRatio[rank], 0.0) << "rank " << rank;
+  expectPartition(r.segments, shortCapture.frameCount);
+
+  const SegmentationResult longer = segmentMotion(threeBehaviours(), {});
+  double beyond = 0;
+  for (std::size_t rank = 4; rank < 12 && rank < longer.inflectionRatio.size(); ++rank)
+    beyond = std::max(beyond, longer.inflectionRatio[rank]);
+  EXPECT_GT(beyond, 0.0);
+  for (std::size_t rank = 12; rank < longer.inflectionRatio.size(); ++rank)
+    EXPECT_EQ(longer.inflectionRatio[rank], 0.0) << "rank " << rank;
+  // A forced count is not bounded by the length.
+  SegmentationParams forced;
+  forced.clusters = 6;
+  EXPECT_EQ(segmentMotion(shortCapture, forced).inflection, 6);
 }
 
 TEST(Pipeline, RejectsParametersOutOfRange) {

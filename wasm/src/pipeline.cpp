@@ -21,6 +21,14 @@ namespace {
 // is shorter than about a second, while CFSFDP labels flicker for a few frames where a
 // pose is shared by two behaviours (the stance between walking and punching).
 constexpr double kMinInitialSegmentSeconds = 0.5;
+// The automatic number of clusters is searched up to one cluster per this many seconds of
+// capture (and never beyond CfsfdpOptions::maxClusters). On short joins of 1-2 s actions
+// (HDM05 cuts, 11-20 s in all) the weights fall to a few hundredths by rank 15-18, where the
+// log-scale Eq. 7 ratios of a smooth tail beat the real inflection at ranks 5-7, and the
+// answer was 13-15 clusters for 6-8 behaviours. Measured on CMU 86, Subject 13 and four HDM05
+// joins: 1.25-2 s alike (HDM05 accuracy 0.46 -> 0.61), 1 s leaves one join at 14, 2.25 s cuts
+// below the true counts; CMU (20-40 s, 4-6 behaviours) is unchanged by any of them.
+constexpr double kSecondsPerCluster = 1.5;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
 // frames (as Zhou's ACA sets it), so it follows the data's own scale.
 constexpr double kBandwidthFraction = 0.02;
@@ -154,6 +162,10 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     CfsfdpOptions options;
     options.knn = params.knn;
     options.clusters = params.clusters;
+    const double seconds = frames / (motion.fps > 0 ? motion.fps : 120.0);
+    // At least 2, so that a short capture can still show two behaviours.
+    options.maxClusters = std::clamp(int(std::floor(seconds / kSecondsPerCluster)), 2,
+                                     options.maxClusters);
     const CfsfdpResult dp = cfsfdp(context, options);
     result.rho = dp.rho;
     result.delta = dp.delta;
