@@ -9,28 +9,13 @@
 #include <random>
 #include <vector>
 
+#include "aca_reference.h"
 #include "motionseg/aca.h"
 #include "motionseg/dtak.h"
 
 using namespace motionseg;
 
 namespace {
-
-// dist^2 of [start, end) to the mean of `cluster` in `centres` (Eq. 15), in double.
-double distanceToMean(const FrameKernel& kernel, const std::vector<double>& weights, int start, int end,
-                      const std::vector<Segment>& centres, int cluster) {
-  double cross = 0, within = 0;
-  int members = 0;
-  for (const auto& a : centres) {
-    if (a.cluster != cluster) continue;
-    ++members;
-    cross += segmentDtak(kernel, weights, start, end, a.start, a.end);
-    for (const auto& b : centres)
-      if (b.cluster == cluster) within += segmentDtak(kernel, weights, a.start, a.end, b.start, b.end);
-  }
-  return segmentDtak(kernel, weights, start, end, start, end) - 2 * cross / members +
-         within / (double(members) * members);
-}
 
 // Smooth random-walk features with a few abrupt changes, like motion after reduction.
 Eigen::MatrixXd walkFeatures(int n, std::mt19937& rng) {
@@ -69,7 +54,7 @@ TEST(AcaBlocks, DynamicProgrammeMatchesDoubleReferenceForEveryBlockWidth) {
       for (int s = std::max(0, v - nmax); s <= v - options.nmin; ++s) {
         if (!std::isfinite(best[s])) continue;
         for (int c = 0; c < 3; ++c)
-          best[v] = std::min(best[v], best[s] + distanceToMean(kernel, weights, s, v, centres, c));
+          best[v] = std::min(best[v], best[s] + test::distanceToMean(kernel, weights, s, v, centres, c));
       }
     ASSERT_TRUE(std::isfinite(best[n])) << "nmax " << nmax;
     // Float cells may break a near-tie differently; the optimum's value may not differ by more
@@ -83,7 +68,7 @@ TEST(AcaBlocks, DynamicProgrammeMatchesDoubleReferenceForEveryBlockWidth) {
       EXPECT_EQ(segment.start, expectedStart);
       EXPECT_GE(segment.end - segment.start, options.nmin);
       EXPECT_LE(segment.end - segment.start, nmax);
-      check += distanceToMean(kernel, weights, segment.start, segment.end, centres, segment.cluster);
+      check += test::distanceToMean(kernel, weights, segment.start, segment.end, centres, segment.cluster);
       expectedStart = segment.end;
     }
     EXPECT_EQ(expectedStart, n);

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "aca_reference.h"
 #include "motionseg/aca.h"
 #include "test_data.h"
 
@@ -55,22 +56,6 @@ void expectPartition(const std::vector<Segment>& segments, int n, int nmin, int 
   ASSERT_EQ(expected, n);
 }
 
-// dist^2 of Eq. 15 straight from the definition, with segmentDtak.
-double distanceToCentre(const FrameKernel& kernel, const std::vector<double>& weights, int start,
-                        int end, const std::vector<Segment>& centres, int cluster) {
-  double cross = 0, within = 0;
-  int members = 0;
-  for (const auto& a : centres) {
-    if (a.cluster != cluster) continue;
-    ++members;
-    cross += segmentDtak(kernel, weights, start, end, a.start, a.end);
-    for (const auto& b : centres)
-      if (b.cluster == cluster) within += segmentDtak(kernel, weights, a.start, a.end, b.start, b.end);
-  }
-  return segmentDtak(kernel, weights, start, end, start, end) - 2 * cross / members +
-         within / (double(members) * members);
-}
-
 }  // namespace
 
 TEST(Aca, DynamicProgrammeEqualsBruteForce) {
@@ -111,7 +96,7 @@ TEST(Aca, DynamicProgrammeEqualsBruteForce) {
             int cluster = (labels >> i) & 1;
             if (cluster == 1 && centres.size() == 1) valid = false;
             if (!valid) break;
-            total += distanceToCentre(kernel, weights, from, ends[i], centres, cluster);
+            total += test::distanceToMean(kernel, weights, from, ends[i], centres, cluster);
             from = ends[i];
           }
           if (valid) bruteBest = std::min(bruteBest, total);
@@ -131,7 +116,7 @@ TEST(Aca, DynamicProgrammeEqualsBruteForce) {
     EXPECT_NEAR(step.objective, bruteBest, 1e-9) << "trial " << trial << " n " << n;
     // The reported segmentation really has the reported objective.
     double check = 0;
-    for (const auto& s : step.segments) check += distanceToCentre(kernel, weights, s.start, s.end, centres, s.cluster);
+    for (const auto& s : step.segments) check += test::distanceToMean(kernel, weights, s.start, s.end, centres, s.cluster);
     EXPECT_NEAR(check, step.objective, 1e-9);
   }
 }
@@ -143,7 +128,7 @@ TEST(Aca, EnergyEqualsTheDefinition) {
   weights[5] = 3;
   auto segments = chunks(40, 7, 3);
   double direct = 0;
-  for (const auto& s : segments) direct += distanceToCentre(kernel, weights, s.start, s.end, segments, s.cluster);
+  for (const auto& s : segments) direct += test::distanceToMean(kernel, weights, s.start, s.end, segments, s.cluster);
   EXPECT_NEAR(acaEnergy(kernel, weights, segments), direct, 1e-9);
 }
 
