@@ -8,8 +8,8 @@
 // start-up nor module instantiation is counted), and CPU time. Each side runs once untimed per sequence
 // first: V8 compiles WASM functions with its baseline compiler and only optimises those that
 // get hot, and a long first call stays in baseline code; the warm-up measures the optimised
-// module that a page segmenting repeatedly (or the Node CLI, see bin/motionseg.mjs) runs.
-// The cold first run is reported too. Native and WASM runs alternate, so that load from other
+// module that a page segmenting repeatedly runs. The cold first run, nearer what one call of
+// the Node CLI sees, is reported too. Native and WASM runs alternate, so that load from other
 // processes affects both alike. Bar: WASM <= 1.5x native on 86_09.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';

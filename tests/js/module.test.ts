@@ -223,7 +223,7 @@ describe('errors', () => {
         /^segments:0: segments end at frame 100, expected 200$/,
       );
       expect(() => m.raw.evaluate('{}', '[]', 'x', 't.csv', 10, 120)).toThrow(/^segments:0: expected a JSON array/);
-      expect(() => m.raw.synth('-1', 0, 'a', 'b')).toThrow(/^synth:0: the seed must be an integer/);
+      expect(() => m.raw.synth('-1', 0)).toThrow(/^synth:0: the seed must be an integer/);
       expect(() => m.synth(1, 5)).toThrow(/^synth:0: /);
       // Still usable.
       expect(m.segment(motion, { clusters: 3 }).k).toBeGreaterThan(0);

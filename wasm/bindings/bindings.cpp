@@ -210,12 +210,10 @@ val parseLabels(const std::string& csv, const std::string& name) {
   });
 }
 
-// The built-in sample: the texts `motionseg synth` writes, and its stdout summary for files
-// named bvhPath and labelsPath (built as wasm/cli/cmd_synth.cpp builds it).
+// The built-in sample: the texts `motionseg synth` writes.
 // seedText: decimal digits, 0..2^64-1 (a string, since a JS number cannot hold every seed).
 // frames: 0 = the default length.
-val synth(const std::string& seedText, int frames, const std::string& bvhPath,
-          const std::string& labelsPath) {
+val synth(const std::string& seedText, int frames) {
   return guarded([&] {
     bool digitsOnly = !seedText.empty() && seedText.size() <= 20;
     for (char c : seedText) digitsOnly = digitsOnly && c >= '0' && c <= '9';
@@ -230,12 +228,9 @@ val synth(const std::string& seedText, int frames, const std::string& bvhPath,
     options.seed = uint64_t(seed);
     options.frames = frames;
     const SynthSample sample = synthesize(options);
-
-    const nlohmann::json summary = synthSummaryJson(sample, options.seed, bvhPath, labelsPath);
     val out = val::object();
     out.set("bvh", jsString(writeBvh(sample.motion)));
     out.set("labels", jsString(writeLabelsCsv(sample.truth)));
-    out.set("summary", jsString(dumpJson(summary)));
     return out;
   });
 }

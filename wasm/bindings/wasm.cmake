@@ -1,6 +1,6 @@
 # The WebAssembly module: the core plus the embind bindings, built by Emscripten into
-# web/generated/motionseg_core.{mjs,wasm} (gitignored), where the web app, the Web Worker,
-# the Vitest suite and bin/motionseg.mjs all load it from.
+# web/generated/motionseg_core.{mjs,wasm} (gitignored), where the web app, the Web Worker and
+# the Vitest suite load it from; and the CLI for Node (web/generated/cli/, at the end).
 #
 # One ES module for browsers, workers and Node 20: ENVIRONMENT=web,worker keeps Node-only code
 # (which breaks in Emscripten 3.1.6's ES6 output: "__dirname is not defined") out of the glue;
@@ -76,3 +76,27 @@ target_link_options(motionseg_wasm PRIVATE
   -sEXPORTED_FUNCTIONS=[_malloc,_free]
   -sEXPORTED_RUNTIME_METHODS=[]
   --post-js ${MOTIONSEG_POST_JS})
+
+# The command-line interface in Node: the native CLI's own sources (wasm/cli) compiled to
+# WebAssembly with direct access to the file system, so `node bin/motionseg.mjs` runs the very
+# code of build/native/motionseg — same commands, flags, messages and JSON — on the WASM core.
+# CommonJS glue (3.1.6's ES6 output cannot run Node code), in a folder marked as CommonJS.
+set(MOTIONSEG_WASM_CLI_DIR ${MOTIONSEG_WASM_OUTPUT_DIR}/cli)
+file(GLOB MOTIONSEG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wasm/cli/*.cpp)
+file(WRITE ${MOTIONSEG_WASM_CLI_DIR}/package.json "{\"type\": \"commonjs\"}\n")
+add_executable(motionseg_wasm_cli ${MOTIONSEG_CLI_SOURCES})
+target_link_libraries(motionseg_wasm_cli PRIVATE motionseg_core)
+target_compile_options(motionseg_wasm_cli PRIVATE ${MOTIONSEG_WASM_OPT_LIST} -fexceptions)
+set_target_properties(motionseg_wasm_cli PROPERTIES
+  OUTPUT_NAME motionseg
+  SUFFIX ".js"
+  RUNTIME_OUTPUT_DIRECTORY ${MOTIONSEG_WASM_CLI_DIR})
+target_link_options(motionseg_wasm_cli PRIVATE
+  ${MOTIONSEG_WASM_OPT_LIST}
+  -fexceptions
+  -sENVIRONMENT=node
+  -sNODERAWFS=1
+  -sEXIT_RUNTIME=1
+  -sALLOW_MEMORY_GROWTH=1
+  -sINITIAL_MEMORY=16MB
+  -sMAXIMUM_MEMORY=2GB)

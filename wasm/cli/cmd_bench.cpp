@@ -38,6 +38,14 @@
 #include "motionseg/synth.h"
 
 namespace motionseg::cli {
+
+#ifdef __EMSCRIPTEN__
+// Each sequence is measured in a child process of its own (fork, wait4), which WebAssembly
+// does not have.
+int commandBench(const Args&) {
+  throw InputError("arguments", 0, "bench runs natively: use build/native/motionseg bench (npm run bench)");
+}
+#else
 namespace {
 
 namespace fs = std::filesystem;
@@ -434,5 +442,7 @@ int commandBench(const Args& args) {
   std::printf("%s\n", nlohmann::json({{"results", jsonPath}, {"table", mdPath}, {"average", report["average"]}}).dump().c_str());
   return 0;
 }
+
+#endif  // __EMSCRIPTEN__
 
 }  // namespace motionseg::cli

@@ -179,7 +179,7 @@ export class MotionsegModule {
   synth(seed: number | bigint = 1, frames = 0): { bvh: string; labels: string } {
     if (typeof seed === 'number' && !Number.isSafeInteger(seed))
       throw new Error(`synth:0: the seed must be an integer from 0 to 18446744073709551615, got '${seed}'`);
-    const { bvh, labels } = this.raw.synth(String(seed), frames, 'synth.bvh', 'synth.csv');
+    const { bvh, labels } = this.raw.synth(String(seed), frames);
     return { bvh, labels };
   }
 

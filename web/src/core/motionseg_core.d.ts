@@ -83,16 +83,10 @@ export interface RawModule {
   /** JSON array of {start, end, label} (0-based, end exclusive). */
   parseLabels(csv: RawText, name: string): string;
   /**
-   * The built-in sample, as `motionseg synth --seed S --frames N --out bvhPath --labels
-   * labelsPath` writes it, with that command's stdout summary. seed: decimal digits
-   * (0..2^64-1); frames 0 = default length; the paths only appear in the summary.
+   * The built-in sample, the two files `motionseg synth --seed S --frames N` writes.
+   * seed: decimal digits (0..2^64-1); frames 0 = default length.
    */
-  synth(
-    seed: string,
-    frames: number,
-    bvhPath: string,
-    labelsPath: string,
-  ): { bvh: string; labels: string; summary: string };
+  synth(seed: string, frames: number): { bvh: string; labels: string };
   /** Bytes currently allocated by malloc (leak checks). */
   heapBytesInUse(): number;
   /** The wasm memory; its length grows (never shrinks) with ALLOW_MEMORY_GROWTH. */
