@@ -310,4 +310,52 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
   return runs;
 }
 
+std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
+                                              const std::vector<double>& weights,
+                                              double maxRunWeight) {
+  std::vector<Segment> runs = segments;
+  auto weightOf = [&](const Segment& s) {
+    if (weights.empty()) return double(s.end - s.start);
+    double w = 0;
+    for (int f = s.start; f < s.end; ++f) w += weights[f];
+    return w;
+  };
+  auto shortRun = [&](const Segment& s) { return weightOf(s) <= maxRunWeight; };
+  for (bool merged = true; merged && minRuns >= 2;) {
+    merged = false;
+    for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
+      // The chain of short runs from i on that takes turns between runs[i] and runs[i + 1]'s
+      // clusters.
+      if (!shortRun(runs[i]) || !shortRun(runs[i + 1])) continue;
+      std::size_t j = i + 1;
+      while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster && shortRun(runs[j + 1])) ++j;
+      if (int(j - i + 1) < minRuns) continue;
+      const int keep = std::min(runs[i].cluster, runs[i + 1].cluster);
+      const int drop = std::max(runs[i].cluster, runs[i + 1].cluster);
+      for (Segment& s : runs)
+        if (s.cluster == drop) s.cluster = keep;
+      merged = true;
+      break;
+    }
+    if (!merged) break;
+    std::vector<Segment> joined;
+    for (const Segment& s : runs) {
+      if (!joined.empty() && joined.back().cluster == s.cluster)
+        joined.back().end = s.end;
+      else
+        joined.push_back(s);
+    }
+    runs.swap(joined);
+  }
+  int maxLabel = 0;
+  for (const Segment& s : runs) maxLabel = std::max(maxLabel, s.cluster);
+  std::vector<int> renumber(maxLabel + 1, -1);
+  int next = 0;
+  for (Segment& s : runs) {
+    if (renumber[s.cluster] < 0) renumber[s.cluster] = next++;
+    s.cluster = renumber[s.cluster];
+  }
+  return runs;
+}
+
 }  // namespace motionseg

@@ -29,6 +29,18 @@ constexpr double kMinInitialSegmentSeconds = 0.5;
 // joins: 1.25-2 s alike (HDM05 accuracy 0.46 -> 0.61), 1 s leaves one join at 14, 2.25 s cuts
 // below the true counts; CMU (20-40 s, 4-6 behaviours) is unchanged by any of them.
 constexpr double kSecondsPerCluster = 1.5;
+// Initial clusters whose segments alternate over this many consecutive segments (a b a b) are
+// merged (mergeAlternatingClusters, cfsfdp.h): they are the two half-cycles of one slow
+// periodic behaviour. CMU 13_29 (knee raises and squats, ~1.7 s per side) went from 10 to 8
+// clusters, accuracy 0.678 -> 0.863; nothing else in CMU 86, Subject 13, the HDM05 joins or
+// synthetic seeds 1-6 alternates that long. 3 (a b a) also merged 13_31 and HDM05 bd_mix2
+// for the better, but a behaviour between two visits of another is a b a too: CMU 86_01
+// (walk, jump, walk, punch, walk) collapsed to 1 cluster, and HDM05 bk_mix1 as well.
+constexpr int kMinAlternatingRuns = 4;
+// ... and only when each of those segments is at most this long: the half-cycles of a slow
+// periodic exercise are short (13_29's all merge with a cap of 2 s, none with 1.5 s), while
+// behaviours that do take turns in one take (walk, jump, walk, jump) each last longer.
+constexpr double kMaxHalfCycleSeconds = 3.0;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
 // frames (as Zhou's ACA sets it), so it follows the data's own scale.
 constexpr double kBandwidthFraction = 0.02;
@@ -178,6 +190,10 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     initialReduced = labelsToSegments(dp.labels, red.weight,
                                       kMinInitialSegmentSeconds * (motion.fps > 0 ? motion.fps : 120.0),
                                       context);
+    // A forced k is the user's count of behaviours: kept as given.
+    if (params.clusters == 0)
+      initialReduced = mergeAlternatingClusters(initialReduced, kMinAlternatingRuns, red.weight,
+                                                kMaxHalfCycleSeconds * (motion.fps > 0 ? motion.fps : 120.0));
   } else if (n == 1) {
     result.rho = result.delta = result.weight = result.sortedWeights = {1.0};
     result.inflectionRatio = {0.0};

@@ -75,4 +75,18 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
                                       const std::vector<double>& weights, double minWeight,
                                       const Eigen::MatrixXd& points);
 
+// Clusters that take turns quickly are one behaviour: wherever at least minRuns consecutive
+// segments, each of weight at most maxRunWeight (sum of `weights` over its points; empty = 1
+// each), alternate between two clusters (a b a b for 4), those two clusters become one,
+// everywhere, and the same-cluster neighbours this creates are joined; repeated until no chain
+// is left (minRuns < 2: no change). Cluster ids are renumbered 0.. in order of first appearance.
+// Why: a periodic behaviour whose cycle is longer than the context window (left knee raise,
+// right knee raise, each ~1.7 s) gives one density peak per half-cycle, and Eq. 7 counts
+// both. Distinct behaviours seldom take turns, and when they do (walk, jump, walk, jump) each
+// lasts longer than half a cycle; CMU 86 goes back to walking between other behaviours
+// (a b a c a). See pipeline.cpp kMinAlternatingRuns and kMaxHalfCycleSeconds.
+std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
+                                              const std::vector<double>& weights,
+                                              double maxRunWeight);
+
 }  // namespace motionseg

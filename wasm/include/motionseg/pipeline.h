@@ -5,9 +5,11 @@
 // cover [0, frames) in order, without gaps or overlaps.
 //
 // Stages: features (features.h) -> timing reduction (reduction.h) -> CFSFDP on the behaviour
-// context, k from Eq. 7 on log weights (cfsfdp.h) -> ACA on the frame kernel with segments of
-// 0.25 s to nmax reduced frames (aca.h) -> cut refinement within +-1 s, a post-step that is
-// not in the paper (refine.h). `energy` is ACA's trace: it does not include the refinement.
+// context, k from Eq. 7 on log weights, then clusters whose segments take turns (a b a b: the
+// half-cycles of one slow periodic behaviour) merged when k is automatic (cfsfdp.h) -> ACA on
+// the frame kernel with segments of 0.25 s to nmax reduced frames (aca.h) -> cut refinement
+// within +-1 s, a post-step that is not in the paper (refine.h). `energy` is ACA's trace: it
+// does not include the refinement.
 #pragma once
 #include <functional>
 #include <string>
@@ -48,7 +50,8 @@ struct SegmentationResult {
 
   int k = 0;                       // clusters in the final (ACA) result
   std::vector<Segment> segments;   // final result: ACA's, cuts refined (refine.h)
-  int initialK = 0;                // clusters found by CFSFDP
+  int initialK = 0;                // clusters of the initial segmentation: CFSFDP's, after short
+                                   // segments are absorbed and alternating clusters merged
   std::vector<Segment> initialSegments;
 
   // Timing reduction: reduced frame r stands for original frames
