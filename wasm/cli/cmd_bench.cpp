@@ -9,7 +9,8 @@
 //   "sequences": [ENTRY...]}, each ENTRY {"name", "params"?: {...}, "average"?: bool} plus one of
 //   "motion" (+ "asf"?) and "labels": a file pair under the data folder;
 //   "join": {"asf", "folder", "cuts_csv", "cuts": [file...]}: cuts of one actor played one after
-//           the other, each re-aligned to where the previous ended; the truth is the cuts;
+//           the other, each re-aligned to where the previous ended and the pose jump at each
+//           seam blended over +-0.25 s (blendSeam); the truth is the cuts;
 //   "synth": {"seed", "frames"}: the built-in synthetic sample (synth.h) and its truth.
 // Data folder: --data, else $MOTIONSEG_DATA, else the manifest's "data".
 //
@@ -19,6 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -97,6 +99,47 @@ void appendAligned(Motion& joined, const Motion& cut, int from, int to) {
   }
 }
 
+// Seconds over which blendSeam spreads the pose jump at a seam, on each side.
+// Two cuts of one actor never end and start in the same pose: where the joined sequence
+// jumps from one to the other, the 12 key joints turn by 0.9-3.1 rad together (norm) in one
+// frame, which the features read as 100-380 rad/s (the joins' median is 5.5 rad/s, the 99th
+// percentile 24), and the root height jumps by up to 8 heights/s. A real capture never jumps
+// like that, and the spike, a fifth of a second wide after the +-0.1 s smoothing, marks every
+// true cut for free. A quarter second each side is a quick transition: the jump spread over it
+// with a smoothstep adds at most ~9 rad/s, within the cuts' own range.
+constexpr double kSeamBlendSeconds = 0.25;
+
+// Joins the two sides of the seam before frame `seam` smoothly, as displacement blending
+// (motion warping, Witkin & Popovic 1995) does: every joint's rotation and translation is
+// offset towards the midpoint of the two seam poses, fully at the seam (whose two frames then
+// hold one pose, as the root's ground position already did) and fading out with a smoothstep
+// over `before` frames of the earlier cut and `after` of the later one. Frame counts, and so
+// the truth, are unchanged.
+void blendSeam(Motion& joined, int seam, int before, int after) {
+  const std::size_t J = joined.joints.size();
+  const int a = seam - 1;  // last frame of the earlier cut
+  for (std::size_t j = 0; j < J; ++j) {
+    const Eigen::Quaterniond qa = joined.rotation(a, int(j)), qb = joined.rotation(seam, int(j));
+    const Eigen::Quaterniond mid = qa.slerp(0.5, qb);
+    const Eigen::Quaterniond toMidA = (mid * qa.inverse()).normalized(), toMidB = (mid * qb.inverse()).normalized();
+    const Eigen::Vector3d ta = joined.translation(a, int(j)), tb = joined.translation(seam, int(j));
+    const Eigen::Vector3d shiftA = 0.5 * (tb - ta), shiftB = 0.5 * (ta - tb);
+    auto ease = [](double x) { return x * x * (3 - 2 * x); };  // 1 at the seam, 0 at the far end
+    for (int i = 0; i < before; ++i) {
+      const double w = ease(double(before - i) / before);
+      const std::size_t at = std::size_t(a - i) * J + j;
+      joined.rotations[at] = (Eigen::Quaterniond::Identity().slerp(w, toMidA) * joined.rotations[at]).normalized();
+      joined.translations[at] += w * shiftA;
+    }
+    for (int i = 0; i < after; ++i) {
+      const double w = ease(double(after - i) / after);
+      const std::size_t at = std::size_t(seam + i) * J + j;
+      joined.rotations[at] = (Eigen::Quaterniond::Identity().slerp(w, toMidB) * joined.rotations[at]).normalized();
+      joined.translations[at] += w * shiftB;
+    }
+  }
+}
+
 std::string requireString(const nlohmann::json& object, const char* key, const std::string& where) {
   if (!object.contains(key) || !object[key].is_string())
     throw InputError(where, 0, std::string("expected a string \"") + key + "\"");
@@ -172,6 +215,14 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
     const int start = sequence.motion.frameCount;
     appendAligned(sequence.motion, cut, info->second.start - 1, info->second.end);
     sequence.truth.push_back({start, sequence.motion.frameCount, info->second.label, -1, -1});
+  }
+  // Each side blends over at most a third of its cut, so a short cut keeps its own middle.
+  const int blend = int(std::lround(kSeamBlendSeconds * (sequence.motion.fps > 0 ? sequence.motion.fps : 120.0)));
+  for (std::size_t i = 1; i < sequence.truth.size(); ++i) {
+    const TruthSegment& left = sequence.truth[i - 1];
+    const TruthSegment& right = sequence.truth[i];
+    blendSeam(sequence.motion, right.start, std::min(blend, (left.end - left.start) / 3),
+              std::min(blend, (right.end - right.start) / 3));
   }
   return sequence;
 }
