@@ -1,29 +1,30 @@
 // Cut refinement after ACA (refine.h): cuts move to where the frames change cluster, within
-// reach, never emptying a segment, and stay put when nothing favours a move.
+// reach, never emptying a segment, to the middle of a gradual change, and stay put when nothing
+// favours a move.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-#include "motionseg/dtak.h"
 #include "motionseg/refine.h"
 
 using namespace motionseg;
 
 namespace {
 
-// One feature per reduced frame: 0 for [0, change), 1 after; each reduced frame stands for 4
-// original frames.
+// One context feature per reduced frame: 0 for [0, change), 1 after; each reduced frame
+// stands for 4 original frames.
 struct Steps {
-  FrameKernel kernel;
+  Eigen::MatrixXd context;
   std::vector<double> weights;
   std::vector<int> firstFrame;
 };
 
 Steps twoBehaviours(int n, int change) {
-  Eigen::MatrixXd x(1, n);
-  for (int i = 0; i < n; ++i) x(0, i) = i < change ? 0.0 : 1.0;
-  Steps s{gaussianKernel(x, 0.5), std::vector<double>(n, 4.0), std::vector<int>(n)};
-  for (int i = 0; i < n; ++i) s.firstFrame[i] = 4 * i;
+  Steps s{Eigen::MatrixXd(1, n), std::vector<double>(n, 4.0), std::vector<int>(n)};
+  for (int i = 0; i < n; ++i) {
+    s.context(0, i) = i < change ? 0.0 : 1.0;
+    s.firstFrame[i] = 4 * i;
+  }
   return s;
 }
 
@@ -33,7 +34,7 @@ TEST(RefineCuts, MovesACutToWhereTheFramesChange) {
   const Steps s = twoBehaviours(120, 60);
   for (int cut : {50, 70}) {
     std::vector<Segment> segments = {{0, cut, 0}, {cut, 120, 1}};
-    refineCuts(s.kernel, s.weights, s.firstFrame, 60.0, segments);  // reach 15 reduced frames
+    refineCuts(s.context, s.weights, s.firstFrame, 60.0, segments);  // reach 15 reduced frames
     EXPECT_EQ(segments[0].end, 60) << "from " << cut;
     EXPECT_EQ(segments[1].start, 60) << "from " << cut;
     EXPECT_EQ(segments[0].cluster, 0);
@@ -44,11 +45,11 @@ TEST(RefineCuts, MovesACutToWhereTheFramesChange) {
 TEST(RefineCuts, StaysWithinReach) {
   const Steps s = twoBehaviours(120, 60);
   std::vector<Segment> segments = {{0, 40, 0}, {40, 120, 1}};
-  refineCuts(s.kernel, s.weights, s.firstFrame, 8.0, segments);  // 2 reduced frames
+  refineCuts(s.context, s.weights, s.firstFrame, 8.0, segments);  // 2 reduced frames
   EXPECT_EQ(segments[0].end, 42);
   EXPECT_EQ(segments[1].start, 42);
   segments = {{0, 40, 0}, {40, 120, 1}};
-  refineCuts(s.kernel, s.weights, s.firstFrame, 0.0, segments);
+  refineCuts(s.context, s.weights, s.firstFrame, 0.0, segments);
   EXPECT_EQ(segments[0].end, 40);
 }
 
@@ -57,7 +58,7 @@ TEST(RefineCuts, NeverEmptiesASegment) {
   // around it may shrink it to one frame, not remove it.
   const Steps s = twoBehaviours(120, 60);
   std::vector<Segment> segments = {{0, 20, 0}, {20, 24, 1}, {24, 40, 2}, {40, 120, 1}};
-  refineCuts(s.kernel, s.weights, s.firstFrame, 400.0, segments);
+  refineCuts(s.context, s.weights, s.firstFrame, 400.0, segments);
   ASSERT_EQ(segments.size(), 4u);
   int expected = 0;
   for (const Segment& seg : segments) {
@@ -69,29 +70,41 @@ TEST(RefineCuts, NeverEmptiesASegment) {
   EXPECT_EQ(segments[3].start, 60);  // the last cut still finds the change
 }
 
+TEST(RefineCuts, AGradualChangeIsCutInItsMiddle) {
+  // The context ramps from behaviour 0 (value 0) to behaviour 1 (value 1) over frames 40-80,
+  // as a +-1 s window does across a transition; ACA's cut at 45 moves to the middle.
+  Steps s = twoBehaviours(120, 60);
+  for (int i = 40; i < 80; ++i) s.context(0, i) = (i - 40 + 0.5) / 40.0;
+  std::vector<Segment> segments = {{0, 45, 0}, {45, 120, 1}};
+  refineCuts(s.context, s.weights, s.firstFrame, 200.0, segments);
+  // Means: cluster 0 over 0-44 is 0.0069, cluster 1 over 45-119 0.7958: the nearer mean
+  // switches where the ramp crosses their midpoint, 0.4014, between frames 55 (0.3875) and
+  // 56 (0.4125).
+  EXPECT_EQ(segments[1].start, 56);
+}
+
 TEST(RefineCuts, NothingToGoOnLeavesTheCut) {
   // Every frame alike: all cut positions score the same, and a tie keeps the original.
-  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(3, 80);
-  const FrameKernel kernel = gaussianKernel(x, 1.0);
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Zero(3, 80);
   std::vector<double> weights(80, 2.0);
   std::vector<int> first(80);
   for (int i = 0; i < 80; ++i) first[i] = 2 * i;
   std::vector<Segment> segments = {{0, 33, 0}, {33, 80, 1}};
-  refineCuts(kernel, weights, first, 100.0, segments);
+  refineCuts(x, weights, first, 100.0, segments);
   EXPECT_EQ(segments[0].end, 33);
   // One segment: nothing to refine.
   std::vector<Segment> one = {{0, 80, 0}};
-  refineCuts(kernel, weights, first, 100.0, one);
+  refineCuts(x, weights, first, 100.0, one);
   EXPECT_EQ(one[0].end, 80);
 }
 
 TEST(RefineCuts, RejectsInconsistentInput) {
   const Steps s = twoBehaviours(40, 20);
   std::vector<Segment> gap = {{0, 10, 0}, {12, 40, 1}};
-  EXPECT_THROW(refineCuts(s.kernel, s.weights, s.firstFrame, 10.0, gap), std::invalid_argument);
+  EXPECT_THROW(refineCuts(s.context, s.weights, s.firstFrame, 10.0, gap), std::invalid_argument);
   std::vector<Segment> shortCover = {{0, 10, 0}, {10, 30, 1}};
-  EXPECT_THROW(refineCuts(s.kernel, s.weights, s.firstFrame, 10.0, shortCover), std::invalid_argument);
+  EXPECT_THROW(refineCuts(s.context, s.weights, s.firstFrame, 10.0, shortCover), std::invalid_argument);
   std::vector<Segment> fine = {{0, 10, 0}, {10, 40, 1}};
-  EXPECT_THROW(refineCuts(s.kernel, {1.0, 2.0}, s.firstFrame, 10.0, fine), std::invalid_argument);
-  EXPECT_THROW(refineCuts(s.kernel, s.weights, s.firstFrame, -1.0, fine), std::invalid_argument);
+  EXPECT_THROW(refineCuts(s.context, {1.0, 2.0}, s.firstFrame, 10.0, fine), std::invalid_argument);
+  EXPECT_THROW(refineCuts(s.context, s.weights, s.firstFrame, -1.0, fine), std::invalid_argument);
 }

@@ -28,11 +28,11 @@ void normaliseUnit(std::vector<double>& v) {
   for (double& x : v) x = range > 0 ? (x - min) / range : 0.0;
 }
 
-// Each row to [0, 1]. A row whose range is at rounding level (a feature that does not change,
-// give or take the last bits of a running sum) becomes 0: stretched to [0, 1] its noise would
-// look like structure.
+}  // namespace
+
 Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
   Eigen::MatrixXd out = points;
+  if (out.cols() == 0) return out;
   for (Eigen::Index r = 0; r < out.rows(); ++r) {
     const double lo = out.row(r).minCoeff(), hi = out.row(r).maxCoeff();
     if (hi - lo > 1e-9 * std::max({1.0, std::abs(lo), std::abs(hi)}))
@@ -42,8 +42,6 @@ Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
   }
   return out;
 }
-
-}  // namespace
 
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
                    double singleClusterRatio, std::vector<double>* ratios) {

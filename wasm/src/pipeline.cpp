@@ -54,8 +54,9 @@ constexpr double kContextSeconds = 1.0;
 // of a transition and stop after one sweep; a quarter second is shorter than any behaviour
 // yet long enough to stop that (measured 0.25/0.5/0.75 s: 0.25 s best, also the cheapest).
 constexpr double kMinAcaSegmentSeconds = 0.25;
-// How far the post-ACA refinement (refine.h) may move a cut either way. Measured 0.25, 0.5,
-// 1 and 1.5 s over CMU 86, Subject 13 and synthetic sequences: 1 s and 1.5 s best, alike.
+// How far the post-ACA refinement (refine.h) may move a cut either way. Measured 0.5, 0.75, 1,
+// 1.5 and 2 s over CMU 86, Subject 13 and the HDM05 joins: 0.75 s and more give the same cuts,
+// 0.5 s loses 2 of 48; 1 s keeps a margin.
 constexpr double kRefineReachSeconds = 1.0;
 
 using Clock = std::chrono::steady_clock;
@@ -161,8 +162,10 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   result.reducedStart = red.start;
   result.reducedWeight = red.weight;
   const int n = red.reducedCount();
+  // Normalised once: CFSFDP, the absorption of short initial segments and the cut refinement
+  // all measure behaviours in this one space.
   const Eigen::MatrixXd context =
-      reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds));
+      normaliseRows(reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds)));
   report("features", 1);
   result.timings.features = millisecondsSince(t);
 
@@ -174,6 +177,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     CfsfdpOptions options;
     options.knn = params.knn;
     options.clusters = params.clusters;
+    options.normalizeFeatures = false;  // done above
     const double seconds = frames / (motion.fps > 0 ? motion.fps : 120.0);
     // At least 2, so that a short capture can still show two behaviours.
     options.maxClusters = std::clamp(int(std::floor(seconds / kSecondsPerCluster)), 2,
@@ -226,7 +230,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
                                                  [&](double f) { report("aca", 0.05 + 0.95 * f); });
     result.energy = aca.energy;
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
-    refineCuts(kernel, red.weight, red.start, kRefineReachSeconds * rate, behaviours);
+    refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours);
     result.segments = toOriginal(behaviours, red, frames);
 
     // The similarity matrix for display, on an evenly spaced grid of reduced frames.

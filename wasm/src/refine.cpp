@@ -8,10 +8,10 @@
 
 namespace motionseg {
 
-void refineCuts(const FrameKernel& kernel, const std::vector<double>& weights,
+void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
                 const std::vector<int>& firstFrame, double reachFrames,
                 std::vector<Segment>& segments) {
-  const int n = kernel.n;
+  const int n = int(context.cols());
   if (int(weights.size()) != n || int(firstFrame.size()) != n)
     throw std::invalid_argument("refineCuts: one weight and one first frame per reduced frame");
   if (!(reachFrames >= 0)) throw std::invalid_argument("refineCuts: reach must be >= 0");
@@ -25,14 +25,18 @@ void refineCuts(const FrameKernel& kernel, const std::vector<double>& weights,
   if (expected != n) throw std::invalid_argument("refineCuts: segments must cover every reduced frame");
   if (segments.size() < 2) return;
 
-  // Cluster memberships as ACA left them: every cut is judged against the same means.
-  std::vector<int> label(n);
-  for (const Segment& s : segments)
-    std::fill(label.begin() + s.start, label.begin() + s.end, s.cluster);
+  // Cluster means as ACA left them: every cut is judged against the same means.
+  Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(context.rows(), clusters);
   std::vector<double> clusterWeight(clusters, 0.0);
-  for (int i = 0; i < n; ++i) clusterWeight[label[i]] += weights[i];
+  for (const Segment& s : segments)
+    for (int f = s.start; f < s.end; ++f) {
+      mean.col(s.cluster) += weights[f] * context.col(f);
+      clusterWeight[s.cluster] += weights[f];
+    }
+  for (int c = 0; c < clusters; ++c)
+    if (clusterWeight[c] > 0) mean.col(c) /= clusterWeight[c];
 
-  std::vector<double> toA, toB;
+  std::vector<double> gain;  // per frame in the window: cost under a minus cost under b
   for (std::size_t i = 0; i + 1 < segments.size(); ++i) {
     Segment& a = segments[i];
     Segment& b = segments[i + 1];
@@ -44,33 +48,20 @@ void refineCuts(const FrameKernel& kernel, const std::vector<double>& weights,
     while (hi + 1 < b.end && firstFrame[hi + 1] - cutFrame <= reachFrames) ++hi;
     if (hi == lo) continue;
 
-    // Weighted similarity of each frame in the window to the two clusters' means.
-    const int window = hi - lo;
-    toA.assign(window, 0.0);
-    toB.assign(window, 0.0);
-    for (int f = lo; f < hi; ++f) {
-      double sa = 0, sb = 0;
-      for (int g = 0; g < n; ++g) {
-        if (label[g] == a.cluster)
-          sa += weights[g] * kernel(f, g);
-        else if (label[g] == b.cluster)
-          sb += weights[g] * kernel(f, g);
-      }
-      toA[f - lo] = weights[f] * sa / clusterWeight[a.cluster];
-      toB[f - lo] = weights[f] * sb / clusterWeight[b.cluster];
-    }
-    // score(t) = sum_{f < t} toA + sum_{f >= t} toB, swept from t = lo upwards.
-    double score = 0;
-    for (double v : toB) score += v;
-    double bestScore = score;
+    gain.resize(hi - lo);
+    for (int f = lo; f < hi; ++f)
+      gain[f - lo] = weights[f] * ((context.col(f) - mean.col(a.cluster)).squaredNorm() -
+                                   (context.col(f) - mean.col(b.cluster)).squaredNorm());
+    // cost(t) - cost(lo) = sum_{f in [lo, t)} gain_f, swept from t = lo upwards.
+    double cost = 0, bestCost = 0;
     int best = lo;
     for (int t = lo + 1; t <= hi; ++t) {
-      score += toA[t - 1 - lo] - toB[t - 1 - lo];
-      // Differences below rounding level are ties: the kernel is float.
-      const double margin = 1e-9 * std::max(1.0, std::abs(bestScore));
-      if (score > bestScore + margin ||
-          (score >= bestScore - margin && std::abs(t - cut) < std::abs(best - cut))) {
-        bestScore = std::max(score, bestScore);
+      cost += gain[t - 1 - lo];
+      // Differences below rounding level are ties.
+      const double margin = 1e-9 * std::max(1.0, std::abs(bestCost));
+      if (cost < bestCost - margin ||
+          (cost <= bestCost + margin && std::abs(t - cut) < std::abs(best - cut))) {
+        bestCost = std::min(cost, bestCost);
         best = t;
       }
     }

@@ -66,6 +66,11 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
 
 CfsfdpResult cfsfdp(const Eigen::MatrixXd& points, const CfsfdpOptions& options);
 
+// Each row min-max normalised to [0, 1] (CfsfdpOptions::normalizeFeatures). A row whose range
+// is at rounding level (a feature that does not change, give or take the last bits of a
+// running sum) becomes 0: stretched to [0, 1] its noise would look like structure.
+Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points);
+
 // Consecutive equal labels become segments (0-based, end exclusive, covering all points).
 // Segments whose weight (sum of `weights` over their points; empty = 1 each) is below
 // minWeight are absorbed by a neighbour, shortest first: by the neighbour whose cluster
