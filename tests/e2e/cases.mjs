@@ -74,6 +74,11 @@ export const cases = [
       const metrics = await page.getByTestId('metrics').textContent();
       assert(/accuracy/.test(metrics) && /Final/.test(metrics) && /Initial/.test(metrics), `metrics should show initial and final scores, got "${metrics}"`);
       assert((await page.locator('.uplot').count()) === 3, 'three uPlot plots (decision graph, weights, energy)');
+      // The weights plot says how k was found: Eq. 7's candidates, less any sub-peaks.
+      const weightsTitle = await page.locator('#plot-weights .u-title').textContent();
+      const found = /k = (\d+)(?: \((\d+) at the inflection, (\d+) sub-peaks? dropped\))?/.exec(weightsTitle);
+      assert(found, `the weights plot should state k, got "${weightsTitle}"`);
+      if (found[2]) assert(Number(found[1]) + Number(found[3]) === Number(found[2]), `k plus dropped sub-peaks should be the inflection: "${weightsTitle}"`);
       await page.waitForTimeout(300);
       const painted = await paintedPixels(page);
       assert(painted > 500, `the skeleton should be drawn in the WebGL canvas (${painted} painted pixels)`);

@@ -169,6 +169,43 @@ TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   EXPECT_EQ(findInflection({0.3}, 20, 0.5), 1);
 }
 
+TEST(Cfsfdp, ASubPeakOnARidgeIsDroppedAndASeparateBlobKept) {
+  // Points on a line, evenly 0.05 apart except two denser bumps (0.04 apart) at x ~ 1 and
+  // x ~ 3: one behaviour with two maxima on one ridge. The same two bumps with the middle
+  // removed are two behaviours with a gap between them.
+  auto line = [](bool gap) {
+    std::vector<double> xs;
+    for (double x = 0; x <= 4.0001;) {
+      const bool bump = std::abs(x - 1) < 0.3 || std::abs(x - 3) < 0.3;
+      if (!gap || x < 1.5 || x > 2.5) xs.push_back(x);
+      x += bump ? 0.04 : 0.05;
+    }
+    Eigen::MatrixXd points(1, Eigen::Index(xs.size()));
+    for (std::size_t i = 0; i < xs.size(); ++i) points(0, Eigen::Index(i)) = xs[i];
+    return points;
+  };
+  CfsfdpOptions options;
+  options.normalizeFeatures = false;
+  options.clusters = 2;  // a forced k is the user's: no sub-peak test
+  EXPECT_EQ(cfsfdp(line(false), options).centers.size(), 2u);
+  options.clusters = 0;
+  options.maxClusters = 2;
+  const CfsfdpResult ridge = cfsfdp(line(false), options);
+  ASSERT_EQ(ridge.inflection, 2) << "Eq. 7 should name both bumps, or the test tests nothing";
+  EXPECT_EQ(ridge.subPeakRanks, std::vector<int>{1});
+  EXPECT_GT(ridge.valleyRatio[1], options.subPeakValley);
+  EXPECT_EQ(ridge.centers.size(), 1u);
+  EXPECT_EQ(std::set<int>(ridge.labels.begin(), ridge.labels.end()).size(), 1u);
+  const CfsfdpResult apart = cfsfdp(line(true), options);
+  ASSERT_EQ(apart.inflection, 2);
+  EXPECT_TRUE(apart.subPeakRanks.empty());
+  EXPECT_LT(apart.valleyRatio[1], options.subPeakValley);
+  EXPECT_EQ(apart.centers.size(), 2u);
+  // Off: the candidates are the centres.
+  options.subPeakValley = 0;
+  EXPECT_EQ(cfsfdp(line(false), options).centers.size(), std::size_t(ridge.inflection));
+}
+
 TEST(Cfsfdp, ForcedClusterCount) {
   const Eigen::MatrixXd x = gaussianBlobs(3, 60, 5);
   CfsfdpOptions options;

@@ -161,9 +161,54 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   const int found = findInflection(out.sortedWeights, options.maxClusters,
                                    options.singleClusterRatio, &out.inflectionRatio);
   out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
+  // Border-density test (Rodriguez & Laio's halo idea) on the automatic answer: a centre whose
+  // straight path to its nearest denser point never falls below options.subPeakValley of its own
+  // density sits on a ridge of a denser cloud, a sub-peak of that behaviour, not a behaviour of
+  // its own; it is dropped and its points follow their nearest denser point as any others.
+  // A forced count is the user's and is kept.
+  if (options.clusters == 0 && options.subPeakValley > 0 && out.inflection > 1) {
+    std::vector<double> nearest(K > 0 ? K : 1);
+    auto densityAt = [&](const Eigen::VectorXd& q) {
+      // Eq. 2 at a point that is not a frame: its K nearest frames.
+      std::fill(nearest.begin(), nearest.end(), std::numeric_limits<double>::infinity());
+      for (int j = 0; j < n; ++j) {
+        const double d = (points.col(j) - q).norm();
+        if (d < nearest.back()) {
+          nearest.back() = d;
+          for (int k = K - 1; k > 0 && nearest[k] < nearest[k - 1]; --k) std::swap(nearest[k], nearest[k - 1]);
+        }
+      }
+      double rho = 0;
+      for (int k = 0; k < K; ++k) rho += std::exp(-nearest[k]);
+      return rho;
+    };
+    out.valleyRatio.assign(out.inflection, 0.0);
+    std::vector<int> kept;
+    for (int r = 0; r < out.inflection; ++r) {
+      const int c = out.order[r], h = out.nearestHigher[c];
+      if (h < 0 || K == 0) {
+        kept.push_back(c);
+        continue;
+      }
+      double own = 0;
+      for (int k = 0; k < K; ++k) own += std::exp(-knn[std::size_t(c) * K + k].distance);
+      double lowest = std::numeric_limits<double>::infinity();
+      for (int s = 1; s < kValleySamples; ++s) {
+        const double t = double(s) / kValleySamples;
+        lowest = std::min(lowest, densityAt((1 - t) * points.col(c) + t * points.col(h)));
+      }
+      out.valleyRatio[r] = own > 0 ? lowest / own : 0.0;
+      if (out.valleyRatio[r] < options.subPeakValley)
+        kept.push_back(c);
+      else
+        out.subPeakRanks.push_back(r);
+    }
+    out.centers = kept;
+  } else {
+    out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
+  }
   // The densest point must lead a cluster, or the fallback below could not reach every point.
   // It always has rho = delta = 1, hence rank 0, unless weights are all equal; make sure.
-  out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
   if (std::find(out.centers.begin(), out.centers.end(), byDensity[0]) == out.centers.end())
     out.centers.back() = byDensity[0];
 

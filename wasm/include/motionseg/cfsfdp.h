@@ -1,8 +1,9 @@
 // Initial segmentation by the paper's optimised density-peak clustering (Section 6):
 // CFSFDP (Rodriguez & Laio 2014) with kNN density (Eq. 2), centre weight rho * delta (Eq. 5),
 // the number of clusters from the inflection point of the sorted weights (Eqs. 6-7,
-// Algorithm 1) and allocation of the other points (Algorithm 2); then frame labels become
-// segments (G, E).
+// Algorithm 1), less the centres there that are sub-peaks of a denser one (no density valley
+// on the way to it, CfsfdpOptions::subPeakValley; not in the paper), and allocation of the
+// other points (Algorithm 2); then frame labels become segments (G, E).
 //
 // Points are columns of a matrix (here: reduced frames, 0-based). Distances are Euclidean.
 // Everything is deterministic: ties in density, distance and weight go to the lower index.
@@ -32,7 +33,27 @@ struct CfsfdpOptions {
   // frames are each other's neighbours, transitions included), so spreading leaks from one
   // behaviour into the next; measured on CMU 86_01 with the true k it cost ~0.4 accuracy.
   bool knnAllocation = false;
+  // Automatic k only (border-density test, after Rodriguez & Laio's halo): a centre of the
+  // Eq. 7 answer whose straight path to its nearest denser point never falls below this
+  // fraction of its own density (Eq. 2, also at the path's points) is a sub-peak of a denser
+  // behaviour and is dropped, its points following their nearest denser point; 0: off.
+  // Why: two behaviours are two clouds with sparse space between them (path minimum mostly
+  // 0.35-0.70 of the centre's density on CMU 86, Subject 13, HDM05 and synthetic seeds 1-6, a
+  // few up to 0.86), while a long or non-stationary behaviour (HDM05 lieDownFloor) gives further
+  // peaks on one ridge (0.85-0.95). Sub-peaks with a valley (0.5-0.8) are still kept.
+  // Measured: 0.85 takes HDM05 bd_mix2 k 10 -> 8 (accuracy 0.568 -> 0.653), synth seeds 1, 7,
+  // 11 k 9/12/12 -> 8/10/10 (+0.04..0.10), nothing else changes (average 0.781 -> 0.791);
+  // 0.9 only bd_mix2; 0.8 also bk_mix2 11 -> 10 (average 0.801) but synth seed 2 drops a real
+  // behaviour (k 7 -> 6, 0.852 -> 0.720).
+  double subPeakValley = 0.85;
 };
+
+// Intervals of the straight path from a centre to its nearest denser point: its kValleySamples - 1
+// inner points are tested (CfsfdpOptions::subPeakValley). Each costs one O(n) pass, so the
+// test adds O(maxClusters * kValleySamples * n) time and no memory beyond O(n * K) (CMU 86_09:
+// cfsfdp ~31 ms, whole pipeline ~0.18 s as before); 20 resolves a valley a twentieth of the
+// centre-to-centre distance wide, narrower than any gap between behaviours seen.
+constexpr int kValleySamples = 20;
 
 struct CfsfdpResult {
   // Per point, each min-max normalised to [0, 1] (all 0 when constant).
@@ -41,8 +62,12 @@ struct CfsfdpResult {
   std::vector<int> order;            // points by weight, descending
   std::vector<double> sortedWeights;  // weight[order[r]]
   std::vector<double> inflectionRatio;  // Eq. 7 (log scale) per 0-based rank r (x = r + 1); 0 where undefined
-  int inflection = 1;                 // number of centres: ranks [0, inflection)
-  std::vector<int> centers;           // point indices, by rank
+  int inflection = 1;                 // Eq. 7's answer: centre candidates are ranks [0, inflection)
+  // Per rank of those candidates: lowest density on the path to the nearest denser point over
+  // the centre's own density (0 for the densest; empty when the test did not run).
+  std::vector<double> valleyRatio;
+  std::vector<int> subPeakRanks;      // candidate ranks dropped as sub-peaks, increasing
+  std::vector<int> centers;           // point indices, by rank: the candidates less the sub-peaks
   std::vector<int> labels;            // cluster per point, 0-based, in rank order of centres
 };
 

@@ -64,7 +64,9 @@ struct SegmentationResult {
   std::vector<int> centers;           // reduced-frame indices of the chosen centres
   std::vector<double> sortedWeights;  // weights in descending order (Fig. 5)
   std::vector<double> inflectionRatio;  // Eq. 7's ratio per rank (Fig. 6)
-  int inflection = 0;                 // rank of the inflection point: centres = ranks [0, inflection)
+  int inflection = 0;                 // rank of the inflection point: candidates = ranks [0, inflection)
+  std::vector<int> subPeakRanks;      // candidate ranks dropped as sub-peaks (cfsfdp.h); the
+                                      // other candidates are the centres
 
   std::vector<double> energy;         // ACA energy J_aca after initialisation and each iteration
 

@@ -40,6 +40,7 @@ export interface RawTeaching {
   sortedWeights: Float64Array;
   inflectionRatio: Float64Array;
   inflection: number;
+  subPeakRanks: Int32Array;
   energy: Float64Array;
   similaritySize: number;
   similarity: Float32Array;

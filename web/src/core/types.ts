@@ -55,7 +55,8 @@ export interface Teaching {
   centers: Int32Array; // reduced frame indices
   sortedWeights: Float64Array;
   inflectionRatio: Float64Array;
-  inflection: number;
+  inflection: number; // Eq. 7: centre candidates are ranks [0, inflection)
+  subPeakRanks: Int32Array; // candidate ranks dropped as sub-peaks of a denser centre
   energy: Float64Array; // per ACA iteration (index 0: after initialisation)
   similaritySize: number;
   similarity: Float32Array; // similaritySize^2, row-major

@@ -169,10 +169,17 @@ export class TeachingPlots {
     this.weightOrder = ascendingOrder(Array.from(t.weight, (w) => -w));
     const xs = Array.from({ length: this.shownRanks }, (_, i) => i + 1);
     const ys = xs.map((_, i) => t.sortedWeights[i]);
-    const centres = xs.map((_, i) => (i < t.inflection ? t.sortedWeights[i] : null));
+    // Eq. 7's candidates, less those dropped as sub-peaks of a denser centre (no density
+    // valley between them): drawn hollow, so the plot shows both steps that set k.
+    const subPeak = new Set(t.subPeakRanks);
+    const isCandidate = (i: number) => i < t.inflection;
+    const centres = xs.map((_, i) => (isCandidate(i) && !subPeak.has(i) ? t.sortedWeights[i] : null));
+    const subPeaks = xs.map((_, i) => (isCandidate(i) && subPeak.has(i) ? t.sortedWeights[i] : null));
+    const k = t.inflection - subPeak.size;
+    const dropped = subPeak.size === 0 ? '' : ` (${t.inflection} at the inflection, ${subPeak.size} sub-peak${subPeak.size === 1 ? '' : 's'} dropped)`;
     const opts: uPlot.Options = {
       ...this.size(this.els.weights),
-      title: `Sorted weights ρ·δ: k = ${t.inflection}`,
+      title: `Sorted weights ρ·δ: k = ${k}${dropped}`,
       legend: { show: false },
       cursor: { x: false, y: false, points: { show: false }, drag: { x: false, y: false } },
       scales: { x: { time: false } },
@@ -181,6 +188,7 @@ export class TeachingPlots {
         {},
         { stroke: '#4aa3ff', width: 1.5, points: { show: true, space: 0, size: 3, fill: '#4aa3ff' } },
         { stroke: CENTRE, paths: () => null, points: { show: true, space: 0, size: 8, fill: CENTRE, stroke: '#0f161d' } },
+        { stroke: CENTRE, paths: () => null, points: { show: true, space: 0, size: 8, width: 1.5, fill: '#0f161d', stroke: CENTRE } },
       ],
       hooks: {
         draw: [
@@ -209,7 +217,7 @@ export class TeachingPlots {
         ],
       },
     };
-    this.weights = new uPlot(opts, [xs, ys, centres] as uPlot.AlignedData, this.els.weights);
+    this.weights = new uPlot(opts, [xs, ys, centres, subPeaks] as uPlot.AlignedData, this.els.weights);
     this.hookNearest(this.weights, (x) => {
       const rank = Math.round(this.weights!.posToVal(x, 'x')) - 1;
       if (rank < 0 || rank >= this.shownRanks || rank >= this.weightOrder.length) return null;
