@@ -278,8 +278,9 @@ TEST(PipelineRealData, Cmu86Trial01) {
   EXPECT_EQ(k, 4);
   EXPECT_GE(initial.accuracy, 0.95);
   EXPECT_GE(final.accuracy, 0.95);
-  EXPECT_GE(final.precision, 0.8);
-  EXPECT_GE(final.recall, 0.8);
+  // The bar (0.94), met since the cut refinement works on the behaviour context.
+  EXPECT_GE(final.precision, 0.94);
+  EXPECT_GE(final.recall, 0.94);
 }
 
 TEST(PipelineRealData, Cmu86Trial09) {
@@ -295,7 +296,7 @@ TEST(PipelineRealData, Cmu86Trial09) {
 
 TEST(PipelineRealData, Cmu13FoxHughes) {
   MOTIONSEG_REQUIRE_DATA();
-  const std::pair<const char*, double> trials[] = {{"13_29", 0.66}, {"13_30", 0.93}, {"13_31", 0.81}};
+  const std::pair<const char*, double> trials[] = {{"13_29", 0.85}, {"13_30", 0.95}, {"13_31", 0.81}};
   for (const auto& [trial, floor] : trials) {
     const Scores final = evaluateOn(dataPath(std::string("mocap6_fox_hughes/amc/") + trial + ".amc"),
                                     dataPath(std::string("mocap6_fox_hughes/") + trial + "_labels_120fps.csv"));
