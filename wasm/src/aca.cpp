@@ -551,15 +551,4 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
   return result;
 }
 
-std::vector<Segment> mergeSameClusterRuns(const std::vector<Segment>& segments) {
-  std::vector<Segment> merged;
-  for (const auto& segment : segments) {
-    if (!merged.empty() && merged.back().cluster == segment.cluster && merged.back().end == segment.start)
-      merged.back().end = segment.end;
-    else
-      merged.push_back(segment);
-  }
-  return merged;
-}
-
 }  // namespace motionseg

@@ -344,12 +344,7 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
     runWeight.erase(runWeight.begin() + lo + 1, runWeight.begin() + hi + 1);
   }
 
-  std::vector<int> renumber(maxLabel + 1, -1);
-  int next = 0;
-  for (Segment& s : runs) {
-    if (renumber[s.cluster] < 0) renumber[s.cluster] = next++;
-    s.cluster = renumber[s.cluster];
-  }
+  renumberByAppearance(runs);
   return runs;
 }
 
@@ -371,7 +366,9 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
       // clusters.
       if (!shortRun(runs[i]) || !shortRun(runs[i + 1])) continue;
       std::size_t j = i + 1;
-      while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster && shortRun(runs[j + 1])) ++j;
+      while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster &&
+             shortRun(runs[j + 1]))
+        ++j;
       if (int(j - i + 1) < minRuns) continue;
       const int keep = std::min(runs[i].cluster, runs[i + 1].cluster);
       const int drop = std::max(runs[i].cluster, runs[i + 1].cluster);
@@ -380,24 +377,9 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
       merged = true;
       break;
     }
-    if (!merged) break;
-    std::vector<Segment> joined;
-    for (const Segment& s : runs) {
-      if (!joined.empty() && joined.back().cluster == s.cluster)
-        joined.back().end = s.end;
-      else
-        joined.push_back(s);
-    }
-    runs.swap(joined);
+    if (merged) runs = mergeSameClusterRuns(runs);
   }
-  int maxLabel = 0;
-  for (const Segment& s : runs) maxLabel = std::max(maxLabel, s.cluster);
-  std::vector<int> renumber(maxLabel + 1, -1);
-  int next = 0;
-  for (Segment& s : runs) {
-    if (renumber[s.cluster] < 0) renumber[s.cluster] = next++;
-    s.cluster = renumber[s.cluster];
-  }
+  renumberByAppearance(runs);
   return runs;
 }
 

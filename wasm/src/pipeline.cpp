@@ -100,13 +100,7 @@ std::vector<Segment> toOriginal(const std::vector<Segment>& reduced, const Timin
     else
       out.push_back({a, b, s.cluster});
   }
-  std::vector<int> renumber;
-  int next = 0;
-  for (Segment& s : out) {
-    if (s.cluster >= int(renumber.size())) renumber.resize(s.cluster + 1, -1);
-    if (renumber[s.cluster] < 0) renumber[s.cluster] = next++;
-    s.cluster = renumber[s.cluster];
-  }
+  renumberByAppearance(out);
   return out;
 }
 

@@ -38,7 +38,7 @@ struct AcaOptions {
 struct AcaResult {
   std::vector<Segment> segments;  // reduced frames; cover [0, kernel.n); lengths in
                                   // [nmin, nmax], so neighbours may share a cluster (see
-                                  // mergeSameClusterRuns)
+                                  // mergeSameClusterRuns, pipeline.h)
   int k = 0;                      // clusters still populated (ids renumbered 0..k-1, keeping
                                   // the order of the initial ids)
   std::vector<double> energy;     // J_aca of the initial segmentation, then after each kept
@@ -72,8 +72,5 @@ struct AcaStep {
 AcaStep acaDynamicProgramming(const FrameKernel& kernel, const std::vector<double>& weights,
                               const std::vector<Segment>& centres, const AcaOptions& options,
                               const std::function<void(double)>& progress = {});
-
-// Joins neighbouring segments of the same cluster (the behaviours the user sees).
-std::vector<Segment> mergeSameClusterRuns(const std::vector<Segment>& segments);
 
 }  // namespace motionseg

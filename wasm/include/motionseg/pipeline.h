@@ -39,6 +39,12 @@ struct Segment {
   int cluster = 0;  // 0-based cluster id
 };
 
+// Neighbouring segments of one cluster joined (the behaviours the user sees).
+std::vector<Segment> mergeSameClusterRuns(const std::vector<Segment>& segments);
+
+// Cluster ids renumbered 0, 1, ... in order of first appearance.
+void renumberByAppearance(std::vector<Segment>& segments);
+
 struct StageTimings {
   double features = 0, cfsfdp = 0, aca = 0, total = 0;  // milliseconds
 };

@@ -11,10 +11,10 @@
 // between them: k-means, frame by frame.
 // Why not ACA's frame kernel (an earlier version of this step): it compares poses within a
 // cycle, which tells little about which behaviour a frame in a gradual transition belongs to
-// (a guard raised while still walking, in 86_01, is a walking frame to the kernel). Measured over CMU 86, Subject 13 and four HDM05
-// joins with the true k: 36 of 48 true cuts found against 32 with the kernel (86_01: 6 of 6),
-// accuracy 0.839 against 0.834; on 12 synthetic sequences (crossfaded behaviours, where the
-// kernel is at its best) 90 of 108 against 92. Reach 0.75-2 s gives the same answers.
+// (a guard raised while still walking, in 86_01, is a walking frame to the kernel). Measured
+// over CMU 86, Subject 13 and four HDM05 joins with the true k: 36 of 48 true cuts found
+// against 32 with the kernel (86_01: 6 of 6), accuracy 0.839 against 0.834; on 12 synthetic
+// sequences (crossfaded behaviours, where the kernel is at its best) 90 of 108 against 92.
 //
 // Frames are REDUCED frames (0-based, end exclusive) unless stated otherwise.
 #pragma once
