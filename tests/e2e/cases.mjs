@@ -74,11 +74,16 @@ export const cases = [
       const metrics = await page.getByTestId('metrics').textContent();
       assert(/accuracy/.test(metrics) && /Final/.test(metrics) && /Initial/.test(metrics), `metrics should show initial and final scores, got "${metrics}"`);
       assert((await page.locator('.uplot').count()) === 3, 'three uPlot plots (decision graph, weights, energy)');
-      // The weights plot says how k was found: Eq. 7's candidates, less any sub-peaks.
+      // The weights plot says how k was found: Eq. 7's candidates, less sub-peaks, plus splits.
       const weightsTitle = await page.locator('#plot-weights .u-title').textContent();
-      const found = /k = (\d+)(?: \((\d+) at the inflection, (\d+) sub-peaks? dropped\))?/.exec(weightsTitle);
+      const found = /k = (\d+)(?: \((\d+) at the inflection)?/.exec(weightsTitle);
       assert(found, `the weights plot should state k, got "${weightsTitle}"`);
-      if (found[2]) assert(Number(found[1]) + Number(found[3]) === Number(found[2]), `k plus dropped sub-peaks should be the inflection: "${weightsTitle}"`);
+      if (found[2]) {
+        const dropped = Number(/(\d+) sub-peaks? dropped/.exec(weightsTitle)?.[1] ?? 0);
+        const split = Number(/(\d+) split off/.exec(weightsTitle)?.[1] ?? 0);
+        assert(dropped + split > 0, `the title names a step besides the inflection: "${weightsTitle}"`);
+        assert(Number(found[1]) === Number(found[2]) - dropped + split, `k = inflection - sub-peaks + splits: "${weightsTitle}"`);
+      }
       await page.waitForTimeout(300);
       const painted = await paintedPixels(page);
       assert(painted > 500, `the skeleton should be drawn in the WebGL canvas (${painted} painted pixels)`);

@@ -239,6 +239,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
       inflectionRatio: sortedWeights.map((w, i) => (i + 1 < n ? w / Math.max(1e-9, sortedWeights[i + 1]) : 1)),
       inflection: 3,
       subPeakRanks: Int32Array.from([1]),
+      splitRanks: new Int32Array(0),
       energy: Float64Array.from([10, 7, 6.5, 6.4]),
       similaritySize: size,
       similarity,

@@ -206,6 +206,39 @@ TEST(Cfsfdp, ASubPeakOnARidgeIsDroppedAndASeparateBlobKept) {
   EXPECT_EQ(cfsfdp(line(false), options).centers.size(), std::size_t(ridge.inflection));
 }
 
+// Three blobs of one shape on a line, two far apart and one between, nearer the first: the
+// first two weights are close to 1 and the third well below, so Eq. 7's "average drop so far"
+// at x = 2 is tiny and it answers 2 (as on synthetic seed 12). The third blob is separated from
+// its nearest denser point by empty space, so the split test (cfsfdp.h splitValley) makes it a
+// centre too.
+TEST(Cfsfdp, ASeparateBlobAfterTheInflectionIsSplitOff) {
+  Random rng{11};
+  const int perBlob = 60;
+  const double cx[3] = {0, 40, 15}, cy[3] = {0, 0, 0};
+  Eigen::MatrixXd x(2, 3 * perBlob);
+  for (int i = 0; i < perBlob; ++i) {
+    const double dx = rng.normal(), dy = rng.normal();
+    for (int b = 0; b < 3; ++b) {
+      x(0, 3 * i + b) = cx[b] + dx;
+      x(1, 3 * i + b) = cy[b] + dy;
+    }
+  }
+  CfsfdpOptions options;
+  options.normalizeFeatures = false;
+  options.maxClusters = 6;
+  const CfsfdpResult split = cfsfdp(x, options);
+  ASSERT_EQ(split.inflection, 2) << "Eq. 7 should stop at the two far blobs, or the test tests nothing";
+  EXPECT_EQ(split.splitRanks, std::vector<int>{2});
+  EXPECT_EQ(split.centers.size(), 3u);
+  EXPECT_GT(purity(split.labels, 3), 0.99);
+  // Off, or a forced count: Eq. 7's answer (or the user's) stands.
+  options.splitValley = 0;
+  EXPECT_EQ(cfsfdp(x, options).centers.size(), 2u);
+  options.splitValley = CfsfdpOptions{}.splitValley;
+  options.clusters = 2;
+  EXPECT_TRUE(cfsfdp(x, options).splitRanks.empty());
+}
+
 TEST(Cfsfdp, ForcedClusterCount) {
   const Eigen::MatrixXd x = gaussianBlobs(3, 60, 5);
   CfsfdpOptions options;

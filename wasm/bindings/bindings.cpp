@@ -155,6 +155,7 @@ val segment(const MotionHandle& handle, const std::string& paramsText, double pa
     teaching.set("inflectionRatio", float64Array(result.inflectionRatio));
     teaching.set("inflection", result.inflection);
     teaching.set("subPeakRanks", int32Array(result.subPeakRanks));
+    teaching.set("splitRanks", int32Array(result.splitRanks));
     teaching.set("energy", float64Array(result.energy));
     teaching.set("similaritySize", result.similaritySize);
     teaching.set("similarity", float32Array(result.similarity));

@@ -166,39 +166,42 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   // density sits on a ridge of a denser cloud, a sub-peak of that behaviour, not a behaviour of
   // its own; it is dropped and its points follow their nearest denser point as any others.
   // A forced count is the user's and is kept.
-  if (options.clusters == 0 && options.subPeakValley > 0 && out.inflection > 1) {
-    std::vector<double> nearest(K > 0 ? K : 1);
-    auto densityAt = [&](const Eigen::VectorXd& q) {
-      // Eq. 2 at a point that is not a frame: its K nearest frames.
-      std::fill(nearest.begin(), nearest.end(), std::numeric_limits<double>::infinity());
-      for (int j = 0; j < n; ++j) {
-        const double d = (points.col(j) - q).norm();
-        if (d < nearest.back()) {
-          nearest.back() = d;
-          for (int k = K - 1; k > 0 && nearest[k] < nearest[k - 1]; --k) std::swap(nearest[k], nearest[k - 1]);
-        }
+  std::vector<double> nearest(K > 0 ? K : 1);
+  auto densityAt = [&](const Eigen::VectorXd& q) {
+    // Eq. 2 at a point that is not a frame: its K nearest frames.
+    std::fill(nearest.begin(), nearest.end(), std::numeric_limits<double>::infinity());
+    for (int j = 0; j < n; ++j) {
+      const double d = (points.col(j) - q).norm();
+      if (d < nearest.back()) {
+        nearest.back() = d;
+        for (int k = K - 1; k > 0 && nearest[k] < nearest[k - 1]; --k) std::swap(nearest[k], nearest[k - 1]);
       }
-      double rho = 0;
-      for (int k = 0; k < K; ++k) rho += std::exp(-nearest[k]);
-      return rho;
-    };
+    }
+    double rho = 0;
+    for (int k = 0; k < K; ++k) rho += std::exp(-nearest[k]);
+    return rho;
+  };
+  // Lowest density on the straight path from point c to its nearest denser point, over c's own
+  // density; 0 for the densest point.
+  auto valleyRatioOf = [&](int c) {
+    const int h = out.nearestHigher[c];
+    if (h < 0 || K == 0) return 0.0;
+    double own = 0;
+    for (int k = 0; k < K; ++k) own += std::exp(-knn[std::size_t(c) * K + k].distance);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int s = 1; s < kValleySamples; ++s) {
+      const double t = double(s) / kValleySamples;
+      lowest = std::min(lowest, densityAt((1 - t) * points.col(c) + t * points.col(h)));
+    }
+    return own > 0 ? lowest / own : 0.0;
+  };
+  if (options.clusters == 0 && options.subPeakValley > 0 && out.inflection > 1) {
     out.valleyRatio.assign(out.inflection, 0.0);
     std::vector<int> kept;
     for (int r = 0; r < out.inflection; ++r) {
-      const int c = out.order[r], h = out.nearestHigher[c];
-      if (h < 0 || K == 0) {
-        kept.push_back(c);
-        continue;
-      }
-      double own = 0;
-      for (int k = 0; k < K; ++k) own += std::exp(-knn[std::size_t(c) * K + k].distance);
-      double lowest = std::numeric_limits<double>::infinity();
-      for (int s = 1; s < kValleySamples; ++s) {
-        const double t = double(s) / kValleySamples;
-        lowest = std::min(lowest, densityAt((1 - t) * points.col(c) + t * points.col(h)));
-      }
-      out.valleyRatio[r] = own > 0 ? lowest / own : 0.0;
-      if (out.valleyRatio[r] < options.subPeakValley)
+      const int c = out.order[r];
+      out.valleyRatio[r] = valleyRatioOf(c);
+      if (out.nearestHigher[c] < 0 || K == 0 || out.valleyRatio[r] < options.subPeakValley)
         kept.push_back(c);
       else
         out.subPeakRanks.push_back(r);
@@ -206,6 +209,21 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
     out.centers = kept;
   } else {
     out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
+  }
+  // Split test, the mirror of the above: a candidate ranked after Eq. 7's answer that is
+  // separated from its nearest denser point by a deep valley (CfsfdpOptions::splitValley) and
+  // whose weight is not negligible (CfsfdpOptions::splitMinWeight) is a behaviour of its own
+  // whatever Eq. 7 said, and becomes a centre too. Weights are sorted, so the scan stops at the
+  // first weight below the floor; ranks stay below maxClusters as for Eq. 7.
+  if (options.clusters == 0 && options.splitValley > 0 && K > 0) {
+    const int last = std::min(n, options.maxClusters);
+    for (int r = out.inflection; r < last && out.sortedWeights[r] >= options.splitMinWeight; ++r) {
+      const int c = out.order[r];
+      if (out.nearestHigher[c] >= 0 && valleyRatioOf(c) < options.splitValley) {
+        out.centers.push_back(c);
+        out.splitRanks.push_back(r);
+      }
+    }
   }
   // The densest point must lead a cluster, or the fallback below could not reach every point.
   // It always has rho = delta = 1, hence rank 0, unless weights are all equal; make sure.

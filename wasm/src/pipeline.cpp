@@ -185,6 +185,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     result.inflectionRatio = dp.inflectionRatio;
     result.inflection = dp.inflection;
     result.subPeakRanks = dp.subPeakRanks;
+    result.splitRanks = dp.splitRanks;
     report("cfsfdp", 0.8);
     initialReduced = labelsToSegments(dp.labels, red.weight,
                                       kMinInitialSegmentSeconds * (motion.fps > 0 ? motion.fps : 120.0),

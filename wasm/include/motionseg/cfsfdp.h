@@ -2,8 +2,10 @@
 // CFSFDP (Rodriguez & Laio 2014) with kNN density (Eq. 2), centre weight rho * delta (Eq. 5),
 // the number of clusters from the inflection point of the sorted weights (Eqs. 6-7,
 // Algorithm 1), less the centres there that are sub-peaks of a denser one (no density valley
-// on the way to it, CfsfdpOptions::subPeakValley; not in the paper), and allocation of the
-// other points (Algorithm 2); then frame labels become segments (G, E).
+// on the way to it, CfsfdpOptions::subPeakValley; not in the paper), plus the candidates after
+// it that a deep valley separates from their nearest denser point (CfsfdpOptions::splitValley;
+// not in the paper), and allocation of the other points (Algorithm 2); then frame labels
+// become segments (G, E).
 //
 // Points are columns of a matrix (here: reduced frames, 0-based). Distances are Euclidean.
 // Everything is deterministic: ties in density, distance and weight go to the lower index.
@@ -46,13 +48,33 @@ struct CfsfdpOptions {
   // 0.9 only bd_mix2; 0.8 also bk_mix2 11 -> 10 (average 0.801) but synth seed 2 drops a real
   // behaviour (k 7 -> 6, 0.852 -> 0.720).
   double subPeakValley = 0.85;
+  // Automatic k only (split test, the mirror of the sub-peak test): a candidate ranked AFTER
+  // the Eq. 7 answer (below maxClusters) whose path to its nearest denser point falls below this
+  // fraction of its own density, and whose weight is at least splitMinWeight, is a behaviour of
+  // its own whatever Eq. 7 said, and becomes a centre too; 0: off.
+  // Why: Eq. 7 stops early where the first weights are close together (synthetic seed 12:
+  // w = 1, 0.93, 0.65, ..., so the "average drop so far" at x = 2 is tiny and wins: k 2 of 8).
+  // Behaviours Eq. 7 missed had valley ratios 0.38-0.68 at weights 0.32-0.65; further peaks of
+  // behaviours already counted 0.64-0.70 at weight >= 0.3, or weigh less (labels used for this
+  // diagnosis only). The gap is narrow: 0.65 misses HDM05 bd_mix1's sneak (0.676), 0.72 splits
+  // CMU 13_30's squat (0.702, accuracy 0.959 -> 0.880). Measured: real average 0.804 -> 0.827
+  // (bd_mix1 k 4 -> 6, 0.664 -> 0.870; nothing else changes); synthetic seeds 1-12 mean 0.730
+  // -> 0.816 (seed 12 k 2 -> 6); held-out seeds 13-40 mean 0.665 -> 0.762, correct cuts 166 ->
+  // 189 of 252, seeds below 0.6 accuracy 7 -> 1.
+  double splitValley = 0.68;
+  // ... and the weight (Eq. 5, normalised: the top centre has 1) such a candidate needs: below
+  // it a deep valley is mostly a side cloud of a behaviour already counted. Without it 13_30
+  // goes to k 6 (0.959 -> 0.914); 0.25 and 0.35 each cost synthetic seed 10 (0.820 -> 0.795,
+  // 0.708).
+  double splitMinWeight = 0.3;
 };
 
 // Intervals of the straight path from a centre to its nearest denser point: its kValleySamples - 1
-// inner points are tested (CfsfdpOptions::subPeakValley). Each costs one O(n) pass, so the
-// test adds O(maxClusters * kValleySamples * n) time and no memory beyond O(n * K) (CMU 86_09:
-// cfsfdp ~31 ms, whole pipeline ~0.18 s as before); 20 resolves a valley a twentieth of the
-// centre-to-centre distance wide, narrower than any gap between behaviours seen.
+// inner points are tested (CfsfdpOptions::subPeakValley and splitValley). Each costs one O(n)
+// pass, so the tests add O(maxClusters * kValleySamples * n) time and no memory beyond O(n * K)
+// (the split test only looks at candidates of weight >= splitMinWeight, 0-6 of them here;
+// CMU 86_09: cfsfdp ~31 ms, whole pipeline ~0.18 s as before); 20 resolves a valley a
+// twentieth of the centre-to-centre distance wide, narrower than any gap between behaviours seen.
 constexpr int kValleySamples = 20;
 
 struct CfsfdpResult {
@@ -67,7 +89,9 @@ struct CfsfdpResult {
   // the centre's own density (0 for the densest; empty when the test did not run).
   std::vector<double> valleyRatio;
   std::vector<int> subPeakRanks;      // candidate ranks dropped as sub-peaks, increasing
-  std::vector<int> centers;           // point indices, by rank: the candidates less the sub-peaks
+  std::vector<int> splitRanks;        // ranks >= inflection added by the split test, increasing
+  std::vector<int> centers;           // point indices, by rank: the candidates less the sub-peaks,
+                                      // then the split ranks
   std::vector<int> labels;            // cluster per point, 0-based, in rank order of centres
 };
 

@@ -71,6 +71,8 @@ struct SegmentationResult {
   std::vector<double> sortedWeights;  // weights in descending order (Fig. 5)
   std::vector<double> inflectionRatio;  // Eq. 7's ratio per rank (Fig. 6)
   int inflection = 0;                 // rank of the inflection point: candidates = ranks [0, inflection)
+  std::vector<int> splitRanks;        // ranks >= inflection added as centres by the split test
+                                      // (cfsfdp.h: a deep density valley to the nearest denser point)
   std::vector<int> subPeakRanks;      // candidate ranks dropped as sub-peaks (cfsfdp.h); the
                                       // other candidates are the centres
 

@@ -41,6 +41,7 @@ export interface RawTeaching {
   inflectionRatio: Float64Array;
   inflection: number;
   subPeakRanks: Int32Array;
+  splitRanks: Int32Array;
   energy: Float64Array;
   similaritySize: number;
   similarity: Float32Array;

@@ -57,6 +57,7 @@ export interface Teaching {
   inflectionRatio: Float64Array;
   inflection: number; // Eq. 7: centre candidates are ranks [0, inflection)
   subPeakRanks: Int32Array; // candidate ranks dropped as sub-peaks of a denser centre
+  splitRanks: Int32Array; // ranks after the inflection added as centres (a deep density valley)
   energy: Float64Array; // per ACA iteration (index 0: after initialisation)
   similaritySize: number;
   similarity: Float32Array; // similaritySize^2, row-major

@@ -170,13 +170,19 @@ export class TeachingPlots {
     const xs = Array.from({ length: this.shownRanks }, (_, i) => i + 1);
     const ys = xs.map((_, i) => t.sortedWeights[i]);
     // Eq. 7's candidates, less those dropped as sub-peaks of a denser centre (no density
-    // valley between them): drawn hollow, so the plot shows both steps that set k.
+    // valley between them): drawn hollow, so the plot shows every step that sets k; plus the
+    // ranks after the inflection that a deep valley makes centres (split test), drawn filled.
     const subPeak = new Set(t.subPeakRanks);
+    const split = new Set(t.splitRanks);
     const isCandidate = (i: number) => i < t.inflection;
-    const centres = xs.map((_, i) => (isCandidate(i) && !subPeak.has(i) ? t.sortedWeights[i] : null));
+    const centres = xs.map((_, i) => ((isCandidate(i) && !subPeak.has(i)) || split.has(i) ? t.sortedWeights[i] : null));
     const subPeaks = xs.map((_, i) => (isCandidate(i) && subPeak.has(i) ? t.sortedWeights[i] : null));
-    const k = t.inflection - subPeak.size;
-    const dropped = subPeak.size === 0 ? '' : ` (${t.inflection} at the inflection, ${subPeak.size} sub-peak${subPeak.size === 1 ? '' : 's'} dropped)`;
+    const k = t.inflection - subPeak.size + split.size;
+    const steps = [
+      ...(subPeak.size === 0 ? [] : [`${subPeak.size} sub-peak${subPeak.size === 1 ? '' : 's'} dropped`]),
+      ...(split.size === 0 ? [] : [`${split.size} split off by a valley`]),
+    ];
+    const dropped = steps.length === 0 ? '' : ` (${t.inflection} at the inflection, ${steps.join(', ')})`;
     const opts: uPlot.Options = {
       ...this.size(this.els.weights),
       title: `Sorted weights ρ·δ: k = ${k}${dropped}`,
