@@ -139,6 +139,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   result.fps = motion.fps;
   result.params = params;
   const int frames = result.frames;
+  const double rate = motion.fps > 0 ? motion.fps : 120.0;  // frames per second
 
   // 1-3. Key joints, features of every original frame, timing reduction.
   auto t = Clock::now();
@@ -172,7 +173,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     options.knn = params.knn;
     options.clusters = params.clusters;
     options.normalizeFeatures = false;  // done above
-    const double seconds = frames / (motion.fps > 0 ? motion.fps : 120.0);
+    const double seconds = frames / rate;
     // At least 2, so that a short capture can still show two behaviours.
     options.maxClusters = std::clamp(int(std::floor(seconds / kSecondsPerCluster)), 2,
                                      options.maxClusters);
@@ -187,13 +188,12 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     result.subPeakRanks = dp.subPeakRanks;
     result.splitRanks = dp.splitRanks;
     report("cfsfdp", 0.8);
-    initialReduced = labelsToSegments(dp.labels, red.weight,
-                                      kMinInitialSegmentSeconds * (motion.fps > 0 ? motion.fps : 120.0),
-                                      context);
+    initialReduced =
+        labelsToSegments(dp.labels, red.weight, kMinInitialSegmentSeconds * rate, context);
     // A forced k is the user's count of behaviours: kept as given.
     if (params.clusters == 0)
       initialReduced = mergeAlternatingClusters(initialReduced, kMinAlternatingRuns, red.weight,
-                                                kMaxHalfCycleSeconds * (motion.fps > 0 ? motion.fps : 120.0));
+                                                kMaxHalfCycleSeconds * rate);
   } else if (n == 1) {
     result.rho = result.delta = result.weight = result.sortedWeights = {1.0};
     result.inflectionRatio = {0.0};
@@ -218,7 +218,6 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     AcaOptions options;
     options.nmax = params.nmax;
     options.maxIterations = params.maxIterations;
-    const double rate = motion.fps > 0 ? motion.fps : 120.0;
     options.nmin = std::max(1, int(std::lround(kMinAcaSegmentSeconds * rate / red.step)));
     // AcaOptions needs nmax >= 2 nmin; a user's short nmax wins over the default nmin.
     if (options.nmax < 2 * options.nmin) options.nmin = std::max(1, options.nmax / 2);

@@ -5,11 +5,12 @@
 // cover [0, frames) in order, without gaps or overlaps.
 //
 // Stages: features (features.h) -> timing reduction (reduction.h) -> CFSFDP on the behaviour
-// context, k from Eq. 7 on log weights, then clusters whose segments take turns (a b a b: the
-// half-cycles of one slow periodic behaviour) merged when k is automatic (cfsfdp.h) -> ACA on
-// the frame kernel with segments of 0.25 s to nmax reduced frames (aca.h) -> cut refinement
-// within +-1 s, a post-step that is not in the paper (refine.h). `energy` is ACA's trace: it
-// does not include the refinement.
+// context, k from Eq. 7 on log weights, less sub-peaks and plus candidates split off by a
+// density valley, then clusters whose segments take turns (a b a b: the half-cycles of one slow
+// periodic behaviour) merged, these three only when k is automatic (cfsfdp.h) -> ACA on the
+// frame kernel with segments of 0.25 s to nmax reduced frames (aca.h) -> cut refinement within
+// +-1 s on the behaviour context, a post-step that is not in the paper (refine.h). `energy` is
+// ACA's trace: it does not include the refinement.
 #pragma once
 #include <functional>
 #include <string>
