@@ -161,11 +161,6 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   const int found = findInflection(out.sortedWeights, options.maxClusters,
                                    options.singleClusterRatio, &out.inflectionRatio);
   out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
-  // Border-density test (Rodriguez & Laio's halo idea) on the automatic answer: a centre whose
-  // straight path to its nearest denser point never falls below options.subPeakValley of its own
-  // density sits on a ridge of a denser cloud, a sub-peak of that behaviour, not a behaviour of
-  // its own; it is dropped and its points follow their nearest denser point as any others.
-  // A forced count is the user's and is kept.
   std::vector<double> nearest(K > 0 ? K : 1);
   auto densityAt = [&](const Eigen::VectorXd& q) {
     // Eq. 2 at a point that is not a frame: its K nearest frames.
@@ -174,7 +169,8 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
       const double d = (points.col(j) - q).norm();
       if (d < nearest.back()) {
         nearest.back() = d;
-        for (int k = K - 1; k > 0 && nearest[k] < nearest[k - 1]; --k) std::swap(nearest[k], nearest[k - 1]);
+        for (int k = K - 1; k > 0 && nearest[k] < nearest[k - 1]; --k)
+          std::swap(nearest[k], nearest[k - 1]);
       }
     }
     double rho = 0;
@@ -195,6 +191,11 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
     }
     return own > 0 ? lowest / own : 0.0;
   };
+  // Border-density test (Rodriguez & Laio's halo idea) on the automatic answer: a centre whose
+  // straight path to its nearest denser point never falls below options.subPeakValley of its own
+  // density sits on a ridge of a denser cloud, a sub-peak of that behaviour, not a behaviour of
+  // its own; it is dropped and its points follow their nearest denser point as any others.
+  // A forced count is the user's and is kept.
   if (options.clusters == 0 && options.subPeakValley > 0 && out.inflection > 1) {
     out.valleyRatio.assign(out.inflection, 0.0);
     std::vector<int> kept;
