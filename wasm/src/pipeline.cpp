@@ -49,6 +49,11 @@ constexpr int kBandwidthRows = 800;
 constexpr int kSimilarityGrid = 256;
 // Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
 // cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
+// A 0.7-1 s action (HDM05 hop) is shorter than the window and gets no peak of its own, but
+// every alternative measured lost elsewhere (real average 0.827 and synthetic 0.816 with this
+// one): a triangle window (86_01 k 3), a box of +-1 s then +-0.5 s (bd_mix1 k 4), rows for two
+// windows (1 + 0.5 s: 86_09 k 8; 1 + 2 s: 86_09 precision 0.25, synthetic 0.764), a window per
+// frame from the local period (86_01 k 3 or 6, though bd_mix2 0.647 -> 0.89).
 constexpr double kContextSeconds = 1.0;
 // Shortest ACA segment. With nmin = 1 the dynamic programme may carve one-frame segments out
 // of a transition and stop after one sweep; a quarter second is shorter than any behaviour

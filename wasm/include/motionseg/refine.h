@@ -15,6 +15,7 @@
 // over CMU 86, Subject 13 and four HDM05 joins with the true k: 36 of 48 true cuts found
 // against 32 with the kernel (86_01: 6 of 6), accuracy 0.839 against 0.834; on 12 synthetic
 // sequences (crossfaded behaviours, where the kernel is at its best) 90 of 108 against 92.
+// The context is CFSFDP's own +-1 s: +-0.25-0.75 s, which blur a cut less, found 32-35 of 48.
 //
 // Frames are REDUCED frames (0-based, end exclusive) unless stated otherwise.
 #pragma once
