@@ -1,13 +1,14 @@
 // bin/motionseg.mjs against build/native/motionseg: the same stdout JSON (segment timings
 // aside), the same exit codes, the same one-line stderr messages.
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { describe, expect, test } from 'vitest';
+import { afterAll, describe, expect, test } from 'vitest';
 
 import { dataPath, haveData, nativeCli, noNativeMessage, runNative, runNode } from './wasm-support';
 
 const scratch = mkdtempSync(path.join(tmpdir(), 'motionseg-cli-test-'));
+afterAll(() => rmSync(scratch, { recursive: true, force: true }));
 const synthBvh = path.join(scratch, 'native-synth.bvh');
 const synthCsv = path.join(scratch, 'native-synth.csv');
 

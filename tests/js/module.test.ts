@@ -1,10 +1,10 @@
 // The WASM module in Node against the native CLI: every motion file of the shared data loads
 // with the same info and positions, segmentation and evaluation agree, errors carry the CLI's
 // stderr line, progress arrives in order, and the hand-written declarations match the module.
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { describe, expect, test } from 'vitest';
+import { afterAll, describe, expect, test } from 'vitest';
 
 import { pickFiles } from '../../web/src/core/module';
 import {
@@ -22,6 +22,7 @@ import {
 } from './wasm-support';
 
 const scratch = mkdtempSync(path.join(tmpdir(), 'motionseg-module-test-'));
+afterAll(() => rmSync(scratch, { recursive: true, force: true }));
 
 /** Member names declared in one interface of the hand-written .d.ts. */
 function declaredMembers(interfaceName: string): string[] {

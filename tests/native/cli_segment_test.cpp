@@ -4,6 +4,8 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -31,13 +33,18 @@ std::string slurp(const fs::path& path) {
   return text.str();
 }
 
+// One folder per test process, removed when the process ends.
 fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("motionseg_cli_segment_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Folder {
+    fs::path path = fs::temp_directory_path() / ("motionseg_cli_segment_" + std::to_string(::getpid()));
+    Folder() { fs::create_directories(path); }
+    ~Folder() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  };
+  static const Folder folder;
+  return folder.path;
 }
 
 Output run(const std::string& arguments) {
@@ -361,4 +368,27 @@ TEST(CliBench, JoinsHdm05CutsContinuously) {
   EXPECT_NEAR(last[2].get<double>(), first[2].get<double>(), 1e-3);
   EXPECT_GT(std::abs(far[0].get<double>() - last[0].get<double>()) + std::abs(far[2].get<double>() - last[2].get<double>()),
             0.5);  // the jog does move
+  // The pose does not jump at the seam (blendSeam): no joint moves relative to the root by
+  // more from frame 243 to 244 than it does in one frame of the jog just before.
+  auto relative = [&](int frame) {
+    Output p = run("positions '" + (dir / "export" / "two_cuts.bvh").string() + "' --frame " + std::to_string(frame));
+    const nlohmann::json positions = nlohmann::json::parse(p.out);
+    std::vector<Eigen::Vector3d> out;
+    for (const auto& joint : positions["joints"]) {
+      const auto& q = joint["position"];
+      out.emplace_back(q[0].get<double>(), q[1].get<double>(), q[2].get<double>());
+    }
+    for (std::size_t j = out.size(); j-- > 0;) out[j] -= out[0];
+    return out;
+  };
+  auto largestStep = [&](int frame) {
+    const auto a = relative(frame), b = relative(frame + 1);
+    double largest = 0;
+    for (std::size_t j = 0; j < a.size(); ++j) largest = std::max(largest, (b[j] - a[j]).norm());
+    return largest;
+  };
+  double jog = 0;
+  for (int frame = 200; frame < 220; ++frame) jog = std::max(jog, largestStep(frame));
+  EXPECT_GT(jog, 0.0);
+  EXPECT_LE(largestStep(243), jog);
 }
