@@ -167,6 +167,13 @@ TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   EXPECT_EQ(findInflection({0, 0, 0, 0}, 20, 0.5), 1);
   EXPECT_EQ(findInflection({}, 20, 0.5), 0);
   EXPECT_EQ(findInflection({0.3}, 20, 0.5), 1);
+  // The largest ratio at the search cap (x = 5: log 2 over the mean drop log(1/0.4)/4) is where
+  // the search stopped, not a bend: the best rank below it (x = 2) is the answer. At the end
+  // of the data instead (cap 6 > the 5 ranks that have a next weight) x = 5 stands.
+  const std::vector<double> falling = {1.0, 0.8, 0.5, 0.45, 0.4, 0.2};
+  EXPECT_EQ(findInflection(falling, 5, 0.5, &ratios), 2);
+  EXPECT_GT(ratios[4], ratios[1]);
+  EXPECT_EQ(findInflection(falling, 6, 0.5), 5);
 }
 
 TEST(Cfsfdp, ASubPeakOnARidgeIsDroppedAndASeparateBlobKept) {

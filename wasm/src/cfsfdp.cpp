@@ -61,8 +61,8 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
     return std::min(cap, next / average);
   };
   const double* w = sortedWeights.data();  // w[r] is the paper's w_{r+1}
-  int best = 1, bestLinear = 1;
-  double bestRatio = -1, bestLinearRatio = -1;
+  int best = 1, bestLinear = 1, bestInner = 1;
+  double bestRatio = -1, bestLinearRatio = -1, bestInnerRatio = -1;
   const int last = std::min(maxClusters, n - 1);
   for (int x = 2; x <= last; ++x) {
     const double linear = eq7(w[x - 1] - w[x], (w[0] - w[x - 1]) / (x - 1));
@@ -79,7 +79,13 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
       bestRatio = ratio;
       best = x;
     }
+    if (x < last && ratio > bestInnerRatio) {
+      bestInnerRatio = ratio;
+      bestInner = x;
+    }
   }
+  // A maximum at the search cap is where the search stopped, not a bend the curve showed.
+  if (best == last && last == maxClusters && bestInnerRatio >= 0) best = bestInner;
   // Whether there is more than one cluster at all is the linear rule's call: on one blob the
   // log ratios of the smooth tail reach ~0.9 (small weights, noisy ratios), while the linear
   // ones stay low; with two or more behaviours both see a clear drop.

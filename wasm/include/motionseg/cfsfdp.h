@@ -107,8 +107,13 @@ struct CfsfdpResult {
 // drop is, as on a handful of points, the linear rule's answer is returned).
 // Returns the number of centres x (>= 1), searching x in [2, maxClusters]; 1 when no LINEAR
 // Eq. 7 ratio (the paper's, as published) reaches singleClusterRatio: deep in the tail of a
-// single cloud the log ratios are noisy, the linear ones are not. ratios, if given, receives
-// the log-scale ratio per 0-based rank (rank x-1 holds it at x; 0 where not evaluated).
+// single cloud the log ratios are noisy, the linear ones are not. When the largest ratio is at
+// x = maxClusters (the search cap, not the end of the data), the best x below it is returned:
+// the curve was still falling there, so the cap, not a bend, made that rank win. Measured: it
+// fires on HDM05 bd_mix2 (k 8 -> 7, accuracy 0.647 -> 0.719) and bk_mix2 (11 -> 10, 0.547 ->
+// 0.594) of the 9 real sequences and on 1 of 40 short synthetic ones (k 9 -> 8 of 8); nowhere
+// else, so nothing else changes. ratios, if given, receives the log-scale ratio per 0-based
+// rank (rank x-1 holds it at x; 0 where not evaluated).
 constexpr double kWeightFloor = 1e-3;
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
                    double singleClusterRatio, std::vector<double>* ratios = nullptr);
