@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "motionseg/cfsfdp.h"
 
@@ -357,6 +358,29 @@ TEST(CfsfdpSegments, ClustersThatTakeTurnsMerge) {
   // minRuns below 2 (or no chain) leaves the segments as they are.
   EXPECT_EQ(mergeAlternatingClusters(runs, 0, {}, 2).size(), runs.size());
   EXPECT_TRUE(mergeAlternatingClusters({}, 4, {}, 2).empty());
+}
+
+TEST(CfsfdpSegments, MirroredClustersThatTakeTurnsMerge) {
+  // Two rows, "left" and "right", each the other's mirror. Runs a b a c: a leans left (1, 0),
+  // b right (0, 1), c is both at once (2, 2) and is its own mirror.
+  const std::vector<Segment> runs = {{0, 4, 0}, {4, 8, 1}, {8, 12, 0}, {12, 16, 2}};
+  Eigen::MatrixXd points(2, 16);
+  for (int f = 0; f < 16; ++f) {
+    const int c = f < 4 || (f >= 8 && f < 12) ? 0 : f < 8 ? 1 : 2;
+    points.col(f) = c == 0 ? Eigen::Vector2d(1, 0) : c == 1 ? Eigen::Vector2d(0, 1) : Eigen::Vector2d(2, 2);
+  }
+  const std::vector<int> mirror = {1, 0};
+  std::vector<Segment> s = mergeMirroredAlternations(runs, points, mirror, {}, 4, 0.85);
+  ASSERT_EQ(s.size(), 2u);  // a b a is one behaviour now
+  EXPECT_EQ(s[0].end, 12);
+  EXPECT_EQ(s[1].cluster, 1);
+  // Not mirror images: b leans nowhere (3, 3), so mirroring it changes nothing.
+  for (int f = 4; f < 8; ++f) points.col(f) = Eigen::Vector2d(3, 3);
+  EXPECT_EQ(mergeMirroredAlternations(runs, points, mirror, {}, 4, 0.85).size(), 4u);
+  // Mirror images, but each side lasts longer than a half-cycle: two behaviours.
+  for (int f = 4; f < 8; ++f) points.col(f) = Eigen::Vector2d(0, 1);
+  EXPECT_EQ(mergeMirroredAlternations(runs, points, mirror, {}, 3, 0.85).size(), 4u);
+  EXPECT_THROW(mergeMirroredAlternations(runs, points, {0}, {}, 4, 0.85), std::invalid_argument);
 }
 
 TEST(CfsfdpSegments, AShortRunJoinsTheNeighbourItResembles) {

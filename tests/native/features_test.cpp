@@ -152,6 +152,19 @@ TEST(Features, ContextIsSteadyWithinAPeriodicBehaviour) {
   EXPECT_GT(range(frame, 130, 470), 5 * withinWalk / across * (frame.col(300) - frame.col(900)).norm());
 }
 
+TEST(Features, ContextMirrorSwapsLeftAndRight) {
+  const std::vector<int> mirror = contextMirrorRows();
+  ASSERT_EQ(int(mirror.size()), kContextRows);
+  for (int r = 0; r < kContextRows; ++r) EXPECT_EQ(mirror[mirror[r]], r) << r;  // an involution
+  // lhumerus (0) <-> rhumerus (3), lfoot (8) <-> rfoot (11), in both the centre distances and
+  // the angular speeds; the root's rows stay.
+  EXPECT_EQ(mirror[0], 3);
+  EXPECT_EQ(mirror[8], 11);
+  EXPECT_EQ(mirror[kCentreRows + 2], kCentreRows + 5);
+  EXPECT_EQ(mirror[kContextRows - 2], kContextRows - 2);
+  EXPECT_EQ(mirror[kContextRows - 1], kContextRows - 1);
+}
+
 TEST(Features, EmptyAndSingleFrameMotions) {
   Motion none = fixtureSkeleton(120, 0);
   RawFeatures a = featuresOf(none);

@@ -296,7 +296,7 @@ TEST(PipelineRealData, Cmu86Trial09) {
 
 TEST(PipelineRealData, Cmu13FoxHughes) {
   MOTIONSEG_REQUIRE_DATA();
-  const std::pair<const char*, double> trials[] = {{"13_29", 0.85}, {"13_30", 0.95}, {"13_31", 0.81}};
+  const std::pair<const char*, double> trials[] = {{"13_29", 0.9}, {"13_30", 0.95}, {"13_31", 0.88}};
   for (const auto& [trial, floor] : trials) {
     const Scores final = evaluateOn(dataPath(std::string("mocap6_fox_hughes/amc/") + trial + ".amc"),
                                     dataPath(std::string("mocap6_fox_hughes/") + trial + "_labels_120fps.csv"));

@@ -2,6 +2,7 @@
 #include "motionseg/cfsfdp.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -401,6 +402,55 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
         if (s.cluster == drop) s.cluster = keep;
       merged = true;
       break;
+    }
+    if (merged) runs = mergeSameClusterRuns(runs);
+  }
+  renumberByAppearance(runs);
+  return runs;
+}
+
+std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments,
+                                               const Eigen::MatrixXd& points,
+                                               const std::vector<int>& mirrorRows,
+                                               const std::vector<double>& weights,
+                                               double maxRunWeight, double mirrorRatio) {
+  if (int(mirrorRows.size()) != points.rows())
+    throw std::invalid_argument("mergeMirroredAlternations: one mirror row per point row");
+  std::vector<Segment> runs = segments;
+  auto weightOf = [&](const Segment& s) {
+    if (weights.empty()) return double(s.end - s.start);
+    double w = 0;
+    for (int f = s.start; f < s.end; ++f) w += weights[f];
+    return w;
+  };
+  for (bool merged = true; merged && mirrorRatio > 0;) {
+    merged = false;
+    int clusters = 0;
+    for (const Segment& s : runs) clusters = std::max(clusters, s.cluster + 1);
+    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(points.rows(), clusters);
+    std::vector<double> clusterWeight(clusters, 0.0);
+    for (const Segment& s : runs)
+      for (int f = s.start; f < s.end; ++f) {
+        const double w = weights.empty() ? 1.0 : weights[f];
+        mean.col(s.cluster) += w * points.col(f);
+        clusterWeight[s.cluster] += w;
+      }
+    for (int c = 0; c < clusters; ++c)
+      if (clusterWeight[c] > 0) mean.col(c) /= clusterWeight[c];
+    for (std::size_t i = 0; i + 2 < runs.size() && !merged; ++i) {
+      const Segment &a = runs[i], &b = runs[i + 1], &c = runs[i + 2];
+      if (c.cluster != a.cluster || weightOf(a) > maxRunWeight || weightOf(b) > maxRunWeight ||
+          weightOf(c) > maxRunWeight)
+        continue;
+      Eigen::VectorXd mirrored(points.rows());
+      for (Eigen::Index r = 0; r < points.rows(); ++r) mirrored[mirrorRows[r]] = mean(r, b.cluster);
+      const double direct = (mean.col(a.cluster) - mean.col(b.cluster)).norm();
+      if ((mean.col(a.cluster) - mirrored).norm() < mirrorRatio * direct) {
+        const int keep = std::min(a.cluster, b.cluster), drop = std::max(a.cluster, b.cluster);
+        for (Segment& s : runs)
+          if (s.cluster == drop) s.cluster = keep;
+        merged = true;
+      }
     }
     if (merged) runs = mergeSameClusterRuns(runs);
   }

@@ -2,7 +2,9 @@
 #include "motionseg/features.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
 
 #include "motionseg/kinematics.h"
 
@@ -157,6 +159,24 @@ Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windo
   }
   const double rate = fps > 0 ? fps : 120.0;
   return boxFilter(x, std::max(0, int(std::lround(windowSeconds * rate))));
+}
+
+std::vector<int> contextMirrorRows() {
+  // A key joint's mirror is the one whose name differs only in its l/r prefix.
+  std::array<int, kKeyJointCount> mirrorJoint{};
+  for (int k = 0; k < kKeyJointCount; ++k) {
+    std::string name = kKeyJointNames[std::size_t(k)];
+    name[0] = name[0] == 'l' ? 'r' : 'l';
+    for (int m = 0; m < kKeyJointCount; ++m)
+      if (name == kKeyJointNames[std::size_t(m)]) mirrorJoint[std::size_t(k)] = m;
+  }
+  std::vector<int> rows(kContextRows);
+  for (int r = 0; r < kContextRows; ++r) rows[r] = r;
+  for (int k = 0; k < kKeyJointCount; ++k) {
+    rows[k] = mirrorJoint[std::size_t(k)];                                 // centre distance
+    rows[kCentreRows + k] = kCentreRows + mirrorJoint[std::size_t(k)];  // angular speed
+  }
+  return rows;
 }
 
 double frameDistance(const Eigen::MatrixXd& features, int i, int j) {

@@ -41,6 +41,14 @@ constexpr int kMinAlternatingRuns = 4;
 // periodic exercise are short (13_29's all merge with a cap of 2 s, none with 1.5 s), while
 // behaviours that do take turns in one take (walk, jump, walk, jump) each last longer.
 constexpr double kMaxHalfCycleSeconds = 3.0;
+// Two clusters whose short segments take turns a b a (each at most kMaxHalfCycleSeconds) are
+// merged when their mean behaviour contexts are mirror images: the mirror of one is nearer the
+// other than it is itself, by this factor (mergeMirroredAlternations, cfsfdp.h). Measured on
+// every such a b a chain in CMU 86, Subject 13, the HDM05 joins and 80 synthetic sequences:
+// the two sides of a bilateral exercise 0.39 (13_31 knee raise) and 0.70 (13_29 one-hand toe
+// touch), all other pairs 1.01-1.93; 0.85 sits in that gap. 13_29 0.861 -> 0.918 (k 8 -> 7),
+// 13_31 0.821 -> 0.899 (k 7 -> 6); nothing else changes.
+constexpr double kMirrorRatio = 0.85;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
 // frames (as Zhou's ACA sets it), so it follows the data's own scale.
 constexpr double kBandwidthFraction = 0.02;
@@ -196,9 +204,13 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     initialReduced =
         labelsToSegments(dp.labels, red.weight, kMinInitialSegmentSeconds * rate, context);
     // A forced k is the user's count of behaviours: kept as given.
-    if (params.clusters == 0)
+    if (params.clusters == 0) {
       initialReduced = mergeAlternatingClusters(initialReduced, kMinAlternatingRuns, red.weight,
                                                 kMaxHalfCycleSeconds * rate);
+      initialReduced = mergeMirroredAlternations(initialReduced, context, contextMirrorRows(),
+                                                 red.weight, kMaxHalfCycleSeconds * rate,
+                                                 kMirrorRatio);
+    }
   } else if (n == 1) {
     result.rho = result.delta = result.weight = result.sortedWeights = {1.0};
     result.inflectionRatio = {0.0};

@@ -148,4 +148,18 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
                                               const std::vector<double>& weights,
                                               double maxRunWeight);
 
+// The two sides of one bilateral movement that take turns quickly are one behaviour: wherever
+// three consecutive segments a b a, each of weight at most maxRunWeight, belong to two
+// clusters whose mean points are mirror images of each other, |m_a - mirror(m_b)| <
+// mirrorRatio * |m_a - m_b| (mirror: point row r moves to row mirrorRows[r]), the two clusters
+// become one, everywhere; repeated until no such chain is left. Cluster ids are renumbered 0..
+// in order of first appearance. Why: a left and a right knee raise are two density peaks, and
+// Eq. 7 counts both, but unlike two behaviours one is the other's mirror image; a behaviour
+// between two visits of another (walk, turn, walk) is not. See pipeline.cpp kMirrorRatio.
+std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments,
+                                               const Eigen::MatrixXd& points,
+                                               const std::vector<int>& mirrorRows,
+                                               const std::vector<double>& weights,
+                                               double maxRunWeight, double mirrorRatio);
+
 }  // namespace motionseg

@@ -13,6 +13,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <functional>
+#include <vector>
 
 #include "motionseg/key_joints.h"
 #include "motionseg/motion.h"
@@ -73,6 +74,10 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight = 
 // the signed mean over a cycle is about zero. ACA still works on the frame features.
 constexpr int kContextRows = 2 * kKeyJointCount + 2;
 Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds);
+
+// The performer's mirror image in context rows: mirror[r] is the row that row r becomes when
+// left and right swap (lhumerus <-> rhumerus, ...); the root's rows stay. kContextRows entries.
+std::vector<int> contextMirrorRows();
 
 // Euclidean distance between columns i and j: the paper's frame distance.
 double frameDistance(const Eigen::MatrixXd& features, int i, int j);

@@ -7,7 +7,8 @@
 // Stages: features (features.h) -> timing reduction (reduction.h) -> CFSFDP on the behaviour
 // context, k from Eq. 7 on log weights, less sub-peaks and plus candidates split off by a
 // density valley, then clusters whose segments take turns (a b a b: the half-cycles of one slow
-// periodic behaviour) merged, these three only when k is automatic (cfsfdp.h) -> ACA on the
+// periodic behaviour; a b a when mirror images: its left and right sides) merged, these only
+// when k is automatic (cfsfdp.h) -> ACA on the
 // frame kernel with segments of 0.25 s to nmax reduced frames (aca.h) -> cut refinement within
 // +-1 s on the behaviour context, a post-step that is not in the paper (refine.h). `energy` is
 // ACA's trace: it does not include the refinement.
