@@ -3,7 +3,7 @@
 
 import './styles.css';
 import { createWorkerClient } from './core/client';
-import type { LoadedMotion, MotionsegClient, SegmentParams } from './core/types';
+import type { LoadedMotion, MotionsegClient, SegmentationResult, SegmentParams } from './core/types';
 import { slotColour } from './app/colors';
 import { exportFileName, parseSegmentsJson, segmentsToCsv, segmentsToJson, truthToCsv } from './app/export-format';
 import { planLoad } from './app/file-plan';
@@ -577,6 +577,14 @@ async function start(): Promise<void> {
     }
   }
 
+  /** Why the initial tier can have fewer clusters than the decision graph has centres. */
+  function fewerThanCentres(result: SegmentationResult): string {
+    const centres = result.teaching.centers.length;
+    const clusters = new Set(result.initial.segments.map((s) => s.cluster)).size;
+    if (clusters >= centres) return '';
+    return ` (from ${centres} centres: clusters that take turns or mirror each other are merged, segments under 0.5 s absorbed)`;
+  }
+
   /** The tiers in words: the canvas is not readable by screen readers (or tests). */
   function renderTierLegend(entry: MotionEntry | null): void {
     const line = (id: string, title: string, text: string | null) => {
@@ -590,7 +598,7 @@ async function start(): Promise<void> {
     const count = (segments: readonly { cluster: number }[], noun: string) =>
       `${segments.length} segments, ${new Set(segments.map((s) => s.cluster)).size} ${noun}`;
     line('tier-final', entry?.edited ? 'Result (edited)' : 'Result', entry?.result ? count(entry.segments, 'clusters') : entry ? 'not segmented yet' : null);
-    line('tier-initial', 'CFSFDP initial', entry?.result ? count(entry.result.initial.segments, 'clusters') : null);
+    line('tier-initial', 'CFSFDP initial', entry?.result ? count(entry.result.initial.segments, 'clusters') + fewerThanCentres(entry.result) : null);
     line('tier-truth', 'Truth', entry?.truth ? `${entry.truth.name}, ${entry.truth.segments.length} segments, ${new Set(entry.truth.segments.map((t) => t.label)).size} labels` : null);
   }
 
