@@ -5,7 +5,8 @@
 // on the way to it, CfsfdpOptions::subPeakValley; not in the paper), plus the candidates after
 // it that a deep valley separates from their nearest denser point (CfsfdpOptions::splitValley;
 // not in the paper), and allocation of the other points (Algorithm 2); then frame labels
-// become segments (G, E).
+// become segments (G, E), and clusters that are one behaviour taking turns with itself are
+// merged (mergeAlternatingClusters, mergeMirroredAlternations; not in the paper).
 //
 // Points are columns of a matrix (here: reduced frames, 0-based). Distances are Euclidean.
 // Everything is deterministic: ties in density, distance and weight go to the lower index.
