@@ -378,13 +378,7 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
                                               const std::vector<double>& weights,
                                               double maxRunWeight) {
   std::vector<Segment> runs = segments;
-  auto weightOf = [&](const Segment& s) {
-    if (weights.empty()) return double(s.end - s.start);
-    double w = 0;
-    for (int f = s.start; f < s.end; ++f) w += weights[f];
-    return w;
-  };
-  auto shortRun = [&](const Segment& s) { return weightOf(s) <= maxRunWeight; };
+  auto shortRun = [&](const Segment& s) { return segmentWeight(s, weights) <= maxRunWeight; };
   for (bool merged = true; merged && minRuns >= 2;) {
     merged = false;
     for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
@@ -417,31 +411,13 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
   if (int(mirrorRows.size()) != points.rows())
     throw std::invalid_argument("mergeMirroredAlternations: one mirror row per point row");
   std::vector<Segment> runs = segments;
-  auto weightOf = [&](const Segment& s) {
-    if (weights.empty()) return double(s.end - s.start);
-    double w = 0;
-    for (int f = s.start; f < s.end; ++f) w += weights[f];
-    return w;
-  };
+  auto shortRun = [&](const Segment& s) { return segmentWeight(s, weights) <= maxRunWeight; };
   for (bool merged = true; merged && mirrorRatio > 0;) {
     merged = false;
-    int clusters = 0;
-    for (const Segment& s : runs) clusters = std::max(clusters, s.cluster + 1);
-    Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(points.rows(), clusters);
-    std::vector<double> clusterWeight(clusters, 0.0);
-    for (const Segment& s : runs)
-      for (int f = s.start; f < s.end; ++f) {
-        const double w = weights.empty() ? 1.0 : weights[f];
-        mean.col(s.cluster) += w * points.col(f);
-        clusterWeight[s.cluster] += w;
-      }
-    for (int c = 0; c < clusters; ++c)
-      if (clusterWeight[c] > 0) mean.col(c) /= clusterWeight[c];
+    const Eigen::MatrixXd mean = clusterMeans(points, weights, runs);
     for (std::size_t i = 0; i + 2 < runs.size() && !merged; ++i) {
       const Segment &a = runs[i], &b = runs[i + 1], &c = runs[i + 2];
-      if (c.cluster != a.cluster || weightOf(a) > maxRunWeight || weightOf(b) > maxRunWeight ||
-          weightOf(c) > maxRunWeight)
-        continue;
+      if (c.cluster != a.cluster || !shortRun(a) || !shortRun(b) || !shortRun(c)) continue;
       Eigen::VectorXd mirrored(points.rows());
       for (Eigen::Index r = 0; r < points.rows(); ++r) mirrored[mirrorRows[r]] = mean(r, b.cluster);
       const double direct = (mean.col(a.cluster) - mean.col(b.cluster)).norm();

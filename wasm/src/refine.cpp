@@ -15,26 +15,17 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
   if (int(weights.size()) != n || int(firstFrame.size()) != n)
     throw std::invalid_argument("refineCuts: one weight and one first frame per reduced frame");
   if (!(reachFrames >= 0)) throw std::invalid_argument("refineCuts: reach must be >= 0");
-  int expected = 0, clusters = 0;
+  int expected = 0;
   for (const Segment& s : segments) {
     if (s.start != expected || s.end <= s.start || s.cluster < 0)
       throw std::invalid_argument("refineCuts: segments must partition the reduced frames");
     expected = s.end;
-    clusters = std::max(clusters, s.cluster + 1);
   }
   if (expected != n) throw std::invalid_argument("refineCuts: segments must cover every reduced frame");
   if (segments.size() < 2) return;
 
   // Cluster means as ACA left them: every cut is judged against the same means.
-  Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(context.rows(), clusters);
-  std::vector<double> clusterWeight(clusters, 0.0);
-  for (const Segment& s : segments)
-    for (int f = s.start; f < s.end; ++f) {
-      mean.col(s.cluster) += weights[f] * context.col(f);
-      clusterWeight[s.cluster] += weights[f];
-    }
-  for (int c = 0; c < clusters; ++c)
-    if (clusterWeight[c] > 0) mean.col(c) /= clusterWeight[c];
+  const Eigen::MatrixXd mean = clusterMeans(context, weights, segments);
 
   std::vector<double> gain;  // per frame in the window: cost under a minus cost under b
   for (std::size_t i = 0; i + 1 < segments.size(); ++i) {

@@ -26,4 +26,28 @@ void renumberByAppearance(std::vector<Segment>& segments) {
   }
 }
 
+double segmentWeight(const Segment& segment, const std::vector<double>& weights) {
+  if (weights.empty()) return double(segment.end - segment.start);
+  double w = 0;
+  for (int f = segment.start; f < segment.end; ++f) w += weights[f];
+  return w;
+}
+
+Eigen::MatrixXd clusterMeans(const Eigen::MatrixXd& points, const std::vector<double>& weights,
+                             const std::vector<Segment>& segments) {
+  int clusters = 0;
+  for (const Segment& s : segments) clusters = std::max(clusters, s.cluster + 1);
+  Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(points.rows(), clusters);
+  std::vector<double> clusterWeight(clusters, 0.0);
+  for (const Segment& s : segments)
+    for (int f = s.start; f < s.end; ++f) {
+      const double w = weights.empty() ? 1.0 : weights[f];
+      mean.col(s.cluster) += w * points.col(f);
+      clusterWeight[s.cluster] += w;
+    }
+  for (int c = 0; c < clusters; ++c)
+    if (clusterWeight[c] > 0) mean.col(c) /= clusterWeight[c];
+  return mean;
+}
+
 }  // namespace motionseg

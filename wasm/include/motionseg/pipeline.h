@@ -13,6 +13,7 @@
 // +-1 s on the behaviour context, a post-step that is not in the paper (refine.h). `energy` is
 // ACA's trace: it does not include the refinement.
 #pragma once
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <vector>
@@ -46,6 +47,14 @@ std::vector<Segment> mergeSameClusterRuns(const std::vector<Segment>& segments);
 
 // Cluster ids renumbered 0, 1, ... in order of first appearance.
 void renumberByAppearance(std::vector<Segment>& segments);
+
+// Sum of `weights` over the segment's frames; empty weights count 1 per frame.
+double segmentWeight(const Segment& segment, const std::vector<double>& weights);
+
+// Column c: the weighted mean of the columns of `points` in cluster c's segments (0 for a
+// cluster with no weight); one column per cluster id up to the largest. Empty weights: 1 each.
+Eigen::MatrixXd clusterMeans(const Eigen::MatrixXd& points, const std::vector<double>& weights,
+                             const std::vector<Segment>& segments);
 
 struct StageTimings {
   double features = 0, cfsfdp = 0, aca = 0, total = 0;  // milliseconds
