@@ -171,14 +171,7 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
       ++line;
       if (!row.empty() && row.back() == '\r') row.pop_back();
       if (line == 1 || row.empty()) continue;
-      std::vector<std::string> fields;
-      std::size_t at = 0;
-      while (true) {
-        std::size_t comma = row.find(',', at);
-        fields.push_back(row.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-        if (comma == std::string::npos) break;
-        at = comma + 1;
-      }
+      const std::vector<std::string> fields = splitCsvLine(row, csvPath, line);
       if (fields.size() < 6) throw InputError(csvPath, line, "expected file,actor,label,frames,start_frame,end_frame");
       CutInfo info{fields[1], fields[2], std::atoi(fields[4].c_str()), std::atoi(fields[5].c_str())};
       if (info.start < 1 || info.end < info.start)

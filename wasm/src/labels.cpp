@@ -32,42 +32,6 @@ std::string lower(std::string text) {
   return text;
 }
 
-// Splits one CSV record. Double-quoted fields may contain commas and "" for a quote; a quoted
-// field cannot span lines (labels are single words or short phrases).
-std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName,
-                                      int lineNumber) {
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false, wasQuoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    char c = line[i];
-    if (quoted) {
-      if (c == '"') {
-        if (i + 1 < line.size() && line[i + 1] == '"') {
-          field += '"';
-          ++i;
-        } else {
-          quoted = false;
-        }
-      } else {
-        field += c;
-      }
-    } else if (c == '"' && trim(field).empty()) {
-      quoted = wasQuoted = true;
-      field.clear();
-    } else if (c == ',') {
-      fields.push_back(wasQuoted ? field : trim(field));
-      field.clear();
-      wasQuoted = false;
-    } else {
-      field += c;
-    }
-  }
-  if (quoted) throw InputError(fileName, lineNumber, "unterminated quoted field");
-  fields.push_back(wasQuoted ? field : trim(field));
-  return fields;
-}
-
 bool parseFrame(const std::string& text, long& value) {
   if (text.empty()) return false;
   char* end = nullptr;
@@ -106,6 +70,41 @@ bool needsQuoting(const std::string& label) {
 }
 
 }  // namespace
+
+// A quoted field cannot span lines: labels are single words or short phrases.
+std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName,
+                                      int lineNumber) {
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false, wasQuoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    char c = line[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          field += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        field += c;
+      }
+    } else if (c == '"' && trim(field).empty()) {
+      quoted = wasQuoted = true;
+      field.clear();
+    } else if (c == ',') {
+      fields.push_back(wasQuoted ? field : trim(field));
+      field.clear();
+      wasQuoted = false;
+    } else {
+      field += c;
+    }
+  }
+  if (quoted) throw InputError(fileName, lineNumber, "unterminated quoted field");
+  fields.push_back(wasQuoted ? field : trim(field));
+  return fields;
+}
 
 std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::string& fileName) {
   if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&

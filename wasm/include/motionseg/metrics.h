@@ -34,6 +34,11 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
 // The inverse: "start_frame,end_frame,label" with a header line, 1-based inclusive; the
 // columns end_boundary_lo,end_boundary_hi are added when any segment has a cut range.
 std::string writeLabelsCsv(const std::vector<TruthSegment>& truth);
+// One CSV record as parseLabelsCsv reads it: fields split at commas and trimmed; a
+// double-quoted field may hold commas and "" for a quote, but not a line break. Throws
+// InputError(fileName, lineNumber, ...) on an unterminated quote.
+std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName,
+                                      int lineNumber);
 
 struct Scores {
   double accuracy = 0;   // Hungarian-matched frame accuracy (Eqs. 18-19)
