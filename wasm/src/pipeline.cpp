@@ -107,12 +107,9 @@ std::vector<Segment> toOriginal(const std::vector<Segment>& reduced, const Timin
   std::vector<Segment> out;
   for (const Segment& s : reduced) {
     const int a = reducedToOriginal(red, s.start, frames), b = reducedToOriginal(red, s.end, frames);
-    if (b <= a) continue;
-    if (!out.empty() && out.back().cluster == s.cluster)
-      out.back().end = b;
-    else
-      out.push_back({a, b, s.cluster});
+    if (b > a) out.push_back({a, b, s.cluster});
   }
+  out = mergeSameClusterRuns(out);
   renumberByAppearance(out);
   return out;
 }
