@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "motionseg/error.h"
@@ -49,6 +51,14 @@ const std::string& motionArgument(const Args& args, const char* command) {
                      std::string(command) + " expects one MOTION file (BVH, or AMC with --asf ASF), got " +
                          std::to_string(args.positional.size()));
   return args.positional[0];
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  if (!file) throw InputError(path, 0, std::string("cannot create the file: ") + std::strerror(errno));
+  file.write(text.data(), std::streamsize(text.size()));
+  file.close();
+  if (!file) throw InputError(path, 0, std::string("cannot write the file: ") + std::strerror(errno));
 }
 
 void printJson(const nlohmann::json& document) {

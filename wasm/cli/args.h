@@ -24,6 +24,8 @@ Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>&
 
 // The single MOTION positional argument of a command; InputError("arguments", 0, ...) otherwise.
 const std::string& motionArgument(const Args& args, const char* command);
+// Writes text to path as it is (binary); InputError(path, 0, ...) when it cannot.
+void writeTextFile(const std::string& path, const std::string& text);
 // Prints a JSON document as one compact line on stdout (the format of every command).
 void printJson(const nlohmann::json& document);
 
@@ -32,6 +34,7 @@ int commandPositions(const Args& args);
 int commandSynth(const Args& args);
 int commandSegment(const Args& args);
 int commandEval(const Args& args);
+int commandClips(const Args& args);
 int commandBench(const Args& args);
 
 }  // namespace motionseg::cli

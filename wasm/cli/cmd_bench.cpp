@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "args.h"
+#include "motionseg/clips.h"
 #include "motionseg/error.h"
 #include "motionseg/metrics.h"
 #include "motionseg/motion_io.h"
@@ -62,41 +63,21 @@ struct Sequence {
   std::vector<TruthSegment> truth;
 };
 
-// Heading of a root orientation about the vertical (Y, as in CMU and HDM05 ASF/AMC): the
-// direction the rest +Z axis points to, on the ground plane (+X if +Z points straight up/down).
-double heading(const Eigen::Quaterniond& rotation) {
-  Eigen::Vector3d forward = rotation * Eigen::Vector3d::UnitZ();
-  if (std::hypot(forward.x(), forward.z()) < 1e-6) forward = rotation * Eigen::Vector3d::UnitX();
-  return std::atan2(forward.x(), forward.z());
-}
-
-// Appends frames [from, to) of cut to joined. The cut's root is turned about the vertical and
-// moved on the ground plane so that its first frame stands where, and faces where, the previous
-// cut's last frame did; heights are kept.
+// Appends frames [from, to) of cut to joined. The cut's root is turned about the vertical (Y, as
+// in HDM05's ASF/AMC) and moved on the ground plane so that its first frame stands where, and
+// faces where, the previous cut's last frame did; heights are kept.
 void appendAligned(Motion& joined, const Motion& cut, int from, int to) {
+  constexpr int kVerticalY = 1;
   const std::size_t J = cut.joints.size();
-  Eigen::Quaterniond turn = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d pivot = cut.translation(from, 0), target = pivot;
-  if (joined.frameCount > 0) {
-    const int last = joined.frameCount - 1;
-    const Eigen::Vector3d& end = joined.translation(last, 0);
-    turn = Eigen::AngleAxisd(heading(joined.rotation(last, 0)) - heading(cut.rotation(from, 0)),
-                             Eigen::Vector3d::UnitY());
-    target = {end.x(), pivot.y(), end.z()};
-  }
-  for (int f = from; f < to; ++f) {
-    for (std::size_t j = 0; j < J; ++j) {
-      Eigen::Quaterniond rotation = cut.rotation(f, int(j));
-      Eigen::Vector3d translation = cut.translation(f, int(j));
-      if (j == 0) {
-        rotation = (turn * rotation).normalized();
-        translation = turn * (translation - pivot) + target;
-      }
-      joined.rotations.push_back(rotation);
-      joined.translations.push_back(translation);
-    }
-    ++joined.frameCount;
-  }
+  const int first = joined.frameCount;
+  joined.rotations.insert(joined.rotations.end(), cut.rotations.begin() + std::ptrdiff_t(from * J),
+                          cut.rotations.begin() + std::ptrdiff_t(to * J));
+  joined.translations.insert(joined.translations.end(), cut.translations.begin() + std::ptrdiff_t(from * J),
+                             cut.translations.begin() + std::ptrdiff_t(to * J));
+  joined.frameCount += to - from;
+  if (first > 0)
+    placeRoot(joined, first, joined.frameCount, joined.translation(first - 1, 0),
+              rootHeading(joined.rotation(first - 1, 0), kVerticalY), kVerticalY);
 }
 
 // Seconds over which blendSeam spreads the pose jump at a seam, on each side.
@@ -269,9 +250,8 @@ nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& ba
   if (!exportDir.empty()) {
     const std::string name = requireString(entry, "name", where);
     const fs::path bvh = fs::path(exportDir) / (name + ".bvh"), csv = fs::path(exportDir) / (name + "_labels.csv");
-    std::ofstream(bvh, std::ios::binary) << writeBvh(sequence.motion);
-    std::ofstream(csv, std::ios::binary) << writeLabelsCsv(sequence.truth);
-    if (!fs::exists(bvh) || !fs::exists(csv)) throw InputError(exportDir, 0, "cannot write the exported sequence");
+    writeTextFile(bvh.string(), writeBvh(sequence.motion));
+    writeTextFile(csv.string(), writeLabelsCsv(sequence.truth));
   }
   const SegmentationResult result = segmentMotion(sequence.motion, params);
   const Scores final = evaluate(result.segments, sequence.truth, result.frames, result.fps);

@@ -17,10 +17,13 @@
 
 namespace motionseg::cli {
 
-nlohmann::json paramsJsonFromFlags(const Args& args) {
+nlohmann::json paramsJsonFromFlags(const Args& args, const std::vector<std::string>& commandFlags) {
   nlohmann::json params = nlohmann::json::object();
-  for (const auto& [name, value] : args.flags)
-    if (name != "asf" && name != "labels" && name != "progress" && name != "help") params[name] = value;
+  for (const auto& [name, value] : args.flags) {
+    const bool commandFlag = std::find(commandFlags.begin(), commandFlags.end(), name) != commandFlags.end();
+    if (name != "asf" && name != "labels" && name != "progress" && name != "help" && !commandFlag)
+      params[name] = value;
+  }
   return params;
 }
 
@@ -43,19 +46,11 @@ void finishProgressBar(bool enabled) {
   if (enabled) std::fputs("\n", stderr);
 }
 
-namespace {
-
-struct Run {
-  Motion motion;
-  SegmentationResult result;
-  double parseMs = 0;
-};
-
-Run loadAndSegment(const Args& args, const char* command) {
+SegmentedMotion loadAndSegment(const Args& args, const char* command,
+                               const std::vector<std::string>& commandFlags) {
   const std::string& path = motionArgument(args, command);
-  // Parameters are checked before the (slow) load, so a typo fails at once.
-  const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args));
-  Run run;
+  const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args, commandFlags));
+  SegmentedMotion run;
   const auto started = std::chrono::steady_clock::now();
   run.motion = loadMotionFiles(path, args.get("asf"));
   run.parseMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
@@ -65,8 +60,6 @@ Run loadAndSegment(const Args& args, const char* command) {
   return run;
 }
 
-}  // namespace
-
 int commandSegment(const Args& args) {
   if (args.has("help")) {
     std::puts("usage: motionseg segment MOTION [--asf ASF] [--progress] [--k 5] [--nmax 60] [--clusters 0]\n"
@@ -75,7 +68,7 @@ int commandSegment(const Args& args) {
               "prints {frames, fps, k, segments:[{start,end,cluster}], initial, params, timings_ms}");
     return 0;
   }
-  Run run = loadAndSegment(args, "segment");
+  SegmentedMotion run = loadAndSegment(args, "segment");
   printJson(segmentationJson(run.result, run.parseMs));
   return 0;
 }
@@ -91,7 +84,7 @@ int commandEval(const Args& args) {
   const std::string labelsPath = args.require("labels");
   // The truth is read first: a bad CSV should not cost a whole segmentation.
   const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
-  Run run = loadAndSegment(args, "eval");
+  SegmentedMotion run = loadAndSegment(args, "eval");
   if (truth.back().end != run.result.frames)
     throw InputError(labelsPath, 0,
                      "the labels cover frames 1.." + std::to_string(truth.back().end) + " but " +

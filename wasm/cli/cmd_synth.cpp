@@ -3,8 +3,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -37,14 +35,6 @@ uint64_t parseSeed(const std::string& text) {
     throw InputError("arguments", 0,
                      "--seed expects an integer from 0 to 18446744073709551615, got '" + text + "'");
   return uint64_t(value);
-}
-
-void writeTextFile(const std::string& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) throw InputError(path, 0, std::string("cannot create the file: ") + std::strerror(errno));
-  file.write(text.data(), std::streamsize(text.size()));
-  file.close();
-  if (!file) throw InputError(path, 0, std::string("cannot write the file: ") + std::strerror(errno));
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ const char* kUsage =
     "  synth --out FILE.bvh --labels FILE.csv [--seed N] [--frames N]\n"
     "  segment MOTION [--asf ASF] [--k 5] [--nmax 60] [--clusters 0] [...]\n"
     "  eval MOTION [--asf ASF] --labels TRUTH.csv [segment options]\n"
+    "  clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place]  one BVH per segment\n"
     "  bench [--manifest bench/manifest.json] [--data DIR] [--out DIR]\n";
 
 }  // namespace
@@ -27,7 +28,8 @@ int main(int argc, char** argv) {
   using namespace motionseg::cli;
   const std::map<std::string, std::function<int(const Args&)>> commands = {
       {"info", commandInfo},       {"positions", commandPositions}, {"synth", commandSynth},
-      {"segment", commandSegment}, {"eval", commandEval},           {"bench", commandBench}};
+      {"segment", commandSegment}, {"eval", commandEval},           {"clips", commandClips},
+      {"bench", commandBench}};
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
@@ -38,7 +40,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return command->second(parseArgs(argc, argv, 2, {"progress", "help"}));
+    return command->second(parseArgs(argc, argv, 2, {"progress", "help", "in-place"}));
   } catch (const motionseg::InputError& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 2;

@@ -1,22 +1,36 @@
-// Shared by `segment`, `eval` and `bench`: parameters from flags, and the progress bar.
+// Shared by `segment`, `eval`, `clips` and `bench`: parameters from flags, the progress bar,
+// and loading plus segmenting the MOTION argument.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "args.h"
+#include "motionseg/motion.h"
 #include "motionseg/pipeline.h"
 
 namespace motionseg::cli {
 
-// Every flag except the non-parameter ones (asf, labels, progress, help) becomes a key of
-// the parameter JSON with its string value, so that paramsFromJson is the only place that
-// checks them — the Node CLI does the same.
-nlohmann::json paramsJsonFromFlags(const Args& args);
+// Every flag except the non-parameter ones (asf, labels, progress, help, and the command's own
+// `commandFlags`) becomes a key of the parameter JSON with its string value, so that
+// paramsFromJson is the only place that checks them — the Node CLI does the same.
+nlohmann::json paramsJsonFromFlags(const Args& args, const std::vector<std::string>& commandFlags = {});
 
 // A progress bar on stderr ("aca      [##########----------]  50%"), redrawn in place when the
 // stage or the whole percentage changes; the returned function is empty when !enabled.
 ProgressFn progressBar(bool enabled);
 // Ends the bar's line (when one was drawn).
 void finishProgressBar(bool enabled);
+
+struct SegmentedMotion {
+  Motion motion;
+  SegmentationResult result;
+  double parseMs = 0;  // load time
+};
+
+// Loads MOTION (--asf) and segments it with the parameters of the flags (checked before the
+// load, so a typo fails at once), drawing the progress bar with --progress.
+SegmentedMotion loadAndSegment(const Args& args, const char* command,
+                               const std::vector<std::string>& commandFlags = {});
 
 }  // namespace motionseg::cli

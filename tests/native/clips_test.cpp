@@ -1,0 +1,231 @@
+// Cutting a take into clips (clips.h), and the `clips` command run as a user would run it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "motionseg/clips.h"
+#include "motionseg/error.h"
+#include "motionseg/kinematics.h"
+#include "motionseg/metrics.h"
+#include "motionseg/motion_io.h"
+#include "motionseg/synth.h"
+#include "test_data.h"
+
+namespace motionseg {
+namespace {
+
+namespace fs = std::filesystem;
+
+const SynthSample& sample() {
+  static const SynthSample s = synthesize(SynthOptions{});
+  return s;
+}
+
+// World origins of every joint at one frame.
+std::vector<Eigen::Vector3d> originsAt(const Motion& motion, int frame) {
+  Pose pose;
+  forwardKinematics(motion, frame, pose);
+  return pose.origins;
+}
+
+TEST(ExtractClip, KeepsTheTakesFramesExactly) {
+  const Motion& take = sample().motion;
+  const Motion clip = extractClip(take, 1000, 1360, /*inPlace=*/false);
+  ASSERT_EQ(clip.frameCount, 360);
+  EXPECT_EQ(clip.fps, take.fps);
+  ASSERT_EQ(clip.jointCount(), take.jointCount());
+  for (int f = 0; f < clip.frameCount; f += 37)
+    for (int j = 0; j < clip.jointCount(); ++j) {
+      EXPECT_TRUE(clip.rotation(f, j).coeffs() == take.rotation(1000 + f, j).coeffs());
+      EXPECT_TRUE(clip.translation(f, j) == take.translation(1000 + f, j));
+    }
+}
+
+TEST(ExtractClip, InPlaceStartsAtTheOriginFacingForwardWithThePosesKept) {
+  const Motion& take = sample().motion;
+  const int start = 2000, end = 2480;
+  const Motion clip = extractClip(take, start, end, /*inPlace=*/true);
+  const int up = 1;  // the sample is Y-up
+  const Eigen::Vector3d root0 = clip.translation(0, 0);
+  EXPECT_NEAR(root0.x(), 0, 1e-12);
+  EXPECT_NEAR(root0.z(), 0, 1e-12);
+  EXPECT_DOUBLE_EQ(root0.y(), take.translation(start, 0).y());
+  EXPECT_NEAR(rootHeading(clip.rotation(0, 0), up), 0, 1e-12);
+  // A rigid motion of the whole clip: distances between joints within a frame and between the
+  // root's positions across frames are the take's, heights too.
+  for (int f : {0, 123, 479}) {
+    const auto a = originsAt(clip, f), b = originsAt(take, start + f);
+    for (std::size_t j = 1; j < a.size(); j += 5) {
+      EXPECT_NEAR((a[j] - a[0]).norm(), (b[j] - b[0]).norm(), 1e-9);
+      EXPECT_NEAR(a[j].y(), b[j].y(), 1e-9);
+    }
+    EXPECT_NEAR((clip.translation(f, 0) - root0).norm(),
+                (take.translation(start + f, 0) - take.translation(start, 0)).norm(), 1e-9);
+  }
+  for (int j = 1; j < clip.jointCount(); ++j)
+    EXPECT_TRUE(clip.rotation(100, j).coeffs() == take.rotation(start + 100, j).coeffs());
+}
+
+TEST(PlaceRoot, TurnsAboutWhicheverAxisIsVertical) {
+  // A one-joint motion, Z up: the root faces +X (its forward axis, X when Z is up, unturned) and
+  // then walks along +X; placed facing +Y (heading pi/2) at (5, 6), it walks along +Y.
+  Motion motion;
+  motion.joints.push_back(Joint{"root"});
+  motion.frameCount = 2;
+  motion.rotations = {Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity()};
+  motion.translations = {{1, 2, 3}, {2, 2, 3}};
+  const int up = 2;
+  EXPECT_NEAR(rootHeading(motion.rotations[0], up), 0, 1e-12);
+  placeRoot(motion, 0, 2, Eigen::Vector3d(5, 6, 99), M_PI / 2, up);
+  EXPECT_TRUE(motion.translations[0].isApprox(Eigen::Vector3d(5, 6, 3), 1e-12));
+  EXPECT_TRUE(motion.translations[1].isApprox(Eigen::Vector3d(5, 7, 3), 1e-12));
+  EXPECT_NEAR(rootHeading(motion.rotations[1], up), M_PI / 2, 1e-12);
+}
+
+TEST(ExtractClip, RoundTripsThroughBvh) {
+  const Motion& take = sample().motion;
+  const Motion clip = extractClip(take, 360, 900, /*inPlace=*/false);
+  const Motion back = loadMotion(writeBvh(clip), "clip.bvh");
+  ASSERT_EQ(back.frameCount, 540);
+  EXPECT_DOUBLE_EQ(back.fps, take.fps);
+  const double tolerance = 1e-3 * restHeight(take);
+  for (int f : {0, 269, 539}) {
+    const auto a = originsAt(back, f), b = originsAt(take, 360 + f);
+    for (std::size_t j = 0; j < a.size(); ++j) EXPECT_LT((a[j] - b[j]).norm(), tolerance) << f << " " << j;
+  }
+}
+
+TEST(ExtractClip, RefusesRangesOutsideTheTake) {
+  const Motion& take = sample().motion;
+  for (auto [start, end] : {std::pair{-1, 10}, {10, 10}, {20, 10}, {0, take.frameCount + 1}}) {
+    try {
+      extractClip(take, start, end, false);
+      ADD_FAILURE() << start << " " << end;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("non-empty range of frames"), std::string::npos) << error.what();
+    }
+  }
+  EXPECT_EQ(extractClip(take, 0, take.frameCount, false).frameCount, take.frameCount);
+}
+
+TEST(ClipFileName, NumbersAndCleansNames) {
+  EXPECT_EQ(clipFileName("86_01.amc", 2, 7, "walk"), "86_01_03_walk.bvh");
+  EXPECT_EQ(clipFileName("/data/take one.bvh", 0, 120, "left kick / fast"), "take_one_001_left_kick_fast.bvh");
+  EXPECT_EQ(clipFileName("C:\\mocap\\t.bvh", 9, 10, "cluster 2"), "t_10_cluster_2.bvh");
+  EXPECT_EQ(clipFileName("x.bvh", 0, 1, "  "), "x_01_clip.bvh");
+  EXPECT_EQ(clipFileName("x.bvh", 0, 1, "d\xc3\xa9p\xc3\xb4t"), "x_01_d_p_t.bvh");  // UTF-8 letters
+  EXPECT_EQ(clipFileName("", 0, 1, "a"), "motion_01_a.bvh");
+}
+
+// ---- the command ----
+
+struct Output {
+  int exit = -1;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  struct Folder {
+    fs::path path = fs::temp_directory_path() / ("motionseg_clips_" + std::to_string(::getpid()));
+    Folder() { fs::create_directories(path); }
+    ~Folder() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  };
+  static const Folder folder;
+  return folder.path;
+}
+
+Output run(const std::string& arguments) {
+  const fs::path err = scratch() / "stderr.txt";
+  const std::string command = "'" + test::cliPath() + "' " + arguments + " 2>'" + err.string() + "'";
+  Output output;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return output;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.out.append(buffer, n);
+  const int status = pclose(pipe);
+  output.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  output.err = readFile(err.string());
+  return output;
+}
+
+// The sample and its truth on disk, once per process.
+fs::path sampleOnDisk(const char* name) {
+  const fs::path bvh = scratch() / "take.bvh", csv = scratch() / "take.csv";
+  if (!fs::exists(bvh)) {
+    const std::string bvhText = writeBvh(sample().motion), csvText = writeLabelsCsv(sample().truth);
+    FILE* file = std::fopen(bvh.c_str(), "wb");
+    std::fwrite(bvhText.data(), 1, bvhText.size(), file);
+    std::fclose(file);
+    file = std::fopen(csv.c_str(), "wb");
+    std::fwrite(csvText.data(), 1, csvText.size(), file);
+    std::fclose(file);
+  }
+  return std::string(name) == "csv" ? csv : bvh;
+}
+
+TEST(ClipsCommand, CutsAtTheGivenLabelsAndNamesClipsAfterThem) {
+  const fs::path out = scratch() / "by_labels";
+  const Output o = run("clips '" + sampleOnDisk("bvh").string() + "' --labels '" + sampleOnDisk("csv").string() +
+                       "' --out '" + out.string() + "' --in-place");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  const nlohmann::json doc = nlohmann::json::parse(o.out);
+  const auto& truth = sample().truth;
+  ASSERT_EQ(doc["clips"].size(), truth.size());
+  EXPECT_TRUE(doc["in_place"].get<bool>());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const auto& clip = doc["clips"][i];
+    EXPECT_EQ(clip["start"], truth[i].start);
+    EXPECT_EQ(clip["end"], truth[i].end);
+    EXPECT_EQ(clip["label"], truth[i].label);
+    const fs::path file = clip["file"].get<std::string>();
+    EXPECT_EQ(file.filename().string(), clipFileName("take.bvh", int(i), int(truth.size()), truth[i].label));
+    EXPECT_EQ(loadMotionFiles(file.string()).frameCount, truth[i].end - truth[i].start);
+  }
+}
+
+TEST(ClipsCommand, WithoutLabelsCutsTheSegmentation) {
+  const fs::path out = scratch() / "segmented";
+  const Output o = run("clips '" + sampleOnDisk("bvh").string() + "' --out '" + out.string() + "' --clusters 3");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  const nlohmann::json doc = nlohmann::json::parse(o.out);
+  ASSERT_GE(doc["clips"].size(), 3u);
+  int next = 0;
+  for (const auto& clip : doc["clips"]) {
+    EXPECT_EQ(clip["start"], next);
+    next = clip["end"];
+    EXPECT_EQ(clip["label"].get<std::string>().rfind("cluster", 0), 0u);
+    EXPECT_TRUE(fs::exists(clip["file"].get<std::string>()));
+  }
+  EXPECT_EQ(next, sample().motion.frameCount);
+}
+
+TEST(ClipsCommand, ExplainsBadArguments) {
+  const std::string take = "'" + sampleOnDisk("bvh").string() + "'";
+  Output o = run("clips " + take);
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_EQ(o.err, "arguments:0: missing --out\n");
+  o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --labels '" +
+          sampleOnDisk("csv").string() + "' --k 3");
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_NE(o.err.find("segmentation options do not apply"), std::string::npos) << o.err;
+  const fs::path shortCsv = scratch() / "short.csv";
+  FILE* file = std::fopen(shortCsv.c_str(), "wb");
+  std::fputs("start_frame,end_frame,label\n1,100,a\n", file);
+  std::fclose(file);
+  o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --labels '" + shortCsv.string() + "'");
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_NE(o.err.find("short.csv:0: the labels cover frames 1..100 but"), std::string::npos) << o.err;
+}
+
+}  // namespace
+}  // namespace motionseg

@@ -1,0 +1,89 @@
+// `motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place]
+//                  [segment options]`:
+// cuts the take into one BVH per segment (clips.h), in DIR, named <stem>_<NN>_<label>.bvh.
+// The segments are the segmentation's (labels "cluster1", "cluster2", ...), or, with --labels,
+// the rows of a labels CSV that covers the whole take (as the studio's CSV export does, after
+// the user has moved cuts and named clusters). Prints {frames, fps, in_place, clips:[{file,
+// start, end, label}]}, frames 0-based with `end` exclusive.
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "motionseg/clips.h"
+#include "motionseg/error.h"
+#include "motionseg/metrics.h"
+#include "motionseg/motion_io.h"
+#include "segment_options.h"
+
+namespace motionseg::cli {
+
+namespace {
+
+const char* kClipsUsage =
+    "usage: motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place]\n"
+    "                       [segment options]\n"
+    "  --out DIR      folder for the clips (created if missing): <stem>_<NN>_<label>.bvh\n"
+    "  --labels CSV   cut at these segments (start_frame,end_frame,label, 1-based inclusive,\n"
+    "                 covering the take) instead of segmenting; labels name the clips\n"
+    "  --in-place     each clip starts at the ground origin facing +Z (root moved and turned\n"
+    "                 about the vertical; heights and poses kept)\n"
+    "prints {frames, fps, in_place, clips:[{file, start, end, label}]} (0-based, end exclusive)\n";
+
+const std::vector<std::string> kClipsFlags = {"out", "in-place"};
+
+struct ClipRange {
+  int start, end;
+  std::string label;
+};
+
+}  // namespace
+
+int commandClips(const Args& args) {
+  if (args.has("help")) {
+    std::fputs(kClipsUsage, stdout);
+    return 0;
+  }
+  const std::string& motionPath = motionArgument(args, "clips");
+  const std::string outDir = args.require("out");
+  const bool inPlace = args.has("in-place");
+
+  Motion motion;
+  std::vector<ClipRange> ranges;
+  if (args.has("labels")) {
+    if (!paramsJsonFromFlags(args, kClipsFlags).empty())
+      throw InputError("arguments", 0,
+                       "clips --labels cuts at the given segments: segmentation options do not apply");
+    const std::string labelsPath = args.require("labels");
+    const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
+    motion = loadMotionFiles(motionPath, args.get("asf"));
+    if (truth.back().end != motion.frameCount)
+      throw InputError(labelsPath, 0,
+                       "the labels cover frames 1.." + std::to_string(truth.back().end) + " but " +
+                           motionPath + " has " + std::to_string(motion.frameCount) + " frames");
+    for (const TruthSegment& segment : truth) ranges.push_back({segment.start, segment.end, segment.label});
+  } else {
+    SegmentedMotion run = loadAndSegment(args, "clips", kClipsFlags);
+    motion = std::move(run.motion);
+    for (const Segment& segment : run.result.segments)
+      ranges.push_back({segment.start, segment.end, "cluster" + std::to_string(segment.cluster + 1)});
+  }
+
+  std::error_code error;
+  std::filesystem::create_directories(outDir, error);
+  if (error) throw InputError(outDir, 0, "cannot create the folder: " + error.message());
+  nlohmann::json clips = nlohmann::json::array();
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const ClipRange& range = ranges[i];
+    const std::string name = clipFileName(motionPath, int(i), int(ranges.size()), range.label);
+    const std::string path = (std::filesystem::path(outDir) / name).string();
+    writeTextFile(path, writeBvh(extractClip(motion, range.start, range.end, inPlace)));
+    clips.push_back({{"file", path}, {"start", range.start}, {"end", range.end}, {"label", range.label}});
+  }
+  printJson({{"frames", motion.frameCount}, {"fps", motion.fps}, {"in_place", inPlace}, {"clips", clips}});
+  return 0;
+}
+
+}  // namespace motionseg::cli
