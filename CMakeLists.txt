@@ -42,6 +42,8 @@ else()
     file(GLOB MOTIONSEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/*_test.cpp)
     add_executable(motionseg_tests ${MOTIONSEG_TEST_SOURCES})
     target_link_libraries(motionseg_tests PRIVATE motionseg_core GTest::gtest_main)
+    # The core's internal headers (wasm/src/*.h) are tested too.
+    target_include_directories(motionseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/wasm/src)
     target_compile_definitions(motionseg_tests PRIVATE
       MOTIONSEG_SHARED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
       MOTIONSEG_CLI="$<TARGET_FILE:motionseg>")

@@ -4,6 +4,7 @@
 
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { strFromU8, unzipSync } from 'fflate';
 
 const STATUS_DONE = /^\d+ segments?, \d+ clusters?, \d+(\.\d+)? s/;
 
@@ -288,6 +289,40 @@ export const cases = [
       const bytes = readFileSync(await png.path());
       await png.saveAs(join(artefacts, 'timeline-export.png'));
       assert(bytes.subarray(1, 4).toString() === 'PNG' && bytes.length > 1000, 'the timeline PNG is an image');
+    },
+  },
+  {
+    name: 'clips: one BVH per segment in a zip, named after the labels; a clip loads back',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const ranges = await rowRanges(page);
+      const label = page.getByTestId('segment-label').first();
+      await label.fill('slow walk');
+      await label.press('Enter');
+      await page.getByTestId('clips-in-place').check();
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clips').click()]);
+      assert(download.suggestedFilename() === 'sample-clips.zip', `file name ${download.suggestedFilename()}`);
+      const entries = unzipSync(readFileSync(await download.path()));
+      const names = Object.keys(entries);
+      assert(names.length === ranges.length + 1, `${ranges.length} clips and the CSV, got ${names.join(', ')}`);
+      assert(names[0] === 'sample_01_slow_walk.bvh', `the first clip is named after its label: ${names[0]}`);
+      assert(names[names.length - 1] === 'sample-segments.csv', `the index CSV comes last: ${names.at(-1)}`);
+      names.slice(0, -1).forEach((name, i) => {
+        assert(new RegExp(`^sample_${String(i + 1).padStart(2, '0')}_[\\w.-]+\\.bvh$`).test(name), `clip name ${name}`);
+        const text = strFromU8(entries[name]);
+        const frames = Number(/\nFrames: (\d+)\n/.exec(text)?.[1]);
+        assert(text.startsWith('HIERARCHY\n') && frames === ranges[i][1] - ranges[i][0], `${name}: ${frames} frames for ${ranges[i]}`);
+      });
+      // The row's own button saves the same file.
+      const [one] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clip').nth(1).click()]);
+      assert(one.suggestedFilename() === names[1], `row 2 saves ${names[1]}, got ${one.suggestedFilename()}`);
+      assert(readFileSync(await one.path(), 'utf8') === strFromU8(entries[names[1]]), 'the row clip equals the zipped one');
+      // A clip is a motion of its own: it opens and segments.
+      await page.getByTestId('file-input').setInputFiles({ name: names[1], mimeType: 'text/plain', buffer: Buffer.from(entries[names[1]]) });
+      await waitSegmented(page, names[1]);
+      assert((await page.getByTestId('motion-select').locator('option').count()) === 2, 'the take and the clip are both loaded');
+      const counter = await frameCounter(page);
+      assert(counter.last === ranges[1][1] - ranges[1][0] - 1, `the clip has its segment's frames: ${JSON.stringify(counter)}`);
     },
   },
   {

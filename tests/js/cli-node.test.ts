@@ -1,6 +1,6 @@
 // bin/motionseg.mjs against build/native/motionseg: the same stdout JSON (segment timings
 // aside), the same exit codes, the same one-line stderr messages.
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { afterAll, describe, expect, test } from 'vitest';
@@ -86,7 +86,32 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
     expect(JSON.parse(node.stdout).params.clusters).toBe(3);
   });
 
+  // The same clip files, byte for byte: placing a clip and writing BVH use no libm function.
+  function expectSameClips(args: string[]): void {
+    const nodeDir = path.join(scratch, `clips-node-${args.length}`);
+    const nativeDir = path.join(scratch, `clips-native-${args.length}`);
+    const node = runNode(['clips', ...args, '--out', nodeDir]);
+    const native = runNative(['clips', ...args, '--out', nativeDir]);
+    expect(native.status, native.stderr).toBe(0);
+    expect(node.status, node.stderr).toBe(0);
+    expect(node.stdout).toBe(native.stdout.split(nativeDir).join(nodeDir));
+    const files = readdirSync(nativeDir).sort();
+    expect(readdirSync(nodeDir).sort()).toEqual(files);
+    expect(files.length).toBe(JSON.parse(native.stdout).clips.length);
+    for (const file of files)
+      expect(readFileSync(path.join(nodeDir, file), 'latin1') === readFileSync(path.join(nativeDir, file), 'latin1'), file).toBe(true);
+  }
+
+  test('clips of the synthetic sample, in place', () => {
+    runNative(['synth', '--out', synthBvh, '--labels', synthCsv, '--seed', '9']);
+    expectSameClips([synthBvh, '--labels', synthCsv, '--in-place']);
+  });
+
   describe.skipIf(!haveData)('CMU 86 (ASF/AMC)', () => {
+    // AMC angles, given to 6 decimals, often sit on the BVH writer's rounding boundary, where
+    // the C library's atan2 made native and WASM differ.
+    test('clips of 86_01 at the Zhou labels, in place', () =>
+      expectSameClips([...cmu('86_01'), '--labels', dataPath('cmu86_zhou_aca/86_01_zhou.csv'), '--in-place']));
     test('segment 86_01', () => expectSameSegmentation(cmu('86_01')));
     test('segment 86_09', () => expectSameSegmentation(cmu('86_09')));
     test('eval 86_09 against the Zhou truth', () => {

@@ -4,6 +4,8 @@
 // never part of the shipped app.
 
 import type {
+  ClipFile,
+  ClipRange,
   LoadedMotion,
   MotionFile,
   MotionsegClient,
@@ -175,6 +177,18 @@ export class FakeClient implements MotionsegClient {
     });
     if (!out.length) throw new Error(`${name}:1: no segments`);
     return out;
+  }
+
+  /** Not BVH: a header naming the range, so tests can check what was asked for. */
+  async clips(motionId: number, ranges: ClipRange[], inPlace: boolean, only?: number): Promise<ClipFile[]> {
+    const motion = this.motions.get(motionId);
+    if (!motion) throw new Error(`motionseg: no motion ${motionId}`);
+    const stem = motion.name.replace(/\.[^.]+$/, '');
+    const files = ranges.map((r, i) => ({
+      name: `${stem}_${String(i + 1).padStart(2, '0')}_${r.label.replace(/[^\w.-]+/g, '_')}.bvh`,
+      bvh: `FAKE CLIP ${r.start} ${r.end}${inPlace ? ' in place' : ''}\n`,
+    }));
+    return only === undefined || only < 0 ? files : [files[only]];
   }
 
   async releaseMotion(motionId: number): Promise<void> {

@@ -1,7 +1,9 @@
 import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { strFromU8, unzipSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
 import {
+  clipRanges,
   csvSafeLabel,
   distinctLabels,
   exportFileName,
@@ -10,6 +12,7 @@ import {
   segmentsToJson,
   truthAsSegments,
   truthToCsv,
+  zipTextFiles,
 } from '../../web/src/app/export-format';
 import { FakeClient } from './fake-client';
 
@@ -92,6 +95,30 @@ describe('truth as CSV for evaluate()', () => {
 
 // The same round trip through the real engine: the studio's CSV must be what the C++ label
 // parser reads, and scoring a result against its own export must be perfect.
+describe('clips', () => {
+  it('cuts one clip per segment, labelled with its cluster name', () => {
+    expect(clipRanges(doc)).toEqual([
+      { start: 0, end: 100, label: 'walk' },
+      { start: 100, end: 250, label: 'jump high' },
+      { start: 250, end: 400, label: 'walk' },
+    ]);
+    expect(clipRanges({ ...doc, names: [] })[1].label).toBe('cluster 2');
+  });
+
+  it('zips text files that unzip to the same names and bytes', () => {
+    const files = [
+      { name: 'take_01_walk.bvh', text: 'HIERARCHY\nROOT Hips\n'.repeat(500) },
+      { name: 'take-segments.csv', text: 'start_frame,end_frame,label\n1,10,d\u00e9p\u00f4t\n' },
+    ];
+    const zip = zipTextFiles(files);
+    expect([...zip.subarray(0, 4)]).toEqual([0x50, 0x4b, 0x03, 0x04]); // "PK\3\4"
+    expect(zip.length).toBeLessThan(files[0].text.length / 5); // deflated
+    const back = unzipSync(zip);
+    expect(Object.keys(back)).toEqual(files.map((f) => f.name));
+    for (const f of files) expect(strFromU8(back[f.name])).toBe(f.text);
+  });
+});
+
 const wasmPath = fileURLToPath(new URL('../../web/generated/motionseg_core.wasm', import.meta.url));
 describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (needs web/generated, made by scripts/build.sh)', () => {
   it('parseLabels reads the export back and evaluate() scores it 100 %', async () => {
@@ -121,6 +148,52 @@ describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (need
       const fromJson = parseSegmentsJson(segmentsToJson({ motion: 'sample.bvh', frames: result.frames, fps: result.fps, segments: result.segments, names }), 'export.json');
       const again = await client.evaluate(result.segments, truthToCsv(fromJson), 'export.json', result.frames, result.fps);
       expect(again.accuracy).toBe(1);
+    } finally {
+      client.dispose();
+    }
+  });
+});
+
+describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web/generated, made by scripts/build.sh)', () => {
+  it('cuts the take into BVH files that load back with the right frames, names and placement', async () => {
+    const { loadModule } = await import('../../web/src/core/module');
+    const { createDirectClient } = await import('../../web/src/core/client');
+    const module = await loadModule();
+    const client = createDirectClient(module);
+    try {
+      const sample = await client.synth(1);
+      const motion = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
+      const truth = await client.parseLabels(sample.labels, 'sample.csv');
+      const ranges = truth.map((t) => ({ start: t.start, end: t.end, label: t.label }));
+      const files = await client.clips(motion.id, ranges, false);
+      expect(files.map((f) => f.name)).toEqual(ranges.map((r, i) => `sample_${String(i + 1).padStart(2, '0')}_${r.label}.bvh`));
+      const take = module.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
+      const third = module.loadMotion([{ name: files[2].name, data: files[2].bvh }]);
+      try {
+        expect(third.frameCount).toBe(ranges[2].end - ranges[2].start);
+        // Not in place: the clip's first frame is the take's frame, joint for joint.
+        const a = third.positions(0).joints, b = take.positions(ranges[2].start).joints;
+        for (let j = 0; j < a.length; j++)
+          for (let k = 0; k < 3; k++) expect(a[j].position[k]).toBeCloseTo(b[j].position[k], 2);
+      } finally {
+        third.dispose();
+        take.dispose();
+      }
+      // In place, one clip: its root starts on the ground origin, at the take's height.
+      const [placed] = await client.clips(motion.id, ranges, true, 2);
+      expect(placed.name).toBe(files[2].name);
+      const clip = module.loadMotion([{ name: placed.name, data: placed.bvh }]);
+      try {
+        const root = clip.positions(0).joints[0].position;
+        expect(Math.abs(root[0]) + Math.abs(root[2])).toBeLessThan(1e-3);
+      } finally {
+        clip.dispose();
+      }
+      // Bad ranges are the engine's errors, and the motion stays usable.
+      await expect(client.clips(motion.id, [{ start: 10, end: 5, label: 'x' }], false)).rejects.toThrow(
+        /sample\.bvh:0: a clip must be a non-empty range of frames \[start, end\) within \[0, 3600\), got \[10, 5\)/,
+      );
+      expect(await client.clips(motion.id, ranges.slice(0, 1), false)).toHaveLength(1);
     } finally {
       client.dispose();
     }

@@ -56,7 +56,7 @@ TEST(ExtractClip, InPlaceStartsAtTheOriginFacingForwardWithThePosesKept) {
   EXPECT_NEAR(root0.x(), 0, 1e-12);
   EXPECT_NEAR(root0.z(), 0, 1e-12);
   EXPECT_DOUBLE_EQ(root0.y(), take.translation(start, 0).y());
-  EXPECT_NEAR(rootHeading(clip.rotation(0, 0), up), 0, 1e-12);
+  EXPECT_TRUE(rootFacing(clip.rotation(0, 0), up).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
   // A rigid motion of the whole clip: distances between joints within a frame and between the
   // root's positions across frames are the take's, heights too.
   for (int f : {0, 123, 479}) {
@@ -72,20 +72,35 @@ TEST(ExtractClip, InPlaceStartsAtTheOriginFacingForwardWithThePosesKept) {
     EXPECT_TRUE(clip.rotation(100, j).coeffs() == take.rotation(start + 100, j).coeffs());
 }
 
-TEST(PlaceRoot, TurnsAboutWhicheverAxisIsVertical) {
-  // A one-joint motion, Z up: the root faces +X (its forward axis, X when Z is up, unturned) and
-  // then walks along +X; placed facing +Y (heading pi/2) at (5, 6), it walks along +Y.
+// A one-joint motion, Z up, whose root faces +X (its forward axis when Z is up) and then walks
+// along +X.
+Motion walkerAlongX() {
   Motion motion;
   motion.joints.push_back(Joint{"root"});
   motion.frameCount = 2;
   motion.rotations = {Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity()};
   motion.translations = {{1, 2, 3}, {2, 2, 3}};
+  return motion;
+}
+
+TEST(PlaceRoot, TurnsAboutWhicheverAxisIsVertical) {
   const int up = 2;
-  EXPECT_NEAR(rootHeading(motion.rotations[0], up), 0, 1e-12);
-  placeRoot(motion, 0, 2, Eigen::Vector3d(5, 6, 99), M_PI / 2, up);
+  Motion motion = walkerAlongX();
+  EXPECT_TRUE(rootFacing(motion.rotations[0], up).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
+  // Placed at (5, 6) facing +Y, it walks along +Y at its own height.
+  placeRoot(motion, 0, 2, Eigen::Vector3d(5, 6, 99), Eigen::Vector3d(0, 2, 7), up);
   EXPECT_TRUE(motion.translations[0].isApprox(Eigen::Vector3d(5, 6, 3), 1e-12));
   EXPECT_TRUE(motion.translations[1].isApprox(Eigen::Vector3d(5, 7, 3), 1e-12));
-  EXPECT_NEAR(rootHeading(motion.rotations[1], up), M_PI / 2, 1e-12);
+  EXPECT_TRUE(rootFacing(motion.rotations[1], up).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  // Half turns and turns the other way.
+  for (const Eigen::Vector3d& facing : {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, -1, 0)}) {
+    Motion m = walkerAlongX();
+    placeRoot(m, 0, 2, Eigen::Vector3d::Zero(), facing, up);
+    const Eigen::Vector3d expected = facing.normalized();
+    EXPECT_TRUE(rootFacing(m.rotations[0], up).isApprox(expected, 1e-12)) << facing.transpose();
+    EXPECT_TRUE((m.translations[1] - m.translations[0]).isApprox(expected, 1e-12)) << facing.transpose();
+    EXPECT_NEAR(m.rotations[0].norm(), 1, 1e-15);
+  }
 }
 
 TEST(ExtractClip, RoundTripsThroughBvh) {

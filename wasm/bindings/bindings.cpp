@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "convert.h"
+#include "motionseg/clips.h"
 #include "motionseg/error.h"
 #include "motionseg/kinematics.h"
 #include "motionseg/metrics.h"
@@ -84,6 +85,37 @@ class MotionHandle {
       result.set("origins", float32Array(origins));
       result.set("tips", float32Array(tips));
       return result;
+    });
+  }
+
+  // The take's clips (clips.h) as BVH files named as `motionseg clips` names them: rangesJson
+  // is the take's whole list [{start, end, label}] (0-based, end exclusive), which numbers the
+  // files; only: -1 for every clip, else the index of the one to write. Returns [{name, bvh}].
+  val clips(const std::string& rangesJson, bool inPlace, int only) const {
+    return guarded([&] {
+      const nlohmann::json ranges = nlohmann::json::parse(rangesJson, nullptr, /*allow_exceptions=*/false);
+      if (ranges.is_discarded() || !ranges.is_array())
+        throw InputError("clips", 0, "expected a JSON array of {start, end, label}");
+      if (only < -1 || only >= int(ranges.size()))
+        throw InputError("clips", 0, "no clip " + std::to_string(only + 1) + " among " +
+                                         std::to_string(ranges.size()));
+      val out = val::array();
+      for (std::size_t i = 0; i < ranges.size(); ++i) {
+        if (only >= 0 && int(i) != only) continue;
+        const nlohmann::json& range = ranges[i];
+        if (!range.is_object() || !range.contains("start") || !range["start"].is_number_integer() ||
+            !range.contains("end") || !range["end"].is_number_integer() ||
+            !range.contains("label") || !range["label"].is_string())
+          throw InputError("clips", 0, "clip " + std::to_string(i + 1) +
+                                           ": expected {start, end, label} with integer frames");
+        const Motion clip = extractClip(motion_, range["start"].get<int>(), range["end"].get<int>(), inPlace);
+        val file = val::object();
+        file.set("name", jsString(clipFileName(motion_.sourceName, int(i), int(ranges.size()),
+                                               range["label"].get<std::string>())));
+        file.set("bvh", jsString(writeBvh(clip)));
+        out.call<void>("push", file);
+      }
+      return out;
     });
   }
 
@@ -255,7 +287,8 @@ EMSCRIPTEN_BINDINGS(motionseg) {
       .function("info", &MotionHandle::info)
       .function("positionsJson", &MotionHandle::positionsJson)
       .function("restHeight", &MotionHandle::restHeight)
-      .function("worldPositions", &MotionHandle::worldPositions);
+      .function("worldPositions", &MotionHandle::worldPositions)
+      .function("clips", &MotionHandle::clips);
   function("loadMotionBytes", &loadMotionBytes);
   function("defaultParams", &defaultParams);
   function("checkParams", &checkParams);

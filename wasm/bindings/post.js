@@ -18,7 +18,7 @@ addOnPostRun(function motionsegWrapBindings() {
   ['defaultParams', 'checkParams', 'evaluate', 'parseLabels', 'synth'].forEach(function (name) {
     throwing(Module, name);
   });
-  ['info', 'positionsJson', 'restHeight', 'worldPositions'].forEach(function (name) {
+  ['info', 'positionsJson', 'restHeight', 'worldPositions', 'clips'].forEach(function (name) {
     throwing(Module['Motion'].prototype, name);
   });
 

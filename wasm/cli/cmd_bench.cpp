@@ -77,7 +77,7 @@ void appendAligned(Motion& joined, const Motion& cut, int from, int to) {
   joined.frameCount += to - from;
   if (first > 0)
     placeRoot(joined, first, joined.frameCount, joined.translation(first - 1, 0),
-              rootHeading(joined.rotation(first - 1, 0), kVerticalY), kVerticalY);
+              rootFacing(joined.rotation(first - 1, 0), kVerticalY), kVerticalY);
 }
 
 // Seconds over which blendSeam spreads the pose jump at a seam, on each side.

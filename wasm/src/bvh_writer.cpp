@@ -8,6 +8,7 @@
 // text is the same on every platform, and a rounded "-0.0000" is printed as "0.0000".
 // Rounding costs at most 5e-5 degrees per angle, i.e. under 1e-6 of a bone's length each.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "motionseg/error.h"
 #include "motionseg/motion_io.h"
+#include "fixed_order_math.h"
 
 namespace motionseg {
 namespace {
@@ -49,14 +51,14 @@ void appendVector(std::string& out, const Eigen::Vector3d& v) {
 Eigen::Vector3d eulerZYXDegrees(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
   const double cosY = std::sqrt(r(0, 0) * r(0, 0) + r(1, 0) * r(1, 0));
-  const double y = std::atan2(-r(2, 0), cosY);
+  const double y = detail::fixedAtan2(-r(2, 0), cosY);
   double x, z;
   if (cosY > 1e-12) {
-    z = std::atan2(r(1, 0), r(0, 0));
-    x = std::atan2(r(2, 1), r(2, 2));
+    z = detail::fixedAtan2(r(1, 0), r(0, 0));
+    x = detail::fixedAtan2(r(2, 1), r(2, 2));
   } else {
     x = 0;
-    z = std::atan2(-r(0, 1), r(1, 1));
+    z = detail::fixedAtan2(-r(0, 1), r(1, 1));
   }
   return Eigen::Vector3d(x, y, z) * kDegreesPerRadian;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fixed_order_math.h"
 #include "motionseg/error.h"
 #include "motionseg/features.h"
 #include "motionseg/key_joints.h"
@@ -35,30 +36,45 @@ std::string fileNamePart(const std::string& text) {
 
 }  // namespace
 
-double rootHeading(const Eigen::Quaterniond& rotation, int verticalAxis) {
+Eigen::Vector3d rootFacing(const Eigen::Quaterniond& rotation, int verticalAxis) {
   const GroundAxes axes(verticalAxis);
-  Eigen::Vector3d forward = rotation * Eigen::Vector3d::Unit(axes.forward);
-  if (std::hypot(forward[axes.forward], forward[axes.side]) < 1e-6)
-    forward = rotation * Eigen::Vector3d::Unit(axes.side);
-  return std::atan2(forward[axes.side], forward[axes.forward]);
+  Eigen::Vector3d facing = detail::fixedRotate(rotation, Eigen::Vector3d::Unit(axes.forward));
+  facing[axes.vertical] = 0;
+  if (detail::fixedNorm(facing) < 1e-6) {
+    facing = detail::fixedRotate(rotation, Eigen::Vector3d::Unit(axes.side));
+    facing[axes.vertical] = 0;
+  }
+  const double length = detail::fixedNorm(facing);
+  return Eigen::Vector3d(facing.x() / length, facing.y() / length, facing.z() / length);
 }
 
-void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground, double heading,
-               int verticalAxis) {
+void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground,
+               const Eigen::Vector3d& facing, int verticalAxis) {
   if (start < 0 || end > motion.frameCount || start >= end) return;
   const GroundAxes axes(verticalAxis);
   const std::size_t joints = motion.joints.size();
   const Eigen::Vector3d pivot = motion.translations[std::size_t(start) * joints];
   Eigen::Vector3d target = ground;
   target[axes.vertical] = pivot[axes.vertical];
-  const Eigen::Quaterniond turn(Eigen::AngleAxisd(
-      heading - rootHeading(motion.rotations[std::size_t(start) * joints], verticalAxis),
-      Eigen::Vector3d::Unit(axes.vertical)));
+  Eigen::Vector3d to = facing;
+  to[axes.vertical] = 0;
+  const double length = detail::fixedNorm(to);
+  to = length > 0 ? Eigen::Vector3d(to.x() / length, to.y() / length, to.z() / length)
+                  : Eigen::Vector3d::Unit(axes.forward);
+  // The turn about the vertical from the current facing to `to`, from the cosine and sine of its
+  // angle by the half-angle formulas (sqrt only); a half turn has sine 0 and takes +vertical.
+  const Eigen::Vector3d from = rootFacing(motion.rotations[std::size_t(start) * joints], verticalAxis);
+  const double cosine = std::clamp(from[axes.forward] * to[axes.forward] + from[axes.side] * to[axes.side], -1.0, 1.0);
+  const double sine = from[axes.forward] * to[axes.side] - from[axes.side] * to[axes.forward];
+  Eigen::Quaterniond turn(std::sqrt((1 + cosine) / 2), 0, 0, 0);
+  turn.coeffs()[axes.vertical] = std::copysign(std::sqrt((1 - cosine) / 2), sine);  // coeffs(): x, y, z, w
   for (int f = start; f < end; ++f) {
     Eigen::Quaterniond& rotation = motion.rotations[std::size_t(f) * joints];
     Eigen::Vector3d& translation = motion.translations[std::size_t(f) * joints];
-    rotation = (turn * rotation).normalized();
-    translation = turn * (translation - pivot) + target;
+    rotation = detail::fixedNormalized(detail::fixedProduct(turn, rotation));
+    const Eigen::Vector3d offset(translation.x() - pivot.x(), translation.y() - pivot.y(),
+                                 translation.z() - pivot.z());
+    translation = detail::fixedAdd(detail::fixedRotate(turn, offset), target);
   }
 }
 
@@ -83,7 +99,8 @@ Motion extractClip(const Motion& motion, int start, int end, bool inPlace) {
                            motion.translations.begin() + std::ptrdiff_t(end * joints));
   if (inPlace) {
     const int vertical = restVerticalAxis(motion, resolveKeyJoints(motion));
-    placeRoot(clip, 0, clip.frameCount, Eigen::Vector3d::Zero(), 0.0, vertical);
+    placeRoot(clip, 0, clip.frameCount, Eigen::Vector3d::Zero(),
+              Eigen::Vector3d::Unit(GroundAxes(vertical).forward), vertical);
   }
   return clip;
 }

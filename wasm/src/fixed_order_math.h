@@ -1,5 +1,6 @@
-// Internal to the loaders and forward kinematics: quaternion arithmetic written out with a
-// fixed order of IEEE operations, and a sine/cosine built only from +, -, *, /.
+// Internal to the loaders, forward kinematics, clips and the BVH writer: quaternion arithmetic
+// written out with a fixed order of IEEE operations, and sine/cosine and atan2 built only from
+// +, -, *, / (and sqrt, which IEEE also rounds exactly).
 //
 // Why: the native build and the WebAssembly build must give the same bits. Eigen picks SSE
 // kernels natively (its double quaternion product groups the terms differently from its
@@ -8,6 +9,7 @@
 // contraction, see CMakeLists.txt) are the same everywhere.
 #pragma once
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace motionseg::detail {
@@ -41,6 +43,33 @@ inline void fixedSinCos(double x, double& sine, double& cosine) {
   else if (quadrant == 1.0) sine = c, cosine = -s;
   else if (quadrant == 2.0) sine = -s, cosine = -c;
   else sine = -c, cosine = s;
+}
+
+// std::atan2(y, x), for the BVH writer, whose files are then the same bytes natively and in
+// WebAssembly. (With std::atan2 CMU 86_01's clips differed in dozens of values: AMC angles,
+// given to 6 decimals, often sit on the boundary of the writer's 4-decimal rounding, where one
+// last bit decides.) Accuracy: a few units in the last place (tests/native/fixed_order_math_test.cpp).
+// Method: t = min/max in [0, 1]; atan(t) = k*pi/12 + atan((t - c) / (1 + t c)) with
+// c = tan(k*pi/12), k the nearest of 0..3, so the residual u has |u| <= tan(pi/24) ~ 0.132;
+// atan(u) = u (1 - u^2/3 + u^4/5 - ...) to 12 terms (the 13th is below 1e-21 of u); then the
+// octant and quadrant are restored.
+inline double fixedAtan2(double y, double x) {
+  constexpr double kPi = 3.14159265358979323846;
+  if (std::isnan(x) || std::isnan(y)) return x + y;
+  const double ax = std::abs(x), ay = std::abs(y);
+  if (std::isinf(ax) && std::isinf(ay)) return std::copysign(std::signbit(x) ? 3 * kPi / 4 : kPi / 4, y);
+  if (!(ax > 0) && !(ay > 0)) return std::signbit(x) ? std::copysign(kPi, y) : std::copysign(0.0, y);
+  const double t = std::min(ax, ay) / std::max(ax, ay);
+  static const double kTan[4] = {0.0, 0.26794919243112270, 0.57735026918962576, 1.0};  // tan(k pi/12)
+  const int k = t < 0.13165249758739585 ? 0 : t < 0.41421356237309503 ? 1 : t < 0.76732698797895998 ? 2 : 3;
+  const double u = (t - kTan[k]) / (1.0 + t * kTan[k]);
+  const double u2 = u * u;
+  double series = 0;
+  for (int n = 11; n >= 0; --n) series = (n % 2 ? -1.0 : 1.0) / (2 * n + 1) + u2 * series;
+  double angle = k * (kPi / 12) + u * series;
+  if (ay > ax) angle = kPi / 2 - angle;
+  if (std::signbit(x)) angle = kPi - angle;
+  return std::signbit(y) ? -angle : angle;
 }
 
 // Rotation by `radians` about the x (0), y (1) or z (2) axis.

@@ -5,7 +5,15 @@ import './styles.css';
 import { createWorkerClient } from './core/client';
 import type { LoadedMotion, MotionsegClient, SegmentationResult, SegmentParams } from './core/types';
 import { slotColour } from './app/colors';
-import { exportFileName, parseSegmentsJson, segmentsToCsv, segmentsToJson, truthToCsv } from './app/export-format';
+import {
+  clipRanges,
+  exportFileName,
+  parseSegmentsJson,
+  segmentsToCsv,
+  segmentsToJson,
+  truthToCsv,
+  zipTextFiles,
+} from './app/export-format';
 import { planLoad } from './app/file-plan';
 import {
   advance,
@@ -75,6 +83,7 @@ async function start(): Promise<void> {
     merge: (i) => edit((segments) => mergeWithNext(segments, i)),
     rename: (cluster, name) => rename(cluster, name),
     reassign: (i, cluster) => edit((segments) => setCluster(segments, i, cluster)),
+    exportClip: (i) => serial(() => exportClips(i)),
   });
 
   const params = new ParamsPanel(
@@ -337,6 +346,31 @@ async function start(): Promise<void> {
     const x = exportDoc();
     if (x) downloadText(segmentsToCsv(x.doc), exportFileName(x.entry.motion.name, '-segments.csv'), 'text/csv');
   });
+  // Clips: the engine cuts the take it holds and names the files as `motionseg clips` does; the
+  // page zips them with the segments CSV (the index of what came from where) and saves.
+  async function exportClips(only?: number): Promise<void> {
+    const x = exportDoc();
+    if (!x) return;
+    const name = x.entry.motion.name;
+    const inPlace = $<HTMLInputElement>('clips-in-place').checked;
+    store.set({ status: only === undefined ? `Writing the clips of ${name}…` : `Writing clip ${only + 1} of ${name}…` });
+    let files;
+    try {
+      files = await client.clips(x.entry.motion.id, clipRanges(x.doc), inPlace, only);
+    } catch (e) {
+      store.set({ status: `The clips of ${name} could not be written` });
+      throw e;
+    }
+    if (only !== undefined) {
+      downloadText(files[0].bvh, files[0].name, 'application/octet-stream');
+    } else {
+      const index = { name: exportFileName(name, '-segments.csv'), text: segmentsToCsv(x.doc) };
+      const zip = zipTextFiles([...files.map((f) => ({ name: f.name, text: f.bvh })), index]);
+      downloadBlob(new Blob([zip], { type: 'application/zip' }), exportFileName(name, '-clips.zip'));
+    }
+    store.set({ status: `${files.length} clip${files.length === 1 ? '' : 's'} of ${name} saved${inPlace ? ' (in place)' : ''}` });
+  }
+  $('export-clips').addEventListener('click', () => serial(() => exportClips()));
   $('export-png').addEventListener('click', async () => {
     const entry = currentEntry(store.state);
     const blob = await timeline.toPng();
@@ -516,7 +550,7 @@ async function start(): Promise<void> {
       }
       renderTierLegend(entry);
       renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
-      for (const id of ['export-json', 'export-csv', 'export-png']) $<HTMLButtonElement>(id).disabled = !entry?.result;
+      for (const id of ['export-json', 'export-csv', 'export-png', 'export-clips']) $<HTMLButtonElement>(id).disabled = !entry?.result;
       $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
       statusEl.dataset.motion = entry?.motion.name ?? '';
       shownEntry = entry;

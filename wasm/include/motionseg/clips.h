@@ -4,10 +4,12 @@
 // Conventions
 // - Frames: 0-based, end exclusive, as in Segment (pipeline.h).
 // - Vertical axis: an index 0..2 (x, y, z); clips use the rest skeleton's (restVerticalAxis,
-//   features.h), Y for CMU, HDM05 and most BVH. Heading: the angle, about the vertical, of the
-//   root's rest axis that follows the vertical cyclically (Z when Y is up), in radians.
-// - Only the root moves: its ground-plane position and heading; heights and every other
+//   features.h), Y for CMU, HDM05 and most BVH. Facing: where the root's rest axis that follows
+//   the vertical cyclically (Z when Y is up, X when Z is up) points, on the ground plane.
+// - Only the root moves: its ground-plane position and facing; heights and every other
 //   joint's rotation are kept, so the clip's poses are the take's.
+// - No trigonometry (turns are built from vectors with sqrt), so a clip is the same bits
+//   natively and in WebAssembly.
 #pragma once
 #include <Eigen/Geometry>
 #include <string>
@@ -18,19 +20,21 @@
 
 namespace motionseg {
 
-// Heading of a root orientation about `verticalAxis` (see above). When the forward axis points
-// straight along the vertical, the heading of the third axis stands in for it.
-double rootHeading(const Eigen::Quaterniond& rotation, int verticalAxis);
+// Facing of a root orientation (see above): a unit vector on the ground plane. When the forward
+// axis points straight along the vertical, the facing of the third axis stands in for it.
+Eigen::Vector3d rootFacing(const Eigen::Quaterniond& rotation, int verticalAxis);
 
 // Turns the root of frames [start, end) about the vertical through frame `start`'s root and
-// moves it on the ground plane, so that frame `start` stands at ground point `ground`
-// (its vertical coordinate is ignored) facing `heading`. The motion between frames is kept.
-void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground, double heading,
-               int verticalAxis);
+// moves it on the ground plane, so that frame `start` stands at ground point `ground` (its
+// vertical coordinate is ignored) with the facing `facing` (a ground-plane direction, any
+// length; its vertical component is ignored). The motion between frames is kept.
+void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground,
+               const Eigen::Vector3d& facing, int verticalAxis);
 
 // Frames [start, end) of motion as a motion of its own (same skeleton and frame rate).
-// inPlace: placed (placeRoot) at the ground origin facing heading 0, as a reusable clip is
-// expected to start; needs the key joints (key_joints.h) to find the vertical.
+// inPlace: placed (placeRoot) at the ground origin facing the forward axis (+Z when Y is up),
+// as a reusable clip is expected to start; needs the key joints (key_joints.h) to find the
+// vertical.
 // Throws InputError for a range outside [0, frameCount) or an empty one.
 Motion extractClip(const Motion& motion, int start, int end, bool inPlace);
 

@@ -5,7 +5,8 @@
 // end_s equals the next one's start_s. Both files re-import as a ground truth: the CSV through the
 // engine's own parser (client.parseLabels), the JSON through parseSegmentsJson below.
 
-import type { Segment, TruthSegment } from '../core/types';
+import { strToU8, zipSync } from 'fflate';
+import type { ClipRange, Segment, TruthSegment } from '../core/types';
 
 export interface SegmentExport {
   motion: string;
@@ -125,6 +126,18 @@ export function truthAsSegments(truth: readonly TruthSegment[]): Segment[] {
   const labels = distinctLabels(truth);
   const index = new Map(labels.map((l, i) => [l, i]));
   return truth.map((t) => ({ start: t.start, end: t.end, cluster: index.get(t.label)! }));
+}
+
+/** One clip per segment, labelled with its cluster's display name (the engine makes the file names). */
+export function clipRanges(doc: SegmentExport): ClipRange[] {
+  return doc.segments.map((s) => ({ start: s.start, end: s.end, label: labelOf(doc, s.cluster) }));
+}
+
+/** A zip archive of text files (deflated; file times are the moment of the export). */
+export function zipTextFiles(files: readonly { name: string; text: string }[]): Uint8Array<ArrayBuffer> {
+  const entries: Record<string, Uint8Array> = {};
+  for (const file of files) entries[file.name] = strToU8(file.text);
+  return zipSync(entries, { level: 6 }) as Uint8Array<ArrayBuffer>;
 }
 
 /** A file name for downloads: the motion's stem plus a suffix. */

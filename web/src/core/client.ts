@@ -10,6 +10,8 @@
 import { compileWasm, type MotionsegModule } from './module';
 import { cancelledError, type Reply, type Request, type WorkerLike } from './protocol';
 import type {
+  ClipFile,
+  ClipRange,
   LoadedMotion,
   MotionFile,
   MotionsegClient,
@@ -151,6 +153,10 @@ class ProtocolClient implements MotionsegClient {
 
   parseLabels(csv: string, name: string): Promise<TruthSegment[]> {
     return this.call({ type: 'parseLabels', csv, name });
+  }
+
+  clips(motionId: number, ranges: ClipRange[], inPlace: boolean, only?: number): Promise<ClipFile[]> {
+    return this.call({ type: 'clips', motionId, ranges, inPlace, only });
   }
 
   async releaseMotion(motionId: number): Promise<void> {

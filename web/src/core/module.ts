@@ -7,6 +7,8 @@
 import createMotionsegCore from '../../generated/motionseg_core.mjs';
 import type { RawModule, RawModuleOptions, RawMotion, RawText } from './motionseg_core';
 import type {
+  ClipFile,
+  ClipRange,
   MotionFile,
   MotionFrames,
   MotionInfo,
@@ -227,6 +229,15 @@ export class Motion {
 
   restHeight(): number {
     return this.raw.restHeight();
+  }
+
+  /**
+   * The take cut at `ranges` (its whole list, which numbers the files) into BVH texts named as
+   * `motionseg clips` names them; `only`: the index of the one clip wanted, or every clip.
+   */
+  clips(ranges: readonly ClipRange[], inPlace: boolean, only?: number): ClipFile[] {
+    const json = JSON.stringify(ranges.map(({ start, end, label }) => ({ start, end, label })));
+    return this.raw.clips(json, inPlace, only ?? -1);
   }
 
   get disposed(): boolean {

@@ -26,6 +26,12 @@ export interface RawMotion {
   restHeight(): number;
   /** World joint origins and bone tips for every frame: [frame][joint][xyz] flattened. */
   worldPositions(): { origins: Float32Array; tips: Float32Array };
+  /**
+   * The take's clips as BVH, named as `motionseg clips` names them: rangesJson is the whole list
+   * [{start, end, label}] (0-based, end exclusive); inPlace starts each at the ground origin
+   * facing +Z; only: -1 for all, else the index of the one clip wanted.
+   */
+  clips(rangesJson: string, inPlace: boolean, only: number): { name: string; bvh: string }[];
   delete(): void;
   isDeleted(): boolean;
 }

@@ -2,7 +2,7 @@
 // carries an id; the worker answers it with exactly one 'result' or 'error', preceded by any
 // number of 'progress' messages for that id. Requests are handled one at a time, in order.
 
-import type { MotionFile, SegmentParams, Segment } from './types';
+import type { ClipRange, MotionFile, SegmentParams, Segment } from './types';
 
 export type Request =
   | { id: number; type: 'init'; wasmModule?: WebAssembly.Module; wasmUrl?: string }
@@ -19,6 +19,7 @@ export type Request =
       fps: number;
     }
   | { id: number; type: 'parseLabels'; csv: string; name: string }
+  | { id: number; type: 'clips'; motionId: number; ranges: ClipRange[]; inPlace: boolean; only?: number }
   | { id: number; type: 'releaseMotion'; motionId: number };
 
 export type Reply =

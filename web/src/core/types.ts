@@ -94,6 +94,19 @@ export interface TruthSegment {
   label: string;
 }
 
+/** A stretch of a take to cut out as a clip: 0-based, end exclusive; label names the file. */
+export interface ClipRange {
+  start: number;
+  end: number;
+  label: string;
+}
+
+/** A clip as a BVH file: name as `motionseg clips` gives it ("<stem>_<NN>_<label>.bvh"). */
+export interface ClipFile {
+  name: string;
+  bvh: string;
+}
+
 export interface Progress {
   stage: string; // "features" | "cfsfdp" | "aca"
   fraction: number; // 0..1
@@ -130,6 +143,11 @@ export interface MotionsegClient {
     fps: number,
   ): Promise<Scores>;
   parseLabels(csv: string, name: string): Promise<TruthSegment[]>;
+  /**
+   * The loaded motion cut at `ranges` (the whole list, which numbers the files) into BVH clips;
+   * inPlace: each starts at the ground origin facing +Z; only: the one clip wanted, else all.
+   */
+  clips(motionId: number, ranges: ClipRange[], inPlace: boolean, only?: number): Promise<ClipFile[]>;
   releaseMotion(motionId: number): Promise<void>;
   cancel(): void;
   dispose(): void;

@@ -102,6 +102,9 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
       case 'parseLabels':
         post({ id, type: 'result', value: module.parseLabels(request.csv, request.name) });
         return;
+      case 'clips':
+        post({ id, type: 'result', value: heldMotion(state, request.motionId).clips(request.ranges, request.inPlace, request.only) });
+        return;
       case 'releaseMotion':
         state.motions.get(request.motionId)?.dispose();
         state.motions.delete(request.motionId);

@@ -1,6 +1,6 @@
 // The segment list: one row per final segment with start, end, duration, cluster (colour and a
 // select to reassign it), the cluster's label (editing it renames every segment of that cluster)
-// and actions (play this segment, loop it, merge it with the next one).
+// and actions (play this segment, loop it, merge it with the next one, save it as a BVH clip).
 // Frames are shown as the JSON export writes them: 0-based, end exclusive.
 
 import type { Segment } from '../core/types';
@@ -20,6 +20,7 @@ export interface SegmentTableCallbacks {
   merge(index: number): void;
   rename(cluster: number, name: string): void;
   reassign(index: number, cluster: number): void;
+  exportClip(index: number): void;
 }
 
 export class SegmentTable {
@@ -122,7 +123,9 @@ export class SegmentTable {
       const merge = button('Merge ↓', `Merge segment ${i + 1} with the next one`, () => this.callbacks.merge(i));
       merge.dataset.testid = 'merge';
       merge.disabled = i === model.segments.length - 1;
-      group.append(merge);
+      const clip = button('BVH', `Save segment ${i + 1} as a BVH clip`, () => this.callbacks.exportClip(i));
+      clip.dataset.testid = 'export-clip';
+      group.append(merge, clip);
       actions.append(group);
       tr.append(actions);
 

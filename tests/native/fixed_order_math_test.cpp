@@ -1,0 +1,55 @@
+// fixed_order_math.h (internal to the core) against the C library.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "fixed_order_math.h"
+
+namespace motionseg::detail {
+namespace {
+
+TEST(FixedAtan2, AgreesWithTheCLibraryToAFewUnitsInTheLastPlace) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), scale(-8, 8);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double a = angle(random), r = std::exp2(scale(random));
+    const double y = r * std::sin(a), x = r * std::cos(a);
+    const double expected = std::atan2(y, x);
+    const double error = std::abs(fixedAtan2(y, x) - expected);
+    worst = std::max(worst, error / std::max(std::abs(expected), 1e-300) / std::numeric_limits<double>::epsilon());
+  }
+  EXPECT_LT(worst, 4.0) << "worst relative error in units of epsilon";
+}
+
+TEST(FixedSinCos, AgreesWithTheCLibraryWithinAnUlpOrSo) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> angle(-100, 100);
+  for (int i = 0; i < 200000; ++i) {
+    const double x = angle(random);
+    double s, c;
+    fixedSinCos(x, s, c);
+    ASSERT_NEAR(s, std::sin(x), 4e-16) << x;
+    ASSERT_NEAR(c, std::cos(x), 4e-16) << x;
+  }
+}
+
+TEST(FixedAtan2, HandlesAxesSignsAndSpecialValues) {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double y : {0.0, -0.0, 1.0, -1.0, 1e-300, -3.5, inf, -inf})
+    for (double x : {0.0, -0.0, 1.0, -1.0, 1e-300, -2.0, inf, -inf}) {
+      const double expected = std::atan2(y, x), got = fixedAtan2(y, x);
+      EXPECT_NEAR(got, expected, 4e-16 * std::max(1.0, std::abs(expected))) << y << " " << x;
+      EXPECT_EQ(std::signbit(got), std::signbit(expected)) << y << " " << x;
+    }
+  EXPECT_TRUE(std::isnan(fixedAtan2(std::nan(""), 1.0)));
+  EXPECT_TRUE(std::isnan(fixedAtan2(1.0, std::nan(""))));
+  // The reduction's seams (t = tan(k pi/24) for odd k) meet without a step.
+  for (double t : {0.13165249758739585, 0.41421356237309503, 0.76732698797895998})
+    for (double d : {-1e-16, 0.0, 1e-16}) EXPECT_NEAR(fixedAtan2(t + d, 1.0), std::atan2(t + d, 1.0), 4 * std::numeric_limits<double>::epsilon() * t);
+}
+
+}  // namespace
+}  // namespace motionseg::detail
