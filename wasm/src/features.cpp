@@ -6,19 +6,21 @@
 #include <cmath>
 #include <string>
 
+#include "fixed_order_math.h"
 #include "motionseg/kinematics.h"
 
 namespace motionseg {
 namespace {
 
 // Angle-axis vector (radians) of a unit quaternion, taking the shorter way round so that q
-// and -q (the same rotation) give the same answer.
+// and -q (the same rotation) give the same answer. fixedAtan2: the C library's atan2 is not the
+// same bits natively and in WebAssembly.
 Eigen::Vector3d logMap(Eigen::Quaterniond q) {
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   Eigen::Vector3d v = q.vec();
   double s = v.norm();
   if (s < 1e-12) return 2.0 * v;  // small angle: log(q) ~ 2 * vec(q)
-  double angle = 2.0 * std::atan2(s, q.w());
+  double angle = 2.0 * detail::fixedAtan2(s, q.w());
   return v * (angle / s);
 }
 

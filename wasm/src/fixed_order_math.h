@@ -1,4 +1,4 @@
-// Internal to the loaders, forward kinematics, clips and the BVH writer: quaternion arithmetic
+// Internal to the loaders, forward kinematics, features, clips and the BVH writer: quaternion arithmetic
 // written out with a fixed order of IEEE operations, and sine/cosine and atan2 built only from
 // +, -, *, / (and sqrt, which IEEE also rounds exactly).
 //
@@ -45,8 +45,8 @@ inline void fixedSinCos(double x, double& sine, double& cosine) {
   else sine = -c, cosine = s;
 }
 
-// std::atan2(y, x), for the BVH writer, whose files are then the same bytes natively and in
-// WebAssembly. (With std::atan2 CMU 86_01's clips differed in dozens of values: AMC angles,
+// std::atan2(y, x), the same bits natively and in WebAssembly (the features' rotation angles,
+// the BVH writer's Euler angles). (With std::atan2 CMU 86_01's clips differed in dozens of values: AMC angles,
 // given to 6 decimals, often sit on the boundary of the writer's 4-decimal rounding, where one
 // last bit decides.) Accuracy: a few units in the last place (tests/native/fixed_order_math_test.cpp).
 // Method: t = min/max in [0, 1]; atan(t) = k*pi/12 + atan((t - c) / (1 + t c)) with
