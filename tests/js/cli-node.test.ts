@@ -102,6 +102,15 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
       expect(readFileSync(path.join(nodeDir, file), 'latin1') === readFileSync(path.join(nativeDir, file), 'latin1'), file).toBe(true);
   }
 
+  test('score: the same scores', () => {
+    runNative(['synth', '--out', synthBvh, '--labels', synthCsv, '--seed', '9']);
+    const native = runNative(['score', synthCsv, '--labels', synthCsv]);
+    const node = runNode(['score', synthCsv, '--labels', synthCsv]);
+    expect(native.status, native.stderr).toBe(0);
+    expect(node.stdout).toBe(native.stdout);
+    expect(JSON.parse(node.stdout).accuracy).toBe(1);
+  });
+
   test('clips of the synthetic sample, in place', () => {
     runNative(['synth', '--out', synthBvh, '--labels', synthCsv, '--seed', '9']);
     expectSameClips([synthBvh, '--labels', synthCsv, '--in-place']);
@@ -172,6 +181,10 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
     ['synth', '--out', 'a.bvh', '--labels', 'b.csv', '--frames', '10'],
     ['synth', '--out', 'a.bvh', '--labels', 'b.csv', '--frame', '1300'],
     ['synth', 'extra', '--out', 'a.bvh', '--labels', 'b.csv'],
+    ['clips', '/nonexistent.bvh'],
+    ['clips', '/nonexistent.bvh', '--out', '/tmp/x', '--labels', '/nonexistent.csv', '--k', '3'],
+    ['score', '/nonexistent.csv', '--labels', '/nonexistent.csv', '--fps', '-1'],
+    ['score', '/nonexistent.csv', '--labels', '/nonexistent.csv'],
   ];
   test.each(failures.map((args) => [args.join(' ') || '(no arguments)', args] as const))('fails alike: %s', (_, args) => {
     const native = runNative(args);

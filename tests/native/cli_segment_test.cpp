@@ -234,6 +234,53 @@ TEST(CliSegment, EvalScoresTheSynthSample) {
   EXPECT_GE(f["accuracy"].get<double>(), f["initial"]["accuracy"].get<double>() - 0.05);
 }
 
+// `score` gives eval's scores for segments made elsewhere: the same numbers as eval when fed
+// the segments eval scored, written as a CSV.
+TEST(CliScore, ScoresACsvSegmentationLikeEval) {
+  const auto& [bvh, csv] = synthFiles();
+  Output segmented = run("segment '" + bvh + "'");
+  ASSERT_EQ(segmented.exit, 0) << segmented.err;
+  const nlohmann::json doc = nlohmann::json::parse(segmented.out);
+  const std::string resultCsv = (scratch() / "result.csv").string();
+  {
+    std::ofstream file(resultCsv);
+    file << "start_frame,end_frame,label,start_s\n";  // extra columns, as the studio writes
+    for (const auto& s : doc["segments"])
+      file << s["start"].get<int>() + 1 << "," << s["end"].get<int>() << ",c" << s["cluster"].get<int>() << ",0\n";
+  }
+  Output scored = run("score '" + resultCsv + "' --labels '" + csv + "'");
+  ASSERT_EQ(scored.exit, 0) << scored.err;
+  Output evaluated = run("eval '" + bvh + "' --labels '" + csv + "'");
+  ASSERT_EQ(evaluated.exit, 0) << evaluated.err;
+  const nlohmann::json s = nlohmann::json::parse(scored.out), e = nlohmann::json::parse(evaluated.out);
+  for (const char* key : {"accuracy", "precision", "recall", "k", "k_true", "cuts", "true_cuts", "correct_cuts", "labels"})
+    EXPECT_EQ(s[key], e[key]) << key;
+  EXPECT_EQ(s["result_labels"].size(), s["k"].get<std::size_t>());
+  // The truth against itself is perfect.
+  const nlohmann::json self = nlohmann::json::parse(run("score '" + csv + "' --labels '" + csv + "'").out);
+  EXPECT_EQ(self["accuracy"], 1.0);
+  EXPECT_EQ(self["precision"], 1.0);
+  EXPECT_EQ(self["recall"], 1.0);
+}
+
+TEST(CliScore, ExplainsBadInput) {
+  const auto& csv = synthFiles().second;
+  const std::string shortCsv = (scratch() / "score-short.csv").string();
+  std::ofstream(shortCsv) << "1,100,a\n101,2000,b\n";
+  Output o = run("score '" + shortCsv + "' --labels '" + csv + "'");
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_EQ(o.err.rfind(shortCsv + ":0: the segments cover frames 1..2000 but the labels", 0), 0u) << o.err;
+  o = run("score '" + csv + "' --labels '" + csv + "' --fps 0");
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_EQ(o.err, "arguments:0: --fps must be a positive frame rate, got 0\n");
+  o = run("score '" + csv + "' --labels '" + csv + "' --k 3");
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_EQ(o.err, "arguments:0: score: unknown option --k\n");
+  o = run("score '" + csv + "'");
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_EQ(o.err, "arguments:0: missing --labels\n");
+}
+
 TEST(CliSegment, BadInvocationsExitTwoWithOneLine) {
   const auto& [bvh, csv] = synthFiles();
   Output unknown = run("segment '" + bvh + "' --knn 5");

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "../../wasm/src/hungarian.h"
+#include "hungarian.h"
 #include "motionseg/error.h"
 #include "motionseg/metrics.h"
 
@@ -213,4 +213,22 @@ TEST(Evaluate, LengthMismatchIsAnInputError) {
   auto truth = truthOf({{100, "a"}});
   EXPECT_THROW(evaluate({{0, 120, 0}}, truth, 120, 120), InputError);
   EXPECT_THROW(evaluate({{0, 50, 0}}, truth, 100, 120), std::invalid_argument);
+}
+
+TEST(SegmentsFromLabels, NumbersLabelsByFirstAppearance) {
+  const std::vector<TruthSegment> rows = {{0, 10, "walk"}, {10, 25, "jump"}, {25, 30, "walk"}, {30, 31, "kick"}};
+  std::vector<std::string> labels;
+  const std::vector<Segment> segments = segmentsFromLabels(rows, &labels);
+  ASSERT_EQ(segments.size(), 4u);
+  EXPECT_EQ(labels, (std::vector<std::string>{"walk", "jump", "kick"}));
+  const int clusters[] = {0, 1, 0, 2};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(segments[i].start, rows[i].start);
+    EXPECT_EQ(segments[i].end, rows[i].end);
+    EXPECT_EQ(segments[i].cluster, clusters[i]);
+  }
+  // Scored against itself it is perfect.
+  const Scores self = evaluate(segments, rows, 31, 120);
+  EXPECT_EQ(self.accuracy, 1.0);
+  EXPECT_EQ(self.k, 3);
 }

@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "../../wasm/src/text_scan.h"
+#include "text_scan.h"
 
 using motionseg::detail::LineScanner;
 using motionseg::detail::parseDouble;

@@ -35,6 +35,7 @@ int commandSynth(const Args& args);
 int commandSegment(const Args& args);
 int commandEval(const Args& args);
 int commandClips(const Args& args);
+int commandScore(const Args& args);
 int commandBench(const Args& args);
 
 }  // namespace motionseg::cli

@@ -230,12 +230,6 @@ Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const s
   return sequence;
 }
 
-nlohmann::json scoresJson(const Scores& s) {
-  return {{"accuracy", s.accuracy}, {"precision", s.precision}, {"recall", s.recall},
-          {"k", s.k},               {"k_true", s.kTrue},        {"cuts", s.cuts},
-          {"true_cuts", s.trueCuts}, {"correct_cuts", s.correctCuts}};
-}
-
 // Runs one manifest entry (in the child process).
 nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& baseParams, const fs::path& data,
                            const std::string& where, const std::string& exportDir) {

@@ -20,6 +20,7 @@ const char* kUsage =
     "  segment MOTION [--asf ASF] [--k 5] [--nmax 60] [--clusters 0] [...]\n"
     "  eval MOTION [--asf ASF] --labels TRUTH.csv [segment options]\n"
     "  clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place]  one BVH per segment\n"
+    "  score RESULT.csv --labels TRUTH.csv [--fps 120]  eval's scores for a segmentation made elsewhere\n"
     "  bench [--manifest bench/manifest.json] [--data DIR] [--out DIR]\n";
 
 }  // namespace
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(const Args&)>> commands = {
       {"info", commandInfo},       {"positions", commandPositions}, {"synth", commandSynth},
       {"segment", commandSegment}, {"eval", commandEval},           {"clips", commandClips},
-      {"bench", commandBench}};
+      {"score", commandScore},         {"bench", commandBench}};
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -53,6 +53,20 @@ int maximumMatching(const std::vector<std::vector<int>>& adjacency, int rightCou
 
 }  // namespace
 
+std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows,
+                                        std::vector<std::string>* labels) {
+  std::map<std::string, int> index;
+  std::vector<Segment> segments;
+  segments.reserve(rows.size());
+  if (labels) labels->clear();
+  for (const TruthSegment& row : rows) {
+    const auto inserted = index.emplace(row.label, int(index.size()));
+    if (inserted.second && labels) labels->push_back(row.label);
+    segments.push_back({row.start, row.end, inserted.first->second});
+  }
+  return segments;
+}
+
 Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
                 int frames, double fps) {
   if (frames <= 0) throw std::invalid_argument("evaluate: the sequence has no frames");
@@ -68,13 +82,7 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
                          " but the motion has " + std::to_string(frames) + " frames");
 
   Scores scores;
-  std::map<std::string, int> labelIndex;
-  std::vector<int> truthLabel;
-  for (const auto& segment : truth) {
-    auto inserted = labelIndex.emplace(segment.label, int(scores.labels.size()));
-    if (inserted.second) scores.labels.push_back(segment.label);
-    truthLabel.push_back(inserted.first->second);
-  }
+  const std::vector<Segment> truthSegments = segmentsFromLabels(truth, &scores.labels);
   scores.kTrue = int(scores.labels.size());
 
   int clusterSlots = 0;
@@ -88,7 +96,7 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
   std::size_t r = 0, t = 0;
   for (int frame = 0; frame < frames;) {
     int until = std::min(result[r].end, truth[t].end);
-    confusion[std::size_t(result[r].cluster) * scores.kTrue + truthLabel[t]] += until - frame;
+    confusion[std::size_t(result[r].cluster) * scores.kTrue + truthSegments[t].cluster] += until - frame;
     frame = until;
     if (result[r].end == frame) ++r;
     if (truth[t].end == frame) ++t;

@@ -68,19 +68,6 @@ nlohmann::json segmentsJson(const std::vector<Segment>& segments) {
   return out;
 }
 
-nlohmann::json scoresJson(const Scores& s) {
-  return {{"accuracy", s.accuracy},
-          {"precision", s.precision},
-          {"recall", s.recall},
-          {"k", s.k},
-          {"k_true", s.kTrue},
-          {"cuts", s.cuts},
-          {"true_cuts", s.trueCuts},
-          {"correct_cuts", s.correctCuts},
-          {"cluster_to_label", s.clusterToLabel},
-          {"labels", s.labels}};
-}
-
 }  // namespace
 
 SegmentationParams paramsFromJson(const nlohmann::json& json) {
@@ -144,6 +131,19 @@ nlohmann::json timingsJson(const SegmentationResult& result, double parseMs) {
           {"cfsfdp", result.timings.cfsfdp},
           {"aca", result.timings.aca},
           {"total", parseMs + result.timings.total}};
+}
+
+nlohmann::json scoresJson(const Scores& s) {
+  return {{"accuracy", s.accuracy},
+          {"precision", s.precision},
+          {"recall", s.recall},
+          {"k", s.k},
+          {"k_true", s.kTrue},
+          {"cuts", s.cuts},
+          {"true_cuts", s.trueCuts},
+          {"correct_cuts", s.correctCuts},
+          {"cluster_to_label", s.clusterToLabel},
+          {"labels", s.labels}};
 }
 
 nlohmann::json evaluationJson(const Scores& final, const Scores& initial) {

@@ -40,6 +40,11 @@ std::string writeLabelsCsv(const std::vector<TruthSegment>& truth);
 std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName,
                                       int lineNumber);
 
+// Labelled rows as a segmentation to score: cluster ids 0, 1, ... by first appearance of each
+// label; labels, if given, receives the label of each id.
+std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows,
+                                        std::vector<std::string>* labels = nullptr);
+
 struct Scores {
   double accuracy = 0;   // Hungarian-matched frame accuracy (Eqs. 18-19)
   double precision = 0;  // correct reported cuts / reported cuts (Eq. 20)
