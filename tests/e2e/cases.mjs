@@ -355,6 +355,36 @@ export const cases = [
 
 cases.push(
   {
+    name: 'hovering a cut says where ACA put it before the refinement moved it',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const cuts = (await rowRanges(page)).slice(1).map((r) => r[0]);
+      const { last } = await frameCounter(page);
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      const width = box.width - 78;
+      const tip = page.locator('#timeline-tooltip');
+      const notes = [];
+      for (const cut of cuts) {
+        await page.mouse.move(box.x + 78 + ((cut + 0.5) / (last + 1)) * width, box.y + 18 + 12);
+        notes.push((await tip.textContent()).trim());
+      }
+      assert(notes.every((n, i) => n.startsWith(`cut at frame ${cuts[i]} `)), `every cut explains itself: ${notes.join(' | ')}`);
+      const moved = notes.filter((n) => /ACA put it at \d+; the refinement moved it\n[+-]\d+ fr/.test(n));
+      assert(moved.length > 0, `some cut of the sample was moved by the refinement: ${notes.join(' | ')}`);
+      console.log(`    ${moved.length} of ${cuts.length} cuts moved by the refinement; e.g. ${moved[0].replace(/\n/g, ' ')}`);
+      // Once the user moves cuts, the result is theirs: no more claims about ACA.
+      const x = box.x + 78 + ((cuts[0] + 0.5) / (last + 1)) * width;
+      await page.mouse.move(x, box.y + 30);
+      await page.mouse.down();
+      await page.mouse.move(x + 30, box.y + 30, { steps: 4 });
+      await page.mouse.up();
+      await page.mouse.move(x + 200, box.y + 30);
+      await page.mouse.move(box.x + 78 + ((cuts[1] + 0.5) / (last + 1)) * width, box.y + 30);
+      const after = (await tip.textContent()).trim();
+      assert(!after.includes('ACA'), `after an edit the tooltip describes the segment: ${after}`);
+    },
+  },
+  {
     name: 'dragging a cut on the result tier moves it',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

@@ -236,6 +236,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     k: 2,
     segments,
     initial: { k: 2, segments: initial },
+    aca: { segments: segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 12 } : i === 0 ? { ...s, end: s.end - 12 } : s)) },
     params: {
       k: params.k ?? 5, nmax: params.nmax ?? 60, clusters: params.clusters ?? 0, downsample: params.downsample ?? 4,
       merge: params.merge ?? -1, 'max-run': params['max-run'] ?? 5, bandwidth: params.bandwidth ?? 1,

@@ -11,6 +11,7 @@ import {
   nextCut,
   panBy,
   previousCut,
+  refinementOf,
   segmentIndexAt,
   tickStep,
   ticks,
@@ -135,5 +136,23 @@ describe('reduced frames', () => {
     expect(weightRank(sorted, 0.9)).toBe(0);
     expect(weightRank(sorted, 0.5)).toBe(1);
     expect(weightRank(sorted, 0.1)).toBe(3);
+  });
+});
+
+describe('cut refinement', () => {
+  const aca = [
+    { start: 0, end: 90, cluster: 0 },
+    { start: 90, end: 250, cluster: 1 },
+    { start: 250, end: 400, cluster: 0 },
+  ];
+  it('says where ACA had put each cut of the result', () => {
+    expect(refinementOf(segments, aca, 1)).toEqual({ aca: 90, refined: 100 });
+    expect(refinementOf(segments, aca, 2)).toEqual({ aca: 250, refined: 250 });
+  });
+  it('says nothing for a non-cut or a result that is no longer ACA\'s', () => {
+    expect(refinementOf(segments, aca, 0)).toBeNull();
+    expect(refinementOf(segments, aca, 3)).toBeNull();
+    expect(refinementOf(segments, aca.slice(0, 2), 1)).toBeNull();
+    expect(refinementOf(segments, aca.map((s) => ({ ...s, cluster: 1 - s.cluster })), 1)).toBeNull();
   });
 });

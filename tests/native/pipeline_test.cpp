@@ -39,6 +39,8 @@ void expectOneSegment(const SegmentationResult& r) {
   EXPECT_EQ(r.k, 1);
   ASSERT_EQ(r.initialSegments.size(), 1u);
   EXPECT_EQ(r.initialK, 1);
+  ASSERT_EQ(r.acaSegments.size(), 1u);
+  EXPECT_EQ(r.acaSegments[0].end, r.frames);
 }
 
 void expectFinite(const std::vector<double>& v) {
@@ -138,6 +140,26 @@ TEST(Pipeline, FillsEveryTeachingOutput) {
   }
   EXPECT_EQ(stage, 2u);
   EXPECT_EQ(last, 1.0);
+}
+
+// ACA's own cuts are reported beside the refined ones: the same segments and clusters, each cut
+// moved by at most the refinement's reach (1 s, plus the reduced frame it snaps to).
+TEST(Pipeline, ReportsWhereAcaPutEachCut) {
+  for (std::uint64_t seed : {1, 5, 9}) {
+    SynthOptions options;
+    options.seed = seed;
+    const SegmentationResult r = segmentMotion(synthesize(options).motion, {});
+    expectPartition(r.acaSegments, r.frames);
+    ASSERT_EQ(r.acaSegments.size(), r.segments.size()) << seed;
+    int moved = 0;
+    for (std::size_t i = 0; i < r.segments.size(); ++i) {
+      EXPECT_EQ(r.acaSegments[i].cluster, r.segments[i].cluster) << seed << " " << i;
+      const int shift = std::abs(r.acaSegments[i].start - r.segments[i].start);
+      EXPECT_LE(shift, 120 + 4 * r.params.maxRun) << seed << " " << i;
+      moved += shift > 0;
+    }
+    EXPECT_GT(moved, 0) << "seed " << seed << ": the refinement moved no cut at all";
+  }
 }
 
 TEST(Pipeline, Deterministic) {

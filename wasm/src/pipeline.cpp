@@ -239,6 +239,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
                                                  [&](double f) { report("aca", 0.05 + 0.95 * f); });
     result.energy = aca.energy;
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
+    result.acaSegments = toOriginal(behaviours, red, frames);
     refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours);
     result.segments = toOriginal(behaviours, red, frames);
 
@@ -253,7 +254,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
       for (int j = 0; j < size; ++j) result.similarity[std::size_t(i) * size + j] = kernel(ri, int((long long)j * n / size));
     }
   } else {
-    result.segments = result.initialSegments;
+    result.segments = result.acaSegments = result.initialSegments;
     if (n == 1) {
       result.similaritySize = 1;
       result.similarity = {1.0f};

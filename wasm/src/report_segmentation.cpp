@@ -118,6 +118,7 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
           {"k", result.k},
           {"segments", segmentsJson(result.segments)},
           {"initial", {{"k", result.initialK}, {"segments", segmentsJson(result.initialSegments)}}},
+          {"aca", {{"segments", segmentsJson(result.acaSegments)}}},
           {"params", paramsToJson(result.params)},
           {"reduced_frames", result.reducedStart.size()},
           {"energy", result.energy},

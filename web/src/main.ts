@@ -593,7 +593,16 @@ async function start(): Promise<void> {
     if (entry) {
       const colours = entryColours(entry);
       const tiers: Tier[] = [
-        { id: 'final', title: entry.edited ? 'Result*' : 'Result', segments: entry.segments, slots: colours.final, names: clusterNames(entry), editable: Boolean(entry.result) },
+        {
+          id: 'final',
+          title: entry.edited ? 'Result*' : 'Result',
+          segments: entry.segments,
+          slots: colours.final,
+          names: clusterNames(entry),
+          editable: Boolean(entry.result),
+          // Where each cut came from, until the user moves cuts themselves.
+          acaSegments: entry.edited ? undefined : entry.result?.aca.segments,
+        },
       ];
       if (entry.result) tiers.push({ id: 'initial', title: 'CFSFDP', segments: entry.result.initial.segments, slots: colours.initial, names: initialNames(entry) });
       if (entry.truth) tiers.push({ id: 'truth', title: 'Truth', segments: truthTier(entry), slots: colours.truth, names: entry.scores?.final.labels ?? [...new Set(entry.truth.segments.map((t) => t.label))] });

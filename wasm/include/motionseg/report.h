@@ -30,8 +30,9 @@ nlohmann::json synthSummaryJson(const SynthSample& sample, uint64_t seed, const 
 SegmentationParams paramsFromJson(const nlohmann::json& json);
 nlohmann::json paramsToJson(const SegmentationParams& params);  // the same keys, all present
 
-// {frames, fps, k, segments:[{start,end,cluster}], initial:{k, segments}, params,
-//  reduced_frames, energy:[J per iteration], timings_ms:{parse, features, cfsfdp, aca, total}}
+// {frames, fps, k, segments:[{start,end,cluster}], initial:{k, segments}, aca:{segments} (before
+//  the cut refinement), params, reduced_frames, energy:[J per iteration],
+//  timings_ms:{parse, features, cfsfdp, aca, total}}
 // Frames are original, 0-based, end exclusive; total = parse + the whole pipeline.
 nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs);
 // {parse, features, cfsfdp, aca, total} in milliseconds; total = parseMs + the whole pipeline.

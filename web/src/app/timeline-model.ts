@@ -73,6 +73,21 @@ export function cutFrames(segments: readonly Segment[]): number[] {
   return segments.slice(1).map((s) => s.start);
 }
 
+/**
+ * The cut that starts segment `index` of the result, and where ACA had put it before the cut
+ * refinement. Null when `aca` no longer describes the result (the user edited the segments, so
+ * the clusters in order differ) or `index` is not a cut.
+ */
+export function refinementOf(
+  result: readonly Segment[],
+  aca: readonly Segment[],
+  index: number,
+): { aca: number; refined: number } | null {
+  if (index < 1 || index >= result.length || aca.length !== result.length) return null;
+  if (result.some((s, i) => s.cluster !== aca[i].cluster)) return null;
+  return { aca: aca[index].start, refined: result[index].start };
+}
+
 /** Index of the segment containing `frame`, or -1 (binary search; segments are sorted). */
 export function segmentIndexAt(segments: readonly { start: number; end: number }[], frame: number): number {
   let lo = 0;

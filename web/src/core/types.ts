@@ -70,6 +70,8 @@ export interface SegmentationResult {
   k: number;
   segments: Segment[];
   initial: { k: number; segments: Segment[] };
+  /** ACA's result before the cut refinement (not in the paper): the same segments, cuts unmoved. */
+  aca: { segments: Segment[] };
   params: Required<SegmentParams>;
   timings_ms: { parse: number; features: number; cfsfdp: number; aca: number; total: number };
   teaching: Teaching;

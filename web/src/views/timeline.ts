@@ -11,6 +11,7 @@ import {
   frameToX,
   hitCut,
   panBy,
+  refinementOf,
   segmentIndexAt,
   tickStep,
   ticks,
@@ -32,6 +33,8 @@ export interface Tier {
   names: readonly string[];
   /** Cuts can be dragged on this tier. */
   editable?: boolean;
+  /** ACA's segments before the cut refinement: each moved cut shows where it came from. */
+  acaSegments?: readonly Segment[];
 }
 
 export interface TimelineModel {
@@ -201,6 +204,21 @@ export class Timeline {
           ctx.fillText(fit(ctx, name, room), Math.max(x0, GUTTER) + 4, box.y + box.height / 2);
         }
       }
+      // Where the refinement moved a cut from: a short hollow tick at the top, joined to the cut.
+      if (tier.acaSegments) {
+        ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
+        ctx.lineWidth = 1;
+        for (let k = 1; k < tier.segments.length; k++) {
+          const moved = refinementOf(tier.segments, tier.acaSegments, k);
+          if (!moved || moved.aca === moved.refined) continue;
+          const from = Math.round(x(moved.aca)) + 0.5, to = Math.round(x(moved.refined)) + 0.5;
+          ctx.strokeRect(from - 1.5, box.y + 1.5, 3, 5);
+          ctx.beginPath();
+          ctx.moveTo(from, box.y + 4);
+          ctx.lineTo(to, box.y + 4);
+          ctx.stroke();
+        }
+      }
       // Cut ticks: dark separators, taller on the editable tier.
       ctx.fillStyle = tier.editable ? '#ffffff' : '#0f161d';
       for (let k = 1; k < tier.segments.length; k++) {
@@ -342,12 +360,24 @@ export class Timeline {
     }
     const s = tier.segments[i];
     const sec = (f: number) => (f / model.fps).toFixed(2);
-    const name = tier.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
-    const id = tier.id === 'truth' ? '' : ` (cluster ${s.cluster + 1})`;
-    this.tooltip.textContent =
-      `${tier.title} #${i + 1}: ${name}${id}\n` +
-      `frames ${s.start}–${s.end - 1} (${s.end - s.start} fr)\n` +
-      `${sec(s.start)} s – ${sec(s.end)} s, ${sec(s.end - s.start)} s`;
+    const cut = tier.acaSegments ? hitCut(tier.segments as Segment[], model.view, this.width, x, 5) : -1;
+    const moved = cut > 0 && tier.acaSegments ? refinementOf(tier.segments, tier.acaSegments, cut) : null;
+    if (moved) {
+      const shift = moved.refined - moved.aca;
+      this.tooltip.textContent =
+        `cut at frame ${moved.refined} (${sec(moved.refined)} s)\n` +
+        (shift === 0
+          ? 'ACA put it here; the refinement kept it'
+          : `ACA put it at ${moved.aca}; the refinement moved it\n${shift > 0 ? '+' : ''}${shift} fr ` +
+            `(${shift > 0 ? '+' : ''}${sec(shift)} s) to where the ±1 s context\nturns nearer the next cluster`);
+    } else {
+      const name = tier.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
+      const id = tier.id === 'truth' ? '' : ` (cluster ${s.cluster + 1})`;
+      this.tooltip.textContent =
+        `${tier.title} #${i + 1}: ${name}${id}\n` +
+        `frames ${s.start}–${s.end - 1} (${s.end - s.start} fr)\n` +
+        `${sec(s.start)} s – ${sec(s.end)} s, ${sec(s.end - s.start)} s`;
+    }
     this.tooltip.style.whiteSpace = 'pre';
     this.tooltip.hidden = false;
     const parentWidth = this.canvas.clientWidth;
