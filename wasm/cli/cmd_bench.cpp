@@ -250,11 +250,13 @@ nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& ba
   const SegmentationResult result = segmentMotion(sequence.motion, params);
   const Scores final = evaluate(result.segments, sequence.truth, result.frames, result.fps);
   const Scores initial = evaluate(result.initialSegments, sequence.truth, result.frames, result.fps);
+  const Scores aca = evaluate(result.acaSegments, sequence.truth, result.frames, result.fps);
   return {{"frames", result.frames},
           {"reduced_frames", result.reducedStart.size()},
           {"fps", result.fps},
           {"final", scoresJson(final)},
           {"initial", scoresJson(initial)},
+          {"aca", scoresJson(aca)},
           {"aca_iterations", result.energy.empty() ? 0 : int(result.energy.size()) - 1},
           {"params", paramsToJson(result.params)},
           {"timings_ms", timingsJson(result, parseMs)}};
@@ -355,6 +357,17 @@ std::string markdown(const nlohmann::json& report) {
           " | | |\n";
   }
   md += "\n(*) not in the average.\n";
+  if (a["sequences"].get<int>() > 0) {
+    md += "\nStage by stage, average of the " + std::to_string(a["sequences"].get<int>()) +
+          " sequences: what each stage of the pipeline adds (the refinement is not in the paper).\n\n";
+    md += "| stage | accuracy | precision | recall |\n|---|---:|---:|---:|\n";
+    md += "| CFSFDP (initial) | " + fixed(a["initial_accuracy"], 3) + " | " + fixed(a["initial_precision"], 3) +
+          " | " + fixed(a["initial_recall"], 3) + " |\n";
+    md += "| ACA | " + fixed(a["aca_accuracy"], 3) + " | " + fixed(a["aca_precision"], 3) + " | " +
+          fixed(a["aca_recall"], 3) + " |\n";
+    md += "| ACA + cut refinement (final) | " + fixed(a["accuracy"], 3) + " | " + fixed(a["precision"], 3) +
+          " | " + fixed(a["recall"], 3) + " |\n";
+  }
   return md;
 }
 
@@ -393,7 +406,7 @@ int commandBench(const Args& args) {
   }
 
   nlohmann::json rows = nlohmann::json::array();
-  double sums[8] = {0};
+  double sums[11] = {0};
   int averaged = 0;
   for (std::size_t index = 0; index < manifest["sequences"].size(); ++index) {
     const nlohmann::json& entry = manifest["sequences"][index];
@@ -424,6 +437,9 @@ int commandBench(const Args& args) {
       sums[5] += row["initial"]["recall"].get<double>();
       sums[6] += row["timings_ms"]["aca"].get<double>();
       sums[7] += row["timings_ms"]["total"].get<double>();
+      sums[8] += row["aca"]["accuracy"].get<double>();
+      sums[9] += row["aca"]["precision"].get<double>();
+      sums[10] += row["aca"]["recall"].get<double>();
     }
     rows.push_back(std::move(row));
   }
@@ -448,6 +464,9 @@ int commandBench(const Args& args) {
         {"initial_accuracy", sums[3] / d},
         {"initial_precision", sums[4] / d},
         {"initial_recall", sums[5] / d},
+        {"aca_accuracy", sums[8] / d},
+        {"aca_precision", sums[9] / d},
+        {"aca_recall", sums[10] / d},
         {"aca_ms", sums[6] / d},
         {"total_ms", sums[7] / d}}}};
   std::error_code error;
