@@ -374,6 +374,12 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   EXPECT_NE(table.find("| file_pair | 2400 |"), std::string::npos) << table;
   EXPECT_NE(table.find("built_in (*)"), std::string::npos);
   EXPECT_NE(table.find("**average**"), std::string::npos);
+  // Each stage's scores: CFSFDP, ACA alone, ACA + refinement.
+  EXPECT_DOUBLE_EQ(results["average"]["aca_accuracy"].get<double>(), pair["aca"]["accuracy"].get<double>());
+  char acaRow[64];
+  std::snprintf(acaRow, sizeof acaRow, "| ACA | %.3f |", pair["aca"]["accuracy"].get<double>());
+  EXPECT_NE(table.find(acaRow), std::string::npos) << table;
+  EXPECT_NE(table.find("| ACA + cut refinement (final) |"), std::string::npos) << table;
 }
 
 TEST(CliBench, JoinsHdm05CutsContinuously) {
