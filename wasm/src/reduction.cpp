@@ -9,9 +9,10 @@
 
 namespace motionseg {
 
-int automaticDownsample(double fps) {
-  if (!(fps > 0) || !std::isfinite(fps)) return 1;
-  return std::max(1, int(std::lround(fps / 30.0)));
+int automaticDownsample(double fps, int frames) {
+  const int byRate = fps > 0 && std::isfinite(fps) ? std::max(1, int(std::lround(fps / 30.0))) : 1;
+  const int byLength = frames > kMaxAutomaticBlocks ? (frames + kMaxAutomaticBlocks - 1) / kMaxAutomaticBlocks : 1;
+  return std::max(byRate, byLength);
 }
 
 double automaticMergeThreshold(const Eigen::MatrixXd& blockFeatures) {
@@ -34,7 +35,7 @@ TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps,
   if (options.maxRun < 1) throw std::invalid_argument("maxRun must be >= 1");
   const int frames = int(features.cols());
   TimingReduction out;
-  out.step = options.downsample > 0 ? options.downsample : automaticDownsample(fps);
+  out.step = options.downsample > 0 ? options.downsample : automaticDownsample(fps, frames);
   if (frames == 0) {
     out.features.resize(features.rows(), 0);
     return out;
