@@ -18,7 +18,7 @@ interface Field {
 export const PARAM_FIELDS: readonly Field[] = [
   { key: 'k', label: 'K neighbours', explain: 'Neighbours for the CFSFDP density (paper: 5).', more: 'CFSFDP density uses the K nearest frames; a larger K smooths the decision graph.', min: 1, max: 50, step: 1, value: 5 },
   { key: 'nmax', label: 'n_max', explain: 'Longest ACA segment, in reduced frames (paper: 60).', more: 'Behaviours longer than this are cut into several segments of the same cluster.', min: 2, max: 1000, step: 1, value: 60 },
-  { key: 'downsample', label: 'Downsample', explain: 'Keep every n-th frame; 0 = chosen from the fps.', more: 'Timing reduction, step 1: keep every n-th frame before merging near-identical ones.', min: 0, max: 60, step: 1, value: 0 },
+  { key: 'downsample', label: 'Downsample', explain: 'Keep every n-th frame; 0 = chosen from the fps and length.', more: 'Timing reduction, step 1: keep every n-th frame before merging near-identical ones.', min: 0, max: 60, step: 1, value: 0 },
   { key: 'merge', label: 'Merge threshold', explain: 'Merge near-identical frames: −1 auto, 0 off.', more: 'Timing reduction, step 2: consecutive frames closer than this (feature units) become one reduced frame.', min: -1, max: 100, step: 0.01, value: -1 },
   { key: 'bandwidth', label: 'Kernel bandwidth', explain: 'Scales the kernel width; smaller = sharper.', more: 'Multiplies the data-driven Gaussian kernel sigma (Eq. 9); smaller values separate behaviours more sharply.', min: 0.05, max: 20, step: 0.05, value: 1 },
   { key: 'clusters', label: 'Clusters', explain: '0 = found by CFSFDP; a number forces k.', more: '0 lets CFSFDP choose k at the inflection point of the sorted weights; a number forces k clusters.', min: 0, max: 40, step: 1, value: 0 },
