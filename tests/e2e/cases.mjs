@@ -385,6 +385,23 @@ cases.push(
     },
   },
   {
+    name: 'clicking rank 3 of the weights plot segments again with 3 clusters',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const plot = page.locator('#plot-weights');
+      const ranks = Number(await plot.getAttribute('data-ranks'));
+      await plot.scrollIntoViewIfNeeded();
+      const over = await plot.locator('.u-over').boundingBox();
+      assert(ranks > 3 && over, `the weights plot shows ${ranks} ranks`);
+      await page.mouse.click(over.x + ((3 - 1) / (ranks - 1)) * over.width, over.y + over.height / 2);
+      await page.waitForFunction(() => document.querySelector('[data-testid="status"]')?.textContent.includes(' 3 clusters'), null, { timeout: 60_000 });
+      await waitSegmented(page, 'sample.bvh');
+      assert((await page.locator('#param-clusters').inputValue()) === '3', 'the Clusters field says 3');
+      const title = await plot.locator('.u-title').textContent();
+      assert(/k = 3\b/.test(title), `the weights plot now reads k = 3: ${title}`);
+    },
+  },
+  {
     name: 'dragging a cut on the result tier moves it',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

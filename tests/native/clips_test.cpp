@@ -136,6 +136,8 @@ TEST(ClipFileName, NumbersAndCleansNames) {
   EXPECT_EQ(clipFileName("x.bvh", 0, 1, "  "), "x_01_clip.bvh");
   EXPECT_EQ(clipFileName("x.bvh", 0, 1, "d\xc3\xa9p\xc3\xb4t"), "x_01_d_p_t.bvh");  // UTF-8 letters
   EXPECT_EQ(clipFileName("", 0, 1, "a"), "motion_01_a.bvh");
+  EXPECT_EQ(clipFileName(std::string(300, 't') + ".bvh", 0, 1, std::string(300, 'l')),
+            std::string(100, 't') + "_01_" + std::string(100, 'l') + ".bvh");
 }
 
 // ---- the command ----

@@ -25,9 +25,11 @@ bool isNameCharacter(char c) {
          c == '_' || c == '-';
 }
 
-std::string fileNamePart(const std::string& text) {
+// At most `limit` characters, so that a whole name stays far below the 255 bytes file systems allow.
+std::string fileNamePart(const std::string& text, std::size_t limit) {
   std::string out;
   for (char c : text) {
+    if (out.size() == limit) break;
     if (isNameCharacter(c)) out += c;
     else if (out.empty() || out.back() != '_') out += '_';
   }
@@ -109,9 +111,9 @@ std::string clipFileName(const std::string& takeName, int index, int count, cons
   std::string stem = takeName.substr(takeName.find_last_of("/\\") + 1);
   const std::size_t dot = stem.find_last_of('.');
   if (dot != std::string::npos && dot > 0) stem.resize(dot);
-  stem = fileNamePart(stem);
+  stem = fileNamePart(stem, 100);
   if (stem.empty()) stem = "motion";
-  std::string name = fileNamePart(label);
+  std::string name = fileNamePart(label, 100);
   while (!name.empty() && name.front() == '_') name.erase(name.begin());
   while (!name.empty() && name.back() == '_') name.pop_back();
   if (name.empty()) name = "clip";

@@ -102,6 +102,14 @@ async function start(): Promise<void> {
   const plots = new TeachingPlots(
     { decision: $('plot-decision'), weights: $('plot-weights'), similarity: $('plot-similarity'), energy: $('plot-energy') },
     (frame) => store.set({ hoverFrame: frame }),
+    (k) => {
+      // As if the user had typed k into Clusters and pressed Run.
+      const id = store.state.currentId;
+      if (id === null || store.state.busy) return;
+      const p = { ...params.read(), clusters: k };
+      params.show(p);
+      serial(() => runSegmentation(id, p));
+    },
   );
 
   // User actions that talk to the engine run one after another, so a drop during a run waits for

@@ -13,10 +13,8 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <string>
-#include <vector>
 
 #include "motionseg/motion.h"
-#include "motionseg/pipeline.h"
 
 namespace motionseg {
 
@@ -41,7 +39,8 @@ Motion extractClip(const Motion& motion, int start, int end, bool inPlace);
 // File name of clip `index` (0-based) of `count` cut from the take `takeName`:
 // "<stem>_<NN>_<label>.bvh", NN 1-based and zero-padded to the width of count (at least 2),
 // stem and label with every run of characters other than letters, digits, '.', '_' and '-'
-// replaced by '_' (the studio names its downloads the same way).
+// replaced by '_', each cut to 100 characters (the CLI's files and the studio's downloads both
+// get this name).
 std::string clipFileName(const std::string& takeName, int index, int count, const std::string& label);
 
 }  // namespace motionseg

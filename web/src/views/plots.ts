@@ -39,6 +39,8 @@ export class TeachingPlots {
   constructor(
     private els: { decision: HTMLElement; weights: HTMLElement; similarity: HTMLElement; energy: HTMLElement },
     private onHover: (frame: number | null) => void,
+    /** A click on rank r of the weights plot: the user wants r clusters. */
+    private onPickClusters: (k: number) => void = () => {},
   ) {
     els.similarity.append(this.simCanvas);
     this.simCanvas.setAttribute('role', 'img');
@@ -224,10 +226,19 @@ export class TeachingPlots {
       },
     };
     this.weights = new uPlot(opts, [xs, ys, centres, subPeaks] as uPlot.AlignedData, this.els.weights);
+    this.els.weights.dataset.ranks = String(this.shownRanks);
     this.hookNearest(this.weights, (x) => {
       const rank = Math.round(this.weights!.posToVal(x, 'x')) - 1;
       if (rank < 0 || rank >= this.shownRanks || rank >= this.weightOrder.length) return null;
       return t.reducedStart[this.weightOrder[rank]];
+    });
+    // What if k were different: clicking rank r runs again with the r heaviest as centres.
+    const over = this.weights.over;
+    over.style.cursor = 'pointer';
+    over.title = 'Click a rank to segment again with that many clusters';
+    over.addEventListener('click', (e) => {
+      const rank = Math.round(this.weights!.posToVal(e.offsetX, 'x'));
+      if (rank >= 1 && rank <= this.shownRanks) this.onPickClusters(rank);
     });
   }
 
