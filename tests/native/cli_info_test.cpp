@@ -1,62 +1,26 @@
 // `motionseg info` and `motionseg positions` through the real binary: JSON on stdout, exit
 // codes, and the one "file:line: message" line on stderr for bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli_run.h"
 #include "test_data.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
 
 std::string fixture(const std::string& name) {
   return (fs::path(__FILE__).parent_path() / "fixtures" / name).string();
 }
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-std::string quote(const std::string& arg) {
-  std::string out = "'";
-  for (char c : arg) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-CliRun run(const std::vector<std::string>& args) {
-  static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("motionseg_cli_info_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  fs::create_directories(dir);
-  std::string command = quote(motionseg::test::cliPath());
-  for (const auto& a : args) command += " " + quote(a);
-  command += " >" + quote((dir / "out").string()) + " 2>" + quote((dir / "err").string());
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  fs::remove_all(dir);
-  return r;
-}
+motionseg::test::CliOutput run(const std::vector<std::string>& args) { return motionseg::test::runCli(args); }
 
 void expectPosition(const nlohmann::json& joint, const std::string& name, double x, double y, double z) {
   EXPECT_EQ(joint.at("name"), name);
@@ -70,8 +34,8 @@ void expectPosition(const nlohmann::json& joint, const std::string& name, double
 }  // namespace
 
 TEST(CliInfo, BvhInfoIsOneLineOfJson) {
-  const CliRun r = run({"info", fixture("tiny_arm.bvh")});
-  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const motionseg::test::CliOutput r = run({"info", fixture("tiny_arm.bvh")});
+  ASSERT_EQ(r.exit, 0) << r.err;
   EXPECT_EQ(r.err, "");
   ASSERT_FALSE(r.out.empty());
   EXPECT_EQ(r.out.back(), '\n');
@@ -89,8 +53,8 @@ TEST(CliInfo, BvhInfoIsOneLineOfJson) {
 }
 
 TEST(CliInfo, BvhPositions) {
-  const CliRun r = run({"positions", fixture("tiny_arm.bvh"), "--frame", "1"});
-  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const motionseg::test::CliOutput r = run({"positions", fixture("tiny_arm.bvh"), "--frame", "1"});
+  ASSERT_EQ(r.exit, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_EQ(doc.at("frame"), 1);
   ASSERT_EQ(doc.at("joints").size(), 2u);
@@ -99,16 +63,16 @@ TEST(CliInfo, BvhPositions) {
 }
 
 TEST(CliInfo, AsfAmcInfoAndPositions) {
-  const CliRun info = run({"info", fixture("tiny.amc"), "--asf", fixture("tiny.asf")});
-  ASSERT_EQ(info.exitCode, 0) << info.err;
+  const motionseg::test::CliOutput info = run({"info", fixture("tiny.amc"), "--asf", fixture("tiny.asf")});
+  ASSERT_EQ(info.exit, 0) << info.err;
   const auto doc = nlohmann::json::parse(info.out);
   EXPECT_EQ(doc.at("format"), "asf/amc");
   EXPECT_EQ(doc.at("frames"), 2);
   ASSERT_EQ(doc.at("joints").size(), 3u);
   EXPECT_EQ(doc["joints"][2], (nlohmann::json{{"name", "lower"}, {"parent", 1}}));
 
-  const CliRun pos = run({"positions", fixture("tiny.amc"), "--asf", fixture("tiny.asf"), "--frame", "1"});
-  ASSERT_EQ(pos.exitCode, 0) << pos.err;
+  const motionseg::test::CliOutput pos = run({"positions", fixture("tiny.amc"), "--asf", fixture("tiny.asf"), "--frame", "1"});
+  ASSERT_EQ(pos.exit, 0) << pos.err;
   const auto p = nlohmann::json::parse(pos.out);
   expectPosition(p["joints"][0], "root", 1, 0, 0);
   expectPosition(p["joints"][1], "upper", 1, 0, 0);
@@ -117,43 +81,43 @@ TEST(CliInfo, AsfAmcInfoAndPositions) {
 
 TEST(CliInfo, BadInputExitsTwoWithFileLineMessage) {
   const std::string path = fixture("bad_values.bvh");
-  const CliRun r = run({"info", path});
-  EXPECT_EQ(r.exitCode, 2);
+  const motionseg::test::CliOutput r = run({"info", path});
+  EXPECT_EQ(r.exit, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, path + ":11: expected a finite decimal number for channel 2 of frame 2, found 'oops'\n");
 }
 
 TEST(CliInfo, ArgumentErrors) {
-  const CliRun outOfRange = run({"positions", fixture("tiny_arm.bvh"), "--frame", "2"});
-  EXPECT_EQ(outOfRange.exitCode, 2);
+  const motionseg::test::CliOutput outOfRange = run({"positions", fixture("tiny_arm.bvh"), "--frame", "2"});
+  EXPECT_EQ(outOfRange.exit, 2);
   EXPECT_EQ(outOfRange.err.rfind("arguments:0: frame 2 is out of range", 0), 0u) << outOfRange.err;
 
-  const CliRun noFrame = run({"positions", fixture("tiny_arm.bvh")});
-  EXPECT_EQ(noFrame.exitCode, 2);
+  const motionseg::test::CliOutput noFrame = run({"positions", fixture("tiny_arm.bvh")});
+  EXPECT_EQ(noFrame.exit, 2);
   EXPECT_EQ(noFrame.err, "arguments:0: positions needs --frame N (0-based)\n");
 
-  const CliRun badFrame = run({"positions", fixture("tiny_arm.bvh"), "--frame", "one"});
-  EXPECT_EQ(badFrame.exitCode, 2);
+  const motionseg::test::CliOutput badFrame = run({"positions", fixture("tiny_arm.bvh"), "--frame", "one"});
+  EXPECT_EQ(badFrame.exit, 2);
   EXPECT_EQ(badFrame.err.rfind("arguments:0: --frame expects an integer", 0), 0u) << badFrame.err;
 
-  const CliRun noFile = run({"info"});
-  EXPECT_EQ(noFile.exitCode, 2);
+  const motionseg::test::CliOutput noFile = run({"info"});
+  EXPECT_EQ(noFile.exit, 2);
   EXPECT_EQ(noFile.err.rfind("arguments:0: info expects one MOTION file", 0), 0u) << noFile.err;
 
-  const CliRun missing = run({"info", "/nonexistent/walk.bvh"});
-  EXPECT_EQ(missing.exitCode, 2);
+  const motionseg::test::CliOutput missing = run({"info", "/nonexistent/walk.bvh"});
+  EXPECT_EQ(missing.exit, 2);
   EXPECT_EQ(missing.err.rfind("/nonexistent/walk.bvh:0: cannot open", 0), 0u) << missing.err;
 
-  const CliRun amcAlone = run({"info", fixture("tiny.amc")});
-  EXPECT_EQ(amcAlone.exitCode, 2);
+  const motionseg::test::CliOutput amcAlone = run({"info", fixture("tiny.amc")});
+  EXPECT_EQ(amcAlone.exit, 2);
   EXPECT_EQ(amcAlone.err, fixture("tiny.amc") + ":0: an AMC motion needs its ASF skeleton (--asf FILE.asf)\n");
 }
 
 TEST(CliInfo, RealCmuFile) {
   MOTIONSEG_REQUIRE_DATA();
-  const CliRun r = run({"info", motionseg::test::dataPath("cmu86_zhou_aca/86_09.amc"), "--asf",
+  const motionseg::test::CliOutput r = run({"info", motionseg::test::dataPath("cmu86_zhou_aca/86_09.amc"), "--asf",
                      motionseg::test::dataPath("cmu86_zhou_aca/86.asf")});
-  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.exit, 0) << r.err;
   const auto info = nlohmann::json::parse(r.out);
   EXPECT_EQ(info.at("frames"), 4794);
   EXPECT_EQ(info.at("joints").size(), 31u);
@@ -161,7 +125,7 @@ TEST(CliInfo, RealCmuFile) {
   EXPECT_EQ(info["keyJoints"]["lhumerus"], "lhumerus");
   EXPECT_FALSE(info.contains("keyJointsError"));
 
-  const CliRun p = run({"positions", motionseg::test::dataPath("bvh11_cmu131/131_01.bvh"), "--frame", "993"});
-  ASSERT_EQ(p.exitCode, 0) << p.err;
+  const motionseg::test::CliOutput p = run({"positions", motionseg::test::dataPath("bvh11_cmu131/131_01.bvh"), "--frame", "993"});
+  ASSERT_EQ(p.exit, 0) << p.err;
   EXPECT_EQ(nlohmann::json::parse(p.out).at("joints").size(), 31u);
 }

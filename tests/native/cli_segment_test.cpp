@@ -14,6 +14,7 @@
 
 #include "motionseg/error.h"
 #include "motionseg/report.h"
+#include "cli_run.h"
 #include "test_data.h"
 
 using namespace motionseg;
@@ -21,46 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Output {
-  int exit = -1;
-  std::string out, err;
-};
+using Output = test::CliOutput;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+const fs::path& scratch() { return test::scratchFolder(); }
 
-// One folder per test process, removed when the process ends.
-fs::path scratch() {
-  struct Folder {
-    fs::path path = fs::temp_directory_path() / ("motionseg_cli_segment_" + std::to_string(::getpid()));
-    Folder() { fs::create_directories(path); }
-    ~Folder() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  };
-  static const Folder folder;
-  return folder.path;
-}
-
-Output run(const std::string& arguments) {
-  const fs::path err = scratch() / "stderr.txt";
-  const std::string command = "'" + test::cliPath() + "' " + arguments + " 2>'" + err.string() + "'";
-  Output output;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return output;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.out.append(buffer, n);
-  int status = pclose(pipe);
-  output.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  output.err = slurp(err);
-  return output;
-}
+Output run(const std::string& arguments) { return test::runCli(arguments); }
+using test::slurp;
 
 // A short synthetic motion and its truth, written once per test run.
 const std::pair<std::string, std::string>& synthFiles() {

@@ -1,8 +1,5 @@
 // Cutting a take into clips (clips.h), and the `clips` command run as a user would run it.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +12,7 @@
 #include "motionseg/metrics.h"
 #include "motionseg/motion_io.h"
 #include "motionseg/synth.h"
+#include "cli_run.h"
 #include "test_data.h"
 
 namespace motionseg {
@@ -142,38 +140,11 @@ TEST(ClipFileName, NumbersAndCleansNames) {
 
 // ---- the command ----
 
-struct Output {
-  int exit = -1;
-  std::string out, err;
-};
+using Output = test::CliOutput;
 
-fs::path scratch() {
-  struct Folder {
-    fs::path path = fs::temp_directory_path() / ("motionseg_clips_" + std::to_string(::getpid()));
-    Folder() { fs::create_directories(path); }
-    ~Folder() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  };
-  static const Folder folder;
-  return folder.path;
-}
+const fs::path& scratch() { return test::scratchFolder(); }
 
-Output run(const std::string& arguments) {
-  const fs::path err = scratch() / "stderr.txt";
-  const std::string command = "'" + test::cliPath() + "' " + arguments + " 2>'" + err.string() + "'";
-  Output output;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return output;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.out.append(buffer, n);
-  const int status = pclose(pipe);
-  output.exit = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  output.err = readFile(err.string());
-  return output;
-}
+Output run(const std::string& arguments) { return test::runCli(arguments); }
 
 // The sample and its truth on disk, once per process.
 fs::path sampleOnDisk(const char* name) {
@@ -235,13 +206,13 @@ TEST(ClipsCommand, ExplainsBadArguments) {
           sampleOnDisk("csv").string() + "' --k 3");
   EXPECT_EQ(o.exit, 2);
   EXPECT_NE(o.err.find("segmentation options do not apply"), std::string::npos) << o.err;
-  const fs::path shortCsv = scratch() / "short.csv";
+  const fs::path shortCsv = scratch() / "clips-short.csv";
   FILE* file = std::fopen(shortCsv.c_str(), "wb");
   std::fputs("start_frame,end_frame,label\n1,100,a\n", file);
   std::fclose(file);
   o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --labels '" + shortCsv.string() + "'");
   EXPECT_EQ(o.exit, 2);
-  EXPECT_NE(o.err.find("short.csv:0: the labels cover frames 1..100 but"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("clips-short.csv:0: the labels cover frames 1..100 but"), std::string::npos) << o.err;
 }
 
 }  // namespace
