@@ -1,5 +1,5 @@
-// Native memory must not grow with use: 200 rounds of load + segment (+ a rejected file, whose
-// error path must free what the parser had built) leave the bytes allocated by malloc where
+// Native memory must not grow with use: 200 rounds of load + segment + clips (+ a rejected file
+// and a rejected clip, whose error paths must free what was built) leave the bytes allocated by malloc where
 // they were after the first rounds, and the wasm memory (which can only grow) does not grow.
 import { describe, expect, test } from 'vitest';
 
@@ -10,7 +10,7 @@ const ROUNDS = 200;
 const WARM_UP = 5;
 
 describe('native memory', () => {
-  test(`stable over ${ROUNDS} load + segment runs of a small motion`, async () => {
+  test(`stable over ${ROUNDS} load + segment + clips runs of a small motion`, async () => {
     // A module of its own, so that other tests' motions do not count.
     const m = await loadModule();
     // The shortest synthetic sample (1200 frames, 10 s at 120 fps).
@@ -23,6 +23,12 @@ describe('native memory', () => {
         const result = m.segment(motion, { nmax: 30 });
         expect(result.frames).toBe(1200);
         motion.frames(); // copies out of the heap; nothing stays behind
+        if (i % 4 === 0) {
+          // Every 4th round: writing BVH text costs more than segmenting this short motion.
+          const ranges = result.segments.map((s) => ({ start: s.start, end: s.end, label: `c${s.cluster}` }));
+          expect(motion.clips(ranges, i % 8 === 0)).toHaveLength(ranges.length);
+          expect(() => motion.clips([...ranges, { start: 0, end: 5000, label: 'x' }], false)).toThrow(/non-empty range/);
+        }
       } finally {
         motion.dispose();
       }
