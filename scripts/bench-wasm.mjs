@@ -2,7 +2,7 @@
 // Native vs WebAssembly: segments the same files with build/native/motionseg and with the WASM
 // module in this Node process, and prints the median times and their ratio.
 //
-//   node scripts/bench-wasm.mjs [--runs 3] [--module DIR] [--native PATH] [--json FILE]
+//   node scripts/bench-wasm.mjs [--runs 7] [--module DIR] [--native PATH] [--json FILE]
 //
 // Time = parse + whole pipeline, as each reports it in timings_ms.total (so neither process
 // start-up nor module instantiation is counted), and CPU time. Each side runs once untimed per sequence
@@ -24,7 +24,7 @@ function option(name, fallback) {
   return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
 }
 
-const runs = Number(option('runs', '3'));
+const runs = Number(option('runs', '7'));
 const moduleDir = path.resolve(option('module', path.join(repo, 'web/generated')));
 const native = path.resolve(option('native', path.join(repo, 'build/native/motionseg')));
 const jsonOut = option('json', '');
