@@ -36,6 +36,43 @@ TEST(FixedSinCos, AgreesWithTheCLibraryWithinAnUlpOrSo) {
   }
 }
 
+TEST(FixedExp, AgreesWithTheCLibraryToAFewUnitsInTheLastPlace) {
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> argument(-700, 700), small(-40, 0);
+  double worst = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const double x = i % 2 ? argument(random) : small(random);
+    const double expected = std::exp(x);
+    worst = std::max(worst, std::abs(fixedExp(x) - expected) / expected / std::numeric_limits<double>::epsilon());
+  }
+  EXPECT_LT(worst, 4.0) << "worst relative error in units of epsilon";
+  EXPECT_EQ(fixedExp(0.0), 1.0);
+  EXPECT_EQ(fixedExp(-1000.0), 0.0);
+  EXPECT_TRUE(std::isinf(fixedExp(710.0)));
+  EXPECT_TRUE(std::isnan(fixedExp(std::nan(""))));
+  EXPECT_NEAR(fixedExp(-744.0), std::exp(-744.0), 1e-323);  // subnormal results
+}
+
+TEST(FixedLog, AgreesWithTheCLibraryToAFewUnitsInTheLastPlace) {
+  std::mt19937_64 random(6);
+  std::uniform_real_distribution<double> exponent(-300, 300);
+  double worst = 0;
+  for (int i = 0; i < 400000; ++i) {
+    const double x = std::pow(10.0, exponent(random));
+    const double expected = std::log(x);
+    worst = std::max(worst, std::abs(fixedLog(x) - expected) / std::max(std::abs(expected), 1e-300) /
+                                std::numeric_limits<double>::epsilon());
+  }
+  EXPECT_LT(worst, 4.0) << "worst relative error in units of epsilon";
+  // Near 1, where log is small, the absolute error is what counts.
+  for (double x : {1.0, 1 + 1e-12, 1 - 1e-12, 0.999, 1.001, 0.7071067811865476, 1.414213562373095})
+    EXPECT_NEAR(fixedLog(x), std::log(x), 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(std::log(x)))) << x;
+  EXPECT_EQ(fixedLog(1.0), 0.0);
+  EXPECT_TRUE(std::isinf(fixedLog(0.0)) && fixedLog(0.0) < 0);
+  EXPECT_TRUE(std::isnan(fixedLog(-1.0)));
+  EXPECT_NEAR(fixedLog(1e-3), std::log(1e-3), 1e-15);  // CFSFDP's weight floor
+}
+
 TEST(FixedAtan2, HandlesAxesSignsAndSpecialValues) {
   const double inf = std::numeric_limits<double>::infinity();
   for (double y : {0.0, -0.0, 1.0, -1.0, 1e-300, -3.5, inf, -inf})

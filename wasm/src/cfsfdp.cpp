@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 
+#include "fixed_order_math.h"
 #include "motionseg/features.h"
 
 namespace motionseg {
@@ -52,7 +53,7 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
   // Log weights, floored: min-max normalisation gives the least dense (or least isolated)
   // point a weight of exactly 0, whose log would be an infinitely deep "gap".
   std::vector<double> logWeight(n);
-  for (int r = 0; r < n; ++r) logWeight[r] = std::log(std::max(sortedWeights[r], kWeightFloor));
+  for (int r = 0; r < n; ++r) logWeight[r] = detail::fixedLog(std::max(sortedWeights[r], kWeightFloor));
   const double* lw = logWeight.data();  // lw[r] is log of the paper's w_{r+1}
   const double tiny = 1e-12;
   const double cap = 1e6;  // a drop after an exactly flat start: "infinitely" clear
@@ -116,7 +117,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
     std::partial_sort(row.begin(), row.begin() + K, row.end());
     for (int k = 0; k < K; ++k) {
       knn[std::size_t(i) * K + k] = row[k];
-      out.rho[i] += std::exp(-row[k].distance);  // Eq. 2
+      out.rho[i] += detail::fixedExp(-row[k].distance);  // Eq. 2
     }
   }
 
@@ -181,7 +182,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
       }
     }
     double rho = 0;
-    for (int k = 0; k < K; ++k) rho += std::exp(-nearest[k]);
+    for (int k = 0; k < K; ++k) rho += detail::fixedExp(-nearest[k]);
     return rho;
   };
   // Lowest density on the straight path from point c to its nearest denser point, over c's own
@@ -190,7 +191,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
     const int h = out.nearestHigher[c];
     if (h < 0 || K == 0) return 0.0;
     double own = 0;
-    for (int k = 0; k < K; ++k) own += std::exp(-knn[std::size_t(c) * K + k].distance);
+    for (int k = 0; k < K; ++k) own += detail::fixedExp(-knn[std::size_t(c) * K + k].distance);
     double lowest = std::numeric_limits<double>::infinity();
     for (int s = 1; s < kValleySamples; ++s) {
       const double t = double(s) / kValleySamples;
@@ -275,7 +276,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
       for (int k = 0; k < K; ++k) {
         const Neighbour& nb = knn[std::size_t(i) * K + k];
         if (out.labels[nb.index] >= 0) {
-          votes[out.labels[nb.index]] += std::exp(-nb.distance);
+          votes[out.labels[nb.index]] += detail::fixedExp(-nb.distance);
           any = true;
         }
       }

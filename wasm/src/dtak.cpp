@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fixed_order_math.h"
 #include "motionseg/error.h"
 
 namespace motionseg {
@@ -50,11 +51,13 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
         sum[j] += diff * diff;
       }
     }
-    for (int j = i + 1; j < n; ++j) {
-      const float value = float(std::exp(squared[j] * scale));
-      kernel.values[std::size_t(i) * n + j] = value;
-      kernel.values[std::size_t(j) * n + i] = value;
-    }
+    // Row i to the right of the diagonal, contiguous so the exps vectorise (the clamp in a loop
+    // of its own: GCC vectorises neither when they share one), then mirrored. Below -708 the
+    // float is 0 either way (exp(-104) already rounds to 0 as a float).
+    for (int j = 0; j < count; ++j) sum[j] = std::max(sum[j] * scale, -708.0);
+    float* right = &kernel.values[std::size_t(i) * n + i + 1];
+    for (int j = 0; j < count; ++j) right[j] = float(detail::fixedExpNormal(sum[j]));
+    for (int j = 0; j < count; ++j) kernel.values[std::size_t(i + 1 + j) * n + i] = right[j];
   }
   return kernel;
 }

@@ -1,6 +1,6 @@
-// Internal to the loaders, forward kinematics, features, clips and the BVH writer: quaternion arithmetic
-// written out with a fixed order of IEEE operations, and sine/cosine and atan2 built only from
-// +, -, *, / (and sqrt, which IEEE also rounds exactly).
+// Internal to the core: quaternion arithmetic written out with a fixed order of IEEE operations,
+// and sine/cosine, atan2, exp and log built only from +, -, *, / (and sqrt and scaling by powers
+// of two, which IEEE also rounds exactly).
 //
 // Why: the native build and the WebAssembly build must give the same bits. Eigen picks SSE
 // kernels natively (its double quaternion product groups the terms differently from its
@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace motionseg::detail {
 
@@ -45,6 +47,12 @@ inline void fixedSinCos(double x, double& sine, double& cosine) {
   else sine = -c, cosine = s;
 }
 
+// 1/(2n + 1), n = 0..12, each the double nearest the exact fraction: the series of atan and atanh.
+inline constexpr double kInverseOdd[13] = {
+    1.0, 0.3333333333333333, 0.2, 0.14285714285714285, 0.1111111111111111, 0.09090909090909091,
+    0.07692307692307693, 0.06666666666666667, 0.058823529411764705, 0.05263157894736842,
+    0.047619047619047616, 0.043478260869565216, 0.04};
+
 // std::atan2(y, x), the same bits natively and in WebAssembly (the features' rotation angles,
 // the BVH writer's Euler angles). (With std::atan2 CMU 86_01's clips differed in dozens of values: AMC angles,
 // given to 6 decimals, often sit on the boundary of the writer's 4-decimal rounding, where one
@@ -64,12 +72,85 @@ inline double fixedAtan2(double y, double x) {
   const int k = t < 0.13165249758739585 ? 0 : t < 0.41421356237309503 ? 1 : t < 0.76732698797895998 ? 2 : 3;
   const double u = (t - kTan[k]) / (1.0 + t * kTan[k]);
   const double u2 = u * u;
-  double series = 0;
-  for (int n = 11; n >= 0; --n) series = (n % 2 ? -1.0 : 1.0) / (2 * n + 1) + u2 * series;
+  double series = -kInverseOdd[11];
+  for (int n = 10; n >= 0; --n) series = (n % 2 ? -kInverseOdd[n] : kInverseOdd[n]) + u2 * series;
   double angle = k * (kPi / 12) + u * series;
   if (ay > ax) angle = kPi / 2 - angle;
   if (std::signbit(x)) angle = kPi - angle;
   return std::signbit(y) ? -angle : angle;
+}
+
+// std::exp(x) for |x| <= 708 (normal results only), with no branch and no library call, so that
+// loops over it vectorise. The same bits natively and in WebAssembly: glibc's and musl's exp
+// differ in the last bit for about 0.07 % of arguments (measured on a million in [-40, 0]), and
+// CFSFDP's densities (Eq. 2) and the Gaussian frame kernel (Eq. 9) are sums of exps. Accuracy: a
+// few units in the last place (tests/native/fixed_order_math_test.cpp).
+// Method: x = k ln2 + r with |r| <= ln2/2 (Cody-Waite, ln2 split in two), exp(r) by its Taylor
+// series to r^14/14! (the next term is below 2e-18 of the sum), times 2^k built from its bits.
+// k is rounded by adding 1.5 * 2^52, which leaves it, in two's complement, in the low bits.
+inline double fixedExpNormal(double x) {
+  constexpr double kInverseLn2 = 1.44269504088896338700e+00;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;  // first 32 bits of ln 2
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;  // ln 2 - kLn2Hi
+  constexpr double kRoundingShift = 6755399441055744.0;  // 1.5 * 2^52
+  const double shifted = x * kInverseLn2 + kRoundingShift;
+  const double k = shifted - kRoundingShift;  // nearest integer to x / ln2
+  const double r = (x - k * kLn2Hi) - k * kLn2Lo;
+  // Horner on 1/n!, n = 14 down to 0 (each the double nearest the exact fraction), written out:
+  // a loop here would be an inner loop, and compilers vectorise only the innermost one.
+  double series = 1.1470745597729725e-11;
+  series = 1.6059043836821613e-10 + r * series;
+  series = 2.08767569878681e-09 + r * series;
+  series = 2.505210838544172e-08 + r * series;
+  series = 2.755731922398589e-07 + r * series;
+  series = 2.7557319223985893e-06 + r * series;
+  series = 2.48015873015873e-05 + r * series;
+  series = 0.0001984126984126984 + r * series;
+  series = 0.001388888888888889 + r * series;
+  series = 0.008333333333333333 + r * series;
+  series = 0.041666666666666664 + r * series;
+  series = 0.16666666666666666 + r * series;
+  series = 0.5 + r * series;
+  series = 1.0 + r * series;
+  series = 1.0 + r * series;
+  std::uint64_t bits;
+  std::memcpy(&bits, &shifted, sizeof bits);
+  const std::uint64_t powerBits = (bits + 1023) << 52;  // exponent field k + 1023, mantissa 0
+  double power;
+  std::memcpy(&power, &powerBits, sizeof power);
+  return series * power;
+}
+
+// std::exp(x) for any x: fixedExpNormal where the result is normal, else 0, a subnormal (by
+// exact scaling), infinity or NaN.
+inline double fixedExp(double x) {
+  if (x >= -708.0 && x <= 708.0) return fixedExpNormal(x);
+  if (std::isnan(x)) return x;
+  if (x > 709.782712893384) return HUGE_VAL;
+  if (x < -745.2) return 0.0;
+  return std::ldexp(fixedExpNormal(x > 0 ? x - 64 * 0.69314718055994530942 : x + 64 * 0.69314718055994530942),
+                    x > 0 ? 64 : -64);
+}
+
+// std::log(x), the same bits natively and in WebAssembly (glibc and musl differ for about
+// 0.01 % of arguments; Eq. 7 compares log weights). Accuracy: a few units in the last place.
+// Method: x = m 2^e with m in [sqrt(1/2), sqrt(2)); log m = 2 atanh(s), s = (m - 1) / (m + 1),
+// |s| <= 0.172, by its series to s^25/25; then e ln2 + log m.
+inline double fixedLog(double x) {
+  if (std::isnan(x) || x < 0) return std::nan("");
+  if (x == 0) return -HUGE_VAL;
+  if (std::isinf(x)) return x;
+  int e = 0;
+  double m = std::frexp(x, &e);  // m in [0.5, 1)
+  if (m < 0.70710678118654752440) {
+    m *= 2;
+    --e;
+  }
+  const double s = (m - 1) / (m + 1), s2 = s * s;
+  double series = kInverseOdd[12];
+  for (int n = 11; n >= 0; --n) series = kInverseOdd[n] + s2 * series;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+  return e * kLn2Hi + (e * kLn2Lo + 2 * s * series);
 }
 
 // Rotation by `radians` about the x (0), y (1) or z (2) axis.
