@@ -22,6 +22,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "fixed_order_math.h"
 #include "motionseg/error.h"
 
 namespace motionseg {
@@ -29,6 +30,18 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadPerDegree = kPi / 180.0;
+
+// The C library's sin and cos are not the same bits everywhere (fixed_order_math.h).
+double sine(double x) {
+  double s, c;
+  detail::fixedSinCos(x, s, c);
+  return s;
+}
+double cosine(double x) {
+  double s, c;
+  detail::fixedSinCos(x, s, c);
+  return c;
+}
 // Gravity in CMU units (1 unit = 1/0.45 inch = 0.05644 m), so flights last as long as
 // their height says.
 constexpr double kGravity = 9.81 / (0.0254 / 0.45);
@@ -181,10 +194,10 @@ struct BodyPose {
 };
 
 Eigen::Quaterniond eulerZYX(const Eigen::Vector3d& degrees) {
-  using Eigen::AngleAxisd;
-  return Eigen::Quaterniond(AngleAxisd(degrees.z() * kRadPerDegree, Eigen::Vector3d::UnitZ()) *
-                            AngleAxisd(degrees.y() * kRadPerDegree, Eigen::Vector3d::UnitY()) *
-                            AngleAxisd(degrees.x() * kRadPerDegree, Eigen::Vector3d::UnitX()));
+  using detail::fixedAxisRotation;
+  return detail::fixedProduct(detail::fixedProduct(fixedAxisRotation(2, degrees.z() * kRadPerDegree),
+                                                   fixedAxisRotation(1, degrees.y() * kRadPerDegree)),
+                              fixedAxisRotation(0, degrees.x() * kRadPerDegree));
 }
 
 enum class Side { Left, Right };
@@ -335,7 +348,7 @@ double hipFlexion(double u, double duty, double swing) {
 
 double bump(double u, double from, double to) {
   if (u <= from || u >= to) return 0;
-  const double s = std::sin(kPi * (u - from) / (to - from));
+  const double s = sine(kPi * (u - from) / (to - from));
   return s * s;
 }
 
@@ -547,8 +560,8 @@ BodyPose wavePose(const SegmentPlan& plan, double t) {
   arm.elbow = 0;
   setArm(pose, waving, arm);
   // The forearm bends up about the upper arm's Z axis and swings about it.
-  setSided(pose, waving, LeftForeArm, RightForeArm, 0, 0, 70 + 25 * plan.amplitude * std::sin(angle));
-  setSided(pose, waving, LeftHand, RightHand, 0, 0, 10 * std::sin(angle - 0.6));
+  setSided(pose, waving, LeftForeArm, RightForeArm, 0, 0, 70 + 25 * plan.amplitude * sine(angle));
+  setSided(pose, waving, LeftHand, RightHand, 0, 0, 10 * sine(angle - 0.6));
   setTrunk(pose, 0, 0, (waving == Side::Left ? 1 : -1) * 3);
   setHead(pose, -3, (waving == Side::Left ? 1 : -1) * 10, 0);
   return pose;
@@ -558,7 +571,7 @@ BodyPose wavePose(const SegmentPlan& plan, double t) {
 BodyPose idlePose(const SegmentPlan& plan, double t) {
   const double angle = 2.0 * kPi * cyclePhase(plan, t);
   BodyPose pose;
-  const double sway = 2.5 * plan.amplitude * std::sin(angle);  // degrees; + shifts to the left
+  const double sway = 2.5 * plan.amplitude * sine(angle);  // degrees; + shifts to the left
   for (Side side : {Side::Left, Side::Right}) {
     LegAngles leg;
     leg.knee = 5;
@@ -569,12 +582,12 @@ BodyPose idlePose(const SegmentPlan& plan, double t) {
     setLeg(pose, side, leg);
     ArmAngles arm;
     arm.elevation = 6;
-    arm.forward = 3 + 2 * std::sin(angle + 1.0);
+    arm.forward = 3 + 2 * sine(angle + 1.0);
     arm.elbow = 12;
     setArm(pose, side, arm);
   }
-  setTrunk(pose, 1.5 * std::sin(1.7 * angle), 0, 0.8 * sway);
-  setHead(pose, 2 * std::sin(0.6 * angle), 14 * std::sin(0.45 * angle + 0.5), 0);
+  setTrunk(pose, 1.5 * sine(1.7 * angle), 0, 0.8 * sway);
+  setHead(pose, 2 * sine(0.6 * angle), 14 * sine(0.45 * angle + 0.5), 0);
   return pose;
 }
 
@@ -822,8 +835,8 @@ SynthSample synthesize(const SynthOptions& options) {
       if (turnSign[i] == 0) {
         // Locomotion turns back toward the start once away from it, so the performer stays
         // in view; near the start the direction is the segment's own.
-        const Eigen::Vector2d forward(std::sin(heading * kRadPerDegree),
-                                      std::cos(heading * kRadPerDegree));
+        const Eigen::Vector2d forward(sine(heading * kRadPerDegree),
+                                      cosine(heading * kRadPerDegree));
         const double towardStart = forward.y() * -root.x() - forward.x() * -root.y();
         turnSign[i] = root.norm() > 25 ? (towardStart >= 0 ? 1 : -1)
                                        : (segment.side == Side::Left ? 1 : -1);
@@ -854,8 +867,8 @@ SynthSample synthesize(const SynthOptions& options) {
     noise.advance();
     for (int j = 0; j < kJointCount; ++j) local[j] = (local[j] * noise.rotation(j)).normalized();
     heading += yawRate * dt;
-    local[Hips] = (Eigen::AngleAxisd(heading * kRadPerDegree, Eigen::Vector3d::UnitY()) *
-                   local[Hips]).normalized();
+    local[Hips] = detail::fixedNormalized(
+        detail::fixedProduct(detail::fixedAxisRotation(1, heading * kRadPerDegree), local[Hips]));
 
     solveWorld(local, world);
     const auto contacts = footPoints(world);
