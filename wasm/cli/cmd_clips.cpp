@@ -59,10 +59,7 @@ int commandClips(const Args& args) {
     const std::string labelsPath = args.require("labels");
     const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
     motion = loadMotionFiles(motionPath, args.get("asf"));
-    if (truth.back().end != motion.frameCount)
-      throw InputError(labelsPath, 0,
-                       "the labels cover frames 1.." + std::to_string(truth.back().end) + " but " +
-                           motionPath + " has " + std::to_string(motion.frameCount) + " frames");
+    requireLabelsCoverMotion(truth, labelsPath, motion.frameCount, motionPath);
     for (const TruthSegment& segment : truth) ranges.push_back({segment.start, segment.end, segment.label});
   } else {
     SegmentedMotion run = loadAndSegment(args, "clips", kClipsFlags);

@@ -46,6 +46,14 @@ void finishProgressBar(bool enabled) {
   if (enabled) std::fputs("\n", stderr);
 }
 
+void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsPath,
+                              int frames, const std::string& motionPath) {
+  if (labels.back().end != frames)
+    throw InputError(labelsPath, 0,
+                     "the labels cover frames 1.." + std::to_string(labels.back().end) + " but " +
+                         motionPath + " has " + std::to_string(frames) + " frames");
+}
+
 SegmentedMotion loadAndSegment(const Args& args, const char* command,
                                const std::vector<std::string>& commandFlags) {
   const std::string& path = motionArgument(args, command);
@@ -85,10 +93,7 @@ int commandEval(const Args& args) {
   // The truth is read first: a bad CSV should not cost a whole segmentation.
   const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
   SegmentedMotion run = loadAndSegment(args, "eval");
-  if (truth.back().end != run.result.frames)
-    throw InputError(labelsPath, 0,
-                     "the labels cover frames 1.." + std::to_string(truth.back().end) + " but " +
-                         args.positional[0] + " has " + std::to_string(run.result.frames) + " frames");
+  requireLabelsCoverMotion(truth, labelsPath, run.result.frames, args.positional[0]);
   const Scores final = evaluate(run.result.segments, truth, run.result.frames, run.result.fps);
   const Scores initial = evaluate(run.result.initialSegments, truth, run.result.frames, run.result.fps);
   printJson(evaluationJson(final, initial));

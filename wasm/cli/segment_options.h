@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "args.h"
+#include "motionseg/metrics.h"
 #include "motionseg/motion.h"
 #include "motionseg/pipeline.h"
 
@@ -21,6 +22,10 @@ nlohmann::json paramsJsonFromFlags(const Args& args, const std::vector<std::stri
 ProgressFn progressBar(bool enabled);
 // Ends the bar's line (when one was drawn).
 void finishProgressBar(bool enabled);
+
+// InputError(labelsPath, 0, ...) unless the labels end where the motion does.
+void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsPath,
+                              int frames, const std::string& motionPath);
 
 struct SegmentedMotion {
   Motion motion;
