@@ -39,6 +39,7 @@
 #include "motionseg/motion_io.h"
 #include "motionseg/report.h"
 #include "motionseg/synth.h"
+#include "segment_options.h"
 
 namespace motionseg::cli {
 
@@ -222,9 +223,7 @@ Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const s
     const std::string labels = (data / requireString(entry, "labels", where)).string();
     sequence.truth = parseLabelsCsv(readFile(labels), labels);
     sequence.motion = loadMotionFiles(motion, asf);
-    if (sequence.truth.back().end != sequence.motion.frameCount)
-      throw InputError(labels, 0, "the labels cover " + std::to_string(sequence.truth.back().end) +
-                                      " frames, the motion has " + std::to_string(sequence.motion.frameCount));
+    requireLabelsCoverMotion(sequence.truth, labels, sequence.motion.frameCount, motion);
   }
   parseMs = msSince(started);
   return sequence;
