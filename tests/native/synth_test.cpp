@@ -432,6 +432,27 @@ TEST(BvhWriter, FollowsTheHierarchyWhenIndicesAreNotDepthFirst) {
   }
 }
 
+// A joint other than the root that moves away from its offset gets position channels of its
+// own, and reads back to the same translations; joints that stay put keep three channels.
+TEST(BvhWriter, GivesTranslatingJointsPositionChannels) {
+  Motion motion = chainMotion({zyx(1, 2, 3), zyx(4, 5, 6), zyx(7, 8, 9)});
+  const int moving = 1;
+  for (int f = 0; f < motion.frameCount; ++f)
+    motion.translations[std::size_t(f) * motion.joints.size() + moving] += Eigen::Vector3d(0, 0.25 * (f + 1), 0);
+  const std::string text = writeBvh(motion);
+  int six = 0;
+  for (std::size_t at = text.find("CHANNELS 6"); at != std::string::npos; at = text.find("CHANNELS 6", at + 1)) ++six;
+  EXPECT_EQ(six, 2) << text;  // the root and the moving joint
+  const Motion back = parseBvh(text, "moving.bvh");
+  ASSERT_EQ(back.frameCount, motion.frameCount);
+  for (int f = 0; f < motion.frameCount; ++f)
+    for (int j = 0; j < motion.jointCount(); ++j)
+      EXPECT_LT((back.translation(f, j) - motion.translation(f, j)).norm(), 1e-4) << f << " " << j;
+  // Unchanged otherwise: a motion whose joints only rotate is written as before.
+  const std::string still = writeBvh(chainMotion({zyx(1, 2, 3), zyx(4, 5, 6), zyx(7, 8, 9)}));
+  EXPECT_EQ(still.find("CHANNELS 6", still.find("CHANNELS 6") + 1), std::string::npos) << still;
+}
+
 std::string writeError(const Motion& motion) {
   try {
     writeBvh(motion);
@@ -444,12 +465,6 @@ std::string writeError(const Motion& motion) {
 TEST(BvhWriter, RefusesWhatBvhCannotHold) {
   const Motion good = chainMotion({zyx(1, 2, 3), zyx(4, 5, 6), zyx(7, 8, 9)});
   EXPECT_NO_THROW(writeBvh(good));
-
-  Motion translating = good;
-  translating.translations[1] += Eigen::Vector3d(0, 0.1, 0);
-  EXPECT_NE(writeError(translating).find("'Upper' translates at frame 1"), std::string::npos)
-      << writeError(translating);
-  EXPECT_EQ(writeError(translating).rfind("chain:0: ", 0), 0u);
 
   Motion empty;
   EXPECT_NE(writeError(empty).find("no joints"), std::string::npos);

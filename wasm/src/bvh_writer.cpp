@@ -1,6 +1,9 @@
-// BVH writer: any Motion whose non-root joints only rotate, in the layout of the CMU BVH
-// conversions: root "Xposition Yposition Zposition Zrotation Yrotation Xrotation", every
-// other joint "Zrotation Yrotation Xrotation", angles in degrees.
+// BVH writer, in the layout of the CMU BVH conversions: the root, and any other joint that
+// moves away from its rest offset in some frame (files with position channels on every joint
+// come from several exporters), "Xposition Yposition Zposition Zrotation Yrotation Xrotation";
+// every other joint "Zrotation Yrotation Xrotation"; angles in degrees. Position channels
+// replace the joint's OFFSET when read back (bvh.h), so a written file reads back to the same
+// translations.
 //
 // Rotations are written as ZYX Euler angles, R = Rz(z) * Ry(y) * Rx(x), which is how the
 // BVH loader (and three.js) composes those channels, so a written file reads back to the
@@ -109,15 +112,25 @@ void validate(const Motion& motion, const std::string& file) {
         fail("joint '" + joint.name + "' has an invalid rotation at frame " + std::to_string(f + 1));
       if (!finite(t))
         fail("joint '" + joint.name + "' has a non-finite position at frame " + std::to_string(f + 1));
-      // Only the root gets position channels, so any other joint must sit at its offset.
-      if (j > 0 && (t - joint.offset).norm() > 1e-6 * (1.0 + joint.offset.norm()))
-        fail("joint '" + joint.name + "' translates at frame " + std::to_string(f + 1) +
-             " (only the root may have position channels)");
     }
   }
 }
 
 void appendIndent(std::string& out, int depth) { out.append(std::size_t(depth), '\t'); }
+
+// Per joint: whether it gets position channels (the root always; another joint when it leaves
+// its rest offset in some frame, by more than the writer's rounding).
+std::vector<char> jointsThatTranslate(const Motion& motion) {
+  const int n = motion.jointCount();
+  std::vector<char> translates(std::size_t(n), 0);
+  if (n > 0) translates[0] = 1;
+  for (int j = 1; j < n; ++j) {
+    const Eigen::Vector3d& offset = motion.joints[j].offset;
+    for (int f = 0; f < motion.frameCount && !translates[j]; ++f)
+      translates[j] = (motion.translation(f, j) - offset).cwiseAbs().maxCoeff() > 5e-5;
+  }
+  return translates;
+}
 
 }  // namespace
 
@@ -127,6 +140,7 @@ std::string writeBvh(const Motion& motion) {
   const int n = motion.jointCount();
   std::vector<std::vector<int>> children(static_cast<std::size_t>(n));
   for (int j = 1; j < n; ++j) children[std::size_t(motion.joints[j].parent)].push_back(j);
+  const std::vector<char> translates = jointsThatTranslate(motion);
 
   std::string out = "HIERARCHY\n";
   // Depth-first in index order, with an explicit stack: a 1024-deep chain must not recurse.
@@ -146,8 +160,8 @@ std::string writeBvh(const Motion& motion) {
       appendVector(out, motion.joints[joint].offset);
       out += '\n';
       appendIndent(out, depth + 1);
-      out += joint == 0 ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
-                        : "CHANNELS 3 Zrotation Yrotation Xrotation\n";
+      out += translates[joint] ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+                               : "CHANNELS 3 Zrotation Yrotation Xrotation\n";
       if (children[joint].empty()) {
         // A leaf's bone ends at its tip (zero when it has none).
         appendIndent(out, depth + 1);
@@ -195,10 +209,16 @@ std::string writeBvh(const Motion& motion) {
 
   out.reserve(out.size() + std::size_t(motion.frameCount) * std::size_t(3 * n + 3) * 9);
   for (int f = 0; f < motion.frameCount; ++f) {
-    appendVector(out, motion.translation(f, 0));
+    bool first = true;
     for (int joint : order) {
+      if (translates[joint]) {
+        if (!first) out += ' ';
+        appendVector(out, motion.translation(f, joint));
+        first = false;
+      }
       const Eigen::Vector3d angles = eulerZYXDegrees(motion.rotation(f, joint));
-      out += ' ';
+      if (!first) out += ' ';
+      first = false;
       appendNumber(out, angles.z());
       out += ' ';
       appendNumber(out, angles.y());
