@@ -45,7 +45,9 @@ std::string readFile(const std::string& path);
 // that takes "MOTION [--asf ASF]" does. Messages name the paths as given.
 Motion loadMotionFiles(const std::string& motionPath, const std::string& asfPath = {});
 
-// BVH writer (used by synth): writes motion with ZYX rotation channels, 6 on the root.
+// BVH writer (synth, clips, bench --export): ZYX rotation channels in degrees, plus position
+// channels on the root and on any joint that leaves its rest offset; four decimals, the same
+// bytes on every platform. Throws InputError when the motion cannot be BVH (names, hierarchy).
 std::string writeBvh(const Motion& motion);
 
 }  // namespace motionseg
