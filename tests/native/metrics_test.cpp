@@ -167,6 +167,14 @@ TEST(Evaluate, TransitionRangeReplacesTheTolerance) {
   Scores s = evaluate({{0, 505, 0}, {505, 1130, 1}, {1130, 1980, 0}}, truth, 1980, 120);
   EXPECT_EQ(s.correctCuts, 1);
   EXPECT_EQ(s.trueCuts, 2);
+  // Which cut found which, and each true cut's window.
+  EXPECT_EQ(s.cutFrames, (std::vector<int>{505, 1130}));
+  EXPECT_EQ(s.cutMatch, (std::vector<int>{0, -1}));
+  ASSERT_EQ(s.trueCutWindows.size(), 2u);
+  EXPECT_EQ(s.trueCutWindows[0].frame, 550);
+  EXPECT_EQ(s.trueCutWindows[0].lo, 500);
+  EXPECT_EQ(s.trueCutWindows[0].hi, 600);
+  EXPECT_EQ(s.trueCutWindows[1].lo, 1140);
 }
 
 TEST(Evaluate, EachTrueCutMatchesAtMostOneReportedCut) {
@@ -189,6 +197,12 @@ TEST(Evaluate, OptimalCutMatchingBeatsGreedy) {
   truth[1].endCutHi = 580;
   Scores s = evaluate({{0, 560, 0}, {560, 640, 1}, {640, 1000, 2}}, truth, 1000, 120);
   EXPECT_EQ(s.correctCuts, 2);
+  EXPECT_EQ(s.cutMatch, (std::vector<int>{1, 0}));  // 560 found the second true cut, 640 the first
+  // Without a range the window is the +-0.5 s tolerance.
+  const Scores plain = evaluate({{0, 560, 0}, {560, 1000, 1}}, truthOf({{600, "a"}, {1000, "b"}}), 1000, 120);
+  ASSERT_EQ(plain.trueCutWindows.size(), 1u);
+  EXPECT_EQ(plain.trueCutWindows[0].lo, 540);
+  EXPECT_EQ(plain.trueCutWindows[0].hi, 660);
 }
 
 TEST(Evaluate, SameClusterNeighboursAreNotACut) {

@@ -28,8 +28,8 @@ void requirePartition(const std::vector<Segment>& result, int frames) {
 }
 
 // Maximum bipartite matching by augmenting paths (Kuhn); adjacency lists in ascending order,
-// so the matching found is deterministic.
-int maximumMatching(const std::vector<std::vector<int>>& adjacency, int rightCount) {
+// so the matching found is deterministic. Returns, per right vertex, its left partner or -1.
+std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency, int rightCount) {
   std::vector<int> matchOfRight(rightCount, -1);
   std::vector<char> visited;
   std::function<bool(int)> augment = [&](int left) {
@@ -43,12 +43,11 @@ int maximumMatching(const std::vector<std::vector<int>>& adjacency, int rightCou
     }
     return false;
   };
-  int matched = 0;
   for (int left = 0; left < int(adjacency.size()); ++left) {
     visited.assign(rightCount, 0);
-    if (augment(left)) ++matched;
+    augment(left);
   }
-  return matched;
+  return matchOfRight;
 }
 
 }  // namespace
@@ -115,7 +114,7 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
   scores.accuracy = matched / frames;
 
   // Eqs. 20-21.
-  std::vector<int> reported;
+  std::vector<int>& reported = scores.cutFrames;
   for (std::size_t i = 1; i < result.size(); ++i)
     if (result[i].cluster != result[i - 1].cluster) reported.push_back(result[i].start);
   const int tolerance = int(std::lround(0.5 * fps));
@@ -125,12 +124,14 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
     bool hasRange = ending.endCutLo >= 0 && ending.endCutHi >= 0;
     int lo = hasRange ? ending.endCutLo : ending.end - tolerance;
     int hi = hasRange ? ending.endCutHi : ending.end + tolerance;
+    scores.trueCutWindows.push_back({ending.end, lo, hi});
     for (int j = 0; j < int(reported.size()); ++j)
       if (reported[j] >= lo && reported[j] <= hi) candidates[i].push_back(j);
   }
   scores.cuts = int(reported.size());
   scores.trueCuts = int(truth.size()) - 1;
-  scores.correctCuts = maximumMatching(candidates, scores.cuts);
+  scores.cutMatch = maximumMatching(candidates, scores.cuts);
+  scores.correctCuts = int(std::count_if(scores.cutMatch.begin(), scores.cutMatch.end(), [](int t) { return t >= 0; }));
   scores.precision = scores.cuts > 0 ? double(scores.correctCuts) / scores.cuts
                                      : (scores.trueCuts == 0 ? 1.0 : 0.0);
   scores.recall = scores.trueCuts > 0 ? double(scores.correctCuts) / scores.trueCuts : 1.0;

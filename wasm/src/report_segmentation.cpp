@@ -135,6 +135,10 @@ nlohmann::json timingsJson(const SegmentationResult& result, double parseMs) {
 }
 
 nlohmann::json scoresJson(const Scores& s) {
+  nlohmann::json reported = nlohmann::json::array(), windows = nlohmann::json::array();
+  for (std::size_t i = 0; i < s.cutFrames.size(); ++i)
+    reported.push_back({{"frame", s.cutFrames[i]}, {"match", i < s.cutMatch.size() ? s.cutMatch[i] : -1}});
+  for (const CutWindow& w : s.trueCutWindows) windows.push_back({{"frame", w.frame}, {"lo", w.lo}, {"hi", w.hi}});
   return {{"accuracy", s.accuracy},
           {"precision", s.precision},
           {"recall", s.recall},
@@ -144,7 +148,9 @@ nlohmann::json scoresJson(const Scores& s) {
           {"true_cuts", s.trueCuts},
           {"correct_cuts", s.correctCuts},
           {"cluster_to_label", s.clusterToLabel},
-          {"labels", s.labels}};
+          {"labels", s.labels},
+          {"reported_cuts", reported},
+          {"true_cut_windows", windows}};
 }
 
 nlohmann::json evaluationJson(const Scores& final, const Scores& initial) {

@@ -45,6 +45,11 @@ std::vector<std::string> splitCsvLine(std::string_view line, const std::string& 
 std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows,
                                         std::vector<std::string>* labels = nullptr);
 
+// Where a reported cut counts as finding the true cut at `frame`: [lo, hi], original frames.
+struct CutWindow {
+  int frame = 0, lo = 0, hi = 0;
+};
+
 struct Scores {
   double accuracy = 0;   // Hungarian-matched frame accuracy (Eqs. 18-19)
   double precision = 0;  // correct reported cuts / reported cuts (Eq. 20)
@@ -57,6 +62,10 @@ struct Scores {
   std::vector<int> clusterToLabel;  // per cluster id: index into labels, -1 if unmatched
                                     // (or matched to a label it shares no frame with)
   std::vector<std::string> labels;  // distinct true labels in order of first appearance
+  std::vector<int> cutFrames;       // the reported cuts (first frame of the new behaviour)
+  std::vector<int> cutMatch;        // per reported cut: the true cut it found (index into
+                                    // trueCutWindows), -1 if none (Eq. 20's wrong ones)
+  std::vector<CutWindow> trueCutWindows;  // per true cut, in order
 };
 
 // frames: length of the sequence; the truth must cover exactly [0, frames) and result must be
