@@ -496,6 +496,29 @@ cases.push(
       assert(/86_01_zhou\.csv, \d+ segments, \d+ labels/.test(truthTier), `the truth tier shows the CSV: ${truthTier}`);
       await page.screenshot({ path: join(artefacts, 'studio-86_01-truth.png') });
       console.log(`    86_01.amc: ${status}; initial acc/prec/rec ${initial.slice(0, 3).join(' ')}; final ${final.slice(0, 3).join(' ')}`);
+
+      // Each result cut says whether it counted, each true cut where a cut counts (Zhou's ranges).
+      const cuts = (await rowRanges(page)).slice(1).map((r) => r[0]);
+      const { last } = await frameCounter(page);
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      const width = box.width - 78;
+      const tip = page.locator('#timeline-tooltip');
+      const xOf = (frame) => box.x + 78 + ((frame + 0.5) / (last + 1)) * width;
+      let correct = 0;
+      for (const cut of cuts) {
+        await page.mouse.move(xOf(cut), box.y + 18 + 12);
+        const text = await tip.textContent();
+        assert(/counts as (correct|wrong)/.test(text), `the cut at ${cut} says how it counted: ${text}`);
+        if (text.includes('counts as correct')) correct++;
+      }
+      assert(correct === Number(/(\d+) of \d+ cuts correct/.exec(await page.getByTestId('metrics').textContent())?.[1] ?? -1),
+        `the cuts marked correct (${correct}) are the metrics' correct cuts`);
+      // The third tier (tierLayout: an 18 px axis, then 3 tiers with 4 px gaps).
+      const tierHeight = Math.floor((box.height - 2 - 18 - 3 * 4) / 3);
+      const truthY = box.y + 18 + 4 + 2 * (tierHeight + 4) + tierHeight / 2;
+      await page.mouse.move(xOf(1150), truthY); // 86_01's jump -> walk, range 1100-1200 in Zhou's labels
+      const truthText = await tip.textContent();
+      assert(/true cut at frame \d+[\s\S]*a cut inside \d+–\d+ counts/.test(truthText), `a true cut gives its window: ${truthText}`);
     },
   },
   {

@@ -147,7 +147,8 @@ export class FakeClient implements MotionsegClient {
         if (labels[clusterToLabel[s.cluster]] === t.label) correct += Math.max(0, Math.min(s.end, t.end) - Math.max(s.start, t.start));
     const cuts = segments.slice(1).map((s) => s.start);
     const trueCuts = truth.slice(1).map((t) => t.start);
-    const correctCuts = cuts.filter((c) => trueCuts.some((t) => Math.abs(t - c) <= 60)).length;
+    const match = cuts.map((c) => trueCuts.findIndex((t) => Math.abs(t - c) <= 60));
+    const correctCuts = match.filter((m) => m >= 0).length;
     return {
       accuracy: frames ? correct / frames : 0,
       precision: cuts.length ? correctCuts / cuts.length : 0,
@@ -159,6 +160,8 @@ export class FakeClient implements MotionsegClient {
       correct_cuts: correctCuts,
       cluster_to_label: clusterToLabel,
       labels,
+      reported_cuts: cuts.map((frame, i) => ({ frame, match: match[i] })),
+      true_cut_windows: trueCuts.map((frame) => ({ frame, lo: frame - 60, hi: frame + 60 })),
     };
   }
 

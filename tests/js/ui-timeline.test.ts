@@ -12,11 +12,13 @@ import {
   panBy,
   previousCut,
   refinementOf,
+  scoredCut,
   segmentIndexAt,
   tickStep,
   ticks,
   tierAt,
   tierLayout,
+  trueCutAt,
   xToFrame,
   zoomAt,
 } from '../../web/src/app/timeline-model';
@@ -154,5 +156,29 @@ describe('cut refinement', () => {
     expect(refinementOf(segments, aca, 3)).toBeNull();
     expect(refinementOf(segments, aca.slice(0, 2), 1)).toBeNull();
     expect(refinementOf(segments, aca.map((s) => ({ ...s, cluster: 1 - s.cluster })), 1)).toBeNull();
+  });
+});
+
+describe('scored cuts', () => {
+  const scores = {
+    reported_cuts: [
+      { frame: 100, match: 0 },
+      { frame: 250, match: -1 },
+    ],
+    true_cut_windows: [
+      { frame: 110, lo: 50, hi: 170 },
+      { frame: 300, lo: 240, hi: 360 },
+    ],
+  };
+  it('says which true cut a reported cut found, if any', () => {
+    expect(scoredCut(scores, 100)).toEqual({ frame: 100, found: { frame: 110, lo: 50, hi: 170 } });
+    expect(scoredCut(scores, 250)).toEqual({ frame: 250, found: null });
+    expect(scoredCut(scores, 180)).toBeNull(); // not a scored cut (e.g. scores of older segments)
+    expect(scoredCut(null, 100)).toBeNull();
+  });
+  it('says where a true cut counts and which cut found it', () => {
+    expect(trueCutAt(scores, 110)).toEqual({ lo: 50, hi: 170, foundBy: 100 });
+    expect(trueCutAt(scores, 300)).toEqual({ lo: 240, hi: 360, foundBy: null });
+    expect(trueCutAt(scores, 250)).toBeNull();
   });
 });

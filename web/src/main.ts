@@ -610,10 +610,20 @@ async function start(): Promise<void> {
           editable: Boolean(entry.result),
           // Where each cut came from, until the user moves cuts themselves.
           acaSegments: entry.edited ? undefined : entry.result?.aca.segments,
+          scores: entry.scores?.final ?? null,
         },
       ];
       if (entry.result) tiers.push({ id: 'initial', title: 'CFSFDP', segments: entry.result.initial.segments, slots: colours.initial, names: initialNames(entry) });
-      if (entry.truth) tiers.push({ id: 'truth', title: 'Truth', segments: truthTier(entry), slots: colours.truth, names: entry.scores?.final.labels ?? [...new Set(entry.truth.segments.map((t) => t.label))] });
+      if (entry.truth) {
+        tiers.push({
+          id: 'truth',
+          title: 'Truth',
+          segments: truthTier(entry),
+          slots: colours.truth,
+          names: entry.scores?.final.labels ?? [...new Set(entry.truth.segments.map((t) => t.label))],
+          scores: entry.scores?.final ?? null,
+        });
+      }
       timeline.update({ frames: frameCount, fps: entry.motion.info.fps, view: state.view, tiers, playhead: pb.frame, hoverFrame: state.hoverFrame, range: pb.range });
     } else {
       timeline.update({ frames: 0, fps: 30, view: state.view, tiers: [], playhead: 0, hoverFrame: null, range: null });

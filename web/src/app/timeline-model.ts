@@ -5,7 +5,7 @@
 // frames; a segment [s, e) is drawn from x(s) to x(e). x is in CSS pixels from the left edge of
 // the tier area (the label gutter is not part of it).
 
-import type { Segment } from '../core/types';
+import type { Scores, Segment } from '../core/types';
 
 export interface TimelineView {
   start: number;
@@ -86,6 +86,34 @@ export function refinementOf(
   if (index < 1 || index >= result.length || aca.length !== result.length) return null;
   if (result.some((s, i) => s.cluster !== aca[i].cluster)) return null;
   return { aca: aca[index].start, refined: result[index].start };
+}
+
+export interface ScoredCut {
+  frame: number;
+  /** The true cut it found, or null: it counts as wrong. */
+  found: { frame: number; lo: number; hi: number } | null;
+}
+
+/**
+ * How the scores judged the cut at `frame`: null when the scores do not list it (no truth, or
+ * scores of other segments than those shown, e.g. while an edit is being re-scored).
+ */
+export function scoredCut(scores: Pick<Scores, 'reported_cuts' | 'true_cut_windows'> | null, frame: number): ScoredCut | null {
+  const cut = scores?.reported_cuts.find((c) => c.frame === frame);
+  if (!scores || !cut) return null;
+  return { frame, found: cut.match >= 0 ? scores.true_cut_windows[cut.match] ?? null : null };
+}
+
+/** The true cut at `frame` with its window and the reported cut that found it, if any. */
+export function trueCutAt(
+  scores: Pick<Scores, 'reported_cuts' | 'true_cut_windows'> | null,
+  frame: number,
+): { lo: number; hi: number; foundBy: number | null } | null {
+  const index = scores?.true_cut_windows.findIndex((w) => w.frame === frame) ?? -1;
+  if (!scores || index < 0) return null;
+  const { lo, hi } = scores.true_cut_windows[index];
+  const by = scores.reported_cuts.find((c) => c.match === index);
+  return { lo, hi, foundBy: by ? by.frame : null };
 }
 
 /** Index of the segment containing `frame`, or -1 (binary search; segments are sorted). */

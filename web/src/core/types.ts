@@ -88,6 +88,10 @@ export interface Scores {
   correct_cuts: number;
   cluster_to_label: number[]; // per reported cluster: index into labels, -1 unmatched
   labels: string[];
+  /** Each reported cut and the true cut it found (index into true_cut_windows), -1 if none. */
+  reported_cuts: { frame: number; match: number }[];
+  /** Each true cut and where a reported cut counts as finding it: [lo, hi], frames. */
+  true_cut_windows: { frame: number; lo: number; hi: number }[];
 }
 
 export interface TruthSegment {

@@ -4,7 +4,7 @@
 // range; wheel zooms around the pointer, Shift+wheel (or a horizontal wheel) pans. The geometry
 // lives in app/timeline-model.ts; this file only draws and translates events.
 
-import type { Segment } from '../core/types';
+import type { Scores, Segment } from '../core/types';
 import { slotColour } from '../app/colors';
 import {
   frameAtX,
@@ -12,7 +12,9 @@ import {
   hitCut,
   panBy,
   refinementOf,
+  scoredCut,
   segmentIndexAt,
+  trueCutAt,
   tickStep,
   ticks,
   tierAt,
@@ -35,6 +37,11 @@ export interface Tier {
   editable?: boolean;
   /** ACA's segments before the cut refinement: each moved cut shows where it came from. */
   acaSegments?: readonly Segment[];
+  /**
+   * The scores of these segments against the truth: on the result tier, which cuts counted as
+   * correct; on the truth tier, the window around each true cut where a cut counts.
+   */
+  scores?: Pick<Scores, 'reported_cuts' | 'true_cut_windows'> | null;
 }
 
 export interface TimelineModel {
@@ -219,12 +226,35 @@ export class Timeline {
           ctx.stroke();
         }
       }
+      // Truth tier: the window around each true cut inside which a reported cut counts.
+      if (tier.id === 'truth' && tier.scores) {
+        ctx.fillStyle = 'rgba(255, 255, 255, 0.28)';
+        for (const win of tier.scores.true_cut_windows) {
+          const from = Math.max(GUTTER, x(win.lo)), to = Math.min(GUTTER + w, x(win.hi + 1));
+          if (to > from) ctx.fillRect(from, box.y, to - from, box.height);
+        }
+      }
       // Cut ticks: dark separators, taller on the editable tier.
       ctx.fillStyle = tier.editable ? '#ffffff' : '#0f161d';
       for (let k = 1; k < tier.segments.length; k++) {
         const px = x(tier.segments[k].start);
         if (px < GUTTER - 2 || px > GUTTER + w + 2) continue;
         ctx.fillRect(Math.round(px) - 1, box.y - (tier.editable ? 2 : 0), 2, box.height + (tier.editable ? 4 : 0));
+      }
+      // Result tier: a dot at the foot of each scored cut, bluish green if it found a true cut,
+      // vermilion if it counts as wrong (Okabe-Ito, told apart without red-green vision).
+      for (let k = 1; k < tier.segments.length && tier.scores; k++) {
+        const verdict = scoredCut(tier.scores, tier.segments[k].start);
+        if (!verdict) continue;
+        const px = Math.round(x(tier.segments[k].start));
+        if (px < GUTTER - 2 || px > GUTTER + w + 2) continue;
+        ctx.beginPath();
+        ctx.arc(px, box.y + box.height - 5, 3.5, 0, 2 * Math.PI);
+        ctx.fillStyle = verdict.found ? '#009e73' : '#d55e00';
+        ctx.fill();
+        ctx.lineWidth = 1.5;
+        ctx.strokeStyle = '#ffffff';
+        ctx.stroke();
       }
     });
 
@@ -360,16 +390,39 @@ export class Timeline {
     }
     const s = tier.segments[i];
     const sec = (f: number) => (f / model.fps).toFixed(2);
-    const cut = tier.acaSegments ? hitCut(tier.segments as Segment[], model.view, this.width, x, 5) : -1;
-    const moved = cut > 0 && tier.acaSegments ? refinementOf(tier.segments, tier.acaSegments, cut) : null;
-    if (moved) {
-      const shift = moved.refined - moved.aca;
-      this.tooltip.textContent =
-        `cut at frame ${moved.refined} (${sec(moved.refined)} s)\n` +
-        (shift === 0
-          ? 'ACA put it here; the refinement kept it'
-          : `ACA put it at ${moved.aca}; the refinement moved it\n${shift > 0 ? '+' : ''}${shift} fr ` +
-            `(${shift > 0 ? '+' : ''}${sec(shift)} s) to where the ±1 s context\nturns nearer the next cluster`);
+    // Over a cut: what is known about it (where ACA had it, how the scores judged it).
+    const cut = hitCut(tier.segments as Segment[], model.view, this.width, x, 5);
+    const notes: string[] = [];
+    if (cut > 0) {
+      const at = tier.segments[cut].start;
+      const moved = tier.acaSegments ? refinementOf(tier.segments, tier.acaSegments, cut) : null;
+      if (moved) {
+        const shift = moved.refined - moved.aca;
+        notes.push(
+          shift === 0
+            ? 'ACA put it here; the refinement kept it'
+            : `ACA put it at ${moved.aca}; the refinement moved it\n${shift > 0 ? '+' : ''}${shift} fr ` +
+                `(${shift > 0 ? '+' : ''}${sec(shift)} s) to where the ±1 s context\nturns nearer the next cluster`,
+        );
+      }
+      const verdict = tier.id === 'final' ? scoredCut(tier.scores ?? null, at) : null;
+      if (verdict?.found) {
+        notes.push(`counts as correct: inside ${verdict.found.lo}–${verdict.found.hi},\nthe window of the true cut at ${verdict.found.frame}`);
+      } else if (verdict) {
+        const held = tier.scores!.true_cut_windows.some((win) => win.lo <= at && at <= win.hi);
+        notes.push(held ? 'counts as wrong: the true cut whose window\nholds it was found by another cut' : "counts as wrong: no true cut's window holds it");
+      }
+      const truthCut = tier.id === 'truth' ? trueCutAt(tier.scores ?? null, at) : null;
+      if (truthCut) {
+        notes.push(
+          `a cut inside ${truthCut.lo}–${truthCut.hi} counts as finding it\n` +
+            (truthCut.foundBy === null ? 'missed: no reported cut found it' : `found by the cut at ${truthCut.foundBy}`),
+        );
+      }
+      if (notes.length) notes.unshift(`${tier.id === 'truth' ? 'true cut' : 'cut'} at frame ${at} (${sec(at)} s)`);
+    }
+    if (notes.length) {
+      this.tooltip.textContent = notes.join('\n');
     } else {
       const name = tier.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
       const id = tier.id === 'truth' ? '' : ` (cluster ${s.cluster + 1})`;
