@@ -74,7 +74,7 @@ export const cases = [
       assert(ranges[ranges.length - 1][1] === last + 1, 'the segments cover every frame');
       const metrics = await page.getByTestId('metrics').textContent();
       assert(/accuracy/.test(metrics) && /Final/.test(metrics) && /Initial/.test(metrics), `metrics should show initial and final scores, got "${metrics}"`);
-      assert((await page.locator('.uplot').count()) === 3, 'three uPlot plots (decision graph, weights, energy)');
+      assert((await page.locator('.uplot').count()) === 4, 'four uPlot plots (decision graph, weights, energy, cut decision)');
       // The weights plot says how k was found: Eq. 7's candidates, less sub-peaks, plus splits.
       const weightsTitle = await page.locator('#plot-weights .u-title').textContent();
       const found = /k = (\d+)(?: \((\d+) at the inflection)?/.exec(weightsTitle);
@@ -367,7 +367,12 @@ cases.push(
       for (const cut of cuts) {
         await page.mouse.move(box.x + 78 + ((cut + 0.5) / (last + 1)) * width, box.y + 18 + 12);
         notes.push((await tip.textContent()).trim());
+        // The cut-decision plot follows: the refinement's evidence for this very cut.
+        const plotCut = Number(await page.getByTestId('plot-cut').getAttribute('data-cut'));
+        assert(plotCut === cut, `the cut-decision plot shows the hovered cut ${cut}, not ${plotCut}`);
       }
+      const plotTitle = await page.getByTestId('plot-cut').locator('.u-title').textContent();
+      assert(/^Cut at \d+: ACA had it/.test(plotTitle), `the cut-decision plot's title: ${plotTitle}`);
       assert(notes.every((n, i) => n.startsWith(`cut at frame ${cuts[i]} `)), `every cut explains itself: ${notes.join(' | ')}`);
       const moved = notes.filter((n) => /ACA put it at \d+; the refinement moved it\n[+-]\d+ fr/.test(n));
       assert(moved.length > 0, `some cut of the sample was moved by the refinement: ${notes.join(' | ')}`);

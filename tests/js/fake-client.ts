@@ -240,6 +240,16 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     segments,
     initial: { k: 2, segments: initial },
     aca: { segments: segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 12 } : i === 0 ? { ...s, end: s.end - 12 } : s)) },
+    cut_decisions: segments.slice(1).map((s) => {
+      const frames = Array.from({ length: 30 }, (_, i) => s.start - 60 + 4 * i);
+      return {
+        cut: s.start,
+        aca: s.start - 12,
+        frames,
+        to_before: frames.map((f) => 0.2 + Math.max(0, f - s.start) / 100),
+        to_after: frames.map((f) => 0.2 + Math.max(0, s.start - f) / 100),
+      };
+    }),
     params: {
       k: params.k ?? 5, nmax: params.nmax ?? 60, clusters: params.clusters ?? 0, downsample: params.downsample ?? 4,
       merge: params.merge ?? -1, 'max-run': params['max-run'] ?? 5, bandwidth: params.bandwidth ?? 1,

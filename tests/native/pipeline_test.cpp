@@ -159,6 +159,27 @@ TEST(Pipeline, ReportsWhereAcaPutEachCut) {
       moved += shift > 0;
     }
     EXPECT_GT(moved, 0) << "seed " << seed << ": the refinement moved no cut at all";
+
+    // What decided each cut: the frames before it are, weighted, nearer the cluster before, and
+    // those after nearer the one after (else moving the cut to either end would cost less).
+    ASSERT_EQ(r.cutDecisions.size(), r.segments.size() - 1) << seed;
+    for (std::size_t c = 0; c < r.cutDecisions.size(); ++c) {
+      const auto& d = r.cutDecisions[c];
+      EXPECT_EQ(d.cut, r.segments[c + 1].start);
+      EXPECT_EQ(d.aca, r.acaSegments[c + 1].start);
+      ASSERT_EQ(d.toBefore.size(), d.frames.size());
+      ASSERT_EQ(d.toAfter.size(), d.frames.size());
+      ASSERT_FALSE(d.frames.empty());
+      EXPECT_LE(d.frames.front(), d.cut);
+      double before = 0, after = 0;
+      for (std::size_t i = 0; i < d.frames.size(); ++i) {
+        const auto r0 = std::upper_bound(r.reducedStart.begin(), r.reducedStart.end(), d.frames[i]) - 1;
+        const double weight = r.reducedWeight[std::size_t(r0 - r.reducedStart.begin())];
+        (d.frames[i] < d.cut ? before : after) += weight * (d.toBefore[i] - d.toAfter[i]);
+      }
+      EXPECT_LE(before, 1e-9) << seed << " cut " << c;
+      EXPECT_GE(after, -1e-9) << seed << " cut " << c;
+    }
   }
 }
 

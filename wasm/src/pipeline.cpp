@@ -240,7 +240,17 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     result.energy = aca.energy;
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
     result.acaSegments = toOriginal(behaviours, red, frames);
-    refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours);
+    std::vector<CutEvidence> evidence;
+    refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours, &evidence);
+    for (CutEvidence& e : evidence) {
+      SegmentationResult::CutDecision decision;
+      decision.cut = red.start[e.cut];
+      decision.aca = red.start[e.aca];
+      for (std::size_t i = 0; i < e.toBefore.size(); ++i) decision.frames.push_back(red.start[e.first + i]);
+      decision.toBefore = std::move(e.toBefore);
+      decision.toAfter = std::move(e.toAfter);
+      result.cutDecisions.push_back(std::move(decision));
+    }
     result.segments = toOriginal(behaviours, red, frames);
 
     // The similarity matrix for display, on an evenly spaced grid of reduced frames.

@@ -10,7 +10,7 @@ namespace motionseg {
 
 void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
                 const std::vector<int>& firstFrame, double reachFrames,
-                std::vector<Segment>& segments) {
+                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence) {
   const int n = int(context.cols());
   if (int(weights.size()) != n || int(firstFrame.size()) != n)
     throw std::invalid_argument("refineCuts: one weight and one first frame per reduced frame");
@@ -22,6 +22,7 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
     expected = s.end;
   }
   if (expected != n) throw std::invalid_argument("refineCuts: segments must cover every reduced frame");
+  if (evidence) evidence->clear();
   if (segments.size() < 2) return;
 
   // Cluster means as ACA left them: every cut is judged against the same means.
@@ -40,9 +41,16 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
     if (hi == lo) continue;
 
     gain.resize(hi - lo);
-    for (int f = lo; f < hi; ++f)
-      gain[f - lo] = weights[f] * ((context.col(f) - mean.col(a.cluster)).squaredNorm() -
-                                   (context.col(f) - mean.col(b.cluster)).squaredNorm());
+    CutEvidence seen;
+    for (int f = lo; f < hi; ++f) {
+      const double toA = (context.col(f) - mean.col(a.cluster)).squaredNorm();
+      const double toB = (context.col(f) - mean.col(b.cluster)).squaredNorm();
+      gain[f - lo] = weights[f] * (toA - toB);
+      if (evidence) {
+        seen.toBefore.push_back(toA);
+        seen.toAfter.push_back(toB);
+      }
+    }
     // cost(t) - cost(lo) = sum_{f in [lo, t)} gain_f, swept from t = lo upwards.
     double cost = 0, bestCost = 0;
     int best = lo;
@@ -58,6 +66,12 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
     }
     a.end = best;
     b.start = best;
+    if (evidence) {
+      seen.cut = best;
+      seen.aca = cut;
+      seen.first = lo;
+      evidence->push_back(std::move(seen));
+    }
   }
 }
 

@@ -113,12 +113,17 @@ nlohmann::json paramsToJson(const SegmentationParams& params) {
 }
 
 nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs) {
+  nlohmann::json decisions = nlohmann::json::array();
+  for (const auto& d : result.cutDecisions)
+    decisions.push_back({{"cut", d.cut}, {"aca", d.aca}, {"frames", d.frames}, {"to_before", d.toBefore},
+                         {"to_after", d.toAfter}});
   return {{"frames", result.frames},
           {"fps", result.fps},
           {"k", result.k},
           {"segments", segmentsJson(result.segments)},
           {"initial", {{"k", result.initialK}, {"segments", segmentsJson(result.initialSegments)}}},
           {"aca", {{"segments", segmentsJson(result.acaSegments)}}},
+          {"cut_decisions", decisions},
           {"params", paramsToJson(result.params)},
           {"reduced_frames", result.reducedStart.size()},
           {"energy", result.energy},

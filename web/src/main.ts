@@ -100,7 +100,7 @@ async function start(): Promise<void> {
   );
 
   const plots = new TeachingPlots(
-    { decision: $('plot-decision'), weights: $('plot-weights'), similarity: $('plot-similarity'), energy: $('plot-energy') },
+    { decision: $('plot-decision'), weights: $('plot-weights'), similarity: $('plot-similarity'), energy: $('plot-energy'), cut: $('plot-cut') },
     (frame) => store.set({ hoverFrame: frame }),
     (k) => {
       // As if the user had typed k into Clusters and pressed Run.

@@ -91,6 +91,18 @@ struct SegmentationResult {
 
   std::vector<double> energy;         // ACA energy J_aca after initialisation and each iteration
 
+  // Why each cut between two behaviours sits where it does (refine.h): over the frames the
+  // refinement weighed, the squared distance of the behaviour context (normalised, as CFSFDP
+  // sees it) to the mean of the cluster before the cut and of the one after; the cut is where
+  // the second becomes the nearer, summed over the frames.
+  struct CutDecision {
+    int cut = 0;              // original frame of the final cut
+    int aca = 0;              // where ACA had put it
+    std::vector<int> frames;  // original first frame of each reduced frame weighed
+    std::vector<double> toBefore, toAfter;
+  };
+  std::vector<CutDecision> cutDecisions;
+
   // Frame-similarity (Gaussian kernel) matrix on a grid of similaritySize x similaritySize
   // reduced frames, row-major; similarityFrames[i] is the original frame of grid row i.
   int similaritySize = 0;

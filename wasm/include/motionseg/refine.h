@@ -40,8 +40,18 @@ namespace motionseg {
 // ever becomes empty. Ties go to the t nearest the original cut, then the earlier one. Cuts
 // are visited in order; each sees the moves of the ones before it. Cluster ids are unchanged.
 // Cost O(n * rows + cuts * window * rows). Throws std::invalid_argument on inconsistent input.
+//
+// evidence, if given, receives for each cut between two clusters what decided it: the frames
+// considered and, per frame, |x_f - m_a|^2 and |x_f - m_b|^2 (the cut goes where the second
+// becomes the smaller, in the sum above).
+struct CutEvidence {
+  int cut = 0;    // the refined cut (first reduced frame of B)
+  int aca = 0;    // where ACA had put it
+  int first = 0;  // reduced frame of toBefore[0] and toAfter[0]
+  std::vector<double> toBefore, toAfter;
+};
 void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
                 const std::vector<int>& firstFrame, double reachFrames,
-                std::vector<Segment>& segments);
+                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence = nullptr);
 
 }  // namespace motionseg

@@ -31,7 +31,8 @@ SegmentationParams paramsFromJson(const nlohmann::json& json);
 nlohmann::json paramsToJson(const SegmentationParams& params);  // the same keys, all present
 
 // {frames, fps, k, segments:[{start,end,cluster}], initial:{k, segments}, aca:{segments} (before
-//  the cut refinement), params, reduced_frames, energy:[J per iteration],
+//  the cut refinement), cut_decisions:[{cut, aca, frames, to_before, to_after}] (what placed each
+//  cut; SegmentationResult::CutDecision), params, reduced_frames, energy:[J per iteration],
 //  timings_ms:{parse, features, cfsfdp, aca, total}}
 // Frames are original, 0-based, end exclusive; total = parse + the whole pipeline.
 nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs);

@@ -72,6 +72,12 @@ export interface SegmentationResult {
   initial: { k: number; segments: Segment[] };
   /** ACA's result before the cut refinement (not in the paper): the same segments, cuts unmoved. */
   aca: { segments: Segment[] };
+  /**
+   * What placed each cut between two behaviours (the refinement): over the frames weighed, the
+   * squared distance of the ±1 s behaviour context to the mean of the cluster before the cut and
+   * of the one after. One per cut, in order; frames are original frames.
+   */
+  cut_decisions: { cut: number; aca: number; frames: number[]; to_before: number[]; to_after: number[] }[];
   params: Required<SegmentParams>;
   timings_ms: { parse: number; features: number; cfsfdp: number; aca: number; total: number };
   teaching: Teaching;

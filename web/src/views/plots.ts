@@ -2,7 +2,8 @@
 //  - decision graph: rho against delta per reduced frame, cluster centres highlighted;
 //  - centre weights sorted high to low, with the inflection point that sets k;
 //  - the frame-similarity matrix with the result's cuts and cluster strips;
-//  - ACA energy per iteration.
+//  - ACA energy per iteration;
+//  - the refinement's decision for the cut nearest the hovered frame.
 // The reduced frame of original frame f is the last r with reducedStart[r] <= f.
 // Hovering a point reports the original frame it stands for (its reducedStart).
 
@@ -29,6 +30,8 @@ export class TeachingPlots {
   private decision: uPlot | null = null;
   private weights: uPlot | null = null;
   private energy: uPlot | null = null;
+  private cut: uPlot | null = null;
+  private shownCut = -1; // index into result.cut_decisions
   private decisionOrder: number[] = []; // plot index -> reduced frame (sorted by rho)
   private decisionPos: number[] = []; // reduced frame -> plot index
   private weightOrder: number[] = []; // rank -> reduced frame
@@ -37,7 +40,7 @@ export class TeachingPlots {
   private simImage: HTMLCanvasElement | null = null;
 
   constructor(
-    private els: { decision: HTMLElement; weights: HTMLElement; similarity: HTMLElement; energy: HTMLElement },
+    private els: { decision: HTMLElement; weights: HTMLElement; similarity: HTMLElement; energy: HTMLElement; cut: HTMLElement },
     private onHover: (frame: number | null) => void,
     /** A click on rank r of the weights plot: the user wants r clusters. */
     private onPickClusters: (k: number) => void = () => {},
@@ -52,9 +55,16 @@ export class TeachingPlots {
 
   setModel(model: PlotsModel | null): void {
     const resultChanged = model?.result !== this.model?.result;
+    const coloursChanged = model?.slots !== this.model?.slots;
     this.model = model;
-    if (resultChanged) this.build();
-    else this.drawSimilarity();
+    if (resultChanged) return this.build();
+    if (coloursChanged && this.shownCut >= 0) {
+      // The clusters' colours follow the truth once it is scored: redraw the cut's curves in them.
+      const shown = this.shownCut;
+      this.shownCut = -1;
+      this.showCut(shown);
+    }
+    this.drawSimilarity();
   }
 
   highlight(frame: number | null): void {
@@ -64,6 +74,7 @@ export class TeachingPlots {
     this.els.decision.closest('.plots')?.setAttribute('data-hover-frame', frame === null ? '' : String(frame));
     this.decision?.redraw(false, false);
     this.weights?.redraw(false, false);
+    if (frame !== null) this.showCut(this.nearestCut(frame));
     this.drawSimilarity();
   }
 
@@ -73,16 +84,17 @@ export class TeachingPlots {
   }
 
   private resize(): void {
-    for (const [plot, el] of [[this.decision, this.els.decision], [this.weights, this.els.weights], [this.energy, this.els.energy]] as const) {
+    for (const [plot, el] of [[this.decision, this.els.decision], [this.weights, this.els.weights], [this.energy, this.els.energy], [this.cut, this.els.cut]] as const) {
       if (plot) plot.setSize(this.size(el));
     }
     this.drawSimilarity();
   }
 
   private destroy(): void {
-    for (const p of [this.decision, this.weights, this.energy]) p?.destroy();
-    this.decision = this.weights = this.energy = null;
-    for (const el of [this.els.decision, this.els.weights, this.els.energy]) el.replaceChildren();
+    for (const p of [this.decision, this.weights, this.energy, this.cut]) p?.destroy();
+    this.decision = this.weights = this.energy = this.cut = null;
+    this.shownCut = -1;
+    for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut]) el.replaceChildren();
     this.simImage = null;
   }
 
@@ -97,7 +109,7 @@ export class TeachingPlots {
     this.destroy();
     const model = this.model;
     if (!model) {
-      for (const el of [this.els.decision, this.els.weights, this.els.energy]) this.empty(el, 'Run a segmentation to see this plot.');
+      for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut]) this.empty(el, 'Run a segmentation to see this plot.');
       this.drawSimilarity();
       return;
     }
@@ -105,6 +117,7 @@ export class TeachingPlots {
     this.buildDecision(t);
     this.buildWeights(t);
     this.buildEnergy(t);
+    this.showCut(0);
     this.buildSimilarityImage(t);
     this.drawSimilarity();
   }
@@ -256,6 +269,75 @@ export class TeachingPlots {
       series: [{}, { stroke: '#009e73', width: 2, points: { show: true, space: 0, size: 6, fill: '#009e73' } }],
     };
     this.energy = new uPlot(opts, [xs, Array.from(t.energy)] as uPlot.AlignedData, this.els.energy);
+  }
+
+  private nearestCut(frame: number): number {
+    const decisions = this.model?.result.cut_decisions ?? [];
+    // Inside the frames the shown decision weighed (as when hovering this very plot), stay.
+    const shown = decisions[this.shownCut];
+    if (shown && shown.frames.length && frame >= shown.frames[0] && frame <= shown.frames[shown.frames.length - 1]) return this.shownCut;
+    let best = -1;
+    decisions.forEach((d, i) => {
+      if (best < 0 || Math.abs(d.cut - frame) < Math.abs(decisions[best].cut - frame)) best = i;
+    });
+    return best;
+  }
+
+  /** The refinement's decision for cut `index`: a new plot only when the cut changes. */
+  private showCut(index: number): void {
+    const model = this.model;
+    const decisions = model?.result.cut_decisions ?? [];
+    if (!model || index < 0 || index >= decisions.length) {
+      if (model && decisions.length === 0) this.empty(this.els.cut, 'No cut between two behaviours.');
+      return;
+    }
+    if (index === this.shownCut && this.cut) return;
+    this.cut?.destroy();
+    this.shownCut = index;
+    const d = decisions[index];
+    // The clusters on either side of the cut, as the result had them.
+    const segments = model.result.segments;
+    const after = segments.findIndex((s) => s.start === d.cut);
+    const before = after > 0 ? segments[after - 1].cluster : -1;
+    const next = after >= 0 ? segments[after].cluster : -1;
+    const colourOf = (cluster: number) => slotColour(cluster >= 0 ? model.slots[cluster] ?? -1 : -1);
+    const shift = d.cut - d.aca;
+    const opts: uPlot.Options = {
+      ...this.size(this.els.cut),
+      title: `Cut at ${d.cut}` + (shift === 0 ? ': ACA had it here' : `: ACA had it at ${d.aca} (${shift > 0 ? '+' : ''}${shift} fr)`),
+      legend: { show: false },
+      cursor: { points: { show: false }, drag: { x: false, y: false } },
+      scales: { x: { time: false } },
+      axes: this.axes('frame', 'distance²'),
+      series: [
+        {},
+        { stroke: colourOf(before), width: 2 },
+        { stroke: colourOf(next), width: 2 },
+      ],
+      hooks: {
+        draw: [
+          (u) => {
+            const ctx = u.ctx;
+            ctx.save();
+            ctx.lineWidth = 1.5 * devicePixelRatio;
+            for (const [frame, dashed] of [[d.cut, false], [d.aca, true]] as const) {
+              const x = u.valToPos(frame, 'x', true);
+              ctx.strokeStyle = '#ffffff';
+              ctx.setLineDash(dashed ? [5, 4] : []);
+              ctx.beginPath();
+              ctx.moveTo(x, u.bbox.top);
+              ctx.lineTo(x, u.bbox.top + u.bbox.height);
+              ctx.stroke();
+            }
+            ctx.restore();
+          },
+        ],
+      },
+    };
+    this.els.cut.replaceChildren();
+    this.els.cut.dataset.cut = String(d.cut);
+    this.cut = new uPlot(opts, [d.frames, d.to_before, d.to_after] as uPlot.AlignedData, this.els.cut);
+    this.hookNearest(this.cut, (x) => Math.round(this.cut!.posToVal(x, 'x')));
   }
 
   /** Reports the frame nearest the mouse in a plot (css px inside the plotting area). */
