@@ -83,8 +83,13 @@ std::vector<Case> corpus() {
       {"bvh absurd frame count", Kind::kBvh, bvh("Frames: 999999999999\nFrame Time: 0.01\n"), 8, "an integer from 0 to 2000000"},
       {"bvh negative frame count", Kind::kBvh, bvh("Frames: -5\nFrame Time: 0.01\n"), 8, "frame count"},
       {"bvh fractional frame count", Kind::kBvh, bvh("Frames: 2.5\nFrame Time: 0.01\n"), 8, "found '2.5'"},
-      {"bvh zero frame time", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0\n0 0 0\n"), 9, "positive number"},
-      {"bvh negative frame time", Kind::kBvh, bvh("Frames: 1\nFrame Time: -0.01\n0 0 0\n"), 9, "positive number"},
+      {"bvh zero frame time", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0\n0 0 0\n"), 9, "0.1 to 10000 frames per second"},
+      {"bvh negative frame time", Kind::kBvh, bvh("Frames: 1\nFrame Time: -0.01\n0 0 0\n"), 9, "0.0001 to 10 s"},
+      // Found by fuzzing: 1e-310 s made the rate infinite, 1.5e-11 s a block of 2^31 frames (no
+      // reduced frame at all), 1e300 s a rate of 1e-300.
+      {"bvh subnormal frame time", Kind::kBvh, bvh("Frames: 1\nFrame Time: 1e-310\n0 0 0\n"), 9, "found '1e-310'"},
+      {"bvh tiny frame time", Kind::kBvh, bvh("Frames: 1\nFrame Time: 1.5e-11\n0 0 0\n"), 9, "frames per second"},
+      {"bvh huge frame time", Kind::kBvh, bvh("Frames: 1\nFrame Time: 1e300\n0 0 0\n"), 9, "frames per second"},
       {"bvh no Frame Time", Kind::kBvh, bvh("Frames: 1\n0 0 0\n"), 9, "expected 'Frame Time:'"},
       {"bvh too many values", Kind::kBvh, bvh("Frames: 2\nFrame Time: 0.01\n0 0 0\n1 2 3 4\n"), 11, "more than the 3 values"},
       {"bvh too few values", Kind::kBvh, bvh("Frames: 2\nFrame Time: 0.01\n0 0 0\n1 2\n"), 11, "frame 2 has 2 values"},
@@ -92,6 +97,9 @@ std::vector<Case> corpus() {
       {"bvh too many frames", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0 0\n1 2 3\n"), 11, "data after the 1 frames"},
       {"bvh value not a number", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 x 0\n"), 10, "channel 2 of frame 1, found 'x'"},
       {"bvh value nan", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 NaN 0\n"), 10, "found 'NaN'"},
+      // Found by fuzzing: values this large overflowed the velocity features.
+      {"bvh huge angle", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0 1e300\n"), 10, "from -1e9 to 1e9 for channel 3 of frame 1, found '1e300'"},
+      {"bvh huge position", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n-1e308 0 0\n"), 10, "channel 1 of frame 1, found '-1e308'"},
       {"bvh value inf", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0 -inf\n"), 10, "found '-inf'"},
       {"bvh value overflows", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0 1e999\n"), 10, "found '1e999'"},
       {"bvh value hex", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0x10 0\n"), 10, "found '0x10'"},
@@ -147,6 +155,7 @@ std::vector<Case> corpus() {
       {"amc root too few", Kind::kAmc, "1\nroot 0 0 0 0 0\n", 2, "expected 6 values, found 5"},
       {"amc value nan", Kind::kAmc, "1\nlfemur 1 nan 3\n", 2, "lfemur ry, found 'nan'"},
       {"amc value text", Kind::kAmc, "1\nlfemur 1 2 three\n", 2, "lfemur rz, found 'three'"},
+      {"amc huge value", Kind::kAmc, "1\nlfemur 1 2e10 3\n", 2, "from -1e9 to 1e9 for lfemur ry, found '2e10'"},
       {"amc bone twice", Kind::kAmc, "1\nltibia 1\nltibia 2\n", 3, "appears twice in frame 1"},
       {"amc keyword in data", Kind::kAmc, "1\nltibia 1\n:RADIANS\n", 3, "after the first frame"},
       {"amc binary garbage", Kind::kAmc, std::string("1\n\x01\x02\xFE\xFF 1 2\n"), 2, "unknown bone '\\x01\\x02\\xFE\\xFF'"},

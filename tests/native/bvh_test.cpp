@@ -200,10 +200,11 @@ TEST(Bvh, NumbersAreReadExactly) {
   const char* values[] = {"0.1", "-10.2994", "1.39149e-015", "-8.2795950000000005", "537.69600000000003",
                           "123456789012345678901234", ".5", "5.", "-0", "1e-300"};
   for (const char* v : values) {
-    const std::string text = std::string("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\n"
-                                         "MOTION\nFrames: 1\nFrame Time: 1\n") + v + "\n";
+    // In an OFFSET, since channel values are limited to +-1e9 (error.h).
+    const std::string text = std::string("HIERARCHY\nROOT a\n{\nOFFSET ") + v +
+                             " 0 0\nCHANNELS 1 Yposition\n}\nMOTION\nFrames: 1\nFrame Time: 1\n0\n";
     const Motion m = parseBvh(text, "n.bvh");
-    EXPECT_EQ(m.translation(0, 0).x(), std::strtod(v, nullptr)) << v;
+    EXPECT_EQ(m.joints[0].offset.x(), std::strtod(v, nullptr)) << v;
   }
 }
 

@@ -84,7 +84,7 @@ TEST(CliInfo, BadInputExitsTwoWithFileLineMessage) {
   const motionseg::test::CliOutput r = run({"info", path});
   EXPECT_EQ(r.exit, 2);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, path + ":11: expected a finite decimal number for channel 2 of frame 2, found 'oops'\n");
+  EXPECT_EQ(r.err, path + ":11: expected a decimal number from -1e9 to 1e9 for channel 2 of frame 2, found 'oops'\n");
 }
 
 TEST(CliInfo, ArgumentErrors) {

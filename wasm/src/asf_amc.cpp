@@ -530,7 +530,7 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
           while (!v.empty() && (v.front() == ' ' || v.front() == '\t')) v.remove_prefix(1);
           while (!v.empty() && (v.back() == ' ' || v.back() == '\t')) v.remove_suffix(1);
           double rate;
-          if (detail::parseDouble(v, rate) && rate > 0 && rate < 100000) motion.fps = rate;
+          if (detail::parseDouble(v, rate) && rate >= kMinFrameRate && rate <= kMaxFrameRate) motion.fps = rate;
         }
       }
       continue;
@@ -590,8 +590,9 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
       if (t.empty())
         s.fail("bone " + std::string(first) + " has dof " + dofList(dofs) + ": expected " +
                std::to_string(dofs.size()) + " values, found " + std::to_string(d));
-      if (!detail::parseDouble(t, values[std::size_t(joint) * 7 + d]))
-        s.fail("expected a finite decimal number for " + std::string(first) + " " + dofName(dofs[d]) +
+      double& value = values[std::size_t(joint) * 7 + d];
+      if (!detail::parseDouble(t, value) || !(std::abs(value) <= kMaxChannelMagnitude))
+        s.fail("expected a decimal number from -1e9 to 1e9 for " + std::string(first) + " " + dofName(dofs[d]) +
                ", found " + quoteToken(t));
     }
     if (!s.lineDone()) {

@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "motionseg/error.h"
@@ -113,6 +114,14 @@ double framesPerSecond(double frameTime) {
   const double nearest = std::round(fps);
   if (nearest >= 1.0 && std::abs(fps - nearest) <= 1e-4 * nearest) return nearest;
   return fps;
+}
+
+// "0.0001 to 10 s, i.e. 0.1 to 10000 frames per second" (error.h's frame-rate limits).
+std::string rateRange() {
+  char text[128];
+  std::snprintf(text, sizeof text, "%g to %g s, i.e. %g to %g frames per second", 1.0 / kMaxFrameRate,
+                1.0 / kMinFrameRate, kMinFrameRate, kMaxFrameRate);
+  return text;
 }
 
 // Reads "Frames: N" / "Frame Time: t": the label may be split across tokens and the value
@@ -291,9 +300,10 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
   {
     std::string_view value = readLabelled(scanner, {"Frame", "Time:"}, "Frame Time:");
     double frameTime = 0;
-    if (!detail::parseDouble(value, frameTime) || !(frameTime > 0.0))
-      scanner.fail("expected the frame time in seconds after 'Frame Time:' (a positive number), found " +
-                   quoteToken(value));
+    if (!detail::parseDouble(value, frameTime) || !(frameTime >= 1.0 / kMaxFrameRate) ||
+        !(frameTime <= 1.0 / kMinFrameRate))
+      scanner.fail("expected the frame time in seconds after 'Frame Time:' (" + rateRange() +
+                   "), found " + quoteToken(value));
     scanner.expectLineEnd("the frame time");
     motion.fps = framesPerSecond(frameTime);
   }
@@ -340,8 +350,9 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
           scanner.fail("frame " + std::to_string(frame + 1) + " has " + std::to_string(c) +
                        " values; the hierarchy declares " + std::to_string(channelCount) +
                        " channels");
-        if (!detail::parseDouble(token, values[std::size_t(c)]))
-          scanner.fail("expected a finite decimal number for channel " + std::to_string(c + 1) +
+        double& value = values[std::size_t(c)];
+        if (!detail::parseDouble(token, value) || !(std::abs(value) <= kMaxChannelMagnitude))
+          scanner.fail("expected a decimal number from -1e9 to 1e9 for channel " + std::to_string(c + 1) +
                        " of frame " + std::to_string(frame + 1) + ", found " + quoteToken(token));
       }
       if (!scanner.lineDone())

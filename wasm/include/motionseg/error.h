@@ -25,5 +25,13 @@ constexpr int kMaxJoints = 1024;
 constexpr long kMaxFrames = 2'000'000;
 constexpr long long kMaxMotionValues = 200'000'000;  // frames x channels
 constexpr std::size_t kMaxFileBytes = std::size_t(1) << 30;  // 1 GiB
+// Frame rates a capture can have (frames per second): outside them every time-based step
+// (smoothing, downsampling, velocities) stops meaning anything, and at the extremes overflows.
+constexpr double kMinFrameRate = 0.1;
+constexpr double kMaxFrameRate = 10000;
+// Largest magnitude of a channel value (a position in file units, an angle in degrees or
+// radians): 1e9 is beyond any capture, and larger ones overflow the velocity features (found by
+// fuzzing: an angle of 1e300 degrees, a position of 1e308).
+constexpr double kMaxChannelMagnitude = 1e9;
 
 }  // namespace motionseg
