@@ -100,6 +100,17 @@ std::vector<Case> corpus() {
       // Found by fuzzing: values this large overflowed the velocity features.
       {"bvh huge angle", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0 1e300\n"), 10, "from -1e9 to 1e9 for channel 3 of frame 1, found '1e300'"},
       {"bvh huge position", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n-1e308 0 0\n"), 10, "channel 1 of frame 1, found '-1e308'"},
+      {"bvh frame count overflow", Kind::kBvh, bvh("Frames: -9223372036854775808\nFrame Time: 0.01\n"), 8, "an integer from 0 to 2000000"},
+      // 10 nested joints without channels and 2,000,000 frames: no values to read, yet 1.1 GB of
+      // poses before the joint-pose limit.
+      {"bvh poses without channels", Kind::kBvh,
+       [] {
+         std::string text = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 0\n";
+         for (int i = 1; i < 10; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 0\n";
+         for (int i = 1; i < 10; ++i) text += "}\n";
+         return text + "}\nMOTION\nFrames: 2000000\nFrame Time: 0.01\n";
+       }(),
+       53, "2000000 frames of 10 joints exceed the loader's limit of 16000000 joint poses"},
       {"bvh value inf", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0 -inf\n"), 10, "found '-inf'"},
       {"bvh value overflows", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0 1e999\n"), 10, "found '1e999'"},
       {"bvh value hex", Kind::kBvh, bvh("Frames: 1\nFrame Time: 0.01\n0 0x10 0\n"), 10, "found '0x10'"},

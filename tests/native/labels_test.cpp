@@ -78,6 +78,24 @@ TEST(Labels, ErrorsNameFileLineAndExpectation) {
   EXPECT_NE(errorOf("1,99999999999999999999,a\n").find("t.csv:1:"), std::string::npos);
   EXPECT_NE(errorOf("start_frame,end_frame,label,end_boundary_lo\n1,2,a,1\n").find("together"),
             std::string::npos);
+  // Found by fuzzing: converting these to an integer frame was undefined behaviour.
+  EXPECT_NE(errorOf("1,nan,a\n").find("t.csv:1: expected an integer end_frame"), std::string::npos);
+  EXPECT_NE(errorOf("1,1e300,a\n").find("t.csv:1: expected an integer end_frame"), std::string::npos);
+}
+
+// Found by fuzzing: a lone CR did not end a row (one row, label "a\r11"), and a field of many
+// quotes took quadratic time (its blankness was re-checked per quote).
+TEST(Labels, LoneCarriageReturnsEndRowsAndQuotesAreLinear) {
+  const auto rows = parseLabelsCsv("1,10,a\r11,20,b\r", "cr.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].label, "a");
+  EXPECT_EQ(rows[1].end, 20);
+  const auto mixed = parseLabelsCsv("1,10,a\r\n11,20,b\n21,30,c\r", "mixed.csv");
+  ASSERT_EQ(mixed.size(), 3u);
+  EXPECT_EQ(mixed[2].label, "c");
+  // 200,000 quotes: a field that is one quoted run; it parses (as before) without the wait.
+  const std::string quotes = "1,1,\"" + std::string(200000, '"') + "\"\n";
+  EXPECT_NO_THROW(parseLabelsCsv(quotes, "quotes.csv"));
 }
 
 TEST(Labels, WriteThenParseRoundTrips) {

@@ -552,6 +552,8 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
         s.fail("more than " + std::to_string(kMaxFrames) + " frames (the loader's limit)");
       if ((frame + 1) * (long long)jointCount * 7 > kMaxMotionValues)
         s.fail("more than " + std::to_string(kMaxMotionValues) + " values (the loader's limit)");
+      if ((frame + 1) * (long long)jointCount > kMaxJointFrames)
+        s.fail("more than " + std::to_string(kMaxJointFrames) + " joint poses (frames x joints, the loader's limit)");
       if (frame > 0) finishFrame();
       const std::size_t offset = text.size() - s.bytesLeft();
       if (frame == 0) {

@@ -118,10 +118,9 @@ double framesPerSecond(double frameTime) {
 
 // "0.0001 to 10 s, i.e. 0.1 to 10000 frames per second" (error.h's frame-rate limits).
 std::string rateRange() {
-  char text[128];
-  std::snprintf(text, sizeof text, "%g to %g s, i.e. %g to %g frames per second", 1.0 / kMaxFrameRate,
-                1.0 / kMinFrameRate, kMinFrameRate, kMaxFrameRate);
-  return text;
+  char seconds[64];
+  std::snprintf(seconds, sizeof seconds, "%g to %g s", 1.0 / kMaxFrameRate, 1.0 / kMinFrameRate);
+  return std::string(seconds) + ", i.e. " + frameRateLimits();
 }
 
 // Reads "Frames: N" / "Frame Time: t": the label may be split across tokens and the value
@@ -312,6 +311,12 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
                      std::to_string(frames) + " frames of " + std::to_string(channelCount) +
                          " channels exceed the loader's limit of " +
                          std::to_string(kMaxMotionValues) + " values");
+  // Joints without channels cost memory in every frame too (CHANNELS 0 reads no data at all).
+  if (frames * (long long)motion.joints.size() > kMaxJointFrames)
+    throw InputError(fileName, framesLine,
+                     std::to_string(frames) + " frames of " + std::to_string(motion.joints.size()) +
+                         " joints exceed the loader's limit of " + std::to_string(kMaxJointFrames) +
+                         " joint poses");
 
   const std::size_t jointCount = motion.joints.size();
   // Reserve only what the rest of the file can hold (each value needs at least 2 bytes), so

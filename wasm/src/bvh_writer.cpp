@@ -96,7 +96,8 @@ void validate(const Motion& motion, const std::string& file) {
     if (!finite(joint.offset) || !finite(joint.tip))
       fail("joint '" + joint.name + "' has a non-finite offset or tip");
   }
-  if (!(motion.fps > 0) || !std::isfinite(motion.fps)) fail("frame rate must be positive");
+  if (!(motion.fps >= kMinFrameRate && motion.fps <= kMaxFrameRate))
+    fail("the frame rate must be " + frameRateLimits());
   if (motion.frameCount < 0 || motion.frameCount > kMaxFrames)
     fail("frame count " + std::to_string(motion.frameCount) + " out of range");
   const std::size_t values = std::size_t(motion.frameCount) * n;

@@ -1,5 +1,7 @@
 #include "motionseg/error.h"
 
+#include <cstdio>
+
 #include "text_scan.h"
 
 namespace motionseg {
@@ -11,5 +13,11 @@ InputError::InputError(std::string file, int line, const std::string& message)
       file_(std::move(file)),
       line_(line),
       message_(detail::printableMessage(message)) {}
+
+std::string frameRateLimits() {
+  char text[64];
+  std::snprintf(text, sizeof text, "%g to %g frames per second", kMinFrameRate, kMaxFrameRate);
+  return text;
+}
 
 }  // namespace motionseg

@@ -20,6 +20,10 @@ namespace motionseg::detail {
 // any finite x. Cody-Waite reduction by pi/2, then minimax polynomials on [-pi/4, pi/4]
 // (coefficients as published with fdlibm, Sun Microsystems 1993).
 inline void fixedSinCos(double x, double& sine, double& cosine) {
+  // Beyond ~1e5 the reduction below loses every bit (k * kPiOver2Hi is no longer exact) and
+  // beyond ~1e40 r * r overflows, so 1e300 degrees gave a NaN quaternion. fmod is exact (the
+  // same bits everywhere); inputs up to 1e5 are unchanged.
+  if (std::abs(x) > 1e5) x = std::fmod(x, 6.28318530717958647692);
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
   constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi

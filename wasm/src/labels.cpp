@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -41,7 +42,10 @@ bool parseFrame(const std::string& text, long& value) {
     // Some tools write frame numbers as "550.0"; accept an integral decimal.
     errno = 0;
     double asDouble = std::strtod(text.c_str(), &end);
-    if (*end != '\0' || errno == ERANGE || asDouble != double(long(asDouble))) return false;
+    // Range first: converting nan, inf or a double beyond long's range to long is undefined.
+    if (*end != '\0' || errno == ERANGE || !(std::abs(asDouble) <= 1e18) ||
+        asDouble != std::trunc(asDouble))
+      return false;
     value = long(asDouble);
   }
   return true;
@@ -77,28 +81,35 @@ std::vector<std::string> splitCsvLine(std::string_view line, const std::string& 
   std::vector<std::string> fields;
   std::string field;
   bool quoted = false, wasQuoted = false;
+  bool blank = true;  // field holds only spaces (what trim(field).empty() tested, in O(1): per
+                      // quote character that made a line of quotes quadratic)
+  auto append = [&](char c) {
+    field += c;
+    if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
+  };
   for (std::size_t i = 0; i < line.size(); ++i) {
     char c = line[i];
     if (quoted) {
       if (c == '"') {
         if (i + 1 < line.size() && line[i + 1] == '"') {
-          field += '"';
+          append('"');
           ++i;
         } else {
           quoted = false;
         }
       } else {
-        field += c;
+        append(c);
       }
-    } else if (c == '"' && trim(field).empty()) {
+    } else if (c == '"' && blank) {
       quoted = wasQuoted = true;
       field.clear();
     } else if (c == ',') {
       fields.push_back(wasQuoted ? field : trim(field));
       field.clear();
+      blank = true;
       wasQuoted = false;
     } else {
-      field += c;
+      append(c);
     }
   }
   if (quoted) throw InputError(fileName, lineNumber, "unterminated quoted field");
@@ -117,12 +128,14 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
   int lineNumber = 0;
   std::size_t position = 0;
   while (position < text.size()) {
-    std::size_t newline = text.find('\n', position);
+    // "\n", "\r\n" and a lone "\r" all end a line, as in the motion loaders (text_scan.h).
+    std::size_t newline = text.find_first_of("\r\n", position);
     if (newline == std::string_view::npos) newline = text.size();
     std::string_view line = text.substr(position, newline - position);
     position = newline + 1;
+    if (newline < text.size() && text[newline] == '\r' && position < text.size() && text[position] == '\n')
+      ++position;
     ++lineNumber;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     std::string trimmed = trim(line);
     if (trimmed.empty() || trimmed[0] == '#') continue;
 

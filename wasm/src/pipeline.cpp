@@ -139,6 +139,11 @@ void validate(const SegmentationParams& p) {
 SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
                                  const ProgressFn& progress) {
   validate(params);
+  const std::string file = motion.sourceName.empty() ? "motion" : motion.sourceName;
+  // The loaders refuse other rates (error.h); a motion built in code gets the same answer.
+  if (!(motion.fps >= kMinFrameRate && motion.fps <= kMaxFrameRate))
+    throw InputError(file, 0, "the frame rate " + std::to_string(motion.fps) + " is outside " +
+                                  frameRateLimits());
   const auto started = Clock::now();
   auto report = [&](const char* stage, double fraction) {
     if (progress) progress(stage, std::clamp(fraction, 0.0, 1.0));
@@ -159,6 +164,10 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
       extractRawFeatures(motion, keys, {}, [&](double f) { report("features", 0.9 * f); });
   const double velocityWeight = params.velocityWeight < 0 ? 1.0 : params.velocityWeight;
   const Eigen::MatrixXd features = combineFeatures(raw, velocityWeight);
+  // Values within the loaders' limits cannot overflow here; this keeps gaussianKernel's
+  // invalid_argument (an internal error) from ever being what bad input gets.
+  if (!features.allFinite())
+    throw InputError(file, 0, "the motion's values are too large to segment (the features overflow)");
   const TimingReduction red =
       reduceTiming(features, motion.fps, {params.downsample, params.mergeThreshold, params.maxRun});
   result.params.downsample = red.step;
@@ -185,8 +194,8 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     options.normalizeFeatures = false;  // done above
     const double seconds = frames / rate;
     // At least 2, so that a short capture can still show two behaviours.
-    options.maxClusters = std::clamp(int(std::floor(seconds / kSecondsPerCluster)), 2,
-                                     options.maxClusters);
+    options.maxClusters = int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0,
+                                         double(options.maxClusters)));
     const CfsfdpResult dp = cfsfdp(context, options);
     result.rho = dp.rho;
     result.delta = dp.delta;

@@ -10,7 +10,11 @@
 namespace motionseg {
 
 int automaticDownsample(double fps, int frames) {
-  const int byRate = fps > 0 && std::isfinite(fps) ? std::max(1, int(std::lround(fps / 30.0))) : 1;
+  // Clamped before the conversion: a huge rate (1 / a tiny BVH Frame Time) overflowed int, and
+  // (frames + step - 1) in reduceTiming too, leaving no reduced frames and no segments.
+  constexpr double kMaxStep = 1e6;  // far beyond any real rate / 30; keeps frames + step in int
+  const int byRate =
+      fps > 0 && std::isfinite(fps) ? std::max(1, int(std::lround(std::min(fps / 30.0, kMaxStep)))) : 1;
   const int byLength = frames > kMaxAutomaticBlocks ? (frames + kMaxAutomaticBlocks - 1) / kMaxAutomaticBlocks : 1;
   return std::max(byRate, byLength);
 }

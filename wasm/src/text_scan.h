@@ -86,6 +86,8 @@ class LineScanner {
   std::size_t lineEnd_ = 0;    // end of the current line's content (before the line break)
   std::size_t next_ = 0;       // start of the following line
   std::size_t cursor_ = 0;     // scan position within the current line
+  std::size_t newline_ = std::string_view::npos;  // the first '\n' at or after the current line
+                                                  // (size when none; npos before the first search)
   int line_ = 0;
 };
 

@@ -25,10 +25,17 @@ constexpr int kMaxJoints = 1024;
 constexpr long kMaxFrames = 2'000'000;
 constexpr long long kMaxMotionValues = 200'000'000;  // frames x channels
 constexpr std::size_t kMaxFileBytes = std::size_t(1) << 30;  // 1 GiB
+// Frames x joints: every joint of every frame costs a rotation and a translation (56 bytes),
+// whether or not the file gives it values (BVH joints without channels, AMC frames that list
+// no bones), so this bounds the memory a small file can claim: ~0.9 GB. (Found by fuzzing: 309
+// bytes of BVH, 10 joints without channels and "Frames: 2000000", took 1.1 GB.)
+constexpr long long kMaxJointFrames = 16'000'000;
 // Frame rates a capture can have (frames per second): outside them every time-based step
 // (smoothing, downsampling, velocities) stops meaning anything, and at the extremes overflows.
 constexpr double kMinFrameRate = 0.1;
 constexpr double kMaxFrameRate = 10000;
+// "0.1 to 10000 frames per second", for messages.
+std::string frameRateLimits();
 // Largest magnitude of a channel value (a position in file units, an angle in degrees or
 // radians): 1e9 is beyond any capture, and larger ones overflow the velocity features (found by
 // fuzzing: an angle of 1e300 degrees, a position of 1e308).
