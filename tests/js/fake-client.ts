@@ -3,6 +3,7 @@
 // segment anything: it animates a procedural stick figure and cuts it into fixed thirds. It is
 // never part of the shipped app.
 
+import { strToU8, zipSync } from 'fflate';
 import type {
   ClipFile,
   ClipRange,
@@ -192,6 +193,13 @@ export class FakeClient implements MotionsegClient {
       bvh: `FAKE CLIP ${r.start} ${r.end}${inPlace ? ' in place' : ''}\n`,
     }));
     return only === undefined || only < 0 ? files : [files[only]];
+  }
+
+  async clipsZip(motionId: number, ranges: ClipRange[], inPlace: boolean, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>> {
+    const entries: Record<string, Uint8Array> = {};
+    for (const f of await this.clips(motionId, ranges, inPlace)) entries[f.name] = strToU8(f.bvh);
+    for (const f of extra) entries[f.name] = strToU8(f.text);
+    return zipSync(entries);
   }
 
   async releaseMotion(motionId: number): Promise<void> {

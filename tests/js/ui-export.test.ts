@@ -12,7 +12,6 @@ import {
   segmentsToJson,
   truthAsSegments,
   truthToCsv,
-  zipTextFiles,
 } from '../../web/src/app/export-format';
 import { FakeClient } from './fake-client';
 
@@ -105,18 +104,6 @@ describe('clips', () => {
     expect(clipRanges({ ...doc, names: [] })[1].label).toBe('cluster 2');
   });
 
-  it('zips text files that unzip to the same names and bytes', () => {
-    const files = [
-      { name: 'take_01_walk.bvh', text: 'HIERARCHY\nROOT Hips\n'.repeat(500) },
-      { name: 'take-segments.csv', text: 'start_frame,end_frame,label\n1,10,d\u00e9p\u00f4t\n' },
-    ];
-    const zip = zipTextFiles(files);
-    expect([...zip.subarray(0, 4)]).toEqual([0x50, 0x4b, 0x03, 0x04]); // "PK\3\4"
-    expect(zip.length).toBeLessThan(files[0].text.length / 5); // deflated
-    const back = unzipSync(zip);
-    expect(Object.keys(back)).toEqual(files.map((f) => f.name));
-    for (const f of files) expect(strFromU8(back[f.name])).toBe(f.text);
-  });
 });
 
 const wasmPath = fileURLToPath(new URL('../../web/generated/motionseg_core.wasm', import.meta.url));
@@ -194,6 +181,17 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
         /sample\.bvh:0: a clip must be a non-empty range of frames \[start, end\) within \[0, 3600\), got \[10, 5\)/,
       );
       expect(await client.clips(motion.id, ranges.slice(0, 1), false)).toHaveLength(1);
+
+      // The zip the worker makes: the same files, deflated, plus the extra ones.
+      const index = { name: 'sample-segments.csv', text: 'start_frame,end_frame,label\n1,10,d\u00e9p\u00f4t\n' };
+      const zip = await client.clipsZip(motion.id, ranges, false, [index]);
+      expect([...zip.subarray(0, 4)]).toEqual([0x50, 0x4b, 0x03, 0x04]); // "PK\3\4"
+      const total = files.reduce((n, f) => n + f.bvh.length, 0);
+      expect(zip.length).toBeLessThan(total / 2); // deflated
+      const back = unzipSync(zip);
+      expect(Object.keys(back)).toEqual([...files.map((f) => f.name), index.name]);
+      for (const f of files) expect(strFromU8(back[f.name])).toBe(f.bvh);
+      expect(strFromU8(back[index.name])).toBe(index.text);
     } finally {
       client.dispose();
     }

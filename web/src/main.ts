@@ -12,7 +12,6 @@ import {
   segmentsToCsv,
   segmentsToJson,
   truthToCsv,
-  zipTextFiles,
 } from './app/export-format';
 import { planLoad } from './app/file-plan';
 import {
@@ -362,21 +361,22 @@ async function start(): Promise<void> {
     const name = x.entry.motion.name;
     const inPlace = $<HTMLInputElement>('clips-in-place').checked;
     store.set({ status: only === undefined ? `Writing the clips of ${name}…` : `Writing clip ${only + 1} of ${name}…` });
-    let files;
+    const ranges = clipRanges(x.doc);
     try {
-      files = await client.clips(x.entry.motion.id, clipRanges(x.doc), inPlace, only);
+      if (only !== undefined) {
+        const [file] = await client.clips(x.entry.motion.id, ranges, inPlace, only);
+        downloadText(file.bvh, file.name, 'application/octet-stream');
+      } else {
+        const index = { name: exportFileName(name, '-segments.csv'), text: segmentsToCsv(x.doc) };
+        const zip = await client.clipsZip(x.entry.motion.id, ranges, inPlace, [index]);
+        downloadBlob(new Blob([zip], { type: 'application/zip' }), exportFileName(name, '-clips.zip'));
+      }
     } catch (e) {
       store.set({ status: `The clips of ${name} could not be written` });
       throw e;
     }
-    if (only !== undefined) {
-      downloadText(files[0].bvh, files[0].name, 'application/octet-stream');
-    } else {
-      const index = { name: exportFileName(name, '-segments.csv'), text: segmentsToCsv(x.doc) };
-      const zip = zipTextFiles([...files.map((f) => ({ name: f.name, text: f.bvh })), index]);
-      downloadBlob(new Blob([zip], { type: 'application/zip' }), exportFileName(name, '-clips.zip'));
-    }
-    store.set({ status: `${files.length} clip${files.length === 1 ? '' : 's'} of ${name} saved${inPlace ? ' (in place)' : ''}` });
+    const count = only === undefined ? ranges.length : 1;
+    store.set({ status: `${count} clip${count === 1 ? '' : 's'} of ${name} saved${inPlace ? ' (in place)' : ''}` });
   }
   $('export-clips').addEventListener('click', () => serial(() => exportClips()));
   $('export-png').addEventListener('click', async () => {

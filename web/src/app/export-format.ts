@@ -5,7 +5,6 @@
 // end_s equals the next one's start_s. Both files re-import as a ground truth: the CSV through the
 // engine's own parser (client.parseLabels), the JSON through parseSegmentsJson below.
 
-import { strToU8, zipSync } from 'fflate';
 import type { ClipRange, Segment, TruthSegment } from '../core/types';
 
 export interface SegmentExport {
@@ -131,13 +130,6 @@ export function truthAsSegments(truth: readonly TruthSegment[]): Segment[] {
 /** One clip per segment, labelled with its cluster's display name (the engine makes the file names). */
 export function clipRanges(doc: SegmentExport): ClipRange[] {
   return doc.segments.map((s) => ({ start: s.start, end: s.end, label: labelOf(doc, s.cluster) }));
-}
-
-/** A zip archive of text files (deflated; file times are the moment of the export). */
-export function zipTextFiles(files: readonly { name: string; text: string }[]): Uint8Array<ArrayBuffer> {
-  const entries: Record<string, Uint8Array> = {};
-  for (const file of files) entries[file.name] = strToU8(file.text);
-  return zipSync(entries, { level: 6 }) as Uint8Array<ArrayBuffer>;
 }
 
 /** A file name for downloads: the motion's stem plus a suffix. */

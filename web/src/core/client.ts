@@ -159,6 +159,10 @@ class ProtocolClient implements MotionsegClient {
     return this.call({ type: 'clips', motionId, ranges, inPlace, only });
   }
 
+  clipsZip(motionId: number, ranges: ClipRange[], inPlace: boolean, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>> {
+    return this.call({ type: 'clips', motionId, ranges, inPlace, zipWith: extra });
+  }
+
   async releaseMotion(motionId: number): Promise<void> {
     this.held.delete(motionId);
     await this.call({ type: 'releaseMotion', motionId });

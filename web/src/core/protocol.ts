@@ -19,7 +19,16 @@ export type Request =
       fps: number;
     }
   | { id: number; type: 'parseLabels'; csv: string; name: string }
-  | { id: number; type: 'clips'; motionId: number; ranges: ClipRange[]; inPlace: boolean; only?: number }
+  | {
+      id: number;
+      type: 'clips';
+      motionId: number;
+      ranges: ClipRange[];
+      inPlace: boolean;
+      only?: number;
+      /** When given: one zip of the clips and these files is the answer, not the texts. */
+      zipWith?: { name: string; text: string }[];
+    }
   | { id: number; type: 'releaseMotion'; motionId: number };
 
 export type Reply =

@@ -160,6 +160,8 @@ export interface MotionsegClient {
    * inPlace: each starts at the ground origin facing +Z; only: the one clip wanted, else all.
    */
   clips(motionId: number, ranges: ClipRange[], inPlace: boolean, only?: number): Promise<ClipFile[]>;
+  /** Every clip and the `extra` text files in one zip, made off the page's thread. */
+  clipsZip(motionId: number, ranges: ClipRange[], inPlace: boolean, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>>;
   releaseMotion(motionId: number): Promise<void>;
   cancel(): void;
   dispose(): void;

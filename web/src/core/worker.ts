@@ -2,6 +2,8 @@
 // requests. The protocol is the plain function handleMessage, so it runs (and is tested)
 // without a Worker too; the last lines attach it to the worker's global scope.
 
+import { strToU8, zipSync } from 'fflate';
+
 import { loadModule, type Motion, type MotionsegModule } from './module';
 import type { Post, Request } from './protocol';
 import type { LoadedMotion, SegmentationResult } from './types';
@@ -102,9 +104,21 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
       case 'parseLabels':
         post({ id, type: 'result', value: module.parseLabels(request.csv, request.name) });
         return;
-      case 'clips':
-        post({ id, type: 'result', value: heldMotion(state, request.motionId).clips(request.ranges, request.inPlace, request.only) });
+      case 'clips': {
+        const files = heldMotion(state, request.motionId).clips(request.ranges, request.inPlace, request.only);
+        if (!request.zipWith) {
+          post({ id, type: 'result', value: files });
+          return;
+        }
+        // Zipped here, off the page's thread (a 10-minute take's clips are ~80 MB of text), and
+        // handed over without a copy.
+        const entries: Record<string, Uint8Array> = {};
+        for (const file of files) entries[file.name] = strToU8(file.bvh);
+        for (const file of request.zipWith) entries[file.name] = strToU8(file.text);
+        const zip = zipSync(entries, { level: 6 });
+        post({ id, type: 'result', value: zip }, [zip.buffer]);
         return;
+      }
       case 'releaseMotion':
         state.motions.get(request.motionId)?.dispose();
         state.motions.delete(request.motionId);
