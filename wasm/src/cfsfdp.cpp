@@ -375,6 +375,17 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
   return runs;
 }
 
+namespace {
+
+// Clusters a and b become one, under the smaller id, in every segment.
+void joinClusters(std::vector<Segment>& runs, int a, int b) {
+  const int keep = std::min(a, b), drop = std::max(a, b);
+  for (Segment& s : runs)
+    if (s.cluster == drop) s.cluster = keep;
+}
+
+}  // namespace
+
 std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
                                               const std::vector<double>& weights,
                                               double maxRunWeight) {
@@ -391,10 +402,7 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
              shortRun(runs[j + 1]))
         ++j;
       if (int(j - i + 1) < minRuns) continue;
-      const int keep = std::min(runs[i].cluster, runs[i + 1].cluster);
-      const int drop = std::max(runs[i].cluster, runs[i + 1].cluster);
-      for (Segment& s : runs)
-        if (s.cluster == drop) s.cluster = keep;
+      joinClusters(runs, runs[i].cluster, runs[i + 1].cluster);
       merged = true;
       break;
     }
@@ -423,9 +431,7 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
       for (Eigen::Index r = 0; r < points.rows(); ++r) mirrored[mirrorRows[r]] = mean(r, b.cluster);
       const double direct = (mean.col(a.cluster) - mean.col(b.cluster)).norm();
       if ((mean.col(a.cluster) - mirrored).norm() < mirrorRatio * direct) {
-        const int keep = std::min(a.cluster, b.cluster), drop = std::max(a.cluster, b.cluster);
-        for (Segment& s : runs)
-          if (s.cluster == drop) s.cluster = keep;
+        joinClusters(runs, a.cluster, b.cluster);
         merged = true;
       }
     }
