@@ -192,7 +192,7 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
     sequence.truth.push_back({start, sequence.motion.frameCount, info->second.label, -1, -1});
   }
   // Each side blends over at most a third of its cut, so a short cut keeps its own middle.
-  const int blend = int(std::lround(kSeamBlendSeconds * (sequence.motion.fps > 0 ? sequence.motion.fps : 120.0)));
+  const int blend = int(std::lround(kSeamBlendSeconds * sequence.motion.fps));
   for (std::size_t i = 1; i < sequence.truth.size(); ++i) {
     const TruthSegment& left = sequence.truth[i - 1];
     const TruthSegment& right = sequence.truth[i];

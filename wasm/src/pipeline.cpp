@@ -154,7 +154,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   result.fps = motion.fps;
   result.params = params;
   const int frames = result.frames;
-  const double rate = motion.fps > 0 ? motion.fps : 120.0;  // frames per second
+  const double rate = motion.fps;  // frames per second, checked above
 
   // 1-3. Key joints, features of every original frame, timing reduction.
   auto t = Clock::now();
