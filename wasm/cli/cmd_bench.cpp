@@ -405,7 +405,20 @@ int commandBench(const Args& args) {
   }
 
   nlohmann::json rows = nlohmann::json::array();
-  double sums[11] = {0};
+  // The values averaged over the sequences: their key in "average" and their place in a row.
+  struct Averaged {
+    const char* key;
+    const char* group;
+    const char* field;
+  };
+  constexpr Averaged kAveraged[] = {
+      {"accuracy", "final", "accuracy"},          {"precision", "final", "precision"},
+      {"recall", "final", "recall"},              {"initial_accuracy", "initial", "accuracy"},
+      {"initial_precision", "initial", "precision"}, {"initial_recall", "initial", "recall"},
+      {"aca_accuracy", "aca", "accuracy"},        {"aca_precision", "aca", "precision"},
+      {"aca_recall", "aca", "recall"},            {"aca_ms", "timings_ms", "aca"},
+      {"total_ms", "timings_ms", "total"}};
+  std::vector<double> sums(std::size(kAveraged), 0.0);
   int averaged = 0;
   for (std::size_t index = 0; index < manifest["sequences"].size(); ++index) {
     const nlohmann::json& entry = manifest["sequences"][index];
@@ -428,23 +441,16 @@ int commandBench(const Args& args) {
     }
     if (row["average"].get<bool>()) {
       ++averaged;
-      sums[0] += row["final"]["accuracy"].get<double>();
-      sums[1] += row["final"]["precision"].get<double>();
-      sums[2] += row["final"]["recall"].get<double>();
-      sums[3] += row["initial"]["accuracy"].get<double>();
-      sums[4] += row["initial"]["precision"].get<double>();
-      sums[5] += row["initial"]["recall"].get<double>();
-      sums[6] += row["timings_ms"]["aca"].get<double>();
-      sums[7] += row["timings_ms"]["total"].get<double>();
-      sums[8] += row["aca"]["accuracy"].get<double>();
-      sums[9] += row["aca"]["precision"].get<double>();
-      sums[10] += row["aca"]["recall"].get<double>();
+      for (std::size_t i = 0; i < sums.size(); ++i)
+        sums[i] += row[kAveraged[i].group][kAveraged[i].field].get<double>();
     }
     rows.push_back(std::move(row));
   }
   if (rows.empty()) throw InputError("arguments", 0, "no sequence named '" + only + "' in " + manifestPath);
 
   const double d = averaged > 0 ? averaged : 1;
+  nlohmann::json average = {{"sequences", averaged}};
+  for (std::size_t i = 0; i < sums.size(); ++i) average[kAveraged[i].key] = sums[i] / d;
   char date[32];
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -455,19 +461,7 @@ int commandBench(const Args& args) {
       {"data", data.string()},
       {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
       {"sequences", rows},
-      {"average",
-       {{"sequences", averaged},
-        {"accuracy", sums[0] / d},
-        {"precision", sums[1] / d},
-        {"recall", sums[2] / d},
-        {"initial_accuracy", sums[3] / d},
-        {"initial_precision", sums[4] / d},
-        {"initial_recall", sums[5] / d},
-        {"aca_accuracy", sums[8] / d},
-        {"aca_precision", sums[9] / d},
-        {"aca_recall", sums[10] / d},
-        {"aca_ms", sums[6] / d},
-        {"total_ms", sums[7] / d}}}};
+      {"average", average}};
   std::error_code error;
   fs::create_directories(out, error);
   if (error) throw InputError(out.string(), 0, "cannot create the output folder: " + error.message());
