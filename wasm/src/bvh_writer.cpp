@@ -209,24 +209,22 @@ std::string writeBvh(const Motion& motion) {
   }
 
   out.reserve(out.size() + std::size_t(motion.frameCount) * std::size_t(3 * n + 3) * 9);
+  // Every value is followed by a space; the line's last one by the line break instead.
   for (int f = 0; f < motion.frameCount; ++f) {
-    bool first = true;
     for (int joint : order) {
       if (translates[joint]) {
-        if (!first) out += ' ';
         appendVector(out, motion.translation(f, joint));
-        first = false;
+        out += ' ';
       }
       const Eigen::Vector3d angles = eulerZYXDegrees(motion.rotation(f, joint));
-      if (!first) out += ' ';
-      first = false;
       appendNumber(out, angles.z());
       out += ' ';
       appendNumber(out, angles.y());
       out += ' ';
       appendNumber(out, angles.x());
+      out += ' ';
     }
-    out += '\n';
+    out.back() = '\n';
   }
   return out;
 }
