@@ -20,6 +20,18 @@ struct GroundAxes {
       : vertical(verticalAxis), forward((verticalAxis + 1) % 3), side((verticalAxis + 2) % 3) {}
 };
 
+// v with its vertical component dropped.
+Eigen::Vector3d onGround(Eigen::Vector3d v, int vertical) {
+  v[vertical] = 0;
+  return v;
+}
+
+// v / |v| in fixed-order arithmetic (fixed_order_math.h); v must not be zero.
+Eigen::Vector3d unit(const Eigen::Vector3d& v) {
+  const double length = detail::fixedNorm(v);
+  return Eigen::Vector3d(v.x() / length, v.y() / length, v.z() / length);
+}
+
 bool isNameCharacter(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
          c == '_' || c == '-';
@@ -40,14 +52,10 @@ std::string fileNamePart(const std::string& text, std::size_t limit) {
 
 Eigen::Vector3d rootFacing(const Eigen::Quaterniond& rotation, int verticalAxis) {
   const GroundAxes axes(verticalAxis);
-  Eigen::Vector3d facing = detail::fixedRotate(rotation, Eigen::Vector3d::Unit(axes.forward));
-  facing[axes.vertical] = 0;
-  if (detail::fixedNorm(facing) < 1e-6) {
-    facing = detail::fixedRotate(rotation, Eigen::Vector3d::Unit(axes.side));
-    facing[axes.vertical] = 0;
-  }
-  const double length = detail::fixedNorm(facing);
-  return Eigen::Vector3d(facing.x() / length, facing.y() / length, facing.z() / length);
+  Eigen::Vector3d facing = onGround(detail::fixedRotate(rotation, Eigen::Vector3d::Unit(axes.forward)), axes.vertical);
+  if (detail::fixedNorm(facing) < 1e-6)
+    facing = onGround(detail::fixedRotate(rotation, Eigen::Vector3d::Unit(axes.side)), axes.vertical);
+  return unit(facing);
 }
 
 void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground,
@@ -58,11 +66,8 @@ void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground
   const Eigen::Vector3d pivot = motion.translations[std::size_t(start) * joints];
   Eigen::Vector3d target = ground;
   target[axes.vertical] = pivot[axes.vertical];
-  Eigen::Vector3d to = facing;
-  to[axes.vertical] = 0;
-  const double length = detail::fixedNorm(to);
-  to = length > 0 ? Eigen::Vector3d(to.x() / length, to.y() / length, to.z() / length)
-                  : Eigen::Vector3d::Unit(axes.forward);
+  Eigen::Vector3d to = onGround(facing, axes.vertical);
+  to = detail::fixedNorm(to) > 0 ? unit(to) : Eigen::Vector3d::Unit(axes.forward);
   // The turn about the vertical from the current facing to `to`, from the cosine and sine of its
   // angle by the half-angle formulas (sqrt only); a half turn has sine 0 and takes +vertical.
   const Eigen::Vector3d from = rootFacing(motion.rotations[std::size_t(start) * joints], verticalAxis);
