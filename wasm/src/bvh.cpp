@@ -355,8 +355,7 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
           scanner.fail("frame " + std::to_string(frame + 1) + " has " + std::to_string(c) +
                        " values; the hierarchy declares " + std::to_string(channelCount) +
                        " channels");
-        double& value = values[std::size_t(c)];
-        if (!detail::parseDouble(token, value) || !(std::abs(value) <= kMaxChannelMagnitude))
+        if (!detail::parseChannelValue(token, values[std::size_t(c)]))
           scanner.fail("expected a decimal number from -1e9 to 1e9 for channel " + std::to_string(c + 1) +
                        " of frame " + std::to_string(frame + 1) + ", found " + quoteToken(token));
       }

@@ -12,6 +12,7 @@
 // objects to destroy, goes through a JavaScript exception trampoline (Emscripten's invoke_*),
 // about as costly as the parse itself.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -27,6 +28,11 @@ std::string quoteToken(std::string_view token);
 // (".5" and "5." are accepted), result finite. No hex, no "nan"/"inf", no trailing bytes.
 // Returns false instead of throwing so callers can word the message.
 bool parseDouble(std::string_view token, double& value) noexcept;
+
+// A motion channel's value (BVH channel, AMC dof): parseDouble within +-kMaxChannelMagnitude.
+inline bool parseChannelValue(std::string_view token, double& value) noexcept {
+  return parseDouble(token, value) && std::abs(value) <= kMaxChannelMagnitude;
+}
 
 // Strict decimal integer with optional sign, within [minValue, maxValue].
 bool parseInteger(std::string_view token, long long minValue, long long maxValue,
