@@ -216,16 +216,8 @@ export class TeachingPlots {
           (u) => {
             // The inflection point: between the last centre and the first non-centre.
             const ctx = u.ctx;
-            const x = u.valToPos(t.inflection + 0.5, 'x', true);
+            const x = verticalLine(u, t.inflection + 0.5, HOVER, 1, true);
             ctx.save();
-            ctx.strokeStyle = HOVER;
-            ctx.setLineDash([5, 4]);
-            ctx.lineWidth = devicePixelRatio;
-            ctx.beginPath();
-            ctx.moveTo(x, u.bbox.top);
-            ctx.lineTo(x, u.bbox.top + u.bbox.height);
-            ctx.stroke();
-            ctx.setLineDash([]);
             ctx.fillStyle = HOVER;
             ctx.font = `${11 * devicePixelRatio}px system-ui`;
             ctx.fillText('inflection', x + 4 * devicePixelRatio, u.bbox.top + 12 * devicePixelRatio);
@@ -317,19 +309,8 @@ export class TeachingPlots {
       hooks: {
         draw: [
           (u) => {
-            const ctx = u.ctx;
-            ctx.save();
-            ctx.lineWidth = 1.5 * devicePixelRatio;
-            for (const [frame, dashed] of [[d.cut, false], [d.aca, true]] as const) {
-              const x = u.valToPos(frame, 'x', true);
-              ctx.strokeStyle = '#ffffff';
-              ctx.setLineDash(dashed ? [5, 4] : []);
-              ctx.beginPath();
-              ctx.moveTo(x, u.bbox.top);
-              ctx.lineTo(x, u.bbox.top + u.bbox.height);
-              ctx.stroke();
-            }
-            ctx.restore();
+            verticalLine(u, d.cut, '#ffffff', 1.5, false);
+            verticalLine(u, d.aca, '#ffffff', 1.5, true);
           },
         ],
       },
@@ -456,6 +437,22 @@ export class TeachingPlots {
     if (col < 0 || col >= n) return this.onHover(null);
     this.onHover(t.similarityFrames[col]);
   }
+}
+
+/** A line across the plotting area at x value `x` (width in CSS px); returns its canvas x. */
+function verticalLine(u: uPlot, x: number, colour: string, width: number, dashed: boolean): number {
+  const ctx = u.ctx;
+  const px = u.valToPos(x, 'x', true);
+  ctx.save();
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = width * devicePixelRatio;
+  ctx.setLineDash(dashed ? [5, 4] : []);
+  ctx.beginPath();
+  ctx.moveTo(px, u.bbox.top);
+  ctx.lineTo(px, u.bbox.top + u.bbox.height);
+  ctx.stroke();
+  ctx.restore();
+  return px;
 }
 
 /** Draws a ring around a data point (the hovered frame). */
