@@ -243,7 +243,7 @@ export class Timeline {
       }
       // Result tier: a dot at the foot of each scored cut, bluish green if it found a true cut,
       // vermilion if it counts as wrong (Okabe-Ito, told apart without red-green vision).
-      for (let k = 1; k < tier.segments.length && tier.scores; k++) {
+      for (let k = 1; k < tier.segments.length && tier.id === 'final' && tier.scores; k++) {
         const verdict = scoredCut(tier.scores, tier.segments[k].start);
         if (!verdict) continue;
         const px = Math.round(x(tier.segments[k].start));
