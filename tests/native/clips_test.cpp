@@ -128,14 +128,112 @@ TEST(ExtractClip, RefusesRangesOutsideTheTake) {
 }
 
 TEST(ClipFileName, NumbersAndCleansNames) {
-  EXPECT_EQ(clipFileName("86_01.amc", 2, 7, "walk"), "86_01_03_walk.bvh");
-  EXPECT_EQ(clipFileName("/data/take one.bvh", 0, 120, "left kick / fast"), "take_one_001_left_kick_fast.bvh");
-  EXPECT_EQ(clipFileName("C:\\mocap\\t.bvh", 9, 10, "cluster 2"), "t_10_cluster_2.bvh");
-  EXPECT_EQ(clipFileName("x.bvh", 0, 1, "  "), "x_01_clip.bvh");
-  EXPECT_EQ(clipFileName("x.bvh", 0, 1, "d\xc3\xa9p\xc3\xb4t"), "x_01_d_p_t.bvh");  // UTF-8 letters
-  EXPECT_EQ(clipFileName("", 0, 1, "a"), "motion_01_a.bvh");
-  EXPECT_EQ(clipFileName(std::string(300, 't') + ".bvh", 0, 1, std::string(300, 'l')),
+  EXPECT_EQ(clipFileName("86_01.amc", 2, 7, "walk", ".bvh"), "86_01_03_walk.bvh");
+  EXPECT_EQ(clipFileName("/data/take one.bvh", 0, 120, "left kick / fast", ".bvh"), "take_one_001_left_kick_fast.bvh");
+  EXPECT_EQ(clipFileName("C:\\mocap\\t.bvh", 9, 10, "cluster 2", ".bvh"), "t_10_cluster_2.bvh");
+  EXPECT_EQ(clipFileName("x.bvh", 0, 1, "  ", ".bvh"), "x_01_clip.bvh");
+  EXPECT_EQ(clipFileName("x.bvh", 0, 1, "d\xc3\xa9p\xc3\xb4t", ".bvh"), "x_01_d_p_t.bvh");  // UTF-8 letters
+  EXPECT_EQ(clipFileName("", 0, 1, "a", ".bvh"), "motion_01_a.bvh");
+  EXPECT_EQ(clipFileName(std::string(300, 't') + ".bvh", 0, 1, std::string(300, 'l'), ".bvh"),
             std::string(100, 't') + "_01_" + std::string(100, 'l') + ".bvh");
+}
+
+// ---- clips in the take's own format ----
+
+// Every rotation and translation of clip frame f equals the take's frame start + f, bit for bit:
+// the clip's lines are the take's, read by the same loader.
+void expectSameFrames(const Motion& clip, const Motion& take, int start) {
+  ASSERT_EQ(clip.jointCount(), take.jointCount());
+  for (int f = 0; f < clip.frameCount; ++f)
+    for (int j = 0; j < clip.jointCount(); ++j) {
+      ASSERT_TRUE(clip.rotation(f, j).coeffs() == take.rotation(start + f, j).coeffs()) << f << " " << j;
+      ASSERT_TRUE(clip.translation(f, j) == take.translation(start + f, j)) << f << " " << j;
+    }
+}
+
+TEST(CutSourceText, BvhKeepsTheHeaderAndTheFrameLinesAsWritten) {
+  // CRLF line breaks, a blank line among the frames and values written with many digits: all
+  // pass through untouched.
+  const std::string text =
+      "HIERARCHY\r\nROOT hips\r\n{\r\n  OFFSET 0 0 0\r\n  CHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\r\n  End Site\r\n  {\r\n    OFFSET 0 1 0\r\n  }\r\n}\r\nMOTION\r\n"
+      "Frames: 4\r\nFrame Time: 0.0083333\r\n"
+      "0 1 2 3 4 5\r\n1.000001 1 2 3 4 5\r\n\r\n2 1 2 3 4 5.123456789\r\n3 1 2 3 4 5\r\n";
+  const Motion take = parseBvh(text, "t.bvh");
+  const std::string clip = cutSourceText(take, text, 1, 3);
+  EXPECT_EQ(clip,
+            "HIERARCHY\r\nROOT hips\r\n{\r\n  OFFSET 0 0 0\r\n  CHANNELS 6 Xposition Yposition Zposition "
+            "Zrotation Xrotation Yrotation\r\n  End Site\r\n  {\r\n    OFFSET 0 1 0\r\n  }\r\n}\r\nMOTION\r\n"
+            "Frames: 2\r\nFrame Time: 0.0083333\r\n1.000001 1 2 3 4 5\r\n\r\n2 1 2 3 4 5.123456789\r\n");
+  expectSameFrames(parseBvh(clip, "clip.bvh"), take, 1);
+  // The last frame, in a file without a final line break.
+  const std::string unterminated = text.substr(0, text.size() - 2);
+  const std::string last = cutSourceText(parseBvh(unterminated, "t.bvh"), unterminated, 3, 4);
+  const std::string tail = "}\r\nMOTION\r\nFrames: 1\r\nFrame Time: 0.0083333\r\n3 1 2 3 4 5";
+  EXPECT_EQ(last.substr(last.size() - tail.size()), tail);
+}
+
+TEST(CutSourceText, BvhOfTheSampleReadsBackToTheTakesFrames) {
+  const std::string text = writeBvh(sample().motion);
+  const Motion take = parseBvh(text, "take.bvh");
+  const Motion clip = parseBvh(cutSourceText(take, text, 1000, 1360), "clip.bvh");
+  ASSERT_EQ(clip.frameCount, 360);
+  EXPECT_EQ(clip.fps, take.fps);
+  expectSameFrames(clip, take, 1000);
+  // The whole take cut whole is the file itself.
+  EXPECT_TRUE(cutSourceText(take, text, 0, take.frameCount) == text);
+}
+
+TEST(CutSourceText, AmcRenumbersTheFramesAndKeepsTheirLines) {
+  MOTIONSEG_REQUIRE_DATA();
+  const std::string asfPath = test::dataPath("cmu86_zhou_aca/86.asf");
+  const std::string amcPath = test::dataPath("cmu86_zhou_aca/86_01.amc");
+  const std::string asfText = readFile(asfPath), text = readFile(amcPath);
+  const Motion take = loadMotion(text, amcPath, asfText, asfPath);
+  const std::string clip = cutSourceText(take, text, 1184, 1500);
+  // The header as written, then frame 1185 of the take as frame 1 of the clip (the file's line
+  // breaks are CRLF). Compared with == rather than EXPECT_EQ, which would print megabytes.
+  const std::size_t header = text.find("\r\n1\r\n") + 2;
+  ASSERT_NE(header, std::string::npos + 2);
+  EXPECT_TRUE(clip.compare(0, header, text, 0, header) == 0);
+  const std::size_t from = text.find("\r\n1185\r\n") + 8, to = text.find("\r\n1186\r\n") + 2;
+  EXPECT_TRUE(clip.substr(header, 3 + (to - from)) == "1\r\n" + text.substr(from, to - from));
+  const Motion back = loadMotion(clip, "clip.amc", asfText, asfPath);
+  ASSERT_EQ(back.frameCount, 316);
+  expectSameFrames(back, take, 1184);
+  EXPECT_TRUE(cutSourceText(take, text, 0, take.frameCount) == text);
+}
+
+TEST(CutSourceText, RefusesAnotherTextAMotionWithoutOneAndBadRanges) {
+  const std::string text = writeBvh(sample().motion);
+  const Motion take = parseBvh(text, "take.bvh");
+  EXPECT_THROW(
+      {
+        try {
+          cutSourceText(take, text + "\n", 0, 10);
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("not the one the motion was read from"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      InputError);
+  EXPECT_THROW(cutSourceText(sample().motion, text, 0, 10), InputError);  // built in code
+  EXPECT_THROW(cutSourceText(take, text, 10, 10), InputError);
+  EXPECT_THROW(cutSourceText(take, text, -1, 10), InputError);
+  EXPECT_THROW(cutSourceText(take, text, 0, take.frameCount + 1), InputError);
+  // A clip is cut from a file, but is no file's text itself.
+  EXPECT_THROW(cutSourceText(extractClip(take, 0, 10, false), text, 0, 5), InputError);
+}
+
+TEST(ClipExtension, AmcOnlyWhenTheFormatIsKept) {
+  Motion amc;
+  amc.format = "asf/amc";
+  Motion bvh;
+  bvh.format = "bvh";
+  EXPECT_EQ(clipExtension(amc, true), ".amc");
+  EXPECT_EQ(clipExtension(amc, false), ".bvh");
+  EXPECT_EQ(clipExtension(bvh, true), ".bvh");
+  EXPECT_EQ(clipFileName("86_01.amc", 0, 3, "walk", ".amc"), "86_01_01_walk.amc");
 }
 
 // ---- the command ----
@@ -176,7 +274,7 @@ TEST(ClipsCommand, CutsAtTheGivenLabelsAndNamesClipsAfterThem) {
     EXPECT_EQ(clip["end"], truth[i].end);
     EXPECT_EQ(clip["label"], truth[i].label);
     const fs::path file = clip["file"].get<std::string>();
-    EXPECT_EQ(file.filename().string(), clipFileName("take.bvh", int(i), int(truth.size()), truth[i].label));
+    EXPECT_EQ(file.filename().string(), clipFileName("take.bvh", int(i), int(truth.size()), truth[i].label, ".bvh"));
     EXPECT_EQ(loadMotionFiles(file.string()).frameCount, truth[i].end - truth[i].start);
   }
 }
@@ -197,6 +295,32 @@ TEST(ClipsCommand, WithoutLabelsCutsTheSegmentation) {
   EXPECT_EQ(next, sample().motion.frameCount);
 }
 
+TEST(ClipsCommand, KeepFormatCopiesTheTakesLinesAndTheAsf) {
+  MOTIONSEG_REQUIRE_DATA();
+  const std::string asfPath = test::dataPath("cmu86_zhou_aca/86.asf");
+  const std::string amcPath = test::dataPath("cmu86_zhou_aca/86_09.amc");
+  const fs::path out = scratch() / "keep_format";
+  const fs::path labels = scratch() / "86_09-three.csv";
+  FILE* file = std::fopen(labels.c_str(), "wb");
+  std::fputs("start_frame,end_frame,label\n1,1020,walk\n1021,2160,look around\n2161,4794,clap\n", file);
+  std::fclose(file);
+  const Output o = run("clips '" + amcPath + "' --asf '" + asfPath + "' --labels '" + labels.string() +
+                       "' --out '" + out.string() + "' --keep-format");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  const nlohmann::json doc = nlohmann::json::parse(o.out);
+  EXPECT_TRUE(doc["keep_format"].get<bool>());
+  EXPECT_EQ(doc["asf"], (out / "86.asf").string());
+  EXPECT_EQ(readFile((out / "86.asf").string()), readFile(asfPath));
+  ASSERT_EQ(doc["clips"].size(), 3u);
+  EXPECT_EQ(fs::path(doc["clips"][1]["file"].get<std::string>()).filename(), "86_09_02_look_around.amc");
+  const Motion take = loadMotionFiles(amcPath, asfPath);
+  for (const auto& clip : doc["clips"]) {
+    const Motion back = loadMotionFiles(clip["file"].get<std::string>(), (out / "86.asf").string());
+    ASSERT_EQ(back.frameCount, clip["end"].get<int>() - clip["start"].get<int>());
+    expectSameFrames(back, take, clip["start"].get<int>());
+  }
+}
+
 TEST(ClipsCommand, ExplainsBadArguments) {
   const std::string take = "'" + sampleOnDisk("bvh").string() + "'";
   Output o = run("clips " + take);
@@ -213,6 +337,9 @@ TEST(ClipsCommand, ExplainsBadArguments) {
   o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --labels '" + shortCsv.string() + "'");
   EXPECT_EQ(o.exit, 2);
   EXPECT_NE(o.err.find("clips-short.csv:0: the labels cover frames 1..100 but"), std::string::npos) << o.err;
+  o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --in-place --keep-format");
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_NE(o.err.find("give one of them"), std::string::npos) << o.err;
 }
 
 }  // namespace

@@ -88,38 +88,55 @@ class MotionHandle {
     });
   }
 
-  // The take's clips (clips.h) as BVH files named as `motionseg clips` names them: rangesJson
-  // is the take's whole list [{start, end, label}] (0-based, end exclusive), which numbers the
-  // files; only: -1 for every clip, else the index of the one to write. Returns [{name, bvh}].
+  // The take's clips (clips.h) named as `motionseg clips` names them: rangesJson is the
+  // take's whole list [{start, end, label}] (0-based, end exclusive), which numbers the files;
+  // only: -1 for every clip, else the index of the one to write. Returns [{name, text}].
+  // clips: written anew as BVH (inPlace: placed at the origin).
   val clips(const std::string& rangesJson, bool inPlace, int only) const {
     return guarded([&] {
-      const nlohmann::json ranges = nlohmann::json::parse(rangesJson, nullptr, /*allow_exceptions=*/false);
-      if (ranges.is_discarded() || !ranges.is_array())
-        throw InputError("clips", 0, "expected a JSON array of {start, end, label}");
-      if (only < -1 || only >= int(ranges.size()))
-        throw InputError("clips", 0, "no clip " + std::to_string(only + 1) + " among " +
-                                         std::to_string(ranges.size()));
-      val out = val::array();
-      for (std::size_t i = 0; i < ranges.size(); ++i) {
-        if (only >= 0 && int(i) != only) continue;
-        const nlohmann::json& range = ranges[i];
-        if (!range.is_object() || !range.contains("start") || !range["start"].is_number_integer() ||
-            !range.contains("end") || !range["end"].is_number_integer() ||
-            !range.contains("label") || !range["label"].is_string())
-          throw InputError("clips", 0, "clip " + std::to_string(i + 1) +
-                                           ": expected {start, end, label} with integer frames");
-        const Motion clip = extractClip(motion_, range["start"].get<int>(), range["end"].get<int>(), inPlace);
-        val file = val::object();
-        file.set("name", jsString(clipFileName(motion_.sourceName, int(i), int(ranges.size()),
-                                               range["label"].get<std::string>())));
-        file.set("bvh", jsString(writeBvh(clip)));
-        out.call<void>("push", file);
-      }
-      return out;
+      return clipFiles(rangesJson, only, ".bvh", [&](int start, int end) {
+        return writeBvh(extractClip(motion_, start, end, inPlace));
+      });
+    });
+  }
+  // clipsInFormat: cut from the take's own text, [text, text + textSize) in the heap, in the
+  // take's format (cutSourceText).
+  val clipsInFormat(const std::string& rangesJson, int only, std::uintptr_t text, std::size_t textSize) const {
+    return guarded([&] {
+      const std::string_view source(reinterpret_cast<const char*>(text), textSize);
+      return clipFiles(rangesJson, only, clipExtension(motion_, true), [&](int start, int end) {
+        return cutSourceText(motion_, source, start, end);
+      });
     });
   }
 
  private:
+  template <typename Write>
+  val clipFiles(const std::string& rangesJson, int only, const std::string& extension, Write write) const {
+    const nlohmann::json ranges = nlohmann::json::parse(rangesJson, nullptr, /*allow_exceptions=*/false);
+    if (ranges.is_discarded() || !ranges.is_array())
+      throw InputError("clips", 0, "expected a JSON array of {start, end, label}");
+    if (only < -1 || only >= int(ranges.size()))
+      throw InputError("clips", 0, "no clip " + std::to_string(only + 1) + " among " +
+                                       std::to_string(ranges.size()));
+    val out = val::array();
+    for (std::size_t i = 0; i < ranges.size(); ++i) {
+      if (only >= 0 && int(i) != only) continue;
+      const nlohmann::json& range = ranges[i];
+      if (!range.is_object() || !range.contains("start") || !range["start"].is_number_integer() ||
+          !range.contains("end") || !range["end"].is_number_integer() ||
+          !range.contains("label") || !range["label"].is_string())
+        throw InputError("clips", 0, "clip " + std::to_string(i + 1) +
+                                         ": expected {start, end, label} with integer frames");
+      val file = val::object();
+      file.set("name", jsString(clipFileName(motion_.sourceName, int(i), int(ranges.size()),
+                                             range["label"].get<std::string>(), extension)));
+      file.set("text", jsString(write(range["start"].get<int>(), range["end"].get<int>())));
+      out.call<void>("push", file);
+    }
+    return out;
+  }
+
   Motion motion_;
 };
 
@@ -288,7 +305,8 @@ EMSCRIPTEN_BINDINGS(motionseg) {
       .function("positionsJson", &MotionHandle::positionsJson)
       .function("restHeight", &MotionHandle::restHeight)
       .function("worldPositions", &MotionHandle::worldPositions)
-      .function("clips", &MotionHandle::clips);
+      .function("clips", &MotionHandle::clips)
+      .function("clipsInFormat", &MotionHandle::clipsInFormat);
   function("loadMotionBytes", &loadMotionBytes);
   function("defaultParams", &defaultParams);
   function("checkParams", &checkParams);

@@ -57,6 +57,19 @@ addOnPostRun(function motionsegWrapBindings() {
     }
   };
 
+  // The take's clips cut from its own text (the file's data as given to loadMotion).
+  var rawClipsInFormat = Module['Motion'].prototype['clipsInFormat'];
+  Module['Motion'].prototype['clipsInFormat'] = function clipsInFormat(rangesJson, only, text) {
+    var bytes = toBytes(text);
+    var pointer = 0;
+    try {
+      pointer = copyIn(bytes);
+      return unwrap(rawClipsInFormat.call(this, rangesJson, only, pointer, bytes.length));
+    } finally {
+      if (pointer) Module['_free'](pointer);
+    }
+  };
+
   var rawSegment = Module['segment'];
   Module['segment'] = function segment(motion, paramsJson, parseMs, onProgress) {
     var callbackError = null;

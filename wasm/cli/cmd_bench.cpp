@@ -184,6 +184,7 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
       sequence.motion.rotations.clear();
       sequence.motion.translations.clear();
       sequence.motion.frameCount = 0;
+      sequence.motion.source = {};  // the join is no file's text
     } else if (cut.joints.size() != sequence.motion.joints.size() || cut.fps != sequence.motion.fps) {
       throw InputError(path, 0, "skeleton or frame rate differs from the previous cuts");
     }

@@ -1,10 +1,13 @@
-// `motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place]
+// `motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place | --keep-format]
 //                  [segment options]`:
-// cuts the take into one BVH per segment (clips.h), in DIR, named <stem>_<NN>_<label>.bvh.
+// cuts the take into one BVH per segment (clips.h), in DIR, named <stem>_<NN>_<label>.bvh, or
+// with --keep-format into clips in the take's own format cut from its text (AMC clips get a
+// copy of the ASF beside them).
 // The segments are the segmentation's (labels "cluster1", "cluster2", ...), or, with --labels,
 // the rows of a labels CSV that covers the whole take (as the studio's CSV export does, after
 // the user has moved cuts and named clusters). Prints {frames, fps, in_place, clips:[{file,
-// start, end, label}]}, frames 0-based with `end` exclusive.
+// start, end, label}], keep_format, asf (the ASF copied, if any)}, frames 0-based with `end`
+// exclusive.
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -23,16 +26,19 @@ namespace motionseg::cli {
 namespace {
 
 const char* kClipsUsage =
-    "usage: motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place]\n"
-    "                       [segment options]\n"
+    "usage: motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv]\n"
+    "                       [--in-place | --keep-format] [segment options]\n"
     "  --out DIR      folder for the clips (created if missing): <stem>_<NN>_<label>.bvh\n"
     "  --labels CSV   cut at these segments (start_frame,end_frame,label, 1-based inclusive,\n"
     "                 covering the take) instead of segmenting; labels name the clips\n"
     "  --in-place     each clip starts at the ground origin facing +Z (root moved and turned\n"
     "                 about the vertical; heights and poses kept)\n"
-    "prints {frames, fps, in_place, clips:[{file, start, end, label}]} (0-based, end exclusive)\n";
+    "  --keep-format  each clip in the take's own format, its frames' lines copied as written\n"
+    "                 (nothing converted or rounded); AMC clips get a copy of the ASF in DIR\n"
+    "prints {frames, fps, in_place, keep_format, asf, clips:[{file, start, end, label}]}\n"
+    "(0-based, end exclusive)\n";
 
-const std::vector<std::string> kClipsFlags = {"out", "in-place"};
+const std::vector<std::string> kClipsFlags = {"out", "in-place", "keep-format"};
 
 struct ClipRange {
   int start, end;
@@ -49,6 +55,11 @@ int commandClips(const Args& args) {
   const std::string& motionPath = motionArgument(args, "clips");
   const std::string outDir = args.require("out");
   const bool inPlace = args.has("in-place");
+  const bool keepFormat = args.has("keep-format");
+  if (inPlace && keepFormat)
+    throw InputError("arguments", 0,
+                     "--in-place moves the root, so its clips are written anew as BVH; "
+                     "--keep-format copies the take's lines as they are: give one of them");
 
   Motion motion;
   std::vector<ClipRange> ranges;
@@ -71,15 +82,27 @@ int commandClips(const Args& args) {
   std::error_code error;
   std::filesystem::create_directories(outDir, error);
   if (error) throw InputError(outDir, 0, "cannot create the folder: " + error.message());
+  // The take's text as it was read (the file again: loading kept only the motion).
+  const std::string text = keepFormat ? readFile(motionPath) : std::string();
+  nlohmann::json asf = nullptr;
+  if (keepFormat && motion.format == "asf/amc") {
+    const std::string asfPath = args.get("asf");
+    const std::string copy = (std::filesystem::path(outDir) / std::filesystem::path(asfPath).filename()).string();
+    writeTextFile(copy, readFile(asfPath));
+    asf = copy;
+  }
+  const std::string extension = clipExtension(motion, keepFormat);
   nlohmann::json clips = nlohmann::json::array();
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     const ClipRange& range = ranges[i];
-    const std::string name = clipFileName(motionPath, int(i), int(ranges.size()), range.label);
+    const std::string name = clipFileName(motionPath, int(i), int(ranges.size()), range.label, extension);
     const std::string path = (std::filesystem::path(outDir) / name).string();
-    writeTextFile(path, writeBvh(extractClip(motion, range.start, range.end, inPlace)));
+    writeTextFile(path, keepFormat ? cutSourceText(motion, text, range.start, range.end)
+                                   : writeBvh(extractClip(motion, range.start, range.end, inPlace)));
     clips.push_back({{"file", path}, {"start", range.start}, {"end", range.end}, {"label", range.label}});
   }
-  printJson({{"frames", motion.frameCount}, {"fps", motion.fps}, {"in_place", inPlace}, {"clips", clips}});
+  printJson({{"frames", motion.frameCount}, {"fps", motion.fps}, {"in_place", inPlace},
+             {"keep_format", keepFormat}, {"asf", asf}, {"clips", clips}});
   return 0;
 }
 

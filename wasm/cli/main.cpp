@@ -19,7 +19,8 @@ const char* kUsage =
     "  synth --out FILE.bvh --labels FILE.csv [--seed N] [--frames N]\n"
     "  segment MOTION [--asf ASF] [--k 5] [--nmax 60] [--clusters 0] [...]\n"
     "  eval MOTION [--asf ASF] --labels TRUTH.csv [segment options]\n"
-    "  clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place]  one BVH per segment\n"
+    "  clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place | --keep-format]\n"
+    "                                                     one clip file per segment\n"
     "  score RESULT.csv --labels TRUTH.csv [--fps 120]  eval's scores for a segmentation made elsewhere\n"
     "  bench [--manifest bench/manifest.json] [--data DIR] [--out DIR]\n";
 
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return command->second(parseArgs(argc, argv, 2, {"progress", "help", "in-place"}));
+    return command->second(parseArgs(argc, argv, 2, {"progress", "help", "in-place", "keep-format"}));
   } catch (const motionseg::InputError& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 2;

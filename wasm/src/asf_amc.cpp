@@ -555,9 +555,12 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
       if ((frame + 1) * (long long)jointCount > kMaxJointFrames)
         s.fail("more than " + std::to_string(kMaxJointFrames) + " joint poses (frames x joints, the loader's limit)");
       if (frame > 0) finishFrame();
-      const std::size_t offset = text.size() - s.bytesLeft();
+      const std::size_t offset = s.lineOffset();
+      SourceLayout& layout = motion.source;
       if (frame == 0) {
         firstFrameOffset = offset;
+        layout.headerEnd = offset;
+        layout.lineBreak = std::string(s.lineBreak().empty() ? "\n" : s.lineBreak());
       } else if (frame == 1 && offset > firstFrameOffset) {
         // Frames are alike in size: the first one tells how many the file holds, so the
         // arrays grow once instead of doubling (the bound is the file, never a header).
@@ -565,7 +568,11 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
         const std::size_t frames = std::min<std::size_t>(estimate, std::size_t(kMaxFrames));
         motion.rotations.reserve(frames * jointCount);
         motion.translations.reserve(frames * jointCount);
+        layout.frameStart.reserve(frames + 1);
+        layout.frameBody.reserve(frames);
       }
+      layout.frameStart.push_back(offset);
+      layout.frameBody.push_back(s.nextLineOffset());
       ++frame;
       continue;
     }
@@ -606,6 +613,8 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
   if (frame == 0)
     throw InputError(fileName, s.line() > 0 ? s.line() : 1, "no frames: expected a frame number (1) and bone values");
   finishFrame();
+  motion.source.frameStart.push_back(text.size());
+  motion.source.textBytes = text.size();
   motion.frameCount = int(frame);
   return motion;
 }

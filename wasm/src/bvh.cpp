@@ -294,6 +294,9 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
                    std::to_string(kMaxFrames) + "), found " + quoteToken(value));
     scanner.expectLineEnd("the frame count");
   }
+  SourceLayout& layout = motion.source;
+  layout.headerEnd = scanner.lineOffset();
+  layout.lineBreak = std::string(scanner.lineBreak().empty() ? "\n" : scanner.lineBreak());
   const int framesLine = scanner.line();
   if (!scanner.nextLine()) scanner.fail("expected 'Frame Time:' after Frames:, found the end of the file");
   {
@@ -305,6 +308,8 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
                    "), found " + quoteToken(value));
     scanner.expectLineEnd("the frame time");
     motion.fps = framesPerSecond(frameTime);
+    layout.timeLineStart = scanner.lineOffset();
+    layout.timeLineEnd = scanner.nextLineOffset();
   }
   if (frames * (long long)channelCount > kMaxMotionValues)
     throw InputError(fileName, framesLine,
@@ -327,7 +332,9 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
     const std::size_t reserveFrames = std::min<std::size_t>(std::size_t(frames), plausible);
     motion.rotations.reserve(reserveFrames * jointCount);
     motion.translations.reserve(reserveFrames * jointCount);
+    layout.frameStart.reserve(reserveFrames + 1);
   }
+  std::size_t framesEnd = layout.timeLineEnd;
 
   std::vector<double> values(static_cast<std::size_t>(channelCount));
   long long frame = 0;
@@ -335,6 +342,7 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
   while (frame < frames) {
     if (channelCount == 0) {
       // Nothing to read: every frame is the rest pose.
+      layout.frameStart.push_back(framesEnd);
     } else {
       bool haveLine = false;
       while (scanner.nextLine()) {
@@ -349,6 +357,8 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
                              std::to_string(frames) + " frames declared by 'Frames:' (line " +
                              std::to_string(framesLine) + ")");
       lastDataLine = scanner.line();
+      layout.frameStart.push_back(scanner.lineOffset());
+      framesEnd = scanner.nextLineOffset();
       for (int c = 0; c < channelCount; ++c) {
         std::string_view token = scanner.token();
         if (token.empty())
@@ -387,6 +397,8 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
       scanner.fail("data after the " + std::to_string(frames) +
                    " frames declared by 'Frames:' (line " + std::to_string(framesLine) + ")");
   }
+  layout.frameStart.push_back(framesEnd);
+  layout.textBytes = text.size();
   motion.frameCount = int(frames);
   return motion;
 }

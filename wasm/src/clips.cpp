@@ -48,6 +48,14 @@ std::string fileNamePart(const std::string& text, std::size_t limit) {
   return out;
 }
 
+void requireClipRange(const Motion& motion, int start, int end) {
+  if (start < 0 || end > motion.frameCount || start >= end)
+    throw InputError(motion.sourceName.empty() ? "motion" : motion.sourceName, 0,
+                     "a clip must be a non-empty range of frames [start, end) within [0, " +
+                         std::to_string(motion.frameCount) + "), got [" + std::to_string(start) +
+                         ", " + std::to_string(end) + ")");
+}
+
 }  // namespace
 
 Eigen::Vector3d rootFacing(const Eigen::Quaterniond& rotation, int verticalAxis) {
@@ -86,12 +94,7 @@ void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground
 }
 
 Motion extractClip(const Motion& motion, int start, int end, bool inPlace) {
-  const std::string file = motion.sourceName.empty() ? "motion" : motion.sourceName;
-  if (start < 0 || end > motion.frameCount || start >= end)
-    throw InputError(file, 0,
-                     "a clip must be a non-empty range of frames [start, end) within [0, " +
-                         std::to_string(motion.frameCount) + "), got [" + std::to_string(start) +
-                         ", " + std::to_string(end) + ")");
+  requireClipRange(motion, start, end);
   Motion clip;
   clip.format = motion.format;
   clip.sourceName = motion.sourceName;
@@ -112,7 +115,46 @@ Motion extractClip(const Motion& motion, int start, int end, bool inPlace) {
   return clip;
 }
 
-std::string clipFileName(const std::string& takeName, int index, int count, const std::string& label) {
+std::string cutSourceText(const Motion& motion, std::string_view text, int start, int end) {
+  requireClipRange(motion, start, end);
+  const std::string file = motion.sourceName.empty() ? "motion" : motion.sourceName;
+  const SourceLayout& layout = motion.source;
+  const bool bvh = motion.format == "bvh";
+  // The BVH loader reads past a UTF-8 byte order mark, and its offsets start after it.
+  if (bvh && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (layout.textBytes == 0 || layout.frameStart.size() != std::size_t(motion.frameCount) + 1)
+    throw InputError(file, 0, "this motion was not read from a file, so it has no text to cut clips from");
+  if (text.size() != layout.textBytes)
+    throw InputError(file, 0, "the text given is not the one the motion was read from (" +
+                                  std::to_string(text.size()) + " bytes, not " +
+                                  std::to_string(layout.textBytes) + ")");
+  auto span = [&](std::size_t from, std::size_t to) { return text.substr(from, to - from); };
+  std::string out;
+  if (bvh) {
+    const std::size_t frames = layout.frameStart[std::size_t(end)] - layout.frameStart[std::size_t(start)];
+    out.reserve(layout.headerEnd + frames + 64);
+    out += span(0, layout.headerEnd);
+    out += "Frames: " + std::to_string(end - start) + layout.lineBreak;
+    out += span(layout.timeLineStart, layout.timeLineEnd);
+    out += span(layout.frameStart[std::size_t(start)], layout.frameStart[std::size_t(end)]);
+    return out;
+  }
+  if (layout.frameBody.size() != std::size_t(motion.frameCount))
+    throw InputError(file, 0, "this motion has no AMC frame layout to cut clips from");
+  out += span(0, layout.headerEnd);
+  for (int f = start; f < end; ++f) {
+    out += std::to_string(f - start + 1) + layout.lineBreak;
+    out += span(layout.frameBody[std::size_t(f)], layout.frameStart[std::size_t(f) + 1]);
+  }
+  return out;
+}
+
+std::string clipExtension(const Motion& motion, bool keepFormat) {
+  return keepFormat && motion.format == "asf/amc" ? ".amc" : ".bvh";
+}
+
+std::string clipFileName(const std::string& takeName, int index, int count, const std::string& label,
+                         const std::string& extension) {
   std::string stem = takeName.substr(takeName.find_last_of("/\\") + 1);
   const std::size_t dot = stem.find_last_of('.');
   if (dot != std::string::npos && dot > 0) stem.resize(dot);
@@ -125,7 +167,7 @@ std::string clipFileName(const std::string& takeName, int index, int count, cons
   const int width = std::max<int>(2, int(std::to_string(std::max(count, 1)).size()));
   std::string number = std::to_string(index + 1);
   number.insert(0, std::size_t(std::max(0, width - int(number.size()))), '0');
-  return stem + "_" + number + "_" + name + ".bvh";
+  return stem + "_" + number + "_" + name + extension;
 }
 
 }  // namespace motionseg

@@ -72,6 +72,12 @@ class LineScanner {
   // The number of the current line (1-based; 0 before the first nextLine()).
   int line() const noexcept { return line_; }
   const std::string& file() const { return file_; }
+  // Byte offsets in the text: where the current line starts, and where the next one does
+  // (just after the current line's break, or the end of the text).
+  std::size_t lineOffset() const noexcept { return lineStart_; }
+  std::size_t nextLineOffset() const noexcept { return next_; }
+  // The current line's break as written ("\n", "\r\n", "\r", or empty at the end of the text).
+  std::string_view lineBreak() const noexcept { return {text_.data() + lineEnd_, next_ - lineEnd_}; }
   // Bytes from the start of the current line to the end of the text (for size checks).
   std::size_t bytesLeft() const noexcept { return text_.size() - lineStart_; }
 

@@ -13,6 +13,7 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <string>
+#include <string_view>
 
 #include "motionseg/motion.h"
 
@@ -36,11 +37,27 @@ void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground
 // Throws InputError for a range outside [0, frameCount) or an empty one.
 Motion extractClip(const Motion& motion, int start, int end, bool inPlace);
 
+// Frames [start, end) of the take as a file of its own in the take's own format, cut from
+// `text`, the text the take was read from (motion.source says where its frames are): the
+// lines of those frames exactly as written (values, channel order, comments, line breaks), so
+// nothing is converted or rounded, unlike writeBvh's four decimals. BVH: the header as
+// written up to "Frames:", the clip's frame count, the Frame Time line, the frames. AMC: the
+// header (comments, :FULLY-SPECIFIED, :DEGREES), the frames numbered from 1; it reads with the
+// take's ASF. The root stays where it was in the take (no in-place placement).
+// Throws InputError for a bad range (as extractClip), for a motion without a layout (built in
+// code), or for a `text` that is not the take's (another size).
+std::string cutSourceText(const Motion& motion, std::string_view text, int start, int end);
+
+// The file extension of the take's clips: ".amc" for an ASF/AMC take cut in its own format
+// (keepFormat), else ".bvh".
+std::string clipExtension(const Motion& motion, bool keepFormat);
+
 // File name of clip `index` (0-based) of `count` cut from the take `takeName`:
-// "<stem>_<NN>_<label>.bvh", NN 1-based and zero-padded to the width of count (at least 2),
+// "<stem>_<NN>_<label><extension>", NN 1-based and zero-padded to the width of count (at least 2),
 // stem and label with every run of characters other than letters, digits, '.', '_' and '-'
 // replaced by '_', each cut to 100 characters (the CLI's files and the studio's downloads both
 // get this name).
-std::string clipFileName(const std::string& takeName, int index, int count, const std::string& label);
+std::string clipFileName(const std::string& takeName, int index, int count, const std::string& label,
+                         const std::string& extension);
 
 }  // namespace motionseg

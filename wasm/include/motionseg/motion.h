@@ -11,6 +11,7 @@
 //   proximal end). Tip: the bone's distal end, origin + world_j * tip (BVH: the first
 //   child's offset or the End Site; ASF: direction * length).
 #pragma once
+#include <cstddef>
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
@@ -23,6 +24,22 @@ struct Joint {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // rest origin relative to the parent's origin
   Eigen::Vector3d tip = Eigen::Vector3d::Zero();     // rest distal end relative to this origin
   bool hasTip = false;                        // false: a joint with no bone of its own (zero length)
+};
+
+// Where a motion's frames are in the text it was read from (filled by the BVH and AMC
+// loaders), so that a clip can be cut from that text as written (clips.h cutSourceText).
+// Offsets are bytes from the start of the text.
+struct SourceLayout {
+  std::size_t textBytes = 0;  // the text's size; 0: no layout (a motion built in code)
+  // BVH: where the "Frames:" line starts (everything before it is the header), and the Frame
+  // Time line with its line break. AMC: where frame 1's number line starts.
+  std::size_t headerEnd = 0;
+  std::size_t timeLineStart = 0, timeLineEnd = 0;
+  std::string lineBreak = "\n";  // the break of the "Frames:" line (BVH) or of frame 1's number (AMC)
+  // frameCount + 1 offsets: where frame f's first line starts; the last is where the frames end.
+  std::vector<std::size_t> frameStart;
+  // AMC only: just after frame f's number line (where its bone lines start).
+  std::vector<std::size_t> frameBody;
 };
 
 struct Motion {
@@ -38,6 +55,8 @@ struct Motion {
   std::vector<Eigen::Vector3d> translations;  // origin relative to the parent's origin, in the
                                               // parent's frame (= offset unless the joint has
                                               // position channels; the root's is its world position)
+
+  SourceLayout source;
 
   int jointCount() const { return int(joints.size()); }
   const Eigen::Quaterniond& rotation(int frame, int joint) const {
