@@ -326,6 +326,36 @@ export const cases = [
     },
   },
   {
+    name: 'clips in the own format: an AMC take gives AMC clips, its lines as written, with its ASF',
+    needsData: true,
+    async run({ page, baseUrl, data }) {
+      await openSample(page, baseUrl);
+      const asf = data('hdm05_ca_sheet04/HDM_bk.asf'), amc = data('hdm05_ca_sheet04/HDM_bk_walk.amc');
+      await page.getByTestId('file-input').setInputFiles([asf, amc]);
+      await waitSegmented(page, 'HDM_bk_walk.amc');
+      const ranges = await rowRanges(page);
+      await page.getByTestId('clips-in-place').check();
+      await page.getByTestId('clips-keep-format').check();
+      assert(!(await page.getByTestId('clips-in-place').isChecked()), 'own format unchecks in place');
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clips').click()]);
+      const entries = unzipSync(readFileSync(await download.path()));
+      const names = Object.keys(entries);
+      assert(names.length === ranges.length + 2, `${ranges.length} clips, the ASF and the CSV, got ${names.join(', ')}`);
+      assert(names.slice(0, -2).every((n) => /^HDM_bk_walk_\d\d_[\w.-]+\.amc$/.test(n)), `AMC clips: ${names.join(', ')}`);
+      assert(names.at(-2) === 'HDM_bk.asf' && Buffer.from(entries['HDM_bk.asf']).equals(readFileSync(asf)), 'the ASF as loaded');
+      // The last clip's last frame is the take's last frame, renumbered, its lines as written.
+      const take = readFileSync(amc, 'latin1'), clip = strFromU8(entries[names.at(-3)], true);
+      const last = ranges.at(-1);
+      // The lines after a frame's number line (a bone line is never a bare integer).
+      const after = (text, number) => { const lines = text.split(/\r?\n/); return lines.slice(lines.indexOf(String(number)) + 1).join('\n'); };
+      assert(after(clip, last[1] - last[0]) === after(take, last[1]), "the last frame's lines as written");
+      await page.getByTestId('file-input').setInputFiles([{ name: 'HDM_bk.asf', mimeType: 'text/plain', buffer: readFileSync(asf) }, { name: names.at(-3), mimeType: 'text/plain', buffer: Buffer.from(entries[names.at(-3)]) }]);
+      await waitSegmented(page, names.at(-3));
+      const counter = await frameCounter(page);
+      assert(counter.last === last[1] - last[0] - 1, `the clip has its segment's frames: ${JSON.stringify(counter)} for ${last}`);
+    },
+  },
+  {
     name: 'run with new parameters; cancel keeps the previous result',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

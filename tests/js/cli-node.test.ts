@@ -88,8 +88,9 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
 
   // The same clip files, byte for byte: placing a clip and writing BVH use no libm function.
   function expectSameClips(args: string[]): void {
-    const nodeDir = path.join(scratch, `clips-node-${args.length}`);
-    const nativeDir = path.join(scratch, `clips-native-${args.length}`);
+    const tag = args.filter((a) => a.startsWith('--')).join('');
+    const nodeDir = path.join(scratch, `clips-node-${args.length}${tag}`);
+    const nativeDir = path.join(scratch, `clips-native-${args.length}${tag}`);
     const node = runNode(['clips', ...args, '--out', nodeDir]);
     const native = runNative(['clips', ...args, '--out', nativeDir]);
     expect(native.status, native.stderr).toBe(0);
@@ -97,7 +98,8 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
     expect(node.stdout).toBe(native.stdout.split(nativeDir).join(nodeDir));
     const files = readdirSync(nativeDir).sort();
     expect(readdirSync(nodeDir).sort()).toEqual(files);
-    expect(files.length).toBe(JSON.parse(native.stdout).clips.length);
+    const document = JSON.parse(native.stdout);
+    expect(files.length).toBe(document.clips.length + (document.asf ? 1 : 0));
     for (const file of files)
       expect(readFileSync(path.join(nodeDir, file), 'latin1') === readFileSync(path.join(nativeDir, file), 'latin1'), file).toBe(true);
   }
@@ -121,6 +123,8 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
     // the C library's atan2 made native and WASM differ.
     test('clips of 86_01 at the Zhou labels, in place', () =>
       expectSameClips([...cmu('86_01'), '--labels', dataPath('cmu86_zhou_aca/86_01_zhou.csv'), '--in-place']));
+    test('clips of 86_09 in its own format (AMC, with the ASF)', () =>
+      expectSameClips([...cmu('86_09'), '--labels', dataPath('cmu86_zhou_aca/86_09_zhou.csv'), '--keep-format']));
     test('segment 86_01', () => expectSameSegmentation(cmu('86_01')));
     test('segment 86_09', () => expectSameSegmentation(cmu('86_09')));
     test('eval 86_09 against the Zhou truth', () => {

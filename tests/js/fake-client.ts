@@ -6,6 +6,7 @@
 import { strToU8, zipSync } from 'fflate';
 import type {
   ClipFile,
+  ClipOptions,
   ClipRange,
   LoadedMotion,
   MotionFile,
@@ -184,20 +185,20 @@ export class FakeClient implements MotionsegClient {
   }
 
   /** Not BVH: a header naming the range, so tests can check what was asked for. */
-  async clips(motionId: number, ranges: ClipRange[], inPlace: boolean, only?: number): Promise<ClipFile[]> {
+  async clips(motionId: number, ranges: ClipRange[], options: ClipOptions, only?: number): Promise<ClipFile[]> {
     const motion = this.motions.get(motionId);
     if (!motion) throw new Error(`motionseg: no motion ${motionId}`);
     const stem = motion.name.replace(/\.[^.]+$/, '');
     const files = ranges.map((r, i) => ({
       name: `${stem}_${String(i + 1).padStart(2, '0')}_${r.label.replace(/[^\w.-]+/g, '_')}.bvh`,
-      bvh: `FAKE CLIP ${r.start} ${r.end}${inPlace ? ' in place' : ''}\n`,
+      data: strToU8(`FAKE CLIP ${r.start} ${r.end}${options.inPlace ? ' in place' : ''}${options.keepFormat ? ' as loaded' : ''}\n`),
     }));
     return only === undefined || only < 0 ? files : [files[only]];
   }
 
-  async clipsZip(motionId: number, ranges: ClipRange[], inPlace: boolean, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>> {
+  async clipsZip(motionId: number, ranges: ClipRange[], options: ClipOptions, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>> {
     const entries: Record<string, Uint8Array> = {};
-    for (const f of await this.clips(motionId, ranges, inPlace)) entries[f.name] = strToU8(f.bvh);
+    for (const f of await this.clips(motionId, ranges, options)) entries[f.name] = f.data;
     for (const f of extra) entries[f.name] = strToU8(f.text);
     return zipSync(entries);
   }

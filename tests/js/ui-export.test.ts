@@ -1,6 +1,6 @@
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { strFromU8, unzipSync } from 'fflate';
+import { strFromU8, strToU8, unzipSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
 import {
   clipRanges,
@@ -107,6 +107,9 @@ describe('clips', () => {
 });
 
 const wasmPath = fileURLToPath(new URL('../../web/generated/motionseg_core.wasm', import.meta.url));
+// As wasm-support.ts says where the data is (not imported: it loads the module, which may not be built).
+const dataPath = (relative: string) =>
+  `${process.env.MOTIONSEG_DATA ?? fileURLToPath(new URL('../../../shared/data', import.meta.url))}/${relative}`;
 describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (needs web/generated, made by scripts/build.sh)', () => {
   it('parseLabels reads the export back and evaluate() scores it 100 %', async () => {
     const { loadModule } = await import('../../web/src/core/module');
@@ -141,6 +144,9 @@ describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (need
   });
 });
 
+const asBvh = { inPlace: false, keepFormat: false };
+const ownFormat = { inPlace: false, keepFormat: true };
+
 describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web/generated, made by scripts/build.sh)', () => {
   it('cuts the take into BVH files that load back with the right frames, names and placement', async () => {
     const { loadModule } = await import('../../web/src/core/module');
@@ -152,10 +158,10 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
       const motion = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
       const truth = await client.parseLabels(sample.labels, 'sample.csv');
       const ranges = truth.map((t) => ({ start: t.start, end: t.end, label: t.label }));
-      const files = await client.clips(motion.id, ranges, false);
+      const files = await client.clips(motion.id, ranges, asBvh);
       expect(files.map((f) => f.name)).toEqual(ranges.map((r, i) => `sample_${String(i + 1).padStart(2, '0')}_${r.label}.bvh`));
       const take = module.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
-      const third = module.loadMotion([{ name: files[2].name, data: files[2].bvh }]);
+      const third = module.loadMotion([{ name: files[2].name, data: files[2].data }]);
       try {
         expect(third.frameCount).toBe(ranges[2].end - ranges[2].start);
         // Not in place: the clip's first frame is the take's frame, joint for joint.
@@ -167,9 +173,9 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
         take.dispose();
       }
       // In place, one clip: its root starts on the ground origin, at the take's height.
-      const [placed] = await client.clips(motion.id, ranges, true, 2);
+      const [placed] = await client.clips(motion.id, ranges, { inPlace: true, keepFormat: false }, 2);
       expect(placed.name).toBe(files[2].name);
-      const clip = module.loadMotion([{ name: placed.name, data: placed.bvh }]);
+      const clip = module.loadMotion([{ name: placed.name, data: placed.data }]);
       try {
         const root = clip.positions(0).joints[0].position;
         expect(Math.abs(root[0]) + Math.abs(root[2])).toBeLessThan(1e-3);
@@ -177,21 +183,100 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
         clip.dispose();
       }
       // Bad ranges are the engine's errors, and the motion stays usable.
-      await expect(client.clips(motion.id, [{ start: 10, end: 5, label: 'x' }], false)).rejects.toThrow(
+      await expect(client.clips(motion.id, [{ start: 10, end: 5, label: 'x' }], asBvh)).rejects.toThrow(
         /sample\.bvh:0: a clip must be a non-empty range of frames \[start, end\) within \[0, 3600\), got \[10, 5\)/,
       );
-      expect(await client.clips(motion.id, ranges.slice(0, 1), false)).toHaveLength(1);
+      expect(await client.clips(motion.id, ranges.slice(0, 1), asBvh)).toHaveLength(1);
 
       // The zip the worker makes: the same files, deflated, plus the extra ones.
       const index = { name: 'sample-segments.csv', text: 'start_frame,end_frame,label\n1,10,d\u00e9p\u00f4t\n' };
-      const zip = await client.clipsZip(motion.id, ranges, false, [index]);
+      const zip = await client.clipsZip(motion.id, ranges, asBvh, [index]);
       expect([...zip.subarray(0, 4)]).toEqual([0x50, 0x4b, 0x03, 0x04]); // "PK\3\4"
-      const total = files.reduce((n, f) => n + f.bvh.length, 0);
+      const total = files.reduce((n, f) => n + f.data.length, 0);
       expect(zip.length).toBeLessThan(total / 2); // deflated
       const back = unzipSync(zip);
       expect(Object.keys(back)).toEqual([...files.map((f) => f.name), index.name]);
-      for (const f of files) expect(strFromU8(back[f.name])).toBe(f.bvh);
+      for (const f of files) expect(back[f.name]).toEqual(f.data);
       expect(strFromU8(back[index.name])).toBe(index.text);
+    } finally {
+      client.dispose();
+    }
+  });
+  it("keeps the format: the clips are the take's own lines, byte for byte, read back to its frames", async () => {
+    const { loadModule } = await import('../../web/src/core/module');
+    const { createDirectClient } = await import('../../web/src/core/client');
+    const module = await loadModule();
+    const client = createDirectClient(module);
+    try {
+      // A joint name in Latin-1 (0xE9) and CRLF line breaks: both reach the clip untouched.
+      const take = strToU8(
+        'HIERARCHY\r\nROOT h\u00e9ps\r\n{\r\n OFFSET 0 0 0\r\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\r\n' +
+          ' End Site\r\n {\r\n  OFFSET 0 1 0\r\n }\r\n}\r\nMOTION\r\nFrames: 3\r\nFrame Time: 0.0333333\r\n' +
+          '0 0 0 0 0 0\r\n1.0000001 2 3 4 5 6\r\n2 0 0 0 0 0\r\n',
+        true, // Latin-1: one byte per character
+      );
+      const motion = await client.loadMotion([{ name: 'latin.bvh', data: take }]);
+      const [clip] = await client.clips(motion.id, [{ start: 0, end: 1, label: 'a' }, { start: 1, end: 3, label: 'b' }], ownFormat, 1);
+      expect(clip.name).toBe('latin_02_b.bvh');
+      expect(strFromU8(clip.data, true)).toBe(
+        'HIERARCHY\r\nROOT h\u00e9ps\r\n{\r\n OFFSET 0 0 0\r\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\r\n' +
+          ' End Site\r\n {\r\n  OFFSET 0 1 0\r\n }\r\n}\r\nMOTION\r\nFrames: 2\r\nFrame Time: 0.0333333\r\n' +
+          '1.0000001 2 3 4 5 6\r\n2 0 0 0 0 0\r\n',
+      );
+      // The sample: every clip reads back to exactly the take's joint positions.
+      const sample = await client.synth(1);
+      const held = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
+      const truth = await client.parseLabels(sample.labels, 'sample.csv');
+      const ranges = truth.map((t) => ({ start: t.start, end: t.end, label: t.label }));
+      const files = await client.clips(held.id, ranges, ownFormat);
+      const whole = module.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
+      try {
+        for (const [i, f] of files.entries()) {
+          const back = module.loadMotion([{ name: f.name, data: f.data }]);
+          try {
+            expect(back.frameCount).toBe(ranges[i].end - ranges[i].start);
+            for (const frame of [0, back.frameCount - 1])
+              expect(back.positions(frame).joints).toEqual(whole.positions(ranges[i].start + frame).joints);
+          } finally {
+            back.dispose();
+          }
+        }
+      } finally {
+        whole.dispose();
+      }
+      // In place rewrites the root: not with the format kept.
+      await expect(client.clips(held.id, ranges, { inPlace: true, keepFormat: true })).rejects.toThrow(/sample\.bvh:0: in place moves the root/);
+    } finally {
+      client.dispose();
+    }
+  });
+
+  it.skipIf(!existsSync(dataPath('cmu86_zhou_aca/86_01.amc')))('keeps the format of an AMC take: AMC clips, and its ASF in the zip', async () => {
+    const { loadModule } = await import('../../web/src/core/module');
+    const { createDirectClient } = await import('../../web/src/core/client');
+    const module = await loadModule();
+    const client = createDirectClient(module);
+    try {
+      const asf = readFileSync(dataPath('cmu86_zhou_aca/86.asf'));
+      const amc = readFileSync(dataPath('cmu86_zhou_aca/86_01.amc'));
+      const motion = await client.loadMotion([{ name: '86.asf', data: asf }, { name: '86_01.amc', data: amc }]);
+      const ranges = [{ start: 0, end: 1184, label: 'walk' }, { start: 1184, end: 4579, label: 'the rest' }];
+      const zip = unzipSync(await client.clipsZip(motion.id, ranges, ownFormat, []));
+      expect(Object.keys(zip)).toEqual(['86_01_01_walk.amc', '86_01_02_the_rest.amc', '86.asf']);
+      expect(zip['86.asf']).toEqual(new Uint8Array(asf));
+      // Frame 1185 of the take is frame 1 of the second clip, its lines as written.
+      const text = strFromU8(amc, true), clip = strFromU8(zip['86_01_02_the_rest.amc'], true);
+      const lines = (t: string, from: string, to: string) => t.slice(t.indexOf(from) + from.length, t.indexOf(to));
+      expect(lines(clip, '\r\n1\r\n', '\r\n2\r\n')).toBe(lines(text, '\r\n1185\r\n', '\r\n1186\r\n'));
+      const back = module.loadMotion([{ name: '86.asf', data: asf }, { name: '86_01_02_the_rest.amc', data: zip['86_01_02_the_rest.amc'] }]);
+      const take = module.loadMotion([{ name: '86.asf', data: asf }, { name: '86_01.amc', data: amc }]);
+      try {
+        expect(back.frameCount).toBe(4579 - 1184);
+        expect(back.positions(100).joints).toEqual(take.positions(1284).joints);
+      } finally {
+        back.dispose();
+        take.dispose();
+      }
     } finally {
       client.dispose();
     }

@@ -90,7 +90,8 @@ class MotionHandle {
 
   // The take's clips (clips.h) named as `motionseg clips` names them: rangesJson is the
   // take's whole list [{start, end, label}] (0-based, end exclusive), which numbers the files;
-  // only: -1 for every clip, else the index of the one to write. Returns [{name, text}].
+  // only: -1 for every clip, else the index of the one to write. Returns [{name, data}], data
+  // the file's bytes (Uint8Array).
   // clips: written anew as BVH (inPlace: placed at the origin).
   val clips(const std::string& rangesJson, bool inPlace, int only) const {
     return guarded([&] {
@@ -131,7 +132,7 @@ class MotionHandle {
       val file = val::object();
       file.set("name", jsString(clipFileName(motion_.sourceName, int(i), int(ranges.size()),
                                              range["label"].get<std::string>(), extension)));
-      file.set("text", jsString(write(range["start"].get<int>(), range["end"].get<int>())));
+      file.set("data", uint8Array(write(range["start"].get<int>(), range["end"].get<int>())));
       out.call<void>("push", file);
     }
     return out;

@@ -19,6 +19,9 @@ val jsError(const std::string& message, const char* name) {
 val jsString(const std::string& utf8) { return val(utf8); }
 
 // `new T(view)` copies the view's elements into a fresh buffer before anything can grow the heap.
+val uint8Array(const std::string& bytes) {
+  return val::global("Uint8Array").new_(typed_memory_view(bytes.size(), reinterpret_cast<const unsigned char*>(bytes.data())));
+}
 val float32Array(const float* data, std::size_t count) {
   return val::global("Float32Array").new_(typed_memory_view(count, data));
 }

@@ -51,6 +51,8 @@ emscripten::val float32Array(const float* data, std::size_t count);
 emscripten::val float32Array(const std::vector<float>& values);
 emscripten::val float64Array(const std::vector<double>& values);
 emscripten::val int32Array(const std::vector<int>& values);
+// A file's bytes exactly as they are, whatever their encoding.
+emscripten::val uint8Array(const std::string& bytes);
 
 emscripten::val jsString(const std::string& utf8);
 

@@ -39,7 +39,7 @@ import {
 } from './app/store';
 import { followPlayhead, fullView, nextCut, previousCut, segmentIndexAt, zoomAt } from './app/timeline-model';
 import { downloadBlob, downloadText } from './views/downloads';
-import { enableDrop, onFilesPicked, readText } from './views/file-loading';
+import { enableDrop, onFilesPicked, readBytes, readText } from './views/file-loading';
 import { renderMetrics } from './views/metrics';
 import { defaultParams, ParamsPanel } from './views/params-panel';
 import { TeachingPlots } from './views/plots';
@@ -247,7 +247,8 @@ async function start(): Promise<void> {
       try {
         store.set({ busy: { task: `Loading ${m.name}`, stage: '', fraction: 0, cancellable: false }, status: `Loading ${m.name}…` });
         statusEl.dataset.state = 'loading';
-        const data = await Promise.all(m.files.map(readText));
+        // Bytes, not text: clips in the take's own format are cut from them as they are.
+        const data = await Promise.all(m.files.map(readBytes));
         const motion = await client.loadMotion(m.files.map((f, i) => ({ name: f.name, data: data[i] })));
         addMotion(motion);
         loaded.push(motion.id);
@@ -353,22 +354,22 @@ async function start(): Promise<void> {
     const x = exportDoc();
     if (x) downloadText(segmentsToCsv(x.doc), exportFileName(x.entry.motion.name, '-segments.csv'), 'text/csv');
   });
-  // Clips: the engine cuts the take it holds and names the files as `motionseg clips` does; the
-  // page zips them with the segments CSV (the index of what came from where) and saves.
+  // Clips: the engine cuts the take it holds and names the files as `motionseg clips` does, and
+  // zips them with the segments CSV (the index of what came from where) for the page to save.
   async function exportClips(only?: number): Promise<void> {
     const x = exportDoc();
     if (!x) return;
     const name = x.entry.motion.name;
-    const inPlace = $<HTMLInputElement>('clips-in-place').checked;
+    const options = { inPlace: clipsInPlace.checked, keepFormat: clipsKeepFormat.checked };
     store.set({ status: only === undefined ? `Writing the clips of ${name}…` : `Writing clip ${only + 1} of ${name}…` });
     const ranges = clipRanges(x.doc);
     try {
       if (only !== undefined) {
-        const [file] = await client.clips(x.entry.motion.id, ranges, inPlace, only);
-        downloadText(file.bvh, file.name, 'application/octet-stream');
+        const [file] = await client.clips(x.entry.motion.id, ranges, options, only);
+        downloadBlob(new Blob([file.data as Uint8Array<ArrayBuffer>], { type: 'application/octet-stream' }), file.name);
       } else {
         const index = { name: exportFileName(name, '-segments.csv'), text: segmentsToCsv(x.doc) };
-        const zip = await client.clipsZip(x.entry.motion.id, ranges, inPlace, [index]);
+        const zip = await client.clipsZip(x.entry.motion.id, ranges, options, [index]);
         downloadBlob(new Blob([zip], { type: 'application/zip' }), exportFileName(name, '-clips.zip'));
       }
     } catch (e) {
@@ -376,8 +377,18 @@ async function start(): Promise<void> {
       throw e;
     }
     const count = only === undefined ? ranges.length : 1;
-    store.set({ status: `${count} clip${count === 1 ? '' : 's'} of ${name} saved${inPlace ? ' (in place)' : ''}` });
+    const how = options.inPlace ? ' (in place)' : options.keepFormat ? ' (in its own format)' : '';
+    store.set({ status: `${count} clip${count === 1 ? '' : 's'} of ${name} saved${how}` });
   }
+  // In place rewrites the root, keeping the format copies the lines: one or the other.
+  const clipsInPlace = $<HTMLInputElement>('clips-in-place');
+  const clipsKeepFormat = $<HTMLInputElement>('clips-keep-format');
+  clipsInPlace.addEventListener('change', () => {
+    if (clipsInPlace.checked) clipsKeepFormat.checked = false;
+  });
+  clipsKeepFormat.addEventListener('change', () => {
+    if (clipsKeepFormat.checked) clipsInPlace.checked = false;
+  });
   $('export-clips').addEventListener('click', () => serial(() => exportClips()));
   $('export-png').addEventListener('click', async () => {
     const entry = currentEntry(store.state);

@@ -11,6 +11,7 @@ import { compileWasm, type MotionsegModule } from './module';
 import { cancelledError, type Reply, type Request, type WorkerLike } from './protocol';
 import type {
   ClipFile,
+  ClipOptions,
   ClipRange,
   LoadedMotion,
   MotionFile,
@@ -155,12 +156,12 @@ class ProtocolClient implements MotionsegClient {
     return this.call({ type: 'parseLabels', csv, name });
   }
 
-  clips(motionId: number, ranges: ClipRange[], inPlace: boolean, only?: number): Promise<ClipFile[]> {
-    return this.call({ type: 'clips', motionId, ranges, inPlace, only });
+  clips(motionId: number, ranges: ClipRange[], options: ClipOptions, only?: number): Promise<ClipFile[]> {
+    return this.call({ type: 'clips', motionId, ranges, options, only });
   }
 
-  clipsZip(motionId: number, ranges: ClipRange[], inPlace: boolean, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>> {
-    return this.call({ type: 'clips', motionId, ranges, inPlace, zipWith: extra });
+  clipsZip(motionId: number, ranges: ClipRange[], options: ClipOptions, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>> {
+    return this.call({ type: 'clips', motionId, ranges, options, zipWith: extra });
   }
 
   async releaseMotion(motionId: number): Promise<void> {

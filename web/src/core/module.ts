@@ -8,6 +8,7 @@ import createMotionsegCore from '../../generated/motionseg_core.mjs';
 import type { RawModule, RawModuleOptions, RawMotion, RawText } from './motionseg_core';
 import type {
   ClipFile,
+  ClipOptions,
   ClipRange,
   MotionFile,
   MotionFrames,
@@ -146,7 +147,7 @@ export class MotionsegModule {
   load(text: RawText, name: string, asfText: RawText = '', asfName = ''): Motion {
     const start = now();
     const raw = this.raw.loadMotion(text, name, asfText, asfName);
-    return new Motion(raw, now() - start);
+    return new Motion(raw, now() - start, { name, data: text }, asfName ? { name: asfName, data: asfText } : undefined);
   }
 
   segment(motion: Motion, params: SegmentParams = {}, options: SegmentOptions = {}): SegmentationResult {
@@ -198,9 +199,15 @@ export class MotionsegModule {
 export class Motion {
   private cachedInfo?: MotionInfo;
 
+  /**
+   * file: the motion's file as it was loaded (kept for clips in its own format); skeleton: the
+   * ASF of an AMC motion.
+   */
   constructor(
     readonly raw: RawMotion,
     readonly loadMs = 0,
+    readonly file?: MotionFile,
+    readonly skeleton?: MotionFile,
   ) {}
 
   get frameCount(): number {
@@ -232,12 +239,17 @@ export class Motion {
   }
 
   /**
-   * The take cut at `ranges` (its whole list, which numbers the files) into BVH texts named as
-   * `motionseg clips` names them; `only`: the index of the one clip wanted, or every clip.
+   * The take cut at `ranges` (its whole list, which numbers the files) into clip files named as
+   * `motionseg clips` names them, written as `options` says; `only`: the index of the one clip
+   * wanted, or every clip.
    */
-  clips(ranges: readonly ClipRange[], inPlace: boolean, only?: number): ClipFile[] {
+  clips(ranges: readonly ClipRange[], options: ClipOptions, only?: number): ClipFile[] {
     const json = JSON.stringify(ranges.map(({ start, end, label }) => ({ start, end, label })));
-    return this.raw.clips(json, inPlace, only ?? -1);
+    if (!options.keepFormat) return this.raw.clips(json, options.inPlace, only ?? -1);
+    if (options.inPlace)
+      throw new Error(`${this.name}:0: in place moves the root, so its clips are written anew as BVH; keeping the format copies the take's lines as they are: choose one`);
+    if (!this.file) throw new Error(`${this.name}:0: this motion was not loaded from a file, so it has no text to cut clips from`);
+    return this.raw.clipsInFormat(json, only ?? -1, this.file.data);
   }
 
   get disposed(): boolean {

@@ -27,11 +27,13 @@ export interface RawMotion {
   /** World joint origins and bone tips for every frame: [frame][joint][xyz] flattened. */
   worldPositions(): { origins: Float32Array; tips: Float32Array };
   /**
-   * The take's clips as BVH, named as `motionseg clips` names them: rangesJson is the whole list
-   * [{start, end, label}] (0-based, end exclusive); inPlace starts each at the ground origin
-   * facing +Z; only: -1 for all, else the index of the one clip wanted.
+   * The take's clips written anew as BVH, named as `motionseg clips` names them: rangesJson is
+   * the whole list [{start, end, label}] (0-based, end exclusive); inPlace starts each at the
+   * ground origin facing +Z; only: -1 for all, else the index of the one clip wanted.
    */
-  clips(rangesJson: string, inPlace: boolean, only: number): { name: string; bvh: string }[];
+  clips(rangesJson: string, inPlace: boolean, only: number): { name: string; data: Uint8Array }[];
+  /** The same clips cut from `text`, the take's file as it was loaded, in its own format. */
+  clipsInFormat(rangesJson: string, only: number, text: RawText): { name: string; data: Uint8Array }[];
   delete(): void;
   isDeleted(): boolean;
 }

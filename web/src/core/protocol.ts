@@ -2,7 +2,7 @@
 // carries an id; the worker answers it with exactly one 'result' or 'error', preceded by any
 // number of 'progress' messages for that id. Requests are handled one at a time, in order.
 
-import type { ClipRange, MotionFile, SegmentParams, Segment } from './types';
+import type { ClipOptions, ClipRange, MotionFile, SegmentParams, Segment } from './types';
 
 export type Request =
   | { id: number; type: 'init'; wasmModule?: WebAssembly.Module; wasmUrl?: string }
@@ -24,7 +24,7 @@ export type Request =
       type: 'clips';
       motionId: number;
       ranges: ClipRange[];
-      inPlace: boolean;
+      options: ClipOptions;
       only?: number;
       /** When given: one zip of the clips and these files is the answer, not the texts. */
       zipWith?: { name: string; text: string }[];

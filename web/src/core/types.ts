@@ -113,10 +113,20 @@ export interface ClipRange {
   label: string;
 }
 
-/** A clip as a BVH file: name as `motionseg clips` gives it ("<stem>_<NN>_<label>.bvh"). */
+/** A clip file: named as `motionseg clips` names it ("<stem>_<NN>_<label>.bvh" or ".amc"). */
 export interface ClipFile {
   name: string;
-  bvh: string;
+  data: Uint8Array;
+}
+
+/**
+ * How clips are written. inPlace: anew as BVH, each starting at the ground origin facing +Z.
+ * keepFormat: cut from the take's own file, its frames' lines as written (AMC clips come with
+ * the take's ASF in a zip). Not both: in place rewrites the root.
+ */
+export interface ClipOptions {
+  inPlace: boolean;
+  keepFormat: boolean;
 }
 
 export interface Progress {
@@ -156,12 +166,12 @@ export interface MotionsegClient {
   ): Promise<Scores>;
   parseLabels(csv: string, name: string): Promise<TruthSegment[]>;
   /**
-   * The loaded motion cut at `ranges` (the whole list, which numbers the files) into BVH clips;
-   * inPlace: each starts at the ground origin facing +Z; only: the one clip wanted, else all.
+   * The loaded motion cut at `ranges` (the whole list, which numbers the files) into clips
+   * (ClipOptions); only: the one clip wanted, else all.
    */
-  clips(motionId: number, ranges: ClipRange[], inPlace: boolean, only?: number): Promise<ClipFile[]>;
+  clips(motionId: number, ranges: ClipRange[], options: ClipOptions, only?: number): Promise<ClipFile[]>;
   /** Every clip and the `extra` text files in one zip, made off the page's thread. */
-  clipsZip(motionId: number, ranges: ClipRange[], inPlace: boolean, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>>;
+  clipsZip(motionId: number, ranges: ClipRange[], options: ClipOptions, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>>;
   releaseMotion(motionId: number): Promise<void>;
   cancel(): void;
   dispose(): void;

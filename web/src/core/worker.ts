@@ -6,7 +6,10 @@ import { strToU8, zipSync } from 'fflate';
 
 import { loadModule, type Motion, type MotionsegModule } from './module';
 import type { Post, Request } from './protocol';
+import type { RawText } from './motionseg_core';
 import type { LoadedMotion, SegmentationResult } from './types';
+
+const toBytes = (data: RawText): Uint8Array => (typeof data === 'string' ? strToU8(data) : data);
 
 export interface WorkerState {
   module: Promise<MotionsegModule> | null;
@@ -105,7 +108,8 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
         post({ id, type: 'result', value: module.parseLabels(request.csv, request.name) });
         return;
       case 'clips': {
-        const files = heldMotion(state, request.motionId).clips(request.ranges, request.inPlace, request.only);
+        const motion = heldMotion(state, request.motionId);
+        const files = motion.clips(request.ranges, request.options, request.only);
         if (!request.zipWith) {
           post({ id, type: 'result', value: files });
           return;
@@ -113,7 +117,9 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
         // Zipped here, off the page's thread (a 10-minute take's clips are ~80 MB of text), and
         // handed over without a copy.
         const entries: Record<string, Uint8Array> = {};
-        for (const file of files) entries[file.name] = strToU8(file.bvh);
+        for (const file of files) entries[file.name] = file.data;
+        // AMC clips read with the take's skeleton: it goes in the zip beside them.
+        if (request.options.keepFormat && motion.skeleton) entries[motion.skeleton.name] = toBytes(motion.skeleton.data);
         for (const file of request.zipWith) entries[file.name] = strToU8(file.text);
         const zip = zipSync(entries, { level: 6 });
         post({ id, type: 'result', value: zip }, [zip.buffer]);

@@ -38,11 +38,20 @@ export function enableDrop(overlay: HTMLElement, handle: (files: File[]) => void
   });
 }
 
-/** Reads a motion or labels file as text (BVH, ASF, AMC and CSV are all text formats). */
-export async function readText(file: File): Promise<string> {
+async function read<T>(file: File, how: (file: File) => Promise<T>): Promise<T> {
   try {
-    return await file.text();
+    return await how(file);
   } catch (e) {
     throw new Error(`${file.name}: could not be read (${e instanceof Error ? e.message : String(e)})`);
   }
+}
+
+/** A labels file as text. */
+export function readText(file: File): Promise<string> {
+  return read(file, (f) => f.text());
+}
+
+/** A motion file's bytes as they are (the loaders take any encoding; Latin-1 comments stay). */
+export function readBytes(file: File): Promise<Uint8Array> {
+  return read(file, async (f) => new Uint8Array(await f.arrayBuffer()));
 }
