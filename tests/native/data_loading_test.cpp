@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "motionseg/clips.h"
 #include "motionseg/error.h"
 #include "motionseg/key_joints.h"
 #include "motionseg/kinematics.h"
@@ -83,6 +84,31 @@ TEST(DataLoading, EveryFileLoadsWithItsFrameCount) {
     EXPECT_EQ(m.translations.size(), m.rotations.size());
     EXPECT_EQ(m.lengthUnit, f.asf.empty() ? 1.0 : 0.45);
     for (std::size_t j = 0; j < m.joints.size(); ++j) EXPECT_LT(m.joints[j].parent, int(j));
+  }
+}
+
+// Clips in the take's own format (clips.h cutSourceText) on every real file, whatever its
+// writer's quirks (tabs, CRLF, comments, Tido's AMC header): three clips that together cover the
+// take read back to its frames, bit for bit.
+TEST(DataLoading, EveryFileCutsIntoClipsInItsOwnFormat) {
+  MOTIONSEG_REQUIRE_DATA();
+  for (const DataFile& f : listedFiles()) {
+    SCOPED_TRACE(f.motion);
+    const std::string text = readFile(dataPath(f.motion));
+    const std::string asfText = f.asf.empty() ? std::string() : readFile(dataPath(f.asf));
+    const Motion take = loadMotion(text, f.motion, asfText, f.asf);
+    const int cuts[] = {0, take.frameCount / 3, take.frameCount / 3 + 1, take.frameCount};
+    for (int c = 0; c < 3; ++c) {
+      const int start = cuts[c], end = cuts[c + 1];
+      const Motion clip = loadMotion(cutSourceText(take, text, start, end), "clip" + clipExtension(take, true), asfText, f.asf);
+      ASSERT_EQ(clip.frameCount, end - start);
+      ASSERT_EQ(clip.fps, take.fps);
+      const std::size_t joints = take.joints.size();
+      for (std::size_t i = 0; i < clip.rotations.size(); ++i) {
+        ASSERT_TRUE(clip.rotations[i].coeffs() == take.rotations[start * joints + i].coeffs()) << start << " " << i;
+        ASSERT_TRUE(clip.translations[i] == take.translations[start * joints + i]) << start << " " << i;
+      }
+    }
   }
 }
 
