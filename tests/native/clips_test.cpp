@@ -167,7 +167,7 @@ TEST(CutSourceText, BvhKeepsTheHeaderAndTheFrameLinesAsWritten) {
             "Frames: 2\r\nFrame Time: 0.0083333\r\n1.000001 1 2 3 4 5\r\n\r\n2 1 2 3 4 5.123456789\r\n");
   expectSameFrames(parseBvh(clip, "clip.bvh"), take, 1);
   // A UTF-8 byte order mark is read past, and the clip is cut as from the text after it.
-  const marked = "\xEF\xBB\xBF" + text;
+  const std::string marked = "\xEF\xBB\xBF" + text;
   EXPECT_EQ(cutSourceText(parseBvh(marked, "t.bvh"), marked, 1, 3), clip);
   // The last frame, in a file without a final line break.
   const std::string unterminated = text.substr(0, text.size() - 2);
