@@ -7,8 +7,12 @@
 
 #include "fixed_order_math.h"
 
+#include <string>
+
 namespace motionseg::detail {
 namespace {
+
+constexpr double kPiForTests = 3.14159265358979323846;
 
 TEST(FixedAtan2, AgreesWithTheCLibraryToAFewUnitsInTheLastPlace) {
   std::mt19937_64 random(7);
@@ -86,6 +90,37 @@ TEST(FixedAtan2, HandlesAxesSignsAndSpecialValues) {
   // The reduction's seams (t = tan(k pi/24) for odd k) meet without a step.
   for (double t : {0.13165249758739585, 0.41421356237309503, 0.76732698797895998})
     for (double d : {-1e-16, 0.0, 1e-16}) EXPECT_NEAR(fixedAtan2(t + d, 1.0), std::atan2(t + d, 1.0), 4 * std::numeric_limits<double>::epsilon() * t);
+}
+
+// The same rotation, q or -q.
+double rotationDistance(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return std::min((a.coeffs() - b.coeffs()).norm(), (a.coeffs() + b.coeffs()).norm());
+}
+
+TEST(FixedEulerAngles, RecomposesEveryOrderIncludingTheGimbal) {
+  std::mt19937_64 random(7);
+  std::normal_distribution<double> normal;
+  const int orders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& o : orders) {
+    SCOPED_TRACE(std::to_string(o[0]) + std::to_string(o[1]) + std::to_string(o[2]));
+    auto compose = [&](const Eigen::Vector3d& a) {
+      return fixedProduct(fixedProduct(fixedAxisRotation(o[0], a[0]), fixedAxisRotation(o[1], a[1])),
+                          fixedAxisRotation(o[2], a[2]));
+    };
+    for (int n = 0; n < 2000; ++n) {
+      const Eigen::Quaterniond q = Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random)).normalized();
+      const Eigen::Vector3d a = fixedEulerAngles(q, o[0], o[1], o[2]);
+      ASSERT_LE(std::abs(a[1]), kPiForTests / 2 + 1e-15);
+      ASSERT_LT(rotationDistance(compose(a), q), 1e-13) << n;
+    }
+    // Exactly at the gimbal: the middle angle is +-90 degrees and the last is set to 0.
+    for (double middle : {kPiForTests / 2, -kPiForTests / 2}) {
+      const Eigen::Quaterniond q = compose(Eigen::Vector3d(0.3, middle, -0.2));
+      const Eigen::Vector3d a = fixedEulerAngles(q, o[0], o[1], o[2]);
+      EXPECT_EQ(a[2], 0.0);
+      EXPECT_LT(rotationDistance(compose(a), q), 1e-7);
+    }
+  }
 }
 
 }  // namespace

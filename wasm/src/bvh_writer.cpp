@@ -47,23 +47,9 @@ void appendVector(std::string& out, const Eigen::Vector3d& v) {
 }
 
 // Angles (x, y, z) in degrees with q = Rz(z) * Ry(y) * Rx(x), y in [-90, 90].
-// Away from the gimbal (cos y > 0) z and x come from the first column and last row of the
-// matrix. At y = +-90 only z - x (or z + x) is defined; x is set to 0 and z taken from the
-// second column, which stays exact there. y uses atan2 rather than asin so it keeps full
-// precision next to +-90.
 Eigen::Vector3d eulerZYXDegrees(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
-  const double cosY = std::sqrt(r(0, 0) * r(0, 0) + r(1, 0) * r(1, 0));
-  const double y = detail::fixedAtan2(-r(2, 0), cosY);
-  double x, z;
-  if (cosY > 1e-12) {
-    z = detail::fixedAtan2(r(1, 0), r(0, 0));
-    x = detail::fixedAtan2(r(2, 1), r(2, 2));
-  } else {
-    x = 0;
-    z = detail::fixedAtan2(-r(0, 1), r(1, 1));
-  }
-  return Eigen::Vector3d(x, y, z) * kDegreesPerRadian;
+  const Eigen::Vector3d zyx = detail::fixedEulerAngles(q, 2, 1, 0);
+  return Eigen::Vector3d(zyx[2], zyx[1], zyx[0]) * kDegreesPerRadian;
 }
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }

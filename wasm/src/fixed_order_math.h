@@ -189,6 +189,21 @@ inline Eigen::Vector3d fixedRotate(const Eigen::Quaterniond& q, const Eigen::Vec
                          v.z() + q.w() * tz + (q.x() * ty - q.y() * tx));
 }
 
+// Euler angles (radians) of a rotation about three distinct axes i, j, k (0 = x, 1 = y, 2 = z):
+// (a, b, c) with q = R_i(a) * R_j(b) * R_k(c), b within [-pi/2, pi/2]. Away from the gimbal
+// (cos b > 0) a comes from column k of the matrix and c from row i; at b = +-pi/2 only a +- c
+// is defined, so c is 0 and a comes from column j, which stays exact there. b uses atan2
+// rather than asin so it keeps full precision next to +-pi/2.
+inline Eigen::Vector3d fixedEulerAngles(const Eigen::Quaterniond& q, int i, int j, int k) {
+  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
+  // +1 when (i, j, k) is a cyclic order of (x, y, z), -1 otherwise.
+  const double s = (j - i + 3) % 3 == 1 ? 1.0 : -1.0;
+  const double cosB = std::sqrt(r(k, k) * r(k, k) + r(j, k) * r(j, k));
+  const double b = fixedAtan2(s * r(i, k), cosB);
+  if (cosB > 1e-12) return Eigen::Vector3d(fixedAtan2(-s * r(j, k), r(k, k)), b, fixedAtan2(-s * r(i, j), r(i, i)));
+  return Eigen::Vector3d(fixedAtan2(s * r(k, j), r(j, j)), b, 0.0);
+}
+
 inline double fixedNorm(const Eigen::Vector3d& v) { return std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z()); }
 
 inline Eigen::Vector3d fixedAdd(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
