@@ -334,9 +334,7 @@ export const cases = [
       await page.getByTestId('file-input').setInputFiles([asf, amc]);
       await waitSegmented(page, 'HDM_bk_walk.amc');
       const ranges = await rowRanges(page);
-      await page.getByTestId('clips-in-place').check();
       await page.getByTestId('clips-keep-format').check();
-      assert(!(await page.getByTestId('clips-in-place').isChecked()), 'own format unchecks in place');
       const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clips').click()]);
       const entries = unzipSync(readFileSync(await download.path()));
       const names = Object.keys(entries);
@@ -353,6 +351,14 @@ export const cases = [
       await waitSegmented(page, names.at(-3));
       const counter = await frameCounter(page);
       assert(counter.last === last[1] - last[0] - 1, `the clip has its segment's frames: ${JSON.stringify(counter)} for ${last}`);
+      // In place as well: only the root's line changes, and it starts at the ground origin.
+      await page.getByTestId('motion-select').selectOption({ index: 1 });
+      await page.getByTestId('clips-in-place').check();
+      const [placed] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clips').click()]);
+      const placedClip = strFromU8(unzipSync(readFileSync(await placed.path()))[names.at(-3)], true);
+      const root = /\n1\r?\nroot ([^\r\n]*)/.exec(placedClip)?.[1].split(' ').map(Number);
+      assert(root && Math.abs(root[0]) < 1e-6 && Math.abs(root[2]) < 1e-6, `the first root line is at the origin: ${root}`);
+      assert(after(placedClip, last[1] - last[0]).replace(/^root [^\n]*\n/m, '') === after(take, last[1]).replace(/^root [^\n]*\n/m, ''), 'the other lines as written');
     },
   },
   {

@@ -125,6 +125,8 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
       expectSameClips([...cmu('86_01'), '--labels', dataPath('cmu86_zhou_aca/86_01_zhou.csv'), '--in-place']));
     test('clips of 86_09 in its own format (AMC, with the ASF)', () =>
       expectSameClips([...cmu('86_09'), '--labels', dataPath('cmu86_zhou_aca/86_09_zhou.csv'), '--keep-format']));
+    test('clips of 86_01 in its own format, in place (root lines rewritten)', () =>
+      expectSameClips([...cmu('86_01'), '--labels', dataPath('cmu86_zhou_aca/86_01_zhou.csv'), '--keep-format', '--in-place']));
     test('segment 86_01', () => expectSameSegmentation(cmu('86_01')));
     test('segment 86_09', () => expectSameSegmentation(cmu('86_09')));
     test('eval 86_09 against the Zhou truth', () => {

@@ -244,8 +244,19 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
       } finally {
         whole.dispose();
       }
-      // In place rewrites the root: not with the format kept.
-      await expect(client.clips(held.id, ranges, { inPlace: true, keepFormat: true })).rejects.toThrow(/sample\.bvh:0: in place moves the root/);
+      // In place in the own format: only the root's values change; the clip starts at the origin.
+      const [placed] = await client.clips(held.id, ranges, { inPlace: true, keepFormat: true }, 2);
+      const placedClip = module.loadMotion([{ name: placed.name, data: placed.data }]);
+      try {
+        const root = placedClip.positions(0).joints[0].position;
+        expect(Math.abs(root[0]) + Math.abs(root[2])).toBeLessThan(1e-5);
+        const lines = strFromU8(placed.data).split('\n');
+        const own = strFromU8(files[2].data).split('\n');
+        const frame = lines.findIndex((l) => l.startsWith('Frame Time:')) + 1;
+        expect(lines[frame].split(' ').slice(6)).toEqual(own[frame].split(' ').slice(6));
+      } finally {
+        placedClip.dispose();
+      }
     } finally {
       client.dispose();
     }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -160,7 +162,7 @@ TEST(CutSourceText, BvhKeepsTheHeaderAndTheFrameLinesAsWritten) {
       "Frames: 4\r\nFrame Time: 0.0083333\r\n"
       "0 1 2 3 4 5\r\n1.000001 1 2 3 4 5\r\n\r\n2 1 2 3 4 5.123456789\r\n3 1 2 3 4 5\r\n";
   const Motion take = parseBvh(text, "t.bvh");
-  const std::string clip = cutSourceText(take, text, 1, 3);
+  const std::string clip = cutSourceText(take, text, 1, 3, false);
   EXPECT_EQ(clip,
             "HIERARCHY\r\nROOT hips\r\n{\r\n  OFFSET 0 0 0\r\n  CHANNELS 6 Xposition Yposition Zposition "
             "Zrotation Xrotation Yrotation\r\n  End Site\r\n  {\r\n    OFFSET 0 1 0\r\n  }\r\n}\r\nMOTION\r\n"
@@ -168,10 +170,10 @@ TEST(CutSourceText, BvhKeepsTheHeaderAndTheFrameLinesAsWritten) {
   expectSameFrames(parseBvh(clip, "clip.bvh"), take, 1);
   // A UTF-8 byte order mark is read past, and the clip is cut as from the text after it.
   const std::string marked = "\xEF\xBB\xBF" + text;
-  EXPECT_EQ(cutSourceText(parseBvh(marked, "t.bvh"), marked, 1, 3), clip);
+  EXPECT_EQ(cutSourceText(parseBvh(marked, "t.bvh"), marked, 1, 3, false), clip);
   // The last frame, in a file without a final line break.
   const std::string unterminated = text.substr(0, text.size() - 2);
-  const std::string last = cutSourceText(parseBvh(unterminated, "t.bvh"), unterminated, 3, 4);
+  const std::string last = cutSourceText(parseBvh(unterminated, "t.bvh"), unterminated, 3, 4, false);
   const std::string tail = "}\r\nMOTION\r\nFrames: 1\r\nFrame Time: 0.0083333\r\n3 1 2 3 4 5";
   EXPECT_EQ(last.substr(last.size() - tail.size()), tail);
 }
@@ -179,12 +181,12 @@ TEST(CutSourceText, BvhKeepsTheHeaderAndTheFrameLinesAsWritten) {
 TEST(CutSourceText, BvhOfTheSampleReadsBackToTheTakesFrames) {
   const std::string text = writeBvh(sample().motion);
   const Motion take = parseBvh(text, "take.bvh");
-  const Motion clip = parseBvh(cutSourceText(take, text, 1000, 1360), "clip.bvh");
+  const Motion clip = parseBvh(cutSourceText(take, text, 1000, 1360, false), "clip.bvh");
   ASSERT_EQ(clip.frameCount, 360);
   EXPECT_EQ(clip.fps, take.fps);
   expectSameFrames(clip, take, 1000);
   // The whole take cut whole is the file itself.
-  EXPECT_TRUE(cutSourceText(take, text, 0, take.frameCount) == text);
+  EXPECT_TRUE(cutSourceText(take, text, 0, take.frameCount, false) == text);
 }
 
 TEST(CutSourceText, AmcRenumbersTheFramesAndKeepsTheirLines) {
@@ -193,7 +195,7 @@ TEST(CutSourceText, AmcRenumbersTheFramesAndKeepsTheirLines) {
   const std::string amcPath = test::dataPath("cmu86_zhou_aca/86_01.amc");
   const std::string asfText = readFile(asfPath), text = readFile(amcPath);
   const Motion take = loadMotion(text, amcPath, asfText, asfPath);
-  const std::string clip = cutSourceText(take, text, 1184, 1500);
+  const std::string clip = cutSourceText(take, text, 1184, 1500, false);
   // The header as written, then frame 1185 of the take as frame 1 of the clip (the file's line
   // breaks are CRLF). Compared with == rather than EXPECT_EQ, which would print megabytes.
   const std::size_t header = text.find("\r\n1\r\n") + 2;
@@ -204,7 +206,7 @@ TEST(CutSourceText, AmcRenumbersTheFramesAndKeepsTheirLines) {
   const Motion back = loadMotion(clip, "clip.amc", asfText, asfPath);
   ASSERT_EQ(back.frameCount, 316);
   expectSameFrames(back, take, 1184);
-  EXPECT_TRUE(cutSourceText(take, text, 0, take.frameCount) == text);
+  EXPECT_TRUE(cutSourceText(take, text, 0, take.frameCount, false) == text);
 }
 
 TEST(CutSourceText, RefusesAnotherTextAMotionWithoutOneAndBadRanges) {
@@ -213,19 +215,111 @@ TEST(CutSourceText, RefusesAnotherTextAMotionWithoutOneAndBadRanges) {
   EXPECT_THROW(
       {
         try {
-          cutSourceText(take, text + "\n", 0, 10);
+          cutSourceText(take, text + "\n", 0, 10, false);
         } catch (const InputError& e) {
           EXPECT_NE(std::string(e.what()).find("not the one the motion was read from"), std::string::npos) << e.what();
           throw;
         }
       },
       InputError);
-  EXPECT_THROW(cutSourceText(sample().motion, text, 0, 10), InputError);  // built in code
-  EXPECT_THROW(cutSourceText(take, text, 10, 10), InputError);
-  EXPECT_THROW(cutSourceText(take, text, -1, 10), InputError);
-  EXPECT_THROW(cutSourceText(take, text, 0, take.frameCount + 1), InputError);
+  EXPECT_THROW(cutSourceText(sample().motion, text, 0, 10, false), InputError);  // built in code
+  EXPECT_THROW(cutSourceText(take, text, 10, 10, false), InputError);
+  EXPECT_THROW(cutSourceText(take, text, -1, 10, false), InputError);
+  EXPECT_THROW(cutSourceText(take, text, 0, take.frameCount + 1, false), InputError);
   // A clip is cut from a file, but is no file's text itself.
-  EXPECT_THROW(cutSourceText(extractClip(take, 0, 10, false), text, 0, 5), InputError);
+  EXPECT_THROW(cutSourceText(extractClip(take, 0, 10, false), text, 0, 5, false), InputError);
+}
+
+// In place in the take's own format: the same placement as extractClip's, within the six
+// decimals written, every line but the root's as it was, and the root's angles continuous.
+void expectPlacedInOwnFormat(const Motion& take, const std::string& text, const std::string& clipText,
+                             const Motion& clip, int start, double positionTolerance) {
+  const Motion expected = extractClip(take, start, start + clip.frameCount, /*inPlace=*/true);
+  ASSERT_EQ(clip.frameCount, expected.frameCount);
+  Pose a, b;
+  for (int f = 0; f < clip.frameCount; f += 7) {
+    forwardKinematics(clip, f, a);
+    forwardKinematics(expected, f, b);
+    for (int j = 0; j < clip.jointCount(); ++j)
+      ASSERT_LT((a.origins[j] - b.origins[j]).norm(), positionTolerance) << f << " " << j;
+  }
+  // Every byte outside the root's values is the take's: each line of the clip, with the root's
+  // values taken out, is a line of the take with its own taken out.
+  const int rootValues = int(take.source.rootChannels.size());
+  const bool bvh = take.format == "bvh";
+  auto withoutRoot = [&](const std::string& line) {
+    std::istringstream tokens(line);
+    std::string token, rest;
+    if (bvh) {
+      double number;
+      if (!(std::istringstream(line) >> number)) return line;  // not a frame line
+    } else {
+      tokens >> token;
+      if (token != take.joints[0].name) return line;
+    }
+    for (int v = 0; v < rootValues; ++v) tokens >> token;
+    std::getline(tokens, rest);
+    return std::string(bvh ? "" : "root") + "|" + rest;
+  };
+  std::set<std::string> takeLines;
+  std::istringstream takeStream(text), clipStream(clipText);
+  for (std::string line; std::getline(takeStream, line);) takeLines.insert(withoutRoot(line));
+  int others = 0;
+  for (std::string line; std::getline(clipStream, line);) others += !takeLines.count(withoutRoot(line));
+  EXPECT_EQ(others, bvh ? 1 : 0) << "only the Frames: line (BVH) differs";
+}
+
+TEST(CutSourceText, InPlaceBvhMovesOnlyTheRootsValues) {
+  const std::string text = writeBvh(sample().motion);
+  const Motion take = parseBvh(text, "take.bvh");
+  const std::string clipText = cutSourceText(take, text, 2000, 2480, /*inPlace=*/true);
+  const Motion clip = parseBvh(clipText, "clip.bvh");
+  expectPlacedInOwnFormat(take, text, clipText, clip, 2000, 1e-5 * restHeight(take));
+  const Eigen::Vector3d root0 = clip.translation(0, 0);
+  EXPECT_NEAR(root0.x(), 0, 1e-6);
+  EXPECT_NEAR(root0.z(), 0, 1e-6);
+}
+
+TEST(CutSourceText, InPlaceAmcRewritesTheRootLineInItsOrderAxisAndUnit) {
+  MOTIONSEG_REQUIRE_DATA();
+  const std::string asfPath = test::dataPath("cmu86_zhou_aca/86.asf");
+  const std::string amcPath = test::dataPath("cmu86_zhou_aca/86_01.amc");
+  const std::string asfText = readFile(asfPath), text = readFile(amcPath);
+  const Motion take = loadMotion(text, amcPath, asfText, asfPath);
+  const std::string clipText = cutSourceText(take, text, 1184, 2400, /*inPlace=*/true);
+  const Motion clip = loadMotion(clipText, "clip.amc", asfText, asfPath);
+  expectPlacedInOwnFormat(take, text, clipText, clip, 1184, 1e-4 * restHeight(take));
+  // The root's angles (86_01 turns through -543 degrees and more) never jump by a turn or flip
+  // to the other Euler solution (the take itself turns by up to 84 degrees in one frame).
+  std::vector<double> previous;
+  for (std::size_t at = clipText.find("\nroot "); at != std::string::npos; at = clipText.find("\nroot ", at + 1)) {
+    std::vector<double> values;
+    std::size_t p = at + 6;
+    for (int v = 0; v < 6; ++v) {
+      std::size_t used = 0;
+      values.push_back(std::stod(clipText.substr(p), &used));
+      p += used;
+    }
+    if (!previous.empty())
+      for (int v = 3; v < 6; ++v) ASSERT_LT(std::abs(values[v] - previous[v]), 90.0) << at;
+    previous = values;
+  }
+  EXPECT_FALSE(previous.empty());
+}
+
+TEST(CutSourceText, InPlaceNeedsARootItCanTurnAndMove) {
+  const std::string text =
+      "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 2\nFrame Time: 0.0083333\n0 0 0\n1 2 3\n";
+  const Motion take = parseBvh(text, "rotations-only.bvh");
+  EXPECT_EQ(cutSourceText(take, text, 0, 2, false), text);
+  try {
+    cutSourceText(take, text, 0, 2, true);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rotations-only.bvh:0: the root's channels cannot turn and move it"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ClipExtension, AmcOnlyWhenTheFormatIsKept) {
@@ -340,9 +434,6 @@ TEST(ClipsCommand, ExplainsBadArguments) {
   o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --labels '" + shortCsv.string() + "'");
   EXPECT_EQ(o.exit, 2);
   EXPECT_NE(o.err.find("clips-short.csv:0: the labels cover frames 1..100 but"), std::string::npos) << o.err;
-  o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --in-place --keep-format");
-  EXPECT_EQ(o.exit, 2);
-  EXPECT_NE(o.err.find("give one of them"), std::string::npos) << o.err;
 }
 
 }  // namespace

@@ -100,7 +100,7 @@ TEST(DataLoading, EveryFileCutsIntoClipsInItsOwnFormat) {
     const int cuts[] = {0, take.frameCount / 3, take.frameCount / 3 + 1, take.frameCount};
     for (int c = 0; c < 3; ++c) {
       const int start = cuts[c], end = cuts[c + 1];
-      const Motion clip = loadMotion(cutSourceText(take, text, start, end), "clip" + clipExtension(take, true), asfText, f.asf);
+      const Motion clip = loadMotion(cutSourceText(take, text, start, end, false), "clip" + clipExtension(take, true), asfText, f.asf);
       ASSERT_EQ(clip.frameCount, end - start);
       ASSERT_EQ(clip.fps, take.fps);
       const std::size_t joints = take.joints.size();

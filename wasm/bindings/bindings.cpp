@@ -102,11 +102,11 @@ class MotionHandle {
   }
   // clipsInFormat: cut from the take's own text, [text, text + textSize) in the heap, in the
   // take's format (cutSourceText).
-  val clipsInFormat(const std::string& rangesJson, int only, std::uintptr_t text, std::size_t textSize) const {
+  val clipsInFormat(const std::string& rangesJson, bool inPlace, int only, std::uintptr_t text, std::size_t textSize) const {
     return guarded([&] {
       const std::string_view source(reinterpret_cast<const char*>(text), textSize);
       return clipFiles(rangesJson, only, clipExtension(motion_, true), [&](int start, int end) {
-        return cutSourceText(motion_, source, start, end);
+        return cutSourceText(motion_, source, start, end, inPlace);
       });
     });
   }

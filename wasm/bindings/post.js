@@ -59,12 +59,12 @@ addOnPostRun(function motionsegWrapBindings() {
 
   // The take's clips cut from its own text (the file's data as given to loadMotion).
   var rawClipsInFormat = Module['Motion'].prototype['clipsInFormat'];
-  Module['Motion'].prototype['clipsInFormat'] = function clipsInFormat(rangesJson, only, text) {
+  Module['Motion'].prototype['clipsInFormat'] = function clipsInFormat(rangesJson, inPlace, only, text) {
     var bytes = toBytes(text);
     var pointer = 0;
     try {
       pointer = copyIn(bytes);
-      return unwrap(rawClipsInFormat.call(this, rangesJson, only, pointer, bytes.length));
+      return unwrap(rawClipsInFormat.call(this, rangesJson, inPlace, only, pointer, bytes.length));
     } finally {
       if (pointer) Module['_free'](pointer);
     }

@@ -1,4 +1,4 @@
-// `motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place | --keep-format]
+// `motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place] [--keep-format]
 //                  [segment options]`:
 // cuts the take into one BVH per segment (clips.h), in DIR, named <stem>_<NN>_<label>.bvh, or
 // with --keep-format into clips in the take's own format cut from its text (AMC clips get a
@@ -27,14 +27,15 @@ namespace {
 
 const char* kClipsUsage =
     "usage: motionseg clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv]\n"
-    "                       [--in-place | --keep-format] [segment options]\n"
+    "                       [--in-place] [--keep-format] [segment options]\n"
     "  --out DIR      folder for the clips (created if missing): <stem>_<NN>_<label>.bvh\n"
     "  --labels CSV   cut at these segments (start_frame,end_frame,label, 1-based inclusive,\n"
     "                 covering the take) instead of segmenting; labels name the clips\n"
     "  --in-place     each clip starts at the ground origin facing +Z (root moved and turned\n"
     "                 about the vertical; heights and poses kept)\n"
     "  --keep-format  each clip in the take's own format, its frames' lines copied as written\n"
-    "                 (nothing converted or rounded); AMC clips get a copy of the ASF in DIR\n"
+    "                 (nothing converted or rounded; in place, the root's values rewritten);\n"
+    "                 AMC clips get a copy of the ASF in DIR\n"
     "prints {frames, fps, in_place, keep_format, asf, clips:[{file, start, end, label}]}\n"
     "(0-based, end exclusive)\n";
 
@@ -56,10 +57,6 @@ int commandClips(const Args& args) {
   const std::string outDir = args.require("out");
   const bool inPlace = args.has("in-place");
   const bool keepFormat = args.has("keep-format");
-  if (inPlace && keepFormat)
-    throw InputError("arguments", 0,
-                     "--in-place moves the root, so its clips are written anew as BVH; "
-                     "--keep-format copies the take's lines as they are: give one of them");
 
   Motion motion;
   std::vector<ClipRange> ranges;
@@ -97,7 +94,7 @@ int commandClips(const Args& args) {
     const ClipRange& range = ranges[i];
     const std::string name = clipFileName(motionPath, int(i), int(ranges.size()), range.label, extension);
     const std::string path = (std::filesystem::path(outDir) / name).string();
-    writeTextFile(path, keepFormat ? cutSourceText(motion, text, range.start, range.end)
+    writeTextFile(path, keepFormat ? cutSourceText(motion, text, range.start, range.end, inPlace)
                                    : writeBvh(extractClip(motion, range.start, range.end, inPlace)));
     clips.push_back({{"file", path}, {"start", range.start}, {"end", range.end}, {"label", range.label}});
   }

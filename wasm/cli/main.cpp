@@ -19,7 +19,7 @@ const char* kUsage =
     "  synth --out FILE.bvh --labels FILE.csv [--seed N] [--frames N]\n"
     "  segment MOTION [--asf ASF] [--k 5] [--nmax 60] [--clusters 0] [...]\n"
     "  eval MOTION [--asf ASF] --labels TRUTH.csv [segment options]\n"
-    "  clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place | --keep-format]\n"
+    "  clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place] [--keep-format]\n"
     "                                                     one clip file per segment\n"
     "  score RESULT.csv --labels TRUTH.csv [--fps 120]  eval's scores for a segmentation made elsewhere\n"
     "  bench [--manifest bench/manifest.json] [--data DIR] [--out DIR]\n";

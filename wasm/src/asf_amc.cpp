@@ -613,6 +613,12 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
   if (frame == 0)
     throw InputError(fileName, s.line() > 0 ? s.line() : 1, "no frames: expected a frame number (1) and bone values");
   finishFrame();
+  SourceLayout& layout = motion.source;
+  for (int dof : sk.dofs[0]) layout.rootChannels.push_back(dof <= kRz ? 3 + dof : dof - kTx);
+  layout.firstRotationOutermost = false;
+  layout.rootAxis = sk.axis[0];
+  layout.rootPosition = sk.rootPosition;
+  layout.anglesPerRadian = degrees ? 180.0 / kPi : 1.0;
   motion.source.frameStart.push_back(text.size());
   motion.source.textBytes = text.size();
   motion.frameCount = int(frame);

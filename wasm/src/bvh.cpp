@@ -296,6 +296,7 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
   }
   SourceLayout& layout = motion.source;
   layout.headerEnd = scanner.lineOffset();
+  if (!channels.empty()) layout.rootChannels = channels[0].kinds;
   layout.lineBreak = std::string(scanner.lineBreak().empty() ? "\n" : scanner.lineBreak());
   const int framesLine = scanner.line();
   if (!scanner.nextLine()) scanner.fail("expected 'Frame Time:' after Frames:, found the end of the file");

@@ -20,23 +20,14 @@
 #include "motionseg/error.h"
 #include "motionseg/motion_io.h"
 #include "fixed_order_math.h"
+#include "text_scan.h"
 
 namespace motionseg {
 namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
-void appendNumber(std::string& out, double value) {
-  // %.4f of the largest double needs 309 digits + sign + point + 4 decimals.
-  char buffer[330];
-  int length = std::snprintf(buffer, sizeof buffer, "%.4f", value);
-  const char* text = buffer;
-  if (length == 7 && std::string(buffer, 7) == "-0.0000") {
-    ++text;
-    --length;
-  }
-  out.append(text, std::size_t(length));
-}
+void appendNumber(std::string& out, double value) { detail::appendFixed(out, value, 4); }
 
 void appendVector(std::string& out, const Eigen::Vector3d& v) {
   appendNumber(out, v.x());

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fixed_order_math.h"
+#include "text_scan.h"
 #include "motionseg/error.h"
 #include "motionseg/features.h"
 #include "motionseg/key_joints.h"
@@ -54,6 +55,114 @@ void requireClipRange(const Motion& motion, int start, int end) {
                      "a clip must be a non-empty range of frames [start, end) within [0, " +
                          std::to_string(motion.frameCount) + "), got [" + std::to_string(start) +
                          ", " + std::to_string(end) + ")");
+}
+
+bool isBlank(char c) { return c == ' ' || c == '\t'; }
+
+// Where the line starting at `from` ends (before its line break).
+std::size_t lineEnd(std::string_view text, std::size_t from) {
+  const std::size_t end = text.find_first_of("\r\n", from);
+  return end == std::string_view::npos ? text.size() : end;
+}
+
+// The root's values for one placed frame, in the order of its channels (SourceLayout), angles
+// in the file's unit. Of the two Euler solutions of the rotation, and of the whole turns that
+// may be added to each angle, the one nearest `previous` (the frame before, or the take's own
+// values for the first frame) is taken, so that the channels stay continuous as the performer
+// turns past the middle angle's +-90 degrees.
+std::vector<double> rootValues(const SourceLayout& layout, const Eigen::Quaterniond& rotation,
+                               const Eigen::Vector3d& translation, const std::vector<double>& previous) {
+  const std::vector<int>& channels = layout.rootChannels;
+  int axes[3], r = 0;
+  for (int kind : channels)
+    if (kind >= 3) axes[r++] = kind - 3;
+  // Angles about axes[0], axes[1], axes[2] (the order written).
+  Eigen::Vector3d angles;
+  if (layout.firstRotationOutermost) {
+    angles = detail::fixedEulerAngles(rotation, axes[0], axes[1], axes[2]);
+  } else {
+    const Eigen::Quaterniond m = detail::fixedProduct(detail::fixedProduct(layout.rootAxis.conjugate(), rotation), layout.rootAxis);
+    const Eigen::Vector3d reversed = detail::fixedEulerAngles(m, axes[2], axes[1], axes[0]);
+    angles = Eigen::Vector3d(reversed[2], reversed[1], reversed[0]);
+  }
+  constexpr double kPi = 3.14159265358979323846;
+  // R_a(x) R_b(y) R_c(z) = R_a(x + pi) R_b(pi - y) R_c(z + pi) for distinct axes a, b, c.
+  const Eigen::Vector3d other(angles[0] + kPi, kPi - angles[1], angles[2] + kPi);
+  const double turn = 2 * kPi * layout.anglesPerRadian;
+  std::vector<double> best;
+  double bestDistance = 0;
+  for (const Eigen::Vector3d& candidate : {angles, other}) {
+    std::vector<double> values(channels.size());
+    double distance = 0;
+    for (std::size_t c = 0, a = 0; c < channels.size(); ++c) {
+      if (channels[c] < 3) {
+        values[c] = translation[channels[c]] - layout.rootPosition[channels[c]];
+        continue;
+      }
+      const double angle = candidate[Eigen::Index(a++)] * layout.anglesPerRadian;
+      values[c] = angle + turn * std::floor((previous[c] - angle) / turn + 0.5);
+      distance += std::abs(values[c] - previous[c]);
+    }
+    if (best.empty() || distance < bestDistance) {
+      best = std::move(values);
+      bestDistance = distance;
+    }
+  }
+  return best;
+}
+
+// Appends `line` with the `count` values after its first `skip` tokens replaced by `values`
+// (six decimals), and returns the values it had there.
+std::vector<double> replaceValues(std::string& out, std::string_view line, int skip,
+                                  const std::vector<double>* values, std::size_t count) {
+  std::vector<double> old;
+  std::size_t at = 0;
+  auto nextToken = [&] {
+    while (at < line.size() && isBlank(line[at])) ++at;
+    const std::size_t start = at;
+    while (at < line.size() && !isBlank(line[at])) ++at;
+    return std::make_pair(start, at);
+  };
+  for (int t = 0; t < skip; ++t) nextToken();
+  std::size_t keep = at;  // up to the first value, with the blanks before it
+  for (std::size_t c = 0; c < count; ++c) {
+    const auto [start, end] = nextToken();
+    if (c == 0) keep = start;
+    double v = 0;
+    detail::parseDouble(line.substr(start, end - start), v);  // the loader read these already
+    old.push_back(v);
+  }
+  if (!values) return old;
+  out += line.substr(0, keep);
+  for (std::size_t c = 0; c < values->size(); ++c) {
+    if (c > 0) out += ' ';
+    detail::appendFixed(out, (*values)[c], 6);
+  }
+  out += line.substr(at);
+  return old;
+}
+
+// Fails unless the root has what in-place placement rewrites: three rotations about distinct
+// axes, and positions along both ground axes (from the key joints, as extractClip finds them).
+void requirePlaceableRoot(const Motion& motion) {
+  const std::vector<int>& channels = motion.source.rootChannels;
+  int rotations = 0, rotationAxes = 0;
+  bool position[3] = {false, false, false};
+  for (int kind : channels) {
+    if (kind >= 3) ++rotations, rotationAxes |= 1 << (kind - 3);
+    else position[kind] = true;
+  }
+  // Cheap checks first: the vertical needs the key joints.
+  bool placeable = rotations == 3 && rotationAxes == 7 && position[0] + position[1] + position[2] >= 2;
+  if (placeable) {
+    const GroundAxes axes(restVerticalAxis(motion, resolveKeyJoints(motion)));
+    placeable = position[axes.forward] && position[axes.side];
+  }
+  if (!placeable)
+    throw InputError(motion.sourceName.empty() ? "motion" : motion.sourceName, 0,
+                     "the root's channels cannot turn and move it on the ground (it needs three "
+                     "rotations about x, y and z and positions along both ground axes), so its clips "
+                     "cannot be placed in place in the take's own format; write them as BVH instead");
 }
 
 }  // namespace
@@ -115,36 +224,90 @@ Motion extractClip(const Motion& motion, int start, int end, bool inPlace) {
   return clip;
 }
 
-std::string cutSourceText(const Motion& motion, std::string_view text, int start, int end) {
+std::string cutSourceText(const Motion& motion, std::string_view text, int start, int end, bool inPlace) {
   requireClipRange(motion, start, end);
   const std::string file = motion.sourceName.empty() ? "motion" : motion.sourceName;
   const SourceLayout& layout = motion.source;
   const bool bvh = motion.format == "bvh";
   // The BVH loader reads past a UTF-8 byte order mark, and its offsets start after it.
   if (bvh && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  if (layout.textBytes == 0 || layout.frameStart.size() != std::size_t(motion.frameCount) + 1)
+  if (layout.textBytes == 0 || layout.frameStart.size() != std::size_t(motion.frameCount) + 1 ||
+      (!bvh && layout.frameBody.size() != std::size_t(motion.frameCount)))
     throw InputError(file, 0, "this motion was not read from a file, so it has no text to cut clips from");
   if (text.size() != layout.textBytes)
     throw InputError(file, 0, "the text given is not the one the motion was read from (" +
                                   std::to_string(text.size()) + " bytes, not " +
                                   std::to_string(layout.textBytes) + ")");
   auto span = [&](std::size_t from, std::size_t to) { return text.substr(from, to - from); };
+
+  // In place: each frame's root as extractClip places it, written over the root's values;
+  // every other byte is the take's.
+  Motion placed;
+  if (inPlace) {
+    requirePlaceableRoot(motion);
+    placed = extractClip(motion, start, end, true);
+  }
+  std::vector<double> previous;  // the root's values in the frame before
   std::string out;
+  // Appends the root's line starting at `from` (up to its line break), its values after the
+  // first `skip` tokens replaced when in place; returns where the line ends.
+  auto appendRootLine = [&](std::size_t from, int skip, int frame) {
+    const std::size_t to = lineEnd(text, from);
+    const std::string_view line = span(from, to);
+    if (!inPlace) {
+      out += line;
+      return to;
+    }
+    const std::size_t count = layout.rootChannels.size();
+    if (previous.empty()) previous = replaceValues(out, line, skip, nullptr, count);
+    previous = rootValues(layout, placed.rotation(frame - start, 0), placed.translation(frame - start, 0), previous);
+    replaceValues(out, line, skip, &previous, count);
+    return to;
+  };
+
   if (bvh) {
-    const std::size_t frames = layout.frameStart[std::size_t(end)] - layout.frameStart[std::size_t(start)];
-    out.reserve(layout.headerEnd + frames + 64);
+    out.reserve(layout.headerEnd + layout.frameStart[std::size_t(end)] - layout.frameStart[std::size_t(start)] + 64);
     out += span(0, layout.headerEnd);
     out += "Frames: " + std::to_string(end - start) + layout.lineBreak;
     out += span(layout.timeLineStart, layout.timeLineEnd);
-    out += span(layout.frameStart[std::size_t(start)], layout.frameStart[std::size_t(end)]);
+    if (!inPlace || layout.rootChannels.empty()) {
+      out += span(layout.frameStart[std::size_t(start)], layout.frameStart[std::size_t(end)]);
+      return out;
+    }
+    for (int f = start; f < end; ++f) {
+      const std::size_t to = appendRootLine(layout.frameStart[std::size_t(f)], 0, f);
+      out += span(to, layout.frameStart[std::size_t(f) + 1]);
+    }
     return out;
   }
-  if (layout.frameBody.size() != std::size_t(motion.frameCount))
-    throw InputError(file, 0, "this motion has no AMC frame layout to cut clips from");
+  const std::string& rootName = motion.joints[0].name;
   out += span(0, layout.headerEnd);
   for (int f = start; f < end; ++f) {
     out += std::to_string(f - start + 1) + layout.lineBreak;
-    out += span(layout.frameBody[std::size_t(f)], layout.frameStart[std::size_t(f) + 1]);
+    const std::size_t frameEnd = layout.frameStart[std::size_t(f) + 1];
+    if (!inPlace) {
+      out += span(layout.frameBody[std::size_t(f)], frameEnd);
+      continue;
+    }
+    bool rootSeen = false;  // an AMC may list its bones in any order
+    for (std::size_t at = layout.frameBody[std::size_t(f)]; at < frameEnd;) {
+      const std::size_t to = lineEnd(text, at);
+      const std::size_t next = std::min(frameEnd, to + (text.substr(to, 2) == "\r\n" ? 2 : 1));
+      std::size_t name = at;
+      while (name < to && isBlank(text[name])) ++name;
+      const std::size_t nameEnd = std::min(to, text.find_first_of(" \t", name));
+      if (!rootSeen && span(name, nameEnd) == rootName) {
+        appendRootLine(at, 1, f);
+        out += span(to, next);
+        rootSeen = true;
+      } else {
+        out += span(at, next);
+      }
+      at = next;
+    }
+    if (!rootSeen)
+      throw InputError(file, 0, "frame " + std::to_string(f + 1) + " has no '" + rootName +
+                                    "' line to place the clip's root with");
   }
   return out;
 }

@@ -1,6 +1,8 @@
 #include "text_scan.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -117,6 +119,19 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b) noexcept {
     if (x != y) return false;
   }
   return true;
+}
+
+void appendFixed(std::string& out, double value, int decimals) {
+  // %f of the largest double needs 309 digits, plus sign, point and the decimals.
+  char buffer[360];
+  decimals = std::clamp(decimals, 0, 17);
+  int length = std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  const char* text = buffer;
+  if (buffer[0] == '-' && std::strspn(buffer + 1, "0.") == std::size_t(length - 1)) {
+    ++text;
+    --length;
+  }
+  out.append(text, std::size_t(length));
 }
 
 bool parseDouble(std::string_view token, double& value) noexcept {

@@ -29,6 +29,10 @@ std::string quoteToken(std::string_view token);
 // Returns false instead of throwing so callers can word the message.
 bool parseDouble(std::string_view token, double& value) noexcept;
 
+// Appends value with `decimals` digits after the point ("%.*f" in the C locale: the same text on
+// every platform), a rounded negative zero ("-0.0000") without its sign.
+void appendFixed(std::string& out, double value, int decimals);
+
 // A motion channel's value (BVH channel, AMC dof): parseDouble within +-kMaxChannelMagnitude.
 inline bool parseChannelValue(std::string_view token, double& value) noexcept {
   return parseDouble(token, value) && std::abs(value) <= kMaxChannelMagnitude;

@@ -354,6 +354,8 @@ async function start(): Promise<void> {
     const x = exportDoc();
     if (x) downloadText(segmentsToCsv(x.doc), exportFileName(x.entry.motion.name, '-segments.csv'), 'text/csv');
   });
+  const clipsInPlace = $<HTMLInputElement>('clips-in-place');
+  const clipsKeepFormat = $<HTMLInputElement>('clips-keep-format');
   // Clips: the engine cuts the take it holds and names the files as `motionseg clips` does, and
   // zips them with the segments CSV (the index of what came from where) for the page to save.
   async function exportClips(only?: number): Promise<void> {
@@ -377,18 +379,9 @@ async function start(): Promise<void> {
       throw e;
     }
     const count = only === undefined ? ranges.length : 1;
-    const how = options.inPlace ? ' (in place)' : options.keepFormat ? ' (in its own format)' : '';
-    store.set({ status: `${count} clip${count === 1 ? '' : 's'} of ${name} saved${how}` });
+    const how = [options.inPlace && 'in place', options.keepFormat && 'in its own format'].filter(Boolean).join(', ');
+    store.set({ status: `${count} clip${count === 1 ? '' : 's'} of ${name} saved${how ? ` (${how})` : ''}` });
   }
-  // In place rewrites the root, keeping the format copies the lines: one or the other.
-  const clipsInPlace = $<HTMLInputElement>('clips-in-place');
-  const clipsKeepFormat = $<HTMLInputElement>('clips-keep-format');
-  clipsInPlace.addEventListener('change', () => {
-    if (clipsInPlace.checked) clipsKeepFormat.checked = false;
-  });
-  clipsKeepFormat.addEventListener('change', () => {
-    if (clipsKeepFormat.checked) clipsInPlace.checked = false;
-  });
   $('export-clips').addEventListener('click', () => serial(() => exportClips()));
   $('export-png').addEventListener('click', async () => {
     const entry = currentEntry(store.state);

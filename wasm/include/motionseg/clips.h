@@ -43,10 +43,12 @@ Motion extractClip(const Motion& motion, int start, int end, bool inPlace);
 // nothing is converted or rounded, unlike writeBvh's four decimals. BVH: the header as
 // written up to "Frames:", the clip's frame count, the Frame Time line, the frames. AMC: the
 // header (comments, :FULLY-SPECIFIED, :DEGREES), the frames numbered from 1; it reads with the
-// take's ASF. The root stays where it was in the take (no in-place placement).
+// take's ASF. inPlace: each frame's root values are replaced by those of extractClip's
+// placement (six decimals, angles kept continuous from frame to frame), every other byte kept;
+// this needs a root with three rotation channels and positions along both ground axes.
 // Throws InputError for a bad range (as extractClip), for a motion without a layout (built in
-// code), or for a `text` that is not the take's (another size).
-std::string cutSourceText(const Motion& motion, std::string_view text, int start, int end);
+// code), for a `text` that is not the take's (another size), or for a root it cannot place.
+std::string cutSourceText(const Motion& motion, std::string_view text, int start, int end, bool inPlace);
 
 // The file extension of the take's clips: ".amc" for an ASF/AMC take cut in its own format
 // (keepFormat), else ".bvh".

@@ -40,6 +40,18 @@ struct SourceLayout {
   std::vector<std::size_t> frameStart;
   // AMC only: just after frame f's number line (where its bone lines start).
   std::vector<std::size_t> frameBody;
+
+  // The root's values on its line (BVH: the first values of a frame line; AMC: the line naming
+  // the root), so that a clip can be placed in place in its own format. Per value in the order
+  // written: 0-2 a position along x, y, z; 3-5 a rotation about x, y, z.
+  std::vector<int> rootChannels;
+  // How they make the root's rotation and translation: BVH R = R1 R2 R3 in the order written,
+  // positions replace the offset; AMC R = C (R3 R2 R1) C^-1 (the first written applied first, C
+  // the ASF root axis), positions are added to the ASF root position.
+  bool firstRotationOutermost = true;
+  Eigen::Quaterniond rootAxis = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d rootPosition = Eigen::Vector3d::Zero();
+  double anglesPerRadian = 57.29577951308232;  // degrees; 1 for radians
 };
 
 struct Motion {

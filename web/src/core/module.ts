@@ -246,10 +246,8 @@ export class Motion {
   clips(ranges: readonly ClipRange[], options: ClipOptions, only?: number): ClipFile[] {
     const json = JSON.stringify(ranges.map(({ start, end, label }) => ({ start, end, label })));
     if (!options.keepFormat) return this.raw.clips(json, options.inPlace, only ?? -1);
-    if (options.inPlace)
-      throw new Error(`${this.name}:0: in place moves the root, so its clips are written anew as BVH; keeping the format copies the take's lines as they are: choose one`);
     if (!this.file) throw new Error(`${this.name}:0: this motion was not loaded from a file, so it has no text to cut clips from`);
-    return this.raw.clipsInFormat(json, only ?? -1, this.file.data);
+    return this.raw.clipsInFormat(json, options.inPlace, only ?? -1, this.file.data);
   }
 
   get disposed(): boolean {

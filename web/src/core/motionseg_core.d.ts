@@ -32,8 +32,11 @@ export interface RawMotion {
    * ground origin facing +Z; only: -1 for all, else the index of the one clip wanted.
    */
   clips(rangesJson: string, inPlace: boolean, only: number): { name: string; data: Uint8Array }[];
-  /** The same clips cut from `text`, the take's file as it was loaded, in its own format. */
-  clipsInFormat(rangesJson: string, only: number, text: RawText): { name: string; data: Uint8Array }[];
+  /**
+   * The same clips cut from `text`, the take's file as it was loaded, in its own format (inPlace:
+   * the root's values rewritten).
+   */
+  clipsInFormat(rangesJson: string, inPlace: boolean, only: number, text: RawText): { name: string; data: Uint8Array }[];
   delete(): void;
   isDeleted(): boolean;
 }

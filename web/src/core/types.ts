@@ -120,9 +120,9 @@ export interface ClipFile {
 }
 
 /**
- * How clips are written. inPlace: anew as BVH, each starting at the ground origin facing +Z.
- * keepFormat: cut from the take's own file, its frames' lines as written (AMC clips come with
- * the take's ASF in a zip). Not both: in place rewrites the root.
+ * How clips are written. inPlace: each starts at the ground origin facing +Z. keepFormat: cut
+ * from the take's own file, its frames' lines as written (in place: the root's values
+ * rewritten), AMC clips with the take's ASF in a zip; else written anew as BVH.
  */
 export interface ClipOptions {
   inPlace: boolean;
