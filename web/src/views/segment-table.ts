@@ -1,6 +1,6 @@
 // The segment list: one row per final segment with start, end, duration, cluster (colour and a
 // select to reassign it), the cluster's label (editing it renames every segment of that cluster)
-// and actions (play this segment, loop it, merge it with the next one, save it as a BVH clip).
+// and actions (play this segment, loop it, merge it with the next one, save it as a clip).
 // Frames are shown as the JSON export writes them: 0-based, end exclusive.
 
 import type { Segment } from '../core/types';
@@ -123,7 +123,7 @@ export class SegmentTable {
       const merge = button('Merge ↓', `Merge segment ${i + 1} with the next one`, () => this.callbacks.merge(i));
       merge.dataset.testid = 'merge';
       merge.disabled = i === model.segments.length - 1;
-      const clip = button('BVH', `Save segment ${i + 1} as a BVH clip`, () => this.callbacks.exportClip(i));
+      const clip = button('Clip', `Save segment ${i + 1} as a clip (BVH, or the take's own format with own format ticked)`, () => this.callbacks.exportClip(i));
       clip.dataset.testid = 'export-clip';
       group.append(merge, clip);
       actions.append(group);
