@@ -473,7 +473,6 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
   LineScanner s(text, fileName, '#');
   bool degrees = sk.degrees;
   long long frame = 0;  // frames started so far
-  std::size_t firstFrameOffset = 0;  // where frame 1 starts, for sizing the arrays
 
   std::vector<double> values(jointCount * 7, 0.0);  // per joint, per dof slot in file order
   std::vector<char> seen(jointCount, 0);
@@ -558,13 +557,12 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
       const std::size_t offset = s.lineOffset();
       SourceLayout& layout = motion.source;
       if (frame == 0) {
-        firstFrameOffset = offset;
-        layout.headerEnd = offset;
+        layout.headerEnd = offset;  // where frame 1 starts
         layout.lineBreak = std::string(s.lineBreak().empty() ? "\n" : s.lineBreak());
-      } else if (frame == 1 && offset > firstFrameOffset) {
+      } else if (frame == 1 && offset > layout.headerEnd) {
         // Frames are alike in size: the first one tells how many the file holds, so the
         // arrays grow once instead of doubling (the bound is the file, never a header).
-        const std::size_t estimate = text.size() / (offset - firstFrameOffset) + 2;
+        const std::size_t estimate = text.size() / (offset - layout.headerEnd) + 2;
         const std::size_t frames = std::min<std::size_t>(estimate, std::size_t(kMaxFrames));
         motion.rotations.reserve(frames * jointCount);
         motion.translations.reserve(frames * jointCount);

@@ -111,35 +111,40 @@ std::vector<double> rootValues(const SourceLayout& layout, const Eigen::Quaterni
   return best;
 }
 
-// Appends `line` with the `count` values after its first `skip` tokens replaced by `values`
-// (six decimals), and returns the values it had there.
-std::vector<double> replaceValues(std::string& out, std::string_view line, int skip,
-                                  const std::vector<double>* values, std::size_t count) {
-  std::vector<double> old;
+// Where the `count` values after the first `skip` tokens of `line` are: [begin, end) each.
+std::vector<std::pair<std::size_t, std::size_t>> valueSpans(std::string_view line, int skip, std::size_t count) {
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
   std::size_t at = 0;
-  auto nextToken = [&] {
+  for (std::size_t t = 0; t < std::size_t(skip) + count; ++t) {
     while (at < line.size() && isBlank(line[at])) ++at;
-    const std::size_t start = at;
+    const std::size_t begin = at;
     while (at < line.size() && !isBlank(line[at])) ++at;
-    return std::make_pair(start, at);
-  };
-  for (int t = 0; t < skip; ++t) nextToken();
-  std::size_t keep = at;  // up to the first value, with the blanks before it
-  for (std::size_t c = 0; c < count; ++c) {
-    const auto [start, end] = nextToken();
-    if (c == 0) keep = start;
+    if (t >= std::size_t(skip)) spans.emplace_back(begin, at);
+  }
+  return spans;
+}
+
+// The values after the first `skip` tokens of `line` (which the loader has read already).
+std::vector<double> readValues(std::string_view line, int skip, std::size_t count) {
+  std::vector<double> values;
+  for (const auto& [begin, end] : valueSpans(line, skip, count)) {
     double v = 0;
-    detail::parseDouble(line.substr(start, end - start), v);  // the loader read these already
-    old.push_back(v);
+    detail::parseDouble(line.substr(begin, end - begin), v);
+    values.push_back(v);
   }
-  if (!values) return old;
-  out += line.substr(0, keep);
-  for (std::size_t c = 0; c < values->size(); ++c) {
+  return values;
+}
+
+// Appends `line` with the values after its first `skip` tokens replaced by `values` (six
+// decimals, one space apart); the bytes before and after them are kept.
+void appendReplacingValues(std::string& out, std::string_view line, int skip, const std::vector<double>& values) {
+  const auto spans = valueSpans(line, skip, values.size());
+  out += line.substr(0, spans.front().first);
+  for (std::size_t c = 0; c < values.size(); ++c) {
     if (c > 0) out += ' ';
-    detail::appendFixed(out, (*values)[c], 6);
+    detail::appendFixed(out, values[c], 6);
   }
-  out += line.substr(at);
-  return old;
+  out += line.substr(spans.back().second);
 }
 
 // Fails unless the root has what in-place placement rewrites: three rotations about distinct
@@ -149,8 +154,12 @@ void requirePlaceableRoot(const Motion& motion) {
   int rotations = 0, rotationAxes = 0;
   bool position[3] = {false, false, false};
   for (int kind : channels) {
-    if (kind >= 3) ++rotations, rotationAxes |= 1 << (kind - 3);
-    else position[kind] = true;
+    if (kind < 3) {
+      position[kind] = true;
+    } else {
+      ++rotations;
+      rotationAxes |= 1 << (kind - 3);
+    }
   }
   // Cheap checks first: the vertical needs the key joints.
   bool placeable = rotations == 3 && rotationAxes == 7 && position[0] + position[1] + position[2] >= 2;
@@ -249,19 +258,14 @@ std::string cutSourceText(const Motion& motion, std::string_view text, int start
   }
   std::vector<double> previous;  // the root's values in the frame before
   std::string out;
-  // Appends the root's line starting at `from` (up to its line break), its values after the
-  // first `skip` tokens replaced when in place; returns where the line ends.
-  auto appendRootLine = [&](std::size_t from, int skip, int frame) {
+  // Appends frame `frame`'s root line, starting at `from`, with its values (after the first
+  // `skip` tokens) placed; returns where the line ends (before its break).
+  auto appendPlacedRootLine = [&](std::size_t from, int skip, int frame) {
     const std::size_t to = lineEnd(text, from);
     const std::string_view line = span(from, to);
-    if (!inPlace) {
-      out += line;
-      return to;
-    }
-    const std::size_t count = layout.rootChannels.size();
-    if (previous.empty()) previous = replaceValues(out, line, skip, nullptr, count);
+    if (previous.empty()) previous = readValues(line, skip, layout.rootChannels.size());
     previous = rootValues(layout, placed.rotation(frame - start, 0), placed.translation(frame - start, 0), previous);
-    replaceValues(out, line, skip, &previous, count);
+    appendReplacingValues(out, line, skip, previous);
     return to;
   };
 
@@ -270,12 +274,12 @@ std::string cutSourceText(const Motion& motion, std::string_view text, int start
     out += span(0, layout.headerEnd);
     out += "Frames: " + std::to_string(end - start) + layout.lineBreak;
     out += span(layout.timeLineStart, layout.timeLineEnd);
-    if (!inPlace || layout.rootChannels.empty()) {
+    if (!inPlace) {
       out += span(layout.frameStart[std::size_t(start)], layout.frameStart[std::size_t(end)]);
       return out;
     }
     for (int f = start; f < end; ++f) {
-      const std::size_t to = appendRootLine(layout.frameStart[std::size_t(f)], 0, f);
+      const std::size_t to = appendPlacedRootLine(layout.frameStart[std::size_t(f)], 0, f);
       out += span(to, layout.frameStart[std::size_t(f) + 1]);
     }
     return out;
@@ -297,7 +301,7 @@ std::string cutSourceText(const Motion& motion, std::string_view text, int start
       while (name < to && isBlank(text[name])) ++name;
       const std::size_t nameEnd = std::min(to, text.find_first_of(" \t", name));
       if (!rootSeen && span(name, nameEnd) == rootName) {
-        appendRootLine(at, 1, f);
+        appendPlacedRootLine(at, 1, f);
         out += span(to, next);
         rootSeen = true;
       } else {
