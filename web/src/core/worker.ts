@@ -111,7 +111,7 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
         const motion = heldMotion(state, request.motionId);
         const files = motion.clips(request.ranges, request.options, request.only);
         if (!request.zipWith) {
-          post({ id, type: 'result', value: files });
+          post({ id, type: 'result', value: files }, files.map((f) => f.data.buffer as ArrayBuffer));
           return;
         }
         // Zipped here, off the page's thread (a 10-minute take's clips are ~80 MB of text), and
