@@ -112,6 +112,31 @@ TEST(DataLoading, EveryFileCutsIntoClipsInItsOwnFormat) {
   }
 }
 
+// ... and placed in place in its own format, every real file's middle third stands where
+// extractClip places it, within the six decimals written.
+TEST(DataLoading, EveryFileCutsIntoClipsInPlaceInItsOwnFormat) {
+  MOTIONSEG_REQUIRE_DATA();
+  for (const DataFile& f : listedFiles()) {
+    SCOPED_TRACE(f.motion);
+    const std::string text = readFile(dataPath(f.motion));
+    const std::string asfText = f.asf.empty() ? std::string() : readFile(dataPath(f.asf));
+    const Motion take = loadMotion(text, f.motion, asfText, f.asf);
+    const int start = take.frameCount / 3, end = 2 * take.frameCount / 3 + 1;
+    const Motion clip = loadMotion(cutSourceText(take, text, start, end, /*inPlace=*/true),
+                                   "clip" + clipExtension(take, true), asfText, f.asf);
+    const Motion expected = extractClip(take, start, end, /*inPlace=*/true);
+    ASSERT_EQ(clip.frameCount, expected.frameCount);
+    const double tolerance = 1e-5 * restHeight(take) + 1e-5;
+    Pose a, b;
+    for (int frame = 0; frame < clip.frameCount; frame += 5) {
+      forwardKinematics(clip, frame, a);
+      forwardKinematics(expected, frame, b);
+      for (int j = 0; j < clip.jointCount(); ++j)
+        ASSERT_LT((a.origins[j] - b.origins[j]).norm(), tolerance) << frame << " " << j;
+    }
+  }
+}
+
 TEST(DataLoading, AsfBonesKeepTheirLengthInEveryFrame) {
   MOTIONSEG_REQUIRE_DATA();
   for (const DataFile& f : listedFiles()) {
