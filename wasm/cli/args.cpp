@@ -1,5 +1,6 @@
 #include "args.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +44,12 @@ double Args::getDouble(const std::string& name, double fallback) const {
   if (it->second.empty() || *end != '\0')
     throw InputError("arguments", 0, "--" + name + " expects a number, got '" + it->second + "'");
   return value;
+}
+
+void requireKnownFlags(const Args& args, const char* command, const std::vector<std::string>& known) {
+  for (const auto& [name, value] : args.flags)
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw InputError("arguments", 0, std::string(command) + ": unknown option --" + name);
 }
 
 const std::string& motionArgument(const Args& args, const char* command) {

@@ -22,6 +22,10 @@ struct Args {
 // Flags that take no value.
 Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& switches);
 
+// A mistyped option (--frame for --frames) would otherwise be ignored without a word:
+// InputError("arguments", 0, "<command>: unknown option --x") for any flag not in `known`.
+void requireKnownFlags(const Args& args, const char* command, const std::vector<std::string>& known);
+
 // The single MOTION positional argument of a command; InputError("arguments", 0, ...) otherwise.
 const std::string& motionArgument(const Args& args, const char* command);
 // Writes text to path as it is (binary); InputError(path, 0, ...) when it cannot.

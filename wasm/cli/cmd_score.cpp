@@ -7,7 +7,6 @@
 // of each cluster id).
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -37,9 +36,7 @@ int commandScore(const Args& args) {
     std::fputs(kScoreUsage, stdout);
     return 0;
   }
-  const std::set<std::string> known = {"labels", "fps"};
-  for (const auto& [name, value] : args.flags)
-    if (!known.count(name)) throw InputError("arguments", 0, "score: unknown option --" + name);
+  requireKnownFlags(args, "score", {"labels", "fps"});
   const std::string& resultPath = motionArgument(args, "score");
   const std::string truthPath = args.require("labels");
   const double fps = args.getDouble("fps", 120.0);

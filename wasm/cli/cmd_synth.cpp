@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <string>
 
 #include "args.h"
@@ -44,10 +43,7 @@ int commandSynth(const Args& args) {
     std::fputs(kSynthUsage, stdout);
     return 0;
   }
-  // A mistyped option (--frame, --seeds) would otherwise be ignored without a word.
-  const std::set<std::string> known = {"out", "labels", "seed", "frames"};
-  for (const auto& [name, value] : args.flags)
-    if (!known.count(name)) throw InputError("arguments", 0, "synth: unknown option --" + name);
+  requireKnownFlags(args, "synth", {"out", "labels", "seed", "frames"});
   if (!args.positional.empty())
     throw InputError("arguments", 0, "synth takes no MOTION file, got '" + args.positional[0] + "'");
 
