@@ -65,6 +65,22 @@ Motion load(const DataFile& f) {
   return loadMotionFiles(dataPath(f.motion), f.asf.empty() ? std::string() : dataPath(f.asf));
 }
 
+// A file's text, its ASF's text and the take read from them, for cutting clips in its format.
+struct TakeWithText {
+  std::string asfName, text, asfText;
+  Motion take;
+
+  explicit TakeWithText(const DataFile& f)
+      : asfName(f.asf), text(readFile(dataPath(f.motion))),
+        asfText(f.asf.empty() ? std::string() : readFile(dataPath(f.asf))),
+        take(loadMotion(text, f.motion, asfText, asfName)) {}
+
+  // Frames [start, end) cut in the take's own format (clips.h cutSourceText), read back.
+  Motion clip(int start, int end, bool inPlace) const {
+    return loadMotion(cutSourceText(take, text, start, end, inPlace), "clip" + clipExtension(take, true), asfText, asfName);
+  }
+};
+
 }  // namespace
 
 TEST(DataLoading, EveryFileLoadsWithItsFrameCount) {
@@ -94,13 +110,12 @@ TEST(DataLoading, EveryFileCutsIntoClipsInItsOwnFormat) {
   MOTIONSEG_REQUIRE_DATA();
   for (const DataFile& f : listedFiles()) {
     SCOPED_TRACE(f.motion);
-    const std::string text = readFile(dataPath(f.motion));
-    const std::string asfText = f.asf.empty() ? std::string() : readFile(dataPath(f.asf));
-    const Motion take = loadMotion(text, f.motion, asfText, f.asf);
+    const TakeWithText source(f);
+    const Motion& take = source.take;
     const int cuts[] = {0, take.frameCount / 3, take.frameCount / 3 + 1, take.frameCount};
     for (int c = 0; c < 3; ++c) {
       const int start = cuts[c], end = cuts[c + 1];
-      const Motion clip = loadMotion(cutSourceText(take, text, start, end, false), "clip" + clipExtension(take, true), asfText, f.asf);
+      const Motion clip = source.clip(start, end, /*inPlace=*/false);
       ASSERT_EQ(clip.frameCount, end - start);
       ASSERT_EQ(clip.fps, take.fps);
       const std::size_t joints = take.joints.size();
@@ -118,12 +133,10 @@ TEST(DataLoading, EveryFileCutsIntoClipsInPlaceInItsOwnFormat) {
   MOTIONSEG_REQUIRE_DATA();
   for (const DataFile& f : listedFiles()) {
     SCOPED_TRACE(f.motion);
-    const std::string text = readFile(dataPath(f.motion));
-    const std::string asfText = f.asf.empty() ? std::string() : readFile(dataPath(f.asf));
-    const Motion take = loadMotion(text, f.motion, asfText, f.asf);
+    const TakeWithText source(f);
+    const Motion& take = source.take;
     const int start = take.frameCount / 3, end = 2 * take.frameCount / 3 + 1;
-    const Motion clip = loadMotion(cutSourceText(take, text, start, end, /*inPlace=*/true),
-                                   "clip" + clipExtension(take, true), asfText, f.asf);
+    const Motion clip = source.clip(start, end, /*inPlace=*/true);
     const Motion expected = extractClip(take, start, end, /*inPlace=*/true);
     ASSERT_EQ(clip.frameCount, expected.frameCount);
     const double tolerance = 1e-5 * restHeight(take) + 1e-5;
