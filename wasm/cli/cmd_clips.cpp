@@ -58,6 +58,17 @@ int commandClips(const Args& args) {
   const bool inPlace = args.has("in-place");
   const bool keepFormat = args.has("keep-format");
 
+  // The take's file and its ASF as read, kept for --keep-format, which cuts from them.
+  std::string text, asfText;
+  const MotionLoader load = [&](const std::string& path, const std::string& asfPath) {
+    std::string motionText = readFile(path), skeletonText = asfPath.empty() ? std::string() : readFile(asfPath);
+    Motion loaded = loadMotion(motionText, path, skeletonText, asfPath);
+    if (keepFormat) {
+      text = std::move(motionText);
+      asfText = std::move(skeletonText);
+    }
+    return loaded;
+  };
   Motion motion;
   std::vector<ClipRange> ranges;
   if (args.has("labels")) {
@@ -66,11 +77,11 @@ int commandClips(const Args& args) {
                        "clips --labels cuts at the given segments: segmentation options do not apply");
     const std::string labelsPath = args.require("labels");
     const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
-    motion = loadMotionFiles(motionPath, args.get("asf"));
+    motion = load(motionPath, args.get("asf"));
     requireLabelsCoverMotion(truth, labelsPath, motion.frameCount, motionPath);
     for (const TruthSegment& segment : truth) ranges.push_back({segment.start, segment.end, segment.label});
   } else {
-    SegmentedMotion run = loadAndSegment(args, "clips", kClipsFlags);
+    SegmentedMotion run = loadAndSegment(args, "clips", kClipsFlags, load);
     motion = std::move(run.motion);
     for (const Segment& segment : run.result.segments)
       ranges.push_back({segment.start, segment.end, "cluster" + std::to_string(segment.cluster + 1)});
@@ -79,13 +90,10 @@ int commandClips(const Args& args) {
   std::error_code error;
   std::filesystem::create_directories(outDir, error);
   if (error) throw InputError(outDir, 0, "cannot create the folder: " + error.message());
-  // The take's text as it was read (the file again: loading kept only the motion).
-  const std::string text = keepFormat ? readFile(motionPath) : std::string();
   nlohmann::json asf = nullptr;
   if (keepFormat && motion.format == "asf/amc") {
-    const std::string asfPath = args.get("asf");
-    const std::string copy = (std::filesystem::path(outDir) / std::filesystem::path(asfPath).filename()).string();
-    writeTextFile(copy, readFile(asfPath));
+    const std::string copy = (std::filesystem::path(outDir) / std::filesystem::path(args.get("asf")).filename()).string();
+    writeTextFile(copy, asfText);
     asf = copy;
   }
   const std::string extension = clipExtension(motion, keepFormat);

@@ -55,12 +55,12 @@ void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std
 }
 
 SegmentedMotion loadAndSegment(const Args& args, const char* command,
-                               const std::vector<std::string>& commandFlags) {
+                               const std::vector<std::string>& commandFlags, const MotionLoader& load) {
   const std::string& path = motionArgument(args, command);
   const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args, commandFlags));
   SegmentedMotion run;
   const auto started = std::chrono::steady_clock::now();
-  run.motion = loadMotionFiles(path, args.get("asf"));
+  run.motion = load(path, args.get("asf"));
   run.parseMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   const bool progress = args.has("progress");
   run.result = segmentMotion(run.motion, params, progressBar(progress));

@@ -1,6 +1,7 @@
 // Shared by `segment`, `eval`, `clips` and `bench`: parameters from flags, the progress bar,
 // and loading plus segmenting the MOTION argument.
 #pragma once
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "args.h"
 #include "motionseg/metrics.h"
 #include "motionseg/motion.h"
+#include "motionseg/motion_io.h"
 #include "motionseg/pipeline.h"
 
 namespace motionseg::cli {
@@ -33,9 +35,14 @@ struct SegmentedMotion {
   double parseMs = 0;  // load time
 };
 
-// Loads MOTION (--asf) and segments it with the parameters of the flags (checked before the
-// load, so a typo fails at once), drawing the progress bar with --progress.
+// Reads MOTION and (when not empty) its ASF and loads them: loadMotionFiles, or a command's own
+// loader that keeps the text it read.
+using MotionLoader = std::function<Motion(const std::string& motionPath, const std::string& asfPath)>;
+
+// Loads MOTION (--asf) with `load` and segments it with the parameters of the flags (checked
+// before the load, so a typo fails at once), drawing the progress bar with --progress.
 SegmentedMotion loadAndSegment(const Args& args, const char* command,
-                               const std::vector<std::string>& commandFlags = {});
+                               const std::vector<std::string>& commandFlags = {},
+                               const MotionLoader& load = loadMotionFiles);
 
 }  // namespace motionseg::cli
