@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(MOTIONSEG_TESTS "Build the GoogleTest suite" ON)
+option(MOTIONSEG_FUZZ "Build only the libFuzzer target (clang; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -30,6 +31,8 @@ endif()
 
 if(EMSCRIPTEN)
   include(${CMAKE_CURRENT_SOURCE_DIR}/wasm/bindings/wasm.cmake)
+elseif(MOTIONSEG_FUZZ)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/fuzz.cmake)
 else()
   file(GLOB MOTIONSEG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wasm/cli/*.cpp)
   add_executable(motionseg ${MOTIONSEG_CLI_SOURCES})
