@@ -43,7 +43,8 @@ else()
     find_package(GTest REQUIRED)
     include(GoogleTest)
     file(GLOB MOTIONSEG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/*_test.cpp)
-    add_executable(motionseg_tests ${MOTIONSEG_TEST_SOURCES})
+    # The fuzz target too, so that its promises are checked on every run (fuzz_target_test.cpp).
+    add_executable(motionseg_tests ${MOTIONSEG_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/input_fuzz.cpp)
     target_link_libraries(motionseg_tests PRIVATE motionseg_core GTest::gtest_main)
     # The core's internal headers (wasm/src/*.h) are tested too.
     target_include_directories(motionseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/wasm/src)

@@ -9,5 +9,3 @@ add_executable(motionseg_fuzz ${CMAKE_CURRENT_LIST_DIR}/input_fuzz.cpp)
 target_link_libraries(motionseg_fuzz PRIVATE motionseg_core)
 target_compile_options(motionseg_fuzz PRIVATE -fsanitize=fuzzer ${MOTIONSEG_SANITIZERS} -g)
 target_link_options(motionseg_fuzz PRIVATE -fsanitize=fuzzer ${MOTIONSEG_SANITIZERS})
-target_compile_definitions(motionseg_fuzz PRIVATE
-  MOTIONSEG_FUZZ_ASF="${CMAKE_SOURCE_DIR}/tests/native/fixtures/tiny.asf")

@@ -1,5 +1,6 @@
 // libFuzzer target for everything that reads a user's file, and for what is made from it.
-// Built by scripts/fuzz.sh (clang, ASan + UBSan); not part of `npm test`.
+// Built by scripts/fuzz.sh (clang, ASan + UBSan) for open-ended runs; its seeds and fixed
+// damage to them also run through it in every `npm test` (tests/native/fuzz_target_test.cpp).
 //
 // The first byte of an input picks what the rest is: 0 BVH, 1 AMC (for tests/native/fixtures/
 // tiny.asf), 2 ASF, 3 labels CSV, 4 any motion (loadMotion guesses). Besides "an InputError or a
@@ -13,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "motionseg/clips.h"
@@ -32,7 +34,9 @@ namespace {
 }
 
 const AsfHandle& fixtureAsf() {
-  static const AsfHandle asf = parseAsf(readFile(MOTIONSEG_FUZZ_ASF), MOTIONSEG_FUZZ_ASF);
+  static const std::string path =
+      (std::filesystem::path(__FILE__).parent_path() / "../native/fixtures/tiny.asf").lexically_normal().string();
+  static const AsfHandle asf = parseAsf(readFile(path), path);
   return asf;
 }
 

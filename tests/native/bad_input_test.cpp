@@ -11,6 +11,8 @@
 #include "motionseg/error.h"
 #include "motionseg/motion_io.h"
 
+#include "byte_damage.h"
+
 using namespace motionseg;
 
 namespace {
@@ -290,28 +292,7 @@ TEST(BadInput, RandomByteDamageIsAcceptedOrRefusedCleanly) {
   const AsfHandle asf = parseAsf(kGoodAsf, "good.asf");
   const std::pair<Kind, std::string> files[] = {
       {Kind::kBvh, kFuzzBvh}, {Kind::kAsf, kGoodAsf}, {Kind::kAmc, kFuzzAmc}, {Kind::kLoad, kFuzzBvh}};
-  std::uint64_t state = 0x9E3779B97F4A7C15ull;  // fixed seed: the same damage on every run
-  auto next = [&state] {
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return state;
-  };
-  const char interesting[] = {'\0', '\n', '\r', ' ', '{', '}', '(', ')', '-', '.', 'e', '9', ':', '#', '\xFF'};
-  for (const auto& [kind, text] : files) {
-    for (int trial = 0; trial < 400; ++trial) {
-      std::string damaged = text;
-      const int edits = 1 + int(next() % 4);
-      for (int e = 0; e < edits; ++e) {
-        const std::size_t at = std::size_t(next() % damaged.size());
-        switch (next() % 3) {
-          case 0: damaged[at] = interesting[next() % sizeof interesting]; break;
-          case 1: damaged.erase(at, 1 + next() % 8); break;
-          default: damaged.insert(at, 1, interesting[next() % sizeof interesting]); break;
-        }
-        if (damaged.empty()) damaged = "x";
-      }
-      parsesOrRefuses(kind, damaged, asf);
-    }
-  }
+  test::ByteDamage damage;
+  for (const auto& [kind, text] : files)
+    for (int trial = 0; trial < 400; ++trial) parsesOrRefuses(kind, damage.damaged(text), asf);
 }
