@@ -307,6 +307,36 @@ TEST(CutSourceText, InPlaceAmcRewritesTheRootLineInItsOrderAxisAndUnit) {
   EXPECT_FALSE(previous.empty());
 }
 
+// Found by fuzzing: the in-place rewrite split the root's values at spaces and tabs only, while
+// the loaders also separate tokens with vertical tabs and form feeds, so "-1.\t\v\v 0.3" lost
+// its separator and the clip did not read back.
+TEST(CutSourceText, InPlaceSeparatesValuesAsTheLoadersDo) {
+  std::string text = writeBvh(extractClip(sample().motion, 0, 300, false));
+  // In every frame line: a vertical tab and a form feed around the root's values.
+  const std::size_t frames = text.find("Frame Time:");
+  for (std::size_t at = text.find('\n', frames) + 1; at < text.size(); at = text.find('\n', at) + 1) {
+    const std::size_t first = text.find(' ', at), second = text.find(' ', first + 1);
+    text.replace(second, 1, "\t\v\f");
+    text.replace(first, 1, "\v");
+  }
+  const Motion take = parseBvh(text, "take.bvh");
+  const std::string clipText = cutSourceText(take, text, 100, 250, /*inPlace=*/true);
+  const Motion clip = parseBvh(clipText, "clip.bvh");
+  expectPlacedInOwnFormat(take, text, clipText, clip, 100, 1e-5 * restHeight(take));
+}
+
+TEST(CutSourceText, InPlaceFindsAnAmcRootNamedBeforeAVerticalTab) {
+  MOTIONSEG_REQUIRE_DATA();
+  const std::string asfPath = test::dataPath("cmu86_zhou_aca/86.asf");
+  const std::string asfText = readFile(asfPath);
+  std::string text = readFile(test::dataPath("cmu86_zhou_aca/86_01.amc"));
+  for (std::size_t at = text.find("\nroot "); at != std::string::npos; at = text.find("\nroot ", at)) text[at + 5] = '\v';
+  const Motion take = loadMotion(text, "take.amc", asfText, asfPath);
+  const std::string clipText = cutSourceText(take, text, 100, 400, /*inPlace=*/true);
+  const Motion clip = loadMotion(clipText, "clip.amc", asfText, asfPath);
+  expectPlacedInOwnFormat(take, text, clipText, clip, 100, 1e-4 * restHeight(take));
+}
+
 TEST(CutSourceText, InPlaceNeedsARootItCanTurnAndMove) {
   const std::string text =
       "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"

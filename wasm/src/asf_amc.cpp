@@ -119,12 +119,12 @@ int readLimitPairs(LineScanner& s, int pending, std::size_t dofCount) {
   int read = 0;
   std::size_t i = 0;
   auto skipSpaces = [&] {
-    while (i < rest.size() && (rest[i] == ' ' || rest[i] == '\t')) ++i;
+    while (i < rest.size() && detail::isTokenSeparator(rest[i])) ++i;
   };
   auto readBound = [&](const char* which) {
     skipSpaces();
     const std::size_t begin = i;
-    while (i < rest.size() && rest[i] != ' ' && rest[i] != '\t' && rest[i] != ')' && rest[i] != '(')
+    while (i < rest.size() && !detail::isTokenSeparator(rest[i]) && rest[i] != ')' && rest[i] != '(')
       ++i;
     std::string_view t = rest.substr(begin, i - begin);
     double value;
@@ -526,8 +526,8 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
         const std::size_t at = line.find(label);
         if (at != std::string_view::npos) {
           std::string_view v = line.substr(at + label.size());
-          while (!v.empty() && (v.front() == ' ' || v.front() == '\t')) v.remove_prefix(1);
-          while (!v.empty() && (v.back() == ' ' || v.back() == '\t')) v.remove_suffix(1);
+          while (!v.empty() && detail::isTokenSeparator(v.front())) v.remove_prefix(1);
+          while (!v.empty() && detail::isTokenSeparator(v.back())) v.remove_suffix(1);
           double rate;
           if (detail::parseDouble(v, rate) && rate >= kMinFrameRate && rate <= kMaxFrameRate) motion.fps = rate;
         }

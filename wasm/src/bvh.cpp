@@ -71,7 +71,7 @@ class HierarchyTokens {
     if (!rest.empty() && rest.back() == '{') {
       braceFollows = true;
       rest.remove_suffix(1);
-      while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t')) rest.remove_suffix(1);
+      while (!rest.empty() && detail::isTokenSeparator(rest.back())) rest.remove_suffix(1);
     }
     return rest;
   }

@@ -57,8 +57,6 @@ void requireClipRange(const Motion& motion, int start, int end) {
                          ", " + std::to_string(end) + ")");
 }
 
-bool isBlank(char c) { return c == ' ' || c == '\t'; }
-
 // Where the line starting at `from` ends (before its line break).
 std::size_t lineEnd(std::string_view text, std::size_t from) {
   const std::size_t end = text.find_first_of("\r\n", from);
@@ -116,9 +114,9 @@ std::vector<std::pair<std::size_t, std::size_t>> valueSpans(std::string_view lin
   std::vector<std::pair<std::size_t, std::size_t>> spans;
   std::size_t at = 0;
   for (std::size_t t = 0; t < std::size_t(skip) + count; ++t) {
-    while (at < line.size() && isBlank(line[at])) ++at;
+    while (at < line.size() && detail::isTokenSeparator(line[at])) ++at;
     const std::size_t begin = at;
-    while (at < line.size() && !isBlank(line[at])) ++at;
+    while (at < line.size() && !detail::isTokenSeparator(line[at])) ++at;
     if (t >= std::size_t(skip)) spans.emplace_back(begin, at);
   }
   return spans;
@@ -298,8 +296,9 @@ std::string cutSourceText(const Motion& motion, std::string_view text, int start
       const std::size_t to = lineEnd(text, at);
       const std::size_t next = std::min(frameEnd, to + (text.substr(to, 2) == "\r\n" ? 2 : 1));
       std::size_t name = at;
-      while (name < to && isBlank(text[name])) ++name;
-      const std::size_t nameEnd = std::min(to, text.find_first_of(" \t", name));
+      while (name < to && detail::isTokenSeparator(text[name])) ++name;
+      std::size_t nameEnd = name;
+      while (nameEnd < to && !detail::isTokenSeparator(text[nameEnd])) ++nameEnd;
       if (!rootSeen && span(name, nameEnd) == rootName) {
         appendPlacedRootLine(at, 1, f);
         out += span(to, next);

@@ -10,7 +10,6 @@ namespace motionseg::detail {
 
 namespace {
 
-inline bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
 inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // Powers of ten exactly representable as doubles (10^22 is the largest).
@@ -285,25 +284,25 @@ bool LineScanner::nextLine() noexcept {
 }
 
 std::string_view LineScanner::token() noexcept {
-  while (cursor_ < lineEnd_ && isSpace(text_[cursor_])) ++cursor_;
+  while (cursor_ < lineEnd_ && isTokenSeparator(text_[cursor_])) ++cursor_;
   if (cursor_ >= lineEnd_ || (comment_ && text_[cursor_] == comment_)) {
     cursor_ = lineEnd_;
     return {};
   }
   const std::size_t begin = cursor_;
-  while (cursor_ < lineEnd_ && !isSpace(text_[cursor_])) ++cursor_;
+  while (cursor_ < lineEnd_ && !isTokenSeparator(text_[cursor_])) ++cursor_;
   return {text_.data() + begin, cursor_ - begin};
 }
 
 bool LineScanner::lineDone() noexcept {
-  while (cursor_ < lineEnd_ && isSpace(text_[cursor_])) ++cursor_;
+  while (cursor_ < lineEnd_ && isTokenSeparator(text_[cursor_])) ++cursor_;
   return cursor_ >= lineEnd_ || (comment_ && text_[cursor_] == comment_);
 }
 
 std::string_view LineScanner::restOfLine() noexcept {
-  while (cursor_ < lineEnd_ && isSpace(text_[cursor_])) ++cursor_;
+  while (cursor_ < lineEnd_ && isTokenSeparator(text_[cursor_])) ++cursor_;
   std::size_t end = lineEnd_;
-  while (end > cursor_ && isSpace(text_[end - 1])) --end;
+  while (end > cursor_ && isTokenSeparator(text_[end - 1])) --end;
   const std::string_view rest(text_.data() + cursor_, end - cursor_);
   cursor_ = lineEnd_;
   return rest;

@@ -21,6 +21,9 @@
 
 namespace motionseg::detail {
 
+// What separates tokens (see above): the loaders' rule, which every reader of their text shares.
+inline bool isTokenSeparator(char c) noexcept { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+
 // Printable rendering of a token for messages: at most 40 bytes, non-ASCII as \xNN.
 std::string quoteToken(std::string_view token);
 
