@@ -22,13 +22,15 @@ cmake --build build/fuzz -j"$jobs"
 
 seeds=build/fuzz/seeds
 mkdir -p "$seeds" build/fuzz/corpus build/fuzz/findings
-# The target's first byte says what follows: 0 BVH, 1 AMC (for fixtures/tiny.asf), 2 ASF, 3 CSV.
+# The target's first byte says what follows: 0 BVH, 1 AMC for fixtures/tiny.asf, 2 ASF, 3 CSV,
+# 4 AMC for fixtures/limbs.asf.
 seed() { { printf "\\$(printf %03o "$1")"; cat "$2"; } > "$seeds/$3"; }
 fixtures=tests/native/fixtures
 seed 0 $fixtures/tiny_arm.bvh tiny_arm.bvh
 seed 0 $fixtures/bad_values.bvh bad_values.bvh
 seed 1 $fixtures/tiny.amc tiny.amc
 seed 2 $fixtures/tiny.asf tiny.asf
+seed 4 $fixtures/limbs.amc limbs.amc
 sed 's/$/\r/' $fixtures/tiny.amc > build/fuzz/tiny_crlf.amc && seed 1 build/fuzz/tiny_crlf.amc tiny_crlf.amc
 
 build/native/motionseg synth --out build/fuzz/synth.bvh --labels build/fuzz/synth.csv --frames 1200 >/dev/null

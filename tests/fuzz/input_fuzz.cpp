@@ -2,9 +2,10 @@
 // Built by scripts/fuzz.sh (clang, ASan + UBSan) for open-ended runs; its seeds and fixed
 // damage to them also run through it in every `npm test` (tests/native/fuzz_target_test.cpp).
 //
-// The first byte of an input picks what the rest is: 0 BVH, 1 AMC (for tests/native/fixtures/
-// tiny.asf), 2 ASF, 3 labels CSV, 4 any motion (loadMotion guesses). Besides "an InputError or a
-// result, nothing else", every accepted motion must keep these promises:
+// The first byte of an input picks what the rest is: 0 BVH, 1 AMC for tests/native/fixtures/
+// tiny.asf, 2 ASF, 3 labels CSV, 4 AMC for fixtures/limbs.asf (the 12 key joints, so its clips can
+// be placed in place and it can be segmented), 5 any motion (loadMotion guesses). Besides "an
+// InputError or a result, nothing else", every accepted motion must keep these promises:
 // - each clip cut in its own format (clips.h cutSourceText) reads back with the clip's frame
 //   count and exactly the take's poses, and placed in place, extractClip's poses;
 // - writeBvh's text reads back with the same frames;
@@ -33,16 +34,26 @@ namespace {
   std::abort();
 }
 
-const AsfHandle& fixtureAsf() {
-  static const std::string path =
-      (std::filesystem::path(__FILE__).parent_path() / "../native/fixtures/tiny.asf").lexically_normal().string();
-  static const AsfHandle asf = parseAsf(readFile(path), path);
+AsfHandle readFixtureAsf(const char* name) {
+  const std::string path =
+      (std::filesystem::path(__FILE__).parent_path() / "../native/fixtures" / name).lexically_normal().string();
+  return parseAsf(readFile(path), path);
+}
+
+const AsfHandle& tinyAsf() {
+  static const AsfHandle asf = readFixtureAsf("tiny.asf");
   return asf;
 }
 
-Motion reparse(const Motion& take, const std::string& text, const char* what) {
+const AsfHandle& limbsAsf() {
+  static const AsfHandle asf = readFixtureAsf("limbs.asf");
+  return asf;
+}
+
+// asf: the skeleton an AMC take was read with (unused for BVH).
+Motion reparse(const Motion& take, const std::string& text, const AsfHandle& asf, const char* what) {
   try {
-    return take.format == "bvh" ? parseBvh(text, "clip.bvh") : parseAmc(fixtureAsf(), text, "clip.amc");
+    return take.format == "bvh" ? parseBvh(text, "clip.bvh") : parseAmc(asf, text, "clip.amc");
   } catch (const InputError& e) {
     broken(what, std::string("does not read back: ") + e.what());
   }
@@ -64,7 +75,7 @@ void expectSamePoses(const Motion& got, const Motion& want, double angleToleranc
     }
 }
 
-void checkClips(const Motion& take, const std::string& text) {
+void checkClips(const Motion& take, const std::string& text, const AsfHandle& asf) {
   const int n = take.frameCount;
   const int ranges[][2] = {{0, n}, {n / 3, n / 3 + 1}, {n / 2, n}};
   for (const auto& range : ranges)
@@ -75,7 +86,7 @@ void checkClips(const Motion& take, const std::string& text) {
       } catch (const InputError&) {
         continue;  // a root it cannot place in place
       }
-      const Motion back = reparse(take, clip, "clip in its own format");
+      const Motion back = reparse(take, clip, asf, "clip in its own format");
       Motion want;
       try {
         want = extractClip(take, range[0], range[1], inPlace);
@@ -137,7 +148,7 @@ void checkSegmentation(const Motion& take) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
-  const int kind = data[0] % 5;
+  const int kind = data[0] % 6;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
     switch (kind) {
@@ -145,10 +156,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       case 3: parseLabelsCsv(text, "fuzz.csv"); return 0;
       default: break;
     }
-    const Motion take = kind == 0 ? parseBvh(text, "fuzz.bvh")
-                      : kind == 1 ? parseAmc(fixtureAsf(), text, "fuzz.amc")
-                                  : loadMotion(text, "fuzz");
-    if (take.format == "bvh" || kind == 1) checkClips(take, text);
+    const AsfHandle& asf = kind == 4 ? limbsAsf() : tinyAsf();
+    const Motion take = kind == 0                ? parseBvh(text, "fuzz.bvh")
+                        : kind == 1 || kind == 4 ? parseAmc(asf, text, "fuzz.amc")
+                                                 : loadMotion(text, "fuzz");
+    if (take.format == "bvh" || kind == 1 || kind == 4) checkClips(take, text, asf);
     checkBvhWriter(take);
     checkSegmentation(take);
   } catch (const InputError&) {

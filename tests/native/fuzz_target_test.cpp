@@ -21,7 +21,7 @@ namespace {
 using namespace motionseg;
 
 // The target's first byte says what follows (see input_fuzz.cpp).
-enum Kind : char { kBvh = 0, kAmc = 1, kAsf = 2, kCsv = 3 };
+enum Kind : char { kBvh = 0, kTinyAmc = 1, kAsf = 2, kCsv = 3, kLimbsAmc = 4 };
 
 void run(Kind kind, const std::string& text) {
   const std::string input = std::string(1, kind) + text;
@@ -43,7 +43,8 @@ void runWithDamage(Kind kind, const std::string& text, int trials) {
 TEST(FuzzTarget, FixturesAndTheirDamageKeepEveryPromise) {
   runWithDamage(kBvh, fixture("tiny_arm.bvh"), 500);
   runWithDamage(kBvh, fixture("bad_values.bvh"), 200);
-  runWithDamage(kAmc, fixture("tiny.amc"), 500);
+  runWithDamage(kTinyAmc, fixture("tiny.amc"), 500);
+  runWithDamage(kLimbsAmc, fixture("limbs.amc"), 300);
   runWithDamage(kAsf, fixture("tiny.asf"), 200);
   runWithDamage(kCsv, "start_frame,end_frame,label\n1,10,walk\n11,20,\"jump, high\"\n", 200);
 }
