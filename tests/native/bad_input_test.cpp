@@ -67,7 +67,10 @@ std::vector<Case> corpus() {
       {"bvh truncated channels", Kind::kBvh, bvhHeader + "  CHANNELS 3 Xposition Yposition\n", 5, "expected a channel name"},
       {"bvh truncated offset", Kind::kBvh, "HIERARCHY\nROOT a\n{\n  OFFSET 0 0\n", 4, "OFFSET z value"},
       {"bvh offset not a number", Kind::kBvh, "HIERARCHY\nROOT a\n{\n  OFFSET 0 zero 0\n}\n", 4, "found 'zero'"},
-      {"bvh offset nan", Kind::kBvh, "HIERARCHY\nROOT a\n{\n  OFFSET 0 nan 0\n}\n", 4, "finite decimal number"},
+      {"bvh offset nan", Kind::kBvh, "HIERARCHY\nROOT a\n{\n  OFFSET 0 nan 0\n}\n", 4, "a decimal number from -1e9 to 1e9), found 'nan'"},
+      // Found by fuzzing: a 1e126 OFFSET was read, and writeBvh gave it back as a position channel
+      // that no reader accepts.
+      {"bvh huge offset", Kind::kBvh, "HIERARCHY\nROOT a\n{\n  OFFSET 0 2e9 0\n}\n", 4, "OFFSET y value (a decimal number from -1e9 to 1e9), found '2e9'"},
       {"bvh absurd channel count", Kind::kBvh, bvhHeader + "  CHANNELS 1000000 Xposition\n", 5, "an integer from 0 to 6"},
       {"bvh negative channel count", Kind::kBvh, bvhHeader + "  CHANNELS -1\n", 5, "channel count of Hips"},
       {"bvh unknown channel", Kind::kBvh, bvhHeader + "  CHANNELS 2 Xposition Wrotation\n", 5, "found 'Wrotation'"},
@@ -137,6 +140,7 @@ std::vector<Case> corpus() {
       {"asf bone never ends", Kind::kAsf, asfWith("  begin\n    name a\n    length 1\n"), 9, "file ends inside bone a"},
       {"asf bone no direction", Kind::kAsf, asfWith("  begin\n    name a\n    length 1\n  end\n"), 7, "has no direction"},
       {"asf bone no name", Kind::kAsf, asfWith("  begin\n    length 1\n  end\n"), 7, "bone has no name"},
+      {"asf huge bone length", Kind::kAsf, asfWith("  begin\n    name a\n    length 5e9\n"), 9, "bone length (a decimal number from -1e9 to 1e9), found '5e9'"},
       {"asf bone length text", Kind::kAsf, asfWith("  begin\n    name a\n    length long\n"), 9, "the bone length"},
       {"asf bone negative length", Kind::kAsf, asfWith("  begin\n    name a\n    length -2\n"), 9, "at least 0"},
       {"asf bone bad axis order", Kind::kAsf, asfWith("  begin\n    name a\n    axis 0 0 0 XY\n"), 9, "permutation of XYZ"},

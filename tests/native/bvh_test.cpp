@@ -198,9 +198,8 @@ TEST(Bvh, LeadingByteOrderMarkIsAccepted) {
 TEST(Bvh, NumbersAreReadExactly) {
   // The fast number path must agree with strtod, bit for bit, including long mantissas.
   const char* values[] = {"0.1", "-10.2994", "1.39149e-015", "-8.2795950000000005", "537.69600000000003",
-                          "123456789012345678901234", ".5", "5.", "-0", "1e-300"};
+                          "12345678.9012345678901234", "999999999.99999999", ".5", "5.", "-0", "1e-300"};
   for (const char* v : values) {
-    // In an OFFSET, since channel values are limited to +-1e9 (error.h).
     const std::string text = std::string("HIERARCHY\nROOT a\n{\nOFFSET ") + v +
                              " 0 0\nCHANNELS 1 Yposition\n}\nMOTION\nFrames: 1\nFrame Time: 1\n0\n";
     const Motion m = parseBvh(text, "n.bvh");

@@ -80,8 +80,8 @@ class HierarchyTokens {
     std::string_view t = next();
     if (t.empty()) s_.fail(std::string("expected ") + what + ", found the end of the file");
     double value;
-    if (!detail::parseDouble(t, value))
-      s_.fail(std::string("expected ") + what + " (a finite decimal number), found " +
+    if (!detail::parseChannelValue(t, value))
+      s_.fail(std::string("expected ") + what + " (a decimal number from -1e9 to 1e9), found " +
               quoteToken(t));
     return value;
   }

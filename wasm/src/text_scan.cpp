@@ -312,8 +312,8 @@ double LineScanner::number(const char* what) {
   const std::string_view t = token();
   if (t.empty()) fail(std::string("expected ") + what + " (a number), found the end of the line");
   double value;
-  if (!parseDouble(t, value))
-    fail(std::string("expected ") + what + " (a finite decimal number), found " + quoteToken(t));
+  if (!parseChannelValue(t, value))
+    fail(std::string("expected ") + what + " (a decimal number from -1e9 to 1e9), found " + quoteToken(t));
   return value;
 }
 

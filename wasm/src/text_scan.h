@@ -90,7 +90,8 @@ class LineScanner {
 
   [[noreturn]] void fail(const std::string& message) const { throw InputError(file_, line_, message); }
 
-  // The next token on this line as a finite number; what names it in the error message.
+  // The next token on this line as a number within +-kMaxChannelMagnitude (parseChannelValue);
+  // what names it in the error message.
   double number(const char* what);
   // The next token on this line as an integer in [minValue, maxValue].
   long long integer(const char* what, long long minValue, long long maxValue);

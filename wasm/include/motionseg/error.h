@@ -36,9 +36,10 @@ constexpr double kMinFrameRate = 0.1;
 constexpr double kMaxFrameRate = 10000;
 // "0.1 to 10000 frames per second", for messages.
 std::string frameRateLimits();
-// Largest magnitude of a channel value (a position in file units, an angle in degrees or
-// radians): 1e9 is beyond any capture, and larger ones overflow the velocity features (found by
-// fuzzing: an angle of 1e300 degrees, a position of 1e308).
+// Largest magnitude of any number in a motion file (a channel value, a BVH OFFSET, an ASF length,
+// position or axis angle; in file units, degrees or radians): 1e9 is beyond any capture, and
+// larger ones overflow the velocity features (found by fuzzing: an angle of 1e300 degrees, a
+// position of 1e308) or, as an OFFSET, come back from the BVH writer as an unreadable channel.
 constexpr double kMaxChannelMagnitude = 1e9;
 
 }  // namespace motionseg
