@@ -113,7 +113,7 @@ std::vector<char> jointsThatTranslate(const Motion& motion) {
 }  // namespace
 
 std::string writeBvh(const Motion& motion) {
-  const std::string file = motion.sourceName.empty() ? "motion" : motion.sourceName;
+  const std::string file = motion.messageName();
   validate(motion, file);
   const int n = motion.jointCount();
   std::vector<std::vector<int>> children(static_cast<std::size_t>(n));

@@ -51,7 +51,7 @@ std::string fileNamePart(const std::string& text, std::size_t limit) {
 
 void requireClipRange(const Motion& motion, int start, int end) {
   if (start < 0 || end > motion.frameCount || start >= end)
-    throw InputError(motion.sourceName.empty() ? "motion" : motion.sourceName, 0,
+    throw InputError(motion.messageName(), 0,
                      "a clip must be a non-empty range of frames [start, end) within [0, " +
                          std::to_string(motion.frameCount) + "), got [" + std::to_string(start) +
                          ", " + std::to_string(end) + ")");
@@ -166,7 +166,7 @@ void requirePlaceableRoot(const Motion& motion) {
     placeable = position[axes.forward] && position[axes.side];
   }
   if (!placeable)
-    throw InputError(motion.sourceName.empty() ? "motion" : motion.sourceName, 0,
+    throw InputError(motion.messageName(), 0,
                      "the root's channels cannot turn and move it on the ground (it needs three "
                      "rotations about x, y and z and positions along both ground axes), so its clips "
                      "cannot be placed in place in the take's own format; write them as BVH instead");
@@ -233,7 +233,7 @@ Motion extractClip(const Motion& motion, int start, int end, bool inPlace) {
 
 std::string cutSourceText(const Motion& motion, std::string_view text, int start, int end, bool inPlace) {
   requireClipRange(motion, start, end);
-  const std::string file = motion.sourceName.empty() ? "motion" : motion.sourceName;
+  const std::string file = motion.messageName();
   const SourceLayout& layout = motion.source;
   const bool bvh = motion.format == "bvh";
   // The BVH loader reads past a UTF-8 byte order mark, and its offsets start after it.

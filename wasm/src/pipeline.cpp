@@ -139,7 +139,7 @@ void validate(const SegmentationParams& p) {
 SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
                                  const ProgressFn& progress) {
   validate(params);
-  const std::string file = motion.sourceName.empty() ? "motion" : motion.sourceName;
+  const std::string file = motion.messageName();
   // The loaders refuse other rates (error.h); a motion built in code gets the same answer.
   if (!(motion.fps >= kMinFrameRate && motion.fps <= kMaxFrameRate))
     throw InputError(file, 0, "the frame rate " + std::to_string(motion.fps) + " is outside " +

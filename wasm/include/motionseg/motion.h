@@ -78,6 +78,8 @@ struct Motion {
     return translations[std::size_t(frame) * joints.size() + joint];
   }
   int findJoint(const std::string& name) const;  // -1 when absent
+  // The file that errors about this motion name: sourceName, or "motion" for one built in code.
+  std::string messageName() const { return sourceName.empty() ? "motion" : sourceName; }
 };
 
 }  // namespace motionseg
