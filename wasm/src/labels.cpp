@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "motionseg/error.h"
+#include "text_scan.h"
 #include "motionseg/metrics.h"
 
 namespace motionseg {
@@ -126,16 +127,11 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
   bool sawFirstRecord = false;
   std::vector<TruthSegment> truth;
   int lineNumber = 0;
-  std::size_t position = 0;
-  while (position < text.size()) {
-    // "\n", "\r\n" and a lone "\r" all end a line, as in the motion loaders (text_scan.h).
-    std::size_t newline = text.find_first_of("\r\n", position);
-    if (newline == std::string_view::npos) newline = text.size();
-    std::string_view line = text.substr(position, newline - position);
-    position = newline + 1;
-    if (newline < text.size() && text[newline] == '\r' && position < text.size() && text[position] == '\n')
-      ++position;
-    ++lineNumber;
+  // Lines as the motion loaders split them ("\n", "\r\n" or a lone "\r").
+  detail::LineScanner lines(text, fileName);
+  while (lines.nextLine()) {
+    const std::string_view line = lines.lineText();
+    lineNumber = lines.line();
     std::string trimmed = trim(line);
     if (trimmed.empty() || trimmed[0] == '#') continue;
 
