@@ -529,7 +529,7 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
           while (!v.empty() && detail::isTokenSeparator(v.front())) v.remove_prefix(1);
           while (!v.empty() && detail::isTokenSeparator(v.back())) v.remove_suffix(1);
           double rate;
-          if (detail::parseDouble(v, rate) && rate >= kMinFrameRate && rate <= kMaxFrameRate) motion.fps = rate;
+          if (detail::parseDouble(v, rate) && frameRateWithinLimits(rate)) motion.fps = rate;
         }
       }
       continue;

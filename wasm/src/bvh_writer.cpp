@@ -73,7 +73,7 @@ void validate(const Motion& motion, const std::string& file) {
     if (!finite(joint.offset) || !finite(joint.tip))
       fail("joint '" + joint.name + "' has a non-finite offset or tip");
   }
-  if (!(motion.fps >= kMinFrameRate && motion.fps <= kMaxFrameRate))
+  if (!frameRateWithinLimits(motion.fps))
     fail("the frame rate must be " + frameRateLimits());
   if (motion.frameCount < 0 || motion.frameCount > kMaxFrames)
     fail("frame count " + std::to_string(motion.frameCount) + " out of range");

@@ -141,7 +141,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   validate(params);
   const std::string file = motion.messageName();
   // The loaders refuse other rates (error.h); a motion built in code gets the same answer.
-  if (!(motion.fps >= kMinFrameRate && motion.fps <= kMaxFrameRate))
+  if (!frameRateWithinLimits(motion.fps))
     throw InputError(file, 0, "the frame rate " + std::to_string(motion.fps) + " is outside " +
                                   frameRateLimits());
   const auto started = Clock::now();

@@ -36,6 +36,8 @@ constexpr double kMinFrameRate = 0.1;
 constexpr double kMaxFrameRate = 10000;
 // "0.1 to 10000 frames per second", for messages.
 std::string frameRateLimits();
+// fps within those limits (false for NaN).
+inline bool frameRateWithinLimits(double fps) { return fps >= kMinFrameRate && fps <= kMaxFrameRate; }
 // Largest magnitude of any number in a motion file (a channel value, a BVH OFFSET, an ASF length,
 // position or axis angle; in file units, degrees or radians): 1e9 is beyond any capture, and
 // larger ones overflow the velocity features (found by fuzzing: an angle of 1e300 degrees, a
