@@ -15,12 +15,15 @@
 #include "motionseg/motion_io.h"
 #include "motionseg/synth.h"
 #include "cli_run.h"
+#include "clip_checks.h"
 #include "test_data.h"
 
 namespace motionseg {
 namespace {
 
 namespace fs = std::filesystem;
+using test::expectSameFrames;
+using test::expectSamePositions;
 
 const SynthSample& sample() {
   static const SynthSample s = synthesize(SynthOptions{});
@@ -144,15 +147,6 @@ TEST(ClipFileName, NumbersAndCleansNames) {
 
 // Every rotation and translation of clip frame f equals the take's frame start + f, bit for bit:
 // the clip's lines are the take's, read by the same loader.
-void expectSameFrames(const Motion& clip, const Motion& take, int start) {
-  ASSERT_EQ(clip.jointCount(), take.jointCount());
-  for (int f = 0; f < clip.frameCount; ++f)
-    for (int j = 0; j < clip.jointCount(); ++j) {
-      ASSERT_TRUE(clip.rotation(f, j).coeffs() == take.rotation(start + f, j).coeffs()) << f << " " << j;
-      ASSERT_TRUE(clip.translation(f, j) == take.translation(start + f, j)) << f << " " << j;
-    }
-}
-
 TEST(CutSourceText, BvhKeepsTheHeaderAndTheFrameLinesAsWritten) {
   // CRLF line breaks, a blank line among the frames and values written with many digits: all
   // pass through untouched.
@@ -234,15 +228,8 @@ TEST(CutSourceText, RefusesAnotherTextAMotionWithoutOneAndBadRanges) {
 // decimals written, every line but the root's as it was, and the root's angles continuous.
 void expectPlacedInOwnFormat(const Motion& take, const std::string& text, const std::string& clipText,
                              const Motion& clip, int start, double positionTolerance) {
-  const Motion expected = extractClip(take, start, start + clip.frameCount, /*inPlace=*/true);
-  ASSERT_EQ(clip.frameCount, expected.frameCount);
-  Pose a, b;
-  for (int f = 0; f < clip.frameCount; f += 7) {
-    forwardKinematics(clip, f, a);
-    forwardKinematics(expected, f, b);
-    for (int j = 0; j < clip.jointCount(); ++j)
-      ASSERT_LT((a.origins[j] - b.origins[j]).norm(), positionTolerance) << f << " " << j;
-  }
+  expectSamePositions(clip, extractClip(take, start, start + clip.frameCount, /*inPlace=*/true), 7,
+                      positionTolerance);
   // Every byte outside the root's values is the take's: each line of the clip, with the root's
   // values taken out, is a line of the take with its own taken out.
   const int rootValues = int(take.source.rootChannels.size());

@@ -14,10 +14,13 @@
 #include "motionseg/key_joints.h"
 #include "motionseg/kinematics.h"
 #include "motionseg/motion_io.h"
+#include "clip_checks.h"
 #include "test_data.h"
 
 using namespace motionseg;
 using motionseg::test::dataPath;
+using motionseg::test::expectSameFrames;
+using motionseg::test::expectSamePositions;
 
 namespace {
 
@@ -118,11 +121,8 @@ TEST(DataLoading, EveryFileCutsIntoClipsInItsOwnFormat) {
       const Motion clip = source.clip(start, end, /*inPlace=*/false);
       ASSERT_EQ(clip.frameCount, end - start);
       ASSERT_EQ(clip.fps, take.fps);
-      const std::size_t joints = take.joints.size();
-      for (std::size_t i = 0; i < clip.rotations.size(); ++i) {
-        ASSERT_TRUE(clip.rotations[i].coeffs() == take.rotations[start * joints + i].coeffs()) << start << " " << i;
-        ASSERT_TRUE(clip.translations[i] == take.translations[start * joints + i]) << start << " " << i;
-      }
+      SCOPED_TRACE(start);
+      expectSameFrames(clip, take, start);
     }
   }
 }
@@ -137,16 +137,7 @@ TEST(DataLoading, EveryFileCutsIntoClipsInPlaceInItsOwnFormat) {
     const Motion& take = source.take;
     const int start = take.frameCount / 3, end = 2 * take.frameCount / 3 + 1;
     const Motion clip = source.clip(start, end, /*inPlace=*/true);
-    const Motion expected = extractClip(take, start, end, /*inPlace=*/true);
-    ASSERT_EQ(clip.frameCount, expected.frameCount);
-    const double tolerance = 1e-5 * restHeight(take) + 1e-5;
-    Pose a, b;
-    for (int frame = 0; frame < clip.frameCount; frame += 5) {
-      forwardKinematics(clip, frame, a);
-      forwardKinematics(expected, frame, b);
-      for (int j = 0; j < clip.jointCount(); ++j)
-        ASSERT_LT((a.origins[j] - b.origins[j]).norm(), tolerance) << frame << " " << j;
-    }
+    expectSamePositions(clip, extractClip(take, start, end, /*inPlace=*/true), 5, 1e-5 * restHeight(take) + 1e-5);
   }
 }
 
