@@ -13,6 +13,8 @@ import {
   truthAsSegments,
   truthToCsv,
 } from '../../web/src/app/export-format';
+import type { MotionsegModule } from '../../web/src/core/module';
+import type { MotionsegClient } from '../../web/src/core/types';
 import { FakeClient } from './fake-client';
 
 const doc = {
@@ -110,12 +112,26 @@ const wasmPath = fileURLToPath(new URL('../../web/generated/motionseg_core.wasm'
 // As wasm-support.ts says where the data is (not imported: it loads the module, which may not be built).
 const dataPath = (relative: string) =>
   `${process.env.MOTIONSEG_DATA ?? fileURLToPath(new URL('../../../shared/data', import.meta.url))}/${relative}`;
+
+/**
+ * Runs `run` with a direct client on a fresh WASM module, disposed afterwards; imported when
+ * called, so that the file loads where web/generated has not been built.
+ */
+async function withWasmClient(run: (client: MotionsegClient, module: MotionsegModule) => Promise<void>): Promise<void> {
+  const { loadModule } = await import('../../web/src/core/module');
+  const { createDirectClient } = await import('../../web/src/core/client');
+  const module = await loadModule();
+  const client = createDirectClient(module);
+  try {
+    await run(client, module);
+  } finally {
+    client.dispose();
+  }
+}
+
 describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (needs web/generated, made by scripts/build.sh)', () => {
   it('parseLabels reads the export back and evaluate() scores it 100 %', async () => {
-    const { loadModule } = await import('../../web/src/core/module');
-    const { createDirectClient } = await import('../../web/src/core/client');
-    const client = createDirectClient(await loadModule());
-    try {
+    await withWasmClient(async (client) => {
       const sample = await client.synth(1);
       const motion = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
       const result = await client.segment(motion.id, {});
@@ -138,9 +154,7 @@ describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (need
       const fromJson = parseSegmentsJson(segmentsToJson({ motion: 'sample.bvh', frames: result.frames, fps: result.fps, segments: result.segments, names }), 'export.json');
       const again = await client.evaluate(result.segments, truthToCsv(fromJson), 'export.json', result.frames, result.fps);
       expect(again.accuracy).toBe(1);
-    } finally {
-      client.dispose();
-    }
+    });
   });
 });
 
@@ -149,11 +163,7 @@ const ownFormat = { inPlace: false, keepFormat: true };
 
 describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web/generated, made by scripts/build.sh)', () => {
   it('cuts the take into BVH files that load back with the right frames, names and placement', async () => {
-    const { loadModule } = await import('../../web/src/core/module');
-    const { createDirectClient } = await import('../../web/src/core/client');
-    const module = await loadModule();
-    const client = createDirectClient(module);
-    try {
+    await withWasmClient(async (client, module) => {
       const sample = await client.synth(1);
       const motion = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
       const truth = await client.parseLabels(sample.labels, 'sample.csv');
@@ -198,16 +208,10 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
       expect(Object.keys(back)).toEqual([...files.map((f) => f.name), index.name]);
       for (const f of files) expect(back[f.name]).toEqual(f.data);
       expect(strFromU8(back[index.name])).toBe(index.text);
-    } finally {
-      client.dispose();
-    }
+    });
   });
   it("keeps the format: the clips are the take's own lines, byte for byte, read back to its frames", async () => {
-    const { loadModule } = await import('../../web/src/core/module');
-    const { createDirectClient } = await import('../../web/src/core/client');
-    const module = await loadModule();
-    const client = createDirectClient(module);
-    try {
+    await withWasmClient(async (client, module) => {
       // A joint name in Latin-1 (0xE9) and CRLF line breaks: both reach the clip untouched.
       const take = strToU8(
         'HIERARCHY\r\nROOT h\u00e9ps\r\n{\r\n OFFSET 0 0 0\r\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\r\n' +
@@ -257,17 +261,11 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
       } finally {
         placedClip.dispose();
       }
-    } finally {
-      client.dispose();
-    }
+    });
   });
 
   it.skipIf(!existsSync(dataPath('cmu86_zhou_aca/86_01.amc')))('keeps the format of an AMC take: AMC clips, and its ASF in the zip', async () => {
-    const { loadModule } = await import('../../web/src/core/module');
-    const { createDirectClient } = await import('../../web/src/core/client');
-    const module = await loadModule();
-    const client = createDirectClient(module);
-    try {
+    await withWasmClient(async (client, module) => {
       const asf = readFileSync(dataPath('cmu86_zhou_aca/86.asf'));
       const amc = readFileSync(dataPath('cmu86_zhou_aca/86_01.amc'));
       const motion = await client.loadMotion([{ name: '86.asf', data: asf }, { name: '86_01.amc', data: amc }]);
@@ -288,8 +286,6 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
         back.dispose();
         take.dispose();
       }
-    } finally {
-      client.dispose();
-    }
+    });
   });
 });
