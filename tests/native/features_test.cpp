@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "motionseg/features.h"
 #include "motionseg/key_joints.h"
@@ -175,4 +176,26 @@ TEST(Features, EmptyAndSingleFrameMotions) {
   EXPECT_EQ(b.centre.cols(), 1);
   EXPECT_TRUE(combineFeatures(b).allFinite());
   EXPECT_TRUE(contextFeatures(b, 120, 1.0).allFinite());
+}
+
+TEST(Features, FrameDistancesHaveTheBitsOfFrameDistance) {
+  // Odd sizes, so that no SIMD width divides them, and values of every magnitude.
+  for (int rows : {1, 7, 51}) {
+    Eigen::MatrixXd x(rows, 37);
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < x.cols(); ++c) x(r, c) = std::sin(1.7 * r + 0.37 * c * c) * std::pow(10.0, (r + c) % 7 - 3);
+    const FrameDistances distances(x);
+    ASSERT_EQ(distances.frames(), 37);
+    std::vector<double> out(37);
+    for (int i = 0; i < x.cols(); ++i) {
+      const int first = i % 5, last = 37 - i % 3;
+      distances.euclidean(i, first, last, out.data());
+      for (int j = first; j < last; ++j) EXPECT_EQ(out[j - first], frameDistance(x, i, j)) << i << " " << j;
+      distances.squared(i, first, last, out.data());
+      for (int j = first; j < last; ++j) {
+        const double d = frameDistance(x, i, j);
+        EXPECT_EQ(std::sqrt(out[j - first]), d) << i << " " << j;
+      }
+    }
+  }
 }

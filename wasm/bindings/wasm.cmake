@@ -38,7 +38,9 @@ target_compile_options(motionseg_core PUBLIC -fexceptions)
 # current browser (Chrome 91+, Firefox 89+, Safari 16.4+) and in Node 20.
 # What closed the rest of the gap to native (86_09 from 1.65x to ~1.3x) was in the sources:
 # float32 cells and register-blocked lanes in the ACA table (aca.cpp), and noexcept scanning
-# functions (text_scan.h), which removed ~440,000 exception-trampoline calls per 86_09 load.
+# functions (text_scan.h), which removed ~440,000 exception-trampoline calls per 86_09 load;
+# then FrameDistances (features.h), feature-major distance rows for the bandwidth and CFSFDP
+# loops that had called frameDistance once per pair (86_01 from 1.53x to 1.22x wall-clock).
 set(MOTIONSEG_WASM_FLAGS "-O3 -msimd128" CACHE STRING
     "Optimisation flags for the WebAssembly module (compile and link)")
 separate_arguments(MOTIONSEG_WASM_OPT_LIST UNIX_COMMAND "${MOTIONSEG_WASM_FLAGS}")

@@ -107,13 +107,16 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   const int K = std::max(0, std::min(options.knn, n - 1));
 
   // kNN lists, one row of distances at a time (O(n K) memory).
+  const FrameDistances distances(points);
+  std::vector<double> fromFrame(n);
   std::vector<Neighbour> knn(std::size_t(n) * K);
   std::vector<Neighbour> row(n > 1 ? n - 1 : 0);
   out.rho.assign(n, 0.0);
   for (int i = 0; i < n; ++i) {
+    distances.euclidean(i, 0, n, fromFrame.data());
     int m = 0;
     for (int j = 0; j < n; ++j)
-      if (j != i) row[m++] = {frameDistance(points, i, j), j};
+      if (j != i) row[m++] = {fromFrame[j], j};
     std::partial_sort(row.begin(), row.begin() + K, row.end());
     for (int k = 0; k < K; ++k) {
       knn[std::size_t(i) * K + k] = row[k];
@@ -128,15 +131,20 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
                    [&](int a, int b) { return out.rho[a] > out.rho[b]; });
 
   // Eqs. 3-4: distance to the nearest denser point; the densest gets its largest distance.
+  // The points in density order, so that the denser points of each are one run [0, rank).
+  Eigen::MatrixXd byRank(points.rows(), n);
+  for (int rank = 0; rank < n; ++rank) byRank.col(rank) = points.col(byDensity[rank]);
+  const FrameDistances denser(byRank);
   out.delta.assign(n, 0.0);
   out.nearestHigher.assign(n, -1);
   for (int rank = 1; rank < n; ++rank) {
     const int i = byDensity[rank];
+    denser.euclidean(rank, 0, rank, fromFrame.data());
     double best = std::numeric_limits<double>::infinity();
     int bestIndex = -1;
     for (int r = 0; r < rank; ++r) {
       const int j = byDensity[r];
-      const double d = frameDistance(points, i, j);
+      const double d = fromFrame[r];
       if (d < best || (d == best && j < bestIndex)) {
         best = d;
         bestIndex = j;
@@ -147,8 +155,9 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   }
   {
     const int top = byDensity[0];
+    distances.euclidean(top, 0, n, fromFrame.data());
     double farthest = 0;
-    for (int j = 0; j < n; ++j) farthest = std::max(farthest, frameDistance(points, top, j));
+    for (int j = 0; j < n; ++j) farthest = std::max(farthest, fromFrame[j]);
     out.delta[top] = farthest;
   }
 

@@ -9,6 +9,7 @@
 
 #include "fixed_order_math.h"
 #include "motionseg/error.h"
+#include "motionseg/features.h"
 
 namespace motionseg {
 
@@ -24,33 +25,16 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
   FrameKernel kernel;
   kernel.n = int(features.cols());
   const int n = kernel.n;
-  const int d = int(features.rows());
   kernel.values.assign(std::size_t(n) * n, 0.0f);
   const double scale = -1.0 / (2.0 * sigma * sigma);
-  // Feature-major copy (row r holds feature r of every frame), so that the distances from
-  // frame i to all later frames are built one feature at a time over contiguous memory, many
-  // frames per SIMD instruction. Each distance still sums its features in order 0..d-1, so
-  // the values are the same as a frame-by-frame loop's (which no compiler may vectorise
-  // without reassociating the sum).
-  std::vector<double> byFeature(std::size_t(d) * n);
-  for (int j = 0; j < n; ++j)
-    for (int r = 0; r < d; ++r) byFeature[std::size_t(r) * n + j] = features(r, j);
+  const FrameDistances distances(features);
   std::vector<double> squared(n);
   for (int i = 0; i < n; ++i) {
     kernel.values[std::size_t(i) * n + i] = 1.0f;
     if (i + 1 == n) break;
     double* sum = squared.data() + i + 1;
     const int count = n - i - 1;
-    std::fill(sum, sum + count, 0.0);
-    for (int r = 0; r < d; ++r) {
-      const double* row = byFeature.data() + std::size_t(r) * n + i;
-      const double a = row[0];
-      const double* b = row + 1;
-      for (int j = 0; j < count; ++j) {
-        const double diff = a - b[j];
-        sum[j] += diff * diff;
-      }
-    }
+    distances.squared(i, i + 1, n, sum);
     // Row i to the right of the diagonal, contiguous so the exps vectorise (the clamp in a loop
     // of its own: GCC vectorises neither when they share one), then mirrored. Below -708 the
     // float is 0 either way (exp(-104) already rounds to 0 as a float).

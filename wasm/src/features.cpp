@@ -181,6 +181,32 @@ std::vector<int> contextMirrorRows() {
   return rows;
 }
 
+FrameDistances::FrameDistances(const Eigen::MatrixXd& features)
+    : frames_(int(features.cols())), rows_(int(features.rows())),
+      byFeature_(std::size_t(rows_) * std::size_t(frames_)) {
+  for (int j = 0; j < frames_; ++j)
+    for (int r = 0; r < rows_; ++r) byFeature_[std::size_t(r) * frames_ + j] = features(r, j);
+}
+
+void FrameDistances::squared(int i, int first, int last, double* out) const {
+  const int count = last - first;
+  std::fill(out, out + count, 0.0);
+  for (int r = 0; r < rows_; ++r) {
+    const double* row = byFeature_.data() + std::size_t(r) * frames_;
+    const double a = row[i];
+    const double* b = row + first;
+    for (int j = 0; j < count; ++j) {
+      const double diff = a - b[j];
+      out[j] += diff * diff;
+    }
+  }
+}
+
+void FrameDistances::euclidean(int i, int first, int last, double* out) const {
+  squared(i, first, last, out);
+  for (int j = 0; j < last - first; ++j) out[j] = std::sqrt(out[j]);
+}
+
 double frameDistance(const Eigen::MatrixXd& features, int i, int j) {
   double sum = 0;
   const double* a = features.col(i).data();

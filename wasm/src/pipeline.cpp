@@ -82,13 +82,14 @@ double kernelBandwidth(const Eigen::MatrixXd& features) {
   if (n < 2) return 1;
   const int m = std::max(1, int(std::ceil(kBandwidthFraction * (n - 1))));
   const int stride = std::max(1, (n + kBandwidthRows - 1) / kBandwidthRows);
-  std::vector<double> row(n - 1);
+  const FrameDistances distances(features);
+  std::vector<double> all(n), row(n - 1);
   double sum = 0;
   int rows = 0;
   for (int i = 0; i < n; i += stride) {
-    int c = 0;
-    for (int j = 0; j < n; ++j)
-      if (j != i) row[c++] = frameDistance(features, i, j);
+    distances.euclidean(i, 0, n, all.data());
+    std::copy(all.begin(), all.begin() + i, row.begin());
+    std::copy(all.begin() + i + 1, all.end(), row.begin() + i);
     std::nth_element(row.begin(), row.begin() + (m - 1), row.end());
     double s = 0;
     for (int k = 0; k < m; ++k) s += row[k];

@@ -82,4 +82,22 @@ std::vector<int> contextMirrorRows();
 // Euclidean distance between columns i and j: the paper's frame distance.
 double frameDistance(const Eigen::MatrixXd& features, int i, int j);
 
+// The same distances from one frame to a run of frames at once, for the O(n^2) loops (kernel,
+// bandwidth, CFSFDP). A feature-major copy lets the compiler take many frames per SIMD
+// instruction, while each distance still sums its features in order 0..d-1, so every value has
+// the bits of frameDistance (or of its square), natively and in WebAssembly alike.
+class FrameDistances {
+ public:
+  explicit FrameDistances(const Eigen::MatrixXd& features);
+  int frames() const { return frames_; }
+  // out[j - first] = |x_i - x_j|^2 for j in [first, last).
+  void squared(int i, int first, int last, double* out) const;
+  // out[j - first] = |x_i - x_j| for j in [first, last).
+  void euclidean(int i, int first, int last, double* out) const;
+
+ private:
+  int frames_ = 0, rows_ = 0;
+  std::vector<double> byFeature_;  // row r holds feature r of every frame
+};
+
 }  // namespace motionseg
