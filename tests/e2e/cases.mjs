@@ -464,6 +464,18 @@ cases.push(
       assert(Math.abs(moved - expected) <= 3, `the cut moved from ${cut} to about ${expected} (got ${moved})`);
       assert(after[0][1] === moved && after.length === before.length, 'the neighbouring segment follows the cut');
       assert(/\(edited\)/.test(await page.getByTestId('status').textContent()), 'the status says the result was edited');
+
+      // The drag is one edit: Ctrl+Z brings the engine's cut back, Ctrl+Shift+Z the moved one.
+      await page.keyboard.press('Control+z');
+      const undone = await rowRanges(page);
+      assert(JSON.stringify(undone) === JSON.stringify(before), `undo restores the segments: ${JSON.stringify(undone.slice(0, 2))}`);
+      assert(!/\(edited\)/.test(await page.getByTestId('status').textContent()), 'after undo the result is the engine\'s again');
+      assert(await page.getByTestId('undo').isDisabled(), 'nothing left to undo');
+      await page.keyboard.press('Control+Shift+z');
+      assert((await rowRanges(page))[1][0] === moved, 'redo moves the cut again');
+      await page.getByTestId('undo').click();
+      assert((await rowRanges(page))[1][0] === cut, 'the Undo button undoes too');
+      assert(await page.getByTestId('redo').isEnabled(), 'and Redo is offered');
     },
   },
   {

@@ -8,6 +8,15 @@ import {
   setCluster,
   splitAt,
 } from '../../web/src/app/segment-edit';
+import {
+  emptyHistory,
+  historyAfterEdit,
+  MAX_UNDO_STEPS,
+  redoEdit,
+  undoEdit,
+  type EditHistory,
+  type EditSnapshot,
+} from '../../web/src/app/edit-history';
 
 const base = [
   { start: 0, end: 100, cluster: 0 },
@@ -89,5 +98,59 @@ describe('clusters and names', () => {
   it('names clusters after their matched truth labels, once each', () => {
     expect(defaultClusterNames(3, [1, -1, 1], ['walk', 'jump'])).toEqual(['jump', 'cluster 2', 'cluster 3']);
     expect(defaultClusterNames(2)).toEqual(['cluster 1', 'cluster 2']);
+  });
+});
+
+describe('undo and redo', () => {
+  const engine: EditSnapshot = { segments: base, names: [], edited: false };
+  // Applies an edit to `state`, recording it as the studio does.
+  function apply(history: EditHistory, state: EditSnapshot, next: EditSnapshot) {
+    return { history: historyAfterEdit(history, state, next), state: next };
+  }
+
+  it('undoes and redoes a sequence of edits in order', () => {
+    const moved: EditSnapshot = { segments: moveCut(base, 1, 130), names: [], edited: true };
+    const renamed: EditSnapshot = { ...moved, names: ['walk'] };
+    let s = apply(emptyHistory(), engine, moved);
+    s = apply(s.history, s.state, renamed);
+    const once = undoEdit(s.history, s.state)!;
+    expect(once.snapshot).toEqual(moved);
+    const twice = undoEdit(once.history, once.snapshot)!;
+    expect(twice.snapshot).toEqual(engine);
+    expect(undoEdit(twice.history, twice.snapshot)).toBeNull();
+    const again = redoEdit(twice.history, twice.snapshot)!;
+    expect(again.snapshot).toEqual(moved);
+    expect(redoEdit(again.history, again.snapshot)!.snapshot).toEqual(renamed);
+  });
+
+  it('a new edit after an undo drops the redo steps', () => {
+    const moved: EditSnapshot = { segments: moveCut(base, 1, 130), names: [], edited: true };
+    const split: EditSnapshot = { segments: splitAt(base, 300), names: [], edited: true };
+    const s = apply(emptyHistory(), engine, moved);
+    const back = undoEdit(s.history, s.state)!;
+    expect(back.history.future).toHaveLength(1);
+    const other = historyAfterEdit(back.history, back.snapshot, split);
+    expect(other.future).toHaveLength(0);
+    expect(redoEdit(other, split)).toBeNull();
+    expect(undoEdit(other, split)!.snapshot).toEqual(engine);
+  });
+
+  it('an edit that changes nothing is not an undo step', () => {
+    const same: EditSnapshot = { segments: base.map((s) => ({ ...s })), names: [], edited: false };
+    expect(historyAfterEdit(emptyHistory(), engine, same).past).toHaveLength(0);
+    const flagged = historyAfterEdit(emptyHistory(), engine, { ...same, edited: true });
+    expect(flagged.past).toHaveLength(1);
+  });
+
+  it('keeps at most MAX_UNDO_STEPS steps, dropping the oldest', () => {
+    let history = emptyHistory();
+    let state = engine;
+    for (let i = 1; i <= MAX_UNDO_STEPS + 5; i++) {
+      const next: EditSnapshot = { segments: moveCut(base, 1, 100 + (i % 140)), names: [String(i)], edited: true };
+      history = historyAfterEdit(history, state, next);
+      state = next;
+    }
+    expect(history.past).toHaveLength(MAX_UNDO_STEPS);
+    expect(history.past[0].names).toEqual(['5']);
   });
 });

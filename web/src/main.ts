@@ -25,15 +25,18 @@ import {
   transportKey,
   type PlaybackState,
 } from './app/playback';
+import { emptyHistory, historyAfterEdit, redoEdit, undoEdit, type EditSnapshot } from './app/edit-history';
 import { compactClusters, coversExactly, mergeWithNext, moveCut, setCluster, splitAt } from './app/segment-edit';
 import {
   clusterNames,
   currentEntry,
   entryColours,
   initialNames,
+  snapshotOf,
   statusText,
   Store,
   truthTier,
+  withSnapshot,
   type AppState,
   type MotionEntry,
 } from './app/store';
@@ -150,6 +153,7 @@ async function start(): Promise<void> {
       truth: null,
       scores: null,
       edited: false,
+      history: emptyHistory(),
     };
     store.set({ motions: [...store.state.motions, entry] });
   }
@@ -176,7 +180,7 @@ async function start(): Promise<void> {
       const result = await client.segment(id, p, (progress) => {
         store.set({ busy: { task: `Segmenting ${name}`, stage: progress.stage, fraction: progress.fraction, cancellable: true } });
       });
-      store.updateMotion(id, (m) => ({ ...m, params: p, result, segments: result.segments.map((s) => ({ ...s })), names: [], scores: null, edited: false }));
+      store.updateMotion(id, (m) => ({ ...m, params: p, result, segments: result.segments.map((s) => ({ ...s })), names: [], scores: null, edited: false, history: emptyHistory() }));
       store.set({ busy: null });
       await evaluateEntry(id);
       finishStatus();
@@ -306,28 +310,39 @@ async function start(): Promise<void> {
   }
 
   // ---------------------------------------------------------------- edits
+  // Every hand edit goes through here, so that it can be undone: `change` makes the new entry,
+  // and `before` (default: the entry as it is) is what undo brings back.
+  function recordEdit(id: number, change: (entry: MotionEntry) => MotionEntry, before?: EditSnapshot): void {
+    store.updateMotion(id, (m) => {
+      const next = change(m);
+      return { ...next, history: historyAfterEdit(m.history, before ?? snapshotOf(m), snapshotOf(next)) };
+    });
+    finishStatus();
+    scheduleEvaluate(id);
+  }
+
   function edit(change: (segments: MotionEntry['segments']) => MotionEntry['segments']): void {
     const entry = currentEntry(store.state);
     if (!entry?.result) return;
     const segments = change(entry.segments);
     if (!coversExactly(segments, entry.motion.info.frames)) return; // never accept a broken tiling
-    store.updateMotion(entry.motion.id, (m) => ({ ...m, segments, edited: true }));
-    finishStatus();
-    scheduleEvaluate(entry.motion.id);
+    recordEdit(entry.motion.id, (m) => ({ ...m, segments, edited: true }));
   }
 
-  let dragBase: MotionEntry['segments'] | null = null;
+  // While a cut is dragged the segments follow the pointer; the drag is one edit when it ends.
+  let dragStart: { segments: MotionEntry['segments']; snapshot: EditSnapshot } | null = null;
   function dragCut(index: number, frame: number, done: boolean): void {
     const entry = currentEntry(store.state);
     if (!entry?.result) return;
-    dragBase ??= entry.segments;
-    const segments = moveCut(dragBase, index, frame);
-    store.updateMotion(entry.motion.id, (m) => ({ ...m, segments, edited: m.edited || done }));
-    if (done) {
-      dragBase = null;
-      finishStatus();
-      scheduleEvaluate(entry.motion.id);
+    dragStart ??= { segments: entry.segments, snapshot: snapshotOf(entry) };
+    const segments = moveCut(dragStart.segments, index, frame);
+    if (!done) {
+      store.updateMotion(entry.motion.id, (m) => ({ ...m, segments }));
+      return;
     }
+    const before = dragStart.snapshot;
+    dragStart = null;
+    recordEdit(entry.motion.id, (m) => ({ ...m, segments, edited: true }), before);
   }
 
   function rename(cluster: number, name: string): void {
@@ -335,7 +350,17 @@ async function start(): Promise<void> {
     if (!entry) return;
     const names = [...entry.names];
     names[cluster] = name;
-    store.updateMotion(entry.motion.id, (m) => ({ ...m, names }));
+    recordEdit(entry.motion.id, (m) => ({ ...m, names }));
+  }
+
+  function stepHistory(direction: 'undo' | 'redo'): void {
+    const entry = currentEntry(store.state);
+    if (!entry?.result) return;
+    const step = (direction === 'undo' ? undoEdit : redoEdit)(entry.history, snapshotOf(entry));
+    if (!step) return;
+    store.updateMotion(entry.motion.id, (m) => ({ ...withSnapshot(m, step.snapshot), history: step.history }));
+    finishStatus();
+    scheduleEvaluate(entry.motion.id);
   }
 
   // ---------------------------------------------------------------- export
@@ -446,12 +471,12 @@ async function start(): Promise<void> {
   $('zoom-out').addEventListener('click', () => timeline.zoomBy(2));
   $('zoom-fit').addEventListener('click', () => store.set({ view: fullView(frames()) }));
   $('split').addEventListener('click', () => edit((s) => splitAt(s, Math.floor(store.state.playback.frame))));
+  $('undo').addEventListener('click', () => stepHistory('undo'));
+  $('redo').addEventListener('click', () => stepHistory('redo'));
   $('undo-edits').addEventListener('click', () => {
     const entry = currentEntry(store.state);
     if (!entry?.result) return;
-    store.updateMotion(entry.motion.id, (m) => ({ ...m, segments: m.result!.segments.map((s) => ({ ...s })), edited: false }));
-    finishStatus();
-    scheduleEvaluate(entry.motion.id);
+    recordEdit(entry.motion.id, (m) => ({ ...m, segments: m.result!.segments.map((s) => ({ ...s })), edited: false }));
   });
 
   function jumpCut(direction: -1 | 1): void {
@@ -463,10 +488,16 @@ async function start(): Promise<void> {
   }
 
   document.addEventListener('keydown', (e) => {
-    if (e.ctrlKey || e.metaKey || e.altKey) return;
     const target = e.target as HTMLElement;
-    // Typing in a field, or Space/Enter on a focused control, keeps its usual meaning.
+    // Typing in a field, or Space/Enter on a focused control, keeps its usual meaning (a text
+    // field's Ctrl+Z undoes its own typing).
     if (target.closest('input:not([type=range]):not([type=checkbox]), select, textarea, [contenteditable]')) return;
+    if ((e.ctrlKey || e.metaKey) && !e.altKey && /^[zy]$/i.test(e.key)) {
+      stepHistory(e.key.toLowerCase() === 'y' || e.shiftKey ? 'redo' : 'undo');
+      e.preventDefault();
+      return;
+    }
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
     if ((e.key === ' ' || e.key === 'Enter') && target.closest('button, .button, summary, input')) return;
     const pb = store.state.playback;
     const n = frames();
@@ -564,6 +595,8 @@ async function start(): Promise<void> {
       renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
       for (const id of ['export-json', 'export-csv', 'export-png', 'export-clips']) $<HTMLButtonElement>(id).disabled = !entry?.result;
       $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
+      $<HTMLButtonElement>('undo').disabled = !entry?.result || entry.history.past.length === 0;
+      $<HTMLButtonElement>('redo').disabled = !entry?.result || entry.history.future.length === 0;
       statusEl.dataset.motion = entry?.motion.name ?? '';
       shownEntry = entry;
     }

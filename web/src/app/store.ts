@@ -3,6 +3,7 @@
 
 import type { LoadedMotion, Scores, Segment, SegmentationResult, SegmentParams, TruthSegment } from '../core/types';
 import { colourSlots, type ColourSlots } from './colors';
+import type { EditHistory, EditSnapshot } from './edit-history';
 import { distinctLabels, truthAsSegments } from './export-format';
 import { defaultClusterNames } from './segment-edit';
 import { initialPlayback, type PlaybackState } from './playback';
@@ -26,6 +27,8 @@ export interface MotionEntry {
   truth: Truth | null;
   scores: { final: Scores; initial: Scores } | null;
   edited: boolean;
+  /** Undo and redo of the hand edits since the last segmentation (edit-history.ts). */
+  history: EditHistory;
 }
 
 export interface AppState {
@@ -85,6 +88,16 @@ export class Store {
 
 export function currentEntry(state: AppState): MotionEntry | null {
   return state.motions.find((m) => m.motion.id === state.currentId) ?? null;
+}
+
+/** What an edit of `entry` may change, for its undo history. */
+export function snapshotOf(entry: MotionEntry): EditSnapshot {
+  return { segments: entry.segments, names: entry.names, edited: entry.edited };
+}
+
+/** `entry` showing `snapshot` (an undo or redo step). */
+export function withSnapshot(entry: MotionEntry, snapshot: EditSnapshot): MotionEntry {
+  return { ...entry, segments: [...snapshot.segments], names: [...snapshot.names], edited: snapshot.edited };
 }
 
 /** Colour slots for the three tiers of an entry (see colors.ts). */
