@@ -2,8 +2,11 @@
 // fails a case that logged a console error. Cases with needsData read /work/shared/data in place
 // (never copied) and are skipped without it.
 
-import { readFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { strFromU8, unzipSync } from 'fflate';
 
 const STATUS_DONE = /^\d+ segments?, \d+ clusters?, \d+(\.\d+)? s/;
@@ -440,6 +443,30 @@ cases.push(
       assert((await page.locator('#param-clusters').inputValue()) === '3', 'the Clusters field says 3');
       const title = await plot.locator('.u-title').textContent();
       assert(/k = 3\b/.test(title), `the weights plot now reads k = 3: ${title}`);
+    },
+  },
+  {
+    name: 'a take over a minute long is warned about under Clusters',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const explain = page.locator('#param-clusters-explain');
+      assert(!(await explain.getAttribute('class')).includes('warn'), 'the 30 s sample gets no warning');
+      // A 65 s synthetic take, made by the native CLI that the build puts beside the tests.
+      const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
+      const dir = mkdtempSync(join(tmpdir(), 'motionseg-long-'));
+      try {
+        const bvh = join(dir, 'long.bvh');
+        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'long.csv'), '--frames', '7800'], { encoding: 'utf8' });
+        assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
+        await page.getByTestId('file-input').setInputFiles(bvh);
+        await waitSegmented(page, 'long.bvh');
+      } finally {
+        rmSync(dir, { recursive: true, force: true });
+      }
+      const text = await explain.textContent();
+      assert((await explain.getAttribute('class')).includes('warn') && /65 s long/.test(text), `the long take is warned about: "${text}"`);
+      await page.getByTestId('motion-select').selectOption({ index: 0 });
+      assert(!(await explain.getAttribute('class')).includes('warn'), 'back on the sample, the warning goes');
     },
   },
   {

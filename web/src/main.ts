@@ -167,6 +167,7 @@ async function start(): Promise<void> {
       hoverFrame: null,
     });
     if (entry) params.show(entry.params);
+    params.showTakeLength(entry ? entry.motion.info.frames / entry.motion.info.fps : null);
   }
 
   // ---------------------------------------------------------------- engine calls

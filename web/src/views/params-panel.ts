@@ -24,6 +24,9 @@ export const PARAM_FIELDS: readonly Field[] = [
   { key: 'clusters', label: 'Clusters', explain: '0 = found by CFSFDP; a number forces k.', more: '0 lets CFSFDP choose k at the inflection point of the sorted weights; a number forces k clusters.', min: 0, max: 40, step: 1, value: 0 },
 ];
 
+/** Takes longer than this get a warning under Clusters (README, Limits: the automatic k on long takes). */
+export const LONG_TAKE_SECONDS = 60;
+
 export function defaultParams(): SegmentParams {
   return Object.fromEntries(PARAM_FIELDS.map((f) => [f.key, f.value])) as SegmentParams;
 }
@@ -92,6 +95,17 @@ export class ParamsPanel {
 
   reset(): void {
     this.show(defaultParams());
+  }
+
+  /** Says under Clusters when the shown motion is a long take, where the automatic k is unreliable. */
+  showTakeLength(seconds: number | null): void {
+    const explain = this.form.querySelector<HTMLElement>('#param-clusters-explain')!;
+    const field = PARAM_FIELDS.find((f) => f.key === 'clusters')!;
+    const long = seconds !== null && seconds > LONG_TAKE_SECONDS;
+    explain.textContent = long
+      ? `${field.explain} This take is ${Math.round(seconds)} s long: past a minute the automatic k is often off, so set it if the result looks wrong.`
+      : field.explain;
+    explain.classList.toggle('warn', long);
   }
 
   /** Busy state: the stage and fraction of the running job, or null when idle. */
