@@ -412,3 +412,41 @@ TEST(CliBench, JoinsHdm05CutsContinuously) {
   EXPECT_GT(jog, 0.0);
   EXPECT_LE(largestStep(243), jog);
 }
+
+TEST(CliBench, JoinsWholeTakesWithTheirTruth) {
+  const fs::path dir = scratch() / "takes";
+  fs::create_directories(dir);
+  synthFiles();  // scratch()/synth.bvh, 2400 frames
+  std::ofstream(dir / "ab.csv") << "start_frame,end_frame,label,end_boundary_lo,end_boundary_hi\n"
+                                   "1,1200,a,1150,1250\n1201,2400,b,2400,2400\n";
+  std::ofstream(dir / "bc.csv") << "1,1000,b\n1001,2400,c\n";
+  std::ofstream(dir / "arm.bvh") << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition "
+                                    "Zposition Zrotation Xrotation Yrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\n"
+                                    "MOTION\nFrames: 2\nFrame Time: 0.0083333\n0 0 0 0 0 0\n0 0 0 0 0 0\n";
+  std::ofstream(dir / "arm.csv") << "1,2,x\n";
+  auto take = [](const std::string& motion, const std::string& labels) {
+    return nlohmann::json{{"motion", motion}, {"labels", labels}};
+  };
+  std::ofstream(dir / "manifest.json") << nlohmann::json{
+      {"sequences",
+       {{{"name", "twice"}, {"takes", {take("synth.bvh", "takes/ab.csv"), take("synth.bvh", "takes/ab.csv")}}},
+        {{"name", "goes_on"}, {"takes", {take("synth.bvh", "takes/ab.csv"), take("synth.bvh", "takes/bc.csv")}}},
+        {{"name", "other_skeleton"}, {"takes", {take("synth.bvh", "takes/ab.csv"), take("takes/arm.bvh", "takes/arm.csv")}}}}}}
+                                                       .dump();
+  Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + scratch().string() +
+                 "' --out '" + (dir / "out").string() + "' --export '" + (dir / "export").string() + "'");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  EXPECT_EQ(results["sequences"][0]["frames"], 4800);
+  EXPECT_EQ(results["sequences"][0]["final"]["true_cuts"], 3);
+  // The second take's truth follows it; the seam is a cut without a transition range (+-0.5 s),
+  // and a behaviour that goes on across the seam stays one segment.
+  EXPECT_EQ(slurp(dir / "export" / "twice_labels.csv"),
+            "start_frame,end_frame,label,end_boundary_lo,end_boundary_hi\n"
+            "1,1200,a,1150,1250\n1201,2400,b,,\n2401,3600,a,3550,3650\n3601,4800,b,4800,4800\n");
+  EXPECT_EQ(slurp(dir / "export" / "goes_on_labels.csv"),
+            "start_frame,end_frame,label,end_boundary_lo,end_boundary_hi\n"
+            "1,1200,a,1150,1250\n1201,3400,b,,\n3401,4800,c,,\n");
+  EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("skeleton or frame rate differs"), std::string::npos)
+      << results["sequences"][2].dump();
+}

@@ -11,6 +11,9 @@
 //   "join": {"asf", "folder", "cuts_csv", "cuts": [file...]}: cuts of one actor played one after
 //           the other, each re-aligned to where the previous ended and the pose jump at each
 //           seam blended over +-0.25 s (blendSeam); the truth is the cuts;
+//   "takes": [{"motion", "asf"?, "labels"}...]: whole annotated takes played one after the
+//           other, re-aligned and blended as the cuts are; the truth is theirs, and each seam a
+//           cut scored within +-0.5 s (a long take with real labels);
 //   "synth": {"seed", "frames"}: the built-in synthetic sample (synth.h) and its truth.
 // Data folder: --data, else $MOTIONSEG_DATA, else the manifest's "data".
 //
@@ -122,10 +125,81 @@ void blendSeam(Motion& joined, int seam, int before, int after) {
   }
 }
 
+// Plays parts (single-action cuts, or whole annotated takes) one after another: each part is
+// re-aligned to where the previous one ended (appendAligned), its truth moves with it, and the
+// pose jump at every seam is blended (blendSeam).
+class Joiner {
+ public:
+  // Appends frames [from, to) of part, whose truth (in the part's own frames, inside [from, to))
+  // is shifted to the joined frames. A seam is a cut without a transition range (scored within
+  // +-0.5 s), unless the behaviour goes on across it: then the two truth segments are one.
+  void append(const Motion& part, int from, int to, std::vector<TruthSegment> truth, const std::string& path) {
+    if (parts_.empty()) {
+      sequence_.motion = part;
+      sequence_.motion.rotations.clear();
+      sequence_.motion.translations.clear();
+      sequence_.motion.frameCount = 0;
+      sequence_.motion.source = {};  // the join is no file's text
+    } else if (part.joints.size() != sequence_.motion.joints.size() || part.fps != sequence_.motion.fps) {
+      throw InputError(path, 0, "skeleton or frame rate differs from the parts before it");
+    }
+    const int start = sequence_.motion.frameCount, shift = start - from;
+    appendAligned(sequence_.motion, part, from, to);
+    parts_.push_back({start, sequence_.motion.frameCount});
+    std::vector<TruthSegment>& joined = sequence_.truth;
+    for (TruthSegment t : truth) {
+      t.start += shift;
+      t.end += shift;
+      if (t.endCutLo >= 0 && t.endCutHi >= 0) {
+        t.endCutLo += shift;
+        t.endCutHi += shift;
+      }
+      if (!joined.empty() && joined.back().end == start) {
+        joined.back().endCutLo = joined.back().endCutHi = -1;
+        if (joined.back().label == t.label) {
+          joined.back().end = t.end;
+          joined.back().endCutLo = t.endCutLo;
+          joined.back().endCutHi = t.endCutHi;
+          continue;
+        }
+      }
+      joined.push_back(t);
+    }
+  }
+
+  Sequence finish() && {
+    // Each side blends over at most a third of its part, so a short cut keeps its own middle.
+    const int blend = int(std::lround(kSeamBlendSeconds * sequence_.motion.fps));
+    for (std::size_t i = 1; i < parts_.size(); ++i) {
+      const auto [leftStart, leftEnd] = parts_[i - 1];
+      const auto [rightStart, rightEnd] = parts_[i];
+      blendSeam(sequence_.motion, rightStart, std::min(blend, (leftEnd - leftStart) / 3),
+                std::min(blend, (rightEnd - rightStart) / 3));
+    }
+    return std::move(sequence_);
+  }
+
+ private:
+  Sequence sequence_;
+  std::vector<std::pair<int, int>> parts_;  // joined frames [start, end) of each part
+};
+
 std::string requireString(const nlohmann::json& object, const char* key, const std::string& where) {
   if (!object.contains(key) || !object[key].is_string())
     throw InputError(where, 0, std::string("expected a string \"") + key + "\"");
   return object[key].get<std::string>();
+}
+
+// {"motion", "asf"?, "labels"}: a file pair under the data folder and its truth.
+Sequence loadAnnotated(const nlohmann::json& entry, const fs::path& data, const std::string& where) {
+  const std::string motion = (data / requireString(entry, "motion", where)).string();
+  const std::string asf = entry.contains("asf") ? (data / requireString(entry, "asf", where)).string() : "";
+  const std::string labels = (data / requireString(entry, "labels", where)).string();
+  Sequence sequence;
+  sequence.truth = parseLabelsCsv(readFile(labels), labels);
+  sequence.motion = loadMotionFiles(motion, asf);
+  requireLabelsCoverMotion(sequence.truth, labels, sequence.motion.frameCount, motion);
+  return sequence;
 }
 
 Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::string& where) {
@@ -163,7 +237,7 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
   }
 
   const AsfHandle asf = parseAsf(readFile(asfPath), asfPath);
-  Sequence sequence;
+  Joiner joiner;
   std::string actor;
   for (const auto& entry : join["cuts"]) {
     if (!entry.is_string()) throw InputError(where, 0, "expected cut file names as strings");
@@ -179,28 +253,23 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
     if (cut.frameCount < info->second.end)
       throw InputError(path, 0, "has " + std::to_string(cut.frameCount) + " frames, cuts_labels.csv says " +
                                     std::to_string(info->second.end));
-    if (sequence.motion.frameCount == 0) {
-      sequence.motion = cut;
-      sequence.motion.rotations.clear();
-      sequence.motion.translations.clear();
-      sequence.motion.frameCount = 0;
-      sequence.motion.source = {};  // the join is no file's text
-    } else if (cut.joints.size() != sequence.motion.joints.size() || cut.fps != sequence.motion.fps) {
-      throw InputError(path, 0, "skeleton or frame rate differs from the previous cuts");
-    }
-    const int start = sequence.motion.frameCount;
-    appendAligned(sequence.motion, cut, info->second.start - 1, info->second.end);
-    sequence.truth.push_back({start, sequence.motion.frameCount, info->second.label, -1, -1});
+    const int from = info->second.start - 1, to = info->second.end;
+    joiner.append(cut, from, to, {{from, to, info->second.label, -1, -1}}, path);
   }
-  // Each side blends over at most a third of its cut, so a short cut keeps its own middle.
-  const int blend = int(std::lround(kSeamBlendSeconds * sequence.motion.fps));
-  for (std::size_t i = 1; i < sequence.truth.size(); ++i) {
-    const TruthSegment& left = sequence.truth[i - 1];
-    const TruthSegment& right = sequence.truth[i];
-    blendSeam(sequence.motion, right.start, std::min(blend, (left.end - left.start) / 3),
-              std::min(blend, (right.end - right.start) / 3));
+  return std::move(joiner).finish();
+}
+
+// Whole annotated takes played one after another: a long take with real labels.
+Sequence joinTakes(const nlohmann::json& takes, const fs::path& data, const std::string& where) {
+  if (!takes.is_array() || takes.size() < 2)
+    throw InputError(where, 0, "expected \"takes\": an array of at least two {motion, asf?, labels}");
+  Joiner joiner;
+  for (const auto& take : takes) {
+    if (!take.is_object()) throw InputError(where, 0, "expected each take as {motion, asf?, labels}");
+    const Sequence one = loadAnnotated(take, data, where);
+    joiner.append(one.motion, 0, one.motion.frameCount, one.truth, one.motion.messageName());
   }
-  return sequence;
+  return std::move(joiner).finish();
 }
 
 Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const std::string& where,
@@ -218,13 +287,11 @@ Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const s
     SynthSample sample = synthesize(options);
     sequence.motion = std::move(sample.motion);
     sequence.truth = std::move(sample.truth);
+  } else if (entry.contains("takes")) {
+    sequence = joinTakes(entry["takes"], data, where);
+    sequence.motion.sourceName = requireString(entry, "name", where);
   } else {
-    const std::string motion = (data / requireString(entry, "motion", where)).string();
-    const std::string asf = entry.contains("asf") ? (data / requireString(entry, "asf", where)).string() : "";
-    const std::string labels = (data / requireString(entry, "labels", where)).string();
-    sequence.truth = parseLabelsCsv(readFile(labels), labels);
-    sequence.motion = loadMotionFiles(motion, asf);
-    requireLabelsCoverMotion(sequence.truth, labels, sequence.motion.frameCount, motion);
+    sequence = loadAnnotated(entry, data, where);
   }
   parseMs = msSince(started);
   return sequence;
