@@ -446,11 +446,11 @@ cases.push(
     },
   },
   {
-    name: 'a take over a minute long is warned about under Clusters',
+    name: 'a take over a minute long is segmented in windows, as Clusters and the weights plot say',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);
       const explain = page.locator('#param-clusters-explain');
-      assert(!(await explain.getAttribute('class')).includes('warn'), 'the 30 s sample gets no warning');
+      assert(!(await explain.getAttribute('class')).includes('long-take'), 'the 30 s sample gets no note');
       // A 65 s synthetic take, made by the native CLI that the build puts beside the tests.
       const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
       const dir = mkdtempSync(join(tmpdir(), 'motionseg-long-'));
@@ -464,9 +464,14 @@ cases.push(
         rmSync(dir, { recursive: true, force: true });
       }
       const text = await explain.textContent();
-      assert((await explain.getAttribute('class')).includes('warn') && /65 s long/.test(text), `the long take is warned about: "${text}"`);
+      assert((await explain.getAttribute('class')).includes('long-take') && /65 s take is segmented in windows/.test(text), `the long take's note: "${text}"`);
+      // Its initial segmentation was made in two windows of about 40 s, and the weights plot says so.
+      const weights = page.locator('#plot-weights');
+      assert((await weights.getAttribute('data-windows')) === '2', 'the weights plot knows of the two windows');
+      const title = await weights.locator('.u-title').textContent();
+      assert(/from 2 linked windows/.test(title), `the weights plot says where k came from: ${title}`);
       await page.getByTestId('motion-select').selectOption({ index: 0 });
-      assert(!(await explain.getAttribute('class')).includes('warn'), 'back on the sample, the warning goes');
+      assert(!(await explain.getAttribute('class')).includes('long-take'), 'back on the sample, the note goes');
     },
   },
   {

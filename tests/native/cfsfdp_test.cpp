@@ -403,3 +403,56 @@ TEST(CfsfdpSegments, AShortRunJoinsTheNeighbourItResembles) {
   EXPECT_EQ(s[0].cluster, 0);
   EXPECT_TRUE(labelsToSegments({}, {}, 1, Eigen::MatrixXd()).empty());
 }
+
+TEST(LinkWindows, JoinsNearClustersOfOtherWindowsOnly) {
+  // One feature; three windows of 10 points. Window 0: clusters at 0 and 10; window 1: at 0.2
+  // and 5; window 2: at 10.3 and 0.1. Each cluster's points spread +-0.5 around its centre.
+  Eigen::MatrixXd points(1, 30);
+  const double centre[6] = {0, 10, 0.2, 5, 10.3, 0.1};
+  for (int p = 0; p < 30; ++p) points(0, p) = centre[p / 5] + (p % 5 - 2) * 0.25;
+  std::vector<WindowSegmentation> windows = {
+      {0, {{0, 5, 0}, {5, 10, 1}}}, {10, {{0, 5, 0}, {5, 10, 1}}}, {20, {{0, 5, 0}, {5, 10, 1}}}};
+  // Spread sqrt(mean of 0.25^2 * {4, 1, 0, 1, 4}) ~ 0.35: centres 0.1-0.3 apart link, 5 and 10 do not.
+  std::vector<Segment> linked = linkWindows(windows, points, {}, 2.5);
+  std::vector<int> clusterAt(30);
+  for (const Segment& s : linked)
+    for (int p = s.start; p < s.end; ++p) clusterAt[p] = s.cluster;
+  EXPECT_EQ(clusterAt[0], clusterAt[10]);   // 0 and 0.2
+  EXPECT_EQ(clusterAt[0], clusterAt[25]);   // and 0.1
+  EXPECT_EQ(clusterAt[5], clusterAt[20]);   // 10 and 10.3
+  EXPECT_NE(clusterAt[15], clusterAt[0]);   // 5 stays apart
+  EXPECT_NE(clusterAt[15], clusterAt[5]);
+  EXPECT_NE(clusterAt[0], clusterAt[5]);
+  int k = 0;
+  for (const Segment& s : linked) k = std::max(k, s.cluster + 1);
+  EXPECT_EQ(k, 3);
+  ASSERT_FALSE(linked.empty());
+  EXPECT_EQ(linked.front().start, 0);
+  EXPECT_EQ(linked.back().end, 30);
+  for (std::size_t i = 1; i < linked.size(); ++i) {
+    EXPECT_EQ(linked[i].start, linked[i - 1].end);
+    EXPECT_NE(linked[i].cluster, linked[i - 1].cluster);  // same-cluster neighbours joined
+  }
+
+  // Two clusters of one window are never joined, however near: window 0's 0 and 0.05 stay two,
+  // and window 1's cluster at 0.04 joins the nearer one only (then 0 could join that group no
+  // more); window 2's 0.1 joins that group too, being nearer it than 0.
+  for (int p = 5; p < 10; ++p) points(0, p) = 0.05 + (p % 5 - 2) * 0.25;
+  for (int p = 10; p < 15; ++p) points(0, p) = 0.04 + (p % 5 - 2) * 0.25;
+  linked = linkWindows(windows, points, {}, 2.5);
+  for (const Segment& s : linked)
+    for (int p = s.start; p < s.end; ++p) clusterAt[p] = s.cluster;
+  EXPECT_NE(clusterAt[0], clusterAt[5]);
+  EXPECT_EQ(clusterAt[10], clusterAt[5]);
+  EXPECT_EQ(clusterAt[25], clusterAt[5]);
+
+  // A link ratio of 0 links nothing: 6 clusters.
+  linked = linkWindows(windows, points, {}, 0.0);
+  k = 0;
+  for (const Segment& s : linked) k = std::max(k, s.cluster + 1);
+  EXPECT_EQ(k, 6);
+
+  // Windows that do not tile the points are refused.
+  windows[1].offset = 11;
+  EXPECT_THROW(linkWindows(windows, points, {}, 2.5), std::invalid_argument);
+}

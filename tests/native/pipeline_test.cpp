@@ -365,3 +365,32 @@ TEST(Pipeline, SynthSampleSegmentsForEverySeed) {
   }
   EXPECT_GE(sum / 12, 0.80);
 }
+
+TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
+  // 100 s takes with each of 8 behaviours repeated. Segmented whole, these found 16, 7 and 5
+  // clusters and scored 0.686, 0.670 and 0.649; in linked windows 8, 8 and 10, and 0.76-0.82.
+  for (uint64_t seed : {2, 3, 5}) {
+    SynthOptions options;
+    options.seed = seed;
+    options.frames = 12000;
+    const SynthSample sample = synthesize(options);
+    const SegmentationResult r = segmentMotion(sample.motion, {});
+    EXPECT_EQ(r.initialWindows, 3) << "seed " << seed;  // about 40 s each
+    expectPartition(r.segments, r.frames);
+    expectPartition(r.initialSegments, r.frames);
+    // The teaching plots still get the whole take's decision graph.
+    EXPECT_EQ(r.rho.size(), r.reducedStart.size());
+    const Scores s = evaluate(r.segments, sample.truth, sample.motion.frameCount, sample.motion.fps);
+    EXPECT_GE(s.accuracy, 0.72) << "seed " << seed;
+    EXPECT_GE(r.k, 6) << "seed " << seed;
+    EXPECT_LE(r.k, 10) << "seed " << seed;
+  }
+  // A forced k, and takes up to a minute, are segmented whole.
+  SynthOptions options;
+  options.frames = 12000;
+  SegmentationParams forced;
+  forced.clusters = 8;
+  EXPECT_EQ(segmentMotion(synthesize(options).motion, forced).initialWindows, 1);
+  options.frames = 7200;
+  EXPECT_EQ(segmentMotion(synthesize(options).motion, {}).initialWindows, 1);
+}

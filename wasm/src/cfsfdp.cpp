@@ -450,4 +450,87 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
   return runs;
 }
 
+std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
+                                 const Eigen::MatrixXd& points, const std::vector<double>& weights,
+                                 double linkRatio) {
+  if (!weights.empty() && int(weights.size()) != points.cols())
+    throw std::invalid_argument("linkWindows: one weight per point");
+  auto weightOf = [&](int point) { return weights.empty() ? 1.0 : weights[point]; };
+  // Every window's clusters, numbered one after the other: their window, mean and spread.
+  struct Cluster {
+    int window = 0;
+    Eigen::VectorXd mean;
+    double spread = 0;
+  };
+  std::vector<Cluster> clusters;
+  std::vector<Segment> all;
+  int expected = 0;
+  for (int w = 0; w < int(windows.size()); ++w) {
+    const WindowSegmentation& window = windows[w];
+    const int base = int(clusters.size());
+    int local = 0;
+    for (const Segment& s : window.segments) {
+      const Segment moved{s.start + window.offset, s.end + window.offset, s.cluster};
+      if (moved.start != expected || moved.end <= moved.start || moved.end > points.cols() || s.cluster < 0)
+        throw std::invalid_argument("linkWindows: the windows' segments must tile the points in order");
+      expected = moved.end;
+      local = std::max(local, s.cluster + 1);
+      all.push_back({moved.start, moved.end, base + s.cluster});
+    }
+    clusters.resize(base + local, Cluster{w, Eigen::VectorXd::Zero(points.rows()), 0});
+  }
+  if (expected != points.cols()) throw std::invalid_argument("linkWindows: the windows must cover every point");
+  std::vector<double> total(clusters.size(), 0.0);
+  for (const Segment& s : all)
+    for (int p = s.start; p < s.end; ++p) {
+      clusters[s.cluster].mean += weightOf(p) * points.col(p);
+      total[s.cluster] += weightOf(p);
+    }
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    if (total[c] > 0) clusters[c].mean /= total[c];
+  for (const Segment& s : all)
+    for (int p = s.start; p < s.end; ++p)
+      clusters[s.cluster].spread += weightOf(p) * (points.col(p) - clusters[s.cluster].mean).squaredNorm();
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    clusters[c].spread = total[c] > 0 ? std::sqrt(clusters[c].spread / total[c]) : 0.0;
+
+  struct Pair {
+    double ratio;
+    int a, b;
+  };
+  std::vector<Pair> pairs;
+  const int m = int(clusters.size());
+  for (int a = 0; a < m; ++a)
+    for (int b = a + 1; b < m; ++b) {
+      if (clusters[a].window == clusters[b].window) continue;
+      const double spread = 0.5 * (clusters[a].spread + clusters[b].spread);
+      const double distance = (clusters[a].mean - clusters[b].mean).norm();
+      if (spread > 0 && distance < linkRatio * spread) pairs.push_back({distance / spread, a, b});
+    }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.ratio < y.ratio; });
+  // Union-find; each group knows the windows it holds, so that none ever holds one twice.
+  std::vector<int> group(m);
+  std::iota(group.begin(), group.end(), 0);
+  std::vector<std::vector<char>> holds(m, std::vector<char>(windows.size(), 0));
+  for (int c = 0; c < m; ++c) holds[c][clusters[c].window] = 1;
+  auto root = [&](int c) {
+    while (group[c] != c) c = group[c] = group[group[c]];
+    return c;
+  };
+  for (const Pair& pair : pairs) {
+    int a = root(pair.a), b = root(pair.b);
+    if (a == b) continue;
+    bool shared = false;
+    for (std::size_t w = 0; w < windows.size() && !shared; ++w) shared = holds[a][w] && holds[b][w];
+    if (shared) continue;
+    if (b < a) std::swap(a, b);
+    group[b] = a;
+    for (std::size_t w = 0; w < windows.size(); ++w) holds[a][w] = holds[a][w] || holds[b][w];
+  }
+  for (Segment& s : all) s.cluster = root(s.cluster);
+  all = mergeSameClusterRuns(all);
+  renumberByAppearance(all);
+  return all;
+}
+
 }  // namespace motionseg

@@ -49,6 +49,21 @@ constexpr double kMaxHalfCycleSeconds = 3.0;
 // touch), all other pairs 1.01-1.93; 0.85 sits in that gap. 13_29 0.861 -> 0.918 (k 8 -> 7),
 // 13_31 0.821 -> 0.899 (k 7 -> 6); nothing else changes.
 constexpr double kMirrorRatio = 0.85;
+// Takes longer than this get their initial segmentation window by window, the windows' clusters
+// then linked into one set (linkWindows, cfsfdp.h). In a long take the weights rho*delta decay
+// smoothly: every repetition of a behaviour brings a density peak of its own, so Eq. 7 finds no
+// knee at the true count (CMU 13_29, 13_30 and 13_31 played one after the other, 84 s: the
+// inflection at rank 2, where 13_29 alone has it at 10), and the split test cannot tell a new
+// behaviour from another repetition of one (valley ratios 0.68-0.72 for both). A window holds
+// few repetitions, as the 20-40 s takes CFSFDP does well on. Measured with windows of about
+// kWindowSeconds and kLinkRatio: the 13 join 0.695 -> 0.816 (k 5 -> 8 of 7), CMU 86_01 + 86_09
+// (78 s) unchanged at 0.943; 18 synthetic takes of 100-300 s 0.630 -> 0.78 (none below 0.6,
+// against 5), 12 of 65-80 s 0.671 -> 0.729. Windows of 35-50 s and link ratios of 1.8-3.5 all
+// gave the same within 0.01 (30 s windows cut 86_01 + 86_09 into three: 0.859). Shorter takes,
+// all the real ones included, are segmented whole, as before.
+constexpr double kLongTakeSeconds = 60.0;
+constexpr double kWindowSeconds = 40.0;
+constexpr double kLinkRatio = 2.5;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
 // frames (as Zhou's ACA sets it), so it follows the data's own scale.
 constexpr double kBandwidthFraction = 0.02;
@@ -121,6 +136,34 @@ int distinctClusters(const std::vector<Segment>& segments) {
   return k;
 }
 
+// CFSFDP on reduced frames [first, last) of the context, then the initial segments: short ones
+// absorbed and, for the automatic k, alternating and mirrored clusters merged (ids local to
+// the range). A forced k is the user's count of behaviours: kept as given.
+std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                                         int first, int last, double seconds, double rate,
+                                         const SegmentationParams& params, CfsfdpResult* decision = nullptr) {
+  const Eigen::MatrixXd points = context.middleCols(first, last - first);
+  const std::vector<double> pointWeights(weights.begin() + first, weights.begin() + last);
+  CfsfdpOptions options;
+  options.knn = params.knn;
+  options.clusters = params.clusters;
+  options.normalizeFeatures = false;  // done once for the whole take
+  // At least 2, so that a short capture can still show two behaviours.
+  options.maxClusters =
+      int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
+  CfsfdpResult dp = cfsfdp(points, options);
+  std::vector<Segment> segments =
+      labelsToSegments(dp.labels, pointWeights, kMinInitialSegmentSeconds * rate, points);
+  if (params.clusters == 0) {
+    segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights,
+                                        kMaxHalfCycleSeconds * rate);
+    segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
+                                         kMaxHalfCycleSeconds * rate, kMirrorRatio);
+  }
+  if (decision) *decision = std::move(dp);
+  return segments;
+}
+
 void validate(const SegmentationParams& p) {
   auto fail = [](const std::string& what) { throw InputError("parameters", 0, what); };
   if (p.knn < 1) fail("knn must be at least 1");
@@ -189,34 +232,31 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   report("cfsfdp", 0);
   std::vector<Segment> initialReduced;
   if (n >= 2) {
-    CfsfdpOptions options;
-    options.knn = params.knn;
-    options.clusters = params.clusters;
-    options.normalizeFeatures = false;  // done above
     const double seconds = frames / rate;
-    // At least 2, so that a short capture can still show two behaviours.
-    options.maxClusters = int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0,
-                                         double(options.maxClusters)));
-    const CfsfdpResult dp = cfsfdp(context, options);
-    result.rho = dp.rho;
-    result.delta = dp.delta;
-    result.weight = dp.weight;
-    result.centers = dp.centers;
-    result.sortedWeights = dp.sortedWeights;
-    result.inflectionRatio = dp.inflectionRatio;
+    // The decision graph of the whole take, which the teaching plots show in any case.
+    CfsfdpResult dp;
+    initialReduced = initialSegmentation(context, red.weight, 0, n, seconds, rate, params, &dp);
+    result.rho = std::move(dp.rho);
+    result.delta = std::move(dp.delta);
+    result.weight = std::move(dp.weight);
+    result.centers = std::move(dp.centers);
+    result.sortedWeights = std::move(dp.sortedWeights);
+    result.inflectionRatio = std::move(dp.inflectionRatio);
     result.inflection = dp.inflection;
-    result.subPeakRanks = dp.subPeakRanks;
-    result.splitRanks = dp.splitRanks;
+    result.subPeakRanks = std::move(dp.subPeakRanks);
+    result.splitRanks = std::move(dp.splitRanks);
     report("cfsfdp", 0.8);
-    initialReduced =
-        labelsToSegments(dp.labels, red.weight, kMinInitialSegmentSeconds * rate, context);
-    // A forced k is the user's count of behaviours: kept as given.
-    if (params.clusters == 0) {
-      initialReduced = mergeAlternatingClusters(initialReduced, kMinAlternatingRuns, red.weight,
-                                                kMaxHalfCycleSeconds * rate);
-      initialReduced = mergeMirroredAlternations(initialReduced, context, contextMirrorRows(),
-                                                 red.weight, kMaxHalfCycleSeconds * rate,
-                                                 kMirrorRatio);
+    // At least two windows, of at least two reduced frames each.
+    const int windows = std::min(std::max(2, int(std::lround(seconds / kWindowSeconds))), n / 2);
+    if (params.clusters == 0 && seconds > kLongTakeSeconds && windows >= 2) {
+      std::vector<WindowSegmentation> parts;
+      for (int w = 0; w < windows; ++w) {
+        const int first = int((long long)w * n / windows), last = int((long long)(w + 1) * n / windows);
+        const double windowSeconds = ((last < n ? red.start[last] : frames) - red.start[first]) / rate;
+        parts.push_back({first, initialSegmentation(context, red.weight, first, last, windowSeconds, rate, params)});
+      }
+      initialReduced = linkWindows(parts, context, red.weight, kLinkRatio);
+      result.initialWindows = windows;
     }
   } else if (n == 1) {
     result.rho = result.delta = result.weight = result.sortedWeights = {1.0};

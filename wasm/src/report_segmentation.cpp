@@ -121,7 +121,7 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
           {"fps", result.fps},
           {"k", result.k},
           {"segments", segmentsJson(result.segments)},
-          {"initial", {{"k", result.initialK}, {"segments", segmentsJson(result.initialSegments)}}},
+          {"initial", {{"k", result.initialK}, {"windows", result.initialWindows}, {"segments", segmentsJson(result.initialSegments)}}},
           {"aca", {{"segments", segmentsJson(result.acaSegments)}}},
           {"cut_decisions", decisions},
           {"params", paramsToJson(result.params)},

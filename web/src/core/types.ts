@@ -69,7 +69,8 @@ export interface SegmentationResult {
   fps: number;
   k: number;
   segments: Segment[];
-  initial: { k: number; segments: Segment[] };
+  /** windows: more than 1 on a long take, whose initial segmentation was made window by window, clusters linked. */
+  initial: { k: number; windows: number; segments: Segment[] };
   /** ACA's result before the cut refinement (not in the paper): the same segments, cuts unmoved. */
   aca: { segments: Segment[] };
   /**

@@ -24,7 +24,7 @@ export const PARAM_FIELDS: readonly Field[] = [
   { key: 'clusters', label: 'Clusters', explain: '0 = found by CFSFDP; a number forces k.', more: '0 lets CFSFDP choose k at the inflection point of the sorted weights; a number forces k clusters.', min: 0, max: 40, step: 1, value: 0 },
 ];
 
-/** Takes longer than this get a warning under Clusters (README, Limits: the automatic k on long takes). */
+/** Takes longer than this are segmented in linked windows when k is automatic (pipeline.cpp kLongTakeSeconds). */
 export const LONG_TAKE_SECONDS = 60;
 
 export function defaultParams(): SegmentParams {
@@ -97,15 +97,15 @@ export class ParamsPanel {
     this.show(defaultParams());
   }
 
-  /** Says under Clusters when the shown motion is a long take, where the automatic k is unreliable. */
+  /** Says under Clusters how a long take is segmented (pipeline.cpp kLongTakeSeconds). */
   showTakeLength(seconds: number | null): void {
     const explain = this.form.querySelector<HTMLElement>('#param-clusters-explain')!;
     const field = PARAM_FIELDS.find((f) => f.key === 'clusters')!;
     const long = seconds !== null && seconds > LONG_TAKE_SECONDS;
     explain.textContent = long
-      ? `${field.explain} This take is ${Math.round(seconds)} s long: past a minute the automatic k is often off, so set it if the result looks wrong.`
+      ? `${field.explain} This ${Math.round(seconds)} s take is segmented in windows of about 40 s, their clusters then linked; a number here segments it whole.`
       : field.explain;
-    explain.classList.toggle('warn', long);
+    explain.classList.toggle('long-take', long);
   }
 
   /** Busy state: the stage and fraction of the running job, or null when idle. */

@@ -115,7 +115,7 @@ export class TeachingPlots {
     }
     const t = model.result.teaching;
     this.buildDecision(t);
-    this.buildWeights(t);
+    this.buildWeights(t, model.result.initial);
     this.buildEnergy(t);
     this.showCut(0);
     this.buildSimilarityImage(t);
@@ -176,7 +176,7 @@ export class TeachingPlots {
     });
   }
 
-  private buildWeights(t: SegmentationResult['teaching']): void {
+  private buildWeights(t: SegmentationResult['teaching'], initial: SegmentationResult['initial']): void {
     const n = t.sortedWeights.length;
     if (n === 0) return this.empty(this.els.weights, 'No weights for this result.');
     // Only the head of the curve is informative; the long flat tail would squash it.
@@ -198,9 +198,17 @@ export class TeachingPlots {
       ...(split.size === 0 ? [] : [`${split.size} split off by a valley`]),
     ];
     const dropped = steps.length === 0 ? '' : ` (${t.inflection} at the inflection, ${steps.join(', ')})`;
+    // A long take's k comes from its windows (pipeline.cpp kLongTakeSeconds); the curve is still
+    // the whole take's, which shows why: it has no clear knee.
+    const windows = initial.windows;
+    this.els.weights.dataset.windows = String(windows);
+    const title =
+      windows > 1
+        ? `k = ${initial.k} from ${windows} linked windows (the whole take alone: ${k})`
+        : `Sorted weights ρ·δ: k = ${k}${dropped}`;
     const opts: uPlot.Options = {
       ...this.size(this.els.weights),
-      title: `Sorted weights ρ·δ: k = ${k}${dropped}`,
+      title,
       legend: { show: false },
       cursor: { x: false, y: false, points: { show: false }, drag: { x: false, y: false } },
       scales: { x: { time: false } },
