@@ -452,6 +452,22 @@ TEST(LinkWindows, JoinsNearClustersOfOtherWindowsOnly) {
   for (const Segment& s : linked) k = std::max(k, s.cluster + 1);
   EXPECT_EQ(k, 6);
 
+  // A target count links nearest first down to it, inside a window only when nothing else is
+  // left: 6 clusters to 2 puts the three near 0 together, then the 5 with the 10s.
+  for (int p = 5; p < 15; ++p) points(0, p) = centre[p / 5] + (p % 5 - 2) * 0.25;
+  linked = linkWindows(windows, points, {}, 2.5, 2);
+  for (const Segment& s : linked)
+    for (int p = s.start; p < s.end; ++p) clusterAt[p] = s.cluster;
+  EXPECT_EQ(clusterAt[0], clusterAt[10]);
+  EXPECT_EQ(clusterAt[0], clusterAt[25]);
+  EXPECT_EQ(clusterAt[5], clusterAt[20]);
+  EXPECT_EQ(clusterAt[15], clusterAt[5]);
+  EXPECT_NE(clusterAt[0], clusterAt[5]);
+  // ... and to 1 joins window 0's two clusters as well.
+  linked = linkWindows(windows, points, {}, 2.5, 1);
+  ASSERT_EQ(linked.size(), 1u);
+  EXPECT_EQ(linked[0].end, 30);
+
   // Windows that do not tile the points are refused.
   windows[1].offset = 11;
   EXPECT_THROW(linkWindows(windows, points, {}, 2.5), std::invalid_argument);

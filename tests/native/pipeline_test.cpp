@@ -385,12 +385,19 @@ TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
     EXPECT_GE(r.k, 6) << "seed " << seed;
     EXPECT_LE(r.k, 10) << "seed " << seed;
   }
-  // A forced k, and takes up to a minute, are segmented whole.
+  // A forced k is what the windows' clusters are linked into; takes up to a minute are
+  // segmented whole.
   SynthOptions options;
   options.frames = 12000;
   SegmentationParams forced;
   forced.clusters = 8;
-  EXPECT_EQ(segmentMotion(synthesize(options).motion, forced).initialWindows, 1);
+  const SegmentationResult linked = segmentMotion(synthesize(options).motion, forced);
+  EXPECT_EQ(linked.initialWindows, 3);
+  EXPECT_EQ(linked.initialK, 8);
+  forced.clusters = 40;  // more than the windows found in all: the whole take's answer
+  const SegmentationResult whole = segmentMotion(synthesize(options).motion, forced);
+  EXPECT_EQ(whole.initialWindows, 1);
+  EXPECT_GT(whole.initialK, 8);
   options.frames = 7200;
   EXPECT_EQ(segmentMotion(synthesize(options).motion, {}).initialWindows, 1);
 }

@@ -452,7 +452,7 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
 
 std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
                                  const Eigen::MatrixXd& points, const std::vector<double>& weights,
-                                 double linkRatio) {
+                                 double linkRatio, int targetClusters) {
   if (!weights.empty() && int(weights.size()) != points.cols())
     throw std::invalid_argument("linkWindows: one weight per point");
   auto weightOf = [&](int point) { return weights.empty() ? 1.0 : weights[point]; };
@@ -502,10 +502,11 @@ std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
   const int m = int(clusters.size());
   for (int a = 0; a < m; ++a)
     for (int b = a + 1; b < m; ++b) {
-      if (clusters[a].window == clusters[b].window) continue;
+      if (clusters[a].window == clusters[b].window && targetClusters == 0) continue;
       const double spread = 0.5 * (clusters[a].spread + clusters[b].spread);
       const double distance = (clusters[a].mean - clusters[b].mean).norm();
-      if (spread > 0 && distance < linkRatio * spread) pairs.push_back({distance / spread, a, b});
+      const double ratio = spread > 0 ? distance / spread : std::numeric_limits<double>::infinity();
+      if (targetClusters > 0 || ratio < linkRatio) pairs.push_back({ratio, a, b});
     }
   std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.ratio < y.ratio; });
   // Union-find; each group knows the windows it holds, so that none ever holds one twice.
@@ -517,16 +518,23 @@ std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
     while (group[c] != c) c = group[c] = group[group[c]];
     return c;
   };
-  for (const Pair& pair : pairs) {
-    int a = root(pair.a), b = root(pair.b);
-    if (a == b) continue;
-    bool shared = false;
-    for (std::size_t w = 0; w < windows.size() && !shared; ++w) shared = holds[a][w] && holds[b][w];
-    if (shared) continue;
-    if (b < a) std::swap(a, b);
-    group[b] = a;
-    for (std::size_t w = 0; w < windows.size(); ++w) holds[a][w] = holds[a][w] || holds[b][w];
-  }
+  int groups = m;
+  auto link = [&](bool acrossWindowsOnly) {
+    for (const Pair& pair : pairs) {
+      if (targetClusters > 0 && groups <= targetClusters) return;
+      int a = root(pair.a), b = root(pair.b);
+      if (a == b) continue;
+      bool shared = false;
+      for (std::size_t w = 0; w < windows.size() && !shared; ++w) shared = holds[a][w] && holds[b][w];
+      if (shared && acrossWindowsOnly) continue;
+      if (b < a) std::swap(a, b);
+      group[b] = a;
+      --groups;
+      for (std::size_t w = 0; w < windows.size(); ++w) holds[a][w] = holds[a][w] || holds[b][w];
+    }
+  };
+  link(true);
+  if (targetClusters > 0) link(false);
   for (Segment& s : all) s.cluster = root(s.cluster);
   all = mergeSameClusterRuns(all);
   renumberByAppearance(all);

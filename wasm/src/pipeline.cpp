@@ -59,8 +59,12 @@ constexpr double kMirrorRatio = 0.85;
 // kWindowSeconds and kLinkRatio: the 13 join 0.695 -> 0.816 (k 5 -> 8 of 7), CMU 86_01 + 86_09
 // (78 s) unchanged at 0.943; 18 synthetic takes of 100-300 s 0.630 -> 0.78 (none below 0.6,
 // against 5), 12 of 65-80 s 0.671 -> 0.729. Windows of 35-50 s and link ratios of 1.8-3.5 all
-// gave the same within 0.01 (30 s windows cut 86_01 + 86_09 into three: 0.859). Shorter takes,
-// all the real ones included, are segmented whole, as before.
+// gave the same within 0.01 (30 s windows cut 86_01 + 86_09 into three: 0.859). A forced k
+// links the windows' clusters into k: the 13 join with k 6, 7, 8 0.683, 0.748, 0.816, where
+// CFSFDP on the whole take gave 0.640, 0.528, 0.693 (its top-weighted centres are then two
+// phases of one exercise); the synthetic takes with k 8 0.698 -> 0.740; 86_01 + 86_09 with k
+// 6, 7, 8 0.862, 0.943, 0.929 against 0.876, 0.943, 0.927. Shorter takes, all the real ones
+// included, are segmented whole, as before.
 constexpr double kLongTakeSeconds = 60.0;
 constexpr double kWindowSeconds = 40.0;
 constexpr double kLinkRatio = 2.5;
@@ -248,15 +252,23 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     report("cfsfdp", 0.8);
     // At least two windows, of at least two reduced frames each.
     const int windows = std::min(std::max(2, int(std::lround(seconds / kWindowSeconds))), n / 2);
-    if (params.clusters == 0 && seconds > kLongTakeSeconds && windows >= 2) {
+    if (seconds > kLongTakeSeconds && windows >= 2) {
+      // Each window finds its own count; a forced k is how many behaviours their clusters are
+      // linked into (nearest first, the clusters of one window only when no other link is left).
+      SegmentationParams automatic = params;
+      automatic.clusters = 0;
       std::vector<WindowSegmentation> parts;
       for (int w = 0; w < windows; ++w) {
         const int first = int((long long)w * n / windows), last = int((long long)(w + 1) * n / windows);
         const double windowSeconds = ((last < n ? red.start[last] : frames) - red.start[first]) / rate;
-        parts.push_back({first, initialSegmentation(context, red.weight, first, last, windowSeconds, rate, params)});
+        parts.push_back({first, initialSegmentation(context, red.weight, first, last, windowSeconds, rate, automatic)});
       }
-      initialReduced = linkWindows(parts, context, red.weight, kLinkRatio);
-      result.initialWindows = windows;
+      std::vector<Segment> linked = linkWindows(parts, context, red.weight, kLinkRatio, params.clusters);
+      // Windows with fewer clusters in all than a forced k cannot make it: the whole take's answer stays.
+      if (params.clusters == 0 || distinctClusters(linked) == params.clusters) {
+        initialReduced = std::move(linked);
+        result.initialWindows = windows;
+      }
     }
   } else if (n == 1) {
     result.rho = result.delta = result.weight = result.sortedWeights = {1.0};

@@ -103,7 +103,7 @@ export class ParamsPanel {
     const field = PARAM_FIELDS.find((f) => f.key === 'clusters')!;
     const long = seconds !== null && seconds > LONG_TAKE_SECONDS;
     explain.textContent = long
-      ? `${field.explain} This ${Math.round(seconds)} s take is segmented in windows of about 40 s, their clusters then linked; a number here segments it whole.`
+      ? `${field.explain} This ${Math.round(seconds)} s take is segmented in windows of about 40 s, their clusters then linked; a number here says into how many.`
       : field.explain;
     explain.classList.toggle('long-take', long);
   }
