@@ -468,6 +468,15 @@ TEST(LinkWindows, JoinsNearClustersOfOtherWindowsOnly) {
   ASSERT_EQ(linked.size(), 1u);
   EXPECT_EQ(linked[0].end, 30);
 
+  // Clusters of one still pose (no spread, no distance) are one; a still pose elsewhere is not.
+  Eigen::MatrixXd still = Eigen::MatrixXd::Zero(1, 30);
+  still.rightCols(10).setConstant(1.0);
+  const std::vector<WindowSegmentation> wholeWindows = {{0, {{0, 10, 0}}}, {10, {{0, 10, 0}}}, {20, {{0, 10, 0}}}};
+  linked = linkWindows(wholeWindows, still, {}, 2.5);
+  ASSERT_EQ(linked.size(), 2u);
+  EXPECT_EQ(linked[0].end, 20);
+  EXPECT_NE(linked[0].cluster, linked[1].cluster);
+
   // Windows that do not tile the points are refused.
   windows[1].offset = 11;
   EXPECT_THROW(linkWindows(windows, points, {}, 2.5), std::invalid_argument);

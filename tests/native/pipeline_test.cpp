@@ -200,18 +200,23 @@ TEST(Pipeline, Deterministic) {
 }
 
 TEST(Pipeline, MotionThatNeverMovesIsOneSegment) {
-  const SegmentationResult r = segmentMotion(fixtureSkeleton(120, 900), {});
-  expectOneSegment(r);
-  expectFinite(r.rho);
-  expectFinite(r.delta);
-  expectFinite(r.energy);
-  for (float s : r.similarity) EXPECT_TRUE(std::isfinite(s));
+  // 7.5 s, and 100 s: a long take's windows each find the one pose, and are linked.
+  for (int frames : {900, 12000}) {
+    const SegmentationResult r = segmentMotion(fixtureSkeleton(120, frames), {});
+    expectOneSegment(r);
+    expectFinite(r.rho);
+    expectFinite(r.delta);
+    expectFinite(r.energy);
+    for (float s : r.similarity) EXPECT_TRUE(std::isfinite(s));
+  }
 }
 
 TEST(Pipeline, SingleBehaviourIsOneSegment) {
-  const Motion m = sequence(120, {{walk, 1200}});
-  const SegmentationResult r = segmentMotion(m, {});
-  expectOneSegment(r);
+  for (int frames : {1200, 9000}) {  // 10 s, and 75 s in two windows
+    const Motion m = sequence(120, {{walk, frames}});
+    const SegmentationResult r = segmentMotion(m, {});
+    expectOneSegment(r);
+  }
 }
 
 TEST(Pipeline, ShortAndTinyMotions) {

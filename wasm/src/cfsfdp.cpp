@@ -505,7 +505,10 @@ std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
       if (clusters[a].window == clusters[b].window && targetClusters == 0) continue;
       const double spread = 0.5 * (clusters[a].spread + clusters[b].spread);
       const double distance = (clusters[a].mean - clusters[b].mean).norm();
-      const double ratio = spread > 0 ? distance / spread : std::numeric_limits<double>::infinity();
+      // Two clusters of one still pose have no spread and no distance: they are one.
+      const double ratio = distance == 0 ? 0.0
+                           : spread > 0  ? distance / spread
+                                         : std::numeric_limits<double>::infinity();
       if (targetClusters > 0 || ratio < linkRatio) pairs.push_back({ratio, a, b});
     }
   std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.ratio < y.ratio; });
