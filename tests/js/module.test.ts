@@ -317,6 +317,22 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
     }
   });
 
+  test('a 65 s take, segmented in linked windows', async () => {
+    const longBvh = path.join(scratch, 'long.bvh');
+    expect(runNative(['synth', '--out', longBvh, '--labels', path.join(scratch, 'long.csv'), '--frames', '7800']).status).toBe(0);
+    const m = await module();
+    const motion = m.load(new Uint8Array(readFileSync(longBvh)), longBvh);
+    try {
+      const ours = m.segment(motion);
+      const theirs = JSON.parse(runNative(['segment', longBvh]).stdout);
+      expect(ours.initial.windows).toBe(2);
+      expect(ours.initial).toEqual(theirs.initial);
+      expect(ours.segments).toEqual(theirs.segments);
+    } finally {
+      motion.dispose();
+    }
+  });
+
   test.skipIf(!haveData)('86_01 with the Zhou ground truth, any segments evaluated', async () => {
     const m = await module();
     const c = { motion: 'cmu86_zhou_aca/86_01.amc', asf: 'cmu86_zhou_aca/86.asf' };
