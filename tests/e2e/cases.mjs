@@ -464,7 +464,7 @@ cases.push(
         rmSync(dir, { recursive: true, force: true });
       }
       const text = await explain.textContent();
-      assert((await explain.getAttribute('class')).includes('long-take') && /65 s take is segmented in windows/.test(text), `the long take's note: "${text}"`);
+      assert((await explain.getAttribute('class')).includes('long-take') && /65 s take was segmented in 2 windows/.test(text), `the long take's note: "${text}"`);
       // Its initial segmentation was made in two windows of about 40 s, and the weights plot says so.
       const weights = page.locator('#plot-weights');
       assert((await weights.getAttribute('data-windows')) === '2', 'the weights plot knows of the two windows');

@@ -167,7 +167,6 @@ async function start(): Promise<void> {
       hoverFrame: null,
     });
     if (entry) params.show(entry.params);
-    params.showTakeLength(entry ? entry.motion.info.frames / entry.motion.info.fps : null);
   }
 
   // ---------------------------------------------------------------- engine calls
@@ -595,6 +594,7 @@ async function start(): Promise<void> {
       renderTierLegend(entry);
       renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
       for (const id of ['export-json', 'export-csv', 'export-png', 'export-clips']) $<HTMLButtonElement>(id).disabled = !entry?.result;
+      params.showWindows(entry?.result ? { windows: entry.result.initial.windows, seconds: entry.result.frames / entry.result.fps } : null);
       $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
       $<HTMLButtonElement>('undo').disabled = !entry?.result || entry.history.past.length === 0;
       $<HTMLButtonElement>('redo').disabled = !entry?.result || entry.history.future.length === 0;

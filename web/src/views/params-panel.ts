@@ -24,9 +24,6 @@ export const PARAM_FIELDS: readonly Field[] = [
   { key: 'clusters', label: 'Clusters', explain: '0 = found by CFSFDP; a number forces k.', more: '0 lets CFSFDP choose k at the inflection point of the sorted weights; a number forces k clusters.', min: 0, max: 40, step: 1, value: 0 },
 ];
 
-/** Takes longer than this are segmented in linked windows when k is automatic (pipeline.cpp kLongTakeSeconds). */
-export const LONG_TAKE_SECONDS = 60;
-
 export function defaultParams(): SegmentParams {
   return Object.fromEntries(PARAM_FIELDS.map((f) => [f.key, f.value])) as SegmentParams;
 }
@@ -97,15 +94,15 @@ export class ParamsPanel {
     this.show(defaultParams());
   }
 
-  /** Says under Clusters how a long take is segmented (pipeline.cpp kLongTakeSeconds). */
-  showTakeLength(seconds: number | null): void {
+  /** Says under Clusters when the shown result was segmented in windows (a long take, pipeline.cpp kLongTakeSeconds). */
+  showWindows(shown: { windows: number; seconds: number } | null): void {
     const explain = this.form.querySelector<HTMLElement>('#param-clusters-explain')!;
     const field = PARAM_FIELDS.find((f) => f.key === 'clusters')!;
-    const long = seconds !== null && seconds > LONG_TAKE_SECONDS;
-    explain.textContent = long
-      ? `${field.explain} This ${Math.round(seconds)} s take is segmented in windows of about 40 s, their clusters then linked; a number here says into how many.`
+    const windowed = shown !== null && shown.windows > 1;
+    explain.textContent = windowed
+      ? `${field.explain} This ${Math.round(shown.seconds)} s take was segmented in ${shown.windows} windows, their clusters then linked; a number here says into how many.`
       : field.explain;
-    explain.classList.toggle('long-take', long);
+    explain.classList.toggle('long-take', windowed);
   }
 
   /** Busy state: the stage and fraction of the running job, or null when idle. */
