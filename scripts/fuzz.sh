@@ -37,6 +37,9 @@ build/native/motionseg synth --out build/fuzz/synth.bvh --labels build/fuzz/synt
 awk '/^Frames:/ { print "Frames: 200"; next } /^Frame Time:/ { print; body = 1; next }
      body && ++n > 200 { exit } { print }' build/fuzz/synth.bvh > build/fuzz/synth_200.bvh
 seed 0 build/fuzz/synth_200.bvh synth_200.bvh
+# The same frames 0.4 s apart: an 80 s take, segmented in linked windows.
+sed 's/^Frame Time:.*/Frame Time: 0.4/' build/fuzz/synth_200.bvh > build/fuzz/synth_200_slow.bvh
+seed 0 build/fuzz/synth_200_slow.bvh synth_200_slow.bvh
 seed 3 build/fuzz/synth.csv synth.csv
 
 build/fuzz/motionseg_fuzz build/fuzz/corpus "$seeds" -max_total_time="$seconds" -timeout=20 \

@@ -55,4 +55,10 @@ TEST(FuzzTarget, AShortSyntheticTakeAndItsDamageKeepEveryPromise) {
   options.frames = kSynthMinFrames;
   const std::string bvh = writeBvh(extractClip(synthesize(options).motion, 0, 200, false));
   runWithDamage(kBvh, bvh, 100);
+  // The same frames 0.4 s apart: an 80 s take, which is segmented in linked windows.
+  Motion slow = parseBvh(bvh, "synth_200_slow.bvh");
+  slow.fps = 2.5;
+  const std::string slowBvh = writeBvh(slow);
+  ASSERT_NE(slowBvh.find("Frame Time: 0.4"), std::string::npos);
+  runWithDamage(kBvh, slowBvh, 50);
 }
