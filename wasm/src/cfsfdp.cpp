@@ -455,11 +455,9 @@ std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
                                  double linkRatio, int targetClusters) {
   if (!weights.empty() && int(weights.size()) != points.cols())
     throw std::invalid_argument("linkWindows: one weight per point");
-  auto weightOf = [&](int point) { return weights.empty() ? 1.0 : weights[point]; };
   // Every window's clusters, numbered one after the other: their window, mean and spread.
   struct Cluster {
     int window = 0;
-    Eigen::VectorXd mean;
     double spread = 0;
   };
   std::vector<Cluster> clusters;
@@ -477,20 +475,17 @@ std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
       local = std::max(local, s.cluster + 1);
       all.push_back({moved.start, moved.end, base + s.cluster});
     }
-    clusters.resize(base + local, Cluster{w, Eigen::VectorXd::Zero(points.rows()), 0});
+    clusters.resize(base + local, Cluster{w, 0});
   }
   if (expected != points.cols()) throw std::invalid_argument("linkWindows: the windows must cover every point");
+  const Eigen::MatrixXd means = clusterMeans(points, weights, all);
   std::vector<double> total(clusters.size(), 0.0);
   for (const Segment& s : all)
     for (int p = s.start; p < s.end; ++p) {
-      clusters[s.cluster].mean += weightOf(p) * points.col(p);
-      total[s.cluster] += weightOf(p);
+      const double w = weights.empty() ? 1.0 : weights[p];
+      clusters[s.cluster].spread += w * (points.col(p) - means.col(s.cluster)).squaredNorm();
+      total[s.cluster] += w;
     }
-  for (std::size_t c = 0; c < clusters.size(); ++c)
-    if (total[c] > 0) clusters[c].mean /= total[c];
-  for (const Segment& s : all)
-    for (int p = s.start; p < s.end; ++p)
-      clusters[s.cluster].spread += weightOf(p) * (points.col(p) - clusters[s.cluster].mean).squaredNorm();
   for (std::size_t c = 0; c < clusters.size(); ++c)
     clusters[c].spread = total[c] > 0 ? std::sqrt(clusters[c].spread / total[c]) : 0.0;
 
@@ -504,7 +499,7 @@ std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
     for (int b = a + 1; b < m; ++b) {
       if (clusters[a].window == clusters[b].window && targetClusters == 0) continue;
       const double spread = 0.5 * (clusters[a].spread + clusters[b].spread);
-      const double distance = (clusters[a].mean - clusters[b].mean).norm();
+      const double distance = (means.col(a) - means.col(b)).norm();
       // Two clusters of one still pose have no spread and no distance: they are one.
       const double ratio = distance == 0 ? 0.0
                            : spread > 0  ? distance / spread
