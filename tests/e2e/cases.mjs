@@ -470,6 +470,16 @@ cases.push(
       assert((await weights.getAttribute('data-windows')) === '2', 'the weights plot knows of the two windows');
       const title = await weights.locator('.u-title').textContent();
       assert(/from 2 linked windows/.test(title), `the weights plot says where k came from: ${title}`);
+      // The CFSFDP tier marks where the second window begins, and says so on hover.
+      const canvas = page.locator('#timeline-canvas');
+      const starts = (await canvas.getAttribute('data-window-starts')).split(',').map(Number);
+      assert(starts.length === 2 && starts[0] === 0 && Math.abs(starts[1] - 3900) < 400, `two windows, the second from about frame 3900: ${starts}`);
+      const { last } = await frameCounter(page);
+      const box = await canvas.boundingBox();
+      const tiers = box.height - 18; // result and CFSFDP, no truth loaded
+      await page.mouse.move(box.x + 78 + (starts[1] / (last + 1)) * (box.width - 78), box.y + 18 + tiers * 0.75);
+      const tip = await page.locator('#timeline-tooltip').textContent();
+      assert(/window 2 of 2 begins at frame/.test(tip), `hovering the window line explains it: ${tip}`);
       await page.getByTestId('motion-select').selectOption({ index: 0 });
       assert(!(await explain.getAttribute('class')).includes('long-take'), 'back on the sample, the note goes');
     },

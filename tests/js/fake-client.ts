@@ -247,7 +247,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     fps,
     k: 2,
     segments,
-    initial: { k: 2, windows: 1, segments: initial },
+    initial: { k: 2, windows: [0], segments: initial },
     aca: { segments: segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 12 } : i === 0 ? { ...s, end: s.end - 12 } : s)) },
     cut_decisions: segments.slice(1).map((s) => {
       const frames = Array.from({ length: 30 }, (_, i) => s.start - 60 + 4 * i);

@@ -325,7 +325,8 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
     try {
       const ours = m.segment(motion);
       const theirs = JSON.parse(runNative(['segment', longBvh]).stdout);
-      expect(ours.initial.windows).toBe(2);
+      expect(ours.initial.windows).toHaveLength(2);
+      expect(ours.initial.windows[0]).toBe(0);
       expect(ours.initial).toEqual(theirs.initial);
       expect(ours.segments).toEqual(theirs.segments);
     } finally {

@@ -380,7 +380,10 @@ TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
     options.frames = 12000;
     const SynthSample sample = synthesize(options);
     const SegmentationResult r = segmentMotion(sample.motion, {});
-    EXPECT_EQ(r.initialWindows, 3) << "seed " << seed;  // about 40 s each
+    ASSERT_EQ(r.initialWindows.size(), 3u) << "seed " << seed;  // about 40 s each
+    EXPECT_EQ(r.initialWindows[0], 0);
+    EXPECT_NEAR(r.initialWindows[1], 4000, 10);
+    EXPECT_NEAR(r.initialWindows[2], 8000, 10);
     expectPartition(r.segments, r.frames);
     expectPartition(r.initialSegments, r.frames);
     // The teaching plots still get the whole take's decision graph.
@@ -397,12 +400,12 @@ TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
   SegmentationParams forced;
   forced.clusters = 8;
   const SegmentationResult linked = segmentMotion(synthesize(options).motion, forced);
-  EXPECT_EQ(linked.initialWindows, 3);
+  EXPECT_EQ(linked.initialWindows.size(), 3u);
   EXPECT_EQ(linked.initialK, 8);
   forced.clusters = 40;  // more than the windows found in all: the whole take's answer
   const SegmentationResult whole = segmentMotion(synthesize(options).motion, forced);
-  EXPECT_EQ(whole.initialWindows, 1);
+  EXPECT_EQ(whole.initialWindows, std::vector<int>{0});
   EXPECT_GT(whole.initialK, 8);
   options.frames = 7200;
-  EXPECT_EQ(segmentMotion(synthesize(options).motion, {}).initialWindows, 1);
+  EXPECT_EQ(segmentMotion(synthesize(options).motion, {}).initialWindows, std::vector<int>{0});
 }

@@ -267,7 +267,8 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
       // Windows with fewer clusters in all than a forced k cannot make it: the whole take's answer stays.
       if (params.clusters == 0 || distinctClusters(linked) == params.clusters) {
         initialReduced = std::move(linked);
-        result.initialWindows = windows;
+        result.initialWindows.clear();
+        for (const WindowSegmentation& part : parts) result.initialWindows.push_back(red.start[part.offset]);
       }
     }
   } else if (n == 1) {

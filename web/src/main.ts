@@ -594,7 +594,7 @@ async function start(): Promise<void> {
       renderTierLegend(entry);
       renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
       for (const id of ['export-json', 'export-csv', 'export-png', 'export-clips']) $<HTMLButtonElement>(id).disabled = !entry?.result;
-      params.showWindows(entry?.result ? { windows: entry.result.initial.windows, seconds: entry.result.frames / entry.result.fps } : null);
+      params.showWindows(entry?.result ? { windows: entry.result.initial.windows.length, seconds: entry.result.frames / entry.result.fps } : null);
       $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
       $<HTMLButtonElement>('undo').disabled = !entry?.result || entry.history.past.length === 0;
       $<HTMLButtonElement>('redo').disabled = !entry?.result || entry.history.future.length === 0;
@@ -651,7 +651,16 @@ async function start(): Promise<void> {
           scores: entry.scores?.final ?? null,
         },
       ];
-      if (entry.result) tiers.push({ id: 'initial', title: 'CFSFDP', segments: entry.result.initial.segments, slots: colours.initial, names: initialNames(entry) });
+      if (entry.result) {
+        tiers.push({
+          id: 'initial',
+          title: 'CFSFDP',
+          segments: entry.result.initial.segments,
+          slots: colours.initial,
+          names: initialNames(entry),
+          windowStarts: entry.result.initial.windows,
+        });
+      }
       if (entry.truth) {
         tiers.push({
           id: 'truth',

@@ -72,9 +72,10 @@ struct SegmentationResult {
   int initialK = 0;                // clusters of the initial segmentation: CFSFDP's, after short
                                    // segments are absorbed and alternating clusters merged
   std::vector<Segment> initialSegments;
-  int initialWindows = 1;          // windows the initial segmentation was made in: more than 1 on
-                                   // a long take, their clusters linked (cfsfdp.h linkWindows); the
-                                   // decision graph below is the whole take's either way
+  std::vector<int> initialWindows{0};  // first original frame of each window the initial
+                                       // segmentation was made in: more than one on a long take,
+                                       // their clusters linked (cfsfdp.h linkWindows); the
+                                       // decision graph below is the whole take's either way
 
   // Timing reduction: reduced frame r stands for original frames
   // [reducedStart[r], reducedStart[r + 1]) (the last one ends at `frames`).

@@ -30,7 +30,7 @@ nlohmann::json synthSummaryJson(const SynthSample& sample, uint64_t seed, const 
 SegmentationParams paramsFromJson(const nlohmann::json& json);
 nlohmann::json paramsToJson(const SegmentationParams& params);  // the same keys, all present
 
-// {frames, fps, k, segments:[{start,end,cluster}], initial:{k, windows, segments}, aca:{segments} (before
+// {frames, fps, k, segments:[{start,end,cluster}], initial:{k, windows:[first frame of each], segments}, aca:{segments} (before
 //  the cut refinement), cut_decisions:[{cut, aca, frames, to_before, to_after}] (what placed each
 //  cut; SegmentationResult::CutDecision), params, reduced_frames, energy:[J per iteration],
 //  timings_ms:{parse, features, cfsfdp, aca, total}}

@@ -69,8 +69,8 @@ export interface SegmentationResult {
   fps: number;
   k: number;
   segments: Segment[];
-  /** windows: more than 1 on a long take, whose initial segmentation was made window by window, clusters linked. */
-  initial: { k: number; windows: number; segments: Segment[] };
+  /** windows: the first frame of each window the initial segmentation was made in; more than one on a long take, their clusters linked. */
+  initial: { k: number; windows: number[]; segments: Segment[] };
   /** ACA's result before the cut refinement (not in the paper): the same segments, cuts unmoved. */
   aca: { segments: Segment[] };
   /**

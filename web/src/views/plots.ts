@@ -200,7 +200,7 @@ export class TeachingPlots {
     const dropped = steps.length === 0 ? '' : ` (${t.inflection} at the inflection, ${steps.join(', ')})`;
     // A long take's k comes from its windows (pipeline.cpp kLongTakeSeconds); the curve is still
     // the whole take's, which shows why: it has no clear knee.
-    const windows = initial.windows;
+    const windows = initial.windows.length;
     this.els.weights.dataset.windows = String(windows);
     const title =
       windows > 1

@@ -42,6 +42,8 @@ export interface Tier {
    * correct; on the truth tier, the window around each true cut where a cut counts.
    */
   scores?: Pick<Scores, 'reported_cuts' | 'true_cut_windows'> | null;
+  /** First frame of each window this tier was segmented in (a long take's initial tier); dashed lines. */
+  windowStarts?: readonly number[];
 }
 
 export interface TimelineModel {
@@ -241,6 +243,24 @@ export class Timeline {
         if (px < GUTTER - 2 || px > GUTTER + w + 2) continue;
         ctx.fillRect(Math.round(px) - 1, box.y - (tier.editable ? 2 : 0), 2, box.height + (tier.editable ? 4 : 0));
       }
+      // A long take's initial tier: where each window of its segmentation begins (over the cut
+      // tick that its first segment starts with).
+      if (tier.windowStarts) this.canvas.dataset.windowStarts = tier.windowStarts.join(',');
+      if (tier.windowStarts && tier.windowStarts.length > 1) {
+        ctx.save();
+        ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
+        ctx.lineWidth = 1;
+        ctx.setLineDash([3, 3]);
+        for (const start of tier.windowStarts.slice(1)) {
+          const px = Math.round(x(start)) + 0.5;
+          if (px < GUTTER || px > GUTTER + w) continue;
+          ctx.beginPath();
+          ctx.moveTo(px, box.y - 3);
+          ctx.lineTo(px, box.y + box.height + 3);
+          ctx.stroke();
+        }
+        ctx.restore();
+      }
       // Result tier: a dot at the foot of each scored cut, bluish green if it found a true cut,
       // vermilion if it counts as wrong (Okabe-Ito, told apart without red-green vision).
       for (let k = 1; k < tier.segments.length && tier.id === 'final' && tier.scores; k++) {
@@ -420,6 +440,14 @@ export class Timeline {
         );
       }
       if (notes.length) notes.unshift(`${tier.id === 'truth' ? 'true cut' : 'cut'} at frame ${at} (${sec(at)} s)`);
+    }
+    const starts = tier.windowStarts ?? [];
+    const windowAt = starts.findIndex((f, k) => k > 0 && Math.abs(frameToX(model.view, this.width, f) - x) <= 5);
+    if (windowAt > 0 && notes.length === 0) {
+      notes.push(
+        `window ${windowAt + 1} of ${starts.length} begins at frame ${starts[windowAt]} (${sec(starts[windowAt])} s):\n` +
+          'a long take gets its initial segmentation window by window,\nthe clusters of different windows linked where alike',
+      );
     }
     if (notes.length) {
       this.tooltip.textContent = notes.join('\n');
