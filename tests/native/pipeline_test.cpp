@@ -382,8 +382,10 @@ TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
     const SegmentationResult r = segmentMotion(sample.motion, {});
     ASSERT_EQ(r.initialWindows.size(), 3u) << "seed " << seed;  // about 40 s each
     EXPECT_EQ(r.initialWindows[0], 0);
-    EXPECT_NEAR(r.initialWindows[1], 4000, 10);
-    EXPECT_NEAR(r.initialWindows[2], 8000, 10);
+    // A third of the reduced frames each, so about a third of the take (merged runs of
+    // near-identical frames make the reduced frames uneven in time).
+    EXPECT_NEAR(r.initialWindows[1], 4000, 400);
+    EXPECT_NEAR(r.initialWindows[2], 8000, 400);
     expectPartition(r.segments, r.frames);
     expectPartition(r.initialSegments, r.frames);
     // The teaching plots still get the whole take's decision graph.
