@@ -30,6 +30,24 @@ const SynthSample& sample() {
   return s;
 }
 
+// CMU 86_01 with its ASF, as text and loaded: read once for the tests that cut it as it is.
+struct AmcTake {
+  std::string asfPath, asfText, text;
+  Motion take;
+};
+const AmcTake& cmu8601() {
+  static const AmcTake t = [] {
+    AmcTake out;
+    out.asfPath = test::dataPath("cmu86_zhou_aca/86.asf");
+    out.asfText = readFile(out.asfPath);
+    const std::string amcPath = test::dataPath("cmu86_zhou_aca/86_01.amc");
+    out.text = readFile(amcPath);
+    out.take = loadMotion(out.text, amcPath, out.asfText, out.asfPath);
+    return out;
+  }();
+  return t;
+}
+
 // World origins of every joint at one frame.
 std::vector<Eigen::Vector3d> originsAt(const Motion& motion, int frame) {
   Pose pose;
@@ -185,10 +203,7 @@ TEST(CutSourceText, BvhOfTheSampleReadsBackToTheTakesFrames) {
 
 TEST(CutSourceText, AmcRenumbersTheFramesAndKeepsTheirLines) {
   MOTIONSEG_REQUIRE_DATA();
-  const std::string asfPath = test::dataPath("cmu86_zhou_aca/86.asf");
-  const std::string amcPath = test::dataPath("cmu86_zhou_aca/86_01.amc");
-  const std::string asfText = readFile(asfPath), text = readFile(amcPath);
-  const Motion take = loadMotion(text, amcPath, asfText, asfPath);
+  const auto& [asfPath, asfText, text, take] = cmu8601();
   const std::string clip = cutSourceText(take, text, 1184, 1500, false);
   // The header as written, then frame 1185 of the take as frame 1 of the clip (the file's line
   // breaks are CRLF). Compared with == rather than EXPECT_EQ, which would print megabytes.
@@ -269,10 +284,7 @@ TEST(CutSourceText, InPlaceBvhMovesOnlyTheRootsValues) {
 
 TEST(CutSourceText, InPlaceAmcRewritesTheRootLineInItsOrderAxisAndUnit) {
   MOTIONSEG_REQUIRE_DATA();
-  const std::string asfPath = test::dataPath("cmu86_zhou_aca/86.asf");
-  const std::string amcPath = test::dataPath("cmu86_zhou_aca/86_01.amc");
-  const std::string asfText = readFile(asfPath), text = readFile(amcPath);
-  const Motion take = loadMotion(text, amcPath, asfText, asfPath);
+  const auto& [asfPath, asfText, text, take] = cmu8601();
   const std::string clipText = cutSourceText(take, text, 1184, 2400, /*inPlace=*/true);
   const Motion clip = loadMotion(clipText, "clip.amc", asfText, asfPath);
   expectPlacedInOwnFormat(take, text, clipText, clip, 1184, 1e-4 * restHeight(take));
@@ -314,9 +326,9 @@ TEST(CutSourceText, InPlaceSeparatesValuesAsTheLoadersDo) {
 
 TEST(CutSourceText, InPlaceFindsAnAmcRootNamedBeforeAVerticalTab) {
   MOTIONSEG_REQUIRE_DATA();
-  const std::string asfPath = test::dataPath("cmu86_zhou_aca/86.asf");
-  const std::string asfText = readFile(asfPath);
-  std::string text = readFile(test::dataPath("cmu86_zhou_aca/86_01.amc"));
+  const std::string& asfPath = cmu8601().asfPath;
+  const std::string& asfText = cmu8601().asfText;
+  std::string text = cmu8601().text;
   for (std::size_t at = text.find("\nroot "); at != std::string::npos; at = text.find("\nroot ", at)) text[at + 5] = '\v';
   const Motion take = loadMotion(text, "take.amc", asfText, asfPath);
   const std::string clipText = cutSourceText(take, text, 100, 400, /*inPlace=*/true);
