@@ -341,8 +341,10 @@ async function start(): Promise<void> {
       return;
     }
     const before = dragStart.snapshot;
+    const moved = segments.some((s, i) => s.start !== dragStart!.segments[i].start);
     dragStart = null;
-    recordEdit(entry.motion.id, (m) => ({ ...m, segments, edited: true }), before);
+    // A cut dropped where it was picked up is no edit (and no undo step).
+    recordEdit(entry.motion.id, (m) => ({ ...m, segments, edited: before.edited || moved }), before);
   }
 
   function rename(cluster: number, name: string): void {
