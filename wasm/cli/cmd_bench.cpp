@@ -33,6 +33,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "args.h"
@@ -134,17 +135,15 @@ class Joiner {
   // is shifted to the joined frames. A seam is a cut without a transition range (scored within
   // +-0.5 s), unless the behaviour goes on across it: then the two truth segments are one.
   void append(const Motion& part, int from, int to, std::vector<TruthSegment> truth, const std::string& path) {
+    const int start = sequence_.motion.frameCount, shift = start - from;
     if (parts_.empty()) {
-      sequence_.motion = part;
-      sequence_.motion.rotations.clear();
-      sequence_.motion.translations.clear();
-      sequence_.motion.frameCount = 0;
-      sequence_.motion.source = {};  // the join is no file's text
+      // The first part as it stands; a clip carries no file text, and the join is no file's.
+      sequence_.motion = extractClip(part, from, to, /*inPlace=*/false);
     } else if (part.joints.size() != sequence_.motion.joints.size() || part.fps != sequence_.motion.fps) {
       throw InputError(path, 0, "skeleton or frame rate differs from the parts before it");
+    } else {
+      appendAligned(sequence_.motion, part, from, to);
     }
-    const int start = sequence_.motion.frameCount, shift = start - from;
-    appendAligned(sequence_.motion, part, from, to);
     parts_.push_back({start, sequence_.motion.frameCount});
     std::vector<TruthSegment>& joined = sequence_.truth;
     for (TruthSegment t : truth) {
@@ -266,8 +265,8 @@ Sequence joinTakes(const nlohmann::json& takes, const fs::path& data, const std:
   Joiner joiner;
   for (const auto& take : takes) {
     if (!take.is_object()) throw InputError(where, 0, "expected each take as {motion, asf?, labels}");
-    const Sequence one = loadAnnotated(take, data, where);
-    joiner.append(one.motion, 0, one.motion.frameCount, one.truth, one.motion.messageName());
+    Sequence one = loadAnnotated(take, data, where);
+    joiner.append(one.motion, 0, one.motion.frameCount, std::move(one.truth), one.motion.messageName());
   }
   return std::move(joiner).finish();
 }
