@@ -455,7 +455,8 @@ std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
                                  double linkRatio, int targetClusters) {
   if (!weights.empty() && int(weights.size()) != points.cols())
     throw std::invalid_argument("linkWindows: one weight per point");
-  // Every window's clusters, numbered one after the other: their window, mean and spread.
+  // Every window's clusters, numbered one after the other: their window and spread (their means
+  // from clusterMeans below).
   struct Cluster {
     int window = 0;
     double spread = 0;

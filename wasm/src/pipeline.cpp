@@ -102,13 +102,12 @@ double kernelBandwidth(const Eigen::MatrixXd& features) {
   const int m = std::max(1, int(std::ceil(kBandwidthFraction * (n - 1))));
   const int stride = std::max(1, (n + kBandwidthRows - 1) / kBandwidthRows);
   const FrameDistances distances(features);
-  std::vector<double> all(n), row(n - 1);
+  std::vector<double> row(n - 1);  // frame i's distances to every other frame, in frame order
   double sum = 0;
   int rows = 0;
   for (int i = 0; i < n; i += stride) {
-    distances.euclidean(i, 0, n, all.data());
-    std::copy(all.begin(), all.begin() + i, row.begin());
-    std::copy(all.begin() + i + 1, all.end(), row.begin() + i);
+    distances.euclidean(i, 0, i, row.data());
+    distances.euclidean(i, i + 1, n, row.data() + i);
     std::nth_element(row.begin(), row.begin() + (m - 1), row.end());
     double s = 0;
     for (int k = 0; k < m; ++k) s += row[k];
