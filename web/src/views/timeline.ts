@@ -116,6 +116,9 @@ export class Timeline {
 
   update(model: TimelineModel): void {
     this.model = model;
+    // The window starts drawn on a long take's initial tier, for scripts and tests.
+    const starts = (model.tiers.find((t) => t.windowStarts)?.windowStarts ?? []).join(',');
+    if (this.canvas.dataset.windowStarts !== starts) this.canvas.dataset.windowStarts = starts;
     this.requestDraw();
   }
 
@@ -245,7 +248,6 @@ export class Timeline {
       }
       // A long take's initial tier: where each window of its segmentation begins (over the cut
       // tick that its first segment starts with).
-      if (tier.windowStarts) this.canvas.dataset.windowStarts = tier.windowStarts.join(',');
       if (tier.windowStarts && tier.windowStarts.length > 1) {
         ctx.save();
         ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
