@@ -60,12 +60,7 @@ TEST(ExtractClip, KeepsTheTakesFramesExactly) {
   const Motion clip = extractClip(take, 1000, 1360, /*inPlace=*/false);
   ASSERT_EQ(clip.frameCount, 360);
   EXPECT_EQ(clip.fps, take.fps);
-  ASSERT_EQ(clip.jointCount(), take.jointCount());
-  for (int f = 0; f < clip.frameCount; f += 37)
-    for (int j = 0; j < clip.jointCount(); ++j) {
-      EXPECT_TRUE(clip.rotation(f, j).coeffs() == take.rotation(1000 + f, j).coeffs());
-      EXPECT_TRUE(clip.translation(f, j) == take.translation(1000 + f, j));
-    }
+  expectSameFrames(clip, take, 1000);
 }
 
 TEST(ExtractClip, InPlaceStartsAtTheOriginFacingForwardWithThePosesKept) {
