@@ -399,13 +399,14 @@ TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
   // segmented whole.
   SynthOptions options;
   options.frames = 12000;
+  const Motion take = synthesize(options).motion;
   SegmentationParams forced;
   forced.clusters = 8;
-  const SegmentationResult linked = segmentMotion(synthesize(options).motion, forced);
+  const SegmentationResult linked = segmentMotion(take, forced);
   EXPECT_EQ(linked.initialWindows.size(), 3u);
   EXPECT_EQ(linked.initialK, 8);
   forced.clusters = 40;  // more than the windows found in all: the whole take's answer
-  const SegmentationResult whole = segmentMotion(synthesize(options).motion, forced);
+  const SegmentationResult whole = segmentMotion(take, forced);
   EXPECT_EQ(whole.initialWindows, std::vector<int>{0});
   EXPECT_GT(whole.initialK, 8);
   options.frames = 7200;
