@@ -197,5 +197,13 @@ TEST(Features, FrameDistancesHaveTheBitsOfFrameDistance) {
         EXPECT_EQ(std::sqrt(out[j - first]), d) << i << " " << j;
       }
     }
+    // In a given column order (CFSFDP's density order), frame j is column order[j].
+    const std::vector<int> order = {36, 0, 17, 17, 5};
+    const FrameDistances reordered(x, order);
+    ASSERT_EQ(reordered.frames(), 5);
+    for (int i = 0; i < 5; ++i) {
+      reordered.euclidean(i, 0, 5, out.data());
+      for (int j = 0; j < 5; ++j) EXPECT_EQ(out[j], frameDistance(x, order[i], order[j])) << i << " " << j;
+    }
   }
 }

@@ -132,9 +132,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
 
   // Eqs. 3-4: distance to the nearest denser point; the densest gets its largest distance.
   // The points in density order, so that the denser points of each are one run [0, rank).
-  Eigen::MatrixXd byRank(points.rows(), n);
-  for (int rank = 0; rank < n; ++rank) byRank.col(rank) = points.col(byDensity[rank]);
-  const FrameDistances denser(byRank);
+  const FrameDistances denser(points, byDensity);
   out.delta.assign(n, 0.0);
   out.nearestHigher.assign(n, -1);
   for (int rank = 1; rank < n; ++rank) {

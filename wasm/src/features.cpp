@@ -181,11 +181,13 @@ std::vector<int> contextMirrorRows() {
   return rows;
 }
 
-FrameDistances::FrameDistances(const Eigen::MatrixXd& features)
-    : frames_(int(features.cols())), rows_(int(features.rows())),
+FrameDistances::FrameDistances(const Eigen::MatrixXd& features, const std::vector<int>& order)
+    : frames_(order.empty() ? int(features.cols()) : int(order.size())), rows_(int(features.rows())),
       byFeature_(std::size_t(rows_) * std::size_t(frames_)) {
-  for (int j = 0; j < frames_; ++j)
-    for (int r = 0; r < rows_; ++r) byFeature_[std::size_t(r) * frames_ + j] = features(r, j);
+  for (int j = 0; j < frames_; ++j) {
+    const int column = order.empty() ? j : order[j];
+    for (int r = 0; r < rows_; ++r) byFeature_[std::size_t(r) * frames_ + j] = features(r, column);
+  }
 }
 
 void FrameDistances::squared(int i, int first, int last, double* out) const {

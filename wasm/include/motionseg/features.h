@@ -88,7 +88,8 @@ double frameDistance(const Eigen::MatrixXd& features, int i, int j);
 // the bits of frameDistance (or of its square), natively and in WebAssembly alike.
 class FrameDistances {
  public:
-  explicit FrameDistances(const Eigen::MatrixXd& features);
+  // Frame j here is column order[j] of features (all columns in turn when order is empty).
+  explicit FrameDistances(const Eigen::MatrixXd& features, const std::vector<int>& order = {});
   int frames() const { return frames_; }
   // out[j - first] = |x_i - x_j|^2 for j in [first, last).
   void squared(int i, int first, int last, double* out) const;
