@@ -598,7 +598,7 @@ Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& 
         s.fail("bone " + std::string(first) + " has dof " + dofList(dofs) + ": expected " +
                std::to_string(dofs.size()) + " values, found " + std::to_string(d));
       if (!detail::parseChannelValue(t, values[std::size_t(joint) * 7 + d]))
-        s.fail("expected a decimal number from -1e9 to 1e9 for " + std::string(first) + " " + dofName(dofs[d]) +
+        s.fail(std::string("expected ") + detail::kChannelValueExpected + " for " + std::string(first) + " " + dofName(dofs[d]) +
                ", found " + quoteToken(t));
     }
     if (!s.lineDone()) {

@@ -81,7 +81,7 @@ class HierarchyTokens {
     if (t.empty()) s_.fail(std::string("expected ") + what + ", found the end of the file");
     double value;
     if (!detail::parseChannelValue(t, value))
-      s_.fail(std::string("expected ") + what + " (a decimal number from -1e9 to 1e9), found " +
+      s_.fail(std::string("expected ") + what + " (" + detail::kChannelValueExpected + "), found " +
               quoteToken(t));
     return value;
   }
@@ -367,7 +367,7 @@ Motion parseBvh(std::string_view text, const std::string& fileName) {
                        " values; the hierarchy declares " + std::to_string(channelCount) +
                        " channels");
         if (!detail::parseChannelValue(token, values[std::size_t(c)]))
-          scanner.fail("expected a decimal number from -1e9 to 1e9 for channel " + std::to_string(c + 1) +
+          scanner.fail(std::string("expected ") + detail::kChannelValueExpected + " for channel " + std::to_string(c + 1) +
                        " of frame " + std::to_string(frame + 1) + ", found " + quoteToken(token));
       }
       if (!scanner.lineDone())

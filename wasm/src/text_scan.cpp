@@ -313,7 +313,7 @@ double LineScanner::number(const char* what) {
   if (t.empty()) fail(std::string("expected ") + what + " (a number), found the end of the line");
   double value;
   if (!parseChannelValue(t, value))
-    fail(std::string("expected ") + what + " (a decimal number from -1e9 to 1e9), found " + quoteToken(t));
+    fail(std::string("expected ") + what + " (" + kChannelValueExpected + "), found " + quoteToken(t));
   return value;
 }
 

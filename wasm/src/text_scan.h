@@ -36,6 +36,10 @@ bool parseDouble(std::string_view token, double& value) noexcept;
 // every platform), a rounded negative zero ("-0.0000") without its sign.
 void appendFixed(std::string& out, double value, int decimals);
 
+// What parseChannelValue accepts, for messages (it states kMaxChannelMagnitude).
+constexpr const char* kChannelValueExpected = "a decimal number from -1e9 to 1e9";
+static_assert(kMaxChannelMagnitude == 1e9, "kChannelValueExpected states the limit");
+
 // A motion channel's value (BVH channel, AMC dof): parseDouble within +-kMaxChannelMagnitude.
 inline bool parseChannelValue(std::string_view token, double& value) noexcept {
   return parseDouble(token, value) && std::abs(value) <= kMaxChannelMagnitude;
