@@ -145,6 +145,10 @@ TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   // the linear rule (1.81 at x = 3 against 1.38 at x = 9) answers 3, the log one 9.
   const std::vector<double> lateGap = {1.0, 0.8, 0.79, 0.6, 0.55, 0.5, 0.45, 0.40, 0.36, 0.25, 0.24, 0.23};
   EXPECT_EQ(findInflection(lateGap, 20, 0.5), 9);
+  // The paper's rule as published (logScale false): the linear ratios, and its answer 3.
+  EXPECT_EQ(findInflection(lateGap, 20, 0, &ratios, false), 3);
+  EXPECT_NEAR(ratios[2], (0.79 - 0.6) / ((1.0 - 0.79) / 2), 1e-12);  // x = 3: 1.81
+  EXPECT_NEAR(ratios[8], (0.36 - 0.25) / ((1.0 - 0.36) / 8), 1e-12);  // x = 9: 1.38
   // Ranks at the weight floor are not candidates: a drop to an exact 0 is where min-max
   // normalisation put the least dense point, not a gap.
   EXPECT_EQ(findInflection({1.0, 0.9, 0.3, 0.28, 0.26, 0.0, 0.0}, 20, 0.5, &ratios), 2);

@@ -62,7 +62,8 @@ TEST(Params, FromJsonReadsFlagNamesNumbersAndStrings) {
                                          {"max-run", 4},
                                          {"bandwidth", 1.5},
                                          {"iterations", "0"},
-                                         {"velocity-weight", 0.5}});
+                                         {"velocity-weight", 0.5},
+                                         {"method", "paper"}});
   EXPECT_EQ(p.knn, 7);
   EXPECT_EQ(p.nmax, 40);
   EXPECT_EQ(p.clusters, 3);
@@ -72,14 +73,18 @@ TEST(Params, FromJsonReadsFlagNamesNumbersAndStrings) {
   EXPECT_DOUBLE_EQ(p.bandwidthScale, 1.5);
   EXPECT_EQ(p.maxIterations, 0);
   EXPECT_DOUBLE_EQ(p.velocityWeight, 0.5);
+  EXPECT_EQ(p.method, Method::paper);
   // Round trip, and defaults for what is missing.
   SegmentationParams back = paramsFromJson(paramsToJson(p));
   EXPECT_EQ(back.knn, 7);
+  EXPECT_EQ(back.method, Method::paper);
+  EXPECT_EQ(paramsToJson(SegmentationParams{})["method"], "motionseg");
   EXPECT_DOUBLE_EQ(back.mergeThreshold, 0.25);
   SegmentationParams defaults = paramsFromJson(nlohmann::json::object());
   EXPECT_EQ(defaults.knn, SegmentationParams{}.knn);
   EXPECT_EQ(defaults.nmax, SegmentationParams{}.nmax);
-  EXPECT_EQ(paramsToJson(SegmentationParams{}).size(), 9u);
+  EXPECT_EQ(defaults.method, Method::motionseg);
+  EXPECT_EQ(paramsToJson(SegmentationParams{}).size(), 10u);
 }
 
 TEST(Params, FromJsonRefusesWhatItCannotUse) {
@@ -94,6 +99,9 @@ TEST(Params, FromJsonRefusesWhatItCannotUse) {
     return "accepted";
   };
   EXPECT_NE(message({{"knn", 5}}).find("unknown parameter 'knn'"), std::string::npos);
+  EXPECT_NE(message({{"knn", 5}}).find("method"), std::string::npos);  // among the known ones
+  EXPECT_NE(message({{"method", "fast"}}).find("method expects 'motionseg' or 'paper', got \"fast\""), std::string::npos);
+  EXPECT_NE(message({{"method", 1}}).find("method expects"), std::string::npos);
   EXPECT_NE(message({{"k", 0}}).find("k must be in 1..100"), std::string::npos);
   EXPECT_NE(message({{"k", 2.5}}).find("k expects an integer"), std::string::npos);
   EXPECT_NE(message({{"nmax", "sixty"}}).find("nmax expects a number, got 'sixty'"), std::string::npos);
@@ -347,6 +355,15 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   std::snprintf(acaRow, sizeof acaRow, "| ACA | %.3f |", pair["aca"]["accuracy"].get<double>());
   EXPECT_NE(table.find(acaRow), std::string::npos) << table;
   EXPECT_NE(table.find("| ACA + cut refinement (final) |"), std::string::npos) << table;
+  // The paper as published, run on the same sequence with the manifest's other parameters.
+  const auto& paper = pair["paper"];
+  EXPECT_TRUE(paper.contains("accuracy"));
+  EXPECT_EQ(paper["k_true"], pair["final"]["k_true"]);
+  EXPECT_DOUBLE_EQ(results["average"]["paper_accuracy"].get<double>(), paper["accuracy"].get<double>());
+  char paperRow[96];
+  std::snprintf(paperRow, sizeof paperRow, "| file_pair | %d / %d | %.3f |", paper["k"].get<int>(),
+                paper["k_true"].get<int>(), paper["accuracy"].get<double>());
+  EXPECT_NE(table.find(paperRow), std::string::npos) << table;
 }
 
 TEST(CliBench, JoinsHdm05CutsContinuously) {

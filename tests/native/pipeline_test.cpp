@@ -183,6 +183,44 @@ TEST(Pipeline, ReportsWhereAcaPutEachCut) {
   }
 }
 
+TEST(Pipeline, ThePaperAsPublishedRunsOnlyThePapersStages) {
+  SynthOptions options;
+  options.seed = 3;
+  options.frames = 7800;  // 65 s: over a minute, where motionseg would use windows
+  const Motion m = synthesize(options).motion;
+  SegmentationParams paper;
+  paper.method = Method::paper;
+  const SegmentationResult r = segmentMotion(m, paper), again = segmentMotion(m, paper);
+  EXPECT_EQ(r.params.method, Method::paper);
+  expectPartition(r.segments, r.frames);
+  expectPartition(r.initialSegments, r.frames);
+  // No refinement: the result is ACA's, and no cut has a refinement decision.
+  ASSERT_EQ(r.segments.size(), r.acaSegments.size());
+  for (std::size_t i = 0; i < r.segments.size(); ++i) {
+    EXPECT_EQ(r.segments[i].start, r.acaSegments[i].start);
+    EXPECT_EQ(r.segments[i].cluster, r.acaSegments[i].cluster);
+  }
+  EXPECT_TRUE(r.cutDecisions.empty());
+  // The whole take in one CFSFDP, without the sub-peak and split tests.
+  EXPECT_EQ(r.initialWindows, std::vector<int>{0});
+  EXPECT_TRUE(r.subPeakRanks.empty());
+  EXPECT_TRUE(r.splitRanks.empty());
+  // Eq. 7 on the linear weights: at x = 2, (w2 - w3) / (w1 - w2).
+  const auto& w = r.sortedWeights;
+  ASSERT_GE(w.size(), 3u);
+  ASSERT_GT(w[0] - w[1], 1e-6);
+  EXPECT_NEAR(r.inflectionRatio[1], (w[1] - w[2]) / (w[0] - w[1]), 1e-12);
+  EXPECT_GE(r.inflection, 2);
+  // Deterministic as the default method is.
+  ASSERT_EQ(again.segments.size(), r.segments.size());
+  for (std::size_t i = 0; i < r.segments.size(); ++i) EXPECT_EQ(again.segments[i].start, r.segments[i].start);
+  EXPECT_EQ(again.energy, r.energy);
+  // The default method, on the same take, does refine and does use windows.
+  const SegmentationResult ours = segmentMotion(m, {});
+  EXPECT_FALSE(ours.cutDecisions.empty());
+  EXPECT_GT(ours.initialWindows.size(), 1u);
+}
+
 TEST(Pipeline, Deterministic) {
   const Motion m = threeBehaviours();
   const SegmentationResult a = segmentMotion(m, {}), b = segmentMotion(m, {});

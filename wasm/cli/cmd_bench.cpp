@@ -434,6 +434,24 @@ std::string markdown(const nlohmann::json& report) {
     md += "| ACA + cut refinement (final) | " + fixed(a["accuracy"], 3) + " | " + fixed(a["precision"], 3) +
           " | " + fixed(a["recall"], 3) + " |\n";
   }
+  md += "\nThe paper as published (`--method paper`: CFSFDP on the frame features, Eq. 7 on linear weights, "
+        "ACA, none of motionseg's additions; pipeline.h Method) against motionseg, final results.\n\n";
+  md += "| sequence | paper k | paper accuracy | paper precision | paper recall | motionseg k | accuracy | precision | recall |\n";
+  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& row : report["sequences"]) {
+    if (row.contains("error")) continue;
+    const auto& p = row["paper"];
+    const auto& f = row["final"];
+    md += "| " + row["name"].get<std::string>() + (row["average"].get<bool>() ? "" : " (*)") + " | " +
+          std::to_string(p["k"].get<int>()) + " / " + std::to_string(p["k_true"].get<int>()) + " | " +
+          fixed(p["accuracy"], 3) + " | " + fixed(p["precision"], 3) + " | " + fixed(p["recall"], 3) + " | " +
+          std::to_string(f["k"].get<int>()) + " / " + std::to_string(f["k_true"].get<int>()) + " | " +
+          fixed(f["accuracy"], 3) + " | " + fixed(f["precision"], 3) + " | " + fixed(f["recall"], 3) + " |\n";
+  }
+  if (a["sequences"].get<int>() > 0)
+    md += "| **average** (" + std::to_string(a["sequences"].get<int>()) + ") | | " + fixed(a["paper_accuracy"], 3) +
+          " | " + fixed(a["paper_precision"], 3) + " | " + fixed(a["paper_recall"], 3) + " | | " +
+          fixed(a["accuracy"], 3) + " | " + fixed(a["precision"], 3) + " | " + fixed(a["recall"], 3) + " |\n";
   return md;
 }
 
@@ -484,7 +502,8 @@ int commandBench(const Args& args) {
       {"initial_precision", "initial", "precision"}, {"initial_recall", "initial", "recall"},
       {"aca_accuracy", "aca", "accuracy"},        {"aca_precision", "aca", "precision"},
       {"aca_recall", "aca", "recall"},            {"aca_ms", "timings_ms", "aca"},
-      {"total_ms", "timings_ms", "total"}};
+      {"total_ms", "timings_ms", "total"},        {"paper_accuracy", "paper", "accuracy"},
+      {"paper_precision", "paper", "precision"},  {"paper_recall", "paper", "recall"}};
   std::vector<double> sums(std::size(kAveraged), 0.0);
   int averaged = 0;
   for (std::size_t index = 0; index < manifest["sequences"].size(); ++index) {
@@ -496,15 +515,23 @@ int commandBench(const Args& args) {
     std::fflush(stderr);
     const auto started = Clock::now();
     nlohmann::json row = runInChild(entry, baseParams, data, where, exportDir);
+    // The paper as published on the same sequence, in a child of its own so that the times
+    // and the memory above are motionseg's alone.
+    nlohmann::json paperParams = baseParams;
+    paperParams["method"] = "paper";
+    const nlohmann::json paper = runInChild(entry, paperParams, data, where, "");
+    if (!row.contains("error") && paper.contains("error")) row["error"] = "method paper: " + paper["error"].get<std::string>();
+    if (paper.contains("final")) row["paper"] = paper["final"];
     row["name"] = name;
     row["average"] = entry.value("average", true) && !row.contains("error");
     if (row.contains("error")) {
       std::fprintf(stderr, " %s\n", row["error"].get<std::string>().c_str());
     } else {
-      std::fprintf(stderr, " accuracy %.3f, precision %.3f, recall %.3f, k %d/%d, %.2f s, %.0f MB\n",
+      std::fprintf(stderr, " accuracy %.3f, precision %.3f, recall %.3f, k %d/%d (paper: %.3f, k %d), %.2f s, %.0f MB\n",
                    row["final"]["accuracy"].get<double>(), row["final"]["precision"].get<double>(),
                    row["final"]["recall"].get<double>(), row["final"]["k"].get<int>(),
-                   row["final"]["k_true"].get<int>(), msSince(started) / 1000.0, row["peak_rss_mb"].get<double>());
+                   row["final"]["k_true"].get<int>(), row["paper"]["accuracy"].get<double>(),
+                   row["paper"]["k"].get<int>(), msSince(started) / 1000.0, row["peak_rss_mb"].get<double>());
     }
     if (row["average"].get<bool>()) {
       ++averaged;

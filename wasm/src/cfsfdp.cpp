@@ -46,7 +46,7 @@ Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
 }
 
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
-                   double singleClusterRatio, std::vector<double>* ratios) {
+                   double singleClusterRatio, std::vector<double>* ratios, bool logScale) {
   const int n = int(sortedWeights.size());
   if (ratios) ratios->assign(n, 0.0);
   if (n <= 2) return std::min(n, 1);
@@ -72,6 +72,10 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
       bestLinearRatio = linear;
       bestLinear = x;
     }
+    if (!logScale) {
+      if (ratios) (*ratios)[x - 1] = linear;
+      continue;
+    }
     // A drop to (or within) the floor is where min-max normalisation put the least dense or
     // least isolated point, not a gap between behaviours.
     if (w[x] <= kWeightFloor) continue;
@@ -92,6 +96,7 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
   // log ratios of the smooth tail reach ~0.9 (small weights, noisy ratios), while the linear
   // ones stay low; with two or more behaviours both see a clear drop.
   if (bestLinearRatio < singleClusterRatio) return 1;
+  if (!logScale) return bestLinear;
   // Every candidate drop was into the floor (tiny inputs): only the linear rule can tell.
   return bestRatio < 0 ? bestLinear : best;
 }
@@ -173,8 +178,8 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   for (int r = 0; r < n; ++r) out.sortedWeights[r] = out.weight[out.order[r]];
 
   // Algorithm 1 (or the forced count).
-  const int found = findInflection(out.sortedWeights, options.maxClusters,
-                                   options.singleClusterRatio, &out.inflectionRatio);
+  const int found = findInflection(out.sortedWeights, options.maxClusters, options.singleClusterRatio,
+                                   &out.inflectionRatio, options.logInflection);
   out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
   std::vector<double> nearest(K > 0 ? K : 1);
   auto densityAt = [&](const Eigen::VectorXd& q) {

@@ -151,13 +151,19 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
   options.knn = params.knn;
   options.clusters = params.clusters;
   options.normalizeFeatures = false;  // done once for the whole take
-  // At least 2, so that a short capture can still show two behaviours.
-  options.maxClusters =
-      int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
+  const bool paper = params.method == Method::paper;
+  if (paper) {
+    options.logInflection = false;
+    options.singleClusterRatio = options.subPeakValley = options.splitValley = 0;
+  } else {
+    // At least 2, so that a short capture can still show two behaviours.
+    options.maxClusters =
+        int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
+  }
   CfsfdpResult dp = cfsfdp(points, options);
   std::vector<Segment> segments =
-      labelsToSegments(dp.labels, pointWeights, kMinInitialSegmentSeconds * rate, points);
-  if (params.clusters == 0) {
+      labelsToSegments(dp.labels, pointWeights, paper ? 0.0 : kMinInitialSegmentSeconds * rate, points);
+  if (params.clusters == 0 && !paper) {
     segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights,
                                         kMaxHalfCycleSeconds * rate);
     segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
@@ -224,9 +230,10 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   result.reducedWeight = red.weight;
   const int n = red.reducedCount();
   // Normalised once: CFSFDP, the absorption of short initial segments and the cut refinement
-  // all measure behaviours in this one space.
-  const Eigen::MatrixXd context =
-      normaliseRows(reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds)));
+  // all measure behaviours in this one space (the paper's CFSFDP: the frame features).
+  const bool paper = params.method == Method::paper;
+  const Eigen::MatrixXd context = normaliseRows(
+      paper ? red.features : reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds)));
   report("features", 1);
   result.timings.features = millisecondsSince(t);
 
@@ -251,7 +258,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     report("cfsfdp", 0.8);
     // At least two windows, of at least two reduced frames each.
     const int windows = std::min(std::max(2, int(std::lround(seconds / kWindowSeconds))), n / 2);
-    if (seconds > kLongTakeSeconds && windows >= 2) {
+    if (!paper && seconds > kLongTakeSeconds && windows >= 2) {
       // Each window finds its own count; a forced k is how many behaviours their clusters are
       // linked into (nearest first, the clusters of one window only when no other link is left).
       SegmentationParams automatic = params;
@@ -294,7 +301,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     AcaOptions options;
     options.nmax = params.nmax;
     options.maxIterations = params.maxIterations;
-    options.nmin = std::max(1, int(std::lround(kMinAcaSegmentSeconds * rate / red.step)));
+    options.nmin = paper ? 1 : std::max(1, int(std::lround(kMinAcaSegmentSeconds * rate / red.step)));
     // AcaOptions needs nmax >= 2 nmin; a user's short nmax wins over the default nmin.
     if (options.nmax < 2 * options.nmin) options.nmin = std::max(1, options.nmax / 2);
     const AcaResult aca = alignedClusterAnalysis(kernel, red.weight, initialReduced, options,
@@ -303,7 +310,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
     result.acaSegments = toOriginal(behaviours, red, frames);
     std::vector<CutEvidence> evidence;
-    refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours, &evidence);
+    if (!paper) refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours, &evidence);
     for (CutEvidence& e : evidence) {
       SegmentationResult::CutDecision decision;
       decision.cut = red.start[e.cut];

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 #include "motionseg/error.h"
 #include "motionseg/report.h"
@@ -43,6 +44,23 @@ constexpr RealParam kRealParams[] = {
 
 [[noreturn]] void fail(const std::string& message) { throw InputError("parameters", 0, message); }
 
+// The one parameter that is a word: pipeline.h Method.
+constexpr const char* kMethodKey = "method";
+constexpr std::pair<Method, const char*> kMethodNames[] = {{Method::motionseg, "motionseg"},
+                                                           {Method::paper, "paper"}};
+
+Method methodOf(const nlohmann::json& value) {
+  for (const auto& [method, name] : kMethodNames)
+    if (value.is_string() && value.get<std::string>() == name) return method;
+  fail(std::string(kMethodKey) + " expects 'motionseg' or 'paper', got " + value.dump());
+}
+
+const char* methodName(Method method) {
+  for (const auto& [m, name] : kMethodNames)
+    if (m == method) return name;
+  return "motionseg";
+}
+
 double numberOf(const std::string& key, const nlohmann::json& value) {
   if (value.is_number()) return value.get<double>();
   if (value.is_string()) {
@@ -76,7 +94,8 @@ SegmentationParams paramsFromJson(const nlohmann::json& json) {
   if (!json.is_object()) fail("expected an object of parameters, got " + json.dump());
   for (auto it = json.begin(); it != json.end(); ++it) {
     const std::string& key = it.key();
-    bool known = false;
+    bool known = key == kMethodKey;
+    if (known) params.method = methodOf(it.value());
     for (const IntParam& p : kIntParams) {
       if (key != p.key) continue;
       known = true;
@@ -99,6 +118,7 @@ SegmentationParams paramsFromJson(const nlohmann::json& json) {
       std::string names;
       for (const IntParam& p : kIntParams) names += std::string(names.empty() ? "" : ", ") + p.key;
       for (const RealParam& p : kRealParams) names += std::string(", ") + p.key;
+      names += std::string(", ") + kMethodKey;
       fail("unknown parameter '" + key + "' (known: " + names + ")");
     }
   }
@@ -107,6 +127,7 @@ SegmentationParams paramsFromJson(const nlohmann::json& json) {
 
 nlohmann::json paramsToJson(const SegmentationParams& params) {
   nlohmann::json out = nlohmann::json::object();
+  out[kMethodKey] = methodName(params.method);
   for (const IntParam& p : kIntParams) out[p.key] = params.*p.field;
   for (const RealParam& p : kRealParams) out[p.key] = params.*p.field;
   return out;

@@ -68,6 +68,8 @@ struct CfsfdpOptions {
   // goes to k 6 (0.959 -> 0.914); 0.25 and 0.35 each cost synthetic seed 10 (0.820 -> 0.795,
   // 0.708).
   double splitMinWeight = 0.3;
+  // Eq. 7 on log weights (findInflection); false: on the weights themselves, as published.
+  bool logInflection = true;
 };
 
 // Intervals of the straight path from a centre to its nearest denser point: its kValleySamples - 1
@@ -115,9 +117,13 @@ struct CfsfdpResult {
 // 0.594) of the 9 real sequences and on 1 of 40 short synthetic ones (k 9 -> 8 of 8); nowhere
 // else, so nothing else changes. ratios, if given, receives the log-scale ratio per 0-based
 // rank (rank x-1 holds it at x; 0 where not evaluated).
+// logScale false: the paper's rule as published, on the weights themselves: the x in
+// [2, maxClusters] of the largest linear ratio (no floor, no cap rule), ratios receiving those;
+// 1 still when no ratio reaches singleClusterRatio (0: never).
 constexpr double kWeightFloor = 1e-3;
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
-                   double singleClusterRatio, std::vector<double>* ratios = nullptr);
+                   double singleClusterRatio, std::vector<double>* ratios = nullptr,
+                   bool logScale = true);
 
 CfsfdpResult cfsfdp(const Eigen::MatrixXd& points, const CfsfdpOptions& options);
 

@@ -22,7 +22,22 @@
 
 namespace motionseg {
 
+// Which pipeline segmentMotion runs.
+enum class Method {
+  // The paper's stages with motionseg's additions, as the stages above list them (the default).
+  motionseg,
+  // The paper as published, to reproduce it and to measure what the additions bring: CFSFDP on
+  // the reduced frame features themselves (min-max normalised), Eq. 7 on the linear weights
+  // searched up to rank 20 (k >= 2), each point allocated to its nearest denser point's
+  // cluster (the paper names no rule; this is Rodriguez & Laio's), consecutive equal labels
+  // as the initial segments with none absorbed; ACA with segments of 1 to nmax reduced
+  // frames; no sub-peak or split test, no merging of clusters, no windows, no refinement
+  // (`segments` are ACA's; `cutDecisions` is empty). A forced k applies as usual.
+  paper,
+};
+
 struct SegmentationParams {
+  Method method = Method::motionseg;
   int knn = 5;              // K: neighbours for CFSFDP density and allocation (paper: 5)
   int nmax = 60;            // longest ACA segment, in reduced frames (paper: 60)
   int clusters = 0;         // 0: found by CFSFDP (the paper); > 0 forces k
