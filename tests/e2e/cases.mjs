@@ -394,6 +394,29 @@ export const cases = [
 
 cases.push(
   {
+    name: 'the paper as published: chosen under Method, it runs without the additions, and Defaults brings motionseg back',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      await page.locator('#param-method').selectOption('paper');
+      assert(/paper alone/i.test(await page.locator('#param-method-explain').textContent()), 'the explanation follows the choice');
+      await page.getByTestId('run').click();
+      await page.waitForSelector('[data-testid="status"][data-state="done"]');
+      const status = await page.getByTestId('status').textContent();
+      assert(/the paper as published/.test(status), `the status names the method: ${status}`);
+      const cutPlot = await page.getByTestId('plot-cut').textContent();
+      assert(/no cut refinement/.test(cutPlot), `the cut-decision plot says there is no refinement: ${cutPlot}`);
+      // Its cuts make no claim about a refinement.
+      const cuts = (await rowRanges(page)).slice(1).map((r) => r[0]);
+      const { last } = await frameCounter(page);
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      await page.mouse.move(box.x + 78 + ((cuts[0] + 0.5) / (last + 1)) * (box.width - 78), box.y + 30);
+      const tip = (await page.locator('#timeline-tooltip').textContent()).trim();
+      assert(!tip.includes('refinement'), `the tooltip of a cut of the paper's result: ${tip}`);
+      await page.locator('#reset-params').click();
+      assert((await page.locator('#param-method').inputValue()) === 'motionseg', 'Defaults selects motionseg again');
+    },
+  },
+  {
     name: 'hovering a cut says where ACA put it before the refinement moved it',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

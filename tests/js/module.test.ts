@@ -329,6 +329,17 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
       expect(ours.initial.windows[0]).toBe(0);
       expect(ours.initial).toEqual(theirs.initial);
       expect(ours.segments).toEqual(theirs.segments);
+
+      // The paper as published: the whole take in one CFSFDP, ACA's cuts unrefined.
+      const paper = m.segment(motion, { method: 'paper' });
+      const nativePaper = JSON.parse(runNative(['segment', longBvh, '--method', 'paper']).stdout);
+      expect(paper.params.method).toBe('paper');
+      expect(paper.initial.windows).toEqual([0]);
+      expect(paper.cut_decisions).toEqual([]);
+      expect(paper.segments).toEqual(paper.aca.segments);
+      expect(paper.initial).toEqual(nativePaper.initial);
+      expect(paper.segments).toEqual(nativePaper.segments);
+      expect(paper.teaching.energy).toEqual(Float64Array.from(nativePaper.energy));
     } finally {
       motion.dispose();
     }

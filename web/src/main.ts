@@ -648,8 +648,9 @@ async function start(): Promise<void> {
           slots: colours.final,
           names: clusterNames(entry),
           editable: Boolean(entry.result),
-          // Where each cut came from, until the user moves cuts themselves.
-          acaSegments: entry.edited ? undefined : entry.result?.aca.segments,
+          // Where each cut came from, until the user moves cuts themselves (the paper as
+          // published has no refinement: nothing moved).
+          acaSegments: entry.edited || entry.result?.params.method === 'paper' ? undefined : entry.result?.aca.segments,
           scores: entry.scores?.final ?? null,
         },
       ];

@@ -141,5 +141,6 @@ export function statusText(entry: MotionEntry): string {
   const k = new Set(entry.segments.map((s) => s.cluster)).size;
   const seconds = (entry.result.timings_ms.total / 1000).toFixed(1);
   const n = entry.segments.length;
-  return `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${seconds} s${entry.edited ? ' (edited)' : ''}`;
+  const paper = entry.result.params.method === 'paper' ? ', the paper as published' : '';
+  return `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${seconds} s${paper}${entry.edited ? ' (edited)' : ''}`;
 }

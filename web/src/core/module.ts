@@ -89,10 +89,10 @@ export async function loadModule(options: LoadModuleOptions = {}): Promise<Motio
 
 /** SegmentParams keys are the CLI flag names, which are also the core's JSON keys. */
 export function paramsJson(params: SegmentParams = {}): string {
-  const clean: Record<string, number> = {};
+  const clean: Record<string, number | string> = {};
   for (const [key, value] of Object.entries(params)) {
     if (value === undefined) continue;
-    clean[key] = value as number;
+    clean[key] = value;
   }
   return JSON.stringify(clean);
 }

@@ -33,7 +33,11 @@ export interface Segment {
 }
 
 /** Keys are the CLI flag names (motionseg segment --k 5 --nmax 60 ...). */
+/** 'motionseg': the paper with motionseg's additions; 'paper': the paper as published (pipeline.h Method). */
+export type SegmentMethod = 'motionseg' | 'paper';
+
 export interface SegmentParams {
+  method?: SegmentMethod;
   k?: number; // CFSFDP neighbours K (paper: 5)
   nmax?: number; // longest ACA segment in reduced frames (paper: 60)
   clusters?: number; // 0 = automatic (CFSFDP), > 0 forces k

@@ -1,10 +1,12 @@
 // The parameters form: every knob of the pipeline with its default and a one-line explanation,
 // the Run button, and the progress bar with the stage name and Cancel while the worker runs.
 
-import type { Progress, SegmentParams } from '../core/types';
+import type { Progress, SegmentMethod, SegmentParams } from '../core/types';
+
+type NumericKey = Exclude<keyof SegmentParams, 'method'>;
 
 interface Field {
-  key: keyof SegmentParams;
+  key: NumericKey;
   label: string;
   explain: string; // one line
   more: string; // the longer explanation, as a tooltip
@@ -24,8 +26,17 @@ export const PARAM_FIELDS: readonly Field[] = [
   { key: 'clusters', label: 'Clusters', explain: '0 = found by CFSFDP; a number forces k.', more: '0 lets CFSFDP choose k at the inflection point of the sorted weights; a number forces k clusters.', min: 0, max: 40, step: 1, value: 0 },
 ];
 
+/** The pipelines to choose from (pipeline.h Method); the first is the default. */
+export const METHODS: readonly { value: SegmentMethod; label: string; explain: string }[] = [
+  { value: 'motionseg', label: 'motionseg', explain: 'The paper with motionseg’s additions (README, pipeline).' },
+  { value: 'paper', label: 'paper', explain: 'The paper alone, as published: CFSFDP on frame features, linear Eq. 7, ACA.' },
+];
+
 export function defaultParams(): SegmentParams {
-  return Object.fromEntries(PARAM_FIELDS.map((f) => [f.key, f.value])) as SegmentParams;
+  return {
+    method: METHODS[0].value,
+    ...(Object.fromEntries(PARAM_FIELDS.map((f) => [f.key, f.value])) as SegmentParams),
+  };
 }
 
 export interface ParamsCallbacks {
@@ -34,7 +45,8 @@ export interface ParamsCallbacks {
 }
 
 export class ParamsPanel {
-  private inputs = new Map<keyof SegmentParams, HTMLInputElement>();
+  private inputs = new Map<NumericKey, HTMLInputElement>();
+  private method: HTMLSelectElement;
 
   constructor(
     private form: HTMLFormElement,
@@ -42,6 +54,23 @@ export class ParamsPanel {
     private progress: { box: HTMLElement; stage: HTMLElement; bar: HTMLProgressElement; cancel: HTMLButtonElement },
     private callbacks: ParamsCallbacks,
   ) {
+    const methodLabel = document.createElement('label');
+    methodLabel.htmlFor = 'param-method';
+    methodLabel.textContent = 'Method';
+    this.method = document.createElement('select');
+    this.method.id = 'param-method';
+    this.method.name = 'method';
+    for (const m of METHODS) this.method.add(new Option(m.label, m.value));
+    const methodExplain = document.createElement('p');
+    methodExplain.className = 'explain';
+    methodExplain.id = 'param-method-explain';
+    const explainMethod = () => {
+      methodExplain.textContent = methodExplain.title = METHODS.find((m) => m.value === this.method.value)!.explain;
+    };
+    explainMethod();
+    this.method.addEventListener('change', explainMethod);
+    this.method.setAttribute('aria-describedby', methodExplain.id);
+    container.append(methodLabel, this.method, methodExplain);
     for (const field of PARAM_FIELDS) {
       const id = `param-${field.key}`;
       const label = document.createElement('label');
@@ -74,7 +103,7 @@ export class ParamsPanel {
   }
 
   read(): SegmentParams {
-    const params: SegmentParams = {};
+    const params: SegmentParams = { method: this.method.value as SegmentMethod };
     for (const field of PARAM_FIELDS) {
       const value = Number(this.inputs.get(field.key)!.value);
       (params as Record<string, number>)[field.key] = Number.isFinite(value) ? value : field.value;
@@ -84,6 +113,8 @@ export class ParamsPanel {
 
   /** Shows the parameters a motion was (or will be) segmented with. */
   show(params: SegmentParams): void {
+    this.method.value = METHODS.some((m) => m.value === params.method) ? params.method! : METHODS[0].value;
+    this.method.dispatchEvent(new Event('change'));
     for (const field of PARAM_FIELDS) {
       const value = params[field.key];
       this.inputs.get(field.key)!.value = String(typeof value === 'number' ? value : field.value);

@@ -288,7 +288,10 @@ export class TeachingPlots {
     const model = this.model;
     const decisions = model?.result.cut_decisions ?? [];
     if (!model || index < 0 || index >= decisions.length) {
-      if (model && decisions.length === 0) this.empty(this.els.cut, 'No cut between two behaviours.');
+      if (model && decisions.length === 0)
+        this.empty(this.els.cut, model.result.params.method === 'paper'
+          ? 'The paper as published has no cut refinement: its cuts are ACA’s.'
+          : 'No cut between two behaviours.');
       return;
     }
     if (index === this.shownCut && this.cut) return;
