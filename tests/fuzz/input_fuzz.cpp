@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "motionseg/clips.h"
 #include "motionseg/error.h"
@@ -120,9 +121,11 @@ void checkSegmentation(const Motion& take) {
   } catch (const InputError&) {
     return;
   }
-  // The automatic k, and a forced k so that a short motion still gets ACA's search across clusters.
-  for (int clusters : {0, 3}) {
+  // The automatic k, a forced k so that a short motion still gets ACA's search across clusters,
+  // and the paper as published (its own CFSFDP input and Eq. 7).
+  for (const auto& [method, clusters] : {std::pair{Method::motionseg, 0}, {Method::motionseg, 3}, {Method::paper, 0}}) {
     SegmentationParams params;
+    params.method = method;
     params.clusters = clusters;
     SegmentationResult result;
     try {

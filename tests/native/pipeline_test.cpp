@@ -219,6 +219,17 @@ TEST(Pipeline, ThePaperAsPublishedRunsOnlyThePapersStages) {
   const SegmentationResult ours = segmentMotion(m, {});
   EXPECT_FALSE(ours.cutDecisions.empty());
   EXPECT_GT(ours.initialWindows.size(), 1u);
+
+  // Degenerate input: an answer, never an error or NaN (the paper always finds k >= 2 where it
+  // has three frames or more, so a motion that never moves need not be one segment here).
+  for (const Motion& odd : {fixtureSkeleton(120, 900), fixtureSkeleton(120, 3), fixtureSkeleton(120, 1),
+                            sequence(120, {{walk, 40}})}) {
+    const SegmentationResult o = segmentMotion(odd, paper);
+    expectPartition(o.segments, o.frames);
+    expectFinite(o.energy);
+    expectFinite(o.rho);
+    expectFinite(o.delta);
+  }
 }
 
 TEST(Pipeline, Deterministic) {
