@@ -417,6 +417,33 @@ cases.push(
     },
   },
   {
+    name: 'comparing with the paper adds a Paper tier, scored, beside the result',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const before = await rowRanges(page);
+      assert((await page.getByTestId('tier-paper').textContent()) === '', 'no Paper tier before asking for one');
+      await page.getByTestId('compare-paper').check();
+      await page.getByTestId('run').click();
+      await page.waitForSelector('[data-testid="status"][data-state="done"]');
+      await page.waitForSelector('#metrics tr[data-stage="paper"]');
+      const legend = await page.getByTestId('tier-paper').textContent();
+      assert(/^Paper as published: \d+ segments, \d+ clusters/.test(legend), `the tier legend: ${legend}`);
+      const accuracy = await page.locator('#metrics tr[data-stage="paper"] [data-metric="accuracy"]').textContent();
+      assert(/^\d+\.\d %$/.test(accuracy), `the Paper row has an accuracy: ${accuracy}`);
+      assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'the result itself is unchanged');
+      console.log(`    ${legend}; accuracy ${accuracy}`);
+      // The method paper itself has nothing to compare with; unchecked, the tier goes.
+      await page.locator('#param-method').selectOption('paper');
+      assert(await page.getByTestId('compare-paper').isDisabled(), 'no comparison when the method is the paper');
+      await page.locator('#param-method').selectOption('motionseg');
+      await page.getByTestId('compare-paper').uncheck();
+      await page.getByTestId('run').click();
+      await page.waitForSelector('[data-testid="status"][data-state="done"]');
+      assert((await page.getByTestId('tier-paper').textContent()) === '', 'the Paper tier goes when not asked for');
+      assert((await page.locator('#metrics tr[data-stage="paper"]').count()) === 0, 'and so does its row');
+    },
+  },
+  {
     name: 'hovering a cut says where ACA put it before the refinement moved it',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

@@ -94,6 +94,19 @@ describe('colourSlots', () => {
     expect(slots.initial).toEqual([0, 1]);
   });
 
+  it('the paper-as-published tier is coloured as the initial one: by label, else by overlap, else fresh', () => {
+    const final = [seg(0, 100, 0), seg(100, 200, 1)];
+    const initial = [seg(0, 200, 0)];
+    const paper = [seg(0, 60, 2), seg(60, 140, 1), seg(140, 200, 0)];
+    const without = colourSlots({ final, initial, truthLabels: [], paper });
+    // Paper cluster 2 overlaps final 0 most, cluster 0 final 1; cluster 1 gets what is left: fresh.
+    expect(without.paper).toEqual([1, 2, 0]);
+    expect(without.initial).toEqual([0]);
+    const withTruth = colourSlots({ final, initial, truthLabels: ['a', 'b'], finalToLabel: [0, 1], initialToLabel: [0], paper, paperToLabel: [1, -1, 0] });
+    expect(withTruth.paper).toEqual([1, 2, 0]);
+    expect(colourSlots({ final, initial, truthLabels: [] }).paper).toEqual([]);
+  });
+
   it('gives every slot a colour, beyond the fixed palette too', () => {
     expect(slotColour(0)).toBe(PALETTE[0]);
     expect(slotColour(PALETTE.length + 3)).toMatch(/^hsl\(/);

@@ -3,7 +3,7 @@
 
 import './styles.css';
 import { createWorkerClient } from './core/client';
-import type { LoadedMotion, MotionsegClient, SegmentationResult, SegmentParams } from './core/types';
+import type { LoadedMotion, MotionsegClient, Segment, SegmentationResult, SegmentParams } from './core/types';
 import { slotColour } from './app/colors';
 import {
   clipRanges,
@@ -32,6 +32,7 @@ import {
   currentEntry,
   entryColours,
   initialNames,
+  paperNames,
   snapshotOf,
   statusText,
   Store,
@@ -151,6 +152,7 @@ async function start(): Promise<void> {
       segments: [], // until the first segmentation finishes
       names: [],
       truth: null,
+      paper: null,
       scores: null,
       edited: false,
       history: emptyHistory(),
@@ -180,10 +182,25 @@ async function start(): Promise<void> {
       const result = await client.segment(id, p, (progress) => {
         store.set({ busy: { task: `Segmenting ${name}`, stage: progress.stage, fraction: progress.fraction, cancellable: true } });
       });
-      store.updateMotion(id, (m) => ({ ...m, params: p, result, segments: result.segments.map((s) => ({ ...s })), names: [], scores: null, edited: false, history: emptyHistory() }));
+      store.updateMotion(id, (m) => ({ ...m, params: p, result, segments: result.segments.map((s) => ({ ...s })), names: [], paper: null, scores: null, edited: false, history: emptyHistory() }));
+      let comparison = '';
+      if (params.comparesWithPaper() && p.method !== 'paper') {
+        const task = `Segmenting ${name} as the paper published it`;
+        store.set({ busy: { task, stage: 'features', fraction: 0, cancellable: true } });
+        try {
+          const paper = await client.segment(id, { ...p, method: 'paper' }, (progress) => {
+            store.set({ busy: { task, stage: progress.stage, fraction: progress.fraction, cancellable: true } });
+          });
+          store.updateMotion(id, (m) => (m.result === result ? { ...m, paper: paper.segments } : m));
+        } catch (e) {
+          if (!isCancel(e)) throw e;
+          comparison = ' (the paper’s run was cancelled)';
+        }
+      }
       store.set({ busy: null });
       await evaluateEntry(id);
       finishStatus();
+      if (comparison) store.set({ status: store.state.status + comparison });
     } catch (e) {
       store.set({ busy: null });
       if (isCancel(e)) store.set({ status: `Cancelled; ${name} keeps its previous result` });
@@ -202,13 +219,17 @@ async function start(): Promise<void> {
     const ticket = (evaluations.get(id) ?? 0) + 1;
     evaluations.set(id, ticket);
     const { truth, motion } = entry;
+    const score = (segments: Segment[]) => client.evaluate(segments, truth.csv, truth.name, motion.info.frames, motion.info.fps);
     try {
-      const [final, initial] = await Promise.all([
-        client.evaluate(entry.segments, truth.csv, truth.name, motion.info.frames, motion.info.fps),
-        client.evaluate(entry.result.initial.segments, truth.csv, truth.name, motion.info.frames, motion.info.fps),
+      const [final, initial, paper] = await Promise.all([
+        score(entry.segments),
+        score(entry.result.initial.segments),
+        entry.paper ? score(entry.paper) : undefined,
       ]);
       if (ticket !== evaluations.get(id)) return; // a newer edit is being scored
-      store.updateMotion(id, (m) => (m.segments === entry.segments && m.truth === truth ? { ...m, scores: { final, initial } } : m));
+      store.updateMotion(id, (m) =>
+        m.segments === entry.segments && m.truth === truth && m.paper === entry.paper ? { ...m, scores: { final, initial, paper } } : m,
+      );
     } catch (e) {
       if (!isCancel(e)) addError(errorMessage(e));
     }
@@ -664,6 +685,16 @@ async function start(): Promise<void> {
           windowStarts: entry.result.initial.windows,
         });
       }
+      if (entry.paper) {
+        tiers.push({
+          id: 'paper',
+          title: 'Paper',
+          segments: entry.paper,
+          slots: colours.paper,
+          names: paperNames(entry),
+          scores: entry.scores?.paper ?? null,
+        });
+      }
       if (entry.truth) {
         tiers.push({
           id: 'truth',
@@ -710,6 +741,7 @@ async function start(): Promise<void> {
       `${segments.length} segments, ${new Set(segments.map((s) => s.cluster)).size} ${noun}`;
     line('tier-final', entry?.edited ? 'Result (edited)' : 'Result', entry?.result ? count(entry.segments, 'clusters') : entry ? 'not segmented yet' : null);
     line('tier-initial', 'CFSFDP initial', entry?.result ? count(entry.result.initial.segments, 'clusters') + fewerThanCentres(entry.result) : null);
+    line('tier-paper', 'Paper as published', entry?.paper ? count(entry.paper, 'clusters') : null);
     line('tier-truth', 'Truth', entry?.truth ? `${entry.truth.name}, ${entry.truth.segments.length} segments, ${new Set(entry.truth.segments.map((t) => t.label)).size} labels` : null);
   }
 

@@ -3,8 +3,8 @@
 // A "slot" is an index into the palette. With a ground truth loaded, truth label i owns slot i and
 // every reported cluster takes the slot of the label the Hungarian matching of evaluate() gave it
 // (Scores.cluster_to_label), so "walk" has the same colour in all three tiers. Without a truth, final
-// cluster c owns slot c and each initial (CFSFDP) cluster takes the slot of the final cluster it
-// overlaps most, under a one-to-one assignment. Clusters left unmatched get fresh slots after all
+// cluster c owns slot c and each initial (CFSFDP) cluster, and each cluster of the paper-as-published
+// comparison, takes the slot of the final cluster it overlaps most, under a one-to-one assignment. Clusters left unmatched get fresh slots after all
 // matched ones, in cluster order, so two unrelated clusters never share a colour.
 //
 // Everything here is pure (no DOM) so it can be tested in Node.
@@ -133,52 +133,49 @@ export interface ColourInput {
   finalToLabel?: readonly number[];
   /** evaluate(initial).cluster_to_label; ignored without truth. */
   initialToLabel?: readonly number[];
+  /** The paper as published on the same take, when compared; its scores' cluster_to_label. */
+  paper?: readonly Segment[];
+  paperToLabel?: readonly number[];
 }
 
 export interface ColourSlots {
   final: number[]; // per final cluster
   initial: number[]; // per initial cluster
+  paper: number[]; // per cluster of the paper's result (empty without one)
   truth: number[]; // per truth label
 }
 
 /** Palette slots for every cluster of every tier (see the comment at the top of the file). */
 export function colourSlots(input: ColourInput): ColourSlots {
   const kFinal = clusterCount(input.final);
-  const kInitial = clusterCount(input.initial);
   const hasTruth = input.truthLabels.length > 0;
   const truth = input.truthLabels.map((_, i) => i);
-  const final = new Array<number>(kFinal).fill(-1);
-  const initial = new Array<number>(kInitial).fill(-1);
-
-  if (hasTruth) {
-    const validLabel = (l: number | undefined) => l !== undefined && l >= 0 && l < input.truthLabels.length;
-    for (let c = 0; c < kFinal; c++) {
-      const l = input.finalToLabel?.[c];
-      if (validLabel(l)) final[c] = l!;
-    }
-    for (let c = 0; c < kInitial; c++) {
-      const l = input.initialToLabel?.[c];
-      if (validLabel(l)) initial[c] = l!;
-    }
-  } else {
-    for (let c = 0; c < kFinal; c++) final[c] = c;
-  }
-
+  const validLabel = (l: number | undefined) => hasTruth && l !== undefined && l >= 0 && l < input.truthLabels.length;
+  const final = Array.from({ length: kFinal }, (_, c) =>
+    hasTruth ? (validLabel(input.finalToLabel?.[c]) ? input.finalToLabel![c] : -1) : c,
+  );
   let next = Math.max(truth.length, hasTruth ? 0 : kFinal);
   for (let c = 0; c < kFinal; c++) if (final[c] < 0) final[c] = next++;
 
-  // Initial clusters without a slot yet follow the final cluster they overlap most, unless that
-  // slot is already taken by another initial cluster.
-  const toFinal = matchByOverlap(input.initial, input.final);
-  const taken = new Set(initial.filter((s) => s >= 0));
-  for (let c = 0; c < kInitial; c++) {
-    if (initial[c] >= 0) continue;
-    const f = toFinal[c];
-    if (f >= 0 && !taken.has(final[f])) {
-      initial[c] = final[f];
-      taken.add(initial[c]);
+  // Another tier's clusters: the slot of their matched label; else that of the final cluster they
+  // overlap most, unless another cluster of this tier took that slot already; else a fresh one.
+  const follow = (segments: readonly Segment[], toLabel: readonly number[] | undefined): number[] => {
+    const k = clusterCount(segments);
+    const slots = Array.from({ length: k }, (_, c) => (validLabel(toLabel?.[c]) ? toLabel![c] : -1));
+    const toFinal = matchByOverlap(segments, input.final);
+    const taken = new Set(slots.filter((s) => s >= 0));
+    for (let c = 0; c < k; c++) {
+      if (slots[c] >= 0) continue;
+      const f = toFinal[c];
+      if (f >= 0 && !taken.has(final[f])) {
+        slots[c] = final[f];
+        taken.add(slots[c]);
+      }
     }
-  }
-  for (let c = 0; c < kInitial; c++) if (initial[c] < 0) initial[c] = next++;
-  return { final, initial, truth };
+    for (let c = 0; c < k; c++) if (slots[c] < 0) slots[c] = next++;
+    return slots;
+  };
+  const initial = follow(input.initial, input.initialToLabel);
+  const paper = follow(input.paper ?? [], input.paperToLabel);
+  return { final, initial, paper, truth };
 }

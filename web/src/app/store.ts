@@ -25,10 +25,19 @@ export interface MotionEntry {
   /** Names the user gave, per final cluster ('' or missing = the default, see clusterNames()). */
   names: string[];
   truth: Truth | null;
-  scores: { final: Scores; initial: Scores } | null;
+  /** The paper as published on the same take and parameters, when asked for (a comparison tier). */
+  paper: Segment[] | null;
+  scores: EntryScores | null;
   edited: boolean;
   /** Undo and redo of the hand edits since the last segmentation (edit-history.ts). */
   history: EditHistory;
+}
+
+/** The scores of each tier against the truth (paper: when there is a comparison). */
+export interface EntryScores {
+  final: Scores;
+  initial: Scores;
+  paper?: Scores;
 }
 
 export interface AppState {
@@ -109,6 +118,8 @@ export function entryColours(entry: MotionEntry): ColourSlots {
     truthLabels,
     finalToLabel: entry.scores?.final.cluster_to_label,
     initialToLabel: entry.scores?.initial.cluster_to_label,
+    paper: entry.paper ?? [],
+    paperToLabel: entry.scores?.paper?.cluster_to_label,
   });
 }
 
@@ -128,12 +139,22 @@ export function clusterNames(entry: MotionEntry): string[] {
   return defaults.map((name, c) => entry.names[c]?.trim() || name);
 }
 
+/** Names for a tier that is not the result: the matched truth label, else "<prefix> N". */
+function matchedNames(segments: readonly Segment[], scores: Scores | undefined, prefix: string): string[] {
+  const k = Math.max(0, ...segments.map((s) => s.cluster + 1));
+  const map = scores?.cluster_to_label;
+  const labels = scores?.labels ?? [];
+  return Array.from({ length: k }, (_, c) => (map && map[c] >= 0 && labels[map[c]]) || `${prefix} ${c + 1}`);
+}
+
 /** Names for the initial tier: the matched truth label, else "initial N". */
 export function initialNames(entry: MotionEntry): string[] {
-  const k = Math.max(0, ...(entry.result?.initial.segments ?? []).map((s) => s.cluster + 1));
-  const map = entry.scores?.initial.cluster_to_label;
-  const labels = entry.scores?.initial.labels ?? [];
-  return Array.from({ length: k }, (_, c) => (map && map[c] >= 0 && labels[map[c]]) || `initial ${c + 1}`);
+  return matchedNames(entry.result?.initial.segments ?? [], entry.scores?.initial, 'initial');
+}
+
+/** Names for the paper-as-published tier: the matched truth label, else "paper N". */
+export function paperNames(entry: MotionEntry): string[] {
+  return matchedNames(entry.paper ?? [], entry.scores?.paper, 'paper');
 }
 
 export function statusText(entry: MotionEntry): string {

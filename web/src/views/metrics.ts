@@ -1,14 +1,14 @@
-// Accuracy, precision and recall of the initial (CFSFDP) and final (ACA) segmentations against
-// the loaded ground truth (paper Section 8.2: Hungarian-matched frame accuracy; a cut is correct
+// Accuracy, precision and recall of the initial (CFSFDP) and final (ACA) segmentations, and of the
+// paper as published when it was run for comparison, against the loaded ground truth (paper Section 8.2: Hungarian-matched frame accuracy; a cut is correct
 // when it falls in a true transition's tolerance window).
 
-import type { Scores } from '../core/types';
+import type { EntryScores } from '../app/store';
 
 const pct = (v: number) => `${(v * 100).toFixed(1)} %`;
 
 export function renderMetrics(
   container: HTMLElement,
-  scores: { final: Scores; initial: Scores } | null,
+  scores: EntryScores | null,
   truthName: string | null,
   pending: boolean,
 ): void {
@@ -36,13 +36,18 @@ export function renderMetrics(
     head.append(th);
   }
   const body = table.createTBody();
-  for (const [name, s] of [['initial', scores.initial], ['final', scores.final]] as const) {
+  const rows = [
+    { stage: 'initial', s: scores.initial, title: 'Initial', explain: 'CFSFDP initial segmentation' },
+    { stage: 'final', s: scores.final, title: 'Final', explain: 'After Aligned Cluster Analysis' },
+    ...(scores.paper ? [{ stage: 'paper', s: scores.paper, title: 'Paper', explain: 'The paper as published, without motionseg’s additions' }] : []),
+  ];
+  for (const { stage, s, title, explain } of rows) {
     const row = body.insertRow();
-    row.dataset.stage = name;
+    row.dataset.stage = stage;
     const th = document.createElement('th');
     th.scope = 'row';
-    th.textContent = name === 'initial' ? 'Initial' : 'Final';
-    th.title = name === 'initial' ? 'CFSFDP initial segmentation' : 'After Aligned Cluster Analysis';
+    th.textContent = title;
+    th.title = explain;
     row.append(th);
     for (const [key, text] of [
       ['accuracy', pct(s.accuracy)],

@@ -47,6 +47,7 @@ export interface ParamsCallbacks {
 export class ParamsPanel {
   private inputs = new Map<NumericKey, HTMLInputElement>();
   private method: HTMLSelectElement;
+  private compare: HTMLInputElement;
 
   constructor(
     private form: HTMLFormElement,
@@ -70,7 +71,22 @@ export class ParamsPanel {
     explainMethod();
     this.method.addEventListener('change', explainMethod);
     this.method.setAttribute('aria-describedby', methodExplain.id);
-    container.append(methodLabel, this.method, methodExplain);
+    // Not a parameter: whether Run also segments the take as the paper published it, for a tier
+    // that shows what motionseg's additions change.
+    const compareLabel = document.createElement('label');
+    compareLabel.className = 'compare';
+    this.compare = document.createElement('input');
+    this.compare.type = 'checkbox';
+    this.compare.id = 'compare-paper';
+    this.compare.dataset.testid = 'compare-paper';
+    compareLabel.append(this.compare, ' Also run the paper as published (a Paper tier)');
+    compareLabel.title = 'Run segments the take a second time with method paper and shows it under CFSFDP, scored too.';
+    const toggleCompare = () => {
+      this.compare.disabled = this.method.value === 'paper';
+    };
+    toggleCompare();
+    this.method.addEventListener('change', toggleCompare);
+    container.append(methodLabel, this.method, methodExplain, compareLabel);
     for (const field of PARAM_FIELDS) {
       const id = `param-${field.key}`;
       const label = document.createElement('label');
@@ -100,6 +116,11 @@ export class ParamsPanel {
       this.callbacks.run(this.read());
     });
     progress.cancel.addEventListener('click', () => this.callbacks.cancel());
+  }
+
+  /** Whether Run should also segment with the paper as published (see the constructor). */
+  comparesWithPaper(): boolean {
+    return this.compare.checked && !this.compare.disabled;
   }
 
   read(): SegmentParams {

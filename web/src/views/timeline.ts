@@ -26,7 +26,7 @@ import {
 } from '../app/timeline-model';
 
 export interface Tier {
-  id: 'final' | 'initial' | 'truth';
+  id: 'final' | 'initial' | 'paper' | 'truth';
   title: string;
   segments: readonly Segment[];
   /** Palette slot per cluster id. */
