@@ -123,9 +123,9 @@ void checkSegmentation(const Motion& take) {
   }
   // The automatic k, a forced k so that a short motion still gets ACA's search across clusters,
   // and the paper as published (its own CFSFDP input and Eq. 7).
-  for (const auto& [method, clusters] : {std::pair{Method::motionseg, 0}, {Method::motionseg, 3}, {Method::paper, 0}}) {
+  for (const auto& [additions, clusters] : {std::pair{Additions{}, 0}, {Additions{}, 3}, {Additions::none(), 0}}) {
     SegmentationParams params;
-    params.method = method;
+    params.additions = additions;
     params.clusters = clusters;
     SegmentationResult result;
     try {

@@ -260,7 +260,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
       };
     }),
     params: {
-      method: params.method ?? 'motionseg', k: params.k ?? 5, nmax: params.nmax ?? 60, clusters: params.clusters ?? 0, downsample: params.downsample ?? 4,
+      method: params.method ?? 'motionseg', without: params.without ?? '', k: params.k ?? 5, nmax: params.nmax ?? 60, clusters: params.clusters ?? 0, downsample: params.downsample ?? 4,
       merge: params.merge ?? -1, 'max-run': params['max-run'] ?? 5, bandwidth: params.bandwidth ?? 1,
       iterations: params.iterations ?? 20, 'velocity-weight': params['velocity-weight'] ?? -1,
     },

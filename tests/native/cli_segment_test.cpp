@@ -73,18 +73,34 @@ TEST(Params, FromJsonReadsFlagNamesNumbersAndStrings) {
   EXPECT_DOUBLE_EQ(p.bandwidthScale, 1.5);
   EXPECT_EQ(p.maxIterations, 0);
   EXPECT_DOUBLE_EQ(p.velocityWeight, 0.5);
-  EXPECT_EQ(p.method, Method::paper);
+  EXPECT_EQ(p.additions, Additions::none());
   // Round trip, and defaults for what is missing.
   SegmentationParams back = paramsFromJson(paramsToJson(p));
   EXPECT_EQ(back.knn, 7);
-  EXPECT_EQ(back.method, Method::paper);
+  EXPECT_EQ(back.additions, Additions::none());
   EXPECT_EQ(paramsToJson(SegmentationParams{})["method"], "motionseg");
+  EXPECT_EQ(paramsToJson(SegmentationParams{})["without"], "");
+  // Additions left out by name; the others stay.
+  SegmentationParams some = paramsFromJson({{"without", "refinement,windows"}});
+  EXPECT_FALSE(some.additions.refinement);
+  EXPECT_FALSE(some.additions.windows);
+  EXPECT_TRUE(some.additions.context && some.additions.countChecks && some.additions.absorbShort &&
+              some.additions.mergeTurns && some.additions.minSegment);
+  EXPECT_EQ(paramsToJson(some)["method"], "motionseg");
+  EXPECT_EQ(paramsToJson(some)["without"], "windows,refinement");  // pipeline order
+  EXPECT_EQ(paramsFromJson(paramsToJson(some)).additions, some.additions);
+  // Every addition left out is the paper.
+  std::string all;
+  for (const std::string& name : additionNames()) all += name + ",";
+  EXPECT_EQ(additionNames().size(), 7u);
+  EXPECT_EQ(paramsFromJson({{"without", all}}).additions, Additions::none());
+  EXPECT_EQ(paramsToJson(paramsFromJson({{"without", all}}))["method"], "paper");
   EXPECT_DOUBLE_EQ(back.mergeThreshold, 0.25);
   SegmentationParams defaults = paramsFromJson(nlohmann::json::object());
   EXPECT_EQ(defaults.knn, SegmentationParams{}.knn);
   EXPECT_EQ(defaults.nmax, SegmentationParams{}.nmax);
-  EXPECT_EQ(defaults.method, Method::motionseg);
-  EXPECT_EQ(paramsToJson(SegmentationParams{}).size(), 10u);
+  EXPECT_EQ(defaults.additions, Additions{});
+  EXPECT_EQ(paramsToJson(SegmentationParams{}).size(), 11u);
 }
 
 TEST(Params, FromJsonRefusesWhatItCannotUse) {
@@ -102,6 +118,8 @@ TEST(Params, FromJsonRefusesWhatItCannotUse) {
   EXPECT_NE(message({{"knn", 5}}).find("method"), std::string::npos);  // among the known ones
   EXPECT_NE(message({{"method", "fast"}}).find("method expects 'motionseg' or 'paper', got \"fast\""), std::string::npos);
   EXPECT_NE(message({{"method", 1}}).find("method expects"), std::string::npos);
+  EXPECT_NE(message({{"without", "refine"}}).find("unknown addition 'refine' in without (known: context, k-checks, absorb, merges, windows, min-segment, refinement)"), std::string::npos);
+  EXPECT_NE(message({{"without", 3}}).find("without expects a list of additions"), std::string::npos);
   EXPECT_NE(message({{"k", 0}}).find("k must be in 1..100"), std::string::npos);
   EXPECT_NE(message({{"k", 2.5}}).find("k expects an integer"), std::string::npos);
   EXPECT_NE(message({{"nmax", "sixty"}}).find("nmax expects a number, got 'sixty'"), std::string::npos);

@@ -189,9 +189,9 @@ TEST(Pipeline, ThePaperAsPublishedRunsOnlyThePapersStages) {
   options.frames = 7800;  // 65 s: over a minute, where motionseg would use windows
   const Motion m = synthesize(options).motion;
   SegmentationParams paper;
-  paper.method = Method::paper;
+  paper.additions = Additions::none();
   const SegmentationResult r = segmentMotion(m, paper), again = segmentMotion(m, paper);
-  EXPECT_EQ(r.params.method, Method::paper);
+  EXPECT_EQ(r.params.additions, Additions::none());
   expectPartition(r.segments, r.frames);
   expectPartition(r.initialSegments, r.frames);
   // No refinement: the result is ACA's, and no cut has a refinement decision.
@@ -215,10 +215,20 @@ TEST(Pipeline, ThePaperAsPublishedRunsOnlyThePapersStages) {
   ASSERT_EQ(again.segments.size(), r.segments.size());
   for (std::size_t i = 0; i < r.segments.size(); ++i) EXPECT_EQ(again.segments[i].start, r.segments[i].start);
   EXPECT_EQ(again.energy, r.energy);
-  // The default method, on the same take, does refine and does use windows.
+  // The default method, on the same take, does refine and does use windows; each can be left out.
   const SegmentationResult ours = segmentMotion(m, {});
   EXPECT_FALSE(ours.cutDecisions.empty());
   EXPECT_GT(ours.initialWindows.size(), 1u);
+  SegmentationParams noRefinement, noWindows;
+  noRefinement.additions.refinement = false;
+  noWindows.additions.windows = false;
+  const SegmentationResult unrefined = segmentMotion(m, noRefinement), whole = segmentMotion(m, noWindows);
+  EXPECT_TRUE(unrefined.cutDecisions.empty());
+  ASSERT_EQ(unrefined.segments.size(), ours.acaSegments.size());
+  for (std::size_t i = 0; i < unrefined.segments.size(); ++i) EXPECT_EQ(unrefined.segments[i].start, ours.acaSegments[i].start);
+  EXPECT_EQ(unrefined.initialWindows, ours.initialWindows);
+  EXPECT_EQ(whole.initialWindows, std::vector<int>{0});
+  EXPECT_FALSE(whole.cutDecisions.empty());
 
   // Degenerate input: an answer, never an error or NaN (the paper always finds k >= 2 where it
   // has three frames or more, so a motion that never moves need not be one segment here).

@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -434,8 +435,38 @@ std::string markdown(const nlohmann::json& report) {
     md += "| ACA + cut refinement (final) | " + fixed(a["accuracy"], 3) + " | " + fixed(a["precision"], 3) +
           " | " + fixed(a["recall"], 3) + " |\n";
   }
+  const auto& ablation = report["ablation"];
+  if (ablation.contains("averaged")) {
+    const auto& in = ablation["averaged"];
+    const bool others = ablation.contains("others");
+    md += "\nWhat each of motionseg's additions brings: final results with that one left out (`--without NAME`, "
+          "pipeline.h Additions), averaged over the " + std::to_string(in["sequences"].get<int>()) + " sequences of the average" +
+          (others ? " and, apart, over the " + std::to_string(ablation["others"]["sequences"].get<int>()) + " others (*)" : "") +
+          ".\n\n";
+    md += std::string("| left out | accuracy | precision | recall | accuracy change |") +
+          (others ? " (*) accuracy | (*) change |\n|---|---:|---:|---:|---:|---:|---:|\n" : "\n|---|---:|---:|---:|---:|\n");
+    auto change = [](double value, double from) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%+.3f", value - from);
+      return std::string(text);
+    };
+    auto line = [&](const std::string& what, const char* group, const char* name) {
+      auto pick = [&](const nlohmann::json& set) -> const nlohmann::json& { return name ? set[group][name] : set[group]; };
+      const auto& s = pick(in);
+      md += "| " + what + " | " + fixed(s["accuracy"], 3) + " | " + fixed(s["precision"], 3) + " | " + fixed(s["recall"], 3) +
+            " | " + change(s["accuracy"], in["all"]["accuracy"]) + " |";
+      if (others) {
+        const auto& o = ablation["others"];
+        md += " " + fixed(pick(o)["accuracy"], 3) + " | " + change(pick(o)["accuracy"], o["all"]["accuracy"]) + " |";
+      }
+      md += "\n";
+    };
+    line("nothing (motionseg)", "all", nullptr);
+    for (const std::string& addition : additionNames()) line("`" + addition + "`", "without", addition.c_str());
+    line("all (the paper as published)", "none", nullptr);
+  }
   md += "\nThe paper as published (`--method paper`: CFSFDP on the frame features, Eq. 7 on linear weights, "
-        "ACA, none of motionseg's additions; pipeline.h Method) against motionseg, final results.\n\n";
+        "ACA, none of motionseg's additions; pipeline.h Additions) against motionseg, final results.\n\n";
   md += "| sequence | paper k | paper accuracy | paper precision | paper recall | motionseg k | accuracy | precision | recall |\n";
   md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& row : report["sequences"]) {
@@ -505,6 +536,15 @@ int commandBench(const Args& args) {
       {"total_ms", "timings_ms", "total"},        {"paper_accuracy", "paper", "accuracy"},
       {"paper_precision", "paper", "precision"},  {"paper_recall", "paper", "recall"}};
   std::vector<double> sums(std::size(kAveraged), 0.0);
+  // Sums of the final accuracy, precision and recall: motionseg's, the paper's, and with each
+  // addition left out.
+  constexpr const char* kMetrics[] = {"accuracy", "precision", "recall"};
+  using Metrics = std::array<double, std::size(kMetrics)>;
+  struct Ablation {
+    int sequences = 0;
+    Metrics all{}, paper{};
+    std::map<std::string, Metrics> without;
+  } averagedAblation, otherAblation;
   int averaged = 0;
   for (std::size_t index = 0; index < manifest["sequences"].size(); ++index) {
     const nlohmann::json& entry = manifest["sequences"][index];
@@ -515,13 +555,22 @@ int commandBench(const Args& args) {
     std::fflush(stderr);
     const auto started = Clock::now();
     nlohmann::json row = runInChild(entry, baseParams, data, where, exportDir);
-    // The paper as published on the same sequence, in a child of its own so that the times
-    // and the memory above are motionseg's alone.
-    nlohmann::json paperParams = baseParams;
-    paperParams["method"] = "paper";
-    const nlohmann::json paper = runInChild(entry, paperParams, data, where, "");
-    if (!row.contains("error") && paper.contains("error")) row["error"] = "method paper: " + paper["error"].get<std::string>();
-    if (paper.contains("final")) row["paper"] = paper["final"];
+    // Variants of the same sequence, each in a child of its own so that the times and the memory
+    // above are motionseg's alone: the paper as published and motionseg with one addition left
+    // out. Their final scores.
+    auto variant = [&](const char* key, const std::string& value) -> nlohmann::json {
+      nlohmann::json params = baseParams;
+      params[key] = value;
+      const nlohmann::json run = runInChild(entry, params, data, where, "");
+      if (!row.contains("error") && run.contains("error"))
+        row["error"] = std::string(key) + " " + value + ": " + run["error"].get<std::string>();
+      return run.contains("final") ? run["final"] : nlohmann::json();
+    };
+    row["paper"] = variant("method", "paper");
+    if (!row.contains("error")) {
+      row["without"] = nlohmann::json::object();
+      for (const std::string& addition : additionNames()) row["without"][addition] = variant("without", addition);
+    }
     row["name"] = name;
     row["average"] = entry.value("average", true) && !row.contains("error");
     if (row.contains("error")) {
@@ -538,6 +587,17 @@ int commandBench(const Args& args) {
       for (std::size_t i = 0; i < sums.size(); ++i)
         sums[i] += row[kAveraged[i].group][kAveraged[i].field].get<double>();
     }
+    if (!row.contains("error")) {
+      // The ablation is averaged over the sequences of the average and, apart, over the others.
+      Ablation& ablation = row["average"].get<bool>() ? averagedAblation : otherAblation;
+      ++ablation.sequences;
+      for (std::size_t m = 0; m < std::size(kMetrics); ++m) {
+        ablation.all[m] += row["final"][kMetrics[m]].get<double>();
+        ablation.paper[m] += row["paper"][kMetrics[m]].get<double>();
+        for (const std::string& addition : additionNames())
+          ablation.without[addition][m] += row["without"][addition][kMetrics[m]].get<double>();
+      }
+    }
     rows.push_back(std::move(row));
   }
   if (rows.empty()) throw InputError("arguments", 0, "no sequence named '" + only + "' in " + manifestPath);
@@ -545,6 +605,19 @@ int commandBench(const Args& args) {
   const double d = averaged > 0 ? averaged : 1;
   nlohmann::json average = {{"sequences", averaged}};
   for (std::size_t i = 0; i < sums.size(); ++i) average[kAveraged[i].key] = sums[i] / d;
+  auto ablationJson = [&](const Ablation& ablation) {
+    auto means = [&](const Metrics& sums) {
+      nlohmann::json out = nlohmann::json::object();
+      for (std::size_t m = 0; m < std::size(kMetrics); ++m) out[kMetrics[m]] = sums[m] / ablation.sequences;
+      return out;
+    };
+    nlohmann::json out = {{"sequences", ablation.sequences}, {"all", means(ablation.all)}, {"none", means(ablation.paper)}};
+    for (const auto& [addition, sums] : ablation.without) out["without"][addition] = means(sums);
+    return out;
+  };
+  nlohmann::json ablation = nlohmann::json::object();
+  if (averagedAblation.sequences > 0) ablation["averaged"] = ablationJson(averagedAblation);
+  if (otherAblation.sequences > 0) ablation["others"] = ablationJson(otherAblation);
   char date[32];
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -555,7 +628,8 @@ int commandBench(const Args& args) {
       {"data", data.string()},
       {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
       {"sequences", rows},
-      {"average", average}};
+      {"average", average},
+      {"ablation", ablation}};
   std::error_code error;
   fs::create_directories(out, error);
   if (error) throw InputError(out.string(), 0, "cannot create the output folder: " + error.message());

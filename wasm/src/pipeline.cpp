@@ -151,8 +151,8 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
   options.knn = params.knn;
   options.clusters = params.clusters;
   options.normalizeFeatures = false;  // done once for the whole take
-  const bool paper = params.method == Method::paper;
-  if (paper) {
+  const Additions& additions = params.additions;
+  if (!additions.countChecks) {
     options.logInflection = false;
     options.singleClusterRatio = options.subPeakValley = options.splitValley = 0;
   } else {
@@ -162,12 +162,14 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
   }
   CfsfdpResult dp = cfsfdp(points, options);
   std::vector<Segment> segments =
-      labelsToSegments(dp.labels, pointWeights, paper ? 0.0 : kMinInitialSegmentSeconds * rate, points);
-  if (params.clusters == 0 && !paper) {
+      labelsToSegments(dp.labels, pointWeights, additions.absorbShort ? kMinInitialSegmentSeconds * rate : 0.0, points);
+  if (params.clusters == 0 && additions.mergeTurns) {
     segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights,
                                         kMaxHalfCycleSeconds * rate);
-    segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
-                                         kMaxHalfCycleSeconds * rate, kMirrorRatio);
+    // Mirrored rows are context rows: on the frame features there is no mirror test.
+    if (additions.context)
+      segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
+                                           kMaxHalfCycleSeconds * rate, kMirrorRatio);
   }
   if (decision) *decision = std::move(dp);
   return segments;
@@ -231,9 +233,9 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   const int n = red.reducedCount();
   // Normalised once: CFSFDP, the absorption of short initial segments and the cut refinement
   // all measure behaviours in this one space (the paper's CFSFDP: the frame features).
-  const bool paper = params.method == Method::paper;
+  const Additions& additions = params.additions;
   const Eigen::MatrixXd context = normaliseRows(
-      paper ? red.features : reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds)));
+      additions.context ? reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds)) : red.features);
   report("features", 1);
   result.timings.features = millisecondsSince(t);
 
@@ -258,7 +260,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     report("cfsfdp", 0.8);
     // At least two windows, of at least two reduced frames each.
     const int windows = std::min(std::max(2, int(std::lround(seconds / kWindowSeconds))), n / 2);
-    if (!paper && seconds > kLongTakeSeconds && windows >= 2) {
+    if (additions.windows && seconds > kLongTakeSeconds && windows >= 2) {
       // Each window finds its own count; a forced k is how many behaviours their clusters are
       // linked into (nearest first, the clusters of one window only when no other link is left).
       SegmentationParams automatic = params;
@@ -301,7 +303,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     AcaOptions options;
     options.nmax = params.nmax;
     options.maxIterations = params.maxIterations;
-    options.nmin = paper ? 1 : std::max(1, int(std::lround(kMinAcaSegmentSeconds * rate / red.step)));
+    options.nmin = additions.minSegment ? std::max(1, int(std::lround(kMinAcaSegmentSeconds * rate / red.step))) : 1;
     // AcaOptions needs nmax >= 2 nmin; a user's short nmax wins over the default nmin.
     if (options.nmax < 2 * options.nmin) options.nmin = std::max(1, options.nmax / 2);
     const AcaResult aca = alignedClusterAnalysis(kernel, red.weight, initialReduced, options,
@@ -310,7 +312,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
     result.acaSegments = toOriginal(behaviours, red, frames);
     std::vector<CutEvidence> evidence;
-    if (!paper) refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours, &evidence);
+    if (additions.refinement) refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours, &evidence);
     for (CutEvidence& e : evidence) {
       SegmentationResult::CutDecision decision;
       decision.cut = red.start[e.cut];

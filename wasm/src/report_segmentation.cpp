@@ -1,10 +1,10 @@
 // The segmentation documents of report.h: parameters in and out, `segment` and `eval` output.
 // The native CLI and the Node CLI (through WASM) both print these, so they exist only here.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <string>
-#include <utility>
 
 #include "motionseg/error.h"
 #include "motionseg/report.h"
@@ -44,21 +44,50 @@ constexpr RealParam kRealParams[] = {
 
 [[noreturn]] void fail(const std::string& message) { throw InputError("parameters", 0, message); }
 
-// The one parameter that is a word: pipeline.h Method.
+// The parameters that are words (pipeline.h Additions): "method" is "motionseg" (all additions)
+// or "paper" (none); "without" lists additions to leave out, comma-separated.
 constexpr const char* kMethodKey = "method";
-constexpr std::pair<Method, const char*> kMethodNames[] = {{Method::motionseg, "motionseg"},
-                                                           {Method::paper, "paper"}};
+constexpr const char* kWithoutKey = "without";
+struct AdditionName {
+  const char* name;
+  bool Additions::*member;
+};
+constexpr AdditionName kAdditionNames[] = {
+    {"context", &Additions::context},         {"k-checks", &Additions::countChecks},
+    {"absorb", &Additions::absorbShort},      {"merges", &Additions::mergeTurns},
+    {"windows", &Additions::windows},         {"min-segment", &Additions::minSegment},
+    {"refinement", &Additions::refinement},
+};
 
-Method methodOf(const nlohmann::json& value) {
-  for (const auto& [method, name] : kMethodNames)
-    if (value.is_string() && value.get<std::string>() == name) return method;
+std::string additionList() {
+  std::string names;
+  for (const AdditionName& a : kAdditionNames) names += std::string(names.empty() ? "" : ", ") + a.name;
+  return names;
+}
+
+Additions methodOf(const nlohmann::json& value) {
+  if (value == "motionseg") return Additions{};
+  if (value == "paper") return Additions::none();
   fail(std::string(kMethodKey) + " expects 'motionseg' or 'paper', got " + value.dump());
 }
 
-const char* methodName(Method method) {
-  for (const auto& [m, name] : kMethodNames)
-    if (m == method) return name;
-  return "motionseg";
+// Leaves out each addition named in `value` ("refinement,windows").
+void leaveOut(const nlohmann::json& value, Additions& additions) {
+  if (!value.is_string()) fail(std::string(kWithoutKey) + " expects a list of additions, got " + value.dump());
+  const std::string text = value.get<std::string>();
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string name = text.substr(start, comma - start);
+    if (!name.empty()) {
+      const AdditionName* found = nullptr;
+      for (const AdditionName& a : kAdditionNames)
+        if (name == a.name) found = &a;
+      if (!found) fail("unknown addition '" + name + "' in " + kWithoutKey + " (known: " + additionList() + ")");
+      additions.*found->member = false;
+    }
+    start = comma + 1;
+  }
 }
 
 double numberOf(const std::string& key, const nlohmann::json& value) {
@@ -94,8 +123,10 @@ SegmentationParams paramsFromJson(const nlohmann::json& json) {
   if (!json.is_object()) fail("expected an object of parameters, got " + json.dump());
   for (auto it = json.begin(); it != json.end(); ++it) {
     const std::string& key = it.key();
-    bool known = key == kMethodKey;
-    if (known) params.method = methodOf(it.value());
+    // json objects iterate in key order: "method" is read before "without" narrows it.
+    bool known = key == kMethodKey || key == kWithoutKey;
+    if (key == kMethodKey) params.additions = methodOf(it.value());
+    if (key == kWithoutKey) leaveOut(it.value(), params.additions);
     for (const IntParam& p : kIntParams) {
       if (key != p.key) continue;
       known = true;
@@ -118,16 +149,27 @@ SegmentationParams paramsFromJson(const nlohmann::json& json) {
       std::string names;
       for (const IntParam& p : kIntParams) names += std::string(names.empty() ? "" : ", ") + p.key;
       for (const RealParam& p : kRealParams) names += std::string(", ") + p.key;
-      names += std::string(", ") + kMethodKey;
+      names += std::string(", ") + kMethodKey + ", " + kWithoutKey;
       fail("unknown parameter '" + key + "' (known: " + names + ")");
     }
   }
   return params;
 }
 
+std::vector<std::string> additionNames() {
+  std::vector<std::string> names;
+  for (const AdditionName& a : kAdditionNames) names.push_back(a.name);
+  return names;
+}
+
 nlohmann::json paramsToJson(const SegmentationParams& params) {
   nlohmann::json out = nlohmann::json::object();
-  out[kMethodKey] = methodName(params.method);
+  const bool paper = params.additions == Additions::none();
+  out[kMethodKey] = paper ? "paper" : "motionseg";
+  std::string without;
+  for (const AdditionName& a : kAdditionNames)
+    if (!paper && !(params.additions.*a.member)) without += std::string(without.empty() ? "" : ",") + a.name;
+  out[kWithoutKey] = without;
   for (const IntParam& p : kIntParams) out[p.key] = params.*p.field;
   for (const RealParam& p : kRealParams) out[p.key] = params.*p.field;
   return out;

@@ -22,22 +22,34 @@
 
 namespace motionseg {
 
-// Which pipeline segmentMotion runs.
-enum class Method {
-  // The paper's stages with motionseg's additions, as the stages above list them (the default).
-  motionseg,
-  // The paper as published, to reproduce it and to measure what the additions bring: CFSFDP on
-  // the reduced frame features themselves (min-max normalised), Eq. 7 on the linear weights
-  // searched up to rank 20 (k >= 2), each point allocated to its nearest denser point's
-  // cluster (the paper names no rule; this is Rodriguez & Laio's), consecutive equal labels
-  // as the initial segments with none absorbed; ACA with segments of 1 to nmax reduced
-  // frames; no sub-peak or split test, no merging of clusters, no windows, no refinement
-  // (`segments` are ACA's; `cutDecisions` is empty). A forced k applies as usual.
-  paper,
+// motionseg's stages beyond the paper, each of which can be left out to measure what it brings.
+// All of them: motionseg (the default). None: the paper as published, to reproduce it: CFSFDP on
+// the reduced frame features (min-max normalised), Eq. 7 on the linear weights searched up to
+// rank 20 (k >= 2), each point allocated to its nearest denser point's cluster (the paper names
+// no rule; this is Rodriguez & Laio's), consecutive equal labels as the initial segments, ACA
+// with segments of 1 to nmax reduced frames, no refinement. A forced k applies either way.
+struct Additions {
+  bool context = true;      // CFSFDP (and the refinement) work on the +-1 s behaviour context,
+                            // not on the frame features
+  bool countChecks = true;  // k: Eq. 7 on log weights, k = 1 possible, at most one cluster per
+                            // 1.5 s, sub-peak and split tests (cfsfdp.h)
+  bool absorbShort = true;  // initial segments under 0.5 s absorbed by a neighbour
+  bool mergeTurns = true;   // clusters that take turns (a b a b) or mirror each other merged
+  bool windows = true;      // takes over a minute segmented in linked windows
+  bool minSegment = true;   // ACA segments of at least 0.25 s
+  bool refinement = true;   // cuts refined on the context (refine.h); without it `segments` are
+                            // ACA's and `cutDecisions` is empty
+  static Additions none() { return {false, false, false, false, false, false, false}; }
+  bool operator==(const Additions& o) const {
+    return context == o.context && countChecks == o.countChecks && absorbShort == o.absorbShort &&
+           mergeTurns == o.mergeTurns && windows == o.windows && minSegment == o.minSegment &&
+           refinement == o.refinement;
+  }
+  bool operator!=(const Additions& o) const { return !(*this == o); }
 };
 
 struct SegmentationParams {
-  Method method = Method::motionseg;
+  Additions additions;      // all: motionseg; Additions::none(): the paper as published
   int knn = 5;              // K: neighbours for CFSFDP density and allocation (paper: 5)
   int nmax = 60;            // longest ACA segment, in reduced frames (paper: 60)
   int clusters = 0;         // 0: found by CFSFDP (the paper); > 0 forces k

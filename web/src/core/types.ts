@@ -33,11 +33,13 @@ export interface Segment {
 }
 
 /** Keys are the CLI flag names (motionseg segment --k 5 --nmax 60 ...). */
-/** 'motionseg': the paper with motionseg's additions; 'paper': the paper as published (pipeline.h Method). */
+/** 'motionseg': the paper with motionseg's additions; 'paper': the paper as published, none of them (pipeline.h Additions). */
 export type SegmentMethod = 'motionseg' | 'paper';
 
 export interface SegmentParams {
   method?: SegmentMethod;
+  /** Additions to leave out, comma-separated (README, CLI): context, k-checks, absorb, merges, windows, min-segment, refinement. */
+  without?: string;
   k?: number; // CFSFDP neighbours K (paper: 5)
   nmax?: number; // longest ACA segment in reduced frames (paper: 60)
   clusters?: number; // 0 = automatic (CFSFDP), > 0 forces k
