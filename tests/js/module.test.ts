@@ -340,6 +340,10 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
       expect(paper.initial).toEqual(nativePaper.initial);
       expect(paper.segments).toEqual(nativePaper.segments);
       expect(paper.teaching.energy).toEqual(Float64Array.from(nativePaper.energy));
+      // One addition left out: without the refinement, the result is ACA's.
+      const unrefined = m.segment(motion, { without: 'refinement' });
+      expect(unrefined.params.without).toBe('refinement');
+      expect(unrefined.segments).toEqual(ours.aca.segments);
     } finally {
       motion.dispose();
     }

@@ -382,6 +382,18 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   std::snprintf(paperRow, sizeof paperRow, "| file_pair | %d / %d | %.3f |", paper["k"].get<int>(),
                 paper["k_true"].get<int>(), paper["accuracy"].get<double>());
   EXPECT_NE(table.find(paperRow), std::string::npos) << table;
+  // The ablation: each addition left out alone, averaged over the averaged sequence and, apart,
+  // over the other one; leaving the refinement out gives ACA's own scores.
+  const auto& ablation = results["ablation"];
+  EXPECT_EQ(ablation["averaged"]["sequences"], 1);
+  EXPECT_EQ(ablation["others"]["sequences"], 1);
+  for (const std::string& name : additionNames()) {
+    EXPECT_TRUE(pair["without"][name].contains("accuracy")) << name;
+    EXPECT_NE(table.find("| `" + name + "` |"), std::string::npos) << name;
+  }
+  EXPECT_DOUBLE_EQ(ablation["averaged"]["without"]["refinement"]["accuracy"].get<double>(), pair["aca"]["accuracy"].get<double>());
+  EXPECT_DOUBLE_EQ(ablation["averaged"]["none"]["accuracy"].get<double>(), paper["accuracy"].get<double>());
+  EXPECT_NE(table.find("| all (the paper as published) |"), std::string::npos);
 }
 
 TEST(CliBench, JoinsHdm05CutsContinuously) {
