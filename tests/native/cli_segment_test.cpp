@@ -377,7 +377,6 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   const auto& paper = pair["paper"];
   EXPECT_TRUE(paper.contains("accuracy"));
   EXPECT_EQ(paper["k_true"], pair["final"]["k_true"]);
-  EXPECT_DOUBLE_EQ(results["average"]["paper_accuracy"].get<double>(), paper["accuracy"].get<double>());
   char paperRow[96];
   std::snprintf(paperRow, sizeof paperRow, "| file_pair | %d / %d | %.3f |", paper["k"].get<int>(),
                 paper["k_true"].get<int>(), paper["accuracy"].get<double>());

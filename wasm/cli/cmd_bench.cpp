@@ -479,10 +479,12 @@ std::string markdown(const nlohmann::json& report) {
           std::to_string(f["k"].get<int>()) + " / " + std::to_string(f["k_true"].get<int>()) + " | " +
           fixed(f["accuracy"], 3) + " | " + fixed(f["precision"], 3) + " | " + fixed(f["recall"], 3) + " |\n";
   }
-  if (a["sequences"].get<int>() > 0)
-    md += "| **average** (" + std::to_string(a["sequences"].get<int>()) + ") | | " + fixed(a["paper_accuracy"], 3) +
-          " | " + fixed(a["paper_precision"], 3) + " | " + fixed(a["paper_recall"], 3) + " | | " +
+  if (a["sequences"].get<int>() > 0 && ablation.contains("averaged")) {
+    const auto& paper = ablation["averaged"]["none"];
+    md += "| **average** (" + std::to_string(a["sequences"].get<int>()) + ") | | " + fixed(paper["accuracy"], 3) +
+          " | " + fixed(paper["precision"], 3) + " | " + fixed(paper["recall"], 3) + " | | " +
           fixed(a["accuracy"], 3) + " | " + fixed(a["precision"], 3) + " | " + fixed(a["recall"], 3) + " |\n";
+  }
   return md;
 }
 
@@ -533,8 +535,7 @@ int commandBench(const Args& args) {
       {"initial_precision", "initial", "precision"}, {"initial_recall", "initial", "recall"},
       {"aca_accuracy", "aca", "accuracy"},        {"aca_precision", "aca", "precision"},
       {"aca_recall", "aca", "recall"},            {"aca_ms", "timings_ms", "aca"},
-      {"total_ms", "timings_ms", "total"},        {"paper_accuracy", "paper", "accuracy"},
-      {"paper_precision", "paper", "precision"},  {"paper_recall", "paper", "recall"}};
+      {"total_ms", "timings_ms", "total"}};
   std::vector<double> sums(std::size(kAveraged), 0.0);
   // Sums of the final accuracy, precision and recall: motionseg's, the paper's, and with each
   // addition left out.
