@@ -404,7 +404,7 @@ cases.push(
       const status = await page.getByTestId('status').textContent();
       assert(/the paper as published/.test(status), `the status names the method: ${status}`);
       const cutPlot = await page.getByTestId('plot-cut').textContent();
-      assert(/no cut refinement/.test(cutPlot), `the cut-decision plot says there is no refinement: ${cutPlot}`);
+      assert(/Without the cut refinement/.test(cutPlot), `the cut-decision plot says there is no refinement: ${cutPlot}`);
       // Its cuts make no claim about a refinement.
       const cuts = (await rowRanges(page)).slice(1).map((r) => r[0]);
       const { last } = await frameCounter(page);
@@ -412,8 +412,28 @@ cases.push(
       await page.mouse.move(box.x + 78 + ((cuts[0] + 0.5) / (last + 1)) * (box.width - 78), box.y + 30);
       const tip = (await page.locator('#timeline-tooltip').textContent()).trim();
       assert(!tip.includes('refinement'), `the tooltip of a cut of the paper's result: ${tip}`);
+      assert(/none \(the paper as published\)/.test(await page.getByTestId('additions').locator('summary').textContent()), 'the additions say none are used');
       await page.locator('#reset-params').click();
       assert((await page.locator('#param-method').inputValue()) === 'motionseg', 'Defaults selects motionseg again');
+    },
+  },
+  {
+    name: 'one addition left out: without the refinement the cuts are ACA’s, and the status says so',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const additions = page.getByTestId('additions');
+      await additions.locator('summary').click();
+      assert((await additions.locator('summary').textContent()) === 'Additions: all', 'all additions to begin with');
+      await additions.locator('input[data-addition="refinement"]').uncheck();
+      assert((await additions.locator('summary').textContent()) === 'Additions: 6 of 7', 'the summary counts them');
+      await page.getByTestId('run').click();
+      await page.waitForSelector('[data-testid="status"][data-state="done"]');
+      const status = await page.getByTestId('status').textContent();
+      assert(/without refinement/.test(status), `the status names what was left out: ${status}`);
+      const cutPlot = await page.getByTestId('plot-cut').textContent();
+      assert(/Without the cut refinement/.test(cutPlot), `the cut-decision plot: ${cutPlot}`);
+      await page.locator('#reset-params').click();
+      assert(await additions.locator('input[data-addition="refinement"]').isChecked(), 'Defaults ticks it again');
     },
   },
   {

@@ -7,6 +7,7 @@ import path from 'node:path';
 import { afterAll, describe, expect, test } from 'vitest';
 
 import { pickFiles } from '../../web/src/core/module';
+import { ADDITIONS } from '../../web/src/views/params-panel';
 import {
   caseArgs,
   dataPath,
@@ -48,6 +49,15 @@ function declaredMembers(interfaceName: string): string[] {
     for (const c of line) level += c === '{' || c === '(' ? 1 : c === '}' || c === ')' ? -1 : 0;
   }
   return names;
+}
+
+function errorOf(run: () => unknown): string {
+  try {
+    run();
+  } catch (e) {
+    return (e as Error).message;
+  }
+  return 'no error';
 }
 
 describe('declarations', () => {
@@ -226,6 +236,9 @@ describe('errors', () => {
       expect(() => m.raw.evaluate('{}', '[]', 'x', 't.csv', 10, 120)).toThrow(/^segments:0: expected a JSON array/);
       expect(() => m.raw.synth('-1', 0)).toThrow(/^synth:0: the seed must be an integer/);
       expect(() => m.synth(1, 5)).toThrow(/^synth:0: /);
+      // The studio's list of additions is the core's, in its order.
+      const known = /\(known: ([^)]*)\)/.exec(errorOf(() => m.segment(motion, { without: 'nope' })))?.[1];
+      expect(known).toBe(ADDITIONS.map((a) => a.name).join(', '));
       // Still usable.
       expect(m.segment(motion, { clusters: 3 }).k).toBeGreaterThan(0);
     } finally {

@@ -33,6 +33,7 @@ import {
   entryColours,
   initialNames,
   paperNames,
+  refined,
   snapshotOf,
   statusText,
   Store,
@@ -669,9 +670,9 @@ async function start(): Promise<void> {
           slots: colours.final,
           names: clusterNames(entry),
           editable: Boolean(entry.result),
-          // Where each cut came from, until the user moves cuts themselves (the paper as
-          // published has no refinement: nothing moved).
-          acaSegments: entry.edited || entry.result?.params.method === 'paper' ? undefined : entry.result?.aca.segments,
+          // Where each cut came from, until the user moves cuts themselves (without the
+          // refinement nothing moved).
+          acaSegments: entry.edited || !entry.result || !refined(entry.result.params) ? undefined : entry.result.aca.segments,
           scores: entry.scores?.final ?? null,
         },
       ];

@@ -157,11 +157,22 @@ export function paperNames(entry: MotionEntry): string[] {
   return matchedNames(entry.paper ?? [], entry.scores?.paper, 'paper');
 }
 
+/** Whether a result's cuts went through the refinement (not when it was left out). */
+export function refined(params: SegmentParams): boolean {
+  return params.method !== 'paper' && !(params.without ?? '').split(',').includes('refinement');
+}
+
+/** How a result was made, when not by motionseg's whole pipeline ('' when it was). */
+export function methodNote(params: SegmentParams): string {
+  if (params.method === 'paper') return 'the paper as published';
+  return params.without ? `without ${params.without.split(',').join(', ')}` : '';
+}
+
 export function statusText(entry: MotionEntry): string {
   if (!entry.result) return `${entry.motion.name}: ${entry.motion.info.frames} frames, not segmented yet`;
   const k = new Set(entry.segments.map((s) => s.cluster)).size;
   const seconds = (entry.result.timings_ms.total / 1000).toFixed(1);
   const n = entry.segments.length;
-  const paper = entry.result.params.method === 'paper' ? ', the paper as published' : '';
-  return `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${seconds} s${paper}${entry.edited ? ' (edited)' : ''}`;
+  const note = methodNote(entry.result.params);
+  return `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${seconds} s${note ? `, ${note}` : ''}${entry.edited ? ' (edited)' : ''}`;
 }

@@ -3,7 +3,7 @@
 
 import type { Progress, SegmentMethod, SegmentParams } from '../core/types';
 
-type NumericKey = Exclude<keyof SegmentParams, 'method'>;
+type NumericKey = Exclude<keyof SegmentParams, 'method' | 'without'>;
 
 interface Field {
   key: NumericKey;
@@ -32,9 +32,24 @@ export const METHODS: readonly { value: SegmentMethod; label: string; explain: s
   { value: 'paper', label: 'paper', explain: 'The paper alone, as published: CFSFDP on frame features, linear Eq. 7, ACA.' },
 ];
 
+/**
+ * motionseg's additions to the paper (pipeline.h Additions), by the names `without` takes, in
+ * pipeline order. Each can be left out alone, to see on a take what it does.
+ */
+export const ADDITIONS: readonly { name: string; label: string }[] = [
+  { name: 'context', label: 'CFSFDP on the ±1 s behaviour context' },
+  { name: 'k-checks', label: 'Checks on k (log Eq. 7, sub-peaks, splits)' },
+  { name: 'absorb', label: 'Initial segments under 0.5 s absorbed' },
+  { name: 'merges', label: 'Clusters that take turns merged' },
+  { name: 'windows', label: 'Takes over a minute in linked windows' },
+  { name: 'min-segment', label: 'ACA segments of at least 0.25 s' },
+  { name: 'refinement', label: 'Cuts refined after ACA' },
+];
+
 export function defaultParams(): SegmentParams {
   return {
     method: METHODS[0].value,
+    without: '',
     ...(Object.fromEntries(PARAM_FIELDS.map((f) => [f.key, f.value])) as SegmentParams),
   };
 }
@@ -48,6 +63,7 @@ export class ParamsPanel {
   private inputs = new Map<NumericKey, HTMLInputElement>();
   private method: HTMLSelectElement;
   private compare: HTMLInputElement;
+  private additions = new Map<string, HTMLInputElement>();
 
   constructor(
     private form: HTMLFormElement,
@@ -81,12 +97,40 @@ export class ParamsPanel {
     this.compare.dataset.testid = 'compare-paper';
     compareLabel.append(this.compare, ' Also run the paper as published (a Paper tier)');
     compareLabel.title = 'Run segments the take a second time with method paper and shows it under CFSFDP, scored too.';
-    const toggleCompare = () => {
-      this.compare.disabled = this.method.value === 'paper';
+    // The additions, each of which can be left out (the paper as published leaves out all).
+    const additions = document.createElement('details');
+    additions.className = 'additions';
+    additions.dataset.testid = 'additions';
+    const summary = document.createElement('summary');
+    additions.append(summary);
+    for (const a of ADDITIONS) {
+      const label = document.createElement('label');
+      const box = document.createElement('input');
+      box.type = 'checkbox';
+      box.checked = true;
+      box.name = `addition-${a.name}`;
+      box.dataset.addition = a.name;
+      label.append(box, ` ${a.label}`);
+      label.title = `Untick to run without it (--without ${a.name}).`;
+      additions.append(label);
+      this.additions.set(a.name, box);
+    }
+    const summarise = () => {
+      const kept = [...this.additions.values()].filter((b) => b.checked).length;
+      summary.textContent = this.method.value === 'paper'
+        ? 'Additions: none (the paper as published)'
+        : `Additions: ${kept === ADDITIONS.length ? 'all' : `${kept} of ${ADDITIONS.length}`}`;
     };
-    toggleCompare();
-    this.method.addEventListener('change', toggleCompare);
-    container.append(methodLabel, this.method, methodExplain, compareLabel);
+    additions.addEventListener('change', summarise);
+    const toggleMethod = () => {
+      const paper = this.method.value === 'paper';
+      this.compare.disabled = paper;
+      for (const box of this.additions.values()) box.disabled = paper;
+      summarise();
+    };
+    toggleMethod();
+    this.method.addEventListener('change', toggleMethod);
+    container.append(methodLabel, this.method, methodExplain, additions, compareLabel);
     for (const field of PARAM_FIELDS) {
       const id = `param-${field.key}`;
       const label = document.createElement('label');
@@ -124,7 +168,9 @@ export class ParamsPanel {
   }
 
   read(): SegmentParams {
-    const params: SegmentParams = { method: this.method.value as SegmentMethod };
+    const method = this.method.value as SegmentMethod;
+    const without = method === 'paper' ? [] : ADDITIONS.filter((a) => !this.additions.get(a.name)!.checked).map((a) => a.name);
+    const params: SegmentParams = { method, without: without.join(',') };
     for (const field of PARAM_FIELDS) {
       const value = Number(this.inputs.get(field.key)!.value);
       (params as Record<string, number>)[field.key] = Number.isFinite(value) ? value : field.value;
@@ -135,6 +181,8 @@ export class ParamsPanel {
   /** Shows the parameters a motion was (or will be) segmented with. */
   show(params: SegmentParams): void {
     this.method.value = METHODS.some((m) => m.value === params.method) ? params.method! : METHODS[0].value;
+    const without = new Set((params.without ?? '').split(','));
+    for (const [name, box] of this.additions) box.checked = !without.has(name);
     this.method.dispatchEvent(new Event('change'));
     for (const field of PARAM_FIELDS) {
       const value = params[field.key];

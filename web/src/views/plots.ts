@@ -11,6 +11,7 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { Segment, SegmentationResult } from '../core/types';
 import { slotColour } from '../app/colors';
+import { refined } from '../app/store';
 import { ascendingOrder, lastAtOrBefore, reducedFrameOf, weightRank } from '../app/teaching-map';
 
 const AXIS_STROKE = '#93a4b3';
@@ -289,8 +290,8 @@ export class TeachingPlots {
     const decisions = model?.result.cut_decisions ?? [];
     if (!model || index < 0 || index >= decisions.length) {
       if (model && decisions.length === 0)
-        this.empty(this.els.cut, model.result.params.method === 'paper'
-          ? 'The paper as published has no cut refinement: its cuts are ACA’s.'
+        this.empty(this.els.cut, !refined(model.result.params)
+          ? 'Without the cut refinement (the paper as published has none), the cuts are ACA’s.'
           : 'No cut between two behaviours.');
       return;
     }
