@@ -11,7 +11,8 @@
 // when k is automatic (cfsfdp.h) -> ACA on the
 // frame kernel with segments of 0.25 s to nmax reduced frames (aca.h) -> cut refinement within
 // +-1 s on the behaviour context, a post-step that is not in the paper (refine.h). `energy` is
-// ACA's trace: it does not include the refinement.
+// ACA's trace: it does not include the refinement. What is not in the paper is an addition that
+// SegmentationParams::additions can leave out (Additions below; none of them: the paper).
 #pragma once
 #include <Eigen/Core>
 #include <functional>
