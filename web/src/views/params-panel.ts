@@ -26,7 +26,7 @@ export const PARAM_FIELDS: readonly Field[] = [
   { key: 'clusters', label: 'Clusters', explain: '0 = found by CFSFDP; a number forces k.', more: '0 lets CFSFDP choose k at the inflection point of the sorted weights; a number forces k clusters.', min: 0, max: 40, step: 1, value: 0 },
 ];
 
-/** The pipelines to choose from (pipeline.h Method); the first is the default. */
+/** The pipelines to choose from: every addition of pipeline.h Additions, or none; the first is the default. */
 export const METHODS: readonly { value: SegmentMethod; label: string; explain: string }[] = [
   { value: 'motionseg', label: 'motionseg', explain: 'The paper with motionseg’s additions (README, pipeline).' },
   { value: 'paper', label: 'paper', explain: 'The paper alone, as published: CFSFDP on frame features, linear Eq. 7, ACA.' },
