@@ -567,8 +567,8 @@ int commandBench(const Args& args) {
         row["error"] = std::string(key) + " " + value + ": " + run["error"].get<std::string>();
       return run.contains("final") ? run["final"] : nlohmann::json();
     };
-    row["paper"] = variant("method", "paper");
     if (!row.contains("error")) {
+      row["paper"] = variant("method", "paper");
       row["without"] = nlohmann::json::object();
       for (const std::string& addition : additionNames()) row["without"][addition] = variant("without", addition);
     }

@@ -72,9 +72,11 @@ int commandSegment(const Args& args) {
   if (args.has("help")) {
     std::puts("usage: motionseg segment MOTION [--asf ASF] [--progress] [--k 5] [--nmax 60] [--clusters 0]\n"
               "         [--downsample 0] [--merge -1] [--max-run 5] [--bandwidth 1] [--iterations 20]\n"
-              "         [--velocity-weight -1] [--method motionseg|paper]\n"
+              "         [--velocity-weight -1] [--method motionseg|paper] [--without NAME,...]\n"
               "prints {frames, fps, k, segments:[{start,end,cluster}], initial, params, timings_ms}\n"
-              "--method paper: the paper as published, without motionseg's additions (README)");
+              "--method paper: the paper as published, without motionseg's additions (README);\n"
+              "--without: leave out some of them (context, k-checks, absorb, merges, windows,\n"
+              "           min-segment, refinement)");
     return 0;
   }
   SegmentedMotion run = loadAndSegment(args, "segment");

@@ -59,11 +59,6 @@ constexpr AdditionName kAdditionNames[] = {
     {"refinement", &Additions::refinement},
 };
 
-std::string additionList() {
-  std::string names;
-  for (const AdditionName& a : kAdditionNames) names += std::string(names.empty() ? "" : ", ") + a.name;
-  return names;
-}
 
 Additions methodOf(const nlohmann::json& value) {
   if (value == "motionseg") return Additions{};
@@ -83,7 +78,11 @@ void leaveOut(const nlohmann::json& value, Additions& additions) {
       const AdditionName* found = nullptr;
       for (const AdditionName& a : kAdditionNames)
         if (name == a.name) found = &a;
-      if (!found) fail("unknown addition '" + name + "' in " + kWithoutKey + " (known: " + additionList() + ")");
+      if (!found) {
+        std::string known;
+        for (const std::string& n : additionNames()) known += (known.empty() ? "" : ", ") + n;
+        fail("unknown addition '" + name + "' in " + kWithoutKey + " (known: " + known + ")");
+      }
       additions.*found->member = false;
     }
     start = comma + 1;

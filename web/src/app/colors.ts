@@ -2,10 +2,11 @@
 //
 // A "slot" is an index into the palette. With a ground truth loaded, truth label i owns slot i and
 // every reported cluster takes the slot of the label the Hungarian matching of evaluate() gave it
-// (Scores.cluster_to_label), so "walk" has the same colour in all three tiers. Without a truth, final
-// cluster c owns slot c and each initial (CFSFDP) cluster, and each cluster of the paper-as-published
-// comparison, takes the slot of the final cluster it overlaps most, under a one-to-one assignment. Clusters left unmatched get fresh slots after all
-// matched ones, in cluster order, so two unrelated clusters never share a colour.
+// (Scores.cluster_to_label), so "walk" has the same colour in every tier. Without a truth, final
+// cluster c owns slot c, and each cluster of another tier (the initial CFSFDP one, the paper-as-
+// published comparison) takes the slot of the final cluster it overlaps most, under a one-to-one
+// assignment. Clusters left unmatched get fresh slots after all matched ones, in cluster order, so
+// two unrelated clusters never share a colour.
 //
 // Everything here is pure (no DOM) so it can be tested in Node.
 
