@@ -657,6 +657,17 @@ cases.push(
         for (const c of cells.slice(0, 3)) assert(/^\d+(\.\d)? %$/.test(c) && Number.parseFloat(c) <= 100, `a percentage: ${c}`);
       }
       assert(Number.parseFloat(final[0]) > 30, `accuracy on 86_01 should beat chance clearly (${final[0]})`);
+      // At 1280x720 the final scores, Run and the status are in sight without scrolling the side column.
+      const unhidden = await page.evaluate(() => {
+        const side = document.querySelector('.side').getBoundingClientRect();
+        const inside = (el) => {
+          const r = el.getBoundingClientRect();
+          return r.top >= side.top && r.bottom <= side.bottom && r.bottom <= window.innerHeight;
+        };
+        const final = document.querySelector('[data-testid="metrics"] tr[data-stage="final"]');
+        return { final: inside(final), run: inside(document.querySelector('#run')), status: inside(document.querySelector('#status')) };
+      });
+      assert(unhidden.final && unhidden.run && unhidden.status, `in sight at 1280x720: ${JSON.stringify(unhidden)}`);
       const truthTier = await page.getByTestId('truth-tier').textContent();
       assert(/86_01_zhou\.csv, \d+ segments, \d+ labels/.test(truthTier), `the truth tier shows the CSV: ${truthTier}`);
       await page.screenshot({ path: join(artefacts, 'studio-86_01-truth.png') });
