@@ -77,6 +77,9 @@ export const cases = [
       assert(ranges[ranges.length - 1][1] === last + 1, 'the segments cover every frame');
       const metrics = await page.getByTestId('metrics').textContent();
       assert(/accuracy/.test(metrics) && /Final/.test(metrics) && /Initial/.test(metrics), `metrics should show initial and final scores, got "${metrics}"`);
+      // Each stage's gain: Initial, then ACA before the cut refinement, then Final.
+      const stages = await page.$$eval('[data-testid="metrics"] tbody tr', (trs) => trs.map((tr) => tr.dataset.stage));
+      assert(stages.join() === 'initial,aca,final', `metrics rows by stage: ${stages}`);
       assert((await page.locator('.uplot').count()) === 4, 'four uPlot plots (decision graph, weights, energy, cut decision)');
       // The weights plot says how k was found: Eq. 7's candidates, less sub-peaks, plus splits.
       const weightsTitle = await page.locator('#plot-weights .u-title').textContent();
@@ -432,6 +435,8 @@ cases.push(
       assert(/without refinement/.test(status), `the status names what was left out: ${status}`);
       const cutPlot = await page.getByTestId('plot-cut').textContent();
       assert(/Without the cut refinement/.test(cutPlot), `the cut-decision plot: ${cutPlot}`);
+      await page.waitForSelector('[data-testid="metrics"] tr[data-stage="final"]');
+      assert((await page.locator('[data-testid="metrics"] tr[data-stage="aca"]').count()) === 0, 'no ACA row: ACA’s result is the final one');
       await page.locator('#reset-params').click();
       assert(await additions.locator('input[data-addition="refinement"]').isChecked(), 'Defaults ticks it again');
     },

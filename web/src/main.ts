@@ -222,14 +222,15 @@ async function start(): Promise<void> {
     const { truth, motion } = entry;
     const score = (segments: Segment[]) => client.evaluate(segments, truth.csv, truth.name, motion.info.frames, motion.info.fps);
     try {
-      const [final, initial, paper] = await Promise.all([
+      const [final, initial, aca, paper] = await Promise.all([
         score(entry.segments),
         score(entry.result.initial.segments),
+        refined(entry.result.params) ? score(entry.result.aca.segments) : undefined,
         entry.paper ? score(entry.paper) : undefined,
       ]);
       if (ticket !== evaluations.get(id)) return; // a newer edit is being scored
       store.updateMotion(id, (m) =>
-        m.segments === entry.segments && m.truth === truth && m.paper === entry.paper ? { ...m, scores: { final, initial, paper } } : m,
+        m.segments === entry.segments && m.truth === truth && m.paper === entry.paper ? { ...m, scores: { final, initial, aca, paper } } : m,
       );
     } catch (e) {
       if (!isCancel(e)) addError(errorMessage(e));

@@ -33,10 +33,12 @@ export interface MotionEntry {
   history: EditHistory;
 }
 
-/** The scores of each tier against the truth (paper: when there is a comparison). */
+/** The scores of each tier against the truth (paper: when there is a comparison; aca: ACA's
+ * result before the cut refinement, when the refinement ran). */
 export interface EntryScores {
   final: Scores;
   initial: Scores;
+  aca?: Scores;
   paper?: Scores;
 }
 

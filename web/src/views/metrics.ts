@@ -1,6 +1,7 @@
-// Accuracy, precision and recall of the initial (CFSFDP) and final (ACA) segmentations, and of the
-// paper as published when it was run for comparison, against the loaded ground truth (paper Section 8.2: Hungarian-matched frame accuracy; a cut is correct
-// when it falls in a true transition's tolerance window).
+// Accuracy, precision and recall against the loaded ground truth of each stage: the initial (CFSFDP)
+// segmentation, ACA's before the cut refinement (when it ran), the final result, and the paper as
+// published when it was run for comparison (paper Section 8.2: Hungarian-matched frame accuracy; a
+// cut is correct when it falls in a true transition's tolerance window).
 
 import type { EntryScores } from '../app/store';
 
@@ -38,7 +39,8 @@ export function renderMetrics(
   const body = table.createTBody();
   const rows = [
     { stage: 'initial', s: scores.initial, title: 'Initial', explain: 'CFSFDP initial segmentation' },
-    { stage: 'final', s: scores.final, title: 'Final', explain: 'After Aligned Cluster Analysis' },
+    ...(scores.aca ? [{ stage: 'aca', s: scores.aca, title: 'ACA', explain: 'Aligned Cluster Analysis, before the cut refinement (not in the paper)' }] : []),
+    { stage: 'final', s: scores.final, title: 'Final', explain: 'The result: after Aligned Cluster Analysis (and the cut refinement, when it ran), with your edits' },
     ...(scores.paper ? [{ stage: 'paper', s: scores.paper, title: 'Paper', explain: 'The paper as published, without motionseg’s additions' }] : []),
   ];
   for (const { stage, s, title, explain } of rows) {
