@@ -673,6 +673,8 @@ cases.push(
         return { final: inside(final), run: inside(document.querySelector('#run')), status: inside(document.querySelector('#status')) };
       });
       assert(unhidden.final && unhidden.run && unhidden.status, `in sight at 1280x720: ${JSON.stringify(unhidden)}`);
+      const metricsNote = await page.locator('#metrics .note').textContent();
+      assert(/true cuts missed by a median \d+\.\d\d s\.$/.test(metricsNote), `the note gives the cut error: ${metricsNote}`);
       const truthTier = await page.getByTestId('truth-tier').textContent();
       assert(/86_01_zhou\.csv, \d+ segments, \d+ labels/.test(truthTier), `the truth tier shows the CSV: ${truthTier}`);
       await page.screenshot({ path: join(artefacts, 'studio-86_01-truth.png') });
@@ -700,6 +702,7 @@ cases.push(
       await page.mouse.move(xOf(1150), truthY); // 86_01's jump -> walk, range 1100-1200 in Zhou's labels
       const truthText = await tip.textContent();
       assert(/true cut at frame \d+[\s\S]*a cut inside \d+–\d+ counts/.test(truthText), `a true cut gives its window: ${truthText}`);
+      assert(/the nearest cut is \d+ frames \(\d+\.\d\d s\) (later|earlier)/.test(truthText), `and how far the nearest cut is: ${truthText}`);
     },
   },
   {

@@ -164,6 +164,8 @@ export class FakeClient implements MotionsegClient {
       labels,
       reported_cuts: cuts.map((frame, i) => ({ frame, match: match[i] })),
       true_cut_windows: trueCuts.map((frame) => ({ frame, lo: frame - 60, hi: frame + 60 })),
+      true_cut_offsets: cuts.length ? trueCuts.map((t) => cuts.reduce((best, c) => (Math.abs(c - t) < Math.abs(best) ? c - t : best), Infinity)) : [],
+      median_cut_error_s: null,
     };
   }
 

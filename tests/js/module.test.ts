@@ -385,6 +385,12 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
       expect(customScores.cuts).toBe(2);
       expect(customScores.accuracy).toBeGreaterThan(0);
       expect(customScores.accuracy).toBeLessThan(1);
+      // Windows aside, how far each true cut is from the nearer of the two cuts at the thirds.
+      const trueCuts = customScores.true_cut_windows.map((w) => w.frame);
+      expect(customScores.true_cut_offsets).toEqual(
+        trueCuts.map((t) => (Math.abs(third - t) <= Math.abs(2 * third - t) ? third - t : 2 * third - t)),
+      );
+      expect(customScores.median_cut_error_s).toBeGreaterThan(0);
     } finally {
       motion.dispose();
     }

@@ -169,6 +169,7 @@ describe('scored cuts', () => {
       { frame: 110, lo: 50, hi: 170 },
       { frame: 300, lo: 240, hi: 360 },
     ],
+    true_cut_offsets: [-10, -50],
   };
   it('says which true cut a reported cut found, if any', () => {
     expect(scoredCut(scores, 100)).toEqual({ frame: 100, found: { frame: 110, lo: 50, hi: 170 } });
@@ -177,8 +178,9 @@ describe('scored cuts', () => {
     expect(scoredCut(null, 100)).toBeNull();
   });
   it('says where a true cut counts and which cut found it', () => {
-    expect(trueCutAt(scores, 110)).toEqual({ lo: 50, hi: 170, foundBy: 100 });
-    expect(trueCutAt(scores, 300)).toEqual({ lo: 240, hi: 360, foundBy: null });
+    expect(trueCutAt(scores, 110)).toEqual({ lo: 50, hi: 170, foundBy: 100, nearest: -10 });
+    expect(trueCutAt(scores, 300)).toEqual({ lo: 240, hi: 360, foundBy: null, nearest: -50 });
+    expect(trueCutAt({ ...scores, reported_cuts: [], true_cut_offsets: [] }, 300)).toEqual({ lo: 240, hi: 360, foundBy: null, nearest: null });
     expect(trueCutAt(scores, 250)).toBeNull();
   });
 });

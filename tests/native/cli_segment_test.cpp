@@ -373,6 +373,14 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   std::snprintf(acaRow, sizeof acaRow, "| ACA | %.3f |", pair["aca"]["accuracy"].get<double>());
   EXPECT_NE(table.find(acaRow), std::string::npos) << table;
   EXPECT_NE(table.find("| ACA + cut refinement (final) |"), std::string::npos) << table;
+  // The cut error of one averaged sequence is its own median, in the average row as in its own.
+  const double error = pair["final"]["median_cut_error_s"].get<double>();
+  EXPECT_GE(error, 0.0);
+  EXPECT_DOUBLE_EQ(results["average"]["final_cut_error_s"].get<double>(), error);
+  EXPECT_DOUBLE_EQ(results["average"]["paper_cut_error_s"].get<double>(), pair["paper"]["median_cut_error_s"].get<double>());
+  char errorCell[64];
+  std::snprintf(errorCell, sizeof errorCell, "| %.3f | %.2f |", pair["final"]["recall"].get<double>(), error);
+  EXPECT_NE(table.find(errorCell), std::string::npos) << table;
   // The paper as published, run on the same sequence with the manifest's other parameters.
   const auto& paper = pair["paper"];
   EXPECT_TRUE(paper.contains("accuracy"));

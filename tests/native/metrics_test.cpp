@@ -223,6 +223,27 @@ TEST(Evaluate, NoCutsAnywhere) {
   EXPECT_DOUBLE_EQ(extra.recall, 1.0);
 }
 
+TEST(Evaluate, CutOffsetsToTheNearestReportedCutWhateverTheWindows) {
+  auto truth = truthOf({{90, "a"}, {200, "b"}, {310, "c"}, {400, "d"}});
+  // Reported cuts at 100 and 300 (fps 100): 90 is 10 before 100; 200 is 100 from both, and the
+  // earlier one wins; 310 is 10 after 300. Median |offset| of 10, 100, 10: 10 frames = 0.1 s.
+  std::vector<Segment> result = {{0, 100, 0}, {100, 300, 1}, {300, 400, 2}};
+  Scores s = evaluate(result, truth, 400, 100);
+  EXPECT_EQ(s.trueCutOffsets, (std::vector<int>{10, -100, -10}));
+  EXPECT_DOUBLE_EQ(s.medianCutError, 0.1);
+  // An even count takes the mean of the middle two: |0|, |+30| -> 15 frames at 60 fps.
+  Scores even = evaluate({{0, 90, 0}, {90, 230, 1}, {230, 400, 2}}, truthOf({{90, "a"}, {200, "b"}, {400, "c"}}), 400, 60);
+  EXPECT_EQ(even.trueCutOffsets, (std::vector<int>{0, 30}));
+  EXPECT_DOUBLE_EQ(even.medianCutError, 0.25);
+  // No reported cut: nothing to measure.
+  Scores none = evaluate({{0, 400, 0}}, truth, 400, 100);
+  EXPECT_TRUE(none.trueCutOffsets.empty());
+  EXPECT_DOUBLE_EQ(none.medianCutError, -1);
+  EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2);
+  EXPECT_DOUBLE_EQ(median({4, 1, 2, 8}), 3);
+  EXPECT_DOUBLE_EQ(median({}), -1);
+}
+
 TEST(Evaluate, LengthMismatchIsAnInputError) {
   auto truth = truthOf({{100, "a"}});
   EXPECT_THROW(evaluate({{0, 120, 0}}, truth, 120, 120), InputError);

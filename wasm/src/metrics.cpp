@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -135,7 +136,26 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
   scores.precision = scores.cuts > 0 ? double(scores.correctCuts) / scores.cuts
                                      : (scores.trueCuts == 0 ? 1.0 : 0.0);
   scores.recall = scores.trueCuts > 0 ? double(scores.correctCuts) / scores.trueCuts : 1.0;
+  std::vector<double> errors;
+  if (!reported.empty()) {
+    for (const CutWindow& window : scores.trueCutWindows) {
+      // reported is increasing: the nearest cut is the first at or after the true one, or the one before.
+      const auto after = std::lower_bound(reported.begin(), reported.end(), window.frame);
+      int offset = after != reported.end() ? *after - window.frame : std::numeric_limits<int>::max();
+      if (after != reported.begin() && window.frame - *(after - 1) <= offset) offset = *(after - 1) - window.frame;
+      scores.trueCutOffsets.push_back(offset);
+      if (fps > 0) errors.push_back(std::abs(offset) / fps);
+    }
+  }
+  scores.medianCutError = median(std::move(errors));
   return scores;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return -1;
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
 }  // namespace motionseg

@@ -217,7 +217,9 @@ nlohmann::json scoresJson(const Scores& s) {
           {"cluster_to_label", s.clusterToLabel},
           {"labels", s.labels},
           {"reported_cuts", reported},
-          {"true_cut_windows", windows}};
+          {"true_cut_windows", windows},
+          {"true_cut_offsets", s.trueCutOffsets},
+          {"median_cut_error_s", s.medianCutError >= 0 ? nlohmann::json(s.medianCutError) : nlohmann::json()}};
 }
 
 nlohmann::json evaluationJson(const Scores& final, const Scores& initial) {

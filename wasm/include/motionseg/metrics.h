@@ -66,7 +66,14 @@ struct Scores {
   std::vector<int> cutMatch;        // per reported cut: the true cut it found (index into
                                     // trueCutWindows), -1 if none (Eq. 20's wrong ones)
   std::vector<CutWindow> trueCutWindows;  // per true cut, in order
+  // How far the cuts are, whatever the windows: per true cut, the nearest reported cut minus
+  // it, in frames (the earlier one on a tie); empty when no cut is reported.
+  std::vector<int> trueCutOffsets;
+  double medianCutError = -1;  // median of |trueCutOffsets| in seconds; -1 when it is empty
 };
+
+// The median (of an even count, the mean of the middle two); -1 when there are no values.
+double median(std::vector<double> values);
 
 // frames: length of the sequence; the truth must cover exactly [0, frames) and result must be
 // a partition of [0, frames) (else InputError("labels", 0, ...) / std::invalid_argument).
@@ -82,6 +89,8 @@ struct Scores {
 // most one reported cut and vice versa; the number of correct cuts is the maximum matching.
 // Edge cases: precision = 1 when no cut is reported and none is true, 0 when none is reported
 // but some are true; recall = 1 when there are no true cuts.
+// Cut error: precision and recall only say whether a cut fell in its window; the offsets say by
+// how much each true cut was missed or hit, as boundary-error studies report it.
 Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
                 int frames, double fps);
 

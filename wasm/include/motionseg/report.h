@@ -48,7 +48,9 @@ nlohmann::json timingsJson(const SegmentationResult& result, double parseMs);
 // {accuracy, precision, recall, k, k_true, cuts, true_cuts, correct_cuts,
 //  cluster_to_label:[index into labels or -1, per cluster id], labels:[...],
 //  reported_cuts:[{frame, match: index into true_cut_windows or -1}],
-//  true_cut_windows:[{frame, lo, hi}]} (which cut counted as finding which; metrics.h)
+//  true_cut_windows:[{frame, lo, hi}] (which cut counted as finding which; metrics.h),
+//  true_cut_offsets:[frames from each true cut to the nearest reported cut],
+//  median_cut_error_s: median |offset| in seconds, null without reported cuts}
 nlohmann::json scoresJson(const Scores& scores);
 // scoresJson(final) plus initial: scoresJson(initial) (the CFSFDP segmentation)
 nlohmann::json evaluationJson(const Scores& final, const Scores& initial);

@@ -94,26 +94,32 @@ export interface ScoredCut {
   found: { frame: number; lo: number; hi: number } | null;
 }
 
+/** What the timeline shows of the scores: which cut found which, and how far off each true cut is. */
+export type CutScores = Pick<Scores, 'reported_cuts' | 'true_cut_windows' | 'true_cut_offsets'>;
+
 /**
  * How the scores judged the cut at `frame`: null when the scores do not list it (no truth, or
  * scores of other segments than those shown, e.g. while an edit is being re-scored).
  */
-export function scoredCut(scores: Pick<Scores, 'reported_cuts' | 'true_cut_windows'> | null, frame: number): ScoredCut | null {
+export function scoredCut(scores: CutScores | null, frame: number): ScoredCut | null {
   const cut = scores?.reported_cuts.find((c) => c.frame === frame);
   if (!scores || !cut) return null;
   return { frame, found: cut.match >= 0 ? scores.true_cut_windows[cut.match] ?? null : null };
 }
 
-/** The true cut at `frame` with its window and the reported cut that found it, if any. */
+/**
+ * The true cut at `frame` with its window, the reported cut that found it, if any, and the
+ * nearest reported cut's offset from it in frames (null without reported cuts).
+ */
 export function trueCutAt(
-  scores: Pick<Scores, 'reported_cuts' | 'true_cut_windows'> | null,
+  scores: CutScores | null,
   frame: number,
-): { lo: number; hi: number; foundBy: number | null } | null {
+): { lo: number; hi: number; foundBy: number | null; nearest: number | null } | null {
   const index = scores?.true_cut_windows.findIndex((w) => w.frame === frame) ?? -1;
   if (!scores || index < 0) return null;
   const { lo, hi } = scores.true_cut_windows[index];
   const by = scores.reported_cuts.find((c) => c.match === index);
-  return { lo, hi, foundBy: by ? by.frame : null };
+  return { lo, hi, foundBy: by ? by.frame : null, nearest: scores.true_cut_offsets[index] ?? null };
 }
 
 /** Index of the segment containing `frame`, or -1 (binary search; segments are sorted). */

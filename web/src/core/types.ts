@@ -105,6 +105,10 @@ export interface Scores {
   reported_cuts: { frame: number; match: number }[];
   /** Each true cut and where a reported cut counts as finding it: [lo, hi], frames. */
   true_cut_windows: { frame: number; lo: number; hi: number }[];
+  /** Per true cut, windows aside: the nearest reported cut minus it, in frames; empty without cuts. */
+  true_cut_offsets: number[];
+  /** Median |true_cut_offsets| in seconds (the boundary error); null without reported cuts. */
+  median_cut_error_s: number | null;
 }
 
 export interface TruthSegment {

@@ -65,6 +65,7 @@ export function renderMetrics(
   const note = document.createElement('p');
   note.className = 'note';
   const f = scores.final;
-  note.textContent = `${truthName}: ${f.k_true} labels, ${f.true_cuts} true cuts; final result ${f.correct_cuts} of ${f.cuts} cuts correct.`;
+  const error = f.median_cut_error_s === null ? '' : `; true cuts missed by a median ${f.median_cut_error_s.toFixed(2)} s`;
+  note.textContent = `${truthName}: ${f.k_true} labels, ${f.true_cuts} true cuts; final result ${f.correct_cuts} of ${f.cuts} cuts correct${error}.`;
   container.append(table, note);
 }

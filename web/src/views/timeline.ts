@@ -4,7 +4,7 @@
 // range; wheel zooms around the pointer, Shift+wheel (or a horizontal wheel) pans. The geometry
 // lives in app/timeline-model.ts; this file only draws and translates events.
 
-import type { Scores, Segment } from '../core/types';
+import type { Segment } from '../core/types';
 import { slotColour } from '../app/colors';
 import {
   frameAtX,
@@ -21,6 +21,7 @@ import {
   tierLayout,
   xToFrame,
   zoomAt,
+  type CutScores,
   type TierBox,
   type TimelineView,
 } from '../app/timeline-model';
@@ -41,7 +42,7 @@ export interface Tier {
    * The scores of these segments against the truth: on the result tier, which cuts counted as
    * correct; on the truth tier, the window around each true cut where a cut counts.
    */
-  scores?: Pick<Scores, 'reported_cuts' | 'true_cut_windows'> | null;
+  scores?: CutScores | null;
   /** First frame of each window this tier was segmented in (a long take's initial tier); dashed lines. */
   windowStarts?: readonly number[];
 }
@@ -438,7 +439,8 @@ export class Timeline {
       if (truthCut) {
         notes.push(
           `a cut inside ${truthCut.lo}–${truthCut.hi} counts as finding it\n` +
-            (truthCut.foundBy === null ? 'missed: no reported cut found it' : `found by the cut at ${truthCut.foundBy}`),
+            (truthCut.foundBy === null ? 'missed: no reported cut found it' : `found by the cut at ${truthCut.foundBy}`) +
+            (truthCut.nearest === null || truthCut.nearest === 0 ? '' : `\nthe nearest cut is ${Math.abs(truthCut.nearest)} frames (${sec(Math.abs(truthCut.nearest))} s) ${truthCut.nearest > 0 ? 'later' : 'earlier'}`),
         );
       }
       if (notes.length) notes.unshift(`${tier.id === 'truth' ? 'true cut' : 'cut'} at frame ${at} (${sec(at)} s)`);
