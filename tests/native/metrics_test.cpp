@@ -244,6 +244,51 @@ TEST(Evaluate, CutOffsetsToTheNearestReportedCutWhateverTheWindows) {
   EXPECT_DOUBLE_EQ(median({}), -1);
 }
 
+TEST(Evaluate, CutOffsetsMatchBruteForceOnPseudoRandomPartitions) {
+  unsigned state = 12345;
+  auto next = [&](int below) {
+    state = state * 1103515245u + 12345u;
+    return int((state >> 8) % unsigned(below));
+  };
+  // Random cut frames in (0, frames), sorted and distinct, as the starts of a partition.
+  auto partition = [&](int frames, int most) {
+    std::vector<int> cuts;
+    for (int n = next(most + 1); n > 0; --n) cuts.push_back(1 + next(frames - 1));
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    return cuts;
+  };
+  for (int trial = 0; trial < 300; ++trial) {
+    const int frames = 20 + next(400);
+    const std::vector<int> trueCuts = partition(frames, 6), reportedCuts = partition(frames, 6);
+    std::vector<std::pair<int, std::string>> ends;
+    for (int c : trueCuts) ends.push_back({c, "l" + std::to_string(ends.size())});
+    ends.push_back({frames, "last"});
+    std::vector<Segment> result;
+    int start = 0;
+    for (int c : reportedCuts) {
+      result.push_back({start, c, int(result.size())});
+      start = c;
+    }
+    result.push_back({start, frames, int(result.size())});
+    const Scores s = evaluate(result, truthOf(ends), frames, 30);
+    if (reportedCuts.empty()) {
+      EXPECT_TRUE(s.trueCutOffsets.empty());
+      continue;
+    }
+    ASSERT_EQ(s.trueCutOffsets.size(), trueCuts.size());
+    std::vector<double> errors;
+    for (std::size_t i = 0; i < trueCuts.size(); ++i) {
+      int best = reportedCuts[0] - trueCuts[i];
+      for (int r : reportedCuts)
+        if (std::abs(r - trueCuts[i]) < std::abs(best)) best = r - trueCuts[i];  // the earlier wins ties
+      EXPECT_EQ(s.trueCutOffsets[i], best) << "trial " << trial << " true cut " << trueCuts[i];
+      errors.push_back(std::abs(best) / 30.0);
+    }
+    EXPECT_DOUBLE_EQ(s.medianCutError, median(errors));
+  }
+}
+
 TEST(Evaluate, LengthMismatchIsAnInputError) {
   auto truth = truthOf({{100, "a"}});
   EXPECT_THROW(evaluate({{0, 120, 0}}, truth, 120, 120), InputError);
