@@ -286,6 +286,10 @@ export const cases = [
       const doc = JSON.parse(readFileSync(await json.path(), 'utf8'));
       assert(JSON.stringify(doc.segments.map((s) => [s.start, s.end])) === JSON.stringify(ranges), 'the JSON holds the table rows (0-based, end exclusive)');
       assert(typeof doc.segments[0].start_s === 'number' && doc.fps > 0, 'the JSON has seconds and fps');
+      // How it was made, and how it scored against the truth loaded then (its own CSV export).
+      assert(doc.made_by?.command === 'motionseg segment sample.bvh' && doc.made_by.edited_by_hand === false, `made_by: ${JSON.stringify(doc.made_by)}`);
+      assert(doc.made_by.params.k === 5 && doc.made_by.params.method === 'motionseg', `the engine's parameters: ${JSON.stringify(doc.made_by.params)}`);
+      assert(doc.scores?.truth === 'sample-segments.csv' && doc.scores.final.accuracy === 1 && 'initial' in doc.scores, `scores: ${JSON.stringify(doc.scores)}`);
       // The JSON loads back as labels too.
       await page.getByTestId('labels-input').setInputFiles({ name: 'sample-segments.json', mimeType: 'application/json', buffer: readFileSync(await json.path()) });
       await page.waitForFunction(() => document.querySelector('[data-testid="metrics"]')?.textContent.includes('sample-segments.json'));

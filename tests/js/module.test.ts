@@ -7,7 +7,8 @@ import path from 'node:path';
 import { afterAll, describe, expect, test } from 'vitest';
 
 import { pickFiles } from '../../web/src/core/module';
-import { ADDITIONS } from '../../web/src/views/params-panel';
+import { segmentCommand } from '../../web/src/app/export-format';
+import { ADDITIONS, defaultParams } from '../../web/src/views/params-panel';
 import {
   caseArgs,
   dataPath,
@@ -325,6 +326,24 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
       expect(nativeEval.status).toBe(0);
       expect(scores).toEqual(JSON.parse(nativeEval.stdout));
       expect(scores.accuracy).toBeGreaterThan(0);
+    } finally {
+      motion.dispose();
+    }
+  });
+
+  test("the JSON export's command makes the same segmentation with the native CLI", async () => {
+    const take = path.join(scratch, 'command.bvh');
+    expect(runNative(['synth', '--out', take, '--labels', path.join(scratch, 'command.csv'), '--seed', '3']).status).toBe(0);
+    const m = await module();
+    const motion = m.load(new Uint8Array(readFileSync(take)), take);
+    try {
+      const params = { ...defaultParams(), nmax: 40, without: 'absorb,merges', bandwidth: 1.5 };
+      const ours = m.segment(motion, params);
+      const command = segmentCommand([take], params, defaultParams());
+      expect(command).toBe(`motionseg segment ${take} --without absorb,merges --nmax 40 --bandwidth 1.5`);
+      const native = runNative(command.split(' ').slice(1)); // no word of it needs quotes
+      expect(native.status).toBe(0);
+      expect(JSON.parse(native.stdout).segments).toEqual(ours.segments);
     } finally {
       motion.dispose();
     }

@@ -9,6 +9,7 @@ import {
   exportFileName,
   parseSegmentsJson,
   segmentsToCsv,
+  segmentCommand,
   segmentsToJson,
   truthAsSegments,
   truthToCsv,
@@ -52,11 +53,47 @@ describe('CSV export', () => {
   });
 });
 
+describe('the command that makes a segmentation again', () => {
+  const defaults = { method: 'motionseg' as const, without: '', k: 5, nmax: 60, clusters: 0 };
+  it('names the files and only the parameters that differ from the defaults', () => {
+    expect(segmentCommand(['walk.bvh'], defaults, defaults)).toBe('motionseg segment walk.bvh');
+    expect(segmentCommand(['86.asf', '86_01.amc'], { ...defaults, nmax: 40, without: 'absorb,merges' }, defaults)).toBe(
+      'motionseg segment 86_01.amc --asf 86.asf --without absorb,merges --nmax 40',
+    );
+    expect(segmentCommand(['x.bvh'], { ...defaults, method: 'paper' }, defaults)).toBe('motionseg segment x.bvh --method paper');
+  });
+  it('quotes what a shell would split or expand', () => {
+    expect(segmentCommand(["my take's 1.bvh"], defaults, defaults)).toBe(`motionseg segment 'my take'\\''s 1.bvh'`);
+    expect(segmentCommand(['$HOME.bvh'], defaults, defaults)).toBe(`motionseg segment '$HOME.bvh'`);
+    expect(segmentCommand(['-take.bvh'], defaults, defaults)).toBe('motionseg segment ./-take.bvh');
+  });
+});
+
 describe('JSON export', () => {
   it('writes 0-based, end-exclusive frames and seconds', () => {
     const body = JSON.parse(segmentsToJson(doc));
     expect(body.frames).toBe(400);
     expect(body.segments[1]).toEqual({ start: 100, end: 250, cluster: 1, label: 'jump, high', start_s: 0.833333, end_s: 2.083333 });
+  });
+
+  it('says how the segments were made and how they scored, when it knows', () => {
+    expect(JSON.parse(segmentsToJson(doc))).not.toHaveProperty('made_by');
+    const scores = (accuracy: number) => ({
+      accuracy, precision: 0.5, recall: 1, k: 2, k_true: 2, cuts: 2, true_cuts: 1, correct_cuts: 1, median_cut_error_s: 0.25,
+      cluster_to_label: [0, 1], labels: ['walk', 'jump'], reported_cuts: [], true_cut_windows: [], true_cut_offsets: [30],
+    });
+    const body = JSON.parse(
+      segmentsToJson({
+        ...doc,
+        madeBy: { command: 'motionseg segment 86_01.amc --asf 86.asf', params: { k: 5, nmax: 60 }, edited: true },
+        scores: { truth: 'zhou.csv', stages: { initial: scores(0.5), aca: undefined, final: scores(0.9) } },
+      }),
+    );
+    expect(body.made_by).toEqual({ command: 'motionseg segment 86_01.amc --asf 86.asf', params: { k: 5, nmax: 60 }, edited_by_hand: true });
+    expect(Object.keys(body.scores)).toEqual(['truth', 'initial', 'final']); // a stage not run is left out
+    expect(body.scores.final).toEqual({ accuracy: 0.9, precision: 0.5, recall: 1, k: 2, k_true: 2, cuts: 2, true_cuts: 1, correct_cuts: 1, median_cut_error_s: 0.25 });
+    // Still a segments file: it reads back as a ground truth.
+    expect(parseSegmentsJson(JSON.stringify(body), 'x.json')).toHaveLength(3);
   });
 
   it('round-trips as a ground truth', () => {

@@ -10,8 +10,10 @@ import {
   exportFileName,
   parseSegmentsJson,
   segmentsToCsv,
+  segmentCommand,
   segmentsToJson,
   truthToCsv,
+  type SegmentExport,
 } from './app/export-format';
 import { planLoad } from './app/file-plan';
 import {
@@ -145,9 +147,10 @@ async function start(): Promise<void> {
     store.set({ errors: [...store.state.errors, message] });
   }
 
-  function addMotion(motion: LoadedMotion): void {
+  function addMotion(motion: LoadedMotion, files: string[]): void {
     const entry: MotionEntry = {
       motion,
+      files,
       params: params.read(),
       result: null,
       segments: [], // until the first segmentation finishes
@@ -277,7 +280,7 @@ async function start(): Promise<void> {
         // Bytes, not text: clips in the take's own format are cut from them as they are.
         const data = await Promise.all(m.files.map(readBytes));
         const motion = await client.loadMotion(m.files.map((f, i) => ({ name: f.name, data: data[i] })));
-        addMotion(motion);
+        addMotion(motion, m.files.map((f) => f.name));
         loaded.push(motion.id);
       } catch (e) {
         loaded.push(null);
@@ -314,7 +317,7 @@ async function start(): Promise<void> {
     try {
       const sample = await client.synth(1);
       const motion = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
-      addMotion(motion);
+      addMotion(motion, ['sample.bvh']);
       selectMotion(motion.id);
       const segments = await client.parseLabels(sample.labels, 'sample-labels.csv');
       store.updateMotion(motion.id, (m) => ({ ...m, truth: { name: 'sample-labels.csv', csv: sample.labels, segments } }));
@@ -394,7 +397,19 @@ async function start(): Promise<void> {
     if (!entry?.result) return null;
     // Cluster ids are renumbered 0..k-1 so the file has no gaps left by merges.
     const compact = compactClusters(entry.segments, clusterNames(entry));
-    return { entry, doc: { motion: entry.motion.name, frames: entry.motion.info.frames, fps: entry.motion.info.fps, segments: compact.segments, names: compact.names } };
+    const doc: SegmentExport = {
+      motion: entry.motion.name,
+      frames: entry.motion.info.frames,
+      fps: entry.motion.info.fps,
+      segments: compact.segments,
+      names: compact.names,
+      madeBy: { command: segmentCommand(entry.files, entry.params, defaultParams()), params: entry.result.params, edited: entry.edited },
+      // In pipeline order; a stage not run (aca without the refinement, paper without the comparison) is left out.
+      ...(entry.truth && entry.scores
+        ? { scores: { truth: entry.truth.name, stages: { initial: entry.scores.initial, aca: entry.scores.aca, final: entry.scores.final, paper: entry.scores.paper } } }
+        : {}),
+    };
+    return { entry, doc };
   }
   $('export-json').addEventListener('click', () => {
     const x = exportDoc();

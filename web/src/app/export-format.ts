@@ -5,7 +5,7 @@
 // end_s equals the next one's start_s. Both files re-import as a ground truth: the CSV through the
 // engine's own parser (client.parseLabels), the JSON through parseSegmentsJson below.
 
-import type { ClipRange, Segment, TruthSegment } from '../core/types';
+import type { ClipRange, Scores, Segment, SegmentParams, TruthSegment } from '../core/types';
 
 export interface SegmentExport {
   motion: string;
@@ -14,6 +14,34 @@ export interface SegmentExport {
   segments: readonly Segment[];
   /** Display name per cluster; becomes the label column. */
   names: readonly string[];
+  /** How the segments were made, for the JSON: enough to make them again. */
+  madeBy?: {
+    /** The CLI command that segments the same files with the same parameters (segmentCommand). */
+    command: string;
+    /** The engine's parameters with its automatic values resolved (SegmentationResult.params). */
+    params: Readonly<SegmentParams>;
+    /** Hand edits since the engine's result: the segments are then the user's. */
+    edited: boolean;
+  };
+  /** Scores against a ground truth, per stage (initial, aca, final, paper), when one is loaded. */
+  scores?: { truth: string; stages: Readonly<Record<string, Scores | undefined>> };
+}
+
+const shellWord = (word: string) => (/^[\w.,/:=+-]+$/.test(word) ? word : `'${word.replace(/'/g, `'\\''`)}'`);
+
+/**
+ * `motionseg segment` on the take's files (an ASF/AMC pair: [asf, amc]) with the parameters that
+ * differ from `defaults`, so the command stays short and still makes the same segmentation.
+ */
+export function segmentCommand(files: readonly string[], params: Readonly<SegmentParams>, defaults: Readonly<SegmentParams>): string {
+  const file = (name: string) => shellWord(name.startsWith('-') ? `./${name}` : name); // not a flag
+  const words = ['motionseg', 'segment', file(files[files.length - 1])];
+  if (files.length > 1) words.push('--asf', file(files[0]));
+  for (const [key, value] of Object.entries(params) as [keyof SegmentParams, SegmentParams[keyof SegmentParams]][]) {
+    if (value === undefined || value === defaults[key]) continue;
+    words.push(`--${key}`, shellWord(String(value)));
+  }
+  return words.join(' ');
 }
 
 /** Label text safe for a plain CSV cell: separators and quotes would split or break the row. */
@@ -38,12 +66,30 @@ export function segmentsToCsv(doc: SegmentExport): string {
   return lines.join('\n') + '\n';
 }
 
+/** The parts of Scores worth keeping with the segments (the cut lists are in the segments). */
+function scoreSummary(s: Scores) {
+  return {
+    accuracy: s.accuracy,
+    precision: s.precision,
+    recall: s.recall,
+    k: s.k,
+    k_true: s.k_true,
+    cuts: s.cuts,
+    true_cuts: s.true_cuts,
+    correct_cuts: s.correct_cuts,
+    median_cut_error_s: s.median_cut_error_s,
+  };
+}
+
 export function segmentsToJson(doc: SegmentExport): string {
+  const stages = Object.entries(doc.scores?.stages ?? {}).filter((e): e is [string, Scores] => e[1] !== undefined);
   const body = {
     motion: doc.motion,
     frames: doc.frames,
     fps: doc.fps,
     frame_convention: '0-based, end exclusive, original frame numbering',
+    ...(doc.madeBy ? { made_by: { command: doc.madeBy.command, params: doc.madeBy.params, edited_by_hand: doc.madeBy.edited } } : {}),
+    ...(doc.scores ? { scores: { truth: doc.scores.truth, ...Object.fromEntries(stages.map(([stage, s]) => [stage, scoreSummary(s)])) } } : {}),
     segments: doc.segments.map((s) => ({
       start: s.start,
       end: s.end,

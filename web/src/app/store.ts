@@ -18,6 +18,8 @@ export interface Truth {
 
 export interface MotionEntry {
   motion: LoadedMotion;
+  /** The names of the files it was loaded from: [bvh], or [asf, amc]. */
+  files: string[];
   params: SegmentParams;
   result: SegmentationResult | null;
   /** The final segmentation as shown: the engine's, then any hand edits; empty until segmented. */
