@@ -600,7 +600,7 @@ cases.push(
     },
   },
   {
-    name: 'hovering the timeline or the similarity matrix links the frame everywhere',
+    name: 'hovering the timeline, the similarity matrix or the behaviour context links the frame everywhere',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);
       const { last } = await frameCounter(page);
@@ -615,6 +615,18 @@ cases.push(
       assert(fromMatrix > last * 0.7, `hovering the right of the matrix points at a late frame (${fromMatrix})`);
       await page.mouse.move(sim.x - 40, sim.y - 40);
       assert((await page.locator('.plots').getAttribute('data-hover-frame')) === '', 'leaving the matrix clears the highlight');
+      // The behaviour context: columns are frames left to right, as on the timeline; rows are named.
+      const space = page.locator('#plot-space canvas');
+      await space.scrollIntoViewIfNeeded();
+      const title = await page.locator('#plot-space .u-title').textContent();
+      assert(/^Behaviour context: 26 rows × \d+ reduced frames$/.test(title), `the context plot's title: ${title}`);
+      const spaceBox = await space.boundingBox();
+      const gutter = 132;
+      await page.mouse.move(spaceBox.x + gutter + (spaceBox.width - gutter) * 0.25, spaceBox.y + spaceBox.height - 2);
+      const fromSpace = Number(await page.locator('.plots').getAttribute('data-hover-frame'));
+      assert(Math.abs(fromSpace - (last + 1) * 0.25) <= 2, `a quarter across the context is a quarter through the take (${fromSpace})`);
+      const readout = await page.getByTestId('space-readout').textContent();
+      assert(new RegExp(`^frame ${fromSpace}: root vertical speed [01]\\.\\d\\d `).test(readout), `the bottom row is the root's vertical speed: ${readout}`);
     },
   },
   {

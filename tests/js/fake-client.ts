@@ -283,6 +283,8 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
       similaritySize: size,
       similarity,
       similarityFrames: Int32Array.from({ length: size }, (_, i) => reducedStart[Math.floor((i * n) / size)]),
+      spaceRows: ['root speed', 'root vertical speed'],
+      space: Float32Array.from({ length: 2 * n }, (_, i) => (i % n) / n),
     },
   };
 }

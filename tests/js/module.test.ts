@@ -89,13 +89,21 @@ describe('declarations', () => {
         reducedStart: Int32Array, reducedWeight: Float64Array, rho: Float64Array, delta: Float64Array,
         weight: Float64Array, centers: Int32Array, sortedWeights: Float64Array,
         inflectionRatio: Float64Array, energy: Float64Array, similarity: Float32Array,
-        similarityFrames: Int32Array,
+        similarityFrames: Int32Array, space: Float32Array,
       };
       for (const [key, type] of Object.entries(expected))
         expect((t as unknown as Record<string, unknown>)[key], key).toBeInstanceOf(type as never);
       expect(t.similarity.length).toBe(t.similaritySize * t.similaritySize);
       expect(t.similarityFrames.length).toBe(t.similaritySize);
       expect(t.rho.length).toBe(t.reducedStart.length);
+      // The space CFSFDP clustered: the behaviour context's 26 named rows, each in [0, 1].
+      expect(t.spaceRows).toHaveLength(26);
+      expect(t.spaceRows[0]).toBe('lhumerus centre distance');
+      expect(t.spaceRows.at(-1)).toBe('root vertical speed');
+      expect(t.space.length).toBe(26 * t.reducedStart.length);
+      expect(Math.min(...t.space)).toBe(0);
+      expect(Math.max(...t.space)).toBe(1);
+      expect(m.segment(motion, { method: 'paper' }).teaching.spaceRows).toHaveLength(50); // the frame features
       expect(t.centers.length).toBeGreaterThan(0);
       expect(t.inflection).toBeGreaterThan(0);
     } finally {

@@ -22,7 +22,7 @@ import {
   xToFrame,
   zoomAt,
 } from '../../web/src/app/timeline-model';
-import { lastAtOrBefore, reducedFrameOf, weightRank } from '../../web/src/app/teaching-map';
+import { lastAtOrBefore, reducedFrameOf, spaceGroups, weightRank } from '../../web/src/app/teaching-map';
 
 const segments = [
   { start: 0, end: 100, cluster: 0 },
@@ -138,6 +138,19 @@ describe('reduced frames', () => {
     expect(weightRank(sorted, 0.9)).toBe(0);
     expect(weightRank(sorted, 0.5)).toBe(1);
     expect(weightRank(sorted, 0.1)).toBe(3);
+  });
+
+  it('groups the rows of the clustered space by kind', () => {
+    const joints = ['lhumerus', 'rfoot'];
+    const context = [...joints.map((j) => `${j} centre distance`), ...joints.map((j) => `${j} speed`), 'root speed', 'root vertical speed'];
+    expect(spaceGroups(context)).toEqual([
+      { label: 'centre distances', first: 0, count: 2 },
+      { label: 'joint speeds', first: 2, count: 2 },
+      { label: 'root', first: 4, count: 2 },
+    ]);
+    const features = ['lhumerus centre distance', 'root horizontal speed', 'root vertical velocity', 'lhumerus angular velocity x', 'lhumerus angular velocity y'];
+    expect(spaceGroups(features).map((g) => [g.label, g.count])).toEqual([['centre distances', 1], ['root', 2], ['angular velocities', 2]]);
+    expect(spaceGroups([])).toEqual([]);
   });
 });
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "motionseg/error.h"
+#include "motionseg/features.h"
 #include "motionseg/metrics.h"
 #include "motionseg/motion_io.h"
 #include "motionseg/pipeline.h"
@@ -119,6 +120,19 @@ TEST(Pipeline, FillsEveryTeachingOutput) {
     if (i > 0) EXPECT_GT(r.similarityFrames[i], r.similarityFrames[i - 1]);
   }
   for (float s : r.similarity) EXPECT_TRUE(s >= 0 && s <= 1);
+  // The clustered space: the context's rows, named, each spanning [0, 1] over the take (or all 0:
+  // this hand-made motion leaves some joints still).
+  ASSERT_EQ(r.spaceRows, contextRowNames());
+  ASSERT_EQ(r.space.size(), std::size_t(kContextRows) * n);
+  int spanning = 0;
+  for (int row = 0; row < kContextRows; ++row) {
+    const auto first = r.space.begin() + std::ptrdiff_t(row * n), last = first + std::ptrdiff_t(n);
+    EXPECT_EQ(*std::min_element(first, last), 0.0f) << r.spaceRows[row];
+    const float top = *std::max_element(first, last);
+    EXPECT_TRUE(top == 0.0f || top == 1.0f) << r.spaceRows[row];
+    spanning += top == 1.0f;
+  }
+  EXPECT_GE(spanning, 10);
   EXPECT_GE(r.timings.total, r.timings.aca);
   EXPECT_GE(r.timings.features, 0);
 
@@ -192,6 +206,8 @@ TEST(Pipeline, ThePaperAsPublishedRunsOnlyThePapersStages) {
   paper.additions = Additions::none();
   const SegmentationResult r = segmentMotion(m, paper), again = segmentMotion(m, paper);
   EXPECT_EQ(r.params.additions, Additions::none());
+  EXPECT_EQ(r.spaceRows, featureRowNames());  // CFSFDP on the frame features
+  EXPECT_EQ(r.space.size(), std::size_t(kFeatureRows) * r.reducedStart.size());
   expectPartition(r.segments, r.frames);
   expectPartition(r.initialSegments, r.frames);
   // No refinement: the result is ACA's, and no cut has a refinement decision.

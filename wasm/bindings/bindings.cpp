@@ -210,6 +210,10 @@ val segment(const MotionHandle& handle, const std::string& paramsText, double pa
     teaching.set("similaritySize", result.similaritySize);
     teaching.set("similarity", float32Array(result.similarity));
     teaching.set("similarityFrames", int32Array(result.similarityFrames));
+    val spaceRows = val::array();
+    for (const std::string& name : result.spaceRows) spaceRows.call<void>("push", jsString(name));
+    teaching.set("spaceRows", spaceRows);
+    teaching.set("space", float32Array(result.space));
     out.set("teaching", teaching);
     return out;
   });

@@ -163,6 +163,25 @@ Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windo
   return boxFilter(x, std::max(0, int(std::lround(windowSeconds * rate))));
 }
 
+std::vector<std::string> contextRowNames() {
+  std::vector<std::string> names;
+  for (const char* joint : kKeyJointNames) names.push_back(std::string(joint) + " centre distance");
+  for (const char* joint : kKeyJointNames) names.push_back(std::string(joint) + " speed");
+  names.push_back("root speed");
+  names.push_back("root vertical speed");
+  return names;
+}
+
+std::vector<std::string> featureRowNames() {
+  std::vector<std::string> names;
+  for (const char* joint : kKeyJointNames) names.push_back(std::string(joint) + " centre distance");
+  names.push_back("root horizontal speed");
+  names.push_back("root vertical velocity");
+  for (const char* joint : kKeyJointNames)
+    for (const char* axis : {"x", "y", "z"}) names.push_back(std::string(joint) + " angular velocity " + axis);
+  return names;
+}
+
 std::vector<int> contextMirrorRows() {
   // A key joint's mirror is the one whose name differs only in its l/r prefix.
   std::array<int, kKeyJointCount> mirrorJoint{};

@@ -236,6 +236,11 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   const Additions& additions = params.additions;
   const Eigen::MatrixXd context = normaliseRows(
       additions.context ? reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds)) : red.features);
+  result.spaceRows = additions.context ? contextRowNames() : featureRowNames();
+  result.space.resize(std::size_t(context.rows()) * std::size_t(context.cols()));
+  for (Eigen::Index row = 0; row < context.rows(); ++row)
+    for (Eigen::Index r = 0; r < context.cols(); ++r)
+      result.space[std::size_t(row) * std::size_t(context.cols()) + std::size_t(r)] = float(context(row, r));
   report("features", 1);
   result.timings.features = millisecondsSince(t);
 

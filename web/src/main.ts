@@ -106,7 +106,14 @@ async function start(): Promise<void> {
   );
 
   const plots = new TeachingPlots(
-    { decision: $('plot-decision'), weights: $('plot-weights'), similarity: $('plot-similarity'), energy: $('plot-energy'), cut: $('plot-cut') },
+    {
+      decision: $('plot-decision'),
+      weights: $('plot-weights'),
+      similarity: $('plot-similarity'),
+      energy: $('plot-energy'),
+      cut: $('plot-cut'),
+      space: $('plot-space'),
+    },
     (frame) => store.set({ hoverFrame: frame }),
     (k) => {
       // As if the user had typed k into Clusters and pressed Run.

@@ -13,6 +13,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "motionseg/key_joints.h"
@@ -74,6 +75,13 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight = 
 // the signed mean over a cycle is about zero. ACA still works on the frame features.
 constexpr int kContextRows = 2 * kKeyJointCount + 2;
 Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds);
+
+// What each row stands for, for display: "<joint> centre distance", "<joint> speed", "root speed",
+// "root vertical speed" (kContextRows names); and of the combined feature (kFeatureRows names):
+// "<joint> centre distance", "root horizontal speed", "root vertical velocity", "<joint> angular
+// velocity x|y|z".
+std::vector<std::string> contextRowNames();
+std::vector<std::string> featureRowNames();
 
 // The performer's mirror image in context rows: mirror[r] is the row that row r becomes when
 // left and right swap (lhumerus <-> rhumerus, ...); the root's rows stay. kContextRows entries.

@@ -135,6 +135,13 @@ struct SegmentationResult {
   };
   std::vector<CutDecision> cutDecisions;
 
+  // The space CFSFDP clustered and the refinement weighed, per reduced frame, each row min-max
+  // normalised to [0, 1] over the take: the behaviour context (features.h contextFeatures), or the
+  // frame features when the context is left out. Row-major: space[row * reducedFrames + r];
+  // spaceRows[row] names row `row` (features.h contextRowNames / featureRowNames).
+  std::vector<std::string> spaceRows;
+  std::vector<float> space;
+
   // Frame-similarity (Gaussian kernel) matrix on a grid of similaritySize x similaritySize
   // reduced frames, row-major; similarityFrames[i] is the original frame of grid row i.
   int similaritySize = 0;

@@ -40,3 +40,26 @@ export function ascendingOrder(values: ArrayLike<number>): number[] {
   order.sort((a, b) => values[a] - values[b] || a - b);
   return order;
 }
+
+/**
+ * The rows of the clustered space (Teaching.spaceRows) in runs of one kind, for the plot's labels:
+ * "<joint> centre distance" rows are "centre distances", "<joint> speed" "joint speeds",
+ * "<joint> angular velocity x" "angular velocities", and "root …" rows "root".
+ */
+export function spaceGroups(rowNames: readonly string[]): { label: string; first: number; count: number }[] {
+  const kind = (name: string) => {
+    if (name.startsWith('root')) return 'root';
+    if (name.endsWith(' centre distance')) return 'centre distances';
+    if (name.endsWith(' speed')) return 'joint speeds';
+    if (/ angular velocity [xyz]$/.test(name)) return 'angular velocities';
+    return name;
+  };
+  const groups: { label: string; first: number; count: number }[] = [];
+  rowNames.forEach((name, row) => {
+    const label = kind(name);
+    const last = groups[groups.length - 1];
+    if (last && last.label === label) last.count++;
+    else groups.push({ label, first: row, count: 1 });
+  });
+  return groups;
+}

@@ -57,6 +57,8 @@ export interface RawTeaching {
   similaritySize: number;
   similarity: Float32Array;
   similarityFrames: Int32Array;
+  spaceRows: string[];
+  space: Float32Array;
 }
 
 export interface RawModule {

@@ -68,6 +68,10 @@ export interface Teaching {
   similaritySize: number;
   similarity: Float32Array; // similaritySize^2, row-major
   similarityFrames: Int32Array; // original frame of each grid row
+  /** What each row of `space` stands for: the behaviour context's 26 rows, or the frame features' 50. */
+  spaceRows: string[];
+  /** The space CFSFDP clustered, per reduced frame, rows normalised to [0, 1]: space[row * n + r]. */
+  space: Float32Array;
 }
 
 export interface SegmentationResult {

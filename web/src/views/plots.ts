@@ -3,7 +3,8 @@
 //  - centre weights sorted high to low, with the inflection point that sets k;
 //  - the frame-similarity matrix with the result's cuts and cluster strips;
 //  - ACA energy per iteration;
-//  - the refinement's decision for the cut nearest the hovered frame.
+//  - the refinement's decision for the cut nearest the hovered frame;
+//  - the space CFSFDP clustered (the behaviour context), row by row over the whole take.
 // The reduced frame of original frame f is the last r with reducedStart[r] <= f.
 // Hovering a point reports the original frame it stands for (its reducedStart).
 
@@ -12,7 +13,7 @@ import 'uplot/dist/uPlot.min.css';
 import type { Segment, SegmentationResult } from '../core/types';
 import { slotColour } from '../app/colors';
 import { refined } from '../app/store';
-import { ascendingOrder, lastAtOrBefore, reducedFrameOf, weightRank } from '../app/teaching-map';
+import { ascendingOrder, lastAtOrBefore, reducedFrameOf, spaceGroups, weightRank } from '../app/teaching-map';
 
 const AXIS_STROKE = '#93a4b3';
 const GRID = { stroke: '#24323f', width: 1 };
@@ -39,9 +40,20 @@ export class TeachingPlots {
   private shownRanks = 0;
   private simCanvas = document.createElement('canvas');
   private simImage: HTMLCanvasElement | null = null;
+  private spaceCanvas = document.createElement('canvas');
+  private spaceImage: HTMLCanvasElement | null = null;
+  private spaceTitle = document.createElement('div');
+  private spaceReadout = document.createElement('p');
 
   constructor(
-    private els: { decision: HTMLElement; weights: HTMLElement; similarity: HTMLElement; energy: HTMLElement; cut: HTMLElement },
+    private els: {
+      decision: HTMLElement;
+      weights: HTMLElement;
+      similarity: HTMLElement;
+      energy: HTMLElement;
+      cut: HTMLElement;
+      space: HTMLElement;
+    },
     private onHover: (frame: number | null) => void,
     /** A click on rank r of the weights plot: the user wants r clusters. */
     private onPickClusters: (k: number) => void = () => {},
@@ -51,6 +63,17 @@ export class TeachingPlots {
     this.simCanvas.setAttribute('aria-label', 'Frame similarity matrix');
     this.simCanvas.addEventListener('mousemove', (e) => this.onSimilarityMove(e));
     this.simCanvas.addEventListener('mouseleave', () => this.onHover(null));
+    this.spaceCanvas.setAttribute('role', 'img');
+    this.spaceCanvas.setAttribute('aria-label', 'The behaviour context of every frame, row by row');
+    this.spaceReadout.className = 'space-readout';
+    this.spaceReadout.dataset.testid = 'space-readout';
+    this.spaceTitle.className = 'u-title';
+    els.space.append(this.spaceTitle, this.spaceCanvas, this.spaceReadout);
+    this.spaceCanvas.addEventListener('mousemove', (e) => this.onSpaceMove(e));
+    this.spaceCanvas.addEventListener('mouseleave', () => {
+      this.spaceReadout.textContent = '';
+      this.onHover(null);
+    });
     new ResizeObserver(() => this.resize()).observe(els.decision);
   }
 
@@ -66,6 +89,7 @@ export class TeachingPlots {
       this.showCut(shown);
     }
     this.drawSimilarity();
+    this.drawSpace();
   }
 
   highlight(frame: number | null): void {
@@ -77,6 +101,7 @@ export class TeachingPlots {
     this.weights?.redraw(false, false);
     if (frame !== null) this.showCut(this.nearestCut(frame));
     this.drawSimilarity();
+    this.drawSpace();
   }
 
   private size(el: HTMLElement): { width: number; height: number } {
@@ -89,6 +114,7 @@ export class TeachingPlots {
       if (plot) plot.setSize(this.size(el));
     }
     this.drawSimilarity();
+    this.drawSpace();
   }
 
   private destroy(): void {
@@ -97,6 +123,7 @@ export class TeachingPlots {
     this.shownCut = -1;
     for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut]) el.replaceChildren();
     this.simImage = null;
+    this.spaceImage = null;
   }
 
   private empty(el: HTMLElement, text: string): void {
@@ -112,6 +139,7 @@ export class TeachingPlots {
     if (!model) {
       for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut]) this.empty(el, 'Run a segmentation to see this plot.');
       this.drawSimilarity();
+      this.drawSpace();
       return;
     }
     const t = model.result.teaching;
@@ -121,6 +149,8 @@ export class TeachingPlots {
     this.showCut(0);
     this.buildSimilarityImage(t);
     this.drawSimilarity();
+    this.buildSpaceImage(model.result);
+    this.drawSpace();
   }
 
   private axes(xLabel: string, yLabel: string): uPlot.Axis[] {
@@ -436,6 +466,112 @@ export class TeachingPlots {
     }
   }
 
+  private buildSpaceImage(result: SegmentationResult): void {
+    const t = result.teaching;
+    const rows = t.spaceRows.length;
+    const n = t.reducedStart.length;
+    if (rows === 0 || n === 0 || t.space.length < rows * n || result.frames <= 0) {
+      this.spaceImage = null;
+      return;
+    }
+    const columns = Math.min(result.frames, SPACE_COLUMNS);
+    const reducedOfColumn = Int32Array.from({ length: columns }, (_, c) => reducedFrameOf(t.reducedStart, Math.floor((c * result.frames) / columns)));
+    const image = document.createElement('canvas');
+    image.width = columns;
+    image.height = rows;
+    const ctx = image.getContext('2d')!;
+    const data = ctx.createImageData(columns, rows);
+    for (let row = 0; row < rows; row++) {
+      for (let c = 0; c < columns; c++) {
+        const [r, g, b] = heat(t.space[row * n + reducedOfColumn[c]]);
+        const i = (row * columns + c) * 4;
+        data.data[i] = r;
+        data.data[i + 1] = g;
+        data.data[i + 2] = b;
+        data.data[i + 3] = 255;
+      }
+    }
+    ctx.putImageData(data, 0, 0);
+    this.spaceImage = image;
+  }
+
+  private drawSpace(): void {
+    const canvas = this.spaceCanvas;
+    const model = this.model;
+    const rows = model?.result.teaching.spaceRows.length ?? 0;
+    const rowHeight = spaceRowHeight(rows);
+    const width = Math.max(300, this.els.space.clientWidth);
+    const height = this.spaceImage ? rows * rowHeight : 40;
+    const dpr = window.devicePixelRatio || 1;
+    canvas.style.width = `${width}px`;
+    canvas.style.height = `${height}px`;
+    canvas.width = Math.round(width * dpr);
+    canvas.height = Math.round(height * dpr);
+    const ctx = canvas.getContext('2d')!;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.fillStyle = '#16212b';
+    ctx.fillRect(0, 0, width, height);
+    ctx.font = '11px system-ui';
+    // With the context left out (the paper), CFSFDP clusters the frame features instead.
+    const space = model && spaceGroups(model.result.teaching.spaceRows).some((g) => g.label === 'joint speeds') ? 'Behaviour context' : 'Frame features';
+    this.spaceTitle.textContent = this.spaceImage && model ? `${space}: ${rows} rows × ${model.result.teaching.reducedStart.length} reduced frames` : space;
+    if (!model || !this.spaceImage) {
+      ctx.fillStyle = AXIS_STROKE;
+      ctx.fillText(model ? 'No clustered space for this result.' : 'Run a segmentation to see this plot.', 8, 20);
+      return;
+    }
+    const t = model.result.teaching;
+    const frames = model.result.frames;
+    const span = width - SPACE_GUTTER;
+    const xOf = (frame: number) => SPACE_GUTTER + (frame / frames) * span;
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(this.spaceImage, SPACE_GUTTER, 0, span, height);
+    ctx.textBaseline = 'middle';
+    ctx.strokeStyle = '#0c1218';
+    ctx.lineWidth = 2;
+    for (const group of spaceGroups(t.spaceRows)) {
+      ctx.fillStyle = AXIS_STROKE;
+      ctx.fillText(`${group.label} (${group.count})`, 4, (group.first + group.count / 2) * rowHeight);
+      if (group.first > 0) {
+        ctx.beginPath();
+        ctx.moveTo(SPACE_GUTTER, group.first * rowHeight);
+        ctx.lineTo(width, group.first * rowHeight);
+        ctx.stroke();
+      }
+    }
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.75)';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    for (let k = 1; k < model.segments.length; k++) {
+      const x = Math.round(xOf(model.segments[k].start)) + 0.5;
+      ctx.moveTo(x, 0);
+      ctx.lineTo(x, height);
+    }
+    ctx.stroke();
+    if (this.hoverFrame !== null) {
+      ctx.strokeStyle = HOVER;
+      ctx.beginPath();
+      ctx.moveTo(xOf(this.hoverFrame + 0.5), 0);
+      ctx.lineTo(xOf(this.hoverFrame + 0.5), height);
+      ctx.stroke();
+    }
+  }
+
+  private onSpaceMove(e: MouseEvent): void {
+    const model = this.model;
+    if (!model || !this.spaceImage) return;
+    const cell = spaceCell(model.result, this.spaceCanvas.clientWidth, e.offsetX, e.offsetY);
+    if (!cell) {
+      this.spaceReadout.textContent = '';
+      return this.onHover(null);
+    }
+    const t = model.result.teaching;
+    const r = reducedFrameOf(t.reducedStart, cell.frame);
+    const value = t.space[cell.row * t.reducedStart.length + r];
+    this.spaceReadout.textContent = `frame ${cell.frame}: ${t.spaceRows[cell.row]} ${value.toFixed(2)} (0 = its least over the take, 1 = its most)`;
+    this.onHover(cell.frame);
+  }
+
   private onSimilarityMove(e: MouseEvent): void {
     const model = this.model;
     if (!model || !this.simImage) return;
@@ -449,6 +585,27 @@ export class TeachingPlots {
     if (col < 0 || col >= n) return this.onHover(null);
     this.onHover(t.similarityFrames[col]);
   }
+}
+
+// ---- the clustered space ----
+// One row per feature of the space CFSFDP clustered, one column per original frame (each shows
+// its reduced frame's value), so it lines up with the timeline; the result's cuts across it.
+
+const SPACE_GUTTER = 132; // px for the group labels on the left
+const SPACE_ROW = { context: 7, features: 4 }; // px per row: 26 rows of context, 50 of features
+const SPACE_COLUMNS = 2048; // at most this many image columns; the canvas stretches them
+
+function spaceRowHeight(rows: number): number {
+  return rows > 30 ? SPACE_ROW.features : SPACE_ROW.context;
+}
+
+/** Which frame and row lie under (x, y) of the plot, CSS px; null outside the image. */
+function spaceCell(result: SegmentationResult, width: number, x: number, y: number): { frame: number; row: number } | null {
+  const rows = result.teaching.spaceRows.length;
+  const row = Math.floor(y / spaceRowHeight(rows));
+  const span = width - SPACE_GUTTER;
+  if (x < SPACE_GUTTER || span <= 0 || row < 0 || row >= rows) return null;
+  return { frame: Math.min(result.frames - 1, Math.floor(((x - SPACE_GUTTER) / span) * result.frames)), row };
 }
 
 /** A line across the plotting area at x value `x` (width in CSS px); returns its canvas x. */
