@@ -39,6 +39,7 @@ import {
   snapshotOf,
   statusText,
   Store,
+  truthCuts,
   truthTier,
   withSnapshot,
   type AppState,
@@ -632,7 +633,7 @@ async function start(): Promise<void> {
       if (entry && colours) {
         const names = clusterNames(entry);
         table.render({ segments: entry.segments, names, slots: colours.final, fps: entry.motion.info.fps });
-        if (entry.result) plots.setModel({ result: entry.result, segments: entry.segments, slots: colours.final });
+        if (entry.result) plots.setModel({ result: entry.result, segments: entry.segments, slots: colours.final, truthCuts: truthCuts(entry) });
         else plots.setModel(null);
       } else {
         table.render(null);

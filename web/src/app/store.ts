@@ -136,6 +136,11 @@ export function truthTier(entry: MotionEntry): Segment[] {
   return entry.truth.segments.map((t) => ({ start: t.start, end: t.end, cluster: index.get(t.label) ?? -1 }));
 }
 
+/** The truth's cuts: where each labelled interval after the first begins (original frames). */
+export function truthCuts(entry: MotionEntry): number[] {
+  return entry.truth ? entry.truth.segments.slice(1).map((t) => t.start) : [];
+}
+
 /** Display name per final cluster: the user's, else the matched truth label, else "cluster N". */
 export function clusterNames(entry: MotionEntry): string[] {
   const k = Math.max(0, ...entry.segments.map((s) => s.cluster + 1), entry.names.length);

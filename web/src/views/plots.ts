@@ -19,11 +19,14 @@ const AXIS_STROKE = '#93a4b3';
 const GRID = { stroke: '#24323f', width: 1 };
 const CENTRE = '#ffd166';
 const HOVER = '#ff5c5c';
+const TRUTH = '#56b4e9'; // sky blue: the ground truth's cuts
 
 export interface PlotsModel {
   result: SegmentationResult;
   segments: readonly Segment[];
   slots: readonly number[];
+  /** The ground truth's cuts (original frames), when one is loaded. */
+  truthCuts?: readonly number[];
 }
 
 export class TeachingPlots {
@@ -548,6 +551,19 @@ export class TeachingPlots {
       ctx.lineTo(x, height);
     }
     ctx.stroke();
+    if (model.truthCuts?.length) {
+      ctx.save();
+      ctx.strokeStyle = TRUTH;
+      ctx.setLineDash([4, 3]);
+      ctx.beginPath();
+      for (const cut of model.truthCuts) {
+        const x = Math.round(xOf(cut)) + 0.5;
+        ctx.moveTo(x, 0);
+        ctx.lineTo(x, height);
+      }
+      ctx.stroke();
+      ctx.restore();
+    }
     if (this.hoverFrame !== null) {
       ctx.strokeStyle = HOVER;
       ctx.beginPath();
