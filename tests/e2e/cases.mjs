@@ -600,7 +600,7 @@ cases.push(
     },
   },
   {
-    name: 'hovering the timeline, the similarity matrix or the behaviour context links the frame everywhere',
+    name: 'hovering the timeline, the similarity matrix or the behaviour context links the frame everywhere; a click seeks',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);
       const { last } = await frameCounter(page);
@@ -613,6 +613,8 @@ cases.push(
       await page.mouse.move(sim.x + sim.width * 0.9, sim.y + sim.height * 0.5);
       const fromMatrix = Number(await page.locator('.plots').getAttribute('data-hover-frame'));
       assert(fromMatrix > last * 0.7, `hovering the right of the matrix points at a late frame (${fromMatrix})`);
+      await page.mouse.click(sim.x + sim.width * 0.9, sim.y + sim.height * 0.5);
+      assert((await frameCounter(page)).frame === fromMatrix, 'clicking the matrix seeks to its frame');
       await page.mouse.move(sim.x - 40, sim.y - 40);
       assert((await page.locator('.plots').getAttribute('data-hover-frame')) === '', 'leaving the matrix clears the highlight');
       // The behaviour context: columns are frames left to right, as on the timeline; rows are named.
@@ -627,6 +629,10 @@ cases.push(
       assert(Math.abs(fromSpace - (last + 1) * 0.25) <= 2, `a quarter across the context is a quarter through the take (${fromSpace})`);
       const readout = await page.getByTestId('space-readout').textContent();
       assert(new RegExp(`^frame ${fromSpace}: root vertical speed [01]\\.\\d\\d `).test(readout), `the bottom row is the root's vertical speed: ${readout}`);
+      // A click shows that frame in the viewer.
+      await page.mouse.click(spaceBox.x + gutter + (spaceBox.width - gutter) * 0.25, spaceBox.y + spaceBox.height - 2);
+      const shown = (await frameCounter(page)).frame;
+      assert(shown === fromSpace, `clicking the context seeks to frame ${fromSpace}, the viewer shows ${shown}`);
     },
   },
   {

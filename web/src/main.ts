@@ -124,6 +124,7 @@ async function start(): Promise<void> {
       params.show(p);
       serial(() => runSegmentation(id, p));
     },
+    (frame) => setPlayback(seek(store.state.playback, frame, frames())),
   );
 
   // User actions that talk to the engine run one after another, so a drop during a run waits for

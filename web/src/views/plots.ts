@@ -31,7 +31,8 @@ export interface PlotsModel {
 
 export class TeachingPlots {
   private model: PlotsModel | null = null;
-  private hoverFrame: number | null = null;
+  private hoverFrame: number | null = null; // highlighted, from wherever it was hovered
+  private pointed: number | null = null; // under the pointer in one of these plots
   private decision: uPlot | null = null;
   private weights: uPlot | null = null;
   private energy: uPlot | null = null;
@@ -57,15 +58,18 @@ export class TeachingPlots {
       cut: HTMLElement;
       space: HTMLElement;
     },
-    private onHover: (frame: number | null) => void,
+    private hoverCallback: (frame: number | null) => void,
     /** A click on rank r of the weights plot: the user wants r clusters. */
     private onPickClusters: (k: number) => void = () => {},
+    /** A click on a frame in the decision graph, the similarity matrix, the cut decision or the context: show it. */
+    private onSeek: (frame: number) => void = () => {},
   ) {
     els.similarity.append(this.simCanvas);
     this.simCanvas.setAttribute('role', 'img');
     this.simCanvas.setAttribute('aria-label', 'Frame similarity matrix');
     this.simCanvas.addEventListener('mousemove', (e) => this.onSimilarityMove(e));
     this.simCanvas.addEventListener('mouseleave', () => this.onHover(null));
+    this.simCanvas.addEventListener('click', () => this.seekHovered());
     this.spaceCanvas.setAttribute('role', 'img');
     this.spaceCanvas.setAttribute('aria-label', 'The behaviour context of every frame, row by row');
     this.spaceReadout.className = 'space-readout';
@@ -73,6 +77,7 @@ export class TeachingPlots {
     this.spaceTitle.className = 'u-title';
     els.space.append(this.spaceTitle, this.spaceCanvas, this.spaceReadout);
     this.spaceCanvas.addEventListener('mousemove', (e) => this.onSpaceMove(e));
+    this.spaceCanvas.addEventListener('click', () => this.seekHovered());
     this.spaceCanvas.addEventListener('mouseleave', () => {
       this.spaceReadout.textContent = '';
       this.onHover(null);
@@ -194,7 +199,7 @@ export class TeachingPlots {
       },
     };
     this.decision = new uPlot(opts, [xs, others, centres] as uPlot.AlignedData, this.els.decision);
-    this.hookNearest(this.decision, (x, y) => {
+    this.hookNearest(this.decision, true, (x, y) => {
       let best = -1;
       let bestD = 144; // 12 px squared
       for (let i = 0; i < n; i++) {
@@ -274,7 +279,7 @@ export class TeachingPlots {
     };
     this.weights = new uPlot(opts, [xs, ys, centres, subPeaks] as uPlot.AlignedData, this.els.weights);
     this.els.weights.dataset.ranks = String(this.shownRanks);
-    this.hookNearest(this.weights, (x) => {
+    this.hookNearest(this.weights, false, (x) => {
       const rank = Math.round(this.weights!.posToVal(x, 'x')) - 1;
       if (rank < 0 || rank >= this.shownRanks || rank >= this.weightOrder.length) return null;
       return t.reducedStart[this.weightOrder[rank]];
@@ -363,16 +368,28 @@ export class TeachingPlots {
     this.els.cut.replaceChildren();
     this.els.cut.dataset.cut = String(d.cut);
     this.cut = new uPlot(opts, [d.frames, d.to_before, d.to_after] as uPlot.AlignedData, this.els.cut);
-    this.hookNearest(this.cut, (x) => Math.round(this.cut!.posToVal(x, 'x')));
+    this.hookNearest(this.cut, true, (x) => Math.round(this.cut!.posToVal(x, 'x')));
   }
 
-  /** Reports the frame nearest the mouse in a plot (css px inside the plotting area). */
-  private hookNearest(u: uPlot, nearest: (x: number, y: number) => number | null): void {
+  /** Reports the frame nearest the mouse in a plot (css px inside the plotting area); a click
+   * seeks to it when `seeks` (the weights plot's click picks k instead). */
+  private hookNearest(u: uPlot, seeks: boolean, nearest: (x: number, y: number) => number | null): void {
     u.over.addEventListener('mousemove', (e) => {
       const frame = nearest(e.offsetX, e.offsetY);
       this.onHover(frame);
     });
     u.over.addEventListener('mouseleave', () => this.onHover(null));
+    if (seeks) u.over.addEventListener('click', () => this.seekHovered());
+  }
+
+  /** What the plots point at, told to the page (which highlights it everywhere) and kept for a click. */
+  private onHover(frame: number | null): void {
+    this.pointed = frame;
+    this.hoverCallback(frame);
+  }
+
+  private seekHovered(): void {
+    if (this.model && this.pointed !== null) this.onSeek(this.pointed);
   }
 
   private hoverReduced(): number | null {
