@@ -414,19 +414,7 @@ export class TeachingPlots {
       if (v > hi) hi = v;
     }
     const span = hi > lo ? hi - lo : 1;
-    const image = document.createElement('canvas');
-    image.width = image.height = n;
-    const ctx = image.getContext('2d')!;
-    const data = ctx.createImageData(n, n);
-    for (let i = 0; i < n * n; i++) {
-      const [r, g, b] = heat((t.similarity[i] - lo) / span);
-      data.data[i * 4] = r;
-      data.data[i * 4 + 1] = g;
-      data.data[i * 4 + 2] = b;
-      data.data[i * 4 + 3] = 255;
-    }
-    ctx.putImageData(data, 0, 0);
-    this.simImage = image;
+    this.simImage = heatImage(n, n, (x, y) => (t.similarity[y * n + x] - lo) / span);
   }
 
   private drawSimilarity(): void {
@@ -496,23 +484,7 @@ export class TeachingPlots {
     }
     const columns = Math.min(result.frames, SPACE_COLUMNS);
     const reducedOfColumn = Int32Array.from({ length: columns }, (_, c) => reducedFrameOf(t.reducedStart, Math.floor((c * result.frames) / columns)));
-    const image = document.createElement('canvas');
-    image.width = columns;
-    image.height = rows;
-    const ctx = image.getContext('2d')!;
-    const data = ctx.createImageData(columns, rows);
-    for (let row = 0; row < rows; row++) {
-      for (let c = 0; c < columns; c++) {
-        const [r, g, b] = heat(t.space[row * n + reducedOfColumn[c]]);
-        const i = (row * columns + c) * 4;
-        data.data[i] = r;
-        data.data[i + 1] = g;
-        data.data[i + 2] = b;
-        data.data[i + 3] = 255;
-      }
-    }
-    ctx.putImageData(data, 0, 0);
-    this.spaceImage = image;
+    this.spaceImage = heatImage(columns, rows, (c, row) => t.space[row * n + reducedOfColumn[c]]);
   }
 
   private drawSpace(): void {
@@ -669,6 +641,27 @@ function ring(u: uPlot, x: number, y: number): void {
   ctx.arc(px, py, 7 * devicePixelRatio, 0, Math.PI * 2);
   ctx.stroke();
   ctx.restore();
+}
+
+/** An image of width x height pixels coloured by heat(value(x, y)), value in [0, 1]. */
+function heatImage(width: number, height: number, value: (x: number, y: number) => number): HTMLCanvasElement {
+  const image = document.createElement('canvas');
+  image.width = width;
+  image.height = height;
+  const ctx = image.getContext('2d')!;
+  const data = ctx.createImageData(width, height);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const [r, g, b] = heat(value(x, y));
+      const i = (y * width + x) * 4;
+      data.data[i] = r;
+      data.data[i + 1] = g;
+      data.data[i + 2] = b;
+      data.data[i + 3] = 255;
+    }
+  }
+  ctx.putImageData(data, 0, 0);
+  return image;
 }
 
 /** A dark-to-bright ramp (black, purple, orange, pale yellow), readable on the dark theme. */
