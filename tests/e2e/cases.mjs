@@ -617,6 +617,17 @@ cases.push(
       assert((await frameCounter(page)).frame === fromMatrix, 'clicking the matrix seeks to its frame');
       await page.mouse.move(sim.x - 40, sim.y - 40);
       assert((await page.locator('.plots').getAttribute('data-hover-frame')) === '', 'leaving the matrix clears the highlight');
+      // The energy plot's strip follows the iteration pointed at: ACA's start at 0, its end otherwise.
+      const energy = page.locator('#plot-energy .u-over');
+      await energy.scrollIntoViewIfNeeded();
+      const energyBox = await energy.boundingBox();
+      const iteration = page.getByTestId('aca-iteration');
+      const iterations = Number(/ACA energy: (\d+) iteration/.exec(await page.locator('#plot-energy .u-title').textContent())?.[1]);
+      assert((await iteration.getAttribute('data-iteration')) === String(iterations) && /^ACA ends on \d+ segments? \(J = /.test(await iteration.textContent()), `the strip shows ACA's result: ${await iteration.textContent()}`);
+      await page.mouse.move(energyBox.x + 2, energyBox.y + energyBox.height / 2);
+      assert((await iteration.getAttribute('data-iteration')) === '0' && /^ACA starts from/.test(await iteration.textContent()), `pointing at iteration 0: ${await iteration.textContent()}`);
+      await page.mouse.move(energyBox.x + energyBox.width / 2, energyBox.y - 60);
+      assert((await iteration.getAttribute('data-iteration')) === String(iterations), 'leaving the plot shows the result again');
       // The behaviour context: columns are frames left to right, as on the timeline; rows are named.
       const space = page.locator('#plot-space canvas');
       await space.scrollIntoViewIfNeeded();

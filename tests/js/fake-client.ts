@@ -250,7 +250,10 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     k: 2,
     segments,
     initial: { k: 2, windows: [0], segments: initial },
-    aca: { segments: segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 12 } : i === 0 ? { ...s, end: s.end - 12 } : s)) },
+    aca: {
+      segments: segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 12 } : i === 0 ? { ...s, end: s.end - 12 } : s)),
+      trace: [0, 1, 2, 3].map((shift) => segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 3 * shift } : i === 0 ? { ...s, end: s.end - 3 * shift } : s))),
+    },
     cut_decisions: segments.slice(1).map((s) => {
       const frames = Array.from({ length: 30 }, (_, i) => s.start - 60 + 4 * i);
       return {

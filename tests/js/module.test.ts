@@ -327,6 +327,8 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
       expect(ours.k).toBe(theirs.k);
       expect(ours.segments).toEqual(theirs.segments);
       expect(ours.initial).toEqual(theirs.initial);
+      expect(ours.aca).toEqual(theirs.aca); // ACA's result and its trace, iteration by iteration
+      expect(ours.aca.trace).toHaveLength(ours.teaching.energy.length);
       expect(ours.segments.length).toBeGreaterThan(1);
 
       const scores = m.evaluate(ours.segments, readFileSync(synthCsv, 'utf8'), synthCsv, ours.frames, ours.fps, ours.initial.segments);

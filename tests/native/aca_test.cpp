@@ -151,6 +151,17 @@ TEST(Aca, EnergyNeverRisesOnRandomData) {
     // The result is the last kept iteration, so its energy closes the trace.
     EXPECT_NEAR(acaEnergy(kernel, weights, result.segments), result.energy.back(), 1e-9);
     EXPECT_LT(result.energy.back(), result.energy.front());
+    // Each energy entry is that of the segmentation traced with it; the last one is the result.
+    ASSERT_EQ(result.trace.size(), result.energy.size());
+    for (std::size_t i = 0; i < result.trace.size(); ++i) {
+      expectPartition(result.trace[i], n, options.nmin, options.nmax);
+      EXPECT_NEAR(acaEnergy(kernel, weights, result.trace[i]), result.energy[i], 1e-9) << "seed " << seed << " entry " << i;
+    }
+    ASSERT_EQ(result.trace.back().size(), result.segments.size());
+    for (std::size_t i = 0; i < result.segments.size(); ++i) {
+      EXPECT_EQ(result.trace.back()[i].start, result.segments[i].start);
+      EXPECT_EQ(result.trace.back()[i].cluster, result.segments[i].cluster);
+    }
     EXPECT_GE(result.k, 1);
     EXPECT_LE(result.k, 4);
     for (const auto& s : result.segments) EXPECT_LT(s.cluster, result.k);

@@ -111,6 +111,14 @@ TEST(Pipeline, FillsEveryTeachingOutput) {
   for (int c : r.centers) EXPECT_LT(c, int(n));
   ASSERT_FALSE(r.energy.empty());
   expectFinite(r.energy);
+  // ACA's trace, in original frames and the result's cluster ids: it ends on ACA's result.
+  ASSERT_EQ(r.acaTrace.size(), r.energy.size());
+  for (const auto& entry : r.acaTrace) expectPartition(entry, r.frames);
+  ASSERT_EQ(r.acaTrace.back().size(), r.acaSegments.size());
+  for (std::size_t i = 0; i < r.acaSegments.size(); ++i) {
+    EXPECT_EQ(r.acaTrace.back()[i].start, r.acaSegments[i].start);
+    EXPECT_EQ(r.acaTrace.back()[i].cluster, r.acaSegments[i].cluster);
+  }
 
   EXPECT_EQ(r.similaritySize, int(std::min<std::size_t>(n, 256)));
   ASSERT_EQ(r.similarity.size(), std::size_t(r.similaritySize) * r.similaritySize);

@@ -514,6 +514,7 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
   ClusterStats stats = clusterStats(kernel, fw, current);
   double energy = stats.energy();
   result.energy.push_back(energy);
+  result.trace.push_back(current);
   std::vector<Segment> best = current;
   const double span = options.maxIterations > 0 ? 1.0 / options.maxIterations : 1.0;
   for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
@@ -528,6 +529,7 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
     if (nextEnergy < energy) {
       best = step.segments;
       result.energy.push_back(nextEnergy);
+      result.trace.push_back(step.segments);
     }
     // Late iterations move a few boundaries by a frame or two for a gain far below what
     // changes a score, so a fall smaller than options.tolerance * |J| counts as stopped.
@@ -543,8 +545,23 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
   for (const auto& segment : best) ids.push_back(segment.cluster);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  for (auto& segment : best)
-    segment.cluster = int(std::lower_bound(ids.begin(), ids.end(), segment.cluster) - ids.begin());
+  // The trace's clusters that a later iteration emptied come after the result's, from k on.
+  std::vector<int> emptied;
+  for (const auto& segments : result.trace)
+    for (const auto& segment : segments)
+      if (!std::binary_search(ids.begin(), ids.end(), segment.cluster)) emptied.push_back(segment.cluster);
+  std::sort(emptied.begin(), emptied.end());
+  emptied.erase(std::unique(emptied.begin(), emptied.end()), emptied.end());
+  const auto compact = [&](std::vector<Segment>& segments) {
+    for (auto& segment : segments) {
+      const auto at = std::lower_bound(ids.begin(), ids.end(), segment.cluster);
+      segment.cluster = at != ids.end() && *at == segment.cluster
+                            ? int(at - ids.begin())
+                            : int(ids.size() + (std::lower_bound(emptied.begin(), emptied.end(), segment.cluster) - emptied.begin()));
+    }
+  };
+  compact(best);
+  for (auto& segments : result.trace) compact(segments);
   result.k = int(ids.size());
   result.segments = std::move(best);
   if (progress) progress(1.0);

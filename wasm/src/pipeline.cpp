@@ -119,16 +119,21 @@ double kernelBandwidth(const Eigen::MatrixXd& features) {
   return sigma > 1e-12 && std::isfinite(sigma) ? sigma : 1.0;
 }
 
-// Reduced-frame segments to original frames, consecutive segments of one cluster joined and
-// cluster ids renumbered in order of first appearance.
-std::vector<Segment> toOriginal(const std::vector<Segment>& reduced, const TimingReduction& red,
-                                int frames) {
+// Reduced-frame segments to original frames, consecutive segments of one cluster joined.
+std::vector<Segment> inOriginalFrames(const std::vector<Segment>& reduced, const TimingReduction& red,
+                                      int frames) {
   std::vector<Segment> out;
   for (const Segment& s : reduced) {
     const int a = reducedToOriginal(red, s.start, frames), b = reducedToOriginal(red, s.end, frames);
     if (b > a) out.push_back({a, b, s.cluster});
   }
-  out = mergeSameClusterRuns(out);
+  return mergeSameClusterRuns(out);
+}
+
+// The same, cluster ids renumbered in order of first appearance.
+std::vector<Segment> toOriginal(const std::vector<Segment>& reduced, const TimingReduction& red,
+                                int frames) {
+  std::vector<Segment> out = inOriginalFrames(reduced, red, frames);
   renumberByAppearance(out);
   return out;
 }
@@ -314,6 +319,15 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     const AcaResult aca = alignedClusterAnalysis(kernel, red.weight, initialReduced, options,
                                                  [&](double f) { report("aca", 0.05 + 0.95 * f); });
     result.energy = aca.energy;
+    // The trace in the result's cluster ids: numbered by first appearance in the result (as
+    // toOriginal numbers it), then in the trace for clusters a later iteration emptied.
+    std::vector<Segment> numbered = aca.segments;
+    for (const auto& entry : aca.trace) numbered.insert(numbered.end(), entry.begin(), entry.end());
+    renumberByAppearance(numbered);
+    for (std::size_t at = aca.segments.size(), i = 0; i < aca.trace.size(); at += aca.trace[i++].size())
+      result.acaTrace.push_back(inOriginalFrames(
+          std::vector<Segment>(numbered.begin() + std::ptrdiff_t(at), numbered.begin() + std::ptrdiff_t(at + aca.trace[i].size())), red,
+          frames));
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
     result.acaSegments = toOriginal(behaviours, red, frames);
     std::vector<CutEvidence> evidence;

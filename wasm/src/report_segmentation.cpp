@@ -179,12 +179,14 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
   for (const auto& d : result.cutDecisions)
     decisions.push_back({{"cut", d.cut}, {"aca", d.aca}, {"frames", d.frames}, {"to_before", d.toBefore},
                          {"to_after", d.toAfter}});
+  nlohmann::json trace = nlohmann::json::array();
+  for (const auto& segments : result.acaTrace) trace.push_back(segmentsJson(segments));
   return {{"frames", result.frames},
           {"fps", result.fps},
           {"k", result.k},
           {"segments", segmentsJson(result.segments)},
           {"initial", {{"k", result.initialK}, {"windows", result.initialWindows}, {"segments", segmentsJson(result.initialSegments)}}},
-          {"aca", {{"segments", segmentsJson(result.acaSegments)}}},
+          {"aca", {{"segments", segmentsJson(result.acaSegments)}, {"trace", trace}}},
           {"cut_decisions", decisions},
           {"params", paramsToJson(result.params)},
           {"reduced_frames", result.reducedStart.size()},

@@ -43,6 +43,10 @@ struct AcaResult {
                                   // the order of the initial ids)
   std::vector<double> energy;     // J_aca of the initial segmentation, then after each kept
                                   // iteration: non-increasing, its last entry is the result's
+  std::vector<std::vector<Segment>> trace;  // the segmentation behind each energy entry (the
+                                            // initial one made feasible, then each kept
+                                            // iteration's), cluster ids as in `segments`
+                                            // (one a later iteration emptied: from k on)
   int iterations = 0;             // dynamic-programming sweeps run
 };
 

@@ -122,6 +122,9 @@ struct SegmentationResult {
                                       // other candidates are the centres
 
   std::vector<double> energy;         // ACA energy J_aca after initialisation and each iteration
+  std::vector<std::vector<Segment>> acaTrace;  // the segmentation behind each energy entry,
+                                               // in the result's cluster ids (a cluster a later
+                                               // iteration emptied: after them)
 
   // Why each cut between two behaviours sits where it does (refine.h): over the frames the
   // refinement weighed, the squared distance of the behaviour context (normalised, as CFSFDP

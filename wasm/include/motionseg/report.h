@@ -37,8 +37,9 @@ nlohmann::json paramsToJson(const SegmentationParams& params);  // the same keys
 // min-segment, refinement.
 std::vector<std::string> additionNames();
 
-// {frames, fps, k, segments:[{start,end,cluster}], initial:{k, windows:[first frame of each], segments}, aca:{segments} (before
-//  the cut refinement), cut_decisions:[{cut, aca, frames, to_before, to_after}] (what placed each
+// {frames, fps, k, segments:[{start,end,cluster}], initial:{k, windows:[first frame of each], segments},
+//  aca:{segments (before the cut refinement), trace:[segments behind each energy entry]},
+//  cut_decisions:[{cut, aca, frames, to_before, to_after}] (what placed each
 //  cut; SegmentationResult::CutDecision), params, reduced_frames, energy:[J per iteration],
 //  timings_ms:{parse, features, cfsfdp, aca, total}}
 // Frames are original, 0-based, end exclusive; total = parse + the whole pipeline.

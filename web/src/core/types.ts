@@ -82,7 +82,11 @@ export interface SegmentationResult {
   /** windows: the first frame of each window the initial segmentation was made in; more than one on a long take, their clusters linked. */
   initial: { k: number; windows: number[]; segments: Segment[] };
   /** ACA's result before the cut refinement (not in the paper): the same segments, cuts unmoved. */
-  aca: { segments: Segment[] };
+  aca: {
+    segments: Segment[];
+    /** The segmentation behind each energy entry (ACA's start, then each kept iteration), in the result's cluster ids. */
+    trace: Segment[][];
+  };
   /**
    * What placed each cut between two behaviours (the refinement): over the frames weighed, the
    * squared distance of the ±1 s behaviour context to the mean of the cluster before the cut and

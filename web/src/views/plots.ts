@@ -44,6 +44,9 @@ export class TeachingPlots {
   private shownRanks = 0;
   private simCanvas = document.createElement('canvas');
   private simImage: HTMLCanvasElement | null = null;
+  private traceCanvas = document.createElement('canvas');
+  private traceLabel = document.createElement('p');
+  private shownIteration = -1; // index into result.aca.trace; -1: the last
   private spaceCanvas = document.createElement('canvas');
   private spaceImage: HTMLCanvasElement | null = null;
   private spaceTitle = document.createElement('div');
@@ -70,6 +73,11 @@ export class TeachingPlots {
     this.simCanvas.addEventListener('mousemove', (e) => this.onSimilarityMove(e));
     this.simCanvas.addEventListener('mouseleave', () => this.onHover(null));
     this.simCanvas.addEventListener('click', () => this.seekHovered());
+    this.traceCanvas.setAttribute('role', 'img');
+    this.traceCanvas.setAttribute('aria-label', "The segmentation at the ACA iteration hovered in the energy plot");
+    this.traceCanvas.className = 'trace-strip';
+    this.traceLabel.className = 'trace-label';
+    this.traceLabel.dataset.testid = 'aca-iteration';
     this.spaceCanvas.setAttribute('role', 'img');
     this.spaceCanvas.setAttribute('aria-label', 'The behaviour context of every frame, row by row');
     this.spaceReadout.className = 'space-readout';
@@ -98,6 +106,7 @@ export class TeachingPlots {
     }
     this.drawSimilarity();
     this.drawSpace();
+    this.drawTrace();
   }
 
   highlight(frame: number | null): void {
@@ -118,9 +127,11 @@ export class TeachingPlots {
   }
 
   private resize(): void {
-    for (const [plot, el] of [[this.decision, this.els.decision], [this.weights, this.els.weights], [this.energy, this.els.energy], [this.cut, this.els.cut]] as const) {
+    for (const [plot, el] of [[this.decision, this.els.decision], [this.weights, this.els.weights], [this.cut, this.els.cut]] as const) {
       if (plot) plot.setSize(this.size(el));
     }
+    this.energy?.setSize(this.energySize());
+    this.drawTrace();
     this.drawSimilarity();
     this.drawSpace();
   }
@@ -294,20 +305,70 @@ export class TeachingPlots {
     });
   }
 
+  /** The energy plot leaves room below it for the strip of the iteration it points at. */
+  private energySize(): { width: number; height: number } {
+    const size = this.size(this.els.energy);
+    return { width: size.width, height: Math.max(100, size.height - TRACE_ROOM) };
+  }
+
   private buildEnergy(t: SegmentationResult['teaching']): void {
     const n = t.energy.length;
     if (n === 0) return this.empty(this.els.energy, 'ACA reported no iterations.');
     const xs = Array.from({ length: n }, (_, i) => i);
+    this.shownIteration = -1;
     const opts: uPlot.Options = {
-      ...this.size(this.els.energy),
+      ...this.energySize(),
       title: `ACA energy: ${n - 1} iteration${n === 2 ? '' : 's'}`,
       legend: { show: false },
       cursor: { points: { show: true }, drag: { x: false, y: false } },
       scales: { x: { time: false } },
       axes: ((a) => [{ ...a[0], incrs: [1, 2, 5, 10, 20, 50, 100] }, a[1]])(this.axes('iteration (0 = initial segmentation)', 'J')),
       series: [{}, { stroke: '#009e73', width: 2, points: { show: true, space: 0, size: 6, fill: '#009e73' } }],
+      hooks: {
+        // The iteration under the cursor, else the last, is drawn in the strip below.
+        setCursor: [
+          (u) => {
+            const idx = u.cursor.idx ?? -1;
+            if (idx === this.shownIteration) return;
+            this.shownIteration = idx;
+            this.drawTrace();
+          },
+        ],
+      },
     };
     this.energy = new uPlot(opts, [xs, Array.from(t.energy)] as uPlot.AlignedData, this.els.energy);
+    this.els.energy.append(this.traceCanvas, this.traceLabel);
+    this.drawTrace();
+  }
+
+  /** ACA's segmentation at the iteration shown (result.aca.trace), coloured as the result's clusters. */
+  private drawTrace(): void {
+    const model = this.model;
+    const trace = model?.result.aca.trace ?? [];
+    const canvas = this.traceCanvas;
+    if (!model || trace.length === 0 || !canvas.isConnected) return;
+    const i = this.shownIteration >= 0 && this.shownIteration < trace.length ? this.shownIteration : trace.length - 1;
+    const segments = trace[i];
+    const width = Math.max(200, this.els.energy.clientWidth);
+    const height = 14;
+    const dpr = window.devicePixelRatio || 1;
+    canvas.style.width = `${width}px`;
+    canvas.style.height = `${height}px`;
+    canvas.width = Math.round(width * dpr);
+    canvas.height = Math.round(height * dpr);
+    const ctx = canvas.getContext('2d')!;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const frames = model.result.frames;
+    for (const s of segments) {
+      ctx.fillStyle = slotColour(model.slots[s.cluster] ?? -1);
+      ctx.fillRect((s.start / frames) * width, 0, Math.max(1, ((s.end - s.start) / frames) * width), height);
+    }
+    ctx.fillStyle = '#0c1218';
+    for (let k = 1; k < segments.length; k++) ctx.fillRect(Math.round((segments[k].start / frames) * width) - 1, 0, 2, height);
+    const energy = model.result.teaching.energy[i];
+    const what = i === 0 ? 'ACA starts from' : i === trace.length - 1 ? 'ACA ends on' : `after iteration ${i},`;
+    this.traceLabel.dataset.iteration = String(i);
+    this.traceLabel.textContent = `${what} ${segments.length} segment${segments.length === 1 ? '' : 's'} (J = ${energy.toFixed(3)})`;
   }
 
   private nearestCut(frame: number): number {
@@ -595,6 +656,8 @@ export class TeachingPlots {
 // ---- the clustered space ----
 // One row per feature of the space CFSFDP clustered, one column per original frame (each shows
 // its reduced frame's value), so it lines up with the timeline; the result's cuts across it.
+
+const TRACE_ROOM = 36; // px under the energy plot: the strip of the iteration it points at, and its label
 
 const SPACE_GUTTER = 132; // px for the group labels on the left
 const SPACE_ROW = { context: 7, features: 4 }; // px per row: 26 rows of context, 50 of features
