@@ -75,7 +75,7 @@ async function start(): Promise<void> {
   $('viewer-fallback').hidden = viewer.available;
 
   const timeline = new Timeline($<HTMLCanvasElement>('timeline-canvas'), $('timeline-tooltip'), {
-    seek: (frame) => setPlayback(seek(store.state.playback, frame, frames())),
+    seek: seekTo,
     hover: (frame) => store.set({ hoverFrame: frame }),
     viewChange: (view) => store.set({ view }),
     moveCut: (index, frame, done) => dragCut(index, frame, done),
@@ -84,7 +84,7 @@ async function start(): Promise<void> {
   });
 
   const table = new SegmentTable($<HTMLTableSectionElement>('segment-rows'), {
-    seek: (frame) => setPlayback(seek(store.state.playback, frame, frames())),
+    seek: seekTo,
     play: (i) => withSegment(i, (s) => setPlayback(playRange(store.state.playback, s.start, s.end, false))),
     loop: (i) => withSegment(i, (s) => setPlayback(playRange(store.state.playback, s.start, s.end, true))),
     merge: (i) => edit((segments) => mergeWithNext(segments, i)),
@@ -124,7 +124,7 @@ async function start(): Promise<void> {
       params.show(p);
       serial(() => runSegmentation(id, p));
     },
-    (frame) => setPlayback(seek(store.state.playback, frame, frames())),
+    seekTo,
   );
 
   // User actions that talk to the engine run one after another, so a drop during a run waits for
@@ -141,6 +141,10 @@ async function start(): Promise<void> {
   function setPlayback(playback: PlaybackState): void {
     const n = frames();
     store.set({ playback, view: n ? followPlayhead(store.state.view, n, playback.frame) : store.state.view });
+  }
+
+  function seekTo(frame: number): void {
+    setPlayback(seek(store.state.playback, frame, frames()));
   }
 
   function withSegment(i: number, fn: (s: { start: number; end: number }) => void): void {
@@ -533,7 +537,7 @@ async function start(): Promise<void> {
     if (!entry) return;
     const f = Math.floor(store.state.playback.frame);
     const target = direction > 0 ? (nextCut(entry.segments, f) ?? frames() - 1) : previousCut(entry.segments, f);
-    setPlayback(seek(store.state.playback, target, frames()));
+    seekTo(target);
   }
 
   document.addEventListener('keydown', (e) => {
