@@ -412,6 +412,8 @@ cases.push(
       assert(/the paper as published/.test(status), `the status names the method: ${status}`);
       const cutPlot = await page.getByTestId('plot-cut').textContent();
       assert(/Without the cut refinement/.test(cutPlot), `the cut-decision plot says there is no refinement: ${cutPlot}`);
+      const spaceTitle = await page.locator('#plot-space .u-title').textContent();
+      assert(/^Frame features: 50 rows × \d+ reduced frames$/.test(spaceTitle), `the paper clusters the frame features: ${spaceTitle}`);
       // Its cuts make no claim about a refinement.
       const cuts = (await rowRanges(page)).slice(1).map((r) => r[0]);
       const { last } = await frameCounter(page);
