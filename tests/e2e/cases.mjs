@@ -194,6 +194,24 @@ export const cases = [
     },
   },
   {
+    name: 'snap cuts to stillness moves each cut by at most 0.25 s, as one edit that can be undone',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const before = await rowRanges(page);
+      assert(await page.getByTestId('undo').isDisabled(), 'nothing to undo yet');
+      await page.getByTestId('snap-cuts').click();
+      const after = await rowRanges(page);
+      assert(after.length === before.length, 'as many segments as before');
+      const reach = Math.round(0.25 * 120); // the sample is 120 fps
+      const moves = after.slice(1).map((r, i) => r[0] - before[i + 1][0]);
+      assert(moves.every((d) => Math.abs(d) <= reach), `every cut within 0.25 s of where it was: ${moves}`);
+      assert(moves.some((d) => d !== 0), `the synthetic sample's cuts are not all at rest already: ${moves}`);
+      assert(/\(edited\)/.test(await page.getByTestId('status').textContent()), 'the status says the result was edited');
+      await page.getByTestId('undo').click();
+      assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'Undo puts the cuts back');
+    },
+  },
+  {
     name: 'loads a BVH from the shared data and segments it',
     needsData: true,
     async run({ page, baseUrl, data, artefacts }) {

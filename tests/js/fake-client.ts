@@ -286,6 +286,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
       similaritySize: size,
       similarity,
       similarityFrames: Int32Array.from({ length: size }, (_, i) => reducedStart[Math.floor((i * n) / size)]),
+      motionAmount: Float32Array.from({ length: frames }, (_, f) => 1 + Math.cos(f / 15)),
       spaceRows: ['root speed', 'root vertical speed'],
       space: Float32Array.from({ length: 2 * n }, (_, i) => (i % n) / n),
     },

@@ -89,7 +89,7 @@ describe('declarations', () => {
         reducedStart: Int32Array, reducedWeight: Float64Array, rho: Float64Array, delta: Float64Array,
         weight: Float64Array, centers: Int32Array, sortedWeights: Float64Array,
         inflectionRatio: Float64Array, energy: Float64Array, similarity: Float32Array,
-        similarityFrames: Int32Array, space: Float32Array,
+        similarityFrames: Int32Array, space: Float32Array, motionAmount: Float32Array,
       };
       for (const [key, type] of Object.entries(expected))
         expect((t as unknown as Record<string, unknown>)[key], key).toBeInstanceOf(type as never);
@@ -104,6 +104,8 @@ describe('declarations', () => {
       expect(Math.min(...t.space)).toBe(0);
       expect(Math.max(...t.space)).toBe(1);
       expect(m.segment(motion, { method: 'paper' }).teaching.spaceRows).toHaveLength(50); // the frame features
+      expect(t.motionAmount.length).toBe(motion.info().frames); // one per original frame
+      expect(Math.min(...t.motionAmount)).toBeGreaterThanOrEqual(0);
       expect(t.centers.length).toBeGreaterThan(0);
       expect(t.inflection).toBeGreaterThan(0);
     } finally {

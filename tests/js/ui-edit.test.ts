@@ -6,6 +6,7 @@ import {
   mergeWithNext,
   moveCut,
   setCluster,
+  snapCutsToStillness,
   splitAt,
 } from '../../web/src/app/segment-edit';
 import {
@@ -80,6 +81,32 @@ describe('cut editing', () => {
       else if (segs.length > 1) segs = moveCut(segs, 1 + rand(segs.length - 1), rand(400));
       expect(coversExactly(segs, 400)).toBe(true);
     }
+  });
+});
+
+describe('snapping cuts to stillness', () => {
+  // Still at 90 and at 262 (motion 0), busy elsewhere; a second still frame at 110 as far from 100 as 90.
+  const motion = Array.from({ length: 400 }, (_, f) => (f === 90 || f === 110 || f === 262 ? 0 : 1 + (f % 7)));
+  it('moves each cut to the stillest frame within reach, the earlier of two as near', () => {
+    const snapped = snapCutsToStillness(base, motion, 15);
+    expect(snapped.map((s) => s.start)).toEqual([0, 90, 262]);
+    expect(coversExactly(snapped, 400)).toBe(true);
+    expect(snapped.map((s) => s.cluster)).toEqual([0, 1, 2]);
+  });
+  it('stays within reach, and keeps a cut where nothing within reach is stiller', () => {
+    // Motion 1 + f % 7: the least within 5 frames is 1, at 98 (of 100) and at 252 (of 250; 245 is farther).
+    expect(snapCutsToStillness(base, motion, 5).map((s) => s.start)).toEqual([0, 98, 252]);
+    expect(snapCutsToStillness(base, new Array(400).fill(2), 30)).toEqual(base);
+  });
+  it('never empties a segment, whatever the reach', () => {
+    const short = [
+      { start: 0, end: 3, cluster: 0 },
+      { start: 3, end: 5, cluster: 1 },
+      { start: 5, end: 10, cluster: 0 },
+    ];
+    const snapped = snapCutsToStillness(short, [5, 0, 5, 5, 5, 5, 5, 5, 0, 5], 100);
+    expect(coversExactly(snapped, 10)).toBe(true);
+    expect(snapped.map((s) => s.start)).toEqual([0, 1, 8]);
   });
 });
 

@@ -111,6 +111,10 @@ TEST(Pipeline, FillsEveryTeachingOutput) {
   for (int c : r.centers) EXPECT_LT(c, int(n));
   ASSERT_FALSE(r.energy.empty());
   expectFinite(r.energy);
+  // How much the body moves, per original frame: finite, never negative, and not all still.
+  ASSERT_EQ(int(r.motionAmount.size()), r.frames);
+  for (float a : r.motionAmount) EXPECT_TRUE(std::isfinite(a) && a >= 0);
+  EXPECT_GT(*std::max_element(r.motionAmount.begin(), r.motionAmount.end()), 0.0f);
   // ACA's trace, in original frames and the result's cluster ids: it ends on ACA's result.
   ASSERT_EQ(r.acaTrace.size(), r.energy.size());
   for (const auto& entry : r.acaTrace) expectPartition(entry, r.frames);
@@ -291,6 +295,9 @@ TEST(Pipeline, MotionThatNeverMovesIsOneSegment) {
     expectFinite(r.delta);
     expectFinite(r.energy);
     for (float s : r.similarity) EXPECT_TRUE(std::isfinite(s));
+    // Nothing moves, at any frame.
+    ASSERT_EQ(int(r.motionAmount.size()), frames);
+    EXPECT_EQ(*std::max_element(r.motionAmount.begin(), r.motionAmount.end()), 0.0f);
   }
 }
 

@@ -214,6 +214,7 @@ val segment(const MotionHandle& handle, const std::string& paramsText, double pa
     for (const std::string& name : result.spaceRows) spaceRows.call<void>("push", jsString(name));
     teaching.set("spaceRows", spaceRows);
     teaching.set("space", float32Array(result.space));
+    teaching.set("motionAmount", float32Array(result.motionAmount));
     out.set("teaching", teaching);
     return out;
   });

@@ -228,6 +228,9 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   // invalid_argument (an internal error) from ever being what bad input gets.
   if (!features.allFinite())
     throw InputError(file, 0, "the motion's values are too large to segment (the features overflow)");
+  result.motionAmount.resize(std::size_t(frames));
+  for (int f = 0; f < frames; ++f)
+    result.motionAmount[std::size_t(f)] = float(features.col(f).tail(kRootVelocityRows + kJointVelocityRows).norm());
   const TimingReduction red =
       reduceTiming(features, motion.fps, {params.downsample, params.mergeThreshold, params.maxRun});
   result.params.downsample = red.step;

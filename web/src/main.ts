@@ -28,7 +28,7 @@ import {
   type PlaybackState,
 } from './app/playback';
 import { emptyHistory, historyAfterEdit, redoEdit, undoEdit, type EditSnapshot } from './app/edit-history';
-import { compactClusters, coversExactly, mergeWithNext, moveCut, setCluster, splitAt } from './app/segment-edit';
+import { compactClusters, coversExactly, mergeWithNext, moveCut, setCluster, snapCutsToStillness, splitAt } from './app/segment-edit';
 import {
   clusterNames,
   currentEntry,
@@ -63,6 +63,8 @@ const $ = <T extends HTMLElement = HTMLElement>(id: string): T => {
 
 const errorMessage = (e: unknown): string => (e instanceof Error ? e.message : String(e));
 const isCancel = (e: unknown): boolean => e instanceof Error && e.name === 'CancelledError';
+/** How far Snap cuts to stillness may move a cut: little enough to keep the behaviour's cut. */
+const SNAP_REACH_SECONDS = 0.25;
 
 async function start(): Promise<void> {
   const client: MotionsegClient = await Promise.resolve(createWorkerClient());
@@ -524,6 +526,10 @@ async function start(): Promise<void> {
   $('zoom-out').addEventListener('click', () => timeline.zoomBy(2));
   $('zoom-fit').addEventListener('click', () => store.set({ view: fullView(frames()) }));
   $('split').addEventListener('click', () => edit((s) => splitAt(s, Math.floor(store.state.playback.frame))));
+  $('snap-cuts').addEventListener('click', () => {
+    const motion = currentEntry(store.state)?.result?.teaching.motionAmount;
+    if (motion) edit((s) => snapCutsToStillness(s, motion, Math.round(SNAP_REACH_SECONDS * fps())));
+  });
   $('undo').addEventListener('click', () => stepHistory('undo'));
   $('redo').addEventListener('click', () => stepHistory('redo'));
   $('undo-edits').addEventListener('click', () => {

@@ -138,6 +138,12 @@ struct SegmentationResult {
   };
   std::vector<CutDecision> cutDecisions;
 
+  // How much the body moves at each ORIGINAL frame: the length of the frame's velocity features
+  // (the root's displacement and the key joints' rotation speeds, Eq. 1, each group at unit RMS
+  // deviation over the take, as combineFeatures scales them). 0 where nothing moves. For cutting
+  // clips at the stillest moment near a cut.
+  std::vector<float> motionAmount;
+
   // The space CFSFDP clustered and the refinement weighed, per reduced frame, each row min-max
   // normalised to [0, 1] over the take: the behaviour context (features.h contextFeatures), or the
   // frame features when the context is left out. Row-major: space[row * reducedFrames + r];

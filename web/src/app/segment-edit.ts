@@ -91,3 +91,26 @@ export function defaultClusterNames(k: number, clusterToLabel?: readonly number[
   }
   return names;
 }
+
+/**
+ * Every cut moved to the frame of least motion within ±reach frames of it (motion[f]: how much the
+ * body moves at frame f, Teaching.motionAmount), so that clips begin and end at rest and blend
+ * better; ties go to the frame nearest the cut, then the earlier. Cuts are taken in order, and
+ * none passes a neighbour: every segment keeps at least one frame.
+ */
+export function snapCutsToStillness(segments: readonly Segment[], motion: ArrayLike<number>, reach: number): Segment[] {
+  let out = segments.map((s) => ({ ...s }));
+  for (let i = 1; i < out.length; i++) {
+    const range = cutRange(out, i)!;
+    const cut = out[i].start;
+    const lo = Math.max(range.lo, cut - reach);
+    const hi = Math.min(range.hi, cut + reach, motion.length - 1);
+    let best = cut;
+    for (let f = lo; f <= hi; f++) {
+      const d = motion[f] - motion[best];
+      if (d < 0 || (d === 0 && (Math.abs(f - cut) < Math.abs(best - cut) || (Math.abs(f - cut) === Math.abs(best - cut) && f < best)))) best = f;
+    }
+    if (best !== cut) out = moveCut(out, i, best);
+  }
+  return out;
+}

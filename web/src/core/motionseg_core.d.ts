@@ -59,6 +59,7 @@ export interface RawTeaching {
   similarityFrames: Int32Array;
   spaceRows: string[];
   space: Float32Array;
+  motionAmount: Float32Array;
 }
 
 export interface RawModule {

@@ -72,6 +72,8 @@ export interface Teaching {
   spaceRows: string[];
   /** The space CFSFDP clustered, per reduced frame, rows normalised to [0, 1]: space[row * n + r]. */
   space: Float32Array;
+  /** How much the body moves at each original frame (the length of its velocity features); 0 at rest. */
+  motionAmount: Float32Array;
 }
 
 export interface SegmentationResult {
