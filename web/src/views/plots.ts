@@ -351,13 +351,7 @@ export class TeachingPlots {
     const segments = trace[i];
     const width = Math.max(200, this.els.energy.clientWidth);
     const height = 14;
-    const dpr = window.devicePixelRatio || 1;
-    canvas.style.width = `${width}px`;
-    canvas.style.height = `${height}px`;
-    canvas.width = Math.round(width * dpr);
-    canvas.height = Math.round(height * dpr);
-    const ctx = canvas.getContext('2d')!;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const ctx = sizedContext(canvas, width, height);
     const frames = model.result.frames;
     for (const s of segments) {
       ctx.fillStyle = slotColour(model.slots[s.cluster] ?? -1);
@@ -481,12 +475,8 @@ export class TeachingPlots {
   private drawSimilarity(): void {
     const canvas = this.simCanvas;
     const el = this.els.similarity;
-    const dpr = window.devicePixelRatio || 1;
     const side = Math.max(120, Math.min(el.clientWidth, el.clientHeight || 220));
-    canvas.style.width = canvas.style.height = `${side}px`;
-    canvas.width = canvas.height = Math.round(side * dpr);
-    const ctx = canvas.getContext('2d')!;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const ctx = sizedContext(canvas, side, side);
     ctx.fillStyle = '#16212b';
     ctx.fillRect(0, 0, side, side);
     const model = this.model;
@@ -555,13 +545,7 @@ export class TeachingPlots {
     const rowHeight = spaceRowHeight(rows);
     const width = Math.max(300, this.els.space.clientWidth);
     const height = this.spaceImage ? rows * rowHeight : 40;
-    const dpr = window.devicePixelRatio || 1;
-    canvas.style.width = `${width}px`;
-    canvas.style.height = `${height}px`;
-    canvas.width = Math.round(width * dpr);
-    canvas.height = Math.round(height * dpr);
-    const ctx = canvas.getContext('2d')!;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const ctx = sizedContext(canvas, width, height);
     ctx.fillStyle = '#16212b';
     ctx.fillRect(0, 0, width, height);
     ctx.font = '11px system-ui';
@@ -704,6 +688,18 @@ function ring(u: uPlot, x: number, y: number): void {
   ctx.arc(px, py, 7 * devicePixelRatio, 0, Math.PI * 2);
   ctx.stroke();
   ctx.restore();
+}
+
+/** The canvas sized to width x height CSS px at the screen's pixel ratio, drawn on in CSS px. */
+function sizedContext(canvas: HTMLCanvasElement, width: number, height: number): CanvasRenderingContext2D {
+  const dpr = window.devicePixelRatio || 1;
+  canvas.style.width = `${width}px`;
+  canvas.style.height = `${height}px`;
+  canvas.width = Math.round(width * dpr);
+  canvas.height = Math.round(height * dpr);
+  const ctx = canvas.getContext('2d')!;
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  return ctx;
 }
 
 /** An image of width x height pixels coloured by heat(value(x, y)), value in [0, 1]. */
