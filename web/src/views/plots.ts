@@ -20,6 +20,7 @@ const GRID = { stroke: '#24323f', width: 1 };
 const CENTRE = '#ffd166';
 const HOVER = '#ff5c5c';
 const TRUTH = '#56b4e9'; // sky blue: the ground truth's cuts
+const TRACE_ROOM = 36; // px under the energy plot: the strip of the iteration it points at, and its label
 
 export interface PlotsModel {
   result: SegmentationResult;
@@ -49,6 +50,7 @@ export class TeachingPlots {
   private shownIteration = -1; // index into result.aca.trace; -1: the last
   private spaceCanvas = document.createElement('canvas');
   private spaceImage: HTMLCanvasElement | null = null;
+  private spaceGroups: ReturnType<typeof spaceGroups> = []; // the row labels, per result
   private spaceTitle = document.createElement('div');
   private spaceReadout = document.createElement('p');
 
@@ -142,7 +144,6 @@ export class TeachingPlots {
     this.shownCut = -1;
     for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut]) el.replaceChildren();
     this.simImage = null;
-    this.spaceImage = null;
   }
 
   private empty(el: HTMLElement, text: string): void {
@@ -158,6 +159,7 @@ export class TeachingPlots {
     if (!model) {
       for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut]) this.empty(el, 'Run a segmentation to see this plot.');
       this.drawSimilarity();
+      this.buildSpaceImage(null);
       this.drawSpace();
       return;
     }
@@ -525,14 +527,18 @@ export class TeachingPlots {
     }
   }
 
-  private buildSpaceImage(result: SegmentationResult): void {
+  private buildSpaceImage(result: SegmentationResult | null): void {
+    this.spaceImage = null;
+    this.spaceGroups = result ? spaceGroups(result.teaching.spaceRows) : [];
+    // With the context left out (the paper), CFSFDP clusters the frame features instead.
+    const space = this.spaceGroups.some((g) => g.label === 'joint speeds') || !result ? 'Behaviour context' : 'Frame features';
+    this.spaceTitle.textContent = space;
+    if (!result) return;
     const t = result.teaching;
     const rows = t.spaceRows.length;
     const n = t.reducedStart.length;
-    if (rows === 0 || n === 0 || t.space.length < rows * n || result.frames <= 0) {
-      this.spaceImage = null;
-      return;
-    }
+    if (rows === 0 || n === 0 || t.space.length < rows * n || result.frames <= 0) return;
+    this.spaceTitle.textContent = `${space}: ${rows} rows × ${n} reduced frames`;
     const columns = Math.min(result.frames, SPACE_COLUMNS);
     const reducedOfColumn = Int32Array.from({ length: columns }, (_, c) => reducedFrameOf(t.reducedStart, Math.floor((c * result.frames) / columns)));
     this.spaceImage = heatImage(columns, rows, (c, row) => t.space[row * n + reducedOfColumn[c]]);
@@ -549,15 +555,11 @@ export class TeachingPlots {
     ctx.fillStyle = '#16212b';
     ctx.fillRect(0, 0, width, height);
     ctx.font = '11px system-ui';
-    // With the context left out (the paper), CFSFDP clusters the frame features instead.
-    const space = model && spaceGroups(model.result.teaching.spaceRows).some((g) => g.label === 'joint speeds') ? 'Behaviour context' : 'Frame features';
-    this.spaceTitle.textContent = this.spaceImage && model ? `${space}: ${rows} rows × ${model.result.teaching.reducedStart.length} reduced frames` : space;
     if (!model || !this.spaceImage) {
       ctx.fillStyle = AXIS_STROKE;
       ctx.fillText(model ? 'No clustered space for this result.' : 'Run a segmentation to see this plot.', 8, 20);
       return;
     }
-    const t = model.result.teaching;
     const frames = model.result.frames;
     const span = width - SPACE_GUTTER;
     const xOf = (frame: number) => SPACE_GUTTER + (frame / frames) * span;
@@ -566,7 +568,7 @@ export class TeachingPlots {
     ctx.textBaseline = 'middle';
     ctx.strokeStyle = '#0c1218';
     ctx.lineWidth = 2;
-    for (const group of spaceGroups(t.spaceRows)) {
+    for (const group of this.spaceGroups) {
       ctx.fillStyle = AXIS_STROKE;
       ctx.fillText(`${group.label} (${group.count})`, 4, (group.first + group.count / 2) * rowHeight);
       if (group.first > 0) {
@@ -640,8 +642,6 @@ export class TeachingPlots {
 // ---- the clustered space ----
 // One row per feature of the space CFSFDP clustered, one column per original frame (each shows
 // its reduced frame's value), so it lines up with the timeline; the result's cuts across it.
-
-const TRACE_ROOM = 36; // px under the energy plot: the strip of the iteration it points at, and its label
 
 const SPACE_GUTTER = 132; // px for the group labels on the left
 const SPACE_ROW = { context: 7, features: 4 }; // px per row: 26 rows of context, 50 of features
