@@ -327,10 +327,12 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     std::vector<Segment> numbered = aca.segments;
     for (const auto& entry : aca.trace) numbered.insert(numbered.end(), entry.begin(), entry.end());
     renumberByAppearance(numbered);
-    for (std::size_t at = aca.segments.size(), i = 0; i < aca.trace.size(); at += aca.trace[i++].size())
-      result.acaTrace.push_back(inOriginalFrames(
-          std::vector<Segment>(numbered.begin() + std::ptrdiff_t(at), numbered.begin() + std::ptrdiff_t(at + aca.trace[i].size())), red,
-          frames));
+    auto entryStart = numbered.cbegin() + std::ptrdiff_t(aca.segments.size());
+    for (const auto& entry : aca.trace) {
+      const auto entryEnd = entryStart + std::ptrdiff_t(entry.size());
+      result.acaTrace.push_back(inOriginalFrames({entryStart, entryEnd}, red, frames));
+      entryStart = entryEnd;
+    }
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
     result.acaSegments = toOriginal(behaviours, red, frames);
     std::vector<CutEvidence> evidence;
