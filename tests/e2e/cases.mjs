@@ -81,15 +81,14 @@ export const cases = [
       const stages = await page.$$eval('[data-testid="metrics"] tbody tr', (trs) => trs.map((tr) => tr.dataset.stage));
       assert(stages.join() === 'initial,aca,final', `metrics rows by stage: ${stages}`);
       assert((await page.locator('.uplot').count()) === 4, 'four uPlot plots (decision graph, weights, energy, cut decision)');
-      // The weights plot says how k was found: Eq. 7's candidates, less sub-peaks, plus splits.
+      // The weights plot says how k was found: the candidates before the inflection, plus splits.
       const weightsTitle = await page.locator('#plot-weights .u-title').textContent();
       const found = /k = (\d+)(?: \((\d+) at the inflection)?/.exec(weightsTitle);
       assert(found, `the weights plot should state k, got "${weightsTitle}"`);
       if (found[2]) {
-        const dropped = Number(/(\d+) sub-peaks? dropped/.exec(weightsTitle)?.[1] ?? 0);
         const split = Number(/(\d+) split off/.exec(weightsTitle)?.[1] ?? 0);
-        assert(dropped + split > 0, `the title names a step besides the inflection: "${weightsTitle}"`);
-        assert(Number(found[1]) === Number(found[2]) - dropped + split, `k = inflection - sub-peaks + splits: "${weightsTitle}"`);
+        assert(split > 0, `the title names a step besides the inflection: "${weightsTitle}"`);
+        assert(Number(found[1]) === Number(found[2]) + split, `k = inflection + splits: "${weightsTitle}"`);
       }
       await page.waitForTimeout(300);
       const painted = await paintedPixels(page);

@@ -249,6 +249,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     fps,
     k: 2,
     segments,
+    splices: [],
     initial: { k: 2, windows: [0], segments: initial },
     aca: {
       segments: segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 12 } : i === 0 ? { ...s, end: s.end - 12 } : s)),
@@ -280,7 +281,6 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
       sortedWeights,
       inflectionRatio: sortedWeights.map((w, i) => (i + 1 < n ? w / Math.max(1e-9, sortedWeights[i + 1]) : 1)),
       inflection: 3,
-      subPeakRanks: Int32Array.from([1]),
       splitRanks: new Int32Array(0),
       energy: Float64Array.from([10, 7, 6.5, 6.4]),
       similaritySize: size,

@@ -96,11 +96,11 @@ describe('declarations', () => {
       expect(t.similarity.length).toBe(t.similaritySize * t.similaritySize);
       expect(t.similarityFrames.length).toBe(t.similaritySize);
       expect(t.rho.length).toBe(t.reducedStart.length);
-      // The space CFSFDP clustered: the behaviour context's 26 named rows, each in [0, 1].
-      expect(t.spaceRows).toHaveLength(26);
+      // The space CFSFDP clustered: the behaviour context's 27 named rows, each in [0, 1].
+      expect(t.spaceRows).toHaveLength(27);
       expect(t.spaceRows[0]).toBe('lhumerus centre distance');
-      expect(t.spaceRows.at(-1)).toBe('root vertical speed');
-      expect(t.space.length).toBe(26 * t.reducedStart.length);
+      expect(t.spaceRows.at(-1)).toBe('trunk uprightness');
+      expect(t.space.length).toBe(27 * t.reducedStart.length);
       expect(Math.min(...t.space)).toBe(0);
       expect(Math.max(...t.space)).toBe(1);
       expect(m.segment(motion, { method: 'paper' }).teaching.spaceRows).toHaveLength(50); // the frame features
@@ -349,10 +349,10 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
     const m = await module();
     const motion = m.load(new Uint8Array(readFileSync(take)), take);
     try {
-      const params = { ...defaultParams(), nmax: 40, without: 'absorb,merges', bandwidth: 1.5 };
+      const params = { ...defaultParams(), nmax: 40, without: 'merges,splices', bandwidth: 1.5 };
       const ours = m.segment(motion, params);
       const command = segmentCommand([take], params, defaultParams());
-      expect(command).toBe(`motionseg segment ${take} --without absorb,merges --nmax 40 --bandwidth 1.5`);
+      expect(command).toBe(`motionseg segment ${take} --without merges,splices --nmax 40 --bandwidth 1.5`);
       const native = runNative(command.split(' ').slice(1)); // no word of it needs quotes
       expect(native.status).toBe(0);
       expect(JSON.parse(native.stdout).segments).toEqual(ours.segments);

@@ -57,8 +57,8 @@ describe('the command that makes a segmentation again', () => {
   const defaults = { method: 'motionseg' as const, without: '', k: 5, nmax: 60, clusters: 0 };
   it('names the files and only the parameters that differ from the defaults', () => {
     expect(segmentCommand(['walk.bvh'], defaults, defaults)).toBe('motionseg segment walk.bvh');
-    expect(segmentCommand(['86.asf', '86_01.amc'], { ...defaults, nmax: 40, without: 'absorb,merges' }, defaults)).toBe(
-      'motionseg segment 86_01.amc --asf 86.asf --without absorb,merges --nmax 40',
+    expect(segmentCommand(['86.asf', '86_01.amc'], { ...defaults, nmax: 40, without: 'merges,splices' }, defaults)).toBe(
+      'motionseg segment 86_01.amc --asf 86.asf --without merges,splices --nmax 40',
     );
     expect(segmentCommand(['x.bvh'], { ...defaults, method: 'paper' }, defaults)).toBe('motionseg segment x.bvh --method paper');
   });

@@ -127,102 +127,54 @@ TEST(Cfsfdp, DecisionGraphIsNormalisedAndConsistent) {
 }
 
 TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
-  // Three clear peaks, then a slow tail: the next drop after rank 3 is by far the steepest
-  // relative to the average drop before it (Eq. 7 on log weights: log(0.8 / 0.1) against the
-  // mean log drop log(1 / 0.8) / 2 at x = 3).
+  // Three clear peaks, then a slow tail: the weights fall furthest, as a ratio, after rank 3
+  // (0.8 -> 0.1, x 8; every other step is at most x 1.25).
   std::vector<double> ratios;
   const std::vector<double> w = {1.0, 0.9, 0.8, 0.1, 0.09, 0.08, 0.07, 0.06};
   EXPECT_EQ(findInflection(w, 20, 0.5, &ratios), 3);
   ASSERT_EQ(ratios.size(), w.size());
-  EXPECT_EQ(ratios[0], 0);  // undefined at x = 1
-  EXPECT_NEAR(ratios[1], std::log(0.9 / 0.8) / std::log(1 / 0.9), 1e-12);          // x = 2
-  EXPECT_NEAR(ratios[2], std::log(0.8 / 0.1) / (std::log(1 / 0.8) / 2), 1e-12);    // x = 3
-  EXPECT_NEAR(ratios[3], std::log(0.1 / 0.09) / (std::log(1 / 0.1) / 3), 1e-12);   // x = 4
-  EXPECT_EQ(ratios.back(), 0);  // no slope after the last rank
+  EXPECT_EQ(ratios[0], 0);  // not a candidate: x = 1 is the linear rule's to call
+  EXPECT_NEAR(ratios[1], std::log(0.9 / 0.8), 1e-12);   // x = 2
+  EXPECT_NEAR(ratios[2], std::log(0.8 / 0.1), 1e-12);   // x = 3
+  EXPECT_NEAR(ratios[3], std::log(0.1 / 0.09), 1e-12);  // x = 4
+  EXPECT_EQ(ratios.back(), 0);  // no step after the last rank
 
   // The same ratio counts the same wherever it lies. A 0.36 -> 0.25 drop after rank 9 is a
   // bigger step (x 0.69) than 0.79 -> 0.6 after rank 3 (x 0.76), but smaller in absolute terms:
-  // the linear rule (1.81 at x = 3 against 1.38 at x = 9) answers 3, the log one 9.
+  // the paper's linear Eq. 7 (1.81 at x = 3 against 1.38 at x = 9) answers 3, the gap rule 9.
   const std::vector<double> lateGap = {1.0, 0.8, 0.79, 0.6, 0.55, 0.5, 0.45, 0.40, 0.36, 0.25, 0.24, 0.23};
   EXPECT_EQ(findInflection(lateGap, 20, 0.5), 9);
-  // The paper's rule as published (logScale false): the linear ratios, and its answer 3.
   EXPECT_EQ(findInflection(lateGap, 20, 0, &ratios, false), 3);
   EXPECT_NEAR(ratios[2], (0.79 - 0.6) / ((1.0 - 0.79) / 2), 1e-12);  // x = 3: 1.81
   EXPECT_NEAR(ratios[8], (0.36 - 0.25) / ((1.0 - 0.36) / 8), 1e-12);  // x = 9: 1.38
   // Ranks at the weight floor are not candidates: a drop to an exact 0 is where min-max
   // normalisation put the least dense point, not a gap.
   EXPECT_EQ(findInflection({1.0, 0.9, 0.3, 0.28, 0.26, 0.0, 0.0}, 20, 0.5, &ratios), 2);
-  EXPECT_EQ(ratios[4], 0);  // x = 5, the drop to 0 (which would score 16.5), is not evaluated
+  EXPECT_EQ(ratios[4], 0);  // x = 5, the drop to 0, is not evaluated
 
   // The search stops at maxClusters.
   const std::vector<double> late = {1.0, 0.95, 0.9, 0.85, 0.8, 0.1, 0.05};
   EXPECT_EQ(findInflection(late, 20, 0.5), 5);
   EXPECT_LE(findInflection(late, 4, 0.5), 4);  // only x in [2, 4] is searched
-  // One peak: every later drop is shallower than the first: one cluster.
+  // One peak: every later drop is shallower than the first: one cluster (the linear rule).
   EXPECT_EQ(findInflection({1.0, 0.1, 0.09, 0.085, 0.08}, 20, 0.5), 1);
-  // A flat start then a drop (into the floor, so the linear rule answers): "infinitely"
-  // clear, finite ratios.
+  // A flat start then a drop into the floor: the linear rule answers, with finite ratios.
   EXPECT_EQ(findInflection({1.0, 1.0, 0.0, 0.0}, 20, 0.5, &ratios), 2);
   for (double r : ratios) EXPECT_TRUE(std::isfinite(r));
-  // A drop within a plateau is no drop at all (ratio 0 at x = 2).
+  // A step within a plateau is no step at all.
   EXPECT_EQ(findInflection({1.0, 0.9, 0.9, 0.5}, 20, 0.5, &ratios), 3);
   EXPECT_EQ(ratios[1], 0);
-  EXPECT_NEAR(ratios[2], std::log(0.9 / 0.5) / (std::log(1 / 0.9) / 2), 1e-12);
   // Nothing to go on.
   EXPECT_EQ(findInflection({0, 0, 0, 0}, 20, 0.5), 1);
   EXPECT_EQ(findInflection({}, 20, 0.5), 0);
   EXPECT_EQ(findInflection({0.3}, 20, 0.5), 1);
-  // The largest ratio at the search cap (x = 5: log 2 over the mean drop log(1/0.4)/4) is where
-  // the search stopped, not a bend: the best rank below it (x = 2) is the answer. At the end
-  // of the data instead (cap 6 > the 5 ranks that have a next weight) x = 5 stands.
-  const std::vector<double> falling = {1.0, 0.8, 0.5, 0.45, 0.4, 0.2};
-  EXPECT_EQ(findInflection(falling, 5, 0.5, &ratios), 2);
-  EXPECT_GT(ratios[4], ratios[1]);
-  EXPECT_EQ(findInflection(falling, 6, 0.5), 5);
-}
-
-TEST(Cfsfdp, ASubPeakOnARidgeIsDroppedAndASeparateBlobKept) {
-  // Points on a line, evenly 0.05 apart except two denser bumps (0.04 apart) at x ~ 1 and
-  // x ~ 3: one behaviour with two maxima on one ridge. The same two bumps with the middle
-  // removed are two behaviours with a gap between them.
-  auto line = [](bool gap) {
-    std::vector<double> xs;
-    for (double x = 0; x <= 4.0001;) {
-      const bool bump = std::abs(x - 1) < 0.3 || std::abs(x - 3) < 0.3;
-      if (!gap || x < 1.5 || x > 2.5) xs.push_back(x);
-      x += bump ? 0.04 : 0.05;
-    }
-    Eigen::MatrixXd points(1, Eigen::Index(xs.size()));
-    for (std::size_t i = 0; i < xs.size(); ++i) points(0, Eigen::Index(i)) = xs[i];
-    return points;
-  };
-  CfsfdpOptions options;
-  options.normalizeFeatures = false;
-  options.clusters = 2;  // a forced k is the user's: no sub-peak test
-  EXPECT_EQ(cfsfdp(line(false), options).centers.size(), 2u);
-  options.clusters = 0;
-  options.maxClusters = 2;
-  const CfsfdpResult ridge = cfsfdp(line(false), options);
-  ASSERT_EQ(ridge.inflection, 2) << "Eq. 7 should name both bumps, or the test tests nothing";
-  EXPECT_EQ(ridge.subPeakRanks, std::vector<int>{1});
-  EXPECT_GT(ridge.valleyRatio[1], options.subPeakValley);
-  EXPECT_EQ(ridge.centers.size(), 1u);
-  EXPECT_EQ(std::set<int>(ridge.labels.begin(), ridge.labels.end()).size(), 1u);
-  const CfsfdpResult apart = cfsfdp(line(true), options);
-  ASSERT_EQ(apart.inflection, 2);
-  EXPECT_TRUE(apart.subPeakRanks.empty());
-  EXPECT_LT(apart.valleyRatio[1], options.subPeakValley);
-  EXPECT_EQ(apart.centers.size(), 2u);
-  // Off: the candidates are the centres.
-  options.subPeakValley = 0;
-  EXPECT_EQ(cfsfdp(line(false), options).centers.size(), std::size_t(ridge.inflection));
 }
 
 // Three blobs of one shape on a line, two far apart and one between, nearer the first: the
-// first two weights are close to 1 and the third well below, so Eq. 7's "average drop so far"
-// at x = 2 is tiny and it answers 2 (as on synthetic seed 12). The third blob is separated from
-// its nearest denser point by empty space, so the split test (cfsfdp.h splitValley) makes it a
-// centre too.
+// first two weights are close to 1 and the third well below, so the paper's Eq. 7 ("average
+// drop so far" tiny at x = 2) answers 2. The third blob is separated from its nearest denser
+// point by empty space, so the split test (cfsfdp.h splitValley) makes it a centre too,
+// whatever rule counted the others.
 TEST(Cfsfdp, ASeparateBlobAfterTheInflectionIsSplitOff) {
   Random rng{11};
   const int perBlob = 60;
@@ -238,6 +190,7 @@ TEST(Cfsfdp, ASeparateBlobAfterTheInflectionIsSplitOff) {
   CfsfdpOptions options;
   options.normalizeFeatures = false;
   options.maxClusters = 6;
+  options.largestGap = false;
   const CfsfdpResult split = cfsfdp(x, options);
   ASSERT_EQ(split.inflection, 2) << "Eq. 7 should stop at the two far blobs, or the test tests nothing";
   EXPECT_EQ(split.splitRanks, std::vector<int>{2});
@@ -306,30 +259,21 @@ TEST(Cfsfdp, DegenerateInputs) {
   EXPECT_EQ(cfsfdp(gaussianBlobs(2, 5, 1), many).labels.size(), 10u);
 }
 
-TEST(CfsfdpSegments, RunsBecomeSegmentsAndShortOnesAreAbsorbed) {
+TEST(CfsfdpSegments, RunsBecomeSegments) {
   //            0  1  2  3  4  5  6  7  8  9 10 11
   const std::vector<int> labels = {2, 2, 2, 2, 0, 2, 2, 2, 1, 1, 1, 1};
-  // Without absorption: four runs, clusters renumbered by first appearance (2 -> 0, 0 -> 1, 1 -> 2).
-  std::vector<Segment> raw = labelsToSegments(labels, {}, 0, Eigen::MatrixXd());
-  ASSERT_EQ(raw.size(), 4u);
-  EXPECT_EQ(raw[0].start, 0);
-  EXPECT_EQ(raw[0].end, 4);
-  EXPECT_EQ(raw[0].cluster, 0);
-  EXPECT_EQ(raw[1].cluster, 1);
-  EXPECT_EQ(raw[3].cluster, 2);
-  EXPECT_EQ(raw[3].end, 12);
-  // The one-point run between two runs of cluster 2 disappears and they join.
-  std::vector<Segment> absorbed = labelsToSegments(labels, {}, 2, Eigen::MatrixXd());
-  ASSERT_EQ(absorbed.size(), 2u);
-  EXPECT_EQ(absorbed[0].start, 0);
-  EXPECT_EQ(absorbed[0].end, 8);
-  EXPECT_EQ(absorbed[1].start, 8);
-  EXPECT_EQ(absorbed[1].end, 12);
-  EXPECT_EQ(absorbed[1].cluster, 1);
-  // Weights count: heavy points make a short run long enough to stay.
-  std::vector<double> weights(12, 1.0);
-  weights[4] = 5;
-  EXPECT_EQ(labelsToSegments(labels, weights, 2, Eigen::MatrixXd()).size(), 4u);
+  // Four runs, clusters renumbered by first appearance (2 -> 0, 0 -> 1, 1 -> 2).
+  std::vector<Segment> runs = labelsToSegments(labels);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].start, 0);
+  EXPECT_EQ(runs[0].end, 4);
+  EXPECT_EQ(runs[0].cluster, 0);
+  EXPECT_EQ(runs[1].cluster, 1);
+  EXPECT_EQ(runs[1].end, 5);
+  EXPECT_EQ(runs[2].cluster, 0);
+  EXPECT_EQ(runs[3].cluster, 2);
+  EXPECT_EQ(runs[3].end, 12);
+  EXPECT_TRUE(labelsToSegments({}).empty());
 }
 
 TEST(CfsfdpSegments, ClustersThatTakeTurnsMerge) {
@@ -385,27 +329,6 @@ TEST(CfsfdpSegments, MirroredClustersThatTakeTurnsMerge) {
   for (int f = 4; f < 8; ++f) points.col(f) = Eigen::Vector2d(0, 1);
   EXPECT_EQ(mergeMirroredAlternations(runs, points, mirror, {}, 3, 0.85).size(), 4u);
   EXPECT_THROW(mergeMirroredAlternations(runs, points, {0}, {}, 4, 0.85), std::invalid_argument);
-}
-
-TEST(CfsfdpSegments, AShortRunJoinsTheNeighbourItResembles) {
-  // Runs A (x = 0), then a short run at x = 9.5, then B (x = 10): the short run goes to B.
-  const std::vector<int> labels = {0, 0, 0, 0, 2, 1, 1, 1, 1};
-  Eigen::MatrixXd x(1, 9);
-  x << 0, 0, 0, 0, 9.5, 10, 10, 10, 10;
-  std::vector<Segment> s = labelsToSegments(labels, {}, 2, x);
-  ASSERT_EQ(s.size(), 2u);
-  EXPECT_EQ(s[0].end, 4);
-  x(0, 4) = 0.5;  // now it resembles A
-  s = labelsToSegments(labels, {}, 2, x);
-  ASSERT_EQ(s.size(), 2u);
-  EXPECT_EQ(s[0].end, 5);
-  // Everything short: a single segment remains, covering all points.
-  s = labelsToSegments({0, 1, 0, 1}, {}, 10, Eigen::MatrixXd());
-  ASSERT_EQ(s.size(), 1u);
-  EXPECT_EQ(s[0].start, 0);
-  EXPECT_EQ(s[0].end, 4);
-  EXPECT_EQ(s[0].cluster, 0);
-  EXPECT_TRUE(labelsToSegments({}, {}, 1, Eigen::MatrixXd()).empty());
 }
 
 TEST(LinkWindows, JoinsNearClustersOfOtherWindowsOnly) {

@@ -84,8 +84,8 @@ TEST(Params, FromJsonReadsFlagNamesNumbersAndStrings) {
   SegmentationParams some = paramsFromJson({{"without", "refinement,windows"}});
   EXPECT_FALSE(some.additions.refinement);
   EXPECT_FALSE(some.additions.windows);
-  EXPECT_TRUE(some.additions.context && some.additions.countChecks && some.additions.absorbShort &&
-              some.additions.mergeTurns && some.additions.minSegment);
+  EXPECT_TRUE(some.additions.context && some.additions.countChecks && some.additions.mergeTurns &&
+              some.additions.minBehaviour && some.additions.splices);
   EXPECT_EQ(paramsToJson(some)["method"], "motionseg");
   EXPECT_EQ(paramsToJson(some)["without"], "windows,refinement");  // pipeline order
   EXPECT_EQ(paramsFromJson(paramsToJson(some)).additions, some.additions);
@@ -118,7 +118,7 @@ TEST(Params, FromJsonRefusesWhatItCannotUse) {
   EXPECT_NE(message({{"knn", 5}}).find("method"), std::string::npos);  // among the known ones
   EXPECT_NE(message({{"method", "fast"}}).find("method expects 'motionseg' or 'paper', got \"fast\""), std::string::npos);
   EXPECT_NE(message({{"method", 1}}).find("method expects"), std::string::npos);
-  EXPECT_NE(message({{"without", "refine"}}).find("unknown addition 'refine' in without (known: context, k-checks, absorb, merges, windows, min-segment, refinement)"), std::string::npos);
+  EXPECT_NE(message({{"without", "refine"}}).find("unknown addition 'refine' in without (known: context, k-checks, merges, windows, min-behaviour, refinement, splices)"), std::string::npos);
   EXPECT_NE(message({{"without", 3}}).find("without expects a list of additions"), std::string::npos);
   EXPECT_NE(message({{"k", 0}}).find("k must be in 1..100"), std::string::npos);
   EXPECT_NE(message({{"k", 2.5}}).find("k expects an integer"), std::string::npos);
@@ -340,10 +340,11 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   std::ofstream(dir / "manifest.json") << nlohmann::json{
       {"data", scratch().string()},
       {"params", {{"nmax", 40}}},
+      {"development", {"pairs"}},
       {"sequences",
-       {{{"name", "file_pair"}, {"motion", "synth.bvh"}, {"labels", "synth.csv"}},
-        {{"name", "built_in"}, {"synth", {{"seed", 2}, {"frames", 1200}}}, {"average", false}},
-        {{"name", "missing"}, {"motion", "absent.bvh"}, {"labels", "synth.csv"}}}}}
+       {{{"name", "file_pair"}, {"group", "pairs"}, {"motion", "synth.bvh"}, {"labels", "synth.csv"}},
+        {{"name", "built_in"}, {"group", "synth"}, {"synth", {{"seed", 2}, {"frames", 1200}}}},
+        {{"name", "missing"}, {"group", "pairs"}, {"motion", "absent.bvh"}, {"labels", "synth.csv"}}}}}
                                                        .dump();
   // --data explicitly: $MOTIONSEG_DATA would otherwise take precedence over the manifest's.
   Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" +
@@ -352,6 +353,7 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
   ASSERT_EQ(results["sequences"].size(), 3u);
   const auto& pair = results["sequences"][0];
+  EXPECT_EQ(pair["group"], "pairs");
   EXPECT_EQ(pair["frames"], 2400);
   EXPECT_GT(pair["reduced_frames"].get<int>(), 0);
   EXPECT_LT(pair["reduced_frames"].get<int>(), 2400);
@@ -359,112 +361,124 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   EXPECT_GT(pair["cpu_s"].get<double>(), 0.0);
   EXPECT_EQ(pair["params"]["nmax"], 40);
   EXPECT_TRUE(pair["final"].contains("accuracy"));
+  EXPECT_TRUE(pair["final"].contains("tolerant_accuracy"));
   EXPECT_EQ(results["sequences"][1]["frames"], 1200);
   EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("absent.bvh"), std::string::npos);
-  EXPECT_EQ(results["average"]["sequences"], 1);  // only the file pair
-  EXPECT_DOUBLE_EQ(results["average"]["accuracy"].get<double>(), pair["final"]["accuracy"].get<double>());
-  const std::string table = slurp(dir / "out" / "results.md");
-  EXPECT_NE(table.find("| file_pair | 2400 |"), std::string::npos) << table;
-  EXPECT_NE(table.find("built_in (*)"), std::string::npos);
-  EXPECT_NE(table.find("**average**"), std::string::npos);
+  // Groups in order of appearance, the development benchmark after the last group it holds;
+  // a sequence that failed is in no mean.
+  const auto& groups = results["groups"];
+  std::vector<std::string> order;
+  const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(slurp(dir / "out" / "results.json"));
+  for (auto it = ordered["groups"].begin(); it != ordered["groups"].end(); ++it) order.push_back(it.key());
+  EXPECT_EQ(order, (std::vector<std::string>{"pairs", "development", "synth"}));
+  EXPECT_EQ(groups["pairs"]["sequences"], 1);
+  EXPECT_EQ(groups["development"]["sequences"], 1);
+  EXPECT_DOUBLE_EQ(groups["pairs"]["final"]["accuracy"].get<double>(), pair["final"]["accuracy"].get<double>());
+  EXPECT_EQ(groups["pairs"]["worst"]["name"], "file_pair");
+  EXPECT_EQ(groups["pairs"]["final"]["k_exact"], pair["final"]["k"] == pair["final"]["k_true"] ? 1 : 0);
   // Each stage's scores: CFSFDP, ACA alone, ACA + refinement.
-  EXPECT_DOUBLE_EQ(results["average"]["aca_accuracy"].get<double>(), pair["aca"]["accuracy"].get<double>());
-  char acaRow[64];
-  std::snprintf(acaRow, sizeof acaRow, "| ACA | %.3f |", pair["aca"]["accuracy"].get<double>());
-  EXPECT_NE(table.find(acaRow), std::string::npos) << table;
-  EXPECT_NE(table.find("| ACA + cut refinement (final) |"), std::string::npos) << table;
-  // The cut error of one averaged sequence is its own median, in the average row as in its own.
+  EXPECT_DOUBLE_EQ(groups["pairs"]["aca"]["accuracy"].get<double>(), pair["aca"]["accuracy"].get<double>());
+  EXPECT_DOUBLE_EQ(groups["pairs"]["initial"]["accuracy"].get<double>(), pair["initial"]["accuracy"].get<double>());
+  // The cut error of a group of one is that sequence's own median.
   const double error = pair["final"]["median_cut_error_s"].get<double>();
   EXPECT_GE(error, 0.0);
-  EXPECT_DOUBLE_EQ(results["average"]["final_cut_error_s"].get<double>(), error);
-  EXPECT_DOUBLE_EQ(results["average"]["paper_cut_error_s"].get<double>(), pair["paper"]["median_cut_error_s"].get<double>());
-  char errorCell[64];
-  std::snprintf(errorCell, sizeof errorCell, "| %.3f | %.2f |", pair["final"]["recall"].get<double>(), error);
-  EXPECT_NE(table.find(errorCell), std::string::npos) << table;
-  // The paper as published, run on the same sequence with the manifest's other parameters.
+  EXPECT_DOUBLE_EQ(groups["pairs"]["final"]["cut_error_s"].get<double>(), error);
+  // The tables: the summary by group, the stages, the additions, every sequence.
+  const std::string table = slurp(dir / "out" / "results.md");
+  char summary[160];
+  std::snprintf(summary, sizeof summary, "| pairs | 1 | %.3f | %.3f | %.3f | %.3f | %.2f |", pair["final"]["accuracy"].get<double>(),
+                pair["final"]["precision"].get<double>(), pair["final"]["recall"].get<double>(),
+                pair["final"]["tolerant_accuracy"].get<double>(), error);
+  EXPECT_NE(table.find(summary), std::string::npos) << table;
+  EXPECT_NE(table.find("| file_pair | pairs | 2400 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| missing | pairs | error: "), std::string::npos) << table;
+  // The paper as published and each addition left out, run on the same sequence with the
+  // manifest's other parameters; leaving the refinement out gives ACA's own scores.
   const auto& paper = pair["paper"];
   EXPECT_TRUE(paper.contains("accuracy"));
   EXPECT_EQ(paper["k_true"], pair["final"]["k_true"]);
-  char paperRow[96];
-  std::snprintf(paperRow, sizeof paperRow, "| file_pair | %d / %d | %.3f |", paper["k"].get<int>(),
-                paper["k_true"].get<int>(), paper["accuracy"].get<double>());
-  EXPECT_NE(table.find(paperRow), std::string::npos) << table;
-  // The ablation: each addition left out alone, averaged over the averaged sequence and, apart,
-  // over the other one; leaving the refinement out gives ACA's own scores.
-  const auto& ablation = results["ablation"];
-  EXPECT_EQ(ablation["averaged"]["sequences"], 1);
-  EXPECT_EQ(ablation["others"]["sequences"], 1);
+  EXPECT_DOUBLE_EQ(groups["pairs"]["paper"]["accuracy"].get<double>(), paper["accuracy"].get<double>());
   for (const std::string& name : additionNames()) {
     EXPECT_TRUE(pair["without"][name].contains("accuracy")) << name;
     EXPECT_NE(table.find("| `" + name + "` |"), std::string::npos) << name;
   }
-  EXPECT_DOUBLE_EQ(ablation["averaged"]["without"]["refinement"]["accuracy"].get<double>(), pair["aca"]["accuracy"].get<double>());
-  EXPECT_DOUBLE_EQ(ablation["averaged"]["none"]["accuracy"].get<double>(), paper["accuracy"].get<double>());
+  EXPECT_DOUBLE_EQ(groups["pairs"]["without"]["refinement"]["accuracy"].get<double>(), pair["aca"]["accuracy"].get<double>());
   EXPECT_NE(table.find("| all (the paper as published) |"), std::string::npos);
+
+  // --quick: the scores alone, no variants; --group: one group's sequences.
+  o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + scratch().string() + "' --out '" +
+          (dir / "quick").string() + "' --quick --group synth");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  results = nlohmann::json::parse(slurp(dir / "quick" / "results.json"));
+  ASSERT_EQ(results["sequences"].size(), 1u);
+  EXPECT_EQ(results["sequences"][0]["name"], "built_in");
+  EXPECT_FALSE(results["sequences"][0].contains("paper"));
+  EXPECT_FALSE(results["groups"]["synth"].contains("paper"));
+  EXPECT_EQ(slurp(dir / "quick" / "results.md").find("the paper as published) |"), std::string::npos);
 }
 
-TEST(CliBench, JoinsHdm05CutsContinuously) {
+TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
   MOTIONSEG_REQUIRE_DATA();
   const fs::path dir = scratch() / "join";
   fs::create_directories(dir);
+  auto join = [](std::vector<std::string> cuts, bool blend) {
+    return nlohmann::json{{"asf", "hdm05_cuts_jointlearning/HDM_bd.asf"},
+                          {"cuts_csv", {"hdm05_cuts_jointlearning/cuts_labels.csv", "hdm05_cuts_extra/cuts_labels.csv"}},
+                          {"cuts", cuts},
+                          {"blend", blend}};
+  };
+  const std::vector<std::string> two = {"hdm05_cuts_jointlearning/HDM_bd_jogLeftCircle4StepsRstart_001_120.amc",
+                                        "hdm05_cuts_extra/HDM_bd_squat1Reps_003_120.amc"};
   std::ofstream(dir / "manifest.json") << nlohmann::json{
       {"sequences",
-       {{{"name", "two_cuts"},
-         {"join",
-          {{"asf", "hdm05_cuts_jointlearning/HDM_bd.asf"},
-           {"folder", "hdm05_cuts_jointlearning"},
-           {"cuts_csv", "hdm05_cuts_jointlearning/cuts_labels.csv"},
-           {"cuts", {"HDM_bd_jogLeftCircle4StepsRstart_001_120.amc", "HDM_bd_squat1Reps_001_120.amc"}}}}},
+       {{{"name", "as_they_are"}, {"join", join(two, false)}},
+        {{"name", "blended"}, {"join", join(two, true)}},
         {{"name", "mixed_actors"},
-         {"join",
-          {{"asf", "hdm05_cuts_jointlearning/HDM_bd.asf"},
-           {"folder", "hdm05_cuts_jointlearning"},
-           {"cuts_csv", "hdm05_cuts_jointlearning/cuts_labels.csv"},
-           {"cuts", {"HDM_bd_squat1Reps_001_120.amc", "HDM_bk_squat1Reps_013_120.amc"}}}}}}}}
+         {"join", join({"hdm05_cuts_jointlearning/HDM_bd_squat1Reps_001_120.amc",
+                        "hdm05_cuts_jointlearning/HDM_bk_squat1Reps_013_120.amc"}, false)}}}}}
                                                        .dump();
   Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + test::sharedDataDir() +
-                 "' --out '" + (dir / "out").string() + "' --export '" + (dir / "export").string() + "'");
+                 "' --out '" + (dir / "out").string() + "' --export '" + (dir / "export").string() + "' --quick");
   ASSERT_EQ(o.exit, 0) << o.err;
   nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
-  EXPECT_EQ(results["sequences"][0]["frames"], 244 + 140);  // frame counts from cuts_labels.csv
+  EXPECT_EQ(results["sequences"][0]["frames"], 244 + 136);  // frame counts from the two cuts CSVs
   EXPECT_EQ(results["sequences"][0]["final"]["true_cuts"], 1);
-  EXPECT_NE(results["sequences"][1]["error"].get<std::string>().find("one actor per sequence"), std::string::npos);
-  EXPECT_EQ(slurp(dir / "export" / "two_cuts_labels.csv"),
-            "start_frame,end_frame,label\n1,244,jogLeftCircle4StepsRstart\n245,384,squat1Reps\n");
-  // The second cut starts where the first ended, on the ground plane (Y is up).
-  auto root = [&](int frame) {
-    Output p = run("positions '" + (dir / "export" / "two_cuts.bvh").string() + "' --frame " + std::to_string(frame));
+  EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("one actor per sequence"), std::string::npos);
+  EXPECT_EQ(slurp(dir / "export" / "as_they_are_labels.csv"),
+            "start_frame,end_frame,label\n1,244,jogLeftCircle4StepsRstart\n245,380,squat1Reps\n");
+  auto positions = [&](const std::string& name, int frame) {
+    Output p = run("positions '" + (dir / "export" / (name + ".bvh")).string() + "' --frame " + std::to_string(frame));
     EXPECT_EQ(p.exit, 0) << p.err;
-    return nlohmann::json::parse(p.out)["joints"][0]["position"];
-  };
-  const nlohmann::json last = root(243), first = root(244), far = root(200);
-  EXPECT_NEAR(last[0].get<double>(), first[0].get<double>(), 1e-3);
-  EXPECT_NEAR(last[2].get<double>(), first[2].get<double>(), 1e-3);
-  EXPECT_GT(std::abs(far[0].get<double>() - last[0].get<double>()) + std::abs(far[2].get<double>() - last[2].get<double>()),
-            0.5);  // the jog does move
-  // The pose does not jump at the seam (blendSeam): no joint moves relative to the root by
-  // more from frame 243 to 244 than it does in one frame of the jog just before.
-  auto relative = [&](int frame) {
-    Output p = run("positions '" + (dir / "export" / "two_cuts.bvh").string() + "' --frame " + std::to_string(frame));
-    const nlohmann::json positions = nlohmann::json::parse(p.out);
     std::vector<Eigen::Vector3d> out;
-    for (const auto& joint : positions["joints"]) {
+    const nlohmann::json pose = nlohmann::json::parse(p.out);
+    for (const auto& joint : pose["joints"]) {
       const auto& q = joint["position"];
       out.emplace_back(q[0].get<double>(), q[1].get<double>(), q[2].get<double>());
     }
-    for (std::size_t j = out.size(); j-- > 0;) out[j] -= out[0];
     return out;
   };
-  auto largestStep = [&](int frame) {
-    const auto a = relative(frame), b = relative(frame + 1);
+  // The second cut starts where the first ended, on the ground plane (Y is up).
+  const auto last = positions("as_they_are", 243), first = positions("as_they_are", 244), far = positions("as_they_are", 200);
+  EXPECT_NEAR(last[0].x(), first[0].x(), 1e-3);
+  EXPECT_NEAR(last[0].z(), first[0].z(), 1e-3);
+  EXPECT_GT(std::abs(far[0].x() - last[0].x()) + std::abs(far[0].z() - last[0].z()), 0.5);  // the jog does move
+  // How far the joints move relative to the root from one frame to the next.
+  auto largestStep = [&](const std::string& name, int frame) {
+    auto a = positions(name, frame), b = positions(name, frame + 1);
     double largest = 0;
-    for (std::size_t j = 0; j < a.size(); ++j) largest = std::max(largest, (b[j] - a[j]).norm());
+    for (std::size_t j = 0; j < a.size(); ++j) largest = std::max(largest, ((b[j] - b[0]) - (a[j] - a[0])).norm());
     return largest;
   };
   double jog = 0;
-  for (int frame = 200; frame < 220; ++frame) jog = std::max(jog, largestStep(frame));
+  for (int frame = 200; frame < 220; ++frame) jog = std::max(jog, largestStep("as_they_are", frame));
   EXPECT_GT(jog, 0.0);
-  EXPECT_LE(largestStep(243), jog);
+  // As they are, the pose jumps at the seam (a splice, which the pipeline finds and cuts at);
+  // blended (blendSeam), it moves no further than in a frame of the jog.
+  EXPECT_GT(largestStep("as_they_are", 243), 4 * jog);
+  EXPECT_LE(largestStep("blended", 243), jog);
+  Output seg = run("segment '" + (dir / "export" / "as_they_are.bvh").string() + "'");
+  ASSERT_EQ(seg.exit, 0) << seg.err;
+  EXPECT_EQ(nlohmann::json::parse(seg.out)["splices"], nlohmann::json::array({244}));
 }
 
 TEST(CliBench, JoinsWholeTakesWithTheirTruth) {

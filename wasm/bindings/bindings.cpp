@@ -204,7 +204,6 @@ val segment(const MotionHandle& handle, const std::string& paramsText, double pa
     teaching.set("sortedWeights", float64Array(result.sortedWeights));
     teaching.set("inflectionRatio", float64Array(result.inflectionRatio));
     teaching.set("inflection", result.inflection);
-    teaching.set("subPeakRanks", int32Array(result.subPeakRanks));
     teaching.set("splitRanks", int32Array(result.splitRanks));
     teaching.set("energy", float64Array(result.energy));
     teaching.set("similaritySize", result.similaritySize);

@@ -1,20 +1,26 @@
 // `motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]
-//                  [--export DIR]`:
+//                  [--group NAME] [--quick] [--export DIR]`:
 // runs the sequences of a manifest through the whole pipeline and scores them against their
 // ground truth; writes DIR/results.json and DIR/results.md (generated, never edited).
-// --export also writes each sequence as DIR/NAME.bvh + DIR/NAME_labels.csv (e.g. to view the
-// joined HDM05 sequences in the web UI).
+// --quick leaves out the variants (the paper as published, each addition left out): the scores
+// alone, for trying a change. --export also writes each sequence as DIR/NAME.bvh +
+// DIR/NAME_labels.csv (e.g. to view the joined HDM05 sequences in the web UI).
 //
 // Manifest (JSON): {"data": DIR relative to the manifest, "params": {flag: value},
-//   "sequences": [ENTRY...]}, each ENTRY {"name", "params"?: {...}, "average"?: bool} plus one of
+//   "development": [GROUP...], "sequences": [ENTRY...]}, each ENTRY {"name", "group"?,
+//   "params"?: {...}} plus one of
 //   "motion" (+ "asf"?) and "labels": a file pair under the data folder;
-//   "join": {"asf", "folder", "cuts_csv", "cuts": [file...]}: cuts of one actor played one after
-//           the other, each re-aligned to where the previous ended and the pose jump at each
-//           seam blended over +-0.25 s (blendSeam); the truth is the cuts;
+//   "join": {"asf", "cuts_csv": CSV or [CSV...], "cuts": [file...], "blend"?: bool}: cuts of one
+//           actor played one after the other, each re-aligned to where the previous ended (as
+//           they are, unless "blend": then the pose jump at each seam is blended over +-0.25 s,
+//           blendSeam); the truth is the cuts; cut files are under the data folder, each CSV
+//           row (file,actor,label,frames,start_frame,end_frame) names one by its file name;
 //   "takes": [{"motion", "asf"?, "labels"}...]: whole annotated takes played one after the
-//           other, re-aligned and blended as the cuts are; the truth is theirs, and each seam a
-//           cut scored within +-0.5 s (a long take with real labels);
+//           other, re-aligned and blended; the truth is theirs, and each seam a cut scored
+//           within +-0.5 s (a long take with real labels);
 //   "synth": {"seed", "frames"}: the built-in synthetic sample (synth.h) and its truth.
+// Every sequence belongs to a group ("other" when it names none); the scores are averaged per
+// group and over the groups listed in "development" together.
 // Data folder: --data, else $MOTIONSEG_DATA, else the manifest's "data".
 //
 // Each sequence runs in a child process (fork), so its peak memory (ru_maxrss from wait4) is
@@ -30,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -129,7 +136,7 @@ void blendSeam(Motion& joined, int seam, int before, int after) {
 
 // Plays parts (single-action cuts, or whole annotated takes) one after another: each part is
 // re-aligned to where the previous one ended (appendAligned), its truth moves with it, and the
-// pose jump at every seam is blended (blendSeam).
+// pose jump at every seam may be blended (blendSeam).
 class Joiner {
  public:
   // Appends frames [from, to) of part, whose truth (in the part's own frames, inside [from, to))
@@ -167,10 +174,12 @@ class Joiner {
     }
   }
 
-  Sequence finish() && {
+  // blend: the pose jump at each seam spread over both sides (blendSeam); else the parts stay
+  // as they are.
+  Sequence finish(bool blendSeams) && {
     // Each side blends over at most a third of its part, so a short cut keeps its own middle.
     const int blend = int(std::lround(kSeamBlendSeconds * sequence_.motion.fps));
-    for (std::size_t i = 1; i < parts_.size(); ++i) {
+    for (std::size_t i = 1; blendSeams && i < parts_.size(); ++i) {
       const auto [leftStart, leftEnd] = parts_[i - 1];
       const auto [rightStart, rightEnd] = parts_[i];
       blendSeam(sequence_.motion, rightStart, std::min(blend, (leftEnd - leftStart) / 3),
@@ -202,38 +211,43 @@ Sequence loadAnnotated(const nlohmann::json& entry, const fs::path& data, const 
   return sequence;
 }
 
+// Cut file name -> its row of a cuts_labels.csv (file,actor,label,frames,start_frame,end_frame).
+struct CutInfo {
+  std::string actor, label;
+  int start = 0, end = 0;
+};
+void readCutsCsv(const std::string& csvPath, std::map<std::string, CutInfo>& cuts) {
+  const std::string text = readFile(csvPath);
+  std::size_t position = 0;
+  int line = 0;
+  while (position < text.size()) {
+    std::size_t newline = text.find('\n', position);
+    if (newline == std::string::npos) newline = text.size();
+    std::string row = text.substr(position, newline - position);
+    position = newline + 1;
+    ++line;
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    if (line == 1 || row.empty()) continue;
+    const std::vector<std::string> fields = splitCsvLine(row, csvPath, line);
+    if (fields.size() < 6) throw InputError(csvPath, line, "expected file,actor,label,frames,start_frame,end_frame");
+    CutInfo info{fields[1], fields[2], std::atoi(fields[4].c_str()), std::atoi(fields[5].c_str())};
+    if (info.start < 1 || info.end < info.start)
+      throw InputError(csvPath, line, "expected 1 <= start_frame <= end_frame");
+    cuts[fields[0]] = info;
+  }
+}
+
 Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::string& where) {
-  const fs::path folder = data / requireString(join, "folder", where);
-  const std::string csvPath = (data / requireString(join, "cuts_csv", where)).string();
   const std::string asfPath = (data / requireString(join, "asf", where)).string();
   if (!join.contains("cuts") || !join["cuts"].is_array() || join["cuts"].size() < 2)
     throw InputError(where, 0, "expected \"cuts\": an array of at least two AMC file names");
-
-  // cuts_labels.csv: file,actor,label,frames,start_frame,end_frame,origin_folder
-  struct CutInfo {
-    std::string actor, label;
-    int start = 0, end = 0;
-  };
   std::map<std::string, CutInfo> cuts;
-  {
-    const std::string text = readFile(csvPath);
-    std::size_t position = 0;
-    int line = 0;
-    while (position < text.size()) {
-      std::size_t newline = text.find('\n', position);
-      if (newline == std::string::npos) newline = text.size();
-      std::string row = text.substr(position, newline - position);
-      position = newline + 1;
-      ++line;
-      if (!row.empty() && row.back() == '\r') row.pop_back();
-      if (line == 1 || row.empty()) continue;
-      const std::vector<std::string> fields = splitCsvLine(row, csvPath, line);
-      if (fields.size() < 6) throw InputError(csvPath, line, "expected file,actor,label,frames,start_frame,end_frame");
-      CutInfo info{fields[1], fields[2], std::atoi(fields[4].c_str()), std::atoi(fields[5].c_str())};
-      if (info.start < 1 || info.end < info.start)
-        throw InputError(csvPath, line, "expected 1 <= start_frame <= end_frame");
-      cuts[fields[0]] = info;
-    }
+  const nlohmann::json csvs = join.contains("cuts_csv") && join["cuts_csv"].is_array()
+                                  ? join["cuts_csv"]
+                                  : nlohmann::json::array({requireString(join, "cuts_csv", where)});
+  for (const auto& csv : csvs) {
+    if (!csv.is_string()) throw InputError(where, 0, "expected \"cuts_csv\": a file name or an array of them");
+    readCutsCsv((data / csv.get<std::string>()).string(), cuts);
   }
 
   const AsfHandle asf = parseAsf(readFile(asfPath), asfPath);
@@ -241,22 +255,22 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
   std::string actor;
   for (const auto& entry : join["cuts"]) {
     if (!entry.is_string()) throw InputError(where, 0, "expected cut file names as strings");
-    const std::string name = entry.get<std::string>();
+    const fs::path path = data / entry.get<std::string>();
+    const std::string name = path.filename().string();
     auto info = cuts.find(name);
-    if (info == cuts.end()) throw InputError(csvPath, 0, "no row for cut '" + name + "'");
+    if (info == cuts.end()) throw InputError(where, 0, "no cuts_csv row for cut '" + name + "'");
     if (actor.empty()) actor = info->second.actor;
     if (info->second.actor != actor)
       throw InputError(where, 0, "cut '" + name + "' is by actor " + info->second.actor +
                                      ", the others by " + actor + ": one actor per sequence");
-    const std::string path = (folder / name).string();
-    const Motion cut = parseAmc(asf, readFile(path), path);
+    const Motion cut = parseAmc(asf, readFile(path.string()), path.string());
     if (cut.frameCount < info->second.end)
-      throw InputError(path, 0, "has " + std::to_string(cut.frameCount) + " frames, cuts_labels.csv says " +
-                                    std::to_string(info->second.end));
+      throw InputError(path.string(), 0, "has " + std::to_string(cut.frameCount) + " frames, the cuts CSV says " +
+                                             std::to_string(info->second.end));
     const int from = info->second.start - 1, to = info->second.end;
-    joiner.append(cut, from, to, {{from, to, info->second.label, -1, -1}}, path);
+    joiner.append(cut, from, to, {{from, to, info->second.label, -1, -1}}, path.string());
   }
-  return std::move(joiner).finish();
+  return std::move(joiner).finish(join.value("blend", false));
 }
 
 // Whole annotated takes played one after another: a long take with real labels.
@@ -269,7 +283,7 @@ Sequence joinTakes(const nlohmann::json& takes, const fs::path& data, const std:
     Sequence one = loadAnnotated(take, data, where);
     joiner.append(one.motion, 0, one.motion.frameCount, std::move(one.truth), one.motion.messageName());
   }
-  return std::move(joiner).finish();
+  return std::move(joiner).finish(/*blendSeams=*/true);
 }
 
 Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const std::string& where,
@@ -388,111 +402,149 @@ std::string fixed(double value, int digits) {
 }
 
 // Seconds with two decimals; a dash for null (no reported cut to measure).
-std::string seconds(const nlohmann::json& value) { return value.is_null() ? "–" : fixed(value, 2); }
+std::string seconds(const nlohmann::ordered_json& value) { return value.is_null() ? "–" : fixed(value, 2); }
 
-std::string markdown(const nlohmann::json& report) {
+std::string signedChange(double value, double from) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.3f", value - from);
+  return text;
+}
+
+// The scores averaged over a group of sequences (their rows in results.json).
+constexpr const char* kMetrics[] = {"accuracy", "precision", "recall", "tolerant_accuracy"};
+constexpr const char* kStages[] = {"initial", "aca", "final"};
+
+nlohmann::json meanScores(const std::vector<const nlohmann::json*>& rows, const std::function<const nlohmann::json&(const nlohmann::json&)>& pick) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const char* metric : kMetrics) {
+    double sum = 0;
+    for (const nlohmann::json* row : rows) sum += pick(*row)[metric].get<double>();
+    out[metric] = rows.empty() ? 0.0 : sum / double(rows.size());
+  }
+  // The cut error of the group: the median over all its true cuts (pooled), in seconds.
+  std::vector<double> errors;
+  for (const nlohmann::json* row : rows)
+    for (const auto& offset : pick(*row)["true_cut_offsets"])
+      errors.push_back(std::abs(offset.get<int>()) / (*row)["fps"].get<double>());
+  const double error = median(errors);
+  out["cut_error_s"] = error >= 0 ? nlohmann::json(error) : nlohmann::json();
+  int exact = 0;
+  for (const nlohmann::json* row : rows) exact += pick(*row)["k"] == pick(*row)["k_true"];
+  out["k_exact"] = exact;
+  return out;
+}
+
+nlohmann::json groupSummary(const std::vector<const nlohmann::json*>& rows) {
+  nlohmann::json out = {{"sequences", rows.size()}};
+  for (const char* stage : kStages)
+    out[stage] = meanScores(rows, [stage](const nlohmann::json& row) -> const nlohmann::json& { return row[stage]; });
+  const nlohmann::json* worst = nullptr;
+  for (const nlohmann::json* row : rows)
+    if (!worst || (*row)["final"]["accuracy"].get<double>() < (*worst)["final"]["accuracy"].get<double>()) worst = row;
+  if (worst) out["worst"] = {{"name", (*worst)["name"]}, {"accuracy", (*worst)["final"]["accuracy"]}};
+  double total = 0;
+  for (const nlohmann::json* row : rows) total += (*row)["timings_ms"]["total"].get<double>();
+  out["total_ms"] = rows.empty() ? 0.0 : total / double(rows.size());
+  const bool variants = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const nlohmann::json* row) {
+    return row->contains("paper");
+  });
+  if (variants) {
+    out["paper"] = meanScores(rows, [](const nlohmann::json& row) -> const nlohmann::json& { return row["paper"]; });
+    for (const std::string& addition : additionNames())
+      out["without"][addition] = meanScores(rows, [&addition](const nlohmann::json& row) -> const nlohmann::json& {
+        return row["without"][addition];
+      });
+  }
+  return out;
+}
+
+std::string scoreCells(const nlohmann::ordered_json& s) {
+  return fixed(s["accuracy"], 3) + " | " + fixed(s["precision"], 3) + " | " + fixed(s["recall"], 3);
+}
+
+std::string markdown(const nlohmann::ordered_json& report) {
   std::string md = "# motionseg bench\n\n";
   md += "Generated by `motionseg bench` on " + report["date"].get<std::string>() + " from `" +
         report["manifest"].get<std::string>() + "`. Do not edit: run the bench again.\n\n";
   md += "Accuracy, precision and recall as in metrics.h (Hungarian-matched frame accuracy; cuts within "
-        "the truth's transition range, else within 0.5 s). Cut error: the median over the true cuts of "
-        "the distance to the nearest reported cut, in seconds, whatever the windows (the average row: "
-        "the median over all true cuts of the sequences in the average). Final = after ACA, initial = CFSFDP. "
-        "Times are wall-clock per stage; CPU s is the child process's user + system time. "
-        "Peak memory: " + report["peak_memory"].get<std::string>() + ".\n\n";
-  md += "| sequence | frames | reduced | k found / true | accuracy | precision | recall | cut error s | initial acc. | "
-        "initial prec. | initial rec. | parse ms | features ms | cfsfdp ms | aca ms | total ms | CPU s | peak MB |\n";
-  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& row : report["sequences"]) {
-    const std::string name = row["name"].get<std::string>() + (row["average"].get<bool>() ? "" : " (*)");
-    if (row.contains("error")) {
-      md += "| " + name + " | error: " + row["error"].get<std::string>() + " |||||||||||||||||\n";
-      continue;
+        "the truth's transition range, else within 0.5 s); tolerant accuracy: frames outside the transition "
+        "ranges, each cluster taken as its majority label (as third parties compare TMM, ACA and HACA). "
+        "Cut error: the median over the true cuts of the distance to the nearest reported cut, in seconds "
+        "(a group's: over all its true cuts). k right: sequences whose k found is the true k. Means are over "
+        "the sequences of each group; `development` is the groups " +
+        report["development"].dump() + " together.\n\n";
+  const nlohmann::ordered_json& groups = report["groups"];
+  const bool variants = !report["quick"].get<bool>();
+  md += std::string("| group | sequences | accuracy | precision | recall | tolerant acc. | cut error s | k right | "
+                    "worst (accuracy) | mean ms |") +
+        (variants ? " paper accuracy |\n|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n"
+                  : "\n|---|---:|---:|---:|---:|---:|---:|---:|---|---:|\n");
+  for (const auto& [name, g] : groups.items()) {
+    const auto& f = g["final"];
+    md += "| " + name + " | " + std::to_string(g["sequences"].get<int>()) + " | " + scoreCells(f) + " | " +
+          fixed(f["tolerant_accuracy"], 3) + " | " + seconds(f["cut_error_s"]) + " | " +
+          std::to_string(f["k_exact"].get<int>()) + " | " + g["worst"]["name"].get<std::string>() + " (" +
+          fixed(g["worst"]["accuracy"], 3) + ") | " + fixed(g["total_ms"], 0) + " |" +
+          (variants ? " " + fixed(g["paper"]["accuracy"], 3) + " |" : "") + "\n";
+  }
+
+  md += "\nStage by stage: accuracy / precision / recall of the CFSFDP segmentation, of ACA's before the "
+        "cut refinement, and final.\n\n| group | CFSFDP | ACA | final |\n|---|---|---|---|\n";
+  auto triple = [](const nlohmann::ordered_json& s) {
+    return fixed(s["accuracy"], 3) + " / " + fixed(s["precision"], 3) + " / " + fixed(s["recall"], 3);
+  };
+  for (const auto& [name, g] : groups.items())
+    md += "| " + name + " | " + triple(g["initial"]) + " | " + triple(g["aca"]) + " | " + triple(g["final"]) + " |\n";
+
+  if (variants) {
+    md += "\nWhat each of motionseg's additions brings: mean final accuracy with that one left out (`--without "
+          "NAME`, pipeline.h Additions), and its change; the last row leaves out all of them (the paper as "
+          "published, `--method paper`).\n\n| left out |";
+    std::string rule = "|---|";
+    for (const auto& [name, g] : groups.items()) {
+      md += " " + name + " |";
+      rule += "---:|";
     }
-    const auto& f = row["final"];
-    const auto& i = row["initial"];
-    const auto& t = row["timings_ms"];
-    md += "| " + name + " | " + std::to_string(row["frames"].get<int>()) + " | " +
-          std::to_string(row["reduced_frames"].get<int>()) + " | " + std::to_string(f["k"].get<int>()) + " / " +
-          std::to_string(f["k_true"].get<int>()) + " | " + fixed(f["accuracy"], 3) + " | " +
-          fixed(f["precision"], 3) + " | " + fixed(f["recall"], 3) + " | " + seconds(f["median_cut_error_s"]) +
-          " | " + fixed(i["accuracy"], 3) + " | " +
-          fixed(i["precision"], 3) + " | " + fixed(i["recall"], 3) + " | " + fixed(t["parse"], 0) + " | " +
-          fixed(t["features"], 0) + " | " + fixed(t["cfsfdp"], 0) + " | " + fixed(t["aca"], 0) + " | " +
-          fixed(t["total"], 0) + " | " + fixed(row["cpu_s"], 2) + " | " + fixed(row["peak_rss_mb"], 0) + " |\n";
-  }
-  const auto& a = report["average"];
-  if (a["sequences"].get<int>() > 0) {
-    md += "| **average** (" + std::to_string(a["sequences"].get<int>()) + ") | | | | **" +
-          fixed(a["accuracy"], 3) + "** | **" + fixed(a["precision"], 3) + "** | **" + fixed(a["recall"], 3) +
-          "** | **" + seconds(a["final_cut_error_s"]) + "** | " + fixed(a["initial_accuracy"], 3) + " | " +
-          fixed(a["initial_precision"], 3) + " | " + fixed(a["initial_recall"], 3) + " | | | | " +
-          fixed(a["aca_ms"], 0) + " | " + fixed(a["total_ms"], 0) + " | | |\n";
-  }
-  md += "\n(*) not in the average.\n";
-  if (a["sequences"].get<int>() > 0) {
-    md += "\nStage by stage, average of the " + std::to_string(a["sequences"].get<int>()) +
-          " sequences: what each stage of the pipeline adds (the refinement is not in the paper).\n\n";
-    md += "| stage | accuracy | precision | recall | cut error s |\n|---|---:|---:|---:|---:|\n";
-    md += "| CFSFDP (initial) | " + fixed(a["initial_accuracy"], 3) + " | " + fixed(a["initial_precision"], 3) +
-          " | " + fixed(a["initial_recall"], 3) + " | " + seconds(a["initial_cut_error_s"]) + " |\n";
-    md += "| ACA | " + fixed(a["aca_accuracy"], 3) + " | " + fixed(a["aca_precision"], 3) + " | " +
-          fixed(a["aca_recall"], 3) + " | " + seconds(a["aca_cut_error_s"]) + " |\n";
-    md += "| ACA + cut refinement (final) | " + fixed(a["accuracy"], 3) + " | " + fixed(a["precision"], 3) +
-          " | " + fixed(a["recall"], 3) + " | " + seconds(a["final_cut_error_s"]) + " |\n";
-  }
-  const auto& ablation = report["ablation"];
-  if (ablation.contains("averaged")) {
-    const auto& in = ablation["averaged"];
-    const bool others = ablation.contains("others");
-    md += "\nWhat each of motionseg's additions brings: final results with that one left out (`--without NAME`, "
-          "pipeline.h Additions), averaged over the " + std::to_string(in["sequences"].get<int>()) + " sequences of the average" +
-          (others ? " and, apart, over the " + std::to_string(ablation["others"]["sequences"].get<int>()) + " others (*)" : "") +
-          ".\n\n";
-    md += std::string("| left out | accuracy | precision | recall | accuracy change |") +
-          (others ? " (*) accuracy | (*) change |\n|---|---:|---:|---:|---:|---:|---:|\n" : "\n|---|---:|---:|---:|---:|\n");
-    auto change = [](double value, double from) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%+.3f", value - from);
-      return std::string(text);
-    };
-    auto line = [&](const std::string& what, const char* group, const char* name) {
-      auto pick = [&](const nlohmann::json& set) -> const nlohmann::json& { return name ? set[group][name] : set[group]; };
-      const auto& s = pick(in);
-      md += "| " + what + " | " + fixed(s["accuracy"], 3) + " | " + fixed(s["precision"], 3) + " | " + fixed(s["recall"], 3) +
-            " | " + change(s["accuracy"], in["all"]["accuracy"]) + " |";
-      if (others) {
-        const auto& o = ablation["others"];
-        md += " " + fixed(pick(o)["accuracy"], 3) + " | " + change(pick(o)["accuracy"], o["all"]["accuracy"]) + " |";
+    md += "\n" + rule + "\n";
+    auto line = [&](const std::string& what, const std::function<const nlohmann::ordered_json&(const nlohmann::ordered_json&)>& pick) {
+      md += "| " + what + " |";
+      for (const auto& [name, g] : groups.items()) {
+        const double value = pick(g)["accuracy"].get<double>();
+        md += " " + fixed(value, 3) + (pick(g) == g["final"] ? "" : " (" + signedChange(value, g["final"]["accuracy"]) + ")") + " |";
       }
       md += "\n";
     };
-    line("nothing (motionseg)", "all", nullptr);
-    for (const std::string& addition : additionNames()) line("`" + addition + "`", "without", addition.c_str());
-    line("all (the paper as published)", "none", nullptr);
+    line("nothing (motionseg)", [](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& { return g["final"]; });
+    for (const std::string& addition : additionNames())
+      line("`" + addition + "`", [&addition](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& { return g["without"][addition]; });
+    line("all (the paper as published)", [](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& { return g["paper"]; });
   }
-  md += "\nThe paper as published (`--method paper`: CFSFDP on the frame features, Eq. 7 on linear weights, "
-        "ACA, none of motionseg's additions; pipeline.h Additions) against motionseg, final results.\n\n";
-  md += "| sequence | paper k | paper accuracy | paper precision | paper recall | paper cut error s | motionseg k | "
-        "accuracy | precision | recall | cut error s |\n";
-  md += "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+
+  md += "\nEvery sequence. Times are wall-clock per stage (parse includes joining or synthesising); CPU s is the "
+        "child process's user + system time; peak memory: " + report["peak_memory"].get<std::string>() + ".\n\n";
+  md += std::string("| sequence | group | frames | reduced | k found / true | accuracy | precision | recall | tolerant | "
+                    "cut error s | initial acc. |") +
+        (variants ? " paper k | paper acc. |" : "") +
+        " parse ms | features ms | cfsfdp ms | aca ms | total ms | CPU s | peak MB |\n|---|---|";
+  for (int column = 0; column < (variants ? 17 : 15); ++column) md += "---:|";
+  md += "\n";
   for (const auto& row : report["sequences"]) {
-    if (row.contains("error")) continue;
-    const auto& p = row["paper"];
+    const std::string name = row["name"].get<std::string>(), group = row["group"].get<std::string>();
+    if (row.contains("error")) {
+      md += "| " + name + " | " + group + " | error: " + row["error"].get<std::string>() + " |\n";
+      continue;
+    }
     const auto& f = row["final"];
-    md += "| " + row["name"].get<std::string>() + (row["average"].get<bool>() ? "" : " (*)") + " | " +
-          std::to_string(p["k"].get<int>()) + " / " + std::to_string(p["k_true"].get<int>()) + " | " +
-          fixed(p["accuracy"], 3) + " | " + fixed(p["precision"], 3) + " | " + fixed(p["recall"], 3) + " | " +
-          seconds(p["median_cut_error_s"]) + " | " + std::to_string(f["k"].get<int>()) + " / " +
-          std::to_string(f["k_true"].get<int>()) + " | " + fixed(f["accuracy"], 3) + " | " +
-          fixed(f["precision"], 3) + " | " + fixed(f["recall"], 3) + " | " + seconds(f["median_cut_error_s"]) + " |\n";
-  }
-  if (a["sequences"].get<int>() > 0 && ablation.contains("averaged")) {
-    const auto& paper = ablation["averaged"]["none"];
-    md += "| **average** (" + std::to_string(a["sequences"].get<int>()) + ") | | " + fixed(paper["accuracy"], 3) +
-          " | " + fixed(paper["precision"], 3) + " | " + fixed(paper["recall"], 3) + " | " +
-          seconds(a["paper_cut_error_s"]) + " | | " + fixed(a["accuracy"], 3) + " | " + fixed(a["precision"], 3) +
-          " | " + fixed(a["recall"], 3) + " | " + seconds(a["final_cut_error_s"]) + " |\n";
+    const auto& t = row["timings_ms"];
+    md += "| " + name + " | " + group + " | " + std::to_string(row["frames"].get<int>()) + " | " +
+          std::to_string(row["reduced_frames"].get<int>()) + " | " + std::to_string(f["k"].get<int>()) + " / " +
+          std::to_string(f["k_true"].get<int>()) + " | " + scoreCells(f) + " | " + fixed(f["tolerant_accuracy"], 3) +
+          " | " + seconds(f["median_cut_error_s"]) + " | " + fixed(row["initial"]["accuracy"], 3) + " |";
+    if (variants)
+      md += " " + std::to_string(row["paper"]["k"].get<int>()) + " | " + fixed(row["paper"]["accuracy"], 3) + " |";
+    md += " " + fixed(t["parse"], 0) + " | " + fixed(t["features"], 0) + " | " + fixed(t["cfsfdp"], 0) + " | " +
+          fixed(t["aca"], 0) + " | " + fixed(t["total"], 0) + " | " + fixed(row["cpu_s"], 2) + " | " +
+          fixed(row["peak_rss_mb"], 0) + " |\n";
   }
   return md;
 }
@@ -502,7 +554,7 @@ std::string markdown(const nlohmann::json& report) {
 int commandBench(const Args& args) {
   if (args.has("help")) {
     std::puts("usage: motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]\n"
-              "                       [--export DIR]");
+              "                       [--group NAME] [--quick] [--export DIR]");
     return 0;
   }
   const std::string manifestPath = args.get("manifest", "bench/manifest.json");
@@ -523,7 +575,9 @@ int commandBench(const Args& args) {
   const fs::path out = args.has("out") ? fs::path(args.get("out")) : manifestDir / "results";
   const nlohmann::json baseParams = manifest.value("params", nlohmann::json::object());
   paramsFromJson(baseParams);  // fail now, not in every child
-  const std::string only = args.get("only");
+  const nlohmann::json development = manifest.value("development", nlohmann::json::array());
+  const std::string only = args.get("only"), onlyGroup = args.get("group");
+  const bool quick = args.has("quick");
   const std::string exportDir = args.get("export");
   if (!exportDir.empty()) {
     std::error_code error;
@@ -532,39 +586,12 @@ int commandBench(const Args& args) {
   }
 
   nlohmann::json rows = nlohmann::json::array();
-  // The values averaged over the sequences: their key in "average" and their place in a row.
-  struct Averaged {
-    const char* key;
-    const char* group;
-    const char* field;
-  };
-  constexpr Averaged kAveraged[] = {
-      {"accuracy", "final", "accuracy"},          {"precision", "final", "precision"},
-      {"recall", "final", "recall"},              {"initial_accuracy", "initial", "accuracy"},
-      {"initial_precision", "initial", "precision"}, {"initial_recall", "initial", "recall"},
-      {"aca_accuracy", "aca", "accuracy"},        {"aca_precision", "aca", "precision"},
-      {"aca_recall", "aca", "recall"},            {"aca_ms", "timings_ms", "aca"},
-      {"total_ms", "timings_ms", "total"}};
-  std::vector<double> sums(std::size(kAveraged), 0.0);
-  // Sums of the final accuracy, precision and recall: motionseg's, the paper's, and with each
-  // addition left out.
-  constexpr const char* kMetrics[] = {"accuracy", "precision", "recall"};
-  using Metrics = std::array<double, std::size(kMetrics)>;
-  struct Ablation {
-    int sequences = 0;
-    Metrics all{}, paper{};
-    std::map<std::string, Metrics> without;
-  } averagedAblation, otherAblation;
-  int averaged = 0;
-  // Every true cut's distance to the nearest reported cut, in seconds, per stage, pooled over the
-  // sequences of the average: their median is the average row's cut error.
-  constexpr const char* kStages[] = {"initial", "aca", "final", "paper"};
-  std::map<std::string, std::vector<double>> cutErrors;
   for (std::size_t index = 0; index < manifest["sequences"].size(); ++index) {
     const nlohmann::json& entry = manifest["sequences"][index];
     const std::string where = manifestPath + " sequence " + std::to_string(index + 1);
     const std::string name = requireString(entry, "name", where);
-    if (!only.empty() && name != only) continue;
+    const std::string group = entry.value("group", std::string("other"));
+    if ((!only.empty() && name != only) || (!onlyGroup.empty() && group != onlyGroup)) continue;
     std::fprintf(stderr, "bench: %s ...", name.c_str());
     std::fflush(stderr);
     const auto started = Clock::now();
@@ -580,77 +607,63 @@ int commandBench(const Args& args) {
         row["error"] = std::string(key) + " " + value + ": " + run["error"].get<std::string>();
       return run.contains("final") ? run["final"] : nlohmann::json();
     };
-    if (!row.contains("error")) {
+    if (!row.contains("error") && !quick) {
       row["paper"] = variant("method", "paper");
       row["without"] = nlohmann::json::object();
       for (const std::string& addition : additionNames()) row["without"][addition] = variant("without", addition);
     }
     row["name"] = name;
-    row["average"] = entry.value("average", true) && !row.contains("error");
+    row["group"] = group;
+    if (entry.contains("seed")) row["seed"] = entry["seed"];
     if (row.contains("error")) {
       std::fprintf(stderr, " %s\n", row["error"].get<std::string>().c_str());
     } else {
-      std::fprintf(stderr, " accuracy %.3f, precision %.3f, recall %.3f, k %d/%d (paper: %.3f, k %d), %.2f s, %.0f MB\n",
+      std::fprintf(stderr, " accuracy %.3f, precision %.3f, recall %.3f, k %d/%d, %.2f s, %.0f MB\n",
                    row["final"]["accuracy"].get<double>(), row["final"]["precision"].get<double>(),
                    row["final"]["recall"].get<double>(), row["final"]["k"].get<int>(),
-                   row["final"]["k_true"].get<int>(), row["paper"]["accuracy"].get<double>(),
-                   row["paper"]["k"].get<int>(), msSince(started) / 1000.0, row["peak_rss_mb"].get<double>());
-    }
-    if (row["average"].get<bool>()) {
-      ++averaged;
-      for (std::size_t i = 0; i < sums.size(); ++i)
-        sums[i] += row[kAveraged[i].group][kAveraged[i].field].get<double>();
-      for (const char* stage : kStages)
-        for (const auto& offset : row[stage]["true_cut_offsets"])
-          cutErrors[stage].push_back(std::abs(offset.get<int>()) / row["fps"].get<double>());
-    }
-    if (!row.contains("error")) {
-      // The ablation is averaged over the sequences of the average and, apart, over the others.
-      Ablation& ablation = row["average"].get<bool>() ? averagedAblation : otherAblation;
-      ++ablation.sequences;
-      for (std::size_t m = 0; m < std::size(kMetrics); ++m) {
-        ablation.all[m] += row["final"][kMetrics[m]].get<double>();
-        ablation.paper[m] += row["paper"][kMetrics[m]].get<double>();
-        for (const std::string& addition : additionNames())
-          ablation.without[addition][m] += row["without"][addition][kMetrics[m]].get<double>();
-      }
+                   row["final"]["k_true"].get<int>(), msSince(started) / 1000.0, row["peak_rss_mb"].get<double>());
     }
     rows.push_back(std::move(row));
   }
-  if (rows.empty()) throw InputError("arguments", 0, "no sequence named '" + only + "' in " + manifestPath);
+  if (rows.empty()) throw InputError("arguments", 0, "no sequence named '" + only + onlyGroup + "' in " + manifestPath);
 
-  const double d = averaged > 0 ? averaged : 1;
-  nlohmann::json average = {{"sequences", averaged}};
-  for (std::size_t i = 0; i < sums.size(); ++i) average[kAveraged[i].key] = sums[i] / d;
-  for (const char* stage : kStages) {
-    const double error = median(cutErrors[stage]);
-    average[std::string(stage) + "_cut_error_s"] = error >= 0 ? nlohmann::json(error) : nlohmann::json();
+  // Groups in the order they first appear, the development benchmark after the groups it holds.
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const nlohmann::json*>> members;
+  std::vector<const nlohmann::json*> developmentRows;
+  for (const auto& row : rows) {
+    if (row.contains("error")) continue;
+    const std::string group = row["group"].get<std::string>();
+    if (!members.count(group)) order.push_back(group);
+    members[group].push_back(&row);
+    if (std::find(development.begin(), development.end(), group) != development.end()) developmentRows.push_back(&row);
   }
-  auto ablationJson = [&](const Ablation& ablation) {
-    auto means = [&](const Metrics& sums) {
-      nlohmann::json out = nlohmann::json::object();
-      for (std::size_t m = 0; m < std::size(kMetrics); ++m) out[kMetrics[m]] = sums[m] / ablation.sequences;
-      return out;
-    };
-    nlohmann::json out = {{"sequences", ablation.sequences}, {"all", means(ablation.all)}, {"none", means(ablation.paper)}};
-    for (const auto& [addition, sums] : ablation.without) out["without"][addition] = means(sums);
-    return out;
-  };
-  nlohmann::json ablation = nlohmann::json::object();
-  if (averagedAblation.sequences > 0) ablation["averaged"] = ablationJson(averagedAblation);
-  if (otherAblation.sequences > 0) ablation["others"] = ablationJson(otherAblation);
+  nlohmann::ordered_json groups = nlohmann::ordered_json::object();
+  bool developmentPlaced = developmentRows.empty();
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    groups[order[i]] = groupSummary(members[order[i]]);
+    const bool lastDevelopment = std::find(development.begin(), development.end(), order[i]) != development.end() &&
+                                 std::none_of(order.begin() + std::ptrdiff_t(i) + 1, order.end(), [&](const std::string& g) {
+                                   return std::find(development.begin(), development.end(), g) != development.end();
+                                 });
+    if (!developmentPlaced && lastDevelopment) {
+      groups["development"] = groupSummary(developmentRows);
+      developmentPlaced = true;
+    }
+  }
   char date[32];
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  nlohmann::json report = {
+  nlohmann::ordered_json report = {
       {"generated_by", "motionseg bench"},
       {"date", date},
       {"manifest", manifestPath},
       {"data", data.string()},
+      {"quick", quick},
+      {"development", development},
       {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
-      {"sequences", rows},
-      {"average", average},
-      {"ablation", ablation}};
+      {"groups", groups},
+      {"sequences", rows}};
   std::error_code error;
   fs::create_directories(out, error);
   if (error) throw InputError(out.string(), 0, "cannot create the output folder: " + error.message());
@@ -658,7 +671,9 @@ int commandBench(const Args& args) {
   std::ofstream(jsonPath) << report.dump(2) << "\n";
   std::ofstream(mdPath) << markdown(report);
   if (!fs::exists(jsonPath) || !fs::exists(mdPath)) throw InputError(out.string(), 0, "cannot write the results");
-  std::printf("%s\n", nlohmann::json({{"results", jsonPath}, {"table", mdPath}, {"average", report["average"]}}).dump().c_str());
+  nlohmann::json brief = nlohmann::json::object();
+  for (const auto& [name, g] : groups.items()) brief[name] = {{"accuracy", g["final"]["accuracy"]}, {"precision", g["final"]["precision"]}, {"recall", g["final"]["recall"]}};
+  std::printf("%s\n", nlohmann::json({{"results", jsonPath}, {"table", mdPath}, {"groups", brief}}).dump().c_str());
   return 0;
 }
 

@@ -75,8 +75,8 @@ int commandSegment(const Args& args) {
               "         [--velocity-weight -1] [--method motionseg|paper] [--without NAME,...]\n"
               "prints {frames, fps, k, segments:[{start,end,cluster}], initial, params, timings_ms}\n"
               "--method paper: the paper as published, without motionseg's additions (README);\n"
-              "--without: leave out some of them (context, k-checks, absorb, merges, windows,\n"
-              "           min-segment, refinement)");
+              "--without: leave out some of them (context, k-checks, merges, windows,\n"
+              "           min-behaviour, refinement, splices)");
     return 0;
   }
   SegmentedMotion run = loadAndSegment(args, "segment");

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return command->second(parseArgs(argc, argv, 2, {"progress", "help", "in-place", "keep-format"}));
+    return command->second(parseArgs(argc, argv, 2, {"progress", "help", "in-place", "keep-format", "quick"}));
   } catch (const motionseg::InputError& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 2;

@@ -314,7 +314,7 @@ struct Sweep {
 
 // The DP of Eq. 17 against the centres of `centres` (stats = clusterStats(centres)).
 AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres,
-                         const ClusterStats& stats, int nmin, int nmax,
+                         const ClusterStats& stats, int nmin, int nmax, const std::vector<int>& boundaries,
                          const std::function<void(double)>& progress, double progressFrom,
                          double progressSpan) {
   const FrameKernel& kernel = sweep.kernel;
@@ -348,8 +348,11 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
   best[0] = 0;
   const double* w = fw.w.data();
 
+  auto boundary = boundaries.begin();  // the first boundary at or after v
+  int pieceStart = 0;                  // the last boundary before v: no segment reaches across it
   for (int v = 1; v <= n; ++v) {
     const int x = v - 1;
+    if (boundary != boundaries.end() && *boundary == x) pieceStart = *boundary++;
     const double a = w[x];
     const float* kernelRow = &kernel.values[std::size_t(x) * n];
     // The lane of start s = x begins a fresh table: no row above it (its stale column is
@@ -370,7 +373,7 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
     const Steps steps{vertical.data(), diagonal.data(), horizontal.data()};
     advanceTables(table.data(), vectors, blocks, n, centres.data(), m, steps, seed.data());
 
-    const int firstStart = std::max(0, v - nmax), lastStart = v - shortest;
+    const int firstStart = std::max(pieceStart, v - nmax), lastStart = v - shortest;
     if (lastStart >= firstStart) {
       for (int s = std::max(0, v - lanes); s < v; ++s) candidateWeight[s % lanes] = fw.range(s, v);
       std::fill(accumulated.begin(), accumulated.end(), 0.0);
@@ -439,28 +442,46 @@ double stepObjective(const FrameKernel& kernel, const FrameWeights& fw, const st
   return total;
 }
 
-// Makes the initial segmentation feasible: lengths in [nmin, nmax].
-std::vector<Segment> feasibleInitial(const std::vector<Segment>& initial, int n, int nmin, int nmax) {
+// The boundaries a segmentation keeps: options.boundaries inside (0, n), increasing, each at
+// least nmin from the one before it and from n (a piece shorter than nmin could hold no segment).
+std::vector<int> usableBoundaries(const std::vector<int>& boundaries, int n, int nmin) {
+  std::vector<int> kept;
+  int previous = 0;
+  for (int b : boundaries)
+    if (b - previous >= nmin && n - b >= nmin) kept.push_back(previous = b);
+  return kept;
+}
+
+// Makes the initial segmentation feasible: lengths in [nmin, nmax], none across a boundary.
+std::vector<Segment> feasibleInitial(const std::vector<Segment>& initial, int n, int nmin, int nmax,
+                                     const std::vector<int>& boundaries) {
   if (n < nmin) return {{0, n, initial.front().cluster}};
-  std::vector<Segment> joined;
-  for (const auto& segment : initial) {
-    if (!joined.empty() && segment.end - segment.start < nmin) joined.back().end = segment.end;
-    else joined.push_back(segment);
-  }
-  if (joined.size() > 1 && joined[0].end - joined[0].start < nmin) {
-    joined[1].start = 0;
-    joined.erase(joined.begin());
-  }
   std::vector<Segment> split;
-  for (const auto& segment : joined) {
-    const int length = segment.end - segment.start;
-    const int parts = (length + nmax - 1) / nmax;
-    const int base = length / parts, longer = length % parts;  // nmax >= 2 nmin keeps base >= nmin
-    int start = segment.start;
-    for (int p = 0; p < parts; ++p) {
-      const int end = start + base + (p < longer ? 1 : 0);
-      split.push_back({start, end, segment.cluster});
-      start = end;
+  std::size_t next = 0;  // the first initial segment that reaches into the piece
+  for (std::size_t piece = 0; piece <= boundaries.size(); ++piece) {
+    const int from = piece == 0 ? 0 : boundaries[piece - 1];
+    const int to = piece < boundaries.size() ? boundaries[piece] : n;
+    while (initial[next].end <= from) ++next;
+    std::vector<Segment> joined;
+    for (std::size_t i = next; i < initial.size() && initial[i].start < to; ++i) {
+      const Segment segment{std::max(from, initial[i].start), std::min(to, initial[i].end), initial[i].cluster};
+      if (!joined.empty() && segment.end - segment.start < nmin) joined.back().end = segment.end;
+      else joined.push_back(segment);
+    }
+    if (joined.size() > 1 && joined[0].end - joined[0].start < nmin) {
+      joined[1].start = from;
+      joined.erase(joined.begin());
+    }
+    for (const auto& segment : joined) {
+      const int length = segment.end - segment.start;
+      const int parts = (length + nmax - 1) / nmax;
+      const int base = length / parts, longer = length % parts;  // nmax >= 2 nmin keeps base >= nmin
+      int start = segment.start;
+      for (int p = 0; p < parts; ++p) {
+        const int end = start + base + (p < longer ? 1 : 0);
+        split.push_back({start, end, segment.cluster});
+        start = end;
+      }
     }
   }
   return split;
@@ -493,7 +514,7 @@ AcaStep acaDynamicProgramming(const FrameKernel& kernel, const std::vector<doubl
   std::vector<double> selfTau = selfDtakTable(kernel, fw, lanes);
   ClusterStats stats = clusterStats(kernel, fw, centres);
   AcaStep step = dynamicProgramme({kernel, fw, selfTau, lanes}, centres, stats, options.nmin, options.nmax,
-                                  progress, 0.0, 1.0);
+                                  usableBoundaries(options.boundaries, kernel.n, options.nmin), progress, 0.0, 1.0);
   step.objective = stepObjective(kernel, fw, selfTau, lanes, centres, stats, step.segments);
   return step;
 }
@@ -510,7 +531,8 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
   std::vector<double> selfTau = selfDtakTable(kernel, fw, lanes);
   const Sweep sweep{kernel, fw, selfTau, lanes};
 
-  std::vector<Segment> current = feasibleInitial(initial, kernel.n, options.nmin, options.nmax);
+  const std::vector<int> boundaries = usableBoundaries(options.boundaries, kernel.n, options.nmin);
+  std::vector<Segment> current = feasibleInitial(initial, kernel.n, options.nmin, options.nmax, boundaries);
   ClusterStats stats = clusterStats(kernel, fw, current);
   double energy = stats.energy();
   result.energy.push_back(energy);
@@ -518,7 +540,7 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
   std::vector<Segment> best = current;
   const double span = options.maxIterations > 0 ? 1.0 / options.maxIterations : 1.0;
   for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
-    AcaStep step = dynamicProgramme(sweep, current, stats, options.nmin, options.nmax, progress,
+    AcaStep step = dynamicProgramme(sweep, current, stats, options.nmin, options.nmax, boundaries, progress,
                                     iteration * span, span);
     ClusterStats nextStats = clusterStats(kernel, fw, step.segments);
     const double nextEnergy = nextStats.energy();

@@ -46,15 +46,11 @@ Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
 }
 
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
-                   double singleClusterRatio, std::vector<double>* ratios, bool logScale) {
+                   double singleClusterRatio, std::vector<double>* ratios, bool largestGap) {
   const int n = int(sortedWeights.size());
   if (ratios) ratios->assign(n, 0.0);
   if (n <= 2) return std::min(n, 1);
-  // Log weights, floored: min-max normalisation gives the least dense (or least isolated)
-  // point a weight of exactly 0, whose log would be an infinitely deep "gap".
-  std::vector<double> logWeight(n);
-  for (int r = 0; r < n; ++r) logWeight[r] = detail::fixedLog(std::max(sortedWeights[r], kWeightFloor));
-  const double* lw = logWeight.data();  // lw[r] is log of the paper's w_{r+1}
+  const double* w = sortedWeights.data();  // w[r] is the paper's w_{r+1}
   const double tiny = 1e-12;
   const double cap = 1e6;  // a drop after an exactly flat start: "infinitely" clear
   // Eq. 7 proper: the next drop over the average drop so far (both as positive numbers).
@@ -62,9 +58,8 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
     if (average < tiny) return next > tiny ? cap : 0.0;
     return std::min(cap, next / average);
   };
-  const double* w = sortedWeights.data();  // w[r] is the paper's w_{r+1}
-  int best = 1, bestLinear = 1, bestInner = 1;
-  double bestRatio = -1, bestLinearRatio = -1, bestInnerRatio = -1;
+  int best = 1, bestLinear = 1;
+  double bestGap = -1, bestLinearRatio = -1;
   const int last = std::min(maxClusters, n - 1);
   for (int x = 2; x <= last; ++x) {
     const double linear = eq7(w[x - 1] - w[x], (w[0] - w[x - 1]) / (x - 1));
@@ -72,33 +67,27 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
       bestLinearRatio = linear;
       bestLinear = x;
     }
-    if (!logScale) {
+    if (!largestGap) {
       if (ratios) (*ratios)[x - 1] = linear;
       continue;
     }
     // A drop to (or within) the floor is where min-max normalisation put the least dense or
     // least isolated point, not a gap between behaviours.
     if (w[x] <= kWeightFloor) continue;
-    const double ratio = eq7(lw[x - 1] - lw[x], (lw[0] - lw[x - 1]) / (x - 1));
-    if (ratios) (*ratios)[x - 1] = ratio;
-    if (ratio > bestRatio) {
-      bestRatio = ratio;
+    const double gap = detail::fixedLog(w[x - 1] / w[x]);
+    if (ratios) (*ratios)[x - 1] = gap;
+    if (gap > bestGap) {
+      bestGap = gap;
       best = x;
     }
-    if (x < last && ratio > bestInnerRatio) {
-      bestInnerRatio = ratio;
-      bestInner = x;
-    }
   }
-  // A maximum at the search cap is where the search stopped, not a bend the curve showed.
-  if (best == last && last == maxClusters && bestInnerRatio >= 0) best = bestInner;
   // Whether there is more than one cluster at all is the linear rule's call: on one blob the
-  // log ratios of the smooth tail reach ~0.9 (small weights, noisy ratios), while the linear
-  // ones stay low; with two or more behaviours both see a clear drop.
+  // tail of small weights has gaps as large as any, while the linear ratios stay low; with two
+  // or more behaviours both see a clear drop.
   if (bestLinearRatio < singleClusterRatio) return 1;
-  if (!logScale) return bestLinear;
+  if (!largestGap) return bestLinear;
   // Every candidate drop was into the floor (tiny inputs): only the linear rule can tell.
-  return bestRatio < 0 ? bestLinear : best;
+  return bestGap < 0 ? bestLinear : best;
 }
 
 CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) {
@@ -179,7 +168,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
 
   // Algorithm 1 (or the forced count).
   const int found = findInflection(out.sortedWeights, options.maxClusters, options.singleClusterRatio,
-                                   &out.inflectionRatio, options.logInflection);
+                                   &out.inflectionRatio, options.largestGap);
   out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
   std::vector<double> nearest(K > 0 ? K : 1);
   auto densityAt = [&](const Eigen::VectorXd& q) {
@@ -211,30 +200,11 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
     }
     return own > 0 ? lowest / own : 0.0;
   };
-  // Border-density test (Rodriguez & Laio's halo idea) on the automatic answer: a centre whose
-  // straight path to its nearest denser point never falls below options.subPeakValley of its own
-  // density sits on a ridge of a denser cloud, a sub-peak of that behaviour, not a behaviour of
-  // its own; it is dropped and its points follow their nearest denser point as any others.
-  // A forced count is the user's and is kept.
-  if (options.clusters == 0 && options.subPeakValley > 0 && out.inflection > 1) {
-    out.valleyRatio.assign(out.inflection, 0.0);
-    std::vector<int> kept;
-    for (int r = 0; r < out.inflection; ++r) {
-      const int c = out.order[r];
-      out.valleyRatio[r] = valleyRatioOf(c);
-      if (out.nearestHigher[c] < 0 || K == 0 || out.valleyRatio[r] < options.subPeakValley)
-        kept.push_back(c);
-      else
-        out.subPeakRanks.push_back(r);
-    }
-    out.centers = kept;
-  } else {
-    out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
-  }
-  // Split test, the mirror of the above: a candidate ranked after Eq. 7's answer that is
-  // separated from its nearest denser point by a deep valley (CfsfdpOptions::splitValley) and
-  // whose weight is not negligible (CfsfdpOptions::splitMinWeight) is a behaviour of its own
-  // whatever Eq. 7 said, and becomes a centre too. Weights are sorted, so the scan stops at the
+  out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
+  // Split test: a candidate ranked after the answer above that is separated from its nearest
+  // denser point by a deep valley (CfsfdpOptions::splitValley) and whose weight is not
+  // negligible (CfsfdpOptions::splitMinWeight) is a behaviour of its own whatever the weights
+  // said, and becomes a centre too. Weights are sorted, so the scan stops at the
   // first weight below the floor; ranks stay below maxClusters as for Eq. 7.
   if (options.clusters == 0 && options.splitValley > 0 && K > 0) {
     const int last = std::min(n, options.maxClusters);
@@ -306,9 +276,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   return out;
 }
 
-std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
-                                      const std::vector<double>& weights, double minWeight,
-                                      const Eigen::MatrixXd& points) {
+std::vector<Segment> labelsToSegments(const std::vector<int>& labels) {
   const int n = int(labels.size());
   std::vector<Segment> runs;
   for (int i = 0; i < n;) {
@@ -317,72 +285,6 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
     runs.push_back({i, e, labels[i]});
     i = e;
   }
-  if (runs.empty()) return runs;
-  auto pointWeight = [&](int i) { return weights.empty() ? 1.0 : weights[i]; };
-
-  int maxLabel = 0;
-  for (int l : labels) maxLabel = std::max(maxLabel, l);
-  const Eigen::Index dims = points.rows();
-  const bool haveFeatures = points.cols() == n && dims > 0;
-  // Weighted feature sums per cluster and per run, kept up to date as runs change cluster.
-  Eigen::MatrixXd clusterSum = Eigen::MatrixXd::Zero(dims, maxLabel + 1);
-  std::vector<double> clusterWeight(maxLabel + 1, 0.0);
-  std::vector<Eigen::VectorXd> runSum(runs.size(), Eigen::VectorXd::Zero(dims));
-  std::vector<double> runWeight(runs.size(), 0.0);
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    for (int i = runs[r].start; i < runs[r].end; ++i) {
-      runWeight[r] += pointWeight(i);
-      if (haveFeatures) runSum[r] += points.col(i) * pointWeight(i);
-    }
-    clusterSum.col(runs[r].cluster) += runSum[r];
-    clusterWeight[runs[r].cluster] += runWeight[r];
-  }
-
-  auto distanceToCluster = [&](std::size_t r, int cluster) {
-    if (!haveFeatures || clusterWeight[cluster] <= 0) return 0.0;
-    Eigen::VectorXd mean = runSum[r] / runWeight[r];
-    // The cluster's mean without this run's own frames.
-    const double w = clusterWeight[cluster] - (runs[r].cluster == cluster ? runWeight[r] : 0.0);
-    if (w <= 0) return std::numeric_limits<double>::infinity();
-    Eigen::VectorXd other = (clusterSum.col(cluster) - (runs[r].cluster == cluster ? runSum[r] : Eigen::VectorXd::Zero(dims))) / w;
-    return (mean - other).norm();
-  };
-
-  while (runs.size() > 1) {
-    std::size_t shortest = 0;
-    for (std::size_t r = 1; r < runs.size(); ++r)
-      if (runWeight[r] < runWeight[shortest]) shortest = r;
-    if (runWeight[shortest] >= minWeight) break;
-    std::size_t into;
-    if (shortest == 0)
-      into = 1;
-    else if (shortest + 1 == runs.size())
-      into = shortest - 1;
-    else
-      into = distanceToCluster(shortest, runs[shortest + 1].cluster) <
-                     distanceToCluster(shortest, runs[shortest - 1].cluster)
-                 ? shortest + 1
-                 : shortest - 1;
-    // Move the run's frames to the neighbour's cluster, then join it (and, if the run sat
-    // between two runs of that cluster, the other side too).
-    const int from = runs[shortest].cluster, to = runs[into].cluster;
-    clusterSum.col(from) -= runSum[shortest];
-    clusterWeight[from] -= runWeight[shortest];
-    clusterSum.col(to) += runSum[shortest];
-    clusterWeight[to] += runWeight[shortest];
-    std::size_t lo = std::min(shortest, into), hi = std::max(shortest, into);
-    if (lo > 0 && runs[lo - 1].cluster == to) --lo;
-    if (hi + 1 < runs.size() && runs[hi + 1].cluster == to) ++hi;
-    for (std::size_t r = lo + 1; r <= hi; ++r) {
-      runSum[lo] += runSum[r];
-      runWeight[lo] += runWeight[r];
-    }
-    runs[lo] = {runs[lo].start, runs[hi].end, to};
-    runs.erase(runs.begin() + lo + 1, runs.begin() + hi + 1);
-    runSum.erase(runSum.begin() + lo + 1, runSum.begin() + hi + 1);
-    runWeight.erase(runWeight.begin() + lo + 1, runWeight.begin() + hi + 1);
-  }
-
   renumberByAppearance(runs);
   return runs;
 }

@@ -8,6 +8,7 @@
 
 #include "fixed_order_math.h"
 #include "motionseg/kinematics.h"
+#include "motionseg/splices.h"
 
 namespace motionseg {
 namespace {
@@ -24,18 +25,23 @@ Eigen::Vector3d logMap(Eigen::Quaterniond q) {
   return v * (angle / s);
 }
 
-// Box filter of half-width h (frames) along each row, clamped at the ends: the mean of the
-// samples that exist inside the window.
-Eigen::MatrixXd boxFilter(const Eigen::MatrixXd& x, int h) {
+// Box filter of half-width h (frames) along each row, clamped at the ends and at the splices
+// (increasing frames where a new piece begins): the mean of the samples of the frame's own
+// piece inside the window.
+Eigen::MatrixXd boxFilter(const Eigen::MatrixXd& x, int h, const std::vector<int>& splices) {
   const Eigen::Index n = x.cols();
   if (h <= 0 || n == 0) return x;
   Eigen::MatrixXd prefix(x.rows(), n + 1);
   prefix.col(0).setZero();
   for (Eigen::Index f = 0; f < n; ++f) prefix.col(f + 1) = prefix.col(f) + x.col(f);
   Eigen::MatrixXd out(x.rows(), n);
+  Eigen::Index pieceStart = 0;
+  auto next = splices.begin();
   for (Eigen::Index f = 0; f < n; ++f) {
-    Eigen::Index a = std::max<Eigen::Index>(0, f - h);
-    Eigen::Index b = std::min<Eigen::Index>(n, f + h + 1);
+    if (next != splices.end() && *next == f) pieceStart = *next++;
+    const Eigen::Index pieceEnd = next != splices.end() ? *next : n;
+    Eigen::Index a = std::max<Eigen::Index>(pieceStart, f - h);
+    Eigen::Index b = std::min<Eigen::Index>(pieceEnd, f + h + 1);
     out.col(f) = (prefix.col(b) - prefix.col(a)) / double(b - a);
   }
   return out;
@@ -88,18 +94,33 @@ RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys,
   raw.jointVelocity.setZero(kJointVelocityRows, frames);
 
   Eigen::MatrixXd rootPosition(3, frames);
+  raw.poseStep.assign(std::size_t(frames), 0.0);
+  raw.upright.assign(std::size_t(frames), 1.0);
+  std::array<Eigen::Vector3d, kKeyJointCount> relative, previous;
   Pose pose;
   for (int f = 0; f < frames; ++f) {
     forwardKinematics(motion, f, pose);
     const Eigen::Vector3d& root = pose.origins[0];
     rootPosition.col(f) = root * invHeight;
-    for (int k = 0; k < kKeyJointCount; ++k)
-      raw.centre(k, f) = (pose.tips[keys.joint[k]] - root).norm() * invHeight;
+    double step = f > 0 ? (rootPosition.col(f) - rootPosition.col(f - 1)).norm() : 0.0;
+    for (int k = 0; k < kKeyJointCount; ++k) {
+      relative[k] = (pose.tips[keys.joint[k]] - root) * invHeight;
+      raw.centre(k, f) = relative[k].norm();
+      if (f > 0) step = std::max(step, (relative[k] - previous[k]).norm());
+    }
+    raw.poseStep[std::size_t(f)] = step;
+    const Eigen::Vector3d trunk =
+        0.5 * (pose.origins[keys.joint[0]] + pose.origins[keys.joint[3]]) - root;  // lhumerus, rhumerus
+    if (trunk.norm() > 0) raw.upright[std::size_t(f)] = trunk[raw.verticalAxis] / trunk.norm();
+    previous = relative;
     if (progress && (f & 511) == 511) progress(double(f + 1) / frames);
   }
   if (frames < 2) return raw;
+  if (options.splices) raw.splices = detectSplices(raw.poseStep, fps, *options.splices);
 
-  // Per-frame finite differences (Eq. 1), placed at the later frame; frame 0 copies frame 1.
+  // Per-frame finite differences (Eq. 1), placed at the later frame; frame 0 copies frame 1,
+  // and so does the first frame of each piece after a splice the frame after it (the jump is
+  // no motion of the body's).
   // They are per second (times fps) so the frame rate does not change the feature.
   Eigen::MatrixXd rootStep(3, frames), jointStep(kJointVelocityRows, frames);
   for (int f = 1; f < frames; ++f) {
@@ -112,6 +133,11 @@ RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys,
   }
   rootStep.col(0) = rootStep.col(1);
   jointStep.col(0) = jointStep.col(1);
+  for (int f : raw.splices) {
+    const int from = f + 1 < frames ? f + 1 : f - 1;
+    rootStep.col(f) = rootStep.col(from);
+    jointStep.col(f) = jointStep.col(from);
+  }
 
   // Differencing amplifies marker jitter by the frame rate (a 1 mm wobble at 120 fps reads as
   // 0.12 m/s), and the velocity of one frame says little about the behaviour anyway; averaging
@@ -119,8 +145,8 @@ RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys,
   // Filtering the displacement vectors before taking the horizontal speed keeps the speed of
   // a still root near zero instead of summing noise magnitudes.
   const int h = std::max(0, int(std::lround(options.smoothingSeconds * fps)));
-  rootStep = boxFilter(rootStep, h);
-  raw.jointVelocity = boxFilter(jointStep, h);
+  rootStep = boxFilter(rootStep, h, raw.splices);
+  raw.jointVelocity = boxFilter(jointStep, h, raw.splices);
   const int up = raw.verticalAxis;
   for (int f = 0; f < frames; ++f) {
     Eigen::Vector3d v = rootStep.col(f);
@@ -156,11 +182,12 @@ Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windo
     x.block<kCentreRows, 1>(0, f) = raw.centre.col(f);
     for (int k = 0; k < kKeyJointCount; ++k)
       x(kCentreRows + k, f) = raw.jointVelocity.block<3, 1>(3 * k, f).norm();
-    x(kContextRows - 2, f) = raw.rootVelocity(0, f);
-    x(kContextRows - 1, f) = std::abs(raw.rootVelocity(1, f));
+    x(kContextRows - 3, f) = raw.rootVelocity(0, f);
+    x(kContextRows - 2, f) = std::abs(raw.rootVelocity(1, f));
+    x(kContextRows - 1, f) = raw.upright[std::size_t(f)];
   }
   const double rate = fps > 0 ? fps : 120.0;
-  return boxFilter(x, std::max(0, int(std::lround(windowSeconds * rate))));
+  return boxFilter(x, std::max(0, int(std::lround(windowSeconds * rate))), raw.splices);
 }
 
 std::vector<std::string> contextRowNames() {
@@ -169,6 +196,7 @@ std::vector<std::string> contextRowNames() {
   for (const char* joint : kKeyJointNames) names.push_back(std::string(joint) + " speed");
   names.push_back("root speed");
   names.push_back("root vertical speed");
+  names.push_back("trunk uprightness");
   return names;
 }
 

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -49,6 +50,30 @@ std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency,
     augment(left);
   }
   return matchOfRight;
+}
+
+// Scores::tolerantAccuracy: the majority label of each cluster over the frames outside the
+// truth's transition ranges, and the share of those frames that carry it.
+double tolerantAccuracy(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
+                        const std::vector<Segment>& truthSegments, int clusterSlots, int labels, int frames) {
+  std::vector<char> counted(std::size_t(frames), 1);
+  for (const TruthSegment& segment : truth)
+    if (segment.endCutLo >= 0 && segment.endCutHi >= 0)
+      for (int f = std::max(0, segment.endCutLo); f < std::min(frames, segment.endCutHi); ++f) counted[f] = 0;
+  std::vector<double> confusion(std::size_t(clusterSlots) * labels, 0.0);
+  std::size_t r = 0, t = 0;
+  for (int frame = 0; frame < frames; ++frame) {
+    if (result[r].end == frame) ++r;
+    if (truth[t].end == frame) ++t;
+    if (counted[frame]) confusion[std::size_t(result[r].cluster) * labels + truthSegments[t].cluster] += 1;
+  }
+  double kept = 0, majority = 0;
+  for (int c = 0; c < clusterSlots; ++c) {
+    const auto row = confusion.begin() + std::ptrdiff_t(c) * labels;
+    kept += std::accumulate(row, row + labels, 0.0);
+    majority += *std::max_element(row, row + labels);
+  }
+  return kept > 0 ? majority / kept : 1.0;
 }
 
 }  // namespace
@@ -113,6 +138,7 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
     matched += shared;
   }
   scores.accuracy = matched / frames;
+  scores.tolerantAccuracy = tolerantAccuracy(result, truth, truthSegments, clusterSlots, scores.kTrue, frames);
 
   // Eqs. 20-21.
   std::vector<int>& reported = scores.cutFrames;

@@ -17,54 +17,26 @@
 namespace motionseg {
 namespace {
 
-// Initial segments shorter than this are absorbed by a neighbour: no behaviour in a capture
-// is shorter than about a second, while CFSFDP labels flicker for a few frames where a
-// pose is shared by two behaviours (the stance between walking and punching).
-constexpr double kMinInitialSegmentSeconds = 0.5;
+// Why each value is what it is, and what else was measured: docs/pipeline.md.
+//
 // The automatic number of clusters is searched up to one cluster per this many seconds of
-// capture (and never beyond CfsfdpOptions::maxClusters). On short joins of 1-2 s actions
-// (HDM05 cuts, 11-20 s in all) the weights fall to a few hundredths by rank 15-18, where the
-// log-scale Eq. 7 ratios of a smooth tail beat the real inflection at ranks 5-7, and the
-// answer was 13-15 clusters for 6-8 behaviours. Measured on CMU 86, Subject 13 and four HDM05
-// joins: 1.25-2 s alike (HDM05 accuracy 0.46 -> 0.61), 1 s leaves one join at 14, 2.25 s cuts
-// below the true counts; CMU (20-40 s, 4-6 behaviours) is unchanged by any of them.
+// capture (and never beyond CfsfdpOptions::maxClusters): on short joins of 1-2 s actions the
+// small weights of the tail otherwise outnumber the behaviours.
 constexpr double kSecondsPerCluster = 1.5;
-// Initial clusters whose segments alternate over this many consecutive segments (a b a b) are
-// merged (mergeAlternatingClusters, cfsfdp.h): they are the two half-cycles of one slow
-// periodic behaviour. CMU 13_29 (knee raises and squats, ~1.7 s per side) went from 10 to 8
-// clusters, accuracy 0.678 -> 0.863; nothing else in CMU 86, Subject 13, the HDM05 joins or
-// synthetic seeds 1-6 alternates that long. 3 (a b a) also merged 13_31 and HDM05 bd_mix2
-// for the better, but a behaviour between two visits of another is a b a too: CMU 86_01
-// (walk, jump, walk, punch, walk) collapsed to 1 cluster, and HDM05 bk_mix1 as well.
+// Initial clusters whose segments alternate over this many consecutive segments (a b a b), each
+// at most kMaxHalfCycleSeconds long, are merged (mergeAlternatingClusters, cfsfdp.h): the two
+// half-cycles of one slow periodic behaviour. 3 (a b a) would also merge a behaviour between
+// two visits of another (walk, jump, walk).
 constexpr int kMinAlternatingRuns = 4;
-// ... and only when each of those segments is at most this long: the half-cycles of a slow
-// periodic exercise are short (13_29's all merge with a cap of 2 s, none with 1.5 s), while
-// behaviours that do take turns in one take (walk, jump, walk, jump) each last longer.
 constexpr double kMaxHalfCycleSeconds = 3.0;
-// Two clusters whose short segments take turns a b a (each at most kMaxHalfCycleSeconds) are
-// merged when their mean behaviour contexts are mirror images: the mirror of one is nearer the
-// other than it is itself, by this factor (mergeMirroredAlternations, cfsfdp.h). Measured on
-// every such a b a chain in CMU 86, Subject 13, the HDM05 joins and 80 synthetic sequences:
-// the two sides of a bilateral exercise 0.39 (13_31 knee raise) and 0.70 (13_29 one-hand toe
-// touch), all other pairs 1.01-1.93; 0.85 sits in that gap. 13_29 0.861 -> 0.918 (k 8 -> 7),
-// 13_31 0.821 -> 0.899 (k 7 -> 6); nothing else changes.
+// Two clusters whose short segments take turns a b a are merged when their mean behaviour
+// contexts are mirror images by this factor (mergeMirroredAlternations, cfsfdp.h): the left
+// and right sides of one bilateral exercise.
 constexpr double kMirrorRatio = 0.85;
-// Takes longer than this get their initial segmentation window by window, the windows' clusters
-// then linked into one set (linkWindows, cfsfdp.h). In a long take the weights rho*delta decay
-// smoothly: every repetition of a behaviour brings a density peak of its own, so Eq. 7 finds no
-// knee at the true count (CMU 13_29, 13_30 and 13_31 played one after the other, 84 s: the
-// inflection at rank 2, where 13_29 alone has it at 10), and the split test cannot tell a new
-// behaviour from another repetition of one (valley ratios 0.68-0.72 for both). A window holds
-// few repetitions, as the 20-40 s takes CFSFDP does well on. Measured with windows of about
-// kWindowSeconds and kLinkRatio: the 13 join 0.695 -> 0.816 (k 5 -> 8 of 7), CMU 86_01 + 86_09
-// (78 s) unchanged at 0.943; 18 synthetic takes of 100-300 s 0.630 -> 0.78 (none below 0.6,
-// against 5), 12 of 65-80 s 0.671 -> 0.729. Windows of 35-50 s and link ratios of 1.8-3.5 all
-// gave the same within 0.01 (30 s windows cut 86_01 + 86_09 into three: 0.859). A forced k
-// links the windows' clusters into k: the 13 join with k 6, 7, 8 0.683, 0.748, 0.816, where
-// CFSFDP on the whole take gave 0.640, 0.528, 0.693 (its top-weighted centres are then two
-// phases of one exercise); the synthetic takes with k 8 0.698 -> 0.740; 86_01 + 86_09 with k
-// 6, 7, 8 0.862, 0.943, 0.929 against 0.876, 0.943, 0.927. Shorter takes, all the real ones
-// included, are segmented whole, as before.
+// Takes longer than kLongTakeSeconds get their initial segmentation window by window of about
+// kWindowSeconds, the windows' clusters then linked into one set when nearer than kLinkRatio
+// times their spread (linkWindows, cfsfdp.h): in a long take every repetition of a behaviour
+// brings a density peak of its own, and the weights show no gap at the true count.
 constexpr double kLongTakeSeconds = 60.0;
 constexpr double kWindowSeconds = 40.0;
 constexpr double kLinkRatio = 2.5;
@@ -76,20 +48,15 @@ constexpr int kBandwidthRows = 800;
 constexpr int kSimilarityGrid = 256;
 // Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
 // cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
-// A 0.7-1 s action (HDM05 hop) is shorter than the window and gets no peak of its own, but
-// every alternative measured lost elsewhere (real average 0.827 and synthetic 0.816 with this
-// one): a triangle window (86_01 k 3), a box of +-1 s then +-0.5 s (bd_mix1 k 4), rows for two
-// windows (1 + 0.5 s: 86_09 k 8; 1 + 2 s: 86_09 precision 0.25, synthetic 0.764), a window per
-// frame from the local period (86_01 k 3 or 6, though bd_mix2 0.647 -> 0.89).
 constexpr double kContextSeconds = 1.0;
-// Shortest ACA segment. With nmin = 1 the dynamic programme may carve one-frame segments out
-// of a transition and stop after one sweep; a quarter second is shorter than any behaviour
-// yet long enough to stop that (measured 0.25/0.5/0.75 s: 0.25 s best, also the cheapest).
-constexpr double kMinAcaSegmentSeconds = 0.25;
-// How far the post-ACA refinement (refine.h) may move a cut either way. Measured 0.5, 0.75, 1,
-// 1.5 and 2 s over CMU 86, Subject 13 and the HDM05 joins: 0.75 s and more give the same cuts,
-// 0.5 s loses 2 of 48; 1 s keeps a margin.
+// The refinement (refine.h) moves each cut at most this far either way, and judges the frames
+// on a context of this half-width: shorter than CFSFDP's, so a cut is not blurred by a second
+// of the behaviour on the other side.
 constexpr double kRefineReachSeconds = 1.0;
+constexpr double kRefineContextSeconds = 0.5;
+// The shortest behaviour ACA's result keeps (absorbShortBehaviours, refine.h), unless it is a
+// whole piece of recording between splices.
+constexpr double kMinBehaviourSeconds = 1.5;
 
 using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point t) {
@@ -144,9 +111,8 @@ int distinctClusters(const std::vector<Segment>& segments) {
   return k;
 }
 
-// CFSFDP on reduced frames [first, last) of the context, then the initial segments: short ones
-// absorbed and, for the automatic k, alternating and mirrored clusters merged (ids local to
-// the range). A forced k is the user's count of behaviours: kept as given.
+// CFSFDP on reduced frames [first, last) of the context, then the initial segments: for the
+// automatic k, alternating and mirrored clusters merged (ids local to the range). A forced k is the user's count of behaviours: kept as given.
 std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const std::vector<double>& weights,
                                          int first, int last, double seconds, double rate,
                                          const SegmentationParams& params, CfsfdpResult* decision = nullptr) {
@@ -158,16 +124,15 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
   options.normalizeFeatures = false;  // done once for the whole take
   const Additions& additions = params.additions;
   if (!additions.countChecks) {
-    options.logInflection = false;
-    options.singleClusterRatio = options.subPeakValley = options.splitValley = 0;
+    options.largestGap = false;
+    options.singleClusterRatio = options.splitValley = 0;
   } else {
     // At least 2, so that a short capture can still show two behaviours.
     options.maxClusters =
         int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
   }
   CfsfdpResult dp = cfsfdp(points, options);
-  std::vector<Segment> segments =
-      labelsToSegments(dp.labels, pointWeights, additions.absorbShort ? kMinInitialSegmentSeconds * rate : 0.0, points);
+  std::vector<Segment> segments = labelsToSegments(dp.labels);
   if (params.clusters == 0 && additions.mergeTurns) {
     segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights,
                                         kMaxHalfCycleSeconds * rate);
@@ -178,6 +143,15 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
   }
   if (decision) *decision = std::move(dp);
   return segments;
+}
+
+// The space the cut refinement weighs frames in: the behaviour context over a shorter window
+// than CFSFDP's (kRefineContextSeconds), or the frame features when the context is left out;
+// normalised as CFSFDP's.
+Eigen::MatrixXd refinementContext(const RawFeatures& raw, const TimingReduction& red, double fps,
+                                  const Additions& additions) {
+  return normaliseRows(additions.context ? reduceColumns(red, contextFeatures(raw, fps, kRefineContextSeconds))
+                                         : red.features);
 }
 
 void validate(const SegmentationParams& p) {
@@ -220,8 +194,11 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   auto t = Clock::now();
   report("features", 0);
   const KeyJoints keys = resolveKeyJoints(motion);
+  FeatureOptions featureOptions;
+  if (params.additions.splices) featureOptions.splices = SpliceOptions{};
   const RawFeatures raw =
-      extractRawFeatures(motion, keys, {}, [&](double f) { report("features", 0.9 * f); });
+      extractRawFeatures(motion, keys, featureOptions, [&](double f) { report("features", 0.9 * f); });
+  result.splices = raw.splices;
   const double velocityWeight = params.velocityWeight < 0 ? 1.0 : params.velocityWeight;
   const Eigen::MatrixXd features = combineFeatures(raw, velocityWeight);
   // Values within the loaders' limits cannot overflow here; this keeps gaussianKernel's
@@ -232,15 +209,19 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   for (int f = 0; f < frames; ++f)
     result.motionAmount[std::size_t(f)] = float(features.col(f).tail(kRootVelocityRows + kJointVelocityRows).norm());
   const TimingReduction red =
-      reduceTiming(features, motion.fps, {params.downsample, params.mergeThreshold, params.maxRun});
+      reduceTiming(features, motion.fps, {params.downsample, params.mergeThreshold, params.maxRun}, raw.splices);
+  // The reduced frames that begin at a splice (the reduction starts one at each).
+  std::vector<int> reducedSplices;
+  for (int f : raw.splices)
+    reducedSplices.push_back(int(std::lower_bound(red.start.begin(), red.start.end(), f) - red.start.begin()));
   result.params.downsample = red.step;
   result.params.mergeThreshold = red.mergeThreshold;
   result.params.velocityWeight = velocityWeight;
   result.reducedStart = red.start;
   result.reducedWeight = red.weight;
   const int n = red.reducedCount();
-  // Normalised once: CFSFDP, the absorption of short initial segments and the cut refinement
-  // all measure behaviours in this one space (the paper's CFSFDP: the frame features).
+  // Normalised once over the take: CFSFDP and the merges of its clusters measure behaviours in
+  // this one space (the paper's CFSFDP: the frame features).
   const Additions& additions = params.additions;
   const Eigen::MatrixXd context = normaliseRows(
       additions.context ? reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds)) : red.features);
@@ -268,7 +249,6 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     result.sortedWeights = std::move(dp.sortedWeights);
     result.inflectionRatio = std::move(dp.inflectionRatio);
     result.inflection = dp.inflection;
-    result.subPeakRanks = std::move(dp.subPeakRanks);
     result.splitRanks = std::move(dp.splitRanks);
     report("cfsfdp", 0.8);
     // At least two windows, of at least two reduced frames each.
@@ -316,9 +296,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     AcaOptions options;
     options.nmax = params.nmax;
     options.maxIterations = params.maxIterations;
-    options.nmin = additions.minSegment ? std::max(1, int(std::lround(kMinAcaSegmentSeconds * rate / red.step))) : 1;
-    // AcaOptions needs nmax >= 2 nmin; a user's short nmax wins over the default nmin.
-    if (options.nmax < 2 * options.nmin) options.nmin = std::max(1, options.nmax / 2);
+    options.boundaries = reducedSplices;
     const AcaResult aca = alignedClusterAnalysis(kernel, red.weight, initialReduced, options,
                                                  [&](double f) { report("aca", 0.05 + 0.95 * f); });
     result.energy = aca.energy;
@@ -334,9 +312,23 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
       entryStart = entryEnd;
     }
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
+    const double minBehaviour = additions.minBehaviour ? kMinBehaviourSeconds * rate : 0.0;
+    absorbShortBehaviours(context, red.weight, minBehaviour, behaviours, reducedSplices);
     result.acaSegments = toOriginal(behaviours, red, frames);
     std::vector<CutEvidence> evidence;
-    if (additions.refinement) refineCuts(context, red.weight, red.start, kRefineReachSeconds * rate, behaviours, &evidence);
+    if (additions.refinement) {
+      refineCuts(refinementContext(raw, red, motion.fps, additions), red.weight, red.start,
+                 kRefineReachSeconds * rate, behaviours, &evidence, reducedSplices);
+      // A cut the refinement moved may leave a behaviour shorter than the shortest again: it
+      // goes, and so does what decided that cut.
+      absorbShortBehaviours(context, red.weight, minBehaviour, behaviours, reducedSplices);
+      evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
+                                    [&](const CutEvidence& e) {
+                                      return std::none_of(behaviours.begin() + 1, behaviours.end(),
+                                                          [&](const Segment& s) { return s.start == e.cut; });
+                                    }),
+                     evidence.end());
+    }
     for (CutEvidence& e : evidence) {
       SegmentationResult::CutDecision decision;
       decision.cut = red.start[e.cut];

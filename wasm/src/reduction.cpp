@@ -34,7 +34,7 @@ double automaticMergeThreshold(const Eigen::MatrixXd& blockFeatures) {
 }
 
 TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps,
-                             const ReductionOptions& options) {
+                             const ReductionOptions& options, const std::vector<int>& breaks) {
   if (options.downsample < 0) throw std::invalid_argument("downsample must be >= 0");
   if (options.maxRun < 1) throw std::invalid_argument("maxRun must be >= 1");
   const int frames = int(features.cols());
@@ -45,14 +45,22 @@ TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps,
     return out;
   }
 
-  // 1. Blocks of `step` frames, each the mean of its frames (the last block may be shorter).
-  const int blocks = (frames + out.step - 1) / out.step;
+  // 1. Blocks of `step` frames, each the mean of its frames; the block before a break, and the
+  // last one, may be shorter.
+  std::vector<int> blockStart;
+  std::vector<char> blockBreaks;  // the block begins at a break: no run reaches back across it
+  auto nextBreak = breaks.begin();
+  for (int first = 0; first < frames;) {
+    while (nextBreak != breaks.end() && *nextBreak <= first) ++nextBreak;
+    blockStart.push_back(first);
+    blockBreaks.push_back(first > 0 && std::binary_search(breaks.begin(), breaks.end(), first));
+    first = std::min({frames, first + out.step, nextBreak != breaks.end() ? *nextBreak : frames});
+  }
+  const int blocks = int(blockStart.size());
   Eigen::MatrixXd blockFeatures(features.rows(), blocks);
-  std::vector<int> blockStart(blocks);
   std::vector<double> blockWeight(blocks);
   for (int b = 0; b < blocks; ++b) {
-    const int first = b * out.step, last = std::min(frames, first + out.step);
-    blockStart[b] = first;
+    const int first = blockStart[b], last = b + 1 < blocks ? blockStart[b + 1] : frames;
     blockWeight[b] = last - first;
     blockFeatures.col(b) = features.middleCols(first, last - first).rowwise().mean();
   }
@@ -65,7 +73,7 @@ TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps,
   runStart.reserve(blocks);
   for (int b = 0; b < blocks;) {
     int e = b + 1;
-    while (e < blocks && e - b < options.maxRun &&
+    while (e < blocks && e - b < options.maxRun && !blockBreaks[e] &&
            frameDistance(blockFeatures, b, e) < out.mergeThreshold)
       ++e;
     runStart.push_back(b);

@@ -10,7 +10,8 @@ namespace motionseg {
 
 void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
                 const std::vector<int>& firstFrame, double reachFrames,
-                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence) {
+                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence,
+                const std::vector<int>& fixedCuts) {
   const int n = int(context.cols());
   if (int(weights.size()) != n || int(firstFrame.size()) != n)
     throw std::invalid_argument("refineCuts: one weight and one first frame per reduced frame");
@@ -34,10 +35,12 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
     Segment& b = segments[i + 1];
     if (a.cluster == b.cluster) continue;  // no behaviour change to place
     const int cut = b.start;
+    const auto fixed = [&](int r) { return std::binary_search(fixedCuts.begin(), fixedCuts.end(), r); };
+    if (fixed(cut)) continue;
     const double cutFrame = firstFrame[cut];
     int lo = cut, hi = cut;
-    while (lo - 1 > a.start && cutFrame - firstFrame[lo - 1] <= reachFrames) --lo;
-    while (hi + 1 < b.end && firstFrame[hi + 1] - cutFrame <= reachFrames) ++hi;
+    while (lo - 1 > a.start && !fixed(lo) && cutFrame - firstFrame[lo - 1] <= reachFrames) --lo;
+    while (hi + 1 < b.end && !fixed(hi) && firstFrame[hi + 1] - cutFrame <= reachFrames) ++hi;
     if (hi == lo) continue;
 
     gain.resize(hi - lo);
@@ -72,6 +75,44 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
       seen.first = lo;
       evidence->push_back(std::move(seen));
     }
+  }
+}
+
+void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                           double minWeight, std::vector<Segment>& segments,
+                           const std::vector<int>& fixedCuts) {
+  const int n = int(context.cols());
+  if (int(weights.size()) != n) throw std::invalid_argument("absorbShortBehaviours: one weight per reduced frame");
+  const auto pieceEnd = [&](int r) {
+    return r == 0 || r == n || std::binary_search(fixedCuts.begin(), fixedCuts.end(), r);
+  };
+  const Eigen::MatrixXd mean = clusterMeans(context, weights, segments);
+  while (segments.size() > 1) {
+    int shortest = -1;
+    double shortestWeight = minWeight;
+    for (int i = 0; i < int(segments.size()); ++i) {
+      const Segment& s = segments[i];
+      const double w = segmentWeight(s, weights);
+      if (w < shortestWeight && !(pieceEnd(s.start) && pieceEnd(s.end))) {
+        shortestWeight = w;
+        shortest = i;
+      }
+    }
+    if (shortest < 0) return;
+    const Segment& s = segments[shortest];
+    const bool canGoBack = shortest > 0 && !pieceEnd(s.start);
+    const bool canGoOn = shortest + 1 < int(segments.size()) && !pieceEnd(s.end);
+    int into = canGoBack ? shortest - 1 : shortest + 1;
+    if (canGoBack && canGoOn) {
+      Eigen::VectorXd own = Eigen::VectorXd::Zero(context.rows());
+      for (int r = s.start; r < s.end; ++r) own += context.col(r) * weights[r];
+      own /= shortestWeight;
+      const double back = (own - mean.col(segments[shortest - 1].cluster)).squaredNorm();
+      const double on = (own - mean.col(segments[shortest + 1].cluster)).squaredNorm();
+      into = on < back ? shortest + 1 : shortest - 1;
+    }
+    segments[shortest].cluster = segments[into].cluster;
+    segments = mergeSameClusterRuns(segments);
   }
 }
 

@@ -53,10 +53,10 @@ struct AdditionName {
   bool Additions::*member;
 };
 constexpr AdditionName kAdditionNames[] = {
-    {"context", &Additions::context},         {"k-checks", &Additions::countChecks},
-    {"absorb", &Additions::absorbShort},      {"merges", &Additions::mergeTurns},
-    {"windows", &Additions::windows},         {"min-segment", &Additions::minSegment},
-    {"refinement", &Additions::refinement},
+    {"context", &Additions::context},       {"k-checks", &Additions::countChecks},
+    {"merges", &Additions::mergeTurns},     {"windows", &Additions::windows},
+    {"min-behaviour", &Additions::minBehaviour}, {"refinement", &Additions::refinement},
+    {"splices", &Additions::splices},
 };
 
 
@@ -185,6 +185,7 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
           {"fps", result.fps},
           {"k", result.k},
           {"segments", segmentsJson(result.segments)},
+          {"splices", result.splices},
           {"initial", {{"k", result.initialK}, {"windows", result.initialWindows}, {"segments", segmentsJson(result.initialSegments)}}},
           {"aca", {{"segments", segmentsJson(result.acaSegments)}, {"trace", trace}}},
           {"cut_decisions", decisions},
@@ -209,6 +210,7 @@ nlohmann::json scoresJson(const Scores& s) {
     reported.push_back({{"frame", s.cutFrames[i]}, {"match", i < s.cutMatch.size() ? s.cutMatch[i] : -1}});
   for (const CutWindow& w : s.trueCutWindows) windows.push_back({{"frame", w.frame}, {"lo", w.lo}, {"hi", w.hi}});
   return {{"accuracy", s.accuracy},
+          {"tolerant_accuracy", s.tolerantAccuracy},
           {"precision", s.precision},
           {"recall", s.recall},
           {"k", s.k},

@@ -515,7 +515,8 @@ BodyPose punchPose(const SegmentPlan& plan, double t) {
 }
 
 // Front kicks, alternating legs: chamber the knee, snap the shank out, re-chamber, step
-// down; the trunk leans back to balance.
+// down; the trunk leans back to balance. Both legs stand alike at the start and end of a
+// cycle, where the kicking leg changes.
 BodyPose kickPose(const SegmentPlan& plan, double t) {
   const double phase = cyclePhase(plan, t);
   const double u = wrap01(phase);
@@ -528,12 +529,12 @@ BodyPose kickPose(const SegmentPlan& plan, double t) {
   setHead(pose, -lean, 0, 0);
   LegAngles kick;
   kick.flex = a * keyed({{0, 0}, {0.1, 0}, {0.3, 70}, {0.42, 85}, {0.55, 70}, {0.75, 0}}, u);
-  kick.knee = keyed({{0, 2}, {0.1, 2}, {0.3, 100}, {0.42, 8}, {0.55, 100}, {0.75, 4}}, u);
+  kick.knee = keyed({{0, 4}, {0.1, 4}, {0.3, 100}, {0.42, 8}, {0.55, 100}, {0.75, 4}}, u);
   kick.plantar = keyed({{0.1, 0}, {0.3, 15}, {0.42, 30}, {0.55, 15}, {0.75, 0}}, u);
   kick.abduction = 3;
   LegAngles support;
   support.knee = 4 + keyed({{0, 0}, {0.2, 12}, {0.55, 12}, {0.8, 0}}, u);
-  support.flex = 0.5 * support.knee;
+  support.flex = 0.5 * (support.knee - 4);
   support.abduction = 3;
   setLeg(pose, kicking, kick);
   setLeg(pose, opposite(kicking), support);
@@ -541,7 +542,8 @@ BodyPose kickPose(const SegmentPlan& plan, double t) {
   for (Side side : {Side::Left, Side::Right}) {
     ArmAngles arm;
     arm.elevation = 25 + 10 * balance;
-    arm.forward = side == kicking ? 25 - 20 * balance : 30 + 15 * balance;
+    // Both arms alike between kicks, so nothing jumps when the kicking leg changes.
+    arm.forward = side == kicking ? 27.5 - 22.5 * balance : 27.5 + 17.5 * balance;
     arm.elbow = 95;
     setArm(pose, side, arm);
   }

@@ -33,6 +33,9 @@ struct AcaOptions {
   int nmin = 1;             // shortest segment, reduced frames (>= 1); a sequence shorter than
                             // nmin becomes one segment
   double tolerance = 1e-4;  // stop when J falls by less than tolerance * |J| in an iteration
+  // Reduced frames where a segment must begin (splices.h), increasing: no segment reaches
+  // across one. Those nearer than nmin to the previous one or to either end are left out.
+  std::vector<int> boundaries;
 };
 
 struct AcaResult {

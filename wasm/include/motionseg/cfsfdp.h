@@ -1,12 +1,12 @@
 // Initial segmentation by the paper's optimised density-peak clustering (Section 6):
 // CFSFDP (Rodriguez & Laio 2014) with kNN density (Eq. 2), centre weight rho * delta (Eq. 5),
 // the number of clusters from the inflection point of the sorted weights (Eqs. 6-7,
-// Algorithm 1), less the centres there that are sub-peaks of a denser one (no density valley
-// on the way to it, CfsfdpOptions::subPeakValley; not in the paper), plus the candidates after
-// it that a deep valley separates from their nearest denser point (CfsfdpOptions::splitValley;
-// not in the paper), and allocation of the other points (Algorithm 2); then frame labels
-// become segments (G, E), and clusters that are one behaviour taking turns with itself are
-// merged (mergeAlternatingClusters, mergeMirroredAlternations; not in the paper).
+// Algorithm 1; motionseg: the largest gap between consecutive weights), plus the candidates
+// after it that a deep valley separates from their nearest denser point
+// (CfsfdpOptions::splitValley; not in the paper), and allocation of the other points
+// (Algorithm 2); then frame labels become segments (G, E), and clusters that are one behaviour
+// taking turns with itself are merged (mergeAlternatingClusters, mergeMirroredAlternations;
+// not in the paper).
 //
 // Points are columns of a matrix (here: reduced frames, 0-based). Distances are Euclidean.
 // Everything is deterministic: ties in density, distance and weight go to the lower index.
@@ -36,44 +36,24 @@ struct CfsfdpOptions {
   // frames are each other's neighbours, transitions included), so spreading leaks from one
   // behaviour into the next; measured on CMU 86_01 with the true k it cost ~0.4 accuracy.
   bool knnAllocation = false;
-  // Automatic k only (border-density test, after Rodriguez & Laio's halo): a centre of the
-  // Eq. 7 answer whose straight path to its nearest denser point never falls below this
-  // fraction of its own density (Eq. 2, also at the path's points) is a sub-peak of a denser
-  // behaviour and is dropped, its points following their nearest denser point; 0: off.
-  // Why: two behaviours are two clouds with sparse space between them (path minimum mostly
-  // 0.35-0.70 of the centre's density on CMU 86, Subject 13, HDM05 and synthetic seeds 1-6, a
-  // few up to 0.86), while a long or non-stationary behaviour (HDM05 lieDownFloor) gives further
-  // peaks on one ridge (0.85-0.95). Sub-peaks with a valley (0.5-0.8) are still kept.
-  // Measured: 0.85 takes HDM05 bd_mix2 k 10 -> 8 (accuracy 0.568 -> 0.653), synth seeds 1, 7,
-  // 11 k 9/12/12 -> 8/10/10 (+0.04..0.10), nothing else changes (average 0.781 -> 0.791);
-  // 0.9 only bd_mix2; 0.8 also bk_mix2 11 -> 10 (average 0.801) but synth seed 2 drops a real
-  // behaviour (k 7 -> 6, 0.852 -> 0.720).
-  double subPeakValley = 0.85;
-  // Automatic k only (split test, the mirror of the sub-peak test): a candidate ranked AFTER
-  // the Eq. 7 answer (below maxClusters) whose path to its nearest denser point falls below this
-  // fraction of its own density, and whose weight is at least splitMinWeight, is a behaviour of
-  // its own whatever Eq. 7 said, and becomes a centre too; 0: off.
-  // Why: Eq. 7 stops early where the first weights are close together (synthetic seed 12:
-  // w = 1, 0.93, 0.65, ..., so the "average drop so far" at x = 2 is tiny and wins: k 2 of 8).
-  // Behaviours Eq. 7 missed had valley ratios 0.38-0.68 at weights 0.32-0.65; further peaks of
-  // behaviours already counted 0.64-0.70 at weight >= 0.3, or weigh less (labels used for this
-  // diagnosis only). The gap is narrow: 0.65 misses HDM05 bd_mix1's sneak (0.676), 0.72 splits
-  // CMU 13_30's squat (0.702, accuracy 0.959 -> 0.880). Measured: real average 0.804 -> 0.827
-  // (bd_mix1 k 4 -> 6, 0.664 -> 0.870; nothing else changes); synthetic seeds 1-12 mean 0.730
-  // -> 0.816 (seed 12 k 2 -> 6); held-out seeds 13-40 mean 0.665 -> 0.762, correct cuts 166 ->
-  // 189 of 252, seeds below 0.6 accuracy 7 -> 1.
+  // Automatic k only (split test, after Rodriguez & Laio's halo: a border of low density): a
+  // candidate ranked AFTER the weights' answer (below maxClusters) whose straight path to its
+  // nearest denser point falls below this fraction of its own density, and whose weight is at
+  // least splitMinWeight, is a behaviour of its own whatever the weights said, and becomes a
+  // centre too; 0: off. Why: the weights alone stop early where several behaviours weigh about
+  // the same; two behaviours have sparse space between them, the phases of one a ridge. Without
+  // it the HDM05 tuning half falls from 0.85 to 0.72 (docs/pipeline.md).
   double splitValley = 0.68;
   // ... and the weight (Eq. 5, normalised: the top centre has 1) such a candidate needs: below
-  // it a deep valley is mostly a side cloud of a behaviour already counted. Without it 13_30
-  // goes to k 6 (0.959 -> 0.914); 0.25 and 0.35 each cost synthetic seed 10 (0.820 -> 0.795,
-  // 0.708).
+  // it a deep valley is mostly a side cloud of a behaviour already counted.
   double splitMinWeight = 0.3;
-  // Eq. 7 on log weights (findInflection); false: on the weights themselves, as published.
-  bool logInflection = true;
+  // The largest gap between consecutive weights (findInflection); false: Eq. 7 on the
+  // weights themselves, as published.
+  bool largestGap = true;
 };
 
 // Intervals of the straight path from a centre to its nearest denser point: its kValleySamples - 1
-// inner points are tested (CfsfdpOptions::subPeakValley and splitValley). Each costs one O(n)
+// inner points are tested (CfsfdpOptions::splitValley). Each costs one O(n)
 // pass, so the tests add O(maxClusters * kValleySamples * n) time and no memory beyond O(n * K)
 // (the split test only looks at candidates of weight >= splitMinWeight, 0-6 of them here;
 // CMU 86_09: cfsfdp ~31 ms, whole pipeline ~0.18 s as before); 20 resolves a valley a
@@ -86,44 +66,39 @@ struct CfsfdpResult {
   std::vector<int> nearestHigher;    // nearest point of higher density; -1 for the densest
   std::vector<int> order;            // points by weight, descending
   std::vector<double> sortedWeights;  // weight[order[r]]
-  std::vector<double> inflectionRatio;  // Eq. 7 (log scale) per 0-based rank r (x = r + 1); 0 where undefined
-  int inflection = 1;                 // Eq. 7's answer: centre candidates are ranks [0, inflection)
-  // Per rank of those candidates: lowest density on the path to the nearest denser point over
-  // the centre's own density (0 for the densest; empty when the test did not run).
-  std::vector<double> valleyRatio;
-  std::vector<int> subPeakRanks;      // candidate ranks dropped as sub-peaks, increasing
+  std::vector<double> inflectionRatio;  // what findInflection maximised, per 0-based rank r
+                                        // (x = r + 1); 0 where undefined
+  int inflection = 1;                 // findInflection's answer: centre candidates are ranks
+                                      // [0, inflection)
   std::vector<int> splitRanks;        // ranks >= inflection added by the split test, increasing
-  std::vector<int> centers;           // point indices, by rank: the candidates less the sub-peaks,
-                                      // then the split ranks
+  std::vector<int> centers;           // point indices, by rank: the candidates, then the split
+                                      // ranks
   std::vector<int> labels;            // cluster per point, 0-based, in rank order of centres
 };
 
-// Eq. 7 over sorted (descending) weights, on a log scale: the rank x maximising
-// k_x^1 / k_1^{x-1} computed on log w (ranks 1-based as in the paper), i.e. where the next
-// drop is steepest relative to the average drop so far, drops measured as RATIOS of weights.
-// Why logs: with the linear weights of the paper, one far second peak (w_2 close to 1) or one
-// strong first drop (w_1 = 1 against w_2 = 0.55) sets an average drop that no later gap can
-// beat, so the rule answered 2 or 3 on sequences of 8 behaviours; a ratio of weights is the
-// same gap wherever on the curve it lies. Measured on CMU 86, Subject 13 and 12 synthetic
-// sequences, it never chose worse than the linear rule and fixed 3 of them.
+// The number of centres x (>= 1) from sorted (descending) weights, searching x in
+// [2, maxClusters]: the x where the ratio w_x / w_{x+1} of consecutive weights is largest
+// (ranks 1-based as in the paper), i.e. where the sorted weights fall furthest, measured as
+// ratios so that a gap counts the same wherever on the curve it lies.
+// Why not Eq. 7 (the next drop over the average drop so far): on the linear weights one far
+// second peak or one strong first drop sets an average no later gap can beat (it answered 2 or
+// 3 on sequences of 8 behaviours); on log weights its ratios have several close maxima on a
+// smoothly falling curve, and a small change of features moved the answer between them (CMU
+// 86_09: k 4 or 9 from one added feature row). The largest gap is one comparison of the
+// curve's own steps. Measured on the development benchmark: CMU 86 and 13 as good or better,
+// the HDM05 tuning half as good, and stable under the feature changes tried.
 // Weights are floored at kWeightFloor; a drop INTO the floor is not a candidate (when every
 // drop is, as on a handful of points, the linear rule's answer is returned).
-// Returns the number of centres x (>= 1), searching x in [2, maxClusters]; 1 when no LINEAR
-// Eq. 7 ratio (the paper's, as published) reaches singleClusterRatio: deep in the tail of a
-// single cloud the log ratios are noisy, the linear ones are not. When the largest ratio is at
-// x = maxClusters (the search cap, not the end of the data), the best x below it is returned:
-// the curve was still falling there, so the cap, not a bend, made that rank win. Measured: it
-// fires on HDM05 bd_mix2 (k 8 -> 7, accuracy 0.647 -> 0.719) and bk_mix2 (11 -> 10, 0.547 ->
-// 0.594) of the 9 real sequences and on 1 of 40 short synthetic ones (k 9 -> 8 of 8); nowhere
-// else, so nothing else changes. ratios, if given, receives the log-scale ratio per 0-based
-// rank (rank x-1 holds it at x; 0 where not evaluated).
-// logScale false: the paper's rule as published, on the weights themselves: the x in
-// [2, maxClusters] of the largest linear ratio (no floor, no cap rule), ratios receiving those;
-// 1 still when no ratio reaches singleClusterRatio (0: never).
+// 1 when no LINEAR Eq. 7 ratio (the paper's, as published) reaches singleClusterRatio: deep in
+// the tail of a single cloud the gaps are noisy, the linear ratios are not. ratios, if given,
+// receives log(w_x / w_{x+1}) per 0-based rank (rank x-1 holds it at x; 0 where not evaluated).
+// largestGap false: the paper's rule as published, Eq. 7 on the weights themselves: the x in
+// [2, maxClusters] of the largest linear ratio (no floor), ratios receiving those; 1 still when
+// no ratio reaches singleClusterRatio (0: never).
 constexpr double kWeightFloor = 1e-3;
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
                    double singleClusterRatio, std::vector<double>* ratios = nullptr,
-                   bool logScale = true);
+                   bool largestGap = true);
 
 CfsfdpResult cfsfdp(const Eigen::MatrixXd& points, const CfsfdpOptions& options);
 
@@ -132,14 +107,9 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& points, const CfsfdpOptions& options)
 // running sum) becomes 0: stretched to [0, 1] its noise would look like structure.
 Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points);
 
-// Consecutive equal labels become segments (0-based, end exclusive, covering all points).
-// Segments whose weight (sum of `weights` over their points; empty = 1 each) is below
-// minWeight are absorbed by a neighbour, shortest first: by the neighbour whose cluster
-// mean (in `points`) is nearer to the segment's mean, the earlier one on a tie. Cluster ids
-// are then renumbered 0.. in order of first appearance.
-std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
-                                      const std::vector<double>& weights, double minWeight,
-                                      const Eigen::MatrixXd& points);
+// Consecutive equal labels become segments (0-based, end exclusive, covering all points);
+// cluster ids renumbered 0.. in order of first appearance.
+std::vector<Segment> labelsToSegments(const std::vector<int>& labels);
 
 // Clusters that take turns quickly are one behaviour: wherever at least minRuns consecutive
 // segments, each of weight at most maxRunWeight (sum of `weights` over its points; empty = 1
@@ -147,7 +117,7 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels,
 // everywhere, and the same-cluster neighbours this creates are joined; repeated until no chain
 // is left (minRuns < 2: no change). Cluster ids are renumbered 0.. in order of first appearance.
 // Why: a periodic behaviour whose cycle is longer than the context window (left knee raise,
-// right knee raise, each ~1.7 s) gives one density peak per half-cycle, and Eq. 7 counts
+// right knee raise, each ~1.7 s) gives one density peak per half-cycle, and the weights count
 // both. Distinct behaviours seldom take turns, and when they do (walk, jump, walk, jump) each
 // lasts longer than half a cycle; CMU 86 goes back to walking between other behaviours
 // (a b a c a). See pipeline.cpp kMinAlternatingRuns and kMaxHalfCycleSeconds.
@@ -161,7 +131,7 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
 // mirrorRatio * |m_a - m_b| (mirror: point row r moves to row mirrorRows[r]), the two clusters
 // become one, everywhere; repeated until no such chain is left. Cluster ids are renumbered 0..
 // in order of first appearance. Why: a left and a right knee raise are two density peaks, and
-// Eq. 7 counts both, but unlike two behaviours one is the other's mirror image; a behaviour
+// the weights count both, but unlike two behaviours one is the other's mirror image; a behaviour
 // between two visits of another (walk, turn, walk) is not. See pipeline.cpp kMirrorRatio.
 std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments,
                                                const Eigen::MatrixXd& points,

@@ -8,16 +8,18 @@
 //   key joints' tips): Y for CMU ASF/BVH. (Not the axis of largest extent: in a T-pose the
 //   arm span can exceed the height.)
 // - Every feature is invariant to where the performer stands and which way they face: only
-//   distances to the root, the root's horizontal speed and vertical velocity, and the key
-//   joints' LOCAL rotations enter; the root's own orientation never does.
+//   distances to the root, the root's horizontal speed and vertical velocity, the trunk's tilt
+//   from the vertical and the key joints' LOCAL rotations enter; the heading never does.
 #pragma once
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "motionseg/key_joints.h"
 #include "motionseg/motion.h"
+#include "motionseg/splices.h"
 
 namespace motionseg {
 
@@ -31,6 +33,10 @@ struct RawFeatures {
   // kCentreRows x frames: distance from the root (joint 0 origin) to each key joint's tip
   // (Table 1), in rest-skeleton heights.
   Eigen::MatrixXd centre;
+  // Per frame: how upright the trunk is, the vertical component of the unit vector from the root
+  // to the midpoint of the shoulders (the humerus key joints' origins): 1 standing, 0 lying,
+  // negative upside down. Distances from the root alone do not tell lying from standing.
+  std::vector<double> upright;
   // kRootVelocityRows x frames: root horizontal speed and signed vertical velocity, in
   // heights per second (Eq. 1's root displacement, heading removed).
   Eigen::MatrixXd rootVelocity;
@@ -38,6 +44,13 @@ struct RawFeatures {
   // angle-axis vector of the displacement quaternion r' r^-1 (Eq. 1) in radians per second,
   // expressed in the parent's frame.
   Eigen::MatrixXd jointVelocity;
+  // Per frame: how far the pose moved since the previous frame, the largest displacement of the
+  // root or of a key joint's tip relative to the root, in rest-skeleton heights (0 at frame 0).
+  // Unsmoothed: a splice (splices.h) is one frame's jump.
+  std::vector<double> poseStep;
+  // Frames where a new piece of recording begins (splices.h), when FeatureOptions asked for
+  // them: no difference or mean above reaches across one.
+  std::vector<int> splices;
   double bodyHeight = 1;  // file units, the divisor of every length above
   int verticalAxis = 1;   // 0 = x, 1 = y, 2 = z
 };
@@ -45,6 +58,8 @@ struct RawFeatures {
 struct FeatureOptions {
   // Half-width of the box filter applied to the per-frame finite differences, in seconds.
   double smoothingSeconds = 0.1;
+  // Splices are found with these options (splices.h); none: the motion is one piece.
+  std::optional<SpliceOptions> splices;
 };
 
 // Vertical axis (0..2) of the rest skeleton: the largest component of root-to-feet.
@@ -66,18 +81,19 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight = 
 // Behaviour context of each frame, for the density-peak clustering (cfsfdp.h): the means over
 // +-windowSeconds of the centre distances (12 rows), the key joints' angular speeds |omega|
 // (12 rows, rad/s), the root's horizontal speed and the magnitude of its vertical velocity
-// (heights/s): kContextRows x frames.
+// (heights/s) and the trunk's uprightness (RawFeatures::upright): kContextRows x frames. The
+// window never reaches across a splice (RawFeatures::splices).
 // Why not the frame features themselves: density peaks need each behaviour to be ONE compact
 // cloud. The frames of a cyclic behaviour (walking, clapping) lie on a loop in frame-feature
 // space, whose density has several arbitrary maxima, so one behaviour gets several centres
 // and a walk blends into a punch through shared poses. A window longer than one cycle
 // (about a second) collapses the loop to its centre; speeds replace signed velocities because
 // the signed mean over a cycle is about zero. ACA still works on the frame features.
-constexpr int kContextRows = 2 * kKeyJointCount + 2;
+constexpr int kContextRows = 2 * kKeyJointCount + 3;
 Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds);
 
 // What each row stands for, for display: "<joint> centre distance", "<joint> speed", "root speed",
-// "root vertical speed" (kContextRows names); and of the combined feature (kFeatureRows names):
+// "root vertical speed", "trunk uprightness" (kContextRows names); and of the combined feature (kFeatureRows names):
 // "<joint> centre distance", "root horizontal speed", "root vertical velocity", "<joint> angular
 // velocity x|y|z".
 std::vector<std::string> contextRowNames();

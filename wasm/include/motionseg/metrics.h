@@ -52,6 +52,10 @@ struct CutWindow {
 
 struct Scores {
   double accuracy = 0;   // Hungarian-matched frame accuracy (Eqs. 18-19)
+  // Frame accuracy as TMM, ACA and HACA are compared on CMU 86 by third parties: frames inside
+  // a truth transition range left out, each cluster mapped to the label most of its frames
+  // carry (many-to-one, so extra clusters cost nothing).
+  double tolerantAccuracy = 0;
   double precision = 0;  // correct reported cuts / reported cuts (Eq. 20)
   double recall = 0;     // correct reported cuts / true cuts (Eq. 21)
   int k = 0;             // clusters reported
@@ -89,6 +93,9 @@ double median(std::vector<double> values);
 // most one reported cut and vice versa; the number of correct cuts is the maximum matching.
 // Edge cases: precision = 1 when no cut is reported and none is true, 0 when none is reported
 // but some are true; recall = 1 when there are no true cuts.
+// Tolerant accuracy: as accuracy, but over the frames outside every transition range (frames
+// [endCutLo, endCutHi) of a segment with a range; truth without ranges leaves all in) and
+// with each cluster counted for its majority label there (1 when no frame is left).
 // Cut error: precision and recall only say whether a cut fell in its window; the offsets say by
 // how much each true cut was missed or hit, as boundary-error studies report it.
 Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,

@@ -4,15 +4,16 @@
 // Frames in every Segment are ORIGINAL frame numbers: 0-based, end exclusive. Segments
 // cover [0, frames) in order, without gaps or overlaps.
 //
-// Stages: features (features.h) -> timing reduction (reduction.h) -> CFSFDP on the behaviour
-// context, k from Eq. 7 on log weights, less sub-peaks and plus candidates split off by a
-// density valley, then clusters whose segments take turns (a b a b: the half-cycles of one slow
-// periodic behaviour; a b a when mirror images: its left and right sides) merged, these only
-// when k is automatic (cfsfdp.h) -> ACA on the
-// frame kernel with segments of 0.25 s to nmax reduced frames (aca.h) -> cut refinement within
-// +-1 s on the behaviour context, a post-step that is not in the paper (refine.h). `energy` is
-// ACA's trace: it does not include the refinement. What is not in the paper is an addition that
-// SegmentationParams::additions can leave out (Additions below; none of them: the paper).
+// Stages: features, with the splices where the recording jumps (features.h, splices.h) ->
+// timing reduction (reduction.h) -> CFSFDP on the behaviour context, k from the largest gap of
+// the sorted weights plus candidates split off by a density valley, then clusters whose
+// segments take turns (a b a b: the half-cycles of one slow periodic behaviour; a b a when
+// mirror images: its left and right sides) merged, these only when k is automatic (cfsfdp.h)
+// -> ACA on the frame kernel with segments of 1 to nmax reduced frames, none across a splice
+// (aca.h) -> behaviours under 1.5 s absorbed and cuts refined within +-1 s on a +-0.5 s
+// behaviour context, post-steps that are not in the paper (refine.h). `energy` is ACA's trace: it does not include the refinement.
+// What is not in the paper is an addition that SegmentationParams::additions can leave out
+// (Additions below; none of them: the paper).
 #pragma once
 #include <Eigen/Core>
 #include <functional>
@@ -29,22 +30,26 @@ namespace motionseg {
 // rank 20 (k >= 2), each point allocated to its nearest denser point's cluster (the paper names
 // no rule; this is Rodriguez & Laio's), consecutive equal labels as the initial segments, ACA
 // with segments of 1 to nmax reduced frames, no refinement. A forced k applies either way.
+// (Earlier additions that did not earn their keep on the development benchmark, and were
+// removed: docs/pipeline.md.)
 struct Additions {
   bool context = true;      // CFSFDP (and the refinement) work on the +-1 s behaviour context,
                             // not on the frame features
-  bool countChecks = true;  // k: Eq. 7 on log weights, k = 1 possible, at most one cluster per
-                            // 1.5 s, sub-peak and split tests (cfsfdp.h)
-  bool absorbShort = true;  // initial segments under 0.5 s absorbed by a neighbour
+  bool countChecks = true;  // k: the largest gap of the sorted weights (not Eq. 7), k = 1
+                            // possible, at most one cluster per 1.5 s, the split test (cfsfdp.h)
   bool mergeTurns = true;   // clusters that take turns (a b a b) or mirror each other merged
   bool windows = true;      // takes over a minute segmented in linked windows
-  bool minSegment = true;   // ACA segments of at least 0.25 s
+  bool minBehaviour = true;  // behaviours under 1.5 s absorbed by a neighbour, unless a whole
+                             // spliced piece (refine.h absorbShortBehaviours)
   bool refinement = true;   // cuts refined on the context (refine.h); without it `segments` are
-                            // ACA's and `cutDecisions` is empty
+                            // ACA's (after the absorption) and `cutDecisions` is empty
+  bool splices = true;      // a splice (splices.h) is a cut no segment, feature window or
+                            // refinement reaches across
   static Additions none() { return {false, false, false, false, false, false, false}; }
   bool operator==(const Additions& o) const {
-    return context == o.context && countChecks == o.countChecks && absorbShort == o.absorbShort &&
-           mergeTurns == o.mergeTurns && windows == o.windows && minSegment == o.minSegment &&
-           refinement == o.refinement;
+    return context == o.context && countChecks == o.countChecks && mergeTurns == o.mergeTurns &&
+           windows == o.windows && minBehaviour == o.minBehaviour && refinement == o.refinement &&
+           splices == o.splices;
   }
   bool operator!=(const Additions& o) const { return !(*this == o); }
 };
@@ -105,6 +110,9 @@ struct SegmentationResult {
                                        // their clusters linked (cfsfdp.h linkWindows); the
                                        // decision graph below is the whole take's either way
 
+  std::vector<int> splices;  // original frames where the recording jumps (splices.h); empty
+                             // when the addition is left out
+
   // Timing reduction: reduced frame r stands for original frames
   // [reducedStart[r], reducedStart[r + 1]) (the last one ends at `frames`).
   std::vector<int> reducedStart;
@@ -114,12 +122,11 @@ struct SegmentationResult {
   std::vector<double> rho, delta, weight;
   std::vector<int> centers;           // reduced-frame indices of the chosen centres
   std::vector<double> sortedWeights;  // weights in descending order (Fig. 5)
-  std::vector<double> inflectionRatio;  // Eq. 7's ratio per rank (Fig. 6)
+  std::vector<double> inflectionRatio;  // per rank, what the count maximised (cfsfdp.h
+                                        // findInflection: log gap, or Eq. 7's ratio, Fig. 6)
   int inflection = 0;                 // rank of the inflection point: candidates = ranks [0, inflection)
   std::vector<int> splitRanks;        // ranks >= inflection added as centres by the split test
                                       // (cfsfdp.h: a deep density valley to the nearest denser point)
-  std::vector<int> subPeakRanks;      // candidate ranks dropped as sub-peaks (cfsfdp.h); the
-                                      // other candidates are the centres
 
   std::vector<double> energy;         // ACA energy J_aca after initialisation and each iteration
   std::vector<std::vector<Segment>> acaTrace;  // the segmentation behind each energy entry,

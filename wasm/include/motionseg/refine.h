@@ -50,8 +50,25 @@ struct CutEvidence {
   int first = 0;  // reduced frame of toBefore[0] and toAfter[0]
   std::vector<double> toBefore, toAfter;
 };
+// fixedCuts (increasing reduced frames, e.g. splices): a cut there stays, and no cut moves
+// across one.
 void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
                 const std::vector<int>& firstFrame, double reachFrames,
-                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence = nullptr);
+                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence = nullptr,
+                const std::vector<int>& fixedCuts = {});
+
+// Behaviours shorter than minWeight (the sum of `weights` over their frames, i.e. original
+// frames) are absorbed by a neighbour, shortest first, into the neighbour whose cluster has the
+// nearer mean context; then neighbours of one cluster are joined. A segment that is a whole
+// piece of recording (both its ends a splice in `fixedCuts`, or an end of the take) stays, and
+// none is absorbed across a splice. Why: ACA and CFSFDP leave short one-off segments where one
+// behaviour turns into another (a turn before a walk ends, sitting down), and no behaviour a
+// user wants as a clip is that short; a whole spliced piece is a behaviour however short.
+// segments: a partition of the reduced frames, neighbours of different clusters. Cluster ids
+// are unchanged (a cluster may empty). Deterministic: ties go to the earlier segment and, for
+// the neighbour, to the earlier one.
+void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                           double minWeight, std::vector<Segment>& segments,
+                           const std::vector<int>& fixedCuts = {});
 
 }  // namespace motionseg

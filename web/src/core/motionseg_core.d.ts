@@ -51,7 +51,6 @@ export interface RawTeaching {
   sortedWeights: Float64Array;
   inflectionRatio: Float64Array;
   inflection: number;
-  subPeakRanks: Int32Array;
   splitRanks: Int32Array;
   energy: Float64Array;
   similaritySize: number;

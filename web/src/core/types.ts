@@ -38,7 +38,7 @@ export type SegmentMethod = 'motionseg' | 'paper';
 
 export interface SegmentParams {
   method?: SegmentMethod;
-  /** Additions to leave out, comma-separated (README, CLI): context, k-checks, absorb, merges, windows, min-segment, refinement. */
+  /** Additions to leave out, comma-separated (README, CLI): context, k-checks, merges, windows, min-behaviour, refinement, splices. */
   without?: string;
   k?: number; // CFSFDP neighbours K (paper: 5)
   nmax?: number; // longest ACA segment in reduced frames (paper: 60)
@@ -62,13 +62,12 @@ export interface Teaching {
   sortedWeights: Float64Array;
   inflectionRatio: Float64Array;
   inflection: number; // Eq. 7: centre candidates are ranks [0, inflection)
-  subPeakRanks: Int32Array; // candidate ranks dropped as sub-peaks of a denser centre
   splitRanks: Int32Array; // ranks after the inflection added as centres (a deep density valley)
   energy: Float64Array; // per ACA iteration (index 0: after initialisation)
   similaritySize: number;
   similarity: Float32Array; // similaritySize^2, row-major
   similarityFrames: Int32Array; // original frame of each grid row
-  /** What each row of `space` stands for: the behaviour context's 26 rows, or the frame features' 50. */
+  /** What each row of `space` stands for: the behaviour context's 27 rows, or the frame features' 50. */
   spaceRows: string[];
   /** The space CFSFDP clustered, per reduced frame, rows normalised to [0, 1]: space[row * n + r]. */
   space: Float32Array;
@@ -81,9 +80,11 @@ export interface SegmentationResult {
   fps: number;
   k: number;
   segments: Segment[];
+  /** Frames where the recording jumps from one pose to another (clips joined one after another): each is a cut. */
+  splices: number[];
   /** windows: the first frame of each window the initial segmentation was made in; more than one on a long take, their clusters linked. */
   initial: { k: number; windows: number[]; segments: Segment[] };
-  /** ACA's result before the cut refinement (not in the paper): the same segments, cuts unmoved. */
+  /** ACA's result, behaviours under 1.5 s absorbed, before the cut refinement (neither in the paper): the same segments, cuts unmoved. */
   aca: {
     segments: Segment[];
     /** The segmentation behind each energy entry (ACA's start, then each kept iteration), in the result's cluster ids. */
@@ -91,7 +92,7 @@ export interface SegmentationResult {
   };
   /**
    * What placed each cut between two behaviours (the refinement): over the frames weighed, the
-   * squared distance of the ±1 s behaviour context to the mean of the cluster before the cut and
+   * squared distance of the ±0.5 s behaviour context to the mean of the cluster before the cut and
    * of the one after. One per cut, in order; frames are original frames.
    */
   cut_decisions: { cut: number; aca: number; frames: number[]; to_before: number[]; to_after: number[] }[];

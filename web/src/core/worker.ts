@@ -40,7 +40,7 @@ function teachingBuffers(result: SegmentationResult): Transferable[] {
   const t = result.teaching;
   return [
     t.reducedStart, t.reducedWeight, t.rho, t.delta, t.weight, t.centers, t.sortedWeights,
-    t.inflectionRatio, t.subPeakRanks, t.splitRanks, t.energy, t.similarity, t.similarityFrames, t.space, t.motionAmount,
+    t.inflectionRatio, t.splitRanks, t.energy, t.similarity, t.similarityFrames, t.space, t.motionAmount,
   ].map((array) => array.buffer);
 }
 

@@ -38,12 +38,12 @@ export const METHODS: readonly { value: SegmentMethod; label: string; explain: s
  */
 export const ADDITIONS: readonly { name: string; label: string }[] = [
   { name: 'context', label: 'CFSFDP on the ±1 s behaviour context' },
-  { name: 'k-checks', label: 'Checks on k (log Eq. 7, sub-peaks, splits)' },
-  { name: 'absorb', label: 'Initial segments under 0.5 s absorbed' },
+  { name: 'k-checks', label: 'Checks on k (largest weight gap, splits)' },
   { name: 'merges', label: 'Clusters that take turns merged' },
   { name: 'windows', label: 'Takes over a minute in linked windows' },
-  { name: 'min-segment', label: 'ACA segments of at least 0.25 s' },
+  { name: 'min-behaviour', label: 'Behaviours under 1.5 s absorbed' },
   { name: 'refinement', label: 'Cuts refined after ACA' },
+  { name: 'splices', label: 'Splices (where the recording jumps) are cuts' },
 ];
 
 export function defaultParams(): SegmentParams {

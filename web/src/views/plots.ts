@@ -236,20 +236,12 @@ export class TeachingPlots {
     this.weightOrder = ascendingOrder(Array.from(t.weight, (w) => -w));
     const xs = Array.from({ length: this.shownRanks }, (_, i) => i + 1);
     const ys = xs.map((_, i) => t.sortedWeights[i]);
-    // Eq. 7's candidates, less those dropped as sub-peaks of a denser centre (no density
-    // valley between them): drawn hollow, so the plot shows every step that sets k; plus the
-    // ranks after the inflection that a deep valley makes centres (split test), drawn filled.
-    const subPeak = new Set(t.subPeakRanks);
+    // The candidates before the inflection, plus the ranks after it that a deep valley makes
+    // centres (split test): every step that sets k.
     const split = new Set(t.splitRanks);
-    const isCandidate = (i: number) => i < t.inflection;
-    const centres = xs.map((_, i) => ((isCandidate(i) && !subPeak.has(i)) || split.has(i) ? t.sortedWeights[i] : null));
-    const subPeaks = xs.map((_, i) => (isCandidate(i) && subPeak.has(i) ? t.sortedWeights[i] : null));
-    const k = t.inflection - subPeak.size + split.size;
-    const steps = [
-      ...(subPeak.size === 0 ? [] : [`${subPeak.size} sub-peak${subPeak.size === 1 ? '' : 's'} dropped`]),
-      ...(split.size === 0 ? [] : [`${split.size} split off by a valley`]),
-    ];
-    const dropped = steps.length === 0 ? '' : ` (${t.inflection} at the inflection, ${steps.join(', ')})`;
+    const centres = xs.map((_, i) => (i < t.inflection || split.has(i) ? t.sortedWeights[i] : null));
+    const k = t.inflection + split.size;
+    const dropped = split.size === 0 ? '' : ` (${t.inflection} at the inflection, ${split.size} split off by a valley)`;
     // A long take's k comes from its windows (pipeline.cpp kLongTakeSeconds); the curve is still
     // the whole take's, which shows why: it has no clear knee.
     const windows = initial.windows.length;
@@ -269,7 +261,6 @@ export class TeachingPlots {
         {},
         { stroke: '#4aa3ff', width: 1.5, points: { show: true, space: 0, size: 3, fill: '#4aa3ff' } },
         { stroke: CENTRE, paths: () => null, points: { show: true, space: 0, size: 8, fill: CENTRE, stroke: '#0f161d' } },
-        { stroke: CENTRE, paths: () => null, points: { show: true, space: 0, size: 8, width: 1.5, fill: '#0f161d', stroke: CENTRE } },
       ],
       hooks: {
         draw: [
@@ -290,7 +281,7 @@ export class TeachingPlots {
         ],
       },
     };
-    this.weights = new uPlot(opts, [xs, ys, centres, subPeaks] as uPlot.AlignedData, this.els.weights);
+    this.weights = new uPlot(opts, [xs, ys, centres] as uPlot.AlignedData, this.els.weights);
     this.els.weights.dataset.ranks = String(this.shownRanks);
     this.hookNearest(this.weights, false, (x) => {
       const rank = Math.round(this.weights!.posToVal(x, 'x')) - 1;
@@ -644,7 +635,7 @@ export class TeachingPlots {
 // its reduced frame's value), so it lines up with the timeline; the result's cuts across it.
 
 const SPACE_GUTTER = 132; // px for the group labels on the left
-const SPACE_ROW = { context: 7, features: 4 }; // px per row: 26 rows of context, 50 of features
+const SPACE_ROW = { context: 7, features: 4 }; // px per row: 27 rows of context, 50 of features
 const SPACE_COLUMNS = 2048; // at most this many image columns; the canvas stretches them
 
 function spaceRowHeight(rows: number): number {

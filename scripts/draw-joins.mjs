@@ -1,0 +1,149 @@
+#!/usr/bin/env node
+// Draws the bench's HDM05 joins from seeds and writes them into bench/manifest.json, so the
+// joins are fixed, reproducible and written out in full (the manifest says which clips, in
+// which order, each join plays).
+//
+//   node scripts/draw-joins.mjs [--data DIR] [--check]
+//
+// The 127 single-action cuts of actors bd and bk (hdm05_cuts_jointlearning and
+// hdm05_cuts_extra) are split in two by kSplitSeed, class by class and actor by actor, so both
+// halves hold every class of every actor: a tuning half, on which constants may be chosen, and
+// a test half that is only ever reported. Each join plays 6-10 clips of one actor from one half,
+// drawn uniformly from that half's clips without reuse and never the same label twice in a
+// row. The bench plays them as they are: root re-aligned at each seam, no blending.
+// --check: exit 1 if the manifest's joins are not the ones these seeds draw.
+import { readFileSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const kSplitSeed = 20261218;
+const kJoinsPerActorAndHalf = 10;
+const kClips = [6, 10];
+const kFolders = ['hdm05_cuts_jointlearning', 'hdm05_cuts_extra'];
+const kActors = ['bd', 'bk'];
+const kHalves = ['tuning', 'test'];
+
+const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const manifestPath = path.join(repo, 'bench/manifest.json');
+const args = process.argv.slice(2);
+const dataArg = args.indexOf('--data');
+const data = dataArg >= 0 ? args[dataArg + 1] : process.env.MOTIONSEG_DATA ?? path.join(repo, '../shared/data');
+
+// mulberry32: a small, well-mixed 32-bit generator; the same numbers on every platform.
+function random(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+const pick = (next, n) => Math.floor(next() * n);
+function shuffle(next, list) {
+  for (let i = list.length - 1; i > 0; --i) {
+    const j = pick(next, i + 1);
+    [list[i], list[j]] = [list[j], list[i]];
+  }
+  return list;
+}
+
+function readCuts() {
+  const cuts = [];
+  for (const folder of kFolders) {
+    const lines = readFileSync(path.join(data, folder, 'cuts_labels.csv'), 'utf8').trim().split(/\r?\n/).slice(1);
+    for (const line of lines) {
+      const [file, actor, label] = line.split(',');
+      cuts.push({ path: `${folder}/${file}`, actor, label });
+    }
+  }
+  return cuts.sort((a, b) => (a.path < b.path ? -1 : 1));
+}
+
+// Half 0 or 1 of every cut: each (actor, label) group shuffled, then dealt alternately, the
+// odd one out going to the half that has fewer clips so far.
+function splitHalves(cuts) {
+  const next = random(kSplitSeed);
+  const groups = new Map();
+  for (const cut of cuts) {
+    const key = `${cut.actor}/${cut.label}`;
+    if (!groups.has(key)) groups.set(key, []);
+    groups.get(key).push(cut);
+  }
+  const sizes = [0, 0];
+  const halves = [[], []];
+  for (const key of [...groups.keys()].sort()) {
+    const group = shuffle(next, groups.get(key));
+    const first = sizes[0] <= sizes[1] ? 0 : 1;
+    group.forEach((cut, i) => halves[(first + i) % 2].push(cut));
+    sizes[0] = halves[0].length;
+    sizes[1] = halves[1].length;
+  }
+  return halves;
+}
+
+function drawJoin(pool, seed) {
+  const next = random(seed);
+  const count = kClips[0] + pick(next, kClips[1] - kClips[0] + 1);
+  const clips = [];
+  const used = new Set();
+  while (clips.length < count) {
+    const previous = clips.length ? clips[clips.length - 1].label : null;
+    const allowed = pool.filter((cut) => !used.has(cut.path) && cut.label !== previous);
+    if (!allowed.length) break;
+    const cut = allowed[pick(next, allowed.length)];
+    used.add(cut.path);
+    clips.push(cut);
+  }
+  return clips;
+}
+
+function drawAll() {
+  const halves = splitHalves(readCuts());
+  const entries = [];
+  kHalves.forEach((half, h) => {
+    kActors.forEach((actor, a) => {
+      const pool = halves[h].filter((cut) => cut.actor === actor);
+      for (let j = 0; j < kJoinsPerActorAndHalf; ++j) {
+        const seed = 1000 * (h + 1) + 100 * a + j + 1;
+        entries.push({
+          name: `hdm05_${half}_${actor}_${String(j + 1).padStart(2, '0')}`,
+          group: `hdm05_${half}`,
+          seed,
+          join: {
+            asf: `hdm05_cuts_jointlearning/HDM_${actor}.asf`,
+            cuts_csv: kFolders.map((folder) => `${folder}/cuts_labels.csv`),
+            cuts: drawJoin(pool, seed).map((cut) => cut.path),
+          },
+        });
+      }
+    });
+  });
+  return entries;
+}
+
+const manifest = JSON.parse(readFileSync(manifestPath, 'utf8'));
+const drawn = drawAll();
+const kept = manifest.sequences.filter((entry) => !/^hdm05_(tuning|test)$/.test(entry.group ?? ''));
+if (args.includes('--check')) {
+  const current = manifest.sequences.filter((entry) => /^hdm05_(tuning|test)$/.test(entry.group ?? ''));
+  if (JSON.stringify(current) !== JSON.stringify(drawn)) {
+    console.error('draw-joins: bench/manifest.json does not hold the joins its seeds draw; run scripts/draw-joins.mjs');
+    process.exit(1);
+  }
+  console.log(`draw-joins: the manifest's ${drawn.length} joins are the ones their seeds draw`);
+  process.exit(0);
+}
+// The joins go after the whole takes, before the sequences not in any mean.
+const firstOther = kept.findIndex((entry) => entry.group === 'long' || entry.group === 'synth');
+const at = firstOther < 0 ? kept.length : firstOther;
+manifest.sequences = [...kept.slice(0, at), ...drawn, ...kept.slice(at)];
+manifest.join_split = { seed: kSplitSeed, joins_per_actor_and_half: kJoinsPerActorAndHalf, clips: kClips };
+// One entry a line keeps the manifest readable and its diffs small.
+const lines = manifest.sequences.map((entry) => '    ' + JSON.stringify(entry));
+const head = { ...manifest };
+delete head.sequences;
+const headText = JSON.stringify(head, null, 2).replace(/\n}$/, '');
+writeFileSync(manifestPath, `${headText},\n  "sequences": [\n${lines.join(',\n')}\n  ]\n}\n`);
+console.log(`draw-joins: ${drawn.length} joins written to bench/manifest.json`);
