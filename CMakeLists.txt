@@ -50,6 +50,7 @@ else()
     target_include_directories(motionseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/wasm/src)
     target_compile_definitions(motionseg_tests PRIVATE
       MOTIONSEG_SHARED_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
+      MOTIONSEG_BENCH_MANIFEST="${CMAKE_CURRENT_SOURCE_DIR}/bench/manifest.json"
       MOTIONSEG_CLI="$<TARGET_FILE:motionseg>")
     gtest_discover_tests(motionseg_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()

@@ -651,14 +651,14 @@ cases.push(
       const space = page.locator('#plot-space canvas');
       await space.scrollIntoViewIfNeeded();
       const title = await page.locator('#plot-space .u-title').textContent();
-      assert(/^Behaviour context: 26 rows × \d+ reduced frames$/.test(title), `the context plot's title: ${title}`);
+      assert(/^Behaviour context: 27 rows × \d+ reduced frames$/.test(title), `the context plot's title: ${title}`);
       const spaceBox = await space.boundingBox();
       const gutter = 132;
       await page.mouse.move(spaceBox.x + gutter + (spaceBox.width - gutter) * 0.25, spaceBox.y + spaceBox.height - 2);
       const fromSpace = Number(await page.locator('.plots').getAttribute('data-hover-frame'));
       assert(Math.abs(fromSpace - (last + 1) * 0.25) <= 2, `a quarter across the context is a quarter through the take (${fromSpace})`);
       const readout = await page.getByTestId('space-readout').textContent();
-      assert(new RegExp(`^frame ${fromSpace}: root vertical speed [01]\\.\\d\\d `).test(readout), `the bottom row is the root's vertical speed: ${readout}`);
+      assert(new RegExp(`^frame ${fromSpace}: trunk uprightness [01]\\.\\d\\d `).test(readout), `the bottom row is the trunk's uprightness: ${readout}`);
       // A click shows that frame in the viewer.
       await page.mouse.click(spaceBox.x + gutter + (spaceBox.width - gutter) * 0.25, spaceBox.y + spaceBox.height - 2);
       const shown = (await frameCounter(page)).frame;

@@ -481,6 +481,24 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
   EXPECT_EQ(nlohmann::json::parse(seg.out)["splices"], nlohmann::json::array({244}));
 }
 
+// The regression floor of issue 15: the HDM05 test half, never tuned on, with the project's
+// own manifest. A little under today's 0.870 / 0.912 / 1.000, so that a change that loses
+// quality there fails; and its joins are the ones their seeds draw (scripts/draw-joins.mjs).
+TEST(CliBench, TheTestHalfKeepsItsScores) {
+  MOTIONSEG_REQUIRE_DATA();
+  const fs::path dir = scratch() / "test_half";
+  Output o = run("bench --manifest '" + test::benchManifest() + "' --data '" + test::sharedDataDir() + "' --out '" +
+                 dir.string() + "' --group hdm05_test --quick");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  const nlohmann::json results = nlohmann::json::parse(slurp(dir / "results.json"));
+  const nlohmann::json& half = results["groups"]["hdm05_test"];
+  EXPECT_EQ(half["sequences"], 20);
+  EXPECT_GE(half["final"]["accuracy"].get<double>(), 0.85);
+  EXPECT_GE(half["final"]["precision"].get<double>(), 0.88);
+  EXPECT_GE(half["final"]["recall"].get<double>(), 0.95);
+  EXPECT_GE(half["worst"]["accuracy"].get<double>(), 0.6);
+}
+
 TEST(CliBench, JoinsWholeTakesWithTheirTruth) {
   const fs::path dir = scratch() / "takes";
   fs::create_directories(dir);

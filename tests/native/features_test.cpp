@@ -153,6 +153,25 @@ TEST(Features, ContextIsSteadyWithinAPeriodicBehaviour) {
   EXPECT_GT(range(frame, 130, 470), 5 * withinWalk / across * (frame.col(300) - frame.col(900)).norm());
 }
 
+TEST(Features, UprightnessTellsLyingFromStanding) {
+  // Standing: the shoulders straight above the root. Lying on the back: the root turned a
+  // quarter about X, the shoulders level with it; the distances from the root are the same.
+  Motion m = fixtureSkeleton(120, 2);
+  rotationAt(m, 1, kRoot) = aroundAxis(Eigen::Vector3d::UnitX(), -kPi / 2);
+  const RawFeatures raw = featuresOf(m);
+  EXPECT_NEAR(raw.upright[0], 1.0, 1e-9);
+  EXPECT_NEAR(raw.upright[1], 0.0, 1e-9);
+  EXPECT_LT((raw.centre.col(0) - raw.centre.col(1)).norm(), 1e-9);
+  // It is the context's last row, the same whichever way the performer faces.
+  const Eigen::MatrixXd context = contextFeatures(raw, 120, 0);
+  EXPECT_EQ(context(kContextRows - 1, 1), raw.upright[1]);
+  EXPECT_EQ(contextRowNames().back(), "trunk uprightness");
+  Motion turned = m;
+  for (int f = 0; f < 2; ++f) rotationAt(turned, f, kRoot) = aroundAxis(Eigen::Vector3d::UnitY(), 1.0) * rotationAt(turned, f, kRoot);
+  const RawFeatures turnedRaw = featuresOf(turned);
+  EXPECT_NEAR(turnedRaw.upright[1], raw.upright[1], 1e-9);
+}
+
 TEST(Features, ContextMirrorSwapsLeftAndRight) {
   const std::vector<int> mirror = contextMirrorRows();
   ASSERT_EQ(int(mirror.size()), kContextRows);
@@ -162,8 +181,9 @@ TEST(Features, ContextMirrorSwapsLeftAndRight) {
   EXPECT_EQ(mirror[0], 3);
   EXPECT_EQ(mirror[8], 11);
   EXPECT_EQ(mirror[kCentreRows + 2], kCentreRows + 5);
+  EXPECT_EQ(mirror[kContextRows - 3], kContextRows - 3);  // root speed
   EXPECT_EQ(mirror[kContextRows - 2], kContextRows - 2);
-  EXPECT_EQ(mirror[kContextRows - 1], kContextRows - 1);
+  EXPECT_EQ(mirror[kContextRows - 1], kContextRows - 1);  // uprightness
 }
 
 TEST(Features, EmptyAndSingleFrameMotions) {

@@ -177,6 +177,26 @@ TEST(Evaluate, TransitionRangeReplacesTheTolerance) {
   EXPECT_EQ(s.trueCutWindows[1].lo, 1140);
 }
 
+TEST(Evaluate, TolerantAccuracyLeavesTransitionsOutAndMapsClustersToTheirMajority) {
+  auto truth = truthOf({{100, "walk"}, {200, "jump"}, {300, "walk"}});
+  // Three clusters for two labels: one-to-one accuracy loses the third cluster's frames, the
+  // tolerant accuracy counts each cluster for its majority label.
+  Scores s = evaluate({{0, 100, 0}, {100, 200, 1}, {200, 300, 2}}, truth, 300, 120);
+  EXPECT_DOUBLE_EQ(s.accuracy, 200.0 / 300);
+  EXPECT_DOUBLE_EQ(s.tolerantAccuracy, 1.0);
+  // Two clusters, the cut 10 frames late: cluster 1 holds 90 jump and 100 walk frames and counts
+  // as walk.
+  Scores late = evaluate({{0, 110, 0}, {110, 300, 1}}, truth, 300, 120);
+  EXPECT_DOUBLE_EQ(late.tolerantAccuracy, 200.0 / 300);
+  // A cut 10 frames late is 10 frames wrong, unless the truth's transition range covers them.
+  truth[0].endCutLo = 95;
+  truth[0].endCutHi = 112;
+  Scores ranged = evaluate({{0, 110, 0}, {110, 200, 1}, {200, 300, 0}}, truth, 300, 120);
+  EXPECT_DOUBLE_EQ(ranged.tolerantAccuracy, 1.0);  // frames [95, 112) are left out
+  EXPECT_DOUBLE_EQ(evaluate({{0, 110, 0}, {110, 200, 1}, {200, 300, 0}}, truthOf({{100, "walk"}, {200, "jump"}, {300, "walk"}}), 300, 120).tolerantAccuracy,
+                   290.0 / 300);
+}
+
 TEST(Evaluate, EachTrueCutMatchesAtMostOneReportedCut) {
   auto truth = truthOf({{600, "a"}, {1200, "b"}});
   // Three reported cuts near 600, one true cut: one correct.

@@ -169,32 +169,21 @@ TEST(Pipeline, FillsEveryTeachingOutput) {
 }
 
 // ACA's own cuts are reported beside the refined ones: the same segments and clusters, each cut
-// moved by at most the refinement's reach (1 s, plus the reduced frame it snaps to), unless a
-// moved cut left a behaviour under the shortest (refine.h absorbShortBehaviours): then that one
-// is gone and every final cut is still one of ACA's, moved as far at most.
+// moved by at most the refinement's reach (1 s, plus the reduced frame it snaps to).
 TEST(Pipeline, ReportsWhereAcaPutEachCut) {
   for (std::uint64_t seed : {1, 5, 9}) {
     SynthOptions options;
     options.seed = seed;
     const SegmentationResult r = segmentMotion(synthesize(options).motion, {});
     expectPartition(r.acaSegments, r.frames);
-    ASSERT_LE(r.segments.size(), r.acaSegments.size()) << seed;
+    ASSERT_EQ(r.acaSegments.size(), r.segments.size()) << seed;
     const int reach = 120 + 4 * r.params.maxRun;
     int moved = 0;
-    if (r.acaSegments.size() == r.segments.size()) {
-      for (std::size_t i = 0; i < r.segments.size(); ++i) {
-        EXPECT_EQ(r.acaSegments[i].cluster, r.segments[i].cluster) << seed << " " << i;
-        const int shift = std::abs(r.acaSegments[i].start - r.segments[i].start);
-        EXPECT_LE(shift, reach) << seed << " " << i;
-        moved += shift > 0;
-      }
-    } else {
-      for (std::size_t i = 1; i < r.segments.size(); ++i) {
-        int nearest = r.frames;
-        for (const Segment& a : r.acaSegments) nearest = std::min(nearest, std::abs(a.start - r.segments[i].start));
-        EXPECT_LE(nearest, reach) << seed << " " << i;
-        moved += nearest > 0;
-      }
+    for (std::size_t i = 0; i < r.segments.size(); ++i) {
+      EXPECT_EQ(r.acaSegments[i].cluster, r.segments[i].cluster) << seed << " " << i;
+      const int shift = std::abs(r.acaSegments[i].start - r.segments[i].start);
+      EXPECT_LE(shift, reach) << seed << " " << i;
+      moved += shift > 0;
     }
     EXPECT_GT(moved, 0) << "seed " << seed << ": the refinement moved no cut at all";
     // Every behaviour lasts 1.5 s at least (no splices in the sample).
@@ -207,7 +196,7 @@ TEST(Pipeline, ReportsWhereAcaPutEachCut) {
     for (std::size_t c = 0; c < r.cutDecisions.size(); ++c) {
       const auto& d = r.cutDecisions[c];
       EXPECT_EQ(d.cut, r.segments[c + 1].start);
-      EXPECT_TRUE(std::any_of(r.acaSegments.begin(), r.acaSegments.end(), [&](const Segment& a) { return a.start == d.aca; }));
+      EXPECT_EQ(d.aca, r.acaSegments[c + 1].start);
       ASSERT_EQ(d.toBefore.size(), d.frames.size());
       ASSERT_EQ(d.toAfter.size(), d.frames.size());
       ASSERT_FALSE(d.frames.empty());
@@ -267,8 +256,13 @@ TEST(Pipeline, ThePaperAsPublishedRunsOnlyThePapersStages) {
   noWindows.additions.windows = false;
   const SegmentationResult unrefined = segmentMotion(m, noRefinement), whole = segmentMotion(m, noWindows);
   EXPECT_TRUE(unrefined.cutDecisions.empty());
-  ASSERT_EQ(unrefined.segments.size(), ours.acaSegments.size());
-  for (std::size_t i = 0; i < unrefined.segments.size(); ++i) EXPECT_EQ(unrefined.segments[i].start, ours.acaSegments[i].start);
+  // ACA's cuts of our result are cuts of the unrefined one (fewer where the refinement left a
+  // behaviour too short, which was then absorbed).
+  ASSERT_LE(ours.acaSegments.size(), unrefined.segments.size());
+  for (const Segment& s : ours.acaSegments)
+    EXPECT_TRUE(std::any_of(unrefined.segments.begin(), unrefined.segments.end(),
+                            [&](const Segment& u) { return u.start == s.start; }))
+        << s.start;
   EXPECT_EQ(unrefined.initialWindows, ours.initialWindows);
   EXPECT_EQ(whole.initialWindows, std::vector<int>{0});
   EXPECT_FALSE(whole.cutDecisions.empty());

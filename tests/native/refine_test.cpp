@@ -108,3 +108,53 @@ TEST(RefineCuts, RejectsInconsistentInput) {
   EXPECT_THROW(refineCuts(s.context, {1.0, 2.0}, s.firstFrame, 10.0, fine), std::invalid_argument);
   EXPECT_THROW(refineCuts(s.context, s.weights, s.firstFrame, -1.0, fine), std::invalid_argument);
 }
+
+TEST(AbsorbShortBehaviours, AShortBehaviourJoinsTheNeighbourItResembles) {
+  // Context 0 for A, 1 for B; a short run at 0.9 between them goes to B, at 0.1 to A.
+  Eigen::MatrixXd x(1, 30);
+  for (int i = 0; i < 30; ++i) x(0, i) = i < 12 ? 0.0 : i < 15 ? 0.9 : 1.0;
+  const std::vector<double> weights(30, 4.0);  // each reduced frame stands for 4 frames
+  std::vector<Segment> segments = {{0, 12, 0}, {12, 15, 2}, {15, 30, 1}};
+  absorbShortBehaviours(x, weights, 20.0, segments);  // 12 frames < 20
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(segments[1].start, 12);
+  EXPECT_EQ(segments[1].cluster, 1);
+  for (int i = 12; i < 15; ++i) x(0, i) = 0.1;
+  segments = {{0, 12, 0}, {12, 15, 2}, {15, 30, 1}};
+  absorbShortBehaviours(x, weights, 20.0, segments);
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(segments[0].end, 15);
+  EXPECT_EQ(segments[0].cluster, 0);
+  // Long enough (12 frames against a minimum of 12): kept. No minimum: nothing changes.
+  segments = {{0, 12, 0}, {12, 15, 2}, {15, 30, 1}};
+  absorbShortBehaviours(x, weights, 12.0, segments);
+  EXPECT_EQ(segments.size(), 3u);
+  absorbShortBehaviours(x, weights, 0.0, segments);
+  EXPECT_EQ(segments.size(), 3u);
+  // Shortest first, and a behaviour between two visits of one cluster joins them into one.
+  segments = {{0, 12, 0}, {12, 13, 1}, {13, 30, 0}};
+  absorbShortBehaviours(x, weights, 20.0, segments);
+  ASSERT_EQ(segments.size(), 1u);
+  EXPECT_EQ(segments[0].end, 30);
+}
+
+TEST(AbsorbShortBehaviours, AWholeSplicedPieceStaysAndNoneGoesAcrossASplice) {
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(1, 30);
+  const std::vector<double> weights(30, 4.0);
+  // [12, 15) between two splices is a whole piece of recording: a short action, kept.
+  std::vector<Segment> segments = {{0, 12, 0}, {12, 15, 1}, {15, 30, 2}};
+  absorbShortBehaviours(x, weights, 20.0, segments, {12, 15});
+  EXPECT_EQ(segments.size(), 3u);
+  // A splice at its start only: it can go forward, not back.
+  for (int i = 0; i < 12; ++i) x(0, i) = 0.5;  // it resembles the segment before...
+  segments = {{0, 12, 0}, {12, 15, 1}, {15, 30, 2}};
+  absorbShortBehaviours(x, weights, 20.0, segments, {12});
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(segments[0].end, 12);  // ...but the splice keeps it from there
+  EXPECT_EQ(segments[1].cluster, 2);
+  // The first segment of the take, up to a splice, is a whole piece too.
+  segments = {{0, 3, 0}, {3, 30, 1}};
+  absorbShortBehaviours(x, weights, 20.0, segments, {3});
+  EXPECT_EQ(segments.size(), 2u);
+  EXPECT_THROW(absorbShortBehaviours(x, {1.0}, 20.0, segments), std::invalid_argument);
+}

@@ -24,6 +24,9 @@ inline std::string dataPath(const std::string& relative) { return sharedDataDir(
 // Path of the native CLI built beside the tests.
 inline std::string cliPath() { return MOTIONSEG_CLI; }
 
+// The project's benchmark manifest (bench/manifest.json).
+inline std::string benchManifest() { return MOTIONSEG_BENCH_MANIFEST; }
+
 }  // namespace motionseg::test
 
 #define MOTIONSEG_REQUIRE_DATA()                                                        \

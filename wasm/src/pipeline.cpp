@@ -314,7 +314,6 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
     const double minBehaviour = additions.minBehaviour ? kMinBehaviourSeconds * rate : 0.0;
     absorbShortBehaviours(context, red.weight, minBehaviour, behaviours, reducedSplices);
-    result.acaSegments = toOriginal(behaviours, red, frames);
     std::vector<CutEvidence> evidence;
     if (additions.refinement) {
       refineCuts(refinementContext(raw, red, motion.fps, additions), red.weight, red.start,
@@ -339,6 +338,12 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
       result.cutDecisions.push_back(std::move(decision));
     }
     result.segments = toOriginal(behaviours, red, frames);
+    // ACA's result as the user sees it: the same behaviours, each cut where ACA put it.
+    std::vector<Segment> unrefined = behaviours;
+    for (const CutEvidence& e : evidence)
+      for (std::size_t i = 1; i < unrefined.size(); ++i)
+        if (unrefined[i].start == e.cut) unrefined[i].start = unrefined[i - 1].end = e.aca;
+    result.acaSegments = toOriginal(unrefined, red, frames);
 
     // The similarity matrix for display, on an evenly spaced grid of reduced frames.
     const int size = std::min(n, kSimilarityGrid);

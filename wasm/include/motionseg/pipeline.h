@@ -101,7 +101,8 @@ struct SegmentationResult {
   int k = 0;                       // clusters in the final (ACA) result
   std::vector<Segment> segments;   // final result: ACA's, cuts refined (refine.h)
   std::vector<Segment> acaSegments;  // ACA's result before the refinement: the same segments and
-                                     // clusters, each cut where ACA put it
+                                     // clusters, each cut where ACA put it (behaviours under the
+                                     // shortest absorbed, refine.h)
   int initialK = 0;                // clusters of the initial segmentation: CFSFDP's, after short
                                    // segments are absorbed and alternating clusters merged
   std::vector<Segment> initialSegments;
