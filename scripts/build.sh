@@ -8,7 +8,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/native -j"$jobs"
 
-# Emscripten 3.1.6 on Debian: emcc needs Debian's node modules (acorn); see README "Building by hand".
+# Emscripten 3.1.6 on Debian: emcc needs Debian's node modules (acorn); see docs/building.md.
 export NODE_PATH=/usr/share/nodejs
 if [[ ! -f build/wasm/CMakeCache.txt ]]; then
   emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release \

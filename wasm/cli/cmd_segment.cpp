@@ -74,7 +74,7 @@ int commandSegment(const Args& args) {
               "         [--downsample 0] [--merge -1] [--max-run 5] [--bandwidth 1] [--iterations 20]\n"
               "         [--velocity-weight -1] [--method motionseg|paper] [--without NAME,...]\n"
               "prints {frames, fps, k, segments:[{start,end,cluster}], initial, params, timings_ms}\n"
-              "--method paper: the paper as published, without motionseg's additions (README);\n"
+              "--method paper: the paper as published, without motionseg's additions (docs/pipeline.md);\n"
               "--without: leave out some of them (context, k-checks, merges, windows,\n"
               "           min-behaviour, refinement, splices)");
     return 0;

@@ -13,7 +13,7 @@ namespace motionseg {
 namespace {
 
 // Parameter names are the CLI flag names. Ranges are what the pipeline can run in bounded
-// time and memory (e.g. nmax sizes an n x nmax buffer), not what is sensible; the README says
+// time and memory (e.g. nmax sizes an n x nmax buffer), not what is sensible; docs/cli.md says
 // what is sensible.
 struct IntParam {
   const char* key;

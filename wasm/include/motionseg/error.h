@@ -20,7 +20,7 @@ class InputError : public std::runtime_error {
 };
 
 // Hard limits on what the loaders accept, so absurd headers cannot exhaust memory.
-// (Stated in the README.)
+// (Stated in docs/limits.md.)
 constexpr int kMaxJoints = 1024;
 constexpr long kMaxFrames = 2'000'000;
 constexpr long long kMaxMotionValues = 200'000'000;  // frames x channels

@@ -38,7 +38,7 @@ export type SegmentMethod = 'motionseg' | 'paper';
 
 export interface SegmentParams {
   method?: SegmentMethod;
-  /** Additions to leave out, comma-separated (README, CLI): context, k-checks, merges, windows, min-behaviour, refinement, splices. */
+  /** Additions to leave out, comma-separated (docs/cli.md): context, k-checks, merges, windows, min-behaviour, refinement, splices. */
   without?: string;
   k?: number; // CFSFDP neighbours K (paper: 5)
   nmax?: number; // longest ACA segment in reduced frames (paper: 60)

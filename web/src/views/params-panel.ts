@@ -28,7 +28,7 @@ export const PARAM_FIELDS: readonly Field[] = [
 
 /** The pipelines to choose from: every addition of pipeline.h Additions, or none; the first is the default. */
 export const METHODS: readonly { value: SegmentMethod; label: string; explain: string }[] = [
-  { value: 'motionseg', label: 'motionseg', explain: 'The paper with motionseg’s additions (README, pipeline).' },
+  { value: 'motionseg', label: 'motionseg', explain: 'The paper with motionseg’s additions (docs/pipeline.md).' },
   { value: 'paper', label: 'paper', explain: 'The paper alone, as published: CFSFDP on frame features, linear Eq. 7, ACA.' },
 ];
 
