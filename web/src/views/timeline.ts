@@ -425,7 +425,7 @@ export class Timeline {
           shift === 0
             ? 'ACA put it here; the refinement kept it'
             : `ACA put it at ${moved.aca}; the refinement moved it\n${shift > 0 ? '+' : ''}${shift} fr ` +
-                `(${shift > 0 ? '+' : ''}${sec(shift)} s) to where the ±1 s context\nturns nearer the next cluster`,
+                `(${shift > 0 ? '+' : ''}${sec(shift)} s) to where the ±0.5 s context\nturns nearer the next cluster`,
         );
       }
       const verdict = tier.id === 'final' ? scoredCut(tier.scores ?? null, at) : null;
