@@ -148,260 +148,277 @@ std::string_view readLabelled(LineScanner& s, std::initializer_list<const char*>
   return t;
 }
 
+// parseBvh's state, in the file's order: the hierarchy node by node, the MOTION header, then
+// the frames (as three.js's BVHLoader: readBvh, readNode, readFrameData).
+class BvhReader {
+ public:
+  BvhReader(std::string_view text, const std::string& fileName)
+      : text_(text), fileName_(fileName), scanner_(text, fileName), tokens_(scanner_) {
+    motion_.format = "bvh";
+    motion_.sourceName = fileName;
+    motion_.lengthUnit = 1.0;
+  }
+
+  Motion read() {
+    readHierarchy();
+    const long long frames = readMotionHeader();
+    readFrames(frames);
+    motion_.source.textBytes = text_.size();
+    motion_.frameCount = int(frames);
+    return std::move(motion_);
+  }
+
+ private:
+  void readHierarchy() {
+    std::string_view first = tokens_.next();
+    if (first.empty()) throw InputError(fileName_, 1, "empty file: expected 'HIERARCHY' (a BVH file)");
+    if (!equalsIgnoreCase(first, "HIERARCHY"))
+      tokens_.fail("expected 'HIERARCHY' at the start of a BVH file, found " + quoteToken(first));
+    std::string_view t = tokens_.next();
+    if (!equalsIgnoreCase(t, "ROOT"))
+      tokens_.fail("expected 'ROOT' after HIERARCHY, found " + (t.empty() ? std::string("the end of the file") : quoteToken(t)));
+    openJoint(-1, "ROOT");
+    while (!stack_.empty()) readNodeItem();
+    t = tokens_.next();
+    if (equalsIgnoreCase(t, "ROOT"))
+      tokens_.fail("a second ROOT: files with several skeletons are not supported (one ROOT per file)");
+    if (!equalsIgnoreCase(t, "MOTION"))
+      tokens_.fail("expected 'MOTION' after the hierarchy, found " + (t.empty() ? std::string("the end of the file") : quoteToken(t)));
+    scanner_.expectLineEnd("MOTION");
+    for (Joint& joint : motion_.joints) joint.hasTip = joint.tip.squaredNorm() > 0.0;
+  }
+
+  void openJoint(int parent, const char* keyword) {
+    bool braceFollows = false;
+    std::string_view name = tokens_.name(braceFollows);
+    if (name.empty()) tokens_.fail(std::string("expected a joint name after ") + keyword);
+    if (int(motion_.joints.size()) >= kMaxJoints)
+      tokens_.fail("more than " + std::to_string(kMaxJoints) + " joints (the loader's limit)");
+    Joint joint;
+    joint.name = detail::utf8Name(name);
+    joint.parent = parent;
+    motion_.joints.push_back(std::move(joint));
+    channels_.emplace_back();
+    channels_.back().first = channelCount_;
+    tipFromChild_.push_back(false);
+    const int openLine = tokens_.line();
+    if (!braceFollows) tokens_.expect("{", "after " + std::string(keyword) + " " + std::string(name));
+    stack_.push_back({int(motion_.joints.size()) - 1, false, openLine});
+  }
+
+  // One item of the innermost open joint or End Site.
+  void readNodeItem() {
+    std::string_view t = tokens_.next();
+    OpenNode& node = stack_.back();
+    const std::string& owner = motion_.joints[node.joint].name;
+    const std::string where = node.endSite ? "the End Site of " + owner : "joint " + owner;
+    if (t.empty())
+      tokens_.fail("file ends inside " + where + " (opened at line " + std::to_string(node.openLine) + "): expected '}'");
+    if (equalsIgnoreCase(t, "OFFSET")) {
+      readOffset(node, where);
+    } else if (equalsIgnoreCase(t, "CHANNELS")) {
+      if (node.endSite) tokens_.fail("CHANNELS inside an End Site (of " + owner + ")");
+      if (node.sawChannels) tokens_.fail("second CHANNELS line in " + where);
+      node.sawChannels = true;
+      readChannels(node.joint);
+    } else if (equalsIgnoreCase(t, "JOINT")) {
+      if (node.endSite) tokens_.fail("JOINT inside an End Site (of " + owner + ")");
+      openJoint(node.joint, "JOINT");  // node may dangle after this
+    } else if (equalsIgnoreCase(t, "End")) {
+      if (node.endSite) tokens_.fail("End Site inside an End Site (of " + owner + ")");
+      tokens_.expect("Site", "after 'End'");
+      // Some exporters name the End Site ("End Site Head_end"); the name carries nothing.
+      bool braceFollows = false;
+      tokens_.name(braceFollows);
+      const int openLine = tokens_.line();
+      const int jointIndex = node.joint;
+      if (!braceFollows) tokens_.expect("{", "after End Site");
+      stack_.push_back({jointIndex, true, openLine});
+    } else if (t == "}") {
+      if (!node.sawOffset) tokens_.fail(where + " has no OFFSET");
+      stack_.pop_back();
+    } else if (equalsIgnoreCase(t, "ROOT")) {
+      tokens_.fail("ROOT inside " + where + ": expected '}' first");
+    } else {
+      tokens_.fail("expected OFFSET, CHANNELS, JOINT, End Site or '}' in " + where + ", found " + quoteToken(t));
+    }
+  }
+
+  void readOffset(OpenNode& node, const std::string& where) {
+    if (node.sawOffset) tokens_.fail("second OFFSET in " + where);
+    node.sawOffset = true;
+    Eigen::Vector3d offset;
+    offset.x() = tokens_.number("the OFFSET x value");
+    offset.y() = tokens_.number("the OFFSET y value");
+    offset.z() = tokens_.number("the OFFSET z value");
+    Joint& joint = motion_.joints[node.joint];
+    if (node.endSite) {
+      // The End Site marks where the bone ends; a child joint, when there is one, wins.
+      if (!tipFromChild_[node.joint]) joint.tip = offset;
+    } else {
+      joint.offset = offset;
+      if (joint.parent >= 0 && !tipFromChild_[joint.parent]) {
+        motion_.joints[joint.parent].tip = offset;
+        tipFromChild_[joint.parent] = true;
+      }
+    }
+  }
+
+  void readChannels(int joint) {
+    const std::string& owner = motion_.joints[joint].name;
+    std::string_view countToken = tokens_.next();
+    long long count = 0;
+    if (!detail::parseInteger(countToken, 0, 6, count))
+      tokens_.fail("expected the channel count of " + owner +
+                   " (an integer from 0 to 6: X/Y/Z position and rotation), found " +
+                   (countToken.empty() ? std::string("the end of the file") : quoteToken(countToken)));
+    JointChannels& jc = channels_[joint];
+    jc.first = channelCount_;
+    bool seen[6] = {false, false, false, false, false, false};
+    for (long long c = 0; c < count; ++c) {
+      std::string_view name = tokens_.next();
+      const int kind = channelKind(name);
+      if (kind < 0)
+        tokens_.fail("expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
+                     "Yrotation or Zrotation) for " + owner + ", found " +
+                     (name.empty() ? std::string("the end of the file") : quoteToken(name)));
+      if (seen[kind]) tokens_.fail("channel " + std::string(name) + " listed twice for " + owner);
+      seen[kind] = true;
+      jc.kinds.push_back(kind);
+    }
+    channelCount_ += int(count);
+  }
+
+  // "Frames: N" and "Frame Time: t", each on its own line; returns N after checking the limits.
+  long long readMotionHeader() {
+    if (!scanner_.nextLine()) scanner_.fail("expected 'Frames:' after MOTION, found the end of the file");
+    long long frames = 0;
+    std::string_view value = readLabelled(scanner_, {"Frames:"}, "Frames:");
+    if (!detail::parseInteger(value, 0, kMaxFrames, frames))
+      scanner_.fail("expected the frame count after 'Frames:' (an integer from 0 to " + std::to_string(kMaxFrames) +
+                    "), found " + quoteToken(value));
+    scanner_.expectLineEnd("the frame count");
+    SourceLayout& layout = motion_.source;
+    layout.headerEnd = scanner_.lineOffset();
+    if (!channels_.empty()) layout.rootChannels = channels_[0].kinds;
+    layout.lineBreak = std::string(scanner_.lineBreak().empty() ? "\n" : scanner_.lineBreak());
+    framesLine_ = scanner_.line();
+    if (!scanner_.nextLine()) scanner_.fail("expected 'Frame Time:' after Frames:, found the end of the file");
+    value = readLabelled(scanner_, {"Frame", "Time:"}, "Frame Time:");
+    double frameTime = 0;
+    if (!detail::parseDouble(value, frameTime) || !(frameTime >= 1.0 / kMaxFrameRate) ||
+        !(frameTime <= 1.0 / kMinFrameRate))
+      scanner_.fail("expected the frame time in seconds after 'Frame Time:' (" + rateRange() + "), found " +
+                    quoteToken(value));
+    scanner_.expectLineEnd("the frame time");
+    motion_.fps = framesPerSecond(frameTime);
+    layout.timeLineStart = scanner_.lineOffset();
+    layout.timeLineEnd = scanner_.nextLineOffset();
+    if (frames * (long long)channelCount_ > kMaxMotionValues)
+      throw InputError(fileName_, framesLine_,
+                       std::to_string(frames) + " frames of " + std::to_string(channelCount_) +
+                           " channels exceed the loader's limit of " + std::to_string(kMaxMotionValues) + " values");
+    // Joints without channels cost memory in every frame too (CHANNELS 0 reads no data at all).
+    if (frames * (long long)motion_.joints.size() > kMaxJointFrames)
+      throw InputError(fileName_, framesLine_,
+                       std::to_string(frames) + " frames of " + std::to_string(motion_.joints.size()) +
+                           " joints exceed the loader's limit of " + std::to_string(kMaxJointFrames) + " joint poses");
+    return frames;
+  }
+
+  void readFrames(long long frames) {
+    SourceLayout& layout = motion_.source;
+    const std::size_t jointCount = motion_.joints.size();
+    // Reserve only what the rest of the file can hold (each value needs at least 2 bytes), so
+    // a header claiming a huge frame count cannot make us allocate before the data runs out.
+    const std::size_t perFrameBytes = 2 * std::size_t(channelCount_ > 0 ? channelCount_ : 1);
+    const std::size_t plausible = scanner_.bytesLeft() / perFrameBytes + 1;
+    const std::size_t reserveFrames = std::min<std::size_t>(std::size_t(frames), plausible);
+    motion_.rotations.reserve(reserveFrames * jointCount);
+    motion_.translations.reserve(reserveFrames * jointCount);
+    layout.frameStart.reserve(reserveFrames + 1);
+    std::size_t framesEnd = layout.timeLineEnd;
+    std::vector<double> values(static_cast<std::size_t>(channelCount_));
+    int lastDataLine = framesLine_ + 1;
+    for (long long frame = 0; frame < frames; ++frame) {
+      if (channelCount_ == 0) {
+        layout.frameStart.push_back(framesEnd);  // nothing to read: every frame is the rest pose
+      } else {
+        bool haveLine = false;
+        while (!haveLine && scanner_.nextLine()) haveLine = !scanner_.lineDone();
+        if (!haveLine)
+          throw InputError(fileName_, lastDataLine,
+                           "file ends after " + std::to_string(frame) + " of the " + std::to_string(frames) +
+                               " frames declared by 'Frames:' (line " + std::to_string(framesLine_) + ")");
+        lastDataLine = scanner_.line();
+        layout.frameStart.push_back(scanner_.lineOffset());
+        framesEnd = scanner_.nextLineOffset();
+        readFrameValues(frame, values);
+      }
+      poseFrame(values);
+    }
+    while (scanner_.nextLine()) {
+      if (!scanner_.lineDone())
+        scanner_.fail("data after the " + std::to_string(frames) + " frames declared by 'Frames:' (line " +
+                      std::to_string(framesLine_) + ")");
+    }
+    layout.frameStart.push_back(framesEnd);
+  }
+
+  void readFrameValues(long long frame, std::vector<double>& values) {
+    for (int c = 0; c < channelCount_; ++c) {
+      std::string_view token = scanner_.token();
+      if (token.empty())
+        scanner_.fail("frame " + std::to_string(frame + 1) + " has " + std::to_string(c) + " values; the hierarchy declares " +
+                      std::to_string(channelCount_) + " channels");
+      if (!detail::parseChannelValue(token, values[std::size_t(c)]))
+        scanner_.fail(std::string("expected ") + detail::kChannelValueExpected + " for channel " + std::to_string(c + 1) +
+                      " of frame " + std::to_string(frame + 1) + ", found " + quoteToken(token));
+    }
+    if (!scanner_.lineDone())
+      scanner_.fail("frame " + std::to_string(frame + 1) + " has more than the " + std::to_string(channelCount_) +
+                    " values the hierarchy declares");
+  }
+
+  // Each joint's rotation (R = R1 R2 R3 in channel order) and translation (positions replace
+  // the offset) from one frame's values.
+  void poseFrame(const std::vector<double>& values) {
+    for (std::size_t j = 0; j < motion_.joints.size(); ++j) {
+      const JointChannels& jc = channels_[j];
+      Eigen::Vector3d translation = motion_.joints[j].offset;
+      Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+      for (std::size_t c = 0; c < jc.kinds.size(); ++c) {
+        const double v = values[std::size_t(jc.first) + c];
+        const int kind = jc.kinds[c];
+        if (kind < 3)
+          translation[kind] = v;
+        else
+          rotation = detail::fixedProduct(rotation, detail::fixedAxisRotation(kind - 3, v * kDegToRad));
+      }
+      motion_.rotations.push_back(detail::fixedNormalized(rotation));
+      motion_.translations.push_back(translation);
+    }
+  }
+
+  std::string_view text_;
+  const std::string& fileName_;
+  LineScanner scanner_;
+  HierarchyTokens tokens_;
+  Motion motion_;
+  std::vector<JointChannels> channels_;
+  std::vector<bool> tipFromChild_;  // per joint: tip already set by its first child
+  std::vector<OpenNode> stack_;
+  int channelCount_ = 0;
+  int framesLine_ = 0;
+};
+
 }  // namespace
 
 Motion parseBvh(std::string_view text, const std::string& fileName) {
   // A UTF-8 byte order mark is invisible in editors; accept it rather than report garbage.
   if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  if (text.size() > kMaxFileBytes)
-    throw InputError(fileName, 0, "file is larger than the 1 GiB limit");
-
-  Motion motion;
-  motion.format = "bvh";
-  motion.sourceName = fileName;
-  motion.lengthUnit = 1.0;
-
-  LineScanner scanner(text, fileName);
-  HierarchyTokens tokens(scanner);
-
-  std::string_view first = tokens.next();
-  if (first.empty()) throw InputError(fileName, 1, "empty file: expected 'HIERARCHY' (a BVH file)");
-  if (!equalsIgnoreCase(first, "HIERARCHY"))
-    tokens.fail("expected 'HIERARCHY' at the start of a BVH file, found " + quoteToken(first));
-
-  std::vector<JointChannels> channels;
-  std::vector<bool> tipFromChild;  // per joint: tip already set by its first child
-  std::vector<OpenNode> stack;
-  int channelCount = 0;
-
-  auto openJoint = [&](int parent, const char* keyword) {
-    bool braceFollows = false;
-    std::string_view name = tokens.name(braceFollows);
-    if (name.empty()) tokens.fail(std::string("expected a joint name after ") + keyword);
-    if (int(motion.joints.size()) >= kMaxJoints)
-      tokens.fail("more than " + std::to_string(kMaxJoints) + " joints (the loader's limit)");
-    Joint joint;
-    joint.name = detail::utf8Name(name);
-    joint.parent = parent;
-    motion.joints.push_back(std::move(joint));
-    channels.emplace_back();
-    channels.back().first = channelCount;
-    tipFromChild.push_back(false);
-    const int openLine = tokens.line();
-    if (!braceFollows) tokens.expect("{", "after " + std::string(keyword) + " " + std::string(name));
-    stack.push_back({int(motion.joints.size()) - 1, false, openLine});
-  };
-
-  std::string_view t = tokens.next();
-  if (!equalsIgnoreCase(t, "ROOT"))
-    tokens.fail("expected 'ROOT' after HIERARCHY, found " +
-                (t.empty() ? std::string("the end of the file") : quoteToken(t)));
-  openJoint(-1, "ROOT");
-
-  while (!stack.empty()) {
-    t = tokens.next();
-    OpenNode& node = stack.back();
-    const std::string& owner = motion.joints[node.joint].name;
-    const std::string where = node.endSite ? "the End Site of " + owner : "joint " + owner;
-    if (t.empty())
-      tokens.fail("file ends inside " + where + " (opened at line " +
-                  std::to_string(node.openLine) + "): expected '}'");
-    if (equalsIgnoreCase(t, "OFFSET")) {
-      if (node.sawOffset) tokens.fail("second OFFSET in " + where);
-      node.sawOffset = true;
-      Eigen::Vector3d offset;
-      offset.x() = tokens.number("the OFFSET x value");
-      offset.y() = tokens.number("the OFFSET y value");
-      offset.z() = tokens.number("the OFFSET z value");
-      Joint& joint = motion.joints[node.joint];
-      if (node.endSite) {
-        // The End Site marks where the bone ends; a child joint, when there is one, wins.
-        if (!tipFromChild[node.joint]) joint.tip = offset;
-      } else {
-        joint.offset = offset;
-        if (joint.parent >= 0 && !tipFromChild[joint.parent]) {
-          motion.joints[joint.parent].tip = offset;
-          tipFromChild[joint.parent] = true;
-        }
-      }
-    } else if (equalsIgnoreCase(t, "CHANNELS")) {
-      if (node.endSite) tokens.fail("CHANNELS inside an End Site (of " + owner + ")");
-      if (node.sawChannels) tokens.fail("second CHANNELS line in " + where);
-      node.sawChannels = true;
-      std::string_view countToken = tokens.next();
-      long long count = 0;
-      if (!detail::parseInteger(countToken, 0, 6, count))
-        tokens.fail("expected the channel count of " + owner +
-                    " (an integer from 0 to 6: X/Y/Z position and rotation), found " +
-                    (countToken.empty() ? std::string("the end of the file") : quoteToken(countToken)));
-      JointChannels& jc = channels[node.joint];
-      jc.first = channelCount;
-      bool seen[6] = {false, false, false, false, false, false};
-      for (long long c = 0; c < count; ++c) {
-        std::string_view name = tokens.next();
-        const int kind = channelKind(name);
-        if (kind < 0)
-          tokens.fail("expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
-                      "Yrotation or Zrotation) for " + owner + ", found " +
-                      (name.empty() ? std::string("the end of the file") : quoteToken(name)));
-        if (seen[kind]) tokens.fail("channel " + std::string(name) + " listed twice for " + owner);
-        seen[kind] = true;
-        jc.kinds.push_back(kind);
-      }
-      channelCount += int(count);
-    } else if (equalsIgnoreCase(t, "JOINT")) {
-      if (node.endSite) tokens.fail("JOINT inside an End Site (of " + owner + ")");
-      const int parent = node.joint;  // node may dangle after push_back
-      openJoint(parent, "JOINT");
-    } else if (equalsIgnoreCase(t, "End")) {
-      if (node.endSite) tokens.fail("End Site inside an End Site (of " + owner + ")");
-      tokens.expect("Site", "after 'End'");
-      // Some exporters name the End Site ("End Site Head_end"); the name carries nothing.
-      bool braceFollows = false;
-      tokens.name(braceFollows);
-      const int openLine = tokens.line();
-      const int jointIndex = node.joint;
-      if (!braceFollows) tokens.expect("{", "after End Site");
-      stack.push_back({jointIndex, true, openLine});
-    } else if (t == "}") {
-      if (!node.sawOffset) tokens.fail(where + " has no OFFSET");
-      stack.pop_back();
-    } else if (equalsIgnoreCase(t, "ROOT")) {
-      tokens.fail("ROOT inside " + where + ": expected '}' first");
-    } else {
-      tokens.fail("expected OFFSET, CHANNELS, JOINT, End Site or '}' in " + where + ", found " +
-                  quoteToken(t));
-    }
-  }
-
-  t = tokens.next();
-  if (equalsIgnoreCase(t, "ROOT"))
-    tokens.fail("a second ROOT: files with several skeletons are not supported (one ROOT per file)");
-  if (!equalsIgnoreCase(t, "MOTION"))
-    tokens.fail("expected 'MOTION' after the hierarchy, found " +
-                (t.empty() ? std::string("the end of the file") : quoteToken(t)));
-  scanner.expectLineEnd("MOTION");
-
-  for (Joint& joint : motion.joints) joint.hasTip = joint.tip.squaredNorm() > 0.0;
-
-  // Frames: N and Frame Time: t, each on its own line.
-  if (!scanner.nextLine()) scanner.fail("expected 'Frames:' after MOTION, found the end of the file");
-  long long frames = 0;
-  {
-    std::string_view value = readLabelled(scanner, {"Frames:"}, "Frames:");
-    if (!detail::parseInteger(value, 0, kMaxFrames, frames))
-      scanner.fail("expected the frame count after 'Frames:' (an integer from 0 to " +
-                   std::to_string(kMaxFrames) + "), found " + quoteToken(value));
-    scanner.expectLineEnd("the frame count");
-  }
-  SourceLayout& layout = motion.source;
-  layout.headerEnd = scanner.lineOffset();
-  if (!channels.empty()) layout.rootChannels = channels[0].kinds;
-  layout.lineBreak = std::string(scanner.lineBreak().empty() ? "\n" : scanner.lineBreak());
-  const int framesLine = scanner.line();
-  if (!scanner.nextLine()) scanner.fail("expected 'Frame Time:' after Frames:, found the end of the file");
-  {
-    std::string_view value = readLabelled(scanner, {"Frame", "Time:"}, "Frame Time:");
-    double frameTime = 0;
-    if (!detail::parseDouble(value, frameTime) || !(frameTime >= 1.0 / kMaxFrameRate) ||
-        !(frameTime <= 1.0 / kMinFrameRate))
-      scanner.fail("expected the frame time in seconds after 'Frame Time:' (" + rateRange() +
-                   "), found " + quoteToken(value));
-    scanner.expectLineEnd("the frame time");
-    motion.fps = framesPerSecond(frameTime);
-    layout.timeLineStart = scanner.lineOffset();
-    layout.timeLineEnd = scanner.nextLineOffset();
-  }
-  if (frames * (long long)channelCount > kMaxMotionValues)
-    throw InputError(fileName, framesLine,
-                     std::to_string(frames) + " frames of " + std::to_string(channelCount) +
-                         " channels exceed the loader's limit of " +
-                         std::to_string(kMaxMotionValues) + " values");
-  // Joints without channels cost memory in every frame too (CHANNELS 0 reads no data at all).
-  if (frames * (long long)motion.joints.size() > kMaxJointFrames)
-    throw InputError(fileName, framesLine,
-                     std::to_string(frames) + " frames of " + std::to_string(motion.joints.size()) +
-                         " joints exceed the loader's limit of " + std::to_string(kMaxJointFrames) +
-                         " joint poses");
-
-  const std::size_t jointCount = motion.joints.size();
-  // Reserve only what the rest of the file can hold (each value needs at least 2 bytes), so
-  // a header claiming a huge frame count cannot make us allocate before the data runs out.
-  {
-    const std::size_t perFrameBytes = 2 * std::size_t(channelCount > 0 ? channelCount : 1);
-    const std::size_t plausible = scanner.bytesLeft() / perFrameBytes + 1;
-    const std::size_t reserveFrames = std::min<std::size_t>(std::size_t(frames), plausible);
-    motion.rotations.reserve(reserveFrames * jointCount);
-    motion.translations.reserve(reserveFrames * jointCount);
-    layout.frameStart.reserve(reserveFrames + 1);
-  }
-  std::size_t framesEnd = layout.timeLineEnd;
-
-  std::vector<double> values(static_cast<std::size_t>(channelCount));
-  long long frame = 0;
-  int lastDataLine = framesLine + 1;
-  while (frame < frames) {
-    if (channelCount == 0) {
-      // Nothing to read: every frame is the rest pose.
-      layout.frameStart.push_back(framesEnd);
-    } else {
-      bool haveLine = false;
-      while (scanner.nextLine()) {
-        if (!scanner.lineDone()) {
-          haveLine = true;
-          break;
-        }
-      }
-      if (!haveLine)
-        throw InputError(fileName, lastDataLine,
-                         "file ends after " + std::to_string(frame) + " of the " +
-                             std::to_string(frames) + " frames declared by 'Frames:' (line " +
-                             std::to_string(framesLine) + ")");
-      lastDataLine = scanner.line();
-      layout.frameStart.push_back(scanner.lineOffset());
-      framesEnd = scanner.nextLineOffset();
-      for (int c = 0; c < channelCount; ++c) {
-        std::string_view token = scanner.token();
-        if (token.empty())
-          scanner.fail("frame " + std::to_string(frame + 1) + " has " + std::to_string(c) +
-                       " values; the hierarchy declares " + std::to_string(channelCount) +
-                       " channels");
-        if (!detail::parseChannelValue(token, values[std::size_t(c)]))
-          scanner.fail(std::string("expected ") + detail::kChannelValueExpected + " for channel " + std::to_string(c + 1) +
-                       " of frame " + std::to_string(frame + 1) + ", found " + quoteToken(token));
-      }
-      if (!scanner.lineDone())
-        scanner.fail("frame " + std::to_string(frame + 1) + " has more than the " +
-                     std::to_string(channelCount) + " values the hierarchy declares");
-    }
-    for (std::size_t j = 0; j < jointCount; ++j) {
-      const JointChannels& jc = channels[j];
-      Eigen::Vector3d translation = motion.joints[j].offset;
-      Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
-      for (std::size_t c = 0; c < jc.kinds.size(); ++c) {
-        const double v = values[std::size_t(jc.first) + c];
-        const int kind = jc.kinds[c];
-        if (kind < 3) {
-          translation[kind] = v;
-        } else {
-          rotation = detail::fixedProduct(rotation, detail::fixedAxisRotation(kind - 3, v * kDegToRad));
-        }
-      }
-      rotation = detail::fixedNormalized(rotation);
-      motion.rotations.push_back(rotation);
-      motion.translations.push_back(translation);
-    }
-    ++frame;
-  }
-  while (scanner.nextLine()) {
-    if (!scanner.lineDone())
-      scanner.fail("data after the " + std::to_string(frames) +
-                   " frames declared by 'Frames:' (line " + std::to_string(framesLine) + ")");
-  }
-  layout.frameStart.push_back(framesEnd);
-  layout.textBytes = text.size();
-  motion.frameCount = int(frames);
-  return motion;
+  if (text.size() > kMaxFileBytes) throw InputError(fileName, 0, "file is larger than the 1 GiB limit");
+  return BvhReader(text, fileName).read();
 }
 
 }  // namespace motionseg
