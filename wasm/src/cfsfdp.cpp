@@ -90,22 +90,17 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
   return bestGap < 0 ? bestLinear : best;
 }
 
-CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) {
-  const int n = int(input.cols());
-  CfsfdpResult out;
-  if (n == 0) {
-    out.inflection = 0;
-    return out;
-  }
-  const Eigen::MatrixXd points = options.normalizeFeatures ? normaliseRows(input) : input;
-  const int K = std::max(0, std::min(options.knn, n - 1));
+namespace {
 
-  // kNN lists, one row of distances at a time (O(n K) memory).
+// Each point's K nearest others (a row of distances at a time: O(n K) memory) and its density
+// rho, Eq. 2.
+std::vector<Neighbour> nearestNeighbours(const Eigen::MatrixXd& points, int K, std::vector<double>& rho) {
+  const int n = int(points.cols());
   const FrameDistances distances(points);
   std::vector<double> fromFrame(n);
   std::vector<Neighbour> knn(std::size_t(n) * K);
   std::vector<Neighbour> row(n > 1 ? n - 1 : 0);
-  out.rho.assign(n, 0.0);
+  rho.assign(n, 0.0);
   for (int i = 0; i < n; ++i) {
     distances.euclidean(i, 0, n, fromFrame.data());
     int m = 0;
@@ -114,19 +109,19 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
     std::partial_sort(row.begin(), row.begin() + K, row.end());
     for (int k = 0; k < K; ++k) {
       knn[std::size_t(i) * K + k] = row[k];
-      out.rho[i] += detail::fixedExp(-row[k].distance);  // Eq. 2
+      rho[i] += detail::fixedExp(-row[k].distance);
     }
   }
+  return knn;
+}
 
-  // Density order: higher rho first, lower index on ties, so "denser than" is a strict order.
-  std::vector<int> byDensity(n);
-  std::iota(byDensity.begin(), byDensity.end(), 0);
-  std::stable_sort(byDensity.begin(), byDensity.end(),
-                   [&](int a, int b) { return out.rho[a] > out.rho[b]; });
-
-  // Eqs. 3-4: distance to the nearest denser point; the densest gets its largest distance.
+// Eqs. 3-4: each point's distance to its nearest denser point (and which it is); the densest
+// gets its largest distance. byDensity: the points, densest first.
+void nearestDenser(const Eigen::MatrixXd& points, const std::vector<int>& byDensity, CfsfdpResult& out) {
+  const int n = int(points.cols());
   // The points in density order, so that the denser points of each are one run [0, rank).
   const FrameDistances denser(points, byDensity);
+  std::vector<double> fromFrame(n);
   out.delta.assign(n, 0.0);
   out.nearestHigher.assign(n, -1);
   for (int rank = 1; rank < n; ++rank) {
@@ -145,15 +140,16 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
     out.delta[i] = best;
     out.nearestHigher[i] = bestIndex;
   }
-  {
-    const int top = byDensity[0];
-    distances.euclidean(top, 0, n, fromFrame.data());
-    double farthest = 0;
-    for (int j = 0; j < n; ++j) farthest = std::max(farthest, fromFrame[j]);
-    out.delta[top] = farthest;
-  }
+  const int top = byDensity[0];
+  FrameDistances(points).euclidean(top, 0, n, fromFrame.data());
+  double farthest = 0;
+  for (int j = 0; j < n; ++j) farthest = std::max(farthest, fromFrame[j]);
+  out.delta[top] = farthest;
+}
 
-  // Eq. 5 on the normalised decision graph.
+// Eq. 5 on the normalised decision graph, and the points by weight.
+void decisionWeights(CfsfdpResult& out) {
+  const int n = int(out.rho.size());
   normaliseUnit(out.rho);
   normaliseUnit(out.delta);
   out.weight.resize(n);
@@ -161,66 +157,61 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   if (n == 1) out.weight[0] = 1;
   out.order.resize(n);
   std::iota(out.order.begin(), out.order.end(), 0);
-  std::stable_sort(out.order.begin(), out.order.end(),
-                   [&](int a, int b) { return out.weight[a] > out.weight[b]; });
+  std::stable_sort(out.order.begin(), out.order.end(), [&](int a, int b) { return out.weight[a] > out.weight[b]; });
   out.sortedWeights.resize(n);
   for (int r = 0; r < n; ++r) out.sortedWeights[r] = out.weight[out.order[r]];
+}
 
-  // Algorithm 1 (or the forced count).
-  const int found = findInflection(out.sortedWeights, options.maxClusters, options.singleClusterRatio,
-                                   &out.inflectionRatio, options.largestGap);
-  out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
-  std::vector<double> nearest(K > 0 ? K : 1);
+// The lowest density (Eq. 2, at points that are not frames too) on the straight path from point
+// c to its nearest denser point, over c's own density; 0 for the densest point.
+double valleyRatio(const Eigen::MatrixXd& points, const std::vector<Neighbour>& knn, int K, int c, int denser) {
+  if (denser < 0 || K == 0) return 0.0;
+  const int n = int(points.cols());
+  std::vector<double> nearest(K);
   auto densityAt = [&](const Eigen::VectorXd& q) {
-    // Eq. 2 at a point that is not a frame: its K nearest frames.
     std::fill(nearest.begin(), nearest.end(), std::numeric_limits<double>::infinity());
     for (int j = 0; j < n; ++j) {
       const double d = (points.col(j) - q).norm();
       if (d < nearest.back()) {
         nearest.back() = d;
-        for (int k = K - 1; k > 0 && nearest[k] < nearest[k - 1]; --k)
-          std::swap(nearest[k], nearest[k - 1]);
+        for (int k = K - 1; k > 0 && nearest[k] < nearest[k - 1]; --k) std::swap(nearest[k], nearest[k - 1]);
       }
     }
     double rho = 0;
     for (int k = 0; k < K; ++k) rho += detail::fixedExp(-nearest[k]);
     return rho;
   };
-  // Lowest density on the straight path from point c to its nearest denser point, over c's own
-  // density; 0 for the densest point.
-  auto valleyRatioOf = [&](int c) {
-    const int h = out.nearestHigher[c];
-    if (h < 0 || K == 0) return 0.0;
-    double own = 0;
-    for (int k = 0; k < K; ++k) own += detail::fixedExp(-knn[std::size_t(c) * K + k].distance);
-    double lowest = std::numeric_limits<double>::infinity();
-    for (int s = 1; s < kValleySamples; ++s) {
-      const double t = double(s) / kValleySamples;
-      lowest = std::min(lowest, densityAt((1 - t) * points.col(c) + t * points.col(h)));
-    }
-    return own > 0 ? lowest / own : 0.0;
-  };
-  out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
-  // Split test: a candidate ranked after the answer above that is separated from its nearest
-  // denser point by a deep valley (CfsfdpOptions::splitValley) and whose weight is not
-  // negligible (CfsfdpOptions::splitMinWeight) is a behaviour of its own whatever the weights
-  // said, and becomes a centre too. Weights are sorted, so the scan stops at the
-  // first weight below the floor; ranks stay below maxClusters as for Eq. 7.
-  if (options.clusters == 0 && options.splitValley > 0 && K > 0) {
-    const int last = std::min(n, options.maxClusters);
-    for (int r = out.inflection; r < last && out.sortedWeights[r] >= options.splitMinWeight; ++r) {
-      const int c = out.order[r];
-      if (out.nearestHigher[c] >= 0 && valleyRatioOf(c) < options.splitValley) {
-        out.centers.push_back(c);
-        out.splitRanks.push_back(r);
-      }
+  double own = 0;
+  for (int k = 0; k < K; ++k) own += detail::fixedExp(-knn[std::size_t(c) * K + k].distance);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int s = 1; s < kValleySamples; ++s) {
+    const double t = double(s) / kValleySamples;
+    lowest = std::min(lowest, densityAt((1 - t) * points.col(c) + t * points.col(denser)));
+  }
+  return own > 0 ? lowest / own : 0.0;
+}
+
+// Split test: a candidate ranked after the weights' answer that is separated from its nearest
+// denser point by a deep valley (CfsfdpOptions::splitValley) and whose weight is not negligible
+// (CfsfdpOptions::splitMinWeight) is a behaviour of its own whatever the weights said, and
+// becomes a centre too. Weights are sorted, so the scan stops at the first weight below the
+// floor; ranks stay below maxClusters as for the count.
+void splitOffCentres(const Eigen::MatrixXd& points, const std::vector<Neighbour>& knn, int K,
+                     const CfsfdpOptions& options, CfsfdpResult& out) {
+  const int last = std::min(int(points.cols()), options.maxClusters);
+  for (int r = out.inflection; r < last && out.sortedWeights[r] >= options.splitMinWeight; ++r) {
+    const int c = out.order[r];
+    if (out.nearestHigher[c] >= 0 && valleyRatio(points, knn, K, c, out.nearestHigher[c]) < options.splitValley) {
+      out.centers.push_back(c);
+      out.splitRanks.push_back(r);
     }
   }
-  // The densest point must lead a cluster, or the fallback below could not reach every point.
-  // It always has rho = delta = 1, hence rank 0, unless weights are all equal; make sure.
-  if (std::find(out.centers.begin(), out.centers.end(), byDensity[0]) == out.centers.end())
-    out.centers.back() = byDensity[0];
+}
 
+// Algorithm 2: every point's cluster, from the centres.
+void allocate(const std::vector<Neighbour>& knn, int K, const std::vector<int>& byDensity,
+              const CfsfdpOptions& options, CfsfdpResult& out) {
+  const int n = int(byDensity.size());
   // Allocation (see CfsfdpOptions::knnAllocation). With the FKNN-DPC option: (a) labels
   // spread from the centres through kNN links no longer than the mean kNN distance, so they
   // flow along dense regions and stop at gaps; (b) a kNN vote. (c), for whatever is left (by
@@ -273,6 +264,37 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
     const int i = byDensity[rank];
     if (out.labels[i] < 0) out.labels[i] = out.nearestHigher[i] >= 0 ? out.labels[out.nearestHigher[i]] : 0;
   }
+}
+
+}  // namespace
+
+CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) {
+  const int n = int(input.cols());
+  CfsfdpResult out;
+  if (n == 0) {
+    out.inflection = 0;
+    return out;
+  }
+  const Eigen::MatrixXd points = options.normalizeFeatures ? normaliseRows(input) : input;
+  const int K = std::max(0, std::min(options.knn, n - 1));
+  const std::vector<Neighbour> knn = nearestNeighbours(points, K, out.rho);
+  // Density order: higher rho first, lower index on ties, so "denser than" is a strict order.
+  std::vector<int> byDensity(n);
+  std::iota(byDensity.begin(), byDensity.end(), 0);
+  std::stable_sort(byDensity.begin(), byDensity.end(), [&](int a, int b) { return out.rho[a] > out.rho[b]; });
+  nearestDenser(points, byDensity, out);
+  decisionWeights(out);
+  // Algorithm 1 (or the forced count).
+  const int found = findInflection(out.sortedWeights, options.maxClusters, options.singleClusterRatio,
+                                   &out.inflectionRatio, options.largestGap);
+  out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
+  out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
+  if (options.clusters == 0 && options.splitValley > 0 && K > 0) splitOffCentres(points, knn, K, options, out);
+  // The densest point must lead a cluster, or the fallback below could not reach every point.
+  // It always has rho = delta = 1, hence rank 0, unless weights are all equal; make sure.
+  if (std::find(out.centers.begin(), out.centers.end(), byDensity[0]) == out.centers.end())
+    out.centers.back() = byDensity[0];
+  allocate(knn, K, byDensity, options, out);
   return out;
 }
 

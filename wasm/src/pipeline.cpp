@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "motionseg/aca.h"
 #include "motionseg/cfsfdp.h"
@@ -168,194 +169,187 @@ void validate(const SegmentationParams& p) {
   if (!std::isfinite(p.velocityWeight)) fail("velocityWeight must be a number");
 }
 
-}  // namespace
+using Report = std::function<void(const char* stage, double fraction)>;
 
-SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
-                                 const ProgressFn& progress) {
-  validate(params);
-  const std::string file = motion.messageName();
-  // The loaders refuse other rates (error.h); a motion built in code gets the same answer.
-  if (!frameRateWithinLimits(motion.fps))
-    throw InputError(file, 0, "the frame rate " + std::to_string(motion.fps) + " is outside " +
-                                  frameRateLimits());
-  const auto started = Clock::now();
-  auto report = [&](const char* stage, double fraction) {
-    if (progress) progress(stage, std::clamp(fraction, 0.0, 1.0));
-  };
+// What the stages after the features share: the features of every original frame, their
+// timing reduction, the splices among the reduced frames, and the space CFSFDP clusters.
+struct Prepared {
+  RawFeatures raw;
+  TimingReduction red;
+  std::vector<int> reducedSplices;  // the reduced frames that begin at a splice
+  Eigen::MatrixXd context;          // normalised once over the take (cfsfdp.h normaliseRows)
+};
 
-  SegmentationResult result;
-  result.frames = std::max(0, motion.frameCount);
-  result.fps = motion.fps;
-  result.params = params;
-  const int frames = result.frames;
-  const double rate = motion.fps;  // frames per second, checked above
-
-  // 1-3. Key joints, features of every original frame, timing reduction.
-  auto t = Clock::now();
-  report("features", 0);
-  const KeyJoints keys = resolveKeyJoints(motion);
+// Stages 1-3: key joints, features of every original frame, splices, timing reduction, and the
+// space CFSFDP clusters (the behaviour context, or the paper's frame features).
+Prepared prepare(const Motion& motion, const SegmentationParams& params, SegmentationResult& result,
+                 const Report& report) {
+  Prepared p;
   FeatureOptions featureOptions;
   if (params.additions.splices) featureOptions.splices = SpliceOptions{};
-  const RawFeatures raw =
-      extractRawFeatures(motion, keys, featureOptions, [&](double f) { report("features", 0.9 * f); });
-  result.splices = raw.splices;
+  p.raw = extractRawFeatures(motion, resolveKeyJoints(motion), featureOptions,
+                             [&](double f) { report("features", 0.9 * f); });
+  result.splices = p.raw.splices;
   const double velocityWeight = params.velocityWeight < 0 ? 1.0 : params.velocityWeight;
-  const Eigen::MatrixXd features = combineFeatures(raw, velocityWeight);
+  const Eigen::MatrixXd features = combineFeatures(p.raw, velocityWeight);
   // Values within the loaders' limits cannot overflow here; this keeps gaussianKernel's
   // invalid_argument (an internal error) from ever being what bad input gets.
   if (!features.allFinite())
-    throw InputError(file, 0, "the motion's values are too large to segment (the features overflow)");
-  result.motionAmount.resize(std::size_t(frames));
-  for (int f = 0; f < frames; ++f)
+    throw InputError(motion.messageName(), 0, "the motion's values are too large to segment (the features overflow)");
+  result.motionAmount.resize(std::size_t(result.frames));
+  for (int f = 0; f < result.frames; ++f)
     result.motionAmount[std::size_t(f)] = float(features.col(f).tail(kRootVelocityRows + kJointVelocityRows).norm());
-  const TimingReduction red =
-      reduceTiming(features, motion.fps, {params.downsample, params.mergeThreshold, params.maxRun}, raw.splices);
-  // The reduced frames that begin at a splice (the reduction starts one at each).
-  std::vector<int> reducedSplices;
-  for (int f : raw.splices)
-    reducedSplices.push_back(int(std::lower_bound(red.start.begin(), red.start.end(), f) - red.start.begin()));
-  result.params.downsample = red.step;
-  result.params.mergeThreshold = red.mergeThreshold;
+  p.red = reduceTiming(features, motion.fps, {params.downsample, params.mergeThreshold, params.maxRun}, p.raw.splices);
+  for (int f : p.raw.splices)
+    p.reducedSplices.push_back(int(std::lower_bound(p.red.start.begin(), p.red.start.end(), f) - p.red.start.begin()));
+  result.params.downsample = p.red.step;
+  result.params.mergeThreshold = p.red.mergeThreshold;
   result.params.velocityWeight = velocityWeight;
-  result.reducedStart = red.start;
-  result.reducedWeight = red.weight;
-  const int n = red.reducedCount();
-  // Normalised once over the take: CFSFDP and the merges of its clusters measure behaviours in
-  // this one space (the paper's CFSFDP: the frame features).
-  const Additions& additions = params.additions;
-  const Eigen::MatrixXd context = normaliseRows(
-      additions.context ? reduceColumns(red, contextFeatures(raw, motion.fps, kContextSeconds)) : red.features);
-  result.spaceRows = additions.context ? contextRowNames() : featureRowNames();
-  result.space.resize(std::size_t(context.rows()) * std::size_t(context.cols()));
-  for (Eigen::Index row = 0; row < context.rows(); ++row)
-    for (Eigen::Index r = 0; r < context.cols(); ++r)
-      result.space[std::size_t(row) * std::size_t(context.cols()) + std::size_t(r)] = float(context(row, r));
-  report("features", 1);
-  result.timings.features = millisecondsSince(t);
+  result.reducedStart = p.red.start;
+  result.reducedWeight = p.red.weight;
+  const bool context = params.additions.context;
+  p.context = normaliseRows(context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds))
+                                    : p.red.features);
+  result.spaceRows = context ? contextRowNames() : featureRowNames();
+  result.space.resize(std::size_t(p.context.rows()) * std::size_t(p.context.cols()));
+  for (Eigen::Index row = 0; row < p.context.rows(); ++row)
+    for (Eigen::Index r = 0; r < p.context.cols(); ++r)
+      result.space[std::size_t(row) * std::size_t(p.context.cols()) + std::size_t(r)] = float(p.context(row, r));
+  return p;
+}
 
-  // 4. Initial segmentation.
-  t = Clock::now();
-  report("cfsfdp", 0);
-  std::vector<Segment> initialReduced;
-  if (n >= 2) {
-    const double seconds = frames / rate;
-    // The decision graph of the whole take, which the teaching plots show in any case.
-    CfsfdpResult dp;
-    initialReduced = initialSegmentation(context, red.weight, 0, n, seconds, rate, params, &dp);
-    result.rho = std::move(dp.rho);
-    result.delta = std::move(dp.delta);
-    result.weight = std::move(dp.weight);
-    result.centers = std::move(dp.centers);
-    result.sortedWeights = std::move(dp.sortedWeights);
-    result.inflectionRatio = std::move(dp.inflectionRatio);
-    result.inflection = dp.inflection;
-    result.splitRanks = std::move(dp.splitRanks);
-    report("cfsfdp", 0.8);
-    // At least two windows, of at least two reduced frames each.
-    const int windows = std::min(std::max(2, int(std::lround(seconds / kWindowSeconds))), n / 2);
-    if (additions.windows && seconds > kLongTakeSeconds && windows >= 2) {
-      // Each window finds its own count; a forced k is how many behaviours their clusters are
-      // linked into (nearest first, the clusters of one window only when no other link is left).
-      SegmentationParams automatic = params;
-      automatic.clusters = 0;
-      std::vector<WindowSegmentation> parts;
-      for (int w = 0; w < windows; ++w) {
-        const int first = int((long long)w * n / windows), last = int((long long)(w + 1) * n / windows);
-        const double windowSeconds = ((last < n ? red.start[last] : frames) - red.start[first]) / rate;
-        parts.push_back({first, initialSegmentation(context, red.weight, first, last, windowSeconds, rate, automatic)});
-      }
-      std::vector<Segment> linked = linkWindows(parts, context, red.weight, kLinkRatio, params.clusters);
-      // Windows with fewer clusters in all than a forced k cannot make it: the whole take's answer stays.
-      if (params.clusters == 0 || distinctClusters(linked) == params.clusters) {
-        initialReduced = std::move(linked);
-        result.initialWindows.clear();
-        for (const WindowSegmentation& part : parts) result.initialWindows.push_back(red.start[part.offset]);
-      }
-    }
-  } else if (n == 1) {
+// A long take's initial segmentation, window by window, the windows' clusters then linked
+// (linkWindows, cfsfdp.h); empty when the windows cannot make a forced k.
+std::vector<Segment> windowedInitial(const Prepared& p, int windows, double rate, int frames,
+                                     const SegmentationParams& params, std::vector<int>& windowStarts) {
+  // Each window finds its own count; a forced k is how many behaviours their clusters are
+  // linked into (nearest first, the clusters of one window only when no other link is left).
+  SegmentationParams automatic = params;
+  automatic.clusters = 0;
+  const int n = p.red.reducedCount();
+  std::vector<WindowSegmentation> parts;
+  for (int w = 0; w < windows; ++w) {
+    const int first = int((long long)w * n / windows), last = int((long long)(w + 1) * n / windows);
+    const double seconds = ((last < n ? p.red.start[last] : frames) - p.red.start[first]) / rate;
+    parts.push_back({first, initialSegmentation(p.context, p.red.weight, first, last, seconds, rate, automatic)});
+  }
+  std::vector<Segment> linked = linkWindows(parts, p.context, p.red.weight, kLinkRatio, params.clusters);
+  // Windows with fewer clusters in all than a forced k cannot make it: the whole take's answer stays.
+  if (params.clusters > 0 && distinctClusters(linked) != params.clusters) return {};
+  windowStarts.clear();
+  for (const WindowSegmentation& part : parts) windowStarts.push_back(p.red.start[part.offset]);
+  return linked;
+}
+
+// Stage 4: the initial segmentation in reduced frames, and the whole take's decision graph.
+std::vector<Segment> initialStage(const Prepared& p, const SegmentationParams& params, double rate,
+                                  SegmentationResult& result, const Report& report) {
+  const int n = p.red.reducedCount();
+  if (n == 1) {
     result.rho = result.delta = result.weight = result.sortedWeights = {1.0};
     result.inflectionRatio = {0.0};
     result.centers = {0};
     result.inflection = 1;
-    initialReduced = {{0, 1, 0}};
+    return {{0, 1, 0}};
   }
-  result.initialSegments = toOriginal(initialReduced, red, frames);
-  result.initialK = distinctClusters(result.initialSegments);
-  report("cfsfdp", 1);
-  result.timings.cfsfdp = millisecondsSince(t);
+  if (n < 2) return {};
+  const double seconds = result.frames / rate;
+  // The decision graph of the whole take, which the teaching plots show in any case.
+  CfsfdpResult dp;
+  std::vector<Segment> initial = initialSegmentation(p.context, p.red.weight, 0, n, seconds, rate, params, &dp);
+  result.rho = std::move(dp.rho);
+  result.delta = std::move(dp.delta);
+  result.weight = std::move(dp.weight);
+  result.centers = std::move(dp.centers);
+  result.sortedWeights = std::move(dp.sortedWeights);
+  result.inflectionRatio = std::move(dp.inflectionRatio);
+  result.inflection = dp.inflection;
+  result.splitRanks = std::move(dp.splitRanks);
+  report("cfsfdp", 0.8);
+  // At least two windows, of at least two reduced frames each.
+  const int windows = std::min(std::max(2, int(std::lround(seconds / kWindowSeconds))), n / 2);
+  if (params.additions.windows && seconds > kLongTakeSeconds && windows >= 2) {
+    std::vector<Segment> linked = windowedInitial(p, windows, rate, result.frames, params, result.initialWindows);
+    if (!linked.empty()) initial = std::move(linked);
+  }
+  return initial;
+}
 
-  // 5. ACA from the initial segmentation, on the Gaussian frame kernel.
-  t = Clock::now();
-  report("aca", 0);
-  if (n >= 2) {
-    // ACA compares frames with the frame features, not the context: DTAK aligns the
-    // within-cycle detail, which is what places a cut on the right frame.
-    const double sigma = kernelBandwidth(red.features) * params.bandwidthScale;
-    const FrameKernel kernel = gaussianKernel(red.features, sigma);
-    report("aca", 0.05);
-    AcaOptions options;
-    options.nmax = params.nmax;
-    options.maxIterations = params.maxIterations;
-    options.boundaries = reducedSplices;
-    const AcaResult aca = alignedClusterAnalysis(kernel, red.weight, initialReduced, options,
-                                                 [&](double f) { report("aca", 0.05 + 0.95 * f); });
-    result.energy = aca.energy;
-    // The trace in the result's cluster ids: numbered by first appearance in the result (as
-    // toOriginal numbers it), then in the trace for clusters a later iteration emptied.
-    std::vector<Segment> numbered = aca.segments;
-    for (const auto& entry : aca.trace) numbered.insert(numbered.end(), entry.begin(), entry.end());
-    renumberByAppearance(numbered);
-    auto entryStart = numbered.cbegin() + std::ptrdiff_t(aca.segments.size());
-    for (const auto& entry : aca.trace) {
-      const auto entryEnd = entryStart + std::ptrdiff_t(entry.size());
-      result.acaTrace.push_back(inOriginalFrames({entryStart, entryEnd}, red, frames));
-      entryStart = entryEnd;
-    }
-    std::vector<Segment> behaviours = mergeSameClusterRuns(aca.segments);
-    const double minBehaviour = additions.minBehaviour ? kMinBehaviourSeconds * rate : 0.0;
-    absorbShortBehaviours(context, red.weight, minBehaviour, behaviours, reducedSplices);
-    std::vector<CutEvidence> evidence;
-    if (additions.refinement) {
-      refineCuts(refinementContext(raw, red, motion.fps, additions), red.weight, red.start,
-                 kRefineReachSeconds * rate, behaviours, &evidence, reducedSplices);
-      // A cut the refinement moved may leave a behaviour shorter than the shortest again: it
-      // goes, and so does what decided that cut.
-      absorbShortBehaviours(context, red.weight, minBehaviour, behaviours, reducedSplices);
-      evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
-                                    [&](const CutEvidence& e) {
-                                      return std::none_of(behaviours.begin() + 1, behaviours.end(),
-                                                          [&](const Segment& s) { return s.start == e.cut; });
-                                    }),
-                     evidence.end());
-    }
-    for (CutEvidence& e : evidence) {
-      SegmentationResult::CutDecision decision;
-      decision.cut = red.start[e.cut];
-      decision.aca = red.start[e.aca];
-      for (std::size_t i = 0; i < e.toBefore.size(); ++i) decision.frames.push_back(red.start[e.first + i]);
-      decision.toBefore = std::move(e.toBefore);
-      decision.toAfter = std::move(e.toAfter);
-      result.cutDecisions.push_back(std::move(decision));
-    }
-    result.segments = toOriginal(behaviours, red, frames);
-    // ACA's result as the user sees it: the same behaviours, each cut where ACA put it.
-    std::vector<Segment> unrefined = behaviours;
-    for (const CutEvidence& e : evidence)
-      for (std::size_t i = 1; i < unrefined.size(); ++i)
-        if (unrefined[i].start == e.cut) unrefined[i].start = unrefined[i - 1].end = e.aca;
-    result.acaSegments = toOriginal(unrefined, red, frames);
+// ACA's trace in the result's cluster ids: numbered by first appearance in the result (as
+// toOriginal numbers it), then in the trace for clusters a later iteration emptied.
+void traceInResultIds(const AcaResult& aca, const TimingReduction& red, int frames, SegmentationResult& result) {
+  std::vector<Segment> numbered = aca.segments;
+  for (const auto& entry : aca.trace) numbered.insert(numbered.end(), entry.begin(), entry.end());
+  renumberByAppearance(numbered);
+  auto entryStart = numbered.cbegin() + std::ptrdiff_t(aca.segments.size());
+  for (const auto& entry : aca.trace) {
+    const auto entryEnd = entryStart + std::ptrdiff_t(entry.size());
+    result.acaTrace.push_back(inOriginalFrames({entryStart, entryEnd}, red, frames));
+    entryStart = entryEnd;
+  }
+}
 
-    // The similarity matrix for display, on an evenly spaced grid of reduced frames.
-    const int size = std::min(n, kSimilarityGrid);
-    result.similaritySize = size;
-    result.similarity.resize(std::size_t(size) * size);
-    result.similarityFrames.resize(size);
-    for (int i = 0; i < size; ++i) {
-      const int ri = int((long long)i * n / size);
-      result.similarityFrames[i] = red.start[ri];
-      for (int j = 0; j < size; ++j) result.similarity[std::size_t(i) * size + j] = kernel(ri, int((long long)j * n / size));
-    }
-  } else {
+// Stage 6, after ACA: behaviours under the shortest absorbed, the cuts refined (then the
+// shortest again: a moved cut may leave one shorter), and what decided each cut.
+std::vector<Segment> postSteps(const Prepared& p, const Additions& additions, double fps, std::vector<Segment> behaviours,
+                               std::vector<CutEvidence>& evidence) {
+  const double rate = fps;
+  const double minBehaviour = additions.minBehaviour ? kMinBehaviourSeconds * rate : 0.0;
+  absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
+  if (!additions.refinement) return behaviours;
+  refineCuts(refinementContext(p.raw, p.red, fps, additions), p.red.weight, p.red.start, kRefineReachSeconds * rate,
+             behaviours, &evidence, p.reducedSplices);
+  absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
+  // What decided a cut that is gone goes with it.
+  evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
+                                [&](const CutEvidence& e) {
+                                  return std::none_of(behaviours.begin() + 1, behaviours.end(),
+                                                      [&](const Segment& s) { return s.start == e.cut; });
+                                }),
+                 evidence.end());
+  return behaviours;
+}
+
+// The final segments, ACA's cuts of them and the cut decisions, in original frames.
+void reportBehaviours(const std::vector<Segment>& behaviours, std::vector<CutEvidence>& evidence,
+                      const TimingReduction& red, SegmentationResult& result) {
+  for (CutEvidence& e : evidence) {
+    SegmentationResult::CutDecision decision;
+    decision.cut = red.start[e.cut];
+    decision.aca = red.start[e.aca];
+    for (std::size_t i = 0; i < e.toBefore.size(); ++i) decision.frames.push_back(red.start[e.first + i]);
+    decision.toBefore = std::move(e.toBefore);
+    decision.toAfter = std::move(e.toAfter);
+    result.cutDecisions.push_back(std::move(decision));
+  }
+  result.segments = toOriginal(behaviours, red, result.frames);
+  // ACA's result as the user sees it: the same behaviours, each cut where ACA put it.
+  std::vector<Segment> unrefined = behaviours;
+  for (const CutEvidence& e : evidence)
+    for (std::size_t i = 1; i < unrefined.size(); ++i)
+      if (unrefined[i].start == e.cut) unrefined[i].start = unrefined[i - 1].end = e.aca;
+  result.acaSegments = toOriginal(unrefined, red, result.frames);
+}
+
+// The similarity matrix for display, on an evenly spaced grid of reduced frames.
+void similarityGrid(const FrameKernel& kernel, const TimingReduction& red, SegmentationResult& result) {
+  const int n = red.reducedCount(), size = std::min(n, kSimilarityGrid);
+  result.similaritySize = size;
+  result.similarity.resize(std::size_t(size) * size);
+  result.similarityFrames.resize(size);
+  for (int i = 0; i < size; ++i) {
+    const int ri = int((long long)i * n / size);
+    result.similarityFrames[i] = red.start[ri];
+    for (int j = 0; j < size; ++j) result.similarity[std::size_t(i) * size + j] = kernel(ri, int((long long)j * n / size));
+  }
+}
+
+// Stages 5-6: ACA from the initial segmentation, on the Gaussian frame kernel, then the
+// post-steps.
+void acaStage(const Prepared& p, const SegmentationParams& params, double fps, const std::vector<Segment>& initial,
+              SegmentationResult& result, const Report& report) {
+  const int n = p.red.reducedCount();
+  if (n < 2) {
     result.segments = result.acaSegments = result.initialSegments;
     if (n == 1) {
       result.similaritySize = 1;
@@ -363,7 +357,62 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
       result.similarityFrames = {0};
       result.energy = {0.0};
     }
+    return;
   }
+  // ACA compares frames with the frame features, not the context: DTAK aligns the
+  // within-cycle detail, which is what places a cut on the right frame.
+  const double sigma = kernelBandwidth(p.red.features) * params.bandwidthScale;
+  const FrameKernel kernel = gaussianKernel(p.red.features, sigma);
+  report("aca", 0.05);
+  AcaOptions options;
+  options.nmax = params.nmax;
+  options.maxIterations = params.maxIterations;
+  options.boundaries = p.reducedSplices;
+  const AcaResult aca = alignedClusterAnalysis(kernel, p.red.weight, initial, options,
+                                               [&](double f) { report("aca", 0.05 + 0.95 * f); });
+  result.energy = aca.energy;
+  traceInResultIds(aca, p.red, result.frames, result);
+  std::vector<CutEvidence> evidence;
+  const std::vector<Segment> behaviours = postSteps(p, params.additions, fps, mergeSameClusterRuns(aca.segments), evidence);
+  reportBehaviours(behaviours, evidence, p.red, result);
+  similarityGrid(kernel, p.red, result);
+}
+
+}  // namespace
+
+SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
+                                 const ProgressFn& progress) {
+  validate(params);
+  // The loaders refuse other rates (error.h); a motion built in code gets the same answer.
+  if (!frameRateWithinLimits(motion.fps))
+    throw InputError(motion.messageName(), 0,
+                     "the frame rate " + std::to_string(motion.fps) + " is outside " + frameRateLimits());
+  const auto started = Clock::now();
+  const Report report = [&](const char* stage, double fraction) {
+    if (progress) progress(stage, std::clamp(fraction, 0.0, 1.0));
+  };
+  SegmentationResult result;
+  result.frames = std::max(0, motion.frameCount);
+  result.fps = motion.fps;
+  result.params = params;
+
+  auto t = Clock::now();
+  report("features", 0);
+  const Prepared prepared = prepare(motion, params, result, report);
+  report("features", 1);
+  result.timings.features = millisecondsSince(t);
+
+  t = Clock::now();
+  report("cfsfdp", 0);
+  const std::vector<Segment> initial = initialStage(prepared, params, motion.fps, result, report);
+  result.initialSegments = toOriginal(initial, prepared.red, result.frames);
+  result.initialK = distinctClusters(result.initialSegments);
+  report("cfsfdp", 1);
+  result.timings.cfsfdp = millisecondsSince(t);
+
+  t = Clock::now();
+  report("aca", 0);
+  acaStage(prepared, params, motion.fps, initial, result, report);
   result.k = distinctClusters(result.segments);
   report("aca", 1);
   result.timings.aca = millisecondsSince(t);
