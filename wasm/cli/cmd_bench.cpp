@@ -549,85 +549,78 @@ std::string markdown(const nlohmann::ordered_json& report) {
   return md;
 }
 
-}  // namespace
 
-int commandBench(const Args& args) {
-  if (args.has("help")) {
-    std::puts("usage: motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]\n"
-              "                       [--group NAME] [--quick] [--export DIR]");
-    return 0;
-  }
-  const std::string manifestPath = args.get("manifest", "bench/manifest.json");
-  nlohmann::json manifest;
+struct Manifest {
+  nlohmann::json json;
+  std::string path;
+  fs::path data, out;
+  nlohmann::json params, development;
+};
+
+Manifest readManifest(const Args& args) {
+  Manifest m;
+  m.path = args.get("manifest", "bench/manifest.json");
   try {
-    manifest = nlohmann::json::parse(readFile(manifestPath));
+    m.json = nlohmann::json::parse(readFile(m.path));
   } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(manifestPath, 0, std::string("expected JSON: ") + error.what());
+    throw InputError(m.path, 0, std::string("expected JSON: ") + error.what());
   }
-  if (!manifest.is_object() || !manifest.contains("sequences") || !manifest["sequences"].is_array())
-    throw InputError(manifestPath, 0, "expected an object with a \"sequences\" array");
-  const fs::path manifestDir = fs::absolute(fs::path(manifestPath)).parent_path();
-  fs::path data;
-  if (args.has("data")) data = args.get("data");
-  else if (const char* env = std::getenv("MOTIONSEG_DATA")) data = env;
-  else data = manifestDir / manifest.value("data", std::string("../../shared/data"));
-  data = data.lexically_normal();
-  const fs::path out = args.has("out") ? fs::path(args.get("out")) : manifestDir / "results";
-  const nlohmann::json baseParams = manifest.value("params", nlohmann::json::object());
-  paramsFromJson(baseParams);  // fail now, not in every child
-  const nlohmann::json development = manifest.value("development", nlohmann::json::array());
-  const std::string only = args.get("only"), onlyGroup = args.get("group");
-  const bool quick = args.has("quick");
-  const std::string exportDir = args.get("export");
-  if (!exportDir.empty()) {
-    std::error_code error;
-    fs::create_directories(exportDir, error);
-    if (error) throw InputError(exportDir, 0, "cannot create the export folder: " + error.message());
-  }
+  if (!m.json.is_object() || !m.json.contains("sequences") || !m.json["sequences"].is_array())
+    throw InputError(m.path, 0, "expected an object with a \"sequences\" array");
+  const fs::path manifestDir = fs::absolute(fs::path(m.path)).parent_path();
+  if (args.has("data")) m.data = args.get("data");
+  else if (const char* env = std::getenv("MOTIONSEG_DATA")) m.data = env;
+  else m.data = manifestDir / m.json.value("data", std::string("../../shared/data"));
+  m.data = m.data.lexically_normal();
+  m.out = args.has("out") ? fs::path(args.get("out")) : manifestDir / "results";
+  m.params = m.json.value("params", nlohmann::json::object());
+  paramsFromJson(m.params);  // fail now, not in every child
+  m.development = m.json.value("development", nlohmann::json::array());
+  return m;
+}
 
-  nlohmann::json rows = nlohmann::json::array();
-  for (std::size_t index = 0; index < manifest["sequences"].size(); ++index) {
-    const nlohmann::json& entry = manifest["sequences"][index];
-    const std::string where = manifestPath + " sequence " + std::to_string(index + 1);
-    const std::string name = requireString(entry, "name", where);
-    const std::string group = entry.value("group", std::string("other"));
-    if ((!only.empty() && name != only) || (!onlyGroup.empty() && group != onlyGroup)) continue;
-    std::fprintf(stderr, "bench: %s ...", name.c_str());
-    std::fflush(stderr);
-    const auto started = Clock::now();
-    nlohmann::json row = runInChild(entry, baseParams, data, where, exportDir);
-    // Variants of the same sequence, each in a child of its own so that the times and the memory
-    // above are motionseg's alone: the paper as published and motionseg with one addition left
-    // out. Their final scores.
-    auto variant = [&](const char* key, const std::string& value) -> nlohmann::json {
-      nlohmann::json params = baseParams;
-      params[key] = value;
-      const nlohmann::json run = runInChild(entry, params, data, where, "");
-      if (!row.contains("error") && run.contains("error"))
-        row["error"] = std::string(key) + " " + value + ": " + run["error"].get<std::string>();
-      return run.contains("final") ? run["final"] : nlohmann::json();
-    };
-    if (!row.contains("error") && !quick) {
-      row["paper"] = variant("method", "paper");
-      row["without"] = nlohmann::json::object();
-      for (const std::string& addition : additionNames()) row["without"][addition] = variant("without", addition);
-    }
-    row["name"] = name;
-    row["group"] = group;
-    if (entry.contains("seed")) row["seed"] = entry["seed"];
-    if (row.contains("error")) {
-      std::fprintf(stderr, " %s\n", row["error"].get<std::string>().c_str());
-    } else {
-      std::fprintf(stderr, " accuracy %.3f, precision %.3f, recall %.3f, k %d/%d, %.2f s, %.0f MB\n",
-                   row["final"]["accuracy"].get<double>(), row["final"]["precision"].get<double>(),
-                   row["final"]["recall"].get<double>(), row["final"]["k"].get<int>(),
-                   row["final"]["k_true"].get<int>(), msSince(started) / 1000.0, row["peak_rss_mb"].get<double>());
-    }
-    rows.push_back(std::move(row));
+// One manifest entry, in a child process of its own, then its variants, each in a child of its
+// own so that the times and the memory are motionseg's alone: the paper as published and
+// motionseg with one addition left out (their final scores). Progress on stderr.
+nlohmann::json benchEntry(const Manifest& m, const nlohmann::json& entry, const std::string& where, const std::string& name,
+                          const std::string& group, bool quick, const std::string& exportDir) {
+  std::fprintf(stderr, "bench: %s ...", name.c_str());
+  std::fflush(stderr);
+  const auto started = Clock::now();
+  nlohmann::json row = runInChild(entry, m.params, m.data, where, exportDir);
+  auto variant = [&](const char* key, const std::string& value) -> nlohmann::json {
+    nlohmann::json params = m.params;
+    params[key] = value;
+    const nlohmann::json run = runInChild(entry, params, m.data, where, "");
+    if (!row.contains("error") && run.contains("error"))
+      row["error"] = std::string(key) + " " + value + ": " + run["error"].get<std::string>();
+    return run.contains("final") ? run["final"] : nlohmann::json();
+  };
+  if (!row.contains("error") && !quick) {
+    row["paper"] = variant("method", "paper");
+    row["without"] = nlohmann::json::object();
+    for (const std::string& addition : additionNames()) row["without"][addition] = variant("without", addition);
   }
-  if (rows.empty()) throw InputError("arguments", 0, "no sequence named '" + only + onlyGroup + "' in " + manifestPath);
+  row["name"] = name;
+  row["group"] = group;
+  if (entry.contains("seed")) row["seed"] = entry["seed"];
+  if (row.contains("error")) {
+    std::fprintf(stderr, " %s\n", row["error"].get<std::string>().c_str());
+  } else {
+    const auto& f = row["final"];
+    std::fprintf(stderr, " accuracy %.3f, precision %.3f, recall %.3f, k %d/%d, %.2f s, %.0f MB\n",
+                 f["accuracy"].get<double>(), f["precision"].get<double>(), f["recall"].get<double>(),
+                 f["k"].get<int>(), f["k_true"].get<int>(), msSince(started) / 1000.0, row["peak_rss_mb"].get<double>());
+  }
+  return row;
+}
 
-  // Groups in the order they first appear, the development benchmark after the groups it holds.
+// The groups in the order they first appear, the development benchmark after the last group it
+// holds; a sequence that failed is in no mean.
+nlohmann::ordered_json summariseGroups(const nlohmann::json& rows, const nlohmann::json& development) {
+  const auto inDevelopment = [&](const std::string& group) {
+    return std::find(development.begin(), development.end(), group) != development.end();
+  };
   std::vector<std::string> order;
   std::map<std::string, std::vector<const nlohmann::json*>> members;
   std::vector<const nlohmann::json*> developmentRows;
@@ -636,44 +629,75 @@ int commandBench(const Args& args) {
     const std::string group = row["group"].get<std::string>();
     if (!members.count(group)) order.push_back(group);
     members[group].push_back(&row);
-    if (std::find(development.begin(), development.end(), group) != development.end()) developmentRows.push_back(&row);
+    if (inDevelopment(group)) developmentRows.push_back(&row);
   }
   nlohmann::ordered_json groups = nlohmann::ordered_json::object();
   bool developmentPlaced = developmentRows.empty();
   for (std::size_t i = 0; i < order.size(); ++i) {
     groups[order[i]] = groupSummary(members[order[i]]);
-    const bool lastDevelopment = std::find(development.begin(), development.end(), order[i]) != development.end() &&
-                                 std::none_of(order.begin() + std::ptrdiff_t(i) + 1, order.end(), [&](const std::string& g) {
-                                   return std::find(development.begin(), development.end(), g) != development.end();
-                                 });
-    if (!developmentPlaced && lastDevelopment) {
+    const bool lastOfDevelopment = inDevelopment(order[i]) && std::none_of(order.begin() + std::ptrdiff_t(i) + 1,
+                                                                           order.end(), inDevelopment);
+    if (!developmentPlaced && lastOfDevelopment) {
       groups["development"] = groupSummary(developmentRows);
       developmentPlaced = true;
     }
   }
+  return groups;
+}
+
+void writeReport(const Manifest& m, const nlohmann::ordered_json& report) {
+  std::error_code error;
+  fs::create_directories(m.out, error);
+  if (error) throw InputError(m.out.string(), 0, "cannot create the output folder: " + error.message());
+  const std::string jsonPath = (m.out / "results.json").string(), mdPath = (m.out / "results.md").string();
+  std::ofstream(jsonPath) << report.dump(2) << "\n";
+  std::ofstream(mdPath) << markdown(report);
+  if (!fs::exists(jsonPath) || !fs::exists(mdPath)) throw InputError(m.out.string(), 0, "cannot write the results");
+  nlohmann::json brief = nlohmann::json::object();
+  for (const auto& [name, g] : report["groups"].items())
+    brief[name] = {{"accuracy", g["final"]["accuracy"]}, {"precision", g["final"]["precision"]}, {"recall", g["final"]["recall"]}};
+  std::printf("%s\n", nlohmann::json({{"results", jsonPath}, {"table", mdPath}, {"groups", brief}}).dump().c_str());
+}
+
+}  // namespace
+
+int commandBench(const Args& args) {
+  if (args.has("help")) {
+    std::puts("usage: motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]\n"
+              "                       [--group NAME] [--quick] [--export DIR]");
+    return 0;
+  }
+  const Manifest m = readManifest(args);
+  const std::string only = args.get("only"), onlyGroup = args.get("group");
+  const bool quick = args.has("quick");
+  const std::string exportDir = args.get("export");
+  if (!exportDir.empty()) {
+    std::error_code error;
+    fs::create_directories(exportDir, error);
+    if (error) throw InputError(exportDir, 0, "cannot create the export folder: " + error.message());
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  for (std::size_t index = 0; index < m.json["sequences"].size(); ++index) {
+    const nlohmann::json& entry = m.json["sequences"][index];
+    const std::string where = m.path + " sequence " + std::to_string(index + 1);
+    const std::string name = requireString(entry, "name", where);
+    const std::string group = entry.value("group", std::string("other"));
+    if ((!only.empty() && name != only) || (!onlyGroup.empty() && group != onlyGroup)) continue;
+    rows.push_back(benchEntry(m, entry, where, name, group, quick, exportDir));
+  }
+  if (rows.empty()) throw InputError("arguments", 0, "no sequence named '" + only + onlyGroup + "' in " + m.path);
   char date[32];
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  nlohmann::ordered_json report = {
-      {"generated_by", "motionseg bench"},
-      {"date", date},
-      {"manifest", manifestPath},
-      {"data", data.string()},
-      {"quick", quick},
-      {"development", development},
-      {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
-      {"groups", groups},
-      {"sequences", rows}};
-  std::error_code error;
-  fs::create_directories(out, error);
-  if (error) throw InputError(out.string(), 0, "cannot create the output folder: " + error.message());
-  const std::string jsonPath = (out / "results.json").string(), mdPath = (out / "results.md").string();
-  std::ofstream(jsonPath) << report.dump(2) << "\n";
-  std::ofstream(mdPath) << markdown(report);
-  if (!fs::exists(jsonPath) || !fs::exists(mdPath)) throw InputError(out.string(), 0, "cannot write the results");
-  nlohmann::json brief = nlohmann::json::object();
-  for (const auto& [name, g] : groups.items()) brief[name] = {{"accuracy", g["final"]["accuracy"]}, {"precision", g["final"]["precision"]}, {"recall", g["final"]["recall"]}};
-  std::printf("%s\n", nlohmann::json({{"results", jsonPath}, {"table", mdPath}, {"groups", brief}}).dump().c_str());
+  writeReport(m, {{"generated_by", "motionseg bench"},
+                  {"date", date},
+                  {"manifest", m.path},
+                  {"data", m.data.string()},
+                  {"quick", quick},
+                  {"development", m.development},
+                  {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
+                  {"groups", summariseGroups(rows, m.development)},
+                  {"sequences", rows}});
   return 0;
 }
 

@@ -312,6 +312,43 @@ struct Sweep {
   int lanes;
 };
 
+// For dynamicProgramme: what it knows of the candidates for the last segment [s, v) at one v.
+struct LastSegments {
+  const double* selfTau;      // tau of [s, s + L) with itself, per start and length (lanes per start)
+  const double* accumulated;  // per cluster (padded lanes each) and lane: sum of tau to its members
+  const double* inverseCount;  // per cluster: 1 / m_c
+  const double* constant;      // per cluster: its pair sum / m_c^2
+  int clusters, padded, lanes;
+};
+
+// Each candidate start s of the last segment [s, v) takes its nearest centre (winner takes all);
+// the cheapest s, with the cost of the best segmentation of [0, s) before it, is v's answer.
+// Ties keep the earlier start and the lower cluster.
+void chooseLastSegment(const LastSegments& last, int firstStart, int lastStart, int v, std::vector<double>& best,
+                       std::vector<int>& bestStart, std::vector<int>& bestCluster) {
+  for (int s = firstStart; s <= lastStart; ++s) {
+    if (best[s] == kInf) continue;
+    const int lane = s % last.lanes;
+    const double self = last.selfTau[std::size_t(s) * last.lanes + (v - s - 1)];
+    double bestCost = kInf;
+    int bestC = -1;
+    for (int c = 0; c < last.clusters; ++c) {
+      const double cost =
+          self - 2 * last.accumulated[std::size_t(c) * last.padded + lane] * last.inverseCount[c] + last.constant[c];
+      if (cost < bestCost) {
+        bestCost = cost;
+        bestC = c;
+      }
+    }
+    const double total = best[s] + bestCost;
+    if (total < best[v]) {
+      best[v] = total;
+      bestStart[v] = s;
+      bestCluster[v] = bestC;
+    }
+  }
+}
+
 // The DP of Eq. 17 against the centres of `centres` (stats = clusterStats(centres)).
 AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres,
                          const ClusterStats& stats, int nmin, int nmax, const std::vector<int>& boundaries,
@@ -388,26 +425,8 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
           }
         }
       }
-      for (int s = firstStart; s <= lastStart; ++s) {
-        if (best[s] == kInf) continue;
-        const int lane = s % lanes;
-        const double self = sweep.selfTau[std::size_t(s) * lanes + (v - s - 1)];
-        double bestCost = kInf;
-        int bestC = -1;
-        for (int c = 0; c < k; ++c) {
-          const double cost = self - 2 * accumulated[std::size_t(c) * padded + lane] * inverseCount[c] + constant[c];
-          if (cost < bestCost) {
-            bestCost = cost;
-            bestC = c;
-          }
-        }
-        const double total = best[s] + bestCost;
-        if (total < best[v]) {
-          best[v] = total;
-          bestStart[v] = s;
-          bestCluster[v] = bestC;
-        }
-      }
+      const LastSegments last{sweep.selfTau.data(), accumulated.data(), inverseCount.data(), constant.data(), k, padded, lanes};
+      chooseLastSegment(last, firstStart, lastStart, v, best, bestStart, bestCluster);
     }
     if (progress && (v % 256 == 0 || v == n)) progress(progressFrom + progressSpan * v / n);
   }

@@ -798,6 +798,110 @@ Motion makeSkeleton(int frames) {
   return motion;
 }
 
+// The performer through the take, frame by frame: the pose of the segment it is in, blended
+// with the neighbouring one near a cut, wobbling with noise, turning with its heading; then the
+// root placed so that the feet on the ground stay where they are.
+class Performer {
+ public:
+  Performer(Random& random, const std::vector<SegmentPlan>& plan)
+      : plan_(plan), noise_(random, 0.5), turnSign_(plan.size(), 0), heading_(random.uniform(-20, 20)) {
+    for (auto& point : lastContacts_) point.setZero();
+  }
+
+  // Joint rotations and the root's position at frame f.
+  void pose(int f, std::array<Eigen::Quaterniond, kJointCount>& local, Eigen::Vector3d& rootPosition) {
+    while (f >= plan_[current_].end) ++current_;
+    double lift = 0;
+    const double yawRate = blendedPose(f, local, lift);
+    noise_.advance();
+    for (int j = 0; j < kJointCount; ++j) local[j] = (local[j] * noise_.rotation(j)).normalized();
+    heading_ += yawRate * kDt;
+    local[Hips] = detail::fixedNormalized(
+        detail::fixedProduct(detail::fixedAxisRotation(1, heading_ * kRadPerDegree), local[Hips]));
+    solveWorld(local, world_);
+    const double rootHeight = placeOnGround(f, lift);
+    rootPosition = {root_.x(), rootHeight, root_.y()};
+  }
+
+ private:
+  static constexpr double kDt = 1.0 / kSynthFps;
+
+  // The pose of segment i at frame f, evaluated on its own clock.
+  BodyPose evaluate(std::size_t i, int f) {
+    const SegmentPlan& segment = plan_[i];
+    if (turnSign_[i] == 0) {
+      // Locomotion turns back toward the start once away from it, so the performer stays
+      // in view; near the start the direction is the segment's own.
+      const Eigen::Vector2d forward(sine(heading_ * kRadPerDegree), cosine(heading_ * kRadPerDegree));
+      const double towardStart = forward.y() * -root_.x() - forward.x() * -root_.y();
+      turnSign_[i] = root_.norm() > 25 ? (towardStart >= 0 ? 1 : -1) : (segment.side == Side::Left ? 1 : -1);
+    }
+    return kBehaviours[segment.behaviour].pose(segment, (f - segment.start) * kDt);
+  }
+
+  // The current segment's pose, blended with its neighbour's within half a blend of a cut;
+  // returns the yaw rate (degrees per second) and sets the lift.
+  double blendedPose(int f, std::array<Eigen::Quaterniond, kJointCount>& local, double& lift) {
+    constexpr int halfBlend = kBlendFrames / 2;
+    std::size_t other = current_;
+    double otherWeight = 0;  // weight of `other` against `current`, in [0, 0.5]
+    if (current_ + 1 < plan_.size() && f >= plan_[current_].end - halfBlend) {
+      other = current_ + 1;
+      otherWeight = smoothstep((f - (plan_[current_].end - halfBlend) + 0.5) / kBlendFrames);
+    } else if (current_ > 0 && f < plan_[current_].start + halfBlend) {
+      other = current_ - 1;
+      otherWeight = 1.0 - smoothstep((f - (plan_[current_].start - halfBlend) + 0.5) / kBlendFrames);
+    }
+    const BodyPose pose = evaluate(current_, f);
+    lift = pose.lift;
+    double yawRate = plan_[current_].yawRate * turnSign_[current_];
+    for (int j = 0; j < kJointCount; ++j) local[j] = eulerZYX(pose.euler[j]);
+    if (other != current_) {
+      const BodyPose neighbour = evaluate(other, f);
+      for (int j = 0; j < kJointCount; ++j) local[j] = blend(local[j], eulerZYX(neighbour.euler[j]), otherWeight);
+      lift = lerp(lift, neighbour.lift, otherWeight);
+      yawRate = lerp(yawRate, plan_[other].yawRate * turnSign_[other], otherWeight);
+    }
+    return yawRate;
+  }
+
+  // The root's height (the lowest foot point on the ground, plus the lift) and its ground
+  // position: each foot point pulls the root to where it keeps that point still, by how firmly
+  // it is on the ground; with no support (flight) the body keeps its momentum.
+  double placeOnGround(int f, double lift) {
+    const auto contacts = footPoints(world_);
+    double lowest = contacts[0].y();
+    for (const auto& point : contacts) lowest = std::min(lowest, point.y());
+    const double rootHeight = lift - lowest;
+    if (f > 0) {
+      Eigen::Vector2d pull(0, 0);
+      double support = 0;
+      for (int i = 0; i < kContactPoints; ++i) {
+        const double height = contacts[i].y() + rootHeight;
+        const double weight = std::clamp(1.0 - height / kContactBand, 0.0, 1.0);
+        pull += weight * (lastContacts_[i] - Eigen::Vector2d(contacts[i].x(), contacts[i].z()));
+        support += weight;
+      }
+      const double airborne = std::max(0.0, 1.0 - support);
+      const Eigen::Vector2d next = (pull + airborne * (root_ + velocity_)) / (support + airborne);
+      velocity_ += std::min(1.0, support) * 0.15 * ((next - root_) - velocity_);
+      root_ = next;
+    }
+    for (int i = 0; i < kContactPoints; ++i) lastContacts_[i] = root_ + Eigen::Vector2d(contacts[i].x(), contacts[i].z());
+    return rootHeight;
+  }
+
+  const std::vector<SegmentPlan>& plan_;
+  JointNoise noise_;
+  std::vector<int> turnSign_;
+  double heading_;                        // degrees about +Y; 0 faces +Z
+  Eigen::Vector2d root_{0, 0};            // horizontal (x, z) root position
+  Eigen::Vector2d velocity_{0, 0};        // per frame, kept through flights
+  std::array<Eigen::Vector2d, kContactPoints> lastContacts_;
+  WorldPose world_;
+  std::size_t current_ = 0;
+};
+
 }  // namespace
 
 SynthSample synthesize(const SynthOptions& options) {
@@ -806,105 +910,24 @@ SynthSample synthesize(const SynthOptions& options) {
     throw InputError("synth", 0,
                      "frames must be between " + std::to_string(kSynthMinFrames) + " and " +
                          std::to_string(kSynthMaxFrames) + " (or 0 for the default " +
-                         std::to_string(kSynthDefaultFrames) + "), got " +
-                         std::to_string(options.frames));
-
+                         std::to_string(kSynthDefaultFrames) + "), got " + std::to_string(options.frames));
   Random random(options.seed);
   const std::vector<SegmentPlan> plan = planSegments(random, frames);
-  JointNoise noise(random, 0.5);
-  std::vector<int> turnSign(plan.size(), 0);
-
+  Performer performer(random, plan);
   SynthSample sample;
   sample.motion = makeSkeleton(frames);
   Motion& motion = sample.motion;
-
-  constexpr double dt = 1.0 / kSynthFps;
-  constexpr int halfBlend = kBlendFrames / 2;
-  double heading = random.uniform(-20, 20);  // degrees about +Y; 0 faces +Z
-  Eigen::Vector2d root(0, 0);                // horizontal (x, z) root position
-  Eigen::Vector2d velocity(0, 0);            // per frame, kept through flights
-  std::array<Eigen::Vector2d, kContactPoints> lastContacts;
-  for (auto& point : lastContacts) point.setZero();
   std::array<Eigen::Quaterniond, kJointCount> local;
-  WorldPose world;
-  std::size_t current = 0;
-
   for (int f = 0; f < frames; ++f) {
-    while (f >= plan[current].end) ++current;
-    // The pose of segment i at this frame, evaluated on its own clock.
-    auto evaluate = [&](std::size_t i) {
-      const SegmentPlan& segment = plan[i];
-      if (turnSign[i] == 0) {
-        // Locomotion turns back toward the start once away from it, so the performer stays
-        // in view; near the start the direction is the segment's own.
-        const Eigen::Vector2d forward(sine(heading * kRadPerDegree),
-                                      cosine(heading * kRadPerDegree));
-        const double towardStart = forward.y() * -root.x() - forward.x() * -root.y();
-        turnSign[i] = root.norm() > 25 ? (towardStart >= 0 ? 1 : -1)
-                                       : (segment.side == Side::Left ? 1 : -1);
-      }
-      return kBehaviours[segment.behaviour].pose(segment, (f - segment.start) * dt);
-    };
-    std::size_t other = current;
-    double otherWeight = 0;  // weight of `other` against `current`, in [0, 0.5]
-    if (current + 1 < plan.size() && f >= plan[current].end - halfBlend) {
-      other = current + 1;
-      otherWeight = smoothstep((f - (plan[current].end - halfBlend) + 0.5) / kBlendFrames);
-    } else if (current > 0 && f < plan[current].start + halfBlend) {
-      other = current - 1;
-      otherWeight = 1.0 - smoothstep((f - (plan[current].start - halfBlend) + 0.5) / kBlendFrames);
-    }
-    const BodyPose pose = evaluate(current);
-    double lift = pose.lift;
-    double yawRate = plan[current].yawRate * turnSign[current];
-    for (int j = 0; j < kJointCount; ++j) local[j] = eulerZYX(pose.euler[j]);
-    if (other != current) {
-      const BodyPose neighbour = evaluate(other);
-      for (int j = 0; j < kJointCount; ++j)
-        local[j] = blend(local[j], eulerZYX(neighbour.euler[j]), otherWeight);
-      lift = lerp(lift, neighbour.lift, otherWeight);
-      yawRate = lerp(yawRate, plan[other].yawRate * turnSign[other], otherWeight);
-    }
-
-    noise.advance();
-    for (int j = 0; j < kJointCount; ++j) local[j] = (local[j] * noise.rotation(j)).normalized();
-    heading += yawRate * dt;
-    local[Hips] = detail::fixedNormalized(
-        detail::fixedProduct(detail::fixedAxisRotation(1, heading * kRadPerDegree), local[Hips]));
-
-    solveWorld(local, world);
-    const auto contacts = footPoints(world);
-    double lowest = contacts[0].y();
-    for (const auto& point : contacts) lowest = std::min(lowest, point.y());
-    const double rootHeight = lift - lowest;
-
-    if (f > 0) {
-      // Each foot point pulls the root to where it keeps that point still, by how firmly it
-      // is on the ground; with no support (flight) the body keeps its momentum.
-      Eigen::Vector2d pull(0, 0);
-      double support = 0;
-      for (int i = 0; i < kContactPoints; ++i) {
-        const double height = contacts[i].y() + rootHeight;
-        const double weight = std::clamp(1.0 - height / kContactBand, 0.0, 1.0);
-        pull += weight * (lastContacts[i] - Eigen::Vector2d(contacts[i].x(), contacts[i].z()));
-        support += weight;
-      }
-      const double airborne = std::max(0.0, 1.0 - support);
-      const Eigen::Vector2d next = (pull + airborne * (root + velocity)) / (support + airborne);
-      velocity += std::min(1.0, support) * 0.15 * ((next - root) - velocity);
-      root = next;
-    }
-    for (int i = 0; i < kContactPoints; ++i)
-      lastContacts[i] = root + Eigen::Vector2d(contacts[i].x(), contacts[i].z());
-
+    Eigen::Vector3d root;
+    performer.pose(f, local, root);
     for (int j = 0; j < kJointCount; ++j) {
       const std::size_t index = std::size_t(f) * kJointCount + j;
       motion.rotations[index] = local[j];
       motion.translations[index] = specOffset(j);
     }
-    motion.translations[std::size_t(f) * kJointCount] = {root.x(), rootHeight, root.y()};
+    motion.translations[std::size_t(f) * kJointCount] = root;
   }
-
   for (const SegmentPlan& segment : plan) {
     TruthSegment truth;
     truth.start = segment.start;
