@@ -53,90 +53,98 @@ export class SegmentTable {
     this.body.replaceChildren();
     if (!model) return;
     const clusters = [...new Set(model.segments.map((s) => s.cluster))].sort((a, b) => a - b);
-    const nextCluster = clusters.length ? clusters[clusters.length - 1] + 1 : 0;
     const fragment = document.createDocumentFragment();
-    model.segments.forEach((s, i) => {
-      const tr = document.createElement('tr');
-      tr.dataset.testid = 'segment-row';
-      tr.dataset.index = String(i);
-      const name = model.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
-
-      const cell = (text: string, cls = 'num') => {
-        const td = document.createElement('td');
-        td.textContent = text;
-        td.className = cls;
-        tr.append(td);
-        return td;
-      };
-      cell(String(i + 1));
-      const start = cell(String(s.start));
-      start.dataset.field = 'start';
-      const end = cell(String(s.end));
-      end.dataset.field = 'end';
-      cell(`${((s.end - s.start) / model.fps).toFixed(2)} s`);
-
-      const clusterCell = document.createElement('td');
-      const swatch = document.createElement('span');
-      swatch.className = 'swatch';
-      swatch.style.background = slotColour(model.slots[s.cluster] ?? -1);
-      const select = document.createElement('select');
-      select.setAttribute('aria-label', `Cluster of segment ${i + 1}`);
-      for (const c of [...clusters, nextCluster]) {
-        const option = document.createElement('option');
-        option.value = String(c);
-        option.textContent = c === nextCluster ? `${c + 1} (new)` : String(c + 1);
-        option.selected = c === s.cluster;
-        select.append(option);
-      }
-      select.addEventListener('change', () => this.callbacks.reassign(i, Number(select.value)));
-      clusterCell.append(swatch, select);
-      tr.append(clusterCell);
-
-      const labelCell = document.createElement('td');
-      const input = document.createElement('input');
-      input.type = 'text';
-      input.value = name;
-      input.dataset.testid = 'segment-label';
-      input.setAttribute('aria-label', `Label of cluster ${s.cluster + 1} (segment ${i + 1})`);
-      input.addEventListener('change', () => {
-        const value = input.value.trim();
-        if (value && value !== name) this.callbacks.rename(s.cluster, value);
-        else input.value = name;
-      });
-      input.addEventListener('keydown', (e) => {
-        if (e.key === 'Enter') input.blur();
-        if (e.key === 'Escape') {
-          input.value = name;
-          input.blur();
-        }
-      });
-      labelCell.append(input);
-      tr.append(labelCell);
-
-      const actions = document.createElement('td');
-      const group = document.createElement('div');
-      group.className = 'actions';
-      group.append(
-        button('▶', `Play segment ${i + 1}`, () => this.callbacks.play(i)),
-        button('⟳', `Loop segment ${i + 1}`, () => this.callbacks.loop(i)),
-      );
-      const merge = button('Merge ↓', `Merge segment ${i + 1} with the next one`, () => this.callbacks.merge(i));
-      merge.dataset.testid = 'merge';
-      merge.disabled = i === model.segments.length - 1;
-      const clip = button('Clip', `Save segment ${i + 1} as a clip (BVH, or the take's own format with own format ticked)`, () => this.callbacks.exportClip(i));
-      clip.dataset.testid = 'export-clip';
-      group.append(merge, clip);
-      actions.append(group);
-      tr.append(actions);
-
-      // Clicking a row's numbers seeks to its start (the controls handle their own clicks).
-      tr.addEventListener('click', (e) => {
-        if ((e.target as HTMLElement).closest('button, input, select')) return;
-        this.callbacks.seek(s.start);
-      });
-      fragment.append(tr);
-    });
+    model.segments.forEach((s, i) => fragment.append(this.row(model, s, i, clusters)));
     this.body.append(fragment);
+  }
+
+  /** Segment i's row: number, start, end, duration, cluster, label, actions. */
+  private row(model: SegmentTableModel, s: Segment, i: number, clusters: readonly number[]): HTMLTableRowElement {
+    const tr = document.createElement('tr');
+    tr.dataset.testid = 'segment-row';
+    tr.dataset.index = String(i);
+    const cell = (text: string, cls = 'num') => {
+      const td = document.createElement('td');
+      td.textContent = text;
+      td.className = cls;
+      tr.append(td);
+      return td;
+    };
+    cell(String(i + 1));
+    cell(String(s.start)).dataset.field = 'start';
+    cell(String(s.end)).dataset.field = 'end';
+    cell(`${((s.end - s.start) / model.fps).toFixed(2)} s`);
+    tr.append(this.clusterCell(model, s, i, clusters), this.labelCell(model, s, i), this.actionsCell(model, i));
+    // Clicking a row's numbers seeks to its start (the controls handle their own clicks).
+    tr.addEventListener('click', (e) => {
+      if ((e.target as HTMLElement).closest('button, input, select')) return;
+      this.callbacks.seek(s.start);
+    });
+    return tr;
+  }
+
+  /** The cluster's swatch and a choice of the others, or a new one. */
+  private clusterCell(model: SegmentTableModel, s: Segment, i: number, clusters: readonly number[]): HTMLTableCellElement {
+    const nextCluster = clusters.length ? clusters[clusters.length - 1] + 1 : 0;
+    const td = document.createElement('td');
+    const swatch = document.createElement('span');
+    swatch.className = 'swatch';
+    swatch.style.background = slotColour(model.slots[s.cluster] ?? -1);
+    const select = document.createElement('select');
+    select.setAttribute('aria-label', `Cluster of segment ${i + 1}`);
+    for (const c of [...clusters, nextCluster]) {
+      const option = document.createElement('option');
+      option.value = String(c);
+      option.textContent = c === nextCluster ? `${c + 1} (new)` : String(c + 1);
+      option.selected = c === s.cluster;
+      select.append(option);
+    }
+    select.addEventListener('change', () => this.callbacks.reassign(i, Number(select.value)));
+    td.append(swatch, select);
+    return td;
+  }
+
+  /** The cluster's label, renamed for all its segments on Enter or when the field is left. */
+  private labelCell(model: SegmentTableModel, s: Segment, i: number): HTMLTableCellElement {
+    const name = model.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
+    const td = document.createElement('td');
+    const input = document.createElement('input');
+    input.type = 'text';
+    input.value = name;
+    input.dataset.testid = 'segment-label';
+    input.setAttribute('aria-label', `Label of cluster ${s.cluster + 1} (segment ${i + 1})`);
+    input.addEventListener('change', () => {
+      const value = input.value.trim();
+      if (value && value !== name) this.callbacks.rename(s.cluster, value);
+      else input.value = name;
+    });
+    input.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') input.blur();
+      if (e.key === 'Escape') {
+        input.value = name;
+        input.blur();
+      }
+    });
+    td.append(input);
+    return td;
+  }
+
+  private actionsCell(model: SegmentTableModel, i: number): HTMLTableCellElement {
+    const td = document.createElement('td');
+    const group = document.createElement('div');
+    group.className = 'actions';
+    group.append(
+      button('▶', `Play segment ${i + 1}`, () => this.callbacks.play(i)),
+      button('⟳', `Loop segment ${i + 1}`, () => this.callbacks.loop(i)),
+    );
+    const merge = button('Merge ↓', `Merge segment ${i + 1} with the next one`, () => this.callbacks.merge(i));
+    merge.dataset.testid = 'merge';
+    merge.disabled = i === model.segments.length - 1;
+    const clip = button('Clip', `Save segment ${i + 1} as a clip (BVH, or the take's own format with own format ticked)`, () => this.callbacks.exportClip(i));
+    clip.dataset.testid = 'export-clip';
+    group.append(merge, clip);
+    td.append(group);
+    return td;
   }
 
   /** Highlights the row of the segment under the playhead and keeps it in view. */

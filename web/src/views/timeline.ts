@@ -71,6 +71,13 @@ export interface TimelineCallbacks {
 const GUTTER = 78; // px for tier titles at the left
 const AXIS = 18;
 
+/** Where draw() puts things: x of a frame, the tiers' width and the canvas height (CSS px). */
+interface DrawArea {
+  x: (frame: number) => number;
+  w: number;
+  height: number;
+}
+
 type Drag =
   | { kind: 'seek' }
   | { kind: 'cut'; index: number }
@@ -161,153 +168,172 @@ export class Timeline {
     const model = this.model;
     if (!model || model.frames <= 0) return;
     const w = this.width;
-    const view = model.view;
-    const x = (f: number) => GUTTER + frameToX(view, w, f);
+    const area: DrawArea = { x: (f: number) => GUTTER + frameToX(model.view, w, f), w, height: cssH };
     this.boxes = tierLayout(model.tiers.map((t) => t.id), cssH - 2, AXIS, 4);
-
-    // Axis with ticks in seconds (frames when zoomed far in).
-    ctx.font = '11px system-ui, sans-serif';
-    ctx.textBaseline = 'middle';
-    const step = tickStep(view, w, model.fps);
-    ctx.strokeStyle = '#2b3b4a';
-    ctx.fillStyle = '#93a4b3';
-    for (const f of ticks(view, step.frames)) {
-      const px = Math.round(x(f)) + 0.5;
-      ctx.beginPath();
-      ctx.moveTo(px, AXIS - 5);
-      ctx.lineTo(px, cssH);
-      ctx.stroke();
-      const label = step.unit === 's' ? `${+(f / model.fps).toFixed(2)} s` : `${Math.round(f)}`;
-      ctx.fillText(label, px + 3, AXIS / 2);
-    }
-
+    this.drawAxis(model, area);
     // Loop range under the tiers.
     if (model.range) {
       ctx.fillStyle = 'rgba(255, 209, 102, 0.13)';
-      const x0 = Math.max(GUTTER, x(model.range.start));
-      const x1 = Math.min(GUTTER + w, x(model.range.end));
+      const x0 = Math.max(GUTTER, area.x(model.range.start));
+      const x1 = Math.min(GUTTER + w, area.x(model.range.end));
       if (x1 > x0) ctx.fillRect(x0, AXIS, x1 - x0, cssH - AXIS);
     }
-
     ctx.save();
     ctx.beginPath();
     ctx.rect(GUTTER, 0, w, cssH);
     ctx.clip();
-    model.tiers.forEach((tier, i) => {
-      const box = this.boxes[i];
-      if (tier.segments.length === 0) {
-        ctx.fillStyle = '#1d2a36';
-        ctx.fillRect(GUTTER, box.y, w, box.height);
-        ctx.fillStyle = '#93a4b3';
-        ctx.font = '11px system-ui, sans-serif';
-        ctx.fillText('not segmented yet', GUTTER + 8, box.y + box.height / 2);
-      }
-      for (const s of tier.segments) {
-        const x0 = x(s.start);
-        const x1 = x(s.end);
-        if (x1 < GUTTER || x0 > GUTTER + w) continue;
-        ctx.fillStyle = slotColour(tier.slots[s.cluster] ?? -1);
-        ctx.fillRect(x0, box.y, Math.max(1, x1 - x0), box.height);
-        // Name inside the block when it fits.
-        const name = tier.names[s.cluster] ?? '';
-        const room = x1 - x0 - 8;
-        if (room > 30 && box.height >= 14) {
-          ctx.fillStyle = 'rgba(0, 0, 0, 0.78)';
-          ctx.font = '11px system-ui, sans-serif';
-          ctx.fillText(fit(ctx, name, room), Math.max(x0, GUTTER) + 4, box.y + box.height / 2);
-        }
-      }
-      // Where the refinement moved a cut from: a short hollow tick at the top, joined to the cut.
-      if (tier.acaSegments) {
-        ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
-        ctx.lineWidth = 1;
-        for (let k = 1; k < tier.segments.length; k++) {
-          const moved = refinementOf(tier.segments, tier.acaSegments, k);
-          if (!moved || moved.aca === moved.refined) continue;
-          const from = Math.round(x(moved.aca)) + 0.5, to = Math.round(x(moved.refined)) + 0.5;
-          ctx.strokeRect(from - 1.5, box.y + 1.5, 3, 5);
-          ctx.beginPath();
-          ctx.moveTo(from, box.y + 4);
-          ctx.lineTo(to, box.y + 4);
-          ctx.stroke();
-        }
-      }
-      // Truth tier: the window around each true cut inside which a reported cut counts.
-      if (tier.id === 'truth' && tier.scores) {
-        ctx.fillStyle = 'rgba(255, 255, 255, 0.28)';
-        for (const win of tier.scores.true_cut_windows) {
-          const from = Math.max(GUTTER, x(win.lo)), to = Math.min(GUTTER + w, x(win.hi + 1));
-          if (to > from) ctx.fillRect(from, box.y, to - from, box.height);
-        }
-      }
-      // Cut ticks: dark separators, taller on the editable tier.
-      ctx.fillStyle = tier.editable ? '#ffffff' : '#0f161d';
-      for (let k = 1; k < tier.segments.length; k++) {
-        const px = x(tier.segments[k].start);
-        if (px < GUTTER - 2 || px > GUTTER + w + 2) continue;
-        ctx.fillRect(Math.round(px) - 1, box.y - (tier.editable ? 2 : 0), 2, box.height + (tier.editable ? 4 : 0));
-      }
-      // A long take's initial tier: where each window of its segmentation begins (over the cut
-      // tick that its first segment starts with).
-      if (tier.windowStarts && tier.windowStarts.length > 1) {
-        ctx.save();
-        ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
-        ctx.lineWidth = 1;
-        ctx.setLineDash([3, 3]);
-        for (const start of tier.windowStarts.slice(1)) {
-          const px = Math.round(x(start)) + 0.5;
-          if (px < GUTTER || px > GUTTER + w) continue;
-          ctx.beginPath();
-          ctx.moveTo(px, box.y - 3);
-          ctx.lineTo(px, box.y + box.height + 3);
-          ctx.stroke();
-        }
-        ctx.restore();
-      }
-      // Result tier: a dot at the foot of each scored cut, bluish green if it found a true cut,
-      // vermilion if it counts as wrong (Okabe-Ito, told apart without red-green vision).
-      for (let k = 1; k < tier.segments.length && tier.id === 'final' && tier.scores; k++) {
-        const verdict = scoredCut(tier.scores, tier.segments[k].start);
-        if (!verdict) continue;
-        const px = Math.round(x(tier.segments[k].start));
-        if (px < GUTTER - 2 || px > GUTTER + w + 2) continue;
-        ctx.beginPath();
-        ctx.arc(px, box.y + box.height - 5, 3.5, 0, 2 * Math.PI);
-        ctx.fillStyle = verdict.found ? '#009e73' : '#d55e00';
-        ctx.fill();
-        ctx.lineWidth = 1.5;
-        ctx.strokeStyle = '#ffffff';
-        ctx.stroke();
-      }
-    });
-
-    // Hovered frame and playhead on top.
-    if (withHover && model.hoverFrame !== null) {
-      ctx.fillStyle = 'rgba(255, 255, 255, 0.55)';
-      ctx.fillRect(Math.round(x(model.hoverFrame)), AXIS, 1, cssH - AXIS);
-    }
-    const ph = Math.round(x(model.playhead));
-    ctx.fillStyle = '#ff5c5c';
-    ctx.fillRect(ph - 1, AXIS - 4, 2, cssH - AXIS + 4);
-    ctx.beginPath();
-    ctx.moveTo(ph - 5, AXIS - 8);
-    ctx.lineTo(ph + 5, AXIS - 8);
-    ctx.lineTo(ph, AXIS - 2);
-    ctx.fill();
+    model.tiers.forEach((tier, i) => this.drawTier(tier, this.boxes[i], area));
+    this.drawPlayhead(model, area, withHover);
     ctx.restore();
-
     // Tier titles in the gutter.
     ctx.fillStyle = '#16212b';
     ctx.fillRect(0, 0, GUTTER, cssH);
     ctx.font = '600 11px system-ui, sans-serif';
     model.tiers.forEach((tier, i) => {
-      const box = this.boxes[i];
       ctx.fillStyle = '#e3e9ee';
-      ctx.fillText(tier.title, 8, box.y + box.height / 2);
+      ctx.fillText(tier.title, 8, this.boxes[i].y + this.boxes[i].height / 2);
     });
     ctx.fillStyle = '#93a4b3';
     ctx.font = '11px system-ui, sans-serif';
     ctx.fillText(`${model.frames} fr`, 8, AXIS / 2);
+  }
+
+  /** The axis with ticks in seconds (frames when zoomed far in). */
+  private drawAxis(model: TimelineModel, area: DrawArea): void {
+    const ctx = this.ctx;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.textBaseline = 'middle';
+    const step = tickStep(model.view, area.w, model.fps);
+    ctx.strokeStyle = '#2b3b4a';
+    ctx.fillStyle = '#93a4b3';
+    for (const f of ticks(model.view, step.frames)) {
+      const px = Math.round(area.x(f)) + 0.5;
+      ctx.beginPath();
+      ctx.moveTo(px, AXIS - 5);
+      ctx.lineTo(px, area.height);
+      ctx.stroke();
+      const label = step.unit === 's' ? `${+(f / model.fps).toFixed(2)} s` : `${Math.round(f)}`;
+      ctx.fillText(label, px + 3, AXIS / 2);
+    }
+  }
+
+  /** One tier: its segments, then what is drawn over them. */
+  private drawTier(tier: Tier, box: { y: number; height: number }, area: DrawArea): void {
+    const ctx = this.ctx;
+    const { x, w } = area;
+    if (tier.segments.length === 0) {
+      ctx.fillStyle = '#1d2a36';
+      ctx.fillRect(GUTTER, box.y, w, box.height);
+      ctx.fillStyle = '#93a4b3';
+      ctx.font = '11px system-ui, sans-serif';
+      ctx.fillText('not segmented yet', GUTTER + 8, box.y + box.height / 2);
+    }
+    for (const s of tier.segments) {
+      const x0 = x(s.start);
+      const x1 = x(s.end);
+      if (x1 < GUTTER || x0 > GUTTER + w) continue;
+      ctx.fillStyle = slotColour(tier.slots[s.cluster] ?? -1);
+      ctx.fillRect(x0, box.y, Math.max(1, x1 - x0), box.height);
+      // Name inside the block when it fits.
+      const name = tier.names[s.cluster] ?? '';
+      const room = x1 - x0 - 8;
+      if (room > 30 && box.height >= 14) {
+        ctx.fillStyle = 'rgba(0, 0, 0, 0.78)';
+        ctx.font = '11px system-ui, sans-serif';
+        ctx.fillText(fit(ctx, name, room), Math.max(x0, GUTTER) + 4, box.y + box.height / 2);
+      }
+    }
+    if (tier.acaSegments) this.drawRefinementTicks(tier, tier.acaSegments, box, area);
+    // Truth tier: the window around each true cut inside which a reported cut counts.
+    if (tier.id === 'truth' && tier.scores) {
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.28)';
+      for (const win of tier.scores.true_cut_windows) {
+        const from = Math.max(GUTTER, x(win.lo)), to = Math.min(GUTTER + w, x(win.hi + 1));
+        if (to > from) ctx.fillRect(from, box.y, to - from, box.height);
+      }
+    }
+    // Cut ticks: dark separators, taller on the editable tier.
+    ctx.fillStyle = tier.editable ? '#ffffff' : '#0f161d';
+    for (let k = 1; k < tier.segments.length; k++) {
+      const px = x(tier.segments[k].start);
+      if (px < GUTTER - 2 || px > GUTTER + w + 2) continue;
+      ctx.fillRect(Math.round(px) - 1, box.y - (tier.editable ? 2 : 0), 2, box.height + (tier.editable ? 4 : 0));
+    }
+    if (tier.windowStarts && tier.windowStarts.length > 1) this.drawWindowStarts(tier.windowStarts, box, area);
+    if (tier.id === 'final' && tier.scores) this.drawVerdicts(tier, tier.scores, box, area);
+  }
+
+  /** Where the refinement moved a cut from: a short hollow tick at the top, joined to the cut. */
+  private drawRefinementTicks(tier: Tier, aca: readonly Segment[], box: { y: number }, area: DrawArea): void {
+    const ctx = this.ctx;
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
+    ctx.lineWidth = 1;
+    for (let k = 1; k < tier.segments.length; k++) {
+      const moved = refinementOf(tier.segments, aca, k);
+      if (!moved || moved.aca === moved.refined) continue;
+      const from = Math.round(area.x(moved.aca)) + 0.5, to = Math.round(area.x(moved.refined)) + 0.5;
+      ctx.strokeRect(from - 1.5, box.y + 1.5, 3, 5);
+      ctx.beginPath();
+      ctx.moveTo(from, box.y + 4);
+      ctx.lineTo(to, box.y + 4);
+      ctx.stroke();
+    }
+  }
+
+  /** A long take's initial tier: where each window of its segmentation begins (over the cut tick that its first segment starts with). */
+  private drawWindowStarts(starts: readonly number[], box: { y: number; height: number }, area: DrawArea): void {
+    const ctx = this.ctx;
+    ctx.save();
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.9)';
+    ctx.lineWidth = 1;
+    ctx.setLineDash([3, 3]);
+    for (const start of starts.slice(1)) {
+      const px = Math.round(area.x(start)) + 0.5;
+      if (px < GUTTER || px > GUTTER + area.w) continue;
+      ctx.beginPath();
+      ctx.moveTo(px, box.y - 3);
+      ctx.lineTo(px, box.y + box.height + 3);
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
+
+  /**
+   * Result tier: a dot at the foot of each scored cut, bluish green if it found a true cut,
+   * vermilion if it counts as wrong (Okabe-Ito, told apart without red-green vision).
+   */
+  private drawVerdicts(tier: Tier, scores: CutScores, box: { y: number; height: number }, area: DrawArea): void {
+    const ctx = this.ctx;
+    for (let k = 1; k < tier.segments.length; k++) {
+      const verdict = scoredCut(scores, tier.segments[k].start);
+      if (!verdict) continue;
+      const px = Math.round(area.x(tier.segments[k].start));
+      if (px < GUTTER - 2 || px > GUTTER + area.w + 2) continue;
+      ctx.beginPath();
+      ctx.arc(px, box.y + box.height - 5, 3.5, 0, 2 * Math.PI);
+      ctx.fillStyle = verdict.found ? '#009e73' : '#d55e00';
+      ctx.fill();
+      ctx.lineWidth = 1.5;
+      ctx.strokeStyle = '#ffffff';
+      ctx.stroke();
+    }
+  }
+
+  /** The hovered frame and the playhead, on top. */
+  private drawPlayhead(model: TimelineModel, area: DrawArea, withHover: boolean): void {
+    const ctx = this.ctx;
+    if (withHover && model.hoverFrame !== null) {
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.55)';
+      ctx.fillRect(Math.round(area.x(model.hoverFrame)), AXIS, 1, area.height - AXIS);
+    }
+    const ph = Math.round(area.x(model.playhead));
+    ctx.fillStyle = '#ff5c5c';
+    ctx.fillRect(ph - 1, AXIS - 4, 2, area.height - AXIS + 4);
+    ctx.beginPath();
+    ctx.moveTo(ph - 5, AXIS - 8);
+    ctx.lineTo(ph + 5, AXIS - 8);
+    ctx.lineTo(ph, AXIS - 2);
+    ctx.fill();
   }
 
   private local(e: MouseEvent): { x: number; y: number } {
