@@ -1,0 +1,165 @@
+// Opening motions (files, drops, the built-in sample), their labels, and which motion is shown.
+
+import type { LoadedMotion } from '../core/types';
+import { parseSegmentsJson, truthToCsv } from '../app/export-format';
+import { emptyHistory } from '../app/edit-history';
+import { planLoad } from '../app/file-plan';
+import { fullView } from '../app/timeline-model';
+import type { MotionEntry } from '../app/store';
+import { readBytes, readText } from '../views/file-loading';
+import type { ParamsPanel } from '../views/params-panel';
+import type { SegmentationController } from './segmentation';
+import { errorMessage, isCancel, type Studio } from './studio';
+
+export class LoadingController {
+  private rememberedSkeleton: File | null = null;
+
+  constructor(
+    private readonly studio: Studio,
+    private readonly params: ParamsPanel,
+    private readonly segmentation: SegmentationController,
+  ) {}
+
+  add(motion: LoadedMotion, files: string[]): void {
+    const entry: MotionEntry = {
+      motion,
+      files,
+      params: this.params.read(),
+      result: null,
+      segments: [], // until the first segmentation finishes
+      names: [],
+      truth: null,
+      paper: null,
+      scores: null,
+      edited: false,
+      history: emptyHistory(),
+    };
+    this.studio.store.set({ motions: [...this.studio.store.state.motions, entry] });
+  }
+
+  select(id: number | null): void {
+    const { store } = this.studio;
+    const entry = store.state.motions.find((m) => m.motion.id === id) ?? null;
+    store.set({
+      currentId: entry ? id : null,
+      playback: { ...store.state.playback, frame: 0, playing: false, range: null },
+      view: fullView(entry?.motion.info.frames ?? 1),
+      hoverFrame: null,
+    });
+    if (entry) this.params.show(entry.params);
+  }
+
+  async close(): Promise<void> {
+    const { store, client } = this.studio;
+    const id = store.state.currentId;
+    if (id === null) return;
+    const rest = store.state.motions.filter((m) => m.motion.id !== id);
+    store.set({ motions: rest });
+    this.select(rest.length ? rest[rest.length - 1].motion.id : null);
+    this.studio.finishStatus();
+    try {
+      await client.releaseMotion(id);
+    } catch (e) {
+      if (!isCancel(e)) this.studio.addError(errorMessage(e));
+    }
+  }
+
+  async loadLabels(file: File, id: number): Promise<void> {
+    const { store, client } = this.studio;
+    const text = await readText(file);
+    let csv: string;
+    let segments;
+    if (/\.json$/i.test(file.name)) {
+      segments = parseSegmentsJson(text, file.name);
+      csv = truthToCsv(segments);
+    } else {
+      csv = text;
+      segments = await client.parseLabels(csv, file.name);
+    }
+    const entry = store.state.motions.find((m) => m.motion.id === id);
+    if (!entry) return;
+    const n = entry.motion.info.frames;
+    const past = segments.find((s) => s.end > n);
+    if (past) {
+      throw new Error(`${file.name}: a segment ends at frame ${past.end} (1-based), past the last frame of ${entry.motion.name} (${n}); is it the labels of another take?`);
+    }
+    store.updateMotion(id, (m) => ({ ...m, truth: { name: file.name, csv, segments }, scores: null }));
+    await this.segmentation.evaluate(id);
+  }
+
+  /** Labels picked for the motion shown. */
+  async openLabels(files: File[]): Promise<void> {
+    const id = this.studio.store.state.currentId;
+    this.studio.showErrors([]);
+    if (id === null) return this.studio.addError(`${files[0].name}: open a motion before its labels`);
+    try {
+      await this.loadLabels(files[0], id);
+    } catch (e) {
+      if (!isCancel(e)) this.studio.addError(errorMessage(e));
+    }
+  }
+
+  /** Files picked or dropped: motions (an ASF with its AMC files, BVH), then labels, then segmenting. */
+  async openFiles(files: File[]): Promise<void> {
+    const { store, client, statusEl } = this.studio;
+    const plan = planLoad(files, this.rememberedSkeleton);
+    this.studio.showErrors(plan.errors);
+    this.rememberedSkeleton = plan.skeleton;
+    const loaded: (number | null)[] = [];
+    for (const m of plan.motions) {
+      try {
+        store.set({ busy: { task: `Loading ${m.name}`, stage: '', fraction: 0, cancellable: false }, status: `Loading ${m.name}…` });
+        statusEl.dataset.state = 'loading';
+        // Bytes, not text: clips in the take's own format are cut from them as they are.
+        const data = await Promise.all(m.files.map(readBytes));
+        const motion = await client.loadMotion(m.files.map((f, i) => ({ name: f.name, data: data[i] })));
+        this.add(motion, m.files.map((f) => f.name));
+        loaded.push(motion.id);
+      } catch (e) {
+        loaded.push(null);
+        if (!isCancel(e)) this.studio.addError(errorMessage(e));
+      }
+    }
+    store.set({ busy: null });
+    const first = loaded.find((id): id is number => id !== null);
+    if (first !== undefined) this.select(first);
+    for (const l of plan.labels) {
+      const target = l.motion === null ? store.state.currentId : (loaded[l.motion] ?? null);
+      if (target === null) {
+        this.studio.addError(`${l.file.name}: no motion to apply these labels to; open a motion first`);
+        continue;
+      }
+      try {
+        await this.loadLabels(l.file, target);
+      } catch (e) {
+        if (!isCancel(e)) this.studio.addError(errorMessage(e));
+      }
+    }
+    for (const id of loaded) if (id !== null) await this.segmentation.run(id);
+    if (first === undefined) {
+      this.studio.finishStatus();
+      // A skeleton on its own is kept for the AMC files that follow; say so instead of doing nothing.
+      if (plan.motions.length === 0 && plan.labels.length === 0 && plan.errors.length === 0 && plan.skeleton) {
+        store.set({ status: `Skeleton ${plan.skeleton.name} kept: now open its .amc motions` });
+      }
+    }
+  }
+
+  async loadSample(): Promise<void> {
+    const { store, client } = this.studio;
+    store.set({ busy: { task: 'Loading the sample', stage: '', fraction: 0, cancellable: false }, status: 'Loading the sample…' });
+    try {
+      const sample = await client.synth(1);
+      const motion = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
+      this.add(motion, ['sample.bvh']);
+      this.select(motion.id);
+      const segments = await client.parseLabels(sample.labels, 'sample-labels.csv');
+      store.updateMotion(motion.id, (m) => ({ ...m, truth: { name: 'sample-labels.csv', csv: sample.labels, segments } }));
+      store.set({ busy: null });
+      await this.segmentation.run(motion.id);
+    } catch (e) {
+      store.set({ busy: null, status: 'The sample could not be loaded' });
+      if (!isCancel(e)) this.studio.addError(errorMessage(e));
+    }
+  }
+}

@@ -1,0 +1,201 @@
+// The studio on screen: from the state to every view (the viewer, the timeline's tiers, the
+// table, the plots, the scores, the status and the errors), redrawing only what changed.
+
+import { slotColour } from '../app/colors';
+import { formatTime } from '../app/playback';
+import {
+  clusterNames,
+  currentEntry,
+  entryColours,
+  initialNames,
+  paperNames,
+  refined,
+  truthCuts,
+  truthTier,
+  type AppState,
+  type MotionEntry,
+} from '../app/store';
+import { segmentIndexAt } from '../app/timeline-model';
+import type { LoadedMotion, SegmentationResult } from '../core/types';
+import { renderMetrics } from './metrics';
+import type { ParamsPanel } from './params-panel';
+import type { TeachingPlots } from './plots';
+import type { SegmentTable } from './segment-table';
+import type { Tier, Timeline } from './timeline';
+import type { SkeletonViewer } from './viewer';
+
+export interface StudioViews {
+  viewer: SkeletonViewer;
+  timeline: Timeline;
+  table: SegmentTable;
+  params: ParamsPanel;
+  plots: TeachingPlots;
+}
+
+const $ = <T extends HTMLElement = HTMLElement>(id: string): T => document.getElementById(id) as T;
+
+export class StudioView {
+  private shownEntry: MotionEntry | null = null;
+  private shownMotion: LoadedMotion | null = null;
+
+  /** startClock: called when playing starts, to keep the playback clock running. */
+  constructor(private readonly views: StudioViews, private readonly startClock: () => void) {}
+
+  render(state: AppState, previous: AppState): void {
+    const entry = currentEntry(state);
+    if (state.motions !== previous.motions || state.currentId !== previous.currentId) this.renderMotionList(state);
+    if (entry !== this.shownEntry) this.renderEntry(entry);
+    this.renderFrame(state, previous);
+    this.views.timeline.update(
+      entry
+        ? { frames: entry.motion.info.frames, fps: entry.motion.info.fps, view: state.view, tiers: tiers(entry), playhead: state.playback.frame, hoverFrame: state.hoverFrame, range: state.playback.range }
+        : { frames: 0, fps: 30, view: state.view, tiers: [], playhead: 0, hoverFrame: null, range: null },
+    );
+    if (state.hoverFrame !== previous.hoverFrame) this.views.plots.highlight(state.hoverFrame);
+    if (state.busy !== previous.busy) this.views.params.setBusy(state.busy);
+    if (state.status !== previous.status) $('status').textContent = state.status;
+    if (state.errors !== previous.errors) {
+      $('error-list').replaceChildren(...state.errors.map((m) => Object.assign(document.createElement('li'), { textContent: m })));
+      $('error').hidden = state.errors.length === 0;
+    }
+  }
+
+  private renderMotionList(state: AppState): void {
+    const select = $<HTMLSelectElement>('motion-select');
+    select.replaceChildren(
+      ...state.motions.map((m) => {
+        const option = document.createElement('option');
+        option.value = String(m.motion.id);
+        option.textContent = `${m.motion.name} (${m.motion.info.frames} fr, ${m.motion.info.format})`;
+        option.selected = m.motion.id === state.currentId;
+        return option;
+      }),
+    );
+    select.disabled = state.motions.length === 0;
+    $<HTMLButtonElement>('close-motion').disabled = !currentEntry(state);
+  }
+
+  /** What changes with the motion shown or its result: everything but the frame. */
+  private renderEntry(entry: MotionEntry | null): void {
+    const { viewer, table, plots, params } = this.views;
+    if (entry?.motion !== this.shownMotion) {
+      viewer.setMotion(entry?.motion ?? null);
+      this.shownMotion = entry?.motion ?? null;
+    }
+    if (entry) {
+      const colours = entryColours(entry);
+      table.render({ segments: entry.segments, names: clusterNames(entry), slots: colours.final, fps: entry.motion.info.fps });
+      plots.setModel(entry.result ? { result: entry.result, segments: entry.segments, slots: colours.final, truthCuts: truthCuts(entry) } : null);
+    } else {
+      table.render(null);
+      plots.setModel(null);
+    }
+    renderTierLegend(entry);
+    renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
+    for (const id of ['export-json', 'export-csv', 'export-png', 'export-clips']) $<HTMLButtonElement>(id).disabled = !entry?.result;
+    params.showWindows(entry?.result ? { windows: entry.result.initial.windows.length, seconds: entry.result.frames / entry.result.fps } : null);
+    $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
+    $<HTMLButtonElement>('undo').disabled = !entry?.result || entry.history.past.length === 0;
+    $<HTMLButtonElement>('redo').disabled = !entry?.result || entry.history.future.length === 0;
+    $('status').dataset.motion = entry?.motion.name ?? '';
+    this.shownEntry = entry;
+  }
+
+  /** What changes with the frame and the transport. */
+  private renderFrame(state: AppState, previous: AppState): void {
+    const entry = currentEntry(state);
+    const pb = state.playback;
+    const frame = Math.floor(pb.frame);
+    const counter = $('frame-counter'), badge = $('segment-badge');
+    if (entry) {
+      const frameCount = entry.motion.info.frames;
+      this.views.viewer.setFrame(frame);
+      const i = segmentIndexAt(entry.segments, frame);
+      this.views.table.setCurrent(i);
+      const seg = entry.segments[i];
+      if (seg) {
+        this.views.viewer.setBoneColour(slotColour(entryColours(entry).final[seg.cluster] ?? -1));
+        badge.textContent = `#${i + 1} ${clusterNames(entry)[seg.cluster] ?? ''}`;
+      } else badge.textContent = '';
+      counter.textContent = `frame ${frame} / ${frameCount - 1} · ${formatTime(frame, entry.motion.info.fps)} / ${formatTime(frameCount, entry.motion.info.fps)}`;
+    } else {
+      counter.textContent = 'frame – / –';
+      badge.textContent = '';
+    }
+    if (pb.playing !== previous.playback.playing || pb.rate !== previous.playback.rate) {
+      const play = $('play');
+      play.textContent = pb.playing ? '❚❚' : '▶';
+      play.setAttribute('aria-label', pb.playing ? 'Pause' : 'Play');
+      $<HTMLInputElement>('speed').value = String(Math.abs(pb.rate));
+      $('speed-value').textContent = `${pb.rate < 0 ? '−' : ''}${Math.abs(pb.rate).toFixed(1)}×`;
+      if (pb.playing) this.startClock();
+    }
+    if (pb.range !== previous.playback.range || pb.loop !== previous.playback.loop) {
+      $<HTMLInputElement>('loop').checked = pb.loop;
+      $('loop-range').textContent = pb.range ? `range ${pb.range.start}–${pb.range.end - 1}` : 'whole motion';
+      $('clear-range').hidden = !pb.range;
+    }
+  }
+}
+
+/** The timeline's tiers: the result, CFSFDP's, the paper's and the truth, as far as there are. */
+function tiers(entry: MotionEntry): Tier[] {
+  const colours = entryColours(entry);
+  const out: Tier[] = [
+    {
+      id: 'final',
+      title: entry.edited ? 'Result*' : 'Result',
+      segments: entry.segments,
+      slots: colours.final,
+      names: clusterNames(entry),
+      editable: Boolean(entry.result),
+      // Where each cut came from, until the user moves cuts themselves (without the
+      // refinement nothing moved).
+      acaSegments: entry.edited || !entry.result || !refined(entry.result.params) ? undefined : entry.result.aca.segments,
+      scores: entry.scores?.final ?? null,
+    },
+  ];
+  if (entry.result) {
+    out.push({ id: 'initial', title: 'CFSFDP', segments: entry.result.initial.segments, slots: colours.initial, names: initialNames(entry), windowStarts: entry.result.initial.windows });
+  }
+  if (entry.paper) {
+    out.push({ id: 'paper', title: 'Paper', segments: entry.paper, slots: colours.paper, names: paperNames(entry), scores: entry.scores?.paper ?? null });
+  }
+  if (entry.truth) {
+    out.push({
+      id: 'truth',
+      title: 'Truth',
+      segments: truthTier(entry),
+      slots: colours.truth,
+      names: entry.scores?.final.labels ?? [...new Set(entry.truth.segments.map((t) => t.label))],
+      scores: entry.scores?.final ?? null,
+    });
+  }
+  return out;
+}
+
+/** Why the initial tier can have fewer clusters than the decision graph has centres. */
+function fewerThanCentres(result: SegmentationResult): string {
+  const centres = result.teaching.centers.length;
+  const clusters = new Set(result.initial.segments.map((s) => s.cluster)).size;
+  if (clusters >= centres) return '';
+  return ` (from ${centres} centres: clusters that take turns or mirror each other are merged)`;
+}
+
+/** The tiers in words: the canvas is not readable by screen readers (or tests). */
+function renderTierLegend(entry: MotionEntry | null): void {
+  const line = (id: string, title: string, text: string | null) => {
+    const li = $(id);
+    li.replaceChildren();
+    if (text === null) return;
+    const b = document.createElement('b');
+    b.textContent = `${title}: `;
+    li.append(b, text);
+  };
+  const count = (segments: readonly { cluster: number }[], noun: string) =>
+    `${segments.length} segments, ${new Set(segments.map((s) => s.cluster)).size} ${noun}`;
+  line('tier-final', entry?.edited ? 'Result (edited)' : 'Result', entry?.result ? count(entry.segments, 'clusters') : entry ? 'not segmented yet' : null);
+  line('tier-initial', 'CFSFDP initial', entry?.result ? count(entry.result.initial.segments, 'clusters') + fewerThanCentres(entry.result) : null);
+  line('tier-paper', 'Paper as published', entry?.paper ? count(entry.paper, 'clusters') : null);
+  line('tier-truth', 'Truth', entry?.truth ? `${entry.truth.name}, ${entry.truth.segments.length} segments, ${new Set(entry.truth.segments.map((t) => t.label)).size} labels` : null);
+}
