@@ -12,6 +12,7 @@
 #include "motionseg/error.h"
 #include "motionseg/metrics.h"
 #include "motionseg/motion_io.h"
+#include "motionseg/parameters.h"
 #include "motionseg/report.h"
 #include "segment_options.h"
 
@@ -70,13 +71,16 @@ SegmentedMotion loadAndSegment(const Args& args, const char* command,
 
 int commandSegment(const Args& args) {
   if (args.has("help")) {
-    std::puts("usage: motionseg segment MOTION [--asf ASF] [--progress] [--k 5] [--nmax 60] [--clusters 0]\n"
-              "         [--downsample 0] [--merge -1] [--max-run 5] [--bandwidth 1] [--iterations 20]\n"
-              "         [--velocity-weight -1] [--method motionseg|paper] [--without NAME,...]\n"
-              "prints {frames, fps, k, segments:[{start,end,cluster}], initial, params, timings_ms}\n"
-              "--method paper: the paper as published, without motionseg's additions (docs/pipeline.md);\n"
-              "--without: leave out some of them (context, k-checks, merges, windows,\n"
-              "           min-behaviour, refinement, splices)");
+    std::string additions;
+    for (const AdditionInfo& a : additionInfo()) additions += std::string(additions.empty() ? "" : ", ") + a.name;
+    std::printf("usage: motionseg segment MOTION [--asf ASF] [--progress]\n%s\n"
+                "prints {frames, fps, k, segments:[{start,end,cluster}], splices, initial, aca, cut_decisions,\n"
+                "        params, timings_ms}\n",
+                parameterUsage("         ", 96).c_str());
+    for (const ParameterInfo& p : parameterInfo()) std::printf("  --%-16s %s\n", p.name, p.help);
+    std::printf("  --%-16s the paper as published, without motionseg's additions (docs/pipeline.md)\n"
+                "  --%-16s additions to leave out, comma-separated: %s\n",
+                "method paper", "without", additions.c_str());
     return 0;
   }
   SegmentedMotion run = loadAndSegment(args, "segment");

@@ -7,6 +7,7 @@
 
 #include "motionseg/metrics.h"
 #include "motionseg/motion.h"
+#include "motionseg/parameters.h"
 #include "motionseg/pipeline.h"
 #include "motionseg/synth.h"
 
@@ -21,21 +22,6 @@ nlohmann::json positionsJson(const Motion& motion, int frame);
 // (bvh and labels: the names the two files were written under).
 nlohmann::json synthSummaryJson(const SynthSample& sample, uint64_t seed, const std::string& bvhName,
                                 const std::string& labelsName);
-
-// Reads parameters from a JSON object whose keys are the CLI flag names: "k" (knn, 1..100),
-// "nmax" (1..1000), "clusters" (0..100), "downsample" (0..1000), "merge" (mergeThreshold),
-// "max-run" (1..1000), "bandwidth" (bandwidthScale, > 0), "iterations" (maxIterations,
-// 0..1000), "velocity-weight"; values are numbers or numeric strings (integers where the field
-// is an int); and two words (pipeline.h Additions): "method", "motionseg" (all additions, the
-// default) or "paper" (none), and "without", the additions to leave out, comma-separated names
-// of additionNames(). Missing keys keep the defaults; null = all defaults. Throws
-// InputError("parameters", 0, ...) on an unknown key or name, a non-number or an out-of-range
-// value.
-SegmentationParams paramsFromJson(const nlohmann::json& json);
-nlohmann::json paramsToJson(const SegmentationParams& params);  // the same keys, all present
-// The names "without" takes, in pipeline order: context, k-checks, absorb, merges, windows,
-// min-segment, refinement.
-std::vector<std::string> additionNames();
 
 // {frames, fps, k, segments:[{start,end,cluster}], initial:{k, windows:[first frame of each], segments},
 //  aca:{segments (before the cut refinement), trace:[segments behind each energy entry]},
