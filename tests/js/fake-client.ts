@@ -10,7 +10,9 @@ import type {
   ClipRange,
   LoadedMotion,
   MotionFile,
+  FileKinds,
   MotionsegClient,
+  ParameterTable,
   Progress,
   Scores,
   Segment,
@@ -97,6 +99,27 @@ export class FakeClient implements MotionsegClient {
     };
     this.motions.set(motion.id, motion);
     return motion;
+  }
+
+  /** The core's kinds (motion_io.h fileKindExtensions), as the fake's stand-in. */
+  async fileKinds(): Promise<FileKinds> {
+    return { bvh: ['bvh'], asf: ['asf'], amc: ['amc'], labels: ['csv', 'json', 'txt'] };
+  }
+
+  /** A stand-in for the core's table (parameters.h): two of its parameters, two additions. */
+  async describeParameters(): Promise<ParameterTable> {
+    const field = (name: string, label: string, value: number, max: number) => ({
+      name, label, help: `${label} (the fake client's stand-in).`, detail: '', min: 0, max, min_exclusive: false,
+      integer: true, step: 1, studio: true, default: value, paper: null,
+    });
+    return {
+      parameters: [field('k', 'K neighbours', 5, 100), field('clusters', 'Clusters', 0, 100)],
+      additions: [{ name: 'context', label: 'Context' }, { name: 'refinement', label: 'Refinement' }],
+      methods: [
+        { name: 'motionseg', label: 'motionseg', help: 'The paper with additions.' },
+        { name: 'paper', label: 'paper', help: 'The paper as published.' },
+      ],
+    };
   }
 
   async synth(): Promise<{ bvh: string; labels: string }> {

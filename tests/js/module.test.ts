@@ -8,7 +8,7 @@ import { afterAll, describe, expect, test } from 'vitest';
 
 import { pickFiles } from '../../web/src/core/module';
 import { segmentCommand } from '../../web/src/app/export-format';
-import { ADDITIONS, defaultParams } from '../../web/src/views/params-panel';
+import { defaultParams } from '../../web/src/views/params-panel';
 import {
   caseArgs,
   dataPath,
@@ -179,10 +179,16 @@ describe.skipIf(!haveData)('loading', () => {
       data: new Uint8Array(readFileSync(dataPath('hdm05_ca_sheet04/HDM_bk_walk.amc'))),
     };
     const hdmAsf = { name: 'HDM_bk.asf', data: readFileSync(dataPath('hdm05_ca_sheet04/HDM_bk.asf'), 'latin1') };
-    expect(pickFiles([asf, amc]).motion).toBe(amc);
-    expect(pickFiles([amc, hdmAsf]).asf).toBe(hdmAsf);
-    expect(() => pickFiles([amc, amc])).toThrow(/expected one BVH, or one ASF and one AMC/);
-    expect(() => pickFiles([asf])).toThrow(/expected one BVH/);
+    // What each file is, is the core's call: by name, else by its first bytes.
+    const kindOf = (name: string, head: string) => m.raw.fileKind(name, head);
+    expect(pickFiles([asf, amc], kindOf).motion).toBe(amc);
+    expect(pickFiles([amc, hdmAsf], kindOf).asf).toBe(hdmAsf);
+    expect(pickFiles([{ ...hdmAsf, name: 'skeleton' }, amc], kindOf).motion).toBe(amc);
+    expect(m.raw.fileKind('take', 'HIERARCHY\nROOT Hips')).toBe('bvh');
+    expect(m.raw.fileKind('notes.txt', '')).toBe('labels');
+    expect(m.fileKinds()).toEqual({ bvh: ['bvh'], asf: ['asf'], amc: ['amc'], labels: ['csv', 'json', 'txt'] });
+    expect(() => pickFiles([amc, amc], kindOf)).toThrow(/expected one BVH, or one ASF and one AMC/);
+    expect(() => pickFiles([asf], kindOf)).toThrow(/expected one BVH/);
     const motion = m.loadMotion([amc, hdmAsf]);
     try {
       expect(motion.info().format).toBe('asf/amc');
@@ -249,9 +255,28 @@ describe('errors', () => {
       expect(() => m.synth(1, 5)).toThrow(/^synth:0: /);
       // The studio's list of additions is the core's, in its order.
       const known = /\(known: ([^)]*)\)/.exec(errorOf(() => m.segment(motion, { without: 'nope' })))?.[1];
-      expect(known).toBe(ADDITIONS.map((a) => a.name).join(', '));
+      expect(known).toBe(m.describeParameters().additions.map((a) => a.name).join(', '));
       // Still usable.
       expect(m.segment(motion, { clusters: 3 }).k).toBeGreaterThan(0);
+    } finally {
+      motion.dispose();
+    }
+  });
+
+  test('the core describes its parameters once: the defaults, the ranges and the additions come from one table', async () => {
+    const m = await module();
+    const table = m.describeParameters();
+    const defaults = m.defaultParams();
+    expect(Object.keys(defaults).sort()).toEqual([...table.parameters.map((p) => p.name), 'method', 'without'].sort());
+    for (const p of table.parameters) expect(defaults[p.name], p.name).toBe(p.default);
+    expect(defaultParams(table)).toEqual({ ...defaults, method: 'motionseg', without: '' });
+    expect(table.parameters.find((p) => p.name === 'k')).toMatchObject({ min: 1, max: 100, integer: true, studio: true, paper: 5 });
+    expect(table.methods.map((x) => x.name)).toEqual(['motionseg', 'paper']);
+    // Every bounded range is the one the core enforces.
+    const motion = m.load(m.synth(3).bvh, 'synth.bvh');
+    try {
+      for (const p of table.parameters.filter((q) => q.max !== null && q.integer))
+        expect(() => m.segment(motion, { [p.name]: p.max! + 1 }), p.name).toThrow(new RegExp(`^parameters:0: ${p.name} must be in`));
     } finally {
       motion.dispose();
     }
@@ -349,9 +374,10 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
     const m = await module();
     const motion = m.load(new Uint8Array(readFileSync(take)), take);
     try {
-      const params = { ...defaultParams(), nmax: 40, without: 'merges,splices', bandwidth: 1.5 };
+      const defaults = defaultParams(m.describeParameters());
+      const params = { ...defaults, nmax: 40, without: 'merges,splices', bandwidth: 1.5 };
       const ours = m.segment(motion, params);
-      const command = segmentCommand([take], params, defaultParams());
+      const command = segmentCommand([take], params, defaults);
       expect(command).toBe(`motionseg segment ${take} --without merges,splices --nmax 40 --bandwidth 1.5`);
       const native = runNative(command.split(' ').slice(1)); // no word of it needs quotes
       expect(native.status).toBe(0);

@@ -1,5 +1,15 @@
-import { describe, expect, it } from 'vitest';
-import { fileKind, planLoad } from '../../web/src/app/file-plan';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { planLoad as plan } from '../../web/src/app/file-plan';
+import { kindByName, type FileKinds } from '../../web/src/core/types';
+import { module } from './wasm-support';
+
+// What a name is comes from the core (motion_io.h fileKindExtensions), as in the studio.
+let kinds: FileKinds = {};
+beforeAll(async () => {
+  kinds = (await module()).fileKinds();
+});
+const fileKind = (name: string) => kindByName(kinds, name);
+const planLoad = <T extends { name: string }>(files: T[], remembered: T | null = null) => plan(files, kinds, remembered);
 
 const f = (name: string) => ({ name });
 const names = (files: { name: string }[]) => files.map((x) => x.name);

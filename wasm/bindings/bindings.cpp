@@ -169,6 +169,25 @@ val defaultParams() {
   return guarded([&] { return jsString(dumpJson(paramsToJson(SegmentationParams{}))); });
 }
 
+// What a file is (motion_io.h fileKindOf), from its name and its first bytes.
+std::string fileKind(const std::string& name, const std::string& head) {
+  return fileKindName(fileKindOf(name, head));
+}
+
+// {kind: [extensions]} (motion_io.h fileKindExtensions), for planning a drop by names alone.
+val fileKinds() {
+  return guarded([&] {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [kind, extensions] : fileKindExtensions()) out[fileKindName(kind)] = extensions;
+    return jsString(dumpJson(out));
+  });
+}
+
+// The core's table of parameters, additions and methods (parameters.h describeParameters).
+val describeParameters() {
+  return guarded([&] { return jsString(dumpJson(motionseg::describeParameters())); });
+}
+
 // Checks parameters without running anything (the CLI checks them before the slow load) and
 // returns them with every default filled in.
 val checkParams(const std::string& paramsText) {
@@ -314,6 +333,9 @@ EMSCRIPTEN_BINDINGS(motionseg) {
       .function("clipsInFormat", &MotionHandle::clipsInFormat);
   function("loadMotionBytes", &loadMotionBytes);
   function("defaultParams", &defaultParams);
+  function("describeParameters", &describeParameters);
+  function("fileKind", &fileKind);
+  function("fileKinds", &fileKinds);
   function("checkParams", &checkParams);
   function("segment", &segment);
   function("evaluate", &evaluate);

@@ -11,11 +11,6 @@ namespace motionseg {
 
 namespace {
 
-bool endsWithIgnoreCase(const std::string& name, std::string_view suffix) {
-  return name.size() >= suffix.size() &&
-         detail::equalsIgnoreCase(std::string_view(name).substr(name.size() - suffix.size()), suffix);
-}
-
 bool isSeparator(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
@@ -36,22 +31,55 @@ std::string_view firstToken(std::string_view text) {
 
 bool looksLikeAsf(std::string_view text) {
   const std::string_view head = text.substr(0, 4096);
-  return head.find(":bonedata") != std::string_view::npos || head.find(":root") != std::string_view::npos;
+  return head.find(":bonedata") != std::string_view::npos || head.find(":root") != std::string_view::npos ||
+         head.find(":hierarchy") != std::string_view::npos;
 }
 
 }  // namespace
 
+std::vector<std::pair<FileKind, std::vector<std::string>>> fileKindExtensions() {
+  return {{FileKind::Bvh, {"bvh"}}, {FileKind::Asf, {"asf"}}, {FileKind::Amc, {"amc"}}, {FileKind::Labels, {"csv", "json", "txt"}}};
+}
+
+FileKind fileKindByName(std::string_view fileName) {
+  const std::size_t dot = fileName.rfind('.');
+  if (dot == std::string_view::npos) return FileKind::Unknown;
+  const std::string_view extension = fileName.substr(dot + 1);
+  for (const auto& [kind, extensions] : fileKindExtensions())
+    for (const std::string& e : extensions)
+      if (detail::equalsIgnoreCase(extension, e)) return kind;
+  return FileKind::Unknown;
+}
+
+FileKind fileKindOf(std::string_view fileName, std::string_view text) {
+  const FileKind byName = fileKindByName(fileName);
+  if (byName != FileKind::Unknown) return byName;
+  if (detail::equalsIgnoreCase(firstToken(text), "HIERARCHY")) return FileKind::Bvh;
+  return looksLikeAsf(text) ? FileKind::Asf : FileKind::Unknown;
+}
+
+const char* fileKindName(FileKind kind) {
+  switch (kind) {
+    case FileKind::Bvh: return "bvh";
+    case FileKind::Asf: return "asf";
+    case FileKind::Amc: return "amc";
+    case FileKind::Labels: return "labels";
+    case FileKind::Unknown: break;
+  }
+  return "unknown";
+}
+
 Motion loadMotion(std::string_view text, const std::string& fileName, std::string_view asfText,
                   const std::string& asfName) {
   const std::string_view first = firstToken(text);
-  if (detail::equalsIgnoreCase(first, "HIERARCHY") || endsWithIgnoreCase(fileName, ".bvh"))
-    return parseBvh(text, fileName);
+  const FileKind kind = fileKindByName(fileName);
+  if (detail::equalsIgnoreCase(first, "HIERARCHY") || kind == FileKind::Bvh) return parseBvh(text, fileName);
   const bool haveAsf = !asfName.empty() || !asfText.empty();
   if (!haveAsf) {
-    if (looksLikeAsf(text) || endsWithIgnoreCase(fileName, ".asf"))
+    if (looksLikeAsf(text) || kind == FileKind::Asf)
       throw InputError(fileName, 0,
                        "this is an ASF skeleton: give the AMC motion as MOTION and this file with --asf");
-    if (endsWithIgnoreCase(fileName, ".amc") || (!first.empty() && first[0] == ':'))
+    if (kind == FileKind::Amc || (!first.empty() && first[0] == ':'))
       throw InputError(fileName, 0, "an AMC motion needs its ASF skeleton (--asf FILE.asf)");
     throw InputError(fileName, 0,
                      "not a motion file: expected a BVH file (starting with HIERARCHY) or an AMC "

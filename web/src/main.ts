@@ -15,7 +15,7 @@ import { PlaybackController } from './controllers/playback';
 import { SegmentationController } from './controllers/segmentation';
 import { createStudio, element as $, errorMessage } from './controllers/studio';
 import { enableDrop, onFilesPicked } from './views/file-loading';
-import { defaultParams, ParamsPanel } from './views/params-panel';
+import { ParamsPanel } from './views/params-panel';
 import { TeachingPlots } from './views/plots';
 import { SegmentTable } from './views/segment-table';
 import { StudioView } from './views/studio-view';
@@ -64,6 +64,7 @@ async function start(): Promise<void> {
       },
       cancel: () => studio.client.cancel(),
     },
+    await studio.client.describeParameters(),
   );
   const plots = new TeachingPlots(
     { decision: $('plot-decision'), weights: $('plot-weights'), similarity: $('plot-similarity'), energy: $('plot-energy'), cut: $('plot-cut'), space: $('plot-space') },
@@ -82,9 +83,9 @@ async function start(): Promise<void> {
   playback = new PlaybackController(studio);
   segmentation = new SegmentationController(studio, params);
   editing = new EditingController(studio, segmentation);
-  loading = new LoadingController(studio, params, segmentation);
+  loading = new LoadingController(studio, params, segmentation, await studio.client.fileKinds());
   const inPlace = $<HTMLInputElement>('clips-in-place'), keepFormat = $<HTMLInputElement>('clips-keep-format');
-  exporting = new ExportController(studio, timeline, () => ({ inPlace: inPlace.checked, keepFormat: keepFormat.checked }));
+  exporting = new ExportController(studio, timeline, params, () => ({ inPlace: inPlace.checked, keepFormat: keepFormat.checked }));
 
   const click = (id: string, action: () => void) => $(id).addEventListener('click', action);
   onFilesPicked($<HTMLInputElement>('file-input'), (files) => serial(() => loading.openFiles(files)));
@@ -134,7 +135,7 @@ async function start(): Promise<void> {
 
   const view = new StudioView({ viewer, timeline, table, params, plots }, () => playback.startClock());
   store.subscribe((state, previous) => view.render(state, previous));
-  params.show(defaultParams());
+  params.reset();
   view.render(store.state, { ...store.state, errors: [''], status: '', busy: { task: '', stage: '', fraction: 0, cancellable: false } });
   serial(() => loading.loadSample());
 }

@@ -3,8 +3,10 @@
 // All throw InputError("file:line: what was expected") on bad input.
 #pragma once
 #include <string>
-#include <string_view>
 #include <memory>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "motionseg/motion.h"
 
@@ -33,6 +35,18 @@ struct AsfHandle {
 // otherwise. Names that are not valid UTF-8 are read as Latin-1 (also in BVH).
 AsfHandle parseAsf(std::string_view text, const std::string& fileName);
 Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& fileName);
+
+// What a file is, decided here for the CLI, the module and the studio alike.
+enum class FileKind { Bvh, Asf, Amc, Labels, Unknown };
+// By its name: the extension, any case (.bvh, .asf, .amc; .csv, .json and .txt are labels).
+FileKind fileKindByName(std::string_view fileName);
+// By its name, else, for a motion file whose name does not tell, by its first bytes: "HIERARCHY"
+// is a BVH, an ASF section keyword (:root, :bonedata, :hierarchy) an ASF.
+FileKind fileKindOf(std::string_view fileName, std::string_view text);
+// "bvh", "asf", "amc", "labels", "unknown".
+const char* fileKindName(FileKind kind);
+// Each kind but Unknown with its extensions (no dot), for planning a drop before reading it.
+std::vector<std::pair<FileKind, std::vector<std::string>>> fileKindExtensions();
 
 // Chooses the parser from the name or content ("HIERARCHY" -> BVH; otherwise AMC needing asf).
 Motion loadMotion(std::string_view text, const std::string& fileName,

@@ -5,18 +5,10 @@
 //    else the only .asf dropped, else the skeleton remembered from an earlier drop;
 //  - .csv / .json are ground-truth labels: for the motion dropped with them whose name they start
 //    with, else the first motion of this drop, else the motion already shown.
-// Pure (works on anything with a `name`) so it can be tested in Node.
+// Pure (works on anything with a `name`) so it can be tested in Node; what a name is, is the
+// core's (FileKinds).
 
-export type FileKind = 'bvh' | 'asf' | 'amc' | 'labels' | 'unknown';
-
-export function fileKind(name: string): FileKind {
-  const ext = /\.([^.]+)$/.exec(name)?.[1]?.toLowerCase();
-  if (ext === 'bvh') return 'bvh';
-  if (ext === 'asf') return 'asf';
-  if (ext === 'amc') return 'amc';
-  if (ext === 'csv' || ext === 'json' || ext === 'txt') return 'labels';
-  return 'unknown';
-}
+import { kindByName, type FileKinds } from '../core/types';
 
 export function stem(name: string): string {
   return name.replace(/^.*[\\/]/, '').replace(/\.[^.]+$/, '').toLowerCase();
@@ -43,7 +35,12 @@ export interface LoadPlan<T> {
   skeleton: T | null;
 }
 
-export function planLoad<T extends { name: string }>(files: readonly T[], rememberedSkeleton: T | null = null): LoadPlan<T> {
+export function planLoad<T extends { name: string }>(
+  files: readonly T[],
+  kinds: FileKinds,
+  rememberedSkeleton: T | null = null,
+): LoadPlan<T> {
+  const fileKind = (name: string) => kindByName(kinds, name);
   const motions: PlannedMotion<T>[] = [];
   const labels: T[] = [];
   const errors: string[] = [];

@@ -4,7 +4,7 @@ import { clipRanges, exportFileName, segmentCommand, segmentsToCsv, segmentsToJs
 import { compactClusters } from '../app/segment-edit';
 import { clusterNames, currentEntry, type MotionEntry } from '../app/store';
 import { downloadBlob, downloadText } from '../views/downloads';
-import { defaultParams } from '../views/params-panel';
+import type { ParamsPanel } from '../views/params-panel';
 import type { Timeline } from '../views/timeline';
 import type { Studio } from './studio';
 
@@ -12,6 +12,7 @@ export class ExportController {
   constructor(
     private readonly studio: Studio,
     private readonly timeline: Timeline,
+    private readonly params: ParamsPanel,
     private readonly clipOptions: () => { inPlace: boolean; keepFormat: boolean },
   ) {}
 
@@ -27,7 +28,7 @@ export class ExportController {
       fps: entry.motion.info.fps,
       segments: compact.segments,
       names: compact.names,
-      madeBy: { command: segmentCommand(entry.files, entry.params, defaultParams()), params: entry.result.params, edited: entry.edited },
+      madeBy: { command: segmentCommand(entry.files, entry.params, this.params.defaults()), params: entry.result.params, edited: entry.edited },
       // In pipeline order; a stage not run (aca without the refinement, paper without the comparison) is left out.
       ...(entry.truth && entry.scores
         ? { scores: { truth: entry.truth.name, stages: { initial: entry.scores.initial, aca: entry.scores.aca, final: entry.scores.final, paper: entry.scores.paper } } }

@@ -1,6 +1,6 @@
 // Opening motions (files, drops, the built-in sample), their labels, and which motion is shown.
 
-import type { LoadedMotion } from '../core/types';
+import type { FileKinds, LoadedMotion } from '../core/types';
 import { parseSegmentsJson, truthToCsv } from '../app/export-format';
 import { emptyHistory } from '../app/edit-history';
 import { planLoad } from '../app/file-plan';
@@ -18,6 +18,7 @@ export class LoadingController {
     private readonly studio: Studio,
     private readonly params: ParamsPanel,
     private readonly segmentation: SegmentationController,
+    private readonly kinds: FileKinds,
   ) {}
 
   add(motion: LoadedMotion, files: string[]): void {
@@ -102,7 +103,7 @@ export class LoadingController {
   /** Files picked or dropped: motions (an ASF with its AMC files, BVH), then labels, then segmenting. */
   async openFiles(files: File[]): Promise<void> {
     const { store, client, statusEl } = this.studio;
-    const plan = planLoad(files, this.rememberedSkeleton);
+    const plan = planLoad(files, this.kinds, this.rememberedSkeleton);
     this.studio.showErrors(plan.errors);
     this.rememberedSkeleton = plan.skeleton;
     const loaded: (number | null)[] = [];

@@ -10,6 +10,8 @@
 import { compileWasm, type MotionsegModule } from './module';
 import { cancelledError, type Reply, type Request, type WorkerLike } from './protocol';
 import type {
+  FileKinds,
+  ParameterTable,
   ClipFile,
   ClipOptions,
   ClipRange,
@@ -150,6 +152,14 @@ class ProtocolClient implements MotionsegClient {
 
   evaluate(segments: Segment[], truthCsv: string, truthName: string, frames: number, fps: number): Promise<Scores> {
     return this.call({ type: 'evaluate', segments, truthCsv, truthName, frames, fps });
+  }
+
+  fileKinds(): Promise<FileKinds> {
+    return this.call({ type: 'fileKinds' });
+  }
+
+  describeParameters(): Promise<ParameterTable> {
+    return this.call({ type: 'describeParameters' });
   }
 
   parseLabels(csv: string, name: string): Promise<TruthSegment[]> {

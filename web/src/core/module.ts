@@ -7,6 +7,9 @@
 import createMotionsegCore from '../../generated/motionseg_core.mjs';
 import type { RawModule, RawModuleOptions, RawMotion, RawText } from './motionseg_core';
 import type {
+  FileKind,
+  FileKinds,
+  ParameterTable,
   ClipFile,
   ClipOptions,
   ClipRange,
@@ -111,14 +114,15 @@ function head(file: MotionFile, chars = 4096): string {
   return new TextDecoder('latin1').decode(file.data.subarray(0, chars));
 }
 
-function isAsf(file: MotionFile): boolean {
-  if (/\.asf$/i.test(file.name)) return true;
-  if (/\.(amc|bvh)$/i.test(file.name)) return false;
-  return /^\s*:(bonedata|hierarchy|root)\b/im.test(head(file));
-}
-
-/** Which of the files is the skeleton (ASF) and which the motion (BVH or AMC). */
-export function pickFiles(files: readonly MotionFile[]): { motion: MotionFile; asf?: MotionFile } {
+/**
+ * Which of the files is the skeleton (ASF) and which the motion (BVH or AMC); kindOf is the
+ * core's fileKind (by name, else by the first bytes).
+ */
+export function pickFiles(
+  files: readonly MotionFile[],
+  kindOf: (name: string, head: string) => FileKind,
+): { motion: MotionFile; asf?: MotionFile } {
+  const isAsf = (file: MotionFile) => kindOf(file.name, head(file)) === 'asf';
   if (files.length === 1 && !isAsf(files[0])) return { motion: files[0] };
   if (files.length === 2) {
     const asfIndex = isAsf(files[0]) ? 0 : isAsf(files[1]) ? 1 : -1;
@@ -140,7 +144,7 @@ export class MotionsegModule {
 
   /** One BVH, or an ASF with one AMC (told apart by extension, then by content). */
   loadMotion(files: readonly MotionFile[]): Motion {
-    const { motion, asf } = pickFiles(files);
+    const { motion, asf } = pickFiles(files, (name, head) => this.raw.fileKind(name, head));
     return this.load(motion.data, motion.name, asf?.data ?? '', asf?.name ?? '');
   }
 
@@ -188,6 +192,16 @@ export class MotionsegModule {
 
   defaultParams(): Required<SegmentParams> {
     return JSON.parse(this.raw.defaultParams()) as Required<SegmentParams>;
+  }
+
+  /** The core's file kinds and their extensions. */
+  fileKinds(): FileKinds {
+    return JSON.parse(this.raw.fileKinds()) as FileKinds;
+  }
+
+  /** The core's parameters, additions and methods: what the CLI's flags, the JSON and the studio's form are made from. */
+  describeParameters(): ParameterTable {
+    return JSON.parse(this.raw.describeParameters()) as ParameterTable;
   }
 
   heapBytesInUse(): number {

@@ -11,6 +11,7 @@
 
 /** File bytes (Latin-1 and other non-UTF-8 text is passed through untouched) or a JS string. */
 export type RawText = string | Uint8Array;
+export type FileKind = 'bvh' | 'asf' | 'amc' | 'labels' | 'unknown';
 
 export interface RawMotion {
   frameCount(): number;
@@ -69,6 +70,11 @@ export interface RawModule {
   loadMotion(text: RawText, fileName: string, asfText: RawText, asfName: string): RawMotion;
   /** Default parameters as `segment` reports them in "params". */
   defaultParams(): string;
+  describeParameters(): string;
+  /** 'bvh', 'asf', 'amc', 'labels' or 'unknown' (motion_io.h fileKindOf): by name, else by the first bytes. */
+  fileKind(name: string, head: string): FileKind;
+  /** JSON {kind: [extensions without the dot]}. */
+  fileKinds(): string;
   /** Checks a parameter JSON object (as for segment) and returns it with defaults filled in. */
   checkParams(paramsJson: string): string;
   /**

@@ -29,7 +29,9 @@ export type Request =
       /** When given: one zip of the clips and these files is the answer, not the texts. */
       zipWith?: { name: string; text: string }[];
     }
-  | { id: number; type: 'releaseMotion'; motionId: number };
+  | { id: number; type: 'releaseMotion'; motionId: number }
+  | { id: number; type: 'describeParameters' }
+  | { id: number; type: 'fileKinds' };
 
 export type Reply =
   | { id: number; type: 'result'; value: unknown }

@@ -36,19 +36,15 @@ export interface Segment {
 /** 'motionseg': the paper with motionseg's additions; 'paper': the paper as published, none of them (pipeline.h Additions). */
 export type SegmentMethod = 'motionseg' | 'paper';
 
+/**
+ * Keys are the CLI flag names (motionseg segment --k 5 --nmax 60 ...): the core's parameters
+ * (ParameterTable), each a number, and two words.
+ */
 export interface SegmentParams {
   method?: SegmentMethod;
-  /** Additions to leave out, comma-separated (docs/cli.md): context, k-checks, merges, windows, min-behaviour, refinement, splices. */
+  /** Additions to leave out, comma-separated names of ParameterTable.additions. */
   without?: string;
-  k?: number; // CFSFDP neighbours K (paper: 5)
-  nmax?: number; // longest ACA segment in reduced frames (paper: 60)
-  clusters?: number; // 0 = automatic (CFSFDP), > 0 forces k
-  downsample?: number; // 0 = automatic
-  merge?: number; // merge threshold, < 0 automatic, 0 off
-  'max-run'?: number;
-  bandwidth?: number; // kernel bandwidth scale
-  iterations?: number; // ACA iterations at most
-  'velocity-weight'?: number; // < 0 balanced
+  [parameter: string]: number | string | undefined;
 }
 
 /** What the teaching plots show; arrays index reduced frames unless stated. */
@@ -171,7 +167,47 @@ export interface LoadedMotion {
  * and rejects the pending calls with an Error whose name is 'CancelledError'.
  * Errors from bad files reject with Error(message) where message is "file:line: message".
  */
+/** What a file is, as the core decides it (motion_io.h fileKindOf). */
+export type FileKind = 'bvh' | 'asf' | 'amc' | 'labels' | 'unknown';
+/** Each kind with its extensions (no dot), for telling files apart by name before reading them. */
+export type FileKinds = Partial<Record<FileKind, string[]>>;
+
+/** By name alone, with the core's extensions (FileKinds). */
+export function kindByName(kinds: FileKinds, name: string): FileKind {
+  const extension = /\.([^.]+)$/.exec(name)?.[1]?.toLowerCase();
+  for (const [kind, extensions] of Object.entries(kinds) as [FileKind, string[]][])
+    if (extension !== undefined && extensions.includes(extension)) return kind;
+  return 'unknown';
+}
+
+/** One parameter of the segmentation, as the core describes it (parameters.h describeParameters). */
+export interface ParameterInfo {
+  name: string; // the CLI flag and the key of SegmentParams
+  label: string;
+  help: string; // one line
+  detail: string;
+  min: number | null; // null: unbounded
+  max: number | null;
+  min_exclusive: boolean;
+  integer: boolean;
+  step: number;
+  studio: boolean; // a field of the studio's form
+  default: number;
+  paper: number | null; // the paper's value, where it names one
+}
+
+/** The core's parameters, the additions `without` takes (in pipeline order) and the methods. */
+export interface ParameterTable {
+  parameters: ParameterInfo[];
+  additions: { name: string; label: string }[];
+  methods: { name: SegmentMethod; label: string; help: string }[];
+}
+
 export interface MotionsegClient {
+  /** The core's table of parameters (ParameterTable), for forms and defaults. */
+  describeParameters(): Promise<ParameterTable>;
+  /** The core's file kinds and their extensions. */
+  fileKinds(): Promise<FileKinds>;
   loadMotion(files: MotionFile[]): Promise<LoadedMotion>; // one BVH, or one ASF + one AMC
   synth(seed?: number): Promise<{ bvh: string; labels: string }>; // the built-in sample
   segment(

@@ -125,6 +125,12 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
         post({ id, type: 'result', value: zip }, [zip.buffer]);
         return;
       }
+      case 'fileKinds':
+        post({ id, type: 'result', value: module.fileKinds() });
+        return;
+      case 'describeParameters':
+        post({ id, type: 'result', value: module.describeParameters() });
+        return;
       case 'releaseMotion':
         state.motions.get(request.motionId)?.dispose();
         state.motions.delete(request.motionId);

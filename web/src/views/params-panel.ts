@@ -1,56 +1,15 @@
-// The parameters form: every knob of the pipeline with its default and a one-line explanation,
-// the Run button, and the progress bar with the stage name and Cancel while the worker runs.
+// The parameters form: every knob of the pipeline the core marks for the studio, with its
+// default and a one-line explanation (the core's parameter table, parameters.h), the Run
+// button, and the progress bar with the stage name and Cancel while the worker runs.
 
-import type { Progress, SegmentMethod, SegmentParams } from '../core/types';
+import type { ParameterInfo, ParameterTable, Progress, SegmentMethod, SegmentParams } from '../core/types';
 
-type NumericKey = Exclude<keyof SegmentParams, 'method' | 'without'>;
-
-interface Field {
-  key: NumericKey;
-  label: string;
-  explain: string; // one line
-  more: string; // the longer explanation, as a tooltip
-  min: number;
-  max: number;
-  step: number;
-  value: number; // default
-}
-
-/** Defaults are the paper's (K = 5, n_max = 60) or "automatic" where the engine chooses. */
-export const PARAM_FIELDS: readonly Field[] = [
-  { key: 'k', label: 'K neighbours', explain: 'Neighbours for the CFSFDP density (paper: 5).', more: 'CFSFDP density uses the K nearest frames; a larger K smooths the decision graph.', min: 1, max: 50, step: 1, value: 5 },
-  { key: 'nmax', label: 'n_max', explain: 'Longest ACA segment, in reduced frames (paper: 60).', more: 'Behaviours longer than this are cut into several segments of the same cluster.', min: 2, max: 1000, step: 1, value: 60 },
-  { key: 'downsample', label: 'Downsample', explain: 'Keep every n-th frame; 0 = chosen from the fps and length.', more: 'Timing reduction, step 1: keep every n-th frame before merging near-identical ones.', min: 0, max: 60, step: 1, value: 0 },
-  { key: 'merge', label: 'Merge threshold', explain: 'Merge near-identical frames: −1 auto, 0 off.', more: 'Timing reduction, step 2: consecutive frames closer than this (feature units) become one reduced frame.', min: -1, max: 100, step: 0.01, value: -1 },
-  { key: 'bandwidth', label: 'Kernel bandwidth', explain: 'Scales the kernel width; smaller = sharper.', more: 'Multiplies the data-driven Gaussian kernel sigma (Eq. 9); smaller values separate behaviours more sharply.', min: 0.05, max: 20, step: 0.05, value: 1 },
-  { key: 'clusters', label: 'Clusters', explain: '0 = found by CFSFDP; a number forces k.', more: '0 lets CFSFDP choose k at the inflection point of the sorted weights; a number forces k clusters.', min: 0, max: 40, step: 1, value: 0 },
-];
-
-/** The pipelines to choose from: every addition of pipeline.h Additions, or none; the first is the default. */
-export const METHODS: readonly { value: SegmentMethod; label: string; explain: string }[] = [
-  { value: 'motionseg', label: 'motionseg', explain: 'The paper with motionseg’s additions (docs/pipeline.md).' },
-  { value: 'paper', label: 'paper', explain: 'The paper alone, as published: CFSFDP on frame features, linear Eq. 7, ACA.' },
-];
-
-/**
- * motionseg's additions to the paper (pipeline.h Additions), by the names `without` takes, in
- * pipeline order. Each can be left out alone, to see on a take what it does.
- */
-export const ADDITIONS: readonly { name: string; label: string }[] = [
-  { name: 'context', label: 'CFSFDP on the ±1 s behaviour context' },
-  { name: 'k-checks', label: 'Checks on k (largest weight gap, splits)' },
-  { name: 'merges', label: 'Clusters that take turns merged' },
-  { name: 'windows', label: 'Takes over a minute in linked windows' },
-  { name: 'min-behaviour', label: 'Behaviours under 1.5 s absorbed' },
-  { name: 'refinement', label: 'Cuts refined after ACA' },
-  { name: 'splices', label: 'Splices (where the recording jumps) are cuts' },
-];
-
-export function defaultParams(): SegmentParams {
+/** The parameters as the core sets them by default: the method first, no addition left out. */
+export function defaultParams(table: ParameterTable): SegmentParams {
   return {
-    method: METHODS[0].value,
+    method: table.methods[0].name,
     without: '',
-    ...(Object.fromEntries(PARAM_FIELDS.map((f) => [f.key, f.value])) as SegmentParams),
+    ...Object.fromEntries(table.parameters.map((p) => [p.name, p.default])),
   };
 }
 
@@ -60,7 +19,8 @@ export interface ParamsCallbacks {
 }
 
 export class ParamsPanel {
-  private inputs = new Map<NumericKey, HTMLInputElement>();
+  private inputs = new Map<string, HTMLInputElement>();
+  private readonly fields: readonly ParameterInfo[];
   private method: HTMLSelectElement;
   private compare: HTMLInputElement;
   private additions = new Map<string, HTMLInputElement>();
@@ -70,19 +30,21 @@ export class ParamsPanel {
     container: HTMLElement,
     private progress: { box: HTMLElement; stage: HTMLElement; bar: HTMLProgressElement; cancel: HTMLButtonElement },
     private callbacks: ParamsCallbacks,
+    private readonly table: ParameterTable,
   ) {
+    this.fields = table.parameters.filter((p) => p.studio);
     const methodLabel = document.createElement('label');
     methodLabel.htmlFor = 'param-method';
     methodLabel.textContent = 'Method';
     this.method = document.createElement('select');
     this.method.id = 'param-method';
     this.method.name = 'method';
-    for (const m of METHODS) this.method.add(new Option(m.label, m.value));
+    for (const m of table.methods) this.method.add(new Option(m.label, m.name));
     const methodExplain = document.createElement('p');
     methodExplain.className = 'explain';
     methodExplain.id = 'param-method-explain';
     const explainMethod = () => {
-      methodExplain.textContent = methodExplain.title = METHODS.find((m) => m.value === this.method.value)!.explain;
+      methodExplain.textContent = methodExplain.title = table.methods.find((m) => m.name === this.method.value)!.help;
     };
     explainMethod();
     this.method.addEventListener('change', explainMethod);
@@ -103,7 +65,7 @@ export class ParamsPanel {
     additions.dataset.testid = 'additions';
     const summary = document.createElement('summary');
     additions.append(summary);
-    for (const a of ADDITIONS) {
+    for (const a of table.additions) {
       const label = document.createElement('label');
       const box = document.createElement('input');
       box.type = 'checkbox';
@@ -119,7 +81,7 @@ export class ParamsPanel {
       const kept = [...this.additions.values()].filter((b) => b.checked).length;
       summary.textContent = this.method.value === 'paper'
         ? 'Additions: none (the paper as published)'
-        : `Additions: ${kept === ADDITIONS.length ? 'all' : `${kept} of ${ADDITIONS.length}`}`;
+        : `Additions: ${kept === table.additions.length ? 'all' : `${kept} of ${table.additions.length}`}`;
     };
     additions.addEventListener('change', summarise);
     const toggleMethod = () => {
@@ -131,28 +93,28 @@ export class ParamsPanel {
     toggleMethod();
     this.method.addEventListener('change', toggleMethod);
     container.append(methodLabel, this.method, methodExplain, additions, compareLabel);
-    for (const field of PARAM_FIELDS) {
-      const id = `param-${field.key}`;
+    for (const field of this.fields) {
+      const id = `param-${field.name}`;
       const label = document.createElement('label');
       label.htmlFor = id;
       label.textContent = field.label;
       const input = document.createElement('input');
       input.type = 'number';
       input.id = id;
-      input.name = field.key;
-      input.min = String(field.min);
-      input.max = String(field.max);
+      input.name = field.name;
+      if (field.min !== null) input.min = String(field.min_exclusive ? field.min + field.step : field.min);
+      if (field.max !== null) input.max = String(field.max);
       input.step = String(field.step);
-      input.value = String(field.value);
+      input.value = String(field.default);
       input.required = true;
       const explain = document.createElement('p');
       explain.className = 'explain';
       explain.id = `${id}-explain`;
-      explain.textContent = field.explain;
-      explain.title = label.title = field.more;
+      explain.textContent = field.help;
+      explain.title = label.title = field.detail;
       input.setAttribute('aria-describedby', explain.id);
       container.append(label, input, explain);
-      this.inputs.set(field.key, input);
+      this.inputs.set(field.name, input);
     }
     form.addEventListener('submit', (e) => {
       e.preventDefault();
@@ -169,39 +131,44 @@ export class ParamsPanel {
 
   read(): SegmentParams {
     const method = this.method.value as SegmentMethod;
-    const without = method === 'paper' ? [] : ADDITIONS.filter((a) => !this.additions.get(a.name)!.checked).map((a) => a.name);
+    const without = method === 'paper' ? [] : this.table.additions.filter((a) => !this.additions.get(a.name)!.checked).map((a) => a.name);
     const params: SegmentParams = { method, without: without.join(',') };
-    for (const field of PARAM_FIELDS) {
-      const value = Number(this.inputs.get(field.key)!.value);
-      (params as Record<string, number>)[field.key] = Number.isFinite(value) ? value : field.value;
+    for (const field of this.fields) {
+      const value = Number(this.inputs.get(field.name)!.value);
+      params[field.name] = Number.isFinite(value) ? value : field.default;
     }
     return params;
   }
 
   /** Shows the parameters a motion was (or will be) segmented with. */
   show(params: SegmentParams): void {
-    this.method.value = METHODS.some((m) => m.value === params.method) ? params.method! : METHODS[0].value;
+    this.method.value = this.table.methods.some((m) => m.name === params.method) ? params.method! : this.table.methods[0].name;
     const without = new Set((params.without ?? '').split(','));
     for (const [name, box] of this.additions) box.checked = !without.has(name);
     this.method.dispatchEvent(new Event('change'));
-    for (const field of PARAM_FIELDS) {
-      const value = params[field.key];
-      this.inputs.get(field.key)!.value = String(typeof value === 'number' ? value : field.value);
+    for (const field of this.fields) {
+      const value = params[field.name];
+      this.inputs.get(field.name)!.value = String(typeof value === 'number' ? value : field.default);
     }
   }
 
   reset(): void {
-    this.show(defaultParams());
+    this.show(defaultParams(this.table));
+  }
+
+  /** The core's defaults (defaultParams). */
+  defaults(): SegmentParams {
+    return defaultParams(this.table);
   }
 
   /** Says under Clusters when the shown result was segmented in windows (a long take, pipeline.cpp kLongTakeSeconds). */
   showWindows(shown: { windows: number; seconds: number } | null): void {
     const explain = this.form.querySelector<HTMLElement>('#param-clusters-explain')!;
-    const field = PARAM_FIELDS.find((f) => f.key === 'clusters')!;
+    const field = this.fields.find((f) => f.name === 'clusters')!;
     const windowed = shown !== null && shown.windows > 1;
     explain.textContent = windowed
-      ? `${field.explain} This ${Math.round(shown.seconds)} s take was segmented in ${shown.windows} windows, their clusters then linked; a number here says into how many.`
-      : field.explain;
+      ? `${field.help} This ${Math.round(shown.seconds)} s take was segmented in ${shown.windows} windows, their clusters then linked; a number here says into how many.`
+      : field.help;
     explain.classList.toggle('long-take', windowed);
   }
 
