@@ -19,12 +19,15 @@
 #include <string>
 #include <utility>
 
-#include "motionseg/clips.h"
+#include "motionseg/io/bvh_writer.h"
+#include "motionseg/io/bvh.h"
+#include "motionseg/io/asf_amc.h"
+#include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
-#include "motionseg/key_joints.h"
-#include "motionseg/metrics.h"
-#include "motionseg/motion_io.h"
-#include "motionseg/pipeline.h"
+#include "motionseg/model/key_joints.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/segmentation/pipeline.h"
 
 using namespace motionseg;
 

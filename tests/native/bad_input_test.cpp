@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "motionseg/io/bvh.h"
+#include "motionseg/io/asf_amc.h"
 #include "motionseg/error.h"
-#include "motionseg/motion_io.h"
+#include "motionseg/io/motion_io.h"
 
 #include "byte_damage.h"
 

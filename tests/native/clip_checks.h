@@ -3,8 +3,8 @@
 #pragma once
 #include <gtest/gtest.h>
 
-#include "motionseg/kinematics.h"
-#include "motionseg/motion.h"
+#include "motionseg/model/kinematics.h"
+#include "motionseg/model/motion.h"
 
 namespace motionseg::test {
 

@@ -9,11 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "motionseg/clips.h"
+#include "motionseg/io/asf_amc.h"
+#include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
-#include "motionseg/key_joints.h"
-#include "motionseg/kinematics.h"
-#include "motionseg/motion_io.h"
+#include "motionseg/model/key_joints.h"
+#include "motionseg/model/kinematics.h"
+#include "motionseg/io/motion_io.h"
 #include "clip_checks.h"
 #include "test_data.h"
 

@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "motionseg/motion.h"
+#include "motionseg/model/motion.h"
 
 namespace motionseg::test {
 

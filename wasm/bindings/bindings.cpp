@@ -19,15 +19,18 @@
 #include <vector>
 
 #include "convert.h"
-#include "motionseg/clips.h"
+#include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
-#include "motionseg/kinematics.h"
-#include "motionseg/metrics.h"
-#include "motionseg/motion.h"
-#include "motionseg/motion_io.h"
-#include "motionseg/pipeline.h"
-#include "motionseg/report.h"
-#include "motionseg/synth.h"
+#include "motionseg/model/kinematics.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/model/motion.h"
+#include "motionseg/io/bvh_writer.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/segmentation/parameters.h"
+#include "motionseg/segmentation/pipeline.h"
+#include "motionseg/report/report_motion.h"
+#include "motionseg/report/report_segmentation.h"
+#include "motionseg/synth/synth.h"
 
 namespace motionseg::wasm {
 namespace {
@@ -241,19 +244,8 @@ val segment(const MotionHandle& handle, const std::string& paramsText, double pa
 // Segments must tile [0, frames) in order, as the pipeline produces them; anything else is
 // a caller's mistake reported, not scored.
 void requireTiling(const std::vector<Segment>& segments, int frames, const std::string& what) {
-  int next = 0;
-  for (std::size_t i = 0; i < segments.size(); ++i) {
-    if (segments[i].start != next || segments[i].end <= segments[i].start)
-      throw InputError(what, 0,
-                       "segment " + std::to_string(i) + " [" + std::to_string(segments[i].start) +
-                           ", " + std::to_string(segments[i].end) +
-                           ") does not continue the previous one at frame " + std::to_string(next));
-    next = segments[i].end;
-  }
-  if (next != frames)
-    throw InputError(what, 0,
-                     "segments end at frame " + std::to_string(next) + ", expected " +
-                         std::to_string(frames));
+  std::string why;
+  if (!tilesFrames(segments, frames, &why)) throw InputError(what, 0, why);
 }
 
 // The `eval` document: scores of the final and the initial segments (JSON arrays of
@@ -290,17 +282,8 @@ val parseLabels(const std::string& csv, const std::string& name) {
 // frames: 0 = the default length.
 val synth(const std::string& seedText, int frames) {
   return guarded([&] {
-    bool digitsOnly = !seedText.empty() && seedText.size() <= 20;
-    for (char c : seedText) digitsOnly = digitsOnly && c >= '0' && c <= '9';
-    errno = 0;
-    char* end = nullptr;
-    const unsigned long long seed = digitsOnly ? std::strtoull(seedText.c_str(), &end, 10) : 0;
-    if (!digitsOnly || errno == ERANGE || *end != '\0')
-      throw InputError("synth", 0,
-                       "the seed must be an integer from 0 to 18446744073709551615, got '" +
-                           seedText + "'");
     SynthOptions options;
-    options.seed = uint64_t(seed);
+    options.seed = parseSeed(seedText, "synth", "the seed");
     options.frames = frames;
     const SynthSample sample = synthesize(options);
     val out = val::object();

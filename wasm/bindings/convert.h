@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "motionseg/error.h"
-#include "motionseg/pipeline.h"
+#include "motionseg/segmentation/pipeline.h"
 
 namespace motionseg::wasm {
 

@@ -45,12 +45,16 @@
 #include <vector>
 
 #include "args.h"
-#include "motionseg/clips.h"
+#include "motionseg/segmentation/parameters.h"
+#include "motionseg/io/bvh_writer.h"
+#include "motionseg/io/asf_amc.h"
+#include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
-#include "motionseg/metrics.h"
-#include "motionseg/motion_io.h"
-#include "motionseg/report.h"
-#include "motionseg/synth.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/report/report_motion.h"
+#include "motionseg/report/report_segmentation.h"
+#include "motionseg/synth/synth.h"
 #include "segment_options.h"
 
 namespace motionseg::cli {

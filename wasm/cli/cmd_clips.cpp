@@ -15,10 +15,11 @@
 #include <vector>
 
 #include "args.h"
-#include "motionseg/clips.h"
+#include "motionseg/io/bvh_writer.h"
+#include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
-#include "motionseg/metrics.h"
-#include "motionseg/motion_io.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/motion_io.h"
 #include "segment_options.h"
 
 namespace motionseg::cli {

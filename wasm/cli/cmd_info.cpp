@@ -4,8 +4,9 @@
 
 #include "args.h"
 #include "motionseg/error.h"
-#include "motionseg/motion_io.h"
-#include "motionseg/report.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/report/report_motion.h"
+#include "motionseg/report/report_segmentation.h"
 
 namespace motionseg::cli {
 

@@ -10,10 +10,11 @@
 
 #include "args.h"
 #include "motionseg/error.h"
-#include "motionseg/metrics.h"
-#include "motionseg/motion_io.h"
-#include "motionseg/parameters.h"
-#include "motionseg/report.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/segmentation/parameters.h"
+#include "motionseg/report/report_motion.h"
+#include "motionseg/report/report_segmentation.h"
 #include "segment_options.h"
 
 namespace motionseg::cli {

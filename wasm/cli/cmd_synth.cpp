@@ -7,11 +7,13 @@
 #include <string>
 
 #include "args.h"
+#include "motionseg/io/bvh_writer.h"
 #include "motionseg/error.h"
-#include "motionseg/metrics.h"
-#include "motionseg/motion_io.h"
-#include "motionseg/report.h"
-#include "motionseg/synth.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/report/report_motion.h"
+#include "motionseg/report/report_segmentation.h"
+#include "motionseg/synth/synth.h"
 
 namespace motionseg::cli {
 
@@ -22,19 +24,6 @@ const char* kSynthUsage =
     "  --seed N     any integer 0..18446744073709551615 (default 1); the same seed gives\n"
     "               the same bytes on every platform\n"
     "  --frames N   length at 120 fps, 1200..36000 (default 3600 = 30 s)\n";
-
-// The whole unsigned 64-bit range, decimal only: a seed is an identifier, not a quantity.
-uint64_t parseSeed(const std::string& text) {
-  bool digitsOnly = !text.empty() && text.size() <= 20;
-  for (char c : text) digitsOnly = digitsOnly && c >= '0' && c <= '9';
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long value = digitsOnly ? std::strtoull(text.c_str(), &end, 10) : 0;
-  if (!digitsOnly || errno == ERANGE || *end != '\0')
-    throw InputError("arguments", 0,
-                     "--seed expects an integer from 0 to 18446744073709551615, got '" + text + "'");
-  return uint64_t(value);
-}
 
 }  // namespace
 
@@ -52,7 +41,7 @@ int commandSynth(const Args& args) {
   if (bvhPath == labelsPath)
     throw InputError("arguments", 0, "--out and --labels name the same file '" + bvhPath + "'");
   SynthOptions options;
-  if (args.has("seed")) options.seed = parseSeed(args.get("seed"));
+  if (args.has("seed")) options.seed = parseSeed(args.get("seed"), "arguments", "--seed");
   options.frames = args.getInt("frames", 0);
   if (args.has("frames") && (options.frames < kSynthMinFrames || options.frames > kSynthMaxFrames))
     throw InputError("arguments", 0,

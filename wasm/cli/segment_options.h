@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "args.h"
-#include "motionseg/metrics.h"
-#include "motionseg/motion.h"
-#include "motionseg/motion_io.h"
-#include "motionseg/pipeline.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/model/motion.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/segmentation/pipeline.h"
 
 namespace motionseg::cli {
 

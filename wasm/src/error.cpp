@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "text_scan.h"
+#include "io/text_scan.h"
 
 namespace motionseg {
 

@@ -1,0 +1,150 @@
+// Label CSV reading and writing: the formats of the shared data, and clear refusals.
+#include <gtest/gtest.h>
+
+#include "motionseg/error.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/motion_io.h"
+#include "test_data.h"
+
+using namespace motionseg;
+
+namespace {
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseLabelsCsv(text, "t.csv");
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Labels, HeaderAndOneBasedInclusiveFrames) {
+  auto truth = parseLabelsCsv("start_frame,end_frame,label\n1,10,walk\n11,25,jump\n", "t.csv");
+  ASSERT_EQ(truth.size(), 2u);
+  EXPECT_EQ(truth[0].start, 0);
+  EXPECT_EQ(truth[0].end, 10);
+  EXPECT_EQ(truth[0].label, "walk");
+  EXPECT_EQ(truth[1].start, 10);
+  EXPECT_EQ(truth[1].end, 25);
+  EXPECT_EQ(truth[1].endCutLo, -1);
+  EXPECT_EQ(truth[1].endCutHi, -1);
+}
+
+TEST(Labels, NoHeaderCrlfBomCommentsAndExtraColumns) {
+  auto truth = parseLabelsCsv("\xEF\xBB\xBF# made by hand\r\n1, 5 ,\"a, b\",x\r\n\r\n6,8,c,y\r\n", "t.csv");
+  ASSERT_EQ(truth.size(), 2u);
+  EXPECT_EQ(truth[0].label, "a, b");
+  EXPECT_EQ(truth[1].start, 5);
+  EXPECT_EQ(truth[1].end, 8);
+}
+
+TEST(Labels, ColumnsFoundByNameInAnyOrder) {
+  auto truth = parseLabelsCsv("label,extra,END_FRAME,start_frame\nwalk,0,4,1\nrun,0,9,5\n", "t.csv");
+  ASSERT_EQ(truth.size(), 2u);
+  EXPECT_EQ(truth[1].label, "run");
+  EXPECT_EQ(truth[1].start, 4);
+  EXPECT_EQ(truth[1].end, 9);
+}
+
+TEST(Labels, BoundaryRangeIsTheHullOfTheTriple) {
+  // The 86_05 row "jump 3881 3840 4000": middle below low.
+  auto truth = parseLabelsCsv(
+      "start_frame,end_frame,label,end_boundary_lo,end_boundary_hi\n"
+      "1,3840,jump,3881,4000\n3841,4550,walk,4480,4590\n4551,5000,punch,5000,5000\n",
+      "t.csv");
+  EXPECT_EQ(truth[0].endCutLo, 3840);
+  EXPECT_EQ(truth[0].endCutHi, 4000);
+  EXPECT_EQ(truth[1].endCutLo, 4480);
+  EXPECT_EQ(truth[1].endCutHi, 4590);
+}
+
+TEST(Labels, ErrorsNameFileLineAndExpectation) {
+  EXPECT_EQ(errorOf(""), "t.csv:0: expected at least one row start_frame,end_frame,label");
+  EXPECT_NE(errorOf("start,stop,what\n1,2,a\n").find("t.csv:1: expected a header"), std::string::npos);
+  EXPECT_NE(errorOf("1,2,a\n3,x,b\n").find("t.csv:2: expected an integer end_frame"), std::string::npos);
+  EXPECT_NE(errorOf("1,2,a\n3,2,b\n").find("t.csv:2: end_frame 2 is before start_frame 3"),
+            std::string::npos);
+  EXPECT_NE(errorOf("2,5,a\n").find("t.csv:1: the first segment must start at frame 1"), std::string::npos);
+  EXPECT_NE(errorOf("1,5,a\n7,9,b\n").find("t.csv:2: segment starts at frame 7 but the previous one ends at 5"),
+            std::string::npos);
+  EXPECT_NE(errorOf("1,5,a\n5,9,b\n").find("t.csv:2:"), std::string::npos);
+  EXPECT_NE(errorOf("1,5\n").find("t.csv:1: expected at least 3"), std::string::npos);
+  EXPECT_NE(errorOf("1,5,\n").find("t.csv:1: expected a label"), std::string::npos);
+  EXPECT_NE(errorOf("1,5,\"open\n").find("t.csv:1: unterminated"), std::string::npos);
+  EXPECT_NE(errorOf("0,5,a\n").find("outside 1.."), std::string::npos);
+  EXPECT_NE(errorOf("1,99999999999999999999,a\n").find("t.csv:1:"), std::string::npos);
+  EXPECT_NE(errorOf("start_frame,end_frame,label,end_boundary_lo\n1,2,a,1\n").find("together"),
+            std::string::npos);
+  // Found by fuzzing: converting these to an integer frame was undefined behaviour.
+  EXPECT_NE(errorOf("1,nan,a\n").find("t.csv:1: expected an integer end_frame"), std::string::npos);
+  EXPECT_NE(errorOf("1,1e300,a\n").find("t.csv:1: expected an integer end_frame"), std::string::npos);
+}
+
+// Found by fuzzing: a lone CR did not end a row (one row, label "a\r11"), and a field of many
+// quotes took quadratic time (its blankness was re-checked per quote).
+TEST(Labels, LoneCarriageReturnsEndRowsAndQuotesAreLinear) {
+  const auto rows = parseLabelsCsv("1,10,a\r11,20,b\r", "cr.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].label, "a");
+  EXPECT_EQ(rows[1].end, 20);
+  const auto mixed = parseLabelsCsv("1,10,a\r\n11,20,b\n21,30,c\r", "mixed.csv");
+  ASSERT_EQ(mixed.size(), 3u);
+  EXPECT_EQ(mixed[2].label, "c");
+  // 200,000 quotes: a field that is one quoted run; it parses (as before) without the wait.
+  const std::string quotes = "1,1,\"" + std::string(200000, '"') + "\"\n";
+  EXPECT_NO_THROW(parseLabelsCsv(quotes, "quotes.csv"));
+}
+
+TEST(Labels, WriteThenParseRoundTrips) {
+  std::vector<TruthSegment> truth = {{0, 10, "walk", -1, -1}, {10, 30, "say \"hi\", then", -1, -1},
+                                     {30, 31, "x", -1, -1}};
+  std::string csv = writeLabelsCsv(truth);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "start_frame,end_frame,label");
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1, 8), "1,10,wal");
+  auto back = parseLabelsCsv(csv, "w.csv");
+  ASSERT_EQ(back.size(), truth.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    EXPECT_EQ(back[i].start, truth[i].start);
+    EXPECT_EQ(back[i].end, truth[i].end);
+    EXPECT_EQ(back[i].label, truth[i].label);
+  }
+  truth[0].endCutLo = 5;
+  truth[0].endCutHi = 12;
+  back = parseLabelsCsv(writeLabelsCsv(truth), "w.csv");
+  EXPECT_EQ(back[0].endCutLo, 5);
+  EXPECT_EQ(back[0].endCutHi, 12);
+  EXPECT_EQ(back[1].endCutLo, -1);
+}
+
+TEST(Labels, SharedDataFiles) {
+  MOTIONSEG_REQUIRE_DATA();
+  auto zhou = parseLabelsCsv(readFile(test::dataPath("cmu86_zhou_aca/86_01_zhou.csv")), "86_01_zhou.csv");
+  ASSERT_EQ(zhou.size(), 7u);
+  EXPECT_EQ(zhou.back().end, 4579);
+  EXPECT_EQ(zhou[0].label, "walk");
+  EXPECT_EQ(zhou[0].endCutLo, 500);
+  EXPECT_EQ(zhou[0].endCutHi, 600);
+  auto zhou05 = parseLabelsCsv(readFile(test::dataPath("cmu86_zhou_aca/86_05_zhou.csv")), "86_05_zhou.csv");
+  EXPECT_EQ(zhou05[3].endCutLo, 3840);
+  for (const char* name : {"13_29", "13_30", "13_31"}) {
+    auto mocap6 = parseLabelsCsv(
+        readFile(test::dataPath(std::string("mocap6_fox_hughes/") + name + "_labels_120fps.csv")), name);
+    EXPECT_GE(mocap6.size(), 5u);
+    EXPECT_EQ(mocap6[0].start, 0);
+  }
+  auto mocap29 = parseLabelsCsv(readFile(test::dataPath("mocap6_fox_hughes/13_29_labels_120fps.csv")), "x");
+  EXPECT_EQ(mocap29.back().end, 4592);
+  // The Bonn 86_11 file happens to be a partition; 86_01 overlaps and is refused at its line 3.
+  auto bonn11 = parseLabelsCsv(readFile(test::dataPath("bonn_manual_annotations/86_11_bonn.csv")), "b");
+  EXPECT_EQ(bonn11.back().end, 5674);
+  try {
+    parseLabelsCsv(readFile(test::dataPath("bonn_manual_annotations/86_01_bonn.csv")), "86_01_bonn.csv");
+    FAIL() << "overlapping Bonn intervals accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), "86_01_bonn.csv");
+    EXPECT_EQ(error.line(), 2);  // starts at frame 28, not 1
+  }
+}

@@ -1,0 +1,160 @@
+// Cut refinement after ACA (refine.h): cuts move to where the frames change cluster, within
+// reach, never emptying a segment, to the middle of a gradual change, and stay put when nothing
+// favours a move.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "motionseg/segmentation/refine.h"
+
+using namespace motionseg;
+
+namespace {
+
+// One context feature per reduced frame: 0 for [0, change), 1 after; each reduced frame
+// stands for 4 original frames.
+struct Steps {
+  Eigen::MatrixXd context;
+  std::vector<double> weights;
+  std::vector<int> firstFrame;
+};
+
+Steps twoBehaviours(int n, int change) {
+  Steps s{Eigen::MatrixXd(1, n), std::vector<double>(n, 4.0), std::vector<int>(n)};
+  for (int i = 0; i < n; ++i) {
+    s.context(0, i) = i < change ? 0.0 : 1.0;
+    s.firstFrame[i] = 4 * i;
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(RefineCuts, MovesACutToWhereTheFramesChange) {
+  const Steps s = twoBehaviours(120, 60);
+  for (int cut : {50, 70}) {
+    std::vector<Segment> segments = {{0, cut, 0}, {cut, 120, 1}};
+    refineCuts(s.context, s.weights, s.firstFrame, 60.0, segments);  // reach 15 reduced frames
+    EXPECT_EQ(segments[0].end, 60) << "from " << cut;
+    EXPECT_EQ(segments[1].start, 60) << "from " << cut;
+    EXPECT_EQ(segments[0].cluster, 0);
+    EXPECT_EQ(segments[1].cluster, 1);
+  }
+}
+
+TEST(RefineCuts, StaysWithinReach) {
+  const Steps s = twoBehaviours(120, 60);
+  std::vector<Segment> segments = {{0, 40, 0}, {40, 120, 1}};
+  refineCuts(s.context, s.weights, s.firstFrame, 8.0, segments);  // 2 reduced frames
+  EXPECT_EQ(segments[0].end, 42);
+  EXPECT_EQ(segments[1].start, 42);
+  segments = {{0, 40, 0}, {40, 120, 1}};
+  refineCuts(s.context, s.weights, s.firstFrame, 0.0, segments);
+  EXPECT_EQ(segments[0].end, 40);
+}
+
+TEST(RefineCuts, NeverEmptiesASegment) {
+  // The middle segment is labelled cluster 1 but its frames look like cluster 0's: the cuts
+  // around it may shrink it to one frame, not remove it.
+  const Steps s = twoBehaviours(120, 60);
+  std::vector<Segment> segments = {{0, 20, 0}, {20, 24, 1}, {24, 40, 2}, {40, 120, 1}};
+  refineCuts(s.context, s.weights, s.firstFrame, 400.0, segments);
+  ASSERT_EQ(segments.size(), 4u);
+  int expected = 0;
+  for (const Segment& seg : segments) {
+    EXPECT_EQ(seg.start, expected);
+    EXPECT_GT(seg.end, seg.start);
+    expected = seg.end;
+  }
+  EXPECT_EQ(expected, 120);
+  EXPECT_EQ(segments[3].start, 60);  // the last cut still finds the change
+}
+
+TEST(RefineCuts, AGradualChangeIsCutInItsMiddle) {
+  // The context ramps from behaviour 0 (value 0) to behaviour 1 (value 1) over frames 40-80,
+  // as a +-1 s window does across a transition; ACA's cut at 45 moves to the middle.
+  Steps s = twoBehaviours(120, 60);
+  for (int i = 40; i < 80; ++i) s.context(0, i) = (i - 40 + 0.5) / 40.0;
+  std::vector<Segment> segments = {{0, 45, 0}, {45, 120, 1}};
+  refineCuts(s.context, s.weights, s.firstFrame, 200.0, segments);
+  // Means: cluster 0 over 0-44 is 0.0069, cluster 1 over 45-119 0.7958: the nearer mean
+  // switches where the ramp crosses their midpoint, 0.4014, between frames 55 (0.3875) and
+  // 56 (0.4125).
+  EXPECT_EQ(segments[1].start, 56);
+}
+
+TEST(RefineCuts, NothingToGoOnLeavesTheCut) {
+  // Every frame alike: all cut positions score the same, and a tie keeps the original.
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Zero(3, 80);
+  std::vector<double> weights(80, 2.0);
+  std::vector<int> first(80);
+  for (int i = 0; i < 80; ++i) first[i] = 2 * i;
+  std::vector<Segment> segments = {{0, 33, 0}, {33, 80, 1}};
+  refineCuts(x, weights, first, 100.0, segments);
+  EXPECT_EQ(segments[0].end, 33);
+  // One segment: nothing to refine.
+  std::vector<Segment> one = {{0, 80, 0}};
+  refineCuts(x, weights, first, 100.0, one);
+  EXPECT_EQ(one[0].end, 80);
+}
+
+TEST(RefineCuts, RejectsInconsistentInput) {
+  const Steps s = twoBehaviours(40, 20);
+  std::vector<Segment> gap = {{0, 10, 0}, {12, 40, 1}};
+  EXPECT_THROW(refineCuts(s.context, s.weights, s.firstFrame, 10.0, gap), std::invalid_argument);
+  std::vector<Segment> shortCover = {{0, 10, 0}, {10, 30, 1}};
+  EXPECT_THROW(refineCuts(s.context, s.weights, s.firstFrame, 10.0, shortCover), std::invalid_argument);
+  std::vector<Segment> fine = {{0, 10, 0}, {10, 40, 1}};
+  EXPECT_THROW(refineCuts(s.context, {1.0, 2.0}, s.firstFrame, 10.0, fine), std::invalid_argument);
+  EXPECT_THROW(refineCuts(s.context, s.weights, s.firstFrame, -1.0, fine), std::invalid_argument);
+}
+
+TEST(AbsorbShortBehaviours, AShortBehaviourJoinsTheNeighbourItResembles) {
+  // Context 0 for A, 1 for B; a short run at 0.9 between them goes to B, at 0.1 to A.
+  Eigen::MatrixXd x(1, 30);
+  for (int i = 0; i < 30; ++i) x(0, i) = i < 12 ? 0.0 : i < 15 ? 0.9 : 1.0;
+  const std::vector<double> weights(30, 4.0);  // each reduced frame stands for 4 frames
+  std::vector<Segment> segments = {{0, 12, 0}, {12, 15, 2}, {15, 30, 1}};
+  absorbShortBehaviours(x, weights, 20.0, segments);  // 12 frames < 20
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(segments[1].start, 12);
+  EXPECT_EQ(segments[1].cluster, 1);
+  for (int i = 12; i < 15; ++i) x(0, i) = 0.1;
+  segments = {{0, 12, 0}, {12, 15, 2}, {15, 30, 1}};
+  absorbShortBehaviours(x, weights, 20.0, segments);
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(segments[0].end, 15);
+  EXPECT_EQ(segments[0].cluster, 0);
+  // Long enough (12 frames against a minimum of 12): kept. No minimum: nothing changes.
+  segments = {{0, 12, 0}, {12, 15, 2}, {15, 30, 1}};
+  absorbShortBehaviours(x, weights, 12.0, segments);
+  EXPECT_EQ(segments.size(), 3u);
+  absorbShortBehaviours(x, weights, 0.0, segments);
+  EXPECT_EQ(segments.size(), 3u);
+  // Shortest first, and a behaviour between two visits of one cluster joins them into one.
+  segments = {{0, 12, 0}, {12, 13, 1}, {13, 30, 0}};
+  absorbShortBehaviours(x, weights, 20.0, segments);
+  ASSERT_EQ(segments.size(), 1u);
+  EXPECT_EQ(segments[0].end, 30);
+}
+
+TEST(AbsorbShortBehaviours, AWholeSplicedPieceStaysAndNoneGoesAcrossASplice) {
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(1, 30);
+  const std::vector<double> weights(30, 4.0);
+  // [12, 15) between two splices is a whole piece of recording: a short action, kept.
+  std::vector<Segment> segments = {{0, 12, 0}, {12, 15, 1}, {15, 30, 2}};
+  absorbShortBehaviours(x, weights, 20.0, segments, {12, 15});
+  EXPECT_EQ(segments.size(), 3u);
+  // A splice at its start only: it can go forward, not back.
+  for (int i = 0; i < 12; ++i) x(0, i) = 0.5;  // it resembles the segment before...
+  segments = {{0, 12, 0}, {12, 15, 1}, {15, 30, 2}};
+  absorbShortBehaviours(x, weights, 20.0, segments, {12});
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(segments[0].end, 12);  // ...but the splice keeps it from there
+  EXPECT_EQ(segments[1].cluster, 2);
+  // The first segment of the take, up to a splice, is a whole piece too.
+  segments = {{0, 3, 0}, {3, 30, 1}};
+  absorbShortBehaviours(x, weights, 20.0, segments, {3});
+  EXPECT_EQ(segments.size(), 2u);
+  EXPECT_THROW(absorbShortBehaviours(x, {1.0}, 20.0, segments), std::invalid_argument);
+}

@@ -1,0 +1,76 @@
+// Evaluation against ground truth (paper Section 8.2, Eqs. 18-21).
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "motionseg/evaluation/labels.h"
+#include "motionseg/segmentation/segments.h"
+
+namespace motionseg {
+
+// Cuts. A cut at c (0-based) is the boundary where a new segment starts at frame c, i.e.
+// between frames c-1 and c; 1 <= c <= frames-1. A segment [start, end) ends at cut `end`.
+//
+// Labelled rows as a segmentation to score: cluster ids 0, 1, ... by first appearance of each
+// label; labels, if given, receives the label of each id.
+std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows,
+                                        std::vector<std::string>* labels = nullptr);
+
+// Where a reported cut counts as finding the true cut at `frame`: [lo, hi], original frames.
+struct CutWindow {
+  int frame = 0, lo = 0, hi = 0;
+};
+
+struct Scores {
+  double accuracy = 0;   // Hungarian-matched frame accuracy (Eqs. 18-19)
+  // Frame accuracy as TMM, ACA and HACA are compared on CMU 86 by third parties: frames inside
+  // a truth transition range left out, each cluster mapped to the label most of its frames
+  // carry (many-to-one, so extra clusters cost nothing).
+  double tolerantAccuracy = 0;
+  double precision = 0;  // correct reported cuts / reported cuts (Eq. 20)
+  double recall = 0;     // correct reported cuts / true cuts (Eq. 21)
+  int k = 0;             // clusters reported
+  int kTrue = 0;         // distinct true labels
+  int cuts = 0;          // reported cuts
+  int trueCuts = 0;
+  int correctCuts = 0;
+  std::vector<int> clusterToLabel;  // per cluster id: index into labels, -1 if unmatched
+                                    // (or matched to a label it shares no frame with)
+  std::vector<std::string> labels;  // distinct true labels in order of first appearance
+  std::vector<int> cutFrames;       // the reported cuts (first frame of the new behaviour)
+  std::vector<int> cutMatch;        // per reported cut: the true cut it found (index into
+                                    // trueCutWindows), -1 if none (Eq. 20's wrong ones)
+  std::vector<CutWindow> trueCutWindows;  // per true cut, in order
+  // How far the cuts are, whatever the windows: per true cut, the nearest reported cut minus
+  // it, in frames (the earlier one on a tie); empty when no cut is reported.
+  std::vector<int> trueCutOffsets;
+  double medianCutError = -1;  // median of |trueCutOffsets| in seconds; -1 when it is empty
+};
+
+// The median (of an even count, the mean of the middle two); -1 when there are no values.
+double median(std::vector<double> values);
+
+// frames: length of the sequence; the truth must cover exactly [0, frames) and result must be
+// a partition of [0, frames) (else InputError("labels", 0, ...) / std::invalid_argument).
+//
+// Accuracy: frame confusion matrix C[cluster][label]; the one-to-one assignment of clusters to
+// labels maximising the matched frames (Hungarian method on the rectangular matrix, so k and
+// k_true may differ and frames of unmatched clusters count as wrong); accuracy = matched/frames.
+//
+// Cuts: reported cuts are the segment starts where the cluster changes (adjacent segments of
+// one cluster are one behaviour); true cuts are the boundaries between consecutive truth
+// rows. A reported cut r may match a true cut t when r lies in t's [endCutLo, endCutHi] if
+// the truth gives a range, else when |r - t| <= round(0.5 * fps). Each true cut matches at
+// most one reported cut and vice versa; the number of correct cuts is the maximum matching.
+// Edge cases: precision = 1 when no cut is reported and none is true, 0 when none is reported
+// but some are true; recall = 1 when there are no true cuts.
+// Tolerant accuracy: as accuracy, but over the frames outside every transition range (frames
+// [endCutLo, endCutHi) of a segment with a range; truth without ranges leaves all in) and
+// with each cluster counted for its majority label there (1 when no frame is left).
+// Cut error: precision and recall only say whether a cut fell in its window; the offsets say by
+// how much each true cut was missed or hit, as boundary-error studies report it.
+Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
+                int frames, double fps);
+
+}  // namespace motionseg

@@ -1,0 +1,74 @@
+// Cut refinement, a post-step after ACA (not in the paper).
+//
+// ACA places cuts on a grid of reduced frames and, with segments of at most nmax frames, it
+// may trade a cut's position against how a long behaviour is split into pieces, so a cut that
+// CFSFDP had right can end up a second away (CMU 86_01: jump -> walk at 1184 became 1284,
+// outside Zhou's 1100-1200). The refinement looks at each cut between two behaviours alone and
+// asks which of the two behaviours each frame near it belongs to, in the space where a
+// behaviour is one compact cloud: the behaviour context that CFSFDP clusters (features.h
+// contextFeatures, min-max normalised as cfsfdp.h does). Every frame within reach goes to
+// whichever of the two neighbouring clusters has the nearer mean context, with the one cut
+// between them: k-means, frame by frame.
+// Why not ACA's frame kernel (an earlier version of this step): it compares poses within a
+// cycle, which tells little about which behaviour a frame in a gradual transition belongs to
+// (a guard raised while still walking, in 86_01, is a walking frame to the kernel). Measured
+// over CMU 86, Subject 13 and four HDM05 joins with the true k: 36 of 48 true cuts found
+// against 32 with the kernel (86_01: 6 of 6), accuracy 0.839 against 0.834; on 12 synthetic
+// sequences (crossfaded behaviours, where the kernel is at its best) 90 of 108 against 92.
+// The context is CFSFDP's own +-1 s: +-0.25-0.75 s, which blur a cut less, found 32-35 of 48.
+//
+// Frames are REDUCED frames (0-based, end exclusive) unless stated otherwise.
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "motionseg/segmentation/segments.h"
+
+namespace motionseg {
+
+// context: one column per reduced frame (the normalised behaviour context). segments: a
+// partition of [0, n) where neighbours belong to different clusters (ACA's result after
+// mergeSameClusterRuns). weights: original frames per reduced frame (one per reduced frame,
+// positive). firstFrame[r]: the first original frame of reduced frame r (increasing).
+// reachFrames: how far, in ORIGINAL frames, a cut may move either way.
+//
+// For the cut between segments A (cluster a) and B (cluster b), with m_c the weighted mean
+// context of cluster c (as labelled on entry), the cut moves to the t within reach that
+// minimises
+//   sum_{f in [lo, t)} w_f |x_f - m_a|^2 + sum_{f in [t, hi)} w_f |x_f - m_b|^2,
+// [lo, hi) being the frames within reach of the cut and inside A and B, so neither segment
+// ever becomes empty. Ties go to the t nearest the original cut, then the earlier one. Cuts
+// are visited in order; each sees the moves of the ones before it. Cluster ids are unchanged.
+// Cost O(n * rows + cuts * window * rows). Throws std::invalid_argument on inconsistent input.
+//
+// evidence, if given, receives for each cut between two clusters what decided it: the frames
+// considered and, per frame, |x_f - m_a|^2 and |x_f - m_b|^2 (the cut goes where the second
+// becomes the smaller, in the sum above).
+struct CutEvidence {
+  int cut = 0;    // the refined cut (first reduced frame of B)
+  int aca = 0;    // where ACA had put it
+  int first = 0;  // reduced frame of toBefore[0] and toAfter[0]
+  std::vector<double> toBefore, toAfter;
+};
+// fixedCuts (increasing reduced frames, e.g. splices): a cut there stays, and no cut moves
+// across one.
+void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                const std::vector<int>& firstFrame, double reachFrames,
+                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence = nullptr,
+                const std::vector<int>& fixedCuts = {});
+
+// Behaviours shorter than minWeight (the sum of `weights` over their frames, i.e. original
+// frames) are absorbed by a neighbour, shortest first, into the neighbour whose cluster has the
+// nearer mean context; then neighbours of one cluster are joined. A segment that is a whole
+// piece of recording (both its ends a splice in `fixedCuts`, or an end of the take) stays, and
+// none is absorbed across a splice. Why: ACA and CFSFDP leave short one-off segments where one
+// behaviour turns into another (a turn before a walk ends, sitting down), and no behaviour a
+// user wants as a clip is that short; a whole spliced piece is a behaviour however short.
+// segments: a partition of the reduced frames, neighbours of different clusters. Cluster ids
+// are unchanged (a cluster may empty). Deterministic: ties go to the earlier segment and, for
+// the neighbour, to the earlier one.
+void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                           double minWeight, std::vector<Segment>& segments,
+                           const std::vector<int>& fixedCuts = {});
+
+}  // namespace motionseg

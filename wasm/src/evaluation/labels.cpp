@@ -1,0 +1,241 @@
+// Ground-truth label CSV: reading and writing (see metrics.h for the conventions).
+//
+// Accepted layouts, all with 1-based inclusive frames:
+//   start_frame,end_frame,label[,end_boundary_lo,end_boundary_hi][,anything else]
+// with or without a header line. Without a header the first three columns are taken as
+// start, end and label and the rest is ignored. Rows must partition the sequence: the first
+// starts at frame 1 and every row starts one frame after the previous one ends, because the
+// accuracy of Eq. 19 is defined over a labelling of every frame (multi-label annotations such
+// as the Bonn files, with overlaps and gaps, are refused with the offending line).
+#include "motionseg/evaluation/labels.h"
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "motionseg/error.h"
+#include "io/text_scan.h"
+#include "motionseg/evaluation/metrics.h"
+
+namespace motionseg {
+namespace {
+
+std::string trim(std::string_view text) {
+  std::size_t begin = 0, end = text.size();
+  while (begin < end && std::isspace(static_cast<unsigned char>(text[begin]))) ++begin;
+  while (end > begin && std::isspace(static_cast<unsigned char>(text[end - 1]))) --end;
+  return std::string(text.substr(begin, end - begin));
+}
+
+std::string lower(std::string text) {
+  for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+bool parseFrame(const std::string& text, long& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtol(text.c_str(), &end, 10);
+  if (*end != '\0' || errno == ERANGE) {
+    // Some tools write frame numbers as "550.0"; accept an integral decimal.
+    errno = 0;
+    double asDouble = std::strtod(text.c_str(), &end);
+    // Range first: converting nan, inf or a double beyond long's range to long is undefined.
+    if (*end != '\0' || errno == ERANGE || !(std::abs(asDouble) <= 1e18) ||
+        asDouble != std::trunc(asDouble))
+      return false;
+    value = long(asDouble);
+  }
+  return true;
+}
+
+long requireFrame(const std::vector<std::string>& fields, int column, const char* what,
+                  const std::string& fileName, int lineNumber) {
+  long value = 0;
+  if (!parseFrame(fields[column], value))
+    throw InputError(fileName, lineNumber,
+                     std::string("expected an integer ") + what + " (1-based frame) in column " +
+                         std::to_string(column + 1) + ", got '" + fields[column] + "'");
+  if (value < 1 || value > kMaxFrames)
+    throw InputError(fileName, lineNumber,
+                     std::string(what) + " " + std::to_string(value) + " is outside 1.." +
+                         std::to_string(kMaxFrames));
+  return value;
+}
+
+bool needsQuoting(const std::string& label) {
+  if (label.empty()) return true;
+  if (std::isspace(static_cast<unsigned char>(label.front())) ||
+      std::isspace(static_cast<unsigned char>(label.back())))
+    return true;
+  return label.find_first_of(",\"\r\n") != std::string::npos;
+}
+
+}  // namespace
+
+// A quoted field cannot span lines: labels are single words or short phrases.
+std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName,
+                                      int lineNumber) {
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false, wasQuoted = false;
+  bool blank = true;  // field holds only spaces (what trim(field).empty() tested, in O(1): per
+                      // quote character that made a line of quotes quadratic)
+  auto append = [&](char c) {
+    field += c;
+    if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
+  };
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    char c = line[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          append('"');
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        append(c);
+      }
+    } else if (c == '"' && blank) {
+      quoted = wasQuoted = true;
+      field.clear();
+    } else if (c == ',') {
+      fields.push_back(wasQuoted ? field : trim(field));
+      field.clear();
+      blank = true;
+      wasQuoted = false;
+    } else {
+      append(c);
+    }
+  }
+  if (quoted) throw InputError(fileName, lineNumber, "unterminated quoted field");
+  fields.push_back(wasQuoted ? field : trim(field));
+  return fields;
+}
+
+std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::string& fileName) {
+  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
+      static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF)
+    text.remove_prefix(3);  // UTF-8 byte-order mark written by spreadsheet programs
+
+  int startColumn = 0, endColumn = 1, labelColumn = 2, loColumn = -1, hiColumn = -1;
+  bool sawFirstRecord = false;
+  std::vector<TruthSegment> truth;
+  int lineNumber = 0;
+  // Lines as the motion loaders split them ("\n", "\r\n" or a lone "\r").
+  detail::LineScanner lines(text, fileName);
+  while (lines.nextLine()) {
+    const std::string_view line = lines.lineText();
+    lineNumber = lines.line();
+    std::string trimmed = trim(line);
+    if (trimmed.empty() || trimmed[0] == '#') continue;
+
+    std::vector<std::string> fields = splitCsvLine(line, fileName, lineNumber);
+    if (!sawFirstRecord) {
+      sawFirstRecord = true;
+      long probe = 0;
+      if (!parseFrame(fields[0], probe)) {
+        // A header: find the columns by name so any column order and extra columns work.
+        startColumn = endColumn = labelColumn = -1;
+        for (int c = 0; c < int(fields.size()); ++c) {
+          std::string name = lower(fields[c]);
+          if (name == "start_frame") startColumn = c;
+          else if (name == "end_frame") endColumn = c;
+          else if (name == "label") labelColumn = c;
+          else if (name == "end_boundary_lo") loColumn = c;
+          else if (name == "end_boundary_hi") hiColumn = c;
+        }
+        if (startColumn < 0 || endColumn < 0 || labelColumn < 0)
+          throw InputError(fileName, lineNumber,
+                           "expected a header with columns start_frame,end_frame,label (or no "
+                           "header and those three columns first), got '" + trimmed + "'");
+        if ((loColumn < 0) != (hiColumn < 0))
+          throw InputError(fileName, lineNumber,
+                           "end_boundary_lo and end_boundary_hi must be given together");
+        continue;
+      }
+    }
+    int needed = std::max({startColumn, endColumn, labelColumn, loColumn, hiColumn}) + 1;
+    if (int(fields.size()) < needed)
+      throw InputError(fileName, lineNumber,
+                       "expected at least " + std::to_string(needed) + " comma-separated columns, got " +
+                           std::to_string(fields.size()));
+
+    TruthSegment segment;
+    long start = requireFrame(fields, startColumn, "start_frame", fileName, lineNumber);
+    long end = requireFrame(fields, endColumn, "end_frame", fileName, lineNumber);
+    if (end < start)
+      throw InputError(fileName, lineNumber,
+                       "end_frame " + std::to_string(end) + " is before start_frame " +
+                           std::to_string(start));
+    segment.start = int(start - 1);
+    segment.end = int(end);  // 1-based inclusive end == 0-based exclusive end
+    segment.label = fields[labelColumn];
+    if (segment.label.empty()) throw InputError(fileName, lineNumber, "expected a label, got an empty field");
+
+    if (loColumn >= 0 && !(fields[loColumn].empty() && fields[hiColumn].empty())) {
+      long lo = requireFrame(fields, loColumn, "end_boundary_lo", fileName, lineNumber);
+      long hi = requireFrame(fields, hiColumn, "end_boundary_hi", fileName, lineNumber);
+      // The boundary values are 1-based frames on which the segment may end; ending on 1-based
+      // frame b is the cut whose new segment starts at 0-based frame b, so the numbers carry
+      // over unchanged. Some source triples (low, middle, high) are unordered: the range is
+      // their hull, middle (= end_frame) included.
+      segment.endCutLo = int(std::min({lo, hi, end}));
+      segment.endCutHi = int(std::max({lo, hi, end}));
+    }
+
+    if (truth.empty()) {
+      if (segment.start != 0)
+        throw InputError(fileName, lineNumber,
+                         "the first segment must start at frame 1 (the labels must cover every "
+                         "frame), got " + std::to_string(start));
+    } else if (segment.start != truth.back().end) {
+      throw InputError(
+          fileName, lineNumber,
+          "segment starts at frame " + std::to_string(start) + " but the previous one ends at " +
+              std::to_string(truth.back().end) + ": expected " + std::to_string(truth.back().end + 1) +
+              " (the labels must partition the sequence, without gaps or overlaps)");
+    }
+    truth.push_back(std::move(segment));
+  }
+  if (truth.empty())
+    throw InputError(fileName, lineNumber, "expected at least one row start_frame,end_frame,label");
+  return truth;
+}
+
+std::string writeLabelsCsv(const std::vector<TruthSegment>& truth) {
+  bool withBoundaries = false;
+  for (const auto& segment : truth) withBoundaries |= segment.endCutLo >= 0 && segment.endCutHi >= 0;
+  std::string out = withBoundaries ? "start_frame,end_frame,label,end_boundary_lo,end_boundary_hi\n"
+                                   : "start_frame,end_frame,label\n";
+  for (const auto& segment : truth) {
+    out += std::to_string(segment.start + 1) + ',' + std::to_string(segment.end) + ',';
+    if (needsQuoting(segment.label)) {
+      out += '"';
+      for (char c : segment.label) {
+        if (c == '"') out += '"';
+        out += (c == '\r' || c == '\n') ? ' ' : c;  // a record stays on one line
+      }
+      out += '"';
+    } else {
+      out += segment.label;
+    }
+    if (withBoundaries) {
+      out += ',';
+      if (segment.endCutLo >= 0 && segment.endCutHi >= 0)
+        out += std::to_string(segment.endCutLo) + ',' + std::to_string(segment.endCutHi);
+      else
+        out += ',';
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace motionseg

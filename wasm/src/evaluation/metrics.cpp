@@ -1,0 +1,180 @@
+// Scores of a segmentation against ground truth (paper Section 8.2, Eqs. 18-21); the exact
+// definitions, edge cases included, are in metrics.h.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "evaluation/hungarian.h"
+#include "motionseg/error.h"
+#include "motionseg/evaluation/metrics.h"
+
+namespace motionseg {
+namespace {
+
+void requirePartition(const std::vector<Segment>& result, int frames) {
+  std::string why;
+  if (!tilesFrames(result, frames, &why)) throw std::invalid_argument("evaluate: " + why);
+}
+
+// Maximum bipartite matching by augmenting paths (Kuhn); adjacency lists in ascending order,
+// so the matching found is deterministic. Returns, per right vertex, its left partner or -1.
+std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency, int rightCount) {
+  std::vector<int> matchOfRight(rightCount, -1);
+  std::vector<char> visited;
+  std::function<bool(int)> augment = [&](int left) {
+    for (int right : adjacency[left]) {
+      if (visited[right]) continue;
+      visited[right] = 1;
+      if (matchOfRight[right] < 0 || augment(matchOfRight[right])) {
+        matchOfRight[right] = left;
+        return true;
+      }
+    }
+    return false;
+  };
+  for (int left = 0; left < int(adjacency.size()); ++left) {
+    visited.assign(rightCount, 0);
+    augment(left);
+  }
+  return matchOfRight;
+}
+
+// Scores::tolerantAccuracy: the majority label of each cluster over the frames outside the
+// truth's transition ranges, and the share of those frames that carry it.
+double tolerantAccuracy(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
+                        const std::vector<Segment>& truthSegments, int clusterSlots, int labels, int frames) {
+  std::vector<char> counted(std::size_t(frames), 1);
+  for (const TruthSegment& segment : truth)
+    if (segment.endCutLo >= 0 && segment.endCutHi >= 0)
+      for (int f = std::max(0, segment.endCutLo); f < std::min(frames, segment.endCutHi); ++f) counted[f] = 0;
+  std::vector<double> confusion(std::size_t(clusterSlots) * labels, 0.0);
+  std::size_t r = 0, t = 0;
+  for (int frame = 0; frame < frames; ++frame) {
+    if (result[r].end == frame) ++r;
+    if (truth[t].end == frame) ++t;
+    if (counted[frame]) confusion[std::size_t(result[r].cluster) * labels + truthSegments[t].cluster] += 1;
+  }
+  double kept = 0, majority = 0;
+  for (int c = 0; c < clusterSlots; ++c) {
+    const auto row = confusion.begin() + std::ptrdiff_t(c) * labels;
+    kept += std::accumulate(row, row + labels, 0.0);
+    majority += *std::max_element(row, row + labels);
+  }
+  return kept > 0 ? majority / kept : 1.0;
+}
+
+}  // namespace
+
+std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows,
+                                        std::vector<std::string>* labels) {
+  std::map<std::string, int> index;
+  std::vector<Segment> segments;
+  segments.reserve(rows.size());
+  if (labels) labels->clear();
+  for (const TruthSegment& row : rows) {
+    const auto inserted = index.emplace(row.label, int(index.size()));
+    if (inserted.second && labels) labels->push_back(row.label);
+    segments.push_back({row.start, row.end, inserted.first->second});
+  }
+  return segments;
+}
+
+Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
+                int frames, double fps) {
+  if (frames <= 0) throw std::invalid_argument("evaluate: the sequence has no frames");
+  requirePartition(result, frames);
+  if (truth.empty() || truth.front().start != 0)
+    throw InputError("labels", 0, "the labels must start at frame 1");
+  for (std::size_t i = 1; i < truth.size(); ++i)
+    if (truth[i].start != truth[i - 1].end || truth[i].end <= truth[i].start)
+      throw InputError("labels", 0, "the labels must partition the sequence");
+  if (truth.back().end != frames)
+    throw InputError("labels", 0,
+                     "the labels cover frames 1.." + std::to_string(truth.back().end) +
+                         " but the motion has " + std::to_string(frames) + " frames");
+
+  Scores scores;
+  const std::vector<Segment> truthSegments = segmentsFromLabels(truth, &scores.labels);
+  scores.kTrue = int(scores.labels.size());
+
+  int clusterSlots = 0;
+  for (const auto& segment : result) clusterSlots = std::max(clusterSlots, segment.cluster + 1);
+  std::vector<char> present(clusterSlots, 0);
+  for (const auto& segment : result) present[segment.cluster] = 1;
+  for (char p : present) scores.k += p;
+
+  // Eq. 18: frames shared by each (cluster, label) pair, by sweeping both partitions at once.
+  std::vector<double> confusion(std::size_t(clusterSlots) * scores.kTrue, 0.0);
+  std::size_t r = 0, t = 0;
+  for (int frame = 0; frame < frames;) {
+    int until = std::min(result[r].end, truth[t].end);
+    confusion[std::size_t(result[r].cluster) * scores.kTrue + truthSegments[t].cluster] += until - frame;
+    frame = until;
+    if (result[r].end == frame) ++r;
+    if (truth[t].end == frame) ++t;
+  }
+  // Eq. 19 with a one-to-one (possibly rectangular) assignment.
+  std::vector<int> assignment = maximumAssignment(confusion, clusterSlots, scores.kTrue);
+  double matched = 0;
+  scores.clusterToLabel.assign(clusterSlots, -1);
+  for (int c = 0; c < clusterSlots; ++c) {
+    if (!present[c] || assignment[c] < 0) continue;
+    const double shared = confusion[std::size_t(c) * scores.kTrue + assignment[c]];
+    // A pairing that shares no frame is an artefact of one-to-one matching, not a meaning.
+    if (shared > 0) scores.clusterToLabel[c] = assignment[c];
+    matched += shared;
+  }
+  scores.accuracy = matched / frames;
+  scores.tolerantAccuracy = tolerantAccuracy(result, truth, truthSegments, clusterSlots, scores.kTrue, frames);
+
+  // Eqs. 20-21.
+  std::vector<int>& reported = scores.cutFrames;
+  for (std::size_t i = 1; i < result.size(); ++i)
+    if (result[i].cluster != result[i - 1].cluster) reported.push_back(result[i].start);
+  const int tolerance = int(std::lround(0.5 * fps));
+  std::vector<std::vector<int>> candidates(truth.size() - 1);
+  for (std::size_t i = 0; i + 1 < truth.size(); ++i) {
+    const TruthSegment& ending = truth[i];
+    bool hasRange = ending.endCutLo >= 0 && ending.endCutHi >= 0;
+    int lo = hasRange ? ending.endCutLo : ending.end - tolerance;
+    int hi = hasRange ? ending.endCutHi : ending.end + tolerance;
+    scores.trueCutWindows.push_back({ending.end, lo, hi});
+    for (int j = 0; j < int(reported.size()); ++j)
+      if (reported[j] >= lo && reported[j] <= hi) candidates[i].push_back(j);
+  }
+  scores.cuts = int(reported.size());
+  scores.trueCuts = int(truth.size()) - 1;
+  scores.cutMatch = maximumMatching(candidates, scores.cuts);
+  scores.correctCuts = int(std::count_if(scores.cutMatch.begin(), scores.cutMatch.end(), [](int t) { return t >= 0; }));
+  scores.precision = scores.cuts > 0 ? double(scores.correctCuts) / scores.cuts
+                                     : (scores.trueCuts == 0 ? 1.0 : 0.0);
+  scores.recall = scores.trueCuts > 0 ? double(scores.correctCuts) / scores.trueCuts : 1.0;
+  std::vector<double> errors;
+  if (!reported.empty()) {
+    for (const CutWindow& window : scores.trueCutWindows) {
+      // reported is increasing: the nearest cut is the first at or after the true one, or the one before.
+      const auto after = std::lower_bound(reported.begin(), reported.end(), window.frame);
+      int offset = after != reported.end() ? *after - window.frame : std::numeric_limits<int>::max();
+      if (after != reported.begin() && window.frame - *(after - 1) <= offset) offset = *(after - 1) - window.frame;
+      scores.trueCutOffsets.push_back(offset);
+      if (fps > 0) errors.push_back(std::abs(offset) / fps);
+    }
+  }
+  scores.medianCutError = median(std::move(errors));
+  return scores;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return -1;
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+}  // namespace motionseg

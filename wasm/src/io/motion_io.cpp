@@ -1,0 +1,131 @@
+// Choosing a loader and reading files.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "motionseg/io/asf_amc.h"
+#include "motionseg/io/bvh.h"
+#include "motionseg/error.h"
+#include "motionseg/io/motion_io.h"
+#include "io/text_scan.h"
+
+namespace motionseg {
+
+namespace {
+
+bool isSeparator(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+// First whitespace-separated token, ignoring a UTF-8 byte order mark and '#' comment lines.
+std::string_view firstToken(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::size_t i = 0;
+  for (;;) {
+    while (i < text.size() && isSeparator(text[i])) ++i;
+    if (i >= text.size() || text[i] != '#') break;
+    while (i < text.size() && text[i] != '\n' && text[i] != '\r') ++i;
+  }
+  std::size_t end = i;
+  while (end < text.size() && !isSeparator(text[end])) ++end;
+  return text.substr(i, end - i);
+}
+
+bool looksLikeAsf(std::string_view text) {
+  const std::string_view head = text.substr(0, 4096);
+  return head.find(":bonedata") != std::string_view::npos || head.find(":root") != std::string_view::npos ||
+         head.find(":hierarchy") != std::string_view::npos;
+}
+
+}  // namespace
+
+std::vector<std::pair<FileKind, std::vector<std::string>>> fileKindExtensions() {
+  return {{FileKind::Bvh, {"bvh"}}, {FileKind::Asf, {"asf"}}, {FileKind::Amc, {"amc"}}, {FileKind::Labels, {"csv", "json", "txt"}}};
+}
+
+FileKind fileKindByName(std::string_view fileName) {
+  const std::size_t dot = fileName.rfind('.');
+  if (dot == std::string_view::npos) return FileKind::Unknown;
+  const std::string_view extension = fileName.substr(dot + 1);
+  for (const auto& [kind, extensions] : fileKindExtensions())
+    for (const std::string& e : extensions)
+      if (detail::equalsIgnoreCase(extension, e)) return kind;
+  return FileKind::Unknown;
+}
+
+FileKind fileKindOf(std::string_view fileName, std::string_view text) {
+  const FileKind byName = fileKindByName(fileName);
+  if (byName != FileKind::Unknown) return byName;
+  if (detail::equalsIgnoreCase(firstToken(text), "HIERARCHY")) return FileKind::Bvh;
+  return looksLikeAsf(text) ? FileKind::Asf : FileKind::Unknown;
+}
+
+const char* fileKindName(FileKind kind) {
+  switch (kind) {
+    case FileKind::Bvh: return "bvh";
+    case FileKind::Asf: return "asf";
+    case FileKind::Amc: return "amc";
+    case FileKind::Labels: return "labels";
+    case FileKind::Unknown: break;
+  }
+  return "unknown";
+}
+
+Motion loadMotion(std::string_view text, const std::string& fileName, std::string_view asfText,
+                  const std::string& asfName) {
+  const std::string_view first = firstToken(text);
+  const FileKind kind = fileKindByName(fileName);
+  if (detail::equalsIgnoreCase(first, "HIERARCHY") || kind == FileKind::Bvh) return parseBvh(text, fileName);
+  const bool haveAsf = !asfName.empty() || !asfText.empty();
+  if (!haveAsf) {
+    if (looksLikeAsf(text) || kind == FileKind::Asf)
+      throw InputError(fileName, 0,
+                       "this is an ASF skeleton: give the AMC motion as MOTION and this file with --asf");
+    if (kind == FileKind::Amc || (!first.empty() && first[0] == ':'))
+      throw InputError(fileName, 0, "an AMC motion needs its ASF skeleton (--asf FILE.asf)");
+    throw InputError(fileName, 0,
+                     "not a motion file: expected a BVH file (starting with HIERARCHY) or an AMC "
+                     "file with its ASF skeleton (--asf)");
+  }
+  const AsfHandle asf = parseAsf(asfText, asfName.empty() ? std::string("skeleton.asf") : asfName);
+  return parseAmc(asf, text, fileName);
+}
+
+// Plain stdio rather than <filesystem>: the same object file goes into the WebAssembly build,
+// whose prebuilt libc++ has no filesystem library.
+std::string readFile(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  std::string text;
+  // The size, when the stream has one, sizes the buffer once; the limit is enforced while
+  // reading, so pipes and files that grow meanwhile are bounded too.
+  if (std::fseek(file, 0, SEEK_END) == 0) {
+    const long size = std::ftell(file);
+    if (size > 0 && std::size_t(size) <= kMaxFileBytes) text.reserve(std::size_t(size));
+    std::rewind(file);
+  }
+  char buffer[1 << 16];
+  for (;;) {
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);
+    if (n == 0) break;
+    if (text.size() + n > kMaxFileBytes) {
+      std::fclose(file);
+      throw InputError(path, 0, "file is larger than the 1 GiB limit");
+    }
+    text.append(buffer, n);
+  }
+  const int error = std::ferror(file) ? errno : 0;
+  std::fclose(file);
+  if (error == EISDIR) throw InputError(path, 0, "is a directory, expected a file");
+  if (error) throw InputError(path, 0, std::string("read error: ") + std::strerror(error));
+  return text;
+}
+
+Motion loadMotionFiles(const std::string& motionPath, const std::string& asfPath) {
+  const std::string motionText = readFile(motionPath);
+  if (asfPath.empty()) return loadMotion(motionText, motionPath);
+  const std::string asfText = readFile(asfPath);
+  return loadMotion(motionText, motionPath, asfText, asfPath);
+}
+
+}  // namespace motionseg

@@ -1,0 +1,423 @@
+// segmentMotion (pipeline.h): features -> timing reduction -> CFSFDP -> ACA -> original frames.
+#include "motionseg/segmentation/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+
+#include "motionseg/segmentation/aca.h"
+#include "motionseg/segmentation/cfsfdp.h"
+#include "motionseg/segmentation/dtak.h"
+#include "motionseg/error.h"
+#include "motionseg/segmentation/features.h"
+#include "motionseg/model/key_joints.h"
+#include "motionseg/segmentation/reduction.h"
+#include "motionseg/segmentation/refine.h"
+
+namespace motionseg {
+namespace {
+
+// Why each value is what it is, and what else was measured: docs/pipeline.md.
+//
+// The automatic number of clusters is searched up to one cluster per this many seconds of
+// capture (and never beyond CfsfdpOptions::maxClusters): on short joins of 1-2 s actions the
+// small weights of the tail otherwise outnumber the behaviours.
+constexpr double kSecondsPerCluster = 1.5;
+// Initial clusters whose segments alternate over this many consecutive segments (a b a b), each
+// at most kMaxHalfCycleSeconds long, are merged (mergeAlternatingClusters, cfsfdp.h): the two
+// half-cycles of one slow periodic behaviour. 3 (a b a) would also merge a behaviour between
+// two visits of another (walk, jump, walk).
+constexpr int kMinAlternatingRuns = 4;
+constexpr double kMaxHalfCycleSeconds = 3.0;
+// Two clusters whose short segments take turns a b a are merged when their mean behaviour
+// contexts are mirror images by this factor (mergeMirroredAlternations, cfsfdp.h): the left
+// and right sides of one bilateral exercise.
+constexpr double kMirrorRatio = 0.85;
+// Takes longer than kLongTakeSeconds get their initial segmentation window by window of about
+// kWindowSeconds, the windows' clusters then linked into one set when nearer than kLinkRatio
+// times their spread (linkWindows, cfsfdp.h): in a long take every repetition of a behaviour
+// brings a density peak of its own, and the weights show no gap at the true count.
+constexpr double kLongTakeSeconds = 60.0;
+constexpr double kWindowSeconds = 40.0;
+constexpr double kLinkRatio = 2.5;
+// Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
+// frames (as Zhou's ACA sets it), so it follows the data's own scale.
+constexpr double kBandwidthFraction = 0.02;
+// Rows sampled for that mean, which bounds its cost on long sequences at O(rows * n).
+constexpr int kBandwidthRows = 800;
+constexpr int kSimilarityGrid = 256;
+// Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
+// cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
+constexpr double kContextSeconds = 1.0;
+// The refinement (refine.h) moves each cut at most this far either way, and judges the frames
+// on a context of this half-width: shorter than CFSFDP's, so a cut is not blurred by a second
+// of the behaviour on the other side.
+constexpr double kRefineReachSeconds = 1.0;
+constexpr double kRefineContextSeconds = 0.5;
+// The shortest behaviour ACA's result keeps (absorbShortBehaviours, refine.h), unless it is a
+// whole piece of recording between splices.
+constexpr double kMinBehaviourSeconds = 1.5;
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+double kernelBandwidth(const Eigen::MatrixXd& features) {
+  const int n = int(features.cols());
+  if (n < 2) return 1;
+  const int m = std::max(1, int(std::ceil(kBandwidthFraction * (n - 1))));
+  const int stride = std::max(1, (n + kBandwidthRows - 1) / kBandwidthRows);
+  const FrameDistances distances(features);
+  std::vector<double> row(n - 1);  // frame i's distances to every other frame, in frame order
+  double sum = 0;
+  int rows = 0;
+  for (int i = 0; i < n; i += stride) {
+    distances.euclidean(i, 0, i, row.data());
+    distances.euclidean(i, i + 1, n, row.data() + i);
+    std::nth_element(row.begin(), row.begin() + (m - 1), row.end());
+    double s = 0;
+    for (int k = 0; k < m; ++k) s += row[k];
+    sum += s / m;
+    ++rows;
+  }
+  const double sigma = sum / rows;
+  // A motion that never moves has all distances 0; any bandwidth gives the same kernel.
+  return sigma > 1e-12 && std::isfinite(sigma) ? sigma : 1.0;
+}
+
+// Reduced-frame segments to original frames, consecutive segments of one cluster joined.
+std::vector<Segment> inOriginalFrames(const std::vector<Segment>& reduced, const TimingReduction& red,
+                                      int frames) {
+  std::vector<Segment> out;
+  for (const Segment& s : reduced) {
+    const int a = reducedToOriginal(red, s.start, frames), b = reducedToOriginal(red, s.end, frames);
+    if (b > a) out.push_back({a, b, s.cluster});
+  }
+  return mergeSameClusterRuns(out);
+}
+
+// The same, cluster ids renumbered in order of first appearance.
+std::vector<Segment> toOriginal(const std::vector<Segment>& reduced, const TimingReduction& red,
+                                int frames) {
+  std::vector<Segment> out = inOriginalFrames(reduced, red, frames);
+  renumberByAppearance(out);
+  return out;
+}
+
+int distinctClusters(const std::vector<Segment>& segments) {
+  int k = 0;
+  for (const Segment& s : segments) k = std::max(k, s.cluster + 1);
+  return k;
+}
+
+// CFSFDP on reduced frames [first, last) of the context, then the initial segments: for the
+// automatic k, alternating and mirrored clusters merged (ids local to the range). A forced k is the user's count of behaviours: kept as given.
+std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                                         int first, int last, double seconds, double rate,
+                                         const SegmentationParams& params, CfsfdpResult* decision = nullptr) {
+  const Eigen::MatrixXd points = context.middleCols(first, last - first);
+  const std::vector<double> pointWeights(weights.begin() + first, weights.begin() + last);
+  CfsfdpOptions options;
+  options.knn = params.knn;
+  options.clusters = params.clusters;
+  options.normalizeFeatures = false;  // done once for the whole take
+  const Additions& additions = params.additions;
+  if (!additions.countChecks) {
+    options.largestGap = false;
+    options.singleClusterRatio = options.splitValley = 0;
+  } else {
+    // At least 2, so that a short capture can still show two behaviours.
+    options.maxClusters =
+        int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
+  }
+  CfsfdpResult dp = cfsfdp(points, options);
+  std::vector<Segment> segments = labelsToSegments(dp.labels);
+  if (params.clusters == 0 && additions.mergeTurns) {
+    segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights,
+                                        kMaxHalfCycleSeconds * rate);
+    // Mirrored rows are context rows: on the frame features there is no mirror test.
+    if (additions.context)
+      segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
+                                           kMaxHalfCycleSeconds * rate, kMirrorRatio);
+  }
+  if (decision) *decision = std::move(dp);
+  return segments;
+}
+
+// The space the cut refinement weighs frames in: the behaviour context over a shorter window
+// than CFSFDP's (kRefineContextSeconds), or the frame features when the context is left out;
+// normalised as CFSFDP's.
+Eigen::MatrixXd refinementContext(const RawFeatures& raw, const TimingReduction& red, double fps,
+                                  const Additions& additions) {
+  return normaliseRows(additions.context ? reduceColumns(red, contextFeatures(raw, fps, kRefineContextSeconds))
+                                         : red.features);
+}
+
+void validate(const SegmentationParams& p) {
+  auto fail = [](const std::string& what) { throw InputError("parameters", 0, what); };
+  if (p.knn < 1) fail("knn must be at least 1");
+  if (p.nmax < 1) fail("nmax must be at least 1");
+  if (p.clusters < 0) fail("clusters must be 0 (automatic) or more");
+  if (p.downsample < 0) fail("downsample must be 0 (automatic) or more");
+  if (!std::isfinite(p.mergeThreshold)) fail("mergeThreshold must be a number");
+  if (p.maxRun < 1) fail("maxRun must be at least 1");
+  if (!(p.bandwidthScale > 0) || !std::isfinite(p.bandwidthScale))
+    fail("bandwidthScale must be greater than 0");
+  if (p.maxIterations < 0) fail("maxIterations must be 0 or more");
+  if (!std::isfinite(p.velocityWeight)) fail("velocityWeight must be a number");
+}
+
+using Report = std::function<void(const char* stage, double fraction)>;
+
+// What the stages after the features share: the features of every original frame, their
+// timing reduction, the splices among the reduced frames, and the space CFSFDP clusters.
+struct Prepared {
+  RawFeatures raw;
+  TimingReduction red;
+  std::vector<int> reducedSplices;  // the reduced frames that begin at a splice
+  Eigen::MatrixXd context;          // normalised once over the take (cfsfdp.h normaliseRows)
+};
+
+// Stages 1-3: key joints, features of every original frame, splices, timing reduction, and the
+// space CFSFDP clusters (the behaviour context, or the paper's frame features).
+Prepared prepare(const Motion& motion, const SegmentationParams& params, SegmentationResult& result,
+                 const Report& report) {
+  Prepared p;
+  FeatureOptions featureOptions;
+  if (params.additions.splices) featureOptions.splices = SpliceOptions{};
+  p.raw = extractRawFeatures(motion, resolveKeyJoints(motion), featureOptions,
+                             [&](double f) { report("features", 0.9 * f); });
+  result.splices = p.raw.splices;
+  const double velocityWeight = params.velocityWeight < 0 ? 1.0 : params.velocityWeight;
+  const Eigen::MatrixXd features = combineFeatures(p.raw, velocityWeight);
+  // Values within the loaders' limits cannot overflow here; this keeps gaussianKernel's
+  // invalid_argument (an internal error) from ever being what bad input gets.
+  if (!features.allFinite())
+    throw InputError(motion.messageName(), 0, "the motion's values are too large to segment (the features overflow)");
+  result.motionAmount.resize(std::size_t(result.frames));
+  for (int f = 0; f < result.frames; ++f)
+    result.motionAmount[std::size_t(f)] = float(features.col(f).tail(kRootVelocityRows + kJointVelocityRows).norm());
+  p.red = reduceTiming(features, motion.fps, {params.downsample, params.mergeThreshold, params.maxRun}, p.raw.splices);
+  for (int f : p.raw.splices)
+    p.reducedSplices.push_back(int(std::lower_bound(p.red.start.begin(), p.red.start.end(), f) - p.red.start.begin()));
+  result.params.downsample = p.red.step;
+  result.params.mergeThreshold = p.red.mergeThreshold;
+  result.params.velocityWeight = velocityWeight;
+  result.reducedStart = p.red.start;
+  result.reducedWeight = p.red.weight;
+  const bool context = params.additions.context;
+  p.context = normaliseRows(context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds))
+                                    : p.red.features);
+  result.spaceRows = context ? contextRowNames() : featureRowNames();
+  result.space.resize(std::size_t(p.context.rows()) * std::size_t(p.context.cols()));
+  for (Eigen::Index row = 0; row < p.context.rows(); ++row)
+    for (Eigen::Index r = 0; r < p.context.cols(); ++r)
+      result.space[std::size_t(row) * std::size_t(p.context.cols()) + std::size_t(r)] = float(p.context(row, r));
+  return p;
+}
+
+// A long take's initial segmentation, window by window, the windows' clusters then linked
+// (linkWindows, cfsfdp.h); empty when the windows cannot make a forced k.
+std::vector<Segment> windowedInitial(const Prepared& p, int windows, double rate, int frames,
+                                     const SegmentationParams& params, std::vector<int>& windowStarts) {
+  // Each window finds its own count; a forced k is how many behaviours their clusters are
+  // linked into (nearest first, the clusters of one window only when no other link is left).
+  SegmentationParams automatic = params;
+  automatic.clusters = 0;
+  const int n = p.red.reducedCount();
+  std::vector<WindowSegmentation> parts;
+  for (int w = 0; w < windows; ++w) {
+    const int first = int((long long)w * n / windows), last = int((long long)(w + 1) * n / windows);
+    const double seconds = ((last < n ? p.red.start[last] : frames) - p.red.start[first]) / rate;
+    parts.push_back({first, initialSegmentation(p.context, p.red.weight, first, last, seconds, rate, automatic)});
+  }
+  std::vector<Segment> linked = linkWindows(parts, p.context, p.red.weight, kLinkRatio, params.clusters);
+  // Windows with fewer clusters in all than a forced k cannot make it: the whole take's answer stays.
+  if (params.clusters > 0 && distinctClusters(linked) != params.clusters) return {};
+  windowStarts.clear();
+  for (const WindowSegmentation& part : parts) windowStarts.push_back(p.red.start[part.offset]);
+  return linked;
+}
+
+// Stage 4: the initial segmentation in reduced frames, and the whole take's decision graph.
+std::vector<Segment> initialStage(const Prepared& p, const SegmentationParams& params, double rate,
+                                  SegmentationResult& result, const Report& report) {
+  const int n = p.red.reducedCount();
+  if (n == 1) {
+    result.rho = result.delta = result.weight = result.sortedWeights = {1.0};
+    result.inflectionRatio = {0.0};
+    result.centers = {0};
+    result.inflection = 1;
+    return {{0, 1, 0}};
+  }
+  if (n < 2) return {};
+  const double seconds = result.frames / rate;
+  // The decision graph of the whole take, which the teaching plots show in any case.
+  CfsfdpResult dp;
+  std::vector<Segment> initial = initialSegmentation(p.context, p.red.weight, 0, n, seconds, rate, params, &dp);
+  result.rho = std::move(dp.rho);
+  result.delta = std::move(dp.delta);
+  result.weight = std::move(dp.weight);
+  result.centers = std::move(dp.centers);
+  result.sortedWeights = std::move(dp.sortedWeights);
+  result.inflectionRatio = std::move(dp.inflectionRatio);
+  result.inflection = dp.inflection;
+  result.splitRanks = std::move(dp.splitRanks);
+  report("cfsfdp", 0.8);
+  // At least two windows, of at least two reduced frames each.
+  const int windows = std::min(std::max(2, int(std::lround(seconds / kWindowSeconds))), n / 2);
+  if (params.additions.windows && seconds > kLongTakeSeconds && windows >= 2) {
+    std::vector<Segment> linked = windowedInitial(p, windows, rate, result.frames, params, result.initialWindows);
+    if (!linked.empty()) initial = std::move(linked);
+  }
+  return initial;
+}
+
+// ACA's trace in the result's cluster ids: numbered by first appearance in the result (as
+// toOriginal numbers it), then in the trace for clusters a later iteration emptied.
+void traceInResultIds(const AcaResult& aca, const TimingReduction& red, int frames, SegmentationResult& result) {
+  std::vector<Segment> numbered = aca.segments;
+  for (const auto& entry : aca.trace) numbered.insert(numbered.end(), entry.begin(), entry.end());
+  renumberByAppearance(numbered);
+  auto entryStart = numbered.cbegin() + std::ptrdiff_t(aca.segments.size());
+  for (const auto& entry : aca.trace) {
+    const auto entryEnd = entryStart + std::ptrdiff_t(entry.size());
+    result.acaTrace.push_back(inOriginalFrames({entryStart, entryEnd}, red, frames));
+    entryStart = entryEnd;
+  }
+}
+
+// Stage 6, after ACA: behaviours under the shortest absorbed, the cuts refined (then the
+// shortest again: a moved cut may leave one shorter), and what decided each cut.
+std::vector<Segment> postSteps(const Prepared& p, const Additions& additions, double fps, std::vector<Segment> behaviours,
+                               std::vector<CutEvidence>& evidence) {
+  const double rate = fps;
+  const double minBehaviour = additions.minBehaviour ? kMinBehaviourSeconds * rate : 0.0;
+  absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
+  if (!additions.refinement) return behaviours;
+  refineCuts(refinementContext(p.raw, p.red, fps, additions), p.red.weight, p.red.start, kRefineReachSeconds * rate,
+             behaviours, &evidence, p.reducedSplices);
+  absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
+  // What decided a cut that is gone goes with it.
+  evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
+                                [&](const CutEvidence& e) {
+                                  return std::none_of(behaviours.begin() + 1, behaviours.end(),
+                                                      [&](const Segment& s) { return s.start == e.cut; });
+                                }),
+                 evidence.end());
+  return behaviours;
+}
+
+// The final segments, ACA's cuts of them and the cut decisions, in original frames.
+void reportBehaviours(const std::vector<Segment>& behaviours, std::vector<CutEvidence>& evidence,
+                      const TimingReduction& red, SegmentationResult& result) {
+  for (CutEvidence& e : evidence) {
+    SegmentationResult::CutDecision decision;
+    decision.cut = red.start[e.cut];
+    decision.aca = red.start[e.aca];
+    for (std::size_t i = 0; i < e.toBefore.size(); ++i) decision.frames.push_back(red.start[e.first + i]);
+    decision.toBefore = std::move(e.toBefore);
+    decision.toAfter = std::move(e.toAfter);
+    result.cutDecisions.push_back(std::move(decision));
+  }
+  result.segments = toOriginal(behaviours, red, result.frames);
+  // ACA's result as the user sees it: the same behaviours, each cut where ACA put it.
+  std::vector<Segment> unrefined = behaviours;
+  for (const CutEvidence& e : evidence)
+    for (std::size_t i = 1; i < unrefined.size(); ++i)
+      if (unrefined[i].start == e.cut) unrefined[i].start = unrefined[i - 1].end = e.aca;
+  result.acaSegments = toOriginal(unrefined, red, result.frames);
+}
+
+// The similarity matrix for display, on an evenly spaced grid of reduced frames.
+void similarityGrid(const FrameKernel& kernel, const TimingReduction& red, SegmentationResult& result) {
+  const int n = red.reducedCount(), size = std::min(n, kSimilarityGrid);
+  result.similaritySize = size;
+  result.similarity.resize(std::size_t(size) * size);
+  result.similarityFrames.resize(size);
+  for (int i = 0; i < size; ++i) {
+    const int ri = int((long long)i * n / size);
+    result.similarityFrames[i] = red.start[ri];
+    for (int j = 0; j < size; ++j) result.similarity[std::size_t(i) * size + j] = kernel(ri, int((long long)j * n / size));
+  }
+}
+
+// Stages 5-6: ACA from the initial segmentation, on the Gaussian frame kernel, then the
+// post-steps.
+void acaStage(const Prepared& p, const SegmentationParams& params, double fps, const std::vector<Segment>& initial,
+              SegmentationResult& result, const Report& report) {
+  const int n = p.red.reducedCount();
+  if (n < 2) {
+    result.segments = result.acaSegments = result.initialSegments;
+    if (n == 1) {
+      result.similaritySize = 1;
+      result.similarity = {1.0f};
+      result.similarityFrames = {0};
+      result.energy = {0.0};
+    }
+    return;
+  }
+  // ACA compares frames with the frame features, not the context: DTAK aligns the
+  // within-cycle detail, which is what places a cut on the right frame.
+  const double sigma = kernelBandwidth(p.red.features) * params.bandwidthScale;
+  const FrameKernel kernel = gaussianKernel(p.red.features, sigma);
+  report("aca", 0.05);
+  AcaOptions options;
+  options.nmax = params.nmax;
+  options.maxIterations = params.maxIterations;
+  options.boundaries = p.reducedSplices;
+  const AcaResult aca = alignedClusterAnalysis(kernel, p.red.weight, initial, options,
+                                               [&](double f) { report("aca", 0.05 + 0.95 * f); });
+  result.energy = aca.energy;
+  traceInResultIds(aca, p.red, result.frames, result);
+  std::vector<CutEvidence> evidence;
+  const std::vector<Segment> behaviours = postSteps(p, params.additions, fps, mergeSameClusterRuns(aca.segments), evidence);
+  reportBehaviours(behaviours, evidence, p.red, result);
+  similarityGrid(kernel, p.red, result);
+}
+
+}  // namespace
+
+SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
+                                 const ProgressFn& progress) {
+  validate(params);
+  // The loaders refuse other rates (error.h); a motion built in code gets the same answer.
+  if (!frameRateWithinLimits(motion.fps))
+    throw InputError(motion.messageName(), 0,
+                     "the frame rate " + std::to_string(motion.fps) + " is outside " + frameRateLimits());
+  const auto started = Clock::now();
+  const Report report = [&](const char* stage, double fraction) {
+    if (progress) progress(stage, std::clamp(fraction, 0.0, 1.0));
+  };
+  SegmentationResult result;
+  result.frames = std::max(0, motion.frameCount);
+  result.fps = motion.fps;
+  result.params = params;
+
+  auto t = Clock::now();
+  report("features", 0);
+  const Prepared prepared = prepare(motion, params, result, report);
+  report("features", 1);
+  result.timings.features = millisecondsSince(t);
+
+  t = Clock::now();
+  report("cfsfdp", 0);
+  const std::vector<Segment> initial = initialStage(prepared, params, motion.fps, result, report);
+  result.initialSegments = toOriginal(initial, prepared.red, result.frames);
+  result.initialK = distinctClusters(result.initialSegments);
+  report("cfsfdp", 1);
+  result.timings.cfsfdp = millisecondsSince(t);
+
+  t = Clock::now();
+  report("aca", 0);
+  acaStage(prepared, params, motion.fps, initial, result, report);
+  result.k = distinctClusters(result.segments);
+  report("aca", 1);
+  result.timings.aca = millisecondsSince(t);
+  result.timings.total = millisecondsSince(started);
+  return result;
+}
+
+}  // namespace motionseg

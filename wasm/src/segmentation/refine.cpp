@@ -1,0 +1,119 @@
+// Cut refinement after ACA, see refine.h.
+#include "motionseg/segmentation/refine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace motionseg {
+
+void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                const std::vector<int>& firstFrame, double reachFrames,
+                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence,
+                const std::vector<int>& fixedCuts) {
+  const int n = int(context.cols());
+  if (int(weights.size()) != n || int(firstFrame.size()) != n)
+    throw std::invalid_argument("refineCuts: one weight and one first frame per reduced frame");
+  if (!(reachFrames >= 0)) throw std::invalid_argument("refineCuts: reach must be >= 0");
+  int expected = 0;
+  for (const Segment& s : segments) {
+    if (s.start != expected || s.end <= s.start || s.cluster < 0)
+      throw std::invalid_argument("refineCuts: segments must partition the reduced frames");
+    expected = s.end;
+  }
+  if (expected != n) throw std::invalid_argument("refineCuts: segments must cover every reduced frame");
+  if (evidence) evidence->clear();
+  if (segments.size() < 2) return;
+
+  // Cluster means as ACA left them: every cut is judged against the same means.
+  const Eigen::MatrixXd mean = clusterMeans(context, weights, segments);
+
+  std::vector<double> gain;  // per frame in the window: cost under a minus cost under b
+  for (std::size_t i = 0; i + 1 < segments.size(); ++i) {
+    Segment& a = segments[i];
+    Segment& b = segments[i + 1];
+    if (a.cluster == b.cluster) continue;  // no behaviour change to place
+    const int cut = b.start;
+    const auto fixed = [&](int r) { return std::binary_search(fixedCuts.begin(), fixedCuts.end(), r); };
+    if (fixed(cut)) continue;
+    const double cutFrame = firstFrame[cut];
+    int lo = cut, hi = cut;
+    while (lo - 1 > a.start && !fixed(lo) && cutFrame - firstFrame[lo - 1] <= reachFrames) --lo;
+    while (hi + 1 < b.end && !fixed(hi) && firstFrame[hi + 1] - cutFrame <= reachFrames) ++hi;
+    if (hi == lo) continue;
+
+    gain.resize(hi - lo);
+    CutEvidence seen;
+    for (int f = lo; f < hi; ++f) {
+      const double toA = (context.col(f) - mean.col(a.cluster)).squaredNorm();
+      const double toB = (context.col(f) - mean.col(b.cluster)).squaredNorm();
+      gain[f - lo] = weights[f] * (toA - toB);
+      if (evidence) {
+        seen.toBefore.push_back(toA);
+        seen.toAfter.push_back(toB);
+      }
+    }
+    // cost(t) - cost(lo) = sum_{f in [lo, t)} gain_f, swept from t = lo upwards.
+    double cost = 0, bestCost = 0;
+    int best = lo;
+    for (int t = lo + 1; t <= hi; ++t) {
+      cost += gain[t - 1 - lo];
+      // Differences below rounding level are ties.
+      const double margin = 1e-9 * std::max(1.0, std::abs(bestCost));
+      if (cost < bestCost - margin ||
+          (cost <= bestCost + margin && std::abs(t - cut) < std::abs(best - cut))) {
+        bestCost = std::min(cost, bestCost);
+        best = t;
+      }
+    }
+    a.end = best;
+    b.start = best;
+    if (evidence) {
+      seen.cut = best;
+      seen.aca = cut;
+      seen.first = lo;
+      evidence->push_back(std::move(seen));
+    }
+  }
+}
+
+void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                           double minWeight, std::vector<Segment>& segments,
+                           const std::vector<int>& fixedCuts) {
+  const int n = int(context.cols());
+  if (int(weights.size()) != n) throw std::invalid_argument("absorbShortBehaviours: one weight per reduced frame");
+  const auto pieceEnd = [&](int r) {
+    return r == 0 || r == n || std::binary_search(fixedCuts.begin(), fixedCuts.end(), r);
+  };
+  const Eigen::MatrixXd mean = clusterMeans(context, weights, segments);
+  while (segments.size() > 1) {
+    int shortest = -1;
+    double shortestWeight = minWeight;
+    for (int i = 0; i < int(segments.size()); ++i) {
+      const Segment& s = segments[i];
+      const double w = segmentWeight(s, weights);
+      if (w < shortestWeight && !(pieceEnd(s.start) && pieceEnd(s.end))) {
+        shortestWeight = w;
+        shortest = i;
+      }
+    }
+    if (shortest < 0) return;
+    const Segment& s = segments[shortest];
+    const bool canGoBack = shortest > 0 && !pieceEnd(s.start);
+    const bool canGoOn = shortest + 1 < int(segments.size()) && !pieceEnd(s.end);
+    int into = canGoBack ? shortest - 1 : shortest + 1;
+    if (canGoBack && canGoOn) {
+      Eigen::VectorXd own = Eigen::VectorXd::Zero(context.rows());
+      for (int r = s.start; r < s.end; ++r) own += context.col(r) * weights[r];
+      own /= shortestWeight;
+      const double back = (own - mean.col(segments[shortest - 1].cluster)).squaredNorm();
+      const double on = (own - mean.col(segments[shortest + 1].cluster)).squaredNorm();
+      into = on < back ? shortest + 1 : shortest - 1;
+    }
+    segments[shortest].cluster = segments[into].cluster;
+    segments = mergeSameClusterRuns(segments);
+  }
+}
+
+}  // namespace motionseg
