@@ -161,8 +161,17 @@ for (const s of sequences) {
 // ---- report ----
 
 const header = [
-  'sequence', 'frames', 'k', 'native ms', 'wasm ms', 'wasm/native', 'native cpu ms', 'wasm cpu ms', 'cpu ratio',
-  'wasm cold ms', 'same segments',
+  'sequence',
+  'frames',
+  'k',
+  'native ms',
+  'wasm ms',
+  'wasm/native',
+  'native cpu ms',
+  'wasm cpu ms',
+  'cpu ratio',
+  'wasm cold ms',
+  'same segments',
 ];
 const lines = rows.map((r) => [
   r.sequence,

@@ -27,7 +27,7 @@ const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const manifestPath = path.join(repo, 'bench/manifest.json');
 const args = process.argv.slice(2);
 const dataArg = args.indexOf('--data');
-const data = dataArg >= 0 ? args[dataArg + 1] : process.env.MOTIONSEG_DATA ?? path.join(repo, '../shared/data');
+const data = dataArg >= 0 ? args[dataArg + 1] : (process.env.MOTIONSEG_DATA ?? path.join(repo, '../shared/data'));
 
 // mulberry32: a small, well-mixed 32-bit generator; the same numbers on every platform.
 function random(seed) {
@@ -52,7 +52,10 @@ function shuffle(next, list) {
 function readCuts() {
   const cuts = [];
   for (const folder of kFolders) {
-    const lines = readFileSync(path.join(data, folder, 'cuts_labels.csv'), 'utf8').trim().split(/\r?\n/).slice(1);
+    const lines = readFileSync(path.join(data, folder, 'cuts_labels.csv'), 'utf8')
+      .trim()
+      .split(/\r?\n/)
+      .slice(1);
     for (const line of lines) {
       const [file, actor, label] = line.split(',');
       cuts.push({ path: `${folder}/${file}`, actor, label });

@@ -32,7 +32,9 @@ for (const file of [segmentation, wasm])
     process.exit(2);
   }
 // The generated file's own title is replaced by the page's.
-const tables = readFileSync(segmentation, 'utf8').replace(/^# .*\n/, '').trim();
+const tables = readFileSync(segmentation, 'utf8')
+  .replace(/^# .*\n/, '')
+  .trim();
 const wasmTable = '```\n' + readFileSync(wasm, 'utf8').trim() + '\n```';
 if (/"quick": true/.test(readFileSync(path.join(results, 'results.json'), 'utf8'))) {
   console.error('readme-results: bench/results holds a --quick run; run the whole bench (npm run bench)');

@@ -36,7 +36,10 @@ async function rows(page) {
 /** [start, end] of every segment row (0-based, end exclusive, as the table shows them). */
 async function rowRanges(page) {
   return page.$$eval('[data-testid="segment-row"]', (trs) =>
-    trs.map((tr) => [Number(tr.querySelector('[data-field="start"]').textContent), Number(tr.querySelector('[data-field="end"]').textContent)]),
+    trs.map((tr) => [
+      Number(tr.querySelector('[data-field="start"]').textContent),
+      Number(tr.querySelector('[data-field="end"]').textContent),
+    ]),
   );
 }
 
@@ -76,7 +79,10 @@ export const cases = [
       const { last } = await frameCounter(page);
       assert(ranges[ranges.length - 1][1] === last + 1, 'the segments cover every frame');
       const metrics = await page.getByTestId('metrics').textContent();
-      assert(/accuracy/.test(metrics) && /Final/.test(metrics) && /Initial/.test(metrics), `metrics should show initial and final scores, got "${metrics}"`);
+      assert(
+        /accuracy/.test(metrics) && /Final/.test(metrics) && /Initial/.test(metrics),
+        `metrics should show initial and final scores, got "${metrics}"`,
+      );
       // Each stage's gain: Initial, then ACA before the cut refinement, then Final.
       const stages = await page.$$eval('[data-testid="metrics"] tbody tr', (trs) => trs.map((tr) => tr.dataset.stage));
       assert(stages.join() === 'initial,aca,final', `metrics rows by stage: ${stages}`);
@@ -95,7 +101,10 @@ export const cases = [
       assert(painted > 500, `the skeleton should be drawn in the WebGL canvas (${painted} painted pixels)`);
       // The viewer and the timeline fit the first screen at 1280x720.
       const timelineBox = await page.getByTestId('timeline').boundingBox();
-      assert(timelineBox && timelineBox.y + timelineBox.height <= 720, `the timeline should be visible without scrolling (bottom at ${timelineBox?.y + timelineBox?.height})`);
+      assert(
+        timelineBox && timelineBox.y + timelineBox.height <= 720,
+        `the timeline should be visible without scrolling (bottom at ${timelineBox?.y + timelineBox?.height})`,
+      );
       await page.screenshot({ path: join(artefacts, 'studio-sample-1280x720.png') });
       await page.screenshot({ path: join(artefacts, 'studio-sample-full.png'), fullPage: true });
       // A narrow laptop window: one column, nothing wider than the window.
@@ -183,7 +192,10 @@ export const cases = [
       await page.getByTestId('split').click();
       assert((await rows(page)) === n, 'split adds one row');
       ranges = await rowRanges(page);
-      assert(ranges.some((r) => r[0] === at), `a segment now starts at the playhead (${at})`);
+      assert(
+        ranges.some((r) => r[0] === at),
+        `a segment now starts at the playhead (${at})`,
+      );
       assert(/\(edited\)/.test(await page.getByTestId('status').textContent()), 'the status says the result was edited');
       const label = page.getByTestId('segment-label').first();
       await label.fill('warm-up');
@@ -203,8 +215,14 @@ export const cases = [
       assert(after.length === before.length, 'as many segments as before');
       const reach = Math.round(0.25 * 120); // the sample is 120 fps
       const moves = after.slice(1).map((r, i) => r[0] - before[i + 1][0]);
-      assert(moves.every((d) => Math.abs(d) <= reach), `every cut within 0.25 s of where it was: ${moves}`);
-      assert(moves.some((d) => d !== 0), `the synthetic sample's cuts are not all at rest already: ${moves}`);
+      assert(
+        moves.every((d) => Math.abs(d) <= reach),
+        `every cut within 0.25 s of where it was: ${moves}`,
+      );
+      assert(
+        moves.some((d) => d !== 0),
+        `the synthetic sample's cuts are not all at rest already: ${moves}`,
+      );
       assert(/\(edited\)/.test(await page.getByTestId('status').textContent()), 'the status says the result was edited');
       await page.getByTestId('undo').click();
       assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'Undo puts the cuts back');
@@ -289,7 +307,10 @@ export const cases = [
       const csv = readFileSync(await download.path(), 'utf8');
       const lines = csv.trim().split('\n');
       assert(lines[0] === 'start_frame,end_frame,label,start_s,end_s', `CSV header: ${lines[0]}`);
-      const exported = lines.slice(1).map((l) => l.split(',')).map((c) => [Number(c[0]) - 1, Number(c[1])]);
+      const exported = lines
+        .slice(1)
+        .map((l) => l.split(','))
+        .map((c) => [Number(c[0]) - 1, Number(c[1])]);
       assert(JSON.stringify(exported) === JSON.stringify(ranges), 'the CSV holds the table rows (1-based inclusive)');
       await page.getByTestId('labels-input').setInputFiles({ name: 'sample-segments.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
       const finalRow = page.locator('[data-testid="metrics"] tr[data-stage="final"]');
@@ -297,21 +318,41 @@ export const cases = [
       const truthTier = await page.getByTestId('truth-tier').textContent();
       assert(truthTier.includes(`sample-segments.csv, ${ranges.length} segments`), `the truth tier is the export: ${truthTier}`);
       const cells = await finalRow.locator('td').allTextContents();
-      assert(cells.slice(0, 3).every((c) => c === '100.0 %'), `the result scored against its own export is perfect: ${cells}`);
+      assert(
+        cells.slice(0, 3).every((c) => c === '100.0 %'),
+        `the result scored against its own export is perfect: ${cells}`,
+      );
 
       const [json] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-json').click()]);
       const doc = JSON.parse(readFileSync(await json.path(), 'utf8'));
-      assert(JSON.stringify(doc.segments.map((s) => [s.start, s.end])) === JSON.stringify(ranges), 'the JSON holds the table rows (0-based, end exclusive)');
+      assert(
+        JSON.stringify(doc.segments.map((s) => [s.start, s.end])) === JSON.stringify(ranges),
+        'the JSON holds the table rows (0-based, end exclusive)',
+      );
       assert(typeof doc.segments[0].start_s === 'number' && doc.fps > 0, 'the JSON has seconds and fps');
       // How it was made, and how it scored against the truth loaded then (its own CSV export).
-      assert(doc.made_by?.command === 'motionseg segment sample.bvh' && doc.made_by.edited_by_hand === false, `made_by: ${JSON.stringify(doc.made_by)}`);
-      assert(doc.made_by.params.k === 5 && doc.made_by.params.method === 'motionseg', `the engine's parameters: ${JSON.stringify(doc.made_by.params)}`);
-      assert(doc.scores?.truth === 'sample-segments.csv' && doc.scores.final.accuracy === 1 && 'initial' in doc.scores, `scores: ${JSON.stringify(doc.scores)}`);
+      assert(
+        doc.made_by?.command === 'motionseg segment sample.bvh' && doc.made_by.edited_by_hand === false,
+        `made_by: ${JSON.stringify(doc.made_by)}`,
+      );
+      assert(
+        doc.made_by.params.k === 5 && doc.made_by.params.method === 'motionseg',
+        `the engine's parameters: ${JSON.stringify(doc.made_by.params)}`,
+      );
+      assert(
+        doc.scores?.truth === 'sample-segments.csv' && doc.scores.final.accuracy === 1 && 'initial' in doc.scores,
+        `scores: ${JSON.stringify(doc.scores)}`,
+      );
       // The JSON loads back as labels too.
-      await page.getByTestId('labels-input').setInputFiles({ name: 'sample-segments.json', mimeType: 'application/json', buffer: readFileSync(await json.path()) });
+      await page
+        .getByTestId('labels-input')
+        .setInputFiles({ name: 'sample-segments.json', mimeType: 'application/json', buffer: readFileSync(await json.path()) });
       await page.waitForFunction(() => document.querySelector('[data-testid="metrics"]')?.textContent.includes('sample-segments.json'));
       const jsonCells = await finalRow.locator('td').allTextContents();
-      assert(jsonCells.slice(0, 3).every((c) => c === '100.0 %'), `scored against its JSON export: ${jsonCells}`);
+      assert(
+        jsonCells.slice(0, 3).every((c) => c === '100.0 %'),
+        `scored against its JSON export: ${jsonCells}`,
+      );
       const [png] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-png').click()]);
       const bytes = readFileSync(await png.path());
       await png.saveAs(join(artefacts, 'timeline-export.png'));
@@ -345,7 +386,9 @@ export const cases = [
       assert(one.suggestedFilename() === names[1], `row 2 saves ${names[1]}, got ${one.suggestedFilename()}`);
       assert(readFileSync(await one.path(), 'utf8') === strFromU8(entries[names[1]]), 'the row clip equals the zipped one');
       // A clip is a motion of its own: it opens and segments.
-      await page.getByTestId('file-input').setInputFiles({ name: names[1], mimeType: 'text/plain', buffer: Buffer.from(entries[names[1]]) });
+      await page
+        .getByTestId('file-input')
+        .setInputFiles({ name: names[1], mimeType: 'text/plain', buffer: Buffer.from(entries[names[1]]) });
       await waitSegmented(page, names[1]);
       assert((await page.getByTestId('motion-select').locator('option').count()) === 2, 'the take and the clip are both loaded');
       const counter = await frameCounter(page);
@@ -357,7 +400,8 @@ export const cases = [
     needsData: true,
     async run({ page, baseUrl, data }) {
       await openSample(page, baseUrl);
-      const asf = data('hdm05_ca_sheet04/HDM_bk.asf'), amc = data('hdm05_ca_sheet04/HDM_bk_walk.amc');
+      const asf = data('hdm05_ca_sheet04/HDM_bk.asf'),
+        amc = data('hdm05_ca_sheet04/HDM_bk_walk.amc');
       await page.getByTestId('file-input').setInputFiles([asf, amc]);
       await waitSegmented(page, 'HDM_bk_walk.amc');
       const ranges = await rowRanges(page);
@@ -366,15 +410,25 @@ export const cases = [
       const entries = unzipSync(readFileSync(await download.path()));
       const names = Object.keys(entries);
       assert(names.length === ranges.length + 2, `${ranges.length} clips, the ASF and the CSV, got ${names.join(', ')}`);
-      assert(names.slice(0, -2).every((n) => /^HDM_bk_walk_\d\d_[\w.-]+\.amc$/.test(n)), `AMC clips: ${names.join(', ')}`);
+      assert(
+        names.slice(0, -2).every((n) => /^HDM_bk_walk_\d\d_[\w.-]+\.amc$/.test(n)),
+        `AMC clips: ${names.join(', ')}`,
+      );
       assert(names.at(-2) === 'HDM_bk.asf' && Buffer.from(entries['HDM_bk.asf']).equals(readFileSync(asf)), 'the ASF as loaded');
       // The last clip's last frame is the take's last frame, renumbered, its lines as written.
-      const take = readFileSync(amc, 'latin1'), clip = strFromU8(entries[names.at(-3)], true);
+      const take = readFileSync(amc, 'latin1'),
+        clip = strFromU8(entries[names.at(-3)], true);
       const last = ranges.at(-1);
       // The lines after a frame's number line (a bone line is never a bare integer).
-      const after = (text, number) => { const lines = text.split(/\r?\n/); return lines.slice(lines.indexOf(String(number)) + 1).join('\n'); };
+      const after = (text, number) => {
+        const lines = text.split(/\r?\n/);
+        return lines.slice(lines.indexOf(String(number)) + 1).join('\n');
+      };
       assert(after(clip, last[1] - last[0]) === after(take, last[1]), "the last frame's lines as written");
-      await page.getByTestId('file-input').setInputFiles([{ name: 'HDM_bk.asf', mimeType: 'text/plain', buffer: readFileSync(asf) }, { name: names.at(-3), mimeType: 'text/plain', buffer: Buffer.from(entries[names.at(-3)]) }]);
+      await page.getByTestId('file-input').setInputFiles([
+        { name: 'HDM_bk.asf', mimeType: 'text/plain', buffer: readFileSync(asf) },
+        { name: names.at(-3), mimeType: 'text/plain', buffer: Buffer.from(entries[names.at(-3)]) },
+      ]);
       await waitSegmented(page, names.at(-3));
       const counter = await frameCounter(page);
       assert(counter.last === last[1] - last[0] - 1, `the clip has its segment's frames: ${JSON.stringify(counter)} for ${last}`);
@@ -385,7 +439,10 @@ export const cases = [
       const placedClip = strFromU8(unzipSync(readFileSync(await placed.path()))[names.at(-3)], true);
       const root = /\n1\r?\nroot ([^\r\n]*)/.exec(placedClip)?.[1].split(' ').map(Number);
       assert(root && Math.abs(root[0]) < 1e-6 && Math.abs(root[2]) < 1e-6, `the first root line is at the origin: ${root}`);
-      assert(after(placedClip, last[1] - last[0]).replace(/^root [^\n]*\n/m, '') === after(take, last[1]).replace(/^root [^\n]*\n/m, ''), 'the other lines as written');
+      assert(
+        after(placedClip, last[1] - last[0]).replace(/^root [^\n]*\n/m, '') === after(take, last[1]).replace(/^root [^\n]*\n/m, ''),
+        'the other lines as written',
+      );
     },
   },
   {
@@ -401,7 +458,10 @@ export const cases = [
       // Cancel: the run may finish before the click lands on a fast machine; both end states are checked.
       await page.locator('#param-clusters').fill('0');
       await page.getByTestId('run').click();
-      await page.getByTestId('cancel').click({ timeout: 2000 }).catch(() => {});
+      await page
+        .getByTestId('cancel')
+        .click({ timeout: 2000 })
+        .catch(() => {});
       await page.waitForSelector('[data-testid="status"]:is([data-state="done"], [data-state="cancelled"])');
       const state = await page.getByTestId('status').getAttribute('data-state');
       console.log(`    second run ended ${state === 'cancelled' ? 'cancelled' : 'before the cancel landed'}`);
@@ -411,7 +471,10 @@ export const cases = [
         await page.getByTestId('run').click();
         await page.waitForSelector('[data-testid="status"][data-state="done"]');
       }
-      assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'running the defaults again gives the first result (deterministic)');
+      assert(
+        JSON.stringify(await rowRanges(page)) === JSON.stringify(before),
+        'running the defaults again gives the first result (deterministic)',
+      );
     },
   },
 ];
@@ -438,7 +501,10 @@ cases.push(
       await page.mouse.move(box.x + 78 + ((cuts[0] + 0.5) / (last + 1)) * (box.width - 78), box.y + 30);
       const tip = (await page.locator('#timeline-tooltip').textContent()).trim();
       assert(!tip.includes('refinement'), `the tooltip of a cut of the paper's result: ${tip}`);
-      assert(/none \(the paper as published\)/.test(await page.getByTestId('additions').locator('summary').textContent()), 'the additions say none are used');
+      assert(
+        /none \(the paper as published\)/.test(await page.getByTestId('additions').locator('summary').textContent()),
+        'the additions say none are used',
+      );
       await page.locator('#reset-params').click();
       assert((await page.locator('#param-method').inputValue()) === 'motionseg', 'Defaults selects motionseg again');
     },
@@ -459,7 +525,10 @@ cases.push(
       const cutPlot = await page.getByTestId('plot-cut').textContent();
       assert(/Without the cut refinement/.test(cutPlot), `the cut-decision plot: ${cutPlot}`);
       await page.waitForSelector('[data-testid="metrics"] tr[data-stage="final"]');
-      assert((await page.locator('[data-testid="metrics"] tr[data-stage="aca"]').count()) === 0, 'no ACA row: ACA’s result is the final one');
+      assert(
+        (await page.locator('[data-testid="metrics"] tr[data-stage="aca"]').count()) === 0,
+        'no ACA row: ACA’s result is the final one',
+      );
       await page.locator('#reset-params').click();
       assert(await additions.locator('input[data-addition="refinement"]').isChecked(), 'Defaults ticks it again');
     },
@@ -510,7 +579,10 @@ cases.push(
       }
       const plotTitle = await page.getByTestId('plot-cut').locator('.u-title').textContent();
       assert(/^Cut at \d+: ACA had it/.test(plotTitle), `the cut-decision plot's title: ${plotTitle}`);
-      assert(notes.every((n, i) => n.startsWith(`cut at frame ${cuts[i]} `)), `every cut explains itself: ${notes.join(' | ')}`);
+      assert(
+        notes.every((n, i) => n.startsWith(`cut at frame ${cuts[i]} `)),
+        `every cut explains itself: ${notes.join(' | ')}`,
+      );
       const moved = notes.filter((n) => /ACA put it at \d+; the refinement moved it\n[+-]\d+ fr/.test(n));
       assert(moved.length > 0, `some cut of the sample was moved by the refinement: ${notes.join(' | ')}`);
       console.log(`    ${moved.length} of ${cuts.length} cuts moved by the refinement; e.g. ${moved[0].replace(/\n/g, ' ')}`);
@@ -536,7 +608,9 @@ cases.push(
       const over = await plot.locator('.u-over').boundingBox();
       assert(ranks > 3 && over, `the weights plot shows ${ranks} ranks`);
       await page.mouse.click(over.x + ((3 - 1) / (ranks - 1)) * over.width, over.y + over.height / 2);
-      await page.waitForFunction(() => document.querySelector('[data-testid="status"]')?.textContent.includes(' 3 clusters'), null, { timeout: 60_000 });
+      await page.waitForFunction(() => document.querySelector('[data-testid="status"]')?.textContent.includes(' 3 clusters'), null, {
+        timeout: 60_000,
+      });
       await waitSegmented(page, 'sample.bvh');
       assert((await page.locator('#param-clusters').inputValue()) === '3', 'the Clusters field says 3');
       const title = await plot.locator('.u-title').textContent();
@@ -562,7 +636,10 @@ cases.push(
         rmSync(dir, { recursive: true, force: true });
       }
       const text = await explain.textContent();
-      assert((await explain.getAttribute('class')).includes('long-take') && /65 s take was segmented in 2 windows/.test(text), `the long take's note: "${text}"`);
+      assert(
+        (await explain.getAttribute('class')).includes('long-take') && /65 s take was segmented in 2 windows/.test(text),
+        `the long take's note: "${text}"`,
+      );
       // Its initial segmentation was made in two windows of about 40 s, and the weights plot says so.
       const weights = page.locator('#plot-weights');
       assert((await weights.getAttribute('data-windows')) === '2', 'the weights plot knows of the two windows');
@@ -571,7 +648,10 @@ cases.push(
       // The CFSFDP tier marks where the second window begins, and says so on hover.
       const canvas = page.locator('#timeline-canvas');
       const starts = (await canvas.getAttribute('data-window-starts')).split(',').map(Number);
-      assert(starts.length === 2 && starts[0] === 0 && Math.abs(starts[1] - 3900) < 400, `two windows, the second from about frame 3900: ${starts}`);
+      assert(
+        starts.length === 2 && starts[0] === 0 && Math.abs(starts[1] - 3900) < 400,
+        `two windows, the second from about frame 3900: ${starts}`,
+      );
       const { last } = await frameCounter(page);
       const box = await canvas.boundingBox();
       const tiers = box.height - 18; // result and CFSFDP, no truth loaded
@@ -609,7 +689,7 @@ cases.push(
       await page.keyboard.press('Control+z');
       const undone = await rowRanges(page);
       assert(JSON.stringify(undone) === JSON.stringify(before), `undo restores the segments: ${JSON.stringify(undone.slice(0, 2))}`);
-      assert(!/\(edited\)/.test(await page.getByTestId('status').textContent()), 'after undo the result is the engine\'s again');
+      assert(!/\(edited\)/.test(await page.getByTestId('status').textContent()), "after undo the result is the engine's again");
       assert(await page.getByTestId('undo').isDisabled(), 'nothing left to undo');
       await page.keyboard.press('Control+Shift+z');
       assert((await rowRanges(page))[1][0] === moved, 'redo moves the cut again');
@@ -642,9 +722,16 @@ cases.push(
       const energyBox = await energy.boundingBox();
       const iteration = page.getByTestId('aca-iteration');
       const iterations = Number(/ACA energy: (\d+) iteration/.exec(await page.locator('#plot-energy .u-title').textContent())?.[1]);
-      assert((await iteration.getAttribute('data-iteration')) === String(iterations) && /^ACA ends on \d+ segments? \(J = /.test(await iteration.textContent()), `the strip shows ACA's result: ${await iteration.textContent()}`);
+      assert(
+        (await iteration.getAttribute('data-iteration')) === String(iterations) &&
+          /^ACA ends on \d+ segments? \(J = /.test(await iteration.textContent()),
+        `the strip shows ACA's result: ${await iteration.textContent()}`,
+      );
       await page.mouse.move(energyBox.x + 2, energyBox.y + energyBox.height / 2);
-      assert((await iteration.getAttribute('data-iteration')) === '0' && /^ACA starts from/.test(await iteration.textContent()), `pointing at iteration 0: ${await iteration.textContent()}`);
+      assert(
+        (await iteration.getAttribute('data-iteration')) === '0' && /^ACA starts from/.test(await iteration.textContent()),
+        `pointing at iteration 0: ${await iteration.textContent()}`,
+      );
       await page.mouse.move(energyBox.x + energyBox.width / 2, energyBox.y - 60);
       assert((await iteration.getAttribute('data-iteration')) === String(iterations), 'leaving the plot shows the result again');
       // The behaviour context: columns are frames left to right, as on the timeline; rows are named.
@@ -658,7 +745,10 @@ cases.push(
       const fromSpace = Number(await page.locator('.plots').getAttribute('data-hover-frame'));
       assert(Math.abs(fromSpace - (last + 1) * 0.25) <= 2, `a quarter across the context is a quarter through the take (${fromSpace})`);
       const readout = await page.getByTestId('space-readout').textContent();
-      assert(new RegExp(`^frame ${fromSpace}: trunk uprightness [01]\\.\\d\\d `).test(readout), `the bottom row is the trunk's uprightness: ${readout}`);
+      assert(
+        new RegExp(`^frame ${fromSpace}: trunk uprightness [01]\\.\\d\\d `).test(readout),
+        `the bottom row is the trunk's uprightness: ${readout}`,
+      );
       // A click shows that frame in the viewer.
       await page.mouse.click(spaceBox.x + gutter + (spaceBox.width - gutter) * 0.25, spaceBox.y + spaceBox.height - 2);
       const shown = (await frameCounter(page)).frame;
@@ -671,15 +761,20 @@ cases.push(
     async run({ page, baseUrl, data }) {
       await openSample(page, baseUrl);
       const dir = 'hdm05_cuts_jointlearning/';
-      await page.getByTestId('file-input').setInputFiles([
-        data(`${dir}HDM_bd_hopBothLegs1hops_001_120.amc`),
-        data(`${dir}HDM_bd.asf`),
-        data(`${dir}HDM_bd_hopBothLegs1hops_002_120.amc`),
-      ]);
+      await page
+        .getByTestId('file-input')
+        .setInputFiles([
+          data(`${dir}HDM_bd_hopBothLegs1hops_001_120.amc`),
+          data(`${dir}HDM_bd.asf`),
+          data(`${dir}HDM_bd_hopBothLegs1hops_002_120.amc`),
+        ]);
       await waitSegmented(page, 'HDM_bd_hopBothLegs1hops_001_120.amc');
       const options = await page.getByTestId('motion-select').locator('option').allTextContents();
       assert(options.length === 3, `sample + two AMC motions listed: ${options.join(' | ')}`);
-      assert(options.some((o) => o.startsWith('HDM_bd_hopBothLegs1hops_002_120.amc')), 'the second AMC is a motion of its own');
+      assert(
+        options.some((o) => o.startsWith('HDM_bd_hopBothLegs1hops_002_120.amc')),
+        'the second AMC is a motion of its own',
+      );
       await page.getByTestId('motion-select').selectOption({ index: 2 });
       await waitSegmented(page, 'HDM_bd_hopBothLegs1hops_002_120.amc');
       assert((await rows(page)) >= 1, 'the second motion was segmented too');
@@ -690,7 +785,9 @@ cases.push(
     needsData: true,
     async run({ page, baseUrl, data, artefacts }) {
       await openSample(page, baseUrl);
-      await page.getByTestId('file-input').setInputFiles([data('cmu86_zhou_aca/86.asf'), data('cmu86_zhou_aca/86_01.amc'), data('cmu86_zhou_aca/86_01_zhou.csv')]);
+      await page
+        .getByTestId('file-input')
+        .setInputFiles([data('cmu86_zhou_aca/86.asf'), data('cmu86_zhou_aca/86_01.amc'), data('cmu86_zhou_aca/86_01_zhou.csv')]);
       // While the worker runs: a progress bar with the stage name, and a page that still answers.
       // Checked in one go in the page (polled every animation frame, which itself shows the page
       // keeps rendering), since the run may end before a second round trip.
@@ -746,15 +843,20 @@ cases.push(
         assert(/counts as (correct|wrong)/.test(text), `the cut at ${cut} says how it counted: ${text}`);
         if (text.includes('counts as correct')) correct++;
       }
-      assert(correct === Number(/(\d+) of \d+ cuts correct/.exec(await page.getByTestId('metrics').textContent())?.[1] ?? -1),
-        `the cuts marked correct (${correct}) are the metrics' correct cuts`);
+      assert(
+        correct === Number(/(\d+) of \d+ cuts correct/.exec(await page.getByTestId('metrics').textContent())?.[1] ?? -1),
+        `the cuts marked correct (${correct}) are the metrics' correct cuts`,
+      );
       // The third tier (tierLayout: an 18 px axis, then 3 tiers with 4 px gaps).
       const tierHeight = Math.floor((box.height - 2 - 18 - 3 * 4) / 3);
       const truthY = box.y + 18 + 4 + 2 * (tierHeight + 4) + tierHeight / 2;
       await page.mouse.move(xOf(1150), truthY); // 86_01's jump -> walk, range 1100-1200 in Zhou's labels
       const truthText = await tip.textContent();
       assert(/true cut at frame \d+[\s\S]*a cut inside \d+–\d+ counts/.test(truthText), `a true cut gives its window: ${truthText}`);
-      assert(/the nearest cut is \d+ frames \(\d+\.\d\d s\) (later|earlier)/.test(truthText), `and how far the nearest cut is: ${truthText}`);
+      assert(
+        /the nearest cut is \d+ frames \(\d+\.\d\d s\) (later|earlier)/.test(truthText),
+        `and how far the nearest cut is: ${truthText}`,
+      );
     },
   },
   {

@@ -132,7 +132,12 @@ async function main() {
       console.log(`✓ ${testCase.name} (${Date.now() - started} ms)`);
     } catch (error) {
       failed++;
-      console.log(`✗ ${testCase.name} (${Date.now() - started} ms)\n    ${String(error?.stack ?? error).split('\n').slice(0, 6).join('\n    ')}`);
+      console.log(
+        `✗ ${testCase.name} (${Date.now() - started} ms)\n    ${String(error?.stack ?? error)
+          .split('\n')
+          .slice(0, 6)
+          .join('\n    ')}`,
+      );
       const shot = join(artefacts, `failed-${testCase.name.replace(/[^\w]+/g, '_')}.png`);
       await page.screenshot({ path: shot, fullPage: true }).catch(() => {});
       console.log(`    screenshot: ${shot}`);

@@ -19,14 +19,14 @@
 #include <string>
 #include <utility>
 
-#include "motionseg/io/bvh_writer.h"
-#include "motionseg/io/bvh.h"
-#include "motionseg/io/asf_amc.h"
 #include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
-#include "motionseg/model/key_joints.h"
 #include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/asf_amc.h"
+#include "motionseg/io/bvh.h"
+#include "motionseg/io/bvh_writer.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/model/key_joints.h"
 #include "motionseg/segmentation/pipeline.h"
 
 using namespace motionseg;
@@ -71,11 +71,11 @@ void expectSamePoses(const Motion& got, const Motion& want, double angleToleranc
   for (int f = 0; f < got.frameCount; ++f)
     for (int j = 0; j < got.jointCount(); ++j) {
       const double angle = got.rotation(f, j).angularDistance(want.rotation(f, j));
-      const double shift = (got.translation(f, j) - want.translation(f, j)).norm() /
-                           (1 + want.translation(f, j).norm());
+      const double shift =
+          (got.translation(f, j) - want.translation(f, j)).norm() / (1 + want.translation(f, j).norm());
       if (!(angle <= angleTolerance) || !(shift <= positionTolerance))
-        broken(what, "frame " + std::to_string(f) + " joint " + std::to_string(j) + ": angle " +
-                         std::to_string(angle) + ", position " + std::to_string(shift));
+        broken(what, "frame " + std::to_string(f) + " joint " + std::to_string(j) + ": angle " + std::to_string(angle) +
+                         ", position " + std::to_string(shift));
     }
 }
 
@@ -158,9 +158,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
     switch (kind) {
-      case 2: parseAsf(text, "fuzz.asf"); return 0;
-      case 3: parseLabelsCsv(text, "fuzz.csv"); return 0;
-      default: break;
+      case 2:
+        parseAsf(text, "fuzz.asf");
+        return 0;
+      case 3:
+        parseLabelsCsv(text, "fuzz.csv");
+        return 0;
+      default:
+        break;
     }
     const AsfHandle& asf = kind == 4 ? limbsAsf() : tinyAsf();
     const Motion take = kind == 0                ? parseBvh(text, "fuzz.bvh")

@@ -70,8 +70,17 @@ export class FakeClient implements MotionsegClient {
     const origins = new Float32Array(frames * n * 3);
     const tips = new Float32Array(frames * n * 3);
     const rest = [
-      [0, 9, 0], [0, 13, 0], [0, 16, 0], [-2, 14, 0], [-4, 10, 0], [2, 14, 0], [4, 10, 0],
-      [-1, 9, 0], [-1, 0.5, 0], [1, 9, 0], [1, 0.5, 0],
+      [0, 9, 0],
+      [0, 13, 0],
+      [0, 16, 0],
+      [-2, 14, 0],
+      [-4, 10, 0],
+      [2, 14, 0],
+      [4, 10, 0],
+      [-1, 9, 0],
+      [-1, 0.5, 0],
+      [1, 9, 0],
+      [1, 0.5, 0],
     ];
     for (let f = 0; f < frames; f++) {
       const phase = (f / fps) * Math.PI * 2;
@@ -109,12 +118,25 @@ export class FakeClient implements MotionsegClient {
   /** A stand-in for the core's table (parameters.h): two of its parameters, two additions. */
   async describeParameters(): Promise<ParameterTable> {
     const field = (name: string, label: string, value: number, max: number) => ({
-      name, label, help: `${label} (the fake client's stand-in).`, detail: '', min: 0, max, min_exclusive: false,
-      integer: true, step: 1, studio: true, default: value, paper: null,
+      name,
+      label,
+      help: `${label} (the fake client's stand-in).`,
+      detail: '',
+      min: 0,
+      max,
+      min_exclusive: false,
+      integer: true,
+      step: 1,
+      studio: true,
+      default: value,
+      paper: null,
     });
     return {
       parameters: [field('k', 'K neighbours', 5, 100), field('clusters', 'Clusters', 0, 100)],
-      additions: [{ name: 'context', label: 'Context' }, { name: 'refinement', label: 'Refinement' }],
+      additions: [
+        { name: 'context', label: 'Context' },
+        { name: 'refinement', label: 'Refinement' },
+      ],
       methods: [
         { name: 'motionseg', label: 'motionseg', help: 'The paper with additions.' },
         { name: 'paper', label: 'paper', help: 'The paper as published.' },
@@ -187,7 +209,9 @@ export class FakeClient implements MotionsegClient {
       labels,
       reported_cuts: cuts.map((frame, i) => ({ frame, match: match[i] })),
       true_cut_windows: trueCuts.map((frame) => ({ frame, lo: frame - 60, hi: frame + 60 })),
-      true_cut_offsets: cuts.length ? trueCuts.map((t) => cuts.reduce((best, c) => (Math.abs(c - t) < Math.abs(best) ? c - t : best), Infinity)) : [],
+      true_cut_offsets: cuts.length
+        ? trueCuts.map((t) => cuts.reduce((best, c) => (Math.abs(c - t) < Math.abs(best) ? c - t : best), Infinity))
+        : [],
       median_cut_error_s: null,
     };
   }
@@ -221,7 +245,12 @@ export class FakeClient implements MotionsegClient {
     return only === undefined || only < 0 ? files : [files[only]];
   }
 
-  async clipsZip(motionId: number, ranges: ClipRange[], options: ClipOptions, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>> {
+  async clipsZip(
+    motionId: number,
+    ranges: ClipRange[],
+    options: ClipOptions,
+    extra: { name: string; text: string }[],
+  ): Promise<Uint8Array<ArrayBuffer>> {
     const entries: Record<string, Uint8Array> = {};
     for (const f of await this.clips(motionId, ranges, options)) entries[f.name] = f.data;
     for (const f of extra) entries[f.name] = strToU8(f.text);
@@ -276,7 +305,9 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     initial: { k: 2, windows: [0], segments: initial },
     aca: {
       segments: segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 12 } : i === 0 ? { ...s, end: s.end - 12 } : s)),
-      trace: [0, 1, 2, 3].map((shift) => segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 3 * shift } : i === 0 ? { ...s, end: s.end - 3 * shift } : s))),
+      trace: [0, 1, 2, 3].map((shift) =>
+        segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 3 * shift } : i === 0 ? { ...s, end: s.end - 3 * shift } : s)),
+      ),
     },
     cut_decisions: segments.slice(1).map((s) => {
       const frames = Array.from({ length: 30 }, (_, i) => s.start - 60 + 4 * i);
@@ -289,9 +320,17 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
       };
     }),
     params: {
-      method: params.method ?? 'motionseg', without: params.without ?? '', k: params.k ?? 5, nmax: params.nmax ?? 60, clusters: params.clusters ?? 0, downsample: params.downsample ?? 4,
-      merge: params.merge ?? -1, 'max-run': params['max-run'] ?? 5, bandwidth: params.bandwidth ?? 1,
-      iterations: params.iterations ?? 20, 'velocity-weight': params['velocity-weight'] ?? -1,
+      method: params.method ?? 'motionseg',
+      without: params.without ?? '',
+      k: params.k ?? 5,
+      nmax: params.nmax ?? 60,
+      clusters: params.clusters ?? 0,
+      downsample: params.downsample ?? 4,
+      merge: params.merge ?? -1,
+      'max-run': params['max-run'] ?? 5,
+      bandwidth: params.bandwidth ?? 1,
+      iterations: params.iterations ?? 20,
+      'velocity-weight': params['velocity-weight'] ?? -1,
     },
     timings_ms: { parse: 1, features: 2, cfsfdp: 3, aca: 4, total: 10 },
     teaching: {

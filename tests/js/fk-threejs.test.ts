@@ -8,9 +8,7 @@ import { describe, expect, test } from 'vitest';
 
 import { dataPath, haveData, loadCase, module, motionCases, noDataMessage } from './wasm-support';
 
-const bvhCases = motionCases().filter(
-  (c) => c.motion.startsWith('bvh11_cmu131/') || c.motion.startsWith('bvh_parser_samples_20tab/'),
-);
+const bvhCases = motionCases().filter((c) => c.motion.startsWith('bvh11_cmu131/') || c.motion.startsWith('bvh_parser_samples_20tab/'));
 
 // Deterministic "random" frames (a small LCG), so failures reproduce.
 function sampleFrames(frames: number, count: number): number[] {
@@ -52,8 +50,7 @@ function threeRig(text: string): ThreeRig {
   }
   joints.forEach((bone, i) => (bone.userData.fileName = originalNames[i]));
   const endSites = new Map<Bone, Bone>();
-  for (const bone of skeleton.bones)
-    if (bone.name === 'ENDSITE' && bone.parent instanceof Bone) endSites.set(bone.parent, bone);
+  for (const bone of skeleton.bones) if (bone.name === 'ENDSITE' && bone.parent instanceof Bone) endSites.set(bone.parent, bone);
 
   // As three.js's own BVH example: the mixer binds to a SkeletonHelper holding the skeleton.
   const helper = new SkeletonHelper(skeleton.bones[0]);
@@ -76,7 +73,6 @@ function threeRig(text: string): ThreeRig {
 }
 
 describe.skipIf(!haveData)('FK equals three.js BVHLoader', () => {
-
   test.each(bvhCases.map((c) => [c.motion, c] as const))('%s', async (_name, c) => {
     const m = await module();
     const text = readFileSync(dataPath(c.motion), 'latin1');
@@ -104,12 +100,7 @@ describe.skipIf(!haveData)('FK equals three.js BVHLoader', () => {
           if (endSite) {
             endSite.getWorldPosition(world);
             const at = (frame * jointCount + j) * 3;
-            worst = Math.max(
-              worst,
-              Math.abs(world.x - tips[at]),
-              Math.abs(world.y - tips[at + 1]),
-              Math.abs(world.z - tips[at + 2]),
-            );
+            worst = Math.max(worst, Math.abs(world.x - tips[at]), Math.abs(world.y - tips[at + 1]), Math.abs(world.z - tips[at + 2]));
           }
           checked++;
         });

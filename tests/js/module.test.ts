@@ -86,10 +86,19 @@ describe('declarations', () => {
     try {
       const t = m.segment(motion).teaching;
       const expected: Record<string, unknown> = {
-        reducedStart: Int32Array, reducedWeight: Float64Array, rho: Float64Array, delta: Float64Array,
-        weight: Float64Array, centers: Int32Array, sortedWeights: Float64Array,
-        inflectionRatio: Float64Array, energy: Float64Array, similarity: Float32Array,
-        similarityFrames: Int32Array, space: Float32Array, motionAmount: Float32Array,
+        reducedStart: Int32Array,
+        reducedWeight: Float64Array,
+        rho: Float64Array,
+        delta: Float64Array,
+        weight: Float64Array,
+        centers: Int32Array,
+        sortedWeights: Float64Array,
+        inflectionRatio: Float64Array,
+        energy: Float64Array,
+        similarity: Float32Array,
+        similarityFrames: Int32Array,
+        space: Float32Array,
+        motionAmount: Float32Array,
       };
       for (const [key, type] of Object.entries(expected))
         expect((t as unknown as Record<string, unknown>)[key], key).toBeInstanceOf(type as never);
@@ -206,7 +215,10 @@ const badFiles: Array<[string, string]> = [
   ['empty.bvh', ''],
   ['truncated.bvh', 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n'],
   ['badnumber.bvh', 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 zero 0\n}\n'],
-  ['frames.bvh', 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 3\nFrame Time: 0.0083333\n0 0 0\n0 0 0\n'],
+  [
+    'frames.bvh',
+    'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 3\nFrame Time: 0.0083333\n0 0 0\n0 0 0\n',
+  ],
   ['notmotion.txt', 'hello world\n'],
   ['alone.amc', ':FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\n'],
 ];
@@ -255,7 +267,12 @@ describe('errors', () => {
       expect(() => m.synth(1, 5)).toThrow(/^synth:0: /);
       // The studio's list of additions is the core's, in its order.
       const known = /\(known: ([^)]*)\)/.exec(errorOf(() => m.segment(motion, { without: 'nope' })))?.[1];
-      expect(known).toBe(m.describeParameters().additions.map((a) => a.name).join(', '));
+      expect(known).toBe(
+        m
+          .describeParameters()
+          .additions.map((a) => a.name)
+          .join(', '),
+      );
       // Still usable.
       expect(m.segment(motion, { clusters: 3 }).k).toBeGreaterThan(0);
     } finally {
@@ -289,11 +306,15 @@ describe('errors', () => {
       const stop = new RangeError('stop here');
       let calls = 0;
       expect(() =>
-        m.segment(motion, {}, {
-          onProgress: () => {
-            if (++calls === 3) throw stop;
+        m.segment(
+          motion,
+          {},
+          {
+            onProgress: () => {
+              if (++calls === 3) throw stop;
+            },
           },
-        }),
+        ),
       ).toThrow(stop);
       expect(calls).toBe(3); // nothing after the throw
       expect(m.segment(motion).k).toBeGreaterThan(0);

@@ -1,34 +1,34 @@
 import { describe, expect, it } from 'vitest';
-import {
-  colourSlots,
-  matchByOverlap,
-  maxWeightAssignment,
-  overlapMatrix,
-  PALETTE,
-  slotColour,
-} from '../../web/src/app/colors';
+import { colourSlots, matchByOverlap, maxWeightAssignment, overlapMatrix, PALETTE, slotColour } from '../../web/src/app/colors';
 
 const seg = (start: number, end: number, cluster: number) => ({ start, end, cluster });
 
 describe('maxWeightAssignment', () => {
   it('finds the optimum where greedy picking fails', () => {
     // Greedy takes (0,0)=10 and then (1,1)=1: total 11. The optimum is 9 + 8 = 17.
-    expect(maxWeightAssignment([
-      [10, 9],
-      [8, 1],
-    ])).toEqual([1, 0]);
+    expect(
+      maxWeightAssignment([
+        [10, 9],
+        [8, 1],
+      ]),
+    ).toEqual([1, 0]);
   });
 
   it('handles rectangular matrices and leaves zero-weight rows unmatched', () => {
     expect(maxWeightAssignment([[0, 5, 0]])).toEqual([1]);
     expect(maxWeightAssignment([[3], [7], [0]])).toEqual([-1, 0, -1]);
-    expect(maxWeightAssignment([[0, 0], [0, 0]])).toEqual([-1, -1]);
+    expect(
+      maxWeightAssignment([
+        [0, 0],
+        [0, 0],
+      ]),
+    ).toEqual([-1, -1]);
     expect(maxWeightAssignment([])).toEqual([]);
   });
 
   it('matches brute force on random 5x5 matrices', () => {
     let seed = 7;
-    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+    const rand = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
     const perms = (n: number): number[][] =>
       n === 0 ? [[]] : perms(n - 1).flatMap((p) => Array.from({ length: n }, (_, i) => [...p.slice(0, i), n - 1, ...p.slice(i)]));
     for (let trial = 0; trial < 30; trial++) {
@@ -102,7 +102,15 @@ describe('colourSlots', () => {
     // Paper cluster 2 overlaps final 0 most, cluster 0 final 1; cluster 1 gets what is left: fresh.
     expect(without.paper).toEqual([1, 2, 0]);
     expect(without.initial).toEqual([0]);
-    const withTruth = colourSlots({ final, initial, truthLabels: ['a', 'b'], finalToLabel: [0, 1], initialToLabel: [0], paper, paperToLabel: [1, -1, 0] });
+    const withTruth = colourSlots({
+      final,
+      initial,
+      truthLabels: ['a', 'b'],
+      finalToLabel: [0, 1],
+      initialToLabel: [0],
+      paper,
+      paperToLabel: [1, -1, 0],
+    });
     expect(withTruth.paper).toEqual([1, 2, 0]);
     expect(colourSlots({ final, initial, truthLabels: [] }).paper).toEqual([]);
   });

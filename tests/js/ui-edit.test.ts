@@ -65,14 +65,22 @@ describe('cut editing', () => {
   it('detects broken coverage', () => {
     expect(coversExactly(base, 400)).toBe(true);
     expect(coversExactly(base, 401)).toBe(false);
-    expect(coversExactly([{ start: 0, end: 10, cluster: 0 }, { start: 11, end: 20, cluster: 0 }], 20)).toBe(false);
+    expect(
+      coversExactly(
+        [
+          { start: 0, end: 10, cluster: 0 },
+          { start: 11, end: 20, cluster: 0 },
+        ],
+        20,
+      ),
+    ).toBe(false);
     expect(coversExactly([{ start: 0, end: 0, cluster: 0 }], 0)).toBe(false);
     expect(coversExactly([], 0)).toBe(true);
   });
 
   it('random edit sequences always keep the coverage', () => {
     let seed = 3;
-    const rand = (n: number) => ((seed = (seed * 1103515245 + 12345) % 2147483648) % n);
+    const rand = (n: number) => (seed = (seed * 1103515245 + 12345) % 2147483648) % n;
     let segs = base.map((s) => ({ ...s }));
     for (let i = 0; i < 500; i++) {
       const op = rand(3);

@@ -79,8 +79,20 @@ describe('JSON export', () => {
   it('says how the segments were made and how they scored, when it knows', () => {
     expect(JSON.parse(segmentsToJson(doc))).not.toHaveProperty('made_by');
     const scores = (accuracy: number) => ({
-      accuracy, precision: 0.5, recall: 1, k: 2, k_true: 2, cuts: 2, true_cuts: 1, correct_cuts: 1, median_cut_error_s: 0.25,
-      cluster_to_label: [0, 1], labels: ['walk', 'jump'], reported_cuts: [], true_cut_windows: [], true_cut_offsets: [30],
+      accuracy,
+      precision: 0.5,
+      recall: 1,
+      k: 2,
+      k_true: 2,
+      cuts: 2,
+      true_cuts: 1,
+      correct_cuts: 1,
+      median_cut_error_s: 0.25,
+      cluster_to_label: [0, 1],
+      labels: ['walk', 'jump'],
+      reported_cuts: [],
+      true_cut_windows: [],
+      true_cut_offsets: [30],
     });
     const body = JSON.parse(
       segmentsToJson({
@@ -91,7 +103,17 @@ describe('JSON export', () => {
     );
     expect(body.made_by).toEqual({ command: 'motionseg segment 86_01.amc --asf 86.asf', params: { k: 5, nmax: 60 }, edited_by_hand: true });
     expect(Object.keys(body.scores)).toEqual(['truth', 'initial', 'final']); // a stage not run is left out
-    expect(body.scores.final).toEqual({ accuracy: 0.9, precision: 0.5, recall: 1, k: 2, k_true: 2, cuts: 2, true_cuts: 1, correct_cuts: 1, median_cut_error_s: 0.25 });
+    expect(body.scores.final).toEqual({
+      accuracy: 0.9,
+      precision: 0.5,
+      recall: 1,
+      k: 2,
+      k_true: 2,
+      cuts: 2,
+      true_cuts: 1,
+      correct_cuts: 1,
+      median_cut_error_s: 0.25,
+    });
     // Still a segments file: it reads back as a ground truth.
     expect(parseSegmentsJson(JSON.stringify(body), 'x.json')).toHaveLength(3);
   });
@@ -111,7 +133,9 @@ describe('JSON export', () => {
     expect(() => parseSegmentsJson('{"x": 1}', 'bad.json')).toThrow('bad.json:1: expected an object with a "segments" array');
     const overlapping = '{"segments": [\n {"start": 0, "end": 10, "label": "a"},\n {"start": 5, "end": 20, "label": "b"}\n]}';
     expect(() => parseSegmentsJson(overlapping, 'o.json')).toThrow(/^o\.json:3: segment 2 starts at 5/);
-    expect(() => parseSegmentsJson('{"segments": [\n{"start": 3, "end": 3, "label": "a"}]}', 'e.json')).toThrow(/^e\.json:2: segment 1: expected 0 <= start < end/);
+    expect(() => parseSegmentsJson('{"segments": [\n{"start": 3, "end": 3, "label": "a"}]}', 'e.json')).toThrow(
+      /^e\.json:2: segment 1: expected 0 <= start < end/,
+    );
     expect(() => parseSegmentsJson('{"segments": []}', 'z.json')).toThrow(/empty/);
   });
 });
@@ -142,7 +166,6 @@ describe('clips', () => {
     ]);
     expect(clipRanges({ ...doc, names: [] })[1].label).toBe('cluster 2');
   });
-
 });
 
 const wasmPath = fileURLToPath(new URL('../../web/generated/motionseg_core.wasm', import.meta.url));
@@ -180,7 +203,9 @@ describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (need
         // Clusters renumbered by first appearance, as the labels come back.
         (() => {
           const order = new Map<number, number>();
-          return result.segments.map((s) => (order.has(s.cluster) ? order.get(s.cluster)! : (order.set(s.cluster, order.size), order.size - 1)));
+          return result.segments.map((s) =>
+            order.has(s.cluster) ? order.get(s.cluster)! : (order.set(s.cluster, order.size), order.size - 1),
+          );
         })(),
       );
       const scores = await client.evaluate(result.segments, csv, 'export.csv', result.frames, result.fps);
@@ -188,7 +213,10 @@ describe.skipIf(!existsSync(wasmPath))('CSV export through the WASM engine (need
       expect(scores.precision).toBe(1);
       expect(scores.recall).toBe(1);
       // A JSON export, rewritten as CSV for evaluate(), scores the same.
-      const fromJson = parseSegmentsJson(segmentsToJson({ motion: 'sample.bvh', frames: result.frames, fps: result.fps, segments: result.segments, names }), 'export.json');
+      const fromJson = parseSegmentsJson(
+        segmentsToJson({ motion: 'sample.bvh', frames: result.frames, fps: result.fps, segments: result.segments, names }),
+        'export.json',
+      );
       const again = await client.evaluate(result.segments, truthToCsv(fromJson), 'export.json', result.frames, result.fps);
       expect(again.accuracy).toBe(1);
     });
@@ -212,9 +240,9 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
       try {
         expect(third.frameCount).toBe(ranges[2].end - ranges[2].start);
         // Not in place: the clip's first frame is the take's frame, joint for joint.
-        const a = third.positions(0).joints, b = take.positions(ranges[2].start).joints;
-        for (let j = 0; j < a.length; j++)
-          for (let k = 0; k < 3; k++) expect(a[j].position[k]).toBeCloseTo(b[j].position[k], 2);
+        const a = third.positions(0).joints,
+          b = take.positions(ranges[2].start).joints;
+        for (let j = 0; j < a.length; j++) for (let k = 0; k < 3; k++) expect(a[j].position[k]).toBeCloseTo(b[j].position[k], 2);
       } finally {
         third.dispose();
         take.dispose();
@@ -257,7 +285,15 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
         true, // Latin-1: one byte per character
       );
       const motion = await client.loadMotion([{ name: 'latin.bvh', data: take }]);
-      const [clip] = await client.clips(motion.id, [{ start: 0, end: 1, label: 'a' }, { start: 1, end: 3, label: 'b' }], ownFormat, 1);
+      const [clip] = await client.clips(
+        motion.id,
+        [
+          { start: 0, end: 1, label: 'a' },
+          { start: 1, end: 3, label: 'b' },
+        ],
+        ownFormat,
+        1,
+      );
       expect(clip.name).toBe('latin_02_b.bvh');
       expect(strFromU8(clip.data, true)).toBe(
         'HIERARCHY\r\nROOT h\u00e9ps\r\n{\r\n OFFSET 0 0 0\r\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\r\n' +
@@ -301,28 +337,44 @@ describe.skipIf(!existsSync(wasmPath))('clips through the WASM engine (needs web
     });
   });
 
-  it.skipIf(!existsSync(dataPath('cmu86_zhou_aca/86_01.amc')))('keeps the format of an AMC take: AMC clips, and its ASF in the zip', async () => {
-    await withWasmClient(async (client, module) => {
-      const asf = readFileSync(dataPath('cmu86_zhou_aca/86.asf'));
-      const amc = readFileSync(dataPath('cmu86_zhou_aca/86_01.amc'));
-      const motion = await client.loadMotion([{ name: '86.asf', data: asf }, { name: '86_01.amc', data: amc }]);
-      const ranges = [{ start: 0, end: 1184, label: 'walk' }, { start: 1184, end: 4579, label: 'the rest' }];
-      const zip = unzipSync(await client.clipsZip(motion.id, ranges, ownFormat, []));
-      expect(Object.keys(zip)).toEqual(['86_01_01_walk.amc', '86_01_02_the_rest.amc', '86.asf']);
-      expect(zip['86.asf']).toEqual(new Uint8Array(asf));
-      // Frame 1185 of the take is frame 1 of the second clip, its lines as written.
-      const text = strFromU8(amc, true), clip = strFromU8(zip['86_01_02_the_rest.amc'], true);
-      const lines = (t: string, from: string, to: string) => t.slice(t.indexOf(from) + from.length, t.indexOf(to));
-      expect(lines(clip, '\r\n1\r\n', '\r\n2\r\n')).toBe(lines(text, '\r\n1185\r\n', '\r\n1186\r\n'));
-      const back = module.loadMotion([{ name: '86.asf', data: asf }, { name: '86_01_02_the_rest.amc', data: zip['86_01_02_the_rest.amc'] }]);
-      const take = module.loadMotion([{ name: '86.asf', data: asf }, { name: '86_01.amc', data: amc }]);
-      try {
-        expect(back.frameCount).toBe(4579 - 1184);
-        expect(back.positions(100).joints).toEqual(take.positions(1284).joints);
-      } finally {
-        back.dispose();
-        take.dispose();
-      }
-    });
-  });
+  it.skipIf(!existsSync(dataPath('cmu86_zhou_aca/86_01.amc')))(
+    'keeps the format of an AMC take: AMC clips, and its ASF in the zip',
+    async () => {
+      await withWasmClient(async (client, module) => {
+        const asf = readFileSync(dataPath('cmu86_zhou_aca/86.asf'));
+        const amc = readFileSync(dataPath('cmu86_zhou_aca/86_01.amc'));
+        const motion = await client.loadMotion([
+          { name: '86.asf', data: asf },
+          { name: '86_01.amc', data: amc },
+        ]);
+        const ranges = [
+          { start: 0, end: 1184, label: 'walk' },
+          { start: 1184, end: 4579, label: 'the rest' },
+        ];
+        const zip = unzipSync(await client.clipsZip(motion.id, ranges, ownFormat, []));
+        expect(Object.keys(zip)).toEqual(['86_01_01_walk.amc', '86_01_02_the_rest.amc', '86.asf']);
+        expect(zip['86.asf']).toEqual(new Uint8Array(asf));
+        // Frame 1185 of the take is frame 1 of the second clip, its lines as written.
+        const text = strFromU8(amc, true),
+          clip = strFromU8(zip['86_01_02_the_rest.amc'], true);
+        const lines = (t: string, from: string, to: string) => t.slice(t.indexOf(from) + from.length, t.indexOf(to));
+        expect(lines(clip, '\r\n1\r\n', '\r\n2\r\n')).toBe(lines(text, '\r\n1185\r\n', '\r\n1186\r\n'));
+        const back = module.loadMotion([
+          { name: '86.asf', data: asf },
+          { name: '86_01_02_the_rest.amc', data: zip['86_01_02_the_rest.amc'] },
+        ]);
+        const take = module.loadMotion([
+          { name: '86.asf', data: asf },
+          { name: '86_01.amc', data: amc },
+        ]);
+        try {
+          expect(back.frameCount).toBe(4579 - 1184);
+          expect(back.positions(100).joints).toEqual(take.positions(1284).joints);
+        } finally {
+          back.dispose();
+          take.dispose();
+        }
+      });
+    },
+  );
 });

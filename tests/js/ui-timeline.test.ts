@@ -148,8 +148,18 @@ describe('reduced frames', () => {
       { label: 'joint speeds', first: 2, count: 2 },
       { label: 'root', first: 4, count: 2 },
     ]);
-    const features = ['lhumerus centre distance', 'root horizontal speed', 'root vertical velocity', 'lhumerus angular velocity x', 'lhumerus angular velocity y'];
-    expect(spaceGroups(features).map((g) => [g.label, g.count])).toEqual([['centre distances', 1], ['root', 2], ['angular velocities', 2]]);
+    const features = [
+      'lhumerus centre distance',
+      'root horizontal speed',
+      'root vertical velocity',
+      'lhumerus angular velocity x',
+      'lhumerus angular velocity y',
+    ];
+    expect(spaceGroups(features).map((g) => [g.label, g.count])).toEqual([
+      ['centre distances', 1],
+      ['root', 2],
+      ['angular velocities', 2],
+    ]);
     expect(spaceGroups([])).toEqual([]);
   });
 });
@@ -164,11 +174,17 @@ describe('cut refinement', () => {
     expect(refinementOf(segments, aca, 1)).toEqual({ aca: 90, refined: 100 });
     expect(refinementOf(segments, aca, 2)).toEqual({ aca: 250, refined: 250 });
   });
-  it('says nothing for a non-cut or a result that is no longer ACA\'s', () => {
+  it("says nothing for a non-cut or a result that is no longer ACA's", () => {
     expect(refinementOf(segments, aca, 0)).toBeNull();
     expect(refinementOf(segments, aca, 3)).toBeNull();
     expect(refinementOf(segments, aca.slice(0, 2), 1)).toBeNull();
-    expect(refinementOf(segments, aca.map((s) => ({ ...s, cluster: 1 - s.cluster })), 1)).toBeNull();
+    expect(
+      refinementOf(
+        segments,
+        aca.map((s) => ({ ...s, cluster: 1 - s.cluster })),
+        1,
+      ),
+    ).toBeNull();
   });
 });
 
@@ -193,7 +209,12 @@ describe('scored cuts', () => {
   it('says where a true cut counts and which cut found it', () => {
     expect(trueCutAt(scores, 110)).toEqual({ lo: 50, hi: 170, foundBy: 100, nearest: -10 });
     expect(trueCutAt(scores, 300)).toEqual({ lo: 240, hi: 360, foundBy: null, nearest: -50 });
-    expect(trueCutAt({ ...scores, reported_cuts: [], true_cut_offsets: [] }, 300)).toEqual({ lo: 240, hi: 360, foundBy: null, nearest: null });
+    expect(trueCutAt({ ...scores, reported_cuts: [], true_cut_offsets: [] }, 300)).toEqual({
+      lo: 240,
+      hi: 360,
+      foundBy: null,
+      nearest: null,
+    });
     expect(trueCutAt(scores, 250)).toBeNull();
   });
 });

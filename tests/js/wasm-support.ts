@@ -72,8 +72,7 @@ export function motionCases(): MotionCase[] {
         cases.push({ motion: rel });
       } else if (/\.amc$/i.test(entry.name)) {
         const own =
-          asfs.find((asf) => entry.name.startsWith(asf.replace(/\.asf$/i, '') + '_')) ??
-          (asfs.length === 1 ? asfs[0] : undefined);
+          asfs.find((asf) => entry.name.startsWith(asf.replace(/\.asf$/i, '') + '_')) ?? (asfs.length === 1 ? asfs[0] : undefined);
         cases.push({
           motion: rel,
           asf: own ? (relative ? `${relative}/${own}` : own) : 'cmu86_zhou_aca/86.asf',

@@ -52,8 +52,13 @@ describe('handleMessage', () => {
     expect(seg.transfers[seg.transfers.length - 1]).toContain(result.teaching.similarity.buffer);
 
     const evaluation = await exchange(state, {
-      id: 3, type: 'evaluate', segments: result.segments, truthCsv: labels, truthName: 'synth.csv',
-      frames: result.frames, fps: result.fps,
+      id: 3,
+      type: 'evaluate',
+      segments: result.segments,
+      truthCsv: labels,
+      truthName: 'synth.csv',
+      frames: result.frames,
+      fps: result.fps,
     });
     expect(evaluation.last).toMatchObject({ id: 3, type: 'result' });
     const scores = (evaluation.last as { value: Record<string, unknown> }).value;
@@ -73,7 +78,10 @@ describe('handleMessage', () => {
   test('bad input becomes an error reply with the module message', async () => {
     const state = createWorkerState(await module());
     const bad = await exchange(state, {
-      id: 9, type: 'loadMotion', motionId: 1, files: [{ name: 'x.bvh', data: 'HIERARCHY\nROOT\n' }],
+      id: 9,
+      type: 'loadMotion',
+      motionId: 1,
+      files: [{ name: 'x.bvh', data: 'HIERARCHY\nROOT\n' }],
     });
     expect(bad.replies).toHaveLength(1);
     expect(bad.last).toMatchObject({ id: 9, type: 'error', name: 'InputError' });

@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "motionseg/io/asf_amc.h"
+#include "clip_checks.h"
 #include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
+#include "motionseg/io/asf_amc.h"
+#include "motionseg/io/motion_io.h"
 #include "motionseg/model/key_joints.h"
 #include "motionseg/model/kinematics.h"
-#include "motionseg/io/motion_io.h"
-#include "clip_checks.h"
 #include "test_data.h"
 
 using namespace motionseg;
@@ -29,7 +29,7 @@ struct DataFile {
   std::string motion;  // relative to the data folder
   std::string asf;     // empty for BVH
   int frames;
-  int joints;          // 0: not checked
+  int joints;  // 0: not checked
   double fps;
 };
 
@@ -75,13 +75,15 @@ struct TakeWithText {
   Motion take;
 
   explicit TakeWithText(const DataFile& f)
-      : asfName(f.asf), text(readFile(dataPath(f.motion))),
+      : asfName(f.asf),
+        text(readFile(dataPath(f.motion))),
         asfText(f.asf.empty() ? std::string() : readFile(dataPath(f.asf))),
         take(loadMotion(text, f.motion, asfText, asfName)) {}
 
   // Frames [start, end) cut in the take's own format (clips.h cutSourceText), read back.
   Motion clip(int start, int end, bool inPlace) const {
-    return loadMotion(cutSourceText(take, text, start, end, inPlace), "clip" + clipExtension(take, true), asfText, asfName);
+    return loadMotion(cutSourceText(take, text, start, end, inPlace), "clip" + clipExtension(take, true), asfText,
+                      asfName);
   }
 };
 
@@ -154,8 +156,10 @@ TEST(DataLoading, AsfBonesKeepTheirLengthInEveryFrame) {
       std::ifstream in(dataPath(f.asf));
       std::string word, name;
       while (in >> word) {
-        if (word == "name") in >> name;
-        else if (word == "length" && !name.empty()) in >> asfLength[name];
+        if (word == "name")
+          in >> name;
+        else if (word == "length" && !name.empty())
+          in >> asfLength[name];
       }
     }
     Pose pose;
@@ -261,7 +265,8 @@ TEST(DataLoading, ParsingAndKinematicsAreFast) {
   for (int run = 0; run < 3; ++run) {
     const auto start = std::chrono::steady_clock::now();
     for (int frame = 0; frame < motion.frameCount; ++frame) forwardKinematics(motion, frame, pose);
-    fkBest = std::min(fkBest, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    fkBest =
+        std::min(fkBest, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   std::printf("86_09 forward kinematics, all %d frames: %.1f ms (best of 3)\n", motion.frameCount, fkBest);
   EXPECT_LT(fkBest, 50.0);

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
+#include "motionseg/clips/clips.h"
 #include "motionseg/io/bvh.h"
 #include "motionseg/io/bvh_writer.h"
-#include "motionseg/clips/clips.h"
 #include "motionseg/io/motion_io.h"
 #include "motionseg/synth/synth.h"
 

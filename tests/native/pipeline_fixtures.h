@@ -19,8 +19,21 @@ inline Eigen::Quaterniond aroundAxis(const Eigen::Vector3d& axis, double radians
 
 // Joint indices of the fixture skeleton.
 enum FixtureJoint {
-  kRoot, kLFemur, kLTibia, kLFoot, kRFemur, kRTibia, kRFoot, kThorax,
-  kLHumerus, kLRadius, kLWrist, kRHumerus, kRRadius, kRWrist, kFixtureJoints
+  kRoot,
+  kLFemur,
+  kLTibia,
+  kLFoot,
+  kRFemur,
+  kRTibia,
+  kRFoot,
+  kThorax,
+  kLHumerus,
+  kLRadius,
+  kLWrist,
+  kRHumerus,
+  kRRadius,
+  kRWrist,
+  kFixtureJoints
 };
 
 // armLength scales the arm bones (a long-armed T-pose is wider than it is tall).

@@ -15,9 +15,7 @@ inline std::string sharedDataDir() {
   return MOTIONSEG_SHARED_DATA;
 }
 
-inline bool haveSharedData() {
-  return std::filesystem::exists(sharedDataDir() + "/SOURCES.md");
-}
+inline bool haveSharedData() { return std::filesystem::exists(sharedDataDir() + "/SOURCES.md"); }
 
 inline std::string dataPath(const std::string& relative) { return sharedDataDir() + "/" + relative; }
 
@@ -29,9 +27,9 @@ inline std::string benchManifest() { return MOTIONSEG_BENCH_MANIFEST; }
 
 }  // namespace motionseg::test
 
-#define MOTIONSEG_REQUIRE_DATA()                                                        \
-  do {                                                                                  \
-    if (!::motionseg::test::haveSharedData())                                           \
-      GTEST_SKIP() << "needs ../shared/data (not found at "                             \
-                   << ::motionseg::test::sharedDataDir() << "); set MOTIONSEG_DATA";     \
+#define MOTIONSEG_REQUIRE_DATA()                                                                  \
+  do {                                                                                            \
+    if (!::motionseg::test::haveSharedData())                                                     \
+      GTEST_SKIP() << "needs ../shared/data (not found at " << ::motionseg::test::sharedDataDir() \
+                   << "); set MOTIONSEG_DATA";                                                    \
   } while (0)

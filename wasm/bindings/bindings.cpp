@@ -10,10 +10,10 @@
 #include <emscripten/val.h>
 #include <malloc.h>
 
-#include <nlohmann/json.hpp>
 #include <cerrno>
 #include <cstdint>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,15 +21,15 @@
 #include "convert.h"
 #include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
-#include "motionseg/model/kinematics.h"
 #include "motionseg/evaluation/metrics.h"
-#include "motionseg/model/motion.h"
 #include "motionseg/io/bvh_writer.h"
 #include "motionseg/io/motion_io.h"
-#include "motionseg/segmentation/parameters.h"
-#include "motionseg/segmentation/pipeline.h"
+#include "motionseg/model/kinematics.h"
+#include "motionseg/model/motion.h"
 #include "motionseg/report/report_motion.h"
 #include "motionseg/report/report_segmentation.h"
+#include "motionseg/segmentation/parameters.h"
+#include "motionseg/segmentation/pipeline.h"
 #include "motionseg/synth/synth.h"
 
 namespace motionseg::wasm {
@@ -98,19 +98,18 @@ class MotionHandle {
   // clips: written anew as BVH (inPlace: placed at the origin).
   val clips(const std::string& rangesJson, bool inPlace, int only) const {
     return guarded([&] {
-      return clipFiles(rangesJson, only, ".bvh", [&](int start, int end) {
-        return writeBvh(extractClip(motion_, start, end, inPlace));
-      });
+      return clipFiles(rangesJson, only, ".bvh",
+                       [&](int start, int end) { return writeBvh(extractClip(motion_, start, end, inPlace)); });
     });
   }
   // clipsInFormat: cut from the take's own text, [text, text + textSize) in the heap, in the
   // take's format (cutSourceText).
-  val clipsInFormat(const std::string& rangesJson, bool inPlace, int only, std::uintptr_t text, std::size_t textSize) const {
+  val clipsInFormat(const std::string& rangesJson, bool inPlace, int only, std::uintptr_t text,
+                    std::size_t textSize) const {
     return guarded([&] {
       const std::string_view source(reinterpret_cast<const char*>(text), textSize);
-      return clipFiles(rangesJson, only, clipExtension(motion_, true), [&](int start, int end) {
-        return cutSourceText(motion_, source, start, end, inPlace);
-      });
+      return clipFiles(rangesJson, only, clipExtension(motion_, true),
+                       [&](int start, int end) { return cutSourceText(motion_, source, start, end, inPlace); });
     });
   }
 
@@ -121,17 +120,16 @@ class MotionHandle {
     if (ranges.is_discarded() || !ranges.is_array())
       throw InputError("clips", 0, "expected a JSON array of {start, end, label}");
     if (only < -1 || only >= int(ranges.size()))
-      throw InputError("clips", 0, "no clip " + std::to_string(only + 1) + " among " +
-                                       std::to_string(ranges.size()));
+      throw InputError("clips", 0, "no clip " + std::to_string(only + 1) + " among " + std::to_string(ranges.size()));
     val out = val::array();
     for (std::size_t i = 0; i < ranges.size(); ++i) {
       if (only >= 0 && int(i) != only) continue;
       const nlohmann::json& range = ranges[i];
       if (!range.is_object() || !range.contains("start") || !range["start"].is_number_integer() ||
-          !range.contains("end") || !range["end"].is_number_integer() ||
-          !range.contains("label") || !range["label"].is_string())
-        throw InputError("clips", 0, "clip " + std::to_string(i + 1) +
-                                         ": expected {start, end, label} with integer frames");
+          !range.contains("end") || !range["end"].is_number_integer() || !range.contains("label") ||
+          !range["label"].is_string())
+        throw InputError("clips", 0,
+                         "clip " + std::to_string(i + 1) + ": expected {start, end, label} with integer frames");
       val file = val::object();
       file.set("name", jsString(clipFileName(motion_.sourceName, int(i), int(ranges.size()),
                                              range["label"].get<std::string>(), extension)));
@@ -148,8 +146,8 @@ class MotionHandle {
 // [text, text + textSize) and [asf, asf + asfSize), any encoding (Latin-1 comments pass
 // through). post.js's loadMotion copies the file there with one set() (embind's std::string
 // conversion is a JS loop per byte, then a second copy in C++) and frees it afterwards.
-val loadMotionBytes(std::uintptr_t text, std::size_t textSize, const std::string& fileName,
-                    std::uintptr_t asf, std::size_t asfSize, const std::string& asfName) {
+val loadMotionBytes(std::uintptr_t text, std::size_t textSize, const std::string& fileName, std::uintptr_t asf,
+                    std::size_t asfSize, const std::string& asfName) {
   return guarded([&] {
     const std::string_view motionText(reinterpret_cast<const char*>(text), textSize);
     const std::string_view asfText(reinterpret_cast<const char*>(asf), asfSize);
@@ -159,9 +157,8 @@ val loadMotionBytes(std::uintptr_t text, std::size_t textSize, const std::string
 }
 
 SegmentationParams parseParams(const std::string& paramsText) {
-  nlohmann::json json = paramsText.empty()
-                            ? nlohmann::json::object()
-                            : nlohmann::json::parse(paramsText, nullptr, /*allow_exceptions=*/false);
+  nlohmann::json json = paramsText.empty() ? nlohmann::json::object()
+                                           : nlohmann::json::parse(paramsText, nullptr, /*allow_exceptions=*/false);
   if (json.is_discarded() || !json.is_object())
     throw InputError("parameters", 0, "expected a JSON object of segmentation parameters");
   return paramsFromJson(json);
@@ -173,9 +170,7 @@ val defaultParams() {
 }
 
 // What a file is (motion_io.h fileKindOf), from its name and its first bytes.
-std::string fileKind(const std::string& name, const std::string& head) {
-  return fileKindName(fileKindOf(name, head));
-}
+std::string fileKind(const std::string& name, const std::string& head) { return fileKindName(fileKindOf(name, head)); }
 
 // {kind: [extensions]} (motion_io.h fileKindExtensions), for planning a drop by names alone.
 val fileKinds() {
@@ -202,8 +197,7 @@ val checkParams(const std::string& paramsText) {
 // parseMs: the caller's load time, reported in timings_ms.parse as the CLI does.
 // onProgress: undefined, or post.js's guard around the caller's callback, which returns true
 // when the caller's callback threw (the pipeline is then abandoned, and post.js rethrows).
-val segment(const MotionHandle& handle, const std::string& paramsText, double parseMs,
-            val onProgress) {
+val segment(const MotionHandle& handle, const std::string& paramsText, double parseMs, val onProgress) {
   return guarded([&] {
     const SegmentationParams params = parseParams(paramsText);
     ProgressFn progress;
@@ -250,8 +244,8 @@ void requireTiling(const std::vector<Segment>& segments, int frames, const std::
 
 // The `eval` document: scores of the final and the initial segments (JSON arrays of
 // {start, end, cluster}, original frames) against a labels CSV.
-val evaluate(const std::string& segmentsJson, const std::string& initialSegmentsJson,
-             const std::string& truthCsv, const std::string& truthName, int frames, double fps) {
+val evaluate(const std::string& segmentsJson, const std::string& initialSegmentsJson, const std::string& truthCsv,
+             const std::string& truthName, int frames, double fps) {
   return guarded([&] {
     if (frames <= 0 || frames > kMaxFrames)
       throw InputError("segments", 0, "frames out of range (" + std::to_string(frames) + ")");
@@ -261,9 +255,8 @@ val evaluate(const std::string& segmentsJson, const std::string& initialSegments
     requireTiling(final, frames, "segments");
     requireTiling(initial, frames, "initial segments");
     const std::vector<TruthSegment> truth = parseLabelsCsv(truthCsv, truthName);
-    return jsString(dumpJson(
-        evaluationJson(motionseg::evaluate(final, truth, frames, fps),
-                       motionseg::evaluate(initial, truth, frames, fps))));
+    return jsString(dumpJson(evaluationJson(motionseg::evaluate(final, truth, frames, fps),
+                                            motionseg::evaluate(initial, truth, frames, fps))));
   });
 }
 

@@ -19,8 +19,7 @@ std::string Args::get(const std::string& name, const std::string& fallback) cons
 
 std::string Args::require(const std::string& name) const {
   auto it = flags.find(name);
-  if (it == flags.end() || it->second.empty())
-    throw InputError("arguments", 0, "missing --" + name);
+  if (it == flags.end() || it->second.empty()) throw InputError("arguments", 0, "missing --" + name);
   return it->second;
 }
 
@@ -30,8 +29,7 @@ int Args::getInt(const std::string& name, int fallback) const {
   char* end = nullptr;
   errno = 0;
   long value = std::strtol(it->second.c_str(), &end, 10);
-  if (it->second.empty() || *end != '\0' || errno == ERANGE || value < -2147483647L ||
-      value > 2147483647L)
+  if (it->second.empty() || *end != '\0' || errno == ERANGE || value < -2147483647L || value > 2147483647L)
     throw InputError("arguments", 0, "--" + name + " expects an integer, got '" + it->second + "'");
   return int(value);
 }

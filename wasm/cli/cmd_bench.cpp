@@ -36,24 +36,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "args.h"
-#include "motionseg/segmentation/parameters.h"
-#include "motionseg/io/bvh_writer.h"
-#include "motionseg/io/asf_amc.h"
 #include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
 #include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/asf_amc.h"
+#include "motionseg/io/bvh_writer.h"
 #include "motionseg/io/motion_io.h"
 #include "motionseg/report/report_motion.h"
 #include "motionseg/report/report_segmentation.h"
+#include "motionseg/segmentation/parameters.h"
 #include "motionseg/synth/synth.h"
 #include "segment_options.h"
 
@@ -71,9 +71,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 struct Sequence {
   Motion motion;
@@ -194,7 +192,7 @@ class Joiner {
 
  private:
   Sequence sequence_;
-  std::vector<std::pair<int, int>> parts_;  // joined frames [start, end) of each part
+  std::vector<std::pair<int, int> > parts_;  // joined frames [start, end) of each part
 };
 
 std::string requireString(const nlohmann::json& object, const char* key, const std::string& where) {
@@ -265,12 +263,14 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
     if (info == cuts.end()) throw InputError(where, 0, "no cuts_csv row for cut '" + name + "'");
     if (actor.empty()) actor = info->second.actor;
     if (info->second.actor != actor)
-      throw InputError(where, 0, "cut '" + name + "' is by actor " + info->second.actor +
-                                     ", the others by " + actor + ": one actor per sequence");
+      throw InputError(where, 0,
+                       "cut '" + name + "' is by actor " + info->second.actor + ", the others by " + actor +
+                           ": one actor per sequence");
     const Motion cut = parseAmc(asf, readFile(path.string()), path.string());
     if (cut.frameCount < info->second.end)
-      throw InputError(path.string(), 0, "has " + std::to_string(cut.frameCount) + " frames, the cuts CSV says " +
-                                             std::to_string(info->second.end));
+      throw InputError(
+          path.string(), 0,
+          "has " + std::to_string(cut.frameCount) + " frames, the cuts CSV says " + std::to_string(info->second.end));
     const int from = info->second.start - 1, to = info->second.end;
     joiner.append(cut, from, to, {{from, to, info->second.label, -1, -1}}, path.string());
   }
@@ -290,8 +290,7 @@ Sequence joinTakes(const nlohmann::json& takes, const fs::path& data, const std:
   return std::move(joiner).finish(/*blendSeams=*/true);
 }
 
-Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const std::string& where,
-                      double& parseMs) {
+Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const std::string& where, double& parseMs) {
   const auto started = Clock::now();
   Sequence sequence;
   if (entry.contains("join")) {
@@ -389,7 +388,8 @@ nlohmann::json runInChild(const nlohmann::json& entry, const nlohmann::json& bas
   wait4(pid, &status, 0, &usage);
   nlohmann::json out;
   if (!WIFEXITED(status) || text.empty())
-    out = {{"error", "the child process died (signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0) + ")"}};
+    out = {{"error",
+            "the child process died (signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0) + ")"}};
   else
     out = nlohmann::json::parse(text);
   out["peak_rss_mb"] = double(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
@@ -418,7 +418,8 @@ std::string signedChange(double value, double from) {
 constexpr const char* kMetrics[] = {"accuracy", "precision", "recall", "tolerant_accuracy"};
 constexpr const char* kStages[] = {"initial", "aca", "final"};
 
-nlohmann::json meanScores(const std::vector<const nlohmann::json*>& rows, const std::function<const nlohmann::json&(const nlohmann::json&)>& pick) {
+nlohmann::json meanScores(const std::vector<const nlohmann::json*>& rows,
+                          const std::function<const nlohmann::json&(const nlohmann::json&)>& pick) {
   nlohmann::json out = nlohmann::json::object();
   for (const char* metric : kMetrics) {
     double sum = 0;
@@ -449,15 +450,13 @@ nlohmann::json groupSummary(const std::vector<const nlohmann::json*>& rows) {
   double total = 0;
   for (const nlohmann::json* row : rows) total += (*row)["timings_ms"]["total"].get<double>();
   out["total_ms"] = rows.empty() ? 0.0 : total / double(rows.size());
-  const bool variants = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const nlohmann::json* row) {
-    return row->contains("paper");
-  });
+  const bool variants = !rows.empty() && std::all_of(rows.begin(), rows.end(),
+                                                     [](const nlohmann::json* row) { return row->contains("paper"); });
   if (variants) {
     out["paper"] = meanScores(rows, [](const nlohmann::json& row) -> const nlohmann::json& { return row["paper"]; });
     for (const std::string& addition : additionNames())
-      out["without"][addition] = meanScores(rows, [&addition](const nlohmann::json& row) -> const nlohmann::json& {
-        return row["without"][addition];
-      });
+      out["without"][addition] = meanScores(
+          rows, [&addition](const nlohmann::json& row) -> const nlohmann::json& { return row["without"][addition]; });
   }
   return out;
 }
@@ -470,17 +469,19 @@ std::string markdown(const nlohmann::ordered_json& report) {
   std::string md = "# motionseg bench\n\n";
   md += "Generated by `motionseg bench` on " + report["date"].get<std::string>() + " from `" +
         report["manifest"].get<std::string>() + "`. Do not edit: run the bench again.\n\n";
-  md += "Accuracy, precision and recall as in metrics.h (Hungarian-matched frame accuracy; cuts within "
-        "the truth's transition range, else within 0.5 s); tolerant accuracy: frames outside the transition "
-        "ranges, each cluster taken as its majority label (as third parties compare TMM, ACA and HACA). "
-        "Cut error: the median over the true cuts of the distance to the nearest reported cut, in seconds "
-        "(a group's: over all its true cuts). k right: sequences whose k found is the true k. Means are over "
-        "the sequences of each group; `development` is the groups " +
-        report["development"].dump() + " together.\n\n";
+  md +=
+      "Accuracy, precision and recall as in metrics.h (Hungarian-matched frame accuracy; cuts within "
+      "the truth's transition range, else within 0.5 s); tolerant accuracy: frames outside the transition "
+      "ranges, each cluster taken as its majority label (as third parties compare TMM, ACA and HACA). "
+      "Cut error: the median over the true cuts of the distance to the nearest reported cut, in seconds "
+      "(a group's: over all its true cuts). k right: sequences whose k found is the true k. Means are over "
+      "the sequences of each group; `development` is the groups " +
+      report["development"].dump() + " together.\n\n";
   const nlohmann::ordered_json& groups = report["groups"];
   const bool variants = !report["quick"].get<bool>();
-  md += std::string("| group | sequences | accuracy | precision | recall | tolerant acc. | cut error s | k right | "
-                    "worst (accuracy) | mean ms |") +
+  md += std::string(
+            "| group | sequences | accuracy | precision | recall | tolerant acc. | cut error s | k right | "
+            "worst (accuracy) | mean ms |") +
         (variants ? " paper accuracy |\n|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|\n"
                   : "\n|---|---:|---:|---:|---:|---:|---:|---:|---|---:|\n");
   for (const auto& [name, g] : groups.items()) {
@@ -492,8 +493,9 @@ std::string markdown(const nlohmann::ordered_json& report) {
           (variants ? " " + fixed(g["paper"]["accuracy"], 3) + " |" : "") + "\n";
   }
 
-  md += "\nStage by stage: accuracy / precision / recall of the CFSFDP segmentation, of ACA's before the "
-        "cut refinement, and final.\n\n| group | CFSFDP | ACA | final |\n|---|---|---|---|\n";
+  md +=
+      "\nStage by stage: accuracy / precision / recall of the CFSFDP segmentation, of ACA's before the "
+      "cut refinement, and final.\n\n| group | CFSFDP | ACA | final |\n|---|---|---|---|\n";
   auto triple = [](const nlohmann::ordered_json& s) {
     return fixed(s["accuracy"], 3) + " / " + fixed(s["precision"], 3) + " / " + fixed(s["recall"], 3);
   };
@@ -501,33 +503,43 @@ std::string markdown(const nlohmann::ordered_json& report) {
     md += "| " + name + " | " + triple(g["initial"]) + " | " + triple(g["aca"]) + " | " + triple(g["final"]) + " |\n";
 
   if (variants) {
-    md += "\nWhat each of motionseg's additions brings: mean final accuracy with that one left out (`--without "
-          "NAME`, pipeline.h Additions), and its change; the last row leaves out all of them (the paper as "
-          "published, `--method paper`).\n\n| left out |";
+    md +=
+        "\nWhat each of motionseg's additions brings: mean final accuracy with that one left out (`--without "
+        "NAME`, pipeline.h Additions), and its change; the last row leaves out all of them (the paper as "
+        "published, `--method paper`).\n\n| left out |";
     std::string rule = "|---|";
     for (const auto& [name, g] : groups.items()) {
       md += " " + name + " |";
       rule += "---:|";
     }
     md += "\n" + rule + "\n";
-    auto line = [&](const std::string& what, const std::function<const nlohmann::ordered_json&(const nlohmann::ordered_json&)>& pick) {
+    auto line = [&](const std::string& what,
+                    const std::function<const nlohmann::ordered_json&(const nlohmann::ordered_json&)>& pick) {
       md += "| " + what + " |";
       for (const auto& [name, g] : groups.items()) {
         const double value = pick(g)["accuracy"].get<double>();
-        md += " " + fixed(value, 3) + (pick(g) == g["final"] ? "" : " (" + signedChange(value, g["final"]["accuracy"]) + ")") + " |";
+        md += " " + fixed(value, 3) +
+              (pick(g) == g["final"] ? "" : " (" + signedChange(value, g["final"]["accuracy"]) + ")") + " |";
       }
       md += "\n";
     };
-    line("nothing (motionseg)", [](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& { return g["final"]; });
+    line("nothing (motionseg)",
+         [](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& { return g["final"]; });
     for (const std::string& addition : additionNames())
-      line("`" + addition + "`", [&addition](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& { return g["without"][addition]; });
-    line("all (the paper as published)", [](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& { return g["paper"]; });
+      line("`" + addition + "`", [&addition](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& {
+        return g["without"][addition];
+      });
+    line("all (the paper as published)",
+         [](const nlohmann::ordered_json& g) -> const nlohmann::ordered_json& { return g["paper"]; });
   }
 
-  md += "\nEvery sequence. Times are wall-clock per stage (parse includes joining or synthesising); CPU s is the "
-        "child process's user + system time; peak memory: " + report["peak_memory"].get<std::string>() + ".\n\n";
-  md += std::string("| sequence | group | frames | reduced | k found / true | accuracy | precision | recall | tolerant | "
-                    "cut error s | initial acc. |") +
+  md +=
+      "\nEvery sequence. Times are wall-clock per stage (parse includes joining or synthesising); CPU s is the "
+      "child process's user + system time; peak memory: " +
+      report["peak_memory"].get<std::string>() + ".\n\n";
+  md += std::string(
+            "| sequence | group | frames | reduced | k found / true | accuracy | precision | recall | tolerant | "
+            "cut error s | initial acc. |") +
         (variants ? " paper k | paper acc. |" : "") +
         " parse ms | features ms | cfsfdp ms | aca ms | total ms | CPU s | peak MB |\n|---|---|";
   for (int column = 0; column < (variants ? 17 : 15); ++column) md += "---:|";
@@ -553,7 +565,6 @@ std::string markdown(const nlohmann::ordered_json& report) {
   return md;
 }
 
-
 struct Manifest {
   nlohmann::json json;
   std::string path;
@@ -572,9 +583,12 @@ Manifest readManifest(const Args& args) {
   if (!m.json.is_object() || !m.json.contains("sequences") || !m.json["sequences"].is_array())
     throw InputError(m.path, 0, "expected an object with a \"sequences\" array");
   const fs::path manifestDir = fs::absolute(fs::path(m.path)).parent_path();
-  if (args.has("data")) m.data = args.get("data");
-  else if (const char* env = std::getenv("MOTIONSEG_DATA")) m.data = env;
-  else m.data = manifestDir / m.json.value("data", std::string("../../shared/data"));
+  if (args.has("data"))
+    m.data = args.get("data");
+  else if (const char* env = std::getenv("MOTIONSEG_DATA"))
+    m.data = env;
+  else
+    m.data = manifestDir / m.json.value("data", std::string("../../shared/data"));
   m.data = m.data.lexically_normal();
   m.out = args.has("out") ? fs::path(args.get("out")) : manifestDir / "results";
   m.params = m.json.value("params", nlohmann::json::object());
@@ -586,8 +600,8 @@ Manifest readManifest(const Args& args) {
 // One manifest entry, in a child process of its own, then its variants, each in a child of its
 // own so that the times and the memory are motionseg's alone: the paper as published and
 // motionseg with one addition left out (their final scores). Progress on stderr.
-nlohmann::json benchEntry(const Manifest& m, const nlohmann::json& entry, const std::string& where, const std::string& name,
-                          const std::string& group, bool quick, const std::string& exportDir) {
+nlohmann::json benchEntry(const Manifest& m, const nlohmann::json& entry, const std::string& where,
+                          const std::string& name, const std::string& group, bool quick, const std::string& exportDir) {
   std::fprintf(stderr, "bench: %s ...", name.c_str());
   std::fflush(stderr);
   const auto started = Clock::now();
@@ -614,7 +628,8 @@ nlohmann::json benchEntry(const Manifest& m, const nlohmann::json& entry, const 
     const auto& f = row["final"];
     std::fprintf(stderr, " accuracy %.3f, precision %.3f, recall %.3f, k %d/%d, %.2f s, %.0f MB\n",
                  f["accuracy"].get<double>(), f["precision"].get<double>(), f["recall"].get<double>(),
-                 f["k"].get<int>(), f["k_true"].get<int>(), msSince(started) / 1000.0, row["peak_rss_mb"].get<double>());
+                 f["k"].get<int>(), f["k_true"].get<int>(), msSince(started) / 1000.0,
+                 row["peak_rss_mb"].get<double>());
   }
   return row;
 }
@@ -626,7 +641,7 @@ nlohmann::ordered_json summariseGroups(const nlohmann::json& rows, const nlohman
     return std::find(development.begin(), development.end(), group) != development.end();
   };
   std::vector<std::string> order;
-  std::map<std::string, std::vector<const nlohmann::json*>> members;
+  std::map<std::string, std::vector<const nlohmann::json*> > members;
   std::vector<const nlohmann::json*> developmentRows;
   for (const auto& row : rows) {
     if (row.contains("error")) continue;
@@ -639,8 +654,8 @@ nlohmann::ordered_json summariseGroups(const nlohmann::json& rows, const nlohman
   bool developmentPlaced = developmentRows.empty();
   for (std::size_t i = 0; i < order.size(); ++i) {
     groups[order[i]] = groupSummary(members[order[i]]);
-    const bool lastOfDevelopment = inDevelopment(order[i]) && std::none_of(order.begin() + std::ptrdiff_t(i) + 1,
-                                                                           order.end(), inDevelopment);
+    const bool lastOfDevelopment =
+        inDevelopment(order[i]) && std::none_of(order.begin() + std::ptrdiff_t(i) + 1, order.end(), inDevelopment);
     if (!developmentPlaced && lastOfDevelopment) {
       groups["development"] = groupSummary(developmentRows);
       developmentPlaced = true;
@@ -659,7 +674,8 @@ void writeReport(const Manifest& m, const nlohmann::ordered_json& report) {
   if (!fs::exists(jsonPath) || !fs::exists(mdPath)) throw InputError(m.out.string(), 0, "cannot write the results");
   nlohmann::json brief = nlohmann::json::object();
   for (const auto& [name, g] : report["groups"].items())
-    brief[name] = {{"accuracy", g["final"]["accuracy"]}, {"precision", g["final"]["precision"]}, {"recall", g["final"]["recall"]}};
+    brief[name] = {
+        {"accuracy", g["final"]["accuracy"]}, {"precision", g["final"]["precision"]}, {"recall", g["final"]["recall"]}};
   std::printf("%s\n", nlohmann::json({{"results", jsonPath}, {"table", mdPath}, {"groups", brief}}).dump().c_str());
 }
 
@@ -667,8 +683,9 @@ void writeReport(const Manifest& m, const nlohmann::ordered_json& report) {
 
 int commandBench(const Args& args) {
   if (args.has("help")) {
-    std::puts("usage: motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]\n"
-              "                       [--group NAME] [--quick] [--export DIR]");
+    std::puts(
+        "usage: motionseg bench [--manifest bench/manifest.json] [--data DIR] [--out DIR] [--only NAME]\n"
+        "                       [--group NAME] [--quick] [--export DIR]");
     return 0;
   }
   const Manifest m = readManifest(args);
@@ -693,15 +710,16 @@ int commandBench(const Args& args) {
   char date[32];
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  writeReport(m, {{"generated_by", "motionseg bench"},
-                  {"date", date},
-                  {"manifest", m.path},
-                  {"data", m.data.string()},
-                  {"quick", quick},
-                  {"development", m.development},
-                  {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
-                  {"groups", summariseGroups(rows, m.development)},
-                  {"sequences", rows}});
+  writeReport(m,
+              {{"generated_by", "motionseg bench"},
+               {"date", date},
+               {"manifest", m.path},
+               {"data", m.data.string()},
+               {"quick", quick},
+               {"development", m.development},
+               {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
+               {"groups", summariseGroups(rows, m.development)},
+               {"sequences", rows}});
   return 0;
 }
 

@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "args.h"
-#include "motionseg/io/bvh_writer.h"
 #include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
 #include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/bvh_writer.h"
 #include "motionseg/io/motion_io.h"
 #include "segment_options.h"
 
@@ -74,8 +74,7 @@ int commandClips(const Args& args) {
   std::vector<ClipRange> ranges;
   if (args.has("labels")) {
     if (!paramsJsonFromFlags(args, kClipsFlags).empty())
-      throw InputError("arguments", 0,
-                       "clips --labels cuts at the given segments: segmentation options do not apply");
+      throw InputError("arguments", 0, "clips --labels cuts at the given segments: segmentation options do not apply");
     const std::string labelsPath = args.require("labels");
     const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
     motion = load(motionPath, args.get("asf"));
@@ -93,7 +92,8 @@ int commandClips(const Args& args) {
   if (error) throw InputError(outDir, 0, "cannot create the folder: " + error.message());
   nlohmann::json asf = nullptr;
   if (keepFormat && motion.format == "asf/amc") {
-    const std::string copy = (std::filesystem::path(outDir) / std::filesystem::path(args.get("asf")).filename()).string();
+    const std::string copy =
+        (std::filesystem::path(outDir) / std::filesystem::path(args.get("asf")).filename()).string();
     writeTextFile(copy, asfText);
     asf = copy;
   }
@@ -107,8 +107,12 @@ int commandClips(const Args& args) {
                                    : writeBvh(extractClip(motion, range.start, range.end, inPlace)));
     clips.push_back({{"file", path}, {"start", range.start}, {"end", range.end}, {"label", range.label}});
   }
-  printJson({{"frames", motion.frameCount}, {"fps", motion.fps}, {"in_place", inPlace},
-             {"keep_format", keepFormat}, {"asf", asf}, {"clips", clips}});
+  printJson({{"frames", motion.frameCount},
+             {"fps", motion.fps},
+             {"in_place", inPlace},
+             {"keep_format", keepFormat},
+             {"asf", asf},
+             {"clips", clips}});
   return 0;
 }
 

@@ -48,8 +48,8 @@ int commandScore(const Args& args) {
   const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(truthPath), truthPath);
   if (resultRows.back().end != truth.back().end)
     throw InputError(resultPath, 0,
-                     "the segments cover frames 1.." + std::to_string(resultRows.back().end) +
-                         " but the labels " + truthPath + " cover 1.." + std::to_string(truth.back().end));
+                     "the segments cover frames 1.." + std::to_string(resultRows.back().end) + " but the labels " +
+                         truthPath + " cover 1.." + std::to_string(truth.back().end));
   std::vector<std::string> resultLabels;
   const std::vector<Segment> result = segmentsFromLabels(resultRows, &resultLabels);
   nlohmann::json document = scoresJson(evaluate(result, truth, truth.back().end, fps));

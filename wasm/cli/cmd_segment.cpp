@@ -12,9 +12,9 @@
 #include "motionseg/error.h"
 #include "motionseg/evaluation/metrics.h"
 #include "motionseg/io/motion_io.h"
-#include "motionseg/segmentation/parameters.h"
 #include "motionseg/report/report_motion.h"
 #include "motionseg/report/report_segmentation.h"
+#include "motionseg/segmentation/parameters.h"
 #include "segment_options.h"
 
 namespace motionseg::cli {
@@ -23,8 +23,7 @@ nlohmann::json paramsJsonFromFlags(const Args& args, const std::vector<std::stri
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [name, value] : args.flags) {
     const bool commandFlag = std::find(commandFlags.begin(), commandFlags.end(), name) != commandFlags.end();
-    if (name != "asf" && name != "labels" && name != "progress" && name != "help" && !commandFlag)
-      params[name] = value;
+    if (name != "asf" && name != "labels" && name != "progress" && name != "help" && !commandFlag) params[name] = value;
   }
   return params;
 }
@@ -48,16 +47,16 @@ void finishProgressBar(bool enabled) {
   if (enabled) std::fputs("\n", stderr);
 }
 
-void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsPath,
-                              int frames, const std::string& motionPath) {
+void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsPath, int frames,
+                              const std::string& motionPath) {
   if (labels.back().end != frames)
     throw InputError(labelsPath, 0,
-                     "the labels cover frames 1.." + std::to_string(labels.back().end) + " but " +
-                         motionPath + " has " + std::to_string(frames) + " frames");
+                     "the labels cover frames 1.." + std::to_string(labels.back().end) + " but " + motionPath +
+                         " has " + std::to_string(frames) + " frames");
 }
 
-SegmentedMotion loadAndSegment(const Args& args, const char* command,
-                               const std::vector<std::string>& commandFlags, const MotionLoader& load) {
+SegmentedMotion loadAndSegment(const Args& args, const char* command, const std::vector<std::string>& commandFlags,
+                               const MotionLoader& load) {
   const std::string& path = motionArgument(args, command);
   const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args, commandFlags));
   SegmentedMotion run;
@@ -74,14 +73,16 @@ int commandSegment(const Args& args) {
   if (args.has("help")) {
     std::string additions;
     for (const AdditionInfo& a : additionInfo()) additions += std::string(additions.empty() ? "" : ", ") + a.name;
-    std::printf("usage: motionseg segment MOTION [--asf ASF] [--progress]\n%s\n"
-                "prints {frames, fps, k, segments:[{start,end,cluster}], splices, initial, aca, cut_decisions,\n"
-                "        params, timings_ms}\n",
-                parameterUsage("         ", 96).c_str());
+    std::printf(
+        "usage: motionseg segment MOTION [--asf ASF] [--progress]\n%s\n"
+        "prints {frames, fps, k, segments:[{start,end,cluster}], splices, initial, aca, cut_decisions,\n"
+        "        params, timings_ms}\n",
+        parameterUsage("         ", 96).c_str());
     for (const ParameterInfo& p : parameterInfo()) std::printf("  --%-16s %s\n", p.name, p.help);
-    std::printf("  --%-16s the paper as published, without motionseg's additions (docs/pipeline.md)\n"
-                "  --%-16s additions to leave out, comma-separated: %s\n",
-                "method paper", "without", additions.c_str());
+    std::printf(
+        "  --%-16s the paper as published, without motionseg's additions (docs/pipeline.md)\n"
+        "  --%-16s additions to leave out, comma-separated: %s\n",
+        "method paper", "without", additions.c_str());
     return 0;
   }
   SegmentedMotion run = loadAndSegment(args, "segment");
@@ -91,9 +92,10 @@ int commandSegment(const Args& args) {
 
 int commandEval(const Args& args) {
   if (args.has("help")) {
-    std::puts("usage: motionseg eval MOTION [--asf ASF] --labels TRUTH.csv [segment options]\n"
-              "prints {accuracy, precision, recall, k, k_true, cuts, true_cuts, correct_cuts, ...,\n"
-              "        initial:{the same for the CFSFDP segmentation}}");
+    std::puts(
+        "usage: motionseg eval MOTION [--asf ASF] --labels TRUTH.csv [segment options]\n"
+        "prints {accuracy, precision, recall, k, k_true, cuts, true_cuts, correct_cuts, ...,\n"
+        "        initial:{the same for the CFSFDP segmentation}}");
     return 0;
   }
   motionArgument(args, "eval");

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "args.h"
-#include "motionseg/io/bvh_writer.h"
 #include "motionseg/error.h"
 #include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/bvh_writer.h"
 #include "motionseg/io/motion_io.h"
 #include "motionseg/report/report_motion.h"
 #include "motionseg/report/report_segmentation.h"

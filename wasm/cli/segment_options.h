@@ -8,8 +8,8 @@
 
 #include "args.h"
 #include "motionseg/evaluation/metrics.h"
-#include "motionseg/model/motion.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/model/motion.h"
 #include "motionseg/segmentation/pipeline.h"
 
 namespace motionseg::cli {
@@ -26,8 +26,8 @@ ProgressFn progressBar(bool enabled);
 void finishProgressBar(bool enabled);
 
 // InputError(labelsPath, 0, ...) unless the labels end where the motion does.
-void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsPath,
-                              int frames, const std::string& motionPath);
+void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsPath, int frames,
+                              const std::string& motionPath);
 
 struct SegmentedMotion {
   Motion motion;
@@ -41,8 +41,7 @@ using MotionLoader = std::function<Motion(const std::string& motionPath, const s
 
 // Loads MOTION (--asf) with `load` and segments it with the parameters of the flags (checked
 // before the load, so a typo fails at once), drawing the progress bar with --progress.
-SegmentedMotion loadAndSegment(const Args& args, const char* command,
-                               const std::vector<std::string>& commandFlags = {},
+SegmentedMotion loadAndSegment(const Args& args, const char* command, const std::vector<std::string>& commandFlags = {},
                                const MotionLoader& load = loadMotionFiles);
 
 }  // namespace motionseg::cli

@@ -4,14 +4,12 @@
 
 import './styles.css';
 import { createWorkerClient } from './core/client';
-import { clampSpeed } from './app/playback';
 import { currentEntry, Store } from './app/store';
-import { fullView } from './app/timeline-model';
 import { EditingController } from './controllers/editing';
 import { ExportController } from './controllers/export';
 import { bindKeyboard } from './controllers/keys';
 import { LoadingController } from './controllers/loading';
-import { PlaybackController } from './controllers/playback';
+import { bindTransport, PlaybackController } from './controllers/playback';
 import { SegmentationController } from './controllers/segmentation';
 import { createStudio, element as $, errorMessage } from './controllers/studio';
 import { enableDrop, onFilesPicked } from './views/file-loading';
@@ -66,8 +64,7 @@ async function start(): Promise<void> {
     },
     await studio.client.describeParameters(),
   );
-  const plots = new TeachingPlots(
-    { decision: $('plot-decision'), weights: $('plot-weights'), similarity: $('plot-similarity'), energy: $('plot-energy'), cut: $('plot-cut'), space: $('plot-space') },
+  const plots = TeachingPlots.onPage(
     (frame) => store.set({ hoverFrame: frame }),
     (k) => {
       // As if the user had typed k into Clusters and pressed Run.
@@ -84,8 +81,7 @@ async function start(): Promise<void> {
   segmentation = new SegmentationController(studio, params);
   editing = new EditingController(studio, segmentation);
   loading = new LoadingController(studio, params, segmentation, await studio.client.fileKinds());
-  const inPlace = $<HTMLInputElement>('clips-in-place'), keepFormat = $<HTMLInputElement>('clips-keep-format');
-  exporting = new ExportController(studio, timeline, params, () => ({ inPlace: inPlace.checked, keepFormat: keepFormat.checked }));
+  exporting = new ExportController(studio, timeline, params);
 
   const click = (id: string, action: () => void) => $(id).addEventListener('click', action);
   onFilesPicked($<HTMLInputElement>('file-input'), (files) => serial(() => loading.openFiles(files)));
@@ -104,28 +100,7 @@ async function start(): Promise<void> {
   click('export-png', () => void exporting.png());
   click('export-clips', () => serial(() => exporting.clips()));
 
-  click('play', () => playback.toggle());
-  click('step-back', () => playback.stepBy(-1));
-  click('step-forward', () => playback.stepBy(1));
-  click('prev-cut', () => playback.jumpCut(-1));
-  click('next-cut', () => playback.jumpCut(1));
-  const speed = $<HTMLInputElement>('speed');
-  speed.addEventListener('input', () => {
-    const pb = store.state.playback;
-    playback.set({ ...pb, rate: Math.sign(pb.rate || 1) * clampSpeed(Number(speed.value)) });
-  });
-  const loop = $<HTMLInputElement>('loop');
-  loop.addEventListener('change', () => playback.set({ ...store.state.playback, loop: loop.checked }));
-  click('clear-range', () => playback.set({ ...store.state.playback, range: null }));
-  const follow = $<HTMLInputElement>('follow-root');
-  follow.addEventListener('change', () => {
-    viewer.setFollowRoot(follow.checked);
-    store.set({ followRoot: follow.checked });
-  });
-  click('reset-camera', () => viewer.resetCamera());
-  click('zoom-in', () => timeline.zoomBy(0.5));
-  click('zoom-out', () => timeline.zoomBy(2));
-  click('zoom-fit', () => store.set({ view: fullView(studio.frames()) }));
+  bindTransport(playback, viewer, timeline, studio);
   click('split', () => editing.split(store.state.playback.frame));
   click('snap-cuts', () => editing.snapToStillness());
   click('undo', () => editing.step('undo'));

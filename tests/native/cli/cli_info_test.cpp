@@ -15,7 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 std::string fixture(const std::string& name) {
   return (fs::path(__FILE__).parent_path().parent_path() / "fixtures" / name).string();
 }
@@ -71,7 +70,8 @@ TEST(CliInfo, AsfAmcInfoAndPositions) {
   ASSERT_EQ(doc.at("joints").size(), 3u);
   EXPECT_EQ(doc["joints"][2], (nlohmann::json{{"name", "lower"}, {"parent", 1}}));
 
-  const motionseg::test::CliOutput pos = run({"positions", fixture("tiny.amc"), "--asf", fixture("tiny.asf"), "--frame", "1"});
+  const motionseg::test::CliOutput pos =
+      run({"positions", fixture("tiny.amc"), "--asf", fixture("tiny.asf"), "--frame", "1"});
   ASSERT_EQ(pos.exit, 0) << pos.err;
   const auto p = nlohmann::json::parse(pos.out);
   expectPosition(p["joints"][0], "root", 1, 0, 0);
@@ -116,7 +116,7 @@ TEST(CliInfo, ArgumentErrors) {
 TEST(CliInfo, RealCmuFile) {
   MOTIONSEG_REQUIRE_DATA();
   const motionseg::test::CliOutput r = run({"info", motionseg::test::dataPath("cmu86_zhou_aca/86_09.amc"), "--asf",
-                     motionseg::test::dataPath("cmu86_zhou_aca/86.asf")});
+                                            motionseg::test::dataPath("cmu86_zhou_aca/86.asf")});
   ASSERT_EQ(r.exit, 0) << r.err;
   const auto info = nlohmann::json::parse(r.out);
   EXPECT_EQ(info.at("frames"), 4794);
@@ -125,7 +125,8 @@ TEST(CliInfo, RealCmuFile) {
   EXPECT_EQ(info["keyJoints"]["lhumerus"], "lhumerus");
   EXPECT_FALSE(info.contains("keyJointsError"));
 
-  const motionseg::test::CliOutput p = run({"positions", motionseg::test::dataPath("bvh11_cmu131/131_01.bvh"), "--frame", "993"});
+  const motionseg::test::CliOutput p =
+      run({"positions", motionseg::test::dataPath("bvh11_cmu131/131_01.bvh"), "--frame", "993"});
   ASSERT_EQ(p.exit, 0) << p.err;
   EXPECT_EQ(nlohmann::json::parse(p.out).at("joints").size(), 31u);
 }

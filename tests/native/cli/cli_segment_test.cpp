@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "motionseg/segmentation/parameters.h"
+#include "cli_run.h"
 #include "motionseg/error.h"
 #include "motionseg/report/report_motion.h"
 #include "motionseg/report/report_segmentation.h"
-#include "cli_run.h"
+#include "motionseg/segmentation/parameters.h"
 #include "test_data.h"
 
 using namespace motionseg;
@@ -118,9 +118,13 @@ TEST(Params, FromJsonRefusesWhatItCannotUse) {
   };
   EXPECT_NE(message({{"knn", 5}}).find("unknown parameter 'knn'"), std::string::npos);
   EXPECT_NE(message({{"knn", 5}}).find("method"), std::string::npos);  // among the known ones
-  EXPECT_NE(message({{"method", "fast"}}).find("method expects 'motionseg' or 'paper', got \"fast\""), std::string::npos);
+  EXPECT_NE(message({{"method", "fast"}}).find("method expects 'motionseg' or 'paper', got \"fast\""),
+            std::string::npos);
   EXPECT_NE(message({{"method", 1}}).find("method expects"), std::string::npos);
-  EXPECT_NE(message({{"without", "refine"}}).find("unknown addition 'refine' in without (known: context, k-checks, merges, windows, min-behaviour, refinement, splices)"), std::string::npos);
+  EXPECT_NE(message({{"without", "refine"}})
+                .find("unknown addition 'refine' in without (known: context, k-checks, merges, windows, min-behaviour, "
+                      "refinement, splices)"),
+            std::string::npos);
   EXPECT_NE(message({{"without", 3}}).find("without expects a list of additions"), std::string::npos);
   EXPECT_NE(message({{"k", 0}}).find("k must be in 1..100"), std::string::npos);
   EXPECT_NE(message({{"k", 2.5}}).find("k expects an integer"), std::string::npos);
@@ -221,8 +225,7 @@ TEST(CliSegment, EvalScoresTheSynthSample) {
   EXPECT_EQ(e["cluster_to_label"].size(), e["k"].get<std::size_t>());
   // Given the true number of behaviours, clean synthetic behaviours with exact truth must be
   // recovered far better than chance (1/8), and ACA must not undo the initial segmentation.
-  Output forced = run("eval '" + bvh + "' --labels '" + csv + "' --clusters " +
-                      std::to_string(e["k_true"].get<int>()));
+  Output forced = run("eval '" + bvh + "' --labels '" + csv + "' --clusters " + std::to_string(e["k_true"].get<int>()));
   ASSERT_EQ(forced.exit, 0) << forced.err;
   nlohmann::json f = nlohmann::json::parse(forced.out);
   EXPECT_GT(f["accuracy"].get<double>(), 0.6);
@@ -248,7 +251,8 @@ TEST(CliScore, ScoresACsvSegmentationLikeEval) {
   Output evaluated = run("eval '" + bvh + "' --labels '" + csv + "'");
   ASSERT_EQ(evaluated.exit, 0) << evaluated.err;
   const nlohmann::json s = nlohmann::json::parse(scored.out), e = nlohmann::json::parse(evaluated.out);
-  for (const char* key : {"accuracy", "precision", "recall", "k", "k_true", "cuts", "true_cuts", "correct_cuts", "labels"})
+  for (const char* key :
+       {"accuracy", "precision", "recall", "k", "k_true", "cuts", "true_cuts", "correct_cuts", "labels"})
     EXPECT_EQ(s[key], e[key]) << key;
   EXPECT_EQ(s["result_labels"].size(), s["k"].get<std::size_t>());
   // The truth against itself is perfect.
@@ -346,11 +350,13 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
       {"sequences",
        {{{"name", "file_pair"}, {"group", "pairs"}, {"motion", "synth.bvh"}, {"labels", "synth.csv"}},
         {{"name", "built_in"}, {"group", "synth"}, {"synth", {{"seed", 2}, {"frames", 1200}}}},
-        {{"name", "missing"}, {"group", "pairs"}, {"motion", "absent.bvh"}, {"labels", "synth.csv"}}}}}
-                                                       .dump();
+        {{"name", "missing"},
+         {"group", "pairs"},
+         {"motion", "absent.bvh"},
+         {"labels", "synth.csv"}}}}}.dump();
   // --data explicitly: $MOTIONSEG_DATA would otherwise take precedence over the manifest's.
-  Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" +
-                 scratch().string() + "' --out '" + (dir / "out").string() + "'");
+  Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + scratch().string() +
+                 "' --out '" + (dir / "out").string() + "'");
   ASSERT_EQ(o.exit, 0) << o.err;
   nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
   ASSERT_EQ(results["sequences"].size(), 3u);
@@ -388,9 +394,9 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   // The tables: the summary by group, the stages, the additions, every sequence.
   const std::string table = slurp(dir / "out" / "results.md");
   char summary[160];
-  std::snprintf(summary, sizeof summary, "| pairs | 1 | %.3f | %.3f | %.3f | %.3f | %.2f |", pair["final"]["accuracy"].get<double>(),
-                pair["final"]["precision"].get<double>(), pair["final"]["recall"].get<double>(),
-                pair["final"]["tolerant_accuracy"].get<double>(), error);
+  std::snprintf(summary, sizeof summary, "| pairs | 1 | %.3f | %.3f | %.3f | %.3f | %.2f |",
+                pair["final"]["accuracy"].get<double>(), pair["final"]["precision"].get<double>(),
+                pair["final"]["recall"].get<double>(), pair["final"]["tolerant_accuracy"].get<double>(), error);
   EXPECT_NE(table.find(summary), std::string::npos) << table;
   EXPECT_NE(table.find("| file_pair | pairs | 2400 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| missing | pairs | error: "), std::string::npos) << table;
@@ -404,7 +410,8 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
     EXPECT_TRUE(pair["without"][name].contains("accuracy")) << name;
     EXPECT_NE(table.find("| `" + name + "` |"), std::string::npos) << name;
   }
-  EXPECT_DOUBLE_EQ(groups["pairs"]["without"]["refinement"]["accuracy"].get<double>(), pair["aca"]["accuracy"].get<double>());
+  EXPECT_DOUBLE_EQ(groups["pairs"]["without"]["refinement"]["accuracy"].get<double>(),
+                   pair["aca"]["accuracy"].get<double>());
   EXPECT_NE(table.find("| all (the paper as published) |"), std::string::npos);
 
   // --quick: the scores alone, no variants; --group: one group's sequences.
@@ -424,10 +431,11 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
   const fs::path dir = scratch() / "join";
   fs::create_directories(dir);
   auto join = [](std::vector<std::string> cuts, bool blend) {
-    return nlohmann::json{{"asf", "hdm05_cuts_jointlearning/HDM_bd.asf"},
-                          {"cuts_csv", {"hdm05_cuts_jointlearning/cuts_labels.csv", "hdm05_cuts_extra/cuts_labels.csv"}},
-                          {"cuts", cuts},
-                          {"blend", blend}};
+    return nlohmann::json{
+        {"asf", "hdm05_cuts_jointlearning/HDM_bd.asf"},
+        {"cuts_csv", {"hdm05_cuts_jointlearning/cuts_labels.csv", "hdm05_cuts_extra/cuts_labels.csv"}},
+        {"cuts", cuts},
+        {"blend", blend}};
   };
   const std::vector<std::string> two = {"hdm05_cuts_jointlearning/HDM_bd_jogLeftCircle4StepsRstart_001_120.amc",
                                         "hdm05_cuts_extra/HDM_bd_squat1Reps_003_120.amc"};
@@ -437,8 +445,8 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
         {{"name", "blended"}, {"join", join(two, true)}},
         {{"name", "mixed_actors"},
          {"join", join({"hdm05_cuts_jointlearning/HDM_bd_squat1Reps_001_120.amc",
-                        "hdm05_cuts_jointlearning/HDM_bk_squat1Reps_013_120.amc"}, false)}}}}}
-                                                       .dump();
+                        "hdm05_cuts_jointlearning/HDM_bk_squat1Reps_013_120.amc"},
+                       false)}}}}}.dump();
   Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + test::sharedDataDir() +
                  "' --out '" + (dir / "out").string() + "' --export '" + (dir / "export").string() + "' --quick");
   ASSERT_EQ(o.exit, 0) << o.err;
@@ -460,7 +468,8 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
     return out;
   };
   // The second cut starts where the first ended, on the ground plane (Y is up).
-  const auto last = positions("as_they_are", 243), first = positions("as_they_are", 244), far = positions("as_they_are", 200);
+  const auto last = positions("as_they_are", 243), first = positions("as_they_are", 244),
+             far = positions("as_they_are", 200);
   EXPECT_NEAR(last[0].x(), first[0].x(), 1e-3);
   EXPECT_NEAR(last[0].z(), first[0].z(), 1e-3);
   EXPECT_GT(std::abs(far[0].x() - last[0].x()) + std::abs(far[0].z() - last[0].z()), 0.5);  // the jog does move
@@ -508,9 +517,10 @@ TEST(CliBench, JoinsWholeTakesWithTheirTruth) {
   std::ofstream(dir / "ab.csv") << "start_frame,end_frame,label,end_boundary_lo,end_boundary_hi\n"
                                    "1,1200,a,1150,1250\n1201,2400,b,2400,2400\n";
   std::ofstream(dir / "bc.csv") << "1,1000,b\n1001,2400,c\n";
-  std::ofstream(dir / "arm.bvh") << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition "
-                                    "Zposition Zrotation Xrotation Yrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\n"
-                                    "MOTION\nFrames: 2\nFrame Time: 0.0083333\n0 0 0 0 0 0\n0 0 0 0 0 0\n";
+  std::ofstream(dir / "arm.bvh")
+      << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition "
+         "Zposition Zrotation Xrotation Yrotation\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\n"
+         "MOTION\nFrames: 2\nFrame Time: 0.0083333\n0 0 0 0 0 0\n0 0 0 0 0 0\n";
   std::ofstream(dir / "arm.csv") << "1,2,x\n";
   auto take = [](const std::string& motion, const std::string& labels) {
     return nlohmann::json{{"motion", motion}, {"labels", labels}};
@@ -519,8 +529,11 @@ TEST(CliBench, JoinsWholeTakesWithTheirTruth) {
       {"sequences",
        {{{"name", "twice"}, {"takes", {take("synth.bvh", "takes/ab.csv"), take("synth.bvh", "takes/ab.csv")}}},
         {{"name", "goes_on"}, {"takes", {take("synth.bvh", "takes/ab.csv"), take("synth.bvh", "takes/bc.csv")}}},
-        {{"name", "other_skeleton"}, {"takes", {take("synth.bvh", "takes/ab.csv"), take("takes/arm.bvh", "takes/arm.csv")}}}}}}
-                                                       .dump();
+        {{"name", "other_skeleton"},
+         {"takes",
+          {take("synth.bvh", "takes/ab.csv"),
+           take("takes/arm.bvh",
+                "takes/arm.csv")}}}}}}.dump();
   Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + scratch().string() +
                  "' --out '" + (dir / "out").string() + "' --export '" + (dir / "export").string() + "'");
   ASSERT_EQ(o.exit, 0) << o.err;
@@ -535,6 +548,7 @@ TEST(CliBench, JoinsWholeTakesWithTheirTruth) {
   EXPECT_EQ(slurp(dir / "export" / "goes_on_labels.csv"),
             "start_frame,end_frame,label,end_boundary_lo,end_boundary_hi\n"
             "1,1200,a,1150,1250\n1201,3400,b,,\n3401,4800,c,,\n");
-  EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("skeleton or frame rate differs"), std::string::npos)
+  EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("skeleton or frame rate differs"),
+            std::string::npos)
       << results["sequences"][2].dump();
 }

@@ -3,21 +3,21 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <nlohmann/json.hpp>
 #include <string>
 
-#include "motionseg/io/bvh.h"
-#include "motionseg/io/bvh_writer.h"
-#include "motionseg/clips/clips.h"
-#include "motionseg/error.h"
-#include "motionseg/model/kinematics.h"
-#include "motionseg/evaluation/metrics.h"
-#include "motionseg/io/motion_io.h"
-#include "motionseg/synth/synth.h"
 #include "cli_run.h"
 #include "clip_checks.h"
+#include "motionseg/clips/clips.h"
+#include "motionseg/error.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/bvh.h"
+#include "motionseg/io/bvh_writer.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/model/kinematics.h"
+#include "motionseg/synth/synth.h"
 #include "test_data.h"
 
 namespace motionseg {
@@ -240,8 +240,7 @@ TEST(CutSourceText, RefusesAnotherTextAMotionWithoutOneAndBadRanges) {
 // decimals written, every line but the root's as it was, and the root's angles continuous.
 void expectPlacedInOwnFormat(const Motion& take, const std::string& text, const std::string& clipText,
                              const Motion& clip, int start, double positionTolerance) {
-  expectSamePositions(clip, extractClip(take, start, start + clip.frameCount, /*inPlace=*/true), 7,
-                      positionTolerance);
+  expectSamePositions(clip, extractClip(take, start, start + clip.frameCount, /*inPlace=*/true), 7, positionTolerance);
   // Every byte outside the root's values is the take's: each line of the clip, with the root's
   // values taken out, is a line of the take with its own taken out.
   const int rootValues = int(take.source.rootChannels.size());
@@ -326,7 +325,8 @@ TEST(CutSourceText, InPlaceFindsAnAmcRootNamedBeforeAVerticalTab) {
   const std::string& asfPath = cmu8601().asfPath;
   const std::string& asfText = cmu8601().asfText;
   std::string text = cmu8601().text;
-  for (std::size_t at = text.find("\nroot "); at != std::string::npos; at = text.find("\nroot ", at)) text[at + 5] = '\v';
+  for (std::size_t at = text.find("\nroot "); at != std::string::npos; at = text.find("\nroot ", at))
+    text[at + 5] = '\v';
   const Motion take = loadMotion(text, "take.amc", asfText, asfPath);
   const std::string clipText = cutSourceText(take, text, 100, 400, /*inPlace=*/true);
   const Motion clip = loadMotion(clipText, "clip.amc", asfText, asfPath);
@@ -343,7 +343,8 @@ TEST(CutSourceText, InPlaceNeedsARootItCanTurnAndMove) {
     cutSourceText(take, text, 0, 2, true);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("rotations-only.bvh:0: the root's channels cannot turn and move it"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("rotations-only.bvh:0: the root's channels cannot turn and move it"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -427,8 +428,8 @@ TEST(ClipsCommand, KeepFormatCopiesTheTakesLinesAndTheAsf) {
   FILE* file = std::fopen(labels.c_str(), "wb");
   std::fputs("start_frame,end_frame,label\n1,1020,walk\n1021,2160,look around\n2161,4794,clap\n", file);
   std::fclose(file);
-  const Output o = run("clips '" + amcPath + "' --asf '" + asfPath + "' --labels '" + labels.string() +
-                       "' --out '" + out.string() + "' --keep-format");
+  const Output o = run("clips '" + amcPath + "' --asf '" + asfPath + "' --labels '" + labels.string() + "' --out '" +
+                       out.string() + "' --keep-format");
   ASSERT_EQ(o.exit, 0) << o.err;
   const nlohmann::json doc = nlohmann::json::parse(o.out);
   EXPECT_TRUE(doc["keep_format"].get<bool>());
@@ -449,8 +450,8 @@ TEST(ClipsCommand, ExplainsBadArguments) {
   Output o = run("clips " + take);
   EXPECT_EQ(o.exit, 2);
   EXPECT_EQ(o.err, "arguments:0: missing --out\n");
-  o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --labels '" +
-          sampleOnDisk("csv").string() + "' --k 3");
+  o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --labels '" + sampleOnDisk("csv").string() +
+          "' --k 3");
   EXPECT_EQ(o.exit, 2);
   EXPECT_NE(o.err.find("segmentation options do not apply"), std::string::npos) << o.err;
   const fs::path shortCsv = scratch() / "clips-short.csv";

@@ -65,8 +65,7 @@ TEST(Labels, ErrorsNameFileLineAndExpectation) {
   EXPECT_EQ(errorOf(""), "t.csv:0: expected at least one row start_frame,end_frame,label");
   EXPECT_NE(errorOf("start,stop,what\n1,2,a\n").find("t.csv:1: expected a header"), std::string::npos);
   EXPECT_NE(errorOf("1,2,a\n3,x,b\n").find("t.csv:2: expected an integer end_frame"), std::string::npos);
-  EXPECT_NE(errorOf("1,2,a\n3,2,b\n").find("t.csv:2: end_frame 2 is before start_frame 3"),
-            std::string::npos);
+  EXPECT_NE(errorOf("1,2,a\n3,2,b\n").find("t.csv:2: end_frame 2 is before start_frame 3"), std::string::npos);
   EXPECT_NE(errorOf("2,5,a\n").find("t.csv:1: the first segment must start at frame 1"), std::string::npos);
   EXPECT_NE(errorOf("1,5,a\n7,9,b\n").find("t.csv:2: segment starts at frame 7 but the previous one ends at 5"),
             std::string::npos);
@@ -76,8 +75,7 @@ TEST(Labels, ErrorsNameFileLineAndExpectation) {
   EXPECT_NE(errorOf("1,5,\"open\n").find("t.csv:1: unterminated"), std::string::npos);
   EXPECT_NE(errorOf("0,5,a\n").find("outside 1.."), std::string::npos);
   EXPECT_NE(errorOf("1,99999999999999999999,a\n").find("t.csv:1:"), std::string::npos);
-  EXPECT_NE(errorOf("start_frame,end_frame,label,end_boundary_lo\n1,2,a,1\n").find("together"),
-            std::string::npos);
+  EXPECT_NE(errorOf("start_frame,end_frame,label,end_boundary_lo\n1,2,a,1\n").find("together"), std::string::npos);
   // Found by fuzzing: converting these to an integer frame was undefined behaviour.
   EXPECT_NE(errorOf("1,nan,a\n").find("t.csv:1: expected an integer end_frame"), std::string::npos);
   EXPECT_NE(errorOf("1,1e300,a\n").find("t.csv:1: expected an integer end_frame"), std::string::npos);
@@ -99,8 +97,8 @@ TEST(Labels, LoneCarriageReturnsEndRowsAndQuotesAreLinear) {
 }
 
 TEST(Labels, WriteThenParseRoundTrips) {
-  std::vector<TruthSegment> truth = {{0, 10, "walk", -1, -1}, {10, 30, "say \"hi\", then", -1, -1},
-                                     {30, 31, "x", -1, -1}};
+  std::vector<TruthSegment> truth = {
+      {0, 10, "walk", -1, -1}, {10, 30, "say \"hi\", then", -1, -1}, {30, 31, "x", -1, -1}};
   std::string csv = writeLabelsCsv(truth);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "start_frame,end_frame,label");
   EXPECT_EQ(csv.substr(csv.find('\n') + 1, 8), "1,10,wal");
@@ -130,8 +128,8 @@ TEST(Labels, SharedDataFiles) {
   auto zhou05 = parseLabelsCsv(readFile(test::dataPath("cmu86_zhou_aca/86_05_zhou.csv")), "86_05_zhou.csv");
   EXPECT_EQ(zhou05[3].endCutLo, 3840);
   for (const char* name : {"13_29", "13_30", "13_31"}) {
-    auto mocap6 = parseLabelsCsv(
-        readFile(test::dataPath(std::string("mocap6_fox_hughes/") + name + "_labels_120fps.csv")), name);
+    auto mocap6 =
+        parseLabelsCsv(readFile(test::dataPath(std::string("mocap6_fox_hughes/") + name + "_labels_120fps.csv")), name);
     EXPECT_GE(mocap6.size(), 5u);
     EXPECT_EQ(mocap6[0].start, 0);
   }

@@ -64,7 +64,7 @@ TEST(Hungarian, MoreRowsThanColumnsLeavesRowsOut) {
 
 TEST(Hungarian, MoreColumnsThanRows) {
   std::vector<double> gain = {3, 10, 2,  //
-                              1, 9, 0};
+                              1, 9,  0};
   auto assignment = maximumAssignment(gain, 2, 3);
   EXPECT_EQ(totalGain(gain, 3, assignment), 12);  // 10 + 1 or 3 + 9
   EXPECT_NE(assignment[0], assignment[1]);
@@ -193,7 +193,9 @@ TEST(Evaluate, TolerantAccuracyLeavesTransitionsOutAndMapsClustersToTheirMajorit
   truth[0].endCutHi = 112;
   Scores ranged = evaluate({{0, 110, 0}, {110, 200, 1}, {200, 300, 0}}, truth, 300, 120);
   EXPECT_DOUBLE_EQ(ranged.tolerantAccuracy, 1.0);  // frames [95, 112) are left out
-  EXPECT_DOUBLE_EQ(evaluate({{0, 110, 0}, {110, 200, 1}, {200, 300, 0}}, truthOf({{100, "walk"}, {200, "jump"}, {300, "walk"}}), 300, 120).tolerantAccuracy,
+  EXPECT_DOUBLE_EQ(evaluate({{0, 110, 0}, {110, 200, 1}, {200, 300, 0}},
+                            truthOf({{100, "walk"}, {200, "jump"}, {300, "walk"}}), 300, 120)
+                       .tolerantAccuracy,
                    290.0 / 300);
 }
 
@@ -252,7 +254,8 @@ TEST(Evaluate, CutOffsetsToTheNearestReportedCutWhateverTheWindows) {
   EXPECT_EQ(s.trueCutOffsets, (std::vector<int>{10, -100, -10}));
   EXPECT_DOUBLE_EQ(s.medianCutError, 0.1);
   // An even count takes the mean of the middle two: |0|, |+30| -> 15 frames at 60 fps.
-  Scores even = evaluate({{0, 90, 0}, {90, 230, 1}, {230, 400, 2}}, truthOf({{90, "a"}, {200, "b"}, {400, "c"}}), 400, 60);
+  Scores even =
+      evaluate({{0, 90, 0}, {90, 230, 1}, {230, 400, 2}}, truthOf({{90, "a"}, {200, "b"}, {400, "c"}}), 400, 60);
   EXPECT_EQ(even.trueCutOffsets, (std::vector<int>{0, 30}));
   EXPECT_DOUBLE_EQ(even.medianCutError, 0.25);
   // No reported cut: nothing to measure.

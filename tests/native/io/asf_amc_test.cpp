@@ -5,10 +5,10 @@
 #include <cmath>
 #include <string>
 
-#include "motionseg/io/asf_amc.h"
 #include "motionseg/error.h"
-#include "motionseg/model/kinematics.h"
+#include "motionseg/io/asf_amc.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/model/kinematics.h"
 
 using namespace motionseg;
 
@@ -75,8 +75,8 @@ Eigen::Quaterniond rot(double degrees, int axis) {
 }
 
 void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tolerance = 1e-9) {
-  EXPECT_NEAR((actual - expected).norm(), 0.0, tolerance) << "actual " << actual.transpose()
-                                                          << " expected " << expected.transpose();
+  EXPECT_NEAR((actual - expected).norm(), 0.0, tolerance)
+      << "actual " << actual.transpose() << " expected " << expected.transpose();
 }
 
 }  // namespace
@@ -132,7 +132,8 @@ TEST(AsfAmc, RotationIsAxisConjugatedDofRotation) {
   forwardKinematics(m, 0, pose);
   // Every bone keeps its length in every pose.
   for (int j = 1; j < m.jointCount(); ++j)
-    EXPECT_NEAR((pose.tips[std::size_t(j)] - pose.origins[std::size_t(j)]).norm(), m.joints[std::size_t(j)].tip.norm(), 1e-12);
+    EXPECT_NEAR((pose.tips[std::size_t(j)] - pose.origins[std::size_t(j)]).norm(), m.joints[std::size_t(j)].tip.norm(),
+                1e-12);
 }
 
 TEST(AsfAmc, AxisOrderXyzMeansXFirst) {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <string>
 
-#include "motionseg/io/bvh.h"
 #include "motionseg/error.h"
-#include "motionseg/model/kinematics.h"
+#include "motionseg/io/bvh.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/model/kinematics.h"
 
 using namespace motionseg;
 
@@ -58,8 +58,8 @@ Eigen::Quaterniond degrees(double angle, const Eigen::Vector3d& axis) {
 }
 
 void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tolerance = 1e-9) {
-  EXPECT_NEAR((actual - expected).norm(), 0.0, tolerance) << "actual " << actual.transpose()
-                                                          << " expected " << expected.transpose();
+  EXPECT_NEAR((actual - expected).norm(), 0.0, tolerance)
+      << "actual " << actual.transpose() << " expected " << expected.transpose();
 }
 
 }  // namespace
@@ -133,11 +133,12 @@ Frame Time: 0.01
 }
 
 TEST(Bvh, RootWithoutPositionChannelsAndJointWithThem) {
-  const char* text = "HIERARCHY\n"
-                     "ROOT r\n{\n OFFSET 1 2 3\n CHANNELS 3 Yrotation Xrotation Zrotation\n"
-                     " JOINT slider\n {\n  OFFSET 0 4 0\n  CHANNELS 4 Yposition Xrotation Yrotation Zrotation\n"
-                     "  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\n"
-                     "MOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0 7.5 0 0 0\n";
+  const char* text =
+      "HIERARCHY\n"
+      "ROOT r\n{\n OFFSET 1 2 3\n CHANNELS 3 Yrotation Xrotation Zrotation\n"
+      " JOINT slider\n {\n  OFFSET 0 4 0\n  CHANNELS 4 Yposition Xrotation Yrotation Zrotation\n"
+      "  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0 7.5 0 0 0\n";
   const Motion m = parseBvh(text, "slider.bvh");
   expectNear(m.translation(0, 0), {1, 2, 3});    // the root keeps its OFFSET
   expectNear(m.translation(0, 1), {0, 7.5, 0});  // Yposition replaces y only
@@ -155,9 +156,9 @@ TEST(Bvh, CrlfTabsNamesWithSpacesAndGluedValues) {
   EXPECT_EQ(m.frameCount, 3);
   EXPECT_EQ(m.fps, 30.0);
   expectNear(m.translation(2, 0), {7, 8, 9});
-  const Motion glued = parseBvh(
-      "HIERARCHY\nROOT a {\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nMOTION\nFrames:2\nFrame Time:0.5\n1\n2\n",
-      "glued.bvh");
+  const Motion glued =
+      parseBvh("HIERARCHY\nROOT a {\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nMOTION\nFrames:2\nFrame Time:0.5\n1\n2\n",
+               "glued.bvh");
   EXPECT_EQ(glued.frameCount, 2);
   EXPECT_EQ(glued.fps, 2.0);
 }
@@ -165,8 +166,7 @@ TEST(Bvh, CrlfTabsNamesWithSpacesAndGluedValues) {
 TEST(Bvh, DeepHierarchy) {
   // 200 nested joints: the reader keeps its own stack, so depth is not limited by recursion.
   std::string text = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
-  for (int i = 1; i < 200; ++i)
-    text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\n";
+  for (int i = 1; i < 200; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\n";
   text += "End Site\n{\nOFFSET 0 1 0\n}\n";
   for (int i = 0; i < 200; ++i) text += "}\n";
   text += "MOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0";
@@ -181,8 +181,8 @@ TEST(Bvh, DeepHierarchy) {
 }
 
 TEST(Bvh, ZeroFramesAndNonIntegralRate) {
-  const Motion m = parseBvh("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 0\n}\nMOTION\nFrames: 0\nFrame Time: 0.0123\n",
-                            "empty.bvh");
+  const Motion m = parseBvh(
+      "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 0\n}\nMOTION\nFrames: 0\nFrame Time: 0.0123\n", "empty.bvh");
   EXPECT_EQ(m.frameCount, 0);
   EXPECT_TRUE(m.rotations.empty());
   EXPECT_NEAR(m.fps, 1.0 / 0.0123, 1e-9);  // not near an integer: kept as is
@@ -190,16 +190,26 @@ TEST(Bvh, ZeroFramesAndNonIntegralRate) {
 }
 
 TEST(Bvh, LeadingByteOrderMarkIsAccepted) {
-  const Motion m = parseBvh("\xEF\xBB\xBFHIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\n"
-                            "MOTION\nFrames: 1\nFrame Time: 0.01\n90\n",
-                            "bom.bvh");
+  const Motion m = parseBvh(
+      "\xEF\xBB\xBFHIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.01\n90\n",
+      "bom.bvh");
   EXPECT_EQ(m.frameCount, 1);
 }
 
 TEST(Bvh, NumbersAreReadExactly) {
   // The fast number path must agree with strtod, bit for bit, including long mantissas.
-  const char* values[] = {"0.1", "-10.2994", "1.39149e-015", "-8.2795950000000005", "537.69600000000003",
-                          "12345678.9012345678901234", "999999999.99999999", ".5", "5.", "-0", "1e-300"};
+  const char* values[] = {"0.1",
+                          "-10.2994",
+                          "1.39149e-015",
+                          "-8.2795950000000005",
+                          "537.69600000000003",
+                          "12345678.9012345678901234",
+                          "999999999.99999999",
+                          ".5",
+                          "5.",
+                          "-0",
+                          "1e-300"};
   for (const char* v : values) {
     const std::string text = std::string("HIERARCHY\nROOT a\n{\nOFFSET ") + v +
                              " 0 0\nCHANNELS 1 Yposition\n}\nMOTION\nFrames: 1\nFrame Time: 1\n0\n";
@@ -210,10 +220,14 @@ TEST(Bvh, NumbersAreReadExactly) {
 
 TEST(Bvh, Latin1NamesBecomeUtf8) {
   // "Hüfte" written in Latin-1 by an old exporter; valid UTF-8 names are kept byte for byte.
-  const Motion m = parseBvh("HIERARCHY\nROOT H\xFC" "fte\n{\nOFFSET 0 0 0\nCHANNELS 0\n"
-                            "JOINT \xE8\x85\xB0\n{\nOFFSET 0 1 0\nCHANNELS 0\n}\n}\nMOTION\nFrames: 0\nFrame Time: 0.01\n",
-                            "latin1.bvh");
-  EXPECT_EQ(m.joints[0].name, "H\xC3\xBC" "fte");
+  const Motion m = parseBvh(
+      "HIERARCHY\nROOT H\xFC"
+      "fte\n{\nOFFSET 0 0 0\nCHANNELS 0\n"
+      "JOINT \xE8\x85\xB0\n{\nOFFSET 0 1 0\nCHANNELS 0\n}\n}\nMOTION\nFrames: 0\nFrame Time: 0.01\n",
+      "latin1.bvh");
+  EXPECT_EQ(m.joints[0].name,
+            "H\xC3\xBC"
+            "fte");
   EXPECT_EQ(m.joints[1].name, "\xE8\x85\xB0");
 }
 
@@ -222,7 +236,8 @@ TEST(Bvh, MessagesEscapeControlBytes) {
     parseBvh("HIERARCHY\nROOT a\x01\x1B[31m\n{\nOFFSET 0 0 0\nCHANNELS 0\n}\nROOT b\n", "esc.bvh");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "esc.bvh:7: a second ROOT: files with several skeletons are not supported (one ROOT per file)");
+    EXPECT_EQ(std::string(e.what()),
+              "esc.bvh:7: a second ROOT: files with several skeletons are not supported (one ROOT per file)");
   }
   try {
     parseBvh("HIERARCHY\nROOT a\x01\x1B[31m\n{\nCHANNELS 0\n}\n", "esc.bvh");

@@ -70,7 +70,9 @@ TEST(FixedLog, AgreesWithTheCLibraryToAFewUnitsInTheLastPlace) {
   EXPECT_LT(worst, 4.0) << "worst relative error in units of epsilon";
   // Near 1, where log is small, the absolute error is what counts.
   for (double x : {1.0, 1 + 1e-12, 1 - 1e-12, 0.999, 1.001, 0.7071067811865476, 1.414213562373095})
-    EXPECT_NEAR(fixedLog(x), std::log(x), 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(std::log(x)))) << x;
+    EXPECT_NEAR(fixedLog(x), std::log(x),
+                4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(std::log(x))))
+        << x;
   EXPECT_EQ(fixedLog(1.0), 0.0);
   EXPECT_TRUE(std::isinf(fixedLog(0.0)) && fixedLog(0.0) < 0);
   EXPECT_TRUE(std::isnan(fixedLog(-1.0)));
@@ -89,7 +91,8 @@ TEST(FixedAtan2, HandlesAxesSignsAndSpecialValues) {
   EXPECT_TRUE(std::isnan(fixedAtan2(1.0, std::nan(""))));
   // The reduction's seams (t = tan(k pi/24) for odd k) meet without a step.
   for (double t : {0.13165249758739585, 0.41421356237309503, 0.76732698797895998})
-    for (double d : {-1e-16, 0.0, 1e-16}) EXPECT_NEAR(fixedAtan2(t + d, 1.0), std::atan2(t + d, 1.0), 4 * std::numeric_limits<double>::epsilon() * t);
+    for (double d : {-1e-16, 0.0, 1e-16})
+      EXPECT_NEAR(fixedAtan2(t + d, 1.0), std::atan2(t + d, 1.0), 4 * std::numeric_limits<double>::epsilon() * t);
 }
 
 // The same rotation, q or -q.
@@ -108,7 +111,8 @@ TEST(FixedEulerAngles, RecomposesEveryOrderIncludingTheGimbal) {
                           fixedAxisRotation(o[2], a[2]));
     };
     for (int n = 0; n < 2000; ++n) {
-      const Eigen::Quaterniond q = Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random)).normalized();
+      const Eigen::Quaterniond q =
+          Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random)).normalized();
       const Eigen::Vector3d a = fixedEulerAngles(q, o[0], o[1], o[2]);
       ASSERT_LE(std::abs(a[1]), kPiForTests / 2 + 1e-15);
       ASSERT_LT(rotationDistance(compose(a), q), 1e-13) << n;

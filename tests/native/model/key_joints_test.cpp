@@ -45,8 +45,11 @@ Motion skeleton(const std::vector<Bone>& bones) {
 Motion humanoid(const std::vector<std::string>& n) {
   // n: hips, spine, chest, neck, head, then per side (L then R): collar, upper, fore, hand,
   // finger, hip, thigh, shin, foot, toe  -> 5 + 2 * 10 = 25 names.
-  std::vector<Bone> bones = {{n[0], "", {0, 10, 0}}, {n[1], n[0], {0, 1, 0}}, {n[2], n[1], {0, 3, 0}},
-                             {n[3], n[2], {0, 3, 0}}, {n[4], n[3], {0, 1, 0}}};
+  std::vector<Bone> bones = {{n[0], "", {0, 10, 0}},
+                             {n[1], n[0], {0, 1, 0}},
+                             {n[2], n[1], {0, 3, 0}},
+                             {n[3], n[2], {0, 3, 0}},
+                             {n[4], n[3], {0, 1, 0}}};
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? 1.0 : -1.0;  // left is +x
     const auto& k = [&](int i) { return n[std::size_t(5 + side * 10 + i)]; };
@@ -81,8 +84,8 @@ std::string keyName(const Motion& m, const KeyJoints& keys, int k) {
 
 TEST(KeyJoints, CmuBvhAndMixamoLeftShoulderIsTheClavicle) {
   const Motion m = humanoid(names("mixamorig:", {"Hips", "Spine", "Spine1", "Neck", "Head"},
-                                  {"LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand", "LeftHandIndex1",
-                                   "LHipJoint", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase"},
+                                  {"LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand", "LeftHandIndex1", "LHipJoint",
+                                   "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase"},
                                   {"RightShoulder", "RightArm", "RightForeArm", "RightHand", "RightHandIndex1",
                                    "RHipJoint", "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase"}));
   const KeyJoints keys = resolveKeyJoints(m);
@@ -96,10 +99,10 @@ TEST(KeyJoints, CmuBvhAndMixamoLeftShoulderIsTheClavicle) {
 
 TEST(KeyJoints, ThreeDsMaxLeftShoulderIsTheUpperArm) {
   const Motion m = humanoid(names("", {"Hips", "Chest", "Chest2", "Neck", "Head"},
-                                  {"LeftCollar", "LeftShoulder", "LeftElbow", "LeftWrist", "lhand",
-                                   "LHipJoint", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe"},
-                                  {"RightCollar", "RightShoulder", "RightElbow", "RightWrist", "rhand",
-                                   "RHipJoint", "RightHip", "RightKnee", "RightAnkle", "RightToe"}));
+                                  {"LeftCollar", "LeftShoulder", "LeftElbow", "LeftWrist", "lhand", "LHipJoint",
+                                   "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe"},
+                                  {"RightCollar", "RightShoulder", "RightElbow", "RightWrist", "rhand", "RHipJoint",
+                                   "RightHip", "RightKnee", "RightAnkle", "RightToe"}));
   const KeyJoints keys = resolveKeyJoints(m);
   EXPECT_EQ(keyName(m, keys, 0), "LeftShoulder");
   EXPECT_EQ(keyName(m, keys, 1), "LeftElbow");
@@ -110,11 +113,10 @@ TEST(KeyJoints, ThreeDsMaxLeftShoulderIsTheUpperArm) {
 }
 
 TEST(KeyJoints, CmuAsfNamesAndLooseMatching) {
-  const Motion m = humanoid(names("", {"root", "lowerback", "thorax", "lowerneck", "head"},
-                                  {"lclavicle", "LHumerus", "l_radius", "L-Wrist", "lhand", "lhipjoint",
-                                   "lfemur", "ltibia", "lfoot", "ltoes"},
-                                  {"rclavicle", "rhumerus", "rradius", "rwrist", "rhand", "rhipjoint",
-                                   "rfemur", "rtibia", "rfoot", "rtoes"}));
+  const Motion m = humanoid(names(
+      "", {"root", "lowerback", "thorax", "lowerneck", "head"},
+      {"lclavicle", "LHumerus", "l_radius", "L-Wrist", "lhand", "lhipjoint", "lfemur", "ltibia", "lfoot", "ltoes"},
+      {"rclavicle", "rhumerus", "rradius", "rwrist", "rhand", "rhipjoint", "rfemur", "rtibia", "rfoot", "rtoes"}));
   const KeyJoints keys = resolveKeyJoints(m);
   EXPECT_EQ(keyName(m, keys, 0), "LHumerus");
   EXPECT_EQ(keyName(m, keys, 1), "l_radius");
@@ -129,16 +131,16 @@ TEST(KeyJoints, TopologyFallbackAgreesWithTheAnatomy) {
   const Motion m = humanoid(n);
   const KeyJoints keys = resolveKeyJoints(m);
   const char* expected[12] = {"x1", "x2", "x3", "x11", "x12", "x13", "x6", "x7", "x8", "x16", "x17", "x18"};
-  for (int k = 0; k < kKeyJointCount; ++k) EXPECT_EQ(keyName(m, keys, k), expected[k]) << kKeyJointNames[std::size_t(k)];
+  for (int k = 0; k < kKeyJointCount; ++k)
+    EXPECT_EQ(keyName(m, keys, k), expected[k]) << kKeyJointNames[std::size_t(k)];
 }
 
 TEST(KeyJoints, IncompleteSchemeFallsBackToTopology) {
   // CMU names with the left wrist renamed: the name scheme is incomplete, topology decides.
-  const Motion m = humanoid(names("", {"root", "lowerback", "thorax", "lowerneck", "head"},
-                                  {"lclavicle", "lhumerus", "lradius", "carpus", "lhand", "lhipjoint",
-                                   "lfemur", "ltibia", "lfoot", "ltoes"},
-                                  {"rclavicle", "rhumerus", "rradius", "rwrist", "rhand", "rhipjoint",
-                                   "rfemur", "rtibia", "rfoot", "rtoes"}));
+  const Motion m = humanoid(names(
+      "", {"root", "lowerback", "thorax", "lowerneck", "head"},
+      {"lclavicle", "lhumerus", "lradius", "carpus", "lhand", "lhipjoint", "lfemur", "ltibia", "lfoot", "ltoes"},
+      {"rclavicle", "rhumerus", "rradius", "rwrist", "rhand", "rhipjoint", "rfemur", "rtibia", "rfoot", "rtoes"}));
   const KeyJoints keys = resolveKeyJoints(m);
   EXPECT_EQ(keyName(m, keys, 2), "carpus");
   EXPECT_EQ(keyName(m, keys, 0), "lhumerus");

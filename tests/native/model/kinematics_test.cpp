@@ -3,14 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
-#include <stdexcept>
 
 #include "motionseg/io/asf_amc.h"
 #include "motionseg/io/bvh.h"
-#include "motionseg/model/kinematics.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/model/kinematics.h"
 
 using namespace motionseg;
 
@@ -19,8 +19,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tolerance = 1e-9) {
-  EXPECT_NEAR((actual - expected).norm(), 0.0, tolerance) << "actual " << actual.transpose()
-                                                          << " expected " << expected.transpose();
+  EXPECT_NEAR((actual - expected).norm(), 0.0, tolerance)
+      << "actual " << actual.transpose() << " expected " << expected.transpose();
 }
 
 // root at (x, y, z) with rotation channels `order`; arm offset (1,0,0) rotating about
@@ -28,8 +28,8 @@ void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, 
 std::string armBvh(const std::string& rootChannels, const std::string& armChannels, const std::string& frame) {
   return "HIERARCHY\nROOT root\n{\n  OFFSET 0 0 0\n  CHANNELS " + rootChannels +
          "\n  JOINT arm\n  {\n    OFFSET 1 0 0\n    CHANNELS " + armChannels +
-         "\n    End Site\n    {\n      OFFSET 1 0 0\n    }\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.01\n" +
-         frame + "\n";
+         "\n    End Site\n    {\n      OFFSET 1 0 0\n    }\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.01\n" + frame +
+         "\n";
 }
 
 }  // namespace
@@ -112,7 +112,8 @@ TEST(Kinematics, RestHeightAndReuseOfStorage) {
 TEST(Kinematics, RotationsMatchTheLibraryTrigonometryClosely) {
   // The loaders build rotations with their own fixed-order sine/cosine (so native and WASM agree
   // bit for bit); it must agree with the C library to within a few ulp over the angles files use.
-  std::string text = "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Zrotation\n}\nMOTION\nFrames: 3893\nFrame Time: 0.01\n";
+  std::string text =
+      "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Zrotation\n}\nMOTION\nFrames: 3893\nFrame Time: 0.01\n";
   std::vector<double> angles;
   for (int i = 0; i < 3893; ++i) angles.push_back(-720.0 + 0.37 * i);
   for (double a : angles) text += std::to_string(a) + "\n";

@@ -9,8 +9,8 @@
 namespace motionseg::test {
 
 // dist^2 of segment [start, end) to the mean of `cluster` in `centres` (Eq. 15), with segmentDtak.
-inline double distanceToMean(const FrameKernel& kernel, const std::vector<double>& weights, int start,
-                             int end, const std::vector<Segment>& centres, int cluster) {
+inline double distanceToMean(const FrameKernel& kernel, const std::vector<double>& weights, int start, int end,
+                             const std::vector<Segment>& centres, int cluster) {
   double cross = 0, within = 0;
   int members = 0;
   for (const auto& a : centres) {

@@ -116,7 +116,8 @@ TEST(Aca, DynamicProgrammeEqualsBruteForce) {
     EXPECT_NEAR(step.objective, bruteBest, 1e-9) << "trial " << trial << " n " << n;
     // The reported segmentation really has the reported objective.
     double check = 0;
-    for (const auto& s : step.segments) check += test::distanceToMean(kernel, weights, s.start, s.end, centres, s.cluster);
+    for (const auto& s : step.segments)
+      check += test::distanceToMean(kernel, weights, s.start, s.end, centres, s.cluster);
     EXPECT_NEAR(check, step.objective, 1e-9);
   }
 }
@@ -155,7 +156,8 @@ TEST(Aca, EnergyNeverRisesOnRandomData) {
     ASSERT_EQ(result.trace.size(), result.energy.size());
     for (std::size_t i = 0; i < result.trace.size(); ++i) {
       expectPartition(result.trace[i], n, options.nmin, options.nmax);
-      EXPECT_NEAR(acaEnergy(kernel, weights, result.trace[i]), result.energy[i], 1e-9) << "seed " << seed << " entry " << i;
+      EXPECT_NEAR(acaEnergy(kernel, weights, result.trace[i]), result.energy[i], 1e-9)
+          << "seed " << seed << " entry " << i;
     }
     ASSERT_EQ(result.trace.back().size(), result.segments.size());
     for (std::size_t i = 0; i < result.segments.size(); ++i) {
@@ -212,8 +214,7 @@ TEST(Aca, DeterministicAndIndependentOfProgress) {
   AcaOptions options;
   options.nmax = 25;
   std::vector<double> seen;
-  AcaResult a = alignedClusterAnalysis(kernel, {}, chunks(200, 17, 3), options,
-                                       [&](double f) { seen.push_back(f); });
+  AcaResult a = alignedClusterAnalysis(kernel, {}, chunks(200, 17, 3), options, [&](double f) { seen.push_back(f); });
   AcaResult b = alignedClusterAnalysis(kernel, {}, chunks(200, 17, 3), options);
   ASSERT_EQ(a.segments.size(), b.segments.size());
   for (std::size_t i = 0; i < a.segments.size(); ++i) {
@@ -291,7 +292,8 @@ TEST(Aca, DegenerateInputs) {
   frames.nmax = 1;
   AcaResult perFrame = alignedClusterAnalysis(kernel, {}, chunks(25, 5, 2), frames);
   ASSERT_EQ(perFrame.segments.size(), 25u);
-  for (std::size_t i = 1; i < perFrame.energy.size(); ++i) EXPECT_LE(perFrame.energy[i], perFrame.energy[i - 1] + 1e-12);
+  for (std::size_t i = 1; i < perFrame.energy.size(); ++i)
+    EXPECT_LE(perFrame.energy[i], perFrame.energy[i - 1] + 1e-12);
   // Bad input is refused, not guessed at.
   EXPECT_THROW(alignedClusterAnalysis(kernel, {}, {{0, 20, 0}}, options), std::invalid_argument);
   EXPECT_THROW(alignedClusterAnalysis(kernel, {}, {{0, 10, 0}, {12, 25, 0}}, options), std::invalid_argument);
@@ -313,8 +315,8 @@ TEST(Aca, TimeOnAThousandReducedFrames) {
   auto begin = std::chrono::steady_clock::now();
   AcaResult result = alignedClusterAnalysis(kernel, weights, chunks(n, 40, 5), options);
   double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-  std::printf("ACA n=%d nmax=%d: %d iterations, %.1f ms (%.1f ms per iteration)\n", n, options.nmax,
-              result.iterations, ms, ms / std::max(1, result.iterations));
+  std::printf("ACA n=%d nmax=%d: %d iterations, %.1f ms (%.1f ms per iteration)\n", n, options.nmax, result.iterations,
+              ms, ms / std::max(1, result.iterations));
   expectPartition(result.segments, n, 1, 60);
   EXPECT_LT(ms / std::max(1, result.iterations), 400.0);
 }

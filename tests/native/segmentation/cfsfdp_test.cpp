@@ -133,11 +133,11 @@ TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   const std::vector<double> w = {1.0, 0.9, 0.8, 0.1, 0.09, 0.08, 0.07, 0.06};
   EXPECT_EQ(findInflection(w, 20, 0.5, &ratios), 3);
   ASSERT_EQ(ratios.size(), w.size());
-  EXPECT_EQ(ratios[0], 0);  // not a candidate: x = 1 is the linear rule's to call
+  EXPECT_EQ(ratios[0], 0);                              // not a candidate: x = 1 is the linear rule's to call
   EXPECT_NEAR(ratios[1], std::log(0.9 / 0.8), 1e-12);   // x = 2
   EXPECT_NEAR(ratios[2], std::log(0.8 / 0.1), 1e-12);   // x = 3
   EXPECT_NEAR(ratios[3], std::log(0.1 / 0.09), 1e-12);  // x = 4
-  EXPECT_EQ(ratios.back(), 0);  // no step after the last rank
+  EXPECT_EQ(ratios.back(), 0);                          // no step after the last rank
 
   // The same ratio counts the same wherever it lies. A 0.36 -> 0.25 drop after rank 9 is a
   // bigger step (x 0.69) than 0.79 -> 0.6 after rank 3 (x 0.76), but smaller in absolute terms:
@@ -145,7 +145,7 @@ TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   const std::vector<double> lateGap = {1.0, 0.8, 0.79, 0.6, 0.55, 0.5, 0.45, 0.40, 0.36, 0.25, 0.24, 0.23};
   EXPECT_EQ(findInflection(lateGap, 20, 0.5), 9);
   EXPECT_EQ(findInflection(lateGap, 20, 0, &ratios, false), 3);
-  EXPECT_NEAR(ratios[2], (0.79 - 0.6) / ((1.0 - 0.79) / 2), 1e-12);  // x = 3: 1.81
+  EXPECT_NEAR(ratios[2], (0.79 - 0.6) / ((1.0 - 0.79) / 2), 1e-12);   // x = 3: 1.81
   EXPECT_NEAR(ratios[8], (0.36 - 0.25) / ((1.0 - 0.36) / 8), 1e-12);  // x = 9: 1.38
   // Ranks at the weight floor are not candidates: a drop to an exact 0 is where min-max
   // normalisation put the least dense point, not a gap.
@@ -280,7 +280,7 @@ TEST(CfsfdpSegments, ClustersThatTakeTurnsMerge) {
   // Runs: 0 | 1 2 1 2 | 3 1. Clusters 1 and 2 alternate over four runs (two half-cycles of one
   // behaviour): they merge everywhere, 1 2 1 2 becomes one segment, and the later run of 1
   // keeps the merged id.
-  const std::vector<Segment> runs = {{0, 4, 0}, {4, 6, 1}, {6, 8, 2}, {8, 10, 1},
+  const std::vector<Segment> runs = {{0, 4, 0},   {4, 6, 1},   {6, 8, 2},  {8, 10, 1},
                                      {10, 12, 2}, {12, 16, 3}, {16, 20, 1}};
   std::vector<Segment> s = mergeAlternatingClusters(runs, 4, {}, 2);
   ASSERT_EQ(s.size(), 4u);
@@ -344,10 +344,10 @@ TEST(LinkWindows, JoinsNearClustersOfOtherWindowsOnly) {
   std::vector<int> clusterAt(30);
   for (const Segment& s : linked)
     for (int p = s.start; p < s.end; ++p) clusterAt[p] = s.cluster;
-  EXPECT_EQ(clusterAt[0], clusterAt[10]);   // 0 and 0.2
-  EXPECT_EQ(clusterAt[0], clusterAt[25]);   // and 0.1
-  EXPECT_EQ(clusterAt[5], clusterAt[20]);   // 10 and 10.3
-  EXPECT_NE(clusterAt[15], clusterAt[0]);   // 5 stays apart
+  EXPECT_EQ(clusterAt[0], clusterAt[10]);  // 0 and 0.2
+  EXPECT_EQ(clusterAt[0], clusterAt[25]);  // and 0.1
+  EXPECT_EQ(clusterAt[5], clusterAt[20]);  // 10 and 10.3
+  EXPECT_NE(clusterAt[15], clusterAt[0]);  // 5 stays apart
   EXPECT_NE(clusterAt[15], clusterAt[5]);
   EXPECT_NE(clusterAt[0], clusterAt[5]);
   int k = 0;

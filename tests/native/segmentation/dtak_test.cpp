@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "motionseg/segmentation/dtak.h"
 #include "motionseg/error.h"
+#include "motionseg/segmentation/dtak.h"
 
 using namespace motionseg;
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "motionseg/segmentation/features.h"
 #include "motionseg/model/key_joints.h"
+#include "motionseg/segmentation/features.h"
 #include "pipeline_fixtures.h"
 
 using namespace motionseg;
@@ -22,9 +22,7 @@ double maxAbsDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
 
-Motion walkThenPunch(double fps) {
-  return sequence(fps, {{walk, int(2 * fps)}, {punch, int(2 * fps)}});
-}
+Motion walkThenPunch(double fps) { return sequence(fps, {{walk, int(2 * fps)}, {punch, int(2 * fps)}}); }
 
 }  // namespace
 
@@ -125,7 +123,8 @@ TEST(Features, CombinedGroupsHaveUnitSpreadAndConstantGroupsStayFinite) {
   EXPECT_NEAR(spread(kCentreRows, kRootVelocityRows), 1 / std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(spread(kCentreRows + kRootVelocityRows, kJointVelocityRows), 1 / std::sqrt(2.0), 1e-9);
   const Eigen::MatrixXd doubled = combineFeatures(raw, 2.0);
-  EXPECT_NEAR((doubled.bottomRows(kJointVelocityRows) - 2 * x.bottomRows(kJointVelocityRows)).cwiseAbs().maxCoeff(), 0, 1e-12);
+  EXPECT_NEAR((doubled.bottomRows(kJointVelocityRows) - 2 * x.bottomRows(kJointVelocityRows)).cwiseAbs().maxCoeff(), 0,
+              1e-12);
 
   const RawFeatures still = featuresOf(fixtureSkeleton(120, 50));
   const Eigen::MatrixXd y = combineFeatures(still);
@@ -167,7 +166,8 @@ TEST(Features, UprightnessTellsLyingFromStanding) {
   EXPECT_EQ(context(kContextRows - 1, 1), raw.upright[1]);
   EXPECT_EQ(contextRowNames().back(), "trunk uprightness");
   Motion turned = m;
-  for (int f = 0; f < 2; ++f) rotationAt(turned, f, kRoot) = aroundAxis(Eigen::Vector3d::UnitY(), 1.0) * rotationAt(turned, f, kRoot);
+  for (int f = 0; f < 2; ++f)
+    rotationAt(turned, f, kRoot) = aroundAxis(Eigen::Vector3d::UnitY(), 1.0) * rotationAt(turned, f, kRoot);
   const RawFeatures turnedRaw = featuresOf(turned);
   EXPECT_NEAR(turnedRaw.upright[1], raw.upright[1], 1e-9);
 }

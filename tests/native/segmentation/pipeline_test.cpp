@@ -6,11 +6,11 @@
 #include <cmath>
 #include <set>
 
-#include "motionseg/io/asf_amc.h"
 #include "motionseg/error.h"
-#include "motionseg/segmentation/features.h"
 #include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/asf_amc.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/segmentation/features.h"
 #include "motionseg/segmentation/pipeline.h"
 #include "motionseg/synth/synth.h"
 #include "pipeline_fixtures.h"
@@ -60,9 +60,7 @@ std::vector<TruthSegment> truthOf(const std::vector<std::pair<std::string, int>>
 }
 
 // 4 behaviours, 3 kinds: walk, punch, squat, walk; 4-5 s each at 120 fps.
-Motion threeBehaviours() {
-  return sequence(120, {{walk, 600}, {punch, 540}, {squat, 600}, {walk, 480}});
-}
+Motion threeBehaviours() { return sequence(120, {{walk, 600}, {punch, 540}, {squat, 600}, {walk, 480}}); }
 
 }  // namespace
 
@@ -85,8 +83,9 @@ TEST(Pipeline, SegmentsHandMadeBehaviours) {
 TEST(Pipeline, FillsEveryTeachingOutput) {
   const Motion m = threeBehaviours();
   std::vector<std::pair<std::string, double>> calls;
-  const SegmentationResult r =
-      segmentMotion(m, {}, [&](const std::string& stage, double f) { calls.push_back({stage, f}); });
+  const SegmentationResult r = segmentMotion(m, {}, [&](const std::string& stage, double f) {
+    calls.push_back({stage, f});
+  });
   EXPECT_EQ(r.frames, m.frameCount);
   EXPECT_EQ(r.fps, 120);
   // Automatic values are resolved in the parameters echoed back.
@@ -261,17 +260,17 @@ TEST(Pipeline, ThePaperAsPublishedRunsOnlyThePapersStages) {
   // behaviour too short, which was then absorbed).
   ASSERT_LE(ours.acaSegments.size(), unrefined.segments.size());
   for (const Segment& s : ours.acaSegments)
-    EXPECT_TRUE(std::any_of(unrefined.segments.begin(), unrefined.segments.end(),
-                            [&](const Segment& u) { return u.start == s.start; }))
-        << s.start;
+    EXPECT_TRUE(std::any_of(unrefined.segments.begin(), unrefined.segments.end(), [&](const Segment& u) {
+      return u.start == s.start;
+    })) << s.start;
   EXPECT_EQ(unrefined.initialWindows, ours.initialWindows);
   EXPECT_EQ(whole.initialWindows, std::vector<int>{0});
   EXPECT_FALSE(whole.cutDecisions.empty());
 
   // Degenerate input: an answer, never an error or NaN (the paper always finds k >= 2 where it
   // has three frames or more, so a motion that never moves need not be one segment here).
-  for (const Motion& odd : {fixtureSkeleton(120, 900), fixtureSkeleton(120, 3), fixtureSkeleton(120, 1),
-                            sequence(120, {{walk, 40}})}) {
+  for (const Motion& odd :
+       {fixtureSkeleton(120, 900), fixtureSkeleton(120, 3), fixtureSkeleton(120, 1), sequence(120, {{walk, 40}})}) {
     const SegmentationResult o = segmentMotion(odd, paper);
     expectPartition(o.segments, o.frames);
     expectFinite(o.energy);
@@ -353,8 +352,7 @@ TEST(Pipeline, ForcedClusterCountAndOtherFrameRates) {
 // The automatic k is searched up to one cluster per 1.5 s of capture: on a 6 s capture of
 // short actions no rank past 4 is a candidate, while an 18.5 s one is searched further.
 TEST(Pipeline, ClusterSearchIsBoundedByTheCaptureLength) {
-  const Motion shortCapture =
-      sequence(120, {{walk, 150}, {punch, 150}, {squat, 150}, {stand, 150}, {walk, 150}});
+  const Motion shortCapture = sequence(120, {{walk, 150}, {punch, 150}, {squat, 150}, {stand, 150}, {walk, 150}});
   const SegmentationResult r = segmentMotion(shortCapture, {});
   ASSERT_GT(r.inflectionRatio.size(), 10u);
   EXPECT_LE(r.inflection, 4);
@@ -420,8 +418,8 @@ TEST(PipelineRealData, Cmu86Trial01) {
   MOTIONSEG_REQUIRE_DATA();
   int k = 0;
   Scores initial;
-  const Scores final = evaluateOn(dataPath("cmu86_zhou_aca/86_01.amc"),
-                                  dataPath("cmu86_zhou_aca/86_01_zhou.csv"), &k, &initial);
+  const Scores final =
+      evaluateOn(dataPath("cmu86_zhou_aca/86_01.amc"), dataPath("cmu86_zhou_aca/86_01_zhou.csv"), &k, &initial);
   EXPECT_EQ(initial.k, 4);
   EXPECT_EQ(k, 4);
   EXPECT_GE(initial.accuracy, 0.95);

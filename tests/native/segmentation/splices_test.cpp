@@ -5,10 +5,10 @@
 
 #include <vector>
 
+#include "motionseg/model/key_joints.h"
 #include "motionseg/segmentation/aca.h"
 #include "motionseg/segmentation/dtak.h"
 #include "motionseg/segmentation/features.h"
-#include "motionseg/model/key_joints.h"
 #include "motionseg/segmentation/pipeline.h"
 #include "motionseg/segmentation/reduction.h"
 #include "motionseg/segmentation/refine.h"
@@ -90,7 +90,8 @@ TEST(Splices, FeaturesFindThemAndReachAcrossNone) {
   const RawFeatures walkRaw = extractRawFeatures(walkAlone, resolveKeyJoints(walkAlone));
   const RawFeatures squatRaw = extractRawFeatures(squatAlone, resolveKeyJoints(squatAlone));
   const Eigen::MatrixXd context = contextFeatures(raw, 120, 1.0);
-  const Eigen::MatrixXd walkContext = contextFeatures(walkRaw, 120, 1.0), squatContext = contextFeatures(squatRaw, 120, 1.0);
+  const Eigen::MatrixXd walkContext = contextFeatures(walkRaw, 120, 1.0),
+                        squatContext = contextFeatures(squatRaw, 120, 1.0);
   for (int f : {300, 359}) {
     EXPECT_LT((context.col(f) - walkContext.col(f)).cwiseAbs().maxCoeff(), 1e-9) << f;
     EXPECT_LT((raw.jointVelocity.col(f) - walkRaw.jointVelocity.col(f)).cwiseAbs().maxCoeff(), 1e-9) << f;
@@ -105,8 +106,7 @@ TEST(Splices, AReducedFrameBeginsAtEachBreakAndNoRunCrossesOne) {
   Eigen::MatrixXd features = Eigen::MatrixXd::Zero(2, 40);  // all still: everything would merge
   const TimingReduction whole = reduceTiming(features, 120, {4, -1, 5});
   const TimingReduction broken = reduceTiming(features, 120, {4, -1, 5}, {9, 30});
-  for (int f : {9, 30})
-    EXPECT_TRUE(std::find(broken.start.begin(), broken.start.end(), f) != broken.start.end()) << f;
+  for (int f : {9, 30}) EXPECT_TRUE(std::find(broken.start.begin(), broken.start.end(), f) != broken.start.end()) << f;
   EXPECT_TRUE(std::find(whole.start.begin(), whole.start.end(), 9) == whole.start.end());
   double total = 0;
   for (double w : broken.weight) total += w;

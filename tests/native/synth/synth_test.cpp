@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "motionseg/error.h"
+#include "motionseg/evaluation/metrics.h"
 #include "motionseg/io/bvh.h"
 #include "motionseg/io/bvh_writer.h"
-#include "motionseg/error.h"
+#include "motionseg/io/motion_io.h"
 #include "motionseg/model/key_joints.h"
 #include "motionseg/model/kinematics.h"
-#include "motionseg/evaluation/metrics.h"
-#include "motionseg/io/motion_io.h"
 #include "motionseg/synth/synth.h"
 #include "test_data.h"
 
@@ -37,11 +37,11 @@ const SynthSample& defaultSample() {
 }
 
 const char* const kCmuNames[] = {
-    "Hips",         "LHipJoint",      "LeftUpLeg",      "LeftLeg",       "LeftFoot",
-    "LeftToeBase",  "RHipJoint",      "RightUpLeg",     "RightLeg",      "RightFoot",
-    "RightToeBase", "LowerBack",      "Spine",          "Spine1",        "Neck",
-    "Neck1",        "Head",           "LeftShoulder",   "LeftArm",       "LeftForeArm",
-    "LeftHand",     "LeftFingerBase", "LeftHandIndex1", "LThumb",        "RightShoulder",
+    "Hips",         "LHipJoint",      "LeftUpLeg",      "LeftLeg",         "LeftFoot",
+    "LeftToeBase",  "RHipJoint",      "RightUpLeg",     "RightLeg",        "RightFoot",
+    "RightToeBase", "LowerBack",      "Spine",          "Spine1",          "Neck",
+    "Neck1",        "Head",           "LeftShoulder",   "LeftArm",         "LeftForeArm",
+    "LeftHand",     "LeftFingerBase", "LeftHandIndex1", "LThumb",          "RightShoulder",
     "RightArm",     "RightForeArm",   "RightHand",      "RightFingerBase", "RightHandIndex1",
     "RThumb"};
 
@@ -66,9 +66,7 @@ double lowestToe(const Motion& motion, const Pose& pose) {
 struct Span {
   int first, last;  // inclusive
 };
-Span settled(const TruthSegment& segment) {
-  return {segment.start + 24, segment.end - 25};
-}
+Span settled(const TruthSegment& segment) { return {segment.start + 24, segment.end - 25}; }
 
 // ---------------------------------------------------------------------------------------
 // Synthesizer
@@ -179,10 +177,9 @@ TEST(Synth, WrittenBvhReadsBackToTheSameMotion) {
 TEST(Synth, KeyJointsResolve) {
   const Motion& motion = defaultSample().motion;
   const KeyJoints keys = resolveKeyJoints(motion);
-  const char* expected[kKeyJointCount] = {"LeftArm",  "LeftForeArm",  "LeftHand",
-                                          "RightArm", "RightForeArm", "RightHand",
-                                          "LeftUpLeg", "LeftLeg",     "LeftFoot",
-                                          "RightUpLeg", "RightLeg",   "RightFoot"};
+  const char* expected[kKeyJointCount] = {"LeftArm",      "LeftForeArm", "LeftHand",  "RightArm",
+                                          "RightForeArm", "RightHand",   "LeftUpLeg", "LeftLeg",
+                                          "LeftFoot",     "RightUpLeg",  "RightLeg",  "RightFoot"};
   for (int k = 0; k < kKeyJointCount; ++k)
     EXPECT_EQ(motion.joints[keys.joint[k]].name, expected[k]) << kKeyJointNames[k];
   const Motion loaded = parseBvh(writeBvh(motion), "synth.bvh");
@@ -338,23 +335,20 @@ Eigen::Quaterniond zyx(double zDeg, double yDeg, double xDeg) {
                             Eigen::AngleAxisd(xDeg * r, Eigen::Vector3d::UnitX()));
 }
 
-double angleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  return a.angularDistance(b);
-}
+double angleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return a.angularDistance(b); }
 
 TEST(BvhWriter, RotationsSurviveIncludingTheGimbal) {
   std::vector<Eigen::Quaterniond> rotations;
   // Gimbal (y = +-90) exactly and within rounding of it, then a deterministic spread.
-  const double cases[][3] = {{30, 90, -40},  {-120, -90, 75}, {10, 89.99999, 5}, {0, -89.9999, 170},
-                             {179.9, 0, -179.9}, {0, 0, 0},   {-45, 45, 135},  {90, 90, 90}};
+  const double cases[][3] = {{30, 90, -40},      {-120, -90, 75}, {10, 89.99999, 5}, {0, -89.9999, 170},
+                             {179.9, 0, -179.9}, {0, 0, 0},       {-45, 45, 135},    {90, 90, 90}};
   for (const auto& c : cases) rotations.push_back(zyx(c[0], c[1], c[2]));
   uint64_t state = 12345;
   auto next = [&state] {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
     return double(state >> 11) * 0x1.0p-53 * 2.0 - 1.0;
   };
-  for (int i = 0; i < 300; ++i)
-    rotations.push_back(Eigen::Quaterniond(next(), next(), next(), next()).normalized());
+  for (int i = 0; i < 300; ++i) rotations.push_back(Eigen::Quaterniond(next(), next(), next(), next()).normalized());
   while (rotations.size() % 3) rotations.push_back(Eigen::Quaterniond::Identity());
   const Motion motion = chainMotion(rotations);
   const Motion loaded = parseBvh(writeBvh(motion), "chain.bvh");
@@ -390,8 +384,9 @@ TEST(BvhWriter, LayoutOfTheText) {
   EXPECT_NE(text.find("MOTION\nFrames: 1\nFrame Time: 0.01666666667\n"), std::string::npos);
   EXPECT_EQ(text.find("-0.0000"), std::string::npos) << "rounded negative zero printed";
   const std::string last = text.substr(text.rfind("\n", text.size() - 2) + 1);
-  EXPECT_EQ(last, "0.0000 3.0000 -1.0000 0.0000 0.0000 0.0000 0.0000 0.0000 0.0000 "
-                  "10.0000 20.0000 30.0000\n");
+  EXPECT_EQ(last,
+            "0.0000 3.0000 -1.0000 0.0000 0.0000 0.0000 0.0000 0.0000 0.0000 "
+            "10.0000 20.0000 30.0000\n");
 }
 
 TEST(BvhWriter, FollowsTheHierarchyWhenIndicesAreNotDepthFirst) {
@@ -515,8 +510,8 @@ void expectSameWorld(const Motion& motion, const Motion& loaded, double toleranc
 
 TEST(BvhWriter, RewritesRealCaptures) {
   MOTIONSEG_REQUIRE_DATA();
-  const Motion amc = loadMotionFiles(test::dataPath("cmu86_zhou_aca/86_01.amc"),
-                                     test::dataPath("cmu86_zhou_aca/86.asf"));
+  const Motion amc =
+      loadMotionFiles(test::dataPath("cmu86_zhou_aca/86_01.amc"), test::dataPath("cmu86_zhou_aca/86.asf"));
   expectSameWorld(amc, parseBvh(writeBvh(amc), "86_01.bvh"), 1e-3 * restHeight(amc));
   const Motion bvh = loadMotionFiles(test::dataPath("bvh11_cmu131/131_01.bvh"));
   expectSameWorld(bvh, parseBvh(writeBvh(bvh), "131_01.bvh"), 1e-3);
@@ -539,14 +534,13 @@ std::string slurp(const std::filesystem::path& path) {
 }
 
 TEST(SynthCli, WritesWhatTheLibraryMakes) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("motionseg_synth_test_" + std::to_string(getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / ("motionseg_synth_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string bvh = (dir / "sample.bvh").string(), csv = (dir / "sample.csv").string(),
                     out = (dir / "stdout.json").string(), err = (dir / "stderr.txt").string();
   const std::string cli = "'" + test::cliPath() + "' synth";
-  ASSERT_EQ(run(cli + " --out '" + bvh + "' --labels '" + csv +
-                "' --seed 18446744073709551615 --frames 1500 > '" + out + "' 2> '" + err + "'"),
+  ASSERT_EQ(run(cli + " --out '" + bvh + "' --labels '" + csv + "' --seed 18446744073709551615 --frames 1500 > '" +
+                out + "' 2> '" + err + "'"),
             0)
       << slurp(err);
   SynthOptions options;
@@ -563,8 +557,8 @@ TEST(SynthCli, WritesWhatTheLibraryMakes) {
        {std::string(" --out '" + bvh + "' --labels '" + csv + "' --frames 10"),
         std::string(" --out '" + bvh + "' --labels '" + csv + "' --seed -3"),
         std::string(" --out '" + bvh + "' --labels '" + csv + "' --seed 18446744073709551616"),
-        std::string(" --out '" + bvh + "' --labels '" + csv + "' --frame 2000"),
-        std::string(" --out '" + bvh + "'"), std::string(" --out '" + bvh + "' --labels '" + bvh + "'")}) {
+        std::string(" --out '" + bvh + "' --labels '" + csv + "' --frame 2000"), std::string(" --out '" + bvh + "'"),
+        std::string(" --out '" + bvh + "' --labels '" + bvh + "'")}) {
     EXPECT_EQ(run(cli + bad + " > /dev/null 2> '" + err + "'"), 2) << bad;
     EXPECT_EQ(slurp(err).rfind("arguments:0: ", 0), 0u) << slurp(err);
   }

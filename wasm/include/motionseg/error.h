@@ -23,7 +23,7 @@ class InputError : public std::runtime_error {
 // (Stated in docs/limits.md.)
 constexpr int kMaxJoints = 1024;
 constexpr long kMaxFrames = 2'000'000;
-constexpr long long kMaxMotionValues = 200'000'000;  // frames x channels
+constexpr long long kMaxMotionValues = 200'000'000;          // frames x channels
 constexpr std::size_t kMaxFileBytes = std::size_t(1) << 30;  // 1 GiB
 // Frames x joints: every joint of every frame costs a rotation and a translation (56 bytes),
 // whether or not the file gives it values (BVH joints without channels, AMC frames that list

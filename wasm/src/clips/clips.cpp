@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/fixed_order_math.h"
 #include "io/text_scan.h"
+#include "model/fixed_order_math.h"
 #include "motionseg/error.h"
-#include "motionseg/segmentation/features.h"
 #include "motionseg/model/key_joints.h"
+#include "motionseg/segmentation/features.h"
 
 namespace motionseg {
 namespace {
@@ -34,8 +34,7 @@ Eigen::Vector3d unit(const Eigen::Vector3d& v) {
 }
 
 bool isNameCharacter(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-         c == '_' || c == '-';
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
 }
 
 // At most `limit` characters, so that a whole name stays far below the 255 bytes file systems allow.
@@ -43,8 +42,10 @@ std::string fileNamePart(const std::string& text, std::size_t limit) {
   std::string out;
   for (char c : text) {
     if (out.size() == limit) break;
-    if (isNameCharacter(c)) out += c;
-    else if (out.empty() || out.back() != '_') out += '_';
+    if (isNameCharacter(c))
+      out += c;
+    else if (out.empty() || out.back() != '_')
+      out += '_';
   }
   return out;
 }
@@ -53,8 +54,8 @@ void requireClipRange(const Motion& motion, int start, int end) {
   if (start < 0 || end > motion.frameCount || start >= end)
     throw InputError(motion.messageName(), 0,
                      "a clip must be a non-empty range of frames [start, end) within [0, " +
-                         std::to_string(motion.frameCount) + "), got [" + std::to_string(start) +
-                         ", " + std::to_string(end) + ")");
+                         std::to_string(motion.frameCount) + "), got [" + std::to_string(start) + ", " +
+                         std::to_string(end) + ")");
 }
 
 // Where the line starting at `from` ends (before its line break).
@@ -79,7 +80,8 @@ std::vector<double> rootValues(const SourceLayout& layout, const Eigen::Quaterni
   if (layout.firstRotationOutermost) {
     angles = detail::fixedEulerAngles(rotation, axes[0], axes[1], axes[2]);
   } else {
-    const Eigen::Quaterniond m = detail::fixedProduct(detail::fixedProduct(layout.rootAxis.conjugate(), rotation), layout.rootAxis);
+    const Eigen::Quaterniond m =
+        detail::fixedProduct(detail::fixedProduct(layout.rootAxis.conjugate(), rotation), layout.rootAxis);
     const Eigen::Vector3d reversed = detail::fixedEulerAngles(m, axes[2], axes[1], axes[0]);
     angles = Eigen::Vector3d(reversed[2], reversed[1], reversed[0]);
   }
@@ -182,8 +184,8 @@ Eigen::Vector3d rootFacing(const Eigen::Quaterniond& rotation, int verticalAxis)
   return unit(facing);
 }
 
-void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground,
-               const Eigen::Vector3d& facing, int verticalAxis) {
+void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground, const Eigen::Vector3d& facing,
+               int verticalAxis) {
   if (start < 0 || end > motion.frameCount || start >= end) return;
   const GroundAxes axes(verticalAxis);
   const std::size_t joints = motion.joints.size();
@@ -203,8 +205,7 @@ void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground
     Eigen::Quaterniond& rotation = motion.rotations[std::size_t(f) * joints];
     Eigen::Vector3d& translation = motion.translations[std::size_t(f) * joints];
     rotation = detail::fixedNormalized(detail::fixedProduct(turn, rotation));
-    const Eigen::Vector3d offset(translation.x() - pivot.x(), translation.y() - pivot.y(),
-                                 translation.z() - pivot.z());
+    const Eigen::Vector3d offset(translation.x() - pivot.x(), translation.y() - pivot.y(), translation.z() - pivot.z());
     translation = detail::fixedAdd(detail::fixedRotate(turn, offset), target);
   }
 }
@@ -225,8 +226,8 @@ Motion extractClip(const Motion& motion, int start, int end, bool inPlace) {
                            motion.translations.begin() + std::ptrdiff_t(end * joints));
   if (inPlace) {
     const int vertical = restVerticalAxis(motion, resolveKeyJoints(motion));
-    placeRoot(clip, 0, clip.frameCount, Eigen::Vector3d::Zero(),
-              Eigen::Vector3d::Unit(GroundAxes(vertical).forward), vertical);
+    placeRoot(clip, 0, clip.frameCount, Eigen::Vector3d::Zero(), Eigen::Vector3d::Unit(GroundAxes(vertical).forward),
+              vertical);
   }
   return clip;
 }
@@ -242,9 +243,9 @@ std::string cutSourceText(const Motion& motion, std::string_view text, int start
       (!bvh && layout.frameBody.size() != std::size_t(motion.frameCount)))
     throw InputError(file, 0, "this motion was not read from a file, so it has no text to cut clips from");
   if (text.size() != layout.textBytes)
-    throw InputError(file, 0, "the text given is not the one the motion was read from (" +
-                                  std::to_string(text.size()) + " bytes, not " +
-                                  std::to_string(layout.textBytes) + ")");
+    throw InputError(file, 0,
+                     "the text given is not the one the motion was read from (" + std::to_string(text.size()) +
+                         " bytes, not " + std::to_string(layout.textBytes) + ")");
   auto span = [&](std::size_t from, std::size_t to) { return text.substr(from, to - from); };
 
   // In place: each frame's root as extractClip places it, written over the root's values;
@@ -309,8 +310,8 @@ std::string cutSourceText(const Motion& motion, std::string_view text, int start
       at = next;
     }
     if (!rootSeen)
-      throw InputError(file, 0, "frame " + std::to_string(f + 1) + " has no '" + rootName +
-                                    "' line to place the clip's root with");
+      throw InputError(
+          file, 0, "frame " + std::to_string(f + 1) + " has no '" + rootName + "' line to place the clip's root with");
   }
   return out;
 }

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "motionseg/error.h"
 #include "io/text_scan.h"
+#include "motionseg/error.h"
 #include "motionseg/evaluation/metrics.h"
 
 namespace motionseg {
@@ -45,16 +45,15 @@ bool parseFrame(const std::string& text, long& value) {
     errno = 0;
     double asDouble = std::strtod(text.c_str(), &end);
     // Range first: converting nan, inf or a double beyond long's range to long is undefined.
-    if (*end != '\0' || errno == ERANGE || !(std::abs(asDouble) <= 1e18) ||
-        asDouble != std::trunc(asDouble))
+    if (*end != '\0' || errno == ERANGE || !(std::abs(asDouble) <= 1e18) || asDouble != std::trunc(asDouble))
       return false;
     value = long(asDouble);
   }
   return true;
 }
 
-long requireFrame(const std::vector<std::string>& fields, int column, const char* what,
-                  const std::string& fileName, int lineNumber) {
+long requireFrame(const std::vector<std::string>& fields, int column, const char* what, const std::string& fileName,
+                  int lineNumber) {
   long value = 0;
   if (!parseFrame(fields[column], value))
     throw InputError(fileName, lineNumber,
@@ -62,15 +61,13 @@ long requireFrame(const std::vector<std::string>& fields, int column, const char
                          std::to_string(column + 1) + ", got '" + fields[column] + "'");
   if (value < 1 || value > kMaxFrames)
     throw InputError(fileName, lineNumber,
-                     std::string(what) + " " + std::to_string(value) + " is outside 1.." +
-                         std::to_string(kMaxFrames));
+                     std::string(what) + " " + std::to_string(value) + " is outside 1.." + std::to_string(kMaxFrames));
   return value;
 }
 
 bool needsQuoting(const std::string& label) {
   if (label.empty()) return true;
-  if (std::isspace(static_cast<unsigned char>(label.front())) ||
-      std::isspace(static_cast<unsigned char>(label.back())))
+  if (std::isspace(static_cast<unsigned char>(label.front())) || std::isspace(static_cast<unsigned char>(label.back())))
     return true;
   return label.find_first_of(",\"\r\n") != std::string::npos;
 }
@@ -78,8 +75,7 @@ bool needsQuoting(const std::string& label) {
 }  // namespace
 
 // A quoted field cannot span lines: labels are single words or short phrases.
-std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName,
-                                      int lineNumber) {
+std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName, int lineNumber) {
   std::vector<std::string> fields;
   std::string field;
   bool quoted = false, wasQuoted = false;
@@ -120,8 +116,8 @@ std::vector<std::string> splitCsvLine(std::string_view line, const std::string& 
 }
 
 std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::string& fileName) {
-  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
-      static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF)
+  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF && static_cast<unsigned char>(text[1]) == 0xBB &&
+      static_cast<unsigned char>(text[2]) == 0xBF)
     text.remove_prefix(3);  // UTF-8 byte-order mark written by spreadsheet programs
 
   int startColumn = 0, endColumn = 1, labelColumn = 2, loColumn = -1, hiColumn = -1;
@@ -145,19 +141,24 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
         startColumn = endColumn = labelColumn = -1;
         for (int c = 0; c < int(fields.size()); ++c) {
           std::string name = lower(fields[c]);
-          if (name == "start_frame") startColumn = c;
-          else if (name == "end_frame") endColumn = c;
-          else if (name == "label") labelColumn = c;
-          else if (name == "end_boundary_lo") loColumn = c;
-          else if (name == "end_boundary_hi") hiColumn = c;
+          if (name == "start_frame")
+            startColumn = c;
+          else if (name == "end_frame")
+            endColumn = c;
+          else if (name == "label")
+            labelColumn = c;
+          else if (name == "end_boundary_lo")
+            loColumn = c;
+          else if (name == "end_boundary_hi")
+            hiColumn = c;
         }
         if (startColumn < 0 || endColumn < 0 || labelColumn < 0)
           throw InputError(fileName, lineNumber,
                            "expected a header with columns start_frame,end_frame,label (or no "
-                           "header and those three columns first), got '" + trimmed + "'");
+                           "header and those three columns first), got '" +
+                               trimmed + "'");
         if ((loColumn < 0) != (hiColumn < 0))
-          throw InputError(fileName, lineNumber,
-                           "end_boundary_lo and end_boundary_hi must be given together");
+          throw InputError(fileName, lineNumber, "end_boundary_lo and end_boundary_hi must be given together");
         continue;
       }
     }
@@ -172,8 +173,7 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
     long end = requireFrame(fields, endColumn, "end_frame", fileName, lineNumber);
     if (end < start)
       throw InputError(fileName, lineNumber,
-                       "end_frame " + std::to_string(end) + " is before start_frame " +
-                           std::to_string(start));
+                       "end_frame " + std::to_string(end) + " is before start_frame " + std::to_string(start));
     segment.start = int(start - 1);
     segment.end = int(end);  // 1-based inclusive end == 0-based exclusive end
     segment.label = fields[labelColumn];
@@ -194,18 +194,17 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
       if (segment.start != 0)
         throw InputError(fileName, lineNumber,
                          "the first segment must start at frame 1 (the labels must cover every "
-                         "frame), got " + std::to_string(start));
+                         "frame), got " +
+                             std::to_string(start));
     } else if (segment.start != truth.back().end) {
-      throw InputError(
-          fileName, lineNumber,
-          "segment starts at frame " + std::to_string(start) + " but the previous one ends at " +
-              std::to_string(truth.back().end) + ": expected " + std::to_string(truth.back().end + 1) +
-              " (the labels must partition the sequence, without gaps or overlaps)");
+      throw InputError(fileName, lineNumber,
+                       "segment starts at frame " + std::to_string(start) + " but the previous one ends at " +
+                           std::to_string(truth.back().end) + ": expected " + std::to_string(truth.back().end + 1) +
+                           " (the labels must partition the sequence, without gaps or overlaps)");
     }
     truth.push_back(std::move(segment));
   }
-  if (truth.empty())
-    throw InputError(fileName, lineNumber, "expected at least one row start_frame,end_frame,label");
+  if (truth.empty()) throw InputError(fileName, lineNumber, "expected at least one row start_frame,end_frame,label");
   return truth;
 }
 

@@ -71,8 +71,7 @@ double tolerantAccuracy(const std::vector<Segment>& result, const std::vector<Tr
 
 }  // namespace
 
-std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows,
-                                        std::vector<std::string>* labels) {
+std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows, std::vector<std::string>* labels) {
   std::map<std::string, int> index;
   std::vector<Segment> segments;
   segments.reserve(rows.size());
@@ -85,19 +84,17 @@ std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows,
   return segments;
 }
 
-Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
-                int frames, double fps) {
+Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth, int frames, double fps) {
   if (frames <= 0) throw std::invalid_argument("evaluate: the sequence has no frames");
   requirePartition(result, frames);
-  if (truth.empty() || truth.front().start != 0)
-    throw InputError("labels", 0, "the labels must start at frame 1");
+  if (truth.empty() || truth.front().start != 0) throw InputError("labels", 0, "the labels must start at frame 1");
   for (std::size_t i = 1; i < truth.size(); ++i)
     if (truth[i].start != truth[i - 1].end || truth[i].end <= truth[i].start)
       throw InputError("labels", 0, "the labels must partition the sequence");
   if (truth.back().end != frames)
     throw InputError("labels", 0,
-                     "the labels cover frames 1.." + std::to_string(truth.back().end) +
-                         " but the motion has " + std::to_string(frames) + " frames");
+                     "the labels cover frames 1.." + std::to_string(truth.back().end) + " but the motion has " +
+                         std::to_string(frames) + " frames");
 
   Scores scores;
   const std::vector<Segment> truthSegments = segmentsFromLabels(truth, &scores.labels);
@@ -152,8 +149,7 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
   scores.trueCuts = int(truth.size()) - 1;
   scores.cutMatch = maximumMatching(candidates, scores.cuts);
   scores.correctCuts = int(std::count_if(scores.cutMatch.begin(), scores.cutMatch.end(), [](int t) { return t >= 0; }));
-  scores.precision = scores.cuts > 0 ? double(scores.correctCuts) / scores.cuts
-                                     : (scores.trueCuts == 0 ? 1.0 : 0.0);
+  scores.precision = scores.cuts > 0 ? double(scores.correctCuts) / scores.cuts : (scores.trueCuts == 0 ? 1.0 : 0.0);
   scores.recall = scores.trueCuts > 0 ? double(scores.correctCuts) / scores.trueCuts : 1.0;
   std::vector<double> errors;
   if (!reported.empty()) {

@@ -19,10 +19,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "io/text_scan.h"
+#include "model/fixed_order_math.h"
 #include "motionseg/error.h"
 #include "motionseg/io/motion_io.h"
-#include "model/fixed_order_math.h"
-#include "io/text_scan.h"
 
 namespace motionseg {
 
@@ -100,8 +100,8 @@ struct AsfSkeleton {
   bool degrees = true;
   // Per Motion joint (0 = root), in hierarchy order:
   std::vector<Joint> joints;
-  std::vector<std::vector<int>> dofs;        // AMC value meaning, in file order
-  std::vector<Eigen::Quaterniond> axis;      // C
+  std::vector<std::vector<int>> dofs;    // AMC value meaning, in file order
+  std::vector<Eigen::Quaterniond> axis;  // C
   std::vector<Eigen::Quaterniond> axisInverse;
   std::unordered_map<std::string, int> jointByName;
   Eigen::Vector3d rootPosition = Eigen::Vector3d::Zero();
@@ -109,9 +109,7 @@ struct AsfSkeleton {
 
 namespace {
 
-std::string expectedOrEnd(std::string_view t) {
-  return t.empty() ? std::string("the end of the line") : quoteToken(t);
-}
+std::string expectedOrEnd(std::string_view t) { return t.empty() ? std::string("the end of the line") : quoteToken(t); }
 
 // Parses "(lo hi)" pairs on the current line, as many as are pending; returns the number read.
 // Limits may be written as "(-160.0 20.0)", "( -160 20 )" or with "inf".
@@ -125,15 +123,12 @@ int readLimitPairs(LineScanner& s, int pending, std::size_t dofCount) {
   auto readBound = [&](const char* which) {
     skipSpaces();
     const std::size_t begin = i;
-    while (i < rest.size() && !detail::isTokenSeparator(rest[i]) && rest[i] != ')' && rest[i] != '(')
-      ++i;
+    while (i < rest.size() && !detail::isTokenSeparator(rest[i]) && rest[i] != ')' && rest[i] != '(') ++i;
     std::string_view t = rest.substr(begin, i - begin);
     double value;
-    const bool infinite = equalsIgnoreCase(t, "inf") || equalsIgnoreCase(t, "-inf") ||
-                          equalsIgnoreCase(t, "+inf");
+    const bool infinite = equalsIgnoreCase(t, "inf") || equalsIgnoreCase(t, "-inf") || equalsIgnoreCase(t, "+inf");
     if (!infinite && !detail::parseDouble(t, value))
-      s.fail(std::string("expected the ") + which + " limit (a number or inf), found " +
-             expectedOrEnd(t));
+      s.fail(std::string("expected the ") + which + " limit (a number or inf), found " + expectedOrEnd(t));
   };
   for (;;) {
     skipSpaces();
@@ -288,7 +283,8 @@ class AsfReader {
   // A line of :bonedata: a bone's "begin", a continuation of its limits, or one of its fields.
   void readBonedata(std::string_view key) {
     if (!inBone_) {
-      if (!equalsIgnoreCase(key, "begin")) s_.fail("expected 'begin' opening a bone in :bonedata, found " + quoteToken(key));
+      if (!equalsIgnoreCase(key, "begin"))
+        s_.fail("expected 'begin' opening a bone in :bonedata, found " + quoteToken(key));
       s_.expectLineEnd("begin");
       if (int(bones_.size()) + 1 >= kMaxJoints)
         s_.fail("more than " + std::to_string(kMaxJoints - 1) + " bones (the loader's limit)");
@@ -308,8 +304,8 @@ class AsfReader {
       return;
     }
     if (pendingLimits_ > 0)
-      s_.fail("expected " + std::to_string(pendingLimits_) + " more limits pair(s) for bone " + bone.name +
-              ", found " + quoteToken(key));
+      s_.fail("expected " + std::to_string(pendingLimits_) + " more limits pair(s) for bone " + bone.name + ", found " +
+              quoteToken(key));
     if (equalsIgnoreCase(key, "end")) {
       s_.expectLineEnd("end");
       if (!bone.sawName) throw InputError(fileName_, bone.line, "bone has no name");
@@ -369,7 +365,8 @@ class AsfReader {
       s_.number(std::string(key).c_str());  // mass properties: not used by kinematics
       s_.expectLineEnd(std::string(key).c_str());
     } else {
-      s_.fail("expected a bone field (id, name, direction, length, axis, dof, limits or end), found " + quoteToken(key));
+      s_.fail("expected a bone field (id, name, direction, length, axis, dof, limits or end), found " +
+              quoteToken(key));
     }
   }
 
@@ -409,7 +406,8 @@ class AsfReader {
 
   void checkEndOfFile() const {
     if (!sawAnything_) throw InputError(fileName_, 1, "empty file: expected an ASF skeleton");
-    if (inBone_) throw InputError(fileName_, s_.line(), "file ends inside bone " + bones_.back().name + ": expected 'end'");
+    if (inBone_)
+      throw InputError(fileName_, s_.line(), "file ends inside bone " + bones_.back().name + ": expected 'end'");
     if (hierarchyOpen_ && !hierarchyClosed_)
       throw InputError(fileName_, s_.line(), "file ends inside :hierarchy: expected 'end'");
     if (!sawRoot_) throw InputError(fileName_, s_.line(), "no :root section: not an ASF skeleton");
@@ -462,7 +460,8 @@ class AsfReader {
     }
     for (std::size_t b = 0; b < bones_.size(); ++b)
       if (jointOfBone[b] < 0)
-        throw InputError(fileName_, bones_[b].line, "bone " + bones_[b].name + " is not connected to the root in :hierarchy");
+        throw InputError(fileName_, bones_[b].line,
+                         "bone " + bones_[b].name + " is not connected to the root in :hierarchy");
     skeleton.jointByName["root"] = 0;
   }
 
@@ -477,7 +476,7 @@ class AsfReader {
   std::vector<int> rootChildren_;
   Section section_ = kNone;
   bool sawRoot_ = false, sawBonedata_ = false, sawHierarchy_ = false, sawAnything_ = false;
-  bool inBone_ = false;  // between begin/end in :bonedata
+  bool inBone_ = false;    // between begin/end in :bonedata
   int pendingLimits_ = 0;  // limit pairs still expected for the current bone
   bool hierarchyOpen_ = false, hierarchyClosed_ = false;
 };
@@ -515,8 +514,14 @@ std::size_t countFrameLines(std::string_view text) {
 class AmcReader {
  public:
   AmcReader(const AsfSkeleton& skeleton, std::string_view text, const std::string& fileName)
-      : sk_(skeleton), text_(text), s_(text, fileName, '#'), fileName_(fileName), joints_(skeleton.joints.size()),
-        values_(joints_ * 7, 0.0), seen_(joints_, 0), degrees_(skeleton.degrees) {
+      : sk_(skeleton),
+        text_(text),
+        s_(text, fileName, '#'),
+        fileName_(fileName),
+        joints_(skeleton.joints.size()),
+        values_(joints_ * 7, 0.0),
+        seen_(joints_, 0),
+        degrees_(skeleton.degrees) {
     motion_.format = "asf/amc";
     motion_.sourceName = fileName;
     motion_.joints = sk_.joints;
@@ -540,7 +545,8 @@ class AmcReader {
         readBoneLine(first);
     }
     if (frame_ == 0)
-      throw InputError(fileName_, s_.line() > 0 ? s_.line() : 1, "no frames: expected a frame number (1) and bone values");
+      throw InputError(fileName_, s_.line() > 0 ? s_.line() : 1,
+                       "no frames: expected a frame number (1) and bone values");
     finishFrame();
     SourceLayout& layout = motion_.source;
     for (int dof : sk_.dofs[0]) layout.rootChannels.push_back(dof <= kRz ? 3 + dof : dof - kTx);
@@ -570,8 +576,10 @@ class AmcReader {
 
   void readKeyword(std::string_view keyword) {
     if (frame_ > 0) s_.fail("keyword " + quoteToken(keyword) + " after the first frame");
-    if (equalsIgnoreCase(keyword, ":DEGREES")) degrees_ = true;
-    else if (equalsIgnoreCase(keyword, ":RADIANS")) degrees_ = false;
+    if (equalsIgnoreCase(keyword, ":DEGREES"))
+      degrees_ = true;
+    else if (equalsIgnoreCase(keyword, ":RADIANS"))
+      degrees_ = false;
     // :FULLY-SPECIFIED and other header flags change nothing we read.
   }
 
@@ -616,15 +624,16 @@ class AmcReader {
       joint = it->second;
     }
     ++predictedAt_;
-    if (seen_[std::size_t(joint)]) s_.fail("bone " + std::string(first) + " appears twice in frame " + std::to_string(frame_));
+    if (seen_[std::size_t(joint)])
+      s_.fail("bone " + std::string(first) + " appears twice in frame " + std::to_string(frame_));
     seen_[std::size_t(joint)] = 1;
     order_.push_back(joint);
     const std::vector<int>& dofs = sk_.dofs[std::size_t(joint)];
     for (std::size_t d = 0; d < dofs.size(); ++d) {
       std::string_view t = s_.token();
       if (t.empty())
-        s_.fail("bone " + std::string(first) + " has dof " + dofList(dofs) + ": expected " + std::to_string(dofs.size()) +
-                " values, found " + std::to_string(d));
+        s_.fail("bone " + std::string(first) + " has dof " + dofList(dofs) + ": expected " +
+                std::to_string(dofs.size()) + " values, found " + std::to_string(d));
       if (!detail::parseChannelValue(t, values_[std::size_t(joint) * 7 + d]))
         s_.fail(std::string("expected ") + detail::kChannelValueExpected + " for " + std::string(first) + " " +
                 dofName(dofs[d]) + ", found " + quoteToken(t));
@@ -659,8 +668,9 @@ class AmcReader {
       motion_.rotations.push_back(
           detail::fixedNormalized(detail::fixedProduct(detail::fixedProduct(sk_.axis[j], m), sk_.axisInverse[j])));
       // Translation dofs move a bone along its own axes (C frame), applied after its rotation.
-      motion_.translations.push_back(j == 0 ? Eigen::Vector3d(sk_.rootPosition + shift)
-                                            : Eigen::Vector3d(sk_.joints[j].offset + detail::fixedRotate(sk_.axis[j], shift)));
+      motion_.translations.push_back(
+          j == 0 ? Eigen::Vector3d(sk_.rootPosition + shift)
+                 : Eigen::Vector3d(sk_.joints[j].offset + detail::fixedRotate(sk_.axis[j], shift)));
     }
     std::fill(seen_.begin(), seen_.end(), 0);
     predicted_.swap(order_);

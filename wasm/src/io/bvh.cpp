@@ -19,10 +19,10 @@
 #include <cstdio>
 #include <vector>
 
+#include "io/text_scan.h"
+#include "model/fixed_order_math.h"
 #include "motionseg/error.h"
 #include "motionseg/io/motion_io.h"
-#include "model/fixed_order_math.h"
-#include "io/text_scan.h"
 
 namespace motionseg {
 
@@ -36,16 +36,15 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 // Channel kinds: 0..2 = X/Y/Z position, 3..5 = X/Y/Z rotation.
 int channelKind(std::string_view name) {
-  static const char* names[6] = {"Xposition", "Yposition", "Zposition",
-                                 "Xrotation", "Yrotation", "Zrotation"};
+  static const char* names[6] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
   for (int k = 0; k < 6; ++k)
     if (equalsIgnoreCase(name, names[k])) return k;
   return -1;
 }
 
 struct JointChannels {
-  int first = 0;                // index of the joint's first value within a frame line
-  std::vector<int> kinds;       // channelKind per channel, in file order
+  int first = 0;           // index of the joint's first value within a frame line
+  std::vector<int> kinds;  // channelKind per channel, in file order
 };
 
 // Token stream over the hierarchy: crosses line breaks, remembers where each token was.
@@ -82,8 +81,7 @@ class HierarchyTokens {
     if (t.empty()) s_.fail(std::string("expected ") + what + ", found the end of the file");
     double value;
     if (!detail::parseChannelValue(t, value))
-      s_.fail(std::string("expected ") + what + " (" + detail::kChannelValueExpected + "), found " +
-              quoteToken(t));
+      s_.fail(std::string("expected ") + what + " (" + detail::kChannelValueExpected + "), found " + quoteToken(t));
     return value;
   }
   void expect(std::string_view keyword, const std::string& context) {
@@ -101,9 +99,9 @@ class HierarchyTokens {
 };
 
 struct OpenNode {
-  int joint;        // the joint whose body this is, or the owner of an End Site
-  bool endSite;     // true inside "End Site { }"
-  int openLine;     // for "unclosed" messages
+  int joint;     // the joint whose body this is, or the owner of an End Site
+  bool endSite;  // true inside "End Site { }"
+  int openLine;  // for "unclosed" messages
   bool sawOffset = false;
   bool sawChannels = false;
 };
@@ -126,8 +124,7 @@ std::string rateRange() {
 
 // Reads "Frames: N" / "Frame Time: t": the label may be split across tokens and the value
 // may be glued to the colon ("Frames:994").
-std::string_view readLabelled(LineScanner& s, std::initializer_list<const char*> words,
-                              const char* label) {
+std::string_view readLabelled(LineScanner& s, std::initializer_list<const char*> words, const char* label) {
   // Find the first non-blank line.
   while (s.lineDone()) {
     if (!s.nextLine()) s.fail(std::string("expected '") + label + "', found the end of the file");
@@ -177,14 +174,16 @@ class BvhReader {
       tokens_.fail("expected 'HIERARCHY' at the start of a BVH file, found " + quoteToken(first));
     std::string_view t = tokens_.next();
     if (!equalsIgnoreCase(t, "ROOT"))
-      tokens_.fail("expected 'ROOT' after HIERARCHY, found " + (t.empty() ? std::string("the end of the file") : quoteToken(t)));
+      tokens_.fail("expected 'ROOT' after HIERARCHY, found " +
+                   (t.empty() ? std::string("the end of the file") : quoteToken(t)));
     openJoint(-1, "ROOT");
     while (!stack_.empty()) readNodeItem();
     t = tokens_.next();
     if (equalsIgnoreCase(t, "ROOT"))
       tokens_.fail("a second ROOT: files with several skeletons are not supported (one ROOT per file)");
     if (!equalsIgnoreCase(t, "MOTION"))
-      tokens_.fail("expected 'MOTION' after the hierarchy, found " + (t.empty() ? std::string("the end of the file") : quoteToken(t)));
+      tokens_.fail("expected 'MOTION' after the hierarchy, found " +
+                   (t.empty() ? std::string("the end of the file") : quoteToken(t)));
     scanner_.expectLineEnd("MOTION");
     for (Joint& joint : motion_.joints) joint.hasTip = joint.tip.squaredNorm() > 0.0;
   }
@@ -214,7 +213,8 @@ class BvhReader {
     const std::string& owner = motion_.joints[node.joint].name;
     const std::string where = node.endSite ? "the End Site of " + owner : "joint " + owner;
     if (t.empty())
-      tokens_.fail("file ends inside " + where + " (opened at line " + std::to_string(node.openLine) + "): expected '}'");
+      tokens_.fail("file ends inside " + where + " (opened at line " + std::to_string(node.openLine) +
+                   "): expected '}'");
     if (equalsIgnoreCase(t, "OFFSET")) {
       readOffset(node, where);
     } else if (equalsIgnoreCase(t, "CHANNELS")) {
@@ -280,9 +280,10 @@ class BvhReader {
       std::string_view name = tokens_.next();
       const int kind = channelKind(name);
       if (kind < 0)
-        tokens_.fail("expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
-                     "Yrotation or Zrotation) for " + owner + ", found " +
-                     (name.empty() ? std::string("the end of the file") : quoteToken(name)));
+        tokens_.fail(
+            "expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
+            "Yrotation or Zrotation) for " +
+            owner + ", found " + (name.empty() ? std::string("the end of the file") : quoteToken(name)));
       if (seen[kind]) tokens_.fail("channel " + std::string(name) + " listed twice for " + owner);
       seen[kind] = true;
       jc.kinds.push_back(kind);
@@ -370,11 +371,12 @@ class BvhReader {
     for (int c = 0; c < channelCount_; ++c) {
       std::string_view token = scanner_.token();
       if (token.empty())
-        scanner_.fail("frame " + std::to_string(frame + 1) + " has " + std::to_string(c) + " values; the hierarchy declares " +
-                      std::to_string(channelCount_) + " channels");
+        scanner_.fail("frame " + std::to_string(frame + 1) + " has " + std::to_string(c) +
+                      " values; the hierarchy declares " + std::to_string(channelCount_) + " channels");
       if (!detail::parseChannelValue(token, values[std::size_t(c)]))
-        scanner_.fail(std::string("expected ") + detail::kChannelValueExpected + " for channel " + std::to_string(c + 1) +
-                      " of frame " + std::to_string(frame + 1) + ", found " + quoteToken(token));
+        scanner_.fail(std::string("expected ") + detail::kChannelValueExpected + " for channel " +
+                      std::to_string(c + 1) + " of frame " + std::to_string(frame + 1) + ", found " +
+                      quoteToken(token));
     }
     if (!scanner_.lineDone())
       scanner_.fail("frame " + std::to_string(frame + 1) + " has more than the " + std::to_string(channelCount_) +

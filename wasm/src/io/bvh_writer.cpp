@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "io/text_scan.h"
+#include "model/fixed_order_math.h"
 #include "motionseg/error.h"
 #include "motionseg/io/motion_io.h"
-#include "model/fixed_order_math.h"
-#include "io/text_scan.h"
 
 namespace motionseg {
 namespace {
@@ -59,9 +59,7 @@ bool writableName(const std::string& name) {
 
 void validate(const Motion& motion, const std::string& file) {
   const std::size_t n = motion.joints.size();
-  auto fail = [&](const std::string& message) {
-    throw InputError(file, 0, "cannot write as BVH: " + message);
-  };
+  auto fail = [&](const std::string& message) { throw InputError(file, 0, "cannot write as BVH: " + message); };
   if (n == 0) fail("the motion has no joints");
   if (n > std::size_t(kMaxJoints)) fail("more than " + std::to_string(kMaxJoints) + " joints");
   if (motion.joints[0].parent != -1) fail("joint 0 ('" + motion.joints[0].name + "') is not a root");
@@ -71,11 +69,9 @@ void validate(const Motion& motion, const std::string& file) {
       fail("joint " + std::to_string(j) + " has a name a BVH file cannot hold ('" + joint.name + "')");
     if (j > 0 && (joint.parent < 0 || std::size_t(joint.parent) >= j))
       fail("joint '" + joint.name + "' does not follow its parent (one root, parents first)");
-    if (!finite(joint.offset) || !finite(joint.tip))
-      fail("joint '" + joint.name + "' has a non-finite offset or tip");
+    if (!finite(joint.offset) || !finite(joint.tip)) fail("joint '" + joint.name + "' has a non-finite offset or tip");
   }
-  if (!frameRateWithinLimits(motion.fps))
-    fail("the frame rate must be " + frameRateLimits());
+  if (!frameRateWithinLimits(motion.fps)) fail("the frame rate must be " + frameRateLimits());
   if (motion.frameCount < 0 || motion.frameCount > kMaxFrames)
     fail("frame count " + std::to_string(motion.frameCount) + " out of range");
   const std::size_t values = std::size_t(motion.frameCount) * n;
@@ -89,8 +85,7 @@ void validate(const Motion& motion, const std::string& file) {
       const double norm = q.norm();
       if (!std::isfinite(norm) || norm < 1e-9)
         fail("joint '" + joint.name + "' has an invalid rotation at frame " + std::to_string(f + 1));
-      if (!finite(t))
-        fail("joint '" + joint.name + "' has a non-finite position at frame " + std::to_string(f + 1));
+      if (!finite(t)) fail("joint '" + joint.name + "' has a non-finite position at frame " + std::to_string(f + 1));
     }
   }
 }
@@ -149,8 +144,7 @@ std::string writeBvh(const Motion& motion) {
         out += "{\n";
         appendIndent(out, depth + 2);
         out += "OFFSET ";
-        appendVector(out, motion.joints[joint].hasTip ? motion.joints[joint].tip
-                                                      : Eigen::Vector3d::Zero());
+        appendVector(out, motion.joints[joint].hasTip ? motion.joints[joint].tip : Eigen::Vector3d::Zero());
         out += '\n';
         appendIndent(out, depth + 1);
         out += "}\n";

@@ -3,19 +3,17 @@
 #include <cstdio>
 #include <cstring>
 
+#include "io/text_scan.h"
+#include "motionseg/error.h"
 #include "motionseg/io/asf_amc.h"
 #include "motionseg/io/bvh.h"
-#include "motionseg/error.h"
 #include "motionseg/io/motion_io.h"
-#include "io/text_scan.h"
 
 namespace motionseg {
 
 namespace {
 
-bool isSeparator(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
-}
+bool isSeparator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
 
 // First whitespace-separated token, ignoring a UTF-8 byte order mark and '#' comment lines.
 std::string_view firstToken(std::string_view text) {
@@ -40,7 +38,10 @@ bool looksLikeAsf(std::string_view text) {
 }  // namespace
 
 std::vector<std::pair<FileKind, std::vector<std::string>>> fileKindExtensions() {
-  return {{FileKind::Bvh, {"bvh"}}, {FileKind::Asf, {"asf"}}, {FileKind::Amc, {"amc"}}, {FileKind::Labels, {"csv", "json", "txt"}}};
+  return {{FileKind::Bvh, {"bvh"}},
+          {FileKind::Asf, {"asf"}},
+          {FileKind::Amc, {"amc"}},
+          {FileKind::Labels, {"csv", "json", "txt"}}};
 }
 
 FileKind fileKindByName(std::string_view fileName) {
@@ -62,11 +63,16 @@ FileKind fileKindOf(std::string_view fileName, std::string_view text) {
 
 const char* fileKindName(FileKind kind) {
   switch (kind) {
-    case FileKind::Bvh: return "bvh";
-    case FileKind::Asf: return "asf";
-    case FileKind::Amc: return "amc";
-    case FileKind::Labels: return "labels";
-    case FileKind::Unknown: break;
+    case FileKind::Bvh:
+      return "bvh";
+    case FileKind::Asf:
+      return "asf";
+    case FileKind::Amc:
+      return "amc";
+    case FileKind::Labels:
+      return "labels";
+    case FileKind::Unknown:
+      break;
   }
   return "unknown";
 }
@@ -79,8 +85,7 @@ Motion loadMotion(std::string_view text, const std::string& fileName, std::strin
   const bool haveAsf = !asfName.empty() || !asfText.empty();
   if (!haveAsf) {
     if (looksLikeAsf(text) || kind == FileKind::Asf)
-      throw InputError(fileName, 0,
-                       "this is an ASF skeleton: give the AMC motion as MOTION and this file with --asf");
+      throw InputError(fileName, 0, "this is an ASF skeleton: give the AMC motion as MOTION and this file with --asf");
     if (kind == FileKind::Amc || (!first.empty() && first[0] == ':'))
       throw InputError(fileName, 0, "an AMC motion needs its ASF skeleton (--asf FILE.asf)");
     throw InputError(fileName, 0,

@@ -13,9 +13,8 @@ namespace {
 inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // Powers of ten exactly representable as doubles (10^22 is the largest).
-constexpr double kExactPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                  1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr double kExactPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                  1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
 }  // namespace
 
@@ -48,10 +47,14 @@ std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
   if (c < 0x80) return 1;
   std::size_t length;
   unsigned int codePoint;
-  if (c >= 0xC2 && c <= 0xDF) length = 2, codePoint = c & 0x1Fu;
-  else if (c >= 0xE0 && c <= 0xEF) length = 3, codePoint = c & 0x0Fu;
-  else if (c >= 0xF0 && c <= 0xF4) length = 4, codePoint = c & 0x07u;
-  else return 0;
+  if (c >= 0xC2 && c <= 0xDF)
+    length = 2, codePoint = c & 0x1Fu;
+  else if (c >= 0xE0 && c <= 0xEF)
+    length = 3, codePoint = c & 0x0Fu;
+  else if (c >= 0xF0 && c <= 0xF4)
+    length = 4, codePoint = c & 0x07u;
+  else
+    return 0;
   if (i + length > text.size()) return 0;
   for (std::size_t k = 1; k < length; ++k) {
     if ((byte(i + k) & 0xC0) != 0x80) return 0;
@@ -143,8 +146,8 @@ bool parseDouble(std::string_view token, double& value) noexcept {
   bool negative = false;
   if (i < n && (token[i] == '+' || token[i] == '-')) negative = token[i++] == '-';
   std::uint64_t mantissa = 0;
-  int significant = 0;   // digits accumulated into mantissa (leading zeros excluded)
-  int dropped = 0;       // significant digits beyond what mantissa holds
+  int significant = 0;  // digits accumulated into mantissa (leading zeros excluded)
+  int dropped = 0;      // significant digits beyond what mantissa holds
   int fractionDigits = 0;
   int digits = 0;
   while (i < n && isDigit(token[i])) {
@@ -234,8 +237,7 @@ bool parseDouble(std::string_view token, double& value) noexcept {
   return true;
 }
 
-bool parseInteger(std::string_view token, long long minValue, long long maxValue,
-                  long long& value) noexcept {
+bool parseInteger(std::string_view token, long long minValue, long long maxValue, long long& value) noexcept {
   std::size_t i = 0;
   bool negative = false;
   if (i < token.size() && (token[i] == '+' || token[i] == '-')) negative = token[i++] == '-';
@@ -322,8 +324,8 @@ long long LineScanner::integer(const char* what, long long minValue, long long m
   if (t.empty()) fail(std::string("expected ") + what + " (an integer), found the end of the line");
   long long value;
   if (!parseInteger(t, minValue, maxValue, value))
-    fail(std::string("expected ") + what + " (an integer from " + std::to_string(minValue) +
-         " to " + std::to_string(maxValue) + "), found " + quoteToken(t));
+    fail(std::string("expected ") + what + " (an integer from " + std::to_string(minValue) + " to " +
+         std::to_string(maxValue) + "), found " + quoteToken(t));
   return value;
 }
 

@@ -46,8 +46,7 @@ inline bool parseChannelValue(std::string_view token, double& value) noexcept {
 }
 
 // Strict decimal integer with optional sign, within [minValue, maxValue].
-bool parseInteger(std::string_view token, long long minValue, long long maxValue,
-                  long long& value) noexcept;
+bool parseInteger(std::string_view token, long long minValue, long long maxValue, long long& value) noexcept;
 
 // A name from a file as UTF-8: returned unchanged when it is valid UTF-8, otherwise every
 // byte >= 0x80 is read as Latin-1 (older exporters and HDM05's files write Latin-1), so names
@@ -106,10 +105,10 @@ class LineScanner {
   std::string_view text_;
   std::string file_;
   char comment_;
-  std::size_t lineStart_ = 0;  // start of the current line
-  std::size_t lineEnd_ = 0;    // end of the current line's content (before the line break)
-  std::size_t next_ = 0;       // start of the following line
-  std::size_t cursor_ = 0;     // scan position within the current line
+  std::size_t lineStart_ = 0;                     // start of the current line
+  std::size_t lineEnd_ = 0;                       // end of the current line's content (before the line break)
+  std::size_t next_ = 0;                          // start of the following line
+  std::size_t cursor_ = 0;                        // scan position within the current line
   std::size_t newline_ = std::string_view::npos;  // the first '\n' at or after the current line
                                                   // (size when none; npos before the first search)
   int line_ = 0;

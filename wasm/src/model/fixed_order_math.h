@@ -27,7 +27,7 @@ inline void fixedSinCos(double x, double& sine, double& cosine) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kPiOver2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
   constexpr double kPiOver2Lo = 6.07710050650619224932e-11;  // pi/2 - kPiOver2Hi
-  const double k = std::nearbyint(x * kTwoOverPi);  // exact, rounding mode is to-nearest
+  const double k = std::nearbyint(x * kTwoOverPi);           // exact, rounding mode is to-nearest
   const double r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
   const double z = r * r;
   const double s = r + r * z *
@@ -45,17 +45,30 @@ inline void fixedSinCos(double x, double& sine, double& cosine) {
                                        z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
   // Quadrant: k mod 4, computed on the double so huge k cannot overflow an integer.
   const double quadrant = k - 4.0 * std::floor(k * 0.25);
-  if (quadrant == 0.0) sine = s, cosine = c;
-  else if (quadrant == 1.0) sine = c, cosine = -s;
-  else if (quadrant == 2.0) sine = -s, cosine = -c;
-  else sine = -c, cosine = s;
+  if (quadrant == 0.0)
+    sine = s, cosine = c;
+  else if (quadrant == 1.0)
+    sine = c, cosine = -s;
+  else if (quadrant == 2.0)
+    sine = -s, cosine = -c;
+  else
+    sine = -c, cosine = s;
 }
 
 // 1/(2n + 1), n = 0..12, each the double nearest the exact fraction: the series of atan and atanh.
-inline constexpr double kInverseOdd[13] = {
-    1.0, 0.3333333333333333, 0.2, 0.14285714285714285, 0.1111111111111111, 0.09090909090909091,
-    0.07692307692307693, 0.06666666666666667, 0.058823529411764705, 0.05263157894736842,
-    0.047619047619047616, 0.043478260869565216, 0.04};
+inline constexpr double kInverseOdd[13] = {1.0,
+                                           0.3333333333333333,
+                                           0.2,
+                                           0.14285714285714285,
+                                           0.1111111111111111,
+                                           0.09090909090909091,
+                                           0.07692307692307693,
+                                           0.06666666666666667,
+                                           0.058823529411764705,
+                                           0.05263157894736842,
+                                           0.047619047619047616,
+                                           0.043478260869565216,
+                                           0.04};
 
 // std::atan2(y, x), the same bits natively and in WebAssembly (the features' rotation angles,
 // the BVH writer's Euler angles). (With std::atan2 CMU 86_01's clips differed in dozens of values: AMC angles,
@@ -184,8 +197,7 @@ inline Eigen::Vector3d fixedRotate(const Eigen::Quaterniond& q, const Eigen::Vec
   const double tx = 2.0 * (q.y() * v.z() - q.z() * v.y());
   const double ty = 2.0 * (q.z() * v.x() - q.x() * v.z());
   const double tz = 2.0 * (q.x() * v.y() - q.y() * v.x());
-  return Eigen::Vector3d(v.x() + q.w() * tx + (q.y() * tz - q.z() * ty),
-                         v.y() + q.w() * ty + (q.z() * tx - q.x() * tz),
+  return Eigen::Vector3d(v.x() + q.w() * tx + (q.y() * tz - q.z() * ty), v.y() + q.w() * ty + (q.z() * tx - q.x() * tz),
                          v.z() + q.w() * tz + (q.x() * ty - q.y() * tx));
 }
 

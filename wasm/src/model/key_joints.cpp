@@ -44,26 +44,26 @@ struct NamingScheme {
 // a mismatched reading of "LeftShoulder" in practice.
 const NamingScheme kSchemes[] = {
     {"CMU/HDM05 ASF",
-     {"lhumerus", "lradius", "lwrist", "rhumerus", "rradius", "rwrist", "lfemur", "ltibia", "lfoot",
-      "rfemur", "rtibia", "rfoot"}},
+     {"lhumerus", "lradius", "lwrist", "rhumerus", "rradius", "rwrist", "lfemur", "ltibia", "lfoot", "rfemur", "rtibia",
+      "rfoot"}},
     {"CMU BVH / Mixamo",
-     {"leftarm", "leftforearm", "lefthand", "rightarm", "rightforearm", "righthand", "leftupleg",
-      "leftleg", "leftfoot", "rightupleg", "rightleg", "rightfoot"}},
+     {"leftarm", "leftforearm", "lefthand", "rightarm", "rightforearm", "righthand", "leftupleg", "leftleg", "leftfoot",
+      "rightupleg", "rightleg", "rightfoot"}},
     {"3dsMax-friendly CMU BVH",
-     {"leftshoulder", "leftelbow", "leftwrist", "rightshoulder", "rightelbow", "rightwrist",
-      "lefthip", "leftknee", "leftankle", "righthip", "rightknee", "rightankle"}},
+     {"leftshoulder", "leftelbow", "leftwrist", "rightshoulder", "rightelbow", "rightwrist", "lefthip", "leftknee",
+      "leftankle", "righthip", "rightknee", "rightankle"}},
     {"HumanIK / Unity",
-     {"leftupperarm", "leftlowerarm", "lefthand", "rightupperarm", "rightlowerarm", "righthand",
-      "leftupperleg", "leftlowerleg", "leftfoot", "rightupperleg", "rightlowerleg", "rightfoot"}},
+     {"leftupperarm", "leftlowerarm", "lefthand", "rightupperarm", "rightlowerarm", "righthand", "leftupperleg",
+      "leftlowerleg", "leftfoot", "rightupperleg", "rightlowerleg", "rightfoot"}},
     {"Biovision",
-     {"leftuparm", "leftlowarm", "lefthand", "rightuparm", "rightlowarm", "righthand", "leftupleg",
-      "leftlowleg", "leftfoot", "rightupleg", "rightlowleg", "rightfoot"}},
+     {"leftuparm", "leftlowarm", "lefthand", "rightuparm", "rightlowarm", "righthand", "leftupleg", "leftlowleg",
+      "leftfoot", "rightupleg", "rightlowleg", "rightfoot"}},
     {"Unreal",
-     {"upperarml", "lowerarml", "handl", "upperarmr", "lowerarmr", "handr", "thighl", "calfl",
-      "footl", "thighr", "calfr", "footr"}},
+     {"upperarml", "lowerarml", "handl", "upperarmr", "lowerarmr", "handr", "thighl", "calfl", "footl", "thighr",
+      "calfr", "footr"}},
     {"short",
-     {"lshoulder", "lelbow", "lwrist", "rshoulder", "relbow", "rwrist", "lhip", "lknee", "lankle",
-      "rhip", "rknee", "rankle"}},
+     {"lshoulder", "lelbow", "lwrist", "rshoulder", "relbow", "rwrist", "lhip", "lknee", "lankle", "rhip", "rknee",
+      "rankle"}},
 };
 
 bool isAncestor(const Motion& motion, int ancestor, int joint) {
@@ -99,8 +99,8 @@ Topology analyse(const Motion& motion) {
   t.boneLength.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     const Joint& joint = motion.joints[j];
-    t.origins[j] = joint.parent < 0 ? joint.offset
-                                    : Eigen::Vector3d(t.origins[std::size_t(joint.parent)] + joint.offset);
+    t.origins[j] =
+        joint.parent < 0 ? joint.offset : Eigen::Vector3d(t.origins[std::size_t(joint.parent)] + joint.offset);
     t.boneLength[j] = joint.hasTip ? joint.tip.norm() : 0.0;
     if (joint.parent >= 0) t.children[std::size_t(joint.parent)].push_back(int(j));
   }

@@ -32,8 +32,9 @@ void forwardKinematics(const Motion& motion, int frame, Pose& pose) {
       pose.orientations[j] = detail::fixedProduct(pose.orientations[p], local[j]);
       pose.origins[j] = pose.origins[p] + detail::fixedRotate(pose.orientations[p], translation[j]);
     }
-    pose.tips[j] = joint.hasTip ? Eigen::Vector3d(pose.origins[j] + detail::fixedRotate(pose.orientations[j], joint.tip))
-                                : pose.origins[j];
+    pose.tips[j] = joint.hasTip
+                       ? Eigen::Vector3d(pose.origins[j] + detail::fixedRotate(pose.orientations[j], joint.tip))
+                       : pose.origins[j];
   }
 }
 

@@ -12,12 +12,9 @@ namespace motionseg {
 
 nlohmann::json infoJson(const Motion& motion) {
   nlohmann::json joints = nlohmann::json::array();
-  for (const Joint& joint : motion.joints)
-    joints.push_back({{"name", joint.name}, {"parent", joint.parent}});
-  nlohmann::json info = {{"format", motion.format},
-                         {"frames", motion.frameCount},
-                         {"fps", motion.fps},
-                         {"joints", std::move(joints)}};
+  for (const Joint& joint : motion.joints) joints.push_back({{"name", joint.name}, {"parent", joint.parent}});
+  nlohmann::json info = {
+      {"format", motion.format}, {"frames", motion.frameCount}, {"fps", motion.fps}, {"joints", std::move(joints)}};
   // info must describe any skeleton, so a failed resolution is reported, not thrown.
   try {
     const KeyJoints keys = resolveKeyJoints(motion);
@@ -35,8 +32,8 @@ nlohmann::json infoJson(const Motion& motion) {
 nlohmann::json positionsJson(const Motion& motion, int frame) {
   if (frame < 0 || frame >= motion.frameCount)
     throw InputError("arguments", 0,
-                     "frame " + std::to_string(frame) + " is out of range: " + motion.sourceName +
-                         " has frames 0 to " + std::to_string(motion.frameCount - 1) + " (0-based)");
+                     "frame " + std::to_string(frame) + " is out of range: " + motion.sourceName + " has frames 0 to " +
+                         std::to_string(motion.frameCount - 1) + " (0-based)");
   Pose pose;
   forwardKinematics(motion, frame, pose);
   nlohmann::json joints = nlohmann::json::array();

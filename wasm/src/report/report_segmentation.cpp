@@ -7,9 +7,9 @@
 #include <string>
 
 #include "motionseg/error.h"
-#include "motionseg/segmentation/parameters.h"
 #include "motionseg/report/report_motion.h"
 #include "motionseg/report/report_segmentation.h"
+#include "motionseg/segmentation/parameters.h"
 
 namespace motionseg {
 namespace {
@@ -25,8 +25,8 @@ nlohmann::json segmentsJson(const std::vector<Segment>& segments) {
 nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs) {
   nlohmann::json decisions = nlohmann::json::array();
   for (const auto& d : result.cutDecisions)
-    decisions.push_back({{"cut", d.cut}, {"aca", d.aca}, {"frames", d.frames}, {"to_before", d.toBefore},
-                         {"to_after", d.toAfter}});
+    decisions.push_back(
+        {{"cut", d.cut}, {"aca", d.aca}, {"frames", d.frames}, {"to_before", d.toBefore}, {"to_after", d.toAfter}});
   nlohmann::json trace = nlohmann::json::array();
   for (const auto& segments : result.acaTrace) trace.push_back(segmentsJson(segments));
   return {{"frames", result.frames},
@@ -34,7 +34,10 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
           {"k", result.k},
           {"segments", segmentsJson(result.segments)},
           {"splices", result.splices},
-          {"initial", {{"k", result.initialK}, {"windows", result.initialWindows}, {"segments", segmentsJson(result.initialSegments)}}},
+          {"initial",
+           {{"k", result.initialK},
+            {"windows", result.initialWindows},
+            {"segments", segmentsJson(result.initialSegments)}}},
           {"aca", {{"segments", segmentsJson(result.acaSegments)}, {"trace", trace}}},
           {"cut_decisions", decisions},
           {"params", paramsToJson(result.params)},

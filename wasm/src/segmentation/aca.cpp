@@ -53,8 +53,7 @@ void checkOptions(const AcaOptions& options) {
   // nmax >= 2 nmin (or nmin is 1).
   if (options.nmin < 1 || options.nmax < std::max(1, options.nmin == 1 ? 1 : 2 * options.nmin))
     throw std::invalid_argument("ACA: expected 1 <= nmin and nmax >= 2 * nmin (or nmin = 1), got nmin " +
-                                std::to_string(options.nmin) + ", nmax " +
-                                std::to_string(options.nmax));
+                                std::to_string(options.nmin) + ", nmax " + std::to_string(options.nmax));
   if (options.maxIterations < 0) throw std::invalid_argument("ACA: maxIterations must be >= 0");
   if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
     throw std::invalid_argument("ACA: tolerance must be >= 0");
@@ -66,8 +65,8 @@ void checkPartition(const std::vector<Segment>& segments, int n, const char* wha
 }
 
 // tau between two ranges, with a caller-owned row buffer (same recursion as segmentDtak).
-double rangeDtak(const FrameKernel& kernel, const FrameWeights& fw, int xStart, int xEnd,
-                 int yStart, int yEnd, std::vector<double>& row) {
+double rangeDtak(const FrameKernel& kernel, const FrameWeights& fw, int xStart, int xEnd, int yStart, int yEnd,
+                 std::vector<double>& row) {
   const int ny = yEnd - yStart;
   row.resize(ny);
   const double* w = fw.w.data();
@@ -83,8 +82,7 @@ double rangeDtak(const FrameKernel& kernel, const FrameWeights& fw, int xStart, 
     for (int j = 1; j < ny; ++j) {
       const double k = kernelRow[j], b = w[yStart + j];
       const double up = row[j];
-      const double value = (x == xStart) ? left + b * k
-                                         : std::max({up + a * k, diagonal + (a + b) * k, left + b * k});
+      const double value = (x == xStart) ? left + b * k : std::max({up + a * k, diagonal + (a + b) * k, left + b * k});
       diagonal = up;
       row[j] = left = value;
     }
@@ -95,9 +93,9 @@ double rangeDtak(const FrameKernel& kernel, const FrameWeights& fw, int xStart, 
 // Per cluster of a segmentation: members, sum of tau_ii, and sum over ordered member pairs of
 // tau_ij (the last term of Eq. 15 times m_c^2). Clusters are indexed densely by ascending id.
 struct ClusterStats {
-  std::vector<int> ids;        // cluster id of each dense index
-  std::vector<int> dense;      // per segment: its dense cluster index
-  std::vector<int> count;      // m_c
+  std::vector<int> ids;    // cluster id of each dense index
+  std::vector<int> dense;  // per segment: its dense cluster index
+  std::vector<int> count;  // m_c
   std::vector<double> selfSum, pairSum;
   double energy() const {
     double total = 0;
@@ -106,8 +104,7 @@ struct ClusterStats {
   }
 };
 
-ClusterStats clusterStats(const FrameKernel& kernel, const FrameWeights& fw,
-                          const std::vector<Segment>& segments) {
+ClusterStats clusterStats(const FrameKernel& kernel, const FrameWeights& fw, const std::vector<Segment>& segments) {
   ClusterStats stats;
   for (const auto& segment : segments) stats.ids.push_back(segment.cluster);
   std::sort(stats.ids.begin(), stats.ids.end());
@@ -238,8 +235,8 @@ struct Steps {
 // One block width's worth of advanceTables (Vectors vectors per block), inlined into each
 // clone of advanceTables so that every clone gets its own instruction set's code.
 template <int Vectors>
-__attribute__((always_inline)) inline void advanceBlocks(Cell* table, int blocks, int n, const Segment* centres,
-                                                         int m, Steps steps, const Cell* corner) {
+__attribute__((always_inline)) inline void advanceBlocks(Cell* table, int blocks, int n, const Segment* centres, int m,
+                                                         Steps steps, const Cell* corner) {
   constexpr int width = Vectors * kPerVector;
   for (int block = 0; block < blocks; ++block) {
     Cell* column = table + std::size_t(block) * std::size_t(n) * width;
@@ -290,10 +287,18 @@ __attribute__((target_clones("avx2", "default")))
 void advanceTables(Cell* table, int vectors, int blocks, int n, const Segment* centres, int m, Steps steps,
                    const Cell* corner) {
   switch (vectors) {
-    case 1: advanceBlocks<1>(table, blocks, n, centres, m, steps, corner); break;
-    case 2: advanceBlocks<2>(table, blocks, n, centres, m, steps, corner); break;
-    case 4: advanceBlocks<4>(table, blocks, n, centres, m, steps, corner); break;
-    default: advanceBlocks<kVectors>(table, blocks, n, centres, m, steps, corner); break;
+    case 1:
+      advanceBlocks<1>(table, blocks, n, centres, m, steps, corner);
+      break;
+    case 2:
+      advanceBlocks<2>(table, blocks, n, centres, m, steps, corner);
+      break;
+    case 4:
+      advanceBlocks<4>(table, blocks, n, centres, m, steps, corner);
+      break;
+    default:
+      advanceBlocks<kVectors>(table, blocks, n, centres, m, steps, corner);
+      break;
   }
 }
 
@@ -306,8 +311,8 @@ struct Sweep {
 
 // For dynamicProgramme: what it knows of the candidates for the last segment [s, v) at one v.
 struct LastSegments {
-  const double* selfTau;      // tau of [s, s + L) with itself, per start and length (lanes per start)
-  const double* accumulated;  // per cluster (padded lanes each) and lane: sum of tau to its members
+  const double* selfTau;       // tau of [s, s + L) with itself, per start and length (lanes per start)
+  const double* accumulated;   // per cluster (padded lanes each) and lane: sum of tau to its members
   const double* inverseCount;  // per cluster: 1 / m_c
   const double* constant;      // per cluster: its pair sum / m_c^2
   int clusters, padded, lanes;
@@ -342,10 +347,9 @@ void chooseLastSegment(const LastSegments& last, int firstStart, int lastStart, 
 }
 
 // The DP of Eq. 17 against the centres of `centres` (stats = clusterStats(centres)).
-AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres,
-                         const ClusterStats& stats, int nmin, int nmax, const std::vector<int>& boundaries,
-                         const std::function<void(double)>& progress, double progressFrom,
-                         double progressSpan) {
+AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres, const ClusterStats& stats, int nmin,
+                         int nmax, const std::vector<int>& boundaries, const std::function<void(double)>& progress,
+                         double progressFrom, double progressSpan) {
   const FrameKernel& kernel = sweep.kernel;
   const FrameWeights& fw = sweep.fw;
   const int n = kernel.n, lanes = sweep.lanes;
@@ -417,7 +421,8 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
           }
         }
       }
-      const LastSegments last{sweep.selfTau.data(), accumulated.data(), inverseCount.data(), constant.data(), k, padded, lanes};
+      const LastSegments last{
+          sweep.selfTau.data(), accumulated.data(), inverseCount.data(), constant.data(), k, padded, lanes};
       chooseLastSegment(last, firstStart, lastStart, v, best, bestStart, bestCluster);
     }
     if (progress && (v % 256 == 0 || v == n)) progress(progressFrom + progressSpan * v / n);
@@ -426,8 +431,7 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
 
   AcaStep step;
   step.objective = best[n];
-  for (int v = n; v > 0; v = bestStart[v])
-    step.segments.push_back({bestStart[v], v, stats.ids[bestCluster[v]]});
+  for (int v = n; v > 0; v = bestStart[v]) step.segments.push_back({bestStart[v], v, stats.ids[bestCluster[v]]});
   std::reverse(step.segments.begin(), step.segments.end());
   return step;
 }
@@ -435,8 +439,8 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
 // The objective of Eq. 17 for `segments` against the fixed centres, in double throughout.
 // The DP's own sum went through float cells (see advanceTables), ~1e-7 relative; callers of
 // the single step get the exact value of the segmentation it chose.
-double stepObjective(const FrameKernel& kernel, const FrameWeights& fw, const std::vector<double>& selfTau,
-                     int lanes, const std::vector<Segment>& centres, const ClusterStats& stats,
+double stepObjective(const FrameKernel& kernel, const FrameWeights& fw, const std::vector<double>& selfTau, int lanes,
+                     const std::vector<Segment>& centres, const ClusterStats& stats,
                      const std::vector<Segment>& segments) {
   std::vector<double> row;
   double total = 0;
@@ -476,8 +480,10 @@ std::vector<Segment> feasibleInitial(const std::vector<Segment>& initial, int n,
     std::vector<Segment> joined;
     for (std::size_t i = next; i < initial.size() && initial[i].start < to; ++i) {
       const Segment segment{std::max(from, initial[i].start), std::min(to, initial[i].end), initial[i].cluster};
-      if (!joined.empty() && segment.end - segment.start < nmin) joined.back().end = segment.end;
-      else joined.push_back(segment);
+      if (!joined.empty() && segment.end - segment.start < nmin)
+        joined.back().end = segment.end;
+      else
+        joined.push_back(segment);
     }
     if (joined.size() > 1 && joined[0].end - joined[0].start < nmin) {
       joined[1].start = from;
@@ -507,8 +513,7 @@ bool sameSegmentation(const std::vector<Segment>& a, const std::vector<Segment>&
 
 }  // namespace
 
-double acaEnergy(const FrameKernel& kernel, const std::vector<double>& weights,
-                 const std::vector<Segment>& segments) {
+double acaEnergy(const FrameKernel& kernel, const std::vector<double>& weights, const std::vector<Segment>& segments) {
   FrameWeights fw = frameWeights(kernel, weights);
   checkPartition(segments, kernel.n, "the segmentation");
   return clusterStats(kernel, fw, segments).energy();
@@ -566,8 +571,7 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
     }
     // Late iterations move a few boundaries by a frame or two for a gain far below what
     // changes a score, so a fall smaller than options.tolerance * |J| counts as stopped.
-    const bool falling =
-        nextEnergy < energy - std::max(options.tolerance, 1e-12) * std::max(1e-12, std::abs(energy));
+    const bool falling = nextEnergy < energy - std::max(options.tolerance, 1e-12) * std::max(1e-12, std::abs(energy));
     if (sameSegmentation(step.segments, current) || !falling) break;
     current = std::move(step.segments);
     stats = std::move(nextStats);
@@ -588,9 +592,10 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
   const auto compact = [&](std::vector<Segment>& segments) {
     for (auto& segment : segments) {
       const auto at = std::lower_bound(ids.begin(), ids.end(), segment.cluster);
-      segment.cluster = at != ids.end() && *at == segment.cluster
-                            ? int(at - ids.begin())
-                            : int(ids.size() + (std::lower_bound(emptied.begin(), emptied.end(), segment.cluster) - emptied.begin()));
+      segment.cluster =
+          at != ids.end() && *at == segment.cluster
+              ? int(at - ids.begin())
+              : int(ids.size() + (std::lower_bound(emptied.begin(), emptied.end(), segment.cluster) - emptied.begin()));
     }
   };
   compact(best);

@@ -2,11 +2,11 @@
 #include "motionseg/segmentation/cfsfdp.h"
 
 #include <algorithm>
-#include <stdexcept>
 #include <cmath>
 #include <deque>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "model/fixed_order_math.h"
 #include "motionseg/segmentation/features.h"
@@ -45,8 +45,8 @@ Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
   return out;
 }
 
-int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
-                   double singleClusterRatio, std::vector<double>* ratios, bool largestGap) {
+int findInflection(const std::vector<double>& sortedWeights, int maxClusters, double singleClusterRatio,
+                   std::vector<double>* ratios, bool largestGap) {
   const int n = int(sortedWeights.size());
   if (ratios) ratios->assign(n, 0.0);
   if (n <= 2) return std::min(n, 1);
@@ -209,8 +209,8 @@ void splitOffCentres(const Eigen::MatrixXd& points, const std::vector<Neighbour>
 }
 
 // Algorithm 2: every point's cluster, from the centres.
-void allocate(const std::vector<Neighbour>& knn, int K, const std::vector<int>& byDensity,
-              const CfsfdpOptions& options, CfsfdpResult& out) {
+void allocate(const std::vector<Neighbour>& knn, int K, const std::vector<int>& byDensity, const CfsfdpOptions& options,
+              CfsfdpResult& out) {
   const int n = int(byDensity.size());
   // Allocation (see CfsfdpOptions::knnAllocation). With the FKNN-DPC option: (a) labels
   // spread from the centres through kNN links no longer than the mean kNN distance, so they
@@ -323,8 +323,7 @@ void joinClusters(std::vector<Segment>& runs, int a, int b) {
 }  // namespace
 
 std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
-                                              const std::vector<double>& weights,
-                                              double maxRunWeight) {
+                                              const std::vector<double>& weights, double maxRunWeight) {
   std::vector<Segment> runs = segments;
   auto shortRun = [&](const Segment& s) { return segmentWeight(s, weights) <= maxRunWeight; };
   for (bool merged = true; merged && minRuns >= 2;) {
@@ -334,9 +333,7 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
       // clusters.
       if (!shortRun(runs[i]) || !shortRun(runs[i + 1])) continue;
       std::size_t j = i + 1;
-      while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster &&
-             shortRun(runs[j + 1]))
-        ++j;
+      while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster && shortRun(runs[j + 1])) ++j;
       if (int(j - i + 1) < minRuns) continue;
       joinClusters(runs, runs[i].cluster, runs[i + 1].cluster);
       merged = true;
@@ -348,10 +345,8 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
   return runs;
 }
 
-std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments,
-                                               const Eigen::MatrixXd& points,
-                                               const std::vector<int>& mirrorRows,
-                                               const std::vector<double>& weights,
+std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments, const Eigen::MatrixXd& points,
+                                               const std::vector<int>& mirrorRows, const std::vector<double>& weights,
                                                double maxRunWeight, double mirrorRatio) {
   if (int(mirrorRows.size()) != points.rows())
     throw std::invalid_argument("mergeMirroredAlternations: one mirror row per point row");
@@ -377,9 +372,8 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
   return runs;
 }
 
-std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
-                                 const Eigen::MatrixXd& points, const std::vector<double>& weights,
-                                 double linkRatio, int targetClusters) {
+std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows, const Eigen::MatrixXd& points,
+                                 const std::vector<double>& weights, double linkRatio, int targetClusters) {
   if (!weights.empty() && int(weights.size()) != points.cols())
     throw std::invalid_argument("linkWindows: one weight per point");
   // Every window's clusters, numbered one after the other: their window and spread (their means

@@ -18,8 +18,7 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
     throw std::invalid_argument("gaussianKernel: sigma must be positive and finite");
   if (features.cols() > kMaxKernelFrames)
     throw InputError("motion", 0,
-                     "too many reduced frames for the frame kernel: " +
-                         std::to_string(features.cols()) + " (at most " +
+                     "too many reduced frames for the frame kernel: " + std::to_string(features.cols()) + " (at most " +
                          std::to_string(kMaxKernelFrames) + "); increase --downsample");
   if (!features.allFinite()) throw std::invalid_argument("gaussianKernel: features are not finite");
   FrameKernel kernel;
@@ -57,10 +56,14 @@ double dtak(const Eigen::MatrixXd& crossKernel) {
       double k = crossKernel(i, j);
       double up = row[j];
       double value;
-      if (i == 0 && j == 0) value = 2 * k;
-      else if (i == 0) value = left + k;
-      else if (j == 0) value = up + k;
-      else value = std::max({up + k, diagonal + 2 * k, left + k});
+      if (i == 0 && j == 0)
+        value = 2 * k;
+      else if (i == 0)
+        value = left + k;
+      else if (j == 0)
+        value = up + k;
+      else
+        value = std::max({up + k, diagonal + 2 * k, left + k});
       diagonal = up;
       row[j] = left = value;
     }
@@ -68,10 +71,9 @@ double dtak(const Eigen::MatrixXd& crossKernel) {
   return row[ny - 1] / (nx + ny);
 }
 
-double segmentDtak(const FrameKernel& kernel, const std::vector<double>& weights, int xStart,
-                   int xEnd, int yStart, int yEnd) {
-  if (xStart < 0 || yStart < 0 || xEnd > kernel.n || yEnd > kernel.n || xStart > xEnd ||
-      yStart > yEnd)
+double segmentDtak(const FrameKernel& kernel, const std::vector<double>& weights, int xStart, int xEnd, int yStart,
+                   int yEnd) {
+  if (xStart < 0 || yStart < 0 || xEnd > kernel.n || yEnd > kernel.n || xStart > xEnd || yStart > yEnd)
     throw std::invalid_argument("segmentDtak: segment outside the kernel");
   if (!weights.empty() && int(weights.size()) != kernel.n)
     throw std::invalid_argument("segmentDtak: one weight per reduced frame expected");
@@ -90,10 +92,14 @@ double segmentDtak(const FrameKernel& kernel, const std::vector<double>& weights
       const double k = kernelRow[yStart + j], b = weight(yStart + j);
       const double up = row[j];
       double value;
-      if (x == xStart && j == 0) value = (a + b) * k;
-      else if (x == xStart) value = left + b * k;
-      else if (j == 0) value = up + a * k;
-      else value = std::max({up + a * k, diagonal + (a + b) * k, left + b * k});
+      if (x == xStart && j == 0)
+        value = (a + b) * k;
+      else if (x == xStart)
+        value = left + b * k;
+      else if (j == 0)
+        value = up + a * k;
+      else
+        value = std::max({up + a * k, diagonal + (a + b) * k, left + b * k});
       diagonal = up;
       row[j] = left = value;
     }

@@ -63,8 +63,8 @@ int restVerticalAxis(const Motion& motion, const KeyJoints& keys) {
   std::vector<Eigen::Vector3d> origin(joints);
   for (int j = 0; j < joints; ++j) {
     const Joint& joint = motion.joints[j];
-    origin[j] = joint.parent >= 0 ? Eigen::Vector3d(origin[joint.parent] + joint.offset)
-                                  : Eigen::Vector3d::Zero().eval();
+    origin[j] =
+        joint.parent >= 0 ? Eigen::Vector3d(origin[joint.parent] + joint.offset) : Eigen::Vector3d::Zero().eval();
   }
   Eigen::Vector3d legs = Eigen::Vector3d::Zero();
   for (int k : {8, 11}) {  // lfoot, rfoot (kKeyJointNames)
@@ -78,8 +78,7 @@ int restVerticalAxis(const Motion& motion, const KeyJoints& keys) {
   return axis;
 }
 
-RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys,
-                               const FeatureOptions& options,
+RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys, const FeatureOptions& options,
                                const std::function<void(double)>& progress) {
   const int frames = motion.frameCount;
   RawFeatures raw;
@@ -180,8 +179,7 @@ Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windo
   Eigen::MatrixXd x(kContextRows, frames);
   for (Eigen::Index f = 0; f < frames; ++f) {
     x.block<kCentreRows, 1>(0, f) = raw.centre.col(f);
-    for (int k = 0; k < kKeyJointCount; ++k)
-      x(kCentreRows + k, f) = raw.jointVelocity.block<3, 1>(3 * k, f).norm();
+    for (int k = 0; k < kKeyJointCount; ++k) x(kCentreRows + k, f) = raw.jointVelocity.block<3, 1>(3 * k, f).norm();
     x(kContextRows - 3, f) = raw.rootVelocity(0, f);
     x(kContextRows - 2, f) = std::abs(raw.rootVelocity(1, f));
     x(kContextRows - 1, f) = raw.upright[std::size_t(f)];
@@ -222,14 +220,15 @@ std::vector<int> contextMirrorRows() {
   std::vector<int> rows(kContextRows);
   for (int r = 0; r < kContextRows; ++r) rows[r] = r;
   for (int k = 0; k < kKeyJointCount; ++k) {
-    rows[k] = mirrorJoint[std::size_t(k)];                                 // centre distance
+    rows[k] = mirrorJoint[std::size_t(k)];                              // centre distance
     rows[kCentreRows + k] = kCentreRows + mirrorJoint[std::size_t(k)];  // angular speed
   }
   return rows;
 }
 
 FrameDistances::FrameDistances(const Eigen::MatrixXd& features, const std::vector<int>& order)
-    : frames_(order.empty() ? int(features.cols()) : int(order.size())), rows_(int(features.rows())),
+    : frames_(order.empty() ? int(features.cols()) : int(order.size())),
+      rows_(int(features.rows())),
       byFeature_(std::size_t(rows_) * std::size_t(frames_)) {
   for (int j = 0; j < frames_; ++j) {
     const int column = order.empty() ? j : order[j];

@@ -54,7 +54,8 @@ void leaveOut(const nlohmann::json& value, Additions& additions) {
     const std::string name = text.substr(start, comma - start);
     if (!name.empty()) {
       const auto& table = additionInfo();
-      const auto found = std::find_if(table.begin(), table.end(), [&](const AdditionInfo& a) { return name == a.name; });
+      const auto found =
+          std::find_if(table.begin(), table.end(), [&](const AdditionInfo& a) { return name == a.name; });
       if (found == table.end()) {
         std::string known;
         for (const std::string& n : additionNames()) known += (known.empty() ? "" : ", ") + n;
@@ -72,12 +73,15 @@ void setParameter(const ParameterInfo& p, double value, SegmentationParams& para
   if (p.integer && value != std::floor(value)) fail(key + " expects an integer, got " + show(value));
   if ((p.loExclusive ? value <= p.lo : value < p.lo) || value > p.hi) {
     if (p.integer)
-      fail(key + " must be in " + std::to_string(int(p.lo)) + ".." + std::to_string(int(p.hi)) + ", got " + show(value));
-    fail(key + " must be " + (p.loExclusive ? "greater than " : "at least ") + show(p.lo) + " and at most " + show(p.hi) +
-         ", got " + show(value));
+      fail(key + " must be in " + std::to_string(int(p.lo)) + ".." + std::to_string(int(p.hi)) + ", got " +
+           show(value));
+    fail(key + " must be " + (p.loExclusive ? "greater than " : "at least ") + show(p.lo) + " and at most " +
+         show(p.hi) + ", got " + show(value));
   }
-  if (p.intField) params.*p.intField = int(value);
-  else params.*p.realField = value;
+  if (p.intField)
+    params.*p.intField = int(value);
+  else
+    params.*p.realField = value;
 }
 
 double valueOf(const ParameterInfo& p, const SegmentationParams& params) {
@@ -90,11 +94,11 @@ const std::vector<ParameterInfo>& parameterInfo() {
   using P = SegmentationParams;
   static const std::vector<ParameterInfo> table = {
       {"k", "K neighbours", "Neighbours for the CFSFDP density (paper: 5).",
-       "CFSFDP density uses the K nearest frames; a larger K smooths the decision graph.",
-       1, 100, false, true, 1, true, 5, &P::knn, nullptr},
+       "CFSFDP density uses the K nearest frames; a larger K smooths the decision graph.", 1, 100, false, true, 1, true,
+       5, &P::knn, nullptr},
       {"nmax", "n_max", "Longest ACA segment, in reduced frames (paper: 60).",
-       "Behaviours longer than this are cut into several segments of the same cluster.",
-       1, 1000, false, true, 1, true, 60, &P::nmax, nullptr},
+       "Behaviours longer than this are cut into several segments of the same cluster.", 1, 1000, false, true, 1, true,
+       60, &P::nmax, nullptr},
       {"downsample", "Downsample", "Keep every n-th frame; 0 = chosen from the fps and length.",
        "Timing reduction, step 1: keep every n-th frame before merging near-identical ones (automatic: about 30 a "
        "second, at most 8,000 blocks).",
@@ -107,17 +111,17 @@ const std::vector<ParameterInfo>& parameterInfo() {
        "many blocks.",
        1, 1000, false, true, 1, false, kNone, &P::maxRun, nullptr},
       {"bandwidth", "Kernel bandwidth", "Scales the kernel width; smaller = sharper.",
-       "Multiplies the data-driven Gaussian kernel sigma (Eq. 9); smaller values separate behaviours more sharply.",
-       0, 1e6, true, false, 0.05, true, kNone, nullptr, &P::bandwidthScale},
+       "Multiplies the data-driven Gaussian kernel sigma (Eq. 9); smaller values separate behaviours more sharply.", 0,
+       1e6, true, false, 0.05, true, kNone, nullptr, &P::bandwidthScale},
       {"iterations", "ACA iterations", "ACA iterations at most.",
-       "Coordinate descent stops earlier when the energy stops falling.",
-       0, 1000, false, true, 1, false, kNone, &P::maxIterations, nullptr},
+       "Coordinate descent stops earlier when the energy stops falling.", 0, 1000, false, true, 1, false, kNone,
+       &P::maxIterations, nullptr},
       {"velocity-weight", "Velocity weight", "Weight of the velocities against the distances; < 0 balanced.",
        "Scales the frame feature's velocity groups against its centre distances (balanced: each group at unit spread).",
        -kHuge, 1e6, false, false, 0.1, false, kNone, nullptr, &P::velocityWeight},
       {"clusters", "Clusters", "0 = found by CFSFDP; a number forces k.",
-       "0 lets CFSFDP choose k where the sorted weights fall furthest; a number forces k clusters.",
-       0, 100, false, true, 1, true, kNone, &P::clusters, nullptr},
+       "0 lets CFSFDP choose k where the sorted weights fall furthest; a number forces k clusters.", 0, 100, false,
+       true, 1, true, kNone, &P::clusters, nullptr},
   };
   return table;
 }
@@ -177,8 +181,10 @@ nlohmann::json paramsToJson(const SegmentationParams& params) {
     if (!paper && !(params.additions.*a.member)) without += std::string(without.empty() ? "" : ",") + a.name;
   out[kWithoutKey] = without;
   for (const ParameterInfo& p : parameterInfo()) {
-    if (p.intField) out[p.name] = params.*p.intField;
-    else out[p.name] = params.*p.realField;
+    if (p.intField)
+      out[p.name] = params.*p.intField;
+    else
+      out[p.name] = params.*p.realField;
   }
   return out;
 }
@@ -205,8 +211,12 @@ nlohmann::json describeParameters() {
   nlohmann::json additions = nlohmann::json::array();
   for (const AdditionInfo& a : additionInfo()) additions.push_back({{"name", a.name}, {"label", a.label}});
   const nlohmann::json methods = nlohmann::json::array(
-      {{{"name", "motionseg"}, {"label", "motionseg"}, {"help", "The paper with motionseg’s additions (docs/pipeline.md)."}},
-       {{"name", "paper"}, {"label", "paper"}, {"help", "The paper alone, as published: CFSFDP on frame features, linear Eq. 7, ACA."}}});
+      {{{"name", "motionseg"},
+        {"label", "motionseg"},
+        {"help", "The paper with motionseg’s additions (docs/pipeline.md)."}},
+       {{"name", "paper"},
+        {"label", "paper"},
+        {"help", "The paper alone, as published: CFSFDP on frame features, linear Eq. 7, ACA."}}});
   return {{"parameters", parameters}, {"additions", additions}, {"methods", methods}};
 }
 
@@ -222,7 +232,8 @@ std::string parameterUsage(const std::string& indent, std::size_t width) {
   };
   for (const ParameterInfo& p : parameterInfo()) {
     const double value = valueOf(p, defaults);
-    add("[--" + std::string(p.name) + " " + (p.integer || value == std::floor(value) ? std::to_string(long(value)) : show(value)) + "]");
+    add("[--" + std::string(p.name) + " " +
+        (p.integer || value == std::floor(value) ? std::to_string(long(value)) : show(value)) + "]");
   }
   add("[--method motionseg|paper]");
   add("[--without NAME,...]");

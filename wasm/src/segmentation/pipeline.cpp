@@ -6,12 +6,12 @@
 #include <cmath>
 #include <functional>
 
+#include "motionseg/error.h"
+#include "motionseg/model/key_joints.h"
 #include "motionseg/segmentation/aca.h"
 #include "motionseg/segmentation/cfsfdp.h"
 #include "motionseg/segmentation/dtak.h"
-#include "motionseg/error.h"
 #include "motionseg/segmentation/features.h"
-#include "motionseg/model/key_joints.h"
 #include "motionseg/segmentation/reduction.h"
 #include "motionseg/segmentation/refine.h"
 
@@ -88,8 +88,7 @@ double kernelBandwidth(const Eigen::MatrixXd& features) {
 }
 
 // Reduced-frame segments to original frames, consecutive segments of one cluster joined.
-std::vector<Segment> inOriginalFrames(const std::vector<Segment>& reduced, const TimingReduction& red,
-                                      int frames) {
+std::vector<Segment> inOriginalFrames(const std::vector<Segment>& reduced, const TimingReduction& red, int frames) {
   std::vector<Segment> out;
   for (const Segment& s : reduced) {
     const int a = reducedToOriginal(red, s.start, frames), b = reducedToOriginal(red, s.end, frames);
@@ -99,8 +98,7 @@ std::vector<Segment> inOriginalFrames(const std::vector<Segment>& reduced, const
 }
 
 // The same, cluster ids renumbered in order of first appearance.
-std::vector<Segment> toOriginal(const std::vector<Segment>& reduced, const TimingReduction& red,
-                                int frames) {
+std::vector<Segment> toOriginal(const std::vector<Segment>& reduced, const TimingReduction& red, int frames) {
   std::vector<Segment> out = inOriginalFrames(reduced, red, frames);
   renumberByAppearance(out);
   return out;
@@ -113,10 +111,11 @@ int distinctClusters(const std::vector<Segment>& segments) {
 }
 
 // CFSFDP on reduced frames [first, last) of the context, then the initial segments: for the
-// automatic k, alternating and mirrored clusters merged (ids local to the range). A forced k is the user's count of behaviours: kept as given.
-std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const std::vector<double>& weights,
-                                         int first, int last, double seconds, double rate,
-                                         const SegmentationParams& params, CfsfdpResult* decision = nullptr) {
+// automatic k, alternating and mirrored clusters merged (ids local to the range). A forced k is the user's count of
+// behaviours: kept as given.
+std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const std::vector<double>& weights, int first,
+                                         int last, double seconds, double rate, const SegmentationParams& params,
+                                         CfsfdpResult* decision = nullptr) {
   const Eigen::MatrixXd points = context.middleCols(first, last - first);
   const std::vector<double> pointWeights(weights.begin() + first, weights.begin() + last);
   CfsfdpOptions options;
@@ -129,14 +128,12 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
     options.singleClusterRatio = options.splitValley = 0;
   } else {
     // At least 2, so that a short capture can still show two behaviours.
-    options.maxClusters =
-        int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
+    options.maxClusters = int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
   }
   CfsfdpResult dp = cfsfdp(points, options);
   std::vector<Segment> segments = labelsToSegments(dp.labels);
   if (params.clusters == 0 && additions.mergeTurns) {
-    segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights,
-                                        kMaxHalfCycleSeconds * rate);
+    segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights, kMaxHalfCycleSeconds * rate);
     // Mirrored rows are context rows: on the frame features there is no mirror test.
     if (additions.context)
       segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
@@ -163,8 +160,7 @@ void validate(const SegmentationParams& p) {
   if (p.downsample < 0) fail("downsample must be 0 (automatic) or more");
   if (!std::isfinite(p.mergeThreshold)) fail("mergeThreshold must be a number");
   if (p.maxRun < 1) fail("maxRun must be at least 1");
-  if (!(p.bandwidthScale > 0) || !std::isfinite(p.bandwidthScale))
-    fail("bandwidthScale must be greater than 0");
+  if (!(p.bandwidthScale > 0) || !std::isfinite(p.bandwidthScale)) fail("bandwidthScale must be greater than 0");
   if (p.maxIterations < 0) fail("maxIterations must be 0 or more");
   if (!std::isfinite(p.velocityWeight)) fail("velocityWeight must be a number");
 }
@@ -291,8 +287,8 @@ void traceInResultIds(const AcaResult& aca, const TimingReduction& red, int fram
 
 // Stage 6, after ACA: behaviours under the shortest absorbed, the cuts refined (then the
 // shortest again: a moved cut may leave one shorter), and what decided each cut.
-std::vector<Segment> postSteps(const Prepared& p, const Additions& additions, double fps, std::vector<Segment> behaviours,
-                               std::vector<CutEvidence>& evidence) {
+std::vector<Segment> postSteps(const Prepared& p, const Additions& additions, double fps,
+                               std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence) {
   const double rate = fps;
   const double minBehaviour = additions.minBehaviour ? kMinBehaviourSeconds * rate : 0.0;
   absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
@@ -340,7 +336,8 @@ void similarityGrid(const FrameKernel& kernel, const TimingReduction& red, Segme
   for (int i = 0; i < size; ++i) {
     const int ri = int((long long)i * n / size);
     result.similarityFrames[i] = red.start[ri];
-    for (int j = 0; j < size; ++j) result.similarity[std::size_t(i) * size + j] = kernel(ri, int((long long)j * n / size));
+    for (int j = 0; j < size; ++j)
+      result.similarity[std::size_t(i) * size + j] = kernel(ri, int((long long)j * n / size));
   }
 }
 
@@ -368,20 +365,20 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   options.nmax = params.nmax;
   options.maxIterations = params.maxIterations;
   options.boundaries = p.reducedSplices;
-  const AcaResult aca = alignedClusterAnalysis(kernel, p.red.weight, initial, options,
-                                               [&](double f) { report("aca", 0.05 + 0.95 * f); });
+  const AcaResult aca =
+      alignedClusterAnalysis(kernel, p.red.weight, initial, options, [&](double f) { report("aca", 0.05 + 0.95 * f); });
   result.energy = aca.energy;
   traceInResultIds(aca, p.red, result.frames, result);
   std::vector<CutEvidence> evidence;
-  const std::vector<Segment> behaviours = postSteps(p, params.additions, fps, mergeSameClusterRuns(aca.segments), evidence);
+  const std::vector<Segment> behaviours =
+      postSteps(p, params.additions, fps, mergeSameClusterRuns(aca.segments), evidence);
   reportBehaviours(behaviours, evidence, p.red, result);
   similarityGrid(kernel, p.red, result);
 }
 
 }  // namespace
 
-SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
-                                 const ProgressFn& progress) {
+SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params, const ProgressFn& progress) {
   validate(params);
   // The loaders refuse other rates (error.h); a motion built in code gets the same answer.
   if (!frameRateWithinLimits(motion.fps))

@@ -13,8 +13,7 @@ int automaticDownsample(double fps, int frames) {
   // Clamped before the conversion: a huge rate (1 / a tiny BVH Frame Time) overflowed int, and
   // (frames + step - 1) in reduceTiming too, leaving no reduced frames and no segments.
   constexpr double kMaxStep = 1e6;  // far beyond any real rate / 30; keeps frames + step in int
-  const int byRate =
-      fps > 0 && std::isfinite(fps) ? std::max(1, int(std::lround(std::min(fps / 30.0, kMaxStep)))) : 1;
+  const int byRate = fps > 0 && std::isfinite(fps) ? std::max(1, int(std::lround(std::min(fps / 30.0, kMaxStep)))) : 1;
   const int byLength = frames > kMaxAutomaticBlocks ? (frames + kMaxAutomaticBlocks - 1) / kMaxAutomaticBlocks : 1;
   return std::max(byRate, byLength);
 }
@@ -33,8 +32,8 @@ double automaticMergeThreshold(const Eigen::MatrixXd& blockFeatures) {
   return 0.25 * *mid;
 }
 
-TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps,
-                             const ReductionOptions& options, const std::vector<int>& breaks) {
+TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps, const ReductionOptions& options,
+                             const std::vector<int>& breaks) {
   if (options.downsample < 0) throw std::invalid_argument("downsample must be >= 0");
   if (options.maxRun < 1) throw std::invalid_argument("maxRun must be >= 1");
   const int frames = int(features.cols());
@@ -67,8 +66,7 @@ TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps,
 
   // 2. Runs of near-identical blocks. Comparing with the run's FIRST block (not the previous
   // one) stops a slow drift from being swallowed into one long run.
-  out.mergeThreshold =
-      options.mergeThreshold < 0 ? automaticMergeThreshold(blockFeatures) : options.mergeThreshold;
+  out.mergeThreshold = options.mergeThreshold < 0 ? automaticMergeThreshold(blockFeatures) : options.mergeThreshold;
   std::vector<int> runStart;
   runStart.reserve(blocks);
   for (int b = 0; b < blocks;) {

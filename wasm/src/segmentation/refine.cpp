@@ -8,9 +8,8 @@
 
 namespace motionseg {
 
-void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
-                const std::vector<int>& firstFrame, double reachFrames,
-                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence,
+void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights, const std::vector<int>& firstFrame,
+                double reachFrames, std::vector<Segment>& segments, std::vector<CutEvidence>* evidence,
                 const std::vector<int>& fixedCuts) {
   const int n = int(context.cols());
   if (int(weights.size()) != n || int(firstFrame.size()) != n)
@@ -61,8 +60,7 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
       cost += gain[t - 1 - lo];
       // Differences below rounding level are ties.
       const double margin = 1e-9 * std::max(1.0, std::abs(bestCost));
-      if (cost < bestCost - margin ||
-          (cost <= bestCost + margin && std::abs(t - cut) < std::abs(best - cut))) {
+      if (cost < bestCost - margin || (cost <= bestCost + margin && std::abs(t - cut) < std::abs(best - cut))) {
         bestCost = std::min(cost, bestCost);
         best = t;
       }
@@ -78,9 +76,8 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
   }
 }
 
-void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights,
-                           double minWeight, std::vector<Segment>& segments,
-                           const std::vector<int>& fixedCuts) {
+void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights, double minWeight,
+                           std::vector<Segment>& segments, const std::vector<int>& fixedCuts) {
   const int n = int(context.cols());
   if (int(weights.size()) != n) throw std::invalid_argument("absorbShortBehaviours: one weight per reduced frame");
   const auto pieceEnd = [&](int r) {

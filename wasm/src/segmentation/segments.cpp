@@ -57,7 +57,8 @@ bool tilesFrames(const std::vector<Segment>& segments, int frames, std::string* 
     if (s.start != next || s.end <= s.start || s.cluster < 0) {
       if (why)
         *why = "segment " + std::to_string(i) + " [" + std::to_string(s.start) + ", " + std::to_string(s.end) +
-               (s.cluster < 0 ? ") has a negative cluster" : ") does not continue the previous one at frame " + std::to_string(next));
+               (s.cluster < 0 ? ") has a negative cluster"
+                              : ") does not continue the previous one at frame " + std::to_string(next));
       return false;
     }
     next = s.end;

@@ -17,10 +17,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cerrno>
-#include <cstdlib>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <initializer_list>
 #include <string>
 
@@ -47,7 +47,7 @@ double cosine(double x) {
 // Gravity in CMU units (1 unit = 1/0.45 inch = 0.05644 m), so flights last as long as
 // their height says.
 constexpr double kGravity = 9.81 / (0.0254 / 0.45);
-constexpr int kBlendFrames = 36;  // 0.3 s at 120 fps, centred on each cut
+constexpr int kBlendFrames = 36;      // 0.3 s at 120 fps, centred on each cut
 constexpr double kContactBand = 0.3;  // a foot point this close to the ground (units) bears weight
 
 // ---------------------------------------------------------------------------------------
@@ -110,11 +110,37 @@ class Random {
 // Skeleton: CMU BVH joint names, order and nesting; lengths close to a CMU subject's.
 
 enum JointId : int {
-  Hips, LHipJoint, LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase,
-  RHipJoint, RightUpLeg, RightLeg, RightFoot, RightToeBase,
-  LowerBack, Spine, Spine1, Neck, Neck1, Head,
-  LeftShoulder, LeftArm, LeftForeArm, LeftHand, LeftFingerBase, LeftHandIndex1, LThumb,
-  RightShoulder, RightArm, RightForeArm, RightHand, RightFingerBase, RightHandIndex1, RThumb,
+  Hips,
+  LHipJoint,
+  LeftUpLeg,
+  LeftLeg,
+  LeftFoot,
+  LeftToeBase,
+  RHipJoint,
+  RightUpLeg,
+  RightLeg,
+  RightFoot,
+  RightToeBase,
+  LowerBack,
+  Spine,
+  Spine1,
+  Neck,
+  Neck1,
+  Head,
+  LeftShoulder,
+  LeftArm,
+  LeftForeArm,
+  LeftHand,
+  LeftFingerBase,
+  LeftHandIndex1,
+  LThumb,
+  RightShoulder,
+  RightArm,
+  RightForeArm,
+  RightHand,
+  RightFingerBase,
+  RightHandIndex1,
+  RThumb,
   kJointCount
 };
 
@@ -189,7 +215,7 @@ bool isLeaf(int joint) {
 
 struct BodyPose {
   std::array<Eigen::Vector3d, kJointCount> euler;  // degrees (x, y, z), applied Rz * Ry * Rx
-  double lift = 0;  // root height above ground contact (flight), units
+  double lift = 0;                                 // root height above ground contact (flight), units
   BodyPose() {
     for (auto& angles : euler) angles.setZero();
   }
@@ -207,8 +233,7 @@ Side opposite(Side side) { return side == Side::Left ? Side::Right : Side::Left;
 
 // Angles are authored for the left side; the right side is their mirror image in the body's
 // sagittal (YZ) plane, which keeps X rotations and negates Y and Z ones.
-void setSided(BodyPose& pose, Side side, JointId left, JointId right, double x, double y,
-              double z) {
+void setSided(BodyPose& pose, Side side, JointId left, JointId right, double x, double y, double z) {
   if (side == Side::Left)
     pose.euler[left] = {x, y, z};
   else
@@ -231,16 +256,15 @@ void setLeg(BodyPose& pose, Side side, const LegAngles& leg) {
   const double pelvisPitch = pose.euler[Hips].x();
   setSided(pose, side, LeftUpLeg, RightUpLeg, -leg.flex, 0, leg.abduction);
   setSided(pose, side, LeftLeg, RightLeg, leg.knee, 0, 0);
-  setSided(pose, side, LeftFoot, RightFoot, leg.flex - leg.knee - pelvisPitch + leg.plantar, 0,
-           -leg.abduction);
+  setSided(pose, side, LeftFoot, RightFoot, leg.flex - leg.knee - pelvisPitch + leg.plantar, 0, -leg.abduction);
   setSided(pose, side, LeftToeBase, RightToeBase, -leg.toe, 0, 0);
 }
 
 struct ArmAngles {
-  double elevation = 0;  // upper arm raised from hanging (0) to sideways horizontal (90)
-  double forward = 0;    // swing forward: sagittal when hanging, horizontal when raised
-  double twist = 0;      // about the upper arm's own axis
-  double elbow = 0;      // elbow flexion, bringing the forearm forward
+  double elevation = 0;    // upper arm raised from hanging (0) to sideways horizontal (90)
+  double forward = 0;      // swing forward: sagittal when hanging, horizontal when raised
+  double twist = 0;        // about the upper arm's own axis
+  double elbow = 0;        // elbow flexion, bringing the forearm forward
   double protraction = 0;  // shoulder girdle forward (punch reach)
 };
 
@@ -315,18 +339,18 @@ double cyclePhase(const SegmentPlan& plan, double t) { return t / plan.cycle + p
 
 // Walk and jog share one gait model, differing only in these numbers.
 struct GaitStyle {
-  double duty;         // stance fraction of the stride: > 0.5 walks (double support), < 0.5 runs
-  double hipSwing;     // hip flexion either side of hipBias, degrees
+  double duty;      // stance fraction of the stride: > 0.5 walks (double support), < 0.5 runs
+  double hipSwing;  // hip flexion either side of hipBias, degrees
   double hipBias;
-  double stanceKnee;   // knee flexion peak in mid-stance (absorbing the load)
-  double swingKnee;    // knee flexion peak in swing (foot clearance)
-  double pushOff;      // plantar flexion at toe-off
+  double stanceKnee;  // knee flexion peak in mid-stance (absorbing the load)
+  double swingKnee;   // knee flexion peak in swing (foot clearance)
+  double pushOff;     // plantar flexion at toe-off
   double trunkLean;
-  double pelvisYaw;    // pelvis rotation with the forward leg
-  double armSwing;     // shoulder swing either side of armBias
+  double pelvisYaw;  // pelvis rotation with the forward leg
+  double armSwing;   // shoulder swing either side of armBias
   double armBias;
-  double elbow;        // elbow flexion at the back of the swing
-  double elbowSwing;   // extra flexion at the front of the swing
+  double elbow;       // elbow flexion at the back of the swing
+  double elbowSwing;  // extra flexion at the front of the swing
 };
 
 constexpr GaitStyle kWalkStyle{0.6, 21, 2, 12, 52, 20, 3, 4, 18, 0, 12, 14};
@@ -360,11 +384,9 @@ LegAngles gaitLeg(const GaitStyle& style, double u, double amplitude) {
   leg.flex = style.hipBias + hipFlexion(u, d, style.hipSwing * amplitude);
   // The knee starts folding before toe-off, is bent most as the thigh passes ahead of the
   // body (about 3/4 into the stride, as in measured gait) and is straight at heel strike.
-  leg.knee = 3 + style.stanceKnee * bump(u, 0, d) +
-             style.swingKnee * amplitude * bump(u, d - 0.1, 1.0);
-  leg.plantar = keyed({{0, -10}, {0.12, 0}, {d - 0.15, 0}, {d + 0.03, style.pushOff},
-                       {d + 0.18, -2}, {0.9, -8}, {1, -10}},
-                      u);
+  leg.knee = 3 + style.stanceKnee * bump(u, 0, d) + style.swingKnee * amplitude * bump(u, d - 0.1, 1.0);
+  leg.plantar =
+      keyed({{0, -10}, {0.12, 0}, {d - 0.15, 0}, {d + 0.03, style.pushOff}, {d + 0.18, -2}, {0.9, -8}, {1, -10}}, u);
   leg.toe = keyed({{0, 0}, {d - 0.15, 0}, {d + 0.02, 0.8 * style.pushOff}, {d + 0.12, 0}}, u);
   return leg;
 }
@@ -388,8 +410,7 @@ BodyPose gaitPose(const GaitStyle& style, const SegmentPlan& plan, double t) {
     ArmAngles arm;
     arm.elevation = 8;
     arm.forward = style.armBias + sign * style.armSwing * a * stride;
-    arm.elbow = style.elbow + style.elbowSwing * std::max(0.0, arm.forward) /
-                                  (style.armBias + style.armSwing);
+    arm.elbow = style.elbow + style.elbowSwing * std::max(0.0, arm.forward) / (style.armBias + style.armSwing);
     setArm(pose, side, arm);
   }
   // Flight: from one toe-off to the other foot's strike, when the stance is shorter than
@@ -426,14 +447,10 @@ BodyPose jumpPose(const SegmentPlan& plan, double t) {
   const double u = wrap01(cyclePhase(plan, t));
   const double a = plan.amplitude;
   constexpr double takeoff = 0.47, landing = 0.72;
-  const double crouch = keyed({{0, 0}, {0.12, 0}, {0.38, 1}, {takeoff, 0}, {landing, 0},
-                               {0.82, 0.6}, {0.95, 0}},
-                              u);
+  const double crouch = keyed({{0, 0}, {0.12, 0}, {0.38, 1}, {takeoff, 0}, {landing, 0}, {0.82, 0.6}, {0.95, 0}}, u);
   const double tuck = keyed({{takeoff, 0}, {0.58, 1}, {0.7, 0.1}, {landing, 0}}, u);
   const double pointToes = keyed({{0.38, 0}, {takeoff, 30}, {0.66, 18}, {landing, 0}}, u);
-  const double armSwing = keyed({{0, 0}, {0.12, 0}, {0.38, -50}, {0.52, 150}, {0.66, 120},
-                                 {0.84, 15}, {1, 0}},
-                                u);
+  const double armSwing = keyed({{0, 0}, {0.12, 0}, {0.38, -50}, {0.52, 150}, {0.66, 120}, {0.84, 15}, {1, 0}}, u);
   BodyPose pose;
   setTrunk(pose, 35 * crouch * a + 6 * tuck, 0, 0);
   setHead(pose, -22 * crouch, 0, 0);
@@ -458,8 +475,7 @@ BodyPose jumpPose(const SegmentPlan& plan, double t) {
 // Down with the arms reaching forward for balance, a short hold, back up.
 BodyPose squatPose(const SegmentPlan& plan, double t) {
   const double u = wrap01(cyclePhase(plan, t));
-  const double depth =
-      plan.amplitude * keyed({{0, 0}, {0.08, 0}, {0.42, 1}, {0.55, 1}, {0.9, 0}}, u);
+  const double depth = plan.amplitude * keyed({{0, 0}, {0.08, 0}, {0.42, 1}, {0.55, 1}, {0.9, 0}}, u);
   BodyPose pose;
   setTrunk(pose, 38 * depth, 0, 0);
   setHead(pose, -25 * depth, 0, 0);
@@ -483,9 +499,7 @@ BodyPose squatPose(const SegmentPlan& plan, double t) {
 BodyPose punchPose(const SegmentPlan& plan, double t) {
   const double u = wrap01(cyclePhase(plan, t));
   const double a = plan.amplitude;
-  auto extension = [](double phase) {
-    return keyed({{0, 0}, {0.1, 1}, {0.16, 1}, {0.36, 0}}, wrap01(phase));
-  };
+  auto extension = [](double phase) { return keyed({{0, 0}, {0.1, 1}, {0.16, 1}, {0.36, 0}}, wrap01(phase)); };
   const Side lead = plan.side;
   const double reachLead = extension(u), reachRear = extension(u - 0.5);
   BodyPose pose;
@@ -674,8 +688,7 @@ std::vector<SegmentPlan> planSegments(Random& random, int frames) {
       // The tempo decides how many steps fit; the segment's length then sets the exact
       // cycle, so it ends in the posture it began with.
       const double seconds = (segment.end - segment.start) / kSynthFps;
-      const double steps =
-          std::max(1.0, double(std::lround(seconds / (segment.cycle * spec.cycleStep))));
+      const double steps = std::max(1.0, double(std::lround(seconds / (segment.cycle * spec.cycleStep))));
       segment.cycle = seconds / (steps * spec.cycleStep);
       segment.phase = spec.startPhase;
     }
@@ -722,8 +735,8 @@ std::array<Eigen::Vector3d, kContactPoints> footPoints(const WorldPose& world) {
 // inverse trigonometry.
 Eigen::Quaterniond blend(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double s) {
   const double sign = a.dot(b) < 0 ? -1.0 : 1.0;
-  Eigen::Quaterniond q(lerp(a.w(), sign * b.w(), s), lerp(a.x(), sign * b.x(), s),
-                       lerp(a.y(), sign * b.y(), s), lerp(a.z(), sign * b.z(), s));
+  Eigen::Quaterniond q(lerp(a.w(), sign * b.w(), s), lerp(a.x(), sign * b.x(), s), lerp(a.y(), sign * b.y(), s),
+                       lerp(a.z(), sign * b.z(), s));
   return q.normalized();
 }
 
@@ -739,8 +752,7 @@ class JointNoise {
     for (int i = 0; i < 2000; ++i) {
       const double n1 = kKeep * kKeep * v1 + 1.0;
       const double n12 = kKeep * (kKeep * v12 + (1 - kKeep) * (kKeep * v1)) + (1 - kKeep) * 1.0;
-      const double n2 = kKeep * kKeep * v2 + 2 * kKeep * (1 - kKeep) * (kKeep * v12) +
-                        (1 - kKeep) * (1 - kKeep) * n1;
+      const double n2 = kKeep * kKeep * v2 + 2 * kKeep * (1 - kKeep) * (kKeep * v12) + (1 - kKeep) * (1 - kKeep) * n1;
       v1 = n1, v12 = n12, v2 = n2;
     }
     scale_ = sigmaDegrees / std::sqrt(v2);
@@ -889,16 +901,17 @@ class Performer {
       velocity_ += std::min(1.0, support) * 0.15 * ((next - root_) - velocity_);
       root_ = next;
     }
-    for (int i = 0; i < kContactPoints; ++i) lastContacts_[i] = root_ + Eigen::Vector2d(contacts[i].x(), contacts[i].z());
+    for (int i = 0; i < kContactPoints; ++i)
+      lastContacts_[i] = root_ + Eigen::Vector2d(contacts[i].x(), contacts[i].z());
     return rootHeight;
   }
 
   const std::vector<SegmentPlan>& plan_;
   JointNoise noise_;
   std::vector<int> turnSign_;
-  double heading_;                        // degrees about +Y; 0 faces +Z
-  Eigen::Vector2d root_{0, 0};            // horizontal (x, z) root position
-  Eigen::Vector2d velocity_{0, 0};        // per frame, kept through flights
+  double heading_;                  // degrees about +Y; 0 faces +Z
+  Eigen::Vector2d root_{0, 0};      // horizontal (x, z) root position
+  Eigen::Vector2d velocity_{0, 0};  // per frame, kept through flights
   std::array<Eigen::Vector2d, kContactPoints> lastContacts_;
   WorldPose world_;
   std::size_t current_ = 0;

@@ -15,8 +15,22 @@ import type { Segment } from '../core/types';
 // Okabe-Ito's colour-blind-safe set first, then Tableau 10 hues that stay distinct from it; grey
 // last, since it reads as "unassigned".
 export const PALETTE: readonly string[] = [
-  '#0072b2', '#e69f00', '#009e73', '#cc79a7', '#56b4e9', '#d55e00', '#f0e442', '#8c564b',
-  '#9467bd', '#bcbd22', '#17becf', '#ff9896', '#98df8a', '#c5b0d5', '#c49c94', '#7f7f7f',
+  '#0072b2',
+  '#e69f00',
+  '#009e73',
+  '#cc79a7',
+  '#56b4e9',
+  '#d55e00',
+  '#f0e442',
+  '#8c564b',
+  '#9467bd',
+  '#bcbd22',
+  '#17becf',
+  '#ff9896',
+  '#98df8a',
+  '#c5b0d5',
+  '#c49c94',
+  '#7f7f7f',
 ];
 
 /** Colour of a palette slot; beyond the fixed palette, golden-angle hues keep neighbours apart. */
@@ -35,12 +49,7 @@ export function clusterCount(segments: readonly Segment[]): number {
 }
 
 /** overlap[a][b] = frames where cluster a of `rows` and cluster b of `cols` are both active. */
-export function overlapMatrix(
-  rows: readonly Segment[],
-  cols: readonly Segment[],
-  rowCount: number,
-  colCount: number,
-): number[][] {
+export function overlapMatrix(rows: readonly Segment[], cols: readonly Segment[], rowCount: number, colCount: number): number[][] {
   const overlap = Array.from({ length: rowCount }, () => new Array<number>(colCount).fill(0));
   // Both lists are sorted and cover the same frames: one merge-style sweep is enough.
   let j = 0;

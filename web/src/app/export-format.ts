@@ -46,7 +46,10 @@ export function segmentCommand(files: readonly string[], params: Readonly<Segmen
 
 /** Label text safe for a plain CSV cell: separators and quotes would split or break the row. */
 export function csvSafeLabel(name: string): string {
-  const cleaned = name.replace(/[,"\r\n\t]+/g, ' ').replace(/\s+/g, ' ').trim();
+  const cleaned = name
+    .replace(/[,"\r\n\t]+/g, ' ')
+    .replace(/\s+/g, ' ')
+    .trim();
   return cleaned || 'unnamed';
 }
 
@@ -89,7 +92,9 @@ export function segmentsToJson(doc: SegmentExport): string {
     fps: doc.fps,
     frame_convention: '0-based, end exclusive, original frame numbering',
     ...(doc.madeBy ? { made_by: { command: doc.madeBy.command, params: doc.madeBy.params, edited_by_hand: doc.madeBy.edited } } : {}),
-    ...(doc.scores ? { scores: { truth: doc.scores.truth, ...Object.fromEntries(stages.map(([stage, s]) => [stage, scoreSummary(s)])) } } : {}),
+    ...(doc.scores
+      ? { scores: { truth: doc.scores.truth, ...Object.fromEntries(stages.map(([stage, s]) => [stage, scoreSummary(s)])) } }
+      : {}),
     segments: doc.segments.map((s) => ({
       start: s.start,
       end: s.end,
@@ -127,7 +132,7 @@ export function parseSegmentsJson(text: string, fileName: string): TruthSegment[
   } catch (e) {
     const message = e instanceof Error ? e.message : String(e);
     const pos = /position (\d+)/.exec(message);
-    const line = pos ? lineOf(text, Number(pos[1])) : /line (\d+)/.exec(message)?.[1] ?? 1;
+    const line = pos ? lineOf(text, Number(pos[1])) : (/line (\d+)/.exec(message)?.[1] ?? 1);
     throw new Error(`${fileName}:${line}: not valid JSON (${message})`);
   }
   const segments = (doc as { segments?: unknown })?.segments;
@@ -149,7 +154,9 @@ export function parseSegmentsJson(text: string, fileName: string): TruthSegment[
       throw new Error(`${fileName}:${line}: segment ${i + 1}: expected 0 <= start < end, got [${start}, ${end})`);
     }
     if (out.length && start < out[out.length - 1].end) {
-      throw new Error(`${fileName}:${line}: segment ${i + 1} starts at ${start}, before the previous one ends (${out[out.length - 1].end})`);
+      throw new Error(
+        `${fileName}:${line}: segment ${i + 1} starts at ${start}, before the previous one ends (${out[out.length - 1].end})`,
+      );
     }
     let label: string;
     if (typeof s.label === 'string' && s.label.trim()) label = s.label;

@@ -11,7 +11,10 @@
 import { kindByName, type FileKinds } from '../core/types';
 
 export function stem(name: string): string {
-  return name.replace(/^.*[\\/]/, '').replace(/\.[^.]+$/, '').toLowerCase();
+  return name
+    .replace(/^.*[\\/]/, '')
+    .replace(/\.[^.]+$/, '')
+    .toLowerCase();
 }
 
 export interface PlannedMotion<T> {
@@ -68,7 +71,9 @@ export function planLoad<T extends { name: string }>(
         const asf = skeletonFor(f);
         if (asf) motions.push({ files: [asf, f], name: f.name });
         else if (asfs.length > 1) {
-          errors.push(`${f.name}: several .asf skeletons were dropped and none has a name this file starts with; drop it with its own .asf`);
+          errors.push(
+            `${f.name}: several .asf skeletons were dropped and none has a name this file starts with; drop it with its own .asf`,
+          );
         } else {
           errors.push(`${f.name}: an .amc file needs its .asf skeleton; drop or pick both together`);
         }

@@ -108,7 +108,8 @@ export function snapCutsToStillness(segments: readonly Segment[], motion: ArrayL
     let best = cut;
     for (let f = lo; f <= hi; f++) {
       const d = motion[f] - motion[best];
-      if (d < 0 || (d === 0 && (Math.abs(f - cut) < Math.abs(best - cut) || (Math.abs(f - cut) === Math.abs(best - cut) && f < best)))) best = f;
+      if (d < 0 || (d === 0 && (Math.abs(f - cut) < Math.abs(best - cut) || (Math.abs(f - cut) === Math.abs(best - cut) && f < best))))
+        best = f;
     }
     if (best !== cut) out = moveCut(out, i, best);
   }

@@ -78,11 +78,7 @@ export function cutFrames(segments: readonly Segment[]): number[] {
  * refinement. Null when `aca` no longer describes the result (the user edited the segments, so
  * the clusters in order differ) or `index` is not a cut.
  */
-export function refinementOf(
-  result: readonly Segment[],
-  aca: readonly Segment[],
-  index: number,
-): { aca: number; refined: number } | null {
+export function refinementOf(result: readonly Segment[], aca: readonly Segment[], index: number): { aca: number; refined: number } | null {
   if (index < 1 || index >= result.length || aca.length !== result.length) return null;
   if (result.some((s, i) => s.cluster !== aca[i].cluster)) return null;
   return { aca: aca[index].start, refined: result[index].start };
@@ -104,7 +100,7 @@ export type CutScores = Pick<Scores, 'reported_cuts' | 'true_cut_windows' | 'tru
 export function scoredCut(scores: CutScores | null, frame: number): ScoredCut | null {
   const cut = scores?.reported_cuts.find((c) => c.frame === frame);
   if (!scores || !cut) return null;
-  return { frame, found: cut.match >= 0 ? scores.true_cut_windows[cut.match] ?? null : null };
+  return { frame, found: cut.match >= 0 ? (scores.true_cut_windows[cut.match] ?? null) : null };
 }
 
 /**
@@ -139,13 +135,7 @@ export function segmentIndexAt(segments: readonly { start: number; end: number }
  * The cut nearest to pixel x within `tolerancePx`, as the index of the segment it starts (1..n-1),
  * or -1. Used to pick a cut for dragging.
  */
-export function hitCut(
-  segments: readonly Segment[],
-  view: TimelineView,
-  width: number,
-  x: number,
-  tolerancePx = 5,
-): number {
+export function hitCut(segments: readonly Segment[], view: TimelineView, width: number, x: number, tolerancePx = 5): number {
   let best = -1;
   let bestDist = tolerancePx;
   for (let i = 1; i < segments.length; i++) {

@@ -17,7 +17,10 @@ export class EditingController {
   // While a cut is dragged the segments follow the pointer; the drag is one edit when it ends.
   private dragStart: { segments: Segments; snapshot: EditSnapshot } | null = null;
 
-  constructor(private readonly studio: Studio, private readonly segmentation: SegmentationController) {}
+  constructor(
+    private readonly studio: Studio,
+    private readonly segmentation: SegmentationController,
+  ) {}
 
   /**
    * Every hand edit goes through here, so that it can be undone: `change` makes the new entry,

@@ -6,15 +6,22 @@ import { clusterNames, currentEntry, type MotionEntry } from '../app/store';
 import { downloadBlob, downloadText } from '../views/downloads';
 import type { ParamsPanel } from '../views/params-panel';
 import type { Timeline } from '../views/timeline';
-import type { Studio } from './studio';
+import { element, type Studio } from './studio';
 
 export class ExportController {
   constructor(
     private readonly studio: Studio,
     private readonly timeline: Timeline,
     private readonly params: ParamsPanel,
-    private readonly clipOptions: () => { inPlace: boolean; keepFormat: boolean },
   ) {}
+
+  /** The clip options ticked in the export bar. */
+  private clipOptions(): { inPlace: boolean; keepFormat: boolean } {
+    return {
+      inPlace: element<HTMLInputElement>('clips-in-place').checked,
+      keepFormat: element<HTMLInputElement>('clips-keep-format').checked,
+    };
+  }
 
   /** The shown result as the exports write it; null without one. */
   private document(): { entry: MotionEntry; doc: SegmentExport } | null {
@@ -28,10 +35,19 @@ export class ExportController {
       fps: entry.motion.info.fps,
       segments: compact.segments,
       names: compact.names,
-      madeBy: { command: segmentCommand(entry.files, entry.params, this.params.defaults()), params: entry.result.params, edited: entry.edited },
+      madeBy: {
+        command: segmentCommand(entry.files, entry.params, this.params.defaults()),
+        params: entry.result.params,
+        edited: entry.edited,
+      },
       // In pipeline order; a stage not run (aca without the refinement, paper without the comparison) is left out.
       ...(entry.truth && entry.scores
-        ? { scores: { truth: entry.truth.name, stages: { initial: entry.scores.initial, aca: entry.scores.aca, final: entry.scores.final, paper: entry.scores.paper } } }
+        ? {
+            scores: {
+              truth: entry.truth.name,
+              stages: { initial: entry.scores.initial, aca: entry.scores.aca, final: entry.scores.final, paper: entry.scores.paper },
+            },
+          }
         : {}),
     };
     return { entry, doc };

@@ -82,7 +82,9 @@ export class LoadingController {
     const n = entry.motion.info.frames;
     const past = segments.find((s) => s.end > n);
     if (past) {
-      throw new Error(`${file.name}: a segment ends at frame ${past.end} (1-based), past the last frame of ${entry.motion.name} (${n}); is it the labels of another take?`);
+      throw new Error(
+        `${file.name}: a segment ends at frame ${past.end} (1-based), past the last frame of ${entry.motion.name} (${n}); is it the labels of another take?`,
+      );
     }
     store.updateMotion(id, (m) => ({ ...m, truth: { name: file.name, csv, segments }, scores: null }));
     await this.segmentation.evaluate(id);
@@ -114,7 +116,10 @@ export class LoadingController {
         // Bytes, not text: clips in the take's own format are cut from them as they are.
         const data = await Promise.all(m.files.map(readBytes));
         const motion = await client.loadMotion(m.files.map((f, i) => ({ name: f.name, data: data[i] })));
-        this.add(motion, m.files.map((f) => f.name));
+        this.add(
+          motion,
+          m.files.map((f) => f.name),
+        );
         loaded.push(motion.id);
       } catch (e) {
         loaded.push(null);

@@ -1,10 +1,12 @@
 // Playing the take: the transport, the clock, the cut jumps and the keyboard.
 
-import { advance, playRange, seek, step, togglePlay, transportKey, type PlaybackState } from '../app/playback';
+import { advance, clampSpeed, playRange, seek, step, togglePlay, transportKey, type PlaybackState } from '../app/playback';
 import { currentEntry } from '../app/store';
 import { followPlayhead, fullView, nextCut, previousCut, zoomAt } from '../app/timeline-model';
+import type { Timeline } from '../views/timeline';
+import type { SkeletonViewer } from '../views/viewer';
 import type { EditingController } from './editing';
-import type { Studio } from './studio';
+import { element as $, type Studio } from './studio';
 
 export class PlaybackController {
   private raf = 0;
@@ -72,23 +74,89 @@ export class PlaybackController {
     const n = this.studio.frames();
     const second = Math.max(1, Math.round(this.studio.fps()));
     switch (e.key) {
-      case ' ': this.toggle(); break;
-      case 'ArrowLeft': this.stepBy(e.shiftKey ? -second : -1); break;
-      case 'ArrowRight': this.stepBy(e.shiftKey ? second : 1); break;
-      case 'j': case 'J': this.set(transportKey(pb, 'j')); break;
-      case 'k': case 'K': this.set(transportKey(pb, 'k')); break;
-      case 'l': case 'L': this.set(transportKey(pb, 'l')); break;
-      case '[': this.jumpCut(-1); break;
-      case ']': this.jumpCut(1); break;
-      case 'Home': this.set(seek(pb, 0, n)); break;
-      case 'End': this.set(seek(pb, n - 1, n)); break;
-      case '+': case '=': store.set({ view: zoomAt(store.state.view, n, pb.frame, 0.5) }); break;
-      case '-': case '_': store.set({ view: zoomAt(store.state.view, n, pb.frame, 2) }); break;
-      case '0': store.set({ view: fullView(n) }); break;
-      case 's': case 'S': editing.split(pb.frame); break;
-      case 'm': case 'M': editing.mergeAt(pb.frame); break;
-      default: return false;
+      case ' ':
+        this.toggle();
+        break;
+      case 'ArrowLeft':
+        this.stepBy(e.shiftKey ? -second : -1);
+        break;
+      case 'ArrowRight':
+        this.stepBy(e.shiftKey ? second : 1);
+        break;
+      case 'j':
+      case 'J':
+        this.set(transportKey(pb, 'j'));
+        break;
+      case 'k':
+      case 'K':
+        this.set(transportKey(pb, 'k'));
+        break;
+      case 'l':
+      case 'L':
+        this.set(transportKey(pb, 'l'));
+        break;
+      case '[':
+        this.jumpCut(-1);
+        break;
+      case ']':
+        this.jumpCut(1);
+        break;
+      case 'Home':
+        this.set(seek(pb, 0, n));
+        break;
+      case 'End':
+        this.set(seek(pb, n - 1, n));
+        break;
+      case '+':
+      case '=':
+        store.set({ view: zoomAt(store.state.view, n, pb.frame, 0.5) });
+        break;
+      case '-':
+      case '_':
+        store.set({ view: zoomAt(store.state.view, n, pb.frame, 2) });
+        break;
+      case '0':
+        store.set({ view: fullView(n) });
+        break;
+      case 's':
+      case 'S':
+        editing.split(pb.frame);
+        break;
+      case 'm':
+      case 'M':
+        editing.mergeAt(pb.frame);
+        break;
+      default:
+        return false;
     }
     return true;
   }
+}
+
+/** The transport bar, the viewer's camera and the timeline's zoom, wired to the playback. */
+export function bindTransport(playback: PlaybackController, viewer: SkeletonViewer, timeline: Timeline, studio: Studio): void {
+  const { store } = studio;
+  const click = (id: string, action: () => void) => $(id).addEventListener('click', action);
+  click('play', () => playback.toggle());
+  click('step-back', () => playback.stepBy(-1));
+  click('step-forward', () => playback.stepBy(1));
+  click('prev-cut', () => playback.jumpCut(-1));
+  click('next-cut', () => playback.jumpCut(1));
+  const speed = $<HTMLInputElement>('speed');
+  speed.addEventListener('input', () => {
+    const pb = store.state.playback;
+    playback.set({ ...pb, rate: Math.sign(pb.rate || 1) * clampSpeed(Number(speed.value)) });
+  });
+  const loop = $<HTMLInputElement>('loop');
+  loop.addEventListener('change', () => playback.set({ ...store.state.playback, loop: loop.checked }));
+  click('clear-range', () => playback.set({ ...store.state.playback, range: null }));
+  const follow = $<HTMLInputElement>('follow-root');
+  follow.addEventListener('change', () => {
+    viewer.setFollowRoot(follow.checked);
+    store.set({ followRoot: follow.checked });
+  });
+  click('reset-camera', () => viewer.resetCamera());
+  click('zoom-in', () => timeline.zoomBy(0.5));
+  click('zoom-out', () => timeline.zoomBy(2));
+  click('zoom-fit', () => store.set({ view: fullView(studio.frames()) }));
 }

@@ -10,7 +10,10 @@ export class SegmentationController {
   private readonly evaluations = new Map<number, number>(); // motion id -> latest scoring request
   private evaluateTimer = 0;
 
-  constructor(private readonly studio: Studio, private readonly params: ParamsPanel) {}
+  constructor(
+    private readonly studio: Studio,
+    private readonly params: ParamsPanel,
+  ) {}
 
   async run(id: number, p: SegmentParams = this.params.read()): Promise<void> {
     const { store, client, statusEl } = this.studio;
@@ -23,7 +26,17 @@ export class SegmentationController {
       const result = await client.segment(id, p, (progress) => {
         store.set({ busy: { task: `Segmenting ${name}`, stage: progress.stage, fraction: progress.fraction, cancellable: true } });
       });
-      store.updateMotion(id, (m) => ({ ...m, params: p, result, segments: result.segments.map((s) => ({ ...s })), names: [], paper: null, scores: null, edited: false, history: emptyHistory() }));
+      store.updateMotion(id, (m) => ({
+        ...m,
+        params: p,
+        result,
+        segments: result.segments.map((s) => ({ ...s })),
+        names: [],
+        paper: null,
+        scores: null,
+        edited: false,
+        history: emptyHistory(),
+      }));
       const comparison = this.params.comparesWithPaper() && p.method !== 'paper' ? await this.runPaper(id, name, p, result) : '';
       store.set({ busy: null });
       await this.evaluate(id);
@@ -75,7 +88,9 @@ export class SegmentationController {
       ]);
       if (ticket !== this.evaluations.get(id)) return; // a newer edit is being scored
       store.updateMotion(id, (m) =>
-        m.segments === entry.segments && m.truth === truth && m.paper === entry.paper ? { ...m, scores: { final, initial, aca, paper } } : m,
+        m.segments === entry.segments && m.truth === truth && m.paper === entry.paper
+          ? { ...m, scores: { final, initial, aca, paper } }
+          : m,
       );
     } catch (e) {
       if (!isCancel(e)) this.studio.addError(errorMessage(e));

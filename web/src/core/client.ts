@@ -142,11 +142,7 @@ class ProtocolClient implements MotionsegClient {
     return this.call({ type: 'synth', seed });
   }
 
-  segment(
-    motionId: number,
-    params: SegmentParams,
-    onProgress?: (progress: Progress) => void,
-  ): Promise<SegmentationResult> {
+  segment(motionId: number, params: SegmentParams, onProgress?: (progress: Progress) => void): Promise<SegmentationResult> {
     return this.call({ type: 'segment', motionId, params }, onProgress);
   }
 
@@ -170,7 +166,12 @@ class ProtocolClient implements MotionsegClient {
     return this.call({ type: 'clips', motionId, ranges, options, only });
   }
 
-  clipsZip(motionId: number, ranges: ClipRange[], options: ClipOptions, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>> {
+  clipsZip(
+    motionId: number,
+    ranges: ClipRange[],
+    options: ClipOptions,
+    extra: { name: string; text: string }[],
+  ): Promise<Uint8Array<ArrayBuffer>> {
     return this.call({ type: 'clips', motionId, ranges, options, zipWith: extra });
   }
 
@@ -199,9 +200,7 @@ class ProtocolClient implements MotionsegClient {
 
 /** The browser client: the module in a module Web Worker. */
 export function createWorkerClient(options: WorkerClientOptions = {}): MotionsegClient {
-  const wasmModule = Promise.resolve(
-    options.wasmModule === null ? undefined : (options.wasmModule ?? compileWasm()),
-  );
+  const wasmModule = Promise.resolve(options.wasmModule === null ? undefined : (options.wasmModule ?? compileWasm()));
   return new ProtocolClient(options.createWorker ?? defaultWorker, wasmModule);
 }
 

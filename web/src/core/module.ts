@@ -32,8 +32,7 @@ export interface LoadModuleOptions {
   wasmUrl?: string | URL;
 }
 
-const isNode =
-  typeof process !== 'undefined' && typeof process.versions === 'object' && !!process.versions.node;
+const isNode = typeof process !== 'undefined' && typeof process.versions === 'object' && !!process.versions.node;
 
 /** URL of the .wasm next to the glue; Vite rewrites this pattern to the emitted asset. */
 export function defaultWasmUrl(): URL {
@@ -72,10 +71,7 @@ export async function loadModule(options: LoadModuleOptions = {}): Promise<Motio
   if (options.wasmModule) {
     const compiled = options.wasmModule;
     rawOptions.instantiateWasm = (imports, receiveInstance) => {
-      WebAssembly.instantiate(compiled, imports).then(
-        (instance) => receiveInstance(instance, compiled),
-        failInstantiation,
-      );
+      WebAssembly.instantiate(compiled, imports).then((instance) => receiveInstance(instance, compiled), failInstantiation);
       return {}; // asynchronous: the exports arrive through receiveInstance
     };
   } else if (options.wasmBinary) {
@@ -126,8 +122,7 @@ export function pickFiles(
   if (files.length === 1 && !isAsf(files[0])) return { motion: files[0] };
   if (files.length === 2) {
     const asfIndex = isAsf(files[0]) ? 0 : isAsf(files[1]) ? 1 : -1;
-    if (asfIndex >= 0 && !isAsf(files[1 - asfIndex]))
-      return { motion: files[1 - asfIndex], asf: files[asfIndex] };
+    if (asfIndex >= 0 && !isAsf(files[1 - asfIndex])) return { motion: files[1 - asfIndex], asf: files[asfIndex] };
   }
   const names = files.map((f) => f.name).join(', ') || 'none';
   throw new Error(`motionseg: expected one BVH, or one ASF and one AMC (got ${names})`);
@@ -155,12 +150,7 @@ export class MotionsegModule {
   }
 
   segment(motion: Motion, params: SegmentParams = {}, options: SegmentOptions = {}): SegmentationResult {
-    const { json, teaching } = this.raw.segment(
-      motion.raw,
-      paramsJson(params),
-      options.parseMs ?? motion.loadMs,
-      options.onProgress,
-    );
+    const { json, teaching } = this.raw.segment(motion.raw, paramsJson(params), options.parseMs ?? motion.loadMs, options.onProgress);
     return { ...(JSON.parse(json) as Omit<SegmentationResult, 'teaching'>), teaching };
   }
 
@@ -173,9 +163,9 @@ export class MotionsegModule {
     fps: number,
     initial: readonly Segment[] = segments,
   ): Scores & { initial: Scores } {
-    return JSON.parse(
-      this.raw.evaluate(segmentsJson(segments), segmentsJson(initial), truthCsv, truthName, frames, fps),
-    ) as Scores & { initial: Scores };
+    return JSON.parse(this.raw.evaluate(segmentsJson(segments), segmentsJson(initial), truthCsv, truthName, frames, fps)) as Scores & {
+      initial: Scores;
+    };
   }
 
   parseLabels(csv: RawText, name: string): TruthSegment[] {

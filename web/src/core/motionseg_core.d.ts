@@ -93,14 +93,7 @@ export interface RawModule {
    * `motionseg eval` JSON: scores of segmentsJson (final) and initialSegmentsJson (the
    * "initial" member), both JSON arrays of {start, end, cluster} tiling [0, frames).
    */
-  evaluate(
-    segmentsJson: string,
-    initialSegmentsJson: string,
-    truthCsv: RawText,
-    truthName: string,
-    frames: number,
-    fps: number,
-  ): string;
+  evaluate(segmentsJson: string, initialSegmentsJson: string, truthCsv: RawText, truthName: string, frames: number, fps: number): string;
   /** JSON array of {start, end, label} (0-based, end exclusive). */
   parseLabels(csv: RawText, name: string): string;
   /**

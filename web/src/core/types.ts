@@ -210,18 +210,8 @@ export interface MotionsegClient {
   fileKinds(): Promise<FileKinds>;
   loadMotion(files: MotionFile[]): Promise<LoadedMotion>; // one BVH, or one ASF + one AMC
   synth(seed?: number): Promise<{ bvh: string; labels: string }>; // the built-in sample
-  segment(
-    motionId: number,
-    params: SegmentParams,
-    onProgress?: (progress: Progress) => void,
-  ): Promise<SegmentationResult>;
-  evaluate(
-    segments: Segment[],
-    truthCsv: string,
-    truthName: string,
-    frames: number,
-    fps: number,
-  ): Promise<Scores>;
+  segment(motionId: number, params: SegmentParams, onProgress?: (progress: Progress) => void): Promise<SegmentationResult>;
+  evaluate(segments: Segment[], truthCsv: string, truthName: string, frames: number, fps: number): Promise<Scores>;
   parseLabels(csv: string, name: string): Promise<TruthSegment[]>;
   /**
    * The loaded motion cut at `ranges` (the whole list, which numbers the files) into clips
@@ -229,7 +219,12 @@ export interface MotionsegClient {
    */
   clips(motionId: number, ranges: ClipRange[], options: ClipOptions, only?: number): Promise<ClipFile[]>;
   /** Every clip and the `extra` text files in one zip, made off the page's thread. */
-  clipsZip(motionId: number, ranges: ClipRange[], options: ClipOptions, extra: { name: string; text: string }[]): Promise<Uint8Array<ArrayBuffer>>;
+  clipsZip(
+    motionId: number,
+    ranges: ClipRange[],
+    options: ClipOptions,
+    extra: { name: string; text: string }[],
+  ): Promise<Uint8Array<ArrayBuffer>>;
   releaseMotion(motionId: number): Promise<void>;
   cancel(): void;
   dispose(): void;

@@ -39,9 +39,41 @@ function heldMotion(state: WorkerState, motionId: number): Motion {
 function teachingBuffers(result: SegmentationResult): Transferable[] {
   const t = result.teaching;
   return [
-    t.reducedStart, t.reducedWeight, t.rho, t.delta, t.weight, t.centers, t.sortedWeights,
-    t.inflectionRatio, t.splitRanks, t.energy, t.similarity, t.similarityFrames, t.space, t.motionAmount,
+    t.reducedStart,
+    t.reducedWeight,
+    t.rho,
+    t.delta,
+    t.weight,
+    t.centers,
+    t.sortedWeights,
+    t.inflectionRatio,
+    t.splitRanks,
+    t.energy,
+    t.similarity,
+    t.similarityFrames,
+    t.space,
+    t.motionAmount,
   ].map((array) => array.buffer);
+}
+
+/** The clips of a held motion, as files or zipped (off the page's thread), handed over without a copy. */
+function postClips(motion: Motion, request: Extract<Request, { type: 'clips' }>, id: number, post: Post): void {
+  const files = motion.clips(request.ranges, request.options, request.only);
+  if (!request.zipWith) {
+    post(
+      { id, type: 'result', value: files },
+      files.map((f) => f.data.buffer as ArrayBuffer),
+    );
+    return;
+  }
+  // A 10-minute take's clips are ~80 MB of text.
+  const entries: Record<string, Uint8Array> = {};
+  for (const file of files) entries[file.name] = file.data;
+  // AMC clips read with the take's skeleton: it goes in the zip beside them.
+  if (request.options.keepFormat && motion.skeleton) entries[motion.skeleton.name] = toBytes(motion.skeleton.data);
+  for (const file of request.zipWith) entries[file.name] = strToU8(file.text);
+  const zip = zipSync(entries, { level: 6 });
+  post({ id, type: 'result', value: zip }, [zip.buffer]);
 }
 
 /**
@@ -107,24 +139,9 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
       case 'parseLabels':
         post({ id, type: 'result', value: module.parseLabels(request.csv, request.name) });
         return;
-      case 'clips': {
-        const motion = heldMotion(state, request.motionId);
-        const files = motion.clips(request.ranges, request.options, request.only);
-        if (!request.zipWith) {
-          post({ id, type: 'result', value: files }, files.map((f) => f.data.buffer as ArrayBuffer));
-          return;
-        }
-        // Zipped here, off the page's thread (a 10-minute take's clips are ~80 MB of text), and
-        // handed over without a copy.
-        const entries: Record<string, Uint8Array> = {};
-        for (const file of files) entries[file.name] = file.data;
-        // AMC clips read with the take's skeleton: it goes in the zip beside them.
-        if (request.options.keepFormat && motion.skeleton) entries[motion.skeleton.name] = toBytes(motion.skeleton.data);
-        for (const file of request.zipWith) entries[file.name] = strToU8(file.text);
-        const zip = zipSync(entries, { level: 6 });
-        post({ id, type: 'result', value: zip }, [zip.buffer]);
+      case 'clips':
+        postClips(heldMotion(state, request.motionId), request, id, post);
         return;
-      }
       case 'fileKinds':
         post({ id, type: 'result', value: module.fileKinds() });
         return;

@@ -7,12 +7,7 @@ import type { EntryScores } from '../app/store';
 
 const pct = (v: number) => `${(v * 100).toFixed(1)} %`;
 
-export function renderMetrics(
-  container: HTMLElement,
-  scores: EntryScores | null,
-  truthName: string | null,
-  pending: boolean,
-): void {
+export function renderMetrics(container: HTMLElement, scores: EntryScores | null, truthName: string | null, pending: boolean): void {
   container.replaceChildren();
   if (!truthName) {
     const p = document.createElement('p');
@@ -39,9 +34,18 @@ export function renderMetrics(
   const body = table.createTBody();
   const rows = [
     { stage: 'initial', s: scores.initial, title: 'Initial', explain: 'CFSFDP initial segmentation' },
-    ...(scores.aca ? [{ stage: 'aca', s: scores.aca, title: 'ACA', explain: 'Aligned Cluster Analysis, before the cut refinement (not in the paper)' }] : []),
-    { stage: 'final', s: scores.final, title: 'Final', explain: 'The result: after Aligned Cluster Analysis (and the cut refinement, when it ran), with your edits' },
-    ...(scores.paper ? [{ stage: 'paper', s: scores.paper, title: 'Paper', explain: 'The paper as published, without motionseg’s additions' }] : []),
+    ...(scores.aca
+      ? [{ stage: 'aca', s: scores.aca, title: 'ACA', explain: 'Aligned Cluster Analysis, before the cut refinement (not in the paper)' }]
+      : []),
+    {
+      stage: 'final',
+      s: scores.final,
+      title: 'Final',
+      explain: 'The result: after Aligned Cluster Analysis (and the cut refinement, when it ran), with your edits',
+    },
+    ...(scores.paper
+      ? [{ stage: 'paper', s: scores.paper, title: 'Paper', explain: 'The paper as published, without motionseg’s additions' }]
+      : []),
   ];
   for (const { stage, s, title, explain } of rows) {
     const row = body.insertRow();

@@ -79,9 +79,10 @@ export class ParamsPanel {
     }
     const summarise = () => {
       const kept = [...this.additions.values()].filter((b) => b.checked).length;
-      summary.textContent = this.method.value === 'paper'
-        ? 'Additions: none (the paper as published)'
-        : `Additions: ${kept === table.additions.length ? 'all' : `${kept} of ${table.additions.length}`}`;
+      summary.textContent =
+        this.method.value === 'paper'
+          ? 'Additions: none (the paper as published)'
+          : `Additions: ${kept === table.additions.length ? 'all' : `${kept} of ${table.additions.length}`}`;
     };
     additions.addEventListener('change', summarise);
     const toggleMethod = () => {
@@ -187,9 +188,13 @@ export class ParamsPanel {
 /** Progress stage names as the pipeline reports them, spelled out for the user. */
 export function stageName(stage: Progress['stage'] | string): string {
   switch (stage) {
-    case 'features': return 'features (joint distances and velocities)';
-    case 'cfsfdp': return 'initial segmentation (CFSFDP)';
-    case 'aca': return 'refinement (ACA)';
-    default: return stage;
+    case 'features':
+      return 'features (joint distances and velocities)';
+    case 'cfsfdp':
+      return 'initial segmentation (CFSFDP)';
+    case 'aca':
+      return 'refinement (ACA)';
+    default:
+      return stage;
   }
 }

@@ -54,6 +54,14 @@ export class TeachingPlots {
   private spaceTitle = document.createElement('div');
   private spaceReadout = document.createElement('p');
 
+  /** The plots in the page's #plot-decision, #plot-weights, ... elements. */
+  static onPage(hover: (frame: number | null) => void, pickClusters: (k: number) => void, seek: (frame: number) => void): TeachingPlots {
+    const el = (name: string) => document.getElementById(`plot-${name}`) as HTMLElement;
+    const names = ['decision', 'weights', 'similarity', 'energy', 'cut', 'space'] as const;
+    const els = Object.fromEntries(names.map((name) => [name, el(name)])) as Record<(typeof names)[number], HTMLElement>;
+    return new TeachingPlots(els, hover, pickClusters, seek);
+  }
+
   constructor(
     private els: {
       decision: HTMLElement;
@@ -76,7 +84,7 @@ export class TeachingPlots {
     this.simCanvas.addEventListener('mouseleave', () => this.onHover(null));
     this.simCanvas.addEventListener('click', () => this.seekHovered());
     this.traceCanvas.setAttribute('role', 'img');
-    this.traceCanvas.setAttribute('aria-label', "The segmentation at the ACA iteration hovered in the energy plot");
+    this.traceCanvas.setAttribute('aria-label', 'The segmentation at the ACA iteration hovered in the energy plot');
     this.traceCanvas.className = 'trace-strip';
     this.traceLabel.className = 'trace-label';
     this.traceLabel.dataset.testid = 'aca-iteration';
@@ -129,7 +137,11 @@ export class TeachingPlots {
   }
 
   private resize(): void {
-    for (const [plot, el] of [[this.decision, this.els.decision], [this.weights, this.els.weights], [this.cut, this.els.cut]] as const) {
+    for (const [plot, el] of [
+      [this.decision, this.els.decision],
+      [this.weights, this.els.weights],
+      [this.cut, this.els.cut],
+    ] as const) {
       if (plot) plot.setSize(this.size(el));
     }
     this.energy?.setSize(this.energySize());
@@ -157,7 +169,8 @@ export class TeachingPlots {
     this.destroy();
     const model = this.model;
     if (!model) {
-      for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut]) this.empty(el, 'Run a segmentation to see this plot.');
+      for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut])
+        this.empty(el, 'Run a segmentation to see this plot.');
       this.drawSimilarity();
       this.buildSpaceImage(null);
       this.drawSpace();
@@ -175,8 +188,18 @@ export class TeachingPlots {
   }
 
   private axes(xLabel: string, yLabel: string): uPlot.Axis[] {
-    const base = { stroke: AXIS_STROKE, grid: GRID, ticks: { stroke: GRID.stroke }, font: '11px system-ui', labelFont: '11px system-ui', labelSize: 16 };
-    return [{ ...base, label: xLabel }, { ...base, label: yLabel, size: 44 }];
+    const base = {
+      stroke: AXIS_STROKE,
+      grid: GRID,
+      ticks: { stroke: GRID.stroke },
+      font: '11px system-ui',
+      labelFont: '11px system-ui',
+      labelSize: 16,
+    };
+    return [
+      { ...base, label: xLabel },
+      { ...base, label: yLabel, size: 44 },
+    ];
   }
 
   private buildDecision(t: SegmentationResult['teaching']): void {
@@ -376,9 +399,12 @@ export class TeachingPlots {
     const decisions = model?.result.cut_decisions ?? [];
     if (!model || index < 0 || index >= decisions.length) {
       if (model && decisions.length === 0)
-        this.empty(this.els.cut, !refined(model.result.params)
-          ? 'Without the cut refinement (the paper as published has none), the cuts are ACA’s.'
-          : 'No cut between two behaviours.');
+        this.empty(
+          this.els.cut,
+          !refined(model.result.params)
+            ? 'Without the cut refinement (the paper as published has none), the cuts are ACA’s.'
+            : 'No cut between two behaviours.',
+        );
       return;
     }
     if (index === this.shownCut && this.cut) return;
@@ -390,7 +416,7 @@ export class TeachingPlots {
     const after = segments.findIndex((s) => s.start === d.cut);
     const before = after > 0 ? segments[after - 1].cluster : -1;
     const next = after >= 0 ? segments[after].cluster : -1;
-    const colourOf = (cluster: number) => slotColour(cluster >= 0 ? model.slots[cluster] ?? -1 : -1);
+    const colourOf = (cluster: number) => slotColour(cluster >= 0 ? (model.slots[cluster] ?? -1) : -1);
     const shift = d.cut - d.aca;
     const opts: uPlot.Options = {
       ...this.size(this.els.cut),
@@ -399,11 +425,7 @@ export class TeachingPlots {
       cursor: { points: { show: false }, drag: { x: false, y: false } },
       scales: { x: { time: false } },
       axes: this.axes('frame', 'distance²'),
-      series: [
-        {},
-        { stroke: colourOf(before), width: 2 },
-        { stroke: colourOf(next), width: 2 },
-      ],
+      series: [{}, { stroke: colourOf(before), width: 2 }, { stroke: colourOf(next), width: 2 }],
       hooks: {
         draw: [
           (u) => {
@@ -531,7 +553,9 @@ export class TeachingPlots {
     if (rows === 0 || n === 0 || t.space.length < rows * n || result.frames <= 0) return;
     this.spaceTitle.textContent = `${space}: ${rows} rows × ${n} reduced frames`;
     const columns = Math.min(result.frames, SPACE_COLUMNS);
-    const reducedOfColumn = Int32Array.from({ length: columns }, (_, c) => reducedFrameOf(t.reducedStart, Math.floor((c * result.frames) / columns)));
+    const reducedOfColumn = Int32Array.from({ length: columns }, (_, c) =>
+      reducedFrameOf(t.reducedStart, Math.floor((c * result.frames) / columns)),
+    );
     this.spaceImage = heatImage(columns, rows, (c, row) => t.space[row * n + reducedOfColumn[c]]);
   }
 

@@ -28,7 +28,10 @@ export class SegmentTable {
   private current = -1;
   private deferred: { model: SegmentTableModel | null } | null = null;
 
-  constructor(private body: HTMLTableSectionElement, private callbacks: SegmentTableCallbacks) {}
+  constructor(
+    private body: HTMLTableSectionElement,
+    private callbacks: SegmentTableCallbacks,
+  ) {}
 
   render(model: SegmentTableModel | null): void {
     // Rebuilding under the user's fingers would drop what they are typing (a re-score after an
@@ -38,12 +41,17 @@ export class SegmentTable {
       const first = !this.deferred;
       this.deferred = { model };
       if (first) {
-        active.addEventListener('focusout', () => queueMicrotask(() => {
-          if (!this.deferred) return; // rendered meanwhile (e.g. by the field's own change)
-          const latest = this.deferred.model;
-          this.deferred = null;
-          this.render(latest);
-        }), { once: true });
+        active.addEventListener(
+          'focusout',
+          () =>
+            queueMicrotask(() => {
+              if (!this.deferred) return; // rendered meanwhile (e.g. by the field's own change)
+              const latest = this.deferred.model;
+              this.deferred = null;
+              this.render(latest);
+            }),
+          { once: true },
+        );
       }
       return;
     }
@@ -140,7 +148,9 @@ export class SegmentTable {
     const merge = button('Merge ↓', `Merge segment ${i + 1} with the next one`, () => this.callbacks.merge(i));
     merge.dataset.testid = 'merge';
     merge.disabled = i === model.segments.length - 1;
-    const clip = button('Clip', `Save segment ${i + 1} as a clip (BVH, or the take's own format with own format ticked)`, () => this.callbacks.exportClip(i));
+    const clip = button('Clip', `Save segment ${i + 1} as a clip (BVH, or the take's own format with own format ticked)`, () =>
+      this.callbacks.exportClip(i),
+    );
     clip.dataset.testid = 'export-clip';
     group.append(merge, clip);
     td.append(group);

@@ -39,7 +39,10 @@ export class StudioView {
   private shownMotion: LoadedMotion | null = null;
 
   /** startClock: called when playing starts, to keep the playback clock running. */
-  constructor(private readonly views: StudioViews, private readonly startClock: () => void) {}
+  constructor(
+    private readonly views: StudioViews,
+    private readonly startClock: () => void,
+  ) {}
 
   render(state: AppState, previous: AppState): void {
     const entry = currentEntry(state);
@@ -48,7 +51,15 @@ export class StudioView {
     this.renderFrame(state, previous);
     this.views.timeline.update(
       entry
-        ? { frames: entry.motion.info.frames, fps: entry.motion.info.fps, view: state.view, tiers: tiers(entry), playhead: state.playback.frame, hoverFrame: state.hoverFrame, range: state.playback.range }
+        ? {
+            frames: entry.motion.info.frames,
+            fps: entry.motion.info.fps,
+            view: state.view,
+            tiers: tiers(entry),
+            playhead: state.playback.frame,
+            hoverFrame: state.hoverFrame,
+            range: state.playback.range,
+          }
         : { frames: 0, fps: 30, view: state.view, tiers: [], playhead: 0, hoverFrame: null, range: null },
     );
     if (state.hoverFrame !== previous.hoverFrame) this.views.plots.highlight(state.hoverFrame);
@@ -85,7 +96,9 @@ export class StudioView {
     if (entry) {
       const colours = entryColours(entry);
       table.render({ segments: entry.segments, names: clusterNames(entry), slots: colours.final, fps: entry.motion.info.fps });
-      plots.setModel(entry.result ? { result: entry.result, segments: entry.segments, slots: colours.final, truthCuts: truthCuts(entry) } : null);
+      plots.setModel(
+        entry.result ? { result: entry.result, segments: entry.segments, slots: colours.final, truthCuts: truthCuts(entry) } : null,
+      );
     } else {
       table.render(null);
       plots.setModel(null);
@@ -93,7 +106,9 @@ export class StudioView {
     renderTierLegend(entry);
     renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
     for (const id of ['export-json', 'export-csv', 'export-png', 'export-clips']) $<HTMLButtonElement>(id).disabled = !entry?.result;
-    params.showWindows(entry?.result ? { windows: entry.result.initial.windows.length, seconds: entry.result.frames / entry.result.fps } : null);
+    params.showWindows(
+      entry?.result ? { windows: entry.result.initial.windows.length, seconds: entry.result.frames / entry.result.fps } : null,
+    );
     $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
     $<HTMLButtonElement>('undo').disabled = !entry?.result || entry.history.past.length === 0;
     $<HTMLButtonElement>('redo').disabled = !entry?.result || entry.history.future.length === 0;
@@ -106,7 +121,8 @@ export class StudioView {
     const entry = currentEntry(state);
     const pb = state.playback;
     const frame = Math.floor(pb.frame);
-    const counter = $('frame-counter'), badge = $('segment-badge');
+    const counter = $('frame-counter'),
+      badge = $('segment-badge');
     if (entry) {
       const frameCount = entry.motion.info.frames;
       this.views.viewer.setFrame(frame);
@@ -156,10 +172,24 @@ function tiers(entry: MotionEntry): Tier[] {
     },
   ];
   if (entry.result) {
-    out.push({ id: 'initial', title: 'CFSFDP', segments: entry.result.initial.segments, slots: colours.initial, names: initialNames(entry), windowStarts: entry.result.initial.windows });
+    out.push({
+      id: 'initial',
+      title: 'CFSFDP',
+      segments: entry.result.initial.segments,
+      slots: colours.initial,
+      names: initialNames(entry),
+      windowStarts: entry.result.initial.windows,
+    });
   }
   if (entry.paper) {
-    out.push({ id: 'paper', title: 'Paper', segments: entry.paper, slots: colours.paper, names: paperNames(entry), scores: entry.scores?.paper ?? null });
+    out.push({
+      id: 'paper',
+      title: 'Paper',
+      segments: entry.paper,
+      slots: colours.paper,
+      names: paperNames(entry),
+      scores: entry.scores?.paper ?? null,
+    });
   }
   if (entry.truth) {
     out.push({
@@ -194,8 +224,22 @@ function renderTierLegend(entry: MotionEntry | null): void {
   };
   const count = (segments: readonly { cluster: number }[], noun: string) =>
     `${segments.length} segments, ${new Set(segments.map((s) => s.cluster)).size} ${noun}`;
-  line('tier-final', entry?.edited ? 'Result (edited)' : 'Result', entry?.result ? count(entry.segments, 'clusters') : entry ? 'not segmented yet' : null);
-  line('tier-initial', 'CFSFDP initial', entry?.result ? count(entry.result.initial.segments, 'clusters') + fewerThanCentres(entry.result) : null);
+  line(
+    'tier-final',
+    entry?.edited ? 'Result (edited)' : 'Result',
+    entry?.result ? count(entry.segments, 'clusters') : entry ? 'not segmented yet' : null,
+  );
+  line(
+    'tier-initial',
+    'CFSFDP initial',
+    entry?.result ? count(entry.result.initial.segments, 'clusters') + fewerThanCentres(entry.result) : null,
+  );
   line('tier-paper', 'Paper as published', entry?.paper ? count(entry.paper, 'clusters') : null);
-  line('tier-truth', 'Truth', entry?.truth ? `${entry.truth.name}, ${entry.truth.segments.length} segments, ${new Set(entry.truth.segments.map((t) => t.label)).size} labels` : null);
+  line(
+    'tier-truth',
+    'Truth',
+    entry?.truth
+      ? `${entry.truth.name}, ${entry.truth.segments.length} segments, ${new Set(entry.truth.segments.map((t) => t.label)).size} labels`
+      : null,
+  );
 }

@@ -78,10 +78,7 @@ interface DrawArea {
   height: number;
 }
 
-type Drag =
-  | { kind: 'seek' }
-  | { kind: 'cut'; index: number }
-  | { kind: 'range'; anchor: number };
+type Drag = { kind: 'seek' } | { kind: 'cut'; index: number } | { kind: 'range'; anchor: number };
 
 export class Timeline {
   private ctx: CanvasRenderingContext2D;
@@ -147,10 +144,12 @@ export class Timeline {
   /** The timeline as a PNG, drawn without the hover marker. */
   toPng(): Promise<Blob | null> {
     this.draw(false);
-    return new Promise((resolve) => this.canvas.toBlob((blob) => {
-      this.draw(true);
-      resolve(blob);
-    }, 'image/png'));
+    return new Promise((resolve) =>
+      this.canvas.toBlob((blob) => {
+        this.draw(true);
+        resolve(blob);
+      }, 'image/png'),
+    );
   }
 
   private draw(withHover: boolean): void {
@@ -169,7 +168,12 @@ export class Timeline {
     if (!model || model.frames <= 0) return;
     const w = this.width;
     const area: DrawArea = { x: (f: number) => GUTTER + frameToX(model.view, w, f), w, height: cssH };
-    this.boxes = tierLayout(model.tiers.map((t) => t.id), cssH - 2, AXIS, 4);
+    this.boxes = tierLayout(
+      model.tiers.map((t) => t.id),
+      cssH - 2,
+      AXIS,
+      4,
+    );
     this.drawAxis(model, area);
     // Loop range under the tiers.
     if (model.range) {
@@ -248,7 +252,8 @@ export class Timeline {
     if (tier.id === 'truth' && tier.scores) {
       ctx.fillStyle = 'rgba(255, 255, 255, 0.28)';
       for (const win of tier.scores.true_cut_windows) {
-        const from = Math.max(GUTTER, x(win.lo)), to = Math.min(GUTTER + w, x(win.hi + 1));
+        const from = Math.max(GUTTER, x(win.lo)),
+          to = Math.min(GUTTER + w, x(win.hi + 1));
         if (to > from) ctx.fillRect(from, box.y, to - from, box.height);
       }
     }
@@ -271,7 +276,8 @@ export class Timeline {
     for (let k = 1; k < tier.segments.length; k++) {
       const moved = refinementOf(tier.segments, aca, k);
       if (!moved || moved.aca === moved.refined) continue;
-      const from = Math.round(area.x(moved.aca)) + 0.5, to = Math.round(area.x(moved.refined)) + 0.5;
+      const from = Math.round(area.x(moved.aca)) + 0.5,
+        to = Math.round(area.x(moved.refined)) + 0.5;
       ctx.strokeRect(from - 1.5, box.y + 1.5, 3, 5);
       ctx.beginPath();
       ctx.moveTo(from, box.y + 4);
@@ -376,8 +382,8 @@ export class Timeline {
     else if (this.drag?.kind === 'cut') {
       this.lastCutFrame = Math.round(exact);
       this.callbacks.moveCut(this.drag.index, this.lastCutFrame, false);
-    }
-    else if (this.drag?.kind === 'range') this.callbacks.selectRange(Math.min(this.drag.anchor, frame), Math.max(this.drag.anchor, frame) + 1);
+    } else if (this.drag?.kind === 'range')
+      this.callbacks.selectRange(Math.min(this.drag.anchor, frame), Math.max(this.drag.anchor, frame) + 1);
 
     if (x < 0) {
       this.tooltip.hidden = true;
@@ -456,17 +462,25 @@ export class Timeline {
       }
       const verdict = tier.id === 'final' ? scoredCut(tier.scores ?? null, at) : null;
       if (verdict?.found) {
-        notes.push(`counts as correct: inside ${verdict.found.lo}–${verdict.found.hi},\nthe window of the true cut at ${verdict.found.frame}`);
+        notes.push(
+          `counts as correct: inside ${verdict.found.lo}–${verdict.found.hi},\nthe window of the true cut at ${verdict.found.frame}`,
+        );
       } else if (verdict) {
         const held = tier.scores!.true_cut_windows.some((win) => win.lo <= at && at <= win.hi);
-        notes.push(held ? 'counts as wrong: the true cut whose window\nholds it was found by another cut' : "counts as wrong: no true cut's window holds it");
+        notes.push(
+          held
+            ? 'counts as wrong: the true cut whose window\nholds it was found by another cut'
+            : "counts as wrong: no true cut's window holds it",
+        );
       }
       const truthCut = tier.id === 'truth' ? trueCutAt(tier.scores ?? null, at) : null;
       if (truthCut) {
         notes.push(
           `a cut inside ${truthCut.lo}–${truthCut.hi} counts as finding it\n` +
             (truthCut.foundBy === null ? 'missed: no reported cut found it' : `found by the cut at ${truthCut.foundBy}`) +
-            (truthCut.nearest === null || truthCut.nearest === 0 ? '' : `\nthe nearest cut is ${Math.abs(truthCut.nearest)} frames (${sec(Math.abs(truthCut.nearest))} s) ${truthCut.nearest > 0 ? 'later' : 'earlier'}`),
+            (truthCut.nearest === null || truthCut.nearest === 0
+              ? ''
+              : `\nthe nearest cut is ${Math.abs(truthCut.nearest)} frames (${sec(Math.abs(truthCut.nearest))} s) ${truthCut.nearest > 0 ? 'later' : 'earlier'}`),
         );
       }
       if (notes.length) notes.unshift(`${tier.id === 'truth' ? 'true cut' : 'cut'} at frame ${at} (${sec(at)} s)`);

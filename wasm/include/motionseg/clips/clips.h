@@ -27,8 +27,8 @@ Eigen::Vector3d rootFacing(const Eigen::Quaterniond& rotation, int verticalAxis)
 // moves it on the ground plane, so that frame `start` stands at ground point `ground` (its
 // vertical coordinate is ignored) with the facing `facing` (a ground-plane direction, any
 // length; its vertical component is ignored). The motion between frames is kept.
-void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground,
-               const Eigen::Vector3d& facing, int verticalAxis);
+void placeRoot(Motion& motion, int start, int end, const Eigen::Vector3d& ground, const Eigen::Vector3d& facing,
+               int verticalAxis);
 
 // Frames [start, end) of motion as a motion of its own (same skeleton and frame rate).
 // inPlace: placed (placeRoot) at the ground origin facing the forward axis (+Z when Y is up),

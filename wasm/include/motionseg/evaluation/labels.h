@@ -33,7 +33,6 @@ std::string writeLabelsCsv(const std::vector<TruthSegment>& truth);
 // One CSV record as parseLabelsCsv reads it: fields split at commas and trimmed; a
 // double-quoted field may hold commas and "" for a quote, but not a line break. Throws
 // InputError(fileName, lineNumber, ...) on an unterminated quote.
-std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName,
-                                      int lineNumber);
+std::vector<std::string> splitCsvLine(std::string_view line, const std::string& fileName, int lineNumber);
 
 }  // namespace motionseg

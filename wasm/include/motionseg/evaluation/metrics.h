@@ -23,7 +23,7 @@ struct CutWindow {
 };
 
 struct Scores {
-  double accuracy = 0;   // Hungarian-matched frame accuracy (Eqs. 18-19)
+  double accuracy = 0;  // Hungarian-matched frame accuracy (Eqs. 18-19)
   // Frame accuracy as TMM, ACA and HACA are compared on CMU 86 by third parties: frames inside
   // a truth transition range left out, each cluster mapped to the label most of its frames
   // carry (many-to-one, so extra clusters cost nothing).
@@ -35,12 +35,12 @@ struct Scores {
   int cuts = 0;          // reported cuts
   int trueCuts = 0;
   int correctCuts = 0;
-  std::vector<int> clusterToLabel;  // per cluster id: index into labels, -1 if unmatched
-                                    // (or matched to a label it shares no frame with)
-  std::vector<std::string> labels;  // distinct true labels in order of first appearance
-  std::vector<int> cutFrames;       // the reported cuts (first frame of the new behaviour)
-  std::vector<int> cutMatch;        // per reported cut: the true cut it found (index into
-                                    // trueCutWindows), -1 if none (Eq. 20's wrong ones)
+  std::vector<int> clusterToLabel;        // per cluster id: index into labels, -1 if unmatched
+                                          // (or matched to a label it shares no frame with)
+  std::vector<std::string> labels;        // distinct true labels in order of first appearance
+  std::vector<int> cutFrames;             // the reported cuts (first frame of the new behaviour)
+  std::vector<int> cutMatch;              // per reported cut: the true cut it found (index into
+                                          // trueCutWindows), -1 if none (Eq. 20's wrong ones)
   std::vector<CutWindow> trueCutWindows;  // per true cut, in order
   // How far the cuts are, whatever the windows: per true cut, the nearest reported cut minus
   // it, in frames (the earlier one on a tie); empty when no cut is reported.
@@ -70,7 +70,6 @@ double median(std::vector<double> values);
 // with each cluster counted for its majority label there (1 when no frame is left).
 // Cut error: precision and recall only say whether a cut fell in its window; the offsets say by
 // how much each true cut was missed or hit, as boundary-error studies report it.
-Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
-                int frames, double fps);
+Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth, int frames, double fps);
 
 }  // namespace motionseg

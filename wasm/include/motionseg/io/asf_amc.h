@@ -1,8 +1,8 @@
 // The Acclaim ASF (skeleton) and AMC (motion) readers.
 #pragma once
+#include <memory>
 #include <string>
 #include <string_view>
-#include <memory>
 
 #include "motionseg/model/motion.h"
 

@@ -3,8 +3,8 @@
 // accepted) and the file name used in error messages; all throw InputError("file:line: what was
 // expected") on bad input.
 #pragma once
-#include <string>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -26,8 +26,8 @@ const char* fileKindName(FileKind kind);
 std::vector<std::pair<FileKind, std::vector<std::string>>> fileKindExtensions();
 
 // Chooses the parser from the name or content ("HIERARCHY" -> BVH; otherwise AMC needing asf).
-Motion loadMotion(std::string_view text, const std::string& fileName,
-                  std::string_view asfText = {}, const std::string& asfName = {});
+Motion loadMotion(std::string_view text, const std::string& fileName, std::string_view asfText = {},
+                  const std::string& asfName = {});
 
 // Reads a whole file with the size limit of error.h; throws InputError(path, 0, ...).
 std::string readFile(const std::string& path);

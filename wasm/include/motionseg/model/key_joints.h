@@ -10,9 +10,9 @@
 namespace motionseg {
 
 constexpr int kKeyJointCount = 12;
-inline constexpr std::array<const char*, kKeyJointCount> kKeyJointNames = {
-    "lhumerus", "lradius", "lwrist", "rhumerus", "rradius", "rwrist",
-    "lfemur",   "ltibia",  "lfoot",  "rfemur",   "rtibia",  "rfoot"};
+inline constexpr std::array<const char*, kKeyJointCount> kKeyJointNames = {"lhumerus", "lradius", "lwrist", "rhumerus",
+                                                                           "rradius",  "rwrist",  "lfemur", "ltibia",
+                                                                           "lfoot",    "rfemur",  "rtibia", "rfoot"};
 
 struct KeyJoints {
   std::array<int, kKeyJointCount> joint{};  // index into Motion::joints, in kKeyJointNames order

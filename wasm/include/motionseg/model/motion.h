@@ -11,8 +11,8 @@
 //   proximal end). Tip: the bone's distal end, origin + world_j * tip (BVH: the first
 //   child's offset or the End Site; ASF: direction * length).
 #pragma once
-#include <cstddef>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,10 +20,10 @@ namespace motionseg {
 
 struct Joint {
   std::string name;
-  int parent = -1;                            // index into Motion::joints; -1 for the root
+  int parent = -1;                                   // index into Motion::joints; -1 for the root
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // rest origin relative to the parent's origin
   Eigen::Vector3d tip = Eigen::Vector3d::Zero();     // rest distal end relative to this origin
-  bool hasTip = false;                        // false: a joint with no bone of its own (zero length)
+  bool hasTip = false;                               // false: a joint with no bone of its own (zero length)
 };
 
 // Where a motion's frames are in the text it was read from (filled by the BVH and AMC
@@ -55,8 +55,8 @@ struct SourceLayout {
 };
 
 struct Motion {
-  std::string format;      // "bvh" or "asf/amc"
-  std::string sourceName;  // file name as given to the loader, used in messages
+  std::string format;         // "bvh" or "asf/amc"
+  std::string sourceName;     // file name as given to the loader, used in messages
   std::vector<Joint> joints;  // parents precede children; joints[0] is the root
   double fps = 120.0;
   int frameCount = 0;

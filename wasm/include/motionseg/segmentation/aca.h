@@ -27,7 +27,7 @@
 namespace motionseg {
 
 struct AcaOptions {
-  int nmax = 60;          // longest segment, reduced frames (>= 2 * nmin, or >= 1 when nmin is 1)
+  int nmax = 60;  // longest segment, reduced frames (>= 2 * nmin, or >= 1 when nmin is 1)
   int maxIterations = 20;
   // Added after the lead's two fields, so {nmax, maxIterations} keeps its meaning:
   int nmin = 1;             // shortest segment, reduced frames (>= 1); a sequence shorter than
@@ -39,18 +39,18 @@ struct AcaOptions {
 };
 
 struct AcaResult {
-  std::vector<Segment> segments;  // reduced frames; cover [0, kernel.n); lengths in
-                                  // [nmin, nmax], so neighbours may share a cluster (see
-                                  // mergeSameClusterRuns, pipeline.h)
-  int k = 0;                      // clusters still populated (ids renumbered 0..k-1, keeping
-                                  // the order of the initial ids)
-  std::vector<double> energy;     // J_aca of the initial segmentation, then after each kept
-                                  // iteration: non-increasing, its last entry is the result's
+  std::vector<Segment> segments;            // reduced frames; cover [0, kernel.n); lengths in
+                                            // [nmin, nmax], so neighbours may share a cluster (see
+                                            // mergeSameClusterRuns, pipeline.h)
+  int k = 0;                                // clusters still populated (ids renumbered 0..k-1, keeping
+                                            // the order of the initial ids)
+  std::vector<double> energy;               // J_aca of the initial segmentation, then after each kept
+                                            // iteration: non-increasing, its last entry is the result's
   std::vector<std::vector<Segment>> trace;  // the segmentation behind each energy entry (the
                                             // initial one made feasible, then each kept
                                             // iteration's), cluster ids as in `segments`
                                             // (one a later iteration emptied: from k on)
-  int iterations = 0;             // dynamic-programming sweeps run
+  int iterations = 0;                       // dynamic-programming sweeps run
 };
 
 // initial: a segmentation of [0, kernel.n) (e.g. from CFSFDP), cluster ids >= 0; segments
@@ -65,8 +65,7 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
                                  const std::function<void(double)>& progress = {});
 
 // J_aca (Eq. 14) of a segmentation under the kernel, centres being its own cluster means.
-double acaEnergy(const FrameKernel& kernel, const std::vector<double>& weights,
-                 const std::vector<Segment>& segments);
+double acaEnergy(const FrameKernel& kernel, const std::vector<double>& weights, const std::vector<Segment>& segments);
 
 // One step of the coordinate descent (Eq. 17): the segmentation and labels minimising the sum
 // of dist^2 to the FIXED centres given by `centres` (a segmentation of [0, n) whose clusters

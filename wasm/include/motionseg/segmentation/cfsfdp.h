@@ -20,8 +20,8 @@
 namespace motionseg {
 
 struct CfsfdpOptions {
-  int knn = 5;          // K of Eq. 2 and of the allocation
-  int clusters = 0;     // 0: from the inflection point; > 0: the `clusters` highest weights
+  int knn = 5;           // K of Eq. 2 and of the allocation
+  int clusters = 0;      // 0: from the inflection point; > 0: the `clusters` highest weights
   int maxClusters = 20;  // the inflection point is searched among the first ranks only
   // Linear Eq. 7 ratios below this mean no rank stands out: one cluster (the ratio is
   // undefined for rank 1, so the paper alone could never answer k = 1). See findInflection.
@@ -63,17 +63,17 @@ constexpr int kValleySamples = 20;
 struct CfsfdpResult {
   // Per point, each min-max normalised to [0, 1] (all 0 when constant).
   std::vector<double> rho, delta, weight;
-  std::vector<int> nearestHigher;    // nearest point of higher density; -1 for the densest
-  std::vector<int> order;            // points by weight, descending
-  std::vector<double> sortedWeights;  // weight[order[r]]
+  std::vector<int> nearestHigher;       // nearest point of higher density; -1 for the densest
+  std::vector<int> order;               // points by weight, descending
+  std::vector<double> sortedWeights;    // weight[order[r]]
   std::vector<double> inflectionRatio;  // what findInflection maximised, per 0-based rank r
                                         // (x = r + 1); 0 where undefined
-  int inflection = 1;                 // findInflection's answer: centre candidates are ranks
-                                      // [0, inflection)
-  std::vector<int> splitRanks;        // ranks >= inflection added by the split test, increasing
-  std::vector<int> centers;           // point indices, by rank: the candidates, then the split
-                                      // ranks
-  std::vector<int> labels;            // cluster per point, 0-based, in rank order of centres
+  int inflection = 1;                   // findInflection's answer: centre candidates are ranks
+                                        // [0, inflection)
+  std::vector<int> splitRanks;          // ranks >= inflection added by the split test, increasing
+  std::vector<int> centers;             // point indices, by rank: the candidates, then the split
+                                        // ranks
+  std::vector<int> labels;              // cluster per point, 0-based, in rank order of centres
 };
 
 // The number of centres x (>= 1) from sorted (descending) weights, searching x in
@@ -96,9 +96,8 @@ struct CfsfdpResult {
 // [2, maxClusters] of the largest linear ratio (no floor), ratios receiving those; 1 still when
 // no ratio reaches singleClusterRatio (0: never).
 constexpr double kWeightFloor = 1e-3;
-int findInflection(const std::vector<double>& sortedWeights, int maxClusters,
-                   double singleClusterRatio, std::vector<double>* ratios = nullptr,
-                   bool largestGap = true);
+int findInflection(const std::vector<double>& sortedWeights, int maxClusters, double singleClusterRatio,
+                   std::vector<double>* ratios = nullptr, bool largestGap = true);
 
 CfsfdpResult cfsfdp(const Eigen::MatrixXd& points, const CfsfdpOptions& options);
 
@@ -122,8 +121,7 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels);
 // lasts longer than half a cycle; CMU 86 goes back to walking between other behaviours
 // (a b a c a). See pipeline.cpp kMinAlternatingRuns and kMaxHalfCycleSeconds.
 std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
-                                              const std::vector<double>& weights,
-                                              double maxRunWeight);
+                                              const std::vector<double>& weights, double maxRunWeight);
 
 // The two sides of one bilateral movement that take turns quickly are one behaviour: wherever
 // three consecutive segments a b a, each of weight at most maxRunWeight, belong to two
@@ -133,10 +131,8 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
 // in order of first appearance. Why: a left and a right knee raise are two density peaks, and
 // the weights count both, but unlike two behaviours one is the other's mirror image; a behaviour
 // between two visits of another (walk, turn, walk) is not. See pipeline.cpp kMirrorRatio.
-std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments,
-                                               const Eigen::MatrixXd& points,
-                                               const std::vector<int>& mirrorRows,
-                                               const std::vector<double>& weights,
+std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments, const Eigen::MatrixXd& points,
+                                               const std::vector<int>& mirrorRows, const std::vector<double>& weights,
                                                double maxRunWeight, double mirrorRatio);
 
 // Long takes: the initial segmentations of consecutive windows of one take, each with its own
@@ -155,8 +151,7 @@ struct WindowSegmentation {
   int offset = 0;                 // first point of the window
   std::vector<Segment> segments;  // a partition of the window's points, local cluster ids
 };
-std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows,
-                                 const Eigen::MatrixXd& points, const std::vector<double>& weights,
-                                 double linkRatio, int targetClusters = 0);
+std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows, const Eigen::MatrixXd& points,
+                                 const std::vector<double>& weights, double linkRatio, int targetClusters = 0);
 
 }  // namespace motionseg

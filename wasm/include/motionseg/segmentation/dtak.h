@@ -38,7 +38,7 @@ double dtak(const Eigen::MatrixXd& crossKernel);
 //   u_11 = (a + b) k_11, tau = u_{nx,ny} / (sum of x weights + sum of y weights).
 // A step is weighted by the frames it advances over, so tau is the weighted mean of k along
 // the best path, in [0, 1], and equals Eqs. 12-13 when every weight is 1.
-double segmentDtak(const FrameKernel& kernel, const std::vector<double>& weights, int xStart,
-                   int xEnd, int yStart, int yEnd);
+double segmentDtak(const FrameKernel& kernel, const std::vector<double>& weights, int xStart, int xEnd, int yStart,
+                   int yEnd);
 
 }  // namespace motionseg

@@ -24,8 +24,8 @@
 namespace motionseg {
 
 // Row layout of RawFeatures/combined features.
-constexpr int kCentreRows = kKeyJointCount;            // |tip_j - root| / height
-constexpr int kRootVelocityRows = 2;                   // horizontal speed, vertical velocity
+constexpr int kCentreRows = kKeyJointCount;             // |tip_j - root| / height
+constexpr int kRootVelocityRows = 2;                    // horizontal speed, vertical velocity
 constexpr int kJointVelocityRows = 3 * kKeyJointCount;  // log(r' r^-1) per second, per key joint
 constexpr int kFeatureRows = kCentreRows + kRootVelocityRows + kJointVelocityRows;
 
@@ -67,8 +67,7 @@ int restVerticalAxis(const Motion& motion, const KeyJoints& keys);
 
 // Per-frame features of every original frame; progress(fraction in [0, 1]) is called now
 // and then during the forward kinematics, which is most of the work.
-RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys,
-                               const FeatureOptions& options = {},
+RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys, const FeatureOptions& options = {},
                                const std::function<void(double)>& progress = {});
 
 // The combined feature (kFeatureRows x frames): each group (centre distances, root velocity,

@@ -21,10 +21,10 @@ struct ParameterInfo {
   double lo, hi;
   bool loExclusive;  // lo itself is not allowed
   bool integer;
-  double step;     // the studio's spinner step
-  bool studio;     // a field of the studio's form
-  double paper;    // the paper's value; NaN where it names none (the default is then motionseg's)
-  int SegmentationParams::*intField;      // exactly one of the two is set
+  double step;                        // the studio's spinner step
+  bool studio;                        // a field of the studio's form
+  double paper;                       // the paper's value; NaN where it names none (the default is then motionseg's)
+  int SegmentationParams::*intField;  // exactly one of the two is set
   double SegmentationParams::*realField;
 };
 const std::vector<ParameterInfo>& parameterInfo();

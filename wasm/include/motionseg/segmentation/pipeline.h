@@ -11,9 +11,9 @@
 // mirror images: its left and right sides) merged, these only when k is automatic (cfsfdp.h)
 // -> ACA on the frame kernel with segments of 1 to nmax reduced frames, none across a splice
 // (aca.h) -> behaviours under 1.5 s absorbed and cuts refined within +-1 s on a +-0.5 s
-// behaviour context, post-steps that are not in the paper (refine.h). `energy` is ACA's trace: it does not include the refinement.
-// What is not in the paper is an addition that SegmentationParams::additions can leave out
-// (Additions below; none of them: the paper).
+// behaviour context, post-steps that are not in the paper (refine.h). `energy` is ACA's trace: it does not include the
+// refinement. What is not in the paper is an addition that SegmentationParams::additions can leave out (Additions
+// below; none of them: the paper).
 #pragma once
 #include <Eigen/Core>
 #include <functional>
@@ -34,39 +34,38 @@ namespace motionseg {
 // (Earlier additions that did not earn their keep on the development benchmark, and were
 // removed: docs/pipeline.md.)
 struct Additions {
-  bool context = true;      // CFSFDP (and the refinement) work on the +-1 s behaviour context,
-                            // not on the frame features
-  bool countChecks = true;  // k: the largest gap of the sorted weights (not Eq. 7), k = 1
-                            // possible, at most one cluster per 1.5 s, the split test (cfsfdp.h)
-  bool mergeTurns = true;   // clusters that take turns (a b a b) or mirror each other merged
-  bool windows = true;      // takes over a minute segmented in linked windows
+  bool context = true;       // CFSFDP (and the refinement) work on the +-1 s behaviour context,
+                             // not on the frame features
+  bool countChecks = true;   // k: the largest gap of the sorted weights (not Eq. 7), k = 1
+                             // possible, at most one cluster per 1.5 s, the split test (cfsfdp.h)
+  bool mergeTurns = true;    // clusters that take turns (a b a b) or mirror each other merged
+  bool windows = true;       // takes over a minute segmented in linked windows
   bool minBehaviour = true;  // behaviours under 1.5 s absorbed by a neighbour, unless a whole
                              // spliced piece (refine.h absorbShortBehaviours)
-  bool refinement = true;   // cuts refined on the context (refine.h); without it `segments` are
-                            // ACA's (after the absorption) and `cutDecisions` is empty
-  bool splices = true;      // a splice (splices.h) is a cut no segment, feature window or
-                            // refinement reaches across
+  bool refinement = true;    // cuts refined on the context (refine.h); without it `segments` are
+                             // ACA's (after the absorption) and `cutDecisions` is empty
+  bool splices = true;       // a splice (splices.h) is a cut no segment, feature window or
+                             // refinement reaches across
   static Additions none() { return {false, false, false, false, false, false, false}; }
   bool operator==(const Additions& o) const {
-    return context == o.context && countChecks == o.countChecks && mergeTurns == o.mergeTurns &&
-           windows == o.windows && minBehaviour == o.minBehaviour && refinement == o.refinement &&
-           splices == o.splices;
+    return context == o.context && countChecks == o.countChecks && mergeTurns == o.mergeTurns && windows == o.windows &&
+           minBehaviour == o.minBehaviour && refinement == o.refinement && splices == o.splices;
   }
   bool operator!=(const Additions& o) const { return !(*this == o); }
 };
 
 struct SegmentationParams {
-  Additions additions;      // all: motionseg; Additions::none(): the paper as published
-  int knn = 5;              // K: neighbours for CFSFDP density and allocation (paper: 5)
-  int nmax = 60;            // longest ACA segment, in reduced frames (paper: 60)
-  int clusters = 0;         // 0: found by CFSFDP (the paper); > 0 forces k
-  int downsample = 0;       // keep every n-th frame before merging; 0 = automatic (fps-based)
-  double mergeThreshold = -1;  // merge consecutive frames closer than this (feature units);
-                               // < 0 = automatic, 0 = no merging
-  int maxRun = 5;           // most downsampled blocks one reduced frame may stand for, i.e. at
-                            // most maxRun * downsample original-rate samples
+  Additions additions;          // all: motionseg; Additions::none(): the paper as published
+  int knn = 5;                  // K: neighbours for CFSFDP density and allocation (paper: 5)
+  int nmax = 60;                // longest ACA segment, in reduced frames (paper: 60)
+  int clusters = 0;             // 0: found by CFSFDP (the paper); > 0 forces k
+  int downsample = 0;           // keep every n-th frame before merging; 0 = automatic (fps-based)
+  double mergeThreshold = -1;   // merge consecutive frames closer than this (feature units);
+                                // < 0 = automatic, 0 = no merging
+  int maxRun = 5;               // most downsampled blocks one reduced frame may stand for, i.e. at
+                                // most maxRun * downsample original-rate samples
   double bandwidthScale = 1.0;  // multiplies the data-driven Gaussian kernel sigma (Eq. 9)
-  int maxIterations = 20;   // ACA coordinate-descent iterations at most
+  int maxIterations = 20;       // ACA coordinate-descent iterations at most
   double velocityWeight = -1;   // weight of the velocity group vs centre distances; < 0 = balanced
 };
 
@@ -77,15 +76,15 @@ struct StageTimings {
 struct SegmentationResult {
   int frames = 0;
   double fps = 0;
-  SegmentationParams params;   // the parameters used, automatic values resolved
+  SegmentationParams params;  // the parameters used, automatic values resolved
 
-  int k = 0;                       // clusters in the final (ACA) result
-  std::vector<Segment> segments;   // final result: ACA's, cuts refined (refine.h)
+  int k = 0;                         // clusters in the final (ACA) result
+  std::vector<Segment> segments;     // final result: ACA's, cuts refined (refine.h)
   std::vector<Segment> acaSegments;  // ACA's result before the refinement: the same segments and
                                      // clusters, each cut where ACA put it (behaviours under the
                                      // shortest absorbed, refine.h)
-  int initialK = 0;                // clusters of the initial segmentation: CFSFDP's, after short
-                                   // segments are absorbed and alternating clusters merged
+  int initialK = 0;                  // clusters of the initial segmentation: CFSFDP's, after short
+                                     // segments are absorbed and alternating clusters merged
   std::vector<Segment> initialSegments;
   std::vector<int> initialWindows{0};  // first original frame of each window the initial
                                        // segmentation was made in: more than one on a long take,
@@ -102,15 +101,15 @@ struct SegmentationResult {
 
   // CFSFDP decision graph, per reduced frame, normalised to [0, 1].
   std::vector<double> rho, delta, weight;
-  std::vector<int> centers;           // reduced-frame indices of the chosen centres
-  std::vector<double> sortedWeights;  // weights in descending order (Fig. 5)
+  std::vector<int> centers;             // reduced-frame indices of the chosen centres
+  std::vector<double> sortedWeights;    // weights in descending order (Fig. 5)
   std::vector<double> inflectionRatio;  // per rank, what the count maximised (cfsfdp.h
                                         // findInflection: log gap, or Eq. 7's ratio, Fig. 6)
-  int inflection = 0;                 // rank of the inflection point: candidates = ranks [0, inflection)
-  std::vector<int> splitRanks;        // ranks >= inflection added as centres by the split test
-                                      // (cfsfdp.h: a deep density valley to the nearest denser point)
+  int inflection = 0;                   // rank of the inflection point: candidates = ranks [0, inflection)
+  std::vector<int> splitRanks;          // ranks >= inflection added as centres by the split test
+                                        // (cfsfdp.h: a deep density valley to the nearest denser point)
 
-  std::vector<double> energy;         // ACA energy J_aca after initialisation and each iteration
+  std::vector<double> energy;                  // ACA energy J_aca after initialisation and each iteration
   std::vector<std::vector<Segment>> acaTrace;  // the segmentation behind each energy entry,
                                                // in the result's cluster ids (a cluster a later
                                                // iteration emptied: after them)

@@ -50,8 +50,8 @@ double automaticMergeThreshold(const Eigen::MatrixXd& blockFeatures);
 // features: one column per original frame. breaks: increasing original frames where a reduced
 // frame must begin (splices.h), whatever the step and the merging. Throws
 // std::invalid_argument on negative options.
-TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps,
-                             const ReductionOptions& options, const std::vector<int>& breaks = {});
+TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps, const ReductionOptions& options,
+                             const std::vector<int>& breaks = {});
 
 // Any other per-original-frame matrix reduced the same way: column r is the mean of the
 // original columns [start[r], start[r+1]).

@@ -52,9 +52,8 @@ struct CutEvidence {
 };
 // fixedCuts (increasing reduced frames, e.g. splices): a cut there stays, and no cut moves
 // across one.
-void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights,
-                const std::vector<int>& firstFrame, double reachFrames,
-                std::vector<Segment>& segments, std::vector<CutEvidence>* evidence = nullptr,
+void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weights, const std::vector<int>& firstFrame,
+                double reachFrames, std::vector<Segment>& segments, std::vector<CutEvidence>* evidence = nullptr,
                 const std::vector<int>& fixedCuts = {});
 
 // Behaviours shorter than minWeight (the sum of `weights` over their frames, i.e. original
@@ -67,8 +66,7 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
 // segments: a partition of the reduced frames, neighbours of different clusters. Cluster ids
 // are unchanged (a cluster may empty). Deterministic: ties go to the earlier segment and, for
 // the neighbour, to the earlier one.
-void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights,
-                           double minWeight, std::vector<Segment>& segments,
-                           const std::vector<int>& fixedCuts = {});
+void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights, double minWeight,
+                           std::vector<Segment>& segments, const std::vector<int>& fixedCuts = {});
 
 }  // namespace motionseg

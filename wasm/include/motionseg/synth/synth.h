@@ -43,7 +43,7 @@ struct SynthOptions {
 };
 
 struct SynthSample {
-  Motion motion;                   // format "bvh", sourceName "synth", fps kSynthFps
+  Motion motion;                    // format "bvh", sourceName "synth", fps kSynthFps
   std::vector<TruthSegment> truth;  // covers [0, frames) in order; endCut* unset (-1)
 };
 
