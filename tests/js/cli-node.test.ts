@@ -1,11 +1,11 @@
 // bin/motionseg.mjs against build/native/motionseg: the same stdout JSON (segment timings
 // aside), the same exit codes, the same one-line stderr messages.
-import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, truncateSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { afterAll, describe, expect, test } from 'vitest';
 
-import { dataPath, haveData, nativeCli, noNativeMessage, runNative, runNode } from './wasm-support';
+import { dataPath, haveData, nativeCli, nodeCli, noNativeMessage, repoRoot, run, runNative, runNode } from './wasm-support';
 
 const scratch = mkdtempSync(path.join(tmpdir(), 'motionseg-cli-test-'));
 afterAll(() => rmSync(scratch, { recursive: true, force: true }));
@@ -215,6 +215,116 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
       expect(node.status, args.join(' ')).toBe(2);
       expect(node.stderr, args.join(' ')).toBe(native.stderr);
     }
+  });
+
+  // The cases a hostile corpus found (#18): the same bytes out of both, whatever the input.
+  describe('hostile inputs', () => {
+    const hostile = path.join(scratch, 'hostile');
+    const file = (name: string, text: string | Buffer) => {
+      mkdirSync(hostile, { recursive: true });
+      writeFileSync(path.join(hostile, name), text);
+      return path.join(hostile, name);
+    };
+    const fixture = (name: string) => path.join(repoRoot, 'tests/native/fixtures', name);
+    const bom = '\uFEFF';
+    const expectAlike = (args: string[], status: number, input?: string) => {
+      const native = runNative(args, input);
+      const node = runNode(args, input);
+      expect(native.status, `${args.join(' ')}: ${native.stderr}`).toBe(status);
+      expect(node.status, args.join(' ')).toBe(status);
+      expect(node.stderr, args.join(' ')).toBe(native.stderr);
+      expect(node.stdout, args.join(' ')).toBe(native.stdout);
+      if (status !== 0) expect(native.stderr.split('\n').length, native.stderr.slice(0, 200)).toBe(2);
+      return native;
+    };
+    const synth = () => {
+      const bvh = path.join(hostile, 'synth.bvh');
+      if (!existsSync(bvh)) runNative(['synth', '--out', bvh, '--labels', path.join(hostile, 'synth.csv')]);
+      return bvh;
+    };
+
+    test('label frames are decimal integers, reported alike past 2^31', () => {
+      for (const [name, row, phrase] of [
+        ['hex.csv', '1,0x3c,a', "got '0x3c'"],
+        ['exponent.csv', '1,6e1,a', "got '6e1'"],
+        ['big.csv', '1,3000000000,a', "end_frame '3000000000' is outside 1..2000000"],
+      ]) {
+        const csv = file(name, `start_frame,end_frame,label\n${row}\n`);
+        expect(expectAlike(['eval', synth(), '--labels', csv], 2).stderr).toContain(phrase);
+      }
+    });
+
+    test('one line, quotes capped: a 10 MB CSV header and a file name holding a newline', () => {
+      const header = file('header.csv', `${'h'.repeat(10_000_000)}\n1,2,a\n`);
+      expect(expectAlike(['eval', synth(), '--labels', header], 2).stderr.length).toBeLessThan(400);
+      const named = file('line\nbreak.bvh', 'not a motion\n');
+      expect(expectAlike(['info', named], 2).stderr).toContain('line\\x0Abreak.bvh:1:');
+    });
+
+    test('devices and files over the limit are refused before reading; clips --out on a file', () => {
+      expectAlike(['info', '/dev/zero'], 2);
+      const sparse = file('sparse.bvh', '');
+      truncateSync(sparse, 2 ** 30 + 1);
+      expect(expectAlike(['info', sparse], 2).stderr).toContain('larger than the 1 GiB limit');
+      const plain = file('plain.txt', 'x');
+      expect(expectAlike(['clips', synth(), '--labels', path.join(hostile, 'synth.csv'), '--out', plain], 2).stderr).toContain(
+        'a file of that name exists',
+      );
+    });
+
+    test('standard input, /dev/stdin and named pipes read alike', () => {
+      const bvh = fixture('tiny_arm.bvh');
+      const direct = expectAlike(['info', bvh], 0);
+      const fifo = path.join(hostile, 'named.pipe');
+      if (!existsSync(fifo)) run('mkfifo', [fifo]);
+      // Through a shell, so standard input is a pipe (spawnSync's input is a socket, which
+      // Linux will not open as /dev/stdin).
+      for (const [cli, prefix] of [
+        [nativeCli!, ''],
+        [process.execPath, `'${nodeCli}' `],
+      ]) {
+        for (const line of [
+          `cat '${bvh}' | "$0" ${prefix}info -`,
+          `cat '${bvh}' | "$0" ${prefix}info /dev/stdin`,
+          `cat '${bvh}' > '${fifo}' & "$0" ${prefix}info '${fifo}'`,
+        ]) {
+          const piped = run('sh', ['-c', line, cli]);
+          expect(piped.status, `${line}: ${piped.stderr}`).toBe(0);
+          expect(piped.stdout, line).toBe(direct.stdout);
+        }
+      }
+    });
+
+    // Each at a documented limit, where Node once ran out of memory before native did: 16M
+    // joint-frames from 371 bytes of BVH, and 600,000 AMC frames that list no bone.
+    test('the limits stop a file, not WebAssembly memory', { timeout: 60_000 }, () => {
+      let bvh = 'HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 0\n';
+      for (let j = 1; j < 8; ++j) bvh += `JOINT j${j}\n{\nOFFSET 0 1 0\nCHANNELS 0\n`;
+      bvh += 'End Site\n{\nOFFSET 0 1 0\n}\n' + '}\n'.repeat(8) + 'MOTION\nFrames: 2000000\nFrame Time: 0.01\n';
+      expect(JSON.parse(expectAlike(['info', file('empty-channels.bvh', bvh)], 0).stdout).frames).toBe(2_000_000);
+      const frames = Array.from({ length: 600_000 }, (_, i) => `${i + 1}\n`).join('');
+      const amc = file('bare.amc', `:FULLY-SPECIFIED\n:DEGREES\n${frames}`);
+      expect(JSON.parse(expectAlike(['info', amc, '--asf', fixture('tiny.asf')], 0).stdout).frames).toBe(600_000);
+      // A valid 2.2 MB AMC on a 1,023-bone ASF: the joint-pose limit says so, not the allocator.
+      let asf = ':root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n:bonedata\n';
+      for (let b = 0; b < 1023; ++b)
+        asf += `  begin\n    name b${b}\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n    dof rx\n  end\n`;
+      asf += ':hierarchy\n  begin\n    root b0\n';
+      for (let b = 0; b < 1022; ++b) asf += `    b${b} b${b + 1}\n`;
+      const wide = file('wide.asf', asf + '  end\n');
+      const oneBone = file(
+        'one-bone.amc',
+        ':FULLY-SPECIFIED\n:DEGREES\n' + Array.from({ length: 200_000 }, (_, i) => `${i + 1}\nb0 1\n`).join(''),
+      );
+      expect(expectAlike(['info', oneBone, '--asf', wide], 2).stderr).toContain('more than 16000000 joint poses');
+    });
+
+    test('a UTF-8 byte-order mark is skipped in ASF and AMC as in BVH and CSV', () => {
+      const asf = file('bom.asf', bom + readFileSync(fixture('tiny.asf'), 'utf8'));
+      const amc = file('bom.amc', bom + readFileSync(fixture('tiny.amc'), 'utf8'));
+      const plain = expectAlike(['info', fixture('tiny.amc'), '--asf', fixture('tiny.asf')], 0);
+      expect(expectAlike(['info', amc, '--asf', asf], 0).stdout).toBe(plain.stdout);
+    });
   });
 
   test('--help texts', () => {

@@ -37,14 +37,15 @@ export interface Run {
   stderr: string;
 }
 
-export function run(command: string, args: string[], cwd = repoRoot): Run {
-  const result = spawnSync(command, args, { cwd, encoding: 'utf8', maxBuffer: 1 << 30 });
+/** Runs command; `input`, when given, is its standard input (a pipe). */
+export function run(command: string, args: string[], cwd = repoRoot, input?: string): Run {
+  const result = spawnSync(command, args, { cwd, encoding: 'utf8', maxBuffer: 1 << 30, input });
   if (result.error) throw result.error;
   return { status: result.status, stdout: result.stdout, stderr: result.stderr };
 }
 
-export const runNative = (args: string[]) => run(nativeCli!, args);
-export const runNode = (args: string[]) => run(process.execPath, [nodeCli, ...args]);
+export const runNative = (args: string[], input?: string) => run(nativeCli!, args, repoRoot, input);
+export const runNode = (args: string[], input?: string) => run(process.execPath, [nodeCli, ...args], repoRoot, input);
 
 export interface MotionCase {
   /** Path relative to dataDir; also the name the loader reports in messages. */

@@ -92,7 +92,8 @@ target_compile_options(motionseg_wasm_cli PRIVATE ${MOTIONSEG_WASM_OPT_LIST} -fe
 set_target_properties(motionseg_wasm_cli PROPERTIES
   OUTPUT_NAME motionseg
   SUFFIX ".js"
-  RUNTIME_OUTPUT_DIRECTORY ${MOTIONSEG_WASM_CLI_DIR})
+  RUNTIME_OUTPUT_DIRECTORY ${MOTIONSEG_WASM_CLI_DIR}
+  LINK_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/cli_pre.js)
 target_link_options(motionseg_wasm_cli PRIVATE
   ${MOTIONSEG_WASM_OPT_LIST}
   -fexceptions
@@ -101,4 +102,5 @@ target_link_options(motionseg_wasm_cli PRIVATE
   -sEXIT_RUNTIME=1
   -sALLOW_MEMORY_GROWTH=1
   -sINITIAL_MEMORY=16MB
-  -sMAXIMUM_MEMORY=2GB)
+  -sMAXIMUM_MEMORY=2GB
+  --pre-js ${CMAKE_CURRENT_LIST_DIR}/cli_pre.js)

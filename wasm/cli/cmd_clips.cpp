@@ -88,6 +88,9 @@ int commandClips(const Args& args) {
   }
 
   std::error_code error;
+  // Checked here, as the C library's errors for it differ natively and in Node.
+  if (std::filesystem::exists(outDir, error) && !std::filesystem::is_directory(outDir, error))
+    throw InputError(outDir, 0, "cannot create the folder: a file of that name exists");
   std::filesystem::create_directories(outDir, error);
   if (error) throw InputError(outDir, 0, "cannot create the folder: " + error.message());
   nlohmann::json asf = nullptr;

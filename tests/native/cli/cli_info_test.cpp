@@ -130,3 +130,13 @@ TEST(CliInfo, RealCmuFile) {
   ASSERT_EQ(p.exit, 0) << p.err;
   EXPECT_EQ(nlohmann::json::parse(p.out).at("joints").size(), 31u);
 }
+
+// "-" is standard input (pipes are tested against Node's CLI in tests/js/cli-node.test.ts).
+TEST(CliInfo, ReadsStandardInput) {
+  const motionseg::test::CliOutput file = run({"info", fixture("tiny_arm.bvh")});
+  ASSERT_EQ(file.exit, 0) << file.err;
+  const motionseg::test::CliOutput dash =
+      motionseg::test::runCli("info - < " + motionseg::test::shellQuote(fixture("tiny_arm.bvh")));
+  EXPECT_EQ(dash.exit, 0) << dash.err;
+  EXPECT_EQ(dash.out, file.out);
+}

@@ -81,6 +81,32 @@ TEST(Labels, ErrorsNameFileLineAndExpectation) {
   EXPECT_NE(errorOf("1,1e300,a\n").find("t.csv:1: expected an integer end_frame"), std::string::npos);
 }
 
+// Frame numbers are decimal integers ("550.0" too, as some tools write them): strtod read
+// "0x3c" and "6e1" as frame 60, and a long of 32 bits (wasm32) wrapped 3000000000 round.
+TEST(Labels, FramesAreDecimalIntegersOnly) {
+  EXPECT_EQ(errorOf("1,0x3c,a\n"), "t.csv:1: expected an integer end_frame (1-based frame) in column 2, got '0x3c'");
+  EXPECT_EQ(errorOf("1,6e1,a\n"), "t.csv:1: expected an integer end_frame (1-based frame) in column 2, got '6e1'");
+  EXPECT_EQ(errorOf("1,60.5,a\n").substr(0, 38), "t.csv:1: expected an integer end_frame");
+  EXPECT_EQ(errorOf("1,.0,a\n").substr(0, 38), "t.csv:1: expected an integer end_frame");
+  EXPECT_EQ(errorOf("1,3000000000,a\n"), "t.csv:1: end_frame '3000000000' is outside 1..2000000");
+  EXPECT_EQ(errorOf("1,99999999999999999999999,a\n"),
+            "t.csv:1: end_frame '99999999999999999999999' is outside 1..2000000");
+  const auto rows = parseLabelsCsv("1,550.0,a\n+551,600.000,b\n", "t.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].end, 550);
+  EXPECT_EQ(rows[1].start, 550);
+}
+
+// Every message is one line, whatever the file holds: quotes are capped and escaped.
+TEST(Labels, MessagesQuoteAtMostFortyBytes) {
+  const std::string header(10'000'000, 'h');
+  const std::string message = errorOf(header + "\n1,2,a\n");
+  EXPECT_LT(message.size(), 300u);
+  EXPECT_NE(message.find("'hhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhhh...'"), std::string::npos);
+  EXPECT_EQ(errorOf("1,\x01\x02,a\n"),
+            "t.csv:1: expected an integer end_frame (1-based frame) in column 2, got '\\x01\\x02'");
+}
+
 // Found by fuzzing: a lone CR did not end a row (one row, label "a\r11"), and a field of many
 // quotes took quadratic time (its blankness was re-checked per quote).
 TEST(Labels, LoneCarriageReturnsEndRowsAndQuotesAreLinear) {

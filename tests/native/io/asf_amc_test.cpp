@@ -221,3 +221,16 @@ TEST(AsfAmc, Latin1BoneNamesMatchTheirAmcLines) {
   EXPECT_EQ(m.joints[2].name, "s\xC3\xA9te");
   EXPECT_NEAR(m.rotation(0, 2).angularDistance(Eigen::Quaterniond::Identity()), kPi / 2, 1e-12);
 }
+
+// A UTF-8 byte-order mark is invisible in editors; BVH and CSV accepted it, ASF and AMC now too.
+TEST(AsfAmc, ByteOrderMarkIsSkipped) {
+  const std::string bom = "\xEF\xBB\xBF";
+  const AsfHandle asf = parseAsf(bom + kAsf, "test.asf");
+  const std::string amc = ":FULLY-SPECIFIED\n:DEGREES\n1\nup 0 0 90\n2\n";
+  const Motion plain = parseAmc(asf, amc, "m.amc");
+  const Motion marked = parseAmc(asf, bom + amc, "m.amc");
+  EXPECT_EQ(marked.frameCount, 2);
+  EXPECT_NEAR(marked.rotation(0, 1).angularDistance(plain.rotation(0, 1)), 0.0, 1e-15);
+  const Motion loaded = loadMotion(bom + amc, "m.amc", bom + kAsf, "test.asf");
+  EXPECT_EQ(loaded.frameCount, 2);
+}

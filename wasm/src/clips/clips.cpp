@@ -237,8 +237,7 @@ std::string cutSourceText(const Motion& motion, std::string_view text, int start
   const std::string file = motion.messageName();
   const SourceLayout& layout = motion.source;
   const bool bvh = motion.format == "bvh";
-  // The BVH loader reads past a UTF-8 byte order mark, and its offsets start after it.
-  if (bvh && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  text = detail::withoutByteOrderMark(text);  // as the loaders read it: offsets start after the mark
   if (layout.textBytes == 0 || layout.frameStart.size() != std::size_t(motion.frameCount) + 1 ||
       (!bvh && layout.frameBody.size() != std::size_t(motion.frameCount)))
     throw InputError(file, 0, "this motion was not read from a file, so it has no text to cut clips from");

@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -35,34 +36,33 @@ std::string lower(std::string text) {
   return text;
 }
 
-bool parseFrame(const std::string& text, long& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtol(text.c_str(), &end, 10);
-  if (*end != '\0' || errno == ERANGE) {
-    // Some tools write frame numbers as "550.0"; accept an integral decimal.
-    errno = 0;
-    double asDouble = std::strtod(text.c_str(), &end);
-    // Range first: converting nan, inf or a double beyond long's range to long is undefined.
-    if (*end != '\0' || errno == ERANGE || !(std::abs(asDouble) <= 1e18) || asDouble != std::trunc(asDouble))
-      return false;
-    value = long(asDouble);
+// A frame number: a decimal integer, or an integral decimal such as "550.0" (some tools write
+// frames that way). Nothing else: "0x3c" or "6e1" would be read as 60 by strtod, so they are
+// refused. long long, so values past 2^31 read and are reported alike natively and in wasm32.
+bool parseFrame(std::string_view text, long long& value) {
+  const std::size_t point = text.find('.');
+  if (point != std::string_view::npos) {
+    const std::string_view fraction = text.substr(point + 1);
+    if (fraction.find_first_not_of('0') != std::string_view::npos) return false;
+    text = text.substr(0, point);
+    if (text.empty() || text == "+" || text == "-") return false;
   }
-  return true;
+  return detail::parseInteger(text, std::numeric_limits<long long>::min() / 2,
+                              std::numeric_limits<long long>::max() / 2, value);
 }
 
 long requireFrame(const std::vector<std::string>& fields, int column, const char* what, const std::string& fileName,
                   int lineNumber) {
-  long value = 0;
+  long long value = 0;
   if (!parseFrame(fields[column], value))
     throw InputError(fileName, lineNumber,
                      std::string("expected an integer ") + what + " (1-based frame) in column " +
-                         std::to_string(column + 1) + ", got '" + fields[column] + "'");
+                         std::to_string(column + 1) + ", got " + detail::quoteToken(fields[column]));
   if (value < 1 || value > kMaxFrames)
-    throw InputError(fileName, lineNumber,
-                     std::string(what) + " " + std::to_string(value) + " is outside 1.." + std::to_string(kMaxFrames));
-  return value;
+    throw InputError(
+        fileName, lineNumber,
+        std::string(what) + " " + detail::quoteToken(fields[column]) + " is outside 1.." + std::to_string(kMaxFrames));
+  return long(value);
 }
 
 bool needsQuoting(const std::string& label) {
@@ -116,9 +116,7 @@ std::vector<std::string> splitCsvLine(std::string_view line, const std::string& 
 }
 
 std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::string& fileName) {
-  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF && static_cast<unsigned char>(text[1]) == 0xBB &&
-      static_cast<unsigned char>(text[2]) == 0xBF)
-    text.remove_prefix(3);  // UTF-8 byte-order mark written by spreadsheet programs
+  text = detail::withoutByteOrderMark(text);
 
   int startColumn = 0, endColumn = 1, labelColumn = 2, loColumn = -1, hiColumn = -1;
   bool sawFirstRecord = false;
@@ -135,7 +133,7 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
     std::vector<std::string> fields = splitCsvLine(line, fileName, lineNumber);
     if (!sawFirstRecord) {
       sawFirstRecord = true;
-      long probe = 0;
+      long long probe = 0;
       if (!parseFrame(fields[0], probe)) {
         // A header: find the columns by name so any column order and extra columns work.
         startColumn = endColumn = labelColumn = -1;
@@ -155,8 +153,8 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
         if (startColumn < 0 || endColumn < 0 || labelColumn < 0)
           throw InputError(fileName, lineNumber,
                            "expected a header with columns start_frame,end_frame,label (or no "
-                           "header and those three columns first), got '" +
-                               trimmed + "'");
+                           "header and those three columns first), got " +
+                               detail::quoteToken(trimmed));
         if ((loColumn < 0) != (hiColumn < 0))
           throw InputError(fileName, lineNumber, "end_boundary_lo and end_boundary_hi must be given together");
         continue;

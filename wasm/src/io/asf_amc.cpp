@@ -485,7 +485,7 @@ class AsfReader {
 
 AsfHandle parseAsf(std::string_view text, const std::string& fileName) {
   if (text.size() > kMaxFileBytes) throw InputError(fileName, 0, "file is larger than the 1 GiB limit");
-  return AsfReader(text, fileName).read();
+  return AsfReader(detail::withoutByteOrderMark(text), fileName).read();
 }
 
 namespace {
@@ -698,7 +698,7 @@ class AmcReader {
 Motion parseAmc(const AsfHandle& asf, std::string_view text, const std::string& fileName) {
   if (!asf.skeleton) throw InputError(fileName, 0, "an AMC file needs its ASF skeleton (--asf)");
   if (text.size() > kMaxFileBytes) throw InputError(fileName, 0, "file is larger than the 1 GiB limit");
-  return AmcReader(*asf.skeleton, text, fileName).read();
+  return AmcReader(*asf.skeleton, detail::withoutByteOrderMark(text), fileName).read();
 }
 
 }  // namespace motionseg

@@ -418,8 +418,7 @@ class BvhReader {
 }  // namespace
 
 Motion parseBvh(std::string_view text, const std::string& fileName) {
-  // A UTF-8 byte order mark is invisible in editors; accept it rather than report garbage.
-  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  text = detail::withoutByteOrderMark(text);
   if (text.size() > kMaxFileBytes) throw InputError(fileName, 0, "file is larger than the 1 GiB limit");
   return BvhReader(text, fileName).read();
 }

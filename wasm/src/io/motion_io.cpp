@@ -1,5 +1,7 @@
 // Choosing a loader and reading files.
+#include <sys/stat.h>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 
@@ -17,7 +19,7 @@ bool isSeparator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n
 
 // First whitespace-separated token, ignoring a UTF-8 byte order mark and '#' comment lines.
 std::string_view firstToken(std::string_view text) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  text = detail::withoutByteOrderMark(text);
   std::size_t i = 0;
   for (;;) {
     while (i < text.size() && isSeparator(text[i])) ++i;
@@ -99,29 +101,39 @@ Motion loadMotion(std::string_view text, const std::string& fileName, std::strin
 // Plain stdio rather than <filesystem>: the same object file goes into the WebAssembly build,
 // whose prebuilt libc++ has no filesystem library.
 std::string readFile(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
+  const bool standardInput = path == "-";
+  // Known before a byte is read: a folder, a device (/dev/zero would be read to the limit) or a
+  // file over the limit (a sparse one costs nothing to make). Pipes and sockets have no size and
+  // are bounded while reading; they are never seeked (Node's file system cannot seek them).
+  struct stat info;
+  bool regular = false;
+  if (!standardInput && ::stat(path.c_str(), &info) == 0) {
+    if (S_ISDIR(info.st_mode)) throw InputError(path, 0, "is a directory, expected a file");
+    if (S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode))
+      throw InputError(path, 0, "is a device, expected a file or a pipe");
+    regular = S_ISREG(info.st_mode);
+    if (regular && std::uintmax_t(info.st_size) > kMaxFileBytes)
+      throw InputError(path, 0, "file is larger than the 1 GiB limit");
+  }
+  std::FILE* file = standardInput ? stdin : std::fopen(path.c_str(), "rb");
   if (!file) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   std::string text;
-  // The size, when the stream has one, sizes the buffer once; the limit is enforced while
-  // reading, so pipes and files that grow meanwhile are bounded too.
-  if (std::fseek(file, 0, SEEK_END) == 0) {
-    const long size = std::ftell(file);
-    if (size > 0 && std::size_t(size) <= kMaxFileBytes) text.reserve(std::size_t(size));
-    std::rewind(file);
-  }
+  if (regular) text.reserve(std::size_t(info.st_size));  // the limit still holds if it grows meanwhile
   char buffer[1 << 16];
+  int error = 0;
   for (;;) {
     const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);
-    if (n == 0) break;
+    if (n == 0) {
+      error = std::ferror(file) ? errno : 0;
+      break;
+    }
     if (text.size() + n > kMaxFileBytes) {
-      std::fclose(file);
+      if (!standardInput) std::fclose(file);
       throw InputError(path, 0, "file is larger than the 1 GiB limit");
     }
     text.append(buffer, n);
   }
-  const int error = std::ferror(file) ? errno : 0;
-  std::fclose(file);
-  if (error == EISDIR) throw InputError(path, 0, "is a directory, expected a file");
+  if (!standardInput) std::fclose(file);
   if (error) throw InputError(path, 0, std::string("read error: ") + std::strerror(error));
   return text;
 }

@@ -24,6 +24,12 @@ namespace motionseg::detail {
 // What separates tokens (see above): the loaders' rule, which every reader of their text shares.
 inline bool isTokenSeparator(char c) noexcept { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
 
+// The text after a UTF-8 byte-order mark, if it starts with one: editors hide the mark and
+// spreadsheet programs write it, so every reader skips it (its offsets then start after it).
+inline std::string_view withoutByteOrderMark(std::string_view text) noexcept {
+  return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
 // Printable rendering of a token for messages: at most 40 bytes, non-ASCII as \xNN.
 std::string quoteToken(std::string_view token);
 

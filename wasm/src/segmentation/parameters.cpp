@@ -2,12 +2,11 @@
 #include "motionseg/segmentation/parameters.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <string>
 
+#include "io/text_scan.h"
 #include "motionseg/error.h"
 
 namespace motionseg {
@@ -28,14 +27,11 @@ double numberOf(const std::string& key, const nlohmann::json& value) {
   if (value.is_number()) return value.get<double>();
   if (value.is_string()) {
     const std::string text = value.get<std::string>();
-    char* end = nullptr;
-    errno = 0;
-    double parsed = std::strtod(text.c_str(), &end);
-    const bool blank = text.find_first_not_of(" \t") == std::string::npos;
-    if (!blank && *end == '\0' && errno != ERANGE && std::isfinite(parsed)) return parsed;
-    fail(key + " expects a number, got '" + text + "'");
+    double parsed = 0;
+    if (detail::parseDouble(text, parsed)) return parsed;
+    fail(key + " expects a number, got " + detail::quoteToken(text));
   }
-  fail(key + " expects a number, got " + value.dump());
+  fail(key + " expects a number, got " + detail::quoteToken(value.dump()));
 }
 
 Additions methodOf(const nlohmann::json& value) {
@@ -59,7 +55,7 @@ void leaveOut(const nlohmann::json& value, Additions& additions) {
       if (found == table.end()) {
         std::string known;
         for (const std::string& n : additionNames()) known += (known.empty() ? "" : ", ") + n;
-        fail("unknown addition '" + name + "' in " + kWithoutKey + " (known: " + known + ")");
+        fail("unknown addition " + detail::quoteToken(name) + " in " + kWithoutKey + " (known: " + known + ")");
       }
       additions.*found->member = false;
     }
@@ -165,7 +161,8 @@ SegmentationParams paramsFromJson(const nlohmann::json& json) {
     if (p == table.end()) {
       std::string names;
       for (const ParameterInfo& q : table) names += std::string(names.empty() ? "" : ", ") + q.name;
-      fail("unknown parameter '" + key + "' (known: " + names + ", " + kMethodKey + ", " + kWithoutKey + ")");
+      fail("unknown parameter " + detail::quoteToken(key) + " (known: " + names + ", " + kMethodKey + ", " +
+           kWithoutKey + ")");
     }
     setParameter(*p, numberOf(key, it.value()), params);
   }

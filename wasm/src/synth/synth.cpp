@@ -24,6 +24,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "io/text_scan.h"
 #include "model/fixed_order_math.h"
 #include "motionseg/error.h"
 
@@ -926,7 +927,8 @@ uint64_t parseSeed(const std::string& text, const std::string& source, const std
   char* end = nullptr;
   const unsigned long long value = digitsOnly ? std::strtoull(text.c_str(), &end, 10) : 0;
   if (!digitsOnly || errno == ERANGE || *end != '\0')
-    throw InputError(source, 0, what + " must be an integer from 0 to 18446744073709551615, got '" + text + "'");
+    throw InputError(source, 0,
+                     what + " must be an integer from 0 to 18446744073709551615, got " + detail::quoteToken(text));
   return uint64_t(value);
 }
 

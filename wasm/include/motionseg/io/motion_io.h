@@ -29,7 +29,9 @@ std::vector<std::pair<FileKind, std::vector<std::string>>> fileKindExtensions();
 Motion loadMotion(std::string_view text, const std::string& fileName, std::string_view asfText = {},
                   const std::string& asfName = {});
 
-// Reads a whole file with the size limit of error.h; throws InputError(path, 0, ...).
+// Reads a whole file, a pipe, or standard input for "-", with the size limit of error.h;
+// refuses folders and devices. Throws InputError(path, 0, ...). Opening a pipe with no writer
+// waits for one, as with cat.
 std::string readFile(const std::string& path);
 
 // Reads motionPath (and asfPath unless empty) and calls loadMotion: what every CLI command
