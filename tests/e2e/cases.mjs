@@ -298,6 +298,37 @@ export const cases = [
     },
   },
   {
+    name: 'labels of another take are refused whole: the previous truth, its colours and scores stay',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const metricsBefore = await page.getByTestId('metrics').textContent();
+      const truthBefore = await page.locator('#tier-truth').textContent();
+      const colourOf = () =>
+        page
+          .getByTestId('segment-row')
+          .first()
+          .locator('.swatch')
+          .evaluate((e) => getComputedStyle(e).backgroundColor);
+      const colourBefore = await colourOf();
+      const csv = 'start_frame,end_frame,label\n1,900,walk\n901,1698,run\n';
+      await page.getByTestId('labels-input').setInputFiles({ name: 'other-take.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
+      const error = page.getByTestId('error');
+      await error.waitFor({ state: 'visible', timeout: 30_000 });
+      const message = (await error.textContent()).trim();
+      assert(
+        /other-take\.csv:0: the labels cover frames 1\.\.1698 but sample\.bvh has \d+ frames/.test(message),
+        `the error names the file and both lengths, got "${message}"`,
+      );
+      await page.waitForTimeout(400);
+      const metricsAfter = await page.getByTestId('metrics').textContent();
+      assert(!/Scoring/.test(metricsAfter), `nothing is left scoring: "${metricsAfter}"`);
+      assert(metricsAfter === metricsBefore, `the scores are those of the previous truth: "${metricsAfter}"`);
+      const truthAfter = await page.locator('#tier-truth').textContent();
+      assert(truthAfter === truthBefore, `the truth tier is the previous one: "${truthAfter}"`);
+      assert((await colourOf()) === colourBefore, 'the colours are unchanged');
+    },
+  },
+  {
     name: 'export CSV re-imports as the same segments (and scores 100 %)',
     async run({ page, baseUrl, artefacts }) {
       await openSample(page, baseUrl);

@@ -8,6 +8,7 @@ import type {
   ClipFile,
   ClipOptions,
   ClipRange,
+  LabelsCover,
   LoadedMotion,
   MotionFile,
   FileKinds,
@@ -216,7 +217,7 @@ export class FakeClient implements MotionsegClient {
     };
   }
 
-  async parseLabels(csv: string, name: string): Promise<TruthSegment[]> {
+  async parseLabels(csv: string, name: string, cover?: LabelsCover): Promise<TruthSegment[]> {
     const out: TruthSegment[] = [];
     csv.split(/\r?\n/).forEach((line, i) => {
       if (!line.trim()) return;
@@ -230,6 +231,9 @@ export class FakeClient implements MotionsegClient {
       out.push({ start: start - 1, end, label: cells[2].trim() });
     });
     if (!out.length) throw new Error(`${name}:1: no segments`);
+    if (cover && out[out.length - 1].end !== cover.frames) {
+      throw new Error(`${name}:0: the labels cover frames 1..${out[out.length - 1].end} but ${cover.motion} has ${cover.frames} frames`);
+    }
     return out;
   }
 

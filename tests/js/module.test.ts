@@ -258,6 +258,12 @@ describe('errors', () => {
       expect(() => m.raw.segment(motion.raw, '[1,', 0)).toThrow(/^parameters:0: expected a JSON object/);
       expect(() => motion.positions(3600)).toThrow(/^arguments:0: frame 3600 is out of range/);
       expect(() => m.parseLabels('start_frame,end_frame,label\n1,x,walk\n', 'bad.csv')).toThrow(/^bad\.csv:2: /);
+      // Labels of another take are refused whole, naming the file and both lengths.
+      const short = 'start_frame,end_frame,label\n1,1698,walk\n';
+      expect(m.parseLabels(short, 'short.csv')).toEqual([{ start: 0, end: 1698, label: 'walk' }]);
+      expect(() => m.parseLabels(short, 'short.csv', { frames: 3600, motion: 'synth.bvh' })).toThrow(
+        /^short\.csv:0: the labels cover frames 1\.\.1698 but synth\.bvh has 3600 frames/,
+      );
       const segments = [{ start: 0, end: 100, cluster: 0 }];
       expect(() => m.evaluate(segments, 'start_frame,end_frame,label\n1,100,a\n', 't.csv', 200, 120)).toThrow(
         /^segments:0: segments end at frame 100, expected 200$/,

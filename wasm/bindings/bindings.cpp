@@ -260,11 +260,14 @@ val evaluate(const std::string& segmentsJson, const std::string& initialSegments
   });
 }
 
-// [{start, end, label}], 0-based, end exclusive (the CSV is 1-based inclusive).
-val parseLabels(const std::string& csv, const std::string& name) {
+// [{start, end, label}], 0-based, end exclusive (the CSV is 1-based inclusive). With frames > 0,
+// refused unless they end on the last of the `frames` frames of the motion called motionName.
+val parseLabels(const std::string& csv, const std::string& name, int frames, const std::string& motionName) {
   return guarded([&] {
     nlohmann::json out = nlohmann::json::array();
-    for (const TruthSegment& segment : parseLabelsCsv(csv, name))
+    const std::vector<TruthSegment> truth = parseLabelsCsv(csv, name);
+    if (frames > 0) requireLabelsCoverMotion(truth, name, frames, motionName);
+    for (const TruthSegment& segment : truth)
       out.push_back({{"start", segment.start}, {"end", segment.end}, {"label", segment.label}});
     return jsString(out.dump());
   });

@@ -47,14 +47,6 @@ void finishProgressBar(bool enabled) {
   if (enabled) std::fputs("\n", stderr);
 }
 
-void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsPath, int frames,
-                              const std::string& motionPath) {
-  if (labels.back().end != frames)
-    throw InputError(labelsPath, 0,
-                     "the labels cover frames 1.." + std::to_string(labels.back().end) + " but " + motionPath +
-                         " has " + std::to_string(frames) + " frames");
-}
-
 SegmentedMotion loadAndSegment(const Args& args, const char* command, const std::vector<std::string>& commandFlags,
                                const MotionLoader& load) {
   const std::string& path = motionArgument(args, command);

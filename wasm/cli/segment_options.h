@@ -25,10 +25,6 @@ ProgressFn progressBar(bool enabled);
 // Ends the bar's line (when one was drawn).
 void finishProgressBar(bool enabled);
 
-// InputError(labelsPath, 0, ...) unless the labels end where the motion does.
-void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsPath, int frames,
-                              const std::string& motionPath);
-
 struct SegmentedMotion {
   Motion motion;
   SegmentationResult result;

@@ -206,6 +206,15 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
   return truth;
 }
 
+void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsName, int frames,
+                              const std::string& motionName) {
+  const int end = labels.empty() ? 0 : labels.back().end;
+  if (end != frames)
+    throw InputError(labelsName, 0,
+                     "the labels cover frames 1.." + std::to_string(end) + " but " + motionName + " has " +
+                         std::to_string(frames) + " frames: are they the labels of another take?");
+}
+
 std::string writeLabelsCsv(const std::vector<TruthSegment>& truth) {
   bool withBoundaries = false;
   for (const auto& segment : truth) withBoundaries |= segment.endCutLo >= 0 && segment.endCutHi >= 0;

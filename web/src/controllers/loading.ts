@@ -68,24 +68,12 @@ export class LoadingController {
   async loadLabels(file: File, id: number): Promise<void> {
     const { store, client } = this.studio;
     const text = await readText(file);
-    let csv: string;
-    let segments;
-    if (/\.json$/i.test(file.name)) {
-      segments = parseSegmentsJson(text, file.name);
-      csv = truthToCsv(segments);
-    } else {
-      csv = text;
-      segments = await client.parseLabels(csv, file.name);
-    }
     const entry = store.state.motions.find((m) => m.motion.id === id);
     if (!entry) return;
-    const n = entry.motion.info.frames;
-    const past = segments.find((s) => s.end > n);
-    if (past) {
-      throw new Error(
-        `${file.name}: a segment ends at frame ${past.end} (1-based), past the last frame of ${entry.motion.name} (${n}); is it the labels of another take?`,
-      );
-    }
+    // All or nothing: the engine checks the rows and that they end where the motion does before
+    // anything changes, so a refused file leaves the previous truth and its scores as they were.
+    const csv = /\.json$/i.test(file.name) ? truthToCsv(parseSegmentsJson(text, file.name)) : text;
+    const segments = await client.parseLabels(csv, file.name, { frames: entry.motion.info.frames, motion: entry.motion.name });
     store.updateMotion(id, (m) => ({ ...m, truth: { name: file.name, csv, segments }, scores: null }));
     await this.segmentation.evaluate(id);
   }

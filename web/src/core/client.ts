@@ -15,6 +15,7 @@ import type {
   ClipFile,
   ClipOptions,
   ClipRange,
+  LabelsCover,
   LoadedMotion,
   MotionFile,
   MotionsegClient,
@@ -158,8 +159,8 @@ class ProtocolClient implements MotionsegClient {
     return this.call({ type: 'describeParameters' });
   }
 
-  parseLabels(csv: string, name: string): Promise<TruthSegment[]> {
-    return this.call({ type: 'parseLabels', csv, name });
+  parseLabels(csv: string, name: string, cover?: LabelsCover): Promise<TruthSegment[]> {
+    return this.call({ type: 'parseLabels', csv, name, cover });
   }
 
   clips(motionId: number, ranges: ClipRange[], options: ClipOptions, only?: number): Promise<ClipFile[]> {

@@ -13,6 +13,7 @@ import type {
   ClipFile,
   ClipOptions,
   ClipRange,
+  LabelsCover,
   MotionFile,
   MotionFrames,
   MotionInfo,
@@ -168,8 +169,9 @@ export class MotionsegModule {
     };
   }
 
-  parseLabels(csv: RawText, name: string): TruthSegment[] {
-    return JSON.parse(this.raw.parseLabels(csv, name)) as TruthSegment[];
+  /** The labels CSV read; with `cover`, refused unless they end on that motion's last frame. */
+  parseLabels(csv: RawText, name: string, cover?: LabelsCover): TruthSegment[] {
+    return JSON.parse(this.raw.parseLabels(csv, name, cover?.frames ?? 0, cover?.motion ?? '')) as TruthSegment[];
   }
 
   /** The built-in labelled sample (seed: a non-negative integer). frames 0 = the default length. */

@@ -95,7 +95,7 @@ export interface RawModule {
    */
   evaluate(segmentsJson: string, initialSegmentsJson: string, truthCsv: RawText, truthName: string, frames: number, fps: number): string;
   /** JSON array of {start, end, label} (0-based, end exclusive). */
-  parseLabels(csv: RawText, name: string): string;
+  parseLabels(csv: RawText, name: string, frames: number, motionName: string): string;
   /**
    * The built-in sample, the two files `motionseg synth --seed S --frames N` writes.
    * seed: decimal digits (0..2^64-1); frames 0 = default length.

@@ -2,7 +2,7 @@
 // carries an id; the worker answers it with exactly one 'result' or 'error', preceded by any
 // number of 'progress' messages for that id. Requests are handled one at a time, in order.
 
-import type { ClipOptions, ClipRange, MotionFile, SegmentParams, Segment } from './types';
+import type { ClipOptions, ClipRange, LabelsCover, MotionFile, SegmentParams, Segment } from './types';
 
 export type Request =
   | { id: number; type: 'init'; wasmModule?: WebAssembly.Module; wasmUrl?: string }
@@ -18,7 +18,7 @@ export type Request =
       frames: number;
       fps: number;
     }
-  | { id: number; type: 'parseLabels'; csv: string; name: string }
+  | { id: number; type: 'parseLabels'; csv: string; name: string; cover?: LabelsCover }
   | {
       id: number;
       type: 'clips';

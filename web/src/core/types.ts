@@ -124,6 +124,12 @@ export interface TruthSegment {
   label: string;
 }
 
+/** The motion labels are for: they must end on its last frame (labels of another take are refused whole). */
+export interface LabelsCover {
+  frames: number;
+  motion: string;
+}
+
 /** A stretch of a take to cut out as a clip: 0-based, end exclusive; label names the file. */
 export interface ClipRange {
   start: number;
@@ -212,7 +218,7 @@ export interface MotionsegClient {
   synth(seed?: number): Promise<{ bvh: string; labels: string }>; // the built-in sample
   segment(motionId: number, params: SegmentParams, onProgress?: (progress: Progress) => void): Promise<SegmentationResult>;
   evaluate(segments: Segment[], truthCsv: string, truthName: string, frames: number, fps: number): Promise<Scores>;
-  parseLabels(csv: string, name: string): Promise<TruthSegment[]>;
+  parseLabels(csv: string, name: string, cover?: LabelsCover): Promise<TruthSegment[]>;
   /**
    * The loaded motion cut at `ranges` (the whole list, which numbers the files) into clips
    * (ClipOptions); only: the one clip wanted, else all.

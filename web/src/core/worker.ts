@@ -137,7 +137,7 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
         return;
       }
       case 'parseLabels':
-        post({ id, type: 'result', value: module.parseLabels(request.csv, request.name) });
+        post({ id, type: 'result', value: module.parseLabels(request.csv, request.name, request.cover) });
         return;
       case 'clips':
         postClips(heldMotion(state, request.motionId), request, id, post);

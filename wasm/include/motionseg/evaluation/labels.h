@@ -27,6 +27,10 @@ struct TruthSegment {
 // '#' are skipped. The rows must partition the sequence from frame 1 on, in order (no gaps,
 // no overlaps); otherwise, and on any malformed field, throws InputError(fileName, line, ...).
 std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::string& fileName);
+// Throws InputError(labelsName, 0, ...) unless the labels end on the motion's last frame
+// (frames: its frame count), naming both: labels of another take are refused whole.
+void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsName, int frames,
+                              const std::string& motionName);
 // The inverse: "start_frame,end_frame,label" with a header line, 1-based inclusive; the
 // columns end_boundary_lo,end_boundary_hi are added when any segment has a cut range.
 std::string writeLabelsCsv(const std::vector<TruthSegment>& truth);
