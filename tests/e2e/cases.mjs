@@ -730,6 +730,49 @@ cases.push(
     },
   },
   {
+    name: 'a dragged cut leaves at least 0.25 s; Merge keeps the longer part’s cluster; a neighbour’s cluster joins the two',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const clusterOf = (row) => page.getByTestId('segment-row').nth(row).locator('select').inputValue();
+      const before = await rowRanges(page);
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      const { last } = await frameCounter(page);
+      const width = box.width - 78;
+      const x = box.x + 78 + (before[1][0] / (last + 1)) * width;
+      const y = box.y + 18 + 12;
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      await page.mouse.move(box.x + 60, y, { steps: 8 }); // far past the start of the take
+      await page.mouse.up();
+      const dragged = await rowRanges(page);
+      // The sample runs at 120 fps: 0.25 s is 30 frames.
+      assert(dragged[0][1] - dragged[0][0] === 30, `the first segment keeps 30 frames, got ${JSON.stringify(dragged[0])}`);
+      const longCluster = await clusterOf(1);
+      await page.getByTestId('merge').first().click();
+      const merged = await rowRanges(page);
+      assert(merged.length === before.length - 1, 'merge removes one row');
+      assert((await clusterOf(0)) === longCluster, `the merged segment keeps the longer part's cluster (${longCluster})`);
+      await page.keyboard.press('Control+z');
+      await page.keyboard.press('Control+z');
+      assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'two undos bring the engine’s segments back');
+
+      // Row 2 given row 1's cluster: one segment, no cut between them, one undoable edit.
+      // (Row 3 joins too when it is of that cluster, as in the sample: walk, jog, walk.)
+      const firstCluster = await clusterOf(0);
+      const end = (await clusterOf(2)) === firstCluster ? before[2][1] : before[1][1];
+      await page.getByTestId('segment-row').nth(1).locator('select').selectOption(firstCluster);
+      const joined = await rowRanges(page);
+      assert(joined[0][0] === 0 && joined[0][1] === end, `rows 1 and 2 are one segment now: ${JSON.stringify(joined[0])}`);
+      const clusters = await page.$$eval('[data-testid="segment-row"] select', (all) => all.map((e) => e.value));
+      assert(
+        clusters.every((c, i) => i === 0 || c !== clusters[i - 1]),
+        `no two neighbours share a cluster: ${clusters.join(',')}`,
+      );
+      await page.keyboard.press('Control+z');
+      assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'one undo splits them again');
+    },
+  },
+  {
     name: 'hovering the timeline, the similarity matrix or the behaviour context links the frame everywhere; a click seeks',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

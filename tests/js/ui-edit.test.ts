@@ -42,14 +42,32 @@ describe('cut editing', () => {
     expect(coversExactly(moveCut(base, 2, 10_000), 400)).toBe(true);
   });
 
-  it('merges with the next segment, keeping the first cluster', () => {
-    const merged = mergeWithNext(base, 0);
+  // #17: a cut could be dragged until a segment was one frame long.
+  it('keeps every segment at least minLength frames while dragging; a shorter one may only grow', () => {
+    expect(moveCut(base, 1, 10_000, 30)[1]).toEqual({ start: 220, end: 250, cluster: 1 });
+    expect(moveCut(base, 1, -50, 30)[0]).toEqual({ start: 0, end: 30, cluster: 0 });
+    const sliver = [
+      { start: 0, end: 5, cluster: 0 },
+      { start: 5, end: 400, cluster: 1 },
+    ];
+    expect(moveCut(sliver, 1, 2, 30)[0].end).toBe(5); // not shorter
+    expect(moveCut(sliver, 1, 20, 30)[0].end).toBe(20); // longer is fine
+  });
+
+  it('merges with the next segment, keeping the longer one\'s cluster', () => {
+    const merged = mergeWithNext(base, 0); // 100 frames of cluster 0, then 150 of cluster 1
     expect(merged).toEqual([
-      { start: 0, end: 250, cluster: 0 },
+      { start: 0, end: 250, cluster: 1 },
       { start: 250, end: 400, cluster: 2 },
     ]);
     expect(coversExactly(merged, 400)).toBe(true);
     expect(mergeWithNext(base, 2)).toEqual(base); // the last one has no next
+    // #17: "Merge ↓" on a one-frame segment relabelled the 4.6 s segment after it.
+    const sliver = [
+      { start: 0, end: 1, cluster: 3 },
+      { start: 1, end: 550, cluster: 1 },
+    ];
+    expect(mergeWithNext(sliver, 0)).toEqual([{ start: 0, end: 550, cluster: 1 }]);
   });
 
   it('splits at the playhead', () => {
@@ -120,14 +138,36 @@ describe('snapping cuts to stillness', () => {
 
 describe('clusters and names', () => {
   it('reassigns a segment to another cluster', () => {
-    expect(setCluster(base, 1, 0)[1].cluster).toBe(0);
+    expect(setCluster(base, 1, 2)[1].cluster).toBe(2);
+    expect(setCluster(base, 1, 5)).toEqual([base[0], { ...base[1], cluster: 5 }, base[2]]);
+  });
+
+  // #17: reassigning to the neighbour's cluster kept the cut between them.
+  it('joins neighbours of one cluster when a segment is reassigned', () => {
+    expect(setCluster(base, 1, 0)).toEqual([
+      { start: 0, end: 250, cluster: 0 },
+      { start: 250, end: 400, cluster: 2 },
+    ]);
+    const sandwich = [...base, { start: 400, end: 500, cluster: 0 }];
+    expect(setCluster(sandwich, 2, 0)).toEqual([
+      { start: 0, end: 100, cluster: 0 },
+      { start: 100, end: 250, cluster: 1 },
+      { start: 250, end: 500, cluster: 0 },
+    ]);
+    const between = [
+      { start: 0, end: 10, cluster: 0 },
+      { start: 10, end: 20, cluster: 1 },
+      { start: 20, end: 30, cluster: 0 },
+    ];
+    expect(setCluster(between, 1, 0)).toEqual([{ start: 0, end: 30, cluster: 0 }]);
+    expect(coversExactly(setCluster(between, 1, 0), 30)).toBe(true);
   });
 
   it('compacts cluster ids after merges and carries the names', () => {
-    const merged = mergeWithNext(base, 0); // cluster 1 disappears
+    const merged = mergeWithNext(base, 0); // cluster 0 disappears
     const compact = compactClusters(merged, ['walk', 'jump', 'kick']);
     expect(compact.segments.map((s) => s.cluster)).toEqual([0, 1]);
-    expect(compact.names).toEqual(['walk', 'kick']);
+    expect(compact.names).toEqual(['jump', 'kick']);
   });
 
   it('names clusters after their matched truth labels, once each', () => {

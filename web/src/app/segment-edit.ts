@@ -15,10 +15,14 @@ export function coversExactly(segments: readonly Segment[], frames: number): boo
   return true;
 }
 
-/** Where the cut at the start of segment `index` may go: keeps both neighbours >= minLength. */
+/**
+ * Where the cut at the start of segment `index` may go: keeps both neighbours >= minLength frames
+ * (one already shorter may only grow, so the cut can always move towards it).
+ */
 export function cutRange(segments: readonly Segment[], index: number, minLength = 1): { lo: number; hi: number } | null {
   if (index <= 0 || index >= segments.length) return null;
-  return { lo: segments[index - 1].start + minLength, hi: segments[index].end - minLength };
+  const cut = segments[index].start;
+  return { lo: Math.min(cut, segments[index - 1].start + minLength), hi: Math.max(cut, segments[index].end - minLength) };
 }
 
 /** Moves the cut at the start of segment `index` to `frame`, clamped so no segment vanishes. */
@@ -33,11 +37,16 @@ export function moveCut(segments: readonly Segment[], index: number, frame: numb
   });
 }
 
-/** Joins segment `index` with the one after it; the result keeps the first one's cluster. */
+/**
+ * Joins segment `index` with the one after it; the result keeps the longer one's cluster (the
+ * first's on a tie), so merging a sliver into a long segment does not relabel the long one.
+ */
 export function mergeWithNext(segments: readonly Segment[], index: number): Segment[] {
   if (index < 0 || index >= segments.length - 1) return segments.map((s) => ({ ...s }));
   const out = segments.map((s) => ({ ...s }));
-  out[index].end = out[index + 1].end;
+  const [first, second] = [out[index], out[index + 1]];
+  const cluster = second.end - second.start > first.end - first.start ? second.cluster : first.cluster;
+  out[index] = { start: first.start, end: second.end, cluster };
   out.splice(index + 1, 1);
   return out;
 }
@@ -56,9 +65,21 @@ export function splitAt(segments: readonly Segment[], frame: number): Segment[] 
   return out;
 }
 
-/** Assigns segment `index` to `cluster` (an existing id, or the next free one for a new cluster). */
+/**
+ * Assigns segment `index` to `cluster` (an existing id, or the next free one for a new cluster);
+ * it becomes one segment with a neighbour already of that cluster, as no cut separates a
+ * behaviour from itself.
+ */
 export function setCluster(segments: readonly Segment[], index: number, cluster: number): Segment[] {
-  return segments.map((s, i) => (i === index ? { ...s, cluster } : { ...s }));
+  const out: Segment[] = [];
+  segments.forEach((s, i) => {
+    const next = i === index ? { ...s, cluster } : { ...s };
+    const last = out[out.length - 1];
+    const joins = last && last.cluster === next.cluster && (i === index || i === index + 1);
+    if (joins) last.end = next.end;
+    else out.push(next);
+  });
+  return out;
 }
 
 /**

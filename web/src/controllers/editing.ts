@@ -10,6 +10,8 @@ import type { Studio } from './studio';
 
 /** How far Snap cuts to stillness may move a cut: little enough to keep the behaviour's cut. */
 const SNAP_REACH_SECONDS = 0.25;
+/** The shortest segment a dragged cut leaves (the shortest behaviour the pipeline reports). */
+const MIN_SEGMENT_SECONDS = 0.25;
 
 type Segments = MotionEntry['segments'];
 
@@ -72,7 +74,8 @@ export class EditingController {
     if (!entry?.result) return;
     this.dragStart ??= { segments: entry.segments, snapshot: snapshotOf(entry) };
     const start = this.dragStart;
-    const segments = moveCut(start.segments, index, frame);
+    const minLength = Math.max(1, Math.round(MIN_SEGMENT_SECONDS * this.studio.fps()));
+    const segments = moveCut(start.segments, index, frame, minLength);
     if (!done) {
       this.studio.store.updateMotion(entry.motion.id, (m) => ({ ...m, segments }));
       return;
