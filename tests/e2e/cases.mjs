@@ -477,6 +477,32 @@ export const cases = [
     },
   },
   {
+    name: 'one progress bar for the whole run: it never falls back, and names the stage beside it',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      // Every value and stage the bar shows, as the page changes them.
+      await page.evaluate(() => {
+        const bar = document.getElementById('progress-bar');
+        const stage = document.getElementById('progress-stage');
+        window.__progress = [];
+        // Setting a <progress>'s value sets its attribute, which an observer sees.
+        new MutationObserver(() => window.__progress.push([stage.textContent, bar.value])).observe(bar, { attributes: true });
+      });
+      await page.getByTestId('run').click();
+      await page.waitForSelector('[data-testid="status"][data-state="done"]');
+      const seen = await page.evaluate(() => window.__progress);
+      assert(seen.length >= 5, `the bar moved during the run (${seen.length} values)`);
+      for (let i = 1; i < seen.length; i++)
+        assert(seen[i][1] >= seen[i - 1][1], `the bar fell from ${seen[i - 1][1]} (${seen[i - 1][0]}) to ${seen[i][1]} (${seen[i][0]})`);
+      const stages = [...new Set(seen.map(([s]) => s))];
+      assert(
+        ['features', 'initial', 'ACA'].every((w) => stages.some((s) => s.toLowerCase().includes(w.toLowerCase()))),
+        `each stage is named beside the bar: ${stages.join(' | ')}`,
+      );
+      console.log(`    ${seen.length} values, ${stages.join(' → ')}; last ${seen.at(-1)[1].toFixed(2)}`);
+    },
+  },
+  {
     name: 'run with new parameters; cancel keeps the previous result',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

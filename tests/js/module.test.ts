@@ -340,7 +340,8 @@ describe('errors', () => {
 });
 
 describe('progress', () => {
-  test('stages arrive in order, fractions never fall within a stage, and each ends at 1', async () => {
+  // #17: the studio's bar restarted at every stage (0.89, then 0.00).
+  test('stages arrive in order; one fraction for the whole run, never falling, from 0 to 1', async () => {
     const m = await module();
     const motion = m.load(m.synth(6).bvh, 'synth.bvh');
     try {
@@ -348,12 +349,13 @@ describe('progress', () => {
       m.segment(motion, {}, { onProgress: (stage, fraction) => seen.push([stage, fraction]) });
       const stages = [...new Set(seen.map(([s]) => s))];
       expect(stages).toEqual(['features', 'cfsfdp', 'aca']);
-      for (const stage of stages) {
-        const fractions = seen.filter(([s]) => s === stage).map(([, f]) => f);
-        for (let i = 1; i < fractions.length; ++i) expect(fractions[i]).toBeGreaterThanOrEqual(fractions[i - 1]);
-        expect(fractions.every((f) => f >= 0 && f <= 1)).toBe(true);
-        expect(fractions[fractions.length - 1]).toBe(1);
-      }
+      const fractions = seen.map(([, f]) => f);
+      expect(fractions[0]).toBe(0);
+      for (let i = 1; i < fractions.length; ++i) expect(fractions[i]).toBeGreaterThanOrEqual(fractions[i - 1]);
+      // Each stage ends where its measured share does (10 %, 20 %, 70 % of the run).
+      const endOf = (stage: string) => seen.filter(([s]) => s === stage).at(-1)![1];
+      expect(endOf('features')).toBeCloseTo(0.1, 12);
+      expect(endOf('cfsfdp')).toBeCloseTo(0.3, 12);
       // No stage comes back once the next has started.
       const order = seen.map(([s]) => stages.indexOf(s));
       for (let i = 1; i < order.length; ++i) expect(order[i]).toBeGreaterThanOrEqual(order[i - 1]);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <string_view>
 
 #include "motionseg/error.h"
 #include "motionseg/model/key_joints.h"
@@ -166,6 +167,19 @@ void validate(const SegmentationParams& p) {
 }
 
 using Report = std::function<void(const char* stage, double fraction)>;
+
+// Where each stage starts in the whole run's progress, and its share: its measured cost.
+struct StageShare {
+  std::string_view stage;
+  double start, share;
+};
+constexpr StageShare kStageShares[] = {{"features", 0.0, 0.1}, {"cfsfdp", 0.1, 0.2}, {"aca", 0.3, 0.7}};
+
+double runFraction(std::string_view stage, double stageFraction) {
+  for (const StageShare& s : kStageShares)
+    if (s.stage == stage) return s.start + s.share * std::clamp(stageFraction, 0.0, 1.0);
+  return 0;
+}
 
 // What the stages after the features share: the features of every original frame, their
 // timing reduction, the splices among the reduced frames, and the space CFSFDP clusters.
@@ -385,8 +399,12 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
     throw InputError(motion.messageName(), 0,
                      "the frame rate " + std::to_string(motion.fps) + " is outside " + frameRateLimits());
   const auto started = Clock::now();
+  // The stages report their own fraction; the caller sees the whole run's.
+  double done = 0;
   const Report report = [&](const char* stage, double fraction) {
-    if (progress) progress(stage, std::clamp(fraction, 0.0, 1.0));
+    if (!progress) return;
+    done = std::max(done, runFraction(stage, fraction));
+    progress(stage, done);
   };
   SegmentationResult result;
   result.frames = std::max(0, motion.frameCount);

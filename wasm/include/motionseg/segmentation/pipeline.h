@@ -148,7 +148,9 @@ struct SegmentationResult {
   StageTimings timings;
 };
 
-// stage: "features", "cfsfdp", "aca"; fraction in [0, 1], reaching 1 at the end of each stage.
+// stage: the one running, "features", "cfsfdp" then "aca"; fraction: of the whole run, in [0, 1],
+// never falling, 1 at the end. Each stage's share is its measured cost (docs/benchmarks.md: about
+// 10 %, 20 % and 70 % of the time), so the bar moves at an even pace on any take.
 using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
 
 SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams& params,
