@@ -54,7 +54,7 @@ describe('cut editing', () => {
     expect(moveCut(sliver, 1, 20, 30)[0].end).toBe(20); // longer is fine
   });
 
-  it('merges with the next segment, keeping the longer one\'s cluster', () => {
+  it("merges with the next segment, keeping the longer one's cluster", () => {
     const merged = mergeWithNext(base, 0); // 100 frames of cluster 0, then 150 of cluster 1
     expect(merged).toEqual([
       { start: 0, end: 250, cluster: 1 },
