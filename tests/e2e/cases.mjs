@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { strFromU8, unzipSync } from 'fflate';
 
-const STATUS_DONE = /^\d+ segments?, \d+ clusters?, \d+(\.\d+)? s/;
+const STATUS_DONE = /^\d+ segments?, \d+ clusters?, \d+(\.\d+)? m?s/;
 
 function assert(condition, message) {
   if (!condition) throw new Error(message);
@@ -400,7 +400,7 @@ export const cases = [
       await label.press('Enter');
       await page.getByTestId('clips-in-place').check();
       const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clips').click()]);
-      assert(download.suggestedFilename() === 'sample-clips.zip', `file name ${download.suggestedFilename()}`);
+      assert(download.suggestedFilename() === 'sample-clips-bvh-in-place.zip', `file name ${download.suggestedFilename()}`);
       const entries = unzipSync(readFileSync(await download.path()));
       const names = Object.keys(entries);
       assert(names.length === ranges.length + 1, `${ranges.length} clips and the CSV, got ${names.join(', ')}`);
@@ -438,6 +438,7 @@ export const cases = [
       const ranges = await rowRanges(page);
       await page.getByTestId('clips-keep-format').check();
       const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clips').click()]);
+      assert(download.suggestedFilename() === 'HDM_bk_walk-clips-amc.zip', `file name ${download.suggestedFilename()}`);
       const entries = unzipSync(readFileSync(await download.path()));
       const names = Object.keys(entries);
       assert(names.length === ranges.length + 2, `${ranges.length} clips, the ASF and the CSV, got ${names.join(', ')}`);
@@ -467,6 +468,7 @@ export const cases = [
       await page.getByTestId('motion-select').selectOption({ index: 1 });
       await page.getByTestId('clips-in-place').check();
       const [placed] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clips').click()]);
+      assert(placed.suggestedFilename() === 'HDM_bk_walk-clips-amc-in-place.zip', `file name ${placed.suggestedFilename()}`);
       const placedClip = strFromU8(unzipSync(readFileSync(await placed.path()))[names.at(-3)], true);
       const root = /\n1\r?\nroot ([^\r\n]*)/.exec(placedClip)?.[1].split(' ').map(Number);
       assert(root && Math.abs(root[0]) < 1e-6 && Math.abs(root[2]) < 1e-6, `the first root line is at the origin: ${root}`);
@@ -500,6 +502,37 @@ export const cases = [
         `each stage is named beside the bar: ${stages.join(' | ')}`,
       );
       console.log(`    ${seen.length} values, ${stages.join(' → ')}; last ${seen.at(-1)[1].toFixed(2)}`);
+    },
+  },
+  {
+    name: 'with no motion open: a drop hint, and nothing to edit, export or label',
+    async run({ page, baseUrl, artefacts }) {
+      await openSample(page, baseUrl);
+      assert(await page.getByTestId('empty-hint').isHidden(), 'no hint while a motion is open');
+      await page.locator('#close-motion').click();
+      await page.getByTestId('empty-hint').waitFor({ state: 'visible', timeout: 10_000 });
+      const hint = await page.getByTestId('empty-hint').textContent();
+      assert(/Drop a BVH/.test(hint), `the hint says what to drop: "${hint}"`);
+      for (const id of [
+        'run',
+        'split',
+        'snap-cuts',
+        'undo',
+        'redo',
+        'undo-edits',
+        'export-json',
+        'export-csv',
+        'export-png',
+        'export-clips',
+      ]) {
+        assert(await page.getByTestId(id).isDisabled(), `${id} is disabled with no motion`);
+      }
+      assert(await page.getByTestId('labels-input').isDisabled(), 'labels cannot be loaded without a motion');
+      await page.screenshot({ path: join(artefacts, 'studio-empty-1280x720.png') });
+      await page.getByRole('button', { name: 'Sample' }).click();
+      await waitSegmented(page, 'sample.bvh');
+      assert(await page.getByTestId('empty-hint').isHidden(), 'the hint goes with a motion');
+      assert(await page.getByTestId('split').isEnabled(), 'editing is back');
     },
   },
   {

@@ -3,6 +3,7 @@
 
 import type { LoadedMotion, Scores, Segment, SegmentationResult, SegmentParams, TruthSegment } from '../core/types';
 import { colourSlots, type ColourSlots } from './colors';
+import { formatDuration } from './format';
 import type { EditHistory, EditSnapshot } from './edit-history';
 import { distinctLabels, truthAsSegments } from './export-format';
 import { defaultClusterNames } from './segment-edit';
@@ -180,8 +181,8 @@ export function methodNote(params: SegmentParams): string {
 export function statusText(entry: MotionEntry): string {
   if (!entry.result) return `${entry.motion.name}: ${entry.motion.info.frames} frames, not segmented yet`;
   const k = new Set(entry.segments.map((s) => s.cluster)).size;
-  const seconds = (entry.result.timings_ms.total / 1000).toFixed(1);
+  const took = formatDuration(entry.result.timings_ms.total / 1000, 1);
   const n = entry.segments.length;
   const note = methodNote(entry.result.params);
-  return `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${seconds} s${note ? `, ${note}` : ''}${entry.edited ? ' (edited)' : ''}`;
+  return `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${took}${note ? `, ${note}` : ''}${entry.edited ? ' (edited)' : ''}`;
 }

@@ -89,7 +89,10 @@ export class ExportController {
       } else {
         const index = { name: exportFileName(name, '-segments.csv'), text: segmentsToCsv(x.doc) };
         const zip = await client.clipsZip(x.entry.motion.id, ranges, options, [index]);
-        downloadBlob(new Blob([zip], { type: 'application/zip' }), exportFileName(name, '-clips.zip'));
+        // The kinds apart by name: BVH or the take's own format, moved in place or not.
+        const format = options.keepFormat && x.entry.motion.info.format === 'asf/amc' ? 'amc' : 'bvh';
+        const kind = options.inPlace ? `${format}-in-place` : format;
+        downloadBlob(new Blob([zip], { type: 'application/zip' }), exportFileName(name, `-clips-${kind}.zip`));
       }
     } catch (e) {
       store.set({ status: `The clips of ${name} could not be written` });

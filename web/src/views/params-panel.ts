@@ -173,10 +173,10 @@ export class ParamsPanel {
     explain.classList.toggle('long-take', windowed);
   }
 
-  /** Busy state: the stage and fraction of the running job, or null when idle. */
-  setBusy(busy: { task: string; stage: string; fraction: number; cancellable: boolean } | null): void {
+  /** Busy state: the stage and fraction of the running job, or null when idle; Run needs a motion and no job. */
+  setBusy(busy: { task: string; stage: string; fraction: number; cancellable: boolean } | null, motionOpen: boolean): void {
     const run = this.form.querySelector<HTMLButtonElement>('#run')!;
-    run.disabled = busy !== null;
+    run.disabled = busy !== null || !motionOpen;
     this.progress.box.hidden = busy === null;
     if (!busy) return;
     this.progress.stage.textContent = busy.stage ? `${busy.task}: ${stageName(busy.stage)}` : busy.task;

@@ -5,6 +5,7 @@
 
 import type { Segment } from '../core/types';
 import { slotColour } from '../app/colors';
+import { formatDuration } from '../app/format';
 
 export interface SegmentTableModel {
   segments: readonly Segment[];
@@ -81,7 +82,7 @@ export class SegmentTable {
     cell(String(i + 1));
     cell(String(s.start)).dataset.field = 'start';
     cell(String(s.end)).dataset.field = 'end';
-    cell(`${((s.end - s.start) / model.fps).toFixed(2)} s`);
+    cell(formatDuration((s.end - s.start) / model.fps));
     tr.append(this.clusterCell(model, s, i, clusters), this.labelCell(model, s, i), this.actionsCell(model, i));
     // Clicking a row's numbers seeks to its start (the controls handle their own clicks).
     tr.addEventListener('click', (e) => {

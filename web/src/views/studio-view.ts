@@ -63,7 +63,8 @@ export class StudioView {
         : { frames: 0, fps: 30, view: state.view, tiers: [], playhead: 0, hoverFrame: null, range: null },
     );
     if (state.hoverFrame !== previous.hoverFrame) this.views.plots.highlight(state.hoverFrame);
-    if (state.busy !== previous.busy) this.views.params.setBusy(state.busy);
+    if (state.busy !== previous.busy || state.currentId !== previous.currentId)
+      this.views.params.setBusy(state.busy, state.currentId !== null);
     if (state.status !== previous.status) $('status').textContent = state.status;
     if (state.errors !== previous.errors) {
       $('error-list').replaceChildren(...state.errors.map((m) => Object.assign(document.createElement('li'), { textContent: m })));
@@ -83,6 +84,11 @@ export class StudioView {
       }),
     );
     select.disabled = state.motions.length === 0;
+    $('empty-hint').hidden = state.motions.length > 0;
+    // Labels belong to a motion: without one, the picker is off (its label is the button).
+    const labelsInput = $<HTMLInputElement>('labels-input');
+    labelsInput.disabled = state.motions.length === 0;
+    document.querySelector(`label[for="labels-input"]`)?.classList.toggle('disabled', labelsInput.disabled);
     $<HTMLButtonElement>('close-motion').disabled = !currentEntry(state);
   }
 
@@ -110,6 +116,7 @@ export class StudioView {
       entry?.result ? { windows: entry.result.initial.windows.length, seconds: entry.result.frames / entry.result.fps } : null,
     );
     $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
+    for (const id of ['split', 'snap-cuts']) $<HTMLButtonElement>(id).disabled = !entry?.result;
     $<HTMLButtonElement>('undo').disabled = !entry?.result || entry.history.past.length === 0;
     $<HTMLButtonElement>('redo').disabled = !entry?.result || entry.history.future.length === 0;
     $('status').dataset.motion = entry?.motion.name ?? '';

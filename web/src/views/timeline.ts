@@ -6,6 +6,7 @@
 
 import type { Segment } from '../core/types';
 import { slotColour } from '../app/colors';
+import { formatDuration } from '../app/format';
 import {
   frameAtX,
   frameToX,
@@ -501,7 +502,7 @@ export class Timeline {
       this.tooltip.textContent =
         `${tier.title} #${i + 1}: ${name}${id}\n` +
         `frames ${s.start}–${s.end - 1} (${s.end - s.start} fr)\n` +
-        `${sec(s.start)} s – ${sec(s.end)} s, ${sec(s.end - s.start)} s`;
+        `${sec(s.start)} s – ${sec(s.end)} s, ${formatDuration((s.end - s.start) / model.fps)}`;
     }
     this.tooltip.style.whiteSpace = 'pre';
     this.tooltip.hidden = false;

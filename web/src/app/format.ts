@@ -1,0 +1,7 @@
+// Durations as people read them: under a second in milliseconds ("0.0 s" says nothing).
+
+/** "250 ms" under a second, else seconds with `decimals` digits ("3.40 s"). */
+export function formatDuration(seconds: number, decimals = 2): string {
+  const ms = Math.round(seconds * 1000);
+  return Math.abs(ms) < 1000 ? `${ms} ms` : `${seconds.toFixed(decimals)} s`;
+}
