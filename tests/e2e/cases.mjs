@@ -1027,6 +1027,32 @@ cases.push(
     },
   },
   {
+    name: 'an AMC read with a skeleton of an earlier load says which, and warns when the names do not match',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const fixture = (name) => readFileSync(fileURLToPath(new URL(`../native/fixtures/${name}`, import.meta.url)));
+      const file = (name, fixtureName) => ({ name, mimeType: 'text/plain', buffer: fixture(fixtureName) });
+      await page.getByTestId('file-input').setInputFiles(file('person_a.asf', 'limbs.asf'));
+      await page.waitForFunction(() => /Skeleton person_a\.asf kept/.test(document.querySelector('[data-testid="status"]').textContent));
+      // Its own name: no warning, and the list says which skeleton it was read with.
+      await page.getByTestId('file-input').setInputFiles(file('person_a_walk.amc', 'limbs.amc'));
+      await waitSegmented(page, 'person_a_walk.amc');
+      assert(!(await page.getByTestId('error').isVisible()), 'no warning when the AMC is named after the skeleton');
+      let selected = await page.getByTestId('motion-select').evaluate((s) => s.selectedOptions[0].textContent);
+      assert(selected.startsWith('person_a_walk.amc + person_a.asf'), `the motion list names the skeleton: ${selected}`);
+      // Another person's name: read with the kept skeleton, and a warning that says so.
+      await page.getByTestId('file-input').setInputFiles(file('person_b_walk.amc', 'limbs.amc'));
+      await waitSegmented(page, 'person_b_walk.amc');
+      const warning = (await page.getByTestId('error').textContent()).trim();
+      assert(
+        /person_b_walk\.amc: read with person_a\.asf from an earlier load/.test(warning),
+        `a warning names the AMC and the skeleton: "${warning}"`,
+      );
+      selected = await page.getByTestId('motion-select').evaluate((s) => s.selectedOptions[0].textContent);
+      assert(selected.startsWith('person_b_walk.amc + person_a.asf'), `the motion list names the skeleton: ${selected}`);
+    },
+  },
+  {
     name: 'keyboard access: Tab reaches the controls with a visible focus ring',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

@@ -53,6 +53,12 @@ describe('planLoad', () => {
   it('uses a skeleton remembered from an earlier drop, and says when there is none', () => {
     const remembered = f('86.asf');
     expect(names(planLoad([f('86_09.amc')], remembered).motions[0].files)).toEqual(['86.asf', '86_09.amc']);
+    expect(planLoad([f('86_09.amc')], remembered).motions[0].warning).toBeUndefined();
+    // #17: an AMC of another person silently took the earlier skeleton.
+    expect(planLoad([f('HDM_bd_walk.amc')], remembered).motions[0].warning).toMatch(
+      /^HDM_bd_walk\.amc: read with 86\.asf from an earlier load, whose name it does not start with/,
+    );
+    expect(planLoad([f('HDM_bd_walk.amc'), f('86.asf')], remembered).motions[0].warning).toBeUndefined(); // dropped together
     const plan = planLoad([f('86_09.amc')]);
     expect(plan.motions).toEqual([]);
     expect(plan.errors[0]).toMatch(/^86_09\.amc: an \.amc file needs its \.asf skeleton/);

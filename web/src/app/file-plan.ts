@@ -21,6 +21,8 @@ export interface PlannedMotion<T> {
   /** [bvh] or [asf, amc], the order loadMotion() expects. */
   files: T[];
   name: string;
+  /** Set when an AMC takes the skeleton of an earlier load whose name it does not start with: a warning. */
+  warning?: string;
 }
 
 export interface PlannedLabels<T> {
@@ -69,7 +71,14 @@ export function planLoad<T extends { name: string }>(
         break;
       case 'amc': {
         const asf = skeletonFor(f);
-        if (asf) motions.push({ files: [asf, f], name: f.name });
+        const borrowed = asf !== null && asf === rememberedSkeleton && !asfs.includes(asf);
+        if (asf && borrowed && !stem(f.name).startsWith(stem(asf.name))) {
+          motions.push({
+            files: [asf, f],
+            name: f.name,
+            warning: `${f.name}: read with ${asf.name} from an earlier load, whose name it does not start with; if that is another person's skeleton, drop the .amc with its own .asf`,
+          });
+        } else if (asf) motions.push({ files: [asf, f], name: f.name });
         else if (asfs.length > 1) {
           errors.push(
             `${f.name}: several .asf skeletons were dropped and none has a name this file starts with; drop it with its own .asf`,

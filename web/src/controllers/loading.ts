@@ -102,6 +102,7 @@ export class LoadingController {
         store.set({ busy: { task: `Loading ${m.name}`, stage: '', fraction: 0, cancellable: false }, status: `Loading ${m.name}…` });
         statusEl.dataset.state = 'loading';
         // Bytes, not text: clips in the take's own format are cut from them as they are.
+        if (m.warning) this.studio.addError(m.warning);
         const data = await Promise.all(m.files.map(readBytes));
         const motion = await client.loadMotion(m.files.map((f, i) => ({ name: f.name, data: data[i] })));
         this.add(

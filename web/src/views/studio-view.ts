@@ -78,7 +78,9 @@ export class StudioView {
       ...state.motions.map((m) => {
         const option = document.createElement('option');
         option.value = String(m.motion.id);
-        option.textContent = `${m.motion.name} (${m.motion.info.frames} fr, ${m.motion.info.format})`;
+        // An AMC says which skeleton it was read with (it may be one kept from an earlier load).
+        const skeleton = m.files.length === 2 ? ` + ${m.files[0]}` : '';
+        option.textContent = `${m.motion.name}${skeleton} (${m.motion.info.frames} fr, ${m.motion.info.format})`;
         option.selected = m.motion.id === state.currentId;
         return option;
       }),
