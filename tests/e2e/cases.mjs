@@ -1053,6 +1053,39 @@ cases.push(
     },
   },
   {
+    name: 'a Shift+drag range loops when played',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      const { last } = await frameCounter(page);
+      const width = box.width - 78;
+      const xOf = (frame) => box.x + 78 + (frame / (last + 1)) * width;
+      const y = box.y + 18 + 3 * 24; // below the cuts of the result tier
+      await page.keyboard.down('Shift');
+      await page.mouse.move(xOf(1200), y);
+      await page.mouse.down();
+      await page.mouse.move(xOf(1320), y, { steps: 5 });
+      await page.mouse.up();
+      await page.keyboard.up('Shift');
+      assert(await page.locator('#loop').isChecked(), 'Loop is ticked for the range');
+      await page.keyboard.press('Space');
+      // 120 frames at 120 fps: 1 s; after 2.5 s of playing the playhead has wrapped and is still inside.
+      const seen = [];
+      for (let i = 0; i < 25; i++) {
+        await page.waitForTimeout(100);
+        seen.push((await frameCounter(page)).frame);
+      }
+      await page.keyboard.press('k');
+      const lo = Math.min(...seen),
+        hi = Math.max(...seen);
+      assert(lo >= 1180 && hi <= 1340, `the playhead stays in the range: ${lo}..${hi}`);
+      assert(
+        seen.some((f, i) => i > 0 && f < seen[i - 1]),
+        `it wraps back to the start: ${seen.join(',')}`,
+      );
+    },
+  },
+  {
     name: 'keyboard access: Tab reaches the controls with a visible focus ring',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

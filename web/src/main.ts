@@ -39,7 +39,7 @@ async function start(): Promise<void> {
     hover: (frame) => store.set({ hoverFrame: frame }),
     viewChange: (view) => store.set({ view }),
     moveCut: (index, frame, done) => editing.dragCut(index, frame, done),
-    selectRange: (start, end) => playback.set({ ...store.state.playback, range: { start, end } }),
+    selectRange: (start, end) => playback.selectRange(start, end),
     playSegment: (start, end) => playback.playRange(start, end, false),
   });
   const table = new SegmentTable($<HTMLTableSectionElement>('segment-rows'), {

@@ -36,6 +36,11 @@ export class PlaybackController {
     this.set(step(this.state, frames, this.studio.frames()));
   }
 
+  /** A range picked on the timeline (Shift+drag): it loops when played, from its start. */
+  selectRange(start: number, end: number): void {
+    this.set({ ...this.state, range: { start, end }, loop: true, frame: start });
+  }
+
   /** Plays [start, end) once, or over and over. */
   playRange(start: number, end: number, loop: boolean): void {
     this.set(playRange(this.state, start, end, loop));
