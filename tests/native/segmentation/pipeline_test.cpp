@@ -148,17 +148,20 @@ TEST(Pipeline, FillsEveryTeachingOutput) {
   EXPECT_GE(r.timings.total, r.timings.aca);
   EXPECT_GE(r.timings.features, 0);
 
-  // Progress: stages in order, fractions in [0, 1] never falling within a stage, each ending at 1.
+  // Progress: stages in order, one fraction of the whole run, never falling, from 0 to 1; each
+  // stage ends at its share (features 10 %, CFSFDP 20 %, ACA 70 %).
   const std::vector<std::string> order = {"features", "cfsfdp", "aca"};
+  const std::vector<double> endsAt = {0.1, 0.3, 1.0};
   std::size_t stage = 0;
   double last = 0;
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.front().second, 0.0);
   for (const auto& [name, f] : calls) {
     if (name != order[stage]) {
-      EXPECT_EQ(last, 1.0) << "stage " << order[stage] << " ended below 1";
+      EXPECT_NEAR(last, endsAt[stage], 1e-12) << "stage " << order[stage];
       ++stage;
       ASSERT_LT(stage, order.size());
       EXPECT_EQ(name, order[stage]);
-      last = 0;
     }
     EXPECT_GE(f, last);
     EXPECT_LE(f, 1.0);
