@@ -329,6 +329,39 @@ export const cases = [
     },
   },
   {
+    name: 'labels with gaps and overlaps: the gaps are unlabelled, shown grey and left out of the scores',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      // Frames 601-700 and 1699 on unlabelled; the third row takes 551-600 over from the first.
+      const csv = 'start_frame,end_frame,label\n1,600,walk\n701,1698,run\n551,600,hop\n';
+      await page.getByTestId('labels-input').setInputFiles({ name: 'gapped.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
+      const legend = page.locator('#tier-truth');
+      await page.waitForFunction(() => document.querySelector('#tier-truth')?.textContent?.includes('gapped.csv'), null, {
+        timeout: 30_000,
+      });
+      const { last } = await frameCounter(page);
+      const unlabelled = 100 + (last + 1 - 1698);
+      const text = await legend.textContent();
+      assert(
+        text.includes(`gapped.csv, 3 segments, 3 labels, ${unlabelled} frames unlabelled (left out of the scores)`),
+        `the truth tier counts the unlabelled frames: "${text}"`,
+      );
+      assert(await page.getByTestId('error').isHidden(), 'no error');
+      await page.waitForFunction(() => /accuracy/i.test(document.querySelector('[data-testid="metrics"]')?.textContent ?? ''), null, {
+        timeout: 30_000,
+      });
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      const width = box.width - 78;
+      const tierHeight = Math.floor((box.height - 2 - 18 - 3 * 4) / 3);
+      const truthY = box.y + 18 + 4 + 2 * (tierHeight + 4) + tierHeight / 2;
+      await page.mouse.move(box.x + 78 + ((650 + 0.5) / (last + 1)) * width, truthY);
+      const tip = page.locator('#timeline-tooltip');
+      await tip.waitFor({ state: 'visible' });
+      const tipText = await tip.textContent();
+      assert(/^unlabelled: frames 600–699 \(.*\), left out of the scores$/.test(tipText), `the gap's tooltip: "${tipText}"`);
+    },
+  },
+  {
     name: 'export CSV re-imports as the same segments (and scores 100 %)',
     async run({ page, baseUrl, artefacts }) {
       await openSample(page, baseUrl);

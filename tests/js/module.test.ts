@@ -264,6 +264,24 @@ describe('errors', () => {
       expect(() => m.parseLabels(short, 'short.csv', { frames: 3600, motion: 'synth.bvh' })).toThrow(
         /^short\.csv:0: the labels cover frames 1\.\.1698 but synth\.bvh has 3600 frames/,
       );
+      // Gaps are unlabelled and left out of the scores; a later row takes the frames it shares.
+      const gapped = 'start_frame,end_frame,label\n1,50,a\n101,200,b\n41,60,c\n';
+      expect(m.parseLabels(gapped, 'gapped.csv', { frames: 300, motion: 'x.bvh' })).toEqual([
+        { start: 0, end: 40, label: 'a' },
+        { start: 40, end: 60, label: 'c' },
+        { start: 100, end: 200, label: 'b' },
+      ]);
+      const scored = m.evaluate(
+        [
+          { start: 0, end: 80, cluster: 0 },
+          { start: 80, end: 300, cluster: 1 },
+        ],
+        gapped,
+        'gapped.csv',
+        300,
+        120,
+      );
+      expect(scored.accuracy).toBeCloseTo(140 / 160, 12); // a's 40 and b's 100 of the 160 labelled frames
       const segments = [{ start: 0, end: 100, cluster: 0 }];
       expect(() => m.evaluate(segments, 'start_frame,end_frame,label\n1,100,a\n', 't.csv', 200, 120)).toThrow(
         /^segments:0: segments end at frame 100, expected 200$/,

@@ -6,6 +6,7 @@ import {
   frameAtX,
   frameToX,
   fullView,
+  gapsOf,
   hitCut,
   MIN_SPAN,
   nextCut,
@@ -22,6 +23,7 @@ import {
   xToFrame,
   zoomAt,
 } from '../../web/src/app/timeline-model';
+import { truthCuts, type MotionEntry } from '../../web/src/app/store';
 import { lastAtOrBefore, reducedFrameOf, spaceGroups, weightRank } from '../../web/src/app/teaching-map';
 
 const segments = [
@@ -84,6 +86,23 @@ describe('hit testing and cuts', () => {
     expect(segmentIndexAt(segments, 399)).toBe(2);
     expect(segmentIndexAt(segments, 400)).toBe(-1);
     expect(segmentIndexAt(segments, -1)).toBe(-1);
+  });
+
+  it('finds the frames a truth with gaps leaves unlabelled, and its cuts as the scores count them', () => {
+    const truth = [
+      { start: 10, end: 100, label: 'walk' },
+      { start: 100, end: 200, label: 'run' },
+      { start: 240, end: 300, label: 'run' }, // one behaviour, its annotation interrupted
+      { start: 320, end: 380, label: 'hop' }, // another behaviour after unlabelled frames
+    ];
+    expect(gapsOf(truth, 400)).toEqual([
+      { start: 0, end: 10 },
+      { start: 200, end: 240 },
+      { start: 300, end: 320 },
+      { start: 380, end: 400 },
+    ]);
+    expect(gapsOf(segments, 400)).toEqual([]);
+    expect(truthCuts({ truth: { name: 't.csv', segments: truth } } as unknown as MotionEntry)).toEqual([100, 310]);
   });
 
   it('picks the nearest cut within the pixel tolerance', () => {

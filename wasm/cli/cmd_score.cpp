@@ -46,13 +46,14 @@ int commandScore(const Args& args) {
 
   const std::vector<TruthSegment> resultRows = parseLabelsCsv(readFile(resultPath), resultPath);
   const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(truthPath), truthPath);
-  if (resultRows.back().end != truth.back().end)
-    throw InputError(resultPath, 0,
-                     "the segments cover frames 1.." + std::to_string(resultRows.back().end) + " but the labels " +
-                         truthPath + " cover 1.." + std::to_string(truth.back().end));
+  // The segmentation labels every frame; its end is the take's.
+  if (!labelsEveryFrame(resultRows))
+    throw InputError(resultPath, 0, "the segments must cover every frame from 1 on, without gaps or overlaps");
+  const int frames = resultRows.back().end;
+  requireLabelsCoverMotion(truth, truthPath, frames, resultPath);
   std::vector<std::string> resultLabels;
   const std::vector<Segment> result = segmentsFromLabels(resultRows, &resultLabels);
-  nlohmann::json document = scoresJson(evaluate(result, truth, truth.back().end, fps));
+  nlohmann::json document = scoresJson(evaluate(result, truth, frames, fps));
   document["result_labels"] = resultLabels;
   printJson(document);
   return 0;

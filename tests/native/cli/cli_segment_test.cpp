@@ -268,7 +268,13 @@ TEST(CliScore, ExplainsBadInput) {
   std::ofstream(shortCsv) << "1,100,a\n101,2000,b\n";
   Output o = run("score '" + shortCsv + "' --labels '" + csv + "'");
   EXPECT_EQ(o.exit, 2);
-  EXPECT_EQ(o.err.rfind(shortCsv + ":0: the segments cover frames 1..2000 but the labels", 0), 0u) << o.err;
+  EXPECT_EQ(o.err.rfind(csv + ":0: the labels cover frames 1..2400 but " + shortCsv + " has 2000 frames", 0), 0u)
+      << o.err;
+  const std::string gapCsv = (scratch() / "score-gap.csv").string();
+  std::ofstream(gapCsv) << "1,100,a\n201,2400,b\n";
+  o = run("score '" + gapCsv + "' --labels '" + csv + "'");
+  EXPECT_EQ(o.exit, 2);
+  EXPECT_EQ(o.err, gapCsv + ":0: the segments must cover every frame from 1 on, without gaps or overlaps\n");
   o = run("score '" + csv + "' --labels '" + csv + "' --fps 0");
   EXPECT_EQ(o.exit, 2);
   EXPECT_EQ(o.err, "arguments:0: --fps must be a positive frame rate, got 0\n");
@@ -295,10 +301,10 @@ TEST(CliSegment, BadInvocationsExitTwoWithOneLine) {
   EXPECT_EQ(noLabels.exit, 2);
   EXPECT_EQ(noLabels.err, "arguments:0: missing --labels\n");
   const std::string badCsv = (scratch() / "bad.csv").string();
-  std::ofstream(badCsv) << "start_frame,end_frame,label\n1,100,a\n90,2400,b\n";
+  std::ofstream(badCsv) << "start_frame,end_frame,label\n1,100,a\n90,80,b\n";
   Output bad = run("eval '" + bvh + "' --labels '" + badCsv + "'");
   EXPECT_EQ(bad.exit, 2);
-  EXPECT_EQ(bad.err.rfind(badCsv + ":3: segment starts at frame 90", 0), 0u) << bad.err;
+  EXPECT_EQ(bad.err.rfind(badCsv + ":3: end_frame 80 is before start_frame 90", 0), 0u) << bad.err;
   const std::string shortCsv = (scratch() / "short.csv").string();
   std::ofstream(shortCsv) << "1,100,a\n101,2000,b\n";
   Output mismatch = run("eval '" + bvh + "' --labels '" + shortCsv + "'");

@@ -66,10 +66,6 @@ TEST(Labels, ErrorsNameFileLineAndExpectation) {
   EXPECT_NE(errorOf("start,stop,what\n1,2,a\n").find("t.csv:1: expected a header"), std::string::npos);
   EXPECT_NE(errorOf("1,2,a\n3,x,b\n").find("t.csv:2: expected an integer end_frame"), std::string::npos);
   EXPECT_NE(errorOf("1,2,a\n3,2,b\n").find("t.csv:2: end_frame 2 is before start_frame 3"), std::string::npos);
-  EXPECT_NE(errorOf("2,5,a\n").find("t.csv:1: the first segment must start at frame 1"), std::string::npos);
-  EXPECT_NE(errorOf("1,5,a\n7,9,b\n").find("t.csv:2: segment starts at frame 7 but the previous one ends at 5"),
-            std::string::npos);
-  EXPECT_NE(errorOf("1,5,a\n5,9,b\n").find("t.csv:2:"), std::string::npos);
   EXPECT_NE(errorOf("1,5\n").find("t.csv:1: expected at least 3"), std::string::npos);
   EXPECT_NE(errorOf("1,5,\n").find("t.csv:1: expected a label"), std::string::npos);
   EXPECT_NE(errorOf("1,5,\"open\n").find("t.csv:1: unterminated"), std::string::npos);
@@ -161,14 +157,65 @@ TEST(Labels, SharedDataFiles) {
   }
   auto mocap29 = parseLabelsCsv(readFile(test::dataPath("mocap6_fox_hughes/13_29_labels_120fps.csv")), "x");
   EXPECT_EQ(mocap29.back().end, 4592);
-  // The Bonn 86_11 file happens to be a partition; 86_01 overlaps and is refused at its line 3.
+  // The Bonn 86_11 file happens to be a partition; 86_01 leaves gaps (frames 1-27 first) and
+  // has "turn" rows overlapping "move" rows, which take the frames they share.
   auto bonn11 = parseLabelsCsv(readFile(test::dataPath("bonn_manual_annotations/86_11_bonn.csv")), "b");
   EXPECT_EQ(bonn11.back().end, 5674);
+  auto bonn01 = parseLabelsCsv(readFile(test::dataPath("bonn_manual_annotations/86_01_bonn.csv")), "86_01_bonn.csv");
+  ASSERT_GE(bonn01.size(), 3u);
+  EXPECT_EQ(bonn01[0].start, 27);  // "28,484,move"
+  EXPECT_EQ(bonn01[0].end, 416);   // until "417,553,turn" takes over
+  EXPECT_EQ(bonn01[1].label, "turn");
+  EXPECT_EQ(bonn01.back().end, 4579);
+  for (std::size_t i = 1; i < bonn01.size(); ++i) EXPECT_GE(bonn01[i].start, bonn01[i - 1].end);
+}
+
+// #17: real annotations leave frames unlabelled and overlap; the later row takes shared frames.
+TEST(Labels, GapsAreUnlabelledAndLaterRowsTakeOverlaps) {
+  auto gaps = parseLabelsCsv("start_frame,end_frame,label\n11,20,a\n31,40,b\n", "g.csv");
+  ASSERT_EQ(gaps.size(), 2u);
+  EXPECT_EQ(gaps[0].start, 10);
+  EXPECT_EQ(gaps[1].start, 30);
+  EXPECT_FALSE(labelsEveryFrame(gaps));
+  // "move" 1-100 with "turn" 41-60 inside it: move, turn, move.
+  auto inside = parseLabelsCsv("1,100,move\n41,60,turn\n", "i.csv");
+  ASSERT_EQ(inside.size(), 3u);
+  EXPECT_EQ(inside[0].end, 40);
+  EXPECT_EQ(inside[1].label, "turn");
+  EXPECT_EQ(inside[2].start, 60);
+  EXPECT_EQ(inside[2].label, "move");
+  EXPECT_TRUE(labelsEveryFrame(inside));
+  // A row hidden whole by a later one is gone; a row under an earlier one is not split by it.
+  auto hidden = parseLabelsCsv("21,30,a\n1,50,b\n", "h.csv");
+  ASSERT_EQ(hidden.size(), 1u);
+  EXPECT_EQ(hidden[0].label, "b");
+  // Only the piece that ends where its row does keeps the row's cut range.
+  auto ranged = parseLabelsCsv(
+      "start_frame,end_frame,label,end_boundary_lo,end_boundary_hi\n1,100,a,95,105\n41,60,b,,\n101,200,c,,\n", "r.csv");
+  ASSERT_EQ(ranged.size(), 4u);
+  EXPECT_EQ(ranged[0].endCutLo, -1);
+  EXPECT_EQ(ranged[2].endCutLo, 95);
+  // Two touching rows of one label stay two stretches (a cut between them, as before).
+  EXPECT_EQ(parseLabelsCsv("1,10,a\n11,20,a\n", "t.csv").size(), 2u);
+  // Many long overlapping rows cost their count, not the frames they span.
+  std::string many;
+  for (int i = 0; i < 200'000; ++i) many += "1,2000000,x" + std::to_string(i % 3) + "\n";
+  EXPECT_EQ(parseLabelsCsv(many, "m.csv").size(), 1u);
+}
+
+TEST(Labels, LabelsOfAnotherTakeAreRefused) {
+  const auto partition = parseLabelsCsv("1,1698,walk\n", "short.csv");
+  EXPECT_NO_THROW(requireLabelsCoverMotion(partition, "short.csv", 1698, "m.bvh"));
   try {
-    parseLabelsCsv(readFile(test::dataPath("bonn_manual_annotations/86_01_bonn.csv")), "86_01_bonn.csv");
-    FAIL() << "overlapping Bonn intervals accepted";
+    requireLabelsCoverMotion(partition, "short.csv", 4653, "m.bvh");
+    FAIL() << "a partition that stops short was accepted";
   } catch (const InputError& error) {
-    EXPECT_EQ(error.file(), "86_01_bonn.csv");
-    EXPECT_EQ(error.line(), 2);  // starts at frame 28, not 1
+    EXPECT_STREQ(error.what(),
+                 "short.csv:0: the labels cover frames 1..1698 but m.bvh has 4653 frames: are they the labels of "
+                 "another take?");
   }
+  // An annotation with gaps may leave the end unlabelled, but not go past it.
+  const auto annotated = parseLabelsCsv("28,500,move\n601,1698,jump\n", "a.csv");
+  EXPECT_NO_THROW(requireLabelsCoverMotion(annotated, "a.csv", 4653, "m.bvh"));
+  EXPECT_THROW(requireLabelsCoverMotion(annotated, "a.csv", 1000, "m.bvh"), InputError);
 }

@@ -314,8 +314,9 @@ TEST(Evaluate, CutOffsetsMatchBruteForceOnPseudoRandomPartitions) {
 
 TEST(Evaluate, LengthMismatchIsAnInputError) {
   auto truth = truthOf({{100, "a"}});
-  EXPECT_THROW(evaluate({{0, 120, 0}}, truth, 120, 120), InputError);
+  EXPECT_THROW(evaluate({{0, 80, 0}}, truth, 80, 120), InputError);  // labels past the end
   EXPECT_THROW(evaluate({{0, 50, 0}}, truth, 100, 120), std::invalid_argument);
+  EXPECT_THROW(evaluate({{0, 100, 0}}, {{0, 60, "a"}, {50, 100, "b"}}, 100, 120), InputError);  // overlapping
 }
 
 TEST(SegmentsFromLabels, NumbersLabelsByFirstAppearance) {
@@ -334,4 +335,37 @@ TEST(SegmentsFromLabels, NumbersLabelsByFirstAppearance) {
   const Scores self = evaluate(segments, rows, 31, 120);
   EXPECT_EQ(self.accuracy, 1.0);
   EXPECT_EQ(self.k, 3);
+}
+
+// #17: annotations with gaps. Unlabelled frames count for nothing; a gap between two labels is
+// one true cut, found anywhere in it (± 0.5 s); a gap inside one label is none.
+TEST(Evaluate, GapsAreLeftOutAndAGapBetweenTwoLabelsIsOneCut) {
+  // 120 fps, tolerance 60 frames. Truth: a [0, 300), unlabelled [300, 500), b [500, 800),
+  // unlabelled [800, 900), b [900, 1000).
+  const std::vector<TruthSegment> truth = {{0, 300, "a"}, {500, 800, "b"}, {900, 1000, "b"}};
+  // The result cuts at 420, inside the gap, and labels the gap's first part wrongly: no matter.
+  const Scores inGap = evaluate({{0, 420, 0}, {420, 1000, 1}}, truth, 1000, 120);
+  EXPECT_DOUBLE_EQ(inGap.accuracy, 1.0);
+  EXPECT_EQ(inGap.trueCuts, 1);
+  EXPECT_EQ(inGap.correctCuts, 1);
+  EXPECT_DOUBLE_EQ(inGap.recall, 1.0);
+  ASSERT_EQ(inGap.trueCutWindows.size(), 1u);
+  EXPECT_EQ(inGap.trueCutWindows[0].lo, 240);
+  EXPECT_EQ(inGap.trueCutWindows[0].hi, 560);
+  EXPECT_EQ(inGap.trueCutWindows[0].frame, 400);
+  // A cut within 0.5 s of the gap counts; one farther does not.
+  EXPECT_EQ(evaluate({{0, 550, 0}, {550, 1000, 1}}, truth, 1000, 120).correctCuts, 1);
+  EXPECT_EQ(evaluate({{0, 600, 0}, {600, 1000, 1}}, truth, 1000, 120).correctCuts, 0);
+  // Accuracy over the 700 labelled frames: a cut at 600 gets [500, 600) of b wrong.
+  EXPECT_DOUBLE_EQ(evaluate({{0, 600, 0}, {600, 1000, 1}}, truth, 1000, 120).accuracy, 600.0 / 700.0);
+  // A cut in the gap between two stretches of b is not a true one.
+  const Scores extra = evaluate({{0, 400, 0}, {400, 850, 1}, {850, 1000, 0}}, truth, 1000, 120);
+  EXPECT_EQ(extra.trueCuts, 1);
+  EXPECT_EQ(extra.cuts, 2);
+  EXPECT_EQ(extra.correctCuts, 1);
+  // Frames before the first row and after the last are unlabelled too.
+  const Scores edges = evaluate({{0, 1200, 0}}, {{100, 300, "a"}}, 1200, 120);
+  EXPECT_DOUBLE_EQ(edges.accuracy, 1.0);
+  EXPECT_EQ(edges.trueCuts, 0);
+  EXPECT_DOUBLE_EQ(edges.tolerantAccuracy, 1.0);
 }

@@ -3,10 +3,10 @@
 // Accepted layouts, all with 1-based inclusive frames:
 //   start_frame,end_frame,label[,end_boundary_lo,end_boundary_hi][,anything else]
 // with or without a header line. Without a header the first three columns are taken as
-// start, end and label and the rest is ignored. Rows must partition the sequence: the first
-// starts at frame 1 and every row starts one frame after the previous one ends, because the
-// accuracy of Eq. 19 is defined over a labelling of every frame (multi-label annotations such
-// as the Bonn files, with overlaps and gaps, are refused with the offending line).
+// start, end and label and the rest is ignored. Rows may leave frames unlabelled (annotation
+// tools do; the Bonn files of HDM05 and CMU leave gaps) and may overlap (multi-label files: the
+// Bonn "turn" rows lie inside "move" rows): where they overlap, the later row in the file takes
+// the shared frames, so the truth is one label per frame, or none.
 #include "motionseg/evaluation/labels.h"
 #include <algorithm>
 #include <cctype>
@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <queue>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,45 @@ long requireFrame(const std::vector<std::string>& fields, int column, const char
         fileName, lineNumber,
         std::string(what) + " " + detail::quoteToken(fields[column]) + " is outside 1.." + std::to_string(kMaxFrames));
   return long(value);
+}
+
+// One label per frame from rows that may overlap: the later row takes the shared frames. A sweep
+// over the rows' ends with the active rows in a heap by file order, so a file of many long rows
+// costs O(n log n), not the frames they span. A row cut into pieces by later ones gives one
+// segment per piece; only a piece that ends where its row does keeps the row's cut range.
+std::vector<TruthSegment> resolveOverlaps(const std::vector<TruthSegment>& rows) {
+  std::vector<std::pair<int, int>> events;  // (frame, row): the row starts or ends there
+  for (int i = 0; i < int(rows.size()); ++i) {
+    events.push_back({rows[i].start, i});
+    events.push_back({rows[i].end, i});
+  }
+  std::sort(events.begin(), events.end());
+  std::priority_queue<int> active;  // row indices; the largest (latest) owns the frames
+  std::vector<char> ended(rows.size(), 0);
+  std::vector<TruthSegment> truth;
+  int lastOwner = -1;  // the row the last piece is of
+  for (std::size_t e = 0; e < events.size();) {
+    const int frame = events[e].first;
+    for (; e < events.size() && events[e].first == frame; ++e) {
+      const int row = events[e].second;
+      if (frame == rows[row].end)
+        ended[row] = 1;
+      else
+        active.push(row);
+    }
+    while (!active.empty() && ended[active.top()]) active.pop();
+    if (active.empty() || e == events.size()) continue;
+    const int owner = active.top();
+    const TruthSegment& row = rows[owner];
+    const int until = events[e].first;
+    if (owner == lastOwner && truth.back().end == frame)
+      truth.back().end = until;  // an earlier row started or ended beneath this one
+    else
+      truth.push_back({frame, until, row.label, -1, -1});
+    if (until == row.end) truth.back().endCutLo = row.endCutLo, truth.back().endCutHi = row.endCutHi;
+    lastOwner = owner;
+  }
+  return truth;
 }
 
 bool needsQuoting(const std::string& label) {
@@ -120,7 +160,7 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
 
   int startColumn = 0, endColumn = 1, labelColumn = 2, loColumn = -1, hiColumn = -1;
   bool sawFirstRecord = false;
-  std::vector<TruthSegment> truth;
+  std::vector<TruthSegment> rows;
   int lineNumber = 0;
   // Lines as the motion loaders split them ("\n", "\r\n" or a lone "\r").
   detail::LineScanner lines(text, fileName);
@@ -166,16 +206,16 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
                        "expected at least " + std::to_string(needed) + " comma-separated columns, got " +
                            std::to_string(fields.size()));
 
-    TruthSegment segment;
-    long start = requireFrame(fields, startColumn, "start_frame", fileName, lineNumber);
-    long end = requireFrame(fields, endColumn, "end_frame", fileName, lineNumber);
+    TruthSegment row;
+    const long start = requireFrame(fields, startColumn, "start_frame", fileName, lineNumber);
+    const long end = requireFrame(fields, endColumn, "end_frame", fileName, lineNumber);
     if (end < start)
       throw InputError(fileName, lineNumber,
                        "end_frame " + std::to_string(end) + " is before start_frame " + std::to_string(start));
-    segment.start = int(start - 1);
-    segment.end = int(end);  // 1-based inclusive end == 0-based exclusive end
-    segment.label = fields[labelColumn];
-    if (segment.label.empty()) throw InputError(fileName, lineNumber, "expected a label, got an empty field");
+    row.start = int(start - 1);
+    row.end = int(end);  // 1-based inclusive end == 0-based exclusive end
+    row.label = fields[labelColumn];
+    if (row.label.empty()) throw InputError(fileName, lineNumber, "expected a label, got an empty field");
 
     if (loColumn >= 0 && !(fields[loColumn].empty() && fields[hiColumn].empty())) {
       long lo = requireFrame(fields, loColumn, "end_boundary_lo", fileName, lineNumber);
@@ -184,32 +224,28 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
       // frame b is the cut whose new segment starts at 0-based frame b, so the numbers carry
       // over unchanged. Some source triples (low, middle, high) are unordered: the range is
       // their hull, middle (= end_frame) included.
-      segment.endCutLo = int(std::min({lo, hi, end}));
-      segment.endCutHi = int(std::max({lo, hi, end}));
+      row.endCutLo = int(std::min({lo, hi, end}));
+      row.endCutHi = int(std::max({lo, hi, end}));
     }
-
-    if (truth.empty()) {
-      if (segment.start != 0)
-        throw InputError(fileName, lineNumber,
-                         "the first segment must start at frame 1 (the labels must cover every "
-                         "frame), got " +
-                             std::to_string(start));
-    } else if (segment.start != truth.back().end) {
-      throw InputError(fileName, lineNumber,
-                       "segment starts at frame " + std::to_string(start) + " but the previous one ends at " +
-                           std::to_string(truth.back().end) + ": expected " + std::to_string(truth.back().end + 1) +
-                           " (the labels must partition the sequence, without gaps or overlaps)");
-    }
-    truth.push_back(std::move(segment));
+    rows.push_back(std::move(row));
   }
-  if (truth.empty()) throw InputError(fileName, lineNumber, "expected at least one row start_frame,end_frame,label");
-  return truth;
+  if (rows.empty()) throw InputError(fileName, lineNumber, "expected at least one row start_frame,end_frame,label");
+  return resolveOverlaps(rows);
+}
+
+bool labelsEveryFrame(const std::vector<TruthSegment>& truth) {
+  if (truth.empty() || truth.front().start != 0) return false;
+  for (std::size_t i = 1; i < truth.size(); ++i)
+    if (truth[i].start != truth[i - 1].end) return false;
+  return true;
 }
 
 void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsName, int frames,
                               const std::string& motionName) {
   const int end = labels.empty() ? 0 : labels.back().end;
-  if (end != frames)
+  // An annotation with gaps may leave the end unlabelled; one that labels every frame from the
+  // first and stops short is of another take.
+  if (end > frames || (end != frames && labelsEveryFrame(labels)))
     throw InputError(labelsName, 0,
                      "the labels cover frames 1.." + std::to_string(end) + " but " + motionName + " has " +
                          std::to_string(frames) + " frames: are they the labels of another take?");

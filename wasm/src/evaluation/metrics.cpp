@@ -49,16 +49,17 @@ std::vector<int> maximumMatching(const std::vector<std::vector<int>>& adjacency,
 // truth's transition ranges, and the share of those frames that carry it.
 double tolerantAccuracy(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth,
                         const std::vector<Segment>& truthSegments, int clusterSlots, int labels, int frames) {
-  std::vector<char> counted(std::size_t(frames), 1);
+  std::vector<int> labelOf(std::size_t(frames), -1);  // -1: unlabelled, or inside a transition range
+  for (std::size_t t = 0; t < truth.size(); ++t)
+    std::fill(labelOf.begin() + truth[t].start, labelOf.begin() + truth[t].end, truthSegments[t].cluster);
   for (const TruthSegment& segment : truth)
     if (segment.endCutLo >= 0 && segment.endCutHi >= 0)
-      for (int f = std::max(0, segment.endCutLo); f < std::min(frames, segment.endCutHi); ++f) counted[f] = 0;
+      for (int f = std::max(0, segment.endCutLo); f < std::min(frames, segment.endCutHi); ++f) labelOf[f] = -1;
   std::vector<double> confusion(std::size_t(clusterSlots) * labels, 0.0);
-  std::size_t r = 0, t = 0;
+  std::size_t r = 0;
   for (int frame = 0; frame < frames; ++frame) {
     if (result[r].end == frame) ++r;
-    if (truth[t].end == frame) ++t;
-    if (counted[frame]) confusion[std::size_t(result[r].cluster) * labels + truthSegments[t].cluster] += 1;
+    if (labelOf[frame] >= 0) confusion[std::size_t(result[r].cluster) * labels + labelOf[frame]] += 1;
   }
   double kept = 0, majority = 0;
   for (int c = 0; c < clusterSlots; ++c) {
@@ -87,11 +88,11 @@ std::vector<Segment> segmentsFromLabels(const std::vector<TruthSegment>& rows, s
 Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth, int frames, double fps) {
   if (frames <= 0) throw std::invalid_argument("evaluate: the sequence has no frames");
   requirePartition(result, frames);
-  if (truth.empty() || truth.front().start != 0) throw InputError("labels", 0, "the labels must start at frame 1");
-  for (std::size_t i = 1; i < truth.size(); ++i)
-    if (truth[i].start != truth[i - 1].end || truth[i].end <= truth[i].start)
-      throw InputError("labels", 0, "the labels must partition the sequence");
-  if (truth.back().end != frames)
+  if (truth.empty()) throw InputError("labels", 0, "expected at least one labelled stretch");
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    if (truth[i].start < 0 || truth[i].end <= truth[i].start || (i > 0 && truth[i].start < truth[i - 1].end))
+      throw InputError("labels", 0, "the labelled stretches must be in frame order, none overlapping");
+  if (truth.back().end > frames)
     throw InputError("labels", 0,
                      "the labels cover frames 1.." + std::to_string(truth.back().end) + " but the motion has " +
                          std::to_string(frames) + " frames");
@@ -106,15 +107,20 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
   for (const auto& segment : result) present[segment.cluster] = 1;
   for (char p : present) scores.k += p;
 
-  // Eq. 18: frames shared by each (cluster, label) pair, by sweeping both partitions at once.
+  // Eq. 18: frames shared by each (cluster, label) pair, by sweeping the result over each labelled
+  // stretch (unlabelled frames count for nothing).
   std::vector<double> confusion(std::size_t(clusterSlots) * scores.kTrue, 0.0);
-  std::size_t r = 0, t = 0;
-  for (int frame = 0; frame < frames;) {
-    int until = std::min(result[r].end, truth[t].end);
-    confusion[std::size_t(result[r].cluster) * scores.kTrue + truthSegments[t].cluster] += until - frame;
-    frame = until;
-    if (result[r].end == frame) ++r;
-    if (truth[t].end == frame) ++t;
+  double labelledFrames = 0;
+  std::size_t r = 0;
+  for (std::size_t t = 0; t < truth.size(); ++t) {
+    labelledFrames += truth[t].end - truth[t].start;
+    while (result[r].end <= truth[t].start) ++r;
+    for (int frame = truth[t].start; frame < truth[t].end;) {
+      const int until = std::min(result[r].end, truth[t].end);
+      confusion[std::size_t(result[r].cluster) * scores.kTrue + truthSegments[t].cluster] += until - frame;
+      frame = until;
+      if (result[r].end == frame && frame < truth[t].end) ++r;
+    }
   }
   // Eq. 19 with a one-to-one (possibly rectangular) assignment.
   std::vector<int> assignment = maximumAssignment(confusion, clusterSlots, scores.kTrue);
@@ -127,7 +133,7 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
     if (shared > 0) scores.clusterToLabel[c] = assignment[c];
     matched += shared;
   }
-  scores.accuracy = matched / frames;
+  scores.accuracy = matched / labelledFrames;
   scores.tolerantAccuracy = tolerantAccuracy(result, truth, truthSegments, clusterSlots, scores.kTrue, frames);
 
   // Eqs. 20-21.
@@ -135,18 +141,28 @@ Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegme
   for (std::size_t i = 1; i < result.size(); ++i)
     if (result[i].cluster != result[i - 1].cluster) reported.push_back(result[i].start);
   const int tolerance = int(std::lround(0.5 * fps));
-  std::vector<std::vector<int>> candidates(truth.size() - 1);
+  std::vector<std::vector<int>> candidates;
   for (std::size_t i = 0; i + 1 < truth.size(); ++i) {
     const TruthSegment& ending = truth[i];
-    bool hasRange = ending.endCutLo >= 0 && ending.endCutHi >= 0;
-    int lo = hasRange ? ending.endCutLo : ending.end - tolerance;
-    int hi = hasRange ? ending.endCutHi : ending.end + tolerance;
-    scores.trueCutWindows.push_back({ending.end, lo, hi});
+    const TruthSegment& next = truth[i + 1];
+    CutWindow window;
+    if (next.start == ending.end) {
+      const bool hasRange = ending.endCutLo >= 0 && ending.endCutHi >= 0;
+      window = {ending.end, hasRange ? ending.endCutLo : ending.end - tolerance,
+                hasRange ? ending.endCutHi : ending.end + tolerance};
+    } else if (next.label != ending.label) {
+      // Unlabelled frames between two behaviours: the change is somewhere in them.
+      window = {(ending.end + next.start) / 2, ending.end - tolerance, next.start + tolerance};
+    } else {
+      continue;  // one behaviour, its annotation interrupted: no cut
+    }
+    scores.trueCutWindows.push_back(window);
+    candidates.emplace_back();
     for (int j = 0; j < int(reported.size()); ++j)
-      if (reported[j] >= lo && reported[j] <= hi) candidates[i].push_back(j);
+      if (reported[j] >= window.lo && reported[j] <= window.hi) candidates.back().push_back(j);
   }
   scores.cuts = int(reported.size());
-  scores.trueCuts = int(truth.size()) - 1;
+  scores.trueCuts = int(scores.trueCutWindows.size());
   scores.cutMatch = maximumMatching(candidates, scores.cuts);
   scores.correctCuts = int(std::count_if(scores.cutMatch.begin(), scores.cutMatch.end(), [](int t) { return t >= 0; }));
   scores.precision = scores.cuts > 0 ? double(scores.correctCuts) / scores.cuts : (scores.trueCuts == 0 ? 1.0 : 0.0);

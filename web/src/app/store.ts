@@ -137,9 +137,20 @@ export function truthTier(entry: MotionEntry): Segment[] {
   return entry.truth.segments.map((t) => ({ start: t.start, end: t.end, cluster: index.get(t.label) ?? -1 }));
 }
 
-/** The truth's cuts: where each labelled interval after the first begins (original frames). */
+/**
+ * The truth's true cuts (original frames), as the scores count them (metrics.h): where a labelled
+ * stretch begins right after another; the middle of unlabelled frames between two labels; none
+ * across a gap inside one label (one behaviour, its annotation interrupted).
+ */
 export function truthCuts(entry: MotionEntry): number[] {
-  return entry.truth ? entry.truth.segments.slice(1).map((t) => t.start) : [];
+  const truth = entry.truth?.segments ?? [];
+  const cuts: number[] = [];
+  for (let i = 1; i < truth.length; ++i) {
+    const [before, after] = [truth[i - 1], truth[i]];
+    if (after.start === before.end) cuts.push(after.start);
+    else if (after.label !== before.label) cuts.push(Math.floor((before.end + after.start) / 2));
+  }
+  return cuts;
 }
 
 /** Display name per final cluster: the user's, else the matched truth label, else "cluster N". */

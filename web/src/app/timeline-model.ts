@@ -118,6 +118,18 @@ export function trueCutAt(
   return { lo, hi, foundBy: by ? by.frame : null, nearest: scores.true_cut_offsets[index] ?? null };
 }
 
+/** The frames no segment covers, in order (a truth with gaps: annotations leave frames unlabelled). */
+export function gapsOf(segments: readonly { start: number; end: number }[], frames: number): { start: number; end: number }[] {
+  const gaps: { start: number; end: number }[] = [];
+  let at = 0;
+  for (const s of segments) {
+    if (s.start > at) gaps.push({ start: at, end: s.start });
+    at = Math.max(at, s.end);
+  }
+  if (frames > at) gaps.push({ start: at, end: frames });
+  return gaps;
+}
+
 /** Index of the segment containing `frame`, or -1 (binary search; segments are sorted). */
 export function segmentIndexAt(segments: readonly { start: number; end: number }[], frame: number): number {
   let lo = 0;

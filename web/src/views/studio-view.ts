@@ -15,8 +15,8 @@ import {
   type AppState,
   type MotionEntry,
 } from '../app/store';
-import { segmentIndexAt } from '../app/timeline-model';
-import type { LoadedMotion, SegmentationResult } from '../core/types';
+import { gapsOf, segmentIndexAt } from '../app/timeline-model';
+import type { LoadedMotion, SegmentationResult, TruthSegment } from '../core/types';
 import { renderMetrics } from './metrics';
 import type { ParamsPanel } from './params-panel';
 import type { TeachingPlots } from './plots';
@@ -221,6 +221,13 @@ function fewerThanCentres(result: SegmentationResult): string {
   return ` (from ${centres} centres: clusters that take turns or mirror each other are merged)`;
 }
 
+/** "name, N segments, L labels", and the unlabelled frames when the annotation leaves gaps. */
+function truthSummary(truth: readonly TruthSegment[], frames: number, name: string): string {
+  const unlabelled = gapsOf(truth, frames).reduce((n, g) => n + g.end - g.start, 0);
+  const gaps = unlabelled ? `, ${unlabelled} frames unlabelled (left out of the scores)` : '';
+  return `${name}, ${truth.length} segments, ${new Set(truth.map((t) => t.label)).size} labels${gaps}`;
+}
+
 /** The tiers in words: the canvas is not readable by screen readers (or tests). */
 function renderTierLegend(entry: MotionEntry | null): void {
   const line = (id: string, title: string, text: string | null) => {
@@ -244,11 +251,5 @@ function renderTierLegend(entry: MotionEntry | null): void {
     entry?.result ? count(entry.result.initial.segments, 'clusters') + fewerThanCentres(entry.result) : null,
   );
   line('tier-paper', 'Paper as published', entry?.paper ? count(entry.paper, 'clusters') : null);
-  line(
-    'tier-truth',
-    'Truth',
-    entry?.truth
-      ? `${entry.truth.name}, ${entry.truth.segments.length} segments, ${new Set(entry.truth.segments.map((t) => t.label)).size} labels`
-      : null,
-  );
+  line('tier-truth', 'Truth', entry?.truth ? truthSummary(entry.truth.segments, entry.motion.info.frames, entry.truth.name) : null);
 }

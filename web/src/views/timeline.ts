@@ -14,6 +14,7 @@ import {
   panBy,
   refinementOf,
   scoredCut,
+  gapsOf,
   segmentIndexAt,
   trueCutAt,
   tickStep,
@@ -233,6 +234,21 @@ export class Timeline {
       ctx.font = '11px system-ui, sans-serif';
       ctx.fillText('not segmented yet', GUTTER + 8, box.y + box.height / 2);
     }
+    // The truth's unlabelled frames (annotations leave gaps): grey, named where they fit.
+    if (tier.id === 'truth' && tier.segments.length) {
+      for (const gap of gapsOf(tier.segments, this.model!.frames)) {
+        const x0 = Math.max(GUTTER, x(gap.start)),
+          x1 = Math.min(GUTTER + w, x(gap.end));
+        if (x1 <= x0) continue;
+        ctx.fillStyle = '#2a3540';
+        ctx.fillRect(x0, box.y, x1 - x0, box.height);
+        if (x1 - x0 > 70 && box.height >= 14) {
+          ctx.fillStyle = '#93a4b3';
+          ctx.font = 'italic 11px system-ui, sans-serif';
+          ctx.fillText('unlabelled', x0 + 4, box.y + box.height / 2);
+        }
+      }
+    }
     for (const s of tier.segments) {
       const x0 = x(s.start);
       const x1 = x(s.end);
@@ -441,7 +457,12 @@ export class Timeline {
     }
     const i = segmentIndexAt(tier.segments, frame);
     if (i < 0) {
+      const gap = tier.id === 'truth' ? gapsOf(tier.segments, model.frames).find((g) => frame >= g.start && frame < g.end) : undefined;
       this.tooltip.hidden = true;
+      if (gap) {
+        this.tooltip.textContent = `unlabelled: frames ${gap.start}–${gap.end - 1} (${formatDuration((gap.end - gap.start) / model.fps)}), left out of the scores`;
+        this.placeTooltip(x, y);
+      }
       return;
     }
     const s = tier.segments[i];
@@ -504,6 +525,11 @@ export class Timeline {
         `frames ${s.start}–${s.end - 1} (${s.end - s.start} fr)\n` +
         `${sec(s.start)} s – ${sec(s.end)} s, ${formatDuration((s.end - s.start) / model.fps)}`;
     }
+    this.placeTooltip(x, y);
+  }
+
+  /** Shows the tooltip beside the pointer, inside the canvas. */
+  private placeTooltip(x: number, y: number): void {
     this.tooltip.style.whiteSpace = 'pre';
     this.tooltip.hidden = false;
     const parentWidth = this.canvas.clientWidth;

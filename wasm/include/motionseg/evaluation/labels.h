@@ -24,11 +24,16 @@ struct TruthSegment {
 // CSV "start_frame,end_frame,label" (1-based inclusive; a header line and extra columns are
 // allowed; end_boundary_lo/end_boundary_hi columns, when present, fill endCut*). Without a
 // header the first three columns are start, end, label. Blank lines and lines starting with
-// '#' are skipped. The rows must partition the sequence from frame 1 on, in order (no gaps,
-// no overlaps); otherwise, and on any malformed field, throws InputError(fileName, line, ...).
+// '#' are skipped. Rows may leave frames unlabelled and may overlap: the later row in the file
+// takes the frames it shares with earlier ones. Returns the labelled stretches in frame order,
+// none overlapping, gaps where no row applies (a row split by later ones gives one per piece);
+// throws InputError(fileName, line, ...) on any malformed field.
 std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::string& fileName);
-// Throws InputError(labelsName, 0, ...) unless the labels end on the motion's last frame
-// (frames: its frame count), naming both: labels of another take are refused whole.
+// True when the stretches label every frame from the first to their end (no gap).
+bool labelsEveryFrame(const std::vector<TruthSegment>& truth);
+// Throws InputError(labelsName, 0, ...), naming both, when the labels go past the motion's last
+// frame (frames: its frame count), or label every frame from the first and stop before it: the
+// labels of another take are refused whole. An annotation with gaps may leave the end unlabelled.
 void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsName, int frames,
                               const std::string& motionName);
 // The inverse: "start_frame,end_frame,label" with a header line, 1-based inclusive; the

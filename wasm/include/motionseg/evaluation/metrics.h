@@ -51,18 +51,23 @@ struct Scores {
 // The median (of an even count, the mean of the middle two); -1 when there are no values.
 double median(std::vector<double> values);
 
-// frames: length of the sequence; the truth must cover exactly [0, frames) and result must be
-// a partition of [0, frames) (else InputError("labels", 0, ...) / std::invalid_argument).
+// frames: length of the sequence; result must be a partition of [0, frames) (else
+// std::invalid_argument); the truth (parseLabelsCsv's stretches) in frame order, none
+// overlapping, within [0, frames), and may leave frames unlabelled (else InputError("labels", 0, ...)).
 //
-// Accuracy: frame confusion matrix C[cluster][label]; the one-to-one assignment of clusters to
-// labels maximising the matched frames (Hungarian method on the rectangular matrix, so k and
-// k_true may differ and frames of unmatched clusters count as wrong); accuracy = matched/frames.
+// Accuracy: frame confusion matrix C[cluster][label] over the labelled frames; the one-to-one
+// assignment of clusters to labels maximising the matched frames (Hungarian method on the
+// rectangular matrix, so k and k_true may differ and frames of unmatched clusters count as
+// wrong); accuracy = matched / labelled frames (unlabelled frames count for nothing).
 //
 // Cuts: reported cuts are the segment starts where the cluster changes (adjacent segments of
-// one cluster are one behaviour); true cuts are the boundaries between consecutive truth
-// rows. A reported cut r may match a true cut t when r lies in t's [endCutLo, endCutHi] if
-// the truth gives a range, else when |r - t| <= round(0.5 * fps). Each true cut matches at
-// most one reported cut and vice versa; the number of correct cuts is the maximum matching.
+// one cluster are one behaviour). True cuts: between two adjacent truth stretches, at their
+// boundary t, found by a reported cut r in t's [endCutLo, endCutHi] if the truth gives a range,
+// else when |r - t| <= round(0.5 * fps); between two stretches of different labels with
+// unlabelled frames between them, one cut, found by a reported cut anywhere in the gap or within
+// round(0.5 * fps) of it (its frame, for the cut error, is the gap's middle); none between two
+// stretches of one label across a gap. Each true cut matches at most one reported cut and vice
+// versa; the number of correct cuts is the maximum matching.
 // Edge cases: precision = 1 when no cut is reported and none is true, 0 when none is reported
 // but some are true; recall = 1 when there are no true cuts.
 // Tolerant accuracy: as accuracy, but over the frames outside every transition range (frames
