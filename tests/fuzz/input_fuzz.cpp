@@ -11,6 +11,8 @@
 // - writeBvh's text reads back with the same frames;
 // - a short motion whose key joints resolve segments into segments that cover every frame in
 //   order, with a finite energy that never rises.
+// Accepted labels are stretches in frame order, none empty or overlapping, that score (evaluate)
+// against a take of their length in two segments, every score a share.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -117,6 +119,27 @@ void checkBvhWriter(const Motion& take) {
   if (back.frameCount != take.frameCount) broken("writeBvh", "frame count changed");
 }
 
+void checkLabels(const std::vector<TruthSegment>& truth) {
+  int next = 0;
+  for (const TruthSegment& stretch : truth) {
+    if (stretch.start < next || stretch.end <= stretch.start || stretch.end > kMaxFrames)
+      broken("parseLabelsCsv", "stretch " + std::to_string(stretch.start) + ".." + std::to_string(stretch.end) +
+                                   " after " + std::to_string(next));
+    next = stretch.end;
+  }
+  const int frames = truth.back().end;
+  const std::vector<Segment> halves =
+      frames > 1 ? std::vector<Segment>{{0, frames / 2, 0}, {frames / 2, frames, 1}} : std::vector<Segment>{{0, 1, 0}};
+  Scores scores;
+  try {
+    scores = evaluate(halves, truth, frames, 120);
+  } catch (const std::exception& e) {
+    broken("evaluate", std::string("refuses parsed labels: ") + e.what());
+  }
+  for (double share : {scores.accuracy, scores.precision, scores.recall, scores.tolerantAccuracy})
+    if (!(share >= 0 && share <= 1)) broken("evaluate", "a score outside 0..1: " + std::to_string(share));
+}
+
 void checkSegmentation(const Motion& take) {
   if (take.frameCount > 2000) return;  // keeps the fuzzer fast; size limits are tested apart
   try {
@@ -162,7 +185,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         parseAsf(text, "fuzz.asf");
         return 0;
       case 3:
-        parseLabelsCsv(text, "fuzz.csv");
+        checkLabels(parseLabelsCsv(text, "fuzz.csv"));
         return 0;
       default:
         break;
