@@ -66,6 +66,35 @@ async function paintedPixels(page) {
   });
 }
 
+/**
+ * The box of the skeleton's joints in the WebGL canvas (the lit near-white spheres; the grid's
+ * lines are darker), in canvas pixels, with the canvas size; null when none is drawn.
+ */
+async function jointsBox(page) {
+  return page.evaluate(() => {
+    const gl = document.querySelector('#viewer canvas');
+    const c = document.createElement('canvas');
+    c.width = gl.width;
+    c.height = gl.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(gl, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let [minX, minY, maxX, maxY, count] = [Infinity, Infinity, -1, -1, 0];
+    for (let y = 0; y < c.height; y++)
+      for (let x = 0; x < c.width; x++) {
+        const i = (y * c.width + x) * 4;
+        if (d[i + 3] > 200 && d[i] > 140 && d[i + 1] > 140 && d[i + 2] > 140) {
+          count++;
+          minX = Math.min(minX, x);
+          maxX = Math.max(maxX, x);
+          minY = Math.min(minY, y);
+          maxY = Math.max(maxY, y);
+        }
+      }
+    return count < 20 ? null : { minX, minY, maxX, maxY, width: c.width, height: c.height };
+  });
+}
+
 export const cases = [
   {
     name: 'opens on the built-in sample, segmented and scored',
@@ -252,6 +281,51 @@ export const cases = [
       assert((await paintedPixels(page)) > 500, 'with Follow root the skeleton is still in view');
       await page.screenshot({ path: join(artefacts, 'studio-131_01.png') });
       console.log(`    131_01.bvh: ${status}`);
+    },
+  },
+  {
+    name: 'the camera frames the whole path of a take that walks away, and Follow root glides to the performer',
+    needsData: true,
+    async run({ page, baseUrl, data, artefacts }) {
+      await openSample(page, baseUrl);
+      await page.getByTestId('file-input').setInputFiles(data('bvh11_cmu131/131_02.bvh'));
+      await waitSegmented(page, '131_02.bvh');
+      const canvas = page.locator('#timeline-canvas');
+      const box = await canvas.boundingBox();
+      const seek = async (fraction) => {
+        await page.mouse.click(box.x + 78 + (box.width - 79) * fraction, box.y + 40);
+        await page.waitForTimeout(200);
+      };
+      const inside = (b) => b && b.minX > 2 && b.minY > 2 && b.maxX < b.width - 3 && b.maxY < b.height - 3;
+      // Without following, every pose of the take is in the picture (8.5 s is where it used to leave).
+      for (const fraction of [0, 0.25, 0.5, 0.68, 0.82, 0.999]) {
+        await seek(fraction);
+        const joints = await jointsBox(page);
+        const { frame } = await frameCounter(page);
+        assert(inside(joints), `at frame ${frame} the whole skeleton is in view: ${JSON.stringify(joints)}`);
+      }
+      await seek(0.82);
+      const far = await jointsBox(page);
+      await page.screenshot({ path: join(artefacts, 'viewer-131_02-framed.png') });
+      // Follow root: the camera glides in and centres the performer, and keeps them there while playing.
+      await page.locator('#follow-root').check();
+      await page.locator('#follow-root').blur();
+      await page.waitForTimeout(1800);
+      const centred = (b) => Math.abs((b.minX + b.maxX) / 2 - b.width / 2) < 0.12 * b.width;
+      const near = await jointsBox(page);
+      assert(inside(near) && centred(near), `followed, the performer is centred: ${JSON.stringify(near)}`);
+      assert(near.maxY - near.minY > 1.3 * (far.maxY - far.minY), `and seen closer: ${JSON.stringify({ far, near })}`);
+      await seek(0.3); // a jump back: the camera eases over, it does not stay behind
+      await page.waitForTimeout(1800);
+      const back = await jointsBox(page);
+      assert(inside(back) && centred(back), `after a seek the performer is centred again: ${JSON.stringify(back)}`);
+      await page.keyboard.press('Space');
+      await page.waitForTimeout(1200);
+      await page.keyboard.press('k');
+      await page.waitForTimeout(1500);
+      const played = await jointsBox(page);
+      assert(inside(played) && centred(played), `after playing, still centred: ${JSON.stringify(played)}`);
+      await page.screenshot({ path: join(artefacts, 'viewer-131_02-follow.png') });
     },
   },
   {

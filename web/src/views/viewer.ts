@@ -1,5 +1,8 @@
 // The Three.js skeleton view: bones as cylinders from each joint's origin to its tip, joints as
 // spheres, a ground grid, orbit/pan/zoom, and an optional camera that follows the root.
+// On load (and Reset view) the camera frames the whole take: every pose it passes through, seen
+// side-on to the path it travels. Follow root glides to a close view of the performer and keeps
+// them centred, the camera easing after the root (so a scrub or a step does not jolt it).
 //
 // Positions arrive in file units (BVH: whatever the exporter used, often cm or inches; ASF/AMC:
 // the ASF's `length` unit). The view rescales so the skeleton is 1.7 scene units (metres) tall,
@@ -15,6 +18,9 @@ import type { LoadedMotion } from '../core/types';
 const HUMAN_HEIGHT = 1.7; // scene units the first pose is scaled to
 const BONE_RADIUS = 0.022;
 const JOINT_RADIUS = 0.032;
+const FOLLOW_DISTANCE = 3.6; // scene units from the performer while following
+const FOLLOW_EASE_SECONDS = 0.25; // time constant of the camera catching up with the root
+const FRAME_MARGIN = 0.85; // share of the view the framed take may fill
 
 export class SkeletonViewer {
   readonly available: boolean;
@@ -33,7 +39,11 @@ export class SkeletonViewer {
   private floor = 0;
   private frame = 0;
   private follow = false;
-  private lastRoot = new THREE.Vector3();
+  private followTarget = new THREE.Vector3(); // where the camera's target eases to
+  private followOffset: THREE.Vector3 | null = null; // camera - target to glide to, once
+  private followAnimating = false;
+  private takeBox = new THREE.Box3(); // every sampled pose of the take, in scene units
+  private takeAxis = new THREE.Vector3(1, 0, 0); // the path's main horizontal direction
   private renderQueued = false;
   private resizeObserver: ResizeObserver;
 
@@ -125,15 +135,7 @@ export class SkeletonViewer {
     }
     this.bones.instanceMatrix.needsUpdate = true;
     this.joints.instanceMatrix.needsUpdate = true;
-    if (this.follow && this.controls) {
-      this.point(motion.frames.origins, f, 0, o);
-      o.y = this.lastRoot.y; // follow across the floor, not up and down with every step
-      const delta = o.clone().sub(this.lastRoot);
-      this.camera.position.add(delta);
-      this.controls.target.add(delta);
-      this.lastRoot.copy(o);
-      this.controls.update();
-    }
+    if (this.follow) this.followRootAt(f);
     this.requestRender();
   }
 
@@ -148,20 +150,28 @@ export class SkeletonViewer {
 
   setFollowRoot(on: boolean): void {
     this.follow = on;
-    if (on && this.motion) {
-      this.point(this.motion.frames.origins, Math.max(0, this.frame), 0, this.lastRoot);
-      this.lastRoot.y = this.controls?.target.y ?? this.lastRoot.y;
+    if (on && this.motion && this.controls) {
+      // Glide in to a close view from where the camera looks now.
+      const offset = this.camera.position.clone().sub(this.controls.target);
+      offset.y = Math.max(offset.y, 0.2 * offset.length());
+      this.followOffset = offset.setLength(FOLLOW_DISTANCE);
+      this.followRootAt(Math.max(0, this.frame));
+    } else {
+      this.followOffset = null;
     }
   }
 
+  /** Frames the whole take (or, following the root, the performer at once). */
   resetCamera(): void {
     if (!this.motion || !this.controls) return;
-    const root = new THREE.Vector3();
-    this.point(this.motion.frames.origins, Math.max(0, this.frame), 0, root);
-    const target = new THREE.Vector3(root.x, this.floor + HUMAN_HEIGHT * 0.5, root.z);
-    this.controls.target.copy(target);
-    this.camera.position.set(target.x + 2.0, target.y + 0.7, target.z + 2.8);
-    this.lastRoot.set(root.x, target.y, root.z);
+    if (this.follow) {
+      this.rootTarget(Math.max(0, this.frame), this.controls.target);
+      this.camera.position.copy(this.controls.target).add(this.viewDirection().multiplyScalar(FOLLOW_DISTANCE));
+      this.followTarget.copy(this.controls.target);
+      this.followOffset = null;
+    } else {
+      this.frameTake();
+    }
     this.controls.update();
     this.requestRender();
   }
@@ -179,6 +189,74 @@ export class SkeletonViewer {
     this.renderer?.dispose();
   }
 
+  /** The direction from the target to the camera: side-on to the path, from above and ahead. */
+  private viewDirection(): THREE.Vector3 {
+    // Across the path's main direction, turned 35 degrees towards it, on the side the default
+    // three-quarter view (+x, +z) is on; 15 degrees above the horizon.
+    const across = new THREE.Vector3(-this.takeAxis.z, 0, this.takeAxis.x);
+    if (across.x * 2 + across.z * 2.8 < 0) across.negate();
+    const turn = (35 * Math.PI) / 180;
+    const horizontal = across.multiplyScalar(Math.cos(turn)).addScaledVector(this.takeAxis, Math.sin(turn));
+    if (horizontal.x * 2 + horizontal.z * 2.8 < 0) horizontal.addScaledVector(this.takeAxis, -2 * Math.sin(turn));
+    const rise = (15 * Math.PI) / 180;
+    return horizontal.normalize().multiplyScalar(Math.cos(rise)).setY(Math.sin(rise)).normalize();
+  }
+
+  /**
+   * Places the camera so that every corner of the take's box is inside the view: for a corner p
+   * (relative to the box centre) the camera at distance d along the view direction b sees it at
+   * depth d - p.b, so it fits when |p.right| and |p.up| are within the half-view times that depth.
+   */
+  private frameTake(): void {
+    const centre = this.takeBox.getCenter(new THREE.Vector3());
+    const back = this.viewDirection();
+    const right = new THREE.Vector3().crossVectors(new THREE.Vector3(0, 1, 0), back).normalize();
+    const up = new THREE.Vector3().crossVectors(back, right);
+    const halfV = Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)) * FRAME_MARGIN;
+    const halfH = halfV * this.camera.aspect;
+    let distance = 2;
+    for (const corner of boxCorners(this.takeBox)) {
+      const p = corner.sub(centre);
+      distance = Math.max(distance, Math.max(Math.abs(p.dot(right)) / halfH, Math.abs(p.dot(up)) / halfV) + p.dot(back));
+    }
+    this.controls!.target.copy(centre);
+    this.camera.position.copy(centre).addScaledVector(back, distance);
+    this.camera.far = Math.max(500, distance * 4);
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** The point the camera looks at when following: above the root, at half a person's height. */
+  private rootTarget(f: number, out: THREE.Vector3): THREE.Vector3 {
+    this.point(this.motion!.frames.origins, f, 0, out);
+    out.y = this.floor + HUMAN_HEIGHT * 0.5; // across the floor, not up and down with every step
+    return out;
+  }
+
+  private followRootAt(f: number): void {
+    if (!this.motion || !this.controls) return;
+    this.rootTarget(f, this.followTarget);
+    if (this.followAnimating) return;
+    this.followAnimating = true;
+    let last = performance.now();
+    const step = (now: number) => {
+      const controls = this.controls!;
+      const ease = 1 - Math.exp(-Math.max(0, now - last) / 1000 / FOLLOW_EASE_SECONDS);
+      last = now;
+      const offset = this.camera.position.clone().sub(controls.target);
+      controls.target.lerp(this.followTarget, ease);
+      if (this.followOffset) offset.lerp(this.followOffset, ease);
+      this.camera.position.copy(controls.target).add(offset);
+      controls.update();
+      this.requestRender();
+      const settled =
+        controls.target.distanceTo(this.followTarget) < 1e-3 && (!this.followOffset || offset.distanceTo(this.followOffset) < 1e-3);
+      if (settled) this.followOffset = null;
+      if (this.follow && !settled) requestAnimationFrame(step);
+      else this.followAnimating = false;
+    };
+    requestAnimationFrame(step);
+  }
+
   /** Scene position of joint j at frame f from a flattened [frame][joint][xyz] array. */
   private point(array: Float32Array, f: number, j: number, out: THREE.Vector3): THREE.Vector3 {
     const n = this.motion!.info.joints.length;
@@ -192,7 +270,7 @@ export class SkeletonViewer {
     return out.multiplyScalar(this.scale);
   }
 
-  /** Unit scale and up axis from the first pose; the floor from the lowest point of the motion. */
+  /** Unit scale and up axis from the first pose; then the take's box, floor and path. */
   private measure(motion: LoadedMotion): void {
     const n = motion.info.joints.length;
     const min = [Infinity, Infinity, Infinity];
@@ -213,21 +291,57 @@ export class SkeletonViewer {
     this.zUp = extentZ > 1.5 * extentY;
     const height = this.zUp ? extentZ : extentY;
     this.scale = height > 1e-9 && Number.isFinite(height) ? HUMAN_HEIGHT / height : 1;
-    // The floor is the lowest point over the whole take, sampled (a jump must not sink the grid).
-    let floor = Infinity;
-    const stride = Math.max(1, Math.floor(motion.info.frames / 400));
+    this.measureTake(Math.max(1, Math.floor(motion.info.frames / 400)));
+  }
+
+  /**
+   * The box of every sampled pose (its bottom is the floor: a jump must not sink the grid), the
+   * main horizontal direction of the root's path (the principal axis of its positions), and a grid
+   * under all of it.
+   */
+  private measureTake(stride: number): void {
+    const motion = this.motion!;
+    const n = motion.info.joints.length;
     const p = new THREE.Vector3();
+    this.takeBox.makeEmpty();
+    let count = 0,
+      mx = 0,
+      mz = 0,
+      sxx = 0,
+      sxz = 0,
+      szz = 0;
     for (let f = 0; f < motion.info.frames; f += stride) {
       for (let j = 0; j < n; j++) {
-        floor = Math.min(floor, this.point(motion.frames.tips, f, j, p).y, this.point(motion.frames.origins, f, j, p).y);
+        for (const array of [motion.frames.origins, motion.frames.tips]) {
+          this.point(array, f, j, p);
+          if (Number.isFinite(p.x + p.y + p.z)) this.takeBox.expandByPoint(p);
+        }
       }
+      this.point(motion.frames.origins, f, 0, p);
+      if (!Number.isFinite(p.x + p.z)) continue;
+      // Welford's running covariance of the root's (x, z).
+      count++;
+      const dx = p.x - mx,
+        dz = p.z - mz;
+      mx += dx / count;
+      mz += dz / count;
+      sxx += dx * (p.x - mx);
+      sxz += dx * (p.z - mz);
+      szz += dz * (p.z - mz);
     }
-    this.floor = Number.isFinite(floor) ? floor : 0;
-    this.grid.position.y = this.floor - JOINT_RADIUS;
-    // Centre the grid under the take's first root position so long walks stay on it.
-    this.point(motion.frames.origins, 0, 0, p);
-    this.grid.position.x = Math.round(p.x);
-    this.grid.position.z = Math.round(p.z);
+    if (this.takeBox.isEmpty())
+      this.takeBox.setFromCenterAndSize(new THREE.Vector3(0, HUMAN_HEIGHT / 2, 0), new THREE.Vector3(1, HUMAN_HEIGHT, 1));
+    this.floor = this.takeBox.min.y;
+    const angle = 0.5 * Math.atan2(2 * sxz, sxx - szz);
+    this.takeAxis.set(Math.cos(angle), 0, Math.sin(angle));
+    const size = this.takeBox.getSize(new THREE.Vector3());
+    const centre = this.takeBox.getCenter(new THREE.Vector3());
+    const span = Math.max(20, 2 * Math.ceil(Math.max(size.x, size.z) / 2) + 10);
+    this.scene.remove(this.grid);
+    this.grid.dispose();
+    this.grid = new THREE.GridHelper(span, span * 2, 0x4a6275, 0x24323f);
+    this.grid.position.set(Math.round(centre.x), this.floor - JOINT_RADIUS, Math.round(centre.z));
+    this.scene.add(this.grid);
   }
 
   private resize(): void {
@@ -248,4 +362,11 @@ export class SkeletonViewer {
       this.renderer!.render(this.scene, this.camera);
     });
   }
+}
+
+function boxCorners(box: THREE.Box3): THREE.Vector3[] {
+  const corners: THREE.Vector3[] = [];
+  for (const x of [box.min.x, box.max.x])
+    for (const y of [box.min.y, box.max.y]) for (const z of [box.min.z, box.max.z]) corners.push(new THREE.Vector3(x, y, z));
+  return corners;
 }
