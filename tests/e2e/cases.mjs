@@ -1100,6 +1100,69 @@ cases.push(
     },
   },
   {
+    name: 'at 1280x720 and 1920x1080: a one-row header, the viewer, every tier, the scores, Clusters and Run in sight; the table scrolls alone',
+    needsData: true,
+    async run({ page, baseUrl, data, artefacts }) {
+      await openSample(page, baseUrl);
+      const long = 'HDM_bd_03-03_01_a_very_long_take_name_as_exported_by_the_capture_software_120Hz.amc';
+      await page.getByTestId('file-input').setInputFiles([
+        { name: '86.asf', mimeType: 'text/plain', buffer: readFileSync(data('cmu86_zhou_aca/86.asf')) },
+        { name: long, mimeType: 'text/plain', buffer: readFileSync(data('cmu86_zhou_aca/86_01.amc')) },
+      ]);
+      await waitSegmented(page, long, 300_000);
+      const labels = readFileSync(data('cmu86_zhou_aca/86_01_zhou.csv'));
+      await page.getByTestId('labels-input').setInputFiles({ name: '86_01_zhou.csv', mimeType: 'text/csv', buffer: labels });
+      await page.getByTestId('compare-paper').check();
+      await page.getByTestId('run').click();
+      await waitSegmented(page, long, 300_000);
+      await page.waitForFunction(() => document.querySelector('[data-testid="metrics"] tr[data-stage="paper"]'));
+      for (const [width, height] of [
+        [1280, 720],
+        [1920, 1080],
+      ]) {
+        await page.setViewportSize({ width, height });
+        await page.waitForTimeout(400);
+        const layout = await page.evaluate(() => {
+          const rect = (selector) => document.querySelector(selector).getBoundingClientRect();
+          const side = rect('.side');
+          const seen = (selector) => {
+            const r = rect(selector);
+            return r.height > 0 && r.top >= side.top - 1 && r.bottom <= side.bottom + 1 && r.bottom <= innerHeight;
+          };
+          const row = document.querySelector('[data-testid="segment-row"]').getBoundingClientRect();
+          return {
+            header: rect('.topbar').height,
+            viewer: rect('#viewer').height,
+            timelineBottom: rect('#timeline-canvas').bottom,
+            legendBottom: rect('.tier-legend').bottom,
+            tableRow: row.bottom <= innerHeight && row.top >= 0,
+            scores: seen('[data-testid="metrics"] tr[data-stage="final"]'),
+            clusters: seen('#param-clusters'),
+            run: seen('#run'),
+            status: seen('#status'),
+            pageScroll: document.documentElement.scrollHeight > innerHeight,
+          };
+        });
+        const sized = `${width}x${height}: ${JSON.stringify(layout)}`;
+        assert(layout.header <= 50, `one header row at ${sized}`);
+        assert(layout.viewer >= 200, `the viewer keeps at least 200 px at ${sized}`);
+        assert(layout.legendBottom <= height && layout.timelineBottom <= height, `every tier in sight at ${sized}`);
+        assert(layout.scores && layout.clusters && layout.run && layout.status, `scores, Clusters and Run in sight at ${sized}`);
+        assert(layout.tableRow, `the segments table in sight at ${sized}`);
+        const tiers = await page.evaluate(() =>
+          ['tier-final', 'tier-initial', 'tier-paper', 'tier-truth'].map((id) => document.getElementById(id).textContent !== ''),
+        );
+        assert(tiers.every(Boolean), `four tiers: ${tiers}`);
+        // Working in the table scrolls the table, not the page.
+        await page.locator('.table-wrap').evaluate((el) => (el.scrollTop = el.scrollHeight));
+        await page.getByTestId('segment-row').last().locator('input[type="text"]').focus();
+        assert((await page.evaluate(() => scrollY)) === 0, `the page did not scroll at ${width}x${height}`);
+        await page.screenshot({ path: join(artefacts, `studio-${width}x${height}.png`) });
+        await page.screenshot({ path: join(artefacts, `studio-${width}x${height}-full.png`), fullPage: true });
+      }
+    },
+  },
+  {
     name: 'drag and drop a BVH file onto the page',
     needsData: true,
     async run({ page, baseUrl, data }) {

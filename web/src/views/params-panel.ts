@@ -93,36 +93,50 @@ export class ParamsPanel {
     };
     toggleMethod();
     this.method.addEventListener('change', toggleMethod);
-    container.append(methodLabel, this.method, methodExplain, additions, compareLabel);
-    for (const field of this.fields) {
-      const id = `param-${field.name}`;
-      const label = document.createElement('label');
-      label.htmlFor = id;
-      label.textContent = field.label;
-      const input = document.createElement('input');
-      input.type = 'number';
-      input.id = id;
-      input.name = field.name;
-      if (field.min !== null) input.min = String(field.min_exclusive ? field.min + field.step : field.min);
-      if (field.max !== null) input.max = String(field.max);
-      input.step = String(field.step);
-      input.value = String(field.default);
-      input.required = true;
-      const explain = document.createElement('p');
-      explain.className = 'explain';
-      explain.id = `${id}-explain`;
-      explain.textContent = field.help;
-      explain.title = label.title = field.detail;
-      input.setAttribute('aria-describedby', explain.id);
-      container.append(label, input, explain);
-      this.inputs.set(field.name, input);
-    }
+    // Clusters first, beside the scores it changes; the other knobs fold away under "More".
+    const more = document.createElement('details');
+    more.className = 'more-params';
+    more.dataset.testid = 'more-params';
+    const moreFields = document.createElement('div');
+    moreFields.className = 'param-fields';
+    const rest = this.fields.filter((f) => f.name !== 'clusters');
+    more.append(Object.assign(document.createElement('summary'), { textContent: `More parameters (${rest.length})` }), moreFields);
+    for (const field of this.fields.filter((f) => f.name === 'clusters')) this.addField(field, container);
+    container.append(methodLabel, this.method, methodExplain, additions, compareLabel, more);
+    for (const field of rest) this.addField(field, moreFields);
     form.addEventListener('submit', (e) => {
       e.preventDefault();
       if (!form.reportValidity()) return;
       this.callbacks.run(this.read());
     });
     progress.cancel.addEventListener('click', () => this.callbacks.cancel());
+  }
+
+  /** A number field with its label and one-line explanation (the core's help; its detail on hover). */
+  private addField(field: ParameterInfo, into: HTMLElement): void {
+    const id = `param-${field.name}`;
+    const label = document.createElement('label');
+    label.htmlFor = id;
+    label.textContent = field.label;
+    const input = document.createElement('input');
+    input.type = 'number';
+    input.id = id;
+    input.name = field.name;
+    if (field.min !== null) input.min = String(field.min_exclusive ? field.min + field.step : field.min);
+    if (field.max !== null) input.max = String(field.max);
+    input.step = String(field.step);
+    input.value = String(field.default);
+    input.required = true;
+    const explain = document.createElement('p');
+    explain.className = 'explain';
+    explain.id = `${id}-explain`;
+    explain.textContent = field.help;
+    explain.title = label.title = field.detail;
+    input.setAttribute('aria-describedby', explain.id);
+    // A folded field the browser must point at opens its fold (else it cannot be focused).
+    input.addEventListener('invalid', () => input.closest('details')?.setAttribute('open', ''));
+    into.append(label, input, explain);
+    this.inputs.set(field.name, input);
   }
 
   /** Whether Run should also segment with the paper as published (see the constructor). */
