@@ -1157,9 +1157,39 @@ cases.push(
         await page.locator('.table-wrap').evaluate((el) => (el.scrollTop = el.scrollHeight));
         await page.getByTestId('segment-row').last().locator('input[type="text"]').focus();
         assert((await page.evaluate(() => scrollY)) === 0, `the page did not scroll at ${width}x${height}`);
+        // The teaching plots leave no empty slot in their grid: every point is in a plot or a gap between two.
+        const holes = await page.evaluate(() => {
+          const box = document.querySelector('.plots').getBoundingClientRect();
+          const figures = [...document.querySelectorAll('.plots > figure')].map((f) => f.getBoundingClientRect());
+          const near = (x, y) => figures.some((r) => x >= r.left - 12 && x <= r.right + 12 && y >= r.top - 12 && y <= r.bottom + 12);
+          const missing = [];
+          for (let y = box.top + 5; y < box.bottom; y += 25)
+            for (let x = box.left + 5; x < box.right; x += 25) if (!near(x, y)) missing.push([x, y]);
+          return missing.length;
+        });
+        assert(holes === 0, `no empty slot among the plots at ${width}x${height} (${holes} points in none)`);
         await page.screenshot({ path: join(artefacts, `studio-${width}x${height}.png`) });
         await page.screenshot({ path: join(artefacts, `studio-${width}x${height}-full.png`), fullPage: true });
       }
+      // The weights plot: zoomed to its first ranks, the truth's k marked, a hover says what a click picks.
+      const weights = page.locator('#plot-weights');
+      const ranks = Number(await weights.getAttribute('data-ranks'));
+      assert(ranks >= 12 && ranks <= 30, `the weights plot shows the first ranks only: ${ranks}`);
+      assert((await weights.getAttribute('data-truth-k')) === '4', 'the truth has 4 labels, marked on the weights plot');
+      const over = page.getByTestId('weights-over');
+      await over.scrollIntoViewIfNeeded();
+      const area = await over.boundingBox();
+      await page.mouse.move(area.x + ((6 - 0.5) / ranks) * area.width, area.y + area.height / 2);
+      assert(
+        (await over.getAttribute('title')) === 'click: segment again with k = 6',
+        `the hover names the k a click picks: ${await over.getAttribute('title')}`,
+      );
+      // The cut decision names its two curves and its two lines.
+      const cutLegend = await page.locator('#plot-cut .line-legend').textContent();
+      assert(/distance to \S+ \(before\).*to \S+ \(after\).*cut.*ACA’s/.test(cutLegend), `the cut decision's legend: ${cutLegend}`);
+      const spaceLegend = await page.locator('#plot-space .line-legend').textContent();
+      assert(/result’s cuts.*ground truth’s/.test(spaceLegend), `the behaviour context tells the two kinds of cut apart: ${spaceLegend}`);
+      await page.locator('.plots').screenshot({ path: join(artefacts, 'plots-86_01.png') });
     },
   },
   {

@@ -13,6 +13,7 @@ import 'uplot/dist/uPlot.min.css';
 import type { Segment, SegmentationResult } from '../core/types';
 import { slotColour } from '../app/colors';
 import { refined } from '../app/store';
+import { segmentIndexAt } from '../app/timeline-model';
 import { ascendingOrder, lastAtOrBefore, reducedFrameOf, spaceGroups, weightRank } from '../app/teaching-map';
 
 const AXIS_STROKE = '#93a4b3';
@@ -20,6 +21,7 @@ const GRID = { stroke: '#24323f', width: 1 };
 const CENTRE = '#ffd166';
 const HOVER = '#ff5c5c';
 const TRUTH = '#56b4e9'; // sky blue: the ground truth's cuts
+const CUT_LEGEND_ROOM = 18; // px under the cut decision plot: its legend
 const TRACE_ROOM = 36; // px under the energy plot: the strip of the iteration it points at, and its label
 
 export interface PlotsModel {
@@ -28,6 +30,10 @@ export interface PlotsModel {
   slots: readonly number[];
   /** The ground truth's cuts (original frames), when one is loaded. */
   truthCuts?: readonly number[];
+  /** How many labels the ground truth has, when one is loaded: marked on the weights plot. */
+  truthK?: number;
+  /** Display name per final cluster (the cut decision's legend). */
+  names?: readonly string[];
 }
 
 export class TeachingPlots {
@@ -43,6 +49,7 @@ export class TeachingPlots {
   private decisionPos: number[] = []; // reduced frame -> plot index
   private weightOrder: number[] = []; // rank -> reduced frame
   private shownRanks = 0;
+  private pointedRank = 0; // rank under the pointer in the weights plot; 0: none
   private simCanvas = document.createElement('canvas');
   private simImage: HTMLCanvasElement | null = null;
   private traceCanvas = document.createElement('canvas');
@@ -53,6 +60,7 @@ export class TeachingPlots {
   private spaceGroups: ReturnType<typeof spaceGroups> = []; // the row labels, per result
   private spaceTitle = document.createElement('div');
   private spaceReadout = document.createElement('p');
+  private spaceLegend = document.createElement('ul');
 
   /** The plots in the page's #plot-decision, #plot-weights, ... elements. */
   static onPage(hover: (frame: number | null) => void, pickClusters: (k: number) => void, seek: (frame: number) => void): TeachingPlots {
@@ -93,7 +101,8 @@ export class TeachingPlots {
     this.spaceReadout.className = 'space-readout';
     this.spaceReadout.dataset.testid = 'space-readout';
     this.spaceTitle.className = 'u-title';
-    els.space.append(this.spaceTitle, this.spaceCanvas, this.spaceReadout);
+    this.spaceLegend.className = 'line-legend centred';
+    els.space.append(this.spaceTitle, this.spaceLegend, this.spaceCanvas, this.spaceReadout);
     this.spaceCanvas.addEventListener('mousemove', (e) => this.onSpaceMove(e));
     this.spaceCanvas.addEventListener('click', () => this.seekHovered());
     this.spaceCanvas.addEventListener('mouseleave', () => {
@@ -105,9 +114,16 @@ export class TeachingPlots {
 
   setModel(model: PlotsModel | null): void {
     const resultChanged = model?.result !== this.model?.result;
-    const coloursChanged = model?.slots !== this.model?.slots;
+    const coloursChanged = model?.slots !== this.model?.slots || model?.names?.join('\n') !== this.model?.names?.join('\n');
+    const truthKChanged = model?.truthK !== this.model?.truthK;
     this.model = model;
     if (resultChanged) return this.build();
+    if (truthKChanged && model && this.weights) {
+      this.weights.destroy();
+      this.els.weights.replaceChildren();
+      this.buildWeights(model.result.teaching, model.result.initial);
+    }
+    this.decision?.redraw(false, false); // the centres' colours follow edits and the truth
     if (coloursChanged && this.shownCut >= 0) {
       // The clusters' colours follow the truth once it is scored: redraw the cut's curves in them.
       const shown = this.shownCut;
@@ -222,11 +238,13 @@ export class TeachingPlots {
       series: [
         {},
         { stroke: '#6f8799', paths: () => null, points: { show: true, space: 0, size: 4, fill: '#6f8799', stroke: '#6f8799' } },
-        { stroke: CENTRE, paths: () => null, points: { show: true, space: 0, size: 9, fill: CENTRE, stroke: '#0f161d' } },
+        { stroke: CENTRE, paths: () => null, points: { show: false } },
       ],
       hooks: {
         draw: [
           (u) => {
+            // Each centre in the colour of the result's cluster at its frame (merged centres share one).
+            for (const r of isCentre) dot(u, t.rho[r], t.delta[r], this.clusterColourAt(t.reducedStart[r]), 5);
             const r = this.hoverReduced();
             if (r === null || r >= n) return;
             ring(u, t.rho[r], t.delta[r]);
@@ -254,8 +272,10 @@ export class TeachingPlots {
   private buildWeights(t: SegmentationResult['teaching'], initial: SegmentationResult['initial']): void {
     const n = t.sortedWeights.length;
     if (n === 0) return this.empty(this.els.weights, 'No weights for this result.');
-    // Only the head of the curve is informative; the long flat tail would squash it.
-    this.shownRanks = Math.min(n, Math.max(30, t.inflection * 4));
+    // Only the head of the curve is informative: the ranks up to three times the larger of k
+    // and the truth's k (at least 12), so each rank is wide enough to aim a click at.
+    const truthK = this.model?.truthK ?? 0;
+    this.shownRanks = Math.min(n, Math.max(12, 3 * Math.max(t.inflection + t.splitRanks.length, truthK)));
     this.weightOrder = ascendingOrder(Array.from(t.weight, (w) => -w));
     const xs = Array.from({ length: this.shownRanks }, (_, i) => i + 1);
     const ys = xs.map((_, i) => t.sortedWeights[i]);
@@ -278,7 +298,7 @@ export class TeachingPlots {
       title,
       legend: { show: false },
       cursor: { x: false, y: false, points: { show: false }, drag: { x: false, y: false } },
-      scales: { x: { time: false } },
+      scales: { x: { time: false, range: [0.5, this.shownRanks + 0.5] } },
       axes: ((a) => [{ ...a[0], incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500] }, a[1]])(this.axes('rank', 'weight')),
       series: [
         {},
@@ -292,9 +312,27 @@ export class TeachingPlots {
             const ctx = u.ctx;
             const x = verticalLine(u, t.inflection + 0.5, HOVER, 1, true);
             ctx.save();
+            ctx.textAlign = 'left'; // uPlot leaves the axes' alignment set
+            ctx.textBaseline = 'alphabetic';
             ctx.fillStyle = HOVER;
             ctx.font = `${11 * devicePixelRatio}px system-ui`;
             ctx.fillText('inflection', x + 4 * devicePixelRatio, u.bbox.top + 12 * devicePixelRatio);
+            if (truthK > 0 && truthK <= this.shownRanks) {
+              const tx = verticalLine(u, truthK + 0.5, TRUTH, 1.5, true);
+              ctx.fillStyle = TRUTH;
+              ctx.fillText(`truth: k = ${truthK}`, tx + 4 * devicePixelRatio, u.bbox.top + 26 * devicePixelRatio);
+            }
+            if (this.pointedRank > 0) {
+              // What a click here does: the band of the rank and "click: k = n".
+              const left = u.valToPos(this.pointedRank - 0.5, 'x', true);
+              const right = u.valToPos(this.pointedRank + 0.5, 'x', true);
+              ctx.fillStyle = 'rgba(255, 255, 255, 0.08)';
+              ctx.fillRect(left, u.bbox.top, right - left, u.bbox.height);
+              ctx.fillStyle = '#ffffff';
+              const text = `click: k = ${this.pointedRank}`;
+              const w = ctx.measureText(text).width;
+              ctx.fillText(text, Math.min(right + 4 * devicePixelRatio, u.bbox.left + u.bbox.width - w), u.bbox.top + u.bbox.height / 2);
+            }
             ctx.restore();
             const r = this.hoverReduced();
             if (r === null || r >= t.weight.length) return;
@@ -306,6 +344,7 @@ export class TeachingPlots {
     };
     this.weights = new uPlot(opts, [xs, ys, centres] as uPlot.AlignedData, this.els.weights);
     this.els.weights.dataset.ranks = String(this.shownRanks);
+    this.els.weights.dataset.truthK = String(truthK);
     this.hookNearest(this.weights, false, (x) => {
       const rank = Math.round(this.weights!.posToVal(x, 'x')) - 1;
       if (rank < 0 || rank >= this.shownRanks || rank >= this.weightOrder.length) return null;
@@ -315,6 +354,19 @@ export class TeachingPlots {
     const over = this.weights.over;
     over.style.cursor = 'pointer';
     over.title = 'Click a rank to segment again with that many clusters';
+    over.dataset.testid = 'weights-over';
+    const point = (rank: number) => {
+      if (rank === this.pointedRank) return;
+      this.pointedRank = rank;
+      this.els.weights.dataset.pointedRank = String(rank);
+      over.title = rank > 0 ? `click: segment again with k = ${rank}` : '';
+      this.weights?.redraw(false, false);
+    };
+    over.addEventListener('mousemove', (e) => {
+      const rank = Math.round(this.weights!.posToVal(e.offsetX, 'x'));
+      point(rank >= 1 && rank <= this.shownRanks ? rank : 0);
+    });
+    over.addEventListener('mouseleave', () => point(0));
     over.addEventListener('click', (e) => {
       const rank = Math.round(this.weights!.posToVal(e.offsetX, 'x'));
       if (rank >= 1 && rank <= this.shownRanks) this.onPickClusters(rank);
@@ -437,8 +489,28 @@ export class TeachingPlots {
     };
     this.els.cut.replaceChildren();
     this.els.cut.dataset.cut = String(d.cut);
+    opts.height -= CUT_LEGEND_ROOM;
     this.cut = new uPlot(opts, [d.frames, d.to_before, d.to_after] as uPlot.AlignedData, this.els.cut);
+    this.els.cut.append(
+      lineLegend([
+        { colour: colourOf(before), text: `distance to ${this.clusterName(before)} (before)` },
+        { colour: colourOf(next), text: `to ${this.clusterName(next)} (after)` },
+        { colour: '#ffffff', text: 'cut', dashed: false },
+        { colour: '#ffffff', text: 'ACA’s', dashed: true },
+      ]),
+    );
     this.hookNearest(this.cut, true, (x) => Math.round(this.cut!.posToVal(x, 'x')));
+  }
+
+  /** The colour of the (possibly edited) result's cluster at an original frame. */
+  private clusterColourAt(frame: number): string {
+    const model = this.model!;
+    const i = segmentIndexAt(model.segments, frame);
+    return slotColour(i >= 0 ? (model.slots[model.segments[i].cluster] ?? -1) : -1);
+  }
+
+  private clusterName(cluster: number): string {
+    return this.model?.names?.[cluster] ?? `cluster ${cluster + 1}`;
   }
 
   /** Reports the frame nearest the mouse in a plot (css px inside the plotting area); a click
@@ -490,7 +562,7 @@ export class TeachingPlots {
   private drawSimilarity(): void {
     const canvas = this.simCanvas;
     const el = this.els.similarity;
-    const side = Math.max(120, Math.min(el.clientWidth, el.clientHeight || 220));
+    const side = Math.max(160, Math.min(el.clientWidth, el.clientHeight || 220));
     const ctx = sizedContext(canvas, side, side);
     ctx.fillStyle = '#16212b';
     ctx.fillRect(0, 0, side, side);
@@ -503,39 +575,65 @@ export class TeachingPlots {
     }
     const t = model.result.teaching;
     const n = t.similaritySize;
-    const strip = 7;
-    const size = side - strip - 1;
+    const { strip, axis, size } = similarityLayout(side);
+    const origin = strip + 1;
     const cell = size / n;
     ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(this.simImage, strip + 1, strip + 1, size, size);
+    ctx.drawImage(this.simImage, origin, origin, size, size);
     const rowOf = (frame: number) => lastAtOrBefore(t.similarityFrames, frame);
     // Cluster strips and cut lines from the (possibly edited) result.
     for (const s of model.segments) {
       const a = rowOf(s.start);
       const b = s.end >= model.result.frames ? n : rowOf(s.end);
       ctx.fillStyle = slotColour(model.slots[s.cluster] ?? -1);
-      ctx.fillRect(strip + 1 + a * cell, 0, Math.max(1, (b - a) * cell), strip);
-      ctx.fillRect(0, strip + 1 + a * cell, strip, Math.max(1, (b - a) * cell));
+      ctx.fillRect(origin + a * cell, 0, Math.max(1, (b - a) * cell), strip);
+      ctx.fillRect(0, origin + a * cell, strip, Math.max(1, (b - a) * cell));
     }
     ctx.strokeStyle = 'rgba(255, 255, 255, 0.75)';
     ctx.lineWidth = 1;
     ctx.beginPath();
     for (let k = 1; k < model.segments.length; k++) {
-      const p = strip + 1 + rowOf(model.segments[k].start) * cell;
-      ctx.moveTo(p, strip + 1);
-      ctx.lineTo(p, side);
-      ctx.moveTo(strip + 1, p);
-      ctx.lineTo(side, p);
+      const p = origin + rowOf(model.segments[k].start) * cell;
+      ctx.moveTo(p, origin);
+      ctx.lineTo(p, origin + size);
+      ctx.moveTo(origin, p);
+      ctx.lineTo(origin + size, p);
     }
     ctx.stroke();
+    // Time axes under and right of the matrix: seconds at the rows' first frames.
+    const fps = model.result.fps;
+    const seconds = model.result.frames / fps;
+    const step = [1, 2, 5, 10, 15, 30, 60, 120, 300, 600].find((s) => (seconds / s) * 40 <= size) ?? 1200;
+    ctx.fillStyle = AXIS_STROKE;
+    ctx.strokeStyle = AXIS_STROKE;
+    ctx.font = '10px system-ui';
+    ctx.textBaseline = 'top';
+    ctx.beginPath();
+    for (let sec = 0; sec <= seconds; sec += step) {
+      const p = origin + (rowOf(Math.round(sec * fps)) + (sec === 0 ? 0 : 0.5)) * cell;
+      ctx.moveTo(p, origin + size);
+      ctx.lineTo(p, origin + size + 4);
+      ctx.moveTo(origin + size, p);
+      ctx.lineTo(origin + size + 4, p);
+      ctx.textAlign = 'center';
+      ctx.fillText(`${sec}`, Math.min(p, origin + size - 6), origin + size + 5);
+      ctx.textAlign = 'left';
+      ctx.textBaseline = 'middle';
+      ctx.fillText(`${sec}`, origin + size + 6, Math.max(p, origin + 6));
+      ctx.textBaseline = 'top';
+    }
+    ctx.stroke();
+    ctx.textAlign = 'right';
+    ctx.fillText('s', origin + size + axis - 2, origin + size + 5);
+    ctx.textAlign = 'left';
     if (this.hoverFrame !== null) {
-      const p = strip + 1 + (rowOf(this.hoverFrame) + 0.5) * cell;
+      const p = origin + (rowOf(this.hoverFrame) + 0.5) * cell;
       ctx.strokeStyle = HOVER;
       ctx.beginPath();
       ctx.moveTo(p, 0);
-      ctx.lineTo(p, side);
+      ctx.lineTo(p, origin + size);
       ctx.moveTo(0, p);
-      ctx.lineTo(side, p);
+      ctx.lineTo(origin + size, p);
       ctx.stroke();
     }
   }
@@ -583,9 +681,26 @@ export class TeachingPlots {
     ctx.textBaseline = 'middle';
     ctx.strokeStyle = '#0c1218';
     ctx.lineWidth = 2;
+    const rowNames = model.result.teaching.spaceRows;
     for (const group of this.spaceGroups) {
       ctx.fillStyle = AXIS_STROKE;
-      ctx.fillText(`${group.label} (${group.count})`, 4, (group.first + group.count / 2) * rowHeight);
+      if (rowHeight < SPACE_NAMED_ROW) {
+        ctx.fillText(`${group.label} (${group.count})`, 4, (group.first + group.count / 2) * rowHeight);
+      } else {
+        // Each row by name; a group of joints also by its kind, written upwards beside them.
+        ctx.font = '9.5px system-ui';
+        for (let row = group.first; row < group.first + group.count; row++)
+          ctx.fillText(spaceRowName(rowNames[row], group.label), 18, (row + 0.5) * rowHeight);
+        ctx.font = '11px system-ui';
+        if (group.count > 1 && ctx.measureText(group.label).width < group.count * rowHeight - 4) {
+          ctx.save();
+          ctx.translate(8, (group.first + group.count / 2) * rowHeight);
+          ctx.rotate(-Math.PI / 2);
+          ctx.textAlign = 'center';
+          ctx.fillText(group.label, 0, 0);
+          ctx.restore();
+        }
+      }
       if (group.first > 0) {
         ctx.beginPath();
         ctx.moveTo(SPACE_GUTTER, group.first * rowHeight);
@@ -602,10 +717,17 @@ export class TeachingPlots {
       ctx.lineTo(x, height);
     }
     ctx.stroke();
+    this.spaceLegend.replaceChildren(
+      ...lineLegend([
+        { colour: '#ffffff', text: 'the result’s cuts', dashed: false },
+        ...(model.truthCuts?.length ? [{ colour: TRUTH, text: 'the ground truth’s', dashed: true }] : []),
+      ]).childNodes,
+    );
     if (model.truthCuts?.length) {
       ctx.save();
       ctx.strokeStyle = TRUTH;
-      ctx.setLineDash([4, 3]);
+      ctx.lineWidth = 2;
+      ctx.setLineDash([5, 3]);
       ctx.beginPath();
       for (const cut of model.truthCuts) {
         const x = Math.round(xOf(cut)) + 0.5;
@@ -644,9 +766,8 @@ export class TeachingPlots {
     if (!model || !this.simImage) return;
     const t = model.result.teaching;
     const n = t.similaritySize;
-    const side = this.simCanvas.clientWidth;
-    const strip = 7;
-    const cell = (side - strip - 1) / n;
+    const { strip, size } = similarityLayout(this.simCanvas.clientWidth);
+    const cell = size / n;
     // The column under the pointer picks the frame (rows and columns index the same frames).
     const col = Math.floor((e.offsetX - strip - 1) / cell);
     if (col < 0 || col >= n) return this.onHover(null);
@@ -654,16 +775,29 @@ export class TeachingPlots {
   }
 }
 
+/** The similarity matrix's canvas: cluster strips on top and left, time axes under and right. */
+function similarityLayout(side: number): { strip: number; axis: number; size: number } {
+  const strip = 7;
+  const axis = 26;
+  return { strip, axis, size: side - strip - 1 - axis };
+}
+
 // ---- the clustered space ----
 // One row per feature of the space CFSFDP clustered, one column per original frame (each shows
 // its reduced frame's value), so it lines up with the timeline; the result's cuts across it.
 
 const SPACE_GUTTER = 132; // px for the group labels on the left
-const SPACE_ROW = { context: 7, features: 4 }; // px per row: 27 rows of context, 50 of features
+const SPACE_ROW = { context: 11, features: 4 }; // px per row: 27 rows of context, 50 of features
+const SPACE_NAMED_ROW = 9; // rows at least this tall are named one by one
 const SPACE_COLUMNS = 2048; // at most this many image columns; the canvas stretches them
 
 function spaceRowHeight(rows: number): number {
   return rows > 30 ? SPACE_ROW.features : SPACE_ROW.context;
+}
+
+/** A row's name beside it: the joint for a group of joints ("lradius"), else the whole name. */
+function spaceRowName(name: string, group: string): string {
+  return group === 'centre distances' || group === 'joint speeds' ? name.split(' ')[0] : name;
 }
 
 /** Which frame and row lie under (x, y) of the plot, CSS px; null outside the image. */
@@ -673,6 +807,35 @@ function spaceCell(result: SegmentationResult, width: number, x: number, y: numb
   const span = width - SPACE_GUTTER;
   if (x < SPACE_GUTTER || span <= 0 || row < 0 || row >= rows) return null;
   return { frame: Math.min(result.frames - 1, Math.floor(((x - SPACE_GUTTER) / span) * result.frames)), row };
+}
+
+/** A filled dot at data (x, y), radius in CSS px, ringed dark so it stands out on the grey ones. */
+function dot(u: uPlot, x: number, y: number, colour: string, radius: number): void {
+  const ctx = u.ctx;
+  ctx.save();
+  ctx.beginPath();
+  ctx.arc(u.valToPos(x, 'x', true), u.valToPos(y, 'y', true), radius * devicePixelRatio, 0, 2 * Math.PI);
+  ctx.fillStyle = colour;
+  ctx.fill();
+  ctx.lineWidth = 1.5 * devicePixelRatio;
+  ctx.strokeStyle = '#0f161d';
+  ctx.stroke();
+  ctx.restore();
+}
+
+/** A one-line legend: a short solid or dashed line in each entry's colour, then its text. */
+function lineLegend(entries: { colour: string; text: string; dashed?: boolean }[]): HTMLElement {
+  const list = document.createElement('ul');
+  list.className = 'line-legend';
+  for (const entry of entries) {
+    const item = document.createElement('li');
+    const line = document.createElement('span');
+    line.className = 'line';
+    line.style.borderTop = `${entry.dashed === undefined ? 2 : 1.5}px ${entry.dashed ? 'dashed' : 'solid'} ${entry.colour}`;
+    item.append(line, entry.text);
+    list.append(item);
+  }
+  return list;
 }
 
 /** A line across the plotting area at x value `x` (width in CSS px); returns its canvas x. */

@@ -105,7 +105,16 @@ export class StudioView {
       const colours = entryColours(entry);
       table.render({ segments: entry.segments, names: clusterNames(entry), slots: colours.final, fps: entry.motion.info.fps });
       plots.setModel(
-        entry.result ? { result: entry.result, segments: entry.segments, slots: colours.final, truthCuts: truthCuts(entry) } : null,
+        entry.result
+          ? {
+              result: entry.result,
+              segments: entry.segments,
+              slots: colours.final,
+              truthCuts: truthCuts(entry),
+              truthK: entry.truth ? new Set(entry.truth.segments.map((t) => t.label)).size : undefined,
+              names: clusterNames(entry),
+            }
+          : null,
       );
     } else {
       table.render(null);
