@@ -113,6 +113,30 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
     expect(JSON.parse(node.stdout).accuracy).toBe(1);
   });
 
+  test('batch: the same lines for a folder, the clock aside', () => {
+    const folder = path.join(scratch, 'batch');
+    mkdirSync(folder, { recursive: true });
+    runNative(['synth', '--out', path.join(folder, 'take.bvh'), '--labels', path.join(folder, 'take_labels.csv'), '--frames', '1200']);
+    writeFileSync(path.join(folder, 'broken.bvh'), 'HIERARCHY\nROOT Hips\n{\n');
+    const args = ['batch', folder, '--labels-pattern', '{stem}_labels.csv', '-j', '1'];
+    const native = runNative(args);
+    const node = runNode(args);
+    expect(node.status).toBe(2); // the broken file failed, the take was done
+    expect(native.status).toBe(2);
+    const lines = (text: string) =>
+      text
+        .trim()
+        .split('\n')
+        .map((line) => {
+          const { seconds, peak_rss_mb, ...rest } = JSON.parse(line);
+          expect(seconds).toBeGreaterThan(0);
+          void peak_rss_mb;
+          return rest;
+        });
+    expect(lines(node.stdout)).toEqual(lines(native.stdout));
+    expect(lines(node.stdout).map((l) => l.ok)).toEqual([false, true]);
+  });
+
   test('clips of the synthetic sample, in place', () => {
     runNative(['synth', '--out', synthBvh, '--labels', synthCsv, '--seed', '9']);
     expectSameClips([synthBvh, '--labels', synthCsv, '--in-place']);

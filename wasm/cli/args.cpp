@@ -75,6 +75,11 @@ Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>&
   Args args;
   for (int i = first; i < argc; ++i) {
     std::string token = argv[i];
+    if (token.rfind("-j", 0) == 0) {  // make's spelling of --jobs
+      if (token.size() == 2 && i + 1 >= argc) throw InputError("arguments", 0, "-j expects a value");
+      args.flags["jobs"] = token.size() > 2 ? token.substr(2) : argv[++i];
+      continue;
+    }
     if (token.rfind("--", 0) == 0 && token.size() > 2) {
       std::string name = token.substr(2);
       auto eq = name.find('=');

@@ -19,7 +19,7 @@ struct Args {
   std::string require(const std::string& name) const;
 };
 
-// Flags that take no value.
+// Flags that take no value. "-j N" and "-jN" are --jobs N.
 Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& switches);
 
 // A mistyped option (--frame for --frames) would otherwise be ignored without a word:
@@ -41,5 +41,6 @@ int commandEval(const Args& args);
 int commandClips(const Args& args);
 int commandScore(const Args& args);
 int commandBench(const Args& args);
+int commandBatch(const Args& args);
 
 }  // namespace motionseg::cli

@@ -25,9 +25,6 @@
 //
 // Each sequence runs in a child process (fork), so its peak memory (ru_maxrss from wait4) is
 // its own and not the maximum over the sequences run before it.
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -45,6 +42,7 @@
 #include <vector>
 
 #include "args.h"
+#include "children.h"
 #include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
 #include "motionseg/evaluation/metrics.h"
@@ -346,56 +344,31 @@ nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& ba
           {"timings_ms", timingsJson(result, parseMs)}};
 }
 
-// fork, run, collect the child's JSON through a pipe and its peak memory through wait4.
+// Runs the entry in a child process of its own (children.h): its JSON, its peak memory and CPU time.
 nlohmann::json runInChild(const nlohmann::json& entry, const nlohmann::json& baseParams, const fs::path& data,
                           const std::string& where, const std::string& exportDir) {
-  int fds[2];
-  if (pipe(fds) != 0) throw std::runtime_error("bench: pipe failed");
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("bench: fork failed");
-  if (pid == 0) {
-    close(fds[0]);
-    nlohmann::json out;
-    try {
-      out = runSequence(entry, baseParams, data, where, exportDir);
-    } catch (const InputError& error) {
-      out = {{"error", error.what()}};
-    } catch (const std::bad_alloc&) {
-      out = {{"error", "out of memory"}};
-    } catch (const std::exception& error) {
-      out = {{"error", std::string("internal error: ") + error.what()}};
-    }
-    const std::string text = out.dump();
-    std::size_t written = 0;
-    while (written < text.size()) {
-      ssize_t n = write(fds[1], text.data() + written, text.size() - written);
-      if (n <= 0) break;
-      written += std::size_t(n);
-    }
-    close(fds[1]);
-    _exit(0);
-  }
-  close(fds[1]);
-  std::string text;
-  char buffer[65536];
-  ssize_t n;
-  while ((n = read(fds[0], buffer, sizeof buffer)) > 0) text.append(buffer, std::size_t(n));
-  close(fds[0]);
-  int status = 0;
-  struct rusage usage {};
-  wait4(pid, &status, 0, &usage);
   nlohmann::json out;
-  if (!WIFEXITED(status) || text.empty())
-    out = {{"error",
-            "the child process died (signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0) + ")"}};
-  else
-    out = nlohmann::json::parse(text);
-  out["peak_rss_mb"] = double(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
-  // CPU time of the child: unlike the wall-clock stage times, not inflated by a busy machine.
-  out["cpu_s"] = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                 1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  runInChildren(
+      1, 1,
+      [&](std::size_t) {
+        try {
+          return runSequence(entry, baseParams, data, where, exportDir).dump();
+        } catch (const InputError& error) {
+          return nlohmann::json{{"error", error.what()}}.dump();
+        } catch (const std::bad_alloc&) {
+          return nlohmann::json{{"error", "out of memory"}}.dump();
+        } catch (const std::exception& error) {
+          return nlohmann::json{{"error", std::string("internal error: ") + error.what()}}.dump();
+        }
+      },
+      [&](std::size_t, const ChildOutcome& child) {
+        out = child.died
+                  ? nlohmann::json{{"error", "the child process died (signal " + std::to_string(child.signal) + ")"}}
+                  : nlohmann::json::parse(child.text);
+        out["peak_rss_mb"] = child.peakRssMb;
+        // CPU time of the child: unlike the wall-clock stage times, not inflated by a busy machine.
+        out["cpu_s"] = child.cpuSeconds;
+      });
   return out;
 }
 

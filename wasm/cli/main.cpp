@@ -22,6 +22,8 @@ const char* kUsage =
     "  clips MOTION [--asf ASF] --out DIR [--labels SEGMENTS.csv] [--in-place] [--keep-format]\n"
     "                                                     one clip file per segment\n"
     "  score RESULT.csv --labels TRUTH.csv [--fps 120]  eval's scores for a segmentation made elsewhere\n"
+    "  batch PATH... [--manifest FILE] [--out RESULTS.jsonl] [-j N] [--labels-pattern P]\n"
+    "                                                     segment (and score) many files, N at a time\n"
     "  bench [--manifest bench/manifest.json] [--data DIR] [--out DIR]\n";
 
 }  // namespace
@@ -29,8 +31,9 @@ const char* kUsage =
 int main(int argc, char** argv) {
   using namespace motionseg::cli;
   const std::map<std::string, std::function<int(const Args&)>> commands = {
-      {"info", commandInfo}, {"positions", commandPositions}, {"synth", commandSynth}, {"segment", commandSegment},
-      {"eval", commandEval}, {"clips", commandClips},         {"score", commandScore}, {"bench", commandBench}};
+      {"info", commandInfo},       {"positions", commandPositions}, {"synth", commandSynth},
+      {"segment", commandSegment}, {"eval", commandEval},           {"clips", commandClips},
+      {"score", commandScore},     {"bench", commandBench},         {"batch", commandBatch}};
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -1,0 +1,103 @@
+// `motionseg batch` through the real binary: files found in a folder, labels by a naming rule,
+// a bad file reported in its line while the rest are done, -j 2 giving the lines of -j 1, a
+// rerun with --out skipping what is done, and --shard splitting the list.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using motionseg::test::runCli;
+
+// Two short synthetic takes with their labels, and a file that is no BVH.
+const fs::path& takes() {
+  static const fs::path folder = [] {
+    const fs::path dir = motionseg::test::scratchFolder() / "batch_takes";
+    fs::create_directories(dir / "more");
+    for (const auto& [name, seed] : std::vector<std::pair<std::string, std::string>>{{"a", "1"}, {"more/b", "2"}})
+      EXPECT_EQ(runCli({"synth", "--out", (dir / (name + ".bvh")).string(), "--labels",
+                        (dir / (name + "_labels.csv")).string(), "--seed", seed, "--frames", "1200"})
+                    .exit,
+                0);
+    std::ofstream(dir / "broken.bvh") << "HIERARCHY\nROOT Hips\n{\n";
+    return dir;
+  }();
+  return folder;
+}
+
+std::map<std::string, nlohmann::json> linesByFile(const std::string& text) {
+  std::map<std::string, nlohmann::json> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const nlohmann::json entry = nlohmann::json::parse(line);
+    lines[fs::path(entry.at("motion").get<std::string>()).filename().string()] = entry;
+  }
+  return lines;
+}
+
+}  // namespace
+
+TEST(CliBatch, SegmentsAndScoresAFolderAndReportsABadFileWithoutStopping) {
+  const auto r = runCli({"batch", takes().string(), "--labels-pattern", "{stem}_labels.csv", "-j", "2"});
+  EXPECT_EQ(r.exit, 2) << "one file failed";
+  const auto lines = linesByFile(r.out);
+  ASSERT_EQ(lines.size(), 3u) << r.out;
+  for (const char* name : {"a.bvh", "b.bvh"}) {
+    const nlohmann::json& line = lines.at(name);
+    EXPECT_TRUE(line.at("ok").get<bool>()) << line.dump();
+    EXPECT_EQ(line.at("frames"), 1200);
+    EXPECT_GE(line.at("segments").size(), 1u);
+    EXPECT_GT(line.at("scores").at("accuracy").get<double>(), 0.3) << name;
+    EXPECT_TRUE(line.at("labels").get<std::string>().find("_labels.csv") != std::string::npos);
+  }
+  EXPECT_FALSE(lines.at("broken.bvh").at("ok").get<bool>());
+  EXPECT_EQ(lines.at("broken.bvh").at("error").get<std::string>().rfind((takes() / "broken.bvh").string() + ":", 0), 0u)
+      << lines.at("broken.bvh").dump();
+  EXPECT_NE(r.err.find("3 files: 2 done, 1 failed"), std::string::npos) << r.err;
+}
+
+TEST(CliBatch, ParallelJobsGiveTheLinesOfOne) {
+  const auto one = linesByFile(runCli({"batch", takes().string(), "--labels-pattern", "{stem}_labels.csv", "-j1"}).out);
+  const auto two =
+      linesByFile(runCli({"batch", takes().string(), "--labels-pattern", "{stem}_labels.csv", "--jobs", "2"}).out);
+  ASSERT_EQ(one.size(), two.size());
+  for (const auto& [name, line] : one) {
+    nlohmann::json a = line, b = two.at(name);
+    for (nlohmann::json* entry : {&a, &b}) entry->erase("seconds"), entry->erase("peak_rss_mb");
+    EXPECT_EQ(a, b) << name;
+  }
+}
+
+TEST(CliBatch, ARerunSkipsWhatIsDoneAndShardsSplitTheList) {
+  const fs::path out = motionseg::test::scratchFolder() / "batch_results.jsonl";
+  fs::remove(out);
+  const std::string folder = takes().string();
+  const auto first = runCli({"batch", folder, "--out", out.string(), "--shard", "1/2"});
+  EXPECT_NE(first.out.find("2 files: "), std::string::npos) << "the summary goes to stdout with --out: " << first.out;
+  const auto second = runCli({"batch", folder, "--out", out.string(), "--shard", "2/2"});
+  EXPECT_NE(second.out.find("1 files: "), std::string::npos) << second.out;
+  // Together the shards did every file once.
+  EXPECT_EQ(linesByFile(motionseg::test::slurp(out)).size(), 3u);
+  // A rerun over all of them skips the two done, tries the broken one again.
+  const auto rerun = runCli({"batch", folder, "--out", out.string()});
+  EXPECT_NE(rerun.out.find("3 files: 0 done, 1 failed, 2 skipped (done before)"), std::string::npos) << rerun.out;
+  EXPECT_EQ(rerun.exit, 2);
+}
+
+TEST(CliBatch, BadArgumentsAreRefused) {
+  EXPECT_EQ(runCli(std::string("batch")).exit, 2);
+  const auto shard = runCli({"batch", takes().string(), "--shard", "3/2"});
+  EXPECT_EQ(shard.exit, 2);
+  EXPECT_EQ(shard.err, "arguments:0: --shard expects I/N with 1 <= I <= N, got '3/2'\n");
+  EXPECT_EQ(runCli({"batch", takes().string(), "--nope", "1"}).err, "arguments:0: batch: unknown option --nope\n");
+}

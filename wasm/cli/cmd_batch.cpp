@@ -1,0 +1,383 @@
+// `motionseg batch PATH... [--list FILE] [--manifest FILE] [--out RESULTS.jsonl] [--jobs N]
+//                  [--shard I/N] [--asf ASF] [--labels-pattern PATTERN] [segment options]`:
+// segments (and, where labels are found, scores) many files, each in a child process of its
+// own, N at a time; one JSON line per file, a progress line per file on stderr, and a summary
+// table at the end. With --out the lines are appended to that file as each file ends, and a
+// rerun skips the files it already holds as done (a file that failed is tried again). A bad
+// file is reported in its line and the rest carried on; the exit status is 2 when any failed.
+//
+// Files: each PATH a BVH or AMC file, or a folder searched for them (recursively); --list, a
+// file of paths, one per line (relative to it); --manifest, a CSV with the columns
+// motion,asf,labels (relative to it) or the bench's JSON (its sequences with a "motion"; the
+// data folder as for bench: --data, $MOTIONSEG_DATA or the manifest's "data"). An AMC's ASF:
+// the manifest's, else --asf, else the only ASF in its folder or the one whose name is the
+// longest prefix of the AMC's (86.asf for 86_01.amc, HDM_bd.asf for HDM_bd_..._120.amc).
+// Labels: the manifest's, else --labels-pattern with {stem} the motion's file name without its
+// extension, relative to its folder (--labels-pattern '{stem}_zhou.csv'); none: segmented only.
+// --shard I/N keeps the I-th of every N files of the sorted list (1-based), so N machines run
+// the same command with I = 1..N and together do every file once.
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "children.h"
+#include "motionseg/error.h"
+#include "motionseg/evaluation/labels.h"
+#include "motionseg/evaluation/metrics.h"
+#include "motionseg/io/motion_io.h"
+#include "motionseg/report/report_segmentation.h"
+#include "motionseg/segmentation/parameters.h"
+#include "segment_options.h"
+
+namespace motionseg::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Item {
+  std::string motion, asf, labels;  // asf, labels: empty when none
+};
+
+const std::vector<std::string> kBatchFlags = {"list", "manifest",       "out", "jobs", "shard",
+                                              "asf",  "labels-pattern", "data"};
+
+std::string lowerExtension(const fs::path& path) {
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+bool isMotionFile(const fs::path& path) {
+  const std::string extension = lowerExtension(path);
+  return extension == ".bvh" || extension == ".amc";
+}
+
+// The ASF an AMC is read with when nothing names one: the only ASF beside it, or the one whose
+// name is the longest prefix of the AMC's; empty when there is none.
+std::string asfBeside(const fs::path& amc) {
+  std::vector<fs::path> candidates;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(amc.parent_path().empty() ? "." : amc.parent_path(), error))
+    if (entry.is_regular_file() && lowerExtension(entry.path()) == ".asf") candidates.push_back(entry.path());
+  std::sort(candidates.begin(), candidates.end());
+  if (candidates.size() == 1) return candidates[0].string();
+  const std::string stem = amc.stem().string();
+  fs::path best;
+  for (const fs::path& asf : candidates) {
+    const std::string name = asf.stem().string();
+    if (stem.rfind(name, 0) == 0 && name.size() > best.stem().string().size()) best = asf;
+  }
+  return best.string();
+}
+
+std::string relativeTo(const fs::path& base, const std::string& path) {
+  if (path.empty()) return "";
+  const fs::path p(path);
+  return (p.is_absolute() ? p : base / p).lexically_normal().string();
+}
+
+void addPath(const std::string& path, std::vector<Item>& items) {
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
+    std::vector<fs::path> found;
+    for (auto it = fs::recursive_directory_iterator(path, error); !error && it != fs::recursive_directory_iterator();
+         it.increment(error))
+      if (it->is_regular_file() && isMotionFile(it->path())) found.push_back(it->path().lexically_normal());
+    if (error) throw InputError(path, 0, "cannot read the folder: " + error.message());
+    std::sort(found.begin(), found.end());
+    for (const fs::path& file : found) items.push_back({file.string(), "", ""});
+  } else {
+    items.push_back({fs::path(path).lexically_normal().string(), "", ""});
+  }
+}
+
+std::vector<Item> readCsvManifest(const std::string& path) {
+  const fs::path base = fs::path(path).parent_path();
+  std::vector<Item> items;
+  int motionColumn = -1, asfColumn = -1, labelsColumn = -1;
+  int lineNumber = 0;
+  std::string line;
+  std::istringstream text(readFile(path));
+  while (std::getline(text, line)) {
+    ++lineNumber;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
+    const std::vector<std::string> fields = splitCsvLine(line, path, lineNumber);
+    if (motionColumn < 0) {
+      for (int c = 0; c < int(fields.size()); ++c) {
+        if (fields[c] == "motion") motionColumn = c;
+        if (fields[c] == "asf") asfColumn = c;
+        if (fields[c] == "labels") labelsColumn = c;
+      }
+      if (motionColumn < 0)
+        throw InputError(path, lineNumber, "expected a header naming the columns motion[,asf][,labels]");
+      continue;
+    }
+    auto field = [&](int c) { return c >= 0 && c < int(fields.size()) ? fields[std::size_t(c)] : std::string(); };
+    if (field(motionColumn).empty()) throw InputError(path, lineNumber, "expected a motion file in the row");
+    items.push_back({relativeTo(base, field(motionColumn)), relativeTo(base, field(asfColumn)),
+                     relativeTo(base, field(labelsColumn))});
+  }
+  return items;
+}
+
+// The bench's manifest: its sequences that are files (joins and the synthetic sample are made by bench).
+std::vector<Item> readJsonManifest(const std::string& path, const Args& args) {
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(readFile(path));
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(path, 0, std::string("expected JSON: ") + error.what());
+  }
+  if (!manifest.is_object() || !manifest.contains("sequences") || !manifest["sequences"].is_array())
+    throw InputError(path, 0, "expected an object with a \"sequences\" array");
+  fs::path data;
+  if (args.has("data"))
+    data = args.get("data");
+  else if (const char* env = std::getenv("MOTIONSEG_DATA"))
+    data = env;
+  else
+    data = fs::path(path).parent_path() / manifest.value("data", std::string("../../shared/data"));
+  std::vector<Item> items;
+  for (const nlohmann::json& entry : manifest["sequences"])
+    if (entry.is_object() && entry.contains("motion") && entry["motion"].is_string())
+      items.push_back({relativeTo(data, entry["motion"]), relativeTo(data, entry.value("asf", std::string())),
+                       relativeTo(data, entry.value("labels", std::string()))});
+  return items;
+}
+
+std::vector<Item> collectItems(const Args& args) {
+  std::vector<Item> items;
+  for (const std::string& path : args.positional) addPath(path, items);
+  if (args.has("list")) {
+    const std::string list = args.get("list");
+    std::istringstream text(readFile(list));
+    std::string line;
+    while (std::getline(text, line)) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
+      addPath(relativeTo(fs::path(list).parent_path(), line), items);
+    }
+  }
+  if (args.has("manifest")) {
+    const std::string manifest = args.get("manifest");
+    const std::vector<Item> listed =
+        lowerExtension(manifest) == ".json" ? readJsonManifest(manifest, args) : readCsvManifest(manifest);
+    items.insert(items.end(), listed.begin(), listed.end());
+  }
+  if (items.empty()) throw InputError("arguments", 0, "batch expects files or folders, --list FILE or --manifest FILE");
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.motion < b.motion; });
+  items.erase(
+      std::unique(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.motion == b.motion; }),
+      items.end());
+  // The ASF and labels the manifest left open, by the rules above.
+  const std::string pattern = args.get("labels-pattern");
+  for (Item& item : items) {
+    const fs::path motion(item.motion);
+    if (item.asf.empty() && lowerExtension(motion) == ".amc")
+      item.asf = args.has("asf") ? args.get("asf") : asfBeside(motion);
+    if (item.labels.empty() && !pattern.empty()) {
+      std::string name = pattern;
+      for (std::size_t at; (at = name.find("{stem}")) != std::string::npos;)
+        name.replace(at, 6, motion.stem().string());
+      const std::string labels = relativeTo(motion.parent_path(), name);
+      std::error_code error;
+      if (fs::is_regular_file(labels, error)) item.labels = labels;
+    }
+  }
+  return items;
+}
+
+// "I/N": the I-th of every N files (1-based); {1, 1} when not given.
+std::pair<int, int> parseShard(const Args& args) {
+  if (!args.has("shard")) return {1, 1};
+  const std::string text = args.get("shard");
+  int index = 0, count = 0;
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &index, &slash, &count, &extra) != 3 || slash != '/' || count < 1 ||
+      index < 1 || index > count)
+    throw InputError("arguments", 0, "--shard expects I/N with 1 <= I <= N, got '" + text + "'");
+  return {index, count};
+}
+
+// Segments (and scores) one file: its JSON line, or its error.
+nlohmann::json runItem(const Item& item, const SegmentationParams& params) {
+  const auto started = std::chrono::steady_clock::now();
+  nlohmann::json out = {{"motion", item.motion},
+                        {"asf", item.asf.empty() ? nlohmann::json() : nlohmann::json(item.asf)},
+                        {"labels", item.labels.empty() ? nlohmann::json() : nlohmann::json(item.labels)}};
+  try {
+    std::vector<TruthSegment> truth;
+    if (!item.labels.empty()) truth = parseLabelsCsv(readFile(item.labels), item.labels);
+    if (lowerExtension(item.motion) == ".amc" && item.asf.empty())
+      throw InputError(item.motion, 0, "no ASF found beside it: pass --asf or name one in a manifest");
+    const Motion motion = loadMotionFiles(item.motion, item.asf);
+    const SegmentationResult result = segmentMotion(motion, params);
+    out["ok"] = true;
+    out["frames"] = result.frames;
+    out["fps"] = result.fps;
+    out["k"] = result.k;
+    nlohmann::json segments = nlohmann::json::array();
+    for (const Segment& s : result.segments)
+      segments.push_back({{"start", s.start}, {"end", s.end}, {"cluster", s.cluster}});
+    out["segments"] = segments;
+    if (!item.labels.empty()) {
+      requireLabelsCoverMotion(truth, item.labels, result.frames, item.motion);
+      const nlohmann::json scores = scoresJson(evaluate(result.segments, truth, result.frames, result.fps));
+      nlohmann::json kept = nlohmann::json::object();
+      for (const char* key : {"accuracy", "tolerant_accuracy", "precision", "recall", "k", "k_true", "cuts",
+                              "true_cuts", "correct_cuts", "median_cut_error_s"})
+        kept[key] = scores[key];
+      out["scores"] = kept;
+    }
+  } catch (const InputError& error) {
+    out["ok"] = false;
+    out["error"] = error.what();
+  } catch (const std::bad_alloc&) {
+    out["ok"] = false;
+    out["error"] = item.motion + ":0: out of memory";
+  }
+  out["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+// The motions an earlier run wrote to `path` as done.
+std::set<std::string> doneBefore(const std::string& path) {
+  std::set<std::string> done;
+  std::ifstream file(path);
+  std::string line;
+  while (std::getline(file, line)) {
+    const nlohmann::json entry = nlohmann::json::parse(line, nullptr, false);
+    if (entry.is_object() && entry.value("ok", false) && entry.contains("motion") && entry["motion"].is_string())
+      done.insert(entry["motion"].get<std::string>());
+  }
+  return done;
+}
+
+std::string score(const nlohmann::json& line, const char* key) {
+  if (!line.contains("scores")) return "-";
+  char text[16];
+  std::snprintf(text, sizeof text, "%.3f", line["scores"][key].get<double>());
+  return text;
+}
+
+void printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::size_t skipped, int jobs, double wall) {
+  std::size_t width = 6;
+  for (const nlohmann::json& line : lines) width = std::max(width, line["motion"].get<std::string>().size());
+  std::fprintf(to, "%-*s %7s %3s %6s %8s %9s %6s %7s\n", int(width), "motion", "frames", "k", "k_true", "accuracy",
+               "precision", "recall", "seconds");
+  double sums[3] = {0, 0, 0};
+  int scored = 0, failed = 0;
+  for (const nlohmann::json& line : lines) {
+    const std::string motion = line["motion"];
+    if (!line.value("ok", false)) {
+      ++failed;
+      std::fprintf(to, "%-*s failed: %s\n", int(width), motion.c_str(), line.value("error", std::string()).c_str());
+      continue;
+    }
+    const bool hasScores = line.contains("scores");
+    if (hasScores) {
+      ++scored;
+      sums[0] += line["scores"]["accuracy"].get<double>();
+      sums[1] += line["scores"]["precision"].get<double>();
+      sums[2] += line["scores"]["recall"].get<double>();
+    }
+    std::fprintf(to, "%-*s %7d %3d %6s %8s %9s %6s %7.2f\n", int(width), motion.c_str(), line["frames"].get<int>(),
+                 line["k"].get<int>(), hasScores ? std::to_string(line["scores"]["k_true"].get<int>()).c_str() : "-",
+                 score(line, "accuracy").c_str(), score(line, "precision").c_str(), score(line, "recall").c_str(),
+                 line["seconds"].get<double>());
+  }
+  std::fprintf(to, "%zu files: %zu done, %d failed, %zu skipped (done before)", lines.size() + skipped,
+               lines.size() - std::size_t(failed), failed, skipped);
+  if (scored > 0)
+    std::fprintf(to, "; over the %d scored, mean accuracy %.3f, precision %.3f, recall %.3f", scored, sums[0] / scored,
+                 sums[1] / scored, sums[2] / scored);
+  std::fprintf(to, "; %.1f s with %d job%s\n", wall, jobs, jobs == 1 ? "" : "s");
+}
+
+}  // namespace
+
+int commandBatch(const Args& args) {
+  if (args.has("help")) {
+    std::puts(
+        "usage: motionseg batch PATH... [--list FILE] [--manifest FILE.csv|.json] [--out RESULTS.jsonl]\n"
+        "         [--jobs N | -j N] [--shard I/N] [--asf ASF] [--labels-pattern '{stem}_labels.csv'] [segment "
+        "options]\n"
+        "segments (and scores, where labels are found) every BVH and AMC file of the PATHs (folders searched),\n"
+        "N at a time (default: the cores); prints one JSON line per file {motion, asf, labels, ok, error?, frames,\n"
+        "fps, k, segments, scores?, seconds} (appended to --out, and a rerun skips the files done there), then a\n"
+        "summary table; --shard I/N keeps every N-th file from the I-th, to split a list across machines.\n"
+        "Exit 0 when every file was done, 2 when any failed (its line says why).");
+    return 0;
+  }
+  std::vector<std::string> known = kBatchFlags;
+  for (const ParameterInfo& p : parameterInfo()) known.push_back(p.name);
+  known.insert(known.end(), {"method", "without"});
+  requireKnownFlags(args, "batch", known);
+  const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args, kBatchFlags));
+  int jobs = args.has("jobs") ? args.getInt("jobs", 1) : availableCores();
+  if (jobs < 1 || jobs > 256) throw InputError("arguments", 0, "--jobs must be in 1..256, got " + std::to_string(jobs));
+  if (!kChildProcesses && jobs > 1) {
+    std::fprintf(stderr, "batch: WebAssembly has no child processes: one file at a time (the native CLI runs %d)\n",
+                 jobs);
+    jobs = 1;
+  }
+  const auto [shard, shards] = parseShard(args);
+
+  std::vector<Item> all = collectItems(args);
+  const std::string outPath = args.get("out");
+  const std::set<std::string> done = outPath.empty() ? std::set<std::string>() : doneBefore(outPath);
+  std::vector<Item> items;
+  std::size_t skipped = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (int(i % std::size_t(shards)) != shard - 1) continue;
+    if (done.count(all[i].motion))
+      ++skipped;
+    else
+      items.push_back(all[i]);
+  }
+  std::FILE* out = stdout;
+  if (!outPath.empty() && !(out = std::fopen(outPath.c_str(), "ab")))
+    throw InputError(outPath, 0, "cannot open the file to append to");
+
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<nlohmann::json> lines(items.size());
+  std::size_t finished = 0;
+  runInChildren(
+      items.size(), jobs, [&](std::size_t i) { return runItem(items[i], params).dump(); },
+      [&](std::size_t i, const ChildOutcome& child) {
+        nlohmann::json line = child.died
+                                  ? nlohmann::json{{"motion", items[i].motion},
+                                                   {"ok", false},
+                                                   {"error", items[i].motion + ":0: the child process died (signal " +
+                                                                 std::to_string(child.signal) + ")"}}
+                                  : nlohmann::json::parse(child.text);
+        if (child.peakRssMb > 0) line["peak_rss_mb"] = child.peakRssMb;
+        const std::string text = line.dump() + "\n";
+        std::fwrite(text.data(), 1, text.size(), out);
+        std::fflush(out);
+        std::fprintf(stderr, "[%zu/%zu] %s: %s\n", ++finished, items.size(), items[i].motion.c_str(),
+                     line.value("ok", false) ? (std::to_string(line["segments"].size()) + " segments").c_str()
+                                             : line.value("error", std::string()).c_str());
+        lines[i] = std::move(line);
+      });
+  if (out != stdout) std::fclose(out);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  printSummary(outPath.empty() ? stderr : stdout, lines, skipped, jobs, wall);
+  const bool anyFailed =
+      std::any_of(lines.begin(), lines.end(), [](const nlohmann::json& l) { return !l.value("ok", false); });
+  return anyFailed ? 2 : 0;
+}
+
+}  // namespace motionseg::cli
