@@ -50,27 +50,12 @@ async function frameCounter(page) {
   return { frame: Number(m[1]), last: Number(m[2]) };
 }
 
-/** Pixels of the WebGL canvas that something was drawn on (the background is transparent). */
-async function paintedPixels(page) {
-  return page.evaluate(() => {
-    const gl = document.querySelector('#viewer canvas');
-    const c = document.createElement('canvas');
-    c.width = gl.width;
-    c.height = gl.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(gl, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    let painted = 0;
-    for (let i = 3; i < d.length; i += 4) if (d[i] > 0) painted++;
-    return painted;
-  });
-}
-
 /**
- * The box of the skeleton's joints in the WebGL canvas (the lit near-white spheres; the grid's
- * lines are darker), in canvas pixels, with the canvas size; null when none is drawn.
+ * What the WebGL canvas shows, read from its pixels: how many something was drawn on (the
+ * background is transparent), and the box of the skeleton's joints (the lit near-white spheres;
+ * the grid's lines are darker) in canvas pixels with the canvas size, null when none is drawn.
  */
-async function jointsBox(page) {
+async function viewerPixels(page) {
   return page.evaluate(() => {
     const gl = document.querySelector('#viewer canvas');
     const c = document.createElement('canvas');
@@ -79,10 +64,11 @@ async function jointsBox(page) {
     const ctx = c.getContext('2d');
     ctx.drawImage(gl, 0, 0);
     const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    let [minX, minY, maxX, maxY, count] = [Infinity, Infinity, -1, -1, 0];
+    let [painted, minX, minY, maxX, maxY, count] = [0, Infinity, Infinity, -1, -1, 0];
     for (let y = 0; y < c.height; y++)
       for (let x = 0; x < c.width; x++) {
         const i = (y * c.width + x) * 4;
+        if (d[i + 3] > 0) painted++;
         if (d[i + 3] > 200 && d[i] > 140 && d[i + 1] > 140 && d[i + 2] > 140) {
           count++;
           minX = Math.min(minX, x);
@@ -91,9 +77,12 @@ async function jointsBox(page) {
           maxY = Math.max(maxY, y);
         }
       }
-    return count < 20 ? null : { minX, minY, maxX, maxY, width: c.width, height: c.height };
+    return { painted, joints: count < 20 ? null : { minX, minY, maxX, maxY, width: c.width, height: c.height } };
   });
 }
+
+const paintedPixels = async (page) => (await viewerPixels(page)).painted;
+const jointsBox = async (page) => (await viewerPixels(page)).joints;
 
 export const cases = [
   {

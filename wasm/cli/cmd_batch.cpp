@@ -32,6 +32,7 @@
 
 #include "args.h"
 #include "children.h"
+#include "manifest.h"
 #include "motionseg/error.h"
 #include "motionseg/evaluation/labels.h"
 #include "motionseg/evaluation/metrics.h"
@@ -134,21 +135,8 @@ std::vector<Item> readCsvManifest(const std::string& path) {
 
 // The bench's manifest: its sequences that are files (joins and the synthetic sample are made by bench).
 std::vector<Item> readJsonManifest(const std::string& path, const Args& args) {
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(readFile(path));
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(path, 0, std::string("expected JSON: ") + error.what());
-  }
-  if (!manifest.is_object() || !manifest.contains("sequences") || !manifest["sequences"].is_array())
-    throw InputError(path, 0, "expected an object with a \"sequences\" array");
-  fs::path data;
-  if (args.has("data"))
-    data = args.get("data");
-  else if (const char* env = std::getenv("MOTIONSEG_DATA"))
-    data = env;
-  else
-    data = fs::path(path).parent_path() / manifest.value("data", std::string("../../shared/data"));
+  const nlohmann::json manifest = readManifestJson(path);
+  const fs::path data = manifestDataFolder(args, path, manifest);
   std::vector<Item> items;
   for (const nlohmann::json& entry : manifest["sequences"])
     if (entry.is_object() && entry.contains("motion") && entry["motion"].is_string())

@@ -43,6 +43,7 @@
 
 #include "args.h"
 #include "children.h"
+#include "manifest.h"
 #include "motionseg/clips/clips.h"
 #include "motionseg/error.h"
 #include "motionseg/evaluation/metrics.h"
@@ -548,21 +549,9 @@ struct Manifest {
 Manifest readManifest(const Args& args) {
   Manifest m;
   m.path = args.get("manifest", "bench/manifest.json");
-  try {
-    m.json = nlohmann::json::parse(readFile(m.path));
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(m.path, 0, std::string("expected JSON: ") + error.what());
-  }
-  if (!m.json.is_object() || !m.json.contains("sequences") || !m.json["sequences"].is_array())
-    throw InputError(m.path, 0, "expected an object with a \"sequences\" array");
+  m.json = readManifestJson(m.path);
   const fs::path manifestDir = fs::absolute(fs::path(m.path)).parent_path();
-  if (args.has("data"))
-    m.data = args.get("data");
-  else if (const char* env = std::getenv("MOTIONSEG_DATA"))
-    m.data = env;
-  else
-    m.data = manifestDir / m.json.value("data", std::string("../../shared/data"));
-  m.data = m.data.lexically_normal();
+  m.data = manifestDataFolder(args, m.path, m.json);
   m.out = args.has("out") ? fs::path(args.get("out")) : manifestDir / "results";
   m.params = m.json.value("params", nlohmann::json::object());
   paramsFromJson(m.params);  // fail now, not in every child
