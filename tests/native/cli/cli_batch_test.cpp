@@ -101,3 +101,17 @@ TEST(CliBatch, BadArgumentsAreRefused) {
   EXPECT_EQ(shard.err, "arguments:0: --shard expects I/N with 1 <= I <= N, got '3/2'\n");
   EXPECT_EQ(runCli({"batch", takes().string(), "--nope", "1"}).err, "arguments:0: batch: unknown option --nope\n");
 }
+
+TEST(CliBatch, ACsvManifestNamesFilesAndLabelsRelativeToIt) {
+  const fs::path manifest = takes() / "manifest.csv";
+  std::ofstream(manifest) << "# the takes to score\nmotion,asf,labels\na.bvh,,a_labels.csv\nmore/b.bvh,,\n";
+  const auto r = runCli({"batch", "--manifest", manifest.string(), "-j", "2"});
+  EXPECT_EQ(r.exit, 0) << r.err;
+  const auto lines = linesByFile(r.out);
+  ASSERT_EQ(lines.size(), 2u) << r.out;
+  EXPECT_TRUE(lines.at("a.bvh").contains("scores"));
+  EXPECT_FALSE(lines.at("b.bvh").contains("scores")) << "no labels named: segmented only";
+  std::ofstream(manifest) << "file,labels\na.bvh,a_labels.csv\n";
+  EXPECT_EQ(runCli({"batch", "--manifest", manifest.string()}).err,
+            manifest.string() + ":1: expected a header naming the columns motion[,asf][,labels]\n");
+}

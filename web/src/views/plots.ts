@@ -358,7 +358,6 @@ export class TeachingPlots {
     const point = (rank: number) => {
       if (rank === this.pointedRank) return;
       this.pointedRank = rank;
-      this.els.weights.dataset.pointedRank = String(rank);
       over.title = rank > 0 ? `click: segment again with k = ${rank}` : '';
       this.weights?.redraw(false, false);
     };

@@ -191,15 +191,15 @@ export class SkeletonViewer {
 
   /** The direction from the target to the camera: side-on to the path, from above and ahead. */
   private viewDirection(): THREE.Vector3 {
-    // Across the path's main direction, turned 35 degrees towards it, on the side the default
-    // three-quarter view (+x, +z) is on; 15 degrees above the horizon.
-    const across = new THREE.Vector3(-this.takeAxis.z, 0, this.takeAxis.x);
-    if (across.x * 2 + across.z * 2.8 < 0) across.negate();
-    const turn = (35 * Math.PI) / 180;
-    const horizontal = across.multiplyScalar(Math.cos(turn)).addScaledVector(this.takeAxis, Math.sin(turn));
-    if (horizontal.x * 2 + horizontal.z * 2.8 < 0) horizontal.addScaledVector(this.takeAxis, -2 * Math.sin(turn));
-    const rise = (15 * Math.PI) / 180;
-    return horizontal.normalize().multiplyScalar(Math.cos(rise)).setY(Math.sin(rise)).normalize();
+    // Across the path's main direction, turned 35 degrees along it, both on the side of the
+    // default three-quarter view (+x, +z); 15 degrees above the horizon.
+    const towardsDefault = (v: THREE.Vector3) => (v.x * 2 + v.z * 2.8 < 0 ? v.negate() : v);
+    const across = towardsDefault(new THREE.Vector3(-this.takeAxis.z, 0, this.takeAxis.x));
+    const along = towardsDefault(this.takeAxis.clone());
+    const turn = THREE.MathUtils.degToRad(35);
+    const rise = THREE.MathUtils.degToRad(15);
+    const horizontal = across.multiplyScalar(Math.cos(turn)).addScaledVector(along, Math.sin(turn)).normalize();
+    return horizontal.multiplyScalar(Math.cos(rise)).setY(Math.sin(rise));
   }
 
   /**
@@ -339,7 +339,7 @@ export class SkeletonViewer {
     const span = Math.max(20, 2 * Math.ceil(Math.max(size.x, size.z) / 2) + 10);
     this.scene.remove(this.grid);
     this.grid.dispose();
-    this.grid = new THREE.GridHelper(span, span * 2, 0x4a6275, 0x24323f);
+    this.grid = new THREE.GridHelper(span, Math.min(span * 2, 400), 0x4a6275, 0x24323f); // half-metre cells, up to 400
     this.grid.position.set(Math.round(centre.x), this.floor - JOINT_RADIUS, Math.round(centre.z));
     this.scene.add(this.grid);
   }
