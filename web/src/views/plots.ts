@@ -275,6 +275,7 @@ export class TeachingPlots {
     // Only the head of the curve is informative: the ranks up to three times the larger of k
     // and the truth's k (at least 12), so each rank is wide enough to aim a click at.
     const truthK = this.model?.truthK ?? 0;
+    this.pointedRank = 0;
     this.shownRanks = Math.min(n, Math.max(12, 3 * Math.max(t.inflection + t.splitRanks.length, truthK)));
     this.weightOrder = ascendingOrder(Array.from(t.weight, (w) => -w));
     const xs = Array.from({ length: this.shownRanks }, (_, i) => i + 1);
@@ -305,42 +306,7 @@ export class TeachingPlots {
         { stroke: '#4aa3ff', width: 1.5, points: { show: true, space: 0, size: 3, fill: '#4aa3ff' } },
         { stroke: CENTRE, paths: () => null, points: { show: true, space: 0, size: 8, fill: CENTRE, stroke: '#0f161d' } },
       ],
-      hooks: {
-        draw: [
-          (u) => {
-            // The inflection point: between the last centre and the first non-centre.
-            const ctx = u.ctx;
-            const x = verticalLine(u, t.inflection + 0.5, HOVER, 1, true);
-            ctx.save();
-            ctx.textAlign = 'left'; // uPlot leaves the axes' alignment set
-            ctx.textBaseline = 'alphabetic';
-            ctx.fillStyle = HOVER;
-            ctx.font = `${11 * devicePixelRatio}px system-ui`;
-            ctx.fillText('inflection', x + 4 * devicePixelRatio, u.bbox.top + 12 * devicePixelRatio);
-            if (truthK > 0 && truthK <= this.shownRanks) {
-              const tx = verticalLine(u, truthK + 0.5, TRUTH, 1.5, true);
-              ctx.fillStyle = TRUTH;
-              ctx.fillText(`truth: k = ${truthK}`, tx + 4 * devicePixelRatio, u.bbox.top + 26 * devicePixelRatio);
-            }
-            if (this.pointedRank > 0) {
-              // What a click here does: the band of the rank and "click: k = n".
-              const left = u.valToPos(this.pointedRank - 0.5, 'x', true);
-              const right = u.valToPos(this.pointedRank + 0.5, 'x', true);
-              ctx.fillStyle = 'rgba(255, 255, 255, 0.08)';
-              ctx.fillRect(left, u.bbox.top, right - left, u.bbox.height);
-              ctx.fillStyle = '#ffffff';
-              const text = `click: k = ${this.pointedRank}`;
-              const w = ctx.measureText(text).width;
-              ctx.fillText(text, Math.min(right + 4 * devicePixelRatio, u.bbox.left + u.bbox.width - w), u.bbox.top + u.bbox.height / 2);
-            }
-            ctx.restore();
-            const r = this.hoverReduced();
-            if (r === null || r >= t.weight.length) return;
-            const rank = weightRank(t.sortedWeights, t.weight[r]);
-            if (rank < this.shownRanks) ring(u, rank + 1, t.sortedWeights[rank]);
-          },
-        ],
-      },
+      hooks: { draw: [(u) => this.drawWeightMarks(u, t, truthK)] },
     };
     this.weights = new uPlot(opts, [xs, ys, centres] as uPlot.AlignedData, this.els.weights);
     this.els.weights.dataset.ranks = String(this.shownRanks);
@@ -350,25 +316,64 @@ export class TeachingPlots {
       if (rank < 0 || rank >= this.shownRanks || rank >= this.weightOrder.length) return null;
       return t.reducedStart[this.weightOrder[rank]];
     });
-    // What if k were different: clicking rank r runs again with the r heaviest as centres.
-    const over = this.weights.over;
+    this.hookWeightClicks(this.weights);
+  }
+
+  /** The inflection point, the truth's k, the rank pointed at and the hovered frame's rank. */
+  private drawWeightMarks(u: uPlot, t: SegmentationResult['teaching'], truthK: number): void {
+    // The inflection point: between the last centre and the first non-centre.
+    const ctx = u.ctx;
+    const x = verticalLine(u, t.inflection + 0.5, HOVER, 1, true);
+    ctx.save();
+    ctx.textAlign = 'left'; // uPlot leaves the axes' alignment set
+    ctx.textBaseline = 'alphabetic';
+    ctx.fillStyle = HOVER;
+    ctx.font = `${11 * devicePixelRatio}px system-ui`;
+    ctx.fillText('inflection', x + 4 * devicePixelRatio, u.bbox.top + 12 * devicePixelRatio);
+    if (truthK > 0 && truthK <= this.shownRanks) {
+      const tx = verticalLine(u, truthK + 0.5, TRUTH, 1.5, true);
+      ctx.fillStyle = TRUTH;
+      ctx.fillText(`truth: k = ${truthK}`, tx + 4 * devicePixelRatio, u.bbox.top + 26 * devicePixelRatio);
+    }
+    if (this.pointedRank > 0) {
+      // What a click here does: the band of the rank and "click: k = n".
+      const left = u.valToPos(this.pointedRank - 0.5, 'x', true);
+      const right = u.valToPos(this.pointedRank + 0.5, 'x', true);
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.08)';
+      ctx.fillRect(left, u.bbox.top, right - left, u.bbox.height);
+      ctx.fillStyle = '#ffffff';
+      const text = `click: k = ${this.pointedRank}`;
+      const w = ctx.measureText(text).width;
+      ctx.fillText(text, Math.min(right + 4 * devicePixelRatio, u.bbox.left + u.bbox.width - w), u.bbox.top + u.bbox.height / 2);
+    }
+    ctx.restore();
+    const r = this.hoverReduced();
+    if (r === null || r >= t.weight.length) return;
+    const rank = weightRank(t.sortedWeights, t.weight[r]);
+    if (rank < this.shownRanks) ring(u, rank + 1, t.sortedWeights[rank]);
+  }
+
+  /** What if k were different: a hover names the rank, a click on rank r runs again with r clusters. */
+  private hookWeightClicks(plot: uPlot): void {
+    const over = plot.over;
     over.style.cursor = 'pointer';
     over.title = 'Click a rank to segment again with that many clusters';
     over.dataset.testid = 'weights-over';
+    const rankAt = (x: number) => {
+      const rank = Math.round(plot.posToVal(x, 'x'));
+      return rank >= 1 && rank <= this.shownRanks ? rank : 0;
+    };
     const point = (rank: number) => {
       if (rank === this.pointedRank) return;
       this.pointedRank = rank;
       over.title = rank > 0 ? `click: segment again with k = ${rank}` : '';
-      this.weights?.redraw(false, false);
+      plot.redraw(false, false);
     };
-    over.addEventListener('mousemove', (e) => {
-      const rank = Math.round(this.weights!.posToVal(e.offsetX, 'x'));
-      point(rank >= 1 && rank <= this.shownRanks ? rank : 0);
-    });
+    over.addEventListener('mousemove', (e) => point(rankAt(e.offsetX)));
     over.addEventListener('mouseleave', () => point(0));
     over.addEventListener('click', (e) => {
-      const rank = Math.round(this.weights!.posToVal(e.offsetX, 'x'));
-      if (rank >= 1 && rank <= this.shownRanks) this.onPickClusters(rank);
+      const rank = rankAt(e.offsetX);
+      if (rank > 0) this.onPickClusters(rank);
     });
   }
 
