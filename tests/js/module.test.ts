@@ -282,6 +282,10 @@ describe('errors', () => {
         120,
       );
       expect(scored.accuracy).toBeCloseTo(140 / 160, 12); // a's 40 and b's 100 of the 160 labelled frames
+      // A gap between two labels is one true cut at its middle; a gap inside one label none.
+      const interrupted = 'start_frame,end_frame,label\n11,100,walk\n101,200,run\n241,300,run\n321,380,hop\n';
+      const cutsOf = m.evaluate([{ start: 0, end: 400, cluster: 0 }], interrupted, 'interrupted.csv', 400, 120);
+      expect(cutsOf.true_cut_windows.map((w) => w.frame)).toEqual([100, 310]);
       const segments = [{ start: 0, end: 100, cluster: 0 }];
       expect(() => m.evaluate(segments, 'start_frame,end_frame,label\n1,100,a\n', 't.csv', 200, 120)).toThrow(
         /^segments:0: segments end at frame 100, expected 200$/,

@@ -102,7 +102,10 @@ describe('hit testing and cuts', () => {
       { start: 380, end: 400 },
     ]);
     expect(gapsOf(segments, 400)).toEqual([]);
-    expect(truthCuts({ truth: { name: 't.csv', segments: truth } } as unknown as MotionEntry)).toEqual([100, 310]);
+    // The truth's cuts are where the scores put them (module.test checks the core's rule on this truth).
+    const windows = [100, 310].map((frame) => ({ frame, lo: frame - 60, hi: frame + 60 }));
+    expect(truthCuts({ scores: { final: { true_cut_windows: windows } } } as unknown as MotionEntry)).toEqual([100, 310]);
+    expect(truthCuts({ truth: { name: 't.csv', segments: truth }, scores: null } as unknown as MotionEntry)).toEqual([]);
   });
 
   it('picks the nearest cut within the pixel tolerance', () => {

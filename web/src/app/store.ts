@@ -137,20 +137,9 @@ export function truthTier(entry: MotionEntry): Segment[] {
   return entry.truth.segments.map((t) => ({ start: t.start, end: t.end, cluster: index.get(t.label) ?? -1 }));
 }
 
-/**
- * The truth's true cuts (original frames), as the scores count them (metrics.h): where a labelled
- * stretch begins right after another; the middle of unlabelled frames between two labels; none
- * across a gap inside one label (one behaviour, its annotation interrupted).
- */
+/** The truth's true cuts (original frames), where the scores place them (metrics.h); none before scoring. */
 export function truthCuts(entry: MotionEntry): number[] {
-  const truth = entry.truth?.segments ?? [];
-  const cuts: number[] = [];
-  for (let i = 1; i < truth.length; ++i) {
-    const [before, after] = [truth[i - 1], truth[i]];
-    if (after.start === before.end) cuts.push(after.start);
-    else if (after.label !== before.label) cuts.push(Math.floor((before.end + after.start) / 2));
-  }
-  return cuts;
+  return entry.scores?.final.true_cut_windows.map((w) => w.frame) ?? [];
 }
 
 /** Display name per final cluster: the user's, else the matched truth label, else "cluster N". */
