@@ -340,6 +340,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     teaching: {
       reducedStart,
       reducedWeight: new Float64Array(n).fill(4),
+      decisionStart: reducedStart.slice(),
       rho,
       delta,
       weight,

@@ -88,6 +88,7 @@ describe('declarations', () => {
       const expected: Record<string, unknown> = {
         reducedStart: Int32Array,
         reducedWeight: Float64Array,
+        decisionStart: Int32Array,
         rho: Float64Array,
         delta: Float64Array,
         weight: Float64Array,
@@ -104,7 +105,9 @@ describe('declarations', () => {
         expect((t as unknown as Record<string, unknown>)[key], key).toBeInstanceOf(type as never);
       expect(t.similarity.length).toBe(t.similaritySize * t.similaritySize);
       expect(t.similarityFrames.length).toBe(t.similaritySize);
+      // A short take's decision graph has a point per reduced frame.
       expect(t.rho.length).toBe(t.reducedStart.length);
+      expect(Array.from(t.decisionStart)).toEqual(Array.from(t.reducedStart));
       // The space CFSFDP clustered: the behaviour context's 27 named rows, each in [0, 1].
       expect(t.spaceRows).toHaveLength(27);
       expect(t.spaceRows[0]).toBe('lhumerus centre distance');

@@ -213,6 +213,7 @@ val segment(const MotionHandle& handle, const std::string& paramsText, double pa
     val teaching = val::object();
     teaching.set("reducedStart", int32Array(result.reducedStart));
     teaching.set("reducedWeight", float64Array(result.reducedWeight));
+    teaching.set("decisionStart", int32Array(result.decisionStart));
     teaching.set("rho", float64Array(result.rho));
     teaching.set("delta", float64Array(result.delta));
     teaching.set("weight", float64Array(result.weight));

@@ -320,3 +320,127 @@ TEST(Aca, TimeOnAThousandReducedFrames) {
   expectPartition(result.segments, n, 1, 60);
   EXPECT_LT(ms / std::max(1, result.iterations), 400.0);
 }
+
+TEST(Aca, CentreSampleKeepsEverySegmentWhenTheyFit) {
+  const std::vector<Segment> segmentation = chunks(100, 10, 3);
+  for (int frames : {0, 100, 1000}) {
+    const std::vector<Segment> sample = centreSample(segmentation, frames);
+    ASSERT_EQ(sample.size(), segmentation.size());
+    for (std::size_t i = 0; i < sample.size(); ++i) EXPECT_EQ(sample[i].start, segmentation[i].start);
+  }
+}
+
+TEST(Aca, CentreSampleSharesTheBudgetAndSpreadsItThroughTheTake) {
+  // Cluster 0: 40 segments of 10 frames; cluster 1: 40 of 10; cluster 2: two of 5 frames.
+  std::vector<Segment> segmentation;
+  for (int i = 0; i < 80; ++i) segmentation.push_back({10 * i, 10 * i + 10, i % 2});
+  segmentation.push_back({800, 805, 2});
+  segmentation.push_back({805, 810, 2});
+  const std::vector<Segment> sample = centreSample(segmentation, 210);
+  std::vector<int> frames(3, 0), count(3, 0);
+  for (std::size_t i = 0; i < sample.size(); ++i) {
+    frames[sample[i].cluster] += sample[i].end - sample[i].start;
+    ++count[sample[i].cluster];
+    if (i > 0) EXPECT_LT(sample[i - 1].start, sample[i].start);  // in time order
+  }
+  // The small cluster keeps both members; the other two share the remaining 200 frames.
+  EXPECT_EQ(count[2], 2);
+  EXPECT_EQ(frames[0], 100);
+  EXPECT_EQ(frames[1], 100);
+  // Evenly spaced: the members of cluster 0 reach from the first quarter of the take to the last.
+  int first = 1 << 30, last = 0;
+  for (const Segment& s : sample)
+    if (s.cluster == 0) first = std::min(first, s.start), last = std::max(last, s.start);
+  EXPECT_LT(first, 200);
+  EXPECT_GT(last, 600);
+  // A budget below one segment per cluster still keeps one of each.
+  const std::vector<Segment> tiny = centreSample(segmentation, 3);
+  std::vector<int> kept(3, 0);
+  for (const Segment& s : tiny) ++kept[s.cluster];
+  EXPECT_EQ(kept, (std::vector<int>{1, 1, 1}));
+}
+
+TEST(Aca, DynamicProgrammeAgainstASampleEqualsBruteForce) {
+  std::mt19937 rng(17);
+  int sampled = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 4 + int(rng() % 5);  // 4..8
+    AcaOptions options;
+    options.nmax = 3;
+    options.centreFrames = 2 + int(rng() % 3);  // fewer frames than the centres' segments hold
+    Eigen::MatrixXd features(2, n);
+    for (int i = 0; i < n; ++i) features.col(i) << double(rng() % 100) / 30.0, double(rng() % 100) / 30.0;
+    // Both kinds of kernel: the DP reads them through the same columns.
+    const FrameKernel kernel = trial % 2 ? gaussianKernel(features, 0.8) : onDemandGaussianKernel(features, 0.8);
+    std::vector<double> weights(n);
+    for (double& w : weights) w = 1 + int(rng() % 3);
+    std::vector<Segment> centres;
+    for (int start = 0, i = 0; start < n; ++i) {
+      const int end = std::min(n, start + 1 + int(rng() % 2));
+      centres.push_back({start, end, i % 2});
+      start = end;
+    }
+    const std::vector<Segment> sample = centreSample(centres, options.centreFrames);
+    if (sample.size() == centres.size()) continue;  // the budget held them all
+    ++sampled;
+
+    double bruteBest = INFINITY;
+    std::vector<int> ends;
+    std::function<void(int)> enumerate = [&](int start) {
+      if (start == n) {
+        const int m = int(ends.size());
+        for (int labels = 0; labels < (1 << m); ++labels) {
+          double total = 0;
+          for (int i = 0, from = 0; i < m; from = ends[i], ++i)
+            total += test::distanceToMean(kernel, weights, from, ends[i], sample, (labels >> i) & 1);
+          bruteBest = std::min(bruteBest, total);
+        }
+        return;
+      }
+      for (int length = 1; length <= options.nmax && start + length <= n; ++length) {
+        ends.push_back(start + length);
+        enumerate(start + length);
+        ends.pop_back();
+      }
+    };
+    enumerate(0);
+    const AcaStep step = acaDynamicProgramming(kernel, weights, centres, options);
+    expectPartition(step.segments, n, 1, options.nmax);
+    EXPECT_NEAR(step.objective, bruteBest, 1e-6) << "trial " << trial;
+  }
+  EXPECT_GE(sampled, 30);
+}
+
+TEST(Aca, SampledCentresFindPlantedBehavioursAndNeverRaiseTheEnergy) {
+  // Three behaviours in runs of 40-60 frames over 1,200 frames: the centres from 300 frames of
+  // members (about a quarter) still give every behaviour its own cluster.
+  const int n = 1200;
+  Eigen::MatrixXd features(1, n);
+  std::vector<int> truth(n);
+  std::mt19937 rng(5);
+  for (int i = 0, c = 0; i < n; c = (c + 1 + int(rng() % 2)) % 3) {
+    const int length = 40 + int(rng() % 21);
+    for (int j = 0; j < length && i < n; ++j, ++i) {
+      truth[i] = c;
+      features(0, i) = 4.0 * c + 0.3 * std::sin(0.7 * i);
+    }
+  }
+  const FrameKernel kernel = onDemandGaussianKernel(features, 1.0);
+  AcaOptions options;
+  options.nmax = 30;
+  options.centreFrames = 300;
+  std::vector<Segment> initial;  // the truth's runs, cut into chunks of 25, one in nine mislabelled
+  for (int start = 0; start < n; start += 25)
+    initial.push_back({start, std::min(n, start + 25), (start / 25) % 9 == 4 ? (truth[start] + 1) % 3 : truth[start]});
+  const AcaResult result = alignedClusterAnalysis(kernel, {}, initial, options);
+  for (std::size_t i = 1; i < result.energy.size(); ++i) EXPECT_LT(result.energy[i], result.energy[i - 1]);
+  EXPECT_EQ(result.k, 3);
+  int wrong = 0;
+  std::vector<int> clusterOf(3, -1);
+  for (const Segment& s : result.segments)
+    for (int f = s.start; f < s.end; ++f) {
+      if (clusterOf[truth[f]] < 0) clusterOf[truth[f]] = s.cluster;
+      wrong += clusterOf[truth[f]] != s.cluster;
+    }
+  EXPECT_LT(wrong, n / 50) << "frames off their behaviour's cluster";
+}

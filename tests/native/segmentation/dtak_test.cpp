@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "motionseg/error.h"
 #include "motionseg/segmentation/dtak.h"
@@ -87,4 +88,39 @@ TEST(Dtak, SegmentDtakRejectsBadRanges) {
   EXPECT_THROW(segmentDtak(kernel, {}, 0, 4, 0, 1), std::invalid_argument);
   EXPECT_THROW(segmentDtak(kernel, {1, 1}, 0, 1, 0, 1), std::invalid_argument);
   EXPECT_DOUBLE_EQ(segmentDtak(kernel, {}, 1, 1, 0, 3), 0.0);
+}
+
+TEST(FrameKernel, OnDemandAgreesWithTheMatrix) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> value(0.0, 1.0);
+  const int n = 70;
+  Eigen::MatrixXd features(5, n);
+  for (int i = 0; i < n; ++i)
+    for (int r = 0; r < 5; ++r) features(r, i) = value(rng);
+  const FrameKernel dense = gaussianKernel(features, 1.3);
+  const FrameKernel lazy = onDemandGaussianKernel(features, 1.3);
+  EXPECT_TRUE(lazy.values.empty());
+  ASSERT_EQ(lazy.n, n);
+  std::vector<float> scratch;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(lazy(i, i), 1.0f);
+    const float* row = lazy.row(i, 10, 60, scratch);
+    for (int j = 0; j < n; ++j) {
+      EXPECT_NEAR(lazy(i, j), dense(i, j), 2e-6) << i << ", " << j;
+      EXPECT_EQ(lazy(i, j), lazy(j, i));
+      if (j >= 10 && j < 60) EXPECT_EQ(row[j - 10], lazy(i, j));
+    }
+  }
+  // Columns: several rows at once give each value as asked one by one, for both kinds.
+  const std::vector<int> chosen = {3, 4, 5, 40, 41, 69, 0};
+  for (const FrameKernel* kernel : {&dense, &lazy}) {
+    const KernelColumns columns(*kernel, chosen);
+    std::vector<float> rows(5 * chosen.size());
+    columns.rows(38, 5, rows.data());
+    for (int t = 0; t < 5; ++t)
+      for (std::size_t j = 0; j < chosen.size(); ++j)
+        EXPECT_EQ(rows[t * chosen.size() + j], (*kernel)(38 + t, chosen[j]));
+  }
+  // DTAK reads either the same way.
+  EXPECT_NEAR(segmentDtak(lazy, {}, 0, 20, 30, 55), segmentDtak(dense, {}, 0, 20, 30, 55), 1e-5);
 }

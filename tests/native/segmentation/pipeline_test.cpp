@@ -107,6 +107,7 @@ TEST(Pipeline, FillsEveryTeachingOutput) {
     EXPECT_EQ(v->size(), n);
     expectFinite(*v);
   }
+  EXPECT_EQ(r.decisionStart, r.reducedStart);  // a short take: one point per reduced frame
   EXPECT_EQ(int(r.centers.size()), r.inflection);
   for (int c : r.centers) EXPECT_LT(c, int(n));
   ASSERT_FALSE(r.energy.empty());
@@ -520,4 +521,29 @@ TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
   EXPECT_GT(whole.initialK, 8);
   options.frames = 7200;
   EXPECT_EQ(segmentMotion(synthesize(options).motion, {}).initialWindows, std::vector<int>{0});
+}
+
+TEST(Pipeline, LongTakesKeepTheirResolutionAndSampleWhatIsQuadratic) {
+  // 200 s: about 5,000 reduced frames, past the 2,000 that ACA's centres and the 3,000 that the
+  // decision graph take whole.
+  SynthOptions options;
+  options.seed = 4;
+  options.frames = 24000;
+  const SynthSample sample = synthesize(options);
+  const SegmentationResult r = segmentMotion(sample.motion, {});
+  EXPECT_EQ(r.params.downsample, 4);  // 30 per second, as a short take
+  const int n = int(r.reducedStart.size());
+  ASSERT_GT(n, 4000);
+  // The decision graph: every second reduced frame, each point the frames up to the next.
+  ASSERT_EQ(r.decisionStart.size(), std::size_t((n + 1) / 2));
+  for (std::size_t i = 0; i < r.decisionStart.size(); ++i) EXPECT_EQ(r.decisionStart[i], r.reducedStart[2 * i]);
+  EXPECT_EQ(r.rho.size(), r.decisionStart.size());
+  for (int c : r.centers) EXPECT_LT(c, int(r.decisionStart.size()));
+  expectPartition(r.segments, r.frames);
+  expectPartition(r.initialSegments, r.frames);
+  for (std::size_t i = 1; i < r.energy.size(); ++i) EXPECT_LT(r.energy[i], r.energy[i - 1]);
+  EXPECT_EQ(r.similaritySize, 256);
+  for (float v : r.similarity) EXPECT_TRUE(v >= 0 && v <= 1);
+  const Scores s = evaluate(r.segments, sample.truth, sample.motion.frameCount, sample.motion.fps);
+  EXPECT_GE(s.accuracy, 0.75);  // 0.787 when written
 }

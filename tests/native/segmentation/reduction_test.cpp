@@ -47,20 +47,15 @@ TEST(Reduction, AutomaticStepIsAboutThirtyFps) {
   EXPECT_EQ(automaticDownsample(std::nan("")), 1);
 }
 
-TEST(Reduction, LongTakesGetALargerStepSoTheKernelStaysBounded) {
-  EXPECT_EQ(automaticDownsample(120, 30000), 4);  // 7500 blocks: the rate decides
-  EXPECT_EQ(automaticDownsample(120, 32000), 4);
-  EXPECT_EQ(automaticDownsample(120, 32001), 5);
-  EXPECT_EQ(automaticDownsample(120, 72000), 9);  // ten minutes
-  EXPECT_EQ(automaticDownsample(30, 2000000), 250);
-  // A 20-minute take of changing frames: at most kMaxAutomaticBlocks reduced frames, well
-  // under the kernel's limit, every frame still accounted for.
+TEST(Reduction, LongTakesKeepTheRatesResolution) {
+  // A 20-minute take of changing frames: the same 30 blocks per second as a short one, every
+  // frame still accounted for.
   const int frames = 144000;
   Eigen::MatrixXd features(3, frames);
   for (int f = 0; f < frames; ++f) features.col(f) << std::sin(f * 0.01), std::cos(f * 0.013), f % 7;
   const TimingReduction r = reduceTiming(features, 120, {});
-  EXPECT_EQ(r.step, 18);
-  EXPECT_LE(r.reducedCount(), kMaxAutomaticBlocks);
+  EXPECT_EQ(r.step, 4);
+  EXPECT_GT(r.reducedCount(), frames / 4 / 5);  // runs of at most maxRun blocks merged
   double total = 0;
   for (double w : r.weight) total += w;
   EXPECT_DOUBLE_EQ(total, frames);

@@ -30,7 +30,7 @@ struct FrameWeights {
 };
 
 FrameWeights frameWeights(const FrameKernel& kernel, const std::vector<double>& weights) {
-  if (kernel.n < 0 || kernel.values.size() != std::size_t(kernel.n) * std::size_t(kernel.n))
+  if (kernel.n < 0 || (!kernel.lazy && kernel.values.size() != std::size_t(kernel.n) * std::size_t(kernel.n)))
     throw std::invalid_argument("ACA: the kernel is not n x n");
   if (!weights.empty() && int(weights.size()) != kernel.n)
     throw std::invalid_argument("ACA: one weight per reduced frame expected");
@@ -66,13 +66,13 @@ void checkPartition(const std::vector<Segment>& segments, int n, const char* wha
 
 // tau between two ranges, with a caller-owned row buffer (same recursion as segmentDtak).
 double rangeDtak(const FrameKernel& kernel, const FrameWeights& fw, int xStart, int xEnd, int yStart, int yEnd,
-                 std::vector<double>& row) {
+                 std::vector<double>& row, std::vector<float>& scratch) {
   const int ny = yEnd - yStart;
   row.resize(ny);
   const double* w = fw.w.data();
   for (int x = xStart; x < xEnd; ++x) {
     const double a = w[x];
-    const float* kernelRow = &kernel.values[std::size_t(x) * kernel.n + yStart];
+    const float* kernelRow = kernel.row(x, yStart, yEnd, scratch);
     double left, diagonal;
     {
       const double k = kernelRow[0], b = w[yStart];
@@ -119,13 +119,14 @@ ClusterStats clusterStats(const FrameKernel& kernel, const FrameWeights& fw, con
     ++stats.count[c];
   }
   std::vector<double> row;
+  std::vector<float> scratch;
   const int m = int(segments.size());
   for (int i = 0; i < m; ++i) {
     const Segment& a = segments[i];
     for (int j = i; j < m; ++j) {
       if (stats.dense[j] != stats.dense[i]) continue;
       const Segment& b = segments[j];
-      double tau = rangeDtak(kernel, fw, a.start, a.end, b.start, b.end, row);
+      double tau = rangeDtak(kernel, fw, a.start, a.end, b.start, b.end, row, scratch);
       if (i == j) {
         stats.selfSum[stats.dense[i]] += tau;
         stats.pairSum[stats.dense[i]] += tau;
@@ -139,9 +140,17 @@ ClusterStats clusterStats(const FrameKernel& kernel, const FrameWeights& fw, con
 
 // selfTau[s * lanes + (L - 1)] = tau([s, s+L), [s, s+L)) for L <= lanes. The self table is
 // symmetric, so growing [s, s+L-1) by one frame adds one row whose last entry needs only
-// that row and the previous one: one row buffer per start.
+// that row and the previous one: one row buffer per start. It reads only the kernel's band
+// within lanes of the diagonal, gathered first (O(n lanes) values, also on demand).
 std::vector<double> selfDtakTable(const FrameKernel& kernel, const FrameWeights& fw, int lanes) {
   const int n = kernel.n;
+  // band[t * lanes + (lanes - 1) - (t - y)] = k(t, y) for t - lanes < y <= t.
+  std::vector<float> band(std::size_t(n) * lanes, 0.0f), scratch;
+  for (int t = 0; t < n; ++t) {
+    const int first = std::max(0, t - lanes + 1);
+    const float* values = kernel.row(t, first, t + 1, scratch);
+    std::copy(values, values + (t + 1 - first), &band[std::size_t(t) * lanes + (lanes - 1) - (t - first)]);
+  }
   std::vector<double> table(std::size_t(n) * lanes, 0.0);
   std::vector<double> row(lanes);
   const double* w = fw.w.data();
@@ -150,7 +159,8 @@ std::vector<double> selfDtakTable(const FrameKernel& kernel, const FrameWeights&
     for (int length = 1; length <= longest; ++length) {
       const int t = s + length - 1;  // the frame being added, both as row and as column
       const double a = w[t];
-      const float* kernelRow = &kernel.values[std::size_t(t) * n];
+      // kernelRow[y] = k(t, y) for s <= y <= t
+      const float* kernelRow = &band[std::size_t(t) * lanes + (lanes - 1) - t];
       if (length == 1) {
         row[0] = 2 * a * kernelRow[t];
       } else {
@@ -346,15 +356,18 @@ void chooseLastSegment(const LastSegments& last, int firstStart, int lastStart, 
   }
 }
 
-// The DP of Eq. 17 against the centres of `centres` (stats = clusterStats(centres)).
-AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres, const ClusterStats& stats, int nmin,
+// The DP of Eq. 17 against the centres whose members are `members` (stats =
+// clusterStats(members)): the segments of the current segmentation, or a sample of them
+// (centreSample). The tables run over the members' frames laid end to end: position p of
+// `placed` is reduced frame columns.frame(p).
+AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& members, const ClusterStats& stats, int nmin,
                          int nmax, const std::vector<int>& boundaries, const std::function<void(double)>& progress,
                          double progressFrom, double progressSpan) {
   const FrameKernel& kernel = sweep.kernel;
   const FrameWeights& fw = sweep.fw;
   const int n = kernel.n, lanes = sweep.lanes;
   const int k = int(stats.ids.size());
-  const int m = int(centres.size());
+  const int m = int(members.size());
   const int shortest = std::min(nmin, n);
   std::vector<double> inverseCount(k), constant(k);
   for (int c = 0; c < k; ++c) {
@@ -362,19 +375,34 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
     constant[c] = stats.pairSum[c] * inverseCount[c] * inverseCount[c];
   }
   std::vector<double> segmentWeight(m);
-  for (int j = 0; j < m; ++j) segmentWeight[j] = fw.range(centres[j].start, centres[j].end);
+  std::vector<Segment> placed(m);
+  std::vector<int> memberFrames;
+  for (int j = 0; j < m; ++j) {
+    segmentWeight[j] = fw.range(members[j].start, members[j].end);
+    const int at = int(memberFrames.size());
+    placed[j] = {at, at + members[j].end - members[j].start, members[j].cluster};
+    for (int y = members[j].start; y < members[j].end; ++y) memberFrames.push_back(y);
+  }
+  const int positions = int(memberFrames.size());
+  const KernelColumns columns(kernel, std::move(memberFrames));
 
   // All buffers are allocated once per sweep; nothing is allocated per candidate. Lanes
   // beyond `lanes` (padding to whole blocks) stay -inf and are never read.
   const int vectors = vectorsPerBlock(lanes), width = vectors * kPerVector;
   const int blocks = (lanes + width - 1) / width, padded = blocks * width;
-  const auto cellIndex = [n, width](int y, int lane) {
-    return (std::size_t(lane / width) * std::size_t(n) + std::size_t(y)) * width + std::size_t(lane % width);
+  const auto cellIndex = [positions, width](int p, int lane) {
+    return (std::size_t(lane / width) * std::size_t(positions) + std::size_t(p)) * width + std::size_t(lane % width);
   };
   constexpr Cell kCellInf = std::numeric_limits<Cell>::infinity();
-  std::vector<Cell> table(std::size_t(n) * padded, -kCellInf);
+  std::vector<Cell> table(std::size_t(positions) * padded, -kCellInf);
   std::vector<Cell> seed(padded, -kCellInf);
-  std::vector<Cell> vertical(n), diagonal(n), horizontal(n);
+  std::vector<Cell> vertical(positions), diagonal(positions), horizontal(positions);
+  // The kernel rows of the next kRowTile frames against the members, computed together.
+  constexpr int kRowTile = 16;
+  std::vector<float> kernelRows(std::size_t(kRowTile) * positions);
+  int tileStart = 0;
+  std::vector<double> memberWeight(positions);
+  for (int p = 0; p < positions; ++p) memberWeight[p] = fw.w[columns.frame(p)];
   std::vector<double> candidateWeight(padded, 1.0), accumulated(std::size_t(k) * padded);
   std::vector<double> best(n + 1, kInf);
   std::vector<int> bestStart(n + 1, -1), bestCluster(n + 1, -1);
@@ -387,24 +415,25 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
     const int x = v - 1;
     if (boundary != boundaries.end() && *boundary == x) pieceStart = *boundary++;
     const double a = w[x];
-    const float* kernelRow = &kernel.values[std::size_t(x) * n];
+    if (x % kRowTile == 0) columns.rows(tileStart = x, std::min(kRowTile, n - x), kernelRows.data());
+    const float* kernelRow = &kernelRows[std::size_t(x - tileStart) * positions];
     // The lane of start s = x begins a fresh table: no row above it (its stale column is
-    // cleared to -inf, n strided writes against n * lanes cell updates), and its first cell of
-    // each segment is the corner u_11 (seed 0).
+    // cleared to -inf, strided writes against lanes times as many cell updates), and its
+    // first cell of each segment is the corner u_11 (seed 0).
     const int freshLane = x % lanes;
     const int previousFresh = (x + lanes - 1) % lanes;
     seed[previousFresh] = -kCellInf;
     seed[freshLane] = 0;
-    for (int y = 0; y < n; ++y) table[cellIndex(y, freshLane)] = -kCellInf;
-    for (int y = 0; y < n; ++y) {
-      const double kv = kernelRow[y], b = w[y];
-      vertical[y] = Cell(a * kv);
-      diagonal[y] = Cell((a + b) * kv);
-      horizontal[y] = Cell(b * kv);
+    for (int p = 0; p < positions; ++p) table[cellIndex(p, freshLane)] = -kCellInf;
+    for (int p = 0; p < positions; ++p) {
+      const double kv = kernelRow[p], b = memberWeight[p];
+      vertical[p] = Cell(a * kv);
+      diagonal[p] = Cell((a + b) * kv);
+      horizontal[p] = Cell(b * kv);
     }
 
     const Steps steps{vertical.data(), diagonal.data(), horizontal.data()};
-    advanceTables(table.data(), vectors, blocks, n, centres.data(), m, steps, seed.data());
+    advanceTables(table.data(), vectors, blocks, positions, placed.data(), m, steps, seed.data());
 
     const int firstStart = std::max(pieceStart, v - nmax), lastStart = v - shortest;
     if (lastStart >= firstStart) {
@@ -414,7 +443,7 @@ AcaStep dynamicProgramme(const Sweep& sweep, const std::vector<Segment>& centres
         double* sum = &accumulated[std::size_t(stats.dense[j]) * padded];
         const double weightJ = segmentWeight[j];
         for (int block = 0; block < blocks; ++block) {
-          const Cell* last = &table[cellIndex(centres[j].end - 1, block * width)];
+          const Cell* last = &table[cellIndex(placed[j].end - 1, block * width)];
           for (int l = 0; l < width; ++l) {
             const int lane = block * width + l;
             sum[lane] += last[l] / (candidateWeight[lane] + weightJ);
@@ -443,13 +472,14 @@ double stepObjective(const FrameKernel& kernel, const FrameWeights& fw, const st
                      const std::vector<Segment>& centres, const ClusterStats& stats,
                      const std::vector<Segment>& segments) {
   std::vector<double> row;
+  std::vector<float> scratch;
   double total = 0;
   for (const Segment& segment : segments) {
     const int c = int(std::lower_bound(stats.ids.begin(), stats.ids.end(), segment.cluster) - stats.ids.begin());
     double cross = 0;
     for (std::size_t j = 0; j < centres.size(); ++j)
       if (stats.dense[j] == c)
-        cross += rangeDtak(kernel, fw, segment.start, segment.end, centres[j].start, centres[j].end, row);
+        cross += rangeDtak(kernel, fw, segment.start, segment.end, centres[j].start, centres[j].end, row, scratch);
     const double inverseCount = 1.0 / stats.count[c];
     const double self = selfTau[std::size_t(segment.start) * lanes + (segment.end - segment.start - 1)];
     total += self - 2 * cross * inverseCount + stats.pairSum[c] * inverseCount * inverseCount;
@@ -504,6 +534,31 @@ std::vector<Segment> feasibleInitial(const std::vector<Segment>& initial, int n,
   return split;
 }
 
+// What one iteration's centres are: their member segments and the statistics over them.
+struct Centres {
+  std::vector<Segment> members;
+  ClusterStats stats;
+  bool whole = false;  // the members are the whole segmentation
+};
+
+Centres centresOf(const FrameKernel& kernel, const FrameWeights& fw, const std::vector<Segment>& segmentation,
+                  int centreFrames) {
+  Centres centres;
+  centres.members = centreSample(segmentation, centreFrames);
+  centres.whole = centres.members.size() == segmentation.size();
+  centres.stats = clusterStats(kernel, fw, centres.members);
+  return centres;
+}
+
+// J_aca of a segmentation against its centres. With every segment a member this is Eq. 14
+// as ClusterStats sums it; with a sample it is the sum of each segment's dist^2 (Eq. 15) to
+// the sample's mean of its cluster.
+double energyOf(const Sweep& sweep, const std::vector<Segment>& segmentation, const Centres& centres) {
+  if (centres.whole) return centres.stats.energy();
+  return stepObjective(sweep.kernel, sweep.fw, sweep.selfTau, sweep.lanes, centres.members, centres.stats,
+                       segmentation);
+}
+
 bool sameSegmentation(const std::vector<Segment>& a, const std::vector<Segment>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -512,6 +567,50 @@ bool sameSegmentation(const std::vector<Segment>& a, const std::vector<Segment>&
 }
 
 }  // namespace
+
+std::vector<Segment> centreSample(const std::vector<Segment>& segmentation, int frames) {
+  long long total = 0;
+  for (const Segment& s : segmentation) total += s.end - s.start;
+  if (frames <= 0 || total <= frames) return segmentation;
+  // Members of each cluster, in time order, and the clusters by their frames, fewest first.
+  std::vector<int> ids;
+  for (const Segment& s : segmentation) ids.push_back(s.cluster);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<std::vector<int>> members(ids.size());
+  std::vector<long long> clusterFrames(ids.size(), 0);
+  for (std::size_t i = 0; i < segmentation.size(); ++i) {
+    const std::size_t c = std::lower_bound(ids.begin(), ids.end(), segmentation[i].cluster) - ids.begin();
+    members[c].push_back(int(i));
+    clusterFrames[c] += segmentation[i].end - segmentation[i].start;
+  }
+  std::vector<int> byFrames(ids.size());
+  for (std::size_t c = 0; c < ids.size(); ++c) byFrames[c] = int(c);
+  std::stable_sort(byFrames.begin(), byFrames.end(), [&](int a, int b) { return clusterFrames[a] < clusterFrames[b]; });
+  // Water-filling: a cluster within an equal share of what is left keeps every member, and
+  // gives what it does not use to the larger ones; a larger one keeps members evenly spaced
+  // through the take, as many as its share holds at its mean length (at least one).
+  std::vector<char> kept(segmentation.size(), 0);
+  long long left = frames;
+  for (std::size_t rank = 0; rank < byFrames.size(); ++rank) {
+    const int c = byFrames[rank];
+    const long long share = left / (long long)(byFrames.size() - rank);
+    const int count = int(members[c].size());
+    int chosen = count;
+    if (clusterFrames[c] > share) chosen = int(std::clamp<long long>(share * count / clusterFrames[c], 1, count));
+    long long used = 0;
+    for (int j = 0; j < chosen; ++j) {
+      const int i = members[c][std::size_t((2LL * j + 1) * count / (2LL * chosen))];
+      kept[i] = 1;
+      used += segmentation[i].end - segmentation[i].start;
+    }
+    left = std::max(0LL, left - used);
+  }
+  std::vector<Segment> sample;
+  for (std::size_t i = 0; i < segmentation.size(); ++i)
+    if (kept[i]) sample.push_back(segmentation[i]);
+  return sample;
+}
 
 double acaEnergy(const FrameKernel& kernel, const std::vector<double>& weights, const std::vector<Segment>& segments) {
   FrameWeights fw = frameWeights(kernel, weights);
@@ -528,10 +627,10 @@ AcaStep acaDynamicProgramming(const FrameKernel& kernel, const std::vector<doubl
   if (kernel.n == 0) return {};
   const int lanes = std::min(options.nmax, kernel.n);
   std::vector<double> selfTau = selfDtakTable(kernel, fw, lanes);
-  ClusterStats stats = clusterStats(kernel, fw, centres);
-  AcaStep step = dynamicProgramme({kernel, fw, selfTau, lanes}, centres, stats, options.nmin, options.nmax,
+  const Centres fixed = centresOf(kernel, fw, centres, options.centreFrames);
+  AcaStep step = dynamicProgramme({kernel, fw, selfTau, lanes}, fixed.members, fixed.stats, options.nmin, options.nmax,
                                   usableBoundaries(options.boundaries, kernel.n, options.nmin), progress, 0.0, 1.0);
-  step.objective = stepObjective(kernel, fw, selfTau, lanes, centres, stats, step.segments);
+  step.objective = stepObjective(kernel, fw, selfTau, lanes, fixed.members, fixed.stats, step.segments);
   return step;
 }
 
@@ -549,17 +648,17 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
 
   const std::vector<int> boundaries = usableBoundaries(options.boundaries, kernel.n, options.nmin);
   std::vector<Segment> current = feasibleInitial(initial, kernel.n, options.nmin, options.nmax, boundaries);
-  ClusterStats stats = clusterStats(kernel, fw, current);
-  double energy = stats.energy();
+  Centres centres = centresOf(kernel, fw, current, options.centreFrames);
+  double energy = energyOf(sweep, current, centres);
   result.energy.push_back(energy);
   result.trace.push_back(current);
   std::vector<Segment> best = current;
   const double span = options.maxIterations > 0 ? 1.0 / options.maxIterations : 1.0;
   for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
-    AcaStep step = dynamicProgramme(sweep, current, stats, options.nmin, options.nmax, boundaries, progress,
-                                    iteration * span, span);
-    ClusterStats nextStats = clusterStats(kernel, fw, step.segments);
-    const double nextEnergy = nextStats.energy();
+    AcaStep step = dynamicProgramme(sweep, centres.members, centres.stats, options.nmin, options.nmax, boundaries,
+                                    progress, iteration * span, span);
+    Centres nextCentres = centresOf(kernel, fw, step.segments, options.centreFrames);
+    const double nextEnergy = energyOf(sweep, step.segments, nextCentres);
     result.iterations = iteration + 1;
     // An iteration is kept only if it lowers J: the trace and the result never rise, even
     // where the centre update does not help (DTAK's Gram matrix need not be positive
@@ -574,7 +673,7 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
     const bool falling = nextEnergy < energy - std::max(options.tolerance, 1e-12) * std::max(1e-12, std::abs(energy));
     if (sameSegmentation(step.segments, current) || !falling) break;
     current = std::move(step.segments);
-    stats = std::move(nextStats);
+    centres = std::move(nextCentres);
     energy = nextEnergy;
   }
 

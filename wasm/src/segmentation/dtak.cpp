@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/fixed_order_math.h"
@@ -13,14 +14,30 @@
 
 namespace motionseg {
 
-FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
+namespace {
+
+void checkKernelInput(const Eigen::MatrixXd& features, double sigma) {
   if (!(sigma > 0) || !std::isfinite(sigma))
     throw std::invalid_argument("gaussianKernel: sigma must be positive and finite");
+  if (!features.allFinite()) throw std::invalid_argument("gaussianKernel: features are not finite");
+}
+
+// out[j] = float(exp(scale * squared[j])), squared overwritten. The clamp in a loop of its own
+// (GCC vectorises neither loop when they share one); below -708 the float is 0 either way
+// (exp(-104) already rounds to 0 as a float).
+__attribute__((always_inline)) inline void gaussianOfSquared(double* squared, int count, double scale, float* out) {
+  for (int j = 0; j < count; ++j) squared[j] = std::max(squared[j] * scale, -708.0);
+  for (int j = 0; j < count; ++j) out[j] = float(detail::fixedExpNormal(squared[j]));
+}
+
+}  // namespace
+
+FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
+  checkKernelInput(features, sigma);
   if (features.cols() > kMaxKernelFrames)
     throw InputError("motion", 0,
                      "too many reduced frames for the frame kernel: " + std::to_string(features.cols()) + " (at most " +
                          std::to_string(kMaxKernelFrames) + "); increase --downsample");
-  if (!features.allFinite()) throw std::invalid_argument("gaussianKernel: features are not finite");
   FrameKernel kernel;
   kernel.n = int(features.cols());
   const int n = kernel.n;
@@ -31,18 +48,148 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
   for (int i = 0; i < n; ++i) {
     kernel.values[std::size_t(i) * n + i] = 1.0f;
     if (i + 1 == n) break;
-    double* sum = squared.data() + i + 1;
+    // Row i to the right of the diagonal, contiguous so the exps vectorise, then mirrored.
     const int count = n - i - 1;
-    distances.squared(i, i + 1, n, sum);
-    // Row i to the right of the diagonal, contiguous so the exps vectorise (the clamp in a loop
-    // of its own: GCC vectorises neither when they share one), then mirrored. Below -708 the
-    // float is 0 either way (exp(-104) already rounds to 0 as a float).
-    for (int j = 0; j < count; ++j) sum[j] = std::max(sum[j] * scale, -708.0);
+    distances.squared(i, i + 1, n, squared.data());
     float* right = &kernel.values[std::size_t(i) * n + i + 1];
-    for (int j = 0; j < count; ++j) right[j] = float(detail::fixedExpNormal(sum[j]));
+    gaussianOfSquared(squared.data(), count, scale, right);
     for (int j = 0; j < count; ++j) kernel.values[std::size_t(i + 1 + j) * n + i] = right[j];
   }
   return kernel;
+}
+
+// out[t * columns + j] = k(y_t, x_j) for `count` frames y_t (points[t * rows + r] is feature r of
+// y_t) and `columns` frames x_j (features[r * stride + j]): the squared distances in float,
+// features summed in order 0..d-1 in a register per 8 frames x_j, then the exp in double as
+// gaussianKernel's (through work, `columns` doubles, so that each loop has one type and
+// vectorises). The columns are taken in blocks whose features stay in L1 while every y_t
+// passes over them. Exact IEEE operations only (contraction is off), so the AVX2 clone, the
+// baseline and WebAssembly give the same bits.
+typedef float EightFloats __attribute__((vector_size(32), aligned(alignof(float))));
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void gaussianRows(const float* points, int count, const float* features, std::size_t stride, int rows, int columns,
+                  double scale, float* out, double* work) {
+  constexpr int kBlock = 128;
+  for (int first = 0; first < columns; first += kBlock) {
+    const int last = std::min(columns, first + kBlock);
+    for (int t = 0; t < count; ++t) {
+      const float* a = points + std::size_t(t) * rows;
+      float* sum = out + std::size_t(t) * columns;
+      int j = first;
+      for (; j + 8 <= last; j += 8) {
+        EightFloats total = {};
+        for (int r = 0; r < rows; ++r) {
+          EightFloats b;
+          __builtin_memcpy(&b, features + std::size_t(r) * stride + j, sizeof b);
+          const EightFloats diff = a[r] - b;
+          total += diff * diff;
+        }
+        __builtin_memcpy(sum + j, &total, sizeof total);
+      }
+      for (; j < last; ++j) {
+        float total = 0;
+        for (int r = 0; r < rows; ++r) {
+          const float diff = a[r] - features[std::size_t(r) * stride + j];
+          total += diff * diff;
+        }
+        sum[j] = total;
+      }
+    }
+  }
+  for (int t = 0; t < count; ++t) {
+    float* row = out + std::size_t(t) * columns;
+    for (int j = 0; j < columns; ++j) work[j] = double(row[j]);
+    gaussianOfSquared(work, columns, scale, row);
+  }
+}
+
+// Frames' features in float, feature-major, so gaussianRows takes many frames per SIMD
+// instruction (twice as many as in double).
+class FloatFrames {
+ public:
+  explicit FloatFrames(const Eigen::MatrixXd& features)
+      : rows_(int(features.rows())), frames_(int(features.cols())), values_(std::size_t(rows_) * frames_) {
+    for (int r = 0; r < rows_; ++r)
+      for (int j = 0; j < frames_; ++j) values_[std::size_t(r) * frames_ + j] = float(features(r, j));
+  }
+  // The frames[j] of `all`.
+  FloatFrames(const FloatFrames& all, const std::vector<int>& frames)
+      : rows_(all.rows_), frames_(int(frames.size())), values_(std::size_t(rows_) * frames_) {
+    for (int r = 0; r < rows_; ++r)
+      for (int j = 0; j < frames_; ++j)
+        values_[std::size_t(r) * frames_ + j] = all.values_[std::size_t(r) * all.frames_ + frames[j]];
+  }
+  // out[t * count + j] = k(y_t, x_{first + j}) for j < count, y_t being frame i + t of `from`,
+  // t < rows.
+  void kernelRows(const FloatFrames& from, int i, int points, int first, int count, double scale, float* out,
+                  std::vector<double>& work) const {
+    std::vector<float> point(std::size_t(points) * rows_);
+    for (int t = 0; t < points; ++t)
+      for (int r = 0; r < rows_; ++r)
+        point[std::size_t(t) * rows_ + r] = from.values_[std::size_t(r) * from.frames_ + i + t];
+    work.resize(count);
+    gaussianRows(point.data(), points, values_.data() + first, frames_, rows_, count, scale, out, work.data());
+  }
+
+ private:
+  int rows_, frames_;
+  std::vector<float> values_;
+};
+
+struct FrameKernel::OnDemand {
+  FloatFrames all;  // every reduced frame
+  double scale;     // -1 / (2 sigma^2)
+};
+
+FrameKernel onDemandGaussianKernel(const Eigen::MatrixXd& features, double sigma) {
+  checkKernelInput(features, sigma);
+  FrameKernel kernel;
+  kernel.n = int(features.cols());
+  if (kernel.n > 0)
+    kernel.lazy = std::make_shared<const FrameKernel::OnDemand>(
+        FrameKernel::OnDemand{FloatFrames(features), -1.0 / (2.0 * sigma * sigma)});
+  return kernel;
+}
+
+float FrameKernel::operator()(int i, int j) const {
+  if (!lazy) return values[std::size_t(i) * n + j];
+  std::vector<float> scratch;
+  return *row(i, j, j + 1, scratch);
+}
+
+const float* FrameKernel::row(int x, int first, int last, std::vector<float>& scratch) const {
+  if (!lazy) return &values[std::size_t(x) * n + first];
+  scratch.resize(last - first);
+  std::vector<double> work;
+  lazy->all.kernelRows(lazy->all, x, 1, first, last - first, lazy->scale, scratch.data(), work);
+  if (x >= first && x < last) scratch[x - first] = 1.0f;
+  return scratch.data();
+}
+
+struct KernelColumns::Chosen {
+  FloatFrames frames;
+};
+
+KernelColumns::KernelColumns(const FrameKernel& kernel, std::vector<int> frames)
+    : kernel_(kernel), frames_(std::move(frames)) {
+  if (kernel_.lazy) chosen_ = std::make_shared<const Chosen>(Chosen{FloatFrames(kernel_.lazy->all, frames_)});
+}
+
+void KernelColumns::rows(int x, int count, float* out) const {
+  const int columns = size();
+  if (!chosen_) {
+    for (int t = 0; t < count; ++t) {
+      const float* values = &kernel_.values[std::size_t(x + t) * kernel_.n];
+      for (int j = 0; j < columns; ++j) out[std::size_t(t) * columns + j] = values[frames_[j]];
+    }
+    return;
+  }
+  chosen_->frames.kernelRows(kernel_.lazy->all, x, count, 0, columns, kernel_.lazy->scale, out, work_);
+  for (int t = 0; t < count; ++t)
+    for (int j = 0; j < columns; ++j)
+      if (frames_[j] == x + t) out[std::size_t(t) * columns + j] = 1.0f;
 }
 
 double dtak(const Eigen::MatrixXd& crossKernel) {
@@ -81,15 +228,16 @@ double segmentDtak(const FrameKernel& kernel, const std::vector<double>& weights
   auto weight = [&](int frame) { return weights.empty() ? 1.0 : weights[frame]; };
   const int ny = yEnd - yStart;
   std::vector<double> row(ny);
+  std::vector<float> scratch;
   double totalWeight = 0;
   for (int y = yStart; y < yEnd; ++y) totalWeight += weight(y);
   for (int x = xStart; x < xEnd; ++x) {
     const double a = weight(x);
     totalWeight += a;
-    const float* kernelRow = &kernel.values[std::size_t(x) * kernel.n];
+    const float* kernelRow = kernel.row(x, yStart, yEnd, scratch);
     double left = 0, diagonal = 0;
     for (int j = 0; j < ny; ++j) {
-      const double k = kernelRow[yStart + j], b = weight(yStart + j);
+      const double k = kernelRow[j], b = weight(yStart + j);
       const double up = row[j];
       double value;
       if (x == xStart && j == 0)

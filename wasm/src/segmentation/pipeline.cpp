@@ -48,6 +48,15 @@ constexpr double kBandwidthFraction = 0.02;
 // Rows sampled for that mean, which bounds its cost on long sequences at O(rows * n).
 constexpr int kBandwidthRows = 800;
 constexpr int kSimilarityGrid = 256;
+// Most points of the whole take's decision graph (about 100 s at 30 reduced frames per
+// second): CFSFDP's cost is quadratic in them, and a longer take's segmentation comes from its
+// windows anyway.
+constexpr int kDecisionPoints = 3000;
+// ACA's centres are the means of at most this many reduced frames of member segments
+// (centreSample, aca.h), about 70 s at 30 per second: every segment of a shorter take (the
+// paper's exact ACA, every sequence of the bench), and a sample spread through a longer one, so
+// an iteration's cost grows with the take's length, not its square.
+constexpr int kCentreFrames = 2000;
 // Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
 // cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
 constexpr double kContextSeconds = 1.0;
@@ -257,6 +266,7 @@ std::vector<Segment> initialStage(const Prepared& p, const SegmentationParams& p
   const int n = p.red.reducedCount();
   if (n == 1) {
     result.rho = result.delta = result.weight = result.sortedWeights = {1.0};
+    result.decisionStart = {0};
     result.inflectionRatio = {0.0};
     result.centers = {0};
     result.inflection = 1;
@@ -264,9 +274,23 @@ std::vector<Segment> initialStage(const Prepared& p, const SegmentationParams& p
   }
   if (n < 2) return {};
   const double seconds = result.frames / rate;
-  // The decision graph of the whole take, which the teaching plots show in any case.
+  // The decision graph of the whole take, which the teaching plots show in any case; on a long
+  // take over every stride-th reduced frame (each standing for the frames up to the next), as
+  // its cost is quadratic in the points.
+  const int stride = (n + kDecisionPoints - 1) / kDecisionPoints;
+  std::vector<int> points;
+  for (int r = 0; r < n; r += stride) points.push_back(r);
+  const int m = int(points.size());
+  Eigen::MatrixXd pointContext(p.context.rows(), m);
+  std::vector<double> pointWeight(m, 0.0);
+  for (int i = 0; i < m; ++i) {
+    pointContext.col(i) = p.context.col(points[i]);
+    for (int r = points[i]; r < std::min(n, points[i] + stride); ++r) pointWeight[i] += p.red.weight[r];
+    result.decisionStart.push_back(p.red.start[points[i]]);
+  }
   CfsfdpResult dp;
-  std::vector<Segment> initial = initialSegmentation(p.context, p.red.weight, 0, n, seconds, rate, params, &dp);
+  std::vector<Segment> initial = initialSegmentation(pointContext, pointWeight, 0, m, seconds, rate, params, &dp);
+  for (Segment& s : initial) s = {s.start * stride, std::min(n, s.end * stride), s.cluster};
   result.rho = std::move(dp.rho);
   result.delta = std::move(dp.delta);
   result.weight = std::move(dp.weight);
@@ -373,12 +397,17 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   // ACA compares frames with the frame features, not the context: DTAK aligns the
   // within-cycle detail, which is what places a cut on the right frame.
   const double sigma = kernelBandwidth(p.red.features) * params.bandwidthScale;
-  const FrameKernel kernel = gaussianKernel(p.red.features, sigma);
+  // A take short enough for exact centres gets the whole kernel; a longer one, whose sweeps
+  // read only the band and the sample's columns, computes them when asked (O(n) memory).
+  const bool exact = n <= kCentreFrames;
+  const FrameKernel kernel =
+      exact ? gaussianKernel(p.red.features, sigma) : onDemandGaussianKernel(p.red.features, sigma);
   report("aca", 0.05);
   AcaOptions options;
   options.nmax = params.nmax;
   options.maxIterations = params.maxIterations;
   options.boundaries = p.reducedSplices;
+  options.centreFrames = kCentreFrames;
   const AcaResult aca =
       alignedClusterAnalysis(kernel, p.red.weight, initial, options, [&](double f) { report("aca", 0.05 + 0.95 * f); });
   result.energy = aca.energy;

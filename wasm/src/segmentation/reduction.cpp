@@ -9,13 +9,11 @@
 
 namespace motionseg {
 
-int automaticDownsample(double fps, int frames) {
+int automaticDownsample(double fps) {
   // Clamped before the conversion: a huge rate (1 / a tiny BVH Frame Time) overflowed int, and
   // (frames + step - 1) in reduceTiming too, leaving no reduced frames and no segments.
   constexpr double kMaxStep = 1e6;  // far beyond any real rate / 30; keeps frames + step in int
-  const int byRate = fps > 0 && std::isfinite(fps) ? std::max(1, int(std::lround(std::min(fps / 30.0, kMaxStep)))) : 1;
-  const int byLength = frames > kMaxAutomaticBlocks ? (frames + kMaxAutomaticBlocks - 1) / kMaxAutomaticBlocks : 1;
-  return std::max(byRate, byLength);
+  return fps > 0 && std::isfinite(fps) ? std::max(1, int(std::lround(std::min(fps / 30.0, kMaxStep)))) : 1;
 }
 
 double automaticMergeThreshold(const Eigen::MatrixXd& blockFeatures) {
@@ -38,7 +36,7 @@ TimingReduction reduceTiming(const Eigen::MatrixXd& features, double fps, const 
   if (options.maxRun < 1) throw std::invalid_argument("maxRun must be >= 1");
   const int frames = int(features.cols());
   TimingReduction out;
-  out.step = options.downsample > 0 ? options.downsample : automaticDownsample(fps, frames);
+  out.step = options.downsample > 0 ? options.downsample : automaticDownsample(fps);
   if (frames == 0) {
     out.features.resize(features.rows(), 0);
     return out;

@@ -44,6 +44,7 @@ export interface RawMotion {
 
 export interface RawTeaching {
   reducedStart: Int32Array;
+  decisionStart: Int32Array;
   reducedWeight: Float64Array;
   rho: Float64Array;
   delta: Float64Array;

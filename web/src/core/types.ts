@@ -51,10 +51,15 @@ export interface SegmentParams {
 export interface Teaching {
   reducedStart: Int32Array; // original first frame of each reduced frame
   reducedWeight: Float64Array;
+  /**
+   * The decision graph's points (rho, delta, weight, centers index them): original first frame
+   * of each; the reduced frames, or on a long take every s-th of them.
+   */
+  decisionStart: Int32Array;
   rho: Float64Array;
   delta: Float64Array;
   weight: Float64Array;
-  centers: Int32Array; // reduced frame indices
+  centers: Int32Array; // decision-graph point indices
   sortedWeights: Float64Array;
   inflectionRatio: Float64Array;
   inflection: number; // Eq. 7: centre candidates are ranks [0, inflection)

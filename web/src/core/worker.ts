@@ -41,6 +41,7 @@ function teachingBuffers(result: SegmentationResult): Transferable[] {
   return [
     t.reducedStart,
     t.reducedWeight,
+    t.decisionStart,
     t.rho,
     t.delta,
     t.weight,

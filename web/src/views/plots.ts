@@ -46,8 +46,8 @@ export class TeachingPlots {
   private cut: uPlot | null = null;
   private shownCut = -1; // index into result.cut_decisions
   private decisionOrder: number[] = []; // plot index -> reduced frame (sorted by rho)
-  private decisionPos: number[] = []; // reduced frame -> plot index
-  private weightOrder: number[] = []; // rank -> reduced frame
+  private decisionPos: number[] = []; // decision point -> plot index
+  private weightOrder: number[] = []; // rank -> decision point
   private shownRanks = 0;
   private pointedRank = 0; // rank under the pointer in the weights plot; 0: none
   private simCanvas = document.createElement('canvas');
@@ -244,8 +244,8 @@ export class TeachingPlots {
         draw: [
           (u) => {
             // Each centre in the colour of the result's cluster at its frame (merged centres share one).
-            for (const r of isCentre) dot(u, t.rho[r], t.delta[r], this.clusterColourAt(t.reducedStart[r]), 5);
-            const r = this.hoverReduced();
+            for (const r of isCentre) dot(u, t.rho[r], t.delta[r], this.clusterColourAt(t.decisionStart[r]), 5);
+            const r = this.hoverDecisionPoint();
             if (r === null || r >= n) return;
             ring(u, t.rho[r], t.delta[r]);
           },
@@ -265,7 +265,7 @@ export class TeachingPlots {
           best = i;
         }
       }
-      return best < 0 ? null : t.reducedStart[this.decisionOrder[best]];
+      return best < 0 ? null : t.decisionStart[this.decisionOrder[best]];
     });
   }
 
@@ -314,7 +314,7 @@ export class TeachingPlots {
     this.hookNearest(this.weights, false, (x) => {
       const rank = Math.round(this.weights!.posToVal(x, 'x')) - 1;
       if (rank < 0 || rank >= this.shownRanks || rank >= this.weightOrder.length) return null;
-      return t.reducedStart[this.weightOrder[rank]];
+      return t.decisionStart[this.weightOrder[rank]];
     });
     this.hookWeightClicks(this.weights);
   }
@@ -347,7 +347,7 @@ export class TeachingPlots {
       ctx.fillText(text, Math.min(right + 4 * devicePixelRatio, u.bbox.left + u.bbox.width - w), u.bbox.top + u.bbox.height / 2);
     }
     ctx.restore();
-    const r = this.hoverReduced();
+    const r = this.hoverDecisionPoint();
     if (r === null || r >= t.weight.length) return;
     const rank = weightRank(t.sortedWeights, t.weight[r]);
     if (rank < this.shownRanks) ring(u, rank + 1, t.sortedWeights[rank]);
@@ -538,10 +538,11 @@ export class TeachingPlots {
     if (this.model && this.pointed !== null) this.onSeek(this.pointed);
   }
 
-  private hoverReduced(): number | null {
+  /** The decision graph's point for the hovered frame (a reduced frame, or on a long take every s-th). */
+  private hoverDecisionPoint(): number | null {
     const model = this.model;
     if (!model || this.hoverFrame === null) return null;
-    const r = reducedFrameOf(model.result.teaching.reducedStart, this.hoverFrame);
+    const r = reducedFrameOf(model.result.teaching.decisionStart, this.hoverFrame);
     return r < 0 ? null : r;
   }
 

@@ -36,6 +36,11 @@ struct AcaOptions {
   // Reduced frames where a segment must begin (splices.h), increasing: no segment reaches
   // across one. Those nearer than nmin to the previous one or to either end are left out.
   std::vector<int> boundaries;
+  // Reduced frames of member segments each iteration's centres are estimated from (see
+  // centreSample); 0 or at least n: every segment, the exact ACA of the paper. Below n, an
+  // iteration costs O(n * centreFrames * nmax) instead of O(n^2 * nmax), and the energy is
+  // each segment's dist^2 to its cluster's sample mean.
+  int centreFrames = 0;
 };
 
 struct AcaResult {
@@ -63,6 +68,12 @@ struct AcaResult {
 AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<double>& weights,
                                  const std::vector<Segment>& initial, const AcaOptions& options,
                                  const std::function<void(double)>& progress = {});
+
+// The segments whose mean stands for each cluster's centre when at most `frames` reduced
+// frames may be used: all of them when they fit (or frames <= 0); else each cluster an equal
+// share of the budget, a cluster under its share giving the rest to the others, and within
+// its share members evenly spaced through the take (at least one per cluster). In time order.
+std::vector<Segment> centreSample(const std::vector<Segment>& segmentation, int frames);
 
 // J_aca (Eq. 14) of a segmentation under the kernel, centres being its own cluster means.
 double acaEnergy(const FrameKernel& kernel, const std::vector<double>& weights, const std::vector<Segment>& segments);

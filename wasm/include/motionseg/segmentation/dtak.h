@@ -2,20 +2,48 @@
 // Frame numbers are REDUCED frames (0-based, end exclusive) unless stated otherwise.
 #pragma once
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 namespace motionseg {
 
 // Most reduced frames gaussianKernel accepts: the n x n float matrix then takes at most
-// 576 MB (12000^2 * 4 bytes), leaving room under the 1 GB budget (and wasm32's 4 GB).
+// 576 MB (12000^2 * 4 bytes), leaving room under the 1 GB budget (and wasm32's 4 GB). Longer
+// takes use onDemandGaussianKernel.
 constexpr int kMaxKernelFrames = 12000;
 
-// Gaussian similarity between reduced frames (Eq. 9), symmetric, values in [0, 1].
-// Stored as float (n x n, row-major) to halve memory; computed in double.
+// Gaussian similarity between reduced frames (Eq. 9), symmetric, values in [0, 1], float (to
+// halve memory). Either the whole n x n matrix in `values` (gaussianKernel; tests fill it by
+// hand), or `values` empty and each value computed when asked (onDemandGaussianKernel, for
+// takes too long for the matrix).
 struct FrameKernel {
+  struct OnDemand;
   int n = 0;
-  std::vector<float> values;
-  float operator()(int i, int j) const { return values[std::size_t(i) * n + j]; }
+  std::vector<float> values;             // row-major n x n, or empty
+  std::shared_ptr<const OnDemand> lazy;  // set when values is empty and n > 0
+  float operator()(int i, int j) const;
+  // Row x over columns [first, last): a pointer into values, or those values computed into
+  // scratch (valid until scratch changes).
+  const float* row(int x, int first, int last, std::vector<float>& scratch) const;
+};
+
+// A fixed set of frames whose kernel values against other frames are wanted together, as ACA
+// wants them against its centres' member frames: O(frames) per row either way.
+class KernelColumns {
+ public:
+  KernelColumns(const FrameKernel& kernel, std::vector<int> frames);
+  int size() const { return int(frames_.size()); }
+  int frame(int j) const { return frames_[j]; }
+  // out[t * size() + j] = kernel(x + t, frame(j)) for t < count and every j: count rows at once
+  // (on demand, each frame's features are then read once for all of them).
+  void rows(int x, int count, float* out) const;
+
+ private:
+  struct Chosen;
+  const FrameKernel& kernel_;
+  std::vector<int> frames_;
+  std::shared_ptr<const Chosen> chosen_;  // the frames' features, when computed on demand
+  mutable std::vector<double> work_;
 };
 
 // features: one column per reduced frame. sigma: the Gaussian bandwidth in feature units
@@ -24,6 +52,12 @@ struct FrameKernel {
 // 0, ...) when there are more than kMaxKernelFrames columns, std::invalid_argument when
 // sigma <= 0 or a feature is not finite.
 FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma);
+
+// The same kernel kept as the features (O(n d) memory, no frame limit), each value computed
+// when asked, in O(d): the distances are summed in float (twice the SIMD width; the values
+// agree with gaussianKernel's to ~1e-6), the same bits natively and in WebAssembly. Same
+// invalid_argument cases.
+FrameKernel onDemandGaussianKernel(const Eigen::MatrixXd& features, double sigma);
 
 // DTAK of two sequences given their cross kernel k (rows: X frames, columns: Y frames):
 // u_11 = 2 k_11, u_ij = max(u_{i-1,j} + k_ij, u_{i-1,j-1} + 2 k_ij, u_{i,j-1} + k_ij),

@@ -99,9 +99,13 @@ struct SegmentationResult {
   std::vector<int> reducedStart;
   std::vector<double> reducedWeight;  // how many original-rate samples each stands for
 
-  // CFSFDP decision graph, per reduced frame, normalised to [0, 1].
+  // CFSFDP decision graph of the whole take, per point, normalised to [0, 1]. A point is a
+  // reduced frame, or on a take of more than 3,000 reduced frames every s-th one (the fewest
+  // that keep it within 3,000: pipeline.cpp kDecisionPoints); point i stands for original
+  // frames [decisionStart[i], decisionStart[i + 1]).
+  std::vector<int> decisionStart;
   std::vector<double> rho, delta, weight;
-  std::vector<int> centers;             // reduced-frame indices of the chosen centres
+  std::vector<int> centers;             // point indices of the chosen centres
   std::vector<double> sortedWeights;    // weights in descending order (Fig. 5)
   std::vector<double> inflectionRatio;  // per rank, what the count maximised (cfsfdp.h
                                         // findInflection: log gap, or Eq. 7's ratio, Fig. 6)

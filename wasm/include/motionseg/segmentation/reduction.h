@@ -30,15 +30,10 @@ struct TimingReduction {
   int reducedCount() const { return int(start.size()); }
 };
 
-// step = max(1, round(fps / 30)): about 30 samples per second, enough for human motion; for a
-// take so long that this gives more than kMaxAutomaticBlocks blocks, the smallest step that
-// gives at most that many (a 10-minute take at 120 fps: 9 frames, 13 per second).
-// Why the cap: the frame kernel and CFSFDP grow with the square of the reduced frames and ACA's
-// DP with it times n_max. At 8000 blocks a take still segments in ~10 s natively at ~380 MB
-// (a 36,000-frame synthetic take measured 10.3 s, 379 MB); without the cap a take over about
-// 7 minutes at 120 fps hit the kernel's limit (dtak.h) and stopped with an error.
-constexpr int kMaxAutomaticBlocks = 8000;
-int automaticDownsample(double fps, int frames = 0);
+// step = max(1, round(fps / 30)): about 30 samples per second, enough for human motion, at
+// any length of take (the stages after it are linear in the length: ACA's centres are sampled
+// past 2,000 reduced frames, aca.h centreSample).
+int automaticDownsample(double fps);
 
 // The automatic merge threshold: a quarter of the median distance between consecutive
 // downsampled blocks that differ at all. It adapts to how fast this sequence moves, so only
