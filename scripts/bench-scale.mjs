@@ -25,10 +25,12 @@ if (!existsSync('/usr/bin/time')) throw new Error('needs GNU time: apt install t
 const work = join(tmpdir(), `motionseg-scale-${process.pid}`);
 mkdirSync(work, { recursive: true });
 
-/** A take of `frames` frames: synth pieces of seeds 1, 2, ... joined. */
+/** A take of `frames` frames: synth pieces of seeds 1, 2, ... joined, and their labels joined. */
 async function makeTake(frames) {
   const file = join(work, `take_${frames}.bvh`);
+  const labels = join(work, `take_${frames}.csv`);
   const out = createWriteStream(file);
+  const rows = ['start_frame,end_frame,label'];
   let header = null;
   for (let seed = 1, left = frames; left > 0; seed++) {
     const length = Math.min(PIECE, Math.max(1200, left));
@@ -53,6 +55,12 @@ async function makeTake(frames) {
       .split('\n')
       .filter((l) => l.trim());
     const take = lines.slice(0, Math.min(left, lines.length));
+    // Labels are 1-based and inclusive (as synth writes them); each piece's moved by what came before.
+    const before = frames - left;
+    for (const row of readFileSync(join(work, 'piece.csv'), 'utf8').trim().split('\n').slice(1)) {
+      const [first, last, label] = row.split(',');
+      if (Number(first) <= take.length) rows.push(`${before + Number(first)},${before + Math.min(Number(last), take.length)},${label}`);
+    }
     if (header === null) {
       header = text.slice(0, bodyAt).replace(/^Frames:.*$/m, `Frames: ${frames}`);
       out.write(header);
@@ -61,38 +69,51 @@ async function makeTake(frames) {
     left -= take.length;
   }
   await new Promise((done) => out.end(done));
-  return file;
+  writeFileSync(labels, rows.join('\n') + '\n');
+  return { file, labels };
 }
 
-/** Wall seconds and peak MB of one run (GNU time's %e and %M), or the error's first line. */
+/** Wall seconds, peak MB (GNU time's %e and %M) and the scores of one `eval`, or the error's first line. */
 function measure(command, commandArgs) {
   const run = spawnSync('/usr/bin/time', ['-f', '@@ %e %M', command, ...commandArgs], { maxBuffer: 1 << 30 });
   const stderr = run.stderr.toString();
   const match = /@@ ([\d.]+) (\d+)\s*$/.exec(stderr);
   if (run.status !== 0 || !match) return { error: stderr.split('\n')[0] || `exit ${run.status}` };
-  return { seconds: Number(match[1]), mb: Number(match[2]) / 1024 };
+  const scores = JSON.parse(run.stdout.toString());
+  return { seconds: Number(match[1]), mb: Number(match[2]) / 1024, scores };
 }
 
 const rows = [];
 for (const m of minutes) {
   const frames = Math.round(m * 60 * FPS);
   const take = await makeTake(frames);
-  const row = { minutes: m, frames, native: measure(native, ['segment', take]) };
-  if (withNode) row.node = measure('node', [join(repo, 'bin/motionseg.mjs'), 'segment', take]);
-  rmSync(take);
+  const evalArgs = ['eval', take.file, '--labels', take.labels];
+  const row = { minutes: m, frames, native: measure(native, evalArgs) };
+  if (withNode) row.node = measure('node', [join(repo, 'bin/motionseg.mjs'), ...evalArgs]);
+  // Native and WebAssembly give the same segmentation; a difference is a bug, and shown.
+  if (row.node?.scores && row.native.scores && JSON.stringify(row.node.scores.cuts) !== JSON.stringify(row.native.scores.cuts))
+    row.node.error = 'cuts differ from native';
+  rmSync(take.file);
+  rmSync(take.labels);
   rows.push(row);
-  console.error(`scale: ${m} min: ${JSON.stringify(row)}`);
+  console.error(`scale: ${m} min: ${JSON.stringify({ ...row, native: { ...row.native, scores: undefined } })}`);
 }
 rmSync(work, { recursive: true, force: true });
 
 const cell = (r, key) => (r.error ? `fails: ${r.error.slice(0, 60)}` : key === 'seconds' ? r.seconds.toFixed(1) : Math.round(r.mb));
 const perMinute = (r, m) => (r.error ? '–' : (r.seconds / m).toFixed(2));
+const quality = (r) => {
+  if (r.error) return '– | – |';
+  const s = r.scores;
+  return `${s.accuracy.toFixed(3)} / ${s.precision.toFixed(3)} / ${s.recall.toFixed(3)} | ${s.k}/${s.k_true} |`;
+};
 const lines = [
-  '| minutes | frames | native s | native MB | native s per minute |' + (withNode ? ' Node s | Node MB | Node / native |' : ''),
-  '|---:|---:|---:|---:|---:|' + (withNode ? '---:|---:|---:|' : ''),
+  '| minutes | frames | native s | native MB | native s per minute | accuracy / precision / recall | k |' +
+    (withNode ? ' Node s | Node MB | Node / native |' : ''),
+  '|---:|---:|---:|---:|---:|---:|---:|' + (withNode ? '---:|---:|---:|' : ''),
   ...rows.map(
     (r) =>
-      `| ${r.minutes} | ${r.frames} | ${cell(r.native, 'seconds')} | ${cell(r.native, 'mb')} | ${perMinute(r.native, r.minutes)} |` +
+      `| ${r.minutes} | ${r.frames} | ${cell(r.native, 'seconds')} | ${cell(r.native, 'mb')} | ${perMinute(r.native, r.minutes)} | ${quality(r.native)}` +
       (withNode
         ? ` ${cell(r.node, 'seconds')} | ${cell(r.node, 'mb')} | ${r.node.error || r.native.error ? '–' : (r.node.seconds / r.native.seconds).toFixed(2) + '×'} |`
         : ''),
@@ -105,12 +126,13 @@ writeFileSync(
   `# Time and memory against the length of the take
 
 Generated by \`npm run bench:scale\` (scripts/bench-scale.mjs) on ${new Date().toISOString().slice(0, 10)}; never edited by hand.
-\`segment\` with the default parameters on synthetic takes at 120 fps (5-minute takes of seeds 1, 2, ...
-joined; each seam a splice), one run each, wall-clock seconds and peak resident memory under GNU time;
-Node is bin/motionseg.mjs, the same CLI in WebAssembly (its memory includes Node's own). The time per
-minute is not constant: ACA's sweep is quadratic in the reduced frames, and past 8,000 blocks the timing
-reduction keeps fewer frames per second (docs/pipeline.md), so a long take is segmented more coarsely.
-Linear time at full resolution (ACA over overlapping windows) is open (#19).
+\`eval\` (segment, then score against the joined labels) with the default parameters on synthetic takes
+at 120 fps (5-minute takes of seeds 1, 2, ... joined; each seam a splice), one run each, wall-clock
+seconds and peak resident memory under GNU time; Node is bin/motionseg.mjs, the same CLI in
+WebAssembly (its memory includes Node's own; its cuts are checked equal to native's). Every length
+keeps 30 reduced frames per second; past 2,000 reduced frames (about 70 s) ACA's centres are sampled
+(docs/pipeline.md, stage 7), so an iteration costs the same per minute at any length. What still
+varies per minute is the number of ACA iterations (3 to 6 here) and the 1-minute take's exact ACA.
 
 ${table}
 `,

@@ -95,9 +95,9 @@ const std::vector<ParameterInfo>& parameterInfo() {
       {"nmax", "n_max", "Longest ACA segment, in reduced frames (paper: 60).",
        "Behaviours longer than this are cut into several segments of the same cluster.", 1, 1000, false, true, 1, true,
        60, &P::nmax, nullptr},
-      {"downsample", "Downsample", "Keep every n-th frame; 0 = chosen from the fps and length.",
+      {"downsample", "Downsample", "Keep every n-th frame; 0 = chosen from the fps.",
        "Timing reduction, step 1: keep every n-th frame before merging near-identical ones (automatic: about 30 a "
-       "second, at most 8,000 blocks).",
+       "second).",
        0, 1000, false, true, 1, true, kNone, &P::downsample, nullptr},
       {"merge", "Merge threshold", "Merge near-identical frames: −1 auto, 0 off.",
        "Timing reduction, step 2: consecutive frames closer than this (feature units) become one reduced frame.",

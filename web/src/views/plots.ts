@@ -230,7 +230,11 @@ export class TeachingPlots {
     const centres = this.decisionOrder.map((r) => (isCentre.has(r) ? t.delta[r] : null));
     const opts: uPlot.Options = {
       ...this.size(this.els.decision),
-      title: `Decision graph: ${isCentre.size} centres, ${n} frames`,
+      // A long take's graph is drawn over every s-th reduced frame (pipeline.cpp kDecisionPoints).
+      title:
+        n < t.reducedStart.length
+          ? `Decision graph: ${isCentre.size} centres, ${n} points (one per ${Math.round(t.reducedStart.length / n)} of ${t.reducedStart.length} frames)`
+          : `Decision graph: ${isCentre.size} centres, ${n} frames`,
       legend: { show: false },
       cursor: { x: false, y: false, points: { show: false }, drag: { x: false, y: false } },
       scales: { x: { time: false, range: [0, 1.02] }, y: { range: [0, 1.05] } },
