@@ -255,6 +255,19 @@ void FrameDistances::euclidean(int i, int first, int last, double* out) const {
   for (int j = 0; j < last - first; ++j) out[j] = std::sqrt(out[j]);
 }
 
+void FrameDistances::euclideanFrom(const FrameDistances& from, int i, double* out) const {
+  std::fill(out, out + frames_, 0.0);
+  for (int r = 0; r < rows_; ++r) {
+    const double a = from.byFeature_[std::size_t(r) * from.frames_ + i];
+    const double* b = byFeature_.data() + std::size_t(r) * frames_;
+    for (int j = 0; j < frames_; ++j) {
+      const double diff = a - b[j];
+      out[j] += diff * diff;
+    }
+  }
+  for (int j = 0; j < frames_; ++j) out[j] = std::sqrt(out[j]);
+}
+
 double frameDistance(const Eigen::MatrixXd& features, int i, int j) {
   double sum = 0;
   const double* a = features.col(i).data();

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string_view>
 
 #include "motionseg/error.h"
@@ -47,6 +48,7 @@ constexpr double kLinkRatio = 2.5;
 constexpr double kBandwidthFraction = 0.02;
 // Rows sampled for that mean, which bounds its cost on long sequences at O(rows * n).
 constexpr int kBandwidthRows = 800;
+constexpr int kBandwidthColumns = 8000;
 constexpr int kSimilarityGrid = 256;
 // Most points of the whole take's decision graph (about 100 s at 30 reduced frames per
 // second): CFSFDP's cost is quadratic in them, and a longer take's segmentation comes from its
@@ -77,15 +79,28 @@ double millisecondsSince(Clock::time_point t) {
 double kernelBandwidth(const Eigen::MatrixXd& features) {
   const int n = int(features.cols());
   if (n < 2) return 1;
-  const int m = std::max(1, int(std::ceil(kBandwidthFraction * (n - 1))));
-  const int stride = std::max(1, (n + kBandwidthRows - 1) / kBandwidthRows);
-  const FrameDistances distances(features);
-  std::vector<double> row(n - 1);  // frame i's distances to every other frame, in frame order
+  // Rows and columns sampled evenly on a long take: every frame is a column up to
+  // kBandwidthColumns, so the cost is O(rows * min(n, columns)).
+  const int rowStride = std::max(1, (n + kBandwidthRows - 1) / kBandwidthRows);
+  const int columnStride = std::max(1, (n + kBandwidthColumns - 1) / kBandwidthColumns);
+  std::vector<int> columns;
+  for (int j = 0; j < n; j += columnStride) columns.push_back(j);
+  const int others = int(columns.size()) - 1;  // each row's own frame left out
+  const int m = std::max(1, int(std::ceil(kBandwidthFraction * others)));
+  const FrameDistances distances(features, columns);
+  const FrameDistances rowsFrom(features);
+  std::vector<double> row(columnStride == 1 ? n - 1 : columns.size());
   double sum = 0;
   int rows = 0;
-  for (int i = 0; i < n; i += stride) {
-    distances.euclidean(i, 0, i, row.data());
-    distances.euclidean(i, i + 1, n, row.data() + i);
+  for (int i = 0; i < n; i += rowStride) {
+    if (columnStride == 1) {
+      // Frame i's distances to every other frame, in frame order.
+      distances.euclidean(i, 0, i, row.data());
+      distances.euclidean(i, i + 1, n, row.data() + i);
+    } else {
+      distances.euclideanFrom(rowsFrom, i, row.data());
+      if (i % columnStride == 0) row[i / columnStride] = std::numeric_limits<double>::infinity();  // itself
+    }
     std::nth_element(row.begin(), row.begin() + (m - 1), row.end());
     double s = 0;
     for (int k = 0; k < m; ++k) s += row[k];

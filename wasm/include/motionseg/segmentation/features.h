@@ -118,6 +118,8 @@ class FrameDistances {
   void squared(int i, int first, int last, double* out) const;
   // out[j - first] = |x_i - x_j| for j in [first, last).
   void euclidean(int i, int first, int last, double* out) const;
+  // out[j] = |y_i - x_j| for every frame j here, y_i being frame i of `from` (same rows).
+  void euclideanFrom(const FrameDistances& from, int i, double* out) const;
 
  private:
   int frames_ = 0, rows_ = 0;
