@@ -1,14 +1,14 @@
 // Aligned Cluster Analysis (paper Section 7.3-7.4); the model and the guarantees are stated in
-// aca.h. This file is about doing the dynamic programme in O(n^2 nmax) time and O(n nmax)
-// memory.
+// aca.h. This file is about doing the dynamic programme in O(n m nmax) time and O(m nmax)
+// memory, m being the frames of the centres' members (all n frames, or a sample of segments).
 //
 // The DP sweeps the end frame v of the last segment. For a candidate segment [s, v) it needs
-// tau([s,v), S_j) for every segment S_j of the current segmentation. The DTAK table of
-// [s, v) against S_j is the table of [s, v-1) against S_j plus one row (the row of frame
-// v-1), so for each live start s one row per S_j is kept. The current segments are
-// contiguous and cover [0, n), so "one row per S_j" is one buffer over all n frames, in
-// which the recursion restarts at each segment's first frame. The buffers of the nmax live
-// starts are updated together, many starts per SIMD instruction (see advanceTables).
+// tau([s,v), S_j) for every member S_j of the centres. The DTAK table of [s, v) against S_j
+// is the table of [s, v-1) against S_j plus one row (the row of frame v-1), so for each live
+// start s one row per S_j is kept. The members' frames are laid end to end, so "one row per
+// S_j" is one buffer over all m of them, in which the recursion restarts at each member's
+// first frame. The buffers of the nmax live starts are updated together, many starts per SIMD
+// instruction (see advanceTables).
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -54,10 +54,13 @@ constexpr int kSimilarityGrid = 256;
 // second): CFSFDP's cost is quadratic in them, and a longer take's segmentation comes from its
 // windows anyway.
 constexpr int kDecisionPoints = 3000;
-// ACA's centres are the means of at most this many reduced frames of member segments
-// (centreSample, aca.h), about 70 s at 30 per second: every segment of a shorter take (the
-// paper's exact ACA, every sequence of the bench), and a sample spread through a longer one, so
-// an iteration's cost grows with the take's length, not its square.
+// Takes of up to kExactAcaFrames reduced frames (about 3.3 minutes at 30 per second; the whole
+// kernel then takes at most 144 MB) get the paper's exact ACA, every segment a member of its
+// cluster's centre, as every sequence of the bench does. Longer ones get centres that are the
+// means of about kCentreFrames reduced frames of members spread through the take (centreSample,
+// aca.h), so that an iteration's cost grows with the take's length, not its square. Measured
+// against exact centres: docs/pipeline.md, stage 7.
+constexpr int kExactAcaFrames = 6000;
 constexpr int kCentreFrames = 2000;
 // Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
 // cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
@@ -414,7 +417,7 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   const double sigma = kernelBandwidth(p.red.features) * params.bandwidthScale;
   // A take short enough for exact centres gets the whole kernel; a longer one, whose sweeps
   // read only the band and the sample's columns, computes them when asked (O(n) memory).
-  const bool exact = n <= kCentreFrames;
+  const bool exact = n <= kExactAcaFrames;
   const FrameKernel kernel =
       exact ? gaussianKernel(p.red.features, sigma) : onDemandGaussianKernel(p.red.features, sigma);
   report("aca", 0.05);
@@ -422,7 +425,7 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   options.nmax = params.nmax;
   options.maxIterations = params.maxIterations;
   options.boundaries = p.reducedSplices;
-  options.centreFrames = kCentreFrames;
+  options.centreFrames = exact ? 0 : kCentreFrames;
   const AcaResult aca =
       alignedClusterAnalysis(kernel, p.red.weight, initial, options, [&](double f) { report("aca", 0.05 + 0.95 * f); });
   result.energy = aca.energy;

@@ -16,7 +16,9 @@
 // stops there: J never rises. Stops also when the segmentation no longer changes, when J stops
 // falling (by more than tolerance * |J|), or after maxIterations; returns the last kept
 // (lowest-energy) segmentation.
-// Cost per iteration O(n^2 * nmax) time, O(n * nmax) memory besides the kernel.
+// Cost per iteration O(n * m * nmax) time for m frames of centre members (m = n with every
+// segment a member; about AcaOptions::centreFrames when sampled), O((n + m) * nmax) memory
+// besides the kernel.
 #pragma once
 #include <functional>
 #include <vector>

@@ -32,7 +32,7 @@ struct TimingReduction {
 
 // step = max(1, round(fps / 30)): about 30 samples per second, enough for human motion, at
 // any length of take (the stages after it are linear in the length: ACA's centres are sampled
-// past 2,000 reduced frames, aca.h centreSample).
+// past 6,000 reduced frames, aca.h centreSample).
 int automaticDownsample(double fps);
 
 // The automatic merge threshold: a quarter of the median distance between consecutive
