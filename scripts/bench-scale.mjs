@@ -96,7 +96,8 @@ for (const m of minutes) {
   rmSync(take.file);
   rmSync(take.labels);
   rows.push(row);
-  console.error(`scale: ${m} min: ${JSON.stringify({ ...row, native: { ...row.native, scores: undefined } })}`);
+  const brief = (r) => r && { ...r, scores: r.scores && { accuracy: r.scores.accuracy, k: r.scores.k } };
+  console.error(`scale: ${m} min: ${JSON.stringify({ ...row, native: brief(row.native), node: brief(row.node) })}`);
 }
 rmSync(work, { recursive: true, force: true });
 

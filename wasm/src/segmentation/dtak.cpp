@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -58,19 +60,46 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
   return kernel;
 }
 
+// exp(x) in float for x in [-87, 0] (a normal result), branch-free so that loops over it
+// vectorise: fixedExpNormal's method (fixed_order_math.h) at float's width, the Taylor series to
+// r^7/7! (the next term is below 6e-9 of the sum, a tenth of a float's unit). The kernel on
+// demand is float anyway, and in WebAssembly a float lane is twice as wide as a double's.
+inline float fixedExpFloat(float x) {
+  constexpr float kInverseLn2 = 1.44269504f;
+  constexpr float kLn2Hi = 0.693145751953125f;   // 16 significant bits: k * kLn2Hi is exact
+  constexpr float kLn2Lo = 1.42860677e-06f;      // ln 2 - kLn2Hi
+  constexpr float kRoundingShift = 12582912.0f;  // 1.5 * 2^23
+  const float shifted = x * kInverseLn2 + kRoundingShift;
+  const float k = shifted - kRoundingShift;  // nearest integer to x / ln2
+  const float r = (x - k * kLn2Hi) - k * kLn2Lo;
+  float series = 1.0f / 5040;
+  series = 1.0f / 720 + r * series;
+  series = 1.0f / 120 + r * series;
+  series = 1.0f / 24 + r * series;
+  series = 1.0f / 6 + r * series;
+  series = 0.5f + r * series;
+  series = 1.0f + r * series;
+  series = 1.0f + r * series;
+  std::uint32_t bits;
+  std::memcpy(&bits, &shifted, sizeof bits);
+  const std::uint32_t powerBits = (bits + 127) << 23;  // exponent field k + 127, mantissa 0
+  float power;
+  std::memcpy(&power, &powerBits, sizeof power);
+  return series * power;
+}
+
 // out[t * columns + j] = k(y_t, x_j) for `count` frames y_t (points[t * rows + r] is feature r of
-// y_t) and `columns` frames x_j (features[r * stride + j]): the squared distances in float,
-// features summed in order 0..d-1 in a register per 8 frames x_j, then the exp in double as
-// gaussianKernel's (through work, `columns` doubles, so that each loop has one type and
-// vectorises). The columns are taken in blocks whose features stay in L1 while every y_t
-// passes over them. Exact IEEE operations only (contraction is off), so the AVX2 clone, the
-// baseline and WebAssembly give the same bits.
+// y_t) and `columns` frames x_j (features[r * stride + j]), all in float: the squared distances,
+// features summed in order 0..d-1 in a register per 8 frames x_j, then fixedExpFloat. The
+// columns are taken in blocks whose features stay in L1 while every y_t passes over them. Exact
+// IEEE operations only (contraction is off), so the AVX2 clone, the baseline and WebAssembly
+// give the same bits.
 typedef float EightFloats __attribute__((vector_size(32), aligned(alignof(float))));
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void gaussianRows(const float* points, int count, const float* features, std::size_t stride, int rows, int columns,
-                  double scale, float* out, double* work) {
+                  float scale, float* out) {
   constexpr int kBlock = 128;
   for (int first = 0; first < columns; first += kBlock) {
     const int last = std::min(columns, first + kBlock);
@@ -100,8 +129,8 @@ void gaussianRows(const float* points, int count, const float* features, std::si
   }
   for (int t = 0; t < count; ++t) {
     float* row = out + std::size_t(t) * columns;
-    for (int j = 0; j < columns; ++j) work[j] = double(row[j]);
-    gaussianOfSquared(work, columns, scale, row);
+    for (int j = 0; j < columns; ++j) row[j] = std::max(row[j] * scale, -87.0f);
+    for (int j = 0; j < columns; ++j) row[j] = fixedExpFloat(row[j]);
   }
 }
 
@@ -123,14 +152,12 @@ class FloatFrames {
   }
   // out[t * count + j] = k(y_t, x_{first + j}) for j < count, y_t being frame i + t of `from`,
   // t < rows.
-  void kernelRows(const FloatFrames& from, int i, int points, int first, int count, double scale, float* out,
-                  std::vector<double>& work) const {
+  void kernelRows(const FloatFrames& from, int i, int points, int first, int count, float scale, float* out) const {
     std::vector<float> point(std::size_t(points) * rows_);
     for (int t = 0; t < points; ++t)
       for (int r = 0; r < rows_; ++r)
         point[std::size_t(t) * rows_ + r] = from.values_[std::size_t(r) * from.frames_ + i + t];
-    work.resize(count);
-    gaussianRows(point.data(), points, values_.data() + first, frames_, rows_, count, scale, out, work.data());
+    gaussianRows(point.data(), points, values_.data() + first, frames_, rows_, count, scale, out);
   }
 
  private:
@@ -140,7 +167,7 @@ class FloatFrames {
 
 struct FrameKernel::OnDemand {
   FloatFrames all;  // every reduced frame
-  double scale;     // -1 / (2 sigma^2)
+  float scale;      // -1 / (2 sigma^2)
 };
 
 FrameKernel onDemandGaussianKernel(const Eigen::MatrixXd& features, double sigma) {
@@ -149,7 +176,7 @@ FrameKernel onDemandGaussianKernel(const Eigen::MatrixXd& features, double sigma
   kernel.n = int(features.cols());
   if (kernel.n > 0)
     kernel.lazy = std::make_shared<const FrameKernel::OnDemand>(
-        FrameKernel::OnDemand{FloatFrames(features), -1.0 / (2.0 * sigma * sigma)});
+        FrameKernel::OnDemand{FloatFrames(features), float(-1.0 / (2.0 * sigma * sigma))});
   return kernel;
 }
 
@@ -162,8 +189,7 @@ float FrameKernel::operator()(int i, int j) const {
 const float* FrameKernel::row(int x, int first, int last, std::vector<float>& scratch) const {
   if (!lazy) return &values[std::size_t(x) * n + first];
   scratch.resize(last - first);
-  std::vector<double> work;
-  lazy->all.kernelRows(lazy->all, x, 1, first, last - first, lazy->scale, scratch.data(), work);
+  lazy->all.kernelRows(lazy->all, x, 1, first, last - first, lazy->scale, scratch.data());
   if (x >= first && x < last) scratch[x - first] = 1.0f;
   return scratch.data();
 }
@@ -186,7 +212,7 @@ void KernelColumns::rows(int x, int count, float* out) const {
     }
     return;
   }
-  chosen_->frames.kernelRows(kernel_.lazy->all, x, count, 0, columns, kernel_.lazy->scale, out, work_);
+  chosen_->frames.kernelRows(kernel_.lazy->all, x, count, 0, columns, kernel_.lazy->scale, out);
   for (int t = 0; t < count; ++t)
     for (int j = 0; j < columns; ++j)
       if (frames_[j] == x + t) out[std::size_t(t) * columns + j] = 1.0f;

@@ -43,7 +43,6 @@ class KernelColumns {
   const FrameKernel& kernel_;
   std::vector<int> frames_;
   std::shared_ptr<const Chosen> chosen_;  // the frames' features, when computed on demand
-  mutable std::vector<double> work_;
 };
 
 // features: one column per reduced frame. sigma: the Gaussian bandwidth in feature units
@@ -54,8 +53,8 @@ class KernelColumns {
 FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma);
 
 // The same kernel kept as the features (O(n d) memory, no frame limit), each value computed
-// when asked, in O(d): the distances are summed in float (twice the SIMD width; the values
-// agree with gaussianKernel's to ~1e-6), the same bits natively and in WebAssembly. Same
+// when asked, in O(d), all in float (twice the SIMD width of double; the values agree with
+// gaussianKernel's to ~1e-6), the same bits natively and in WebAssembly. Same
 // invalid_argument cases.
 FrameKernel onDemandGaussianKernel(const Eigen::MatrixXd& features, double sigma);
 
