@@ -57,6 +57,21 @@ TEST(FixedExp, AgreesWithTheCLibraryToAFewUnitsInTheLastPlace) {
   EXPECT_NEAR(fixedExp(-744.0), std::exp(-744.0), 1e-323);  // subnormal results
 }
 
+TEST(FixedExpFloat, AgreesWithTheCLibraryToAFewUnitsInTheLastPlace) {
+  // The frame kernel's range: exp(-d^2 / (2 sigma^2)) clamped at -87.
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<float> argument(-87.0f, 0.0f);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const float x = i < 1000 ? -0.001f * float(i) : argument(random);  // near 0 too
+    const double expected = std::exp(double(x));
+    worst = std::max(worst, std::abs(fixedExpFloat(x) - expected) / expected / std::numeric_limits<float>::epsilon());
+  }
+  EXPECT_LT(worst, 4.0) << "units in the last place";
+  EXPECT_EQ(fixedExpFloat(0.0f), 1.0f);
+  EXPECT_GT(fixedExpFloat(-87.0f), 0.0f);
+}
+
 TEST(FixedLog, AgreesWithTheCLibraryToAFewUnitsInTheLastPlace) {
   std::mt19937_64 random(6);
   std::uniform_real_distribution<double> exponent(-300, 300);

@@ -138,6 +138,34 @@ inline double fixedExpNormal(double x) {
   return series * power;
 }
 
+// exp(x) in float for x in [-87, 0] (a normal result), branch-free so that loops over it
+// vectorise: fixedExpNormal's method at float's width, the Taylor series to r^7/7! (the next term
+// is below 6e-9 of the sum, a tenth of a float's unit). For the frame kernel on demand (dtak.cpp),
+// which is float anyway: in WebAssembly a float lane is twice as wide as a double's.
+inline float fixedExpFloat(float x) {
+  constexpr float kInverseLn2 = 1.44269504f;
+  constexpr float kLn2Hi = 0.693145751953125f;   // 16 significant bits: k * kLn2Hi is exact
+  constexpr float kLn2Lo = 1.42860677e-06f;      // ln 2 - kLn2Hi
+  constexpr float kRoundingShift = 12582912.0f;  // 1.5 * 2^23
+  const float shifted = x * kInverseLn2 + kRoundingShift;
+  const float k = shifted - kRoundingShift;  // nearest integer to x / ln2
+  const float r = (x - k * kLn2Hi) - k * kLn2Lo;
+  float series = 1.0f / 5040;
+  series = 1.0f / 720 + r * series;
+  series = 1.0f / 120 + r * series;
+  series = 1.0f / 24 + r * series;
+  series = 1.0f / 6 + r * series;
+  series = 0.5f + r * series;
+  series = 1.0f + r * series;
+  series = 1.0f + r * series;
+  std::uint32_t bits;
+  std::memcpy(&bits, &shifted, sizeof bits);
+  const std::uint32_t powerBits = (bits + 127) << 23;  // exponent field k + 127, mantissa 0
+  float power;
+  std::memcpy(&power, &powerBits, sizeof power);
+  return series * power;
+}
+
 // std::exp(x) for any x: fixedExpNormal where the result is normal, else 0, a subnormal (by
 // exact scaling), infinity or NaN.
 inline double fixedExp(double x) {

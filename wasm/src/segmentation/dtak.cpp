@@ -60,36 +60,8 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
   return kernel;
 }
 
-// exp(x) in float for x in [-87, 0] (a normal result), branch-free so that loops over it
-// vectorise: fixedExpNormal's method (fixed_order_math.h) at float's width, the Taylor series to
-// r^7/7! (the next term is below 6e-9 of the sum, a tenth of a float's unit). The kernel on
-// demand is float anyway, and in WebAssembly a float lane is twice as wide as a double's.
-inline float fixedExpFloat(float x) {
-  constexpr float kInverseLn2 = 1.44269504f;
-  constexpr float kLn2Hi = 0.693145751953125f;   // 16 significant bits: k * kLn2Hi is exact
-  constexpr float kLn2Lo = 1.42860677e-06f;      // ln 2 - kLn2Hi
-  constexpr float kRoundingShift = 12582912.0f;  // 1.5 * 2^23
-  const float shifted = x * kInverseLn2 + kRoundingShift;
-  const float k = shifted - kRoundingShift;  // nearest integer to x / ln2
-  const float r = (x - k * kLn2Hi) - k * kLn2Lo;
-  float series = 1.0f / 5040;
-  series = 1.0f / 720 + r * series;
-  series = 1.0f / 120 + r * series;
-  series = 1.0f / 24 + r * series;
-  series = 1.0f / 6 + r * series;
-  series = 0.5f + r * series;
-  series = 1.0f + r * series;
-  series = 1.0f + r * series;
-  std::uint32_t bits;
-  std::memcpy(&bits, &shifted, sizeof bits);
-  const std::uint32_t powerBits = (bits + 127) << 23;  // exponent field k + 127, mantissa 0
-  float power;
-  std::memcpy(&power, &powerBits, sizeof power);
-  return series * power;
-}
-
-// out[t * columns + j] = k(y_t, x_j) for `count` frames y_t (points[t * rows + r] is feature r of
-// y_t) and `columns` frames x_j (features[r * stride + j]), all in float: the squared distances,
+// out[t * columns + j] = k(y_t, x_j) for `count` frames y_t (points[r * pointStride + t] is
+// feature r of y_t) and `columns` frames x_j (features[r * stride + j]), all in float: the squared distances,
 // features summed in order 0..d-1 in a register per 8 frames x_j, then fixedExpFloat. The
 // columns are taken in blocks whose features stay in L1 while every y_t passes over them. Exact
 // IEEE operations only (contraction is off), so the AVX2 clone, the baseline and WebAssembly
@@ -98,13 +70,13 @@ typedef float EightFloats __attribute__((vector_size(32), aligned(alignof(float)
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void gaussianRows(const float* points, int count, const float* features, std::size_t stride, int rows, int columns,
-                  float scale, float* out) {
+void gaussianRows(const float* points, std::size_t pointStride, int count, const float* features, std::size_t stride,
+                  int rows, int columns, float scale, float* out) {
   constexpr int kBlock = 128;
   for (int first = 0; first < columns; first += kBlock) {
     const int last = std::min(columns, first + kBlock);
     for (int t = 0; t < count; ++t) {
-      const float* a = points + std::size_t(t) * rows;
+      const float* a = points + t;  // feature r at a[r * pointStride]
       float* sum = out + std::size_t(t) * columns;
       int j = first;
       for (; j + 8 <= last; j += 8) {
@@ -112,7 +84,7 @@ void gaussianRows(const float* points, int count, const float* features, std::si
         for (int r = 0; r < rows; ++r) {
           EightFloats b;
           __builtin_memcpy(&b, features + std::size_t(r) * stride + j, sizeof b);
-          const EightFloats diff = a[r] - b;
+          const EightFloats diff = a[r * pointStride] - b;
           total += diff * diff;
         }
         __builtin_memcpy(sum + j, &total, sizeof total);
@@ -120,7 +92,7 @@ void gaussianRows(const float* points, int count, const float* features, std::si
       for (; j < last; ++j) {
         float total = 0;
         for (int r = 0; r < rows; ++r) {
-          const float diff = a[r] - features[std::size_t(r) * stride + j];
+          const float diff = a[r * pointStride] - features[std::size_t(r) * stride + j];
           total += diff * diff;
         }
         sum[j] = total;
@@ -130,7 +102,7 @@ void gaussianRows(const float* points, int count, const float* features, std::si
   for (int t = 0; t < count; ++t) {
     float* row = out + std::size_t(t) * columns;
     for (int j = 0; j < columns; ++j) row[j] = std::max(row[j] * scale, -87.0f);
-    for (int j = 0; j < columns; ++j) row[j] = fixedExpFloat(row[j]);
+    for (int j = 0; j < columns; ++j) row[j] = detail::fixedExpFloat(row[j]);
   }
 }
 
@@ -151,13 +123,10 @@ class FloatFrames {
         values_[std::size_t(r) * frames_ + j] = all.values_[std::size_t(r) * all.frames_ + frames[j]];
   }
   // out[t * count + j] = k(y_t, x_{first + j}) for j < count, y_t being frame i + t of `from`,
-  // t < rows.
+  // t < points.
   void kernelRows(const FloatFrames& from, int i, int points, int first, int count, float scale, float* out) const {
-    std::vector<float> point(std::size_t(points) * rows_);
-    for (int t = 0; t < points; ++t)
-      for (int r = 0; r < rows_; ++r)
-        point[std::size_t(t) * rows_ + r] = from.values_[std::size_t(r) * from.frames_ + i + t];
-    gaussianRows(point.data(), points, values_.data() + first, frames_, rows_, count, scale, out);
+    gaussianRows(from.values_.data() + i, from.frames_, points, values_.data() + first, frames_, rows_, count, scale,
+                 out);
   }
 
  private:
