@@ -8,21 +8,11 @@
 import { readFileSync, writeFileSync, existsSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { readmeBlock as block } from './readme-block.mjs';
 
 const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const results = path.join(repo, 'bench/results');
-const readme = path.join(repo, 'README.md');
 const docs = path.join(repo, 'docs/benchmarks.md');
-
-function block(name, text) {
-  const begin = `<!-- ${name}:begin -->`;
-  const end = `<!-- ${name}:end -->`;
-  const current = readFileSync(readme, 'utf8');
-  const a = current.indexOf(begin);
-  const b = current.indexOf(end);
-  if (a < 0 || b < a) throw new Error(`README.md has no ${begin} ... ${end} block`);
-  writeFileSync(readme, current.slice(0, a + begin.length) + '\n' + text.trim() + '\n' + current.slice(b));
-}
 
 const segmentation = path.join(results, 'results.md');
 const wasm = path.join(results, 'wasm.txt');
