@@ -550,3 +550,19 @@ TEST(Pipeline, LongTakesKeepTheirResolutionAndSampleWhatIsQuadratic) {
   // 4-7 sampled centres average 0.777 and exact ones 0.785.
   EXPECT_GE(s.accuracy, 0.64);
 }
+
+TEST(Pipeline, RefusesAnNmaxTooLongForTheTakeBeforeStarting) {
+  // 100 s at every frame kept: about 10,000 reduced frames; n_max 1,000 would need 10^10 steps.
+  SynthOptions options;
+  options.frames = 12000;
+  const Motion take = synthesize(options).motion;
+  SegmentationParams params;
+  params.downsample = 1;
+  params.nmax = 1000;
+  try {
+    segmentMotion(take, params);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("n_max 1000 is too long"), std::string::npos) << e.what();
+  }
+}

@@ -144,7 +144,7 @@ inline double fixedExpNormal(double x) {
 // which is float anyway: in WebAssembly a float lane is twice as wide as a double's.
 inline float fixedExpFloat(float x) {
   constexpr float kInverseLn2 = 1.44269504f;
-  constexpr float kLn2Hi = 0.693145751953125f;   // 16 significant bits: k * kLn2Hi is exact
+  constexpr float kLn2Hi = 0.693145751953125f;   // 15 significant bits: k * kLn2Hi is exact
   constexpr float kLn2Lo = 1.42860677e-06f;      // ln 2 - kLn2Hi
   constexpr float kRoundingShift = 12582912.0f;  // 1.5 * 2^23
   const float shifted = x * kInverseLn2 + kRoundingShift;

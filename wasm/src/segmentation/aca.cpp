@@ -1,5 +1,5 @@
 // Aligned Cluster Analysis (paper Section 7.3-7.4); the model and the guarantees are stated in
-// aca.h. This file is about doing the dynamic programme in O(n m nmax) time and O(m nmax)
+// aca.h. This file is about doing the dynamic programme in O(n m nmax) time and O((n + m) nmax)
 // memory, m being the frames of the centres' members (all n frames, or a sample of segments).
 //
 // The DP sweeps the end frame v of the last segment. For a candidate segment [s, v) it needs
@@ -183,7 +183,8 @@ std::vector<double> selfDtakTable(const FrameKernel& kernel, const FrameWeights&
   return table;
 }
 
-// The table layout and the hot loop of ACA (n * lanes cells per end frame).
+// The table layout and the hot loop of ACA (positions * lanes cells per end frame, a position
+// being a frame of the centres' members laid end to end).
 //
 // Cells are float32: the loop is bound by vector width, and float doubles the lanes per
 // instruction (4 per SIMD128 register, 8 per AVX2 register) and halves the table's cache
@@ -194,8 +195,9 @@ std::vector<double> selfDtakTable(const FrameKernel& kernel, const FrameWeights&
 // Float add, multiply and max are exact IEEE operations, so native and WebAssembly agree bit
 // for bit.
 //
-// Lanes (live starts) are grouped in blocks of `width`; a block's cells for all n frames are
-// contiguous, frame-major: cell (y, lane) is at ((lane / width) * n + y) * width + lane % width.
+// Lanes (live starts) are grouped in blocks of `width`; a block's cells for all positions are
+// contiguous, position-major: cell (p, lane) is at ((lane / width) * positions + p) * width +
+// lane % width.
 // advanceTables walks one block down all frames with the block's previous-frame values (the
 // "above" and "left" neighbours of the recursion) held in vector registers, so each cell costs
 // one load and one store (interleaving all lanes per frame needed a neighbours' buffer: two
@@ -231,7 +233,7 @@ inline CellVector broadcast(Cell x) { return broadcastLanes(x, std::make_index_s
 // std::max per lane: b when a < b, else a (the same operand on ties and NaNs as std::max).
 inline CellVector maxCells(CellVector a, CellVector b) { return a < b ? b : a; }
 
-// Per reduced frame y, the three increments of the recursion for the row of frame x
+// Per position p (member frame y), the three increments of the recursion for the row of frame x
 // (weights a = w[x], b = w[y], kernel value k): from above a*k, diagonal (a+b)*k, from the
 // left b*k. Computed once per end frame instead of once per block. Three arrays rather than
 // one array of triples: GCC merges adjacent scalar loads of a struct into one short vector
@@ -245,15 +247,15 @@ struct Steps {
 // One block width's worth of advanceTables (Vectors vectors per block), inlined into each
 // clone of advanceTables so that every clone gets its own instruction set's code.
 template <int Vectors>
-__attribute__((always_inline)) inline void advanceBlocks(Cell* table, int blocks, int n, const Segment* centres, int m,
-                                                         Steps steps, const Cell* corner) {
+__attribute__((always_inline)) inline void advanceBlocks(Cell* table, int blocks, int positions, const Segment* members,
+                                                         int m, Steps steps, const Cell* corner) {
   constexpr int width = Vectors * kPerVector;
   for (int block = 0; block < blocks; ++block) {
-    Cell* column = table + std::size_t(block) * std::size_t(n) * width;
+    Cell* column = table + std::size_t(block) * std::size_t(positions) * width;
     CellVector seed[Vectors];
     for (int i = 0; i < Vectors; ++i) seed[i] = loadCells(corner + block * width + kPerVector * i);
     for (int j = 0; j < m; ++j) {
-      const int first = centres[j].start, end = centres[j].end;
+      const int first = members[j].start, end = members[j].end;  // positions
       Cell* cell = column + std::size_t(first) * width;
       CellVector above[Vectors], left[Vectors];
       {
@@ -294,20 +296,20 @@ int vectorsPerBlock(int lanes) {
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void advanceTables(Cell* table, int vectors, int blocks, int n, const Segment* centres, int m, Steps steps,
+void advanceTables(Cell* table, int vectors, int blocks, int positions, const Segment* members, int m, Steps steps,
                    const Cell* corner) {
   switch (vectors) {
     case 1:
-      advanceBlocks<1>(table, blocks, n, centres, m, steps, corner);
+      advanceBlocks<1>(table, blocks, positions, members, m, steps, corner);
       break;
     case 2:
-      advanceBlocks<2>(table, blocks, n, centres, m, steps, corner);
+      advanceBlocks<2>(table, blocks, positions, members, m, steps, corner);
       break;
     case 4:
-      advanceBlocks<4>(table, blocks, n, centres, m, steps, corner);
+      advanceBlocks<4>(table, blocks, positions, members, m, steps, corner);
       break;
     default:
-      advanceBlocks<kVectors>(table, blocks, n, centres, m, steps, corner);
+      advanceBlocks<kVectors>(table, blocks, positions, members, m, steps, corner);
       break;
   }
 }

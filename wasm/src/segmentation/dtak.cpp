@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -39,7 +37,7 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
   if (features.cols() > kMaxKernelFrames)
     throw InputError("motion", 0,
                      "too many reduced frames for the frame kernel: " + std::to_string(features.cols()) + " (at most " +
-                         std::to_string(kMaxKernelFrames) + "); increase --downsample");
+                         std::to_string(kMaxKernelFrames) + ")");
   FrameKernel kernel;
   kernel.n = int(features.cols());
   const int n = kernel.n;
@@ -63,7 +61,8 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
 // out[t * columns + j] = k(y_t, x_j) for `count` frames y_t (points[r * pointStride + t] is
 // feature r of y_t) and `columns` frames x_j (features[r * stride + j]), all in float: the squared distances,
 // features summed in order 0..d-1 in a register per 8 frames x_j, then fixedExpFloat. The
-// columns are taken in blocks whose features stay in L1 while every y_t passes over them. Exact
+// columns are taken in blocks whose features stay in L1 while every y_t passes over them. A frame
+// against itself gives exactly 1 (a squared distance of 0, fixedExpFloat(-0) = 1). Exact
 // IEEE operations only (contraction is off), so the AVX2 clone, the baseline and WebAssembly
 // give the same bits.
 typedef float EightFloats __attribute__((vector_size(32), aligned(alignof(float))));
@@ -151,15 +150,15 @@ FrameKernel onDemandGaussianKernel(const Eigen::MatrixXd& features, double sigma
 
 float FrameKernel::operator()(int i, int j) const {
   if (!lazy) return values[std::size_t(i) * n + j];
-  std::vector<float> scratch;
-  return *row(i, j, j + 1, scratch);
+  float value;
+  lazy->all.kernelRows(lazy->all, i, 1, j, 1, lazy->scale, &value);
+  return value;
 }
 
 const float* FrameKernel::row(int x, int first, int last, std::vector<float>& scratch) const {
   if (!lazy) return &values[std::size_t(x) * n + first];
   scratch.resize(last - first);
   lazy->all.kernelRows(lazy->all, x, 1, first, last - first, lazy->scale, scratch.data());
-  if (x >= first && x < last) scratch[x - first] = 1.0f;
   return scratch.data();
 }
 
@@ -182,9 +181,6 @@ void KernelColumns::rows(int x, int count, float* out) const {
     return;
   }
   chosen_->frames.kernelRows(kernel_.lazy->all, x, count, 0, columns, kernel_.lazy->scale, out);
-  for (int t = 0; t < count; ++t)
-    for (int j = 0; j < columns; ++j)
-      if (frames_[j] == x + t) out[std::size_t(t) * columns + j] = 1.0f;
 }
 
 double dtak(const Eigen::MatrixXd& crossKernel) {

@@ -236,18 +236,27 @@ FrameDistances::FrameDistances(const Eigen::MatrixXd& features, const std::vecto
   }
 }
 
-void FrameDistances::squared(int i, int first, int last, double* out) const {
-  const int count = last - first;
+namespace {
+// out[j] = sum over rows r of (y(r) - x_r[first + j])^2 for j < count, in row order.
+template <typename Feature>
+void squaredDistances(const std::vector<double>& byFeature, int rows, int frames, Feature y, int first, int count,
+                      double* out) {
   std::fill(out, out + count, 0.0);
-  for (int r = 0; r < rows_; ++r) {
-    const double* row = byFeature_.data() + std::size_t(r) * frames_;
-    const double a = row[i];
-    const double* b = row + first;
+  for (int r = 0; r < rows; ++r) {
+    const double a = y(r);
+    const double* b = byFeature.data() + std::size_t(r) * frames + first;
     for (int j = 0; j < count; ++j) {
       const double diff = a - b[j];
       out[j] += diff * diff;
     }
   }
+}
+}  // namespace
+
+void FrameDistances::squared(int i, int first, int last, double* out) const {
+  squaredDistances(
+      byFeature_, rows_, frames_, [&](int r) { return byFeature_[std::size_t(r) * frames_ + i]; }, first, last - first,
+      out);
 }
 
 void FrameDistances::euclidean(int i, int first, int last, double* out) const {
@@ -255,16 +264,9 @@ void FrameDistances::euclidean(int i, int first, int last, double* out) const {
   for (int j = 0; j < last - first; ++j) out[j] = std::sqrt(out[j]);
 }
 
-void FrameDistances::euclideanFrom(const FrameDistances& from, int i, double* out) const {
-  std::fill(out, out + frames_, 0.0);
-  for (int r = 0; r < rows_; ++r) {
-    const double a = from.byFeature_[std::size_t(r) * from.frames_ + i];
-    const double* b = byFeature_.data() + std::size_t(r) * frames_;
-    for (int j = 0; j < frames_; ++j) {
-      const double diff = a - b[j];
-      out[j] += diff * diff;
-    }
-  }
+void FrameDistances::euclideanFrom(const double* y, double* out) const {
+  squaredDistances(
+      byFeature_, rows_, frames_, [&](int r) { return y[r]; }, 0, frames_, out);
   for (int j = 0; j < frames_; ++j) out[j] = std::sqrt(out[j]);
 }
 

@@ -46,13 +46,16 @@ constexpr double kLinkRatio = 2.5;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
 // frames (as Zhou's ACA sets it), so it follows the data's own scale.
 constexpr double kBandwidthFraction = 0.02;
-// Rows sampled for that mean, which bounds its cost on long sequences at O(rows * n).
+// Rows sampled for that mean, and on a longer take every s-th frame as the "all frames", which
+// bounds its cost at O(rows * columns) at any length.
 constexpr int kBandwidthRows = 800;
 constexpr int kBandwidthColumns = 8000;
 constexpr int kSimilarityGrid = 256;
-// Most points of the whole take's decision graph (about 100 s at 30 reduced frames per
-// second): CFSFDP's cost is quadratic in them, and a longer take's segmentation comes from its
-// windows anyway.
+constexpr double kMaxSelfAlignmentSteps = 1e10;
+// Past kExactAcaFrames reduced frames, the whole take's decision graph is drawn over every s-th
+// of them, at most this many points: CFSFDP's cost is quadratic in them. A long take's
+// segmentation comes from its windows, unless they are left out (the paper's method) or cannot
+// make a forced k: then from this graph, its labels spread to the frames between its points.
 constexpr int kDecisionPoints = 3000;
 // Takes of up to kExactAcaFrames reduced frames (about 3.3 minutes at 30 per second; the whole
 // kernel then takes at most 144 MB) get the paper's exact ACA, every segment a member of its
@@ -82,29 +85,23 @@ double millisecondsSince(Clock::time_point t) {
 double kernelBandwidth(const Eigen::MatrixXd& features) {
   const int n = int(features.cols());
   if (n < 2) return 1;
-  // Rows and columns sampled evenly on a long take: every frame is a column up to
-  // kBandwidthColumns, so the cost is O(rows * min(n, columns)).
+  // Rows, and on a long take columns, taken evenly through the take.
   const int rowStride = std::max(1, (n + kBandwidthRows - 1) / kBandwidthRows);
   const int columnStride = std::max(1, (n + kBandwidthColumns - 1) / kBandwidthColumns);
   std::vector<int> columns;
   for (int j = 0; j < n; j += columnStride) columns.push_back(j);
-  const int others = int(columns.size()) - 1;  // each row's own frame left out
-  const int m = std::max(1, int(std::ceil(kBandwidthFraction * others)));
+  const int m = std::max(1, int(std::ceil(kBandwidthFraction * (int(columns.size()) - 1))));
   const FrameDistances distances(features, columns);
-  const FrameDistances rowsFrom(features);
-  std::vector<double> row(columnStride == 1 ? n - 1 : columns.size());
+  std::vector<double> row(columns.size());
   double sum = 0;
   int rows = 0;
   for (int i = 0; i < n; i += rowStride) {
-    if (columnStride == 1) {
-      // Frame i's distances to every other frame, in frame order.
-      distances.euclidean(i, 0, i, row.data());
-      distances.euclidean(i, i + 1, n, row.data() + i);
-    } else {
-      distances.euclideanFrom(rowsFrom, i, row.data());
-      if (i % columnStride == 0) row[i / columnStride] = std::numeric_limits<double>::infinity();  // itself
-    }
+    distances.euclideanFrom(features.col(i).data(), row.data());
+    if (i % columnStride == 0) row[i / columnStride] = std::numeric_limits<double>::infinity();  // itself
+    // The m nearest, summed smallest first: nth_element leaves them in an order that differs
+    // between standard libraries (libstdc++ natively, libc++ in WebAssembly).
     std::nth_element(row.begin(), row.begin() + (m - 1), row.end());
+    std::sort(row.begin(), row.begin() + m);
     double s = 0;
     for (int k = 0; k < m; ++k) s += row[k];
     sum += s / m;
@@ -295,7 +292,7 @@ std::vector<Segment> initialStage(const Prepared& p, const SegmentationParams& p
   // The decision graph of the whole take, which the teaching plots show in any case; on a long
   // take over every stride-th reduced frame (each standing for the frames up to the next), as
   // its cost is quadratic in the points.
-  const int stride = (n + kDecisionPoints - 1) / kDecisionPoints;
+  const int stride = n > kExactAcaFrames ? (n + kDecisionPoints - 1) / kDecisionPoints : 1;
   std::vector<int> points;
   for (int r = 0; r < n; r += stride) points.push_back(r);
   const int m = int(points.size());
@@ -416,7 +413,8 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   // within-cycle detail, which is what places a cut on the right frame.
   const double sigma = kernelBandwidth(p.red.features) * params.bandwidthScale;
   // A take short enough for exact centres gets the whole kernel; a longer one, whose sweeps
-  // read only the band and the sample's columns, computes them when asked (O(n) memory).
+  // read only the band and the sample's columns, computes them when asked (O(n d) memory for
+  // the features instead of n^2 for the values).
   const bool exact = n <= kExactAcaFrames;
   const FrameKernel kernel =
       exact ? gaussianKernel(p.red.features, sigma) : onDemandGaussianKernel(p.red.features, sigma);
@@ -461,6 +459,14 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   auto t = Clock::now();
   report("features", 0);
   const Prepared prepared = prepare(motion, params, result, report);
+  // ACA's self-alignment table takes n * n_max^2 steps and 12 * n * n_max bytes: bounded before
+  // anything long starts (a 60-minute take at the default n_max: 5 * 10^8 steps, 69 MB).
+  const double lanes = std::min(params.nmax, prepared.red.reducedCount());
+  if (double(prepared.red.reducedCount()) * lanes * lanes > kMaxSelfAlignmentSteps)
+    throw InputError(motion.messageName(), 0,
+                     "n_max " + std::to_string(params.nmax) + " is too long for " +
+                         std::to_string(prepared.red.reducedCount()) +
+                         " reduced frames (ACA would take more than 10^10 steps): lower n_max or raise the downsample");
   report("features", 1);
   result.timings.features = millisecondsSince(t);
 

@@ -12,7 +12,8 @@
 // segmentation E and labels G (each candidate segment takes its nearest centre) minimising the
 // sum of distances to those fixed centres; then the centres are recomputed. The DP cannot
 // raise J; the centre update lowers it only where DTAK's Gram matrix is positive semi-definite,
-// which DTAK does not guarantee, so an iteration that would raise J is rejected and the descent
+// which DTAK does not guarantee (and, with sampled centres, only as far as the new sample's
+// means stand for the clusters), so an iteration that would raise J is rejected and the descent
 // stops there: J never rises. Stops also when the segmentation no longer changes, when J stops
 // falling (by more than tolerance * |J|), or after maxIterations; returns the last kept
 // (lowest-energy) segmentation.
@@ -71,10 +72,11 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
                                  const std::vector<Segment>& initial, const AcaOptions& options,
                                  const std::function<void(double)>& progress = {});
 
-// The segments whose mean stands for each cluster's centre when at most `frames` reduced
-// frames may be used: all of them when they fit (or frames <= 0); else each cluster an equal
-// share of the budget, a cluster under its share giving the rest to the others, and within
-// its share members evenly spaced through the take (at least one per cluster). In time order.
+// The segments whose mean stands for each cluster's centre when about `frames` reduced frames
+// may be used: all of them when they fit (or frames <= 0); else each cluster an equal share of
+// the budget, a cluster under its share giving the rest to the others, and within its share
+// members evenly spaced through the take, at least one per cluster (so the frames kept may
+// exceed the budget by up to a segment per cluster). In time order.
 std::vector<Segment> centreSample(const std::vector<Segment>& segmentation, int frames);
 
 // J_aca (Eq. 14) of a segmentation under the kernel, centres being its own cluster means.
@@ -82,8 +84,9 @@ double acaEnergy(const FrameKernel& kernel, const std::vector<double>& weights, 
 
 // One step of the coordinate descent (Eq. 17): the segmentation and labels minimising the sum
 // of dist^2 to the FIXED centres given by `centres` (a segmentation of [0, n) whose clusters
-// define the means), over all segmentations with lengths in [nmin, nmax]. objective is that
-// minimum. Ties go to the lowest cluster id and then to the longest last segment.
+// define the means; with options.centreFrames, a sample of them as centreSample takes it), over
+// all segmentations with lengths in [nmin, nmax]. objective is that minimum. Ties go to the lowest cluster id and then
+// to the longest last segment.
 struct AcaStep {
   std::vector<Segment> segments;
   double objective = 0;

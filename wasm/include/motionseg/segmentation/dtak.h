@@ -8,8 +8,8 @@
 namespace motionseg {
 
 // Most reduced frames gaussianKernel accepts: the n x n float matrix then takes at most
-// 576 MB (12000^2 * 4 bytes), leaving room under the 1 GB budget (and wasm32's 4 GB). Longer
-// takes use onDemandGaussianKernel.
+// 576 MB (12000^2 * 4 bytes), leaving room under the 1 GB budget (and wasm32's 4 GB). The
+// pipeline builds it up to 6,000 reduced frames and uses onDemandGaussianKernel past them.
 constexpr int kMaxKernelFrames = 12000;
 
 // Gaussian similarity between reduced frames (Eq. 9), symmetric, values in [0, 1], float (to
@@ -28,7 +28,8 @@ struct FrameKernel {
 };
 
 // A fixed set of frames whose kernel values against other frames are wanted together, as ACA
-// wants them against its centres' member frames: O(frames) per row either way.
+// wants them against its centres' member frames: O(frames) per row either way. The kernel must
+// outlive it.
 class KernelColumns {
  public:
   KernelColumns(const FrameKernel& kernel, std::vector<int> frames);

@@ -105,8 +105,8 @@ std::vector<int> contextMirrorRows();
 // Euclidean distance between columns i and j: the paper's frame distance.
 double frameDistance(const Eigen::MatrixXd& features, int i, int j);
 
-// The same distances from one frame to a run of frames at once, for the O(n^2) loops (kernel,
-// bandwidth, CFSFDP). A feature-major copy lets the compiler take many frames per SIMD
+// The same distances from one frame to a run of frames at once, for the loops over pairs of
+// frames (kernel, bandwidth, CFSFDP). A feature-major copy lets the compiler take many frames per SIMD
 // instruction, while each distance still sums its features in order 0..d-1, so every value has
 // the bits of frameDistance (or of its square), natively and in WebAssembly alike.
 class FrameDistances {
@@ -118,8 +118,8 @@ class FrameDistances {
   void squared(int i, int first, int last, double* out) const;
   // out[j - first] = |x_i - x_j| for j in [first, last).
   void euclidean(int i, int first, int last, double* out) const;
-  // out[j] = |y_i - x_j| for every frame j here, y_i being frame i of `from` (same rows).
-  void euclideanFrom(const FrameDistances& from, int i, double* out) const;
+  // out[j] = |y - x_j| for every frame j here, y given by its features (as many as the rows).
+  void euclideanFrom(const double* y, double* out) const;
 
  private:
   int frames_ = 0, rows_ = 0;

@@ -16,8 +16,9 @@ struct ParameterInfo {
   const char* label;   // the studio's field label
   const char* help;    // one line
   const char* detail;  // the longer explanation
-  // The range the pipeline runs in bounded time and memory (nmax sizes an n x nmax buffer), not
-  // what is sensible: the help says that.
+  // The range the pipeline accepts, not what is sensible: the help says that. Time and memory
+  // stay bounded (nmax sizes n x nmax buffers; a take too long for its nmax is refused,
+  // pipeline.cpp kMaxSelfAlignmentSteps).
   double lo, hi;
   bool loExclusive;  // lo itself is not allowed
   bool integer;
