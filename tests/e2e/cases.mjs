@@ -849,6 +849,38 @@ cases.push(
     },
   },
   {
+    name: 'a 5-minute take is segmented in the browser at full resolution, its decision graph over every s-th frame',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      // 36,000 frames at 120 fps: about 8,000 reduced frames, past the 6,000 that ACA takes exactly.
+      const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
+      const dir = mkdtempSync(join(tmpdir(), 'motionseg-five-'));
+      let native;
+      try {
+        const bvh = join(dir, 'five.bvh');
+        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'five.csv'), '--frames', '36000'], { encoding: 'utf8' });
+        assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
+        native = JSON.parse(spawnSync(cli, ['segment', bvh], { encoding: 'utf8', maxBuffer: 1 << 26 }).stdout);
+        await page.getByTestId('file-input').setInputFiles(bvh);
+        await waitSegmented(page, 'five.bvh', 300_000);
+      } finally {
+        rmSync(dir, { recursive: true, force: true });
+      }
+      // The same segments as the native CLI (the table numbers frames from 1 or 0 alike for all).
+      const ranges = await rowRanges(page);
+      assert(ranges.length === native.segments.length, `${ranges.length} rows, native has ${native.segments.length} segments`);
+      const offset = ranges[0][0] - native.segments[0].start;
+      assert(
+        ranges.every(([start], i) => start - native.segments[i].start === offset),
+        `row starts ${ranges.map((r) => r[0])} against native ${native.segments.map((x) => x.start)}`,
+      );
+      const title = await page.locator('#plot-decision .u-title').textContent();
+      const points = /(\d+) points \(one per (\d+) of (\d+) frames\)/.exec(title);
+      assert(points && Number(points[3]) === native.reduced_frames && Number(points[3]) > 6000, `decision graph title: ${title}`);
+      assert(Number(points[1]) <= 3000, `at most 3,000 points: ${title}`);
+    },
+  },
+  {
     name: 'dragging a cut on the result tier moves it',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);
