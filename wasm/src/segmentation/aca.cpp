@@ -104,20 +104,25 @@ struct ClusterStats {
   }
 };
 
+// The distinct cluster ids of `segments`, ascending, and per segment the index of its id.
+void denseClusters(const std::vector<Segment>& segments, std::vector<int>& ids, std::vector<int>& dense) {
+  ids.clear();
+  for (const auto& segment : segments) ids.push_back(segment.cluster);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  dense.clear();
+  for (const auto& segment : segments)
+    dense.push_back(int(std::lower_bound(ids.begin(), ids.end(), segment.cluster) - ids.begin()));
+}
+
 ClusterStats clusterStats(const FrameKernel& kernel, const FrameWeights& fw, const std::vector<Segment>& segments) {
   ClusterStats stats;
-  for (const auto& segment : segments) stats.ids.push_back(segment.cluster);
-  std::sort(stats.ids.begin(), stats.ids.end());
-  stats.ids.erase(std::unique(stats.ids.begin(), stats.ids.end()), stats.ids.end());
+  denseClusters(segments, stats.ids, stats.dense);
   const int k = int(stats.ids.size());
   stats.count.assign(k, 0);
   stats.selfSum.assign(k, 0.0);
   stats.pairSum.assign(k, 0.0);
-  for (const auto& segment : segments) {
-    int c = int(std::lower_bound(stats.ids.begin(), stats.ids.end(), segment.cluster) - stats.ids.begin());
-    stats.dense.push_back(c);
-    ++stats.count[c];
-  }
+  for (int c : stats.dense) ++stats.count[c];
   std::vector<double> row;
   std::vector<float> scratch;
   const int m = int(segments.size());
@@ -575,14 +580,12 @@ std::vector<Segment> centreSample(const std::vector<Segment>& segmentation, int 
   for (const Segment& s : segmentation) total += s.end - s.start;
   if (frames <= 0 || total <= frames) return segmentation;
   // Members of each cluster, in time order, and the clusters by their frames, fewest first.
-  std::vector<int> ids;
-  for (const Segment& s : segmentation) ids.push_back(s.cluster);
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<int> ids, dense;
+  denseClusters(segmentation, ids, dense);
   std::vector<std::vector<int>> members(ids.size());
   std::vector<long long> clusterFrames(ids.size(), 0);
   for (std::size_t i = 0; i < segmentation.size(); ++i) {
-    const std::size_t c = std::lower_bound(ids.begin(), ids.end(), segmentation[i].cluster) - ids.begin();
+    const int c = dense[i];
     members[c].push_back(int(i));
     clusterFrames[c] += segmentation[i].end - segmentation[i].start;
   }
