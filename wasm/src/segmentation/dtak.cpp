@@ -59,12 +59,12 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
 }
 
 // out[t * columns + j] = k(y_t, x_j) for `count` frames y_t (points[r * pointStride + t] is
-// feature r of y_t) and `columns` frames x_j (features[r * stride + j]), all in float: the squared distances,
-// features summed in order 0..d-1 in a register per 8 frames x_j, then fixedExpFloat. The
-// columns are taken in blocks whose features stay in L1 while every y_t passes over them. A frame
-// against itself gives exactly 1 (a squared distance of 0, fixedExpFloat(-0) = 1). Exact
-// IEEE operations only (contraction is off), so the AVX2 clone, the baseline and WebAssembly
-// give the same bits.
+// feature r of y_t) and `columns` frames x_j (features[r * stride + j]), all in float: the
+// squared distances, features summed in order 0..d-1 in a register per 8 frames x_j, then
+// fixedExpFloat. The columns are taken in blocks whose features stay in L1 while every y_t
+// passes over them. A frame against itself gives exactly 1 (a squared distance of 0, and
+// fixedExpFloat(-0) = 1). Exact IEEE operations only (contraction is off), so the AVX2 clone,
+// the baseline and WebAssembly give the same bits.
 typedef float EightFloats __attribute__((vector_size(32), aligned(alignof(float))));
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
