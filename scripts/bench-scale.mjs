@@ -92,8 +92,8 @@ for (const m of minutes) {
   const row = { minutes: m, frames, native: measure(native, evalArgs) };
   if (withNode) row.node = measure('node', [join(repo, 'bin/motionseg.mjs'), ...evalArgs]);
   // Native and WebAssembly give the same segmentation; a difference is a bug, and shown.
-  if (row.node?.scores && row.native.scores && JSON.stringify(row.node.scores.cuts) !== JSON.stringify(row.native.scores.cuts))
-    row.node.error = 'cuts differ from native';
+  const cuts = (r) => JSON.stringify(r.scores.reported_cuts);
+  if (row.node?.scores && row.native.scores && cuts(row.node) !== cuts(row.native)) row.node.error = 'cuts differ from native';
   rmSync(take.file);
   rmSync(take.labels);
   rows.push(row);

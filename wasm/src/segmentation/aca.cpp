@@ -203,7 +203,7 @@ std::vector<double> selfDtakTable(const FrameKernel& kernel, const FrameWeights&
 // Lanes (live starts) are grouped in blocks of `width`; a block's cells for all positions are
 // contiguous, position-major: cell (p, lane) is at ((lane / width) * positions + p) * width +
 // lane % width.
-// advanceTables walks one block down all frames with the block's previous-frame values (the
+// advanceTables walks one block down all positions with the block's previous-frame values (the
 // "above" and "left" neighbours of the recursion) held in vector registers, so each cell costs
 // one load and one store (interleaving all lanes per frame needed a neighbours' buffer: two
 // more memory accesses per cell). The recursion along y is a chain of dependent add+max, so a

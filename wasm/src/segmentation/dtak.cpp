@@ -22,14 +22,6 @@ void checkKernelInput(const Eigen::MatrixXd& features, double sigma) {
   if (!features.allFinite()) throw std::invalid_argument("gaussianKernel: features are not finite");
 }
 
-// out[j] = float(exp(scale * squared[j])), squared overwritten. The clamp in a loop of its own
-// (GCC vectorises neither loop when they share one); below -708 the float is 0 either way
-// (exp(-104) already rounds to 0 as a float).
-__attribute__((always_inline)) inline void gaussianOfSquared(double* squared, int count, double scale, float* out) {
-  for (int j = 0; j < count; ++j) squared[j] = std::max(squared[j] * scale, -708.0);
-  for (int j = 0; j < count; ++j) out[j] = float(detail::fixedExpNormal(squared[j]));
-}
-
 }  // namespace
 
 FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
@@ -48,11 +40,14 @@ FrameKernel gaussianKernel(const Eigen::MatrixXd& features, double sigma) {
   for (int i = 0; i < n; ++i) {
     kernel.values[std::size_t(i) * n + i] = 1.0f;
     if (i + 1 == n) break;
-    // Row i to the right of the diagonal, contiguous so the exps vectorise, then mirrored.
     const int count = n - i - 1;
     distances.squared(i, i + 1, n, squared.data());
+    // Row i to the right of the diagonal, contiguous so the exps vectorise (the clamp in a loop
+    // of its own: GCC vectorises neither when they share one), then mirrored. Below -708 the
+    // float is 0 either way (exp(-104) already rounds to 0 as a float).
+    for (int j = 0; j < count; ++j) squared[j] = std::max(squared[j] * scale, -708.0);
     float* right = &kernel.values[std::size_t(i) * n + i + 1];
-    gaussianOfSquared(squared.data(), count, scale, right);
+    for (int j = 0; j < count; ++j) right[j] = float(detail::fixedExpNormal(squared[j]));
     for (int j = 0; j < count; ++j) kernel.values[std::size_t(i + 1 + j) * n + i] = right[j];
   }
   return kernel;

@@ -293,16 +293,20 @@ std::vector<Segment> initialStage(const Prepared& p, const SegmentationParams& p
   // take over every stride-th reduced frame (each standing for the frames up to the next), as
   // its cost is quadratic in the points.
   const int stride = n > kExactAcaFrames ? (n + kDecisionPoints - 1) / kDecisionPoints : 1;
-  std::vector<int> points;
-  for (int r = 0; r < n; r += stride) points.push_back(r);
-  const int m = int(points.size());
-  Eigen::MatrixXd pointContext(p.context.rows(), m);
-  std::vector<double> pointWeight(m, 0.0);
-  for (int i = 0; i < m; ++i) {
-    pointContext.col(i) = p.context.col(points[i]);
-    for (int r = points[i]; r < std::min(n, points[i] + stride); ++r) pointWeight[i] += p.red.weight[r];
-    result.decisionStart.push_back(p.red.start[points[i]]);
+  const int m = (n + stride - 1) / stride;
+  Eigen::MatrixXd sampledContext;
+  std::vector<double> sampledWeight;
+  if (stride > 1) {
+    sampledContext.resize(p.context.rows(), m);
+    sampledWeight.assign(m, 0.0);
+    for (int i = 0; i < m; ++i) {
+      sampledContext.col(i) = p.context.col(i * stride);
+      for (int r = i * stride; r < std::min(n, (i + 1) * stride); ++r) sampledWeight[i] += p.red.weight[r];
+    }
   }
+  const Eigen::MatrixXd& pointContext = stride > 1 ? sampledContext : p.context;
+  const std::vector<double>& pointWeight = stride > 1 ? sampledWeight : p.red.weight;
+  for (int i = 0; i < m; ++i) result.decisionStart.push_back(p.red.start[i * stride]);
   CfsfdpResult dp;
   std::vector<Segment> initial = initialSegmentation(pointContext, pointWeight, 0, m, seconds, rate, params, &dp);
   for (Segment& s : initial) s = {s.start * stride, std::min(n, s.end * stride), s.cluster};
