@@ -499,8 +499,9 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
 }
 
 // The regression floor of issue 15: the HDM05 test half, never tuned on, with the project's
-// own manifest. A little under today's 0.870 / 0.912 / 1.000, so that a change that loses
-// quality there fails; and its joins are the ones their seeds draw (scripts/draw-joins.mjs).
+// own manifest. A little under today's 0.877 / 0.918 / 1.000 (worst 0.739; the issue's bar is
+// 0.70), so that a change that loses quality there fails; and its joins are the ones their seeds
+// draw (scripts/draw-joins.mjs).
 TEST(CliBench, TheTestHalfKeepsItsScores) {
   MOTIONSEG_REQUIRE_DATA();
   const fs::path dir = scratch() / "test_half";
@@ -513,7 +514,7 @@ TEST(CliBench, TheTestHalfKeepsItsScores) {
   EXPECT_GE(half["final"]["accuracy"].get<double>(), 0.85);
   EXPECT_GE(half["final"]["precision"].get<double>(), 0.88);
   EXPECT_GE(half["final"]["recall"].get<double>(), 0.95);
-  EXPECT_GE(half["worst"]["accuracy"].get<double>(), 0.6);
+  EXPECT_GE(half["worst"]["accuracy"].get<double>(), 0.7);
 }
 
 TEST(CliBench, JoinsWholeTakesWithTheirTruth) {

@@ -308,6 +308,23 @@ TEST(CfsfdpSegments, ClustersThatTakeTurnsMerge) {
   EXPECT_TRUE(mergeAlternatingClusters({}, 4, {}, 2).empty());
 }
 
+TEST(CfsfdpSegments, TurnsAcrossASpliceAreNoEvidence) {
+  // The chain 1 2 1 2 of ClustersThatTakeTurnsMerge, but a splice at 8: two pieces of recording
+  // (clips played one after another), each holding only 1 2. Half-cycles of one behaviour are
+  // in one recording; clips that happen to alternate are not.
+  const std::vector<Segment> runs = {{0, 4, 0},   {4, 6, 1},   {6, 8, 2},  {8, 10, 1},
+                                     {10, 12, 2}, {12, 16, 3}, {16, 20, 1}};
+  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 2, {8}).size(), runs.size());
+  // A splice outside the chain changes nothing.
+  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 2, {16}).size(), 4u);
+  // a b a mirrored, with a splice inside: kept apart.
+  const std::vector<Segment> visit = {{0, 4, 0}, {4, 8, 1}, {8, 12, 0}};
+  Eigen::MatrixXd points(2, 12);
+  for (int f = 0; f < 12; ++f) points.col(f) = f >= 4 && f < 8 ? Eigen::Vector2d(0, 1) : Eigen::Vector2d(1, 0);
+  EXPECT_EQ(mergeMirroredAlternations(visit, points, {1, 0}, {}, 4, 0.85, {}).size(), 1u);
+  EXPECT_EQ(mergeMirroredAlternations(visit, points, {1, 0}, {}, 4, 0.85, {4}).size(), 3u);
+}
+
 TEST(CfsfdpSegments, MirroredClustersThatTakeTurnsMerge) {
   // Two rows, "left" and "right", each the other's mirror. Runs a b a c: a leans left (1, 0),
   // b right (0, 1), c is both at once (2, 2) and is its own mirror.

@@ -2,6 +2,7 @@
 // reach, never emptying a segment, to the middle of a gradual change, and stay put when nothing
 // favours a move.
 #include <gtest/gtest.h>
+#include <array>
 
 #include <stdexcept>
 
@@ -157,4 +158,37 @@ TEST(AbsorbShortBehaviours, AWholeSplicedPieceStaysAndNoneGoesAcrossASplice) {
   absorbShortBehaviours(x, weights, 20.0, segments, {3});
   EXPECT_EQ(segments.size(), 2u);
   EXPECT_THROW(absorbShortBehaviours(x, {1.0}, 20.0, segments), std::invalid_argument);
+}
+
+TEST(MergeFixedSuccessions, PhasesInAFixedOrderBecomeOneBehaviour) {
+  // 0 | 1 2 | 3 | 1 2 | 0: cluster 1 (going down) is always followed by 2 (getting up), and 2
+  // always follows 1, twice: one behaviour. 0 and 3 come and go in no fixed order.
+  std::vector<Segment> s = {{0, 4, 0}, {4, 6, 1}, {6, 8, 2}, {8, 12, 3}, {12, 14, 1}, {14, 16, 2}, {16, 20, 0}};
+  mergeFixedSuccessions(s, {}, 2);
+  const std::vector<std::array<int, 3>> merged = {{0, 4, 0}, {4, 8, 1}, {8, 12, 3}, {12, 16, 1}, {16, 20, 0}};
+  ASSERT_EQ(s.size(), merged.size());
+  for (std::size_t i = 0; i < s.size(); ++i)
+    EXPECT_EQ((std::array<int, 3>{s[i].start, s[i].end, s[i].cluster}), merged[i]) << "segment " << i;
+  // Once is no evidence of an order.
+  std::vector<Segment> once = {{0, 4, 0}, {4, 6, 1}, {6, 8, 2}, {8, 12, 3}};
+  mergeFixedSuccessions(once, {}, 2);
+  EXPECT_EQ(once.size(), 4u);
+  // 1 is followed by 2 twice but once by 3: no fixed order.
+  std::vector<Segment> varied = {{0, 2, 1}, {2, 4, 2}, {4, 6, 1}, {6, 8, 2}, {8, 10, 1}, {10, 12, 3}};
+  mergeFixedSuccessions(varied, {}, 2);
+  EXPECT_EQ(varied.size(), 6u);
+  // 2 also follows 0 once: 2 does not always come from 1.
+  std::vector<Segment> shared = {{0, 2, 1}, {2, 4, 2}, {4, 6, 1}, {6, 8, 2}, {8, 10, 0}, {10, 12, 2}};
+  mergeFixedSuccessions(shared, {}, 2);
+  EXPECT_EQ(shared.size(), 6u);
+}
+
+TEST(MergeFixedSuccessions, ASpliceIsNoSuccession) {
+  // 1 then 2 twice, but the second time 2 begins a new piece of recording (clips played one after
+  // another): an order of the clips, not of the behaviour.
+  std::vector<Segment> s = {{0, 4, 1}, {4, 8, 2}, {8, 12, 0}, {12, 16, 1}, {16, 20, 2}};
+  mergeFixedSuccessions(s, {16}, 2);
+  EXPECT_EQ(s.size(), 5u);
+  mergeFixedSuccessions(s, {8}, 2);
+  EXPECT_EQ(s.size(), 3u);
 }

@@ -313,6 +313,12 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels) {
 
 namespace {
 
+// Whether points [start, end) are one piece of recording: no piece starts inside them.
+bool withinOnePiece(const std::vector<int>& pieceStarts, int start, int end) {
+  const auto next = std::upper_bound(pieceStarts.begin(), pieceStarts.end(), start);
+  return next == pieceStarts.end() || *next >= end;
+}
+
 // Clusters a and b become one, under the smaller id, in every segment.
 void joinClusters(std::vector<Segment>& runs, int a, int b) {
   const int keep = std::min(a, b), drop = std::max(a, b);
@@ -323,7 +329,8 @@ void joinClusters(std::vector<Segment>& runs, int a, int b) {
 }  // namespace
 
 std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
-                                              const std::vector<double>& weights, double maxRunWeight) {
+                                              const std::vector<double>& weights, double maxRunWeight,
+                                              const std::vector<int>& pieceStarts) {
   std::vector<Segment> runs = segments;
   auto shortRun = [&](const Segment& s) { return segmentWeight(s, weights) <= maxRunWeight; };
   for (bool merged = true; merged && minRuns >= 2;) {
@@ -331,9 +338,12 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
     for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
       // The chain of short runs from i on that takes turns between runs[i] and runs[i + 1]'s
       // clusters.
-      if (!shortRun(runs[i]) || !shortRun(runs[i + 1])) continue;
+      if (!shortRun(runs[i]) || !shortRun(runs[i + 1]) || !withinOnePiece(pieceStarts, runs[i].start, runs[i + 1].end))
+        continue;
       std::size_t j = i + 1;
-      while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster && shortRun(runs[j + 1])) ++j;
+      while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster && shortRun(runs[j + 1]) &&
+             withinOnePiece(pieceStarts, runs[i].start, runs[j + 1].end))
+        ++j;
       if (int(j - i + 1) < minRuns) continue;
       joinClusters(runs, runs[i].cluster, runs[i + 1].cluster);
       merged = true;
@@ -347,7 +357,8 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
 
 std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments, const Eigen::MatrixXd& points,
                                                const std::vector<int>& mirrorRows, const std::vector<double>& weights,
-                                               double maxRunWeight, double mirrorRatio) {
+                                               double maxRunWeight, double mirrorRatio,
+                                               const std::vector<int>& pieceStarts) {
   if (int(mirrorRows.size()) != points.rows())
     throw std::invalid_argument("mergeMirroredAlternations: one mirror row per point row");
   std::vector<Segment> runs = segments;
@@ -357,7 +368,9 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
     const Eigen::MatrixXd mean = clusterMeans(points, weights, runs);
     for (std::size_t i = 0; i + 2 < runs.size() && !merged; ++i) {
       const Segment &a = runs[i], &b = runs[i + 1], &c = runs[i + 2];
-      if (c.cluster != a.cluster || !shortRun(a) || !shortRun(b) || !shortRun(c)) continue;
+      if (c.cluster != a.cluster || !shortRun(a) || !shortRun(b) || !shortRun(c) ||
+          !withinOnePiece(pieceStarts, a.start, c.end))
+        continue;
       Eigen::VectorXd mirrored(points.rows());
       for (Eigen::Index r = 0; r < points.rows(); ++r) mirrored[mirrorRows[r]] = mean(r, b.cluster);
       const double direct = (mean.col(a.cluster) - mean.col(b.cluster)).norm();

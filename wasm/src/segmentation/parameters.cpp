@@ -126,7 +126,7 @@ const std::vector<AdditionInfo>& additionInfo() {
   static const std::vector<AdditionInfo> table = {
       {"context", "CFSFDP on the ±1 s behaviour context", &Additions::context},
       {"k-checks", "Checks on k (largest weight gap, splits)", &Additions::countChecks},
-      {"merges", "Clusters that take turns merged", &Additions::mergeTurns},
+      {"merges", "Clusters that take turns or follow in a fixed order merged", &Additions::mergeTurns},
       {"windows", "Takes over a minute in linked windows", &Additions::windows},
       {"min-behaviour", "Behaviours under 1.5 s absorbed", &Additions::minBehaviour},
       {"refinement", "Cuts refined after ACA", &Additions::refinement},

@@ -73,6 +73,9 @@ constexpr double kContextSeconds = 1.0;
 // of the behaviour on the other side.
 constexpr double kRefineReachSeconds = 1.0;
 constexpr double kRefineContextSeconds = 0.5;
+// Two clusters in a fixed order are merged as phases of one behaviour when the order holds over at
+// least this many occurrences (mergeFixedSuccessions, refine.h).
+constexpr int kMinSuccessionRepeats = 2;
 // The shortest behaviour ACA's result keeps (absorbShortBehaviours, refine.h), unless it is a
 // whole piece of recording between splices.
 constexpr double kMinBehaviourSeconds = 1.5;
@@ -138,11 +141,15 @@ int distinctClusters(const std::vector<Segment>& segments) {
 // CFSFDP on reduced frames [first, last) of the context, then the initial segments: for the
 // automatic k, alternating and mirrored clusters merged (ids local to the range). A forced k is the user's count of
 // behaviours: kept as given.
-std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const std::vector<double>& weights, int first,
-                                         int last, double seconds, double rate, const SegmentationParams& params,
+std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const std::vector<double>& weights,
+                                         const std::vector<int>& pieceStarts, int first, int last, double seconds,
+                                         double rate, const SegmentationParams& params,
                                          CfsfdpResult* decision = nullptr) {
   const Eigen::MatrixXd points = context.middleCols(first, last - first);
   const std::vector<double> pointWeights(weights.begin() + first, weights.begin() + last);
+  std::vector<int> localPieceStarts;
+  for (int s : pieceStarts)
+    if (s > first && s < last) localPieceStarts.push_back(s - first);
   CfsfdpOptions options;
   options.knn = params.knn;
   options.clusters = params.clusters;
@@ -158,11 +165,12 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
   CfsfdpResult dp = cfsfdp(points, options);
   std::vector<Segment> segments = labelsToSegments(dp.labels);
   if (params.clusters == 0 && additions.mergeTurns) {
-    segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights, kMaxHalfCycleSeconds * rate);
+    segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights, kMaxHalfCycleSeconds * rate,
+                                        localPieceStarts);
     // Mirrored rows are context rows: on the frame features there is no mirror test.
     if (additions.context)
       segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
-                                           kMaxHalfCycleSeconds * rate, kMirrorRatio);
+                                           kMaxHalfCycleSeconds * rate, kMirrorRatio, localPieceStarts);
   }
   if (decision) *decision = std::move(dp);
   return segments;
@@ -265,7 +273,8 @@ std::vector<Segment> windowedInitial(const Prepared& p, int windows, double rate
   for (int w = 0; w < windows; ++w) {
     const int first = int((long long)w * n / windows), last = int((long long)(w + 1) * n / windows);
     const double seconds = ((last < n ? p.red.start[last] : frames) - p.red.start[first]) / rate;
-    parts.push_back({first, initialSegmentation(p.context, p.red.weight, first, last, seconds, rate, automatic)});
+    parts.push_back(
+        {first, initialSegmentation(p.context, p.red.weight, p.reducedSplices, first, last, seconds, rate, automatic)});
   }
   std::vector<Segment> linked = linkWindows(parts, p.context, p.red.weight, kLinkRatio, params.clusters);
   // Windows with fewer clusters in all than a forced k cannot make it: the whole take's answer stays.
@@ -308,7 +317,10 @@ std::vector<Segment> initialStage(const Prepared& p, const SegmentationParams& p
   const std::vector<double>& pointWeight = stride > 1 ? sampledWeight : p.red.weight;
   for (int i = 0; i < m; ++i) result.decisionStart.push_back(p.red.start[i * stride]);
   CfsfdpResult dp;
-  std::vector<Segment> initial = initialSegmentation(pointContext, pointWeight, 0, m, seconds, rate, params, &dp);
+  std::vector<int> pointPieceStarts;  // the first point at or after each splice
+  for (int s : p.reducedSplices) pointPieceStarts.push_back((s + stride - 1) / stride);
+  std::vector<Segment> initial =
+      initialSegmentation(pointContext, pointWeight, pointPieceStarts, 0, m, seconds, rate, params, &dp);
   for (Segment& s : initial) s = {s.start * stride, std::min(n, s.end * stride), s.cluster};
   result.rho = std::move(dp.rho);
   result.delta = std::move(dp.delta);
@@ -343,16 +355,22 @@ void traceInResultIds(const AcaResult& aca, const TimingReduction& red, int fram
 }
 
 // Stage 6, after ACA: behaviours under the shortest absorbed, the cuts refined (then the
-// shortest again: a moved cut may leave one shorter), and what decided each cut.
-std::vector<Segment> postSteps(const Prepared& p, const Additions& additions, double fps,
+// shortest again: a moved cut may leave one shorter), phases in a fixed order merged, and what
+// decided each cut.
+std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& params, double fps,
                                std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence) {
+  const Additions& additions = params.additions;
   const double rate = fps;
   const double minBehaviour = additions.minBehaviour ? kMinBehaviourSeconds * rate : 0.0;
   absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
-  if (!additions.refinement) return behaviours;
-  refineCuts(refinementContext(p.raw, p.red, fps, additions), p.red.weight, p.red.start, kRefineReachSeconds * rate,
-             behaviours, &evidence, p.reducedSplices);
-  absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
+  if (additions.refinement) {
+    refineCuts(refinementContext(p.raw, p.red, fps, additions), p.red.weight, p.red.start, kRefineReachSeconds * rate,
+               behaviours, &evidence, p.reducedSplices);
+    absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
+  }
+  // A forced k is the user's count of behaviours: kept as given.
+  if (additions.mergeTurns && params.clusters == 0)
+    mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
   // What decided a cut that is gone goes with it.
   evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
                                 [&](const CutEvidence& e) {
@@ -433,8 +451,7 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   result.energy = aca.energy;
   traceInResultIds(aca, p.red, result.frames, result);
   std::vector<CutEvidence> evidence;
-  const std::vector<Segment> behaviours =
-      postSteps(p, params.additions, fps, mergeSameClusterRuns(aca.segments), evidence);
+  const std::vector<Segment> behaviours = postSteps(p, params, fps, mergeSameClusterRuns(aca.segments), evidence);
   reportBehaviours(behaviours, evidence, p.red, result);
   similarityGrid(kernel, p.red, result);
 }

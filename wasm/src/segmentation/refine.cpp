@@ -113,4 +113,35 @@ void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<dou
   }
 }
 
+void mergeFixedSuccessions(std::vector<Segment>& segments, const std::vector<int>& fixedCuts, int minRepeats) {
+  // A segment that begins at a splice follows nothing within its piece.
+  const auto continuesPiece = [&](const Segment& s) {
+    return !std::binary_search(fixedCuts.begin(), fixedCuts.end(), s.start);
+  };
+  constexpr int kNone = -1, kVaries = -2;
+  for (bool merged = true; merged && minRepeats >= 1;) {
+    merged = false;
+    int clusters = 0;
+    for (const Segment& s : segments) clusters = std::max(clusters, s.cluster + 1);
+    // Per cluster: how many runs it has, the one cluster all of them lead into within their
+    // piece and the one all of them come from (kVaries: not always the same, or none).
+    std::vector<int> runs(clusters, 0), next(clusters, kNone), previous(clusters, kNone);
+    const auto agree = [&](int& seen, int now) { seen = seen == kNone || seen == now ? now : kVaries; };
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      const int c = segments[i].cluster;
+      ++runs[c];
+      agree(next[c], i + 1 < segments.size() && continuesPiece(segments[i + 1]) ? segments[i + 1].cluster : kVaries);
+      agree(previous[c], i > 0 && continuesPiece(segments[i]) ? segments[i - 1].cluster : kVaries);
+    }
+    for (int a = 0; a < clusters && !merged; ++a) {
+      const int b = next[a];
+      if (runs[a] < minRepeats || b < 0 || previous[b] != a) continue;
+      for (Segment& s : segments)
+        if (s.cluster == b) s.cluster = a;
+      segments = mergeSameClusterRuns(segments);
+      merged = true;
+    }
+  }
+}
+
 }  // namespace motionseg

@@ -121,7 +121,8 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels);
 // lasts longer than half a cycle; CMU 86 goes back to walking between other behaviours
 // (a b a c a). See pipeline.cpp kMinAlternatingRuns and kMaxHalfCycleSeconds.
 std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
-                                              const std::vector<double>& weights, double maxRunWeight);
+                                              const std::vector<double>& weights, double maxRunWeight,
+                                              const std::vector<int>& pieceStarts = {});
 
 // The two sides of one bilateral movement that take turns quickly are one behaviour: wherever
 // three consecutive segments a b a, each of weight at most maxRunWeight, belong to two
@@ -133,7 +134,8 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
 // between two visits of another (walk, turn, walk) is not. See pipeline.cpp kMirrorRatio.
 std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments, const Eigen::MatrixXd& points,
                                                const std::vector<int>& mirrorRows, const std::vector<double>& weights,
-                                               double maxRunWeight, double mirrorRatio);
+                                               double maxRunWeight, double mirrorRatio,
+                                               const std::vector<int>& pieceStarts = {});
 
 // Long takes: the initial segmentations of consecutive windows of one take, each with its own
 // cluster ids, made into one (see pipeline.cpp kLongTakeSeconds for why). Two clusters of

@@ -38,7 +38,9 @@ struct Additions {
                              // not on the frame features
   bool countChecks = true;   // k: the largest gap of the sorted weights (not Eq. 7), k = 1
                              // possible, at most one cluster per 1.5 s, the split test (cfsfdp.h)
-  bool mergeTurns = true;    // clusters that take turns (a b a b) or mirror each other merged
+  bool mergeTurns = true;    // clusters that take turns (a b a b) or mirror each other merged,
+                             // and, after ACA, clusters that follow each other in a fixed order
+                             // (refine.h mergeFixedSuccessions); automatic k only
   bool windows = true;       // takes over a minute segmented in linked windows
   bool minBehaviour = true;  // behaviours under 1.5 s absorbed by a neighbour, unless a whole
                              // spliced piece (refine.h absorbShortBehaviours)

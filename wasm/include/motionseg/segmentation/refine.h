@@ -69,4 +69,17 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
 void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights, double minWeight,
                            std::vector<Segment>& segments, const std::vector<int>& fixedCuts = {});
 
+// Two clusters that follow each other in a fixed order are phases of one behaviour: when every
+// segment of cluster a (at least minRepeats of them) is followed within its piece of recording
+// by a segment of cluster b, and every segment of b follows one of a, b becomes a, and the
+// neighbours this joins become one segment; repeated until no such pair is left. A segment that
+// begins at a splice in `fixedCuts` follows nothing. Why: lying down on the floor is going down,
+// lying and getting up, a basketball throw a wind-up and a release, and ACA gives each phase a
+// cluster of its own; two behaviours a performer chooses do not come in the same order every
+// time. Once is no evidence of an order: over single occurrences the rule would chain every
+// behaviour of a take into one. The truth of 1 of the 17 CMU takes of docs/pipeline.md has such
+// a pair (86_07 rotate_body, rotate_arms, twice). segments: a partition whose neighbours belong
+// to different clusters; ids are kept (b empties).
+void mergeFixedSuccessions(std::vector<Segment>& segments, const std::vector<int>& fixedCuts, int minRepeats);
+
 }  // namespace motionseg
