@@ -10,7 +10,10 @@
 // halves hold every class of every actor: a tuning half, on which constants may be chosen, and
 // a test half that is only ever reported. Each join plays 6-10 clips of one actor from one half,
 // drawn uniformly from that half's clips without reuse and never the same label twice in a
-// row. The bench plays them as they are: root re-aligned at each seam, no blending.
+// row. The bench plays them as they are: root re-aligned at each seam, no blending. A few
+// longer joins of 24-30 clips, drawn the same way (groups hdm05_many_tuning, hdm05_many_test),
+// ask what a short one does not: many behaviours, each met several times, in one take, as in a
+// whole capture session.
 // --check: exit 1 if the manifest's joins are not the ones these seeds draw.
 import { readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
@@ -19,6 +22,8 @@ import { fileURLToPath } from 'node:url';
 const kSplitSeed = 20261218;
 const kJoinsPerActorAndHalf = 10;
 const kClips = [6, 10];
+const kManyJoinsPerActorAndHalf = 2;
+const kManyClips = [24, 30];
 const kFolders = ['hdm05_cuts_jointlearning', 'hdm05_cuts_extra'];
 const kActors = ['bd', 'bk'];
 const kHalves = ['tuning', 'test'];
@@ -86,9 +91,9 @@ function splitHalves(cuts) {
   return halves;
 }
 
-function drawJoin(pool, seed) {
+function drawJoin(pool, seed, [fewest, most]) {
   const next = random(seed);
-  const count = kClips[0] + pick(next, kClips[1] - kClips[0] + 1);
+  const count = fewest + pick(next, most - fewest + 1);
   const clips = [];
   const used = new Set();
   while (clips.length < count) {
@@ -105,32 +110,37 @@ function drawJoin(pool, seed) {
 function drawAll() {
   const halves = splitHalves(readCuts());
   const entries = [];
-  kHalves.forEach((half, h) => {
-    kActors.forEach((actor, a) => {
-      const pool = halves[h].filter((cut) => cut.actor === actor);
-      for (let j = 0; j < kJoinsPerActorAndHalf; ++j) {
-        const seed = 1000 * (h + 1) + 100 * a + j + 1;
-        entries.push({
-          name: `hdm05_${half}_${actor}_${String(j + 1).padStart(2, '0')}`,
-          group: `hdm05_${half}`,
-          seed,
-          join: {
-            asf: `hdm05_cuts_jointlearning/HDM_${actor}.asf`,
-            cuts_csv: kFolders.map((folder) => `${folder}/cuts_labels.csv`),
-            cuts: drawJoin(pool, seed).map((cut) => cut.path),
-          },
-        });
-      }
+  // kind: the short joins ('') or the long ones ('many_'), each its own run of seeds.
+  const draw = (kind, joins, clips, firstSeed) =>
+    kHalves.forEach((half, h) => {
+      kActors.forEach((actor, a) => {
+        const pool = halves[h].filter((cut) => cut.actor === actor);
+        for (let j = 0; j < joins; ++j) {
+          const seed = firstSeed + 1000 * (h + 1) + 100 * a + j + 1;
+          entries.push({
+            name: `hdm05_${kind}${half}_${actor}_${String(j + 1).padStart(2, '0')}`,
+            group: `hdm05_${kind}${half}`,
+            seed,
+            join: {
+              asf: `hdm05_cuts_jointlearning/HDM_${actor}.asf`,
+              cuts_csv: kFolders.map((folder) => `${folder}/cuts_labels.csv`),
+              cuts: drawJoin(pool, seed, clips).map((cut) => cut.path),
+            },
+          });
+        }
+      });
     });
-  });
+  draw('', kJoinsPerActorAndHalf, kClips, 0);
+  draw('many_', kManyJoinsPerActorAndHalf, kManyClips, 10000);
   return entries;
 }
 
+const kJoinGroup = /^hdm05_(many_)?(tuning|test)$/;
 const manifest = JSON.parse(readFileSync(manifestPath, 'utf8'));
 const drawn = drawAll();
-const kept = manifest.sequences.filter((entry) => !/^hdm05_(tuning|test)$/.test(entry.group ?? ''));
+const kept = manifest.sequences.filter((entry) => !kJoinGroup.test(entry.group ?? ''));
 if (args.includes('--check')) {
-  const current = manifest.sequences.filter((entry) => /^hdm05_(tuning|test)$/.test(entry.group ?? ''));
+  const current = manifest.sequences.filter((entry) => kJoinGroup.test(entry.group ?? ''));
   if (JSON.stringify(current) !== JSON.stringify(drawn)) {
     console.error('draw-joins: bench/manifest.json does not hold the joins its seeds draw; run scripts/draw-joins.mjs');
     process.exit(1);
@@ -142,11 +152,20 @@ if (args.includes('--check')) {
 const firstOther = kept.findIndex((entry) => entry.group === 'long' || entry.group === 'synth');
 const at = firstOther < 0 ? kept.length : firstOther;
 manifest.sequences = [...kept.slice(0, at), ...drawn, ...kept.slice(at)];
-manifest.join_split = { seed: kSplitSeed, joins_per_actor_and_half: kJoinsPerActorAndHalf, clips: kClips };
+manifest.join_split = {
+  seed: kSplitSeed,
+  joins_per_actor_and_half: kJoinsPerActorAndHalf,
+  clips: kClips,
+  many_joins_per_actor_and_half: kManyJoinsPerActorAndHalf,
+  many_clips: kManyClips,
+};
 // One entry a line keeps the manifest readable and its diffs small.
 const lines = manifest.sequences.map((entry) => '    ' + JSON.stringify(entry));
 const head = { ...manifest };
 delete head.sequences;
-const headText = JSON.stringify(head, null, 2).replace(/\n}$/, '');
+// Short lists of numbers or names stay on one line.
+const headText = JSON.stringify(head, null, 2)
+  .replace(/\[\s+([^[\]{}]*?)\s+\]/g, (_, items) => `[${items.split(/,\s+/).join(', ')}]`)
+  .replace(/\n}$/, '');
 writeFileSync(manifestPath, `${headText},\n  "sequences": [\n${lines.join(',\n')}\n  ]\n}\n`);
 console.log(`draw-joins: ${drawn.length} joins written to bench/manifest.json`);
