@@ -6,6 +6,7 @@
 import { existsSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
+import v8 from 'node:v8';
 
 const glue = fileURLToPath(new URL('../web/generated/cli/motionseg.js', import.meta.url));
 const wasm = fileURLToPath(new URL('../web/generated/cli/motionseg.wasm', import.meta.url));
@@ -17,4 +18,9 @@ if (!existsSync(glue) || !existsSync(wasm)) {
 // in Node; without one it reads the file. The glue takes the arguments from process.argv and
 // exits with main's status.
 delete globalThis.fetch;
+// info and positions read one file and print a little JSON: V8's optimising tier would compile
+// the parser's hot loops in the background, and the process waits for that job at exit, for
+// more than it saves (info on a small BVH: 0.20 s with it, 0.14 s without; docs/cli.md). The
+// commands that segment keep it.
+if (['info', 'positions'].includes(process.argv[2])) v8.setFlagsFromString('--liftoff-only');
 createRequire(import.meta.url)(glue);

@@ -10,7 +10,8 @@
 // get hot, and a long first call stays in baseline code; the warm-up measures the optimised
 // module that a page segmenting repeatedly runs. The cold first run, nearer what one call of
 // the Node CLI sees, is reported too. Native and WASM runs alternate, so that load from other
-// processes affects both alike. Bar: WASM <= 1.5x native on 86_09.
+// processes affects both alike. Bar: WASM <= 1.5x native on 86_09. Then the CLI itself, one
+// process per command, native against Node (bin/motionseg.mjs), start-up included.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -198,9 +199,63 @@ if (bar) {
   const cpu = Number.isNaN(bar.cpuRatio) ? '' : `, CPU time ${bar.cpuRatio.toFixed(2)}x`;
   console.log(`bar (wasm <= 1.5x native on 86_09): ${bar.ratio <= 1.5 ? 'met' : 'NOT met'} (wall-clock ${bar.ratio.toFixed(2)}x${cpu})`);
 }
+
+// ---- the CLI as a user runs it: one process per command, wall-clock ----
+// bin/motionseg.mjs (the CLI compiled to WebAssembly, web/generated/cli) against the native CLI,
+// each command a fresh process: Node's own start-up, loading and compiling the module and
+// reading the file all count, as when a script calls `npx motionseg` once per file. Bars (issue
+// 19): segment 86_09 <= 1.5x native; info on a small BVH <= 0.1 s.
+const nodeCli = path.join(repo, 'bin/motionseg.mjs');
+const cliGlue = path.join(repo, 'web/generated/cli/motionseg.js');
+const wallMs = (command, args) => {
+  const started = performance.now();
+  const result = spawnSync(command, args, { encoding: 'utf8', maxBuffer: 1 << 28 });
+  const ms = performance.now() - started;
+  if (result.status !== 0) fail(`${command} ${args.join(' ')} failed: ${result.stderr.trim()}`);
+  return ms;
+};
+const cold = [];
+const smallBvh = path.join(dataDir, 'bvh_parser_samples_20tab/test_freebvh.bvh');
+const s09 = sequences.find((s) => s.name === '86_09');
+const commands = [
+  ...(s09 ? [{ name: 'segment 86_09', args: ['segment', s09.motion, '--asf', s09.asf] }] : []),
+  ...(existsSync(smallBvh) ? [{ name: 'info test_freebvh.bvh (69 frames)', args: ['info', smallBvh] }] : []),
+];
+if (existsSync(cliGlue) && commands.length) {
+  const baseline = [];
+  for (let r = 0; r < runs; ++r) baseline.push(wallMs(process.execPath, ['-e', '']));
+  for (const c of commands) {
+    const nativeRuns = [];
+    const nodeRuns = [];
+    for (let r = 0; r < runs; ++r) {
+      nativeRuns.push(wallMs(native, c.args));
+      nodeRuns.push(wallMs(process.execPath, [nodeCli, ...c.args]));
+    }
+    cold.push({ command: c.name, nativeMs: median(nativeRuns), nodeMs: median(nodeRuns) });
+  }
+  console.log('');
+  console.log(`the CLI, one process per command (median of ${runs}, wall-clock; node -e '' alone: ${median(baseline).toFixed(0)} ms)`);
+  for (const c of cold)
+    console.log(
+      `  ${c.command.padEnd(36)} native ${c.nativeMs.toFixed(0).padStart(4)} ms  Node ${c.nodeMs.toFixed(0).padStart(4)} ms  ${(c.nodeMs / c.nativeMs).toFixed(2)}x`,
+    );
+  const segmentRow = cold.find((c) => c.command.startsWith('segment'));
+  const infoRow = cold.find((c) => c.command.startsWith('info'));
+  if (segmentRow) {
+    const ratio = segmentRow.nodeMs / segmentRow.nativeMs;
+    console.log(`bar (Node CLI segment 86_09 <= 1.5x native): ${ratio <= 1.5 ? 'met' : 'NOT met'} (${ratio.toFixed(2)}x)`);
+  }
+  if (infoRow)
+    console.log(
+      `bar (Node CLI info on a small BVH <= 0.1 s): ${infoRow.nodeMs <= 100 ? 'met' : 'NOT met'} (${(infoRow.nodeMs / 1000).toFixed(2)} s)`,
+    );
+} else {
+  console.error(`bench-wasm: ${cliGlue} or the data not found: the CLI's cold runs are left out`);
+}
+
 if (jsonOut) {
   const { writeFileSync } = await import('node:fs');
-  writeFileSync(jsonOut, JSON.stringify({ runs, module: moduleDir, rows }, null, 2) + '\n');
+  writeFileSync(jsonOut, JSON.stringify({ runs, module: moduleDir, rows, cold }, null, 2) + '\n');
 }
 if (rows.some((r) => !r.sameSegments)) {
   console.error('bench-wasm: native and WASM segmentations differ');
