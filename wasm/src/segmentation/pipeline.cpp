@@ -42,7 +42,7 @@ constexpr double kMirrorRatio = 0.85;
 // brings a density peak of its own, and the weights show no gap at the true count.
 constexpr double kLongTakeSeconds = 60.0;
 constexpr double kWindowSeconds = 40.0;
-constexpr double kLinkRatio = 2.5;
+constexpr double kLinkRatio = 2.0;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
 // frames (as Zhou's ACA sets it), so it follows the data's own scale.
 constexpr double kBandwidthFraction = 0.02;
