@@ -19,6 +19,8 @@
 //           other, re-aligned and blended; the truth is theirs, and each seam a cut scored
 //           within +-0.5 s (a long take with real labels);
 //   "synth": {"seed", "frames"}: the built-in synthetic sample (synth.h) and its truth.
+// "tempo"?: a number in [0.25, 4] that the sequence's frame rate is multiplied by, so its motion
+//   plays that many times faster (0.8: a slower performer), its frames and truth as they are.
 // Every sequence belongs to a group ("other" when it names none); the scores are averaged per
 // group and over the groups listed in "development" together.
 // Data folder: --data, else $MOTIONSEG_DATA, else the manifest's "data".
@@ -308,6 +310,12 @@ Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const s
     sequence.motion.sourceName = requireString(entry, "name", where);
   } else {
     sequence = loadAnnotated(entry, data, where);
+  }
+  if (entry.contains("tempo")) {
+    const nlohmann::json& tempo = entry["tempo"];
+    if (!tempo.is_number() || !(tempo.get<double>() >= 0.25 && tempo.get<double>() <= 4))
+      throw InputError(where, 0, "expected \"tempo\" to be a number from 0.25 to 4");
+    sequence.motion.fps *= tempo.get<double>();
   }
   parseMs = msSince(started);
   return sequence;

@@ -432,6 +432,29 @@ TEST(CliBench, RunsAManifestAndWritesTables) {
   EXPECT_EQ(slurp(dir / "quick" / "results.md").find("the paper as published) |"), std::string::npos);
 }
 
+// "tempo" plays a sequence faster or slower: its frame rate scaled, its frames and truth kept.
+TEST(CliBench, ATempoScalesTheFrameRate) {
+  const fs::path dir = scratch() / "tempo";
+  fs::create_directories(dir);
+  const nlohmann::json synth = {{"seed", 2}, {"frames", 1200}};
+  std::ofstream(dir / "manifest.json") << nlohmann::json{{"sequences",
+                                                          {{{"name", "own"}, {"synth", synth}},
+                                                           {{"name", "slow"}, {"synth", synth}, {"tempo", 0.8}},
+                                                           {{"name", "bad"}, {"synth", synth}, {"tempo", 0}}}}}
+                                              .dump();
+  Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + dir.string() + "' --out '" +
+                 (dir / "out").string() + "' --quick");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  const nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  ASSERT_EQ(results["sequences"].size(), 3u);
+  const auto &own = results["sequences"][0], &slow = results["sequences"][1];
+  EXPECT_EQ(own["fps"], 120.0);
+  EXPECT_DOUBLE_EQ(slow["fps"].get<double>(), 96.0);
+  EXPECT_EQ(slow["frames"], own["frames"]);
+  EXPECT_EQ(slow["final"]["k_true"], own["final"]["k_true"]);
+  EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("tempo"), std::string::npos);
+}
+
 TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
   MOTIONSEG_REQUIRE_DATA();
   const fs::path dir = scratch() / "join";

@@ -152,6 +152,13 @@ TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   EXPECT_EQ(findInflection({1.0, 0.9, 0.3, 0.28, 0.26, 0.0, 0.0}, 20, 0.5, &ratios), 2);
   EXPECT_EQ(ratios[4], 0);  // x = 5, the drop to 0, is not evaluated
 
+  // A gap among small weights is no gap: these fall furthest after 0.18 (x 3.6), but below a
+  // minimum weight of 0.2 the search stops, and 0.55 -> 0.3 (x 1.8) is the largest step left.
+  const std::vector<double> tail = {1.0, 0.9, 0.6, 0.55, 0.3, 0.18, 0.05, 0.04};
+  EXPECT_EQ(findInflection(tail, 20, 0.5), 6);
+  EXPECT_EQ(findInflection(tail, 20, 0.5, &ratios, true, 0.2), 4);
+  EXPECT_NEAR(ratios[5], std::log(0.18 / 0.05), 1e-12);  // x = 6 is measured, not a candidate
+
   // The search stops at maxClusters.
   const std::vector<double> late = {1.0, 0.95, 0.9, 0.85, 0.8, 0.1, 0.05};
   EXPECT_EQ(findInflection(late, 20, 0.5), 5);

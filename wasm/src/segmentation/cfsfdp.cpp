@@ -46,7 +46,7 @@ Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
 }
 
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters, double singleClusterRatio,
-                   std::vector<double>* ratios, bool largestGap) {
+                   std::vector<double>* ratios, bool largestGap, double minCentreWeight) {
   const int n = int(sortedWeights.size());
   if (ratios) ratios->assign(n, 0.0);
   if (n <= 2) return std::min(n, 1);
@@ -76,6 +76,9 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters, do
     if (w[x] <= kWeightFloor) continue;
     const double gap = detail::fixedLog(w[x - 1] / w[x]);
     if (ratios) (*ratios)[x - 1] = gap;
+    // Deep in the tail, a ratio of two small weights is noise: a gap there would make a centre of
+    // a point that stands out from nothing.
+    if (w[x - 1] < minCentreWeight) continue;
     if (gap > bestGap) {
       bestGap = gap;
       best = x;
@@ -286,7 +289,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   decisionWeights(out);
   // Algorithm 1 (or the forced count).
   const int found = findInflection(out.sortedWeights, options.maxClusters, options.singleClusterRatio,
-                                   &out.inflectionRatio, options.largestGap);
+                                   &out.inflectionRatio, options.largestGap, options.gapMinWeight);
   out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
   out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
   if (options.clusters == 0 && options.splitValley > 0 && K > 0) splitOffCentres(points, knn, K, options, out);
