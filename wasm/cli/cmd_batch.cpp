@@ -8,10 +8,10 @@
 //
 // Files: each PATH a BVH or AMC file, or a folder searched for them (recursively); --list, a
 // file of paths, one per line (relative to it); --manifest, a CSV with the columns
-// motion,asf,labels (relative to it) or the bench's JSON (its sequences with a "motion"; the
-// data folder as for bench: --data, $MOTIONSEG_DATA or the manifest's "data"). An AMC's ASF:
-// the manifest's, else --asf, else the only ASF in its folder or the one whose name is the
-// longest prefix of the AMC's (86.asf for 86_01.amc, HDM_bd.asf for HDM_bd_..._120.amc).
+// motion,asf,labels (relative to it) or the bench's JSON (its sequences with a "motion" and no
+// "tempo"; the data folder as for bench: --data, $MOTIONSEG_DATA or the manifest's "data"). An
+// AMC's ASF: the manifest's, else --asf, else the only ASF in its folder or the one whose name is
+// the longest prefix of the AMC's (86.asf for 86_01.amc, HDM_bd.asf for HDM_bd_..._120.amc).
 // Labels: the manifest's, else --labels-pattern with {stem} the motion's file name without its
 // extension, relative to its folder (--labels-pattern '{stem}_zhou.csv'); none: segmented only.
 // --shard I/N keeps the I-th of every N files of the sorted list (1-based), so N machines run
@@ -133,13 +133,14 @@ std::vector<Item> readCsvManifest(const std::string& path) {
   return items;
 }
 
-// The bench's manifest: its sequences that are files (joins and the synthetic sample are made by bench).
+// The bench's manifest: its sequences that are files as they are (joins, the synthetic sample and
+// a file played at another tempo are made by bench).
 std::vector<Item> readJsonManifest(const std::string& path, const Args& args) {
   const nlohmann::json manifest = readManifestJson(path);
   const fs::path data = manifestDataFolder(args, path, manifest);
   std::vector<Item> items;
   for (const nlohmann::json& entry : manifest["sequences"])
-    if (entry.is_object() && entry.contains("motion") && entry["motion"].is_string())
+    if (entry.is_object() && entry.contains("motion") && entry["motion"].is_string() && !entry.contains("tempo"))
       items.push_back({relativeTo(data, entry["motion"]), relativeTo(data, entry.value("asf", std::string())),
                        relativeTo(data, entry.value("labels", std::string()))});
   return items;
