@@ -804,17 +804,17 @@ cases.push(
     },
   },
   {
-    name: 'a take over a minute long is segmented in windows, as Clusters and the weights plot say',
+    name: 'a take over 80 s long is segmented in windows, as Clusters and the weights plot say',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);
       const explain = page.locator('#param-clusters-explain');
       assert(!(await explain.getAttribute('class')).includes('long-take'), 'the 30 s sample gets no note');
-      // A 65 s synthetic take, made by the native CLI that the build puts beside the tests.
+      // A 90 s synthetic take, made by the native CLI that the build puts beside the tests.
       const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
       const dir = mkdtempSync(join(tmpdir(), 'motionseg-long-'));
       try {
         const bvh = join(dir, 'long.bvh');
-        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'long.csv'), '--frames', '7800'], { encoding: 'utf8' });
+        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'long.csv'), '--frames', '10800'], { encoding: 'utf8' });
         assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
         await page.getByTestId('file-input').setInputFiles(bvh);
         await waitSegmented(page, 'long.bvh');
@@ -823,7 +823,7 @@ cases.push(
       }
       const text = await explain.textContent();
       assert(
-        (await explain.getAttribute('class')).includes('long-take') && /65 s take was segmented in 2 windows/.test(text),
+        (await explain.getAttribute('class')).includes('long-take') && /90 s take was segmented in 2 windows/.test(text),
         `the long take's note: "${text}"`,
       );
       // Its initial segmentation was made in two windows of about 40 s, and the weights plot says so.
@@ -835,8 +835,8 @@ cases.push(
       const canvas = page.locator('#timeline-canvas');
       const starts = (await canvas.getAttribute('data-window-starts')).split(',').map(Number);
       assert(
-        starts.length === 2 && starts[0] === 0 && Math.abs(starts[1] - 3900) < 400,
-        `two windows, the second from about frame 3900: ${starts}`,
+        starts.length === 2 && starts[0] === 0 && Math.abs(starts[1] - 5400) < 400,
+        `two windows, the second from about frame 5400: ${starts}`,
       );
       const { last } = await frameCounter(page);
       const box = await canvas.boundingBox();

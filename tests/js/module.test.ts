@@ -441,9 +441,9 @@ describe.skipIf(!nativeCli)('segment and eval equal the native CLI', () => {
     }
   });
 
-  test('a 65 s take, segmented in linked windows', async () => {
+  test('a 90 s take, segmented in linked windows', async () => {
     const longBvh = path.join(scratch, 'long.bvh');
-    expect(runNative(['synth', '--out', longBvh, '--labels', path.join(scratch, 'long.csv'), '--frames', '7800']).status).toBe(0);
+    expect(runNative(['synth', '--out', longBvh, '--labels', path.join(scratch, 'long.csv'), '--frames', '10800']).status).toBe(0);
     const m = await module();
     const motion = m.load(new Uint8Array(readFileSync(longBvh)), longBvh);
     try {

@@ -220,7 +220,7 @@ TEST(Pipeline, ReportsWhereAcaPutEachCut) {
 TEST(Pipeline, ThePaperAsPublishedRunsOnlyThePapersStages) {
   SynthOptions options;
   options.seed = 3;
-  options.frames = 7800;  // 65 s: over a minute, where motionseg would use windows
+  options.frames = 10800;  // 90 s: over 80 s, where motionseg would use windows
   const Motion m = synthesize(options).motion;
   SegmentationParams paper;
   paper.additions = Additions::none();
@@ -505,8 +505,8 @@ TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
     EXPECT_GE(r.k, 6) << "seed " << seed;
     EXPECT_LE(r.k, 10) << "seed " << seed;
   }
-  // A forced k is what the windows' clusters are linked into; takes up to a minute are
-  // segmented whole.
+  // A forced k is what the windows' clusters are linked into; takes up to 80 s are segmented
+  // whole.
   SynthOptions options;
   options.frames = 12000;
   const Motion take = synthesize(options).motion;
@@ -519,7 +519,7 @@ TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
   const SegmentationResult whole = segmentMotion(take, forced);
   EXPECT_EQ(whole.initialWindows, std::vector<int>{0});
   EXPECT_GT(whole.initialK, 8);
-  options.frames = 7200;
+  options.frames = 9600;
   EXPECT_EQ(segmentMotion(synthesize(options).motion, {}).initialWindows, std::vector<int>{0});
 }
 

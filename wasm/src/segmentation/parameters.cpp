@@ -127,7 +127,7 @@ const std::vector<AdditionInfo>& additionInfo() {
       {"context", "CFSFDP on the ±1 s behaviour context", &Additions::context},
       {"k-checks", "Checks on k (largest weight gap, splits)", &Additions::countChecks},
       {"merges", "Clusters that take turns or follow in a fixed order merged", &Additions::mergeTurns},
-      {"windows", "Takes over a minute in linked windows", &Additions::windows},
+      {"windows", "Takes over 80 s in linked windows", &Additions::windows},
       {"min-behaviour", "Behaviours under 1.5 s absorbed", &Additions::minBehaviour},
       {"refinement", "Cuts refined after ACA", &Additions::refinement},
       {"splices", "Splices (where the recording jumps) are cuts", &Additions::splices},

@@ -39,8 +39,10 @@ constexpr double kMirrorRatio = 0.85;
 // Takes longer than kLongTakeSeconds get their initial segmentation window by window of about
 // kWindowSeconds, the windows' clusters then linked into one set when nearer than kLinkRatio
 // times their spread (linkWindows, cfsfdp.h): in a long take every repetition of a behaviour
-// brings a density peak of its own, and the weights show no gap at the true count.
-constexpr double kLongTakeSeconds = 60.0;
+// brings a density peak of its own, and the weights show no gap at the true count. A take is
+// windowed when it holds two windows: under 80 s, two windows saw too little of each behaviour
+// (docs/pipeline.md).
+constexpr double kLongTakeSeconds = 80.0;
 constexpr double kWindowSeconds = 40.0;
 constexpr double kLinkRatio = 2.0;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all

@@ -41,7 +41,7 @@ struct Additions {
   bool mergeTurns = true;    // clusters that take turns (a b a b) or mirror each other merged,
                              // and, after ACA, clusters that follow each other in a fixed order
                              // (refine.h mergeFixedSuccessions); automatic k only
-  bool windows = true;       // takes over a minute segmented in linked windows
+  bool windows = true;       // takes over 80 s segmented in linked windows
   bool minBehaviour = true;  // behaviours under 1.5 s absorbed by a neighbour, unless a whole
                              // spliced piece (refine.h absorbShortBehaviours)
   bool refinement = true;    // cuts refined on the context (refine.h); without it `segments` are
