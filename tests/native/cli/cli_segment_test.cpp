@@ -522,7 +522,7 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
 }
 
 // The regression floor of issue 15: the HDM05 test half, never tuned on, with the project's
-// own manifest. A little under today's 0.877 / 0.918 / 1.000 (worst 0.739; the issue's bar is
+// own manifest. A little under today's 0.877 / 0.916 / 0.990 (worst 0.739; the issue's bar is
 // 0.70), so that a change that loses quality there fails; and its joins are the ones their seeds
 // draw (scripts/draw-joins.mjs).
 TEST(CliBench, TheTestHalfKeepsItsScores) {

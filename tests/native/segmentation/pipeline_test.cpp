@@ -435,7 +435,7 @@ TEST(PipelineRealData, Cmu86Trial01) {
 
 // Subject 86, the four trials here: their means are the development benchmark's bar (issue 15:
 // accuracy 0.95, precision and recall 0.85); the floors sit a little under today's numbers
-// (0.958, 0.879, 1.000) so that a change that loses quality fails.
+// (0.961, 0.950, 1.000) so that a change that loses quality fails.
 TEST(PipelineRealData, Cmu86FourTrials) {
   MOTIONSEG_REQUIRE_DATA();
   double accuracy = 0, precision = 0, recall = 0;
@@ -448,7 +448,7 @@ TEST(PipelineRealData, Cmu86FourTrials) {
     recall += s.recall / 4;
   }
   EXPECT_GE(accuracy, 0.95);
-  EXPECT_GE(precision, 0.85);
+  EXPECT_GE(precision, 0.9);
   EXPECT_GE(recall, 0.95);
 }
 
