@@ -322,6 +322,13 @@ bool withinOnePiece(const std::vector<int>& pieceStarts, int start, int end) {
   return next == pieceStarts.end() || *next >= end;
 }
 
+// Whether every run of the cluster is short: a cluster with a long run anywhere is a behaviour of
+// its own, not the half-cycle or the side of one.
+template <typename IsShort>
+bool onlyShortRuns(const std::vector<Segment>& runs, int cluster, IsShort isShort) {
+  return std::all_of(runs.begin(), runs.end(), [&](const Segment& s) { return s.cluster != cluster || isShort(s); });
+}
+
 // Clusters a and b become one, under the smaller id, in every segment.
 void joinClusters(std::vector<Segment>& runs, int a, int b) {
   const int keep = std::min(a, b), drop = std::max(a, b);
@@ -347,7 +354,9 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
       while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster && shortRun(runs[j + 1]) &&
              withinOnePiece(pieceStarts, runs[i].start, runs[j + 1].end))
         ++j;
-      if (int(j - i + 1) < minRuns) continue;
+      if (int(j - i + 1) < minRuns || !onlyShortRuns(runs, runs[i].cluster, shortRun) ||
+          !onlyShortRuns(runs, runs[i + 1].cluster, shortRun))
+        continue;
       joinClusters(runs, runs[i].cluster, runs[i + 1].cluster);
       merged = true;
       break;
@@ -372,7 +381,8 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
     for (std::size_t i = 0; i + 2 < runs.size() && !merged; ++i) {
       const Segment &a = runs[i], &b = runs[i + 1], &c = runs[i + 2];
       if (c.cluster != a.cluster || !shortRun(a) || !shortRun(b) || !shortRun(c) ||
-          !withinOnePiece(pieceStarts, a.start, c.end))
+          !withinOnePiece(pieceStarts, a.start, c.end) || !onlyShortRuns(runs, a.cluster, shortRun) ||
+          !onlyShortRuns(runs, b.cluster, shortRun))
         continue;
       Eigen::VectorXd mirrored(points.rows());
       for (Eigen::Index r = 0; r < points.rows(); ++r) mirrored[mirrorRows[r]] = mean(r, b.cluster);

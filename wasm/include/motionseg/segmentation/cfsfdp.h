@@ -118,7 +118,11 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels);
 
 // Clusters that take turns quickly are one behaviour: wherever at least minRuns consecutive
 // segments, each of weight at most maxRunWeight (sum of `weights` over its points; empty = 1
-// each), alternate between two clusters (a b a b for 4), those two clusters become one,
+// each), alternate between two clusters (a b a b for 4) that have no longer segment anywhere (a
+// cluster with one is a behaviour of its own: a slow walk's steps between kicks are walking, not
+// a half-cycle of the kick), and lie within one piece of recording (no point of `pieceStarts`
+// inside the chain: clips played one after another that happen to alternate are no cycle), those
+// two clusters become one,
 // everywhere, and the same-cluster neighbours this creates are joined; repeated until no chain
 // is left (minRuns < 2: no change). Cluster ids are renumbered 0.. in order of first appearance.
 // Why: a periodic behaviour whose cycle is longer than the context window (left knee raise,
@@ -131,8 +135,9 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
                                               const std::vector<int>& pieceStarts = {});
 
 // The two sides of one bilateral movement that take turns quickly are one behaviour: wherever
-// three consecutive segments a b a, each of weight at most maxRunWeight, belong to two
-// clusters whose mean points are mirror images of each other, |m_a - mirror(m_b)| <
+// three consecutive segments a b a, each of weight at most maxRunWeight, in one piece of
+// recording, belong to two clusters with no longer segment anywhere whose mean points are mirror
+// images of each other, |m_a - mirror(m_b)| <
 // mirrorRatio * |m_a - m_b| (mirror: point row r moves to row mirrorRows[r]), the two clusters
 // become one, everywhere; repeated until no such chain is left. Cluster ids are renumbered 0..
 // in order of first appearance. Why: a left and a right knee raise are two density peaks, and
