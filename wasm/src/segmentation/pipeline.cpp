@@ -68,9 +68,10 @@ constexpr int kDecisionPoints = 3000;
 constexpr int kExactAcaFrames = 6000;
 constexpr int kCentreFrames = 2000;
 // With sampled centres, each iteration's energy is measured against a new sample, and a fall of
-// under 1 % is within what another sample would give: it counts as stopped (AcaOptions::tolerance;
-// the exact ACA keeps its 10^-4). Measured: docs/pipeline.md, stage 7.
-constexpr double kSampledTolerance = 0.01;
+// under 3 % counts as stopped (AcaOptions::tolerance; the exact ACA keeps its 10^-4): on the long
+// takes measured, 1, 2 and 3 % gave the same scores but for the 60-minute take's noise, and the
+// late iterations cost 2.4 s each there. Measured: docs/pipeline.md, stage 7.
+constexpr double kSampledTolerance = 0.03;
 // Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
 // cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
 constexpr double kContextSeconds = 1.0;
