@@ -25,6 +25,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <string>
@@ -340,12 +341,25 @@ int commandBatch(const Args& args) {
   if (!outPath.empty() && !(out = std::fopen(outPath.c_str(), "ab")))
     throw InputError(outPath, 0, "cannot open the file to append to");
 
+  // The largest files first (their motion's bytes, a measure of their work), so that with -j N
+  // the longest is not the last to start while the others wait; the summary keeps the sorted list.
+  std::vector<std::uintmax_t> bytes(items.size(), 0);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(items[i].motion, error);
+    if (!error) bytes[i] = size;
+  }
+  std::vector<std::size_t> order(items.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bytes[a] > bytes[b]; });
+
   const auto started = std::chrono::steady_clock::now();
   std::vector<nlohmann::json> lines(items.size());
   std::size_t finished = 0;
   runInChildren(
-      items.size(), jobs, [&](std::size_t i) { return runItem(items[i], params).dump(); },
-      [&](std::size_t i, const ChildOutcome& child) {
+      items.size(), jobs, [&](std::size_t k) { return runItem(items[order[k]], params).dump(); },
+      [&](std::size_t k, const ChildOutcome& child) {
+        const std::size_t i = order[k];
         nlohmann::json line = child.died
                                   ? nlohmann::json{{"motion", items[i].motion},
                                                    {"ok", false},
