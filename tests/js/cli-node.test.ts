@@ -134,7 +134,8 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
           return rest;
         });
     expect(lines(node.stdout)).toEqual(lines(native.stdout));
-    expect(lines(node.stdout).map((l) => l.ok)).toEqual([false, true]);
+    // The larger file first: the take, then the broken one.
+    expect(lines(node.stdout).map((l) => l.ok)).toEqual([true, false]);
   });
 
   test('clips of the synthetic sample, in place', () => {
