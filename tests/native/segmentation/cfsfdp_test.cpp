@@ -152,13 +152,6 @@ TEST(Cfsfdp, InflectionPointOnAHandMadeCurve) {
   EXPECT_EQ(findInflection({1.0, 0.9, 0.3, 0.28, 0.26, 0.0, 0.0}, 20, 0.5, &ratios), 2);
   EXPECT_EQ(ratios[4], 0);  // x = 5, the drop to 0, is not evaluated
 
-  // A gap among small weights is no gap: these fall furthest after 0.18 (x 3.6), but below a
-  // minimum weight of 0.2 the search stops, and 0.55 -> 0.3 (x 1.8) is the largest step left.
-  const std::vector<double> tail = {1.0, 0.9, 0.6, 0.55, 0.3, 0.18, 0.05, 0.04};
-  EXPECT_EQ(findInflection(tail, 20, 0.5), 6);
-  EXPECT_EQ(findInflection(tail, 20, 0.5, &ratios, true, 0.2), 4);
-  EXPECT_NEAR(ratios[5], std::log(0.18 / 0.05), 1e-12);  // x = 6 is measured, not a candidate
-
   // The search stops at maxClusters.
   const std::vector<double> late = {1.0, 0.95, 0.9, 0.85, 0.8, 0.1, 0.05};
   EXPECT_EQ(findInflection(late, 20, 0.5), 5);
@@ -284,19 +277,19 @@ TEST(CfsfdpSegments, RunsBecomeSegments) {
 }
 
 TEST(CfsfdpSegments, ClustersThatTakeTurnsMerge) {
-  // Runs: 0 | 1 2 1 2 | 3 1 3. Clusters 1 and 2 alternate over four runs (two half-cycles of one
+  // Runs: 0 | 1 2 1 2 | 3 1. Clusters 1 and 2 alternate over four runs (two half-cycles of one
   // behaviour): they merge everywhere, 1 2 1 2 becomes one segment, and the later run of 1
   // keeps the merged id.
-  const std::vector<Segment> runs = {{0, 4, 0},   {4, 6, 1},   {6, 8, 2},   {8, 10, 1},
-                                     {10, 12, 2}, {12, 16, 3}, {16, 18, 1}, {18, 20, 3}};
+  const std::vector<Segment> runs = {{0, 4, 0},   {4, 6, 1},   {6, 8, 2},  {8, 10, 1},
+                                     {10, 12, 2}, {12, 16, 3}, {16, 20, 1}};
   std::vector<Segment> s = mergeAlternatingClusters(runs, 4, {}, 2);
-  ASSERT_EQ(s.size(), 5u);
+  ASSERT_EQ(s.size(), 4u);
   EXPECT_EQ(s[1].start, 4);
   EXPECT_EQ(s[1].end, 12);
   EXPECT_EQ(s[1].cluster, 1);
   EXPECT_EQ(s[2].cluster, 2);  // cluster 3, renumbered
   EXPECT_EQ(s[3].cluster, 1);
-  EXPECT_EQ(s[3].end, 18);
+  EXPECT_EQ(s[3].end, 20);
   // a b a is a behaviour between two visits of another (walk, jump, walk): kept.
   const std::vector<Segment> visit = {{0, 4, 0}, {4, 8, 1}, {8, 12, 0}, {12, 16, 2}};
   s = mergeAlternatingClusters(visit, 4, {}, 4);
@@ -315,30 +308,15 @@ TEST(CfsfdpSegments, ClustersThatTakeTurnsMerge) {
   EXPECT_TRUE(mergeAlternatingClusters({}, 4, {}, 2).empty());
 }
 
-TEST(CfsfdpSegments, AClusterWithALongRunIsNoHalfCycle) {
-  // 1 2 1 2 takes turns in short runs, but cluster 1 also holds a run of 8 points (a walk that
-  // goes on between kicks): a behaviour of its own, so the two stay apart.
-  const std::vector<Segment> runs = {{0, 8, 1}, {8, 10, 2}, {10, 12, 1}, {12, 14, 2}, {14, 16, 1}, {16, 20, 3}};
-  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 2).size(), runs.size());
-  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 8).size(), 2u);  // with 8 points short, all merge
-  // The same for a mirrored a b a whose a also lasts long elsewhere.
-  const std::vector<Segment> visit = {{0, 8, 0}, {8, 10, 1}, {10, 12, 0}, {12, 14, 1}, {14, 16, 0}};
-  Eigen::MatrixXd points(2, 16);
-  for (int f = 0; f < 16; ++f)
-    points.col(f) = (f >= 8 && f < 10) || (f >= 12 && f < 14) ? Eigen::Vector2d(0, 1) : Eigen::Vector2d(1, 0);
-  EXPECT_EQ(mergeMirroredAlternations(visit, points, {1, 0}, {}, 2, 0.85).size(), visit.size());
-  EXPECT_EQ(mergeMirroredAlternations(visit, points, {1, 0}, {}, 8, 0.85).size(), 1u);
-}
-
 TEST(CfsfdpSegments, TurnsAcrossASpliceAreNoEvidence) {
   // The chain 1 2 1 2 of ClustersThatTakeTurnsMerge, but a splice at 8: two pieces of recording
   // (clips played one after another), each holding only 1 2. Half-cycles of one behaviour are
   // in one recording; clips that happen to alternate are not.
-  const std::vector<Segment> runs = {{0, 4, 0},   {4, 6, 1},   {6, 8, 2},   {8, 10, 1},
-                                     {10, 12, 2}, {12, 16, 3}, {16, 18, 1}, {18, 20, 3}};
+  const std::vector<Segment> runs = {{0, 4, 0},   {4, 6, 1},   {6, 8, 2},  {8, 10, 1},
+                                     {10, 12, 2}, {12, 16, 3}, {16, 20, 1}};
   EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 2, {8}).size(), runs.size());
   // A splice outside the chain changes nothing.
-  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 2, {16}).size(), 5u);
+  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 2, {16}).size(), 4u);
   // a b a mirrored, with a splice inside: kept apart.
   const std::vector<Segment> visit = {{0, 4, 0}, {4, 8, 1}, {8, 12, 0}};
   Eigen::MatrixXd points(2, 12);

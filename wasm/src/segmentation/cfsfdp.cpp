@@ -46,7 +46,7 @@ Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points) {
 }
 
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters, double singleClusterRatio,
-                   std::vector<double>* ratios, bool largestGap, double minCentreWeight) {
+                   std::vector<double>* ratios, bool largestGap) {
   const int n = int(sortedWeights.size());
   if (ratios) ratios->assign(n, 0.0);
   if (n <= 2) return std::min(n, 1);
@@ -76,9 +76,6 @@ int findInflection(const std::vector<double>& sortedWeights, int maxClusters, do
     if (w[x] <= kWeightFloor) continue;
     const double gap = detail::fixedLog(w[x - 1] / w[x]);
     if (ratios) (*ratios)[x - 1] = gap;
-    // Deep in the tail, a ratio of two small weights is noise: a gap there would make a centre of
-    // a point that stands out from nothing.
-    if (w[x - 1] < minCentreWeight) continue;
     if (gap > bestGap) {
       bestGap = gap;
       best = x;
@@ -289,7 +286,7 @@ CfsfdpResult cfsfdp(const Eigen::MatrixXd& input, const CfsfdpOptions& options) 
   decisionWeights(out);
   // Algorithm 1 (or the forced count).
   const int found = findInflection(out.sortedWeights, options.maxClusters, options.singleClusterRatio,
-                                   &out.inflectionRatio, options.largestGap, options.gapMinWeight);
+                                   &out.inflectionRatio, options.largestGap);
   out.inflection = options.clusters > 0 ? std::min(options.clusters, n) : found;
   out.centers.assign(out.order.begin(), out.order.begin() + out.inflection);
   if (options.clusters == 0 && options.splitValley > 0 && K > 0) splitOffCentres(points, knn, K, options, out);
@@ -322,13 +319,6 @@ bool withinOnePiece(const std::vector<int>& pieceStarts, int start, int end) {
   return next == pieceStarts.end() || *next >= end;
 }
 
-// Whether every run of the cluster is short: a cluster with a long run anywhere is a behaviour of
-// its own, not the half-cycle or the side of one.
-template <typename IsShort>
-bool onlyShortRuns(const std::vector<Segment>& runs, int cluster, IsShort isShort) {
-  return std::all_of(runs.begin(), runs.end(), [&](const Segment& s) { return s.cluster != cluster || isShort(s); });
-}
-
 // Clusters a and b become one, under the smaller id, in every segment.
 void joinClusters(std::vector<Segment>& runs, int a, int b) {
   const int keep = std::min(a, b), drop = std::max(a, b);
@@ -354,9 +344,7 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
       while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster && shortRun(runs[j + 1]) &&
              withinOnePiece(pieceStarts, runs[i].start, runs[j + 1].end))
         ++j;
-      if (int(j - i + 1) < minRuns || !onlyShortRuns(runs, runs[i].cluster, shortRun) ||
-          !onlyShortRuns(runs, runs[i + 1].cluster, shortRun))
-        continue;
+      if (int(j - i + 1) < minRuns) continue;
       joinClusters(runs, runs[i].cluster, runs[i + 1].cluster);
       merged = true;
       break;
@@ -381,8 +369,7 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
     for (std::size_t i = 0; i + 2 < runs.size() && !merged; ++i) {
       const Segment &a = runs[i], &b = runs[i + 1], &c = runs[i + 2];
       if (c.cluster != a.cluster || !shortRun(a) || !shortRun(b) || !shortRun(c) ||
-          !withinOnePiece(pieceStarts, a.start, c.end) || !onlyShortRuns(runs, a.cluster, shortRun) ||
-          !onlyShortRuns(runs, b.cluster, shortRun))
+          !withinOnePiece(pieceStarts, a.start, c.end))
         continue;
       Eigen::VectorXd mirrored(points.rows());
       for (Eigen::Index r = 0; r < points.rows(); ++r) mirrored[mirrorRows[r]] = mean(r, b.cluster);

@@ -44,7 +44,7 @@ constexpr double kMirrorRatio = 0.85;
 // (docs/pipeline.md).
 constexpr double kLongTakeSeconds = 80.0;
 constexpr double kWindowSeconds = 40.0;
-constexpr double kLinkRatio = 2.0;
+constexpr double kLinkRatio = 2.5;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
 // frames (as Zhou's ACA sets it), so it follows the data's own scale.
 constexpr double kBandwidthFraction = 0.02;

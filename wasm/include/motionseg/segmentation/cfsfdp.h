@@ -50,11 +50,6 @@ struct CfsfdpOptions {
   // The largest gap between consecutive weights (findInflection); false: Eq. 7 on the
   // weights themselves, as published.
   bool largestGap = true;
-  // ... searched only after ranks of at least this weight (normalised: the top centre has 1).
-  // Why: with a generous maxClusters the tail's small weights have ratios as large as any gap;
-  // CMU 13_30 played at 0.8 of its tempo (so that one cluster per 1.5 s allows 17) had its largest
-  // gap after rank 14, at weight 0.18, and 13 clusters for 5 exercises (docs/pipeline.md).
-  double gapMinWeight = 0.2;
 };
 
 // Intervals of the straight path from a centre to its nearest denser point: its kValleySamples - 1
@@ -71,7 +66,7 @@ struct CfsfdpResult {
   std::vector<int> nearestHigher;       // nearest point of higher density; -1 for the densest
   std::vector<int> order;               // points by weight, descending
   std::vector<double> sortedWeights;    // weight[order[r]]
-  std::vector<double> inflectionRatio;  // what findInflection measured, per 0-based rank r
+  std::vector<double> inflectionRatio;  // what findInflection maximised, per 0-based rank r
                                         // (x = r + 1); 0 where undefined
   int inflection = 1;                   // findInflection's answer: centre candidates are ranks
                                         // [0, inflection)
@@ -92,9 +87,8 @@ struct CfsfdpResult {
 // 86_09: k 4 or 9 from one added feature row). The largest gap is one comparison of the
 // curve's own steps. Measured on the development benchmark: CMU 86 and 13 as good or better,
 // the HDM05 tuning half as good, and stable under the feature changes tried.
-// Weights are floored at kWeightFloor; a drop INTO the floor is not a candidate, nor a drop
-// after a weight below minCentreWeight (when every drop is out, as on a handful of points, the
-// linear rule's answer is returned).
+// Weights are floored at kWeightFloor; a drop INTO the floor is not a candidate (when every
+// drop is, as on a handful of points, the linear rule's answer is returned).
 // 1 when no LINEAR Eq. 7 ratio (the paper's, as published) reaches singleClusterRatio: deep in
 // the tail of a single cloud the gaps are noisy, the linear ratios are not. ratios, if given,
 // receives log(w_x / w_{x+1}) per 0-based rank (rank x-1 holds it at x; 0 where not evaluated).
@@ -103,7 +97,7 @@ struct CfsfdpResult {
 // no ratio reaches singleClusterRatio (0: never).
 constexpr double kWeightFloor = 1e-3;
 int findInflection(const std::vector<double>& sortedWeights, int maxClusters, double singleClusterRatio,
-                   std::vector<double>* ratios = nullptr, bool largestGap = true, double minCentreWeight = 0);
+                   std::vector<double>* ratios = nullptr, bool largestGap = true);
 
 CfsfdpResult cfsfdp(const Eigen::MatrixXd& points, const CfsfdpOptions& options);
 
@@ -118,11 +112,9 @@ std::vector<Segment> labelsToSegments(const std::vector<int>& labels);
 
 // Clusters that take turns quickly are one behaviour: wherever at least minRuns consecutive
 // segments, each of weight at most maxRunWeight (sum of `weights` over its points; empty = 1
-// each), alternate between two clusters (a b a b for 4) that have no longer segment anywhere (a
-// cluster with one is a behaviour of its own: a slow walk's steps between kicks are walking, not
-// a half-cycle of the kick), and lie within one piece of recording (no point of `pieceStarts`
-// inside the chain: clips played one after another that happen to alternate are no cycle), those
-// two clusters become one,
+// each), alternate between two clusters (a b a b for 4) and lie within one piece of recording
+// (no point of `pieceStarts` inside the chain: clips played one after another that happen to
+// alternate are no cycle), those two clusters become one,
 // everywhere, and the same-cluster neighbours this creates are joined; repeated until no chain
 // is left (minRuns < 2: no change). Cluster ids are renumbered 0.. in order of first appearance.
 // Why: a periodic behaviour whose cycle is longer than the context window (left knee raise,
@@ -136,8 +128,7 @@ std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segmen
 
 // The two sides of one bilateral movement that take turns quickly are one behaviour: wherever
 // three consecutive segments a b a, each of weight at most maxRunWeight, in one piece of
-// recording, belong to two clusters with no longer segment anywhere whose mean points are mirror
-// images of each other, |m_a - mirror(m_b)| <
+// recording, belong to two clusters whose mean points are mirror images of each other, |m_a - mirror(m_b)| <
 // mirrorRatio * |m_a - m_b| (mirror: point row r moves to row mirrorRows[r]), the two clusters
 // become one, everywhere; repeated until no such chain is left. Cluster ids are renumbered 0..
 // in order of first appearance. Why: a left and a right knee raise are two density peaks, and
