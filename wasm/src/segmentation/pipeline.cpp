@@ -67,11 +67,6 @@ constexpr int kDecisionPoints = 3000;
 // against exact centres: docs/pipeline.md, stage 7.
 constexpr int kExactAcaFrames = 6000;
 constexpr int kCentreFrames = 2000;
-// With sampled centres, each iteration's energy is measured against a new sample, and a fall of
-// under 3 % counts as stopped (AcaOptions::tolerance; the exact ACA keeps its 10^-4): on the long
-// takes measured, 1, 2 and 3 % gave the same scores but for the 60-minute take's noise, and the
-// late iterations cost 2.4 s each there. Measured: docs/pipeline.md, stage 7.
-constexpr double kSampledTolerance = 0.03;
 // Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
 // cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
 constexpr double kContextSeconds = 1.0;
@@ -453,7 +448,6 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   options.maxIterations = params.maxIterations;
   options.boundaries = p.reducedSplices;
   options.centreFrames = exact ? 0 : kCentreFrames;
-  if (!exact) options.tolerance = kSampledTolerance;
   const AcaResult aca =
       alignedClusterAnalysis(kernel, p.red.weight, initial, options, [&](double f) { report("aca", 0.05 + 0.95 * f); });
   result.energy = aca.energy;
