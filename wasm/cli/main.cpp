@@ -8,6 +8,7 @@
 #include <string>
 
 #include "args.h"
+#include "huge_pages.h"
 #include "motionseg/error.h"
 
 namespace {
@@ -30,6 +31,7 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
   using namespace motionseg::cli;
+  preferHugePages(argv);
   const std::map<std::string, std::function<int(const Args&)>> commands = {
       {"info", commandInfo},       {"positions", commandPositions}, {"synth", commandSynth},
       {"segment", commandSegment}, {"eval", commandEval},           {"clips", commandClips},
