@@ -11,7 +11,7 @@
 // module that a page segmenting repeatedly runs. The cold first run, nearer what one call of
 // the Node CLI sees, is reported too. Native and WASM runs alternate, so that load from other
 // processes affects both alike. Bar: WASM <= 1.5x native on 86_09. Then the CLI itself, one
-// process per command, native against Node (bin/motionseg.mjs), start-up included.
+// process per command, native against Node (bin/motionseg.cjs), start-up included.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -201,15 +201,21 @@ if (bar) {
 }
 
 // ---- the CLI as a user runs it: one process per command, wall-clock ----
-// bin/motionseg.mjs (the CLI compiled to WebAssembly, web/generated/cli) against the native CLI,
+// bin/motionseg.cjs (the CLI compiled to WebAssembly, web/generated/cli) against the native CLI,
 // each command a fresh process: Node's own start-up, loading and compiling the module and
 // reading the file all count, as when a script calls `npx motionseg` once per file. Bars (issue
 // 19): segment 86_09 <= 1.5x native; info on a small BVH <= 0.1 s.
-const nodeCli = path.join(repo, 'bin/motionseg.mjs');
+const nodeCli = path.join(repo, 'bin/motionseg.cjs');
 const cliGlue = path.join(repo, 'web/generated/cli/motionseg.js');
-const wallMs = (command, args) => {
+// NODE_EXTRA_CA_CERTS names a file of certificates that Node reads and parses as it starts,
+// before any script (Debian's bundle: measured below). Some workplaces set it for their
+// proxies, as this one does; a default machine does not, so the children run without it.
+const extraCerts = process.env.NODE_EXTRA_CA_CERTS;
+const childEnv = { ...process.env };
+delete childEnv.NODE_EXTRA_CA_CERTS;
+const wallMs = (command, args, env = childEnv) => {
   const started = performance.now();
-  const result = spawnSync(command, args, { encoding: 'utf8', maxBuffer: 1 << 28 });
+  const result = spawnSync(command, args, { encoding: 'utf8', maxBuffer: 1 << 28, env });
   const ms = performance.now() - started;
   if (result.status !== 0) fail(`${command} ${args.join(' ')} failed: ${result.stderr.trim()}`);
   return ms;
@@ -223,7 +229,11 @@ const commands = [
 ];
 if (existsSync(cliGlue) && commands.length) {
   const baseline = [];
-  for (let r = 0; r < runs; ++r) baseline.push(wallMs(process.execPath, ['-e', '']));
+  const baselineWithCerts = [];
+  for (let r = 0; r < runs; ++r) {
+    baseline.push(wallMs(process.execPath, ['-e', '']));
+    if (extraCerts) baselineWithCerts.push(wallMs(process.execPath, ['-e', ''], process.env));
+  }
   for (const c of commands) {
     const nativeRuns = [];
     const nodeRuns = [];
@@ -235,6 +245,8 @@ if (existsSync(cliGlue) && commands.length) {
   }
   console.log('');
   console.log(`the CLI, one process per command (median of ${runs}, wall-clock; node -e '' alone: ${median(baseline).toFixed(0)} ms)`);
+  if (extraCerts)
+    console.log(`  NODE_EXTRA_CA_CERTS is unset for these runs; with it, node -e '' takes ${median(baselineWithCerts).toFixed(0)} ms`);
   for (const c of cold)
     console.log(
       `  ${c.command.padEnd(36)} native ${c.nativeMs.toFixed(0).padStart(4)} ms  Node ${c.nodeMs.toFixed(0).padStart(4)} ms  ${(c.nodeMs / c.nativeMs).toFixed(2)}x`,

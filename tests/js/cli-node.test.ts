@@ -1,4 +1,4 @@
-// bin/motionseg.mjs against build/native/motionseg: the same stdout JSON (segment timings
+// bin/motionseg.cjs against build/native/motionseg: the same stdout JSON (segment timings
 // aside), the same exit codes, the same one-line stderr messages.
 import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, truncateSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -29,7 +29,7 @@ export const nativeCli: string | undefined =
     .sort((a, b) => statSync(b).mtimeMs - statSync(a).mtimeMs)[0];
 export const noNativeMessage = 'needs the native CLI (build/native/motionseg; run scripts/build.sh)';
 
-export const nodeCli = path.join(repoRoot, 'bin/motionseg.mjs');
+export const nodeCli = path.join(repoRoot, 'bin/motionseg.cjs');
 
 export interface Run {
   status: number | null;

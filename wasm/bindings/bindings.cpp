@@ -1,6 +1,6 @@
 // embind declarations of the motionseg module. The functions here only translate between JS
 // values and the core's API (wasm/include/motionseg); the JSON they return is the core's
-// report.h output, dumped as the native CLI dumps it, so `node bin/motionseg.mjs` prints the
+// report.h output, dumped as the native CLI dumps it, so `node bin/motionseg.cjs` prints the
 // same documents as build/native/motionseg, byte for byte (tests/js/cli-node.test.ts).
 //
 // Every function returns a JS Error object instead of throwing (see convert.h); post.js wraps

@@ -24,7 +24,7 @@ namespace motionseg::wasm {
 struct ProgressCallbackFailed {};
 
 // A JS Error whose message is the CLI's stderr line for the same failure. name tells callers
-// (bin/motionseg.mjs) which exit code the native CLI uses: "InputError" 2, the others 1.
+// (bin/motionseg.cjs) which exit code the native CLI uses: "InputError" 2, the others 1.
 emscripten::val jsError(const std::string& message, const char* name);
 
 // Runs body() and turns every failure into the returned JS Error, with the messages of the

@@ -80,9 +80,11 @@ target_link_options(motionseg_wasm PRIVATE
   --post-js ${MOTIONSEG_POST_JS})
 
 # The command-line interface in Node: the native CLI's own sources (wasm/cli) compiled to
-# WebAssembly with direct access to the file system, so `node bin/motionseg.mjs` runs the very
+# WebAssembly with direct access to the file system, so `node bin/motionseg.cjs` runs the very
 # code of build/native/motionseg — same commands, flags, messages and JSON — on the WASM core.
 # CommonJS glue (3.1.6's ES6 output cannot run Node code), in a folder marked as CommonJS.
+# Compiled synchronously: main runs at once either way, and a command's start is ~3 ms sooner
+# without the promise's round trips (docs/cli.md, "Start-up in Node").
 set(MOTIONSEG_WASM_CLI_DIR ${MOTIONSEG_WASM_OUTPUT_DIR}/cli)
 file(GLOB MOTIONSEG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wasm/cli/*.cpp)
 file(WRITE ${MOTIONSEG_WASM_CLI_DIR}/package.json "{\"type\": \"commonjs\"}\n")
@@ -100,6 +102,7 @@ target_link_options(motionseg_wasm_cli PRIVATE
   -sENVIRONMENT=node
   -sNODERAWFS=1
   -sEXIT_RUNTIME=1
+  -sWASM_ASYNC_COMPILATION=0
   -sALLOW_MEMORY_GROWTH=1
   -sINITIAL_MEMORY=16MB
   -sMAXIMUM_MEMORY=2GB

@@ -3,13 +3,15 @@
 // (web/generated/cli/, see wasm/bindings/wasm.cmake), so the commands, flags, messages, JSON
 // and exit codes are those of build/native/motionseg by construction. Exit 0 on success, 2 on
 // bad input with one "file:line: message" line on stderr, 1 on an internal error.
-import { existsSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { fileURLToPath } from 'node:url';
-import v8 from 'node:v8';
+// CommonJS, not an ES module: Node starts a CommonJS script without its ES module loader,
+// about 8 ms sooner (docs/cli.md, "Start-up in Node").
+'use strict';
+const { existsSync } = require('node:fs');
+const path = require('node:path');
+const v8 = require('node:v8');
 
-const glue = fileURLToPath(new URL('../web/generated/cli/motionseg.js', import.meta.url));
-const wasm = fileURLToPath(new URL('../web/generated/cli/motionseg.wasm', import.meta.url));
+const glue = path.join(__dirname, '../web/generated/cli/motionseg.js');
+const wasm = path.join(__dirname, '../web/generated/cli/motionseg.wasm');
 if (!existsSync(glue) || !existsSync(wasm)) {
   process.stderr.write(`motionseg: ${glue} not found: build first (npm run build)\n`);
   process.exit(1);
@@ -23,4 +25,4 @@ delete globalThis.fetch;
 // more than it saves (info on a small BVH: 0.20 s with it, 0.14 s without; docs/cli.md). The
 // commands that segment keep it.
 if (['info', 'positions'].includes(process.argv[2])) v8.setFlagsFromString('--liftoff-only');
-createRequire(import.meta.url)(glue);
+require(glue);
