@@ -75,8 +75,8 @@ async function makeTake(frames) {
 }
 
 /** Wall seconds, peak MB (GNU time's %e and %M) and the scores of one `eval`, or the error's first line. */
-function measure(command, commandArgs) {
-  const run = spawnSync('/usr/bin/time', ['-f', '@@ %e %M', command, ...commandArgs], { maxBuffer: 1 << 30 });
+function measure(command, commandArgs, env = process.env) {
+  const run = spawnSync('/usr/bin/time', ['-f', '@@ %e %M', command, ...commandArgs], { maxBuffer: 1 << 30, env });
   const stderr = run.stderr.toString();
   const match = /@@ ([\d.]+) (\d+)\s*$/.exec(stderr);
   if (run.status !== 0 || !match) return { error: stderr.split('\n')[0] || `exit ${run.status}` };
@@ -90,15 +90,22 @@ for (const m of minutes) {
   const take = await makeTake(frames);
   const evalArgs = ['eval', take.file, '--labels', take.labels];
   const row = { minutes: m, frames, native: measure(native, evalArgs) };
+  // The native CLI puts large blocks on 2 MB pages unless GLIBC_TUNABLES is set (docs/cli.md,
+  // "Memory pages"); an empty one measures it on 4 KB pages, for comparison.
+  row.smallPages = measure(native, evalArgs, { ...process.env, GLIBC_TUNABLES: '' });
   if (withNode) row.node = measure('node', [join(repo, 'bin/motionseg.cjs'), ...evalArgs]);
   // Native and WebAssembly give the same segmentation; a difference is a bug, and shown.
   const cuts = (r) => JSON.stringify(r.scores.reported_cuts);
   if (row.node?.scores && row.native.scores && cuts(row.node) !== cuts(row.native)) row.node.error = 'cuts differ from native';
+  if (row.smallPages.scores && row.native.scores && cuts(row.smallPages) !== cuts(row.native))
+    row.smallPages.error = 'cuts differ from 2 MB pages';
   rmSync(take.file);
   rmSync(take.labels);
   rows.push(row);
   const brief = (r) => r && { ...r, scores: r.scores && { accuracy: r.scores.accuracy, k: r.scores.k } };
-  console.error(`scale: ${m} min: ${JSON.stringify({ ...row, native: brief(row.native), node: brief(row.node) })}`);
+  console.error(
+    `scale: ${m} min: ${JSON.stringify({ ...row, native: brief(row.native), smallPages: brief(row.smallPages), node: brief(row.node) })}`,
+  );
 }
 rmSync(work, { recursive: true, force: true });
 
@@ -110,12 +117,12 @@ const quality = (r) => {
   return `${s.accuracy.toFixed(3)} / ${s.precision.toFixed(3)} / ${s.recall.toFixed(3)} | ${s.k}/${s.k_true} |`;
 };
 const lines = [
-  '| minutes | frames | native s | native MB | native s per minute | accuracy / precision / recall | k |' +
+  '| minutes | frames | native s | native MB | native s per minute | native s, 4 KB pages | accuracy / precision / recall | k |' +
     (withNode ? ' Node s | Node MB | Node / native |' : ''),
-  '|---:|---:|---:|---:|---:|---:|---:|' + (withNode ? '---:|---:|---:|' : ''),
+  '|---:|---:|---:|---:|---:|---:|---:|---:|' + (withNode ? '---:|---:|---:|' : ''),
   ...rows.map(
     (r) =>
-      `| ${r.minutes} | ${r.frames} | ${cell(r.native, 'seconds')} | ${cell(r.native, 'mb')} | ${perMinute(r.native, r.minutes)} | ${quality(r.native)}` +
+      `| ${r.minutes} | ${r.frames} | ${cell(r.native, 'seconds')} | ${cell(r.native, 'mb')} | ${perMinute(r.native, r.minutes)} | ${cell(r.smallPages, 'seconds')} | ${quality(r.native)}` +
       (withNode
         ? ` ${cell(r.node, 'seconds')} | ${cell(r.node, 'mb')} | ${r.node.error || r.native.error ? '–' : (r.node.seconds / r.native.seconds).toFixed(2) + '×'} |`
         : ''),
@@ -134,7 +141,8 @@ seconds and peak resident memory under GNU time; Node is bin/motionseg.cjs, the 
 WebAssembly (its memory includes Node's own; its cuts are checked equal to native's). Every length
 keeps 30 reduced frames per second; past 6,000 reduced frames (about 3.3 minutes) ACA's centres are sampled
 (docs/pipeline.md, stage 7), so an iteration costs the same per minute at any length. What still
-varies per minute is the number of ACA iterations (3 to 6 here).
+varies per minute is the number of ACA iterations (3 to 6 here). Natively, large blocks are on 2 MB
+pages (docs/cli.md, "Memory pages"); "4 KB pages" is the same run with \`GLIBC_TUNABLES=\` (same cuts).
 
 ${table}
 `,

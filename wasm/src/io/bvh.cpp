@@ -367,7 +367,9 @@ class BvhReader {
     layout.frameStart.push_back(framesEnd);
   }
 
-  void readFrameValues(long long frame, std::vector<double>& values) {
+  // readFrameValues and poseFrame are never inlined into read(), which runs once: V8 optimises
+  // a function called per frame after a few frames, and read() never (wasm/bindings/wasm.cmake).
+  __attribute__((noinline)) void readFrameValues(long long frame, std::vector<double>& values) {
     for (int c = 0; c < channelCount_; ++c) {
       std::string_view token = scanner_.token();
       if (token.empty())
@@ -385,7 +387,7 @@ class BvhReader {
 
   // Each joint's rotation (R = R1 R2 R3 in channel order) and translation (positions replace
   // the offset) from one frame's values.
-  void poseFrame(const std::vector<double>& values) {
+  __attribute__((noinline)) void poseFrame(const std::vector<double>& values) {
     for (std::size_t j = 0; j < motion_.joints.size(); ++j) {
       const JointChannels& jc = channels_[j];
       Eigen::Vector3d translation = motion_.joints[j].offset;

@@ -298,11 +298,14 @@ int vectorsPerBlock(int lanes) {
 // holds its increments, `corner` the seed of each lane's first cell per segment (0 for the
 // start just opened, -inf otherwise). Only exact IEEE operations (add, multiply, max;
 // contraction is off), so the AVX2 clone, the baseline and WebAssembly give the same bits.
+// Never inlined: called once per end frame, V8 optimises it after a few calls, which it could
+// not do inside the one long call of dynamicProgramme (wasm/bindings/wasm.cmake).
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void advanceTables(Cell* table, int vectors, int blocks, int positions, const Segment* members, int m, Steps steps,
-                   const Cell* corner) {
+__attribute__((noinline)) void
+advanceTables(Cell* table, int vectors, int blocks, int positions, const Segment* members, int m, Steps steps,
+              const Cell* corner) {
   switch (vectors) {
     case 1:
       advanceBlocks<1>(table, blocks, positions, members, m, steps, corner);
