@@ -5,11 +5,16 @@
 // once by build/native/motionseg and by bin/motionseg.cjs under GNU time (apt install time).
 // Writes docs/scale.md (generated) and prints the table. `npm run bench:scale`.
 //
-//   node scripts/bench-scale.mjs [--minutes 1,5,10,30,60] [--no-node]
+// And in the studio (dist/, built by `npm run build`) in Debian's Chromium: the take given to
+// the file input of a freshly opened page, timed until the status says it is segmented, with
+// the peak resident memory of the page's renderer process (the module's memory and the file's
+// copies in JavaScript).
+//
+//   node scripts/bench-scale.mjs [--minutes 1,5,10,30,60] [--no-node] [--no-browser]
 import { spawnSync } from 'node:child_process';
-import { createWriteStream, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { createWriteStream, existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { basename, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { readmeBlock } from './readme-block.mjs';
 
@@ -18,6 +23,11 @@ const native = join(repo, 'build/native/motionseg');
 const args = process.argv.slice(2);
 const minutes = (args.includes('--minutes') ? args[args.indexOf('--minutes') + 1] : '1,5,10,30,60').split(',').map(Number);
 const withNode = !args.includes('--no-node');
+const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const dist = join(repo, 'dist');
+const withBrowser = !args.includes('--no-browser') && existsSync(chromiumPath) && existsSync(join(dist, 'index.html'));
+if (!args.includes('--no-browser') && !withBrowser)
+  console.error(`scale: ${chromiumPath} or ${dist}/index.html not found: the browser column is left out`);
 const FPS = 120;
 const PIECE = 5 * 60 * FPS; // the longest take synth makes
 
@@ -84,6 +94,50 @@ function measure(command, commandArgs, env = process.env) {
   return { seconds: Number(match[1]), mb: Number(match[2]) / 1024, scores };
 }
 
+/** Peak resident MB of the renderer processes of the Chromium whose profile is `profile`. */
+function rendererPeakMb(profile) {
+  let peak = 0;
+  for (const pid of readdirSync('/proc').filter((name) => /^\d+$/.test(name))) {
+    try {
+      const command = readFileSync(`/proc/${pid}/cmdline`, 'utf8');
+      if (!command.includes('--type=renderer') || !command.includes(profile)) continue;
+      const hwm = /VmHWM:\s+(\d+) kB/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'));
+      if (hwm) peak = Math.max(peak, Number(hwm[1]) / 1024);
+    } catch {
+      // the process ended meanwhile
+    }
+  }
+  return peak;
+}
+
+/** The studio segmenting `file` in a fresh Chromium: wall seconds, the renderer's peak MB, its status line. */
+async function measureBrowser(file) {
+  const { launchChromium, serve } = await import('../tests/e2e/browser.mjs');
+  const server = await serve(dist);
+  const profile = mkdtempSync(join(tmpdir(), 'motionseg-scale-chromium-'));
+  const context = await launchChromium(profile);
+  try {
+    const page = await context.newPage();
+    await page.goto(`http://127.0.0.1:${server.address().port}/`);
+    const status = (motion, states) => states.map((s) => `[data-testid="status"][data-state="${s}"][data-motion="${motion}"]`).join(', ');
+    await page.waitForSelector(status('sample.bvh', ['done']), { timeout: 120_000 });
+    const started = performance.now();
+    await page.getByTestId('file-input').setInputFiles(file);
+    const ended = await page.waitForSelector(status(basename(file), ['done', 'failed']), { timeout: 900_000 });
+    const seconds = (performance.now() - started) / 1000;
+    const text = (await page.getByTestId('status').textContent()).trim();
+    if ((await ended.getAttribute('data-state')) !== 'done') return { error: text };
+    const [, segments, k] = /^(\d+) segments?, (\d+) clusters?/.exec(text) ?? [];
+    return { seconds, mb: rendererPeakMb(profile), segments: Number(segments), k: Number(k) };
+  } catch (error) {
+    return { error: String(error.message ?? error).split('\n')[0] };
+  } finally {
+    await context.close();
+    server.close();
+    rmSync(profile, { recursive: true, force: true });
+  }
+}
+
 const rows = [];
 for (const m of minutes) {
   const frames = Math.round(m * 60 * FPS);
@@ -99,6 +153,12 @@ for (const m of minutes) {
   if (row.node?.scores && row.native.scores && cuts(row.node) !== cuts(row.native)) row.node.error = 'cuts differ from native';
   if (row.smallPages.scores && row.native.scores && cuts(row.smallPages) !== cuts(row.native))
     row.smallPages.error = 'cuts differ from 2 MB pages';
+  if (withBrowser) {
+    row.browser = await measureBrowser(take.file);
+    const nativeSegments = row.native.scores && row.native.scores.reported_cuts.length + 1;
+    if (!row.browser.error && row.native.scores && (row.browser.k !== row.native.scores.k || row.browser.segments !== nativeSegments))
+      row.browser.error = `${row.browser.segments} segments, k ${row.browser.k}; native ${nativeSegments}, k ${row.native.scores.k}`;
+  }
   rmSync(take.file);
   rmSync(take.labels);
   rows.push(row);
@@ -118,14 +178,16 @@ const quality = (r) => {
 };
 const lines = [
   '| minutes | frames | native s | native MB | native s per minute | native s, 4 KB pages | accuracy / precision / recall | k |' +
-    (withNode ? ' Node s | Node MB | Node / native |' : ''),
-  '|---:|---:|---:|---:|---:|---:|---:|---:|' + (withNode ? '---:|---:|---:|' : ''),
+    (withNode ? ' Node s | Node MB | Node / native |' : '') +
+    (withBrowser ? ' studio s | studio MB |' : ''),
+  '|---:|---:|---:|---:|---:|---:|---:|---:|' + (withNode ? '---:|---:|---:|' : '') + (withBrowser ? '---:|---:|' : ''),
   ...rows.map(
     (r) =>
       `| ${r.minutes} | ${r.frames} | ${cell(r.native, 'seconds')} | ${cell(r.native, 'mb')} | ${perMinute(r.native, r.minutes)} | ${cell(r.smallPages, 'seconds')} | ${quality(r.native)}` +
       (withNode
         ? ` ${cell(r.node, 'seconds')} | ${cell(r.node, 'mb')} | ${r.node.error || r.native.error ? '–' : (r.node.seconds / r.native.seconds).toFixed(2) + '×'} |`
-        : ''),
+        : '') +
+      (withBrowser ? ` ${cell(r.browser, 'seconds')} | ${cell(r.browser, 'mb')} |` : ''),
   ),
 ];
 const table = lines.join('\n');
@@ -143,6 +205,10 @@ keeps 30 reduced frames per second; past 6,000 reduced frames (about 3.3 minutes
 (docs/pipeline.md, stage 7), so an iteration costs the same per minute at any length. What still
 varies per minute is the number of ACA iterations (3 to 6 here). Natively, large blocks are on 2 MB
 pages (docs/cli.md, "Memory pages"); "4 KB pages" is the same run with \`GLIBC_TUNABLES=\` (same cuts).
+"Studio" is the page in Debian's Chromium (headless): the file given to its file input, timed until the
+status says it is segmented (reading the file, the worker, the plots), and the peak resident memory of
+the page's renderer process, which holds WebAssembly's memory (at most 2 GB) and the file's copies in
+JavaScript; its segment and cluster counts are checked equal to native's.
 
 ${table}
 `,
