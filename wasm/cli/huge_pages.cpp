@@ -1,7 +1,6 @@
 // Why: a long take touches more than a gigabyte of fresh memory, and on 4 KB pages the page
-// faults alone were a fifth of the run (the 60-minute take: 21.0 s, of which parsing 3.7 s and
-// the features 2.9 s; on 2 MB pages 17.5 s, 2.3 s and 1.2 s, the same cuts and peak memory;
-// docs/scale.md). Short takes do not notice either way (one exec, about a millisecond).
+// faults were a fifth of the run (docs/scale.md: the 60-minute take 21.1 s on 4 KB pages, 17.4 s
+// on 2 MB pages, with the same cuts and peak memory). A short take does not notice the exec.
 #include "huge_pages.h"
 
 #include <cstdlib>

@@ -1,7 +1,5 @@
 // Choosing a loader and reading files.
 #include <sys/stat.h>
-
-#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -119,27 +117,24 @@ std::string readFile(const std::string& path) {
   }
   std::FILE* file = standardInput ? stdin : std::fopen(path.c_str(), "rb");
   if (!file) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  // Read straight into the string, in chunks that double (a regular file's size is known, so
-  // its first chunk holds it all): one copy, by the kernel, where appending from a buffer made
-  // a second one (300 MB of BVH: 0.3 s natively; WebAssembly has no bulk memcpy).
   std::string text;
-  std::size_t chunk = regular ? std::size_t(info.st_size) + 1 : std::size_t(1) << 16;
+  if (regular) text.reserve(std::size_t(info.st_size));  // the limit still holds if it grows meanwhile
+  char buffer[1 << 16];
   int error = 0;
-  while (text.size() <= kMaxFileBytes) {
-    const std::size_t used = text.size();
-    chunk = std::min(chunk, kMaxFileBytes + 1 - used);
-    text.resize(used + chunk);
-    const std::size_t n = std::fread(text.data() + used, 1, chunk, file);
-    text.resize(used + n);
-    if (n < chunk) {
+  for (;;) {
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer, file);
+    if (n == 0) {
       error = std::ferror(file) ? errno : 0;
       break;
     }
-    chunk = std::max(chunk, text.size());
+    if (text.size() + n > kMaxFileBytes) {
+      if (!standardInput) std::fclose(file);
+      throw InputError(path, 0, "file is larger than the 1 GiB limit");
+    }
+    text.append(buffer, n);
   }
   if (!standardInput) std::fclose(file);
   if (error) throw InputError(path, 0, std::string("read error: ") + std::strerror(error));
-  if (text.size() > kMaxFileBytes) throw InputError(path, 0, "file is larger than the 1 GiB limit");
   return text;
 }
 
