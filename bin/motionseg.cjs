@@ -16,13 +16,11 @@ if (!existsSync(glue) || !existsSync(wasm)) {
   process.stderr.write(`motionseg: ${glue} not found: build first (npm run build)\n`);
   process.exit(1);
 }
-// Emscripten 3.1.6 fetches the .wasm whenever a global fetch exists, which fails on a file path
-// in Node; without one it reads the file. The glue takes the arguments from process.argv and
-// exits with main's status.
-delete globalThis.fetch;
+// The glue (compiled synchronously, it reads the .wasm from disk) takes the arguments from
+// process.argv and exits with main's status.
 // info and positions read one file and print a little JSON: V8's optimising tier would compile
 // the parser's hot loops in the background, and the process waits for that job at exit, for
-// more than it saves (info on a small BVH: 0.20 s with it, 0.14 s without; docs/cli.md). The
+// more than it saves (info on a small BVH: 160 ms with it, 97 ms without; docs/cli.md). The
 // commands that segment keep it.
 if (['info', 'positions'].includes(process.argv[2])) v8.setFlagsFromString('--liftoff-only');
 require(glue);

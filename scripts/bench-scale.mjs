@@ -16,6 +16,8 @@ import { createWriteStream, existsSync, mkdirSync, mkdtempSync, readdirSync, rea
 import { tmpdir } from 'node:os';
 import { basename, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { chromiumPath, launchChromium, serve, statusSelector } from '../tests/e2e/browser.mjs';
+import { benchEnv } from './bench-env.mjs';
 import { readmeBlock } from './readme-block.mjs';
 
 const repo = resolve(fileURLToPath(new URL('..', import.meta.url)));
@@ -23,7 +25,6 @@ const native = join(repo, 'build/native/motionseg');
 const args = process.argv.slice(2);
 const minutes = (args.includes('--minutes') ? args[args.indexOf('--minutes') + 1] : '1,5,10,30,60').split(',').map(Number);
 const withNode = !args.includes('--no-node');
-const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const dist = join(repo, 'dist');
 const withBrowser = !args.includes('--no-browser') && existsSync(chromiumPath) && existsSync(join(dist, 'index.html'));
 if (!args.includes('--no-browser') && !withBrowser)
@@ -110,30 +111,37 @@ function rendererPeakMb(profile) {
   return peak;
 }
 
-/** The studio segmenting `file` in a fresh Chromium: wall seconds, the renderer's peak MB, its status line. */
+/** The studio segmenting `file` in a fresh Chromium: wall seconds, the renderer's peak MB and its counts. */
 async function measureBrowser(file) {
-  const { launchChromium, serve } = await import('../tests/e2e/browser.mjs');
-  const server = await serve(dist);
+  let server, context;
   const profile = mkdtempSync(join(tmpdir(), 'motionseg-scale-chromium-'));
-  const context = await launchChromium(profile);
   try {
+    server = await serve(dist);
+    context = await launchChromium(profile);
     const page = await context.newPage();
+    const pageErrors = [];
+    page.on('pageerror', (error) => pageErrors.push(error.message));
     await page.goto(`http://127.0.0.1:${server.address().port}/`);
-    const status = (motion, states) => states.map((s) => `[data-testid="status"][data-state="${s}"][data-motion="${motion}"]`).join(', ');
-    await page.waitForSelector(status('sample.bvh', ['done']), { timeout: 120_000 });
+    await page.waitForSelector(statusSelector('sample.bvh'), { timeout: 120_000 });
     const started = performance.now();
     await page.getByTestId('file-input').setInputFiles(file);
-    const ended = await page.waitForSelector(status(basename(file), ['done', 'failed']), { timeout: 900_000 });
+    // A file that does not load leaves the status on the sample and says why in the banner.
+    const banner = '[data-testid="error"]:not([hidden])';
+    await page.waitForSelector(`${statusSelector(basename(file), ['done', 'failed'])}, ${banner}`, { timeout: 900_000 });
     const seconds = (performance.now() - started) / 1000;
+    if (await page.locator(banner).isVisible()) return { error: (await page.locator(banner).textContent()).trim() };
     const text = (await page.getByTestId('status').textContent()).trim();
-    if ((await ended.getAttribute('data-state')) !== 'done') return { error: text };
-    const [, segments, k] = /^(\d+) segments?, (\d+) clusters?/.exec(text) ?? [];
-    return { seconds, mb: rendererPeakMb(profile), segments: Number(segments), k: Number(k) };
+    const counts = /^(\d+) segments?, (\d+) clusters?/.exec(text);
+    if (!counts) return { error: text };
+    if (pageErrors.length) return { error: pageErrors[0] };
+    const mb = rendererPeakMb(profile);
+    if (!mb) return { error: 'no renderer process of this profile found: its memory is unknown' };
+    return { seconds, mb, segments: Number(counts[1]), k: Number(counts[2]) };
   } catch (error) {
     return { error: String(error.message ?? error).split('\n')[0] };
   } finally {
-    await context.close();
-    server.close();
+    await context?.close();
+    server?.close();
     rmSync(profile, { recursive: true, force: true });
   }
 }
@@ -143,19 +151,22 @@ for (const m of minutes) {
   const frames = Math.round(m * 60 * FPS);
   const take = await makeTake(frames);
   const evalArgs = ['eval', take.file, '--labels', take.labels];
-  const row = { minutes: m, frames, native: measure(native, evalArgs) };
+  const row = { minutes: m, frames, native: measure(native, evalArgs, benchEnv()) };
   // The native CLI puts large blocks on 2 MB pages unless GLIBC_TUNABLES is set (docs/cli.md,
   // "Memory pages"); an empty one measures it on 4 KB pages, for comparison.
-  row.smallPages = measure(native, evalArgs, { ...process.env, GLIBC_TUNABLES: '' });
-  if (withNode) row.node = measure('node', [join(repo, 'bin/motionseg.cjs'), ...evalArgs]);
-  // Native and WebAssembly give the same segmentation; a difference is a bug, and shown.
-  const cuts = (r) => JSON.stringify(r.scores.reported_cuts);
-  if (row.node?.scores && row.native.scores && cuts(row.node) !== cuts(row.native)) row.node.error = 'cuts differ from native';
-  if (row.smallPages.scores && row.native.scores && cuts(row.smallPages) !== cuts(row.native))
-    row.smallPages.error = 'cuts differ from 2 MB pages';
+  row.smallPages = measure(native, evalArgs, benchEnv({ GLIBC_TUNABLES: '' }));
+  if (withNode) row.node = measure('node', [join(repo, 'bin/motionseg.cjs'), ...evalArgs], benchEnv());
+  // The same segmentation everywhere; a difference is a bug, and shown.
+  const sameCuts = (r, why) => {
+    if (r?.scores && row.native.scores && JSON.stringify(r.scores.reported_cuts) !== JSON.stringify(row.native.scores.reported_cuts))
+      r.error = why;
+  };
+  sameCuts(row.node, 'cuts differ from native');
+  sameCuts(row.smallPages, 'cuts differ from 2 MB pages');
   if (withBrowser) {
+    // The studio shows counts only: its segments are the native cuts (changes of cluster) plus one.
     row.browser = await measureBrowser(take.file);
-    const nativeSegments = row.native.scores && row.native.scores.reported_cuts.length + 1;
+    const nativeSegments = row.native.scores && row.native.scores.cuts + 1;
     if (!row.browser.error && row.native.scores && (row.browser.k !== row.native.scores.k || row.browser.segments !== nativeSegments))
       row.browser.error = `${row.browser.segments} segments, k ${row.browser.k}; native ${nativeSegments}, k ${row.native.scores.k}`;
   }
@@ -192,6 +203,16 @@ const lines = [
 ];
 const table = lines.join('\n');
 console.log(table);
+// Whether the 2 MB pages happen depends on the machine: glibc 2.35 or later, and the kernel's
+// transparent huge pages in "madvise" or "always" mode ("always" gives them to the 4 KB column too).
+const hugePageMode = (() => {
+  try {
+    return /\[(\w+)\]/.exec(readFileSync('/sys/kernel/mm/transparent_hugepage/enabled', 'utf8'))?.[1] ?? 'unknown';
+  } catch {
+    return 'unknown';
+  }
+})();
+const glibc = process.report?.getReport().header.glibcVersionRuntime ?? 'unknown';
 writeFileSync(
   join(repo, 'docs/scale.md'),
   `# Time and memory against the length of the take
@@ -205,6 +226,7 @@ keeps 30 reduced frames per second; past 6,000 reduced frames (about 3.3 minutes
 (docs/pipeline.md, stage 7), so an iteration costs the same per minute at any length. What still
 varies per minute is the number of ACA iterations (3 to 6 here). Natively, large blocks are on 2 MB
 pages (docs/cli.md, "Memory pages"); "4 KB pages" is the same run with \`GLIBC_TUNABLES=\` (same cuts).
+This machine: glibc ${glibc}, transparent huge pages "${hugePageMode}".
 "Studio" is the page in Debian's Chromium (headless): the file given to its file input, timed until the
 status says it is segmented (reading the file, the worker, the plots), and the peak resident memory of
 the page's renderer process, which holds WebAssembly's memory (at most 2 GB) and the file's copies in

@@ -17,6 +17,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { benchEnv } from './bench-env.mjs';
 
 const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -207,12 +208,10 @@ if (bar) {
 // 19): segment 86_09 <= 1.5x native; info on a small BVH <= 0.1 s.
 const nodeCli = path.join(repo, 'bin/motionseg.cjs');
 const cliGlue = path.join(repo, 'web/generated/cli/motionseg.js');
-// NODE_EXTRA_CA_CERTS names a file of certificates that Node reads and parses as it starts,
-// before any script (Debian's bundle: measured below). Some workplaces set it for their
-// proxies, as this one does; a default machine does not, so the children run without it.
+// As a user runs the CLI on a default machine: without NODE_EXTRA_CA_CERTS (bench-env.mjs);
+// Node's start-up with it is printed too.
 const extraCerts = process.env.NODE_EXTRA_CA_CERTS;
-const childEnv = { ...process.env };
-delete childEnv.NODE_EXTRA_CA_CERTS;
+const childEnv = benchEnv();
 const wallMs = (command, args, env = childEnv) => {
   const started = performance.now();
   const result = spawnSync(command, args, { encoding: 'utf8', maxBuffer: 1 << 28, env });

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Installs what motionseg needs on a fresh Debian 12 machine (as root): Debian packages for the
-# native and WASM builds and the browser tests, then the npm packages. Elsewhere it prints the
-# exact packages to install and stops.
+# native and WASM builds (and GNU time, for the scale benchmark) and the browser tests, then the
+# npm packages. Elsewhere it prints the exact packages to install and stops.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make libeigen3-dev nlohmann-json3-dev googletest libgtest-dev emscripten)
+packages=(cmake g++ make libeigen3-dev nlohmann-json3-dev googletest libgtest-dev emscripten time)
 # The end-to-end tests drive Debian's Chromium; `npm start` does not need it.
 if [[ "${1:-}" == "--with-browser" ]]; then packages+=(chromium); fi
 

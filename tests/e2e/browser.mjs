@@ -4,7 +4,6 @@
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, normalize, sep } from 'node:path';
-import { chromium } from 'playwright-core';
 
 const MIME = {
   '.html': 'text/html; charset=utf-8',
@@ -38,10 +37,19 @@ export function serve(root) {
   return new Promise((resolvePort) => server.listen(0, '127.0.0.1', () => resolvePort(server)));
 }
 
-/** A persistent Chromium context with its profile in `profile` (CHROMIUM, default /usr/bin/chromium). */
-export function launchChromium(profile, { headed = false } = {}) {
+/** Debian's Chromium, or CHROMIUM. */
+export const chromiumPath = process.env.CHROMIUM ?? '/usr/bin/chromium';
+
+/** The status line once `motion` is in one of `states` (done, failed, cancelled, running, loading). */
+export function statusSelector(motion, states = ['done']) {
+  return states.map((state) => `[data-testid="status"][data-state="${state}"][data-motion="${motion}"]`).join(', ');
+}
+
+/** A persistent Chromium context with its profile in `profile`. */
+export async function launchChromium(profile, { headed = false } = {}) {
+  const { chromium } = await import('playwright-core');
   return chromium.launchPersistentContext(profile, {
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    executablePath: chromiumPath,
     headless: !headed,
     acceptDownloads: true,
     viewport: { width: 1280, height: 720 },

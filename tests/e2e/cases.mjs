@@ -8,6 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { strFromU8, unzipSync } from 'fflate';
+import { statusSelector } from './browser.mjs';
 
 const STATUS_DONE = /^\d+ segments?, \d+ clusters?, \d+(\.\d+)? m?s/;
 
@@ -18,7 +19,7 @@ function assert(condition, message) {
 /** Waits until the status says a segmentation of `motion` finished. */
 async function waitSegmented(page, motion, timeout = 120_000) {
   const status = page.getByTestId('status');
-  await page.waitForSelector(`[data-testid="status"][data-state="done"][data-motion="${motion}"]`, { timeout });
+  await page.waitForSelector(statusSelector(motion), { timeout });
   const text = (await status.textContent()).trim();
   assert(STATUS_DONE.test(text), `status should read "N segments, K clusters, T s", got "${text}"`);
   return text;

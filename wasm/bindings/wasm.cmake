@@ -44,13 +44,13 @@ target_compile_options(motionseg_core PUBLIC -fexceptions)
 set(MOTIONSEG_WASM_FLAGS "-O3 -msimd128" CACHE STRING
     "Optimisation flags for the WebAssembly module (compile and link)")
 separate_arguments(MOTIONSEG_WASM_OPT_LIST UNIX_COMMAND "${MOTIONSEG_WASM_FLAGS}")
+target_compile_options(motionseg_core PRIVATE ${MOTIONSEG_WASM_OPT_LIST})
 # Binaryen (wasm-opt, after LLVM) inlines every function that has one caller, whatever its size
 # and its noinline. V8 cannot replace a running call with its optimised code, so a long loop
 # inlined into a function called once runs in the baseline tier to its end. Left to LLVM's
 # choices, advanceTables (called once per frame by the ACA's DP) is optimised after a few calls:
 # the 10-minute take's ACA in Node 2.69 s -> 2.31 s.
-set(MOTIONSEG_WASM_LINK_LIST -sBINARYEN_EXTRA_PASSES=--one-caller-inline-max-function-size=0)
-target_compile_options(motionseg_core PRIVATE ${MOTIONSEG_WASM_OPT_LIST})
+set(MOTIONSEG_WASM_BINARYEN_FLAGS -sBINARYEN_EXTRA_PASSES=--one-caller-inline-max-function-size=0)
 
 set(MOTIONSEG_WASM_OUTPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/web/generated CACHE PATH
     "Where the glue (.mjs) and the .wasm are written (benchmark variants use other folders)")
@@ -71,7 +71,7 @@ set_target_properties(motionseg_wasm PROPERTIES
   LINK_DEPENDS ${MOTIONSEG_POST_JS})
 target_link_options(motionseg_wasm PRIVATE
   ${MOTIONSEG_WASM_OPT_LIST}
-  ${MOTIONSEG_WASM_LINK_LIST}
+  ${MOTIONSEG_WASM_BINARYEN_FLAGS}
   -fexceptions
   --bind
   -sMODULARIZE=1
@@ -105,7 +105,7 @@ set_target_properties(motionseg_wasm_cli PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/cli_pre.js)
 target_link_options(motionseg_wasm_cli PRIVATE
   ${MOTIONSEG_WASM_OPT_LIST}
-  ${MOTIONSEG_WASM_LINK_LIST}
+  ${MOTIONSEG_WASM_BINARYEN_FLAGS}
   -fexceptions
   -sENVIRONMENT=node
   -sNODERAWFS=1

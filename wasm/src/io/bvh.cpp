@@ -367,8 +367,9 @@ class BvhReader {
     layout.frameStart.push_back(framesEnd);
   }
 
-  // readFrameValues and poseFrame are never inlined into read(), which runs once: V8 optimises
-  // a function called per frame after a few frames, and read() never (wasm/bindings/wasm.cmake).
+  // readFrameValues and poseFrame are never inlined into readFrames, which runs once per file:
+  // V8 optimises a function called per frame after a few frames, and a running call never
+  // (wasm/bindings/wasm.cmake).
   __attribute__((noinline)) void readFrameValues(long long frame, std::vector<double>& values) {
     for (int c = 0; c < channelCount_; ++c) {
       std::string_view token = scanner_.token();

@@ -299,7 +299,7 @@ int vectorsPerBlock(int lanes) {
 // start just opened, -inf otherwise). Only exact IEEE operations (add, multiply, max;
 // contraction is off), so the AVX2 clone, the baseline and WebAssembly give the same bits.
 // Never inlined: called once per end frame, V8 optimises it after a few calls, which it could
-// not do inside the one long call of dynamicProgramme (wasm/bindings/wasm.cmake).
+// not do inside dynamicProgramme's long call, one per ACA iteration (wasm/bindings/wasm.cmake).
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
