@@ -138,6 +138,35 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
     expect(lines(node.stdout).map((l) => l.ok)).toEqual([true, false]);
   });
 
+  test('batch in shards, one process each, then --summary of their results: the table of native', () => {
+    // How docs/cli.md has Node use several cores: a process per shard, then one summary.
+    const folder = path.join(scratch, 'shards');
+    mkdirSync(folder, { recursive: true });
+    for (const seed of ['1', '2'])
+      runNative([
+        'synth',
+        '--out',
+        path.join(folder, `take${seed}.bvh`),
+        '--labels',
+        path.join(folder, `take${seed}_labels.csv`),
+        '--seed',
+        seed,
+        '--frames',
+        '1200',
+      ]);
+    const results = ['1/2', '2/2'].map((shard, i) => {
+      const out = path.join(folder, `results-${i + 1}.jsonl`);
+      rmSync(out, { force: true });
+      const run = runNode(['batch', folder, '--labels-pattern', '{stem}_labels.csv', '--shard', shard, '--out', out]);
+      expect(run.status, run.stderr).toBe(0);
+      return out;
+    });
+    const node = runNode(['batch', '--summary', ...results]);
+    expect(node.status, node.stderr).toBe(0);
+    expect(node.stdout).toMatch(/^2 files: 2 done, 0 failed, 0 skipped \(done before\); over the 2 scored, mean accuracy /m);
+    expect(node.stdout).toBe(runNative(['batch', '--summary', ...results]).stdout);
+  });
+
   test('clips of the synthetic sample, in place', () => {
     runNative(['synth', '--out', synthBvh, '--labels', synthCsv, '--seed', '9']);
     expectSameClips([synthBvh, '--labels', synthCsv, '--in-place']);

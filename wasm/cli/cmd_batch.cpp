@@ -15,7 +15,8 @@
 // Labels: the manifest's, else --labels-pattern with {stem} the motion's file name without its
 // extension, relative to its folder (--labels-pattern '{stem}_zhou.csv'); none: segmented only.
 // --shard I/N keeps the I-th of every N files of the sorted list (1-based), so N machines run
-// the same command with I = 1..N and together do every file once.
+// the same command with I = 1..N and together do every file once; `batch --summary FILE...`
+// prints the summary of their --out files together.
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -51,8 +52,8 @@ struct Item {
   std::string motion, asf, labels;  // asf, labels: empty when none
 };
 
-const std::vector<std::string> kBatchFlags = {"list", "manifest",       "out", "jobs", "shard",
-                                              "asf",  "labels-pattern", "data"};
+const std::vector<std::string> kBatchFlags = {"list", "manifest",       "out",  "jobs",   "shard",
+                                              "asf",  "labels-pattern", "data", "summary"};
 
 std::string lowerExtension(const fs::path& path) {
   std::string extension = path.extension().string();
@@ -242,16 +243,24 @@ nlohmann::json runItem(const Item& item, const SegmentationParams& params) {
   return out;
 }
 
-// The motions an earlier run wrote to `path` as done.
-std::set<std::string> doneBefore(const std::string& path) {
-  std::set<std::string> done;
+// The lines of a results file (--out), in order; a line that is not one (the last of an
+// interrupted run, cut short) is passed over.
+std::vector<nlohmann::json> resultLines(const std::string& path) {
+  std::vector<nlohmann::json> lines;
   std::ifstream file(path);
   std::string line;
   while (std::getline(file, line)) {
-    const nlohmann::json entry = nlohmann::json::parse(line, nullptr, false);
-    if (entry.is_object() && entry.value("ok", false) && entry.contains("motion") && entry["motion"].is_string())
-      done.insert(entry["motion"].get<std::string>());
+    nlohmann::json entry = nlohmann::json::parse(line, nullptr, false);
+    if (entry.is_object() && entry.contains("motion") && entry["motion"].is_string()) lines.push_back(std::move(entry));
   }
+  return lines;
+}
+
+// The motions an earlier run wrote to `path` as done.
+std::set<std::string> doneBefore(const std::string& path) {
+  std::set<std::string> done;
+  for (const nlohmann::json& entry : resultLines(path))
+    if (entry.value("ok", false)) done.insert(entry["motion"].get<std::string>());
   return done;
 }
 
@@ -262,7 +271,10 @@ std::string score(const nlohmann::json& line, const char* key) {
   return text;
 }
 
-void printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::size_t skipped, int jobs, double wall) {
+// The table of `lines`, then the counts and means; `skipped` files were done before, and
+// `ending` closes the last line (how long it took).
+void printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::size_t skipped,
+                  const std::string& ending) {
   std::size_t width = 6;
   for (const nlohmann::json& line : lines) width = std::max(width, line["motion"].get<std::string>().size());
   std::fprintf(to, "%-*s %7s %3s %6s %8s %9s %6s %7s\n", int(width), "motion", "frames", "k", "k_true", "accuracy",
@@ -293,7 +305,35 @@ void printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::
   if (scored > 0)
     std::fprintf(to, "; over the %d scored, mean accuracy %.3f, precision %.3f, recall %.3f", scored, sums[0] / scored,
                  sums[1] / scored, sums[2] / scored);
-  std::fprintf(to, "; %.1f s with %d job%s\n", wall, jobs, jobs == 1 ? "" : "s");
+  std::fprintf(to, "; %s\n", ending.c_str());
+}
+
+// `batch --summary RESULTS.jsonl...`: the summary of results files written by --out, on one
+// machine or on many (one file per --shard), each motion as its last run left it (done when any
+// run did it). Exit 2 when a motion is left failed, as the runs that wrote them.
+int summariseResults(const std::vector<std::string>& paths) {
+  if (paths.empty()) throw InputError("arguments", 0, "batch --summary expects one or more results files (--out)");
+  std::map<std::string, nlohmann::json> last;
+  for (const std::string& path : paths) {
+    if (!fs::is_regular_file(path)) throw InputError(path, 0, "cannot open the results file");
+    for (nlohmann::json& entry : resultLines(path)) {
+      nlohmann::json& kept = last[entry["motion"].get<std::string>()];
+      if (kept.is_null() || entry.value("ok", false) || !kept.value("ok", false)) kept = std::move(entry);
+    }
+  }
+  std::vector<nlohmann::json> lines;
+  double seconds = 0;
+  for (auto& [motion, entry] : last) {
+    seconds += entry.value("seconds", 0.0);
+    lines.push_back(std::move(entry));
+  }
+  char ending[64];
+  std::snprintf(ending, sizeof ending, "%.1f s of work in %zu file%s", seconds, paths.size(),
+                paths.size() == 1 ? "" : "s");
+  printSummary(stdout, lines, 0, ending);
+  const bool anyFailed =
+      std::any_of(lines.begin(), lines.end(), [](const nlohmann::json& l) { return !l.value("ok", false); });
+  return anyFailed ? 2 : 0;
 }
 
 }  // namespace
@@ -308,6 +348,7 @@ int commandBatch(const Args& args) {
         "N at a time (default: the cores); prints one JSON line per file {motion, asf, labels, ok, error?, frames,\n"
         "fps, k, segments, scores?, seconds} (appended to --out, and a rerun skips the files done there), then a\n"
         "summary table; --shard I/N keeps every N-th file from the I-th, to split a list across machines.\n"
+        "batch --summary RESULTS.jsonl... prints the summary of results files (one per shard, say).\n"
         "Exit 0 when every file was done, 2 when any failed (its line says why).");
     return 0;
   }
@@ -315,12 +356,15 @@ int commandBatch(const Args& args) {
   for (const ParameterInfo& p : parameterInfo()) known.push_back(p.name);
   known.insert(known.end(), {"method", "without"});
   requireKnownFlags(args, "batch", known);
+  if (args.has("summary")) return summariseResults(args.positional);
   const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args, kBatchFlags));
   int jobs = args.has("jobs") ? args.getInt("jobs", 1) : availableCores();
   if (jobs < 1 || jobs > 256) throw InputError("arguments", 0, "--jobs must be in 1..256, got " + std::to_string(jobs));
   if (!kChildProcesses && jobs > 1) {
-    std::fprintf(stderr, "batch: WebAssembly has no child processes: one file at a time (the native CLI runs %d)\n",
-                 jobs);
+    std::fprintf(stderr,
+                 "batch: WebAssembly has no child processes: one file at a time (the native CLI runs %d; or run %d "
+                 "processes with --shard I/%d, then batch --summary of their --out files)\n",
+                 jobs, jobs, jobs);
     jobs = 1;
   }
   const auto [shard, shards] = parseShard(args);
@@ -377,7 +421,9 @@ int commandBatch(const Args& args) {
       });
   if (out != stdout) std::fclose(out);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  printSummary(outPath.empty() ? stderr : stdout, lines, skipped, jobs, wall);
+  char ending[64];
+  std::snprintf(ending, sizeof ending, "%.1f s with %d job%s", wall, jobs, jobs == 1 ? "" : "s");
+  printSummary(outPath.empty() ? stderr : stdout, lines, skipped, ending);
   const bool anyFailed =
       std::any_of(lines.begin(), lines.end(), [](const nlohmann::json& l) { return !l.value("ok", false); });
   return anyFailed ? 2 : 0;

@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return command->second(parseArgs(argc, argv, 2, {"progress", "help", "in-place", "keep-format", "quick"}));
+    return command->second(
+        parseArgs(argc, argv, 2, {"progress", "help", "in-place", "keep-format", "quick", "summary"}));
   } catch (const motionseg::InputError& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 2;

@@ -1,6 +1,7 @@
 // `motionseg batch` through the real binary: files found in a folder, labels by a naming rule,
 // a bad file reported in its line while the rest are done, -j 2 giving the lines of -j 1, a
-// rerun with --out skipping what is done, and --shard splitting the list.
+// rerun with --out skipping what is done, --shard splitting the list, and --summary of the
+// shards' results files.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -92,6 +93,48 @@ TEST(CliBatch, ARerunSkipsWhatIsDoneAndShardsSplitTheList) {
   const auto rerun = runCli({"batch", folder, "--out", out.string()});
   EXPECT_NE(rerun.out.find("3 files: 0 done, 1 failed, 2 skipped (done before)"), std::string::npos) << rerun.out;
   EXPECT_EQ(rerun.exit, 2);
+}
+
+TEST(CliBatch, SummaryOfShardsResultsFiles) {
+  const fs::path one = motionseg::test::scratchFolder() / "batch_shard_1.jsonl";
+  const fs::path two = motionseg::test::scratchFolder() / "batch_shard_2.jsonl";
+  fs::remove(one);
+  fs::remove(two);
+  const std::string folder = takes().string();
+  // The sorted list is a.bvh, broken.bvh, more/b.bvh: the second shard holds the broken file.
+  EXPECT_EQ(
+      runCli({"batch", folder, "--out", one.string(), "--shard", "1/2", "--labels-pattern", "{stem}_labels.csv"}).exit,
+      0);
+  EXPECT_EQ(
+      runCli({"batch", folder, "--out", two.string(), "--shard", "2/2", "--labels-pattern", "{stem}_labels.csv"}).exit,
+      2);
+  const auto summary = runCli({"batch", "--summary", one.string(), two.string()});
+  EXPECT_EQ(summary.exit, 2) << "a file is still failed";
+  EXPECT_NE(summary.out.find("3 files: 2 done, 1 failed, 0 skipped"), std::string::npos) << summary.out;
+  EXPECT_NE(summary.out.find("over the 2 scored, mean accuracy"), std::string::npos) << summary.out;
+  EXPECT_NE(summary.out.find("of work in 2 files"), std::string::npos) << summary.out;
+  for (const char* name : {"a.bvh", "b.bvh", "broken.bvh"})
+    EXPECT_NE(summary.out.find(name), std::string::npos) << name;
+
+  // A later line of the same motion counts: the broken file, repaired and run again, is done.
+  std::ofstream(two, std::ios::app) << nlohmann::json{{"motion", (fs::path(folder) / "broken.bvh").string()},
+                                                      {"ok", true},
+                                                      {"frames", 10},
+                                                      {"k", 1},
+                                                      {"segments", nlohmann::json::array()},
+                                                      {"seconds", 0.5}}
+                                           .dump()
+                                    << "\n"
+                                    << "{\"motion\": \"cut sh";  // the last line of an interrupted run
+  const auto again = runCli({"batch", "--summary", one.string(), two.string()});
+  EXPECT_EQ(again.exit, 0) << again.out << again.err;
+  EXPECT_NE(again.out.find("3 files: 3 done, 0 failed"), std::string::npos) << again.out;
+
+  const auto missing = runCli({"batch", "--summary", "/nonexistent/results.jsonl"});
+  EXPECT_EQ(missing.exit, 2);
+  EXPECT_EQ(missing.err, "/nonexistent/results.jsonl:0: cannot open the results file\n");
+  EXPECT_EQ(runCli(std::vector<std::string>{"batch", "--summary"}).err,
+            "arguments:0: batch --summary expects one or more results files (--out)\n");
 }
 
 TEST(CliBatch, BadArgumentsAreRefused) {
