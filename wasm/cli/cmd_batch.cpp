@@ -14,8 +14,9 @@
 // the longest prefix of the AMC's (86.asf for 86_01.amc, HDM_bd.asf for HDM_bd_..._120.amc).
 // Labels: the manifest's, else --labels-pattern with {stem} the motion's file name without its
 // extension, relative to its folder (--labels-pattern '{stem}_zhou.csv'); none: segmented only.
-// --shard I/N keeps the I-th of every N files of the sorted list (1-based), so N machines run
-// the same command with I = 1..N and together do every file once; `batch --summary FILE...`
+// --shard I/N keeps the I-th of every N files of the list ordered by size, largest first (ties
+// in name order; 1-based), so N machines run the same command with I = 1..N and together do
+// every file once, with about the same bytes each; `batch --summary FILE...`
 // prints the summary of their --out files together.
 #include <algorithm>
 #include <cctype>
@@ -369,33 +370,43 @@ int commandBatch(const Args& args) {
   }
   const auto [shard, shards] = parseShard(args);
 
-  std::vector<Item> all = collectItems(args);
+  const std::vector<Item> all = collectItems(args);
+  // Each motion's bytes stand for its work: the list is dealt to the shards largest first, so
+  // that shards are alike in work and not only in count, and each shard starts its largest
+  // files first, so that with -j N the longest is not the last to start while the others wait.
+  std::vector<std::uintmax_t> bytes(all.size(), 0);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(all[i].motion, error);
+    if (!error) bytes[i] = size;
+  }
+  std::vector<std::size_t> largestFirst(all.size());
+  std::iota(largestFirst.begin(), largestFirst.end(), std::size_t(0));
+  std::stable_sort(largestFirst.begin(), largestFirst.end(),
+                   [&](std::size_t x, std::size_t y) { return bytes[x] > bytes[y]; });
   const std::string outPath = args.get("out");
   const std::set<std::string> done = outPath.empty() ? std::set<std::string>() : doneBefore(outPath);
-  std::vector<Item> items;
+  std::vector<std::size_t> mine;  // this shard's, largest first
   std::size_t skipped = 0;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (int(i % std::size_t(shards)) != shard - 1) continue;
-    if (done.count(all[i].motion))
+  for (std::size_t rank = 0; rank < largestFirst.size(); ++rank) {
+    if (int(rank % std::size_t(shards)) != shard - 1) continue;
+    if (done.count(all[largestFirst[rank]].motion))
       ++skipped;
     else
-      items.push_back(all[i]);
+      mine.push_back(largestFirst[rank]);
   }
+  // The lines and the summary keep the sorted list's order; the work goes by `order`.
+  std::vector<std::size_t> sorted = mine;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<Item> items;
+  for (std::size_t i : sorted) items.push_back(all[i]);
+  std::vector<std::size_t> order;
+  for (std::size_t i : mine)
+    order.push_back(std::size_t(std::lower_bound(sorted.begin(), sorted.end(), i) - sorted.begin()));
+
   std::FILE* out = stdout;
   if (!outPath.empty() && !(out = std::fopen(outPath.c_str(), "ab")))
     throw InputError(outPath, 0, "cannot open the file to append to");
-
-  // The largest files first (their motion's bytes, a measure of their work), so that with -j N
-  // the longest is not the last to start while the others wait; the summary keeps the sorted list.
-  std::vector<std::uintmax_t> bytes(items.size(), 0);
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    std::error_code error;
-    const std::uintmax_t size = fs::file_size(items[i].motion, error);
-    if (!error) bytes[i] = size;
-  }
-  std::vector<std::size_t> order(items.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bytes[a] > bytes[b]; });
 
   const auto started = std::chrono::steady_clock::now();
   std::vector<nlohmann::json> lines(items.size());

@@ -101,13 +101,13 @@ TEST(CliBatch, SummaryOfShardsResultsFiles) {
   fs::remove(one);
   fs::remove(two);
   const std::string folder = takes().string();
-  // The sorted list is a.bvh, broken.bvh, more/b.bvh: the second shard holds the broken file.
+  // Dealt largest first: a take to each shard, then broken.bvh to the first.
   EXPECT_EQ(
       runCli({"batch", folder, "--out", one.string(), "--shard", "1/2", "--labels-pattern", "{stem}_labels.csv"}).exit,
-      0);
+      2);
   EXPECT_EQ(
       runCli({"batch", folder, "--out", two.string(), "--shard", "2/2", "--labels-pattern", "{stem}_labels.csv"}).exit,
-      2);
+      0);
   const auto summary = runCli({"batch", "--summary", one.string(), two.string()});
   EXPECT_EQ(summary.exit, 2) << "a file is still failed";
   EXPECT_NE(summary.out.find("3 files: 2 done, 1 failed, 0 skipped"), std::string::npos) << summary.out;
@@ -117,7 +117,7 @@ TEST(CliBatch, SummaryOfShardsResultsFiles) {
     EXPECT_NE(summary.out.find(name), std::string::npos) << name;
 
   // A later line of the same motion counts: the broken file, repaired and run again, is done.
-  std::ofstream(two, std::ios::app) << nlohmann::json{{"motion", (fs::path(folder) / "broken.bvh").string()},
+  std::ofstream(one, std::ios::app) << nlohmann::json{{"motion", (fs::path(folder) / "broken.bvh").string()},
                                                       {"ok", true},
                                                       {"frames", 10},
                                                       {"k", 1},
@@ -135,6 +135,25 @@ TEST(CliBatch, SummaryOfShardsResultsFiles) {
   EXPECT_EQ(missing.err, "/nonexistent/results.jsonl:0: cannot open the results file\n");
   EXPECT_EQ(runCli(std::vector<std::string>{"batch", "--summary"}).err,
             "arguments:0: batch --summary expects one or more results files (--out)\n");
+}
+
+TEST(CliBatch, ShardsAreDealtLargestFirst) {
+  // In name order every other file is long: dealt by name, one shard would get both long ones.
+  const fs::path dir = motionseg::test::scratchFolder() / "batch_sizes";
+  fs::create_directories(dir);
+  for (const auto& [name, frames] :
+       std::vector<std::pair<std::string, std::string>>{{"a", "2400"}, {"b", "1200"}, {"c", "2400"}, {"d", "1200"}})
+    ASSERT_EQ(runCli({"synth", "--out", (dir / (name + ".bvh")).string(), "--labels",
+                      (dir / (name + "_labels.csv")).string(), "--frames", frames})
+                  .exit,
+              0);
+  for (const std::string shard : {"1/2", "2/2"}) {
+    const auto lines = linesByFile(runCli({"batch", dir.string(), "--shard", shard}).out);
+    ASSERT_EQ(lines.size(), 2u) << shard;
+    int frames = 0;
+    for (const auto& [name, line] : lines) frames += line.at("frames").get<int>();
+    EXPECT_EQ(frames, 3600) << "shard " << shard << " has one long and one short take";
+  }
 }
 
 TEST(CliBatch, BadArgumentsAreRefused) {
