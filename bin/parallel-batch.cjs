@@ -9,7 +9,7 @@ const { mkdtempSync, readFileSync, rmSync, statSync, writeFileSync } = require('
 const os = require('node:os');
 const path = require('node:path');
 
-/** The value of -j N, -jN or --jobs N; null when absent or malformed. */
+/** The value of -j N, -jN or --jobs N (the cores when none; null when malformed). */
 function jobsOf(args) {
   for (let i = 0; i < args.length; ++i) {
     if (args[i] === '-j' || args[i] === '--jobs') return /^\d+$/.test(args[i + 1] ?? '') ? Number(args[i + 1]) : null;
@@ -44,7 +44,11 @@ module.exports = function parallelBatch(cli, args) {
 
   const scratch = out ? null : mkdtempSync(path.join(os.tmpdir(), 'motionseg-batch-'));
   const results = out ?? path.join(scratch, 'results.jsonl');
-  writeFileSync(results, '', { flag: 'a' }); // there even if every shard is empty
+  try {
+    writeFileSync(results, '', { flag: 'a' }); // there even if every shard is empty
+  } catch {
+    return false; // the CLI says why it cannot append to it
+  }
   const sizeBefore = statSync(results).size;
   let rest = args;
   for (const flag of ['--jobs', '--shard', '--out']) rest = without(rest, flag);
