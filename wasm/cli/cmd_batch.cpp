@@ -362,10 +362,8 @@ int commandBatch(const Args& args) {
   int jobs = args.has("jobs") ? args.getInt("jobs", 1) : availableCores();
   if (jobs < 1 || jobs > 256) throw InputError("arguments", 0, "--jobs must be in 1..256, got " + std::to_string(jobs));
   if (!kChildProcesses && jobs > 1) {
-    std::fprintf(stderr,
-                 "batch: WebAssembly has no child processes: one file at a time (the native CLI runs %d; or run %d "
-                 "processes with --shard I/%d, then batch --summary of their --out files)\n",
-                 jobs, jobs, jobs);
+    // bin/motionseg.cjs runs -j N as N processes (bin/parallel-batch.cjs); this is the module alone.
+    std::fprintf(stderr, "batch: WebAssembly has no child processes: one file at a time, not %d\n", jobs);
     jobs = 1;
   }
   const auto [shard, shards] = parseShard(args);

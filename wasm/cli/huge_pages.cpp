@@ -1,5 +1,5 @@
 // Why: a long take touches more than a gigabyte of fresh memory, and on 4 KB pages the page
-// faults were a fifth of the run (docs/scale.md: the 60-minute take 21.1 s on 4 KB pages, 17.4 s
+// faults were a fifth of the run (docs/scale.md: the 60-minute take 21-22 s on 4 KB pages, 17-18 s
 // on 2 MB pages, with the same cuts). A short take does not notice the exec.
 #include "huge_pages.h"
 
