@@ -23,4 +23,4 @@ if (!existsSync(glue) || !existsSync(wasm)) {
 // more than it saves (info on a small BVH: 160 ms with it, 97 ms without; docs/cli.md). The
 // commands that segment keep it.
 if (['info', 'positions'].includes(process.argv[2])) v8.setFlagsFromString('--liftoff-only');
-if (!(process.argv[2] === 'batch' && require('./parallel-batch.cjs')(__filename, process.argv.slice(3)))) require(glue);
+require(glue);

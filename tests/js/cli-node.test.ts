@@ -138,47 +138,6 @@ describe.skipIf(!nativeCli)('Node CLI = native CLI', () => {
     expect(lines(node.stdout).map((l) => l.ok)).toEqual([true, false]);
   });
 
-  test('batch -j 2 in Node: two processes, the lines and the summary of one', () => {
-    const folder = path.join(scratch, 'parallel');
-    mkdirSync(folder, { recursive: true });
-    for (const seed of ['1', '2', '3'])
-      runNative([
-        'synth',
-        '--out',
-        path.join(folder, `take${seed}.bvh`),
-        '--labels',
-        path.join(folder, `take${seed}_labels.csv`),
-        '--seed',
-        seed,
-        '--frames',
-        '1200',
-      ]);
-    writeFileSync(path.join(folder, 'broken.bvh'), 'HIERARCHY\nROOT Hips\n{\n');
-    const args = ['batch', folder, '--labels-pattern', '{stem}_labels.csv'];
-    const one = runNode([...args, '-j', '1']);
-    const two = runNode([...args, '-j', '2']);
-    expect(one.status).toBe(2);
-    expect(two.status).toBe(2);
-    const byMotion = (text: string) =>
-      Object.fromEntries(
-        text
-          .trim()
-          .split('\n')
-          .map((line) => {
-            const { seconds, ...rest } = JSON.parse(line);
-            void seconds;
-            return [rest.motion, rest];
-          }),
-      );
-    expect(byMotion(two.stdout)).toEqual(byMotion(one.stdout));
-    expect(two.stderr).toMatch(/^batch: 2 Node processes, /m);
-    expect(two.stderr).toMatch(/^4 files: 3 done, 1 failed, 0 skipped \(done before\); over the 3 scored/m);
-    // A bad argument is said once, not once per process.
-    const bad = runNode([...args, '--nope', '1', '-j', '2']);
-    expect(bad.status).toBe(2);
-    expect(bad.stderr).toBe('arguments:0: batch: unknown option --nope\n');
-  });
-
   test('batch in shards, one process each, then --summary of their results: the table of native', () => {
     // How docs/cli.md has Node use several cores: a process per shard, then one summary.
     const folder = path.join(scratch, 'shards');

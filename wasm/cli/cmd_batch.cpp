@@ -257,6 +257,13 @@ std::vector<nlohmann::json> resultLines(const std::string& path) {
   return lines;
 }
 
+bool endsInNewline(const std::string& path) {
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
+  if (!file || file.tellg() <= 0) return true;  // empty (or unreadable): nothing to end
+  file.seekg(-1, std::ios::end);
+  return file.get() == '\n';
+}
+
 // The motions an earlier run wrote to `path` as done.
 std::set<std::string> doneBefore(const std::string& path) {
   std::set<std::string> done;
@@ -273,9 +280,9 @@ std::string score(const nlohmann::json& line, const char* key) {
 }
 
 // The table of `lines`, then the counts and means; `skipped` files were done before, and
-// `ending` closes the last line (how long it took).
-void printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::size_t skipped,
-                  const std::string& ending) {
+// `ending` closes the last line (how long it took). Returns the number of failed files.
+int printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::size_t skipped,
+                 const std::string& ending) {
   std::size_t width = 6;
   for (const nlohmann::json& line : lines) width = std::max(width, line["motion"].get<std::string>().size());
   std::fprintf(to, "%-*s %7s %3s %6s %8s %9s %6s %7s\n", int(width), "motion", "frames", "k", "k_true", "accuracy",
@@ -307,6 +314,7 @@ void printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::
     std::fprintf(to, "; over the %d scored, mean accuracy %.3f, precision %.3f, recall %.3f", scored, sums[0] / scored,
                  sums[1] / scored, sums[2] / scored);
   std::fprintf(to, "; %s\n", ending.c_str());
+  return failed;
 }
 
 // `batch --summary RESULTS.jsonl...`: the summary of results files written by --out, on one
@@ -329,12 +337,9 @@ int summariseResults(const std::vector<std::string>& paths) {
     lines.push_back(std::move(entry));
   }
   char ending[64];
-  std::snprintf(ending, sizeof ending, "%.1f s of work in %zu file%s", seconds, paths.size(),
+  std::snprintf(ending, sizeof ending, "%.1f s of work in %zu results file%s", seconds, paths.size(),
                 paths.size() == 1 ? "" : "s");
-  printSummary(stdout, lines, 0, ending);
-  const bool anyFailed =
-      std::any_of(lines.begin(), lines.end(), [](const nlohmann::json& l) { return !l.value("ok", false); });
-  return anyFailed ? 2 : 0;
+  return printSummary(stdout, lines, 0, ending) > 0 ? 2 : 0;
 }
 
 }  // namespace
@@ -348,7 +353,8 @@ int commandBatch(const Args& args) {
         "segments (and scores, where labels are found) every BVH and AMC file of the PATHs (folders searched),\n"
         "N at a time (default: the cores); prints one JSON line per file {motion, asf, labels, ok, error?, frames,\n"
         "fps, k, segments, scores?, seconds} (appended to --out, and a rerun skips the files done there), then a\n"
-        "summary table; --shard I/N keeps every N-th file from the I-th, to split a list across machines.\n"
+        "summary table; --shard I/N keeps every N-th file from the I-th of the list ordered by size, largest\n"
+        "first, to split a list across machines or processes.\n"
         "batch --summary RESULTS.jsonl... prints the summary of results files (one per shard, say).\n"
         "Exit 0 when every file was done, 2 when any failed (its line says why).");
     return 0;
@@ -362,8 +368,10 @@ int commandBatch(const Args& args) {
   int jobs = args.has("jobs") ? args.getInt("jobs", 1) : availableCores();
   if (jobs < 1 || jobs > 256) throw InputError("arguments", 0, "--jobs must be in 1..256, got " + std::to_string(jobs));
   if (!kChildProcesses && jobs > 1) {
-    // bin/motionseg.cjs runs -j N as N processes (bin/parallel-batch.cjs); this is the module alone.
-    std::fprintf(stderr, "batch: WebAssembly has no child processes: one file at a time, not %d\n", jobs);
+    std::fprintf(stderr,
+                 "batch: WebAssembly has no child processes: one file at a time, not %d (for several cores, a process "
+                 "per --shard, then batch --summary: docs/cli.md)\n",
+                 jobs);
     jobs = 1;
   }
   const auto [shard, shards] = parseShard(args);
@@ -405,6 +413,9 @@ int commandBatch(const Args& args) {
   std::FILE* out = stdout;
   if (!outPath.empty() && !(out = std::fopen(outPath.c_str(), "ab")))
     throw InputError(outPath, 0, "cannot open the file to append to");
+  // An interrupted run may have left its last line cut short: end it, so that the next line
+  // is whole (resultLines passes over the cut one).
+  if (out != stdout && !endsInNewline(outPath)) std::fputc('\n', out);
 
   const auto started = std::chrono::steady_clock::now();
   std::vector<nlohmann::json> lines(items.size());
@@ -432,10 +443,7 @@ int commandBatch(const Args& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   char ending[64];
   std::snprintf(ending, sizeof ending, "%.1f s with %d job%s", wall, jobs, jobs == 1 ? "" : "s");
-  printSummary(outPath.empty() ? stderr : stdout, lines, skipped, ending);
-  const bool anyFailed =
-      std::any_of(lines.begin(), lines.end(), [](const nlohmann::json& l) { return !l.value("ok", false); });
-  return anyFailed ? 2 : 0;
+  return printSummary(outPath.empty() ? stderr : stdout, lines, skipped, ending) > 0 ? 2 : 0;
 }
 
 }  // namespace motionseg::cli

@@ -112,7 +112,7 @@ TEST(CliBatch, SummaryOfShardsResultsFiles) {
   EXPECT_EQ(summary.exit, 2) << "a file is still failed";
   EXPECT_NE(summary.out.find("3 files: 2 done, 1 failed, 0 skipped"), std::string::npos) << summary.out;
   EXPECT_NE(summary.out.find("over the 2 scored, mean accuracy"), std::string::npos) << summary.out;
-  EXPECT_NE(summary.out.find("of work in 2 files"), std::string::npos) << summary.out;
+  EXPECT_NE(summary.out.find("of work in 2 results files"), std::string::npos) << summary.out;
   for (const char* name : {"a.bvh", "b.bvh", "broken.bvh"})
     EXPECT_NE(summary.out.find(name), std::string::npos) << name;
 
@@ -135,6 +135,22 @@ TEST(CliBatch, SummaryOfShardsResultsFiles) {
   EXPECT_EQ(missing.err, "/nonexistent/results.jsonl:0: cannot open the results file\n");
   EXPECT_EQ(runCli(std::vector<std::string>{"batch", "--summary"}).err,
             "arguments:0: batch --summary expects one or more results files (--out)\n");
+}
+
+TEST(CliBatch, ARunAfterAnInterruptedOneStartsOnANewLine) {
+  const fs::path out = motionseg::test::scratchFolder() / "batch_cut.jsonl";
+  std::ofstream(out, std::ios::trunc) << "{\"motion\": \"cut sh";  // the last line of an interrupted run
+  const std::string take = (takes() / "a.bvh").string();
+  EXPECT_EQ(runCli({"batch", take, "--out", out.string()}).exit, 0);
+  std::istringstream in(motionseg::test::slurp(out));
+  std::string cut, line;
+  std::getline(in, cut);
+  std::getline(in, line);
+  EXPECT_EQ(cut, "{\"motion\": \"cut sh");
+  const nlohmann::json entry = nlohmann::json::parse(line, nullptr, false);
+  ASSERT_TRUE(entry.is_object()) << line;
+  EXPECT_EQ(entry.at("motion"), take);
+  EXPECT_TRUE(entry.at("ok").get<bool>());
 }
 
 TEST(CliBatch, ShardsAreDealtLargestFirst) {
