@@ -20,6 +20,7 @@
 // prints the summary of their --out files together.
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -195,9 +196,14 @@ std::vector<Item> collectItems(const Args& args) {
 std::pair<int, int> parseShard(const Args& args) {
   if (!args.has("shard")) return {1, 1};
   const std::string text = args.get("shard");
+  const std::size_t slash = text.find('/');
+  // Whole decimal numbers only; an out-of-range one is refused, not wrapped.
+  const auto number = [&](std::size_t from, std::size_t to, int& value) {
+    const auto [end, error] = std::from_chars(text.data() + from, text.data() + to, value);
+    return error == std::errc() && end == text.data() + to && from < to;
+  };
   int index = 0, count = 0;
-  char slash = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &index, &slash, &count, &extra) != 3 || slash != '/' || count < 1 ||
+  if (slash == std::string::npos || !number(0, slash, index) || !number(slash + 1, text.size(), count) || count < 1 ||
       index < 1 || index > count)
     throw InputError("arguments", 0, "--shard expects I/N with 1 <= I <= N, got '" + text + "'");
   return {index, count};

@@ -177,6 +177,8 @@ TEST(CliBatch, BadArgumentsAreRefused) {
   const auto shard = runCli({"batch", takes().string(), "--shard", "3/2"});
   EXPECT_EQ(shard.exit, 2);
   EXPECT_EQ(shard.err, "arguments:0: --shard expects I/N with 1 <= I <= N, got '3/2'\n");
+  for (const char* bad : {"1/99999999999", "1/2/3", "+1/2", "1/", "/2", "1 /2"})
+    EXPECT_EQ(runCli({"batch", takes().string(), "--shard", bad}).exit, 2) << bad;
   EXPECT_EQ(runCli({"batch", takes().string(), "--nope", "1"}).err, "arguments:0: batch: unknown option --nope\n");
 }
 
