@@ -78,12 +78,13 @@ for (const name of ['86_01', '86_09']) {
 // says more about the neighbours than about WASM. The native CPU time comes from GNU time
 // (whole process: start-up and reading the file included) when it is installed.
 const gnuTime = existsSync('/usr/bin/time') ? '/usr/bin/time' : null;
+// Every timed process runs as on a default machine (bench-env.mjs).
+const childEnv = benchEnv();
 
 function runNative(s) {
   const args = ['segment', s.motion, ...(s.asf ? ['--asf', s.asf] : [])];
-  const result = gnuTime
-    ? spawnSync(gnuTime, ['-f', 'MOTIONSEG_CPU %U %S', native, ...args], { encoding: 'utf8', maxBuffer: 1 << 28 })
-    : spawnSync(native, args, { encoding: 'utf8', maxBuffer: 1 << 28 });
+  const options = { encoding: 'utf8', maxBuffer: 1 << 28, env: childEnv };
+  const result = gnuTime ? spawnSync(gnuTime, ['-f', 'MOTIONSEG_CPU %U %S', native, ...args], options) : spawnSync(native, args, options);
   if (result.status !== 0) fail(`native segment ${s.name} failed: ${result.stderr.trim()}`);
   const json = JSON.parse(result.stdout);
   const cpu = /MOTIONSEG_CPU ([\d.]+) ([\d.]+)/.exec(result.stderr);
@@ -208,10 +209,8 @@ if (bar) {
 // 19): segment 86_09 <= 1.5x native; info on a small BVH <= 0.1 s.
 const nodeCli = path.join(repo, 'bin/motionseg.cjs');
 const cliGlue = path.join(repo, 'web/generated/cli/motionseg.js');
-// As a user runs the CLI on a default machine: without NODE_EXTRA_CA_CERTS (bench-env.mjs);
-// Node's start-up with it is printed too.
+// Node's start-up with this machine's NODE_EXTRA_CA_CERTS is printed too.
 const extraCerts = process.env.NODE_EXTRA_CA_CERTS;
-const childEnv = benchEnv();
 const wallMs = (command, args, env = childEnv) => {
   const started = performance.now();
   const result = spawnSync(command, args, { encoding: 'utf8', maxBuffer: 1 << 28, env });
