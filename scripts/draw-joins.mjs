@@ -10,7 +10,11 @@
 // halves hold every class of every actor: a tuning half, on which constants may be chosen, and
 // a test half that is only ever reported. Each join plays 6-10 clips of one actor from one half,
 // drawn uniformly from that half's clips without reuse and never the same label twice in a
-// row. The bench plays them as they are: root re-aligned at each seam, no blending. A few
+// row. The bench plays them as a continuous capture: each clip cross-faded into the end of the
+// one before over 0.3-0.6 s, drawn per seam from the join's seed (cmd_bench.cpp), so that no
+// frame jumps. The test half's joins are also played with hard seams (group hdm05_spliced: root
+// re-aligned, the pose jumping from one clip to the next), so that the splice rule stays
+// measured. A few
 // longer joins of 24-30 clips, drawn the same way (groups hdm05_many_tuning, hdm05_many_test),
 // ask what a short one does not: many behaviours, each met several times, in one take, as in a
 // whole capture session.
@@ -132,10 +136,18 @@ function drawAll() {
     });
   draw('', kJoinsPerActorAndHalf, kClips, 0);
   draw('many_', kManyJoinsPerActorAndHalf, kManyClips, 10000);
-  return entries;
+  const spliced = entries
+    .filter((entry) => entry.group === 'hdm05_test')
+    .map((entry) => ({
+      ...entry,
+      name: entry.name.replace('hdm05_test_', 'hdm05_spliced_'),
+      group: 'hdm05_spliced',
+      join: { ...entry.join, seams: 'hard' },
+    }));
+  return [...entries, ...spliced];
 }
 
-const kJoinGroup = /^hdm05_(many_)?(tuning|test)$/;
+const kJoinGroup = /^hdm05_((many_)?(tuning|test)|spliced)$/;
 const manifest = JSON.parse(readFileSync(manifestPath, 'utf8'));
 const drawn = drawAll();
 const kept = manifest.sequences.filter((entry) => !kJoinGroup.test(entry.group ?? ''));

@@ -10,11 +10,16 @@
 //   "development": [GROUP...], "sequences": [ENTRY...]}, each ENTRY {"name", "group"?,
 //   "params"?: {...}} plus one of
 //   "motion" (+ "asf"?) and "labels": a file pair under the data folder;
-//   "join": {"asf", "cuts_csv": CSV or [CSV...], "cuts": [file...], "blend"?: bool}: cuts of one
-//           actor played one after the other, each re-aligned to where the previous ended (as
-//           they are, unless "blend": then the pose jump at each seam is blended over +-0.25 s,
-//           blendSeam); the truth is the cuts; cut files are under the data folder, each CSV
-//           row (file,actor,label,frames,start_frame,end_frame) names one by its file name;
+//   "join": {"asf", "cuts_csv": CSV or [CSV...], "cuts": [file...], "seams"?: "crossfade"|"hard"}:
+//           cuts of one actor played one after the other. "crossfade" (the default): each cut
+//           overlaps the end of the one before for 0.3-0.6 s (drawn per seam from the entry's
+//           "seed"), aligned to it in position and heading, the poses cross-faded (crossFade), so
+//           that no frame jumps, as in a continuous capture; the true cut is the middle of the
+//           cross-fade and its transition range the cross-fade. "hard": each cut re-aligned to
+//           where the previous ended and played as it is, the pose jumping at the seam (a
+//           splice, splices.h), the seam a cut scored within +-0.5 s. The truth is the cuts; cut
+//           files are under the data folder, each CSV row
+//           (file,actor,label,frames,start_frame,end_frame) names one by its file name;
 //   "takes": [{"motion", "asf"?, "labels"}...]: whole annotated takes played one after the
 //           other, re-aligned and blended; the truth is theirs, and each seam a cut scored
 //           within +-0.5 s (a long take with real labels);
@@ -32,6 +37,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -137,26 +143,93 @@ void blendSeam(Motion& joined, int seam, int before, int after) {
   }
 }
 
+// The cross-fade of a smooth seam lasts from kCrossFadeSeconds[0] to [1], drawn per seam: a
+// quick to an unhurried change from one action to the next. Held to a third of either cut, so
+// a short cut keeps its own middle.
+constexpr double kCrossFadeSeconds[2] = {0.3, 0.6};
+
+// mulberry32, as scripts/draw-joins.mjs draws the joins: uniform in [0, 1), the same numbers on
+// every platform.
+class SeamRandom {
+ public:
+  explicit SeamRandom(std::uint32_t seed) : state_(seed) {}
+  double next() {
+    state_ += 0x6d2b79f5u;
+    std::uint32_t t = state_;
+    t = (t ^ (t >> 15)) * (t | 1u);
+    t ^= t + (t ^ (t >> 7)) * (t | 61u);
+    return double(t ^ (t >> 14)) / 4294967296.0;
+  }
+
+ private:
+  std::uint32_t state_;
+};
+
+// Frames [from, to) of cut cross-faded into the last `overlap` frames of joined and played on
+// from there: the cut's root turned and moved so that its first frame stands where, and faces
+// where, joined's first frame of the overlap does (as appendAligned); over the overlap every
+// joint's rotation slerped and its translation interpolated from the earlier motion to the
+// cut's, by a smoothstep weight, so that nothing jumps.
+void appendCrossFaded(Motion& joined, const Motion& cut, int from, int to, int overlap) {
+  constexpr int kVerticalY = 1;
+  Motion next = extractClip(cut, from, to, /*inPlace=*/false);
+  const int s = joined.frameCount - overlap;
+  placeRoot(next, 0, next.frameCount, joined.translation(s, 0), rootFacing(joined.rotation(s, 0), kVerticalY),
+            kVerticalY);
+  const std::size_t J = joined.joints.size();
+  for (int i = 0; i < overlap; ++i) {
+    const double x = double(i + 1) / (overlap + 1), w = x * x * (3 - 2 * x);
+    for (std::size_t j = 0; j < J; ++j) {
+      const std::size_t at = std::size_t(s + i) * J + j, own = std::size_t(i) * J + j;
+      joined.rotations[at] = joined.rotations[at].slerp(w, next.rotations[own]).normalized();
+      joined.translations[at] = (1 - w) * joined.translations[at] + w * next.translations[own];
+    }
+  }
+  joined.rotations.insert(joined.rotations.end(), next.rotations.begin() + std::ptrdiff_t(overlap * J),
+                          next.rotations.end());
+  joined.translations.insert(joined.translations.end(), next.translations.begin() + std::ptrdiff_t(overlap * J),
+                             next.translations.end());
+  joined.frameCount += next.frameCount - overlap;
+}
+
 // Plays parts (single-action cuts, or whole annotated takes) one after another: each part is
-// re-aligned to where the previous one ended (appendAligned), its truth moves with it, and the
-// pose jump at every seam may be blended (blendSeam).
+// re-aligned to where the previous one ended (appendAligned), or cross-faded into its end
+// (appendCrossFaded), its truth moves with it, and the pose jump at every hard seam may be
+// blended (blendSeam).
 class Joiner {
  public:
   // Appends frames [from, to) of part, whose truth (in the part's own frames, inside [from, to))
-  // is shifted to the joined frames. A seam is a cut without a transition range (scored within
-  // +-0.5 s), unless the behaviour goes on across it: then the two truth segments are one.
-  void append(const Motion& part, int from, int to, std::vector<TruthSegment> truth, const std::string& path) {
-    const int start = sequence_.motion.frameCount, shift = start - from;
+  // is shifted to the joined frames. overlapSeconds > 0: cross-faded into the end of the parts
+  // before over that long (at most a third of either), the true cut in the middle of the
+  // cross-fade, its transition range the cross-fade. Else a hard seam: a cut without a
+  // transition range (scored within +-0.5 s), unless the behaviour goes on across it: then the
+  // two truth segments are one.
+  void append(const Motion& part, int from, int to, std::vector<TruthSegment> truth, const std::string& path,
+              double overlapSeconds = 0) {
+    int start = sequence_.motion.frameCount, overlap = 0;
     if (parts_.empty()) {
       // The first part as it stands; a clip carries no file text, and the join is no file's.
       sequence_.motion = extractClip(part, from, to, /*inPlace=*/false);
     } else if (part.joints.size() != sequence_.motion.joints.size() || part.fps != sequence_.motion.fps) {
       throw InputError(path, 0, "skeleton or frame rate differs from the parts before it");
+    } else if (overlapSeconds > 0) {
+      const int previous = parts_.back().second - parts_.back().first;
+      overlap = std::min({int(std::lround(overlapSeconds * part.fps)), previous / 3, (to - from) / 3});
+      appendCrossFaded(sequence_.motion, part, from, to, overlap);
+      start -= overlap;
     } else {
       appendAligned(sequence_.motion, part, from, to);
     }
+    const int shift = start - from;
+    if (!parts_.empty()) parts_.back().second = start;
     parts_.push_back({start, sequence_.motion.frameCount});
     std::vector<TruthSegment>& joined = sequence_.truth;
+    if (overlap > 0 && !joined.empty()) {
+      // The earlier behaviour ends in the middle of the cross-fade.
+      joined.back().end = start + overlap / 2;
+      joined.back().endCutLo = start;
+      joined.back().endCutHi = start + overlap;
+    }
     for (TruthSegment t : truth) {
       t.start += shift;
       t.end += shift;
@@ -164,7 +237,8 @@ class Joiner {
         t.endCutLo += shift;
         t.endCutHi += shift;
       }
-      if (!joined.empty() && joined.back().end == start) {
+      if (overlap > 0 && !joined.empty() && t.start < joined.back().end) t.start = joined.back().end;
+      if (!joined.empty() && joined.back().end == t.start && overlap == 0) {
         joined.back().endCutLo = joined.back().endCutHi = -1;
         if (joined.back().label == t.label) {
           joined.back().end = t.end;
@@ -240,7 +314,7 @@ void readCutsCsv(const std::string& csvPath, std::map<std::string, CutInfo>& cut
   }
 }
 
-Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::string& where) {
+Sequence joinCuts(const nlohmann::json& join, std::uint32_t seed, const fs::path& data, const std::string& where) {
   const std::string asfPath = (data / requireString(join, "asf", where)).string();
   if (!join.contains("cuts") || !join["cuts"].is_array() || join["cuts"].size() < 2)
     throw InputError(where, 0, "expected \"cuts\": an array of at least two AMC file names");
@@ -252,6 +326,11 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
     if (!csv.is_string()) throw InputError(where, 0, "expected \"cuts_csv\": a file name or an array of them");
     readCutsCsv((data / csv.get<std::string>()).string(), cuts);
   }
+
+  const std::string seams = join.value("seams", std::string("crossfade"));
+  if (seams != "crossfade" && seams != "hard")
+    throw InputError(where, 0, "expected \"seams\": \"crossfade\" or \"hard\", got \"" + seams + "\"");
+  SeamRandom random(seed);
 
   const AsfHandle asf = parseAsf(readFile(asfPath), asfPath);
   Joiner joiner;
@@ -273,9 +352,13 @@ Sequence joinCuts(const nlohmann::json& join, const fs::path& data, const std::s
           path.string(), 0,
           "has " + std::to_string(cut.frameCount) + " frames, the cuts CSV says " + std::to_string(info->second.end));
     const int from = info->second.start - 1, to = info->second.end;
-    joiner.append(cut, from, to, {{from, to, info->second.label, -1, -1}}, path.string());
+    const double overlap =
+        seams == "crossfade"
+            ? kCrossFadeSeconds[0] + (kCrossFadeSeconds[1] - kCrossFadeSeconds[0]) * random.next()
+            : 0.0;
+    joiner.append(cut, from, to, {{from, to, info->second.label, -1, -1}}, path.string(), overlap);
   }
-  return std::move(joiner).finish(join.value("blend", false));
+  return std::move(joiner).finish(/*blendSeams=*/false);
 }
 
 // Whole annotated takes played one after another: a long take with real labels.
@@ -295,7 +378,7 @@ Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const s
   const auto started = Clock::now();
   Sequence sequence;
   if (entry.contains("join")) {
-    sequence = joinCuts(entry["join"], data, where);
+    sequence = joinCuts(entry["join"], entry.value("seed", std::uint32_t(0)), data, where);
     sequence.motion.sourceName = requireString(entry, "name", where);
   } else if (entry.contains("synth")) {
     const nlohmann::json& synth = entry["synth"];
