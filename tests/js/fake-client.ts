@@ -219,6 +219,7 @@ export class FakeClient implements MotionsegClient {
 
   async parseLabels(csv: string, name: string, cover?: LabelsCover): Promise<TruthSegment[]> {
     const out: TruthSegment[] = [];
+    let lastLine = 0;
     csv.split(/\r?\n/).forEach((line, i) => {
       if (!line.trim()) return;
       const cells = line.split(',');
@@ -229,10 +230,13 @@ export class FakeClient implements MotionsegClient {
         throw new Error(`${name}:${i + 1}: expected start_frame,end_frame,label`);
       }
       out.push({ start: start - 1, end, label: cells[2].trim() });
+      lastLine = i + 1;
     });
     if (!out.length) throw new Error(`${name}:1: no segments`);
     if (cover && out[out.length - 1].end !== cover.frames) {
-      throw new Error(`${name}:0: the labels cover frames 1..${out[out.length - 1].end} but ${cover.motion} has ${cover.frames} frames`);
+      throw new Error(
+        `${name}:${lastLine}: the labels cover frames 1..${out[out.length - 1].end} but ${cover.motion} has ${cover.frames} frames`,
+      );
     }
     return out;
   }

@@ -265,7 +265,7 @@ describe('errors', () => {
       const short = 'start_frame,end_frame,label\n1,1698,walk\n';
       expect(m.parseLabels(short, 'short.csv')).toEqual([{ start: 0, end: 1698, label: 'walk' }]);
       expect(() => m.parseLabels(short, 'short.csv', { frames: 3600, motion: 'synth.bvh' })).toThrow(
-        /^short\.csv:0: the labels cover frames 1\.\.1698 but synth\.bvh has 3600 frames/,
+        /^short\.csv:2: the labels cover frames 1\.\.1698 but synth\.bvh has 3600 frames/,
       );
       // Gaps are unlabelled and left out of the scores; a later row takes the frames it shares.
       const gapped = 'start_frame,end_frame,label\n1,50,a\n101,200,b\n41,60,c\n';

@@ -62,7 +62,8 @@ TEST(Labels, BoundaryRangeIsTheHullOfTheTriple) {
 }
 
 TEST(Labels, ErrorsNameFileLineAndExpectation) {
-  EXPECT_EQ(errorOf(""), "t.csv:0: expected at least one row start_frame,end_frame,label");
+  EXPECT_EQ(errorOf(""), "t.csv:1: expected at least one row start_frame,end_frame,label");
+  EXPECT_EQ(errorOf("# only a comment\n\n"), "t.csv:2: expected at least one row start_frame,end_frame,label");
   EXPECT_NE(errorOf("start,stop,what\n1,2,a\n").find("t.csv:1: expected a header"), std::string::npos);
   EXPECT_NE(errorOf("1,2,a\n3,x,b\n").find("t.csv:2: expected an integer end_frame"), std::string::npos);
   EXPECT_NE(errorOf("1,2,a\n3,2,b\n").find("t.csv:2: end_frame 2 is before start_frame 3"), std::string::npos);
@@ -211,8 +212,29 @@ TEST(Labels, LabelsOfAnotherTakeAreRefused) {
     FAIL() << "a partition that stops short was accepted";
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(),
-                 "short.csv:0: the labels cover frames 1..1698 but m.bvh has 4653 frames: are they the labels of "
+                 "short.csv:1: the labels cover frames 1..1698 but m.bvh has 4653 frames: are they the labels of "
                  "another take?");
+  }
+  // #27: the error cites the line of the row that ends last (a header, a blank line and a comment
+  // before it), never line 0; with overlaps, the row that owns the last frames.
+  const auto headed = parseLabelsCsv("start_frame,end_frame,label\n1,900,walk\n\n# run\n901,1698,run\n", "h.csv");
+  EXPECT_EQ(headed.back().line, 5);
+  try {
+    requireLabelsCoverMotion(headed, "h.csv", 1000, "m.bvh");
+    FAIL() << "labels past the motion's end were accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("h.csv:5: the labels cover frames 1..1698 but m.bvh has 1000 frames", 0), 0u)
+        << error.what();
+  }
+  const auto overlapped = parseLabelsCsv("1,2000,walk\n1500,1800,hop\n", "o.csv");
+  ASSERT_EQ(overlapped.size(), 3u);
+  EXPECT_EQ(overlapped[1].line, 2);
+  EXPECT_EQ(overlapped[2].line, 1);
+  try {
+    requireLabelsCoverMotion(overlapped, "o.csv", 1900, "m.bvh");
+    FAIL() << "labels past the motion's end were accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("o.csv:1: the labels cover frames 1..2000", 0), 0u) << error.what();
   }
   // An annotation with gaps may leave the end unlabelled, but not go past it.
   const auto annotated = parseLabelsCsv("28,500,move\n601,1698,jump\n", "a.csv");

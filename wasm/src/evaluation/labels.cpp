@@ -98,7 +98,7 @@ std::vector<TruthSegment> resolveOverlaps(const std::vector<TruthSegment>& rows)
     if (owner == lastOwner && truth.back().end == frame)
       truth.back().end = until;  // an earlier row started or ended beneath this one
     else
-      truth.push_back({frame, until, row.label, -1, -1});
+      truth.push_back({frame, until, row.label, -1, -1, row.line});
     if (until == row.end) truth.back().endCutLo = row.endCutLo, truth.back().endCutHi = row.endCutHi;
     lastOwner = owner;
   }
@@ -207,6 +207,7 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
                            std::to_string(fields.size()));
 
     TruthSegment row;
+    row.line = lineNumber;
     const long start = requireFrame(fields, startColumn, "start_frame", fileName, lineNumber);
     const long end = requireFrame(fields, endColumn, "end_frame", fileName, lineNumber);
     if (end < start)
@@ -229,7 +230,9 @@ std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::strin
     }
     rows.push_back(std::move(row));
   }
-  if (rows.empty()) throw InputError(fileName, lineNumber, "expected at least one row start_frame,end_frame,label");
+  // An empty file still has a first line, where the rows were expected.
+  if (rows.empty())
+    throw InputError(fileName, std::max(1, lineNumber), "expected at least one row start_frame,end_frame,label");
   return resolveOverlaps(rows);
 }
 
@@ -244,9 +247,9 @@ void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std
                               const std::string& motionName) {
   const int end = labels.empty() ? 0 : labels.back().end;
   // An annotation with gaps may leave the end unlabelled; one that labels every frame from the
-  // first and stops short is of another take.
+  // first and stops short is of another take. The error cites the row that ends last.
   if (end > frames || (end != frames && labelsEveryFrame(labels)))
-    throw InputError(labelsName, 0,
+    throw InputError(labelsName, labels.empty() ? 0 : labels.back().line,
                      "the labels cover frames 1.." + std::to_string(end) + " but " + motionName + " has " +
                          std::to_string(frames) + " frames: are they the labels of another take?");
 }

@@ -19,6 +19,9 @@ struct TruthSegment {
   std::string label;
   int endCutLo = -1;
   int endCutHi = -1;
+  // The 1-based line of the file's row this stretch is of (parseLabelsCsv), for errors that
+  // concern it; 0 when it was not read from a file.
+  int line = 0;
 };
 
 // CSV "start_frame,end_frame,label" (1-based inclusive; a header line and extra columns are
@@ -31,9 +34,10 @@ struct TruthSegment {
 std::vector<TruthSegment> parseLabelsCsv(std::string_view text, const std::string& fileName);
 // True when the stretches label every frame from the first to their end (no gap).
 bool labelsEveryFrame(const std::vector<TruthSegment>& truth);
-// Throws InputError(labelsName, 0, ...), naming both, when the labels go past the motion's last
-// frame (frames: its frame count), or label every frame from the first and stop before it: the
-// labels of another take are refused whole. An annotation with gaps may leave the end unlabelled.
+// Throws InputError(labelsName, line, ...), naming both, when the labels go past the motion's
+// last frame (frames: its frame count), or label every frame from the first and stop before it:
+// the labels of another take are refused whole. An annotation with gaps may leave the end
+// unlabelled. line: the file line of the row that ends last (TruthSegment::line; 0 if unknown).
 void requireLabelsCoverMotion(const std::vector<TruthSegment>& labels, const std::string& labelsName, int frames,
                               const std::string& motionName);
 // The inverse: "start_frame,end_frame,label" with a header line, 1-based inclusive; the
