@@ -380,7 +380,7 @@ export const cases = [
       await error.waitFor({ state: 'visible', timeout: 30_000 });
       const message = (await error.textContent()).trim();
       assert(
-        /other-take\.csv:0: the labels cover frames 1\.\.1698 but sample\.bvh has \d+ frames/.test(message),
+        /other-take\.csv:3: the labels cover frames 1\.\.1698 but sample\.bvh has \d+ frames/.test(message),
         `the error names the file and both lengths, got "${message}"`,
       );
       await page.waitForTimeout(400);
@@ -1329,6 +1329,153 @@ cases.push(
           .map((el) => el.id || el.outerHTML.slice(0, 60)),
       );
       assert(unlabelled.length === 0, `every input has a label: ${unlabelled.join(', ')}`);
+    },
+  },
+);
+
+// Issue 27: what broke, and the rough edges.
+const fixtureFile = (name, fixtureName) => ({
+  name,
+  mimeType: 'text/plain',
+  buffer: readFileSync(fileURLToPath(new URL(`../native/fixtures/${fixtureName}`, import.meta.url))),
+});
+
+cases.push(
+  {
+    name: '#27: labels dropped with refused motions never go to the motion shown',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const { last } = await frameCounter(page);
+      const truthBefore = await page.getByTestId('truth-tier').textContent();
+      // Two skeletons, AMC files named after neither: both refused. Their CSVs would fit the
+      // sample on screen (as many frames), which must not take them.
+      const fits = (label) => ({ name: `${label}.csv`, mimeType: 'text/csv', buffer: Buffer.from(`1,${last + 1},${label}\n`) });
+      await page
+        .getByTestId('file-input')
+        .setInputFiles([
+          fixtureFile('a.asf', 'limbs.asf'),
+          fixtureFile('b.asf', 'limbs.asf'),
+          fixtureFile('take1.amc', 'limbs.amc'),
+          fixtureFile('take2.amc', 'limbs.amc'),
+          fits('take1'),
+          fits('take2'),
+        ]);
+      const error = page.getByTestId('error');
+      await error.waitFor({ state: 'visible', timeout: 30_000 });
+      await page.waitForTimeout(500);
+      const lines = await page.locator('#error-list li').allTextContents();
+      assert(lines.length === 3, `one line per refused AMC and one for both CSVs: ${JSON.stringify(lines)}`);
+      assert(
+        /^2 labels files not applied, as their motions were not loaded: take1\.csv, take2\.csv$/.test(lines[2]),
+        `the CSVs are said not applied: ${lines[2]}`,
+      );
+      assert((await page.getByTestId('truth-tier').textContent()) === truthBefore, 'the sample keeps its truth');
+      assert((await page.getByTestId('motion-select').locator('option').count()) === 1, 'no motion was added');
+      // A CSV named after no motion of its drop is not given to one of them either.
+      await page
+        .getByTestId('file-input')
+        .setInputFiles([
+          fixtureFile('walker.asf', 'limbs.asf'),
+          fixtureFile('walker_01.amc', 'limbs.amc'),
+          fixtureFile('walker_02.amc', 'limbs.amc'),
+          { name: 'truth.csv', mimeType: 'text/csv', buffer: Buffer.from('1,10,a\n') },
+        ]);
+      await waitSegmented(page, 'walker_01.amc');
+      const refused = await page.locator('#error-list li').allTextContents();
+      assert(
+        refused.length === 1 && /^truth\.csv: not applied: no motion dropped with it has a name it starts with/.test(refused[0]),
+        `the unnamed CSV is refused: ${JSON.stringify(refused)}`,
+      );
+      assert((await page.getByTestId('truth-tier').textContent()) === '', 'walker_01.amc has no truth');
+    },
+  },
+  {
+    name: '#27: J then K, then play: forward at 1x from frame 0',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      await page.keyboard.press('End');
+      await page.keyboard.press('j');
+      await page.waitForTimeout(300);
+      await page.keyboard.press('k');
+      assert(
+        (await page.locator('#speed-value').textContent()) === '1.0×',
+        `K leaves the speed forward: ${await page.locator('#speed-value').textContent()}`,
+      );
+      await page.keyboard.press('Home');
+      await page.getByTestId('play').click();
+      await page.waitForTimeout(500);
+      await page.getByTestId('play').click();
+      const { frame, last } = await frameCounter(page);
+      assert(frame > 0 && frame < last / 2, `play from frame 0 ran forward (frame ${frame} of ${last})`);
+    },
+  },
+  {
+    name: '#27: the tooltip of the previous motion goes when another one is shown',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const box = await page.locator('#timeline-canvas').boundingBox();
+      await page.mouse.move(box.x + 78 + (box.width - 78) * 0.3, box.y + 40);
+      const tip = page.locator('#timeline-tooltip');
+      await tip.waitFor({ state: 'visible' });
+      await page
+        .getByTestId('file-input')
+        .setInputFiles([fixtureFile('limbs.asf', 'limbs.asf'), fixtureFile('limbs_walk.amc', 'limbs.amc')]);
+      await waitSegmented(page, 'limbs_walk.amc');
+      assert(await tip.isHidden(), `no tooltip of sample.bvh over limbs_walk.amc: "${await tip.textContent()}"`);
+      await page.mouse.move(box.x + 78 + (box.width - 78) * 0.5, box.y + 40);
+      await tip.waitFor({ state: 'visible' });
+    },
+  },
+  {
+    name: '#27: each kind of clips zip has its own file name on a BVH take',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const names = [];
+      for (const keep of [false, true])
+        for (const inPlace of [false, true]) {
+          await page.getByTestId('clips-keep-format').setChecked(keep);
+          await page.getByTestId('clips-in-place').setChecked(inPlace);
+          const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clips').click()]);
+          names.push(download.suggestedFilename());
+        }
+      assert(
+        JSON.stringify(names) ===
+          JSON.stringify([
+            'sample-clips-bvh.zip',
+            'sample-clips-bvh-in-place.zip',
+            'sample-clips-bvh-own.zip',
+            'sample-clips-bvh-own-in-place.zip',
+          ]),
+        `four names: ${names.join(', ')}`,
+      );
+    },
+  },
+  {
+    name: '#27: a labels error cites its row’s line; one segment, one cluster in the singular',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const { last } = await frameCounter(page);
+      const csv = `start_frame,end_frame,label\n1,900,walk\n\n901,${last + 50},run\n`;
+      await page.getByTestId('labels-input').setInputFiles({ name: 'long.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
+      const error = page.getByTestId('error');
+      await error.waitFor({ state: 'visible', timeout: 30_000 });
+      const message = (await error.textContent()).trim();
+      assert(new RegExp(`long\\.csv:4: the labels cover frames 1\\.\\.${last + 50} but sample\\.bvh`).test(message), `line 4: ${message}`);
+      await page.locator('#error-dismiss').click();
+      await page.getByTestId('labels-input').setInputFiles({
+        name: 'one.csv',
+        mimeType: 'text/csv',
+        buffer: Buffer.from(`1,${last + 1},walk\n`),
+      });
+      await page.waitForFunction(() => document.querySelector('#tier-truth')?.textContent?.includes('one.csv'));
+      const truth = await page.getByTestId('truth-tier').textContent();
+      assert(truth === 'Truth: one.csv, 1 segment, 1 label', `the truth tier in the singular: ${truth}`);
+      while ((await rows(page)) > 1) await page.getByTestId('merge').first().click();
+      const result = await page.getByTestId('tier-final').textContent();
+      assert(result === 'Result (edited): 1 segment, 1 cluster', `the result tier in the singular: ${result}`);
+      await page.waitForFunction(() => /of 0 cuts correct/.test(document.querySelector('#metrics .note')?.textContent ?? ''));
+      const note = await page.locator('#metrics .note').textContent();
+      assert(/one\.csv: 1 label, 0 true cuts; final result 0 of 0 cuts correct/.test(note), `the scores' note: ${note}`);
     },
   },
 );

@@ -5,6 +5,7 @@ import {
   defaultClusterNames,
   mergeWithNext,
   moveCut,
+  pinMatchedNames,
   setCluster,
   snapCutsToStillness,
   splitAt,
@@ -18,6 +19,8 @@ import {
   type EditHistory,
   type EditSnapshot,
 } from '../../web/src/app/edit-history';
+import { clusterNames, type MotionEntry } from '../../web/src/app/store';
+import type { Scores } from '../../web/src/core/types';
 
 const base = [
   { start: 0, end: 100, cluster: 0 },
@@ -173,6 +176,31 @@ describe('clusters and names', () => {
   it('names clusters after their matched truth labels, once each', () => {
     expect(defaultClusterNames(3, [1, -1, 1], ['walk', 'jump'])).toEqual(['jump', 'cluster 2', 'cluster 3']);
     expect(defaultClusterNames(2)).toEqual(['cluster 1', 'cluster 2']);
+  });
+
+  it('#27: a name once shown stays with its cluster when an edit changes the match to the truth', () => {
+    const labels = ['JumpJack', 'Jog', 'Walk'];
+    const scored = (clusterToLabel: number[]) => ({ final: { cluster_to_label: clusterToLabel, labels } as unknown as Scores });
+    const segments = [
+      { start: 0, end: 100, cluster: 0 },
+      { start: 100, end: 200, cluster: 1 },
+      { start: 200, end: 300, cluster: 2 },
+    ];
+    // Scored once: cluster 0 is shown as JumpJack, 1 as Jog; cluster 2 matches nothing.
+    let shown = pinMatchedNames([], 3, [0, 1, -1], labels);
+    expect(shown).toEqual(['JumpJack', 'Jog', '']);
+    let entry = { segments, names: [], shownNames: shown, scores: scored([0, 1, -1]) } as unknown as MotionEntry;
+    expect(clusterNames(entry)).toEqual(['JumpJack', 'Jog', 'cluster 3']);
+    // A widened segment swaps the match of clusters 0 and 1, and cluster 2 now matches Walk.
+    shown = pinMatchedNames(shown, 3, [1, 0, 2], labels);
+    expect(shown).toEqual(['JumpJack', 'Jog', 'Walk']);
+    entry = { ...entry, shownNames: shown, scores: scored([1, 0, 2]) } as MotionEntry;
+    expect(clusterNames(entry)).toEqual(['JumpJack', 'Jog', 'Walk']);
+    // A cluster made by hand takes a label no other cluster shows, never a shown one.
+    const more = { ...entry, segments: [...segments, { start: 300, end: 400, cluster: 3 }], scores: scored([1, 0, -1, 2]) } as MotionEntry;
+    expect(clusterNames(more)).toEqual(['JumpJack', 'Jog', 'Walk', 'cluster 4']);
+    // The user's own name wins.
+    expect(clusterNames({ ...entry, names: ['', 'run'] } as MotionEntry)).toEqual(['JumpJack', 'run', 'Walk']);
   });
 });
 

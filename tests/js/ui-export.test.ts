@@ -4,6 +4,7 @@ import { strFromU8, strToU8, unzipSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
 import {
   clipRanges,
+  clipsKind,
   csvSafeLabel,
   distinctLabels,
   exportFileName,
@@ -152,6 +153,18 @@ describe('truth as CSV for evaluate()', () => {
   it('names download files after the motion', () => {
     expect(exportFileName('86_01.amc', '-segments.csv')).toBe('86_01-segments.csv');
     expect(exportFileName('my take (2).bvh', '.json')).toBe('my_take_2_.json');
+  });
+
+  it('#27: every kind of clips zip has a name of its own, on a BVH take and on an AMC take', () => {
+    for (const format of ['bvh', 'asf/amc']) {
+      const names = [false, true].flatMap((inPlace) => [false, true].map((keepFormat) => clipsKind(format, { inPlace, keepFormat })));
+      expect(new Set(names).size).toBe(4);
+    }
+    expect(clipsKind('bvh', { inPlace: false, keepFormat: false })).toBe('bvh');
+    expect(clipsKind('bvh', { inPlace: false, keepFormat: true })).toBe('bvh-own');
+    expect(clipsKind('bvh', { inPlace: true, keepFormat: true })).toBe('bvh-own-in-place');
+    expect(clipsKind('asf/amc', { inPlace: false, keepFormat: true })).toBe('amc');
+    expect(clipsKind('asf/amc', { inPlace: true, keepFormat: false })).toBe('bvh-in-place');
   });
 });
 

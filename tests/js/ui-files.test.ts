@@ -64,13 +64,37 @@ describe('planLoad', () => {
     expect(plan.errors[0]).toMatch(/^86_09\.amc: an \.amc file needs its \.asf skeleton/);
   });
 
-  it('assigns labels to the motion whose name they start with, else the first, else the current one', () => {
+  it('assigns labels to the motion whose name they start with, never to another; alone, to the current one', () => {
     const plan = planLoad([f('86.asf'), f('86_01.amc'), f('86_09.amc'), f('86_09_zhou.csv'), f('truth.csv')]);
     expect(plan.labels.map((l) => [l.file.name, l.motion])).toEqual([
       ['86_09_zhou.csv', 1],
-      ['truth.csv', 0],
+      ['truth.csv', null],
     ]);
-    expect(planLoad([f('labels.csv')]).labels[0].motion).toBeNull();
+    expect(plan.labels[1].refused).toEqual({
+      message: expect.stringMatching(/^truth\.csv: not applied: no motion dropped with it/),
+      unloaded: false,
+    });
+    expect(plan.labels[0].refused).toBeUndefined();
+    // Without motions, labels are for the motion shown; a lone labels file with a lone motion is its.
+    expect(planLoad([f('labels.csv')]).labels[0]).toEqual({ file: f('labels.csv'), motion: null });
+    expect(planLoad([f('take.bvh'), f('truth.csv')]).labels[0]).toEqual({ file: f('truth.csv'), motion: 0 });
+  });
+
+  it('#27: labels of refused motions go to no motion, not to the one shown', () => {
+    // Three skeletons, AMC files named after none of them: every AMC is refused.
+    const files = [f('a.asf'), f('b.asf'), f('c.asf'), f('take1.amc'), f('take2.amc'), f('take1.csv'), f('take2_truth.csv')];
+    const plan = planLoad(files);
+    expect(plan.motions).toEqual([]);
+    expect(plan.errors).toHaveLength(2);
+    expect(plan.labels.map((l) => [l.file.name, l.motion, l.refused?.unloaded])).toEqual([
+      ['take1.csv', null, true],
+      ['take2_truth.csv', null, true],
+    ]);
+    expect(plan.labels[0].refused?.message).toBe('take1.csv: not applied: its motion take1.amc was not loaded');
+    // A labels file named after a refused AMC is not given to another motion of the drop either.
+    const mixed = planLoad([f('a.asf'), f('b.asf'), f('walk.amc'), f('run.bvh'), f('walk.csv')]);
+    expect(mixed.motions.map((m) => m.name)).toEqual(['run.bvh']);
+    expect(mixed.labels[0]).toMatchObject({ motion: null, refused: { unloaded: true } });
   });
 
   it('rejects unknown files by name', () => {

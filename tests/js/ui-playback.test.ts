@@ -66,6 +66,17 @@ describe('transport keys', () => {
     expect(s.playing).toBe(false);
   });
 
+  it('K after J leaves the speed forward, so play from frame 0 plays forward (#27)', () => {
+    let s = transportKey(transportKey({ ...initialPlayback(), frame: 100 }, 'j'), 'k');
+    expect([s.playing, s.rate]).toEqual([false, 1]);
+    s = togglePlay(seek(s, 0, 1000), 1000);
+    expect([s.frame, s.rate, s.playing]).toEqual([0, 1, true]);
+    expect(advance(s, 0.1, 120, 1000).frame).toBeCloseTo(12);
+    // A forward speed chosen with L (or the slider) is kept over a pause.
+    const fast = transportKey(transportKey(transportKey(initialPlayback(), 'l'), 'l'), 'k');
+    expect([fast.playing, fast.rate]).toEqual([false, 2]);
+  });
+
   it('steps and seeks within the motion', () => {
     const s = { ...initialPlayback(), frame: 10.7 };
     expect(step(s, 1, 100).frame).toBe(11);

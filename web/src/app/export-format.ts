@@ -190,3 +190,13 @@ export function exportFileName(motionName: string, suffix: string): string {
   const stem = motionName.replace(/\.[^./\\]+$/, '').replace(/[^\w.-]+/g, '_') || 'motion';
   return `${stem}${suffix}`;
 }
+
+/**
+ * What a clips zip holds, for its name (`<take>-clips-<kind>.zip`), so that no two kinds share
+ * one: "bvh" (converted to BVH), "amc" (an AMC take cut in its own format), "bvh-own" (a BVH take
+ * cut from its own file, its lines as written), each with "-in-place" when moved to the origin.
+ */
+export function clipsKind(takeFormat: string, options: { inPlace: boolean; keepFormat: boolean }): string {
+  const own = options.keepFormat ? (takeFormat === 'asf/amc' ? 'amc' : 'bvh-own') : 'bvh';
+  return options.inPlace ? `${own}-in-place` : own;
+}

@@ -3,8 +3,10 @@
 //  - each .amc is one motion, paired with an .asf skeleton: the one dropped with it whose name is
 //    the longest prefix of the AMC's name (HDM_bk.asf for HDM_bk_walk.amc, 86.asf for 86_01.amc),
 //    else the only .asf dropped, else the skeleton remembered from an earlier drop;
-//  - .csv / .json are ground-truth labels: for the motion dropped with them whose name they start
-//    with, else the first motion of this drop, else the motion already shown.
+//  - .csv / .json are ground-truth labels. Dropped with motions, a labels file belongs to the motion
+//    whose name it starts with (the longest such name), never to another: to none when that
+//    motion was refused, or when no motion has its name (a lone labels file dropped with a lone
+//    motion is that motion's). Dropped without motions, it is for the motion already shown.
 // Pure (works on anything with a `name`) so it can be tested in Node; what a name is, is the
 // core's (FileKinds).
 
@@ -27,8 +29,13 @@ export interface PlannedMotion<T> {
 
 export interface PlannedLabels<T> {
   file: T;
-  /** Index into `motions` of this plan, or null for the motion already shown. */
+  /** Index into `motions` of this plan, or null for the motion already shown (or none: see `refused`). */
   motion: number | null;
+  /**
+   * Why these labels go to no motion at all (message: "file: ..."); then `motion` is null.
+   * unloaded: their motion was dropped with them but refused.
+   */
+  refused?: { message: string; unloaded: boolean };
 }
 
 export interface LoadPlan<T> {
@@ -98,19 +105,38 @@ export function planLoad<T extends { name: string }>(
     }
   }
 
-  const plannedLabels = labels.map((file) => {
-    const s = stem(file.name);
-    let motion: number | null = null;
-    let bestLength = -1;
-    motions.forEach((m, i) => {
+  // Every motion file of the drop, refused ones too: labels named after a refused motion are its.
+  const motionFiles = files.filter((f) => fileKind(f.name) === 'bvh' || fileKind(f.name) === 'amc');
+  const longestPrefix = <M extends { name: string }>(s: string, candidates: readonly M[]): number => {
+    let best = -1;
+    candidates.forEach((m, i) => {
       const ms = stem(m.name);
-      if (s.startsWith(ms) && ms.length > bestLength) {
-        motion = i;
-        bestLength = ms.length;
-      }
+      if (s.startsWith(ms) && (best < 0 || ms.length > stem(candidates[best].name).length)) best = i;
     });
-    if (motion === null && motions.length > 0) motion = 0;
-    return { file, motion };
+    return best;
+  };
+  const plannedLabels: PlannedLabels<T>[] = labels.map((file) => {
+    if (motionFiles.length === 0) return { file, motion: null };
+    const s = stem(file.name);
+    const own = longestPrefix(s, motionFiles);
+    if (own >= 0) {
+      const motion = motions.findIndex((m) => m.files[m.files.length - 1] === motionFiles[own]);
+      if (motion >= 0) return { file, motion };
+      return {
+        file,
+        motion: null,
+        refused: { message: `${file.name}: not applied: its motion ${motionFiles[own].name} was not loaded`, unloaded: true },
+      };
+    }
+    if (motionFiles.length === 1 && motions.length === 1 && labels.length === 1) return { file, motion: 0 };
+    return {
+      file,
+      motion: null,
+      refused: {
+        message: `${file.name}: not applied: no motion dropped with it has a name it starts with (labels go to the motion of their own name, as 86_01_zhou.csv to 86_01.amc)`,
+        unloaded: false,
+      },
+    };
   });
 
   const skeleton = asfs.length ? asfs[asfs.length - 1] : rememberedSkeleton;

@@ -52,10 +52,12 @@ export function advance(state: PlaybackState, dtSeconds: number, fps: number, fr
 
 /**
  * J/K/L as in video editors: L plays forward, and again doubles the speed (up to MAX_SPEED);
- * J the same backwards; K pauses. Pressing the opposite direction starts again at 1x.
+ * J the same backwards; K pauses, and a reverse speed goes back to 1x forward (so that play, or
+ * Space, after J then K plays forward, as after a pause in a video editor). Pressing the opposite
+ * direction starts again at 1x.
  */
 export function transportKey(state: PlaybackState, key: 'j' | 'k' | 'l'): PlaybackState {
-  if (key === 'k') return { ...state, playing: false };
+  if (key === 'k') return { ...state, playing: false, rate: state.rate < 0 ? 1 : state.rate };
   const dir = key === 'l' ? 1 : -1;
   if (state.playing && Math.sign(state.rate) === dir) {
     return { ...state, rate: dir * Math.min(MAX_SPEED, Math.abs(state.rate) * 2) };

@@ -114,6 +114,31 @@ export function defaultClusterNames(k: number, clusterToLabel?: readonly number[
 }
 
 /**
+ * The names shown from the match to the truth, pinned to their clusters (#27: moving a cut
+ * re-ran the match and renamed clusters): a cluster keeps the label it was first shown with, and
+ * one without takes its matched label when no other cluster holds that label. '' = none yet.
+ */
+export function pinMatchedNames(
+  pinned: readonly string[],
+  k: number,
+  clusterToLabel?: readonly number[],
+  labels?: readonly string[],
+): string[] {
+  const out = Array.from({ length: Math.max(k, pinned.length) }, (_, c) => pinned[c] ?? '');
+  const taken = new Set(out.filter(Boolean));
+  for (let c = 0; c < k; c++) {
+    if (out[c]) continue;
+    const l = clusterToLabel?.[c] ?? -1;
+    const label = labels && l >= 0 && l < labels.length ? labels[l] : undefined;
+    if (label && !taken.has(label)) {
+      out[c] = label;
+      taken.add(label);
+    }
+  }
+  return out;
+}
+
+/**
  * Every cut moved to the frame of least motion within ±reach frames of it (motion[f]: how much the
  * body moves at frame f, Teaching.motionAmount), so that clips begin and end at rest and blend
  * better; ties go to the frame nearest the cut, then the earlier. Cuts are taken in order, and

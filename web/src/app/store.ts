@@ -27,6 +27,11 @@ export interface MotionEntry {
   segments: Segment[];
   /** Names the user gave, per final cluster ('' or missing = the default, see clusterNames()). */
   names: string[];
+  /**
+   * The truth's labels the clusters were shown with, pinned (pinMatchedNames): a name once shown
+   * stays with its cluster through edits; a new segmentation or a new truth starts again.
+   */
+  shownNames: string[];
   truth: Truth | null;
   /** The paper as published on the same take and parameters, when asked for (a comparison tier). */
   paper: Segment[] | null;
@@ -142,11 +147,16 @@ export function truthCuts(entry: MotionEntry): number[] {
   return entry.scores?.final.true_cut_windows.map((w) => w.frame) ?? [];
 }
 
-/** Display name per final cluster: the user's, else the matched truth label, else "cluster N". */
+/**
+ * Display name per final cluster: the user's, else the truth label it was first shown with
+ * (shownNames), else the matched truth label when no other cluster shows it, else "cluster N".
+ */
 export function clusterNames(entry: MotionEntry): string[] {
+  const shown = entry.shownNames ?? [];
   const k = Math.max(0, ...entry.segments.map((s) => s.cluster + 1), entry.names.length);
+  const pinned = new Set(shown.filter(Boolean));
   const defaults = defaultClusterNames(k, entry.scores?.final.cluster_to_label, entry.scores?.final.labels);
-  return defaults.map((name, c) => entry.names[c]?.trim() || name);
+  return defaults.map((name, c) => entry.names[c]?.trim() || shown[c] || (pinned.has(name) ? `cluster ${c + 1}` : name));
 }
 
 /** Names for a tier that is not the result: the matched truth label, else "<prefix> N". */

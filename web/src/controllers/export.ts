@@ -1,6 +1,14 @@
 // Saving what the studio made: the segments as JSON or CSV, the timeline as PNG, the clips.
 
-import { clipRanges, exportFileName, segmentCommand, segmentsToCsv, segmentsToJson, type SegmentExport } from '../app/export-format';
+import {
+  clipRanges,
+  clipsKind,
+  exportFileName,
+  segmentCommand,
+  segmentsToCsv,
+  segmentsToJson,
+  type SegmentExport,
+} from '../app/export-format';
 import { compactClusters } from '../app/segment-edit';
 import { clusterNames, currentEntry, type MotionEntry } from '../app/store';
 import { downloadBlob, downloadText } from '../views/downloads';
@@ -89,9 +97,7 @@ export class ExportController {
       } else {
         const index = { name: exportFileName(name, '-segments.csv'), text: segmentsToCsv(x.doc) };
         const zip = await client.clipsZip(x.entry.motion.id, ranges, options, [index]);
-        // The kinds apart by name: BVH or the take's own format, moved in place or not.
-        const format = options.keepFormat && x.entry.motion.info.format === 'asf/amc' ? 'amc' : 'bvh';
-        const kind = options.inPlace ? `${format}-in-place` : format;
+        const kind = clipsKind(x.entry.motion.info.format, options);
         downloadBlob(new Blob([zip], { type: 'application/zip' }), exportFileName(name, `-clips-${kind}.zip`));
       }
     } catch (e) {

@@ -29,6 +29,7 @@ export class LoadingController {
       result: null,
       segments: [], // until the first segmentation finishes
       names: [],
+      shownNames: [],
       truth: null,
       paper: null,
       scores: null,
@@ -74,7 +75,7 @@ export class LoadingController {
     // anything changes, so a refused file leaves the previous truth and its scores as they were.
     const csv = /\.json$/i.test(file.name) ? truthToCsv(parseSegmentsJson(text, file.name)) : text;
     const segments = await client.parseLabels(csv, file.name, { frames: entry.motion.info.frames, motion: entry.motion.name });
-    store.updateMotion(id, (m) => ({ ...m, truth: { name: file.name, csv, segments }, scores: null }));
+    store.updateMotion(id, (m) => ({ ...m, truth: { name: file.name, csv, segments }, scores: null, shownNames: [] }));
     await this.segmentation.evaluate(id);
   }
 
@@ -118,10 +119,22 @@ export class LoadingController {
     store.set({ busy: null });
     const first = loaded.find((id): id is number => id !== null);
     if (first !== undefined) this.select(first);
+    // Labels dropped with motions go to the motion of their own name or to none (file-plan.ts);
+    // those whose motions were not loaded are said in one line, not one per file.
+    const unloaded: typeof plan.labels = [];
     for (const l of plan.labels) {
+      if (l.refused) {
+        if (l.refused.unloaded) unloaded.push(l);
+        else this.studio.addError(l.refused.message);
+        continue;
+      }
       const target = l.motion === null ? store.state.currentId : (loaded[l.motion] ?? null);
       if (target === null) {
-        this.studio.addError(`${l.file.name}: no motion to apply these labels to; open a motion first`);
+        this.studio.addError(
+          l.motion === null
+            ? `${l.file.name}: no motion to apply these labels to; open a motion first`
+            : `${l.file.name}: not applied: its motion ${plan.motions[l.motion].name} could not be loaded`,
+        );
         continue;
       }
       try {
@@ -130,6 +143,11 @@ export class LoadingController {
         if (!isCancel(e)) this.studio.addError(errorMessage(e));
       }
     }
+    if (unloaded.length === 1) this.studio.addError(unloaded[0].refused!.message);
+    else if (unloaded.length > 1)
+      this.studio.addError(
+        `${unloaded.length} labels files not applied, as their motions were not loaded: ${unloaded.map((l) => l.file.name).join(', ')}`,
+      );
     for (const id of loaded) if (id !== null) await this.segmentation.run(id);
     if (first === undefined) {
       this.studio.finishStatus();

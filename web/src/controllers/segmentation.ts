@@ -2,6 +2,7 @@
 
 import type { Segment, SegmentParams } from '../core/types';
 import { emptyHistory } from '../app/edit-history';
+import { pinMatchedNames } from '../app/segment-edit';
 import { refined } from '../app/store';
 import type { ParamsPanel } from '../views/params-panel';
 import { errorMessage, isCancel, type Studio } from './studio';
@@ -32,6 +33,7 @@ export class SegmentationController {
         result,
         segments: result.segments.map((s) => ({ ...s })),
         names: [],
+        shownNames: [],
         paper: null,
         scores: null,
         edited: false,
@@ -89,7 +91,16 @@ export class SegmentationController {
       if (ticket !== this.evaluations.get(id)) return; // a newer edit is being scored
       store.updateMotion(id, (m) =>
         m.segments === entry.segments && m.truth === truth && m.paper === entry.paper
-          ? { ...m, scores: { final, initial, aca, paper } }
+          ? {
+              ...m,
+              scores: { final, initial, aca, paper },
+              shownNames: pinMatchedNames(
+                m.shownNames,
+                Math.max(0, ...m.segments.map((s) => s.cluster + 1)),
+                final.cluster_to_label,
+                final.labels,
+              ),
+            }
           : m,
       );
     } catch (e) {

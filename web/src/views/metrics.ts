@@ -3,6 +3,7 @@
 // published when it was run for comparison (paper Section 8.2: Hungarian-matched frame accuracy; a
 // cut is correct when it falls in a true transition's tolerance window).
 
+import { count } from '../app/format';
 import type { EntryScores } from '../app/store';
 
 const pct = (v: number) => `${(v * 100).toFixed(1)} %`;
@@ -70,6 +71,6 @@ export function renderMetrics(container: HTMLElement, scores: EntryScores | null
   note.className = 'note';
   const f = scores.final;
   const error = f.median_cut_error_s === null ? '' : `; true cuts missed by a median ${f.median_cut_error_s.toFixed(2)} s`;
-  note.textContent = `${truthName}: ${f.k_true} labels, ${f.true_cuts} true cuts; final result ${f.correct_cuts} of ${f.cuts} cuts correct${error}.`;
+  note.textContent = `${truthName}: ${count(f.k_true, 'label')}, ${count(f.true_cuts, 'true cut')}; final result ${f.correct_cuts} of ${count(f.cuts, 'cut')} correct${error}.`;
   container.append(table, note);
 }

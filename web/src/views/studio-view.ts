@@ -2,6 +2,7 @@
 // table, the plots, the scores, the status and the errors), redrawing only what changed.
 
 import { slotColour } from '../app/colors';
+import { count } from '../app/format';
 import { formatTime } from '../app/playback';
 import {
   clusterNames,
@@ -99,6 +100,7 @@ export class StudioView {
     const { viewer, table, plots, params } = this.views;
     if (entry?.motion !== this.shownMotion) {
       viewer.setMotion(entry?.motion ?? null);
+      this.views.timeline.motionChanged();
       this.shownMotion = entry?.motion ?? null;
     }
     if (entry) {
@@ -233,8 +235,8 @@ function fewerThanCentres(result: SegmentationResult): string {
 /** "name, N segments, L labels", and the unlabelled frames when the annotation leaves gaps. */
 function truthSummary(truth: readonly TruthSegment[], frames: number, name: string): string {
   const unlabelled = gapsOf(truth, frames).reduce((n, g) => n + g.end - g.start, 0);
-  const gaps = unlabelled ? `, ${unlabelled} frames unlabelled (left out of the scores)` : '';
-  return `${name}, ${truth.length} segments, ${new Set(truth.map((t) => t.label)).size} labels${gaps}`;
+  const gaps = unlabelled ? `, ${count(unlabelled, 'frame')} unlabelled (left out of the scores)` : '';
+  return `${name}, ${count(truth.length, 'segment')}, ${count(new Set(truth.map((t) => t.label)).size, 'label')}${gaps}`;
 }
 
 /** The tiers in words: the canvas is not readable by screen readers (or tests). */
@@ -247,18 +249,14 @@ function renderTierLegend(entry: MotionEntry | null): void {
     b.textContent = `${title}: `;
     li.append(b, text);
   };
-  const count = (segments: readonly { cluster: number }[], noun: string) =>
-    `${segments.length} segments, ${new Set(segments.map((s) => s.cluster)).size} ${noun}`;
+  const tally = (segments: readonly { cluster: number }[]) =>
+    `${count(segments.length, 'segment')}, ${count(new Set(segments.map((s) => s.cluster)).size, 'cluster')}`;
   line(
     'tier-final',
     entry?.edited ? 'Result (edited)' : 'Result',
-    entry?.result ? count(entry.segments, 'clusters') : entry ? 'not segmented yet' : null,
+    entry?.result ? tally(entry.segments) : entry ? 'not segmented yet' : null,
   );
-  line(
-    'tier-initial',
-    'CFSFDP initial',
-    entry?.result ? count(entry.result.initial.segments, 'clusters') + fewerThanCentres(entry.result) : null,
-  );
-  line('tier-paper', 'Paper as published', entry?.paper ? count(entry.paper, 'clusters') : null);
+  line('tier-initial', 'CFSFDP initial', entry?.result ? tally(entry.result.initial.segments) + fewerThanCentres(entry.result) : null);
+  line('tier-paper', 'Paper as published', entry?.paper ? tally(entry.paper) : null);
   line('tier-truth', 'Truth', entry?.truth ? truthSummary(entry.truth.segments, entry.motion.info.frames, entry.truth.name) : null);
 }

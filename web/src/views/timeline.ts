@@ -129,6 +129,14 @@ export class Timeline {
     this.requestDraw();
   }
 
+  /**
+   * Another motion is shown: what the tooltip says is of the previous one, so it goes (until the
+   * pointer moves again).
+   */
+  motionChanged(): void {
+    this.tooltip.hidden = true;
+  }
+
   /** Width of the tier area in CSS pixels. */
   private get width(): number {
     return Math.max(1, this.canvas.clientWidth - GUTTER);
