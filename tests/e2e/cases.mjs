@@ -1479,3 +1479,76 @@ cases.push(
     },
   },
 );
+
+cases.push(
+  {
+    name: '#27: the error banner covers neither the frame counter nor the scores; the status stays one line when edited',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const status = page.getByTestId('status');
+      const oneLine = await status.evaluate((el) => el.getBoundingClientRect().height);
+      await page.getByTestId('labels-input').setInputFiles({ name: 'bad.csv', mimeType: 'text/csv', buffer: Buffer.from('1,x,walk\n') });
+      await page.getByTestId('error').waitFor({ state: 'visible', timeout: 30_000 });
+      const overlaps = await page.evaluate(() => {
+        const banner = document.getElementById('error').getBoundingClientRect();
+        const hit = (id) => {
+          const r = document.getElementById(id).getBoundingClientRect();
+          return r.left < banner.right && r.right > banner.left && r.top < banner.bottom && r.bottom > banner.top;
+        };
+        return ['frame-counter', 'segment-badge', 'metrics-title', 'metrics', 'status', 'run'].filter(hit);
+      });
+      assert(overlaps.length === 0, `the banner covers ${overlaps.join(', ')}`);
+      await page.locator('#error-dismiss').click();
+      await page.getByTestId('merge').first().click();
+      const text = await status.textContent();
+      assert(/\(edited\)$/.test(text), `the status says edited: ${text}`);
+      const after = await status.evaluate((el) => ({ height: el.getBoundingClientRect().height, cut: el.scrollWidth > el.clientWidth }));
+      assert(after.height === oneLine && !after.cut, `"${text}" stays on one line, whole: ${JSON.stringify({ oneLine, ...after })}`);
+    },
+  },
+  {
+    name: '#27: the scores are those of motionseg eval on the same take, tolerant accuracy too',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      // The sample is `motionseg synth --seed 1`; the CLI of the same build, in Node.
+      const cli = fileURLToPath(new URL('../../bin/motionseg.cjs', import.meta.url));
+      const dir = mkdtempSync(join(tmpdir(), 'motionseg-eval-'));
+      let evaluation;
+      try {
+        const [bvh, csv] = [join(dir, 'sample.bvh'), join(dir, 'sample.csv')];
+        const made = spawnSync('node', [cli, 'synth', '--out', bvh, '--labels', csv, '--seed', '1'], { encoding: 'utf8' });
+        assert(made.status === 0, `synth failed: ${made.stderr}`);
+        const run = spawnSync('node', [cli, 'eval', bvh, '--labels', csv], { encoding: 'utf8', maxBuffer: 1 << 26 });
+        assert(run.status === 0, `eval failed: ${run.stderr}`);
+        evaluation = JSON.parse(run.stdout);
+      } finally {
+        rmSync(dir, { recursive: true, force: true });
+      }
+      await page.waitForSelector('[data-testid="metrics"] tr[data-stage="final"]');
+      const header = await page.$$eval('[data-testid="metrics"] thead th', (ths) => ths.map((th) => th.textContent));
+      assert(header.includes('tolerant'), `a tolerant column: ${header}`);
+      const pct = (v) => `${(v * 100).toFixed(1)} %`;
+      for (const [stage, scores] of [
+        ['final', evaluation],
+        ['initial', evaluation.initial],
+      ]) {
+        const cells = await page.$$eval(`[data-testid="metrics"] tr[data-stage="${stage}"] td`, (tds) =>
+          Object.fromEntries(tds.map((td) => [td.dataset.metric, td.textContent])),
+        );
+        const expected = {
+          accuracy: pct(scores.accuracy),
+          precision: pct(scores.precision),
+          recall: pct(scores.recall),
+          tolerant_accuracy: pct(scores.tolerant_accuracy),
+          k: String(scores.k),
+        };
+        assert(
+          JSON.stringify(cells) === JSON.stringify(expected),
+          `${stage}: studio ${JSON.stringify(cells)}, eval ${JSON.stringify(expected)}`,
+        );
+      }
+      const fits = await page.locator('#metrics table').evaluate((t) => t.scrollWidth <= t.parentElement.clientWidth);
+      assert(fits, 'the scores table fits the side column');
+    },
+  },
+);

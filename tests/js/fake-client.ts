@@ -199,6 +199,7 @@ export class FakeClient implements MotionsegClient {
     const correctCuts = match.filter((m) => m >= 0).length;
     return {
       accuracy: frames ? correct / frames : 0,
+      tolerant_accuracy: frames ? correct / frames : 0,
       precision: cuts.length ? correctCuts / cuts.length : 0,
       recall: trueCuts.length ? correctCuts / trueCuts.length : 0,
       k,

@@ -81,6 +81,7 @@ describe('JSON export', () => {
     expect(JSON.parse(segmentsToJson(doc))).not.toHaveProperty('made_by');
     const scores = (accuracy: number) => ({
       accuracy,
+      tolerant_accuracy: accuracy,
       precision: 0.5,
       recall: 1,
       k: 2,
@@ -106,6 +107,7 @@ describe('JSON export', () => {
     expect(Object.keys(body.scores)).toEqual(['truth', 'initial', 'final']); // a stage not run is left out
     expect(body.scores.final).toEqual({
       accuracy: 0.9,
+      tolerant_accuracy: 0.9,
       precision: 0.5,
       recall: 1,
       k: 2,

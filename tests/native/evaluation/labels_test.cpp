@@ -223,7 +223,8 @@ TEST(Labels, LabelsOfAnotherTakeAreRefused) {
     requireLabelsCoverMotion(headed, "h.csv", 1000, "m.bvh");
     FAIL() << "labels past the motion's end were accepted";
   } catch (const InputError& error) {
-    EXPECT_EQ(std::string(error.what()).rfind("h.csv:5: the labels cover frames 1..1698 but m.bvh has 1000 frames", 0), 0u)
+    EXPECT_EQ(std::string(error.what()).rfind("h.csv:5: the labels cover frames 1..1698 but m.bvh has 1000 frames", 0),
+              0u)
         << error.what();
   }
   const auto overlapped = parseLabelsCsv("1,2000,walk\n1500,1800,hop\n", "o.csv");

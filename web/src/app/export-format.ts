@@ -73,6 +73,7 @@ export function segmentsToCsv(doc: SegmentExport): string {
 function scoreSummary(s: Scores) {
   return {
     accuracy: s.accuracy,
+    tolerant_accuracy: s.tolerant_accuracy,
     precision: s.precision,
     recall: s.recall,
     k: s.k,

@@ -104,6 +104,11 @@ export interface SegmentationResult {
 
 export interface Scores {
   accuracy: number;
+  /**
+   * Frames outside the truth's transition windows, each cluster counted as its majority label
+   * (as third parties compare TMM, ACA and HACA): the CLI's tolerant_accuracy.
+   */
+  tolerant_accuracy: number;
   precision: number;
   recall: number;
   k: number;

@@ -26,10 +26,21 @@ export function renderMetrics(container: HTMLElement, scores: EntryScores | null
   }
   const table = document.createElement('table');
   const head = table.createTHead().insertRow();
-  for (const h of ['', 'accuracy', 'precision', 'recall', 'k']) {
+  for (const [h, title] of [
+    ['', ''],
+    ['accuracy', 'Frames whose cluster is matched to their true label (Hungarian matching, paper Section 8.2)'],
+    ['precision', 'Cuts that fall in a true cut’s window'],
+    ['recall', 'True cuts found by a cut in their window'],
+    [
+      'tolerant',
+      'Tolerant accuracy (the CLI’s tolerant_accuracy): frames outside the transition windows, each cluster counted as its majority label',
+    ],
+    ['k', 'Clusters found'],
+  ]) {
     const th = document.createElement('th');
     th.scope = 'col';
     th.textContent = h;
+    if (title) th.title = title;
     head.append(th);
   }
   const body = table.createTBody();
@@ -60,6 +71,7 @@ export function renderMetrics(container: HTMLElement, scores: EntryScores | null
       ['accuracy', pct(s.accuracy)],
       ['precision', pct(s.precision)],
       ['recall', pct(s.recall)],
+      ['tolerant_accuracy', pct(s.tolerant_accuracy)],
       ['k', String(s.k)],
     ] as const) {
       const td = row.insertCell();

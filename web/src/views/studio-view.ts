@@ -66,7 +66,10 @@ export class StudioView {
     if (state.hoverFrame !== previous.hoverFrame) this.views.plots.highlight(state.hoverFrame);
     if (state.busy !== previous.busy || state.currentId !== previous.currentId)
       this.views.params.setBusy(state.busy, state.currentId !== null);
-    if (state.status !== previous.status) $('status').textContent = state.status;
+    if (state.status !== previous.status) {
+      $('status').textContent = state.status;
+      $('status').title = state.status; // the whole line, when it is cut short
+    }
     if (state.errors !== previous.errors) {
       $('error-list').replaceChildren(...state.errors.map((m) => Object.assign(document.createElement('li'), { textContent: m })));
       $('error').hidden = state.errors.length === 0;
