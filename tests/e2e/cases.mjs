@@ -1167,7 +1167,10 @@ cases.push(
         });
         const sized = `${width}x${height}: ${JSON.stringify(layout)}`;
         assert(layout.header <= 50, `one header row at ${sized}`);
-        assert(layout.viewer >= 200, `the viewer keeps at least 200 px at ${sized}`);
+        // #27: at least 290 px at 1280x720 (it was 239), 40 % of the window's height at 1920x1080.
+        const least = width === 1280 ? 290 : 0.4 * height;
+        assert(layout.viewer >= least, `the viewer keeps at least ${least} px at ${sized}`);
+        console.log(`    ${width}x${height}: viewer ${Math.round(layout.viewer)} px`);
         assert(layout.legendBottom <= height && layout.timelineBottom <= height, `every tier in sight at ${sized}`);
         assert(layout.scores && layout.clusters && layout.run && layout.status, `scores, Clusters and Run in sight at ${sized}`);
         assert(layout.tableRow, `the segments table in sight at ${sized}`);
@@ -1552,3 +1555,52 @@ cases.push(
     },
   },
 );
+
+/** Where the first screen's parts are (the viewer, every tier, the scores, Clusters, Run, a table row). */
+async function firstScreen(page) {
+  return page.evaluate(() => {
+    const rect = (selector) => document.querySelector(selector).getBoundingClientRect();
+    const side = rect('.side');
+    const seen = (selector) => {
+      const r = rect(selector);
+      return r.height > 0 && r.top >= side.top - 1 && r.bottom <= side.bottom + 1 && r.bottom <= innerHeight;
+    };
+    const row = rect('[data-testid="segment-row"]');
+    return {
+      viewer: Math.round(rect('#viewer').height),
+      timelineBottom: rect('#timeline-canvas').bottom,
+      legendBottom: rect('.tier-legend').bottom,
+      tableRow: row.bottom <= innerHeight && row.top >= 0,
+      final: seen('[data-testid="metrics"] tr[data-stage="final"]'),
+      paper: seen('[data-testid="metrics"] tr[data-stage="paper"]'),
+      clusters: seen('#param-clusters'),
+      run: seen('#run'),
+      status: seen('#status'),
+    };
+  });
+}
+
+cases.push({
+  name: '#27: at 1280x720 the viewer is at least 290 px tall, with every tier, the scores, Clusters and Run in sight',
+  async run({ page, baseUrl, artefacts }) {
+    await openSample(page, baseUrl);
+    await page.getByTestId('compare-paper').check();
+    await page.getByTestId('run').click();
+    await waitSegmented(page, 'sample.bvh');
+    await page.waitForSelector('[data-testid="metrics"] tr[data-stage="paper"]');
+    for (const [width, height, least] of [
+      [1280, 720, 290],
+      [1920, 1080, 0.4 * 1080],
+    ]) {
+      await page.setViewportSize({ width, height });
+      await page.waitForTimeout(300);
+      const at = await firstScreen(page);
+      const sized = `${width}x${height}: ${JSON.stringify(at)}`;
+      assert(at.viewer >= least, `the viewer is ${at.viewer} px tall, at least ${least} wanted, at ${sized}`);
+      assert(at.legendBottom <= height && at.timelineBottom <= height, `every tier in sight at ${sized}`);
+      assert(at.final && at.paper && at.clusters && at.run && at.status && at.tableRow, `in sight at ${sized}`);
+      console.log(`    ${width}x${height}: viewer ${at.viewer} px`);
+      await page.screenshot({ path: join(artefacts, `studio-first-screen-${width}x${height}.png`) });
+    }
+  },
+});
