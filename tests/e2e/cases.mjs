@@ -1604,3 +1604,50 @@ cases.push({
     }
   },
 });
+
+cases.push({
+  name: '#27: front, side and top camera presets; the root’s path drawn on the floor',
+  async run({ page, baseUrl, artefacts }) {
+    await openSample(page, baseUrl);
+    const viewer = page.locator('#viewer');
+    // The path: the picture with it and without it differ, on the floor.
+    const pixels = () =>
+      page.evaluate(() => {
+        const gl = document.querySelector('#viewer canvas');
+        const c = Object.assign(document.createElement('canvas'), { width: gl.width, height: gl.height });
+        const ctx = c.getContext('2d');
+        ctx.drawImage(gl, 0, 0);
+        return Array.from(ctx.getImageData(0, 0, c.width, c.height).data);
+      });
+    await page.waitForTimeout(300);
+    assert((await viewer.getAttribute('data-path')) === 'on', 'the path is shown by default');
+    const withPath = await pixels();
+    await page.locator('#show-path').uncheck();
+    await page.waitForTimeout(300);
+    assert((await viewer.getAttribute('data-path')) === 'off', 'unticked, the path goes');
+    const without = await pixels();
+    let changed = 0;
+    for (let i = 0; i < withPath.length; i += 4)
+      if (Math.abs(withPath[i] - without[i]) + Math.abs(withPath[i + 1] - without[i + 1]) + Math.abs(withPath[i + 2] - without[i + 2]) > 60)
+        changed++;
+    assert(changed > 100, `the path changes ${changed} pixels of the picture`);
+    await page.locator('#show-path').check();
+    // Presets, close up while following the root: a standing performer is tall from the front and
+    // the side, and from the top no taller than wide.
+    await page.locator('#follow-root').check();
+    await page.waitForTimeout(1800);
+    const shape = {};
+    for (const preset of ['front', 'side', 'top']) {
+      await page.locator(`#view-${preset}`).click();
+      await page.waitForTimeout(1800);
+      assert((await viewer.getAttribute('data-view')) === preset, `the viewer says ${preset}`);
+      const box = await jointsBox(page);
+      assert(box, `the skeleton is drawn from the ${preset}`);
+      shape[preset] = (box.maxY - box.minY) / Math.max(1, box.maxX - box.minX);
+      await page.screenshot({ path: join(artefacts, `viewer-preset-${preset}.png`) });
+    }
+    assert(shape.front > 1.5 && shape.side > 1.5 && shape.top < 1.2, `height / width of the joints: ${JSON.stringify(shape)}`);
+    await page.locator('#reset-camera').click();
+    assert((await viewer.getAttribute('data-view')) === null, 'Reset view leaves the preset');
+  },
+});

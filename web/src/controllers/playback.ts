@@ -161,6 +161,10 @@ export function bindTransport(playback: PlaybackController, viewer: SkeletonView
     store.set({ followRoot: follow.checked });
   });
   click('reset-camera', () => viewer.resetCamera());
+  for (const preset of ['front', 'side', 'top'] as const) click(`view-${preset}`, () => viewer.setView(preset));
+  const path = $<HTMLInputElement>('show-path');
+  path.addEventListener('change', () => viewer.setShowPath(path.checked));
+  viewer.setShowPath(path.checked);
   click('zoom-in', () => timeline.zoomBy(0.5));
   click('zoom-out', () => timeline.zoomBy(2));
   click('zoom-fit', () => store.set({ view: fullView(studio.frames()) }));

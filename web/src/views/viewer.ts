@@ -10,6 +10,9 @@
 // file. Both formats are Y-up by convention; a file whose first pose is much taller along Z than
 // along Y is taken to be Z-up and turned upright.
 // The view renders on demand (a change of frame, colour, size or camera), not continuously.
+// Camera presets look at the performer from the front, the side or the top, as they face at the
+// frame shown (from the hips, else the shoulders); the root's path is drawn on the floor, with a
+// ring where the root is now.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -21,6 +24,10 @@ const JOINT_RADIUS = 0.032;
 const FOLLOW_DISTANCE = 3.6; // scene units from the performer while following
 const FOLLOW_EASE_SECONDS = 0.25; // time constant of the camera catching up with the root
 const FRAME_MARGIN = 0.85; // share of the view the framed take may fill
+const PATH_COLOUR = 0xffd166;
+const PATH_POINTS = 5000; // the root's path drawn through at most this many frames
+
+export type CameraPreset = 'front' | 'side' | 'top';
 
 export class SkeletonViewer {
   readonly available: boolean;
@@ -46,6 +53,9 @@ export class SkeletonViewer {
   private takeAxis = new THREE.Vector3(1, 0, 0); // the path's main horizontal direction
   private renderQueued = false;
   private resizeObserver: ResizeObserver;
+  private path: THREE.Line | null = null;
+  private pathMarker: THREE.Mesh;
+  private showPath = true;
 
   constructor(private container: HTMLElement) {
     try {
@@ -61,6 +71,12 @@ export class SkeletonViewer {
     sun.position.set(3, 6, 4);
     this.scene.add(sun);
     this.camera.position.set(3, 1.8, 4);
+    this.pathMarker = new THREE.Mesh(
+      new THREE.RingGeometry(0.07, 0.1, 24).rotateX(-Math.PI / 2),
+      new THREE.MeshBasicMaterial({ color: PATH_COLOUR, transparent: true, opacity: 0.9, side: THREE.DoubleSide }),
+    );
+    this.pathMarker.visible = false;
+    this.scene.add(this.pathMarker);
 
     if (this.renderer) {
       this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
@@ -87,12 +103,20 @@ export class SkeletonViewer {
       }
     }
     this.bones = this.joints = null;
+    if (this.path) {
+      this.scene.remove(this.path);
+      this.path.geometry.dispose();
+      (this.path.material as THREE.Material).dispose();
+      this.path = null;
+    }
+    this.pathMarker.visible = false;
     if (!motion) {
       this.requestRender();
       return;
     }
     const n = motion.info.joints.length;
     this.measure(motion);
+    this.makePath();
     // Unit cylinder spanning y in [0, 1], so an instance matrix maps it from origin to tip.
     const boneGeometry = new THREE.CylinderGeometry(1, 1, 1, 10, 1).translate(0, 0.5, 0);
     this.bones = new THREE.InstancedMesh(boneGeometry, this.boneMaterial, n);
@@ -135,6 +159,9 @@ export class SkeletonViewer {
     }
     this.bones.instanceMatrix.needsUpdate = true;
     this.joints.instanceMatrix.needsUpdate = true;
+    this.point(motion.frames.origins, f, 0, o);
+    if (Number.isFinite(o.x + o.z)) this.pathMarker.position.set(o.x, this.floor + 0.004, o.z);
+    this.pathMarker.visible = this.showPath && Number.isFinite(o.x + o.z);
     if (this.follow) this.followRootAt(f);
     this.requestRender();
   }
@@ -161,9 +188,47 @@ export class SkeletonViewer {
     }
   }
 
+  /** Shows or hides the root's path on the floor. */
+  setShowPath(on: boolean): void {
+    this.showPath = on;
+    if (this.path) this.path.visible = on;
+    this.pathMarker.visible = on && this.motion !== null;
+    this.container.dataset.path = on ? 'on' : 'off';
+    this.requestRender();
+  }
+
+  /**
+   * Looks at the performer from the front, the side (their right) or the top (their front up on
+   * the screen), as they face at the frame shown: the whole take framed that way, or, following
+   * the root, gliding to the performer from there.
+   */
+  setView(preset: CameraPreset): void {
+    if (!this.motion || !this.controls) return;
+    const f = Math.max(0, this.frame);
+    const forward = this.facing(f);
+    const up = new THREE.Vector3(0, 1, 0);
+    const back =
+      preset === 'front'
+        ? forward.clone()
+        : preset === 'side'
+          ? new THREE.Vector3().crossVectors(forward, up).normalize()
+          : up.clone().addScaledVector(forward, -0.02).normalize(); // a hair behind, so the front is up
+    if (preset !== 'top') back.multiplyScalar(Math.cos(THREE.MathUtils.degToRad(8))).setY(Math.sin(THREE.MathUtils.degToRad(8)));
+    this.container.dataset.view = preset;
+    if (this.follow) {
+      this.followOffset = back.multiplyScalar(FOLLOW_DISTANCE);
+      this.followRootAt(f);
+      return;
+    }
+    this.frameTake(back);
+    this.controls.update();
+    this.requestRender();
+  }
+
   /** Frames the whole take (or, following the root, the performer at once). */
   resetCamera(): void {
     if (!this.motion || !this.controls) return;
+    delete this.container.dataset.view;
     if (this.follow) {
       this.rootTarget(Math.max(0, this.frame), this.controls.target);
       this.camera.position.copy(this.controls.target).add(this.viewDirection().multiplyScalar(FOLLOW_DISTANCE));
@@ -207,9 +272,8 @@ export class SkeletonViewer {
    * (relative to the box centre) the camera at distance d along the view direction b sees it at
    * depth d - p.b, so it fits when |p.right| and |p.up| are within the half-view times that depth.
    */
-  private frameTake(): void {
+  private frameTake(back = this.viewDirection()): void {
     const centre = this.takeBox.getCenter(new THREE.Vector3());
-    const back = this.viewDirection();
     const right = new THREE.Vector3().crossVectors(new THREE.Vector3(0, 1, 0), back).normalize();
     const up = new THREE.Vector3().crossVectors(back, right);
     const halfV = Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)) * FRAME_MARGIN;
@@ -223,6 +287,48 @@ export class SkeletonViewer {
     this.camera.position.copy(centre).addScaledVector(back, distance);
     this.camera.far = Math.max(500, distance * 4);
     this.camera.updateProjectionMatrix();
+  }
+
+  /**
+   * Where the performer faces at frame f, horizontally: square to the line from their left hip to
+   * their right (else shoulder to shoulder); +Z, the files' usual front, when neither is known.
+   */
+  private facing(f: number): THREE.Vector3 {
+    const motion = this.motion!;
+    const index = (key: string) => motion.info.joints.findIndex((j) => j.name === motion.info.keyJoints[key]);
+    for (const [left, right] of [
+      ['lfemur', 'rfemur'],
+      ['lhumerus', 'rhumerus'],
+    ]) {
+      const [l, r] = [index(left), index(right)];
+      if (l < 0 || r < 0) continue;
+      const across = this.point(motion.frames.origins, f, r, new THREE.Vector3()).sub(
+        this.point(motion.frames.origins, f, l, new THREE.Vector3()),
+      );
+      across.y = 0;
+      if (!(across.lengthSq() > 1e-8)) continue;
+      // Facing +Z with +Y up, the right hip is towards -X: forward = up x (right - left).
+      return new THREE.Vector3().crossVectors(new THREE.Vector3(0, 1, 0), across).normalize();
+    }
+    return new THREE.Vector3(0, 0, 1);
+  }
+
+  /** The root's path over the take, on the floor (a line through at most PATH_POINTS frames). */
+  private makePath(): void {
+    const motion = this.motion!;
+    const stride = Math.max(1, Math.ceil(motion.info.frames / PATH_POINTS));
+    const points: number[] = [];
+    const p = new THREE.Vector3();
+    for (let f = 0; f < motion.info.frames; f += stride) {
+      this.point(motion.frames.origins, f, 0, p);
+      if (Number.isFinite(p.x + p.z)) points.push(p.x, this.floor + 0.002, p.z);
+    }
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
+    this.path = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: PATH_COLOUR, transparent: true, opacity: 0.75 }));
+    this.path.visible = this.showPath;
+    this.path.frustumCulled = false;
+    this.scene.add(this.path);
   }
 
   /** The point the camera looks at when following: above the root, at half a person's height. */
