@@ -238,7 +238,7 @@ class Joiner {
         t.endCutHi += shift;
       }
       if (overlap > 0 && !joined.empty() && t.start < joined.back().end) t.start = joined.back().end;
-      if (!joined.empty() && joined.back().end == t.start && overlap == 0) {
+      if (overlap == 0 && !joined.empty() && joined.back().end == start && t.start == start) {
         joined.back().endCutLo = joined.back().endCutHi = -1;
         if (joined.back().label == t.label) {
           joined.back().end = t.end;
@@ -432,6 +432,9 @@ nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& ba
           {"initial", scoresJson(initial)},
           {"aca", scoresJson(aca)},
           {"aca_iterations", result.energy.empty() ? 0 : int(result.energy.size()) - 1},
+          {"splices", result.splices.size()},
+          {"time_scale_s", result.timeScale},
+          {"calm_change", result.calmChange},
           {"params", paramsToJson(result.params)},
           {"timings_ms", timingsJson(result, parseMs)}};
 }

@@ -87,14 +87,14 @@ TEST(Params, FromJsonReadsFlagNamesNumbersAndStrings) {
   EXPECT_FALSE(some.additions.refinement);
   EXPECT_FALSE(some.additions.windows);
   EXPECT_TRUE(some.additions.context && some.additions.countChecks && some.additions.mergeTurns &&
-              some.additions.minBehaviour && some.additions.splices);
+              some.additions.minBehaviour && some.additions.splices && some.additions.timeScale);
   EXPECT_EQ(paramsToJson(some)["method"], "motionseg");
   EXPECT_EQ(paramsToJson(some)["without"], "windows,refinement");  // pipeline order
   EXPECT_EQ(paramsFromJson(paramsToJson(some)).additions, some.additions);
   // Every addition left out is the paper.
   std::string all;
   for (const std::string& name : additionNames()) all += name + ",";
-  EXPECT_EQ(additionNames().size(), 7u);
+  EXPECT_EQ(additionNames().size(), 8u);
   EXPECT_EQ(paramsFromJson({{"without", all}}).additions, Additions::none());
   EXPECT_EQ(paramsToJson(paramsFromJson({{"without", all}}))["method"], "paper");
   EXPECT_DOUBLE_EQ(back.mergeThreshold, 0.25);
@@ -123,7 +123,7 @@ TEST(Params, FromJsonRefusesWhatItCannotUse) {
   EXPECT_NE(message({{"method", 1}}).find("method expects"), std::string::npos);
   EXPECT_NE(message({{"without", "refine"}})
                 .find("unknown addition 'refine' in without (known: context, k-checks, merges, windows, min-behaviour, "
-                      "refinement, splices)"),
+                      "refinement, splices, time-scale)"),
             std::string::npos);
   EXPECT_NE(message({{"without", 3}}).find("without expects a list of additions"), std::string::npos);
   EXPECT_NE(message({{"k", 0}}).find("k must be in 1..100"), std::string::npos);

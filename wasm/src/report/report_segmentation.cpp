@@ -34,6 +34,7 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
           {"k", result.k},
           {"segments", segmentsJson(result.segments)},
           {"splices", result.splices},
+          {"time_scale", {{"seconds", result.timeScale}, {"calm_change", result.calmChange}}},
           {"initial",
            {{"k", result.initialK},
             {"windows", result.initialWindows},

@@ -124,13 +124,14 @@ const std::vector<ParameterInfo>& parameterInfo() {
 
 const std::vector<AdditionInfo>& additionInfo() {
   static const std::vector<AdditionInfo> table = {
-      {"context", "CFSFDP on the ±1 s behaviour context", &Additions::context},
+      {"context", "CFSFDP on the behaviour context (±1 s, ±0.5 s for short actions)", &Additions::context},
       {"k-checks", "Checks on k (largest weight gap, splits)", &Additions::countChecks},
       {"merges", "Clusters that take turns or follow in a fixed order merged", &Additions::mergeTurns},
       {"windows", "Takes over 80 s in linked windows", &Additions::windows},
-      {"min-behaviour", "Behaviours under 1.5 s absorbed", &Additions::minBehaviour},
+      {"min-behaviour", "Behaviours under 1.5 s absorbed (not for short actions)", &Additions::minBehaviour},
       {"refinement", "Cuts refined after ACA", &Additions::refinement},
       {"splices", "Splices (where the recording jumps) are cuts", &Additions::splices},
+      {"time-scale", "Short actions: windows halved, cuts at the largest change", &Additions::timeScale},
   };
   return table;
 }

@@ -11,6 +11,7 @@
 #include "motionseg/error.h"
 #include "motionseg/model/key_joints.h"
 #include "motionseg/segmentation/aca.h"
+#include "motionseg/segmentation/change.h"
 #include "motionseg/segmentation/cfsfdp.h"
 #include "motionseg/segmentation/dtak.h"
 #include "motionseg/segmentation/features.h"
@@ -67,19 +68,37 @@ constexpr int kDecisionPoints = 3000;
 // against exact centres: docs/pipeline.md, stage 7.
 constexpr int kExactAcaFrames = 6000;
 constexpr int kCentreFrames = 2000;
-// Half-width of the behaviour-context window CFSFDP clusters on (features.h): longer than one
-// cycle of the usual periodic behaviours (a gait cycle, a clap) so each becomes one cloud.
+// Half-width of the behaviour-context window CFSFDP clusters on (features.h), at the long time
+// scale: longer than one cycle of the usual periodic behaviours (a gait cycle, a clap) so each
+// becomes one cloud.
 constexpr double kContextSeconds = 1.0;
 // The refinement (refine.h) moves each cut at most this far either way, and judges the frames
-// on a context of this half-width: shorter than CFSFDP's, so a cut is not blurred by a second
-// of the behaviour on the other side.
+// on a context of this half-width, at the long time scale: shorter than CFSFDP's, so a cut is
+// not blurred by a second of the behaviour on the other side.
 constexpr double kRefineReachSeconds = 1.0;
 constexpr double kRefineContextSeconds = 0.5;
+// The take's time scale (the timeScale addition): every window above is this many times
+// shorter on a take of short actions, one whose calmest quarter of frames (kCalmQuantile)
+// still sees more than kShortActionChange of change between the second before and the second
+// after (change.h, over kContextSeconds). A take of behaviours lasting seconds (CMU 86 and 13:
+// 0.008-0.091) has long stretches whose two sides are one behaviour; a take of actions of
+// 0.5-3 s (the HDM05 joins of the tuning half: 0.11-0.26) has none, and a +-1 s context there
+// averages each action with its neighbours.
+constexpr double kShortScale = 0.5;
+constexpr double kCalmQuantile = 0.25;
+constexpr double kShortActionChange = 0.1;
+// On a take of short actions, each refined cut then goes to the largest change within
+// kCutChangeReachSeconds of it, the change measured over +-kCutChangeSeconds (placeCutsAtChange,
+// refine.h): the shortest windows that hold a few frames, the reach what the +-0.25 s context
+// leaves uncertain.
+constexpr double kCutChangeSeconds = 0.25;
+constexpr double kCutChangeReachSeconds = 0.15;
 // Two clusters in a fixed order are merged as phases of one behaviour when the order holds over at
 // least this many occurrences (mergeFixedSuccessions, refine.h).
 constexpr int kMinSuccessionRepeats = 2;
-// The shortest behaviour ACA's result keeps (absorbShortBehaviours, refine.h), unless it is a
-// whole piece of recording between splices.
+// The shortest behaviour ACA's result keeps at the long time scale (absorbShortBehaviours,
+// refine.h), unless it is a whole piece of recording between splices. At the short one every
+// behaviour ACA finds stays: 0, 0.25 and 0.5 s gave the tuning half the same result.
 constexpr double kMinBehaviourSeconds = 1.5;
 
 using Clock = std::chrono::steady_clock;
@@ -182,9 +201,10 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
 // than CFSFDP's (kRefineContextSeconds), or the frame features when the context is left out;
 // normalised as CFSFDP's.
 Eigen::MatrixXd refinementContext(const RawFeatures& raw, const TimingReduction& red, double fps,
-                                  const Additions& additions) {
-  return normaliseRows(additions.context ? reduceColumns(red, contextFeatures(raw, fps, kRefineContextSeconds))
-                                         : red.features);
+                                  const Additions& additions, double timeScale) {
+  return normaliseRows(additions.context
+                           ? reduceColumns(red, contextFeatures(raw, fps, kRefineContextSeconds * timeScale))
+                           : red.features);
 }
 
 void validate(const SegmentationParams& p) {
@@ -222,7 +242,39 @@ struct Prepared {
   TimingReduction red;
   std::vector<int> reducedSplices;  // the reduced frames that begin at a splice
   Eigen::MatrixXd context;          // normalised once over the take (cfsfdp.h normaliseRows)
+  double timeScale = 1;             // 1, or kShortScale on a take of short actions
+  std::vector<double> cutChange;    // per reduced frame, the change at the cut before it (short
+                                    // actions only; change.h, over +-kCutChangeSeconds)
 };
+
+// The change statistic over +-seconds at the cut before each block of `blocks`, the timing
+// reduction's even blocks before merging (splices bound the windows).
+std::vector<double> blockChange(const TimingReduction& blocks, const std::vector<int>& splices, double fps,
+                                double seconds, double sigma) {
+  std::vector<int> pieceStarts;
+  for (int f : splices)
+    pieceStarts.push_back(int(std::lower_bound(blocks.start.begin(), blocks.start.end(), f) - blocks.start.begin()));
+  const int window = int(std::lround(seconds * fps / blocks.step));
+  return changeProfile(blocks.features, window, sigma, pieceStarts);
+}
+
+// The take's time scale (1 or kShortScale) and, on a take of short actions, the change at each
+// reduced frame's cut (Prepared::cutChange).
+void chooseTimeScale(const Eigen::MatrixXd& features, double fps, const SegmentationParams& params, Prepared& p,
+                     SegmentationResult& result) {
+  if (!params.additions.timeScale) return;
+  const TimingReduction blocks = reduceTiming(features, fps, {params.downsample, 0.0, 1}, p.raw.splices);
+  const double sigma = medianFrameDistance(blocks.features);
+  result.calmChange =
+      profileQuantile(blockChange(blocks, p.raw.splices, fps, kContextSeconds, sigma), kCalmQuantile);
+  if (!(result.calmChange > kShortActionChange)) return;
+  p.timeScale = kShortScale;
+  const std::vector<double> change = blockChange(blocks, p.raw.splices, fps, kCutChangeSeconds, sigma);
+  // Every reduced frame begins where a block does.
+  for (int start : p.red.start)
+    p.cutChange.push_back(change[std::size_t(
+        std::lower_bound(blocks.start.begin(), blocks.start.end(), start) - blocks.start.begin())]);
+}
 
 // Stages 1-3: key joints, features of every original frame, splices, timing reduction, and the
 // space CFSFDP clusters (the behaviour context, or the paper's frame features).
@@ -249,11 +301,14 @@ Prepared prepare(const Motion& motion, const SegmentationParams& params, Segment
   result.params.downsample = p.red.step;
   result.params.mergeThreshold = p.red.mergeThreshold;
   result.params.velocityWeight = velocityWeight;
+  chooseTimeScale(features, motion.fps, params, p, result);
+  result.timeScale = kContextSeconds * p.timeScale;
   result.reducedStart = p.red.start;
   result.reducedWeight = p.red.weight;
   const bool context = params.additions.context;
-  p.context = normaliseRows(context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds))
-                                    : p.red.features);
+  p.context = normaliseRows(
+      context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds * p.timeScale))
+              : p.red.features);
   result.spaceRows = context ? contextRowNames() : featureRowNames();
   result.space.resize(std::size_t(p.context.rows()) * std::size_t(p.context.cols()));
   for (Eigen::Index row = 0; row < p.context.rows(); ++row)
@@ -363,13 +418,16 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
                                std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence) {
   const Additions& additions = params.additions;
   const double rate = fps;
-  const double minBehaviour = additions.minBehaviour ? kMinBehaviourSeconds * rate : 0.0;
+  const double minBehaviour = additions.minBehaviour && p.timeScale == 1 ? kMinBehaviourSeconds * rate : 0.0;
   absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
   if (additions.refinement) {
-    refineCuts(refinementContext(p.raw, p.red, fps, additions), p.red.weight, p.red.start, kRefineReachSeconds * rate,
-               behaviours, &evidence, p.reducedSplices);
+    refineCuts(refinementContext(p.raw, p.red, fps, additions, p.timeScale), p.red.weight, p.red.start,
+               kRefineReachSeconds * p.timeScale * rate, behaviours, &evidence, p.reducedSplices);
     absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
   }
+  if (!p.cutChange.empty())
+    placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence,
+                      p.reducedSplices);
   // A forced k is the user's count of behaviours: kept as given.
   if (additions.mergeTurns && params.clusters == 0)
     mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);

@@ -76,6 +76,34 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
   }
 }
 
+void placeCutsAtChange(const std::vector<double>& change, const std::vector<int>& firstFrame, double reachFrames,
+                       std::vector<Segment>& segments, std::vector<CutEvidence>* evidence,
+                       const std::vector<int>& fixedCuts) {
+  if (change.size() != firstFrame.size())
+    throw std::invalid_argument("placeCutsAtChange: one change value and one first frame per reduced frame");
+  for (std::size_t i = 1; i < segments.size(); ++i) {
+    Segment& a = segments[i - 1];
+    Segment& b = segments[i];
+    const int cut = b.start;
+    if (a.cluster == b.cluster || std::binary_search(fixedCuts.begin(), fixedCuts.end(), cut)) continue;
+    int best = cut;
+    for (int r = a.start + 1; r < b.end; ++r) {
+      const double distance = std::abs(double(firstFrame[r]) - double(firstFrame[cut]));
+      if (distance > reachFrames) continue;
+      const auto blocked = std::lower_bound(fixedCuts.begin(), fixedCuts.end(), std::min(r, cut) + 1);
+      if (blocked != fixedCuts.end() && *blocked < std::max(r, cut)) continue;  // across a splice
+      const bool larger = change[r] > change[best];
+      const bool nearer = change[r] == change[best] && std::abs(r - cut) < std::abs(best - cut);
+      if (larger || nearer) best = r;
+    }
+    if (best == cut) continue;
+    a.end = b.start = best;
+    if (evidence)
+      for (CutEvidence& e : *evidence)
+        if (e.cut == cut) e.cut = best;
+  }
+}
+
 void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights, double minWeight,
                            std::vector<Segment>& segments, const std::vector<int>& fixedCuts) {
   const int n = int(context.cols());

@@ -48,10 +48,14 @@ struct Additions {
                              // ACA's (after the absorption) and `cutDecisions` is empty
   bool splices = true;       // a splice (splices.h) is a cut no segment, feature window or
                              // refinement reaches across
-  static Additions none() { return {false, false, false, false, false, false, false}; }
+  bool timeScale = true;     // a take of short actions (change.h: its calmest frames still change
+                             // within a second) gets windows half as long, keeps its short
+                             // behaviours and has each cut placed at the largest change near it
+  static Additions none() { return {false, false, false, false, false, false, false, false}; }
   bool operator==(const Additions& o) const {
     return context == o.context && countChecks == o.countChecks && mergeTurns == o.mergeTurns && windows == o.windows &&
-           minBehaviour == o.minBehaviour && refinement == o.refinement && splices == o.splices;
+           minBehaviour == o.minBehaviour && refinement == o.refinement && splices == o.splices &&
+           timeScale == o.timeScale;
   }
   bool operator!=(const Additions& o) const { return !(*this == o); }
 };
@@ -95,6 +99,13 @@ struct SegmentationResult {
 
   std::vector<int> splices;  // original frames where the recording jumps (splices.h); empty
                              // when the addition is left out
+
+  // The take's time scale (Additions::timeScale): the behaviour context's half-width in seconds,
+  // 1 or 0.5 on a take of short actions; and what decided it, the change statistic (change.h,
+  // squared MMD in [0, 2]) between the second before and the second after at the calmest
+  // quarter of the frames (0 when the addition is left out).
+  double timeScale = 1;
+  double calmChange = 0;
 
   // Timing reduction: reduced frame r stands for original frames
   // [reducedStart[r], reducedStart[r + 1]) (the last one ends at `frames`).

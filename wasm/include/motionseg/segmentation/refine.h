@@ -56,6 +56,17 @@ void refineCuts(const Eigen::MatrixXd& context, const std::vector<double>& weigh
                 double reachFrames, std::vector<Segment>& segments, std::vector<CutEvidence>* evidence = nullptr,
                 const std::vector<int>& fixedCuts = {});
 
+// Each cut between two behaviours moves to the reduced frame within reachFrames (ORIGINAL
+// frames) of it where the change statistic (change.h, `change[r]`: its value at the cut before
+// reduced frame r) is largest, without emptying either neighbour or crossing a cut in
+// fixedCuts; ties go to the nearest, then the earlier. For a take of short actions, after
+// refineCuts: the context places a cut to within a few tenths of a second, blurred by the
+// context's own window; where one action turns into another the motion changes most.
+// evidence, if given, follows each cut it moves (CutEvidence::cut).
+void placeCutsAtChange(const std::vector<double>& change, const std::vector<int>& firstFrame, double reachFrames,
+                       std::vector<Segment>& segments, std::vector<CutEvidence>* evidence = nullptr,
+                       const std::vector<int>& fixedCuts = {});
+
 // Behaviours shorter than minWeight (the sum of `weights` over their frames, i.e. original
 // frames) are absorbed by a neighbour, shortest first, into the neighbour whose cluster has the
 // nearer mean context; then neighbours of one cluster are joined. A segment that is a whole
