@@ -276,48 +276,9 @@ TEST(CfsfdpSegments, RunsBecomeSegments) {
   EXPECT_TRUE(labelsToSegments({}).empty());
 }
 
-TEST(CfsfdpSegments, ClustersThatTakeTurnsMerge) {
-  // Runs: 0 | 1 2 1 2 | 3 1. Clusters 1 and 2 alternate over four runs (two half-cycles of one
-  // behaviour): they merge everywhere, 1 2 1 2 becomes one segment, and the later run of 1
-  // keeps the merged id.
-  const std::vector<Segment> runs = {{0, 4, 0},   {4, 6, 1},   {6, 8, 2},  {8, 10, 1},
-                                     {10, 12, 2}, {12, 16, 3}, {16, 20, 1}};
-  std::vector<Segment> s = mergeAlternatingClusters(runs, 4, {}, 2);
-  ASSERT_EQ(s.size(), 4u);
-  EXPECT_EQ(s[1].start, 4);
-  EXPECT_EQ(s[1].end, 12);
-  EXPECT_EQ(s[1].cluster, 1);
-  EXPECT_EQ(s[2].cluster, 2);  // cluster 3, renumbered
-  EXPECT_EQ(s[3].cluster, 1);
-  EXPECT_EQ(s[3].end, 20);
-  // a b a is a behaviour between two visits of another (walk, jump, walk): kept.
-  const std::vector<Segment> visit = {{0, 4, 0}, {4, 8, 1}, {8, 12, 0}, {12, 16, 2}};
-  s = mergeAlternatingClusters(visit, 4, {}, 4);
-  ASSERT_EQ(s.size(), 4u);
-  EXPECT_EQ(s[1].cluster, 1);
-  EXPECT_EQ(s[3].cluster, 2);
-  // Behaviours that take turns but each last longer than a half-cycle (walk, jump, walk,
-  // jump) stay apart: with a limit of 1 no run of 2 points is short.
-  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 1).size(), runs.size());
-  // Weights count: a run of one heavy point is long.
-  std::vector<double> weights(20, 1.0);
-  weights[6] = 3;  // the first run of cluster 2 now weighs 4
-  EXPECT_EQ(mergeAlternatingClusters(runs, 4, weights, 2).size(), runs.size());
-  // minRuns below 2 (or no chain) leaves the segments as they are.
-  EXPECT_EQ(mergeAlternatingClusters(runs, 0, {}, 2).size(), runs.size());
-  EXPECT_TRUE(mergeAlternatingClusters({}, 4, {}, 2).empty());
-}
-
 TEST(CfsfdpSegments, TurnsAcrossASpliceAreNoEvidence) {
-  // The chain 1 2 1 2 of ClustersThatTakeTurnsMerge, but a splice at 8: two pieces of recording
-  // (clips played one after another), each holding only 1 2. Half-cycles of one behaviour are
-  // in one recording; clips that happen to alternate are not.
-  const std::vector<Segment> runs = {{0, 4, 0},   {4, 6, 1},   {6, 8, 2},  {8, 10, 1},
-                                     {10, 12, 2}, {12, 16, 3}, {16, 20, 1}};
-  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 2, {8}).size(), runs.size());
-  // A splice outside the chain changes nothing.
-  EXPECT_EQ(mergeAlternatingClusters(runs, 4, {}, 2, {16}).size(), 4u);
-  // a b a mirrored, with a splice inside: kept apart.
+  // Mirror images a b a take turns, but with a splice inside the chain: clips played one after
+  // another that happen to alternate are no bilateral movement, and stay apart.
   const std::vector<Segment> visit = {{0, 4, 0}, {4, 8, 1}, {8, 12, 0}};
   Eigen::MatrixXd points(2, 12);
   for (int f = 0; f < 12; ++f) points.col(f) = f >= 4 && f < 8 ? Eigen::Vector2d(0, 1) : Eigen::Vector2d(1, 0);

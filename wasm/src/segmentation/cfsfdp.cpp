@@ -328,33 +328,6 @@ void joinClusters(std::vector<Segment>& runs, int a, int b) {
 
 }  // namespace
 
-std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
-                                              const std::vector<double>& weights, double maxRunWeight,
-                                              const std::vector<int>& pieceStarts) {
-  std::vector<Segment> runs = segments;
-  auto shortRun = [&](const Segment& s) { return segmentWeight(s, weights) <= maxRunWeight; };
-  for (bool merged = true; merged && minRuns >= 2;) {
-    merged = false;
-    for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
-      // The chain of short runs from i on that takes turns between runs[i] and runs[i + 1]'s
-      // clusters.
-      if (!shortRun(runs[i]) || !shortRun(runs[i + 1]) || !withinOnePiece(pieceStarts, runs[i].start, runs[i + 1].end))
-        continue;
-      std::size_t j = i + 1;
-      while (j + 1 < runs.size() && runs[j + 1].cluster == runs[j - 1].cluster && shortRun(runs[j + 1]) &&
-             withinOnePiece(pieceStarts, runs[i].start, runs[j + 1].end))
-        ++j;
-      if (int(j - i + 1) < minRuns) continue;
-      joinClusters(runs, runs[i].cluster, runs[i + 1].cluster);
-      merged = true;
-      break;
-    }
-    if (merged) runs = mergeSameClusterRuns(runs);
-  }
-  renumberByAppearance(runs);
-  return runs;
-}
-
 std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segments, const Eigen::MatrixXd& points,
                                                const std::vector<int>& mirrorRows, const std::vector<double>& weights,
                                                double maxRunWeight, double mirrorRatio,

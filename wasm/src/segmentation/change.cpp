@@ -67,7 +67,7 @@ std::vector<double> changeProfile(const Eigen::MatrixXd& features, int window, d
     if (pieceStart == t) continue;  // a new piece of recording: a splice, not a change of motion
     const int pieceEnd = nextPiece != pieceStarts.end() ? *nextPiece : n;
     const int a = std::max(pieceStart, t - window), b = std::min(pieceEnd, t + window);
-    if (t - a < 2 || b - t < 2) continue;
+    if (t - a < window || b - t < window) continue;
     profile[std::size_t(t)] = std::max(0.0, blockMean(a, t, a, t) + blockMean(t, b, t, b) - 2 * blockMean(a, t, t, b));
   }
   return profile;

@@ -126,7 +126,7 @@ const std::vector<AdditionInfo>& additionInfo() {
   static const std::vector<AdditionInfo> table = {
       {"context", "CFSFDP on the behaviour context (±1 s, ±0.5 s for short actions)", &Additions::context},
       {"k-checks", "Checks on k (largest weight gap, splits)", &Additions::countChecks},
-      {"merges", "Clusters that take turns or follow in a fixed order merged", &Additions::mergeTurns},
+      {"merges", "Mirror-image clusters that take turns, or that follow in a fixed order, merged", &Additions::mergeTurns},
       {"windows", "Takes over 80 s in linked windows", &Additions::windows},
       {"min-behaviour", "Behaviours under 1.5 s absorbed (not for short actions)", &Additions::minBehaviour},
       {"refinement", "Cuts refined after ACA", &Additions::refinement},

@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <string_view>
+#include <cstdlib>
 
 #include "motionseg/error.h"
 #include "motionseg/model/key_joints.h"
@@ -27,15 +28,11 @@ namespace {
 // capture (and never beyond CfsfdpOptions::maxClusters): on short joins of 1-2 s actions the
 // small weights of the tail otherwise outnumber the behaviours.
 constexpr double kSecondsPerCluster = 1.5;
-// Initial clusters whose segments alternate over this many consecutive segments (a b a b), each
-// at most kMaxHalfCycleSeconds long, are merged (mergeAlternatingClusters, cfsfdp.h): the two
-// half-cycles of one slow periodic behaviour. 3 (a b a) would also merge a behaviour between
-// two visits of another (walk, jump, walk).
-constexpr int kMinAlternatingRuns = 4;
+// Two clusters whose segments, each at most kMaxHalfCycleSeconds long (a half-cycle of a slow
+// exercise), take turns a b a are merged when their mean behaviour contexts are mirror images
+// by this factor (mergeMirroredAlternations, cfsfdp.h): the left and right sides of one
+// bilateral exercise. (The a b a b merge of any two such clusters went: docs/pipeline.md.)
 constexpr double kMaxHalfCycleSeconds = 3.0;
-// Two clusters whose short segments take turns a b a are merged when their mean behaviour
-// contexts are mirror images by this factor (mergeMirroredAlternations, cfsfdp.h): the left
-// and right sides of one bilateral exercise.
 constexpr double kMirrorRatio = 0.85;
 // Takes longer than kLongTakeSeconds get their initial segmentation window by window of about
 // kWindowSeconds, the windows' clusters then linked into one set when nearer than kLinkRatio
@@ -160,7 +157,7 @@ int distinctClusters(const std::vector<Segment>& segments) {
 }
 
 // CFSFDP on reduced frames [first, last) of the context, then the initial segments: for the
-// automatic k, alternating and mirrored clusters merged (ids local to the range). A forced k is the user's count of
+// automatic k, mirrored clusters taking turns merged (ids local to the range). A forced k is the user's count of
 // behaviours: kept as given.
 std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const std::vector<double>& weights,
                                          const std::vector<int>& pieceStarts, int first, int last, double seconds,
@@ -183,13 +180,14 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
     // At least 2, so that a short capture can still show two behaviours.
     options.maxClusters = int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
   }
+  if (std::getenv("X_NOSPLIT")) options.splitValley = 0;
+  if (std::getenv("X_NOSINGLE")) options.singleClusterRatio = 0;
+  if (std::getenv("X_NOCAP")) options.maxClusters = 20;
   CfsfdpResult dp = cfsfdp(points, options);
   std::vector<Segment> segments = labelsToSegments(dp.labels);
   if (params.clusters == 0 && additions.mergeTurns) {
-    segments = mergeAlternatingClusters(segments, kMinAlternatingRuns, pointWeights, kMaxHalfCycleSeconds * rate,
-                                        localPieceStarts);
     // Mirrored rows are context rows: on the frame features there is no mirror test.
-    if (additions.context)
+    if (additions.context && !std::getenv("X_NOMIR"))
       segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
                                            kMaxHalfCycleSeconds * rate, kMirrorRatio, localPieceStarts);
   }
@@ -418,7 +416,8 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
                                std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence) {
   const Additions& additions = params.additions;
   const double rate = fps;
-  const double minBehaviour = additions.minBehaviour && p.timeScale == 1 ? kMinBehaviourSeconds * rate : 0.0;
+  const double shortMb = std::getenv("XMB") ? std::atof(std::getenv("XMB")) : 0.0;
+  const double minBehaviour = additions.minBehaviour ? (p.timeScale == 1 ? kMinBehaviourSeconds : shortMb) * rate : 0.0;
   absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
   if (additions.refinement) {
     refineCuts(refinementContext(p.raw, p.red, fps, additions, p.timeScale), p.red.weight, p.red.start,
@@ -429,7 +428,7 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
     placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence,
                       p.reducedSplices);
   // A forced k is the user's count of behaviours: kept as given.
-  if (additions.mergeTurns && params.clusters == 0)
+  if (additions.mergeTurns && params.clusters == 0 && !std::getenv("X_NOSUC"))
     mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
   // What decided a cut that is gone goes with it.
   evidence.erase(std::remove_if(evidence.begin(), evidence.end(),

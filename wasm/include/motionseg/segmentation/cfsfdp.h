@@ -4,9 +4,8 @@
 // Algorithm 1; motionseg: the largest gap between consecutive weights), plus the candidates
 // after it that a deep valley separates from their nearest denser point
 // (CfsfdpOptions::splitValley; not in the paper), and allocation of the other points
-// (Algorithm 2); then frame labels become segments (G, E), and clusters that are one behaviour
-// taking turns with itself are merged (mergeAlternatingClusters, mergeMirroredAlternations;
-// not in the paper).
+// (Algorithm 2); then frame labels become segments (G, E), and the two mirror-image sides of one
+// bilateral movement taking turns are merged (mergeMirroredAlternations; not in the paper).
 //
 // Points are columns of a matrix (here: reduced frames, 0-based). Distances are Euclidean.
 // Everything is deterministic: ties in density, distance and weight go to the lower index.
@@ -109,22 +108,6 @@ Eigen::MatrixXd normaliseRows(const Eigen::MatrixXd& points);
 // Consecutive equal labels become segments (0-based, end exclusive, covering all points);
 // cluster ids renumbered 0.. in order of first appearance.
 std::vector<Segment> labelsToSegments(const std::vector<int>& labels);
-
-// Clusters that take turns quickly are one behaviour: wherever at least minRuns consecutive
-// segments, each of weight at most maxRunWeight (sum of `weights` over its points; empty = 1
-// each), alternate between two clusters (a b a b for 4) and lie within one piece of recording
-// (no point of `pieceStarts` inside the chain: clips played one after another that happen to
-// alternate are no cycle), those two clusters become one,
-// everywhere, and the same-cluster neighbours this creates are joined; repeated until no chain
-// is left (minRuns < 2: no change). Cluster ids are renumbered 0.. in order of first appearance.
-// Why: a periodic behaviour whose cycle is longer than the context window (left knee raise,
-// right knee raise, each ~1.7 s) gives one density peak per half-cycle, and the weights count
-// both. Distinct behaviours seldom take turns, and when they do (walk, jump, walk, jump) each
-// lasts longer than half a cycle; CMU 86 goes back to walking between other behaviours
-// (a b a c a). See pipeline.cpp kMinAlternatingRuns and kMaxHalfCycleSeconds.
-std::vector<Segment> mergeAlternatingClusters(const std::vector<Segment>& segments, int minRuns,
-                                              const std::vector<double>& weights, double maxRunWeight,
-                                              const std::vector<int>& pieceStarts = {});
 
 // The two sides of one bilateral movement that take turns quickly are one behaviour: wherever
 // three consecutive segments a b a, each of weight at most maxRunWeight, in one piece of

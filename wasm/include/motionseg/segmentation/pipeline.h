@@ -4,14 +4,16 @@
 // Frames in every Segment are ORIGINAL frame numbers: 0-based, end exclusive. Segments
 // cover [0, frames) in order, without gaps or overlaps.
 //
-// Stages: features, with the splices where the recording jumps (features.h, splices.h) ->
-// timing reduction (reduction.h) -> CFSFDP on the behaviour context, k from the largest gap of
-// the sorted weights plus candidates split off by a density valley, then clusters whose
-// segments take turns (a b a b: the half-cycles of one slow periodic behaviour; a b a when
-// mirror images: its left and right sides) merged, these only when k is automatic (cfsfdp.h)
-// -> ACA on the frame kernel with segments of 1 to nmax reduced frames, none across a splice
-// (aca.h) -> behaviours under 1.5 s absorbed and cuts refined within +-1 s on a +-0.5 s
-// behaviour context, post-steps that are not in the paper (refine.h). `energy` is ACA's trace: it does not include the
+// Stages: features, with the splices where the recording jumps (features.h, splices.h) -> the
+// take's time scale, from the change statistic (change.h: +-1 s windows, or +-0.5 s on a take of
+// short actions) -> timing reduction (reduction.h) -> CFSFDP on the behaviour context, k from
+// the largest gap of the sorted weights plus candidates split off by a density valley, then
+// clusters whose short segments take turns a b a as mirror images (the left and right sides of
+// one movement) merged, only when k is automatic (cfsfdp.h) -> ACA on the frame kernel with
+// segments of 1 to nmax reduced frames, none across a splice (aca.h) -> at the long time scale
+// behaviours under 1.5 s absorbed, cuts refined within one time scale on a context of half
+// of it, and on a take of short actions each cut placed at the largest change near it,
+// post-steps that are not in the paper (refine.h). `energy` is ACA's trace: it does not include the
 // refinement. What is not in the paper is an addition that SegmentationParams::additions can leave out (Additions
 // below; none of them: the paper).
 #pragma once
@@ -38,7 +40,7 @@ struct Additions {
                              // not on the frame features
   bool countChecks = true;   // k: the largest gap of the sorted weights (not Eq. 7), k = 1
                              // possible, at most one cluster per 1.5 s, the split test (cfsfdp.h)
-  bool mergeTurns = true;    // clusters that take turns (a b a b) or mirror each other merged,
+  bool mergeTurns = true;    // mirror-image clusters that take turns (a b a) merged,
                              // and, after ACA, clusters that follow each other in a fixed order
                              // (refine.h mergeFixedSuccessions); automatic k only
   bool windows = true;       // takes over 80 s segmented in linked windows
@@ -90,7 +92,7 @@ struct SegmentationResult {
                                      // clusters, each cut where ACA put it (behaviours under the
                                      // shortest absorbed, refine.h)
   int initialK = 0;                  // clusters of the initial segmentation: CFSFDP's, after short
-                                     // segments are absorbed and alternating clusters merged
+                                     // mirror-image clusters taking turns merged
   std::vector<Segment> initialSegments;
   std::vector<int> initialWindows{0};  // first original frame of each window the initial
                                        // segmentation was made in: more than one on a long take,
