@@ -7,7 +7,6 @@
 #include <functional>
 #include <limits>
 #include <string_view>
-#include <cstdlib>
 
 #include "motionseg/error.h"
 #include "motionseg/model/key_joints.h"
@@ -180,14 +179,11 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
     // At least 2, so that a short capture can still show two behaviours.
     options.maxClusters = int(std::clamp(std::floor(seconds / kSecondsPerCluster), 2.0, double(options.maxClusters)));
   }
-  if (std::getenv("X_NOSPLIT")) options.splitValley = 0;
-  if (std::getenv("X_NOSINGLE")) options.singleClusterRatio = 0;
-  if (std::getenv("X_NOCAP")) options.maxClusters = 20;
   CfsfdpResult dp = cfsfdp(points, options);
   std::vector<Segment> segments = labelsToSegments(dp.labels);
   if (params.clusters == 0 && additions.mergeTurns) {
     // Mirrored rows are context rows: on the frame features there is no mirror test.
-    if (additions.context && !std::getenv("X_NOMIR"))
+    if (additions.context)
       segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
                                            kMaxHalfCycleSeconds * rate, kMirrorRatio, localPieceStarts);
   }
@@ -416,8 +412,7 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
                                std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence) {
   const Additions& additions = params.additions;
   const double rate = fps;
-  const double shortMb = std::getenv("XMB") ? std::atof(std::getenv("XMB")) : 0.0;
-  const double minBehaviour = additions.minBehaviour ? (p.timeScale == 1 ? kMinBehaviourSeconds : shortMb) * rate : 0.0;
+  const double minBehaviour = additions.minBehaviour && p.timeScale == 1 ? kMinBehaviourSeconds * rate : 0.0;
   absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
   if (additions.refinement) {
     refineCuts(refinementContext(p.raw, p.red, fps, additions, p.timeScale), p.red.weight, p.red.start,
@@ -428,7 +423,7 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
     placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence,
                       p.reducedSplices);
   // A forced k is the user's count of behaviours: kept as given.
-  if (additions.mergeTurns && params.clusters == 0 && !std::getenv("X_NOSUC"))
+  if (additions.mergeTurns && params.clusters == 0)
     mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
   // What decided a cut that is gone goes with it.
   evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
