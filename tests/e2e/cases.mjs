@@ -1651,3 +1651,180 @@ cases.push({
     assert((await viewer.getAttribute('data-view')) === null, 'Reset view leaves the preset');
   },
 });
+
+cases.push({
+  name: '#27: a reload restores the session (three motions, their labels, edits and undo) with one notice; Clear session forgets it',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    assert(await page.getByTestId('session-notice').isHidden(), 'no notice on a first visit');
+    // The sample: a merge and a renamed cluster.
+    await page.getByTestId('merge').first().click();
+    const label = page.getByTestId('segment-label').first();
+    await label.fill('warm-up');
+    await label.press('Enter');
+    // A second take with labels of its own.
+    await page.getByTestId('file-input').setInputFiles([fixtureFile('limbs.asf', 'limbs.asf'), fixtureFile('limbs_walk.amc', 'limbs.amc')]);
+    await waitSegmented(page, 'limbs_walk.amc');
+    const { last } = await frameCounter(page);
+    const half = Math.floor((last + 1) / 2);
+    await page.getByTestId('labels-input').setInputFiles({
+      name: 'limbs_walk_truth.csv',
+      mimeType: 'text/csv',
+      buffer: Buffer.from(`start_frame,end_frame,label\n1,${half},stand\n${half + 1},${last + 1},walk\n`),
+    });
+    await page.waitForFunction(() => document.querySelector('#tier-truth')?.textContent?.includes('limbs_walk_truth.csv'));
+    // A third, split at its playhead.
+    const cli = fileURLToPath(new URL('../../bin/motionseg.cjs', import.meta.url));
+    const dir = mkdtempSync(join(tmpdir(), 'motionseg-session-'));
+    try {
+      const bvh = join(dir, 'other.bvh');
+      const made = spawnSync('node', [cli, 'synth', '--out', bvh, '--labels', join(dir, 'other.csv'), '--seed', '2', '--frames', '1800'], {
+        encoding: 'utf8',
+      });
+      assert(made.status === 0, `synth failed: ${made.stderr}`);
+      await page.getByTestId('file-input').setInputFiles(bvh);
+      await waitSegmented(page, 'other.bvh');
+      await page.waitForTimeout(300); // a new motion's files are kept at once, read from the disk
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+    await page.keyboard.press('Home');
+    for (let i = 0; i < 5; i++) await page.keyboard.press('Shift+ArrowRight');
+    await page.getByTestId('split').click();
+    const motions = ['sample.bvh', 'limbs_walk.amc', 'other.bvh'];
+    const exported = async () => {
+      const out = {};
+      for (const [index, motion] of motions.entries()) {
+        await page.getByTestId('motion-select').selectOption({ index });
+        await waitSegmented(page, motion);
+        await page.waitForFunction(() => !/Scoring/.test(document.querySelector('#metrics')?.textContent ?? ''));
+        const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-csv').click()]);
+        out[motion] = {
+          csv: readFileSync(await download.path(), 'utf8'),
+          truth: await page.getByTestId('truth-tier').textContent(),
+          status: (await page.getByTestId('status').textContent()).replace(/, \d+(\.\d+)? m?s\b/, ''), // but how long it took
+          undo: await page.getByTestId('undo').isEnabled(),
+        };
+      }
+      return out;
+    };
+    const before = await exported();
+    await page.waitForTimeout(800); // the session is saved shortly after the last change
+    await page.reload();
+    const notice = page.getByTestId('session-notice');
+    await notice.waitFor({ state: 'visible', timeout: 60_000 });
+    await waitSegmented(page, 'other.bvh'); // the motion shown last
+    const text = await notice.textContent();
+    assert(/Restored the session saved .*: 3 motions \(sample\.bvh, limbs_walk\.amc, other\.bvh\)/.test(text), `the notice: ${text}`);
+    const after = await exported();
+    for (const motion of motions) {
+      assert(after[motion].csv === before[motion].csv, `${motion}: the CSV export is byte-identical after the reload`);
+      assert(
+        JSON.stringify(after[motion]) === JSON.stringify(before[motion]),
+        `${motion}: ${JSON.stringify({ before: before[motion], after: after[motion] })}`,
+      );
+    }
+    assert(before['sample.bvh'].csv.includes(',warm-up,') && before['other.bvh'].undo, 'the edits were there to keep');
+    // The undo history came back too: undoing the split on other.bvh gives the engine's segments.
+    const rowsNow = await rows(page);
+    await page.getByTestId('undo').click();
+    assert((await rows(page)) === rowsNow - 1, 'undo after the reload removes the split');
+    // Clear session: the sample alone, and nothing comes back on the next reload.
+    await page.getByTestId('session-clear').click();
+    await waitSegmented(page, 'sample.bvh');
+    assert((await page.getByTestId('motion-select').locator('option').count()) === 1, 'only the sample after clearing');
+    await page.waitForTimeout(800);
+    await page.reload();
+    await waitSegmented(page, 'sample.bvh');
+    assert(await notice.isHidden(), 'nothing restored after clearing');
+    assert((await page.getByTestId('motion-select').locator('option').count()) === 1, 'the sample alone');
+    assert(!/\(edited\)/.test(await page.getByTestId('status').textContent()), 'and unedited');
+  },
+});
+
+cases.push(
+  {
+    name: '#27: ELAN .eaf export: result and truth tiers in milliseconds, and it loads back as the same truth',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      await page.waitForSelector('[data-testid="metrics"] tr[data-stage="final"]');
+      const finalBefore = await page.locator('[data-testid="metrics"] tr[data-stage="final"]').textContent();
+      const truthBefore = await page.getByTestId('truth-tier').textContent();
+      const ranges = await rowRanges(page);
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-eaf').click()]);
+      assert(download.suggestedFilename() === 'sample-segments.eaf', `file name ${download.suggestedFilename()}`);
+      const eaf = readFileSync(await download.path(), 'utf8');
+      assert(
+        /^<\?xml version="1\.0" encoding="UTF-8"\?>\n<ANNOTATION_DOCUMENT [^>]*FORMAT="3\.0" VERSION="3\.0"/.test(eaf),
+        'an EAF 3.0 document',
+      );
+      const order = [...eaf.matchAll(/^ {4}<([A-Z_]+)/gm)].map((m) => m[1]);
+      assert(
+        order.join(',') === 'HEADER,TIME_ORDER,TIER,TIER,LINGUISTIC_TYPE,CONSTRAINT,CONSTRAINT,CONSTRAINT,CONSTRAINT',
+        `EAF 3.0's element order: ${order.join(',')}`,
+      );
+      const slots = new Map([...eaf.matchAll(/TIME_SLOT_ID="(ts\d+)" TIME_VALUE="(\d+)"/g)].map((m) => [m[1], Number(m[2])]));
+      const result = eaf.slice(eaf.indexOf('TIER_ID="Result"'), eaf.indexOf('TIER_ID="Truth"'));
+      const starts = [...result.matchAll(/TIME_SLOT_REF1="(ts\d+)"/g)].map((m) => slots.get(m[1]));
+      assert(
+        JSON.stringify(starts) === JSON.stringify(ranges.map(([s]) => Math.round((s * 1000) / 120))),
+        `the result's annotations start at its segments' times in ms: ${starts}`,
+      );
+      // Loaded back as labels: its Truth tier is the truth, with the same scores.
+      await page
+        .getByTestId('labels-input')
+        .setInputFiles({ name: 'sample-segments.eaf', mimeType: 'application/xml', buffer: Buffer.from(eaf) });
+      await page.waitForFunction(() => document.querySelector('#tier-truth')?.textContent?.includes('sample-segments.eaf'));
+      await page.waitForSelector('[data-testid="metrics"] tr[data-stage="final"]');
+      const truthAfter = await page.getByTestId('truth-tier').textContent();
+      assert(
+        truthAfter === truthBefore.replace('sample-labels.csv', 'sample-segments.eaf'),
+        `the same truth: ${truthAfter} / ${truthBefore}`,
+      );
+      const finalAfter = await page.locator('[data-testid="metrics"] tr[data-stage="final"]').textContent();
+      assert(finalAfter === finalBefore, `the same scores: ${finalAfter} / ${finalBefore}`);
+      const notice = await page.locator('#session-notice-text').textContent();
+      assert(
+        /tier “Truth” \(10 annotations\) is the truth\. Not shown: 1 other time-aligned tier \(“Result”\)/.test(notice),
+        `the notice: ${notice}`,
+      );
+    },
+  },
+  {
+    name: '#27: the .eaf ELAN wrote imports: a time-aligned tier as the truth, what is not shown named',
+    needsData: true,
+    async run({ page, baseUrl, data }) {
+      await openSample(page, baseUrl);
+      // A 50 s take, for the 44 s of annotations.
+      const cli = fileURLToPath(new URL('../../bin/motionseg.cjs', import.meta.url));
+      const dir = mkdtempSync(join(tmpdir(), 'motionseg-eaf-'));
+      try {
+        const bvh = join(dir, 'fifty.bvh');
+        const made = spawnSync('node', [cli, 'synth', '--out', bvh, '--labels', join(dir, 'x.csv'), '--frames', '6000'], {
+          encoding: 'utf8',
+        });
+        assert(made.status === 0, `synth failed: ${made.stderr}`);
+        await page.getByTestId('file-input').setInputFiles(bvh);
+        await waitSegmented(page, 'fifty.bvh');
+        await page.waitForTimeout(300);
+      } finally {
+        rmSync(dir, { recursive: true, force: true });
+      }
+      await page.getByTestId('labels-input').setInputFiles(data('elan_eaf/example.eaf'));
+      await page.waitForFunction(() => document.querySelector('#tier-truth')?.textContent?.includes('example.eaf'), null, {
+        timeout: 30_000,
+      });
+      assert(await page.getByTestId('error').isHidden(), `no error: ${await page.getByTestId('error').textContent()}`);
+      const notice = await page.locator('#session-notice-text').textContent();
+      assert(
+        /^example\.eaf: tier “\S[^”]*” \(\d+ annotations\) is the truth; 13 time slots without a time placed between their neighbours\. Not shown: \d+ other time-aligned tiers .*dependent tiers of symbolic annotations .*6 controlled vocabularies\.$/.test(
+          notice,
+        ),
+        `the notice names what is not shown: ${notice}`,
+      );
+      await page.waitForSelector('[data-testid="metrics"] tr[data-stage="final"]');
+      const truth = await page.getByTestId('truth-tier').textContent();
+      assert(/example\.eaf, \d+ segments, \d+ labels, \d+ frames unlabelled/.test(truth), `the truth tier: ${truth}`);
+    },
+  },
+);

@@ -72,6 +72,11 @@ async function main() {
       continue;
     }
     const page = await context.newPage();
+    // Every case starts from the sample: the session an earlier case left in the browser's
+    // storage (one profile for the run) would be restored instead.
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Storage.clearDataForOrigin', { origin: new URL(baseUrl).origin, storageTypes: 'indexeddb' });
+    await cdp.detach();
     const consoleErrors = [];
     page.on('console', (message) => {
       if (message.type() === 'error') consoleErrors.push(message.text());

@@ -11,6 +11,7 @@ import { bindKeyboard } from './controllers/keys';
 import { LoadingController } from './controllers/loading';
 import { bindTransport, PlaybackController } from './controllers/playback';
 import { SegmentationController } from './controllers/segmentation';
+import { SessionController } from './controllers/session';
 import { createStudio, element as $, errorMessage } from './controllers/studio';
 import { enableDrop, onFilesPicked } from './views/file-loading';
 import { ParamsPanel } from './views/params-panel';
@@ -82,6 +83,7 @@ async function start(): Promise<void> {
   editing = new EditingController(studio, segmentation);
   loading = new LoadingController(studio, params, segmentation, await studio.client.fileKinds());
   exporting = new ExportController(studio, timeline, params);
+  const session = new SessionController(studio, loading, segmentation, () => params.defaults());
 
   const click = (id: string, action: () => void) => $(id).addEventListener('click', action);
   onFilesPicked($<HTMLInputElement>('file-input'), (files) => serial(() => loading.openFiles(files)));
@@ -98,6 +100,7 @@ async function start(): Promise<void> {
   click('export-json', () => exporting.json());
   click('export-csv', () => exporting.csv());
   click('export-png', () => void exporting.png());
+  click('export-eaf', () => exporting.eaf());
   click('export-clips', () => serial(() => exporting.clips()));
 
   bindTransport(playback, viewer, timeline, studio);
@@ -112,7 +115,11 @@ async function start(): Promise<void> {
   store.subscribe((state, previous) => view.render(state, previous));
   params.reset();
   view.render(store.state, { ...store.state, errors: [''], status: '', busy: { task: '', stage: '', fraction: 0, cancellable: false } });
-  serial(() => loading.loadSample());
+  for (const id of ['session-clear', 'session-notice-clear']) click(id, () => serial(() => session.clear()));
+  // The session kept from the last visit, else the built-in sample.
+  serial(async () => {
+    if (!(await session.restore())) await loading.loadSample();
+  });
 }
 
 start().catch((e) => {

@@ -52,7 +52,8 @@ export function planLoad<T extends { name: string }>(
   kinds: FileKinds,
   rememberedSkeleton: T | null = null,
 ): LoadPlan<T> {
-  const fileKind = (name: string) => kindByName(kinds, name);
+  // ELAN's .eaf files are labels too (read in the studio, app/eaf.ts; the core knows CSV and JSON).
+  const fileKind = (name: string) => (/\.eaf$/i.test(name) ? 'labels' : kindByName(kinds, name));
   const motions: PlannedMotion<T>[] = [];
   const labels: T[] = [];
   const errors: string[] = [];
@@ -101,7 +102,7 @@ export function planLoad<T extends { name: string }>(
         labels.push(f);
         break;
       default:
-        errors.push(`${f.name}: unsupported file type (expected .bvh, .asf + .amc, or labels .csv/.json)`);
+        errors.push(`${f.name}: unsupported file type (expected .bvh, .asf + .amc, or labels .csv/.json/.eaf)`);
     }
   }
 

@@ -21,6 +21,10 @@ export interface MotionEntry {
   motion: LoadedMotion;
   /** The names of the files it was loaded from: [bvh], or [asf, amc]. */
   files: string[];
+  /** Those files as they were read (kept with the session, app/session.ts). */
+  sources: readonly Blob[];
+  /** The built-in sample (a session of it alone, untouched, is not kept). */
+  builtIn?: boolean;
   params: SegmentParams;
   result: SegmentationResult | null;
   /** The final segmentation as shown: the engine's, then any hand edits; empty until segmented. */

@@ -10,7 +10,8 @@ import {
   type SegmentExport,
 } from '../app/export-format';
 import { compactClusters } from '../app/segment-edit';
-import { clusterNames, currentEntry, type MotionEntry } from '../app/store';
+import { writeEaf } from '../app/eaf';
+import { clusterNames, currentEntry, paperNames, type MotionEntry } from '../app/store';
 import { downloadBlob, downloadText } from '../views/downloads';
 import type { ParamsPanel } from '../views/params-panel';
 import type { Timeline } from '../views/timeline';
@@ -69,6 +70,20 @@ export class ExportController {
   csv(): void {
     const x = this.document();
     if (x) downloadText(segmentsToCsv(x.doc), exportFileName(x.entry.motion.name, '-segments.csv'), 'text/csv');
+  }
+
+  /** ELAN's .eaf: the result, the paper's when it ran, and the truth, each a time-aligned tier. */
+  eaf(): void {
+    const x = this.document();
+    if (!x) return;
+    const { entry, doc } = x;
+    const labelled = (segments: readonly { start: number; end: number; cluster: number }[], names: readonly string[], prefix: string) =>
+      segments.map((s) => ({ start: s.start, end: s.end, label: names[s.cluster] || `${prefix} ${s.cluster + 1}` }));
+    const tiers = [{ id: 'Result', segments: labelled(doc.segments, doc.names, 'cluster') }];
+    if (entry.paper) tiers.push({ id: 'Paper', segments: labelled(entry.paper, paperNames(entry), 'paper') });
+    if (entry.truth) tiers.push({ id: 'Truth', segments: entry.truth.segments.map((t) => ({ ...t })) });
+    const text = writeEaf({ motion: entry.motion.name, fps: entry.motion.info.fps, frames: entry.motion.info.frames, tiers });
+    downloadText(text, exportFileName(entry.motion.name, '-segments.eaf'), 'application/xml');
   }
 
   async png(): Promise<void> {

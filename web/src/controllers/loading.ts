@@ -1,7 +1,9 @@
 // Opening motions (files, drops, the built-in sample), their labels, and which motion is shown.
 
 import type { FileKinds, LoadedMotion } from '../core/types';
+import { eafLeftOut, readEaf, tierToFrames, truthTierOf } from '../app/eaf';
 import { parseSegmentsJson, truthToCsv } from '../app/export-format';
+import { count } from '../app/format';
 import { emptyHistory } from '../app/edit-history';
 import { planLoad } from '../app/file-plan';
 import { fullView } from '../app/timeline-model';
@@ -21,10 +23,12 @@ export class LoadingController {
     private readonly kinds: FileKinds,
   ) {}
 
-  add(motion: LoadedMotion, files: string[]): void {
+  /** A loaded motion joins the list (not shown yet); sources: its files, in the order of `files`. */
+  add(motion: LoadedMotion, files: string[], sources: readonly Blob[]): void {
     const entry: MotionEntry = {
       motion,
       files,
+      sources,
       params: this.params.read(),
       result: null,
       segments: [], // until the first segmentation finishes
@@ -73,9 +77,24 @@ export class LoadingController {
     if (!entry) return;
     // All or nothing: the engine checks the rows and that they end where the motion does before
     // anything changes, so a refused file leaves the previous truth and its scores as they were.
-    const csv = /\.json$/i.test(file.name) ? truthToCsv(parseSegmentsJson(text, file.name)) : text;
+    let csv = text;
+    let left = '';
+    if (/\.json$/i.test(file.name)) csv = truthToCsv(parseSegmentsJson(text, file.name));
+    else if (/\.eaf$/i.test(file.name)) {
+      // ELAN: a time-aligned tier becomes the truth (Truth, else the fullest); the rest is named.
+      const doc = readEaf(text, file.name);
+      const tier = truthTierOf(doc);
+      if (!tier) throw new Error(`${file.name}:0: no tier has a time-aligned annotation to take as labels`);
+      csv = truthToCsv(tierToFrames(tier, entry.motion.info.fps));
+      const out = eafLeftOut(doc, tier);
+      const unaligned = doc.unalignedSlots
+        ? `; ${count(doc.unalignedSlots, 'time slot')} without a time placed between their neighbours`
+        : '';
+      left = `${file.name}: tier “${tier.id}” (${count(tier.annotations.length, 'annotation')}) is the truth${unaligned}.${out ? ` Not shown: ${out}.` : ''}`;
+    }
     const segments = await client.parseLabels(csv, file.name, { frames: entry.motion.info.frames, motion: entry.motion.name });
     store.updateMotion(id, (m) => ({ ...m, truth: { name: file.name, csv, segments }, scores: null, shownNames: [] }));
+    if (left) this.studio.notify(left);
     await this.segmentation.evaluate(id);
   }
 
@@ -106,9 +125,11 @@ export class LoadingController {
         if (m.warning) this.studio.addError(m.warning);
         const data = await Promise.all(m.files.map(readBytes));
         const motion = await client.loadMotion(m.files.map((f, i) => ({ name: f.name, data: data[i] })));
+        // The session keeps the bytes as read (a File may stand for a path, whose file can go).
         this.add(
           motion,
           m.files.map((f) => f.name),
+          data.map((d) => new Blob([d as Uint8Array<ArrayBuffer>])),
         );
         loaded.push(motion.id);
       } catch (e) {
@@ -164,7 +185,8 @@ export class LoadingController {
     try {
       const sample = await client.synth(1);
       const motion = await client.loadMotion([{ name: 'sample.bvh', data: sample.bvh }]);
-      this.add(motion, ['sample.bvh']);
+      this.add(motion, ['sample.bvh'], [new Blob([sample.bvh], { type: 'text/plain' })]);
+      store.updateMotion(motion.id, (m) => ({ ...m, builtIn: true }));
       this.select(motion.id);
       const segments = await client.parseLabels(sample.labels, 'sample-labels.csv');
       store.updateMotion(motion.id, (m) => ({ ...m, truth: { name: 'sample-labels.csv', csv: sample.labels, segments } }));

@@ -16,7 +16,8 @@ export class SegmentationController {
     private readonly params: ParamsPanel,
   ) {}
 
-  async run(id: number, p: SegmentParams = this.params.read()): Promise<void> {
+  /** comparePaper: also run the paper as published (default: as ticked in the parameters). */
+  async run(id: number, p: SegmentParams = this.params.read(), comparePaper = this.params.comparesWithPaper()): Promise<void> {
     const { store, client, statusEl } = this.studio;
     const entry = store.state.motions.find((m) => m.motion.id === id);
     if (!entry) return;
@@ -39,7 +40,7 @@ export class SegmentationController {
         edited: false,
         history: emptyHistory(),
       }));
-      const comparison = this.params.comparesWithPaper() && p.method !== 'paper' ? await this.runPaper(id, name, p, result) : '';
+      const comparison = comparePaper && p.method !== 'paper' ? await this.runPaper(id, name, p, result) : '';
       store.set({ busy: null });
       await this.evaluate(id);
       this.studio.finishStatus();

@@ -28,6 +28,11 @@ export interface Studio {
   showErrors(errors: string[]): void;
   /** The status line for the motion shown, once nothing is running. */
   finishStatus(): void;
+  /**
+   * The one notice over the viewer (not an error: what a restore brought back, what an import
+   * left out); null hides it. session: it offers to clear the session.
+   */
+  notify(text: string | null, session?: boolean): void;
   /** The frame count and rate of the motion shown (0 and 30 without one). */
   frames(): number;
   fps(): number;
@@ -52,6 +57,11 @@ export function createStudio(client: MotionsegClient, store: Store, statusEl: HT
       const entry = currentEntry(store.state);
       store.set({ status: entry ? statusText(entry) : 'Open a BVH file, or an ASF with its AMC files, to start' });
       statusEl.dataset.state = entry?.result ? 'done' : 'idle';
+    },
+    notify(text, session = false) {
+      element('session-notice-text').textContent = text ?? '';
+      element('session-notice-clear').hidden = !session;
+      element('session-notice').hidden = text === null;
     },
     frames: () => currentEntry(store.state)?.motion.info.frames ?? 0,
     fps: () => currentEntry(store.state)?.motion.info.fps ?? 30,

@@ -127,7 +127,8 @@ export class StudioView {
     }
     renderTierLegend(entry);
     renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
-    for (const id of ['export-json', 'export-csv', 'export-png', 'export-clips']) $<HTMLButtonElement>(id).disabled = !entry?.result;
+    for (const id of ['export-json', 'export-csv', 'export-eaf', 'export-png', 'export-clips'])
+      $<HTMLButtonElement>(id).disabled = !entry?.result;
     params.showWindows(
       entry?.result ? { windows: entry.result.initial.windows.length, seconds: entry.result.frames / entry.result.fps } : null,
     );

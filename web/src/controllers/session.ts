@@ -1,0 +1,233 @@
+// The session kept in the browser: saved to IndexedDB as it changes, restored on reload with one
+// notice, cleared on request. What is kept, and how it comes back: app/session.ts.
+//
+// Database "motionseg-studio": store "session" holds the one SavedSession (key "current"), store
+// "files" each motion's files as Blobs (key: the motion's key), written once when the motion
+// joins; Chromium keeps a Blob's bytes outside the page, so a large take costs no page memory.
+
+import { editsToRestore, isPristineSample, savedMotionOf, sessionProblem, SESSION_VERSION, type SavedSession } from '../app/session';
+import type { AppState } from '../app/store';
+import type { SegmentParams } from '../core/types';
+import { count } from '../app/format';
+import type { LoadingController } from './loading';
+import type { SegmentationController } from './segmentation';
+import { element, errorMessage, isCancel, type Studio } from './studio';
+
+const DB_NAME = 'motionseg-studio';
+const SAVE_DELAY_MS = 400;
+
+const done = <T>(request: IDBRequest<T>): Promise<T> =>
+  new Promise((resolve, reject) => {
+    request.onsuccess = () => resolve(request.result);
+    request.onerror = () => reject(request.error);
+  });
+const committed = (tx: IDBTransaction): Promise<void> =>
+  new Promise((resolve, reject) => {
+    tx.oncomplete = () => resolve();
+    tx.onerror = tx.onabort = () => reject(tx.error ?? new Error('the session could not be saved'));
+  });
+
+function openDatabase(): Promise<IDBDatabase | null> {
+  if (typeof indexedDB === 'undefined') return Promise.resolve(null);
+  return new Promise((resolve) => {
+    const request = indexedDB.open(DB_NAME, 1);
+    request.onupgradeneeded = () => {
+      request.result.createObjectStore('session');
+      request.result.createObjectStore('files');
+    };
+    request.onsuccess = () => resolve(request.result);
+    request.onerror = () => resolve(null); // no storage (a private window may refuse it): no session
+    request.onblocked = () => resolve(null);
+  });
+}
+
+export class SessionController {
+  private readonly db = openDatabase();
+  private readonly keys = new Map<number, string>(); // motion id -> key of its files
+  private timer = 0;
+  /** Nothing is saved before the stored session was read (or while it is restored or cleared). */
+  private paused = true;
+  /** A session of a newer studio is stored: it is not overwritten (until cleared). */
+  private blocked = false;
+  private saving: Promise<void> = Promise.resolve();
+
+  constructor(
+    private readonly studio: Studio,
+    private readonly loading: LoadingController,
+    private readonly segmentation: SegmentationController,
+    /** The parameters' defaults (a session of the untouched sample is not kept). */
+    private readonly defaults: () => SegmentParams,
+  ) {
+    studio.store.subscribe((state, previous) => {
+      // A new motion's files are kept at once (a dropped file may be moved or deleted later).
+      if (state.motions.length > previous.motions.length) this.schedule(0);
+      else if (state.motions !== previous.motions || state.currentId !== previous.currentId) this.schedule();
+    });
+    element('session-dismiss').addEventListener('click', () => this.showNotice(null));
+  }
+
+  private schedule(delay = SAVE_DELAY_MS): void {
+    if (this.paused || this.blocked) return;
+    clearTimeout(this.timer);
+    this.timer = window.setTimeout(() => {
+      this.saving = this.saving.then(() => this.save()).catch((e) => this.failed(e));
+    }, delay);
+  }
+
+  private failed(e: unknown): void {
+    element('session-state').textContent = `not saved: ${errorMessage(e)}`;
+  }
+
+  private keyOf(id: number): string {
+    let key = this.keys.get(id);
+    if (!key) {
+      key = `${Date.now().toString(36)}-${id}-${Math.random().toString(36).slice(2, 8)}`;
+      this.keys.set(id, key);
+    }
+    return key;
+  }
+
+  /** Writes the session as it is now: new motions' files once, the rest every time; drops files no motion uses. */
+  private async save(): Promise<void> {
+    const db = await this.db;
+    if (!db || this.paused || this.blocked) return;
+    const state: AppState = this.studio.store.state;
+    const motions = state.motions.map((entry) => ({ entry, key: this.keyOf(entry.motion.id) }));
+    const session: SavedSession = {
+      version: SESSION_VERSION,
+      savedAt: Date.now(),
+      current: motions.find((m) => m.entry.motion.id === state.currentId)?.key ?? null,
+      motions: motions.map(({ entry, key }) => savedMotionOf(entry, key)),
+    };
+    // The sample as the studio opens on it is no work to keep: nothing is stored for it.
+    const pristine = isPristineSample(session, this.defaults());
+    const tx = db.transaction(['session', 'files'], 'readwrite');
+    const files = tx.objectStore('files');
+    const stored = new Set((await done(files.getAllKeys())).map(String));
+    const wanted = new Set(pristine ? [] : motions.map((m) => m.key));
+    if (pristine) {
+      for (const key of stored) files.delete(key);
+      tx.objectStore('session').delete('current');
+      await committed(tx);
+      element('session-state').textContent = 'nothing to keep yet';
+      return;
+    }
+    for (const key of stored) if (!wanted.has(key)) files.delete(key);
+    for (const { entry, key } of motions) if (!stored.has(key)) files.put([...entry.sources], key);
+    tx.objectStore('session').put(session, 'current');
+    await committed(tx);
+    element('session-state').textContent = `saved ${new Date(session.savedAt).toLocaleTimeString()}`;
+  }
+
+  /**
+   * Brings back the stored session: its motions loaded from their files, labelled, segmented
+   * again with their parameters and given their edits; one notice says what came back. False
+   * when there was none to restore (the caller opens the sample).
+   */
+  async restore(): Promise<boolean> {
+    const { store, client } = this.studio;
+    const db = await this.db;
+    if (!db) {
+      element('session-state').textContent = 'not kept: this browser gives the page no storage';
+      return false;
+    }
+    let value: unknown;
+    try {
+      value = await done(db.transaction('session').objectStore('session').get('current'));
+    } catch {
+      value = null;
+    }
+    const problem = sessionProblem(value);
+    if (problem) {
+      if (value) {
+        this.blocked = true; // kept as it is: a newer studio may read it
+        this.studio.addError(`The saved session was not restored: ${problem}. Clear session starts a new one.`);
+      } else this.paused = false;
+      return false;
+    }
+    const saved = value as SavedSession;
+    if (saved.motions.length === 0) {
+      this.paused = false;
+      return false;
+    }
+    store.set({ busy: { task: 'Restoring the session', stage: '', fraction: 0, cancellable: false }, status: 'Restoring the session…' });
+    const restored: { id: number; motion: SavedSession['motions'][number] }[] = [];
+    const lost: string[] = [];
+    for (const m of saved.motions) {
+      const name = m.files[m.files.length - 1];
+      try {
+        const blobs = (await done(db.transaction('files').objectStore('files').get(m.key))) as Blob[] | undefined;
+        if (!Array.isArray(blobs) || blobs.length !== m.files.length) throw new Error('its files were not kept');
+        const data = await Promise.all(blobs.map(async (b) => new Uint8Array(await b.arrayBuffer())));
+        const motion = await client.loadMotion(m.files.map((file, i) => ({ name: file, data: data[i] })));
+        this.loading.add(motion, m.files, blobs);
+        if (m.builtIn) store.updateMotion(motion.id, (e) => ({ ...e, builtIn: true }));
+        this.keys.set(motion.id, m.key);
+        if (m.truth) {
+          const segments = await client.parseLabels(m.truth.csv, m.truth.name);
+          store.updateMotion(motion.id, (e) => ({ ...e, truth: { name: m.truth!.name, csv: m.truth!.csv, segments } }));
+        }
+        restored.push({ id: motion.id, motion: m });
+      } catch (e) {
+        lost.push(`${name} (${errorMessage(e)})`);
+      }
+    }
+    store.set({ busy: null });
+    const current = restored.find((r) => r.motion.key === saved.current) ?? restored[0];
+    if (current) this.loading.select(current.id);
+    for (const { id, motion: m } of restored) {
+      try {
+        await this.segmentation.run(id, m.params, m.comparePaper);
+        const frames = store.state.motions.find((e) => e.motion.id === id)?.motion.info.frames ?? 0;
+        const edits = m.edits ? editsToRestore(m.edits, frames) : null;
+        if (edits) {
+          store.updateMotion(id, (e) => (e.result ? { ...e, ...edits } : e));
+          await this.segmentation.evaluate(id);
+        } else if (m.edits) lost.push(`${m.files[m.files.length - 1]}'s edits (they no longer fit its segmentation)`);
+      } catch (e) {
+        if (!isCancel(e)) lost.push(`${m.files[m.files.length - 1]} (${errorMessage(e)})`);
+      }
+    }
+    if (current) this.loading.select(current.id);
+    this.studio.finishStatus();
+    const names = restored.map((r) => r.motion.files[r.motion.files.length - 1]);
+    const when = new Date(saved.savedAt).toLocaleString();
+    this.showNotice(
+      `Restored the session saved ${when}: ${count(restored.length, 'motion')} (${names.join(', ')}) with their labels, edits and undo history.` +
+        (lost.length ? ` Not restored: ${lost.join('; ')}.` : ''),
+    );
+    this.paused = false;
+    this.schedule();
+    return restored.length > 0;
+  }
+
+  /** Forgets the stored session and everything open, and starts again on the sample. */
+  async clear(): Promise<void> {
+    const { store, client } = this.studio;
+    this.paused = true;
+    clearTimeout(this.timer);
+    await this.saving.catch(() => {});
+    const db = await this.db;
+    if (db) {
+      const tx = db.transaction(['session', 'files'], 'readwrite');
+      tx.objectStore('session').clear();
+      tx.objectStore('files').clear();
+      await committed(tx).catch((e) => this.failed(e));
+    }
+    const ids = store.state.motions.map((m) => m.motion.id);
+    store.set({ motions: [] });
+    this.loading.select(null);
+    this.keys.clear();
+    for (const id of ids) await client.releaseMotion(id).catch(() => {});
+    this.showNotice(null);
+    this.studio.showErrors([]);
+    this.blocked = false;
+    this.paused = false;
+    element('session-state').textContent = 'cleared';
+    await this.loading.loadSample();
+  }
+
+  private showNotice(text: string | null): void {
+    this.studio.notify(text, true);
+  }
+}
