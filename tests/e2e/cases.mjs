@@ -1702,7 +1702,8 @@ cases.push({
         out[motion] = {
           csv: readFileSync(await download.path(), 'utf8'),
           truth: await page.getByTestId('truth-tier').textContent(),
-          status: (await page.getByTestId('status').textContent()).replace(/, \d+(\.\d+)? m?s\b/, ''), // but how long it took
+          // With how long the run took: the segmentation kept is shown, not made again.
+          status: await page.getByTestId('status').textContent(),
           undo: await page.getByTestId('undo').isEnabled(),
         };
       }

@@ -3,11 +3,14 @@
 //
 // Database "motionseg-studio": store "session" holds the one SavedSession (key "current"), store
 // "files" each motion's files as Blobs (key: the motion's key), written once when the motion
-// joins; Chromium keeps a Blob's bytes outside the page, so a large take costs no page memory.
+// joins (Chromium keeps a Blob's bytes outside the page), store "results" each motion's last
+// segmentation (and the paper's beside it), written when it changes, so that a reload shows it
+// at once instead of segmenting again; without it (or unreadable) the take is segmented again.
 
 import { editsToRestore, isPristineSample, savedMotionOf, sessionProblem, SESSION_VERSION, type SavedSession } from '../app/session';
 import type { AppState } from '../app/store';
-import type { SegmentParams } from '../core/types';
+import { coversExactly } from '../app/segment-edit';
+import type { Segment, SegmentationResult, SegmentParams } from '../core/types';
 import { count } from '../app/format';
 import type { LoadingController } from './loading';
 import type { SegmentationController } from './segmentation';
@@ -30,10 +33,10 @@ const committed = (tx: IDBTransaction): Promise<void> =>
 function openDatabase(): Promise<IDBDatabase | null> {
   if (typeof indexedDB === 'undefined') return Promise.resolve(null);
   return new Promise((resolve) => {
-    const request = indexedDB.open(DB_NAME, 1);
+    const request = indexedDB.open(DB_NAME, 2);
     request.onupgradeneeded = () => {
-      request.result.createObjectStore('session');
-      request.result.createObjectStore('files');
+      for (const store of ['session', 'files', 'results'])
+        if (!request.result.objectStoreNames.contains(store)) request.result.createObjectStore(store);
     };
     request.onsuccess = () => resolve(request.result);
     request.onerror = () => resolve(null); // no storage (a private window may refuse it): no session
@@ -44,6 +47,7 @@ function openDatabase(): Promise<IDBDatabase | null> {
 export class SessionController {
   private readonly db = openDatabase();
   private readonly keys = new Map<number, string>(); // motion id -> key of its files
+  private readonly results = new Map<string, unknown>(); // key -> the result last written for it
   private timer = 0;
   /** Nothing is saved before the stored session was read (or while it is restored or cleared). */
   private paused = true;
@@ -101,10 +105,16 @@ export class SessionController {
     };
     // The sample as the studio opens on it is no work to keep: nothing is stored for it.
     const pristine = isPristineSample(session, this.defaults());
-    const tx = db.transaction(['session', 'files'], 'readwrite');
+    const tx = db.transaction(['session', 'files', 'results'], 'readwrite');
     const files = tx.objectStore('files');
+    const results = tx.objectStore('results');
     const stored = new Set((await done(files.getAllKeys())).map(String));
     const wanted = new Set(pristine ? [] : motions.map((m) => m.key));
+    for (const key of (await done(results.getAllKeys())).map(String))
+      if (!wanted.has(key)) {
+        results.delete(key);
+        this.results.delete(key);
+      }
     if (pristine) {
       for (const key of stored) files.delete(key);
       tx.objectStore('session').delete('current');
@@ -113,7 +123,13 @@ export class SessionController {
       return;
     }
     for (const key of stored) if (!wanted.has(key)) files.delete(key);
-    for (const { entry, key } of motions) if (!stored.has(key)) files.put([...entry.sources], key);
+    for (const { entry, key } of motions) {
+      if (!stored.has(key)) files.put([...entry.sources], key);
+      if (entry.result && this.results.get(key) !== entry.result) {
+        results.put({ version: SESSION_VERSION, result: entry.result, paper: entry.paper }, key);
+        this.results.set(key, entry.result);
+      }
+    }
     tx.objectStore('session').put(session, 'current');
     await committed(tx);
     element('session-state').textContent = `saved ${new Date(session.savedAt).toLocaleTimeString()}`;
@@ -177,9 +193,17 @@ export class SessionController {
     if (current) this.loading.select(current.id);
     for (const { id, motion: m } of restored) {
       try {
-        await this.segmentation.run(id, m.params, m.comparePaper);
         const frames = store.state.motions.find((e) => e.motion.id === id)?.motion.info.frames ?? 0;
         const edits = m.edits ? editsToRestore(m.edits, frames) : null;
+        // The segmentation as it was, when it was kept and fits; else the engine makes it again.
+        const kept = edits ? await this.keptResult(db, m.key, frames) : null;
+        if (kept && edits) {
+          store.updateMotion(id, (e) => ({ ...e, params: m.params, result: kept.result, paper: kept.paper, scores: null, ...edits }));
+          this.results.set(m.key, kept.result);
+          await this.segmentation.evaluate(id);
+          continue;
+        }
+        await this.segmentation.run(id, m.params, m.comparePaper);
         if (edits) {
           store.updateMotion(id, (e) => (e.result ? { ...e, ...edits } : e));
           await this.segmentation.evaluate(id);
@@ -201,6 +225,23 @@ export class SessionController {
     return restored.length > 0;
   }
 
+  /** The segmentation kept for `key`, when there is one of this format that tiles `frames`. */
+  private async keptResult(
+    db: IDBDatabase,
+    key: string,
+    frames: number,
+  ): Promise<{ result: SegmentationResult; paper: Segment[] | null } | null> {
+    try {
+      const value = (await done(db.transaction('results').objectStore('results').get(key))) as
+        { version?: number; result?: SegmentationResult; paper?: Segment[] | null } | undefined;
+      if (!value?.result || value.version !== SESSION_VERSION) return null;
+      if (!coversExactly(value.result.segments, frames) || (value.paper && !coversExactly(value.paper, frames))) return null;
+      return { result: value.result, paper: value.paper ?? null };
+    } catch {
+      return null;
+    }
+  }
+
   /** Forgets the stored session and everything open, and starts again on the sample. */
   async clear(): Promise<void> {
     const { store, client } = this.studio;
@@ -209,15 +250,15 @@ export class SessionController {
     await this.saving.catch(() => {});
     const db = await this.db;
     if (db) {
-      const tx = db.transaction(['session', 'files'], 'readwrite');
-      tx.objectStore('session').clear();
-      tx.objectStore('files').clear();
+      const tx = db.transaction(['session', 'files', 'results'], 'readwrite');
+      for (const store of ['session', 'files', 'results']) tx.objectStore(store).clear();
       await committed(tx).catch((e) => this.failed(e));
     }
     const ids = store.state.motions.map((m) => m.motion.id);
     store.set({ motions: [] });
     this.loading.select(null);
     this.keys.clear();
+    this.results.clear();
     for (const id of ids) await client.releaseMotion(id).catch(() => {});
     this.showNotice(null);
     this.studio.showErrors([]);
