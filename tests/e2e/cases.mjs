@@ -1829,3 +1829,26 @@ cases.push(
     },
   },
 );
+
+cases.push({
+  name: '#27: while a cut is dragged, the tooltip describes the dragged cut, not what is under the pointer',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    const before = await rowRanges(page);
+    const box = await page.locator('#timeline-canvas').boundingBox();
+    const { last } = await frameCounter(page);
+    const width = box.width - 78;
+    const xOf = (frame) => box.x + 78 + (frame / (last + 1)) * width;
+    const y = box.y + 18 + 12;
+    await page.mouse.move(xOf(before[1][0]), y);
+    await page.mouse.down();
+    await page.mouse.move(xOf(10), y, { steps: 8 }); // past where the cut stops: 0.25 s (30 frames) from the start
+    const tip = (await page.locator('#timeline-tooltip').textContent()).trim();
+    await page.mouse.up();
+    assert(
+      tip ===
+        `moving the cut at frame 30 (0.25 s)\nbefore it: frames 0–29 (250 ms)\nafter it: frames 30–${before[1][1] - 1} (${((before[1][1] - 30) / 120).toFixed(2)} s)`,
+      `the tooltip while dragging: ${JSON.stringify(tip)}`,
+    );
+  },
+});

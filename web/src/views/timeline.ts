@@ -421,7 +421,24 @@ export class Timeline {
     const tierModel = model.tiers.find((t) => t.id === tier?.name);
     const overCut = tierModel?.editable && hitCut(tierModel.segments as Segment[], model.view, this.width, x, 5) > 0;
     this.canvas.style.cursor = this.drag?.kind === 'cut' || overCut ? 'ew-resize' : 'crosshair';
-    this.showTooltip(tierModel ?? null, frame, x, y);
+    if (this.drag?.kind === 'cut') this.showDragTooltip(this.drag.index, x, y);
+    else this.showTooltip(tierModel ?? null, frame, x, y);
+  }
+
+  /** While a cut is dragged: that cut, where it is now and the two segments it divides (not what lies under the pointer). */
+  private showDragTooltip(index: number, x: number, y: number): void {
+    const model = this.model!;
+    const segments = model.tiers.find((t) => t.editable)?.segments ?? [];
+    const [before, after] = [segments[index - 1], segments[index]];
+    if (!before || !after) {
+      this.tooltip.hidden = true;
+      return;
+    }
+    const span = (s: Segment) => `${s.start}–${s.end - 1} (${formatDuration((s.end - s.start) / model.fps)})`;
+    this.tooltip.textContent = `moving the cut at frame ${after.start} (${(after.start / model.fps).toFixed(2)} s)
+before it: frames ${span(before)}
+after it: frames ${span(after)}`;
+    this.placeTooltip(x, y);
   }
 
   private onPointerUp(e: PointerEvent): void {
