@@ -12,6 +12,9 @@ export const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)
 /** $MOTIONSEG_DATA, else the shared/data folder beside the checkout (never copied in). */
 export const dataDir = process.env.MOTIONSEG_DATA ?? path.resolve(repoRoot, '../shared/data');
 export const haveData = existsSync(path.join(dataDir, 'SOURCES.md'));
+// CI (MOTIONSEG_DATA_REQUIRED=1) runs every test that needs the data: a missing folder fails.
+if (!haveData && process.env.MOTIONSEG_DATA_REQUIRED === '1')
+  throw new Error(`MOTIONSEG_DATA_REQUIRED=1 but there is no motion-capture data at ${dataDir}`);
 export const noDataMessage = `needs the shared motion-capture data (not found at ${dataDir}); set MOTIONSEG_DATA`;
 
 export const dataPath = (relative: string) => path.join(dataDir, relative);

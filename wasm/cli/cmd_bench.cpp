@@ -177,11 +177,26 @@ void appendCrossFaded(Motion& joined, const Motion& cut, int from, int to, int o
   placeRoot(next, 0, next.frameCount, joined.translation(s, 0), rootFacing(joined.rotation(s, 0), kVerticalY),
             kVerticalY);
   const std::size_t J = joined.joints.size();
+  // Each joint turns from the earlier pose a towards the later one b by the fraction w of the
+  // turn r = a^-1 b between them. Per frame the shorter of r's two arcs flips where the two poses
+  // of a joint pass half a turn apart, a jump in one frame; so r's sign is kept continuous from
+  // frame to frame instead (the shorter arc at the fade's first frame) and its angle in [0, 2 pi).
+  std::vector<Eigen::Quaterniond> turn(J);
   for (int i = 0; i < overlap; ++i) {
     const double x = double(i + 1) / (overlap + 1), w = x * x * (3 - 2 * x);
     for (std::size_t j = 0; j < J; ++j) {
       const std::size_t at = std::size_t(s + i) * J + j, own = std::size_t(i) * J + j;
-      joined.rotations[at] = joined.rotations[at].slerp(w, next.rotations[own]).normalized();
+      const Eigen::Quaterniond a = joined.rotations[at];
+      Eigen::Quaterniond r = (a.conjugate() * next.rotations[own]).normalized();
+      const bool flip = i == 0 ? r.w() < 0 : r.dot(turn[j]) < 0;
+      if (flip) r.coeffs() = -r.coeffs();
+      turn[j] = r;
+      const double half = std::atan2(r.vec().norm(), r.w());  // half the angle, in [0, pi]
+      const Eigen::Vector3d axis = r.vec().norm() > 1e-12 ? Eigen::Vector3d(r.vec().normalized()) : Eigen::Vector3d::UnitX();
+      Eigen::Quaterniond part;
+      part.w() = std::cos(w * half);
+      part.vec() = std::sin(w * half) * axis;
+      joined.rotations[at] = (a * part).normalized();
       joined.translations[at] = (1 - w) * joined.translations[at] + w * next.translations[own];
     }
   }
@@ -432,7 +447,7 @@ nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& ba
           {"initial", scoresJson(initial)},
           {"aca", scoresJson(aca)},
           {"aca_iterations", result.energy.empty() ? 0 : int(result.energy.size()) - 1},
-          {"splices", result.splices.size()},
+          {"splices", result.splices},
           {"time_scale_s", result.timeScale},
           {"calm_change", result.calmChange},
           {"params", paramsToJson(result.params)},

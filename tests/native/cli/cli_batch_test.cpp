@@ -58,7 +58,7 @@ TEST(CliBatch, SegmentsAndScoresAFolderAndReportsABadFileWithoutStopping) {
     EXPECT_TRUE(line.at("ok").get<bool>()) << line.dump();
     EXPECT_EQ(line.at("frames"), 1200);
     EXPECT_GE(line.at("segments").size(), 1u);
-    EXPECT_GT(line.at("scores").at("accuracy").get<double>(), 0.3) << name;
+    EXPECT_GT(line.at("scores").at("accuracy").get<double>(), 0.55) << name;  // 0.698 and 0.629 today
     EXPECT_TRUE(line.at("labels").get<std::string>().find("_labels.csv") != std::string::npos);
   }
   EXPECT_FALSE(lines.at("broken.bvh").at("ok").get<bool>());

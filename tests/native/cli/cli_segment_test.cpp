@@ -329,7 +329,7 @@ TEST(CliSegment, RealCmuSequenceAgainstZhouLabels) {
   nlohmann::json e = nlohmann::json::parse(o.out);
   EXPECT_EQ(e["k_true"], 4);  // walk, look_around, clap, stand_and_clap
   EXPECT_EQ(e["true_cuts"], 4);
-  EXPECT_GT(e["accuracy"].get<double>(), 0.5);
+  EXPECT_GT(e["accuracy"].get<double>(), 0.9);  // 0.933 today (docs/benchmarks.md)
   // The budget: the whole pipeline on 86_09 (4794 frames) within 1 s on one core; this
   // includes loading the AMC and scoring.
   EXPECT_LT(childCpuSeconds() - cpuBefore, 1.0);
@@ -455,27 +455,28 @@ TEST(CliBench, ATempoScalesTheFrameRate) {
   EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("tempo"), std::string::npos);
 }
 
-TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
+TEST(CliBench, JoinsHdm05CutsCrossFadedOrAsTheyAre) {
   MOTIONSEG_REQUIRE_DATA();
   const fs::path dir = scratch() / "join";
   fs::create_directories(dir);
-  auto join = [](std::vector<std::string> cuts, bool blend) {
+  auto join = [](std::vector<std::string> cuts, const std::string& seams) {
     return nlohmann::json{
         {"asf", "hdm05_cuts_jointlearning/HDM_bd.asf"},
         {"cuts_csv", {"hdm05_cuts_jointlearning/cuts_labels.csv", "hdm05_cuts_extra/cuts_labels.csv"}},
         {"cuts", cuts},
-        {"blend", blend}};
+        {"seams", seams}};
   };
   const std::vector<std::string> two = {"hdm05_cuts_jointlearning/HDM_bd_jogLeftCircle4StepsRstart_001_120.amc",
                                         "hdm05_cuts_extra/HDM_bd_squat1Reps_003_120.amc"};
   std::ofstream(dir / "manifest.json") << nlohmann::json{
       {"sequences",
-       {{{"name", "as_they_are"}, {"join", join(two, false)}},
-        {{"name", "blended"}, {"join", join(two, true)}},
+       {{{"name", "as_they_are"}, {"join", join(two, "hard")}},
+        {{"name", "cross_faded"}, {"seed", 7}, {"join", join(two, "crossfade")}},
         {{"name", "mixed_actors"},
          {"join", join({"hdm05_cuts_jointlearning/HDM_bd_squat1Reps_001_120.amc",
                         "hdm05_cuts_jointlearning/HDM_bk_squat1Reps_013_120.amc"},
-                       false)}}}}}.dump();
+                       "hard")}},
+        {{"name", "bad_seams"}, {"join", join(two, "blend")}}}}}.dump();
   Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + test::sharedDataDir() +
                  "' --out '" + (dir / "out").string() + "' --export '" + (dir / "export").string() + "' --quick");
   ASSERT_EQ(o.exit, 0) << o.err;
@@ -483,8 +484,26 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
   EXPECT_EQ(results["sequences"][0]["frames"], 244 + 136);  // frame counts from the two cuts CSVs
   EXPECT_EQ(results["sequences"][0]["final"]["true_cuts"], 1);
   EXPECT_NE(results["sequences"][2]["error"].get<std::string>().find("one actor per sequence"), std::string::npos);
+  EXPECT_NE(results["sequences"][3]["error"].get<std::string>().find("expected \"seams\": \"crossfade\" or \"hard\""),
+            std::string::npos);
   EXPECT_EQ(slurp(dir / "export" / "as_they_are_labels.csv"),
             "start_frame,end_frame,label\n1,244,jogLeftCircle4StepsRstart\n245,380,squat1Reps\n");
+  // Cross-faded: the squat overlaps the jog's end for 0.3-0.6 s (a third of the squat's 136
+  // frames at most), the true cut in the middle of the overlap, the overlap its transition range.
+  std::istringstream fadedCsv(slurp(dir / "export" / "cross_faded_labels.csv"));
+  std::string header, first, second;
+  std::getline(fadedCsv, header);
+  std::getline(fadedCsv, first);
+  std::getline(fadedCsv, second);
+  int end = 0, lo = 0, hi = 0;
+  ASSERT_EQ(std::sscanf(first.c_str(), "1,%d,jogLeftCircle4StepsRstart,%d,%d", &end, &lo, &hi), 3) << first;
+  const int overlap = hi - lo;
+  EXPECT_GE(overlap, 36);  // 0.3 s at 120 fps
+  EXPECT_LE(overlap, 136 / 3);
+  EXPECT_EQ(lo, 244 - overlap);
+  EXPECT_EQ(end, lo + overlap / 2);
+  EXPECT_EQ(results["sequences"][1]["frames"], 380 - overlap);
+  EXPECT_EQ(second, std::to_string(end + 1) + "," + std::to_string(380 - overlap) + ",squat1Reps,,");
   auto positions = [&](const std::string& name, int frame) {
     Output p = run("positions '" + (dir / "export" / (name + ".bvh")).string() + "' --frame " + std::to_string(frame));
     EXPECT_EQ(p.exit, 0) << p.err;
@@ -497,10 +516,10 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
     return out;
   };
   // The second cut starts where the first ended, on the ground plane (Y is up).
-  const auto last = positions("as_they_are", 243), first = positions("as_they_are", 244),
+  const auto last = positions("as_they_are", 243), next = positions("as_they_are", 244),
              far = positions("as_they_are", 200);
-  EXPECT_NEAR(last[0].x(), first[0].x(), 1e-3);
-  EXPECT_NEAR(last[0].z(), first[0].z(), 1e-3);
+  EXPECT_NEAR(last[0].x(), next[0].x(), 1e-3);
+  EXPECT_NEAR(last[0].z(), next[0].z(), 1e-3);
   EXPECT_GT(std::abs(far[0].x() - last[0].x()) + std::abs(far[0].z() - last[0].z()), 0.5);  // the jog does move
   // How far the joints move relative to the root from one frame to the next.
   auto largestStep = [&](const std::string& name, int frame) {
@@ -510,34 +529,71 @@ TEST(CliBench, JoinsHdm05CutsAsTheyAreOrBlended) {
     return largest;
   };
   double jog = 0;
-  for (int frame = 200; frame < 220; ++frame) jog = std::max(jog, largestStep("as_they_are", frame));
+  for (int frame = 180; frame < 200; ++frame) jog = std::max(jog, largestStep("as_they_are", frame));
   EXPECT_GT(jog, 0.0);
   // As they are, the pose jumps at the seam (a splice, which the pipeline finds and cuts at);
-  // blended (blendSeam), it moves no further than in a frame of the jog.
+  // cross-faded, no frame of the fade moves further than twice a frame of the jog.
   EXPECT_GT(largestStep("as_they_are", 243), 4 * jog);
-  EXPECT_LE(largestStep("blended", 243), jog);
+  for (int frame = lo - 1; frame <= hi; frame += 4) EXPECT_LE(largestStep("cross_faded", frame), 2 * jog) << frame;
   Output seg = run("segment '" + (dir / "export" / "as_they_are.bvh").string() + "'");
   ASSERT_EQ(seg.exit, 0) << seg.err;
   EXPECT_EQ(nlohmann::json::parse(seg.out)["splices"], nlohmann::json::array({244}));
+  seg = run("segment '" + (dir / "export" / "cross_faded.bvh").string() + "'");
+  ASSERT_EQ(seg.exit, 0) << seg.err;
+  EXPECT_EQ(nlohmann::json::parse(seg.out)["splices"], nlohmann::json::array());
 }
 
-// The regression floor of issue 15: the HDM05 test half, never tuned on, with the project's
-// own manifest. A little under today's 0.877 / 0.916 / 0.990 (worst 0.739; the issue's bar is
-// 0.70), so that a change that loses quality there fails; and its joins are the ones their seeds
-// draw (scripts/draw-joins.mjs).
-TEST(CliBench, TheTestHalfKeepsItsScores) {
+// The regression floors of the HDM05 joins, the long takes and the tempo group, with the
+// project's own manifest (issue 25): a little under today's means, so that a change that loses
+// quality there fails. Today (docs/benchmarks.md): smooth test half 0.687 / 0.529 / 0.487 (worst
+// 0.478), tuning half 0.709 / 0.542 / 0.483, many-clip 0.551 (tuning) and 0.646 (test), hard
+// seams 0.845 / 0.818 / 0.975, long 0.832, tempo 0.900. And the seams are what they claim: no
+// cross-fade holds a splice (a splice of a cut's own can be elsewhere: two of bk's hold a real
+// jump), and every hard seam is one.
+TEST(CliBench, TheJoinsKeepTheirScores) {
   MOTIONSEG_REQUIRE_DATA();
-  const fs::path dir = scratch() / "test_half";
+  const fs::path dir = scratch() / "joins";
   Output o = run("bench --manifest '" + test::benchManifest() + "' --data '" + test::sharedDataDir() + "' --out '" +
-                 dir.string() + "' --group hdm05_test --quick");
+                 dir.string() + "' --quick");
   ASSERT_EQ(o.exit, 0) << o.err;
   const nlohmann::json results = nlohmann::json::parse(slurp(dir / "results.json"));
-  const nlohmann::json& half = results["groups"]["hdm05_test"];
-  EXPECT_EQ(half["sequences"], 20);
-  EXPECT_GE(half["final"]["accuracy"].get<double>(), 0.85);
-  EXPECT_GE(half["final"]["precision"].get<double>(), 0.88);
-  EXPECT_GE(half["final"]["recall"].get<double>(), 0.95);
-  EXPECT_GE(half["worst"]["accuracy"].get<double>(), 0.7);
+  struct Floor {
+    const char* group;
+    int sequences;
+    double accuracy, precision, recall, worst;
+  };
+  for (const Floor& f :
+       {Floor{"hdm05_test", 20, 0.67, 0.50, 0.46, 0.45}, Floor{"hdm05_tuning", 20, 0.69, 0.52, 0.46, 0.48},
+        Floor{"hdm05_many_tuning", 4, 0.53, 0.36, 0.25, 0.42}, Floor{"hdm05_many_test", 4, 0.62, 0.57, 0.46, 0.56},
+        Floor{"hdm05_spliced", 20, 0.82, 0.79, 0.95, 0.48}, Floor{"long", 4, 0.81, 0.65, 0.72, 0.63},
+        Floor{"tempo", 14, 0.88, 0.67, 0.73, 0.55}}) {
+    const nlohmann::json& group = results["groups"][f.group];
+    EXPECT_EQ(group["sequences"], f.sequences) << f.group;
+    EXPECT_GE(group["final"]["accuracy"].get<double>(), f.accuracy) << f.group;
+    EXPECT_GE(group["final"]["precision"].get<double>(), f.precision) << f.group;
+    EXPECT_GE(group["final"]["recall"].get<double>(), f.recall) << f.group;
+    EXPECT_GE(group["worst"]["accuracy"].get<double>(), f.worst) << f.group;
+  }
+  int smooth = 0, hard = 0;
+  for (const auto& sequence : results["sequences"]) {
+    const std::string group = sequence["group"];
+    if (group.rfind("hdm05_", 0) != 0) continue;
+    const auto& splices = sequence["splices"];
+    for (const auto& window : sequence["final"]["true_cut_windows"]) {
+      const bool spliced = std::any_of(splices.begin(), splices.end(), [&](const nlohmann::json& s) {
+        return s.get<int>() >= window["lo"].get<int>() && s.get<int>() <= window["hi"].get<int>();
+      });
+      if (group == "hdm05_spliced") {
+        EXPECT_TRUE(spliced) << sequence["name"] << " seam at " << window["frame"];
+        ++hard;
+      } else {
+        EXPECT_FALSE(spliced) << sequence["name"] << " cross-fade at " << window["frame"];
+        ++smooth;
+      }
+    }
+  }
+  EXPECT_GT(smooth, 400);
+  EXPECT_GT(hard, 100);
 }
 
 TEST(CliBench, JoinsWholeTakesWithTheirTruth) {

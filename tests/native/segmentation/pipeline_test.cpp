@@ -398,10 +398,11 @@ TEST(Pipeline, RejectsParametersOutOfRange) {
 
 // Real CMU Subject 86 trials 01 (walk, jump, punch, leg kick) and 09 (walk, look around,
 // clap, stand and clap), the paper's benchmark, with Zhou's ground truth, and Subject 13
-// (Fox & Hughes' labels). Floors just under what this implementation reaches (final / initial):
-//   86_01 k 4/4, accuracy 0.956, precision = recall = 5/6 (initial 0.959)
-//   86_09 k 4/4, accuracy 0.947, precision = recall = 3/4 (initial 0.860)
-//   13_29 k 10 vs 6, accuracy 0.678; 13_30 k 5/5, 0.942; 13_31 k 7 vs 6, 0.830
+// (Fox & Hughes' labels). Floors just under what this implementation reaches (final / initial,
+// docs/benchmarks.md):
+//   86_01 k 4/4, accuracy 0.964, precision = recall = 6/6 (initial 0.959)
+//   86_09 k 5 vs 4, accuracy 0.933, precision 4/5, recall 4/4 (initial 0.846)
+//   13_29 k 6/6, accuracy 0.962; 13_30 k 5/5, 0.974; 13_31 k 6/6, 0.932
 namespace {
 Scores evaluateOn(const std::string& motionPath, const std::string& labelsPath, int* k = nullptr,
                   Scores* initial = nullptr) {
