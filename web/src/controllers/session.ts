@@ -7,7 +7,15 @@
 // segmentation (and the paper's beside it), written when it changes, so that a reload shows it
 // at once instead of segmenting again; without it (or unreadable) the take is segmented again.
 
-import { editsToRestore, isPristineSample, savedMotionOf, sessionProblem, SESSION_VERSION, type SavedSession } from '../app/session';
+import {
+  editsToRestore,
+  isPristineSample,
+  savedMotionOf,
+  sessionProblem,
+  SESSION_VERSION,
+  type SavedMotion,
+  type SavedSession,
+} from '../app/session';
 import type { AppState } from '../app/store';
 import { coversExactly } from '../app/segment-edit';
 import type { Segment, SegmentationResult, SegmentParams } from '../core/types';
@@ -141,7 +149,6 @@ export class SessionController {
    * when there was none to restore (the caller opens the sample).
    */
   async restore(): Promise<boolean> {
-    const { store, client } = this.studio;
     const db = await this.db;
     if (!db) {
       element('session-state').textContent = 'not kept: this browser gives the page no storage';
@@ -166,19 +173,46 @@ export class SessionController {
       this.paused = false;
       return false;
     }
-    store.set({ busy: { task: 'Restoring the session', stage: '', fraction: 0, cancellable: false }, status: 'Restoring the session…' });
-    const restored: { id: number; motion: SavedSession['motions'][number] }[] = [];
+    const { restored } = await this.bringBack(
+      saved,
+      'Restoring the session',
+      async (m) => (await done(db.transaction('files').objectStore('files').get(m.key))) as Blob[] | undefined,
+      (m, frames) => this.keptResult(db, m.key, frames),
+      (when, what) => `Restored the session saved ${when}: ${what}`,
+      true,
+    );
+    this.paused = false;
+    this.schedule();
+    return restored > 0;
+  }
+
+  /**
+   * Adds the motions of `saved` to the studio: each loaded from its files (blobsOf), labelled,
+   * given its segmentation (kept, else made again with its parameters) and its edits; then one
+   * notice, `notice(when saved, what came back)`. Shared by a reload and a project file.
+   */
+  private async bringBack(
+    saved: SavedSession,
+    task: string,
+    blobsOf: (m: SavedMotion) => Promise<Blob[] | undefined>,
+    keptOf: (m: SavedMotion, frames: number) => Promise<{ result: SegmentationResult; paper: Segment[] | null } | null>,
+    notice: (when: string, what: string) => string,
+    keepKeys: boolean,
+  ): Promise<{ restored: number }> {
+    const { store, client } = this.studio;
+    store.set({ busy: { task, stage: '', fraction: 0, cancellable: false }, status: `${task}…` });
+    const restored: { id: number; motion: SavedMotion }[] = [];
     const lost: string[] = [];
     for (const m of saved.motions) {
       const name = m.files[m.files.length - 1];
       try {
-        const blobs = (await done(db.transaction('files').objectStore('files').get(m.key))) as Blob[] | undefined;
+        const blobs = await blobsOf(m);
         if (!Array.isArray(blobs) || blobs.length !== m.files.length) throw new Error('its files were not kept');
         const data = await Promise.all(blobs.map(async (b) => new Uint8Array(await b.arrayBuffer())));
         const motion = await client.loadMotion(m.files.map((file, i) => ({ name: file, data: data[i] })));
+        if (keepKeys) this.keys.set(motion.id, m.key); // its files are stored under it already
         this.loading.add(motion, m.files, blobs);
         if (m.builtIn) store.updateMotion(motion.id, (e) => ({ ...e, builtIn: true }));
-        this.keys.set(motion.id, m.key);
         if (m.truth) {
           const segments = await client.parseLabels(m.truth.csv, m.truth.name);
           store.updateMotion(motion.id, (e) => ({ ...e, truth: { name: m.truth!.name, csv: m.truth!.csv, segments } }));
@@ -196,10 +230,10 @@ export class SessionController {
         const frames = store.state.motions.find((e) => e.motion.id === id)?.motion.info.frames ?? 0;
         const edits = m.edits ? editsToRestore(m.edits, frames) : null;
         // The segmentation as it was, when it was kept and fits; else the engine makes it again.
-        const kept = edits ? await this.keptResult(db, m.key, frames) : null;
+        const kept = edits ? await keptOf(m, frames) : null;
         if (kept && edits) {
           store.updateMotion(id, (e) => ({ ...e, params: m.params, result: kept.result, paper: kept.paper, scores: null, ...edits }));
-          this.results.set(m.key, kept.result);
+          if (this.keys.get(id) === m.key) this.results.set(m.key, kept.result);
           await this.segmentation.evaluate(id);
           continue;
         }
@@ -215,14 +249,11 @@ export class SessionController {
     if (current) this.loading.select(current.id);
     this.studio.finishStatus();
     const names = restored.map((r) => r.motion.files[r.motion.files.length - 1]);
-    const when = new Date(saved.savedAt).toLocaleString();
-    this.showNotice(
-      `Restored the session saved ${when}: ${count(restored.length, 'motion')} (${names.join(', ')}) with their labels, edits and undo history.` +
-        (lost.length ? ` Not restored: ${lost.join('; ')}.` : ''),
-    );
-    this.paused = false;
-    this.schedule();
-    return restored.length > 0;
+    const what =
+      `${count(restored.length, 'motion')} (${names.join(', ')}) with their labels, edits and undo history.` +
+      (lost.length ? ` Not restored: ${lost.join('; ')}.` : '');
+    this.showNotice(notice(new Date(saved.savedAt).toLocaleString(), what));
+    return { restored: restored.length };
   }
 
   /** The segmentation kept for `key`, when there is one of this format that tiles `frames`. */
