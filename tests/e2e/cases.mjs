@@ -1852,3 +1852,62 @@ cases.push({
     );
   },
 });
+
+cases.push({
+  name: '#27: the session saved as a project file opens again (edits, labels); a newer project is refused whole',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    await page.getByTestId('merge').first().click();
+    const label = page.getByTestId('segment-label').nth(1);
+    await label.fill('stretch');
+    await label.press('Enter');
+    await page.getByTestId('file-input').setInputFiles([fixtureFile('limbs.asf', 'limbs.asf'), fixtureFile('limbs_walk.amc', 'limbs.amc')]);
+    await waitSegmented(page, 'limbs_walk.amc');
+    const csvOf = async (index, motion) => {
+      await page.getByTestId('motion-select').selectOption({ index });
+      await waitSegmented(page, motion);
+      await page.waitForFunction(() => !/Scoring/.test(document.querySelector('#metrics')?.textContent ?? ''));
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-csv').click()]);
+      return readFileSync(await download.path(), 'utf8');
+    };
+    const before = [await csvOf(0, 'sample.bvh'), await csvOf(1, 'limbs_walk.amc')];
+    const [saved] = await Promise.all([page.waitForEvent('download'), page.getByTestId('session-save').click()]);
+    assert(/^motionseg-session-\d{4}-\d\d-\d\d\.motionseg$/.test(saved.suggestedFilename()), `file name ${saved.suggestedFilename()}`);
+    const project = readFileSync(await saved.path());
+    const entries = unzipSync(project);
+    const doc = JSON.parse(strFromU8(entries['project.json']));
+    assert(
+      doc.format === 'motionseg-project' && doc.version === 1 && doc.motions.length === 2,
+      `project.json: ${JSON.stringify(doc).slice(0, 200)}`,
+    );
+    // Elsewhere (a fresh studio): the project opens with the edits and names.
+    await page.getByTestId('session-clear').click();
+    await waitSegmented(page, 'sample.bvh');
+    // A newer project is refused whole: nothing opens, nothing open changes.
+    doc.version = 2;
+    const newer = Object.fromEntries(Object.entries(entries));
+    newer['project.json'] = Buffer.from(JSON.stringify(doc));
+    const { zipSync } = await import('fflate');
+    await page
+      .getByTestId('file-input')
+      .setInputFiles({ name: 'newer.motionseg', mimeType: 'application/zip', buffer: Buffer.from(zipSync(newer)) });
+    await page.getByTestId('error').waitFor({ state: 'visible', timeout: 30_000 });
+    const message = (await page.locator('#error-list').textContent()).trim();
+    assert(
+      /^newer\.motionseg:0: a project of a newer studio \(version 2; this one reads 1\); nothing was opened$/.test(message),
+      `refused: ${message}`,
+    );
+    assert((await page.getByTestId('motion-select').locator('option').count()) === 1, 'nothing was opened');
+    await page.locator('#error-dismiss').click();
+    await page.getByTestId('file-input').setInputFiles({ name: saved.suggestedFilename(), mimeType: 'application/zip', buffer: project });
+    await page.locator('#session-notice-text').filter({ hasText: 'Opened' }).waitFor({ timeout: 60_000 });
+    const options = await page.getByTestId('motion-select').locator('option').allTextContents();
+    assert(options.length === 3, `the sample and the project's two motions: ${options.join(' | ')}`);
+    const after = [await csvOf(1, 'sample.bvh'), await csvOf(2, 'limbs_walk.amc')];
+    assert(after[0] === before[0] && after[1] === before[1], `the CSV exports are the same:\n${before[0]}\n---\n${after[0]}`);
+    assert(before[0].includes(',stretch,'), 'the renamed cluster came with it');
+    await page.getByTestId('motion-select').selectOption({ index: 1 });
+    await waitSegmented(page, 'sample.bvh');
+    assert(await page.getByTestId('undo').isEnabled(), 'and its undo history');
+  },
+});

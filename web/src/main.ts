@@ -84,6 +84,7 @@ async function start(): Promise<void> {
   loading = new LoadingController(studio, params, segmentation, await studio.client.fileKinds());
   exporting = new ExportController(studio, timeline, params);
   const session = new SessionController(studio, loading, segmentation, () => params.defaults());
+  loading.openProject = (file) => session.openProject(file);
 
   const click = (id: string, action: () => void) => $(id).addEventListener('click', action);
   onFilesPicked($<HTMLInputElement>('file-input'), (files) => serial(() => loading.openFiles(files)));
@@ -116,6 +117,7 @@ async function start(): Promise<void> {
   params.reset();
   view.render(store.state, { ...store.state, errors: [''], status: '', busy: { task: '', stage: '', fraction: 0, cancellable: false } });
   for (const id of ['session-clear', 'session-notice-clear']) click(id, () => serial(() => session.clear()));
+  click('session-save', () => serial(() => session.saveProject()));
   // The session kept from the last visit, else the built-in sample.
   serial(async () => {
     if (!(await session.restore())) await loading.loadSample();

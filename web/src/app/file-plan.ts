@@ -39,6 +39,8 @@ export interface PlannedLabels<T> {
 }
 
 export interface LoadPlan<T> {
+  /** Project files (.motionseg, app/project.ts): whole sessions to open. */
+  projects: T[];
   motions: PlannedMotion<T>[];
   labels: PlannedLabels<T>[];
   /** Problems found from names alone, one message per file ("file: message"). */
@@ -53,7 +55,8 @@ export function planLoad<T extends { name: string }>(
   rememberedSkeleton: T | null = null,
 ): LoadPlan<T> {
   // ELAN's .eaf files are labels too (read in the studio, app/eaf.ts; the core knows CSV and JSON).
-  const fileKind = (name: string) => (/\.eaf$/i.test(name) ? 'labels' : kindByName(kinds, name));
+  const fileKind = (name: string) => (/\.eaf$/i.test(name) ? 'labels' : /\.motionseg$/i.test(name) ? 'project' : kindByName(kinds, name));
+  const projects: T[] = [];
   const motions: PlannedMotion<T>[] = [];
   const labels: T[] = [];
   const errors: string[] = [];
@@ -101,8 +104,11 @@ export function planLoad<T extends { name: string }>(
       case 'labels':
         labels.push(f);
         break;
+      case 'project':
+        projects.push(f);
+        break;
       default:
-        errors.push(`${f.name}: unsupported file type (expected .bvh, .asf + .amc, or labels .csv/.json/.eaf)`);
+        errors.push(`${f.name}: unsupported file type (expected .bvh, .asf + .amc, labels .csv/.json/.eaf, or a .motionseg project)`);
     }
   }
 
@@ -141,5 +147,5 @@ export function planLoad<T extends { name: string }>(
   });
 
   const skeleton = asfs.length ? asfs[asfs.length - 1] : rememberedSkeleton;
-  return { motions, labels: plannedLabels, errors, skeleton };
+  return { projects, motions, labels: plannedLabels, errors, skeleton };
 }

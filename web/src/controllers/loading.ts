@@ -15,6 +15,8 @@ import { errorMessage, isCancel, type Studio } from './studio';
 
 export class LoadingController {
   private rememberedSkeleton: File | null = null;
+  /** Opens a project file (the session controller's, set once it exists). */
+  openProject: ((file: File) => Promise<void>) | null = null;
 
   constructor(
     private readonly studio: Studio,
@@ -116,6 +118,15 @@ export class LoadingController {
     const plan = planLoad(files, this.kinds, this.rememberedSkeleton);
     this.studio.showErrors(plan.errors);
     this.rememberedSkeleton = plan.skeleton;
+    for (const project of plan.projects) {
+      try {
+        if (this.openProject) await this.openProject(project);
+      } catch (e) {
+        store.set({ busy: null });
+        if (!isCancel(e)) this.studio.addError(errorMessage(e));
+      }
+    }
+    if (plan.projects.length && !plan.motions.length && !plan.labels.length) return;
     const loaded: (number | null)[] = [];
     for (const m of plan.motions) {
       try {

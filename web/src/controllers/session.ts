@@ -17,7 +17,9 @@ import {
   type SavedSession,
 } from '../app/session';
 import type { AppState } from '../app/store';
+import { PROJECT_EXTENSION, readProject, writeProject } from '../app/project';
 import { coversExactly } from '../app/segment-edit';
+import { downloadBlob } from '../views/downloads';
 import type { Segment, SegmentationResult, SegmentParams } from '../core/types';
 import { count } from '../app/format';
 import type { LoadingController } from './loading';
@@ -254,6 +256,39 @@ export class SessionController {
       (lost.length ? ` Not restored: ${lost.join('; ')}.` : '');
     this.showNotice(notice(new Date(saved.savedAt).toLocaleString(), what));
     return { restored: restored.length };
+  }
+
+  /** The session as a project file (app/project.ts), downloaded. */
+  async saveProject(): Promise<void> {
+    const state = this.studio.store.state;
+    if (!state.motions.length) return;
+    const motions = state.motions.map((entry) => ({ entry, key: this.keyOf(entry.motion.id) }));
+    const session: SavedSession = {
+      version: SESSION_VERSION,
+      savedAt: Date.now(),
+      current: motions.find((m) => m.entry.motion.id === state.currentId)?.key ?? null,
+      motions: motions.map(({ entry, key }) => savedMotionOf(entry, key)),
+    };
+    const bytes = new Map<string, Uint8Array[]>();
+    for (const { entry, key } of motions)
+      bytes.set(key, await Promise.all(entry.sources.map(async (b) => new Uint8Array(await b.arrayBuffer()))));
+    const zip = writeProject(session, (key) => bytes.get(key)!);
+    const day = new Date(session.savedAt).toISOString().slice(0, 10);
+    downloadBlob(new Blob([zip as Uint8Array<ArrayBuffer>], { type: 'application/zip' }), `motionseg-session-${day}${PROJECT_EXTENSION}`);
+    this.studio.store.set({ status: `Saved the session as a project file: ${count(motions.length, 'motion')}` });
+  }
+
+  /** Opens a project file: its motions join the ones open (a bad or newer file is refused whole). */
+  async openProject(file: File): Promise<void> {
+    const { session, files } = readProject(new Uint8Array(await file.arrayBuffer()), file.name);
+    await this.bringBack(
+      session,
+      `Opening ${file.name}`,
+      async (m) => files.get(m.key)?.map((b) => new Blob([b as Uint8Array<ArrayBuffer>])),
+      async () => null,
+      (when, what) => `Opened ${file.name}, saved ${when}: ${what}`,
+      false,
+    );
   }
 
   /** The segmentation kept for `key`, when there is one of this format that tiles `frames`. */
