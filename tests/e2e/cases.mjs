@@ -704,7 +704,10 @@ cases.push(
       await additions.locator('summary').click();
       assert((await additions.locator('summary').textContent()) === 'Additions: all', 'all additions to begin with');
       await additions.locator('input[data-addition="refinement"]').uncheck();
-      assert((await additions.locator('summary').textContent()) === 'Additions: 6 of 7', 'the summary counts them');
+      // As many as the core lists (parameters.h), one left out.
+      const all = await additions.locator('input[data-addition]').count();
+      const summary = await additions.locator('summary').textContent();
+      assert(summary === `Additions: ${all - 1} of ${all}`, `the summary counts them: ${summary}`);
       await page.getByTestId('run').click();
       await page.waitForSelector('[data-testid="status"][data-state="done"]');
       const status = await page.getByTestId('status').textContent();
