@@ -1735,6 +1735,8 @@ cases.push({
     assert((await rows(page)) === rowsNow - 1, 'undo after the reload removes the split');
     // Clear session: the sample alone, and nothing comes back on the next reload.
     await page.getByTestId('session-clear').click();
+    await page.waitForFunction(() => document.querySelectorAll('#motion-select option').length === 1);
+    await page.waitForFunction(() => /^\d+ segments?, /.test(document.querySelector('#status').textContent));
     await waitSegmented(page, 'sample.bvh');
     assert((await page.getByTestId('motion-select').locator('option').count()) === 1, 'only the sample after clearing');
     await page.waitForTimeout(800);
@@ -1789,9 +1791,11 @@ cases.push(
       assert(finalAfter === finalBefore, `the same scores: ${finalAfter} / ${finalBefore}`);
       const notice = await page.locator('#session-notice-text').textContent();
       assert(
-        /tier “Truth” \(10 annotations\) is the truth\. Not shown: 1 other time-aligned tier \(“Result”\)/.test(notice),
+        /^sample-segments\.eaf: tier “Truth” \(10 annotations\) is the truth; 1 other tier shown under it \(“Result”\)\.$/.test(notice),
         `the notice: ${notice}`,
       );
+      const legend = await page.getByTestId('tier-annotations').textContent();
+      assert(legend === `ELAN tiers: Result (${ranges.length} annotations), from sample-segments.eaf`, `the ELAN tier: ${legend}`);
     },
   },
   {
@@ -1821,10 +1825,29 @@ cases.push(
       assert(await page.getByTestId('error').isHidden(), `no error: ${await page.getByTestId('error').textContent()}`);
       const notice = await page.locator('#session-notice-text').textContent();
       assert(
-        /^example\.eaf: tier “\S[^”]*” \(\d+ annotations\) is the truth; 13 time slots without a time placed between their neighbours\. Not shown: \d+ other time-aligned tiers .*dependent tiers of symbolic annotations .*6 controlled vocabularies\.$/.test(
+        /^example\.eaf: tier “\S[^”]*” \(\d+ annotations\) is the truth; \d+ other tiers shown under it \(“Event”, .*\); 13 time slots without a time placed between their neighbours\. Not shown: \d+ dependent tiers of symbolic annotations .*6 controlled vocabularies\.$/.test(
           notice,
         ),
-        `the notice names what is not shown: ${notice}`,
+        `the notice names what is shown and what is not: ${notice}`,
+      );
+      const legend = await page.getByTestId('tier-annotations').textContent();
+      assert(/^ELAN tiers: Event \(1 annotation\), .*, from example\.eaf$/.test(legend), `the ELAN tiers: ${legend}`);
+      // Exported again, every time-aligned tier of the file is in it, with its annotations.
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-eaf').click()]);
+      const again = readFileSync(await download.path(), 'utf8');
+      const original = readFileSync(data('elan_eaf/example.eaf'), 'utf8');
+      const counts = (text) =>
+        Object.fromEntries(
+          [...text.matchAll(/<TIER [^>]*TIER_ID="([^"]+)"[^>]*?(\/>|>[\s\S]*?<\/TIER>)/g)].map((m) => [
+            m[1],
+            (m[2].match(/<ALIGNABLE_ANNOTATION /g) ?? []).length,
+          ]),
+        );
+      const before = Object.entries(counts(original)).filter(([, n]) => n > 0);
+      const after = counts(again);
+      assert(
+        before.every(([id, n]) => after[id] === n),
+        `every time-aligned tier with its annotations: ${JSON.stringify(before)} -> ${JSON.stringify(after)}`,
       );
       await page.waitForSelector('[data-testid="metrics"] tr[data-stage="final"]');
       const truth = await page.getByTestId('truth-tier').textContent();
@@ -1885,6 +1908,8 @@ cases.push({
     );
     // Elsewhere (a fresh studio): the project opens with the edits and names.
     await page.getByTestId('session-clear').click();
+    await page.waitForFunction(() => document.querySelectorAll('#motion-select option').length === 1);
+    await page.waitForFunction(() => /^\d+ segments?, /.test(document.querySelector('#status').textContent));
     await waitSegmented(page, 'sample.bvh');
     // A newer project is refused whole: nothing opens, nothing open changes.
     doc.version = 2;

@@ -206,10 +206,13 @@ export function truthTierOf(doc: EafDocument): EafTier | null {
   return pool.reduce<EafTier | null>((best, t) => (!best || t.annotations.length > best.annotations.length ? t : best), null);
 }
 
-/** What reading `doc` for `chosen` leaves out, in words, for a notice ('' when nothing). */
-export function eafLeftOut(doc: EafDocument, chosen: EafTier): string {
+/**
+ * What reading `doc` for `chosen` leaves out, in words, for a notice ('' when nothing); with
+ * `alignedShown`, the other time-aligned tiers are shown (as tiers of their own), not left out.
+ */
+export function eafLeftOut(doc: EafDocument, chosen: EafTier, alignedShown = false): string {
   const others = doc.tiers.filter((t) => t !== chosen);
-  const aligned = others.filter((t) => t.annotations.length > 0).map((t) => `“${t.id}”`);
+  const aligned = alignedShown ? [] : others.filter((t) => t.annotations.length > 0).map((t) => `“${t.id}”`);
   const symbolic = others.filter((t) => t.annotations.length === 0 && t.references > 0).map((t) => `“${t.id}”`);
   const empty = others.filter((t) => t.annotations.length === 0 && t.references === 0).length;
   const parts = [

@@ -32,7 +32,9 @@ export interface SavedMotion {
   params: SegmentParams;
   /** Whether the paper as published was run beside it (a Paper tier). */
   comparePaper: boolean;
-  truth: { name: string; csv: string } | null;
+  truth: { name: string; csv: string; tier?: string } | null;
+  /** The ELAN tiers read with the truth (absent in sessions saved before they were kept). */
+  annotations?: { name: string; source: string; segments: { start: number; end: number; label: string }[] }[];
   /** The result as shown, when it was segmented; null: not segmented yet. */
   edits: SavedEdits | null;
 }
@@ -58,7 +60,18 @@ export function savedMotionOf(entry: MotionEntry, key: string): SavedMotion {
     files: [...entry.files],
     params: { ...entry.params },
     comparePaper: entry.paper !== null,
-    truth: entry.truth ? { name: entry.truth.name, csv: entry.truth.csv } : null,
+    truth: entry.truth
+      ? { name: entry.truth.name, csv: entry.truth.csv, ...(entry.truth.tier !== undefined ? { tier: entry.truth.tier } : {}) }
+      : null,
+    ...(entry.annotations?.length
+      ? {
+          annotations: entry.annotations.map((a) => ({
+            name: a.name,
+            source: a.source,
+            segments: a.segments.map((s) => ({ start: s.start, end: s.end, label: s.label })),
+          })),
+        }
+      : {}),
     edits: entry.result
       ? {
           segments: plainSegments(entry.segments),

@@ -12,6 +12,8 @@ import { fullView, type TimelineView } from './timeline-model';
 
 export interface Truth {
   name: string;
+  /** The ELAN tier it was read from, when it came from an .eaf (written back under that name). */
+  tier?: string;
   /** CSV text handed to evaluate() (the file itself, or a JSON import rewritten as CSV). */
   csv: string;
   segments: TruthSegment[];
@@ -37,12 +39,25 @@ export interface MotionEntry {
    */
   shownNames: string[];
   truth: Truth | null;
+  /**
+   * Annotation tiers read with an ELAN file besides the one taken as the truth: labelled
+   * stretches (0-based, end exclusive, gaps allowed), shown under the truth and written again
+   * on export.
+   */
+  annotations: AnnotationTier[];
   /** The paper as published on the same take and parameters, when asked for (a comparison tier). */
   paper: Segment[] | null;
   scores: EntryScores | null;
   edited: boolean;
   /** Undo and redo of the hand edits since the last segmentation (edit-history.ts). */
   history: EditHistory;
+}
+
+export interface AnnotationTier {
+  name: string;
+  /** The file it was read from. */
+  source: string;
+  segments: TruthSegment[];
 }
 
 /** The scores of each tier against the truth (paper: when there is a comparison; aca: ACA's

@@ -81,7 +81,9 @@ export class ExportController {
       segments.map((s) => ({ start: s.start, end: s.end, label: names[s.cluster] || `${prefix} ${s.cluster + 1}` }));
     const tiers = [{ id: 'Result', segments: labelled(doc.segments, doc.names, 'cluster') }];
     if (entry.paper) tiers.push({ id: 'Paper', segments: labelled(entry.paper, paperNames(entry), 'paper') });
-    if (entry.truth) tiers.push({ id: 'Truth', segments: entry.truth.segments.map((t) => ({ ...t })) });
+    if (entry.truth) tiers.push({ id: entry.truth.tier ?? 'Truth', segments: entry.truth.segments.map((t) => ({ ...t })) });
+    // The ELAN tiers read with the truth go back out as they came (their names, their labels).
+    for (const a of entry.annotations) tiers.push({ id: a.name, segments: a.segments.map((s) => ({ ...s })) });
     const text = writeEaf({ motion: entry.motion.name, fps: entry.motion.info.fps, frames: entry.motion.info.frames, tiers });
     downloadText(text, exportFileName(entry.motion.name, '-segments.eaf'), 'application/xml');
   }

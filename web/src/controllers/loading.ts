@@ -7,7 +7,7 @@ import { count } from '../app/format';
 import { emptyHistory } from '../app/edit-history';
 import { planLoad } from '../app/file-plan';
 import { fullView } from '../app/timeline-model';
-import type { MotionEntry } from '../app/store';
+import type { AnnotationTier, MotionEntry } from '../app/store';
 import { readBytes, readText } from '../views/file-loading';
 import type { ParamsPanel } from '../views/params-panel';
 import type { SegmentationController } from './segmentation';
@@ -37,6 +37,7 @@ export class LoadingController {
       names: [],
       shownNames: [],
       truth: null,
+      annotations: [],
       paper: null,
       scores: null,
       edited: false,
@@ -81,21 +82,45 @@ export class LoadingController {
     // anything changes, so a refused file leaves the previous truth and its scores as they were.
     let csv = text;
     let left = '';
+    let annotations: AnnotationTier[] | null = null; // null: the motion's are kept
+    let tierName: string | undefined;
     if (/\.json$/i.test(file.name)) csv = truthToCsv(parseSegmentsJson(text, file.name));
     else if (/\.eaf$/i.test(file.name)) {
       // ELAN: a time-aligned tier becomes the truth (Truth, else the fullest); the rest is named.
       const doc = readEaf(text, file.name);
       const tier = truthTierOf(doc);
       if (!tier) throw new Error(`${file.name}:0: no tier has a time-aligned annotation to take as labels`);
+      const frames = entry.motion.info.frames;
+      tierName = tier.id;
       csv = truthToCsv(tierToFrames(tier, entry.motion.info.fps));
-      const out = eafLeftOut(doc, tier);
+      // Its other time-aligned tiers become tiers of their own (what lies past the take cut off).
+      annotations = doc.tiers
+        .filter((t) => t !== tier && t.annotations.length > 0)
+        .map((t) => ({
+          name: t.id,
+          source: file.name,
+          segments: tierToFrames(t, entry.motion.info.fps)
+            .map((s) => ({ ...s, end: Math.min(s.end, frames) }))
+            .filter((s) => s.end > s.start),
+        }))
+        .filter((a) => a.segments.length > 0);
+      const out = eafLeftOut(doc, tier, true);
       const unaligned = doc.unalignedSlots
         ? `; ${count(doc.unalignedSlots, 'time slot')} without a time placed between their neighbours`
         : '';
-      left = `${file.name}: tier “${tier.id}” (${count(tier.annotations.length, 'annotation')}) is the truth${unaligned}.${out ? ` Not shown: ${out}.` : ''}`;
+      const shown = annotations.length
+        ? `; ${count(annotations.length, 'other tier')} shown under it (${annotations.map((a) => `“${a.name}”`).join(', ')})`
+        : '';
+      left = `${file.name}: tier “${tier.id}” (${count(tier.annotations.length, 'annotation')}) is the truth${shown}${unaligned}.${out ? ` Not shown: ${out}.` : ''}`;
     }
     const segments = await client.parseLabels(csv, file.name, { frames: entry.motion.info.frames, motion: entry.motion.name });
-    store.updateMotion(id, (m) => ({ ...m, truth: { name: file.name, csv, segments }, scores: null, shownNames: [] }));
+    store.updateMotion(id, (m) => ({
+      ...m,
+      truth: { name: file.name, csv, segments, ...(tierName !== undefined ? { tier: tierName } : {}) },
+      scores: null,
+      shownNames: [],
+      annotations: annotations ?? m.annotations,
+    }));
     if (left) this.studio.notify(left);
     await this.segmentation.evaluate(id);
   }

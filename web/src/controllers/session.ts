@@ -217,8 +217,10 @@ export class SessionController {
         if (m.builtIn) store.updateMotion(motion.id, (e) => ({ ...e, builtIn: true }));
         if (m.truth) {
           const segments = await client.parseLabels(m.truth.csv, m.truth.name);
-          store.updateMotion(motion.id, (e) => ({ ...e, truth: { name: m.truth!.name, csv: m.truth!.csv, segments } }));
+          const { name, csv, tier } = m.truth;
+          store.updateMotion(motion.id, (e) => ({ ...e, truth: { name, csv, segments, ...(tier !== undefined ? { tier } : {}) } }));
         }
+        if (m.annotations?.length) store.updateMotion(motion.id, (e) => ({ ...e, annotations: m.annotations! }));
         restored.push({ id: motion.id, motion: m });
       } catch (e) {
         lost.push(`${name} (${errorMessage(e)})`);

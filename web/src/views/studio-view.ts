@@ -225,6 +225,18 @@ function tiers(entry: MotionEntry): Tier[] {
       scores: entry.scores?.final ?? null,
     });
   }
+  // The annotation tiers an ELAN file brought, under the truth: one colour per label.
+  entry.annotations.forEach((a, i) => {
+    const labels = [...new Set(a.segments.map((s) => s.label))];
+    const index = new Map(labels.map((l, k) => [l, k]));
+    out.push({
+      id: `annotation-${i}`,
+      title: a.name,
+      segments: a.segments.map((s) => ({ start: s.start, end: s.end, cluster: index.get(s.label)! })),
+      slots: labels.map((_, k) => k),
+      names: labels,
+    });
+  });
   return out;
 }
 
@@ -263,4 +275,12 @@ function renderTierLegend(entry: MotionEntry | null): void {
   line('tier-initial', 'CFSFDP initial', entry?.result ? tally(entry.result.initial.segments) + fewerThanCentres(entry.result) : null);
   line('tier-paper', 'Paper as published', entry?.paper ? tally(entry.paper) : null);
   line('tier-truth', 'Truth', entry?.truth ? truthSummary(entry.truth.segments, entry.motion.info.frames, entry.truth.name) : null);
+  const annotations = entry?.annotations ?? [];
+  line(
+    'tier-annotations',
+    'ELAN tiers',
+    annotations.length
+      ? `${annotations.map((a) => `${a.name} (${count(a.segments.length, 'annotation')})`).join(', ')}, from ${annotations[0].source}`
+      : null,
+  );
 }

@@ -29,7 +29,8 @@ import {
 } from '../app/timeline-model';
 
 export interface Tier {
-  id: 'final' | 'initial' | 'paper' | 'truth';
+  /** annotation-N: the N-th annotation tier read with an ELAN file (labelled stretches, like the truth). */
+  id: 'final' | 'initial' | 'paper' | 'truth' | `annotation-${number}`;
   title: string;
   segments: readonly Segment[];
   /** Palette slot per cluster id. */
@@ -205,7 +206,7 @@ export class Timeline {
     ctx.font = '600 11px system-ui, sans-serif';
     model.tiers.forEach((tier, i) => {
       ctx.fillStyle = '#e3e9ee';
-      ctx.fillText(tier.title, 8, this.boxes[i].y + this.boxes[i].height / 2);
+      ctx.fillText(fit(ctx, tier.title, GUTTER - 12), 8, this.boxes[i].y + this.boxes[i].height / 2);
     });
     ctx.fillStyle = '#93a4b3';
     ctx.font = '11px system-ui, sans-serif';
@@ -544,7 +545,7 @@ after it: frames ${span(after)}`;
       this.tooltip.textContent = notes.join('\n');
     } else {
       const name = tier.names[s.cluster] ?? `cluster ${s.cluster + 1}`;
-      const id = tier.id === 'truth' ? '' : ` (cluster ${s.cluster + 1})`;
+      const id = tier.id === 'truth' || tier.id.startsWith('annotation-') ? '' : ` (cluster ${s.cluster + 1})`;
       this.tooltip.textContent =
         `${tier.title} #${i + 1}: ${name}${id}\n` +
         `frames ${s.start}–${s.end - 1} (${s.end - s.start} fr)\n` +
