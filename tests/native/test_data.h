@@ -28,14 +28,13 @@ inline std::string benchManifest() { return MOTIONSEG_BENCH_MANIFEST; }
 }  // namespace motionseg::test
 
 // With MOTIONSEG_DATA_REQUIRED=1 (CI) a missing data folder fails the test instead.
-#define MOTIONSEG_REQUIRE_DATA()                                                                   \
-  do {                                                                                             \
-    if (!::motionseg::test::haveSharedData()) {                                                    \
-      const char* required = std::getenv("MOTIONSEG_DATA_REQUIRED");                               \
-      if (required && std::string(required) == "1")                                                \
-        FAIL() << "MOTIONSEG_DATA_REQUIRED=1 but ../shared/data is not at "                        \
-               << ::motionseg::test::sharedDataDir();                                              \
-      GTEST_SKIP() << "needs ../shared/data (not found at " << ::motionseg::test::sharedDataDir()  \
-                   << "); set MOTIONSEG_DATA";                                                     \
-    }                                                                                              \
+#define MOTIONSEG_REQUIRE_DATA()                                                                                   \
+  do {                                                                                                             \
+    if (!::motionseg::test::haveSharedData()) {                                                                    \
+      const char* required = std::getenv("MOTIONSEG_DATA_REQUIRED");                                               \
+      if (required && std::string(required) == "1")                                                                \
+        FAIL() << "MOTIONSEG_DATA_REQUIRED=1 but ../shared/data is not at " << ::motionseg::test::sharedDataDir(); \
+      GTEST_SKIP() << "needs ../shared/data (not found at " << ::motionseg::test::sharedDataDir()                  \
+                   << "); set MOTIONSEG_DATA";                                                                     \
+    }                                                                                                              \
   } while (0)

@@ -192,7 +192,8 @@ void appendCrossFaded(Motion& joined, const Motion& cut, int from, int to, int o
       if (flip) r.coeffs() = -r.coeffs();
       turn[j] = r;
       const double half = std::atan2(r.vec().norm(), r.w());  // half the angle, in [0, pi]
-      const Eigen::Vector3d axis = r.vec().norm() > 1e-12 ? Eigen::Vector3d(r.vec().normalized()) : Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d axis =
+          r.vec().norm() > 1e-12 ? Eigen::Vector3d(r.vec().normalized()) : Eigen::Vector3d::UnitX();
       Eigen::Quaterniond part;
       part.w() = std::cos(w * half);
       part.vec() = std::sin(w * half) * axis;
@@ -367,10 +368,9 @@ Sequence joinCuts(const nlohmann::json& join, std::uint32_t seed, const fs::path
           path.string(), 0,
           "has " + std::to_string(cut.frameCount) + " frames, the cuts CSV says " + std::to_string(info->second.end));
     const int from = info->second.start - 1, to = info->second.end;
-    const double overlap =
-        seams == "crossfade"
-            ? kCrossFadeSeconds[0] + (kCrossFadeSeconds[1] - kCrossFadeSeconds[0]) * random.next()
-            : 0.0;
+    const double overlap = seams == "crossfade"
+                               ? kCrossFadeSeconds[0] + (kCrossFadeSeconds[1] - kCrossFadeSeconds[0]) * random.next()
+                               : 0.0;
     joiner.append(cut, from, to, {{from, to, info->second.label, -1, -1}}, path.string(), overlap);
   }
   return std::move(joiner).finish(/*blendSeams=*/false);

@@ -268,7 +268,8 @@ TEST(CliScore, ExplainsBadInput) {
   std::ofstream(shortCsv) << "1,100,a\n101,2000,b\n";
   Output o = run("score '" + shortCsv + "' --labels '" + csv + "'");
   EXPECT_EQ(o.exit, 2);
-  EXPECT_EQ(o.err.rfind(csv + ":0: the labels cover frames 1..2400 but " + shortCsv + " has 2000 frames", 0), 0u)
+  // The line of the labels' last row, the one that ends past the motion.
+  EXPECT_EQ(o.err.rfind(csv + ":9: the labels cover frames 1..2400 but " + shortCsv + " has 2000 frames", 0), 0u)
       << o.err;
   const std::string gapCsv = (scratch() / "score-gap.csv").string();
   std::ofstream(gapCsv) << "1,100,a\n201,2400,b\n";
@@ -476,7 +477,8 @@ TEST(CliBench, JoinsHdm05CutsCrossFadedOrAsTheyAre) {
          {"join", join({"hdm05_cuts_jointlearning/HDM_bd_squat1Reps_001_120.amc",
                         "hdm05_cuts_jointlearning/HDM_bk_squat1Reps_013_120.amc"},
                        "hard")}},
-        {{"name", "bad_seams"}, {"join", join(two, "blend")}}}}}.dump();
+        {{"name", "bad_seams"},
+         {"join", join(two, "blend")}}}}}.dump();
   Output o = run("bench --manifest '" + (dir / "manifest.json").string() + "' --data '" + test::sharedDataDir() +
                  "' --out '" + (dir / "out").string() + "' --export '" + (dir / "export").string() + "' --quick");
   ASSERT_EQ(o.exit, 0) << o.err;
@@ -594,6 +596,28 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
   }
   EXPECT_GT(smooth, 400);
   EXPECT_GT(hard, 100);
+}
+
+// A forced k is a promise (issue 27): every sequence of the bench, forced to 6 clusters, gets
+// 6, whatever its own count; ACA stops before an iteration that would empty a cluster, and no
+// cluster is absorbed away.
+TEST(CliBench, AForcedCountIsKeptOnEverySequence) {
+  MOTIONSEG_REQUIRE_DATA();
+  const fs::path dir = scratch() / "forced_k";
+  fs::create_directories(dir);
+  nlohmann::json manifest = nlohmann::json::parse(slurp(test::benchManifest()));
+  manifest["params"] = {{"clusters", 6}};
+  manifest["data"] = test::sharedDataDir();
+  std::ofstream(dir / "manifest.json") << manifest.dump();
+  Output o =
+      run("bench --manifest '" + (dir / "manifest.json").string() + "' --out '" + (dir / "out").string() + "' --quick");
+  ASSERT_EQ(o.exit, 0) << o.err;
+  const nlohmann::json results = nlohmann::json::parse(slurp(dir / "out" / "results.json"));
+  EXPECT_GE(results["sequences"].size(), 94u);  // every sequence of the manifest
+  for (const auto& sequence : results["sequences"]) {
+    ASSERT_TRUE(sequence.contains("final")) << sequence.dump();
+    EXPECT_EQ(sequence["final"]["k"], 6) << sequence["name"];
+  }
 }
 
 TEST(CliBench, JoinsWholeTakesWithTheirTruth) {

@@ -460,7 +460,7 @@ TEST(ClipsCommand, ExplainsBadArguments) {
   std::fclose(file);
   o = run("clips " + take + " --out '" + (scratch() / "x").string() + "' --labels '" + shortCsv.string() + "'");
   EXPECT_EQ(o.exit, 2);
-  EXPECT_NE(o.err.find("clips-short.csv:0: the labels cover frames 1..100 but"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("clips-short.csv:2: the labels cover frames 1..100 but"), std::string::npos) << o.err;
 }
 
 }  // namespace

@@ -37,8 +37,9 @@ std::vector<double> changeProfile(const Eigen::MatrixXd& features, int window, d
   const int n = int(features.cols());
   std::vector<double> profile(std::size_t(std::max(0, n)), 0.0);
   if (n < 4 || window < 2 || !(sigma > 0)) return profile;
-  // Every pair of columns a window pair holds lies within the band j - i < 2 * window:
-  // band[i * width + (j - i)] = k(x_i, x_j) for j in [i, i + width).
+  // Every pair of columns a window pair holds lies within the band j - i < 2 * window, and each
+  // block of pairs is a sum of row ranges: band[i * width + m] = sum of k(x_i, x_j) for j in
+  // [i, i + m], so that the profile costs O(window) a column, not O(window^2).
   const int width = 2 * window;
   std::vector<double> band(std::size_t(n) * std::size_t(width), 0.0);
   std::vector<double> squared(static_cast<std::size_t>(width));
@@ -47,28 +48,37 @@ std::vector<double> changeProfile(const Eigen::MatrixXd& features, int window, d
   for (int i = 0; i < n; ++i) {
     const int last = std::min(n, i + width);
     distances.squared(i, i, last, squared.data());
-    for (int j = i; j < last; ++j)
-      band[std::size_t(i) * width + std::size_t(j - i)] =
-          detail::fixedExpNormal(std::max(squared[std::size_t(j - i)] * scale, -708.0));
-  }
-  const auto kernel = [&](int i, int j) {
-    return i <= j ? band[std::size_t(i) * width + std::size_t(j - i)] : band[std::size_t(j) * width + std::size_t(i - j)];
-  };
-  const auto blockMean = [&](int a, int b, int c, int d) {
     double sum = 0;
-    for (int i = a; i < b; ++i)
-      for (int j = c; j < d; ++j) sum += kernel(i, j);
-    return sum / (double(b - a) * double(d - c));
+    for (int j = i; j < last; ++j) {
+      sum += detail::fixedExpNormal(std::max(squared[std::size_t(j - i)] * scale, -708.0));
+      band[std::size_t(i) * width + std::size_t(j - i)] = sum;
+    }
+  }
+  // sum of k(x_i, x_j) for j in [c, d), i <= c <= d <= i + width.
+  const auto rowRange = [&](int i, int c, int d) {
+    const double* row = &band[std::size_t(i) * width];
+    return d > c ? row[d - 1 - i] - (c > i ? row[c - 1 - i] : 0.0) : 0.0;
+  };
+  // The mean kernel value within [a, b) (both ends of every pair inside), and between [a, t) and [t, b).
+  const auto withinMean = [&](int a, int b) {
+    double sum = 0;
+    for (int i = a; i < b; ++i) sum += 2 * rowRange(i, i + 1, b) + rowRange(i, i, i + 1);
+    return sum / (double(b - a) * double(b - a));
+  };
+  const auto betweenMean = [&](int a, int t, int b) {
+    double sum = 0;
+    for (int i = a; i < t; ++i) sum += rowRange(i, t, b);
+    return sum / (double(t - a) * double(b - t));
   };
   auto nextPiece = pieceStarts.begin();
   int pieceStart = 0;
   for (int t = 1; t < n; ++t) {
     while (nextPiece != pieceStarts.end() && *nextPiece <= t) pieceStart = *nextPiece++;
-    if (pieceStart == t) continue;  // a new piece of recording: a splice, not a change of motion
     const int pieceEnd = nextPiece != pieceStarts.end() ? *nextPiece : n;
-    const int a = std::max(pieceStart, t - window), b = std::min(pieceEnd, t + window);
-    if (t - a < window || b - t < window) continue;
-    profile[std::size_t(t)] = std::max(0.0, blockMean(a, t, a, t) + blockMean(t, b, t, b) - 2 * blockMean(a, t, t, b));
+    const int a = t - window, b = t + window;
+    // Both windows whole and inside one piece of recording: a splice is not a change of motion.
+    if (a < pieceStart || b > pieceEnd) continue;
+    profile[std::size_t(t)] = std::max(0.0, withinMean(a, t) + withinMean(t, b) - 2 * betweenMean(a, t, b));
   }
   return profile;
 }

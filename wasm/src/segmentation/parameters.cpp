@@ -116,8 +116,9 @@ const std::vector<ParameterInfo>& parameterInfo() {
        "Scales the frame feature's velocity groups against its centre distances (balanced: each group at unit spread).",
        -kHuge, 1e6, false, false, 0.1, false, kNone, nullptr, &P::velocityWeight},
       {"clusters", "Clusters", "0 = found by CFSFDP; a number forces k.",
-       "0 lets CFSFDP choose k where the sorted weights fall furthest; a number forces k clusters.", 0, 100, false,
-       true, 1, true, kNone, &P::clusters, nullptr},
+       "0 lets CFSFDP choose k where the sorted weights fall furthest; a number forces k clusters: nothing merges "
+       "them, none is absorbed away, and ACA stops before an iteration that would empty one.",
+       0, 100, false, true, 1, true, kNone, &P::clusters, nullptr},
   };
   return table;
 }
@@ -126,7 +127,8 @@ const std::vector<AdditionInfo>& additionInfo() {
   static const std::vector<AdditionInfo> table = {
       {"context", "CFSFDP on the behaviour context (±1 s, ±0.5 s for short actions)", &Additions::context},
       {"k-checks", "Checks on k (largest weight gap, splits)", &Additions::countChecks},
-      {"merges", "Mirror-image clusters that take turns, or that follow in a fixed order, merged", &Additions::mergeTurns},
+      {"merges", "Mirror-image clusters that take turns, or that follow in a fixed order, merged",
+       &Additions::mergeTurns},
       {"windows", "Takes over 80 s in linked windows", &Additions::windows},
       {"min-behaviour", "Behaviours under 1.5 s absorbed (not for short actions)", &Additions::minBehaviour},
       {"refinement", "Cuts refined after ACA", &Additions::refinement},

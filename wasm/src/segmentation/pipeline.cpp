@@ -11,8 +11,8 @@
 #include "motionseg/error.h"
 #include "motionseg/model/key_joints.h"
 #include "motionseg/segmentation/aca.h"
-#include "motionseg/segmentation/change.h"
 #include "motionseg/segmentation/cfsfdp.h"
+#include "motionseg/segmentation/change.h"
 #include "motionseg/segmentation/dtak.h"
 #include "motionseg/segmentation/features.h"
 #include "motionseg/segmentation/reduction.h"
@@ -259,15 +259,14 @@ void chooseTimeScale(const Eigen::MatrixXd& features, double fps, const Segmenta
   if (!params.additions.timeScale) return;
   const TimingReduction blocks = reduceTiming(features, fps, {params.downsample, 0.0, 1}, p.raw.splices);
   const double sigma = medianFrameDistance(blocks.features);
-  result.calmChange =
-      profileQuantile(blockChange(blocks, p.raw.splices, fps, kContextSeconds, sigma), kCalmQuantile);
+  result.calmChange = profileQuantile(blockChange(blocks, p.raw.splices, fps, kContextSeconds, sigma), kCalmQuantile);
   if (!(result.calmChange > kShortActionChange)) return;
   p.timeScale = kShortScale;
   const std::vector<double> change = blockChange(blocks, p.raw.splices, fps, kCutChangeSeconds, sigma);
   // Every reduced frame begins where a block does.
   for (int start : p.red.start)
-    p.cutChange.push_back(change[std::size_t(
-        std::lower_bound(blocks.start.begin(), blocks.start.end(), start) - blocks.start.begin())]);
+    p.cutChange.push_back(
+        change[std::size_t(std::lower_bound(blocks.start.begin(), blocks.start.end(), start) - blocks.start.begin())]);
 }
 
 // Stages 1-3: key joints, features of every original frame, splices, timing reduction, and the
@@ -300,9 +299,9 @@ Prepared prepare(const Motion& motion, const SegmentationParams& params, Segment
   result.reducedStart = p.red.start;
   result.reducedWeight = p.red.weight;
   const bool context = params.additions.context;
-  p.context = normaliseRows(
-      context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds * p.timeScale))
-              : p.red.features);
+  p.context =
+      normaliseRows(context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds * p.timeScale))
+                            : p.red.features);
   result.spaceRows = context ? contextRowNames() : featureRowNames();
   result.space.resize(std::size_t(p.context.rows()) * std::size_t(p.context.cols()));
   for (Eigen::Index row = 0; row < p.context.rows(); ++row)
@@ -413,15 +412,16 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
   const Additions& additions = params.additions;
   const double rate = fps;
   const double minBehaviour = additions.minBehaviour && p.timeScale == 1 ? kMinBehaviourSeconds * rate : 0.0;
-  absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
+  // A forced k is the user's count of behaviours: no cluster is absorbed away.
+  const bool keepEveryCluster = params.clusters > 0;
+  absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices, keepEveryCluster);
   if (additions.refinement) {
     refineCuts(refinementContext(p.raw, p.red, fps, additions, p.timeScale), p.red.weight, p.red.start,
                kRefineReachSeconds * p.timeScale * rate, behaviours, &evidence, p.reducedSplices);
-    absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices);
+    absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices, keepEveryCluster);
   }
   if (!p.cutChange.empty())
-    placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence,
-                      p.reducedSplices);
+    placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence, p.reducedSplices);
   // A forced k is the user's count of behaviours: kept as given.
   if (additions.mergeTurns && params.clusters == 0)
     mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
@@ -500,6 +500,7 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   options.maxIterations = params.maxIterations;
   options.boundaries = p.reducedSplices;
   options.centreFrames = exact ? 0 : kCentreFrames;
+  options.keepEveryCluster = params.clusters > 0;
   const AcaResult aca =
       alignedClusterAnalysis(kernel, p.red.weight, initial, options, [&](double f) { report("aca", 0.05 + 0.95 * f); });
   result.energy = aca.energy;

@@ -105,7 +105,7 @@ void placeCutsAtChange(const std::vector<double>& change, const std::vector<int>
 }
 
 void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights, double minWeight,
-                           std::vector<Segment>& segments, const std::vector<int>& fixedCuts) {
+                           std::vector<Segment>& segments, const std::vector<int>& fixedCuts, bool keepEveryCluster) {
   const int n = int(context.cols());
   if (int(weights.size()) != n) throw std::invalid_argument("absorbShortBehaviours: one weight per reduced frame");
   const auto pieceEnd = [&](int r) {
@@ -118,7 +118,11 @@ void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<dou
     for (int i = 0; i < int(segments.size()); ++i) {
       const Segment& s = segments[i];
       const double w = segmentWeight(s, weights);
-      if (w < shortestWeight && !(pieceEnd(s.start) && pieceEnd(s.end))) {
+      const bool lastOfItsCluster =
+          keepEveryCluster && std::none_of(segments.begin(), segments.end(), [&](const Segment& other) {
+            return &other != &s && other.cluster == s.cluster;
+          });
+      if (w < shortestWeight && !(pieceEnd(s.start) && pieceEnd(s.end)) && !lastOfItsCluster) {
         shortestWeight = w;
         shortest = i;
       }

@@ -44,6 +44,9 @@ struct AcaOptions {
   // iteration costs O(n * centreFrames * nmax) instead of O(n^2 * nmax), and the energy is
   // each segment's dist^2 to its cluster's sample mean.
   int centreFrames = 0;
+  // A forced k: an iteration that would leave a cluster with no segment is not taken, and the
+  // descent stops there (the user's count of behaviours is kept, as far as the start has it).
+  bool keepEveryCluster = false;
 };
 
 struct AcaResult {

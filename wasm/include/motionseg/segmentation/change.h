@@ -22,10 +22,10 @@ namespace motionseg {
 double medianFrameDistance(const Eigen::MatrixXd& features);
 
 // profile[t] = squared MMD between columns [t - window, t) and [t, t + window) of features
-// (d x n, biased estimate, in [0, 2]) on the Gaussian kernel exp(-|x - y|^2 / (2 sigma^2)), each
-// window clipped to the piece of recording t is in (pieceStarts: increasing columns where a new
-// piece begins, as at a splice); 0 where either side holds fewer than two columns and at a
-// piece's first column. O(n * window * (window + d)) time, O(n * window) memory.
+// (d x n, biased estimate, in [0, 2]) on the Gaussian kernel exp(-|x - y|^2 / (2 sigma^2)),
+// where both windows are whole and inside one piece of recording (pieceStarts: increasing columns
+// where a new piece begins, as at a splice); 0 elsewhere (near the ends and the splices: a
+// clipped window is a poorer estimate). O(n * window * d) time, O(n * window) memory.
 std::vector<double> changeProfile(const Eigen::MatrixXd& features, int window, double sigma,
                                   const std::vector<int>& pieceStarts = {});
 

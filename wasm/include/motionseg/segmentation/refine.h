@@ -75,10 +75,12 @@ void placeCutsAtChange(const std::vector<double>& change, const std::vector<int>
 // behaviour turns into another (a turn before a walk ends, sitting down), and no behaviour a
 // user wants as a clip is that short; a whole spliced piece is a behaviour however short.
 // segments: a partition of the reduced frames, neighbours of different clusters. Cluster ids
-// are unchanged (a cluster may empty). Deterministic: ties go to the earlier segment and, for
-// the neighbour, to the earlier one.
+// are unchanged (a cluster may empty, unless keepEveryCluster: then a cluster's last segment
+// stays, as a forced k is the user's count of behaviours). Deterministic: ties go to the earlier
+// segment and, for the neighbour, to the earlier one.
 void absorbShortBehaviours(const Eigen::MatrixXd& context, const std::vector<double>& weights, double minWeight,
-                           std::vector<Segment>& segments, const std::vector<int>& fixedCuts = {});
+                           std::vector<Segment>& segments, const std::vector<int>& fixedCuts = {},
+                           bool keepEveryCluster = false);
 
 // Two clusters that follow each other in a fixed order are phases of one behaviour: when every
 // segment of cluster a (at least minRepeats of them) is followed within its piece of recording
