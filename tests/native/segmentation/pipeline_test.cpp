@@ -482,6 +482,32 @@ TEST(Pipeline, SynthSampleSegmentsForEverySeed) {
   EXPECT_GE(sum / 12, 0.77);  // 0.785 today
 }
 
+// The take's time scale (pipeline.h Additions::timeScale): the sample's behaviours of seconds
+// keep the +-1 s windows; the same eight behaviours squeezed into 10 s (about 1.2 s each) are
+// short actions: half the windows, and behaviours under 1.5 s stay.
+TEST(Pipeline, TheTimeScaleFollowsTheTakesBehaviours) {
+  SynthOptions options;
+  const SynthSample calm = synthesize(options);
+  const SegmentationResult r = segmentMotion(calm.motion, {});
+  EXPECT_EQ(r.timeScale, 1.0);
+  EXPECT_GT(r.calmChange, 0.0);
+  EXPECT_LT(r.calmChange, 0.1);
+  options.frames = 1200;
+  const SynthSample busy = synthesize(options);
+  const SegmentationResult s = segmentMotion(busy.motion, {});
+  EXPECT_EQ(s.timeScale, 0.5);
+  EXPECT_GT(s.calmChange, 0.1);
+  EXPECT_TRUE(std::any_of(s.segments.begin(), s.segments.end(),
+                          [&](const Segment& b) { return b.end - b.start < 1.5 * busy.motion.fps; }));
+  SegmentationParams without;
+  without.additions.timeScale = false;
+  const SegmentationResult t = segmentMotion(busy.motion, without);
+  EXPECT_EQ(t.timeScale, 1.0);
+  EXPECT_EQ(t.calmChange, 0.0);
+  EXPECT_TRUE(std::none_of(t.segments.begin(), t.segments.end(),
+                           [&](const Segment& b) { return b.end - b.start < 1.5 * busy.motion.fps; }));
+}
+
 TEST(Pipeline, LongTakesAreSegmentedInLinkedWindows) {
   // 100 s takes with each of 8 behaviours repeated. Segmented whole, these found 16, 7 and 5
   // clusters and scored 0.686, 0.670 and 0.649; in linked windows 8, 8 and 10, and 0.76-0.82.

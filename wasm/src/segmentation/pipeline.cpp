@@ -405,8 +405,8 @@ void traceInResultIds(const AcaResult& aca, const TimingReduction& red, int fram
 }
 
 // Stage 6, after ACA: behaviours under the shortest absorbed, the cuts refined (then the
-// shortest again: a moved cut may leave one shorter), phases in a fixed order merged, and what
-// decided each cut.
+// shortest again: a moved cut may leave one shorter; for short actions each cut then placed at
+// the largest change near it), phases in a fixed order merged, and what decided each cut.
 std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& params, double fps,
                                std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence) {
   const Additions& additions = params.additions;
@@ -419,9 +419,10 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
     refineCuts(refinementContext(p.raw, p.red, fps, additions, p.timeScale), p.red.weight, p.red.start,
                kRefineReachSeconds * p.timeScale * rate, behaviours, &evidence, p.reducedSplices);
     absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices, keepEveryCluster);
+    if (!p.cutChange.empty())
+      placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence,
+                        p.reducedSplices);
   }
-  if (!p.cutChange.empty())
-    placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence, p.reducedSplices);
   // A forced k is the user's count of behaviours: kept as given.
   if (additions.mergeTurns && params.clusters == 0)
     mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
