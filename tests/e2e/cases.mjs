@@ -1939,3 +1939,52 @@ cases.push({
     assert(await page.getByTestId('undo').isEnabled(), 'and its undo history');
   },
 });
+
+cases.push({
+  name: '#27: closing asks only when work is not kept: a newer session left stored is refused, and then closing after an edit asks',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    const asked = async (p) => {
+      const dialogs = [];
+      p.on('dialog', (d) => {
+        dialogs.push(d.type());
+        void d.accept();
+      });
+      await p.close({ runBeforeUnload: true });
+      await new Promise((r) => setTimeout(r, 500));
+      return dialogs.includes('beforeunload');
+    };
+    // Kept: an edit, saved a moment later; closing loses nothing and asks nothing.
+    await page.getByTestId('merge').first().click();
+    await page.waitForFunction(() => /^saved /.test(document.getElementById('session-state').textContent));
+    const context = page.context();
+    assert(!(await asked(page)), 'no question when the session is kept');
+    // A session of a newer studio in the storage: not restored, not overwritten, so not kept.
+    const next = await context.newPage();
+    await next.goto(baseUrl);
+    await waitSegmented(next, 'sample.bvh');
+    await next.evaluate(
+      () =>
+        new Promise((resolve, reject) => {
+          const open = indexedDB.open('motionseg-studio');
+          open.onsuccess = () => {
+            const tx = open.result.transaction('session', 'readwrite');
+            tx.objectStore('session').put({ version: 99, savedAt: 1, current: null, motions: [] }, 'current');
+            tx.oncomplete = () => resolve();
+            tx.onerror = () => reject(tx.error);
+          };
+        }),
+    );
+    await next.reload();
+    await waitSegmented(next, 'sample.bvh');
+    const error = (await next.locator('#error-list').textContent()).trim();
+    assert(
+      /^The saved session was not restored: a session of a newer studio \(format 99; this one reads 1\)/.test(error),
+      `refused: ${error}`,
+    );
+    await next.locator('#error-dismiss').click();
+    await next.getByTestId('merge').first().click();
+    await next.waitForTimeout(600);
+    assert(await asked(next), 'closing asks: the edit cannot be kept');
+  },
+});

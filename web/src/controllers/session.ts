@@ -64,6 +64,10 @@ export class SessionController {
   /** A session of a newer studio is stored: it is not overwritten (until cleared). */
   private blocked = false;
   private saving: Promise<void> = Promise.resolve();
+  /** A change not yet written (a save is scheduled or running). */
+  private pending = false;
+  /** The last change could be written (false: no storage, a failed save, or a newer session kept). */
+  private stored = true;
 
   constructor(
     private readonly studio: Studio,
@@ -78,10 +82,33 @@ export class SessionController {
       else if (state.motions !== previous.motions || state.currentId !== previous.currentId) this.schedule();
     });
     element('session-dismiss').addEventListener('click', () => this.showNotice(null));
+    // Work that is not kept is not lost without a question: closing asks while a change is not
+    // yet written, or when the session cannot be kept at all.
+    window.addEventListener('beforeunload', (e) => {
+      if (!this.unsaved()) return;
+      e.preventDefault();
+      e.returnValue = '';
+    });
+  }
+
+  /** Whether closing the page now would lose work: a change not written, and more than the untouched sample. */
+  unsaved(): boolean {
+    if (!this.pending && this.stored) return false;
+    const state = this.studio.store.state;
+    if (!state.motions.length) return false;
+    const session: SavedSession = {
+      version: SESSION_VERSION,
+      savedAt: 0,
+      current: null,
+      motions: state.motions.map((entry) => savedMotionOf(entry, '')),
+    };
+    return !isPristineSample(session, this.defaults());
   }
 
   private schedule(delay = SAVE_DELAY_MS): void {
+    if (this.blocked) this.stored = false;
     if (this.paused || this.blocked) return;
+    this.pending = true;
     clearTimeout(this.timer);
     this.timer = window.setTimeout(() => {
       this.saving = this.saving.then(() => this.save()).catch((e) => this.failed(e));
@@ -89,6 +116,8 @@ export class SessionController {
   }
 
   private failed(e: unknown): void {
+    this.pending = false;
+    this.stored = false;
     element('session-state').textContent = `not saved: ${errorMessage(e)}`;
   }
 
@@ -104,6 +133,7 @@ export class SessionController {
   /** Writes the session as it is now: new motions' files once, the rest every time; drops files no motion uses. */
   private async save(): Promise<void> {
     const db = await this.db;
+    if (!db) this.stored = false;
     if (!db || this.paused || this.blocked) return;
     const state: AppState = this.studio.store.state;
     const motions = state.motions.map((entry) => ({ entry, key: this.keyOf(entry.motion.id) }));
@@ -129,6 +159,8 @@ export class SessionController {
       for (const key of stored) files.delete(key);
       tx.objectStore('session').delete('current');
       await committed(tx);
+      this.pending = false;
+      this.stored = true;
       element('session-state').textContent = 'nothing to keep yet';
       return;
     }
@@ -142,6 +174,8 @@ export class SessionController {
     }
     tx.objectStore('session').put(session, 'current');
     await committed(tx);
+    this.pending = false;
+    this.stored = true;
     element('session-state').textContent = `saved ${new Date(session.savedAt).toLocaleTimeString()}`;
   }
 
@@ -153,6 +187,8 @@ export class SessionController {
   async restore(): Promise<boolean> {
     const db = await this.db;
     if (!db) {
+      this.stored = false;
+      this.paused = false;
       element('session-state').textContent = 'not kept: this browser gives the page no storage';
       return false;
     }
@@ -166,6 +202,8 @@ export class SessionController {
     if (problem) {
       if (value) {
         this.blocked = true; // kept as it is: a newer studio may read it
+        this.stored = false;
+        element('session-state').textContent = 'not kept: a newer studio’s session is stored (Clear session to start one)';
         this.studio.addError(`The saved session was not restored: ${problem}. Clear session starts a new one.`);
       } else this.paused = false;
       return false;
@@ -331,6 +369,7 @@ export class SessionController {
     this.showNotice(null);
     this.studio.showErrors([]);
     this.blocked = false;
+    this.stored = true;
     this.paused = false;
     element('session-state').textContent = 'cleared';
     await this.loading.loadSample();
