@@ -160,12 +160,14 @@ export class LoadingController {
         // Bytes, not text: clips in the take's own format are cut from them as they are.
         if (m.warning) this.studio.addError(m.warning);
         const data = await Promise.all(m.files.map(readBytes));
+        // The session keeps the bytes as read (a File may stand for a path, whose file can go),
+        // copied before the engine is handed them.
+        const sources = data.map((d) => new Blob([d as Uint8Array<ArrayBuffer>]));
         const motion = await client.loadMotion(m.files.map((f, i) => ({ name: f.name, data: data[i] })));
-        // The session keeps the bytes as read (a File may stand for a path, whose file can go).
         this.add(
           motion,
           m.files.map((f) => f.name),
-          data.map((d) => new Blob([d as Uint8Array<ArrayBuffer>])),
+          sources,
         );
         loaded.push(motion.id);
       } catch (e) {
