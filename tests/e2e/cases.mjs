@@ -853,6 +853,37 @@ cases.push(
     },
   },
   {
+    name: 'a take of short actions gets the short time scale, as Clusters says',
+    async run({ page, baseUrl }) {
+      await openSample(page, baseUrl);
+      const explain = page.locator('#param-clusters-explain');
+      assert(!(await explain.getAttribute('class')).includes('short-actions'), 'the sample is of behaviours of seconds');
+      // The sample's eight behaviours in 10 s, about 1.2 s each.
+      const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
+      const dir = mkdtempSync(join(tmpdir(), 'motionseg-short-'));
+      try {
+        const bvh = join(dir, 'short.bvh');
+        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'short.csv'), '--frames', '1200'], { encoding: 'utf8' });
+        assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
+        await page.getByTestId('file-input').setInputFiles(bvh);
+        await waitSegmented(page, 'short.bvh');
+        // The studio says what the CLI's segment says.
+        const segment = JSON.parse(spawnSync(cli, ['segment', bvh], { encoding: 'utf8' }).stdout);
+        const text = await explain.textContent();
+        assert(
+          (await explain.getAttribute('class')).includes('short-actions') &&
+            text.includes(`(${segment.time_scale.calm_change.toFixed(2)}, above 0.1)`) &&
+            text.includes('±0.5 s'),
+          `the short take's note: "${text}"`,
+        );
+      } finally {
+        rmSync(dir, { recursive: true, force: true });
+      }
+      await page.getByTestId('motion-select').selectOption({ index: 0 });
+      assert(!(await explain.getAttribute('class')).includes('short-actions'), 'back on the sample, the note goes');
+    },
+  },
+  {
     name: 'a 5-minute take is segmented in the browser at full resolution, its decision graph over every s-th frame',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

@@ -310,6 +310,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     fps,
     k: 2,
     segments,
+    time_scale: { seconds: 1, calm_change: 0.05 },
     splices: [],
     initial: { k: 2, windows: [0], segments: initial },
     aca: {

@@ -83,6 +83,12 @@ export interface SegmentationResult {
   segments: Segment[];
   /** Frames where the recording jumps from one pose to another (clips joined one after another): each is a cut. */
   splices: number[];
+  /**
+   * The take's time scale: the behaviour context's half-width in seconds (1, or 0.5 on a take of short
+   * actions), and what decided it: the change between the second before and the second after at the
+   * calmest quarter of the frames (squared MMD; above 0.1: short actions). pipeline.h SegmentationResult.
+   */
+  time_scale: { seconds: number; calm_change: number };
   /** windows: the first frame of each window the initial segmentation was made in; more than one on a long take, their clusters linked. */
   initial: { k: number; windows: number[]; segments: Segment[] };
   /** ACA's result, behaviours under 1.5 s absorbed, before the cut refinement (neither in the paper): the same segments, cuts unmoved. */

@@ -176,15 +176,27 @@ export class ParamsPanel {
     return defaultParams(this.table);
   }
 
-  /** Says under Clusters when the shown result was segmented in windows (a long take, pipeline.cpp kLongTakeSeconds). */
-  showWindows(shown: { windows: number; seconds: number } | null): void {
+  /**
+   * Says under Clusters how the shown result was made: in windows (a long take, pipeline.cpp
+   * kLongTakeSeconds), and at the time scale of short actions (pipeline.cpp kShortScale).
+   */
+  showTake(shown: { windows: number; seconds: number; timeScale: number; calmChange: number } | null): void {
     const explain = this.form.querySelector<HTMLElement>('#param-clusters-explain')!;
     const field = this.fields.find((f) => f.name === 'clusters')!;
     const windowed = shown !== null && shown.windows > 1;
-    explain.textContent = windowed
-      ? `${field.help} This ${Math.round(shown.seconds)} s take was segmented in ${shown.windows} windows, their clusters then linked; a number here says into how many.`
-      : field.help;
+    const short = shown !== null && shown.timeScale < 1;
+    const notes = [field.help];
+    if (windowed)
+      notes.push(
+        `This ${Math.round(shown.seconds)} s take was segmented in ${shown.windows} windows, their clusters then linked; a number here says into how many.`,
+      );
+    if (short)
+      notes.push(
+        `Short actions: even its calmest frames change within a second (${shown.calmChange.toFixed(2)}, above 0.1), so the behaviour context is ±${shown.timeScale} s and short behaviours are kept.`,
+      );
+    explain.textContent = notes.join(' ');
     explain.classList.toggle('long-take', windowed);
+    explain.classList.toggle('short-actions', short);
   }
 
   /** Busy state: the stage and fraction of the running job, or null when idle; Run needs a motion and no job. */

@@ -129,8 +129,15 @@ export class StudioView {
     renderMetrics($('metrics'), entry?.scores ?? null, entry?.truth?.name ?? null, Boolean(entry?.truth && entry.result));
     for (const id of ['export-json', 'export-csv', 'export-eaf', 'export-png', 'export-clips'])
       $<HTMLButtonElement>(id).disabled = !entry?.result;
-    params.showWindows(
-      entry?.result ? { windows: entry.result.initial.windows.length, seconds: entry.result.frames / entry.result.fps } : null,
+    params.showTake(
+      entry?.result
+        ? {
+            windows: entry.result.initial.windows.length,
+            seconds: entry.result.frames / entry.result.fps,
+            timeScale: entry.result.time_scale.seconds,
+            calmChange: entry.result.time_scale.calm_change,
+          }
+        : null,
     );
     $<HTMLButtonElement>('undo-edits').disabled = !entry?.edited;
     for (const id of ['split', 'snap-cuts']) $<HTMLButtonElement>(id).disabled = !entry?.result;
