@@ -9,12 +9,12 @@
 namespace motionseg {
 namespace {
 constexpr int kMedianFrames = 400;
-}
+}  // namespace
 
 double medianFrameDistance(const Eigen::MatrixXd& features) {
   const int n = int(features.cols());
   if (n < 2) return 1;
-  const int stride = std::max(1, n / kMedianFrames);
+  const int stride = (n + kMedianFrames - 1) / kMedianFrames;
   std::vector<int> columns;
   for (int j = 0; j < n; j += stride) columns.push_back(j);
   const int m = int(columns.size());
@@ -32,44 +32,74 @@ double medianFrameDistance(const Eigen::MatrixXd& features) {
   return median > 1e-12 ? median : 1.0;
 }
 
+namespace {
+
+// The Gaussian kernel between columns within `width` of each other, as running sums along each
+// row: row(i)[m] = sum of k(x_i, x_j) for j in [i, i + m], so that every block of pairs the
+// change statistic needs is a sum of row ranges, O(window) a column rather than O(window^2).
+// The per-row and per-column work is in functions of their own, never inlined: V8 optimises a
+// function after a few calls, which it cannot do inside one long call (as aca.cpp's
+// advanceTables).
+class KernelBand {
+ public:
+  KernelBand(const Eigen::MatrixXd& features, int width, double sigma)
+      : n_(int(features.cols())),
+        width_(width),
+        scale_(-1.0 / (2.0 * sigma * sigma)),
+        distances_(features),
+        sums_(std::size_t(n_) * std::size_t(width), 0.0),
+        squared_(static_cast<std::size_t>(width)) {
+    for (int i = 0; i < n_; ++i) fillRow(i);
+  }
+
+  // Squared MMD between [a, t) and [t, b), both within `width` columns of each other.
+  __attribute__((noinline)) double change(int a, int t, int b) const {
+    return std::max(0.0, withinMean(a, t) + withinMean(t, b) - 2 * betweenMean(a, t, b));
+  }
+
+ private:
+  __attribute__((noinline)) void fillRow(int i) {
+    const int last = std::min(n_, i + width_);
+    distances_.squared(i, i, last, squared_.data());
+    double* row = &sums_[std::size_t(i) * width_];
+    double sum = 0;
+    for (int j = i; j < last; ++j) {
+      sum += detail::fixedExpNormal(std::max(squared_[std::size_t(j - i)] * scale_, -708.0));
+      row[j - i] = sum;
+    }
+  }
+  // sum of k(x_i, x_j) for j in [c, d), i <= c <= d <= i + width.
+  double rowRange(int i, int c, int d) const {
+    const double* row = &sums_[std::size_t(i) * width_];
+    return d > c ? row[d - 1 - i] - (c > i ? row[c - 1 - i] : 0.0) : 0.0;
+  }
+  // The mean kernel value over the pairs within [a, b), and between [a, t) and [t, b).
+  double withinMean(int a, int b) const {
+    double sum = 0;
+    for (int i = a; i < b; ++i) sum += 2 * rowRange(i, i + 1, b) + rowRange(i, i, i + 1);
+    return sum / (double(b - a) * double(b - a));
+  }
+  double betweenMean(int a, int t, int b) const {
+    double sum = 0;
+    for (int i = a; i < t; ++i) sum += rowRange(i, t, b);
+    return sum / (double(t - a) * double(b - t));
+  }
+
+  int n_, width_;
+  double scale_;
+  FrameDistances distances_;
+  std::vector<double> sums_, squared_;
+};
+
+}  // namespace
+
 std::vector<double> changeProfile(const Eigen::MatrixXd& features, int window, double sigma,
                                   const std::vector<int>& pieceStarts) {
   const int n = int(features.cols());
   std::vector<double> profile(std::size_t(std::max(0, n)), 0.0);
   if (n < 4 || window < 2 || !(sigma > 0)) return profile;
-  // Every pair of columns a window pair holds lies within the band j - i < 2 * window, and each
-  // block of pairs is a sum of row ranges: band[i * width + m] = sum of k(x_i, x_j) for j in
-  // [i, i + m], so that the profile costs O(window) a column, not O(window^2).
-  const int width = 2 * window;
-  std::vector<double> band(std::size_t(n) * std::size_t(width), 0.0);
-  std::vector<double> squared(static_cast<std::size_t>(width));
-  const FrameDistances distances(features);
-  const double scale = -1.0 / (2.0 * sigma * sigma);
-  for (int i = 0; i < n; ++i) {
-    const int last = std::min(n, i + width);
-    distances.squared(i, i, last, squared.data());
-    double sum = 0;
-    for (int j = i; j < last; ++j) {
-      sum += detail::fixedExpNormal(std::max(squared[std::size_t(j - i)] * scale, -708.0));
-      band[std::size_t(i) * width + std::size_t(j - i)] = sum;
-    }
-  }
-  // sum of k(x_i, x_j) for j in [c, d), i <= c <= d <= i + width.
-  const auto rowRange = [&](int i, int c, int d) {
-    const double* row = &band[std::size_t(i) * width];
-    return d > c ? row[d - 1 - i] - (c > i ? row[c - 1 - i] : 0.0) : 0.0;
-  };
-  // The mean kernel value within [a, b) (both ends of every pair inside), and between [a, t) and [t, b).
-  const auto withinMean = [&](int a, int b) {
-    double sum = 0;
-    for (int i = a; i < b; ++i) sum += 2 * rowRange(i, i + 1, b) + rowRange(i, i, i + 1);
-    return sum / (double(b - a) * double(b - a));
-  };
-  const auto betweenMean = [&](int a, int t, int b) {
-    double sum = 0;
-    for (int i = a; i < t; ++i) sum += rowRange(i, t, b);
-    return sum / (double(t - a) * double(b - t));
-  };
+  // Every pair of columns a window pair holds lies within 2 * window of each other.
+  const KernelBand band(features, 2 * window, sigma);
   auto nextPiece = pieceStarts.begin();
   int pieceStart = 0;
   for (int t = 1; t < n; ++t) {
@@ -78,7 +108,7 @@ std::vector<double> changeProfile(const Eigen::MatrixXd& features, int window, d
     const int a = t - window, b = t + window;
     // Both windows whole and inside one piece of recording: a splice is not a change of motion.
     if (a < pieceStart || b > pieceEnd) continue;
-    profile[std::size_t(t)] = std::max(0.0, withinMean(a, t) + withinMean(t, b) - 2 * betweenMean(a, t, b));
+    profile[std::size_t(t)] = band.change(a, t, b);
   }
   return profile;
 }
