@@ -1985,9 +1985,14 @@ cases.push({
       await new Promise((r) => setTimeout(r, 500));
       return dialogs.includes('beforeunload');
     };
-    // Kept: an edit, saved a moment later; closing loses nothing and asks nothing.
+    // Kept: an edit, saved a moment later; closing loses nothing and asks nothing. The state line
+    // is cleared first, so that only the save of the edit can write "saved" into it again.
+    await page.evaluate(() => (document.getElementById('session-state').textContent = ''));
     await page.getByTestId('merge').first().click();
-    await page.waitForFunction(() => /^saved /.test(document.getElementById('session-state').textContent));
+    await page.waitForFunction(() => {
+      const state = document.getElementById('session-state');
+      return /^saved /.test(state.textContent) && state.dataset.pending === 'false';
+    });
     const context = page.context();
     assert(!(await asked(page)), 'no question when the session is kept');
     // A session of a newer studio in the storage: not restored, not overwritten, so not kept.

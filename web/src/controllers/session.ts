@@ -66,6 +66,8 @@ export class SessionController {
   private saving: Promise<void> = Promise.resolve();
   /** A change not yet written (a save is scheduled or running). */
   private pending = false;
+  /** Counts the changes scheduled, so that a save clears `pending` only when no later change came. */
+  private changes = 0;
   /** The last change could be written (false: no storage, a failed save, or a newer session kept). */
   private stored = true;
 
@@ -108,15 +110,22 @@ export class SessionController {
   private schedule(delay = SAVE_DELAY_MS): void {
     if (this.blocked) this.stored = false;
     if (this.paused || this.blocked) return;
-    this.pending = true;
+    this.setPending(true);
+    this.changes++;
     clearTimeout(this.timer);
     this.timer = window.setTimeout(() => {
       this.saving = this.saving.then(() => this.save()).catch((e) => this.failed(e));
     }, delay);
   }
 
+  /** pending, and on the state line for whoever watches it (the e2e cases). */
+  private setPending(pending: boolean): void {
+    this.pending = pending;
+    element('session-state').dataset.pending = String(pending);
+  }
+
   private failed(e: unknown): void {
-    this.pending = false;
+    this.setPending(false);
     this.stored = false;
     element('session-state').textContent = `not saved: ${errorMessage(e)}`;
   }
@@ -136,6 +145,7 @@ export class SessionController {
     if (!db) this.stored = false;
     if (!db || this.paused || this.blocked) return;
     const state: AppState = this.studio.store.state;
+    const changesSaved = this.changes;
     const motions = state.motions.map((entry) => ({ entry, key: this.keyOf(entry.motion.id) }));
     const session: SavedSession = {
       version: SESSION_VERSION,
@@ -159,7 +169,7 @@ export class SessionController {
       for (const key of stored) files.delete(key);
       tx.objectStore('session').delete('current');
       await committed(tx);
-      this.pending = false;
+      this.setPending(this.changes !== changesSaved);
       this.stored = true;
       element('session-state').textContent = 'nothing to keep yet';
       return;
@@ -174,7 +184,7 @@ export class SessionController {
     }
     tx.objectStore('session').put(session, 'current');
     await committed(tx);
-    this.pending = false;
+    this.setPending(this.changes !== changesSaved);
     this.stored = true;
     element('session-state').textContent = `saved ${new Date(session.savedAt).toLocaleTimeString()}`;
   }
