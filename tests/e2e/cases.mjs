@@ -642,26 +642,34 @@ export const cases = [
       await page.waitForSelector('[data-testid="status"][data-state="done"]');
       const k = Number(/(\d+) clusters?/.exec(await page.getByTestId('status').textContent())[1]);
       assert(k === 2, `forcing 2 clusters gives 2 clusters (got ${k})`);
-      // Cancel: the run may finish before the click lands on a fast machine; both end states are checked.
       await page.locator('#param-clusters').fill('0');
       await page.getByTestId('run').click();
-      await page
-        .getByTestId('cancel')
-        .click({ timeout: 2000 })
-        .catch(() => {});
-      await page.waitForSelector('[data-testid="status"]:is([data-state="done"], [data-state="cancelled"])');
-      const state = await page.getByTestId('status').getAttribute('data-state');
-      console.log(`    second run ended ${state === 'cancelled' ? 'cancelled' : 'before the cancel landed'}`);
-      assert((await rows(page)) >= 1, 'segments are still listed');
-      if (state === 'cancelled') {
-        assert(/Cancelled/.test(await page.getByTestId('status').textContent()), 'status says cancelled');
-        await page.getByTestId('run').click();
-        await page.waitForSelector('[data-testid="status"][data-state="done"]');
-      }
+      await page.waitForSelector('[data-testid="status"][data-state="done"]');
       assert(
         JSON.stringify(await rowRanges(page)) === JSON.stringify(before),
         'running the defaults again gives the first result (deterministic)',
       );
+      // Cancel, on a 90 s take whose run lasts seconds, so that the click lands while it runs: the
+      // run must end cancelled, and the take keep the result it had.
+      const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
+      const dir = mkdtempSync(join(tmpdir(), 'motionseg-cancel-'));
+      try {
+        const bvh = join(dir, 'long.bvh');
+        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'long.csv'), '--frames', '10800'], { encoding: 'utf8' });
+        assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
+        await page.getByTestId('file-input').setInputFiles(bvh);
+        await waitSegmented(page, 'long.bvh');
+      } finally {
+        rmSync(dir, { recursive: true, force: true });
+      }
+      const kept = await rowRanges(page);
+      await page.locator('#param-clusters').fill('3');
+      await page.getByTestId('run').click();
+      await page.getByTestId('cancel').click({ timeout: 5000 });
+      await page.waitForSelector('[data-testid="status"]:is([data-state="done"], [data-state="cancelled"])');
+      assert((await page.getByTestId('status').getAttribute('data-state')) === 'cancelled', 'the run ended cancelled');
+      assert(/Cancelled/.test(await page.getByTestId('status').textContent()), 'status says cancelled');
+      assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(kept), 'the take keeps the result it had');
     },
   },
 ];
@@ -1106,7 +1114,8 @@ cases.push(
       for (const cells of [final, initial]) {
         for (const c of cells.slice(0, 3)) assert(/^\d+(\.\d)? %$/.test(c) && Number.parseFloat(c) <= 100, `a percentage: ${c}`);
       }
-      assert(Number.parseFloat(final[0]) > 30, `accuracy on 86_01 should beat chance clearly (${final[0]})`);
+      // The CLI's 0.964 (docs/benchmarks.md), less a small margin: the studio runs the same core.
+      assert(Number.parseFloat(final[0]) >= 94, `accuracy on 86_01 as the benchmark has it (${final[0]})`);
       // At 1280x720 the final scores, Run and the status are in sight without scrolling the side column.
       const unhidden = await page.evaluate(() => {
         const side = document.querySelector('.side').getBoundingClientRect();

@@ -82,6 +82,12 @@ async function main() {
       if (message.type() === 'error') consoleErrors.push(message.text());
     });
     page.on('pageerror', (error) => consoleErrors.push(`uncaught: ${error.message}`));
+    // The Web Worker's own errors fail a case as the page's do.
+    page.on('worker', (worker) =>
+      worker.on('console', (message) => {
+        if (message.type() === 'error') consoleErrors.push(`worker: ${message.text()}`);
+      }),
+    );
     const started = Date.now();
     try {
       await testCase.run({ page, baseUrl, dataDir, artefacts, data: (rel) => join(dataDir, rel) });

@@ -76,6 +76,8 @@ class ProtocolClient implements MotionsegClient {
     worker.onmessage = (event) => this.receive(event.data);
     worker.onerror = (event) => {
       const error = new Error(`motionseg: worker failed: ${event.message ?? String(event.error ?? 'unknown error')}`);
+      // An uncaught exception in the worker is a bug, not bad input: it goes to the console too.
+      console.error(error.message);
       this.rejectAll(error);
     };
     // init goes first; later posts queue behind it in the worker (handled in order).
