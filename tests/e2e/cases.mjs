@@ -30,6 +30,29 @@ async function openSample(page, baseUrl) {
   await waitSegmented(page, 'sample.bvh');
 }
 
+/**
+ * A synthetic take of `frames` frames at 120 fps, NAME.bvh, made by the native CLI the build puts
+ * beside the tests (`motionseg synth`), opened in the studio and segmented there; returns the
+ * native CLI's own `segment` of it, to compare with.
+ */
+async function openSynthTake(page, name, frames, timeout) {
+  const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
+  const dir = mkdtempSync(join(tmpdir(), `motionseg-${name}-`));
+  try {
+    const bvh = join(dir, `${name}.bvh`);
+    const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, `${name}.csv`), '--frames', String(frames)], {
+      encoding: 'utf8',
+    });
+    assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
+    const native = JSON.parse(spawnSync(cli, ['segment', bvh], { encoding: 'utf8', maxBuffer: 1 << 26 }).stdout);
+    await page.getByTestId('file-input').setInputFiles(bvh);
+    await waitSegmented(page, `${name}.bvh`, timeout);
+    return native;
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
 async function rows(page) {
   return page.getByTestId('segment-row').count();
 }
@@ -651,17 +674,7 @@ export const cases = [
       );
       // Cancel, on a 90 s take whose run lasts seconds, so that the click lands while it runs: the
       // run must end cancelled, and the take keep the result it had.
-      const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
-      const dir = mkdtempSync(join(tmpdir(), 'motionseg-cancel-'));
-      try {
-        const bvh = join(dir, 'long.bvh');
-        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'long.csv'), '--frames', '10800'], { encoding: 'utf8' });
-        assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
-        await page.getByTestId('file-input').setInputFiles(bvh);
-        await waitSegmented(page, 'long.bvh');
-      } finally {
-        rmSync(dir, { recursive: true, force: true });
-      }
+      await openSynthTake(page, 'long', 10800);
       const kept = await rowRanges(page);
       await page.locator('#param-clusters').fill('3');
       await page.getByTestId('run').click();
@@ -821,18 +834,8 @@ cases.push(
       await openSample(page, baseUrl);
       const explain = page.locator('#param-clusters-explain');
       assert(!(await explain.getAttribute('class')).includes('long-take'), 'the 30 s sample gets no note');
-      // A 90 s synthetic take, made by the native CLI that the build puts beside the tests.
-      const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
-      const dir = mkdtempSync(join(tmpdir(), 'motionseg-long-'));
-      try {
-        const bvh = join(dir, 'long.bvh');
-        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'long.csv'), '--frames', '10800'], { encoding: 'utf8' });
-        assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
-        await page.getByTestId('file-input').setInputFiles(bvh);
-        await waitSegmented(page, 'long.bvh');
-      } finally {
-        rmSync(dir, { recursive: true, force: true });
-      }
+      // A 90 s synthetic take.
+      await openSynthTake(page, 'long', 10800);
       const text = await explain.textContent();
       assert(
         (await explain.getAttribute('class')).includes('long-take') && /90 s take was segmented in 2 windows/.test(text),
@@ -866,27 +869,15 @@ cases.push(
       await openSample(page, baseUrl);
       const explain = page.locator('#param-clusters-explain');
       assert(!(await explain.getAttribute('class')).includes('short-actions'), 'the sample is of behaviours of seconds');
-      // The sample's eight behaviours in 10 s, about 1.2 s each.
-      const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
-      const dir = mkdtempSync(join(tmpdir(), 'motionseg-short-'));
-      try {
-        const bvh = join(dir, 'short.bvh');
-        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'short.csv'), '--frames', '1200'], { encoding: 'utf8' });
-        assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
-        await page.getByTestId('file-input').setInputFiles(bvh);
-        await waitSegmented(page, 'short.bvh');
-        // The studio says what the CLI's segment says.
-        const segment = JSON.parse(spawnSync(cli, ['segment', bvh], { encoding: 'utf8' }).stdout);
-        const text = await explain.textContent();
-        assert(
-          (await explain.getAttribute('class')).includes('short-actions') &&
-            text.includes(`(${segment.time_scale.calm_change.toFixed(2)}, above 0.1)`) &&
-            text.includes('±0.5 s'),
-          `the short take's note: "${text}"`,
-        );
-      } finally {
-        rmSync(dir, { recursive: true, force: true });
-      }
+      // The sample's eight behaviours in 10 s, about 1.2 s each; the studio says what the CLI's segment says.
+      const native = await openSynthTake(page, 'short', 1200);
+      const text = await explain.textContent();
+      assert(
+        (await explain.getAttribute('class')).includes('short-actions') &&
+          text.includes(`(${native.time_scale.calm_change.toFixed(2)}, above 0.1)`) &&
+          text.includes('±0.5 s'),
+        `the short take's note: "${text}"`,
+      );
       await page.getByTestId('motion-select').selectOption({ index: 0 });
       assert(!(await explain.getAttribute('class')).includes('short-actions'), 'back on the sample, the note goes');
     },
@@ -896,19 +887,7 @@ cases.push(
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);
       // 36,000 frames at 120 fps: about 8,000 reduced frames, past the 6,000 that ACA takes exactly.
-      const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
-      const dir = mkdtempSync(join(tmpdir(), 'motionseg-five-'));
-      let native;
-      try {
-        const bvh = join(dir, 'five.bvh');
-        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, 'five.csv'), '--frames', '36000'], { encoding: 'utf8' });
-        assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
-        native = JSON.parse(spawnSync(cli, ['segment', bvh], { encoding: 'utf8', maxBuffer: 1 << 26 }).stdout);
-        await page.getByTestId('file-input').setInputFiles(bvh);
-        await waitSegmented(page, 'five.bvh', 300_000);
-      } finally {
-        rmSync(dir, { recursive: true, force: true });
-      }
+      const native = await openSynthTake(page, 'five', 36000, 300_000);
       // The same segments as the native CLI (the table numbers frames from 1 or 0 alike for all).
       const ranges = await rowRanges(page);
       assert(ranges.length === native.segments.length, `${ranges.length} rows, native has ${native.segments.length} segments`);

@@ -139,13 +139,9 @@ export class SessionController {
     return key;
   }
 
-  /** Writes the session as it is now: new motions' files once, the rest every time; drops files no motion uses. */
-  private async save(): Promise<void> {
-    const db = await this.db;
-    if (!db) this.stored = false;
-    if (!db || this.paused || this.blocked) return;
+  /** The session as it is now, each motion with its storage key; saved now. */
+  private sessionNow(): { motions: { entry: AppState['motions'][number]; key: string }[]; session: SavedSession } {
     const state: AppState = this.studio.store.state;
-    const changesSaved = this.changes;
     const motions = state.motions.map((entry) => ({ entry, key: this.keyOf(entry.motion.id) }));
     const session: SavedSession = {
       version: SESSION_VERSION,
@@ -153,6 +149,16 @@ export class SessionController {
       current: motions.find((m) => m.entry.motion.id === state.currentId)?.key ?? null,
       motions: motions.map(({ entry, key }) => savedMotionOf(entry, key)),
     };
+    return { motions, session };
+  }
+
+  /** Writes the session as it is now: new motions' files once, the rest every time; drops files no motion uses. */
+  private async save(): Promise<void> {
+    const db = await this.db;
+    if (!db) this.stored = false;
+    if (!db || this.paused || this.blocked) return;
+    const changesSaved = this.changes;
+    const { motions, session } = this.sessionNow();
     // The sample as the studio opens on it is no work to keep: nothing is stored for it.
     const pristine = isPristineSample(session, this.defaults());
     const tx = db.transaction(['session', 'files', 'results'], 'readwrite');
@@ -310,15 +316,8 @@ export class SessionController {
 
   /** The session as a project file (app/project.ts), downloaded. */
   async saveProject(): Promise<void> {
-    const state = this.studio.store.state;
-    if (!state.motions.length) return;
-    const motions = state.motions.map((entry) => ({ entry, key: this.keyOf(entry.motion.id) }));
-    const session: SavedSession = {
-      version: SESSION_VERSION,
-      savedAt: Date.now(),
-      current: motions.find((m) => m.entry.motion.id === state.currentId)?.key ?? null,
-      motions: motions.map(({ entry, key }) => savedMotionOf(entry, key)),
-    };
+    if (!this.studio.store.state.motions.length) return;
+    const { motions, session } = this.sessionNow();
     const bytes = new Map<string, Uint8Array[]>();
     for (const { entry, key } of motions)
       bytes.set(key, await Promise.all(entry.sources.map(async (b) => new Uint8Array(await b.arrayBuffer()))));
