@@ -13,7 +13,7 @@
 //   "join": {"asf", "cuts_csv": CSV or [CSV...], "cuts": [file...], "seams"?: "crossfade"|"hard"}:
 //           cuts of one actor played one after the other. "crossfade" (the default): each cut
 //           overlaps the end of the one before for 0.3-0.6 s (drawn per seam from the entry's
-//           "seed"), aligned to it in position and heading, the poses cross-faded (crossFade), so
+//           "seed"), aligned to it in position and heading, the poses cross-faded (appendCrossFaded), so
 //           that no frame jumps, as in a continuous capture; the true cut is the middle of the
 //           cross-fade and its transition range the cross-fade. "hard": each cut re-aligned to
 //           where the previous ended and played as it is, the pose jumping at the seam (a
@@ -168,8 +168,8 @@ class SeamRandom {
 // Frames [from, to) of cut cross-faded into the last `overlap` frames of joined and played on
 // from there: the cut's root turned and moved so that its first frame stands where, and faces
 // where, joined's first frame of the overlap does (as appendAligned); over the overlap every
-// joint's rotation slerped and its translation interpolated from the earlier motion to the
-// cut's, by a smoothstep weight, so that nothing jumps.
+// joint turned and its translation interpolated from the earlier motion to the cut's, by a
+// smoothstep weight, so that nothing jumps.
 void appendCrossFaded(Motion& joined, const Motion& cut, int from, int to, int overlap) {
   constexpr int kVerticalY = 1;
   Motion next = extractClip(cut, from, to, /*inPlace=*/false);

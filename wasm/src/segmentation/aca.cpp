@@ -576,14 +576,6 @@ bool sameSegmentation(const std::vector<Segment>& a, const std::vector<Segment>&
   return true;
 }
 
-// Clusters with at least one segment.
-int clusterCount(const std::vector<Segment>& segments) {
-  std::vector<int> ids;
-  for (const Segment& s : segments) ids.push_back(s.cluster);
-  std::sort(ids.begin(), ids.end());
-  return int(std::unique(ids.begin(), ids.end()) - ids.begin());
-}
-
 }  // namespace
 
 std::vector<Segment> centreSample(const std::vector<Segment>& segmentation, int frames) {
@@ -673,8 +665,9 @@ AcaResult alignedClusterAnalysis(const FrameKernel& kernel, const std::vector<do
   for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
     AcaStep step = dynamicProgramme(sweep, centres.members, centres.stats, options.nmin, options.nmax, boundaries,
                                     progress, iteration * span, span);
-    if (options.keepEveryCluster && clusterCount(step.segments) < clusterCount(current)) break;
     Centres nextCentres = centresOf(kernel, fw, step.segments, options.centreFrames);
+    // The clusters of a segmentation are its centres' (a sample keeps at least one member each).
+    if (options.keepEveryCluster && nextCentres.stats.ids.size() < centres.stats.ids.size()) break;
     const double nextEnergy = energyOf(sweep, step.segments, nextCentres);
     result.iterations = iteration + 1;
     // An iteration is kept only if it lowers J: the trace and the result never rise, even
