@@ -149,6 +149,12 @@ function drawAll() {
 
 const kJoinGroup = /^hdm05_((many_)?(tuning|test)|spliced)$/;
 const manifest = JSON.parse(readFileSync(manifestPath, 'utf8'));
+// --halves: which cuts are in which half, {tuning: [{path, actor, label}], test: [...]}.
+if (args.includes('--halves')) {
+  const halves = splitHalves(readCuts());
+  console.log(JSON.stringify(Object.fromEntries(kHalves.map((half, h) => [half, halves[h]]))));
+  process.exit(0);
+}
 const drawn = drawAll();
 const kept = manifest.sequences.filter((entry) => !kJoinGroup.test(entry.group ?? ''));
 if (args.includes('--check')) {

@@ -42,5 +42,6 @@ int commandClips(const Args& args);
 int commandScore(const Args& args);
 int commandBench(const Args& args);
 int commandBatch(const Args& args);
+int commandLibrary(const Args& args);
 
 }  // namespace motionseg::cli

@@ -6,12 +6,15 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "args.h"
 #include "motionseg/error.h"
 #include "motionseg/evaluation/metrics.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/library/library_file.h"
+#include "motionseg/report/report_library.h"
 #include "motionseg/report/report_motion.h"
 #include "motionseg/report/report_segmentation.h"
 #include "motionseg/segmentation/parameters.h"
@@ -61,14 +64,28 @@ SegmentedMotion loadAndSegment(const Args& args, const char* command, const std:
   return run;
 }
 
+namespace {
+
+const std::vector<std::string> kLibraryFlags = {"library", "csv"};
+
+std::optional<Library> libraryOfFlag(const Args& args) {
+  if (!args.has("library")) return std::nullopt;
+  const std::string path = args.get("library");
+  return libraryFromText(readFile(path), path);
+}
+
+}  // namespace
+
 int commandSegment(const Args& args) {
   if (args.has("help")) {
     std::string additions;
     for (const AdditionInfo& a : additionInfo()) additions += std::string(additions.empty() ? "" : ", ") + a.name;
     std::printf(
-        "usage: motionseg segment MOTION [--asf ASF] [--progress]\n%s\n"
+        "usage: motionseg segment MOTION [--asf ASF] [--progress] [--library LIB.json [--csv NAMES.csv]]\n%s\n"
         "prints {frames, fps, k, segments:[{start,end,cluster}], splices, initial, aca, cut_decisions,\n"
-        "        params, timings_ms}\n",
+        "        params, timings_ms, library?: {segments:[{start,end,behaviour,label,nearest,distance}]}}\n"
+        "--library names each segment with the nearest behaviour of a library (unknown when none is near);\n"
+        "--csv writes those names as a labels CSV\n",
         parameterUsage("         ", 96).c_str());
     for (const ParameterInfo& p : parameterInfo()) std::printf("  --%-16s %s\n", p.name, p.help);
     std::printf(
@@ -77,28 +94,50 @@ int commandSegment(const Args& args) {
         "method paper", "without", additions.c_str());
     return 0;
   }
-  SegmentedMotion run = loadAndSegment(args, "segment");
-  printJson(segmentationJson(run.result, run.parseMs));
+  // A bad library file should not cost a whole segmentation.
+  const std::optional<Library> library = libraryOfFlag(args);
+  SegmentedMotion run = loadAndSegment(args, "segment", kLibraryFlags);
+  nlohmann::json out = segmentationJson(run.result, run.parseMs);
+  if (library) {
+    const std::vector<NamedSegment> named = applyLibrary(*library, describeTake(run.motion), run.result.segments);
+    out["library"] = namedSegmentsJson(*library, named);
+    if (args.has("csv")) {
+      std::vector<TruthSegment> stretches = namedStretches(*library, named);
+      for (TruthSegment& s : stretches)
+        if (s.label.empty()) s.label = "unknown";
+      writeTextFile(args.get("csv"), writeLabelsCsv(stretches));
+    }
+  } else if (args.has("csv")) {
+    throw InputError("arguments", 0, "segment: --csv writes the library's names; give --library LIB.json");
+  }
+  printJson(out);
   return 0;
 }
 
 int commandEval(const Args& args) {
   if (args.has("help")) {
     std::puts(
-        "usage: motionseg eval MOTION [--asf ASF] --labels TRUTH.csv [segment options]\n"
+        "usage: motionseg eval MOTION [--asf ASF] --labels TRUTH.csv [--library LIB.json] [segment options]\n"
         "prints {accuracy, precision, recall, k, k_true, cuts, true_cuts, correct_cuts, ...,\n"
-        "        initial:{the same for the CFSFDP segmentation}}");
+        "        initial:{the same for the CFSFDP segmentation},\n"
+        "        names?: {accuracy, known_accuracy, unknown_accuracy, ...} (--library: its names against the labels)}");
     return 0;
   }
   motionArgument(args, "eval");
   const std::string labelsPath = args.require("labels");
   // The truth is read first: a bad CSV should not cost a whole segmentation.
   const std::vector<TruthSegment> truth = parseLabelsCsv(readFile(labelsPath), labelsPath);
-  SegmentedMotion run = loadAndSegment(args, "eval");
+  const std::optional<Library> library = libraryOfFlag(args);
+  SegmentedMotion run = loadAndSegment(args, "eval", kLibraryFlags);
   requireLabelsCoverMotion(truth, labelsPath, run.result.frames, args.positional[0]);
   const Scores final = evaluate(run.result.segments, truth, run.result.frames, run.result.fps);
   const Scores initial = evaluate(run.result.initialSegments, truth, run.result.frames, run.result.fps);
-  printJson(evaluationJson(final, initial));
+  nlohmann::json out = evaluationJson(final, initial);
+  if (library) {
+    const std::vector<NamedSegment> named = applyLibrary(*library, describeTake(run.motion), run.result.segments);
+    out["names"] = nameScoresJson(evaluateNames(namedStretches(*library, named), truth, libraryNames(*library)));
+  }
+  printJson(out);
   return 0;
 }
 

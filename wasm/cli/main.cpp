@@ -25,6 +25,8 @@ const char* kUsage =
     "  score RESULT.csv --labels TRUTH.csv [--fps 120]  eval's scores for a segmentation made elsewhere\n"
     "  batch PATH... [--manifest FILE] [--out RESULTS.jsonl] [-j N] [--labels-pattern P]\n"
     "                                                     segment (and score) many files, N at a time\n"
+    "  library build PATH... [--labels-pattern P] --out LIB.json | merge LIB... --out LIB.json | show LIB\n"
+    "                                                     one vocabulary of behaviours over many takes\n"
     "  bench [--manifest bench/manifest.json] [--data DIR] [--out DIR]\n";
 
 }  // namespace
@@ -35,7 +37,8 @@ int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(const Args&)>> commands = {
       {"info", commandInfo},       {"positions", commandPositions}, {"synth", commandSynth},
       {"segment", commandSegment}, {"eval", commandEval},           {"clips", commandClips},
-      {"score", commandScore},     {"bench", commandBench},         {"batch", commandBatch}};
+      {"score", commandScore},     {"bench", commandBench},         {"batch", commandBatch},
+      {"library", commandLibrary}};
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

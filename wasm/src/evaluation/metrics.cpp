@@ -189,4 +189,50 @@ double median(std::vector<double> values) {
   return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
+Scores evaluateTogether(const std::vector<std::vector<Segment>>& results,
+                        const std::vector<std::vector<TruthSegment>>& truths, const std::vector<int>& frames,
+                        double fps) {
+  if (results.size() != truths.size() || results.size() != frames.size() || results.empty())
+    throw std::invalid_argument("evaluateTogether: one result, truth and length per take");
+  std::vector<Segment> result;
+  std::vector<TruthSegment> truth;
+  int offset = 0;
+  for (std::size_t t = 0; t < results.size(); ++t) {
+    for (Segment s : results[t]) result.push_back({s.start + offset, s.end + offset, s.cluster});
+    for (TruthSegment s : truths[t]) {
+      s.start += offset;
+      s.end += offset;
+      // The end of a take is no cut: its last stretch's range is left open.
+      if (s.endCutLo >= 0) s.endCutLo += offset, s.endCutHi += offset;
+      truth.push_back(s);
+    }
+    offset += frames[t];
+  }
+  return evaluate(result, truth, offset, fps);
+}
+
+NameScores evaluateNames(const std::vector<TruthSegment>& named, const std::vector<TruthSegment>& truth,
+                         const std::vector<std::string>& known) {
+  NameScores scores;
+  double right = 0, knownRight = 0, unknownRight = 0;
+  std::size_t n = 0;
+  for (const TruthSegment& t : truth) {
+    const bool isKnown = std::find(known.begin(), known.end(), t.label) != known.end();
+    (isKnown ? scores.knownFrames : scores.unknownFrames) += t.end - t.start;
+    while (n < named.size() && named[n].end <= t.start) ++n;
+    for (std::size_t m = n; m < named.size() && named[m].start < t.end; ++m) {
+      const int shared = std::min(t.end, named[m].end) - std::max(t.start, named[m].start);
+      if (shared <= 0) continue;
+      if (isKnown && named[m].label == t.label) knownRight += shared;
+      if (!isKnown && named[m].label.empty()) unknownRight += shared;
+    }
+  }
+  right = knownRight + unknownRight;
+  const int labelled = scores.knownFrames + scores.unknownFrames;
+  scores.accuracy = labelled > 0 ? right / labelled : 1;
+  if (scores.knownFrames > 0) scores.knownAccuracy = knownRight / scores.knownFrames;
+  if (scores.unknownFrames > 0) scores.unknownAccuracy = unknownRight / scores.unknownFrames;
+  return scores;
+}
+
 }  // namespace motionseg

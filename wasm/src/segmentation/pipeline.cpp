@@ -15,6 +15,7 @@
 #include "motionseg/segmentation/change.h"
 #include "motionseg/segmentation/dtak.h"
 #include "motionseg/segmentation/features.h"
+#include "motionseg/segmentation/linking.h"
 #include "motionseg/segmentation/reduction.h"
 #include "motionseg/segmentation/refine.h"
 
@@ -34,14 +35,13 @@ constexpr double kSecondsPerCluster = 1.5;
 constexpr double kMaxHalfCycleSeconds = 3.0;
 constexpr double kMirrorRatio = 0.85;
 // Takes longer than kLongTakeSeconds get their initial segmentation window by window of about
-// kWindowSeconds, the windows' clusters then linked into one set when nearer than kLinkRatio
-// times their spread (linkWindows, cfsfdp.h): in a long take every repetition of a behaviour
-// brings a density peak of its own, and the weights show no gap at the true count. A take is
-// windowed when it holds two windows: under 80 s, two windows saw too little of each behaviour
-// (docs/pipeline.md).
+// kWindowSeconds, the windows' clusters then linked into one set as a behaviour library links
+// takes (linking.h linkParts, the threshold learnt from the windows' own clusters): in a long
+// take every repetition of a behaviour brings a density peak of its own, and the weights show
+// no gap at the true count. A take is windowed when it holds two windows: under 80 s, two
+// windows saw too little of each behaviour (docs/pipeline.md).
 constexpr double kLongTakeSeconds = 80.0;
 constexpr double kWindowSeconds = 40.0;
-constexpr double kLinkRatio = 2.5;
 // Kernel bandwidth: the mean distance of a frame to its nearest kBandwidthFraction of all
 // frames (as Zhou's ACA sets it), so it follows the data's own scale.
 constexpr double kBandwidthFraction = 0.02;
@@ -310,8 +310,45 @@ Prepared prepare(const Motion& motion, const SegmentationParams& params, Segment
   return p;
 }
 
-// A long take's initial segmentation, window by window, the windows' clusters then linked
-// (linkWindows, cfsfdp.h); empty when the windows cannot make a forced k.
+// A window's initial segmentation: its first point and its segments (local cluster ids).
+struct WindowSegmentation {
+  int offset = 0;
+  std::vector<Segment> segments;
+};
+
+// The windows' clusters linked into one set (linking.h linkParts), on the context with each row
+// at unit variance over the take (the units linking.h compares in); segments over every point.
+std::vector<Segment> linkWindowClusters(const std::vector<WindowSegmentation>& parts, const Prepared& p,
+                                        int targetClusters) {
+  Eigen::MatrixXd scaled = p.context;
+  for (Eigen::Index r = 0; r < scaled.rows(); ++r) {
+    const double mean = scaled.row(r).mean();
+    const double deviation = std::sqrt((scaled.row(r).array() - mean).square().mean());
+    if (deviation > 1e-12) scaled.row(r) /= deviation;
+  }
+  std::vector<Moments> moments;
+  std::vector<int> cluster, part;
+  std::vector<Segment> linked;
+  int base = 0;
+  for (int w = 0; w < int(parts.size()); ++w) {
+    int local = 0;
+    for (const Segment& s : parts[std::size_t(w)].segments) {
+      const Segment moved{s.start + parts[std::size_t(w)].offset, s.end + parts[std::size_t(w)].offset, 0};
+      moments.push_back(momentsOfColumns(scaled, p.red.weight, moved.start, moved.end));
+      cluster.push_back(base + s.cluster);
+      part.push_back(w);
+      linked.push_back(moved);
+      local = std::max(local, s.cluster + 1);
+    }
+    base += local;
+  }
+  const std::vector<int> ids = linkParts(moments, cluster, part, targetClusters);
+  for (std::size_t i = 0; i < linked.size(); ++i) linked[i].cluster = ids[i];
+  return mergeSameClusterRuns(linked);
+}
+
+// A long take's initial segmentation, window by window, the windows' clusters then linked;
+// empty when the windows cannot make a forced k.
 std::vector<Segment> windowedInitial(const Prepared& p, int windows, double rate, int frames,
                                      const SegmentationParams& params, std::vector<int>& windowStarts) {
   // Each window finds its own count; a forced k is how many behaviours their clusters are
@@ -326,7 +363,7 @@ std::vector<Segment> windowedInitial(const Prepared& p, int windows, double rate
     parts.push_back(
         {first, initialSegmentation(p.context, p.red.weight, p.reducedSplices, first, last, seconds, rate, automatic)});
   }
-  std::vector<Segment> linked = linkWindows(parts, p.context, p.red.weight, kLinkRatio, params.clusters);
+  std::vector<Segment> linked = linkWindowClusters(parts, p, params.clusters);
   // Windows with fewer clusters in all than a forced k cannot make it: the whole take's answer stays.
   if (params.clusters > 0 && distinctClusters(linked) != params.clusters) return {};
   windowStarts.clear();

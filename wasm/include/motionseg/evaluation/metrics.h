@@ -77,4 +77,25 @@ double median(std::vector<double> values);
 // how much each true cut was missed or hit, as boundary-error studies report it.
 Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth, int frames, double fps);
 
+// Several takes scored as one: their frames one after another, so that one cluster-to-label
+// mapping (accuracy) holds for all of them; a cluster id means the same behaviour in every take
+// (a library's, library.h). Use its accuracy: its cuts count the seams between takes as cuts.
+// results, truths and frames: one entry per take, each as evaluate() wants it.
+Scores evaluateTogether(const std::vector<std::vector<Segment>>& results,
+                        const std::vector<std::vector<TruthSegment>>& truths, const std::vector<int>& frames,
+                        double fps);
+
+// Names compared with the truth's labels directly, no matching: a library's result (library.h).
+// named: the result's stretches with their names ("" where the result says unknown); known: the
+// names the result could have given. A labelled frame is right when its name is its label, or
+// when it is unknown and its label is not among the known names.
+struct NameScores {
+  double accuracy = 0;         // right frames / labelled frames
+  double knownAccuracy = 1;    // the same over frames whose label is known (1 when none)
+  double unknownAccuracy = 1;  // over frames whose label is not known: unknown is right (1 when none)
+  int knownFrames = 0, unknownFrames = 0;
+};
+NameScores evaluateNames(const std::vector<TruthSegment>& named, const std::vector<TruthSegment>& truth,
+                         const std::vector<std::string>& known);
+
 }  // namespace motionseg

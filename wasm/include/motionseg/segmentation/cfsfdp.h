@@ -122,23 +122,4 @@ std::vector<Segment> mergeMirroredAlternations(const std::vector<Segment>& segme
                                                double maxRunWeight, double mirrorRatio,
                                                const std::vector<int>& pieceStarts = {});
 
-// Long takes: the initial segmentations of consecutive windows of one take, each with its own
-// cluster ids, made into one (see pipeline.cpp kLongTakeSeconds for why). Two clusters of
-// different windows are one behaviour when their mean points are nearer than linkRatio times
-// the mean of their two spreads (a cluster's spread: the weighted RMS distance of its points to
-// its mean). Pairs are taken nearest first, and two clusters of one window are never joined:
-// that window's own CFSFDP told them apart. Window w's segment [s, e) (its own points, 0-based)
-// becomes [s + offset, e + offset) of `points`; the windows must tile the points in order.
-// targetClusters > 0 (a forced k) replaces the ratio: pairs are linked nearest first until that
-// many groups are left, clusters of one window only once no other pair can be linked (fewer
-// clusters in all than the target: as many as there are). Returns segments over all points,
-// same-cluster neighbours joined, ids renumbered 0.. in order of first appearance.
-// Deterministic (ties: the earlier pair).
-struct WindowSegmentation {
-  int offset = 0;                 // first point of the window
-  std::vector<Segment> segments;  // a partition of the window's points, local cluster ids
-};
-std::vector<Segment> linkWindows(const std::vector<WindowSegmentation>& windows, const Eigen::MatrixXd& points,
-                                 const std::vector<double>& weights, double linkRatio, int targetClusters = 0);
-
 }  // namespace motionseg

@@ -96,7 +96,7 @@ struct SegmentationResult {
   std::vector<Segment> initialSegments;
   std::vector<int> initialWindows{0};  // first original frame of each window the initial
                                        // segmentation was made in: more than one on a long take,
-                                       // their clusters linked (cfsfdp.h linkWindows); the
+                                       // their clusters linked (linking.h linkParts); the
                                        // decision graph below is the whole take's either way
 
   std::vector<int> splices;  // original frames where the recording jumps (splices.h); empty

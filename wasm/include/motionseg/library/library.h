@@ -1,0 +1,123 @@
+// A behaviour library: one vocabulary of behaviours over many takes. Each behaviour is a model
+// of its segments that a new segment is compared with, so that segment ids (and names) mean the
+// same in every take.
+//
+// Conventions
+// - Frames: ORIGINAL frames of each take, 0-based, end exclusive (as in pipeline.h).
+// - A frame is described by its behaviour context (features.h contextFeatures over
+//   +-kLibraryContextSeconds: centre distances in heights, speeds in rad/s and heights/s, the
+//   trunk's uprightness), each row divided by the library's scale: the row's standard deviation
+//   over every frame the library was built from. The library's units are those scaled rows.
+// - A segment is summarised by the moments of its frames' scaled contexts, a behaviour by the
+//   pooled moments of its segments, and the two compared by linking.h momentsDistance: all from
+//   the moments alone, so libraries merge exactly without their frames.
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "motionseg/evaluation/labels.h"
+#include "motionseg/model/motion.h"
+#include "motionseg/segmentation/linking.h"
+#include "motionseg/segmentation/segments.h"
+
+namespace motionseg {
+
+// The context's half-width, in seconds: one gait cycle or clap, and still short enough that
+// the 0.5-3 s actions of HDM05 are not averaged with their neighbours (the take's short time
+// scale, pipeline.h).
+constexpr double kLibraryContextSeconds = 0.5;
+
+// The frames of one take as the library sees them: the context of every sampled original frame
+// (about 30 a second), in the context's own units (not yet scaled).
+struct TakeContext {
+  Eigen::MatrixXd context;  // kContextRows x sampled frames
+  std::vector<int> frames;  // the original frame of each column, ascending
+  int frameCount = 0;       // the take's frames
+  double fps = 0;
+};
+TakeContext describeTake(const Motion& motion);
+
+struct LibraryTake {
+  std::string name;  // as given when built (a file name)
+  int frames = 0;
+  double fps = 0;
+};
+
+struct LibrarySegment {
+  int take = 0;  // index into Library::takes
+  int start = 0, end = 0;
+  int behaviour = 0;  // index into Library::behaviours
+  Moments moments;
+};
+
+struct Behaviour {
+  std::string name;    // empty: not named yet
+  std::string colour;  // "#rrggbb"
+  Moments moments;     // pooled over its segments
+};
+
+struct Library {
+  static constexpr int kVersion = 1;
+  std::vector<double> scale;  // per context row: the divisor of that row
+  // A segment farther than this from every behaviour is unknown. Learnt when built: the
+  // distance that best tells a segment's distance to its own behaviour (left out of it) from
+  // its distance to the nearest other one (linking.h separatingThreshold).
+  double threshold = 0;
+  std::vector<LibraryTake> takes;
+  std::vector<LibrarySegment> segments;
+  std::vector<Behaviour> behaviours;
+};
+
+// A take to build from: its context, and its segments with take-local cluster ids (a
+// segmentation: segmentMotion's `segments`) or with one id per label (from labels).
+struct TakeSegments {
+  LibraryTake take;
+  TakeContext context;
+  std::vector<Segment> segments;
+  std::vector<std::string> names;  // per cluster id: its name; empty when unlabelled
+};
+
+// Takes segmented one by one (names empty): each take's clusters are its behaviours to begin
+// with; then, nearest first, two behaviours of different takes are merged while the distance
+// of each to the other is within the threshold learnt from the takes' own clusters, never two
+// that share a take (a take's own clusters are distinct behaviours by its segmentation).
+// Labelled takes (names given for every take): one behaviour per name, over every take.
+// Throws InputError("library", 0, ...) when there is nothing to build from.
+Library buildLibrary(const std::vector<TakeSegments>& takes);
+
+// The segments of labelled stretches: one cluster id per distinct label, in order of first
+// appearance across `truth`; names receives the label of each id. Unlabelled frames are left
+// out (the segments need not tile the take).
+std::vector<Segment> segmentsOfLabels(const std::vector<TruthSegment>& truth, std::vector<std::string>& names);
+
+// Two libraries as one: behaviours of the same name joined, the unnamed ones linked as
+// buildLibrary links takes' clusters (a behaviour of each library never with another of
+// its own); the scale is the pooled one and the threshold learnt again. Throws InputError
+// when their scales differ in length.
+Library mergeLibraries(const Library& a, const Library& b);
+
+// The scaled moments of frames [start, end) of a take.
+Moments momentsOf(const TakeContext& take, const std::vector<double>& scale, int start, int end);
+
+// Each segment of a take given the nearest behaviour, or none.
+struct NamedSegment {
+  int start = 0, end = 0;
+  int behaviour = -1;  // index into Library::behaviours; -1: unknown
+  int nearest = -1;    // the nearest behaviour, known or not (-1 when the library has none)
+  double distance = 0;  // to the nearest behaviour
+};
+// segments: a partition of the take (segmentMotion's); neighbours given the same behaviour are
+// joined (unknown ones are not: each stays the take's own behaviour).
+std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
+                                       const std::vector<Segment>& segments);
+
+// The named segments as a segmentation: cluster = behaviour, and each unknown segment a
+// cluster after the library's (one per take-local cluster it came from is not kept: one per
+// unknown segment).
+std::vector<Segment> namedAsSegments(const std::vector<NamedSegment>& named, int behaviours);
+
+// The name a behaviour shows: its own, else "behaviour N" (1-based); "unknown" for -1.
+std::string behaviourLabel(const Library& library, int behaviour);
+
+}  // namespace motionseg

@@ -1,0 +1,300 @@
+// The behaviour library (library.h): take contexts, moments, distances, the threshold, building,
+// merging and applying.
+#include "motionseg/library/library.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+#include <cstdlib>
+
+#include "motionseg/error.h"
+#include "motionseg/model/key_joints.h"
+#include "motionseg/segmentation/features.h"
+#include "motionseg/segmentation/linking.h"
+
+namespace motionseg {
+namespace {
+
+// Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for
+// contexts that are means over a second.
+constexpr double kSampleRate = 30.0;
+// The UI's palette (web/src/app/colors.ts PALETTE without its grey), then golden-angle hues.
+constexpr const char* kPalette[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7", "#56b4e9",
+                                    "#d55e00", "#f0e442", "#8c564b", "#9467bd", "#bcbd22",
+                                    "#17becf", "#ff9896", "#98df8a", "#c5b0d5", "#c49c94"};
+constexpr int kPaletteSize = int(sizeof(kPalette) / sizeof(kPalette[0]));
+
+std::string colourOf(int index) {
+  if (index < kPaletteSize) return kPalette[index];
+  // HSL(h, 65 %, 50 %) to RGB.
+  const double h = std::fmod(index * 137.508, 360.0) / 60.0, c = 0.65, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1));
+  double r = 0, g = 0, b = 0;
+  if (h < 1) r = c, g = x;
+  else if (h < 2) r = x, g = c;
+  else if (h < 3) g = c, b = x;
+  else if (h < 4) g = x, b = c;
+  else if (h < 5) r = x, b = c;
+  else r = c, b = x;
+  const double m = 0.5 - c / 2;
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", int(std::lround((r + m) * 255)), int(std::lround((g + m) * 255)),
+                int(std::lround((b + m) * 255)));
+  return text;
+}
+
+// Fills behaviours' moments and default colours from the segments' behaviour ids.
+void poolBehaviours(Library& library, const std::vector<std::string>& names) {
+  int count = 0;
+  for (const LibrarySegment& s : library.segments) count = std::max(count, s.behaviour + 1);
+  library.behaviours.assign(std::size_t(count), {});
+  for (int b = 0; b < count; ++b) {
+    library.behaviours[std::size_t(b)].colour = colourOf(b);
+    if (std::size_t(b) < names.size()) library.behaviours[std::size_t(b)].name = names[std::size_t(b)];
+  }
+  for (const LibrarySegment& s : library.segments) library.behaviours[std::size_t(s.behaviour)].moments.add(s.moments);
+}
+
+// Every segment compared with every behaviour but its own.
+std::vector<std::vector<int>> everyBehaviour(std::size_t segments, int behaviours) {
+  std::vector<int> all(static_cast<std::size_t>(behaviours));
+  std::iota(all.begin(), all.end(), 0);
+  return std::vector<std::vector<int>>(segments, all);
+}
+
+std::vector<double> libraryScale(const std::vector<TakeSegments>& takes) {
+  // Pooled over every sampled frame of every take.
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(kContextRows), squares = Eigen::VectorXd::Zero(kContextRows);
+  double count = 0;
+  for (const TakeSegments& t : takes) {
+    sum += t.context.context.rowwise().sum();
+    squares += t.context.context.array().square().matrix().rowwise().sum();
+    count += double(t.context.context.cols());
+  }
+  std::vector<double> scale(std::size_t(kContextRows), 1.0);
+  if (count < 2) return scale;
+  for (int r = 0; r < kContextRows; ++r) {
+    const double mean = sum(r) / count, variance = squares(r) / count - mean * mean;
+    if (variance > 1e-12) scale[std::size_t(r)] = std::sqrt(variance);
+  }
+  return scale;
+}
+
+}  // namespace
+
+TakeContext describeTake(const Motion& motion) {
+  FeatureOptions options;
+  options.splices = SpliceOptions{};
+  const RawFeatures raw = extractRawFeatures(motion, resolveKeyJoints(motion), options);
+  const KeyJoints keys = resolveKeyJoints(motion);
+  Eigen::MatrixXd context = contextFeatures(raw, motion.fps, kLibraryContextSeconds);
+  // Centre distances as fractions of their chain's length (the bones from the root to the key
+  // joint's tip, stretched out), not of the body's height: performers of other proportions
+  // then agree on a pose (an arm hanging straight is about 1 for everyone).
+  for (int k = 0; k < kKeyJointCount; ++k) {
+    double chain = motion.joints[std::size_t(keys.joint[std::size_t(k)])].tip.norm();
+    for (int j = keys.joint[std::size_t(k)]; j > 0; j = motion.joints[std::size_t(j)].parent)
+      chain += motion.joints[std::size_t(j)].offset.norm();
+    const double fraction = chain / raw.bodyHeight;
+    if (fraction > 0 && std::isfinite(fraction)) context.row(k) /= fraction;
+  }
+  TakeContext take;
+  take.frameCount = int(context.cols());
+  take.fps = motion.fps;
+  const int step = std::max(1, int(std::lround(motion.fps / kSampleRate)));
+  for (int f = 0; f < take.frameCount; f += step) take.frames.push_back(f);
+  take.context.resize(kContextRows, Eigen::Index(take.frames.size()));
+  for (std::size_t i = 0; i < take.frames.size(); ++i) take.context.col(Eigen::Index(i)) = context.col(take.frames[i]);
+  return take;
+}
+
+Moments momentsOf(const TakeContext& take, const std::vector<double>& scale, int start, int end) {
+  if (take.frames.empty()) return {};
+  const auto first = std::lower_bound(take.frames.begin(), take.frames.end(), start) - take.frames.begin();
+  const auto last = std::lower_bound(take.frames.begin(), take.frames.end(), end) - take.frames.begin();
+  // A segment shorter than the sampling step still has a frame: the one sampled at or before it.
+  Eigen::Index from = Eigen::Index(first), to = Eigen::Index(last);
+  if (to <= from) {
+    from = std::max<Eigen::Index>(0, std::min<Eigen::Index>(from, Eigen::Index(take.frames.size()) - 1));
+    to = from + 1;
+  }
+  const Eigen::ArrayXd divisor = Eigen::Map<const Eigen::VectorXd>(scale.data(), Eigen::Index(scale.size())).array();
+  const Eigen::MatrixXd scaled = (take.context.middleCols(from, to - from).array().colwise() / divisor).matrix();
+  return momentsOfColumns(scaled, {}, 0, int(to - from));
+}
+
+std::vector<Segment> segmentsOfLabels(const std::vector<TruthSegment>& truth, std::vector<std::string>& names) {
+  names.clear();
+  std::vector<Segment> out;
+  for (const TruthSegment& t : truth) {
+    auto it = std::find(names.begin(), names.end(), t.label);
+    if (it == names.end()) it = names.insert(names.end(), t.label);
+    out.push_back({t.start, t.end, int(it - names.begin())});
+  }
+  return out;
+}
+
+Library buildLibrary(const std::vector<TakeSegments>& takes) {
+  if (takes.empty()) throw InputError("library", 0, "no takes to build a library from");
+  const auto isLabelled = [](const TakeSegments& t) { return !t.names.empty(); };
+  const bool labelled = std::all_of(takes.begin(), takes.end(), isLabelled);
+  if (!labelled && std::any_of(takes.begin(), takes.end(), isLabelled))
+    throw InputError("library", 0, "some takes are labelled and some are not: give labels for all of them or none");
+  Library library;
+  library.scale = libraryScale(takes);
+  // Every take's segments, with the behaviour they begin in: a name's, or a take's cluster's.
+  std::vector<std::string> names;
+  std::vector<int> group, takeOf;
+  std::vector<Moments> moments;
+  int groups = 0;
+  for (std::size_t t = 0; t < takes.size(); ++t) {
+    const TakeSegments& take = takes[t];
+    library.takes.push_back(take.take);
+    std::map<int, int> groupOfCluster;
+    for (const Segment& s : take.segments) {
+      if (s.end <= s.start || s.start < 0 || s.end > take.context.frameCount) continue;
+      int g;
+      if (labelled) {
+        const std::string& name = take.names.at(std::size_t(s.cluster));
+        auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) it = names.insert(names.end(), name);
+        g = int(it - names.begin());
+      } else {
+        g = groupOfCluster.emplace(s.cluster, groups + int(groupOfCluster.size())).first->second;
+      }
+      group.push_back(g);
+      takeOf.push_back(int(t));
+      moments.push_back(momentsOf(take.context, library.scale, s.start, s.end));
+      library.segments.push_back({int(t), s.start, s.end, g, moments.back()});
+    }
+    groups += int(groupOfCluster.size());
+  }
+  if (library.segments.empty()) throw InputError("library", 0, "the takes have no segments to build a library from");
+  if (labelled) {
+    // A segment is compared with every other name.
+    library.threshold = separatingThreshold(moments, group, everyBehaviour(moments.size(), int(names.size())));
+  } else {
+    // Each take's clusters are distinct behaviours by its segmentation.
+    group = linkParts(moments, group, takeOf, 0, &library.threshold);
+    for (std::size_t s = 0; s < group.size(); ++s) library.segments[s].behaviour = group[s];
+  }
+  poolBehaviours(library, names);
+  return library;
+}
+
+Library mergeLibraries(const Library& a, const Library& b) {
+  if (a.scale.size() != b.scale.size() || a.scale.size() != std::size_t(kContextRows))
+    throw InputError("library", 0, "the libraries describe frames differently (another number of context rows)");
+  Library out;
+  // The pooled scale: each library's frames at its own scale, weighted by their count.
+  double countA = 0, countB = 0;
+  for (const LibrarySegment& s : a.segments) countA += s.moments.count;
+  for (const LibrarySegment& s : b.segments) countB += s.moments.count;
+  out.scale.resize(a.scale.size());
+  for (std::size_t r = 0; r < a.scale.size(); ++r) {
+    const double total = std::max(1.0, countA + countB);
+    out.scale[r] = std::sqrt((countA * a.scale[r] * a.scale[r] + countB * b.scale[r] * b.scale[r]) / total);
+  }
+  // Each segment's moments at the pooled scale.
+  std::vector<int> group, takeOf;
+  std::vector<Moments> moments;
+  std::vector<std::string> names;
+  auto addLibrary = [&](const Library& lib, int groupOffset, int takeOffset) {
+    const Eigen::ArrayXd ratio = Eigen::Map<const Eigen::VectorXd>(lib.scale.data(), Eigen::Index(lib.scale.size()))
+                                     .array() /
+                                 Eigen::Map<const Eigen::VectorXd>(out.scale.data(), Eigen::Index(out.scale.size())).array();
+    for (const LibraryTake& t : lib.takes) out.takes.push_back(t);
+    for (const LibrarySegment& s : lib.segments) {
+      LibrarySegment copy = s;
+      copy.take += takeOffset;
+      copy.moments.mean = (s.moments.mean.array() * ratio).matrix();
+      copy.moments.variance = (s.moments.variance.array() * ratio.square()).matrix();
+      const std::string& name = lib.behaviours[std::size_t(s.behaviour)].name;
+      int g = groupOffset + s.behaviour;
+      if (!name.empty()) {
+        auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) {
+          names.push_back(name);
+          it = names.end() - 1;
+        }
+        g = -1 - int(it - names.begin());  // named: joined by name below
+      }
+      group.push_back(g);
+      takeOf.push_back(groupOffset == 0 ? 0 : 1);  // which library: a library's behaviours are distinct
+      moments.push_back(copy.moments);
+      out.segments.push_back(std::move(copy));
+    }
+  };
+  addLibrary(a, 0, 0);
+  addLibrary(b, int(a.behaviours.size()), int(a.takes.size()));
+  // Named behaviours first (in order of their names), then the unnamed in order of appearance.
+  const int named = int(names.size());
+  std::map<int, int> renumber;
+  for (int& g : group) {
+    if (g < 0) {
+      g = -1 - g;
+    } else {
+      const auto [it, added] = renumber.emplace(g, named + int(renumber.size()));
+      g = it->second;
+    }
+  }
+  const int groups = named + int(renumber.size());
+  // The threshold from both libraries' own behaviours, as built; then the unnamed linked.
+  out.threshold = separatingThreshold(moments, group, everyBehaviour(moments.size(), groups));
+  // Named behaviours share a "take" of their own, so that no two names are joined; an unnamed
+  // behaviour of either library may join a name.
+  std::vector<int> linkTake = takeOf;
+  for (std::size_t s = 0; s < group.size(); ++s)
+    if (group[s] < named) linkTake[s] = 2;
+  std::vector<int> linked = linkClusters(moments, group, linkTake, out.threshold);
+  for (std::size_t s = 0; s < linked.size(); ++s) out.segments[s].behaviour = linked[s];
+  // linkClusters renumbers by first appearance; the names follow their first segment.
+  std::vector<std::string> linkedNames(static_cast<std::size_t>(groups));
+  for (std::size_t s = 0; s < group.size(); ++s)
+    if (group[s] < named) linkedNames[std::size_t(linked[s])] = names[std::size_t(group[s])];
+  poolBehaviours(out, linkedNames);
+  return out;
+}
+
+std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
+                                       const std::vector<Segment>& segments) {
+  std::vector<NamedSegment> out;
+  for (const Segment& s : segments) {
+    NamedSegment named{s.start, s.end, -1, -1, std::numeric_limits<double>::infinity()};
+    const Moments m = momentsOf(take, library.scale, s.start, s.end);
+    for (std::size_t b = 0; b < library.behaviours.size(); ++b) {
+      const double d = momentsDistance(m, library.behaviours[b].moments);
+      if (d < named.distance) named.distance = d, named.nearest = int(b);
+    }
+    named.behaviour = named.nearest >= 0 && named.distance <= library.threshold ? named.nearest : -1;
+    if (!out.empty() && named.behaviour >= 0 && out.back().behaviour == named.behaviour) {
+      // Joined: the distance of the two together.
+      NamedSegment& last = out.back();
+      Moments both = momentsOf(take, library.scale, last.start, last.end);
+      both.add(m);
+      last.end = named.end;
+      last.distance = momentsDistance(both, library.behaviours[std::size_t(named.behaviour)].moments);
+      continue;
+    }
+    out.push_back(named);
+  }
+  return out;
+}
+
+std::vector<Segment> namedAsSegments(const std::vector<NamedSegment>& named, int behaviours) {
+  std::vector<Segment> out;
+  for (const NamedSegment& n : named) out.push_back({n.start, n.end, n.behaviour >= 0 ? n.behaviour : behaviours});
+  return mergeSameClusterRuns(out);
+}
+
+std::string behaviourLabel(const Library& library, int behaviour) {
+  if (behaviour < 0 || std::size_t(behaviour) >= library.behaviours.size()) return "unknown";
+  const std::string& name = library.behaviours[std::size_t(behaviour)].name;
+  return name.empty() ? "behaviour " + std::to_string(behaviour + 1) : name;
+}
+
+}  // namespace motionseg
