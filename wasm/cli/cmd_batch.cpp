@@ -19,6 +19,8 @@
 // every file once, with about the same bytes each; `batch --summary FILE...`
 // prints the summary of their --out files together.
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cctype>
 #include <charconv>
 #include <chrono>
@@ -41,6 +43,8 @@
 #include "motionseg/evaluation/labels.h"
 #include "motionseg/evaluation/metrics.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/library/library_file.h"
+#include "motionseg/report/report_library.h"
 #include "motionseg/report/report_segmentation.h"
 #include "motionseg/segmentation/parameters.h"
 #include "segment_options.h"
@@ -53,8 +57,8 @@ namespace fs = std::filesystem;
 
 using Item = TakeFile;
 
-const std::vector<std::string> kBatchFlags = {"list", "manifest",       "out",  "jobs",   "shard",
-                                              "asf",  "labels-pattern", "data", "summary"};
+const std::vector<std::string> kBatchFlags = {"list", "manifest", "out",     "jobs",   "shard",  "asf",
+                                              "labels-pattern", "data", "summary", "library"};
 
 // "I/N": the I-th of every N files (1-based); {1, 1} when not given.
 std::pair<int, int> parseShard(const Args& args) {
@@ -73,8 +77,25 @@ std::pair<int, int> parseShard(const Args& args) {
   return {index, count};
 }
 
+// [[result label, truth label, frames], ...]: the frames each pair shares (unknown: "unknown"),
+// so that a summary can match the library's behaviours to the labels once for all files.
+nlohmann::json confusionJson(const std::vector<TruthSegment>& named, const std::vector<TruthSegment>& truth) {
+  std::map<std::pair<std::string, std::string>, int> shared;
+  std::size_t n = 0;
+  for (const TruthSegment& t : truth) {
+    while (n < named.size() && named[n].end <= t.start) ++n;
+    for (std::size_t m = n; m < named.size() && named[m].start < t.end; ++m) {
+      const int frames = std::min(t.end, named[m].end) - std::max(t.start, named[m].start);
+      if (frames > 0) shared[{named[m].label.empty() ? "unknown" : named[m].label, t.label}] += frames;
+    }
+  }
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [pair, frames] : shared) out.push_back({pair.first, pair.second, frames});
+  return out;
+}
+
 // Segments (and scores) one file: its JSON line, or its error.
-nlohmann::json runItem(const Item& item, const SegmentationParams& params) {
+nlohmann::json runItem(const Item& item, const SegmentationParams& params, const Library* library) {
   const auto started = std::chrono::steady_clock::now();
   nlohmann::json out = {{"motion", item.motion},
                         {"asf", item.asf.empty() ? nlohmann::json() : nlohmann::json(item.asf)},
@@ -86,6 +107,8 @@ nlohmann::json runItem(const Item& item, const SegmentationParams& params) {
       throw InputError(item.motion, 0, "no ASF found beside it: pass --asf or name one in a manifest");
     const Motion motion = loadMotionFiles(item.motion, item.asf);
     const SegmentationResult result = segmentMotion(motion, params);
+    // A cut of one action: its label covers the take.
+    if (truth.empty() && !item.label.empty()) truth.push_back({0, result.frames, item.label});
     out["ok"] = true;
     out["frames"] = result.frames;
     out["fps"] = result.fps;
@@ -94,14 +117,23 @@ nlohmann::json runItem(const Item& item, const SegmentationParams& params) {
     for (const Segment& s : result.segments)
       segments.push_back({{"start", s.start}, {"end", s.end}, {"cluster", s.cluster}});
     out["segments"] = segments;
-    if (!item.labels.empty()) {
-      requireLabelsCoverMotion(truth, item.labels, result.frames, item.motion);
+    if (!item.labels.empty()) requireLabelsCoverMotion(truth, item.labels, result.frames, item.motion);
+    if (!truth.empty()) {
       const nlohmann::json scores = scoresJson(evaluate(result.segments, truth, result.frames, result.fps));
       nlohmann::json kept = nlohmann::json::object();
       for (const char* key : {"accuracy", "tolerant_accuracy", "precision", "recall", "k", "k_true", "cuts",
                               "true_cuts", "correct_cuts", "median_cut_error_s"})
         kept[key] = scores[key];
       out["scores"] = kept;
+    }
+    if (library) {
+      const std::vector<NamedSegment> named = applyLibrary(*library, describeTake(motion), result.segments);
+      out["library"] = namedSegmentsJson(*library, named)["segments"];
+      if (!truth.empty()) {
+        const std::vector<TruthSegment> stretches = namedStretches(*library, named);
+        out["names"] = nameScoresJson(evaluateNames(stretches, truth, libraryNames(*library)));
+        out["confusion"] = confusionJson(stretches, truth);
+      }
     }
   } catch (const InputError& error) {
     out["ok"] = false;
@@ -183,6 +215,27 @@ int printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::s
   if (scored > 0)
     std::fprintf(to, "; over the %d scored, mean accuracy %.3f, precision %.3f, recall %.3f", scored, sums[0] / scored,
                  sums[1] / scored, sums[2] / scored);
+  // With a library: its names against the labels, and its behaviours matched to the labels once
+  // for every file.
+  double named = 0;
+  int namedFiles = 0;
+  std::map<std::string, int> resultIds, labelIds;
+  std::vector<std::array<double, 3>> shared;
+  for (const nlohmann::json& line : lines) {
+    if (!line.value("ok", false) || !line.contains("names")) continue;
+    named += line["names"]["accuracy"].get<double>();
+    ++namedFiles;
+    for (const nlohmann::json& entry : line["confusion"])
+      shared.push_back({double(resultIds.emplace(entry[0].get<std::string>(), int(resultIds.size())).first->second),
+                        double(labelIds.emplace(entry[1].get<std::string>(), int(labelIds.size())).first->second),
+                        entry[2].get<double>()});
+  }
+  if (namedFiles > 0) {
+    std::vector<double> confusion(resultIds.size() * labelIds.size(), 0.0);
+    for (const auto& [r, l, frames] : shared) confusion[std::size_t(r) * labelIds.size() + std::size_t(l)] += frames;
+    std::fprintf(to, "; with the library, over the %d scored: named accuracy %.3f, accuracy with one mapping for all %.3f",
+                 namedFiles, named / namedFiles, matchedAccuracy(confusion, int(resultIds.size()), int(labelIds.size())));
+  }
   std::fprintf(to, "; %s\n", ending.c_str());
   return failed;
 }
@@ -218,13 +271,15 @@ int commandBatch(const Args& args) {
   if (args.has("help")) {
     std::puts(
         "usage: motionseg batch PATH... [--list FILE] [--manifest FILE.csv|.json] [--out RESULTS.jsonl]\n"
-        "         [--jobs N | -j N] [--shard I/N] [--asf ASF] [--labels-pattern '{stem}_labels.csv'] [segment "
-        "options]\n"
+        "         [--jobs N | -j N] [--shard I/N] [--asf ASF] [--labels-pattern '{stem}_labels.csv']\n"
+        "         [--library LIB.json] [segment options]\n"
         "segments (and scores, where labels are found) every BVH and AMC file of the PATHs (folders searched),\n"
         "N at a time (default: the cores); prints one JSON line per file {motion, asf, labels, ok, error?, frames,\n"
         "fps, k, segments, scores?, seconds} (appended to --out, and a rerun skips the files done there), then a\n"
         "summary table; --shard I/N keeps every N-th file from the I-th of the list ordered by size, largest\n"
-        "first, to split a list across machines or processes.\n"
+        "first, to split a list across machines or processes. --library names each file's segments with a\n"
+        "behaviour library's (library?, names?: their scores, confusion?: the frames of each name and label);\n"
+        "the summary then adds the named accuracy and the accuracy with one mapping for all files.\n"
         "batch --summary RESULTS.jsonl... prints the summary of results files (one per shard, say).\n"
         "Exit 0 when every file was done, 2 when any failed (its line says why).");
     return 0;
@@ -245,6 +300,9 @@ int commandBatch(const Args& args) {
     jobs = 1;
   }
   const auto [shard, shards] = parseShard(args);
+  // A bad library file should fail before any file is segmented.
+  std::optional<Library> library;
+  if (args.has("library")) library = libraryFromText(readFile(args.get("library")), args.get("library"));
 
   const std::vector<Item> all = collectTakeFiles(args, "batch");
   // Each motion's bytes stand for its work: the list is dealt to the shards largest first, so
@@ -291,7 +349,8 @@ int commandBatch(const Args& args) {
   std::vector<nlohmann::json> lines(items.size());
   std::size_t finished = 0;
   runInChildren(
-      items.size(), jobs, [&](std::size_t k) { return runItem(items[order[k]], params).dump(); },
+      items.size(), jobs,
+      [&](std::size_t k) { return runItem(items[order[k]], params, library ? &*library : nullptr).dump(); },
       [&](std::size_t k, const ChildOutcome& child) {
         const std::size_t i = order[k];
         nlohmann::json line = child.died

@@ -193,5 +193,5 @@ TEST(CliBatch, ACsvManifestNamesFilesAndLabelsRelativeToIt) {
   EXPECT_FALSE(lines.at("b.bvh").contains("scores")) << "no labels named: segmented only";
   std::ofstream(manifest) << "file,labels\na.bvh,a_labels.csv\n";
   EXPECT_EQ(runCli({"batch", "--manifest", manifest.string()}).err,
-            manifest.string() + ":1: expected a header naming the columns motion[,asf][,labels]\n");
+            manifest.string() + ":1: expected a header naming the columns motion[,asf][,labels][,label]\n");
 }

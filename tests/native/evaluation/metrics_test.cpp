@@ -369,3 +369,32 @@ TEST(Evaluate, GapsAreLeftOutAndAGapBetweenTwoLabelsIsOneCut) {
   EXPECT_EQ(edges.trueCuts, 0);
   EXPECT_DOUBLE_EQ(edges.tolerantAccuracy, 1.0);
 }
+
+TEST(EvaluateNames, ComparesNamesDirectlyAndCreditsUnknownForLabelsNotKnown) {
+  // Truth: walk 0-10, kick 10-20 (the library knows walk and punch, not kick).
+  const std::vector<TruthSegment> truth = {{0, 10, "walk"}, {10, 20, "kick"}};
+  const std::vector<TruthSegment> named = {{0, 8, "walk"}, {8, 12, "punch"}, {12, 20, ""}};
+  const NameScores s = evaluateNames(named, truth, {"walk", "punch"});
+  EXPECT_EQ(s.knownFrames, 10);
+  EXPECT_EQ(s.unknownFrames, 10);
+  EXPECT_DOUBLE_EQ(s.knownAccuracy, 0.8);
+  EXPECT_DOUBLE_EQ(s.unknownAccuracy, 0.8);
+  EXPECT_DOUBLE_EQ(s.accuracy, 0.8);
+  // No matching: a name for the wrong label is wrong, whatever the frames say.
+  EXPECT_DOUBLE_EQ(evaluateNames({{0, 20, "punch"}}, truth, {"walk", "punch"}).accuracy, 0.0);
+}
+
+TEST(EvaluateTogether, OneMappingForEveryTake) {
+  // Take 1: cluster 0 walks, cluster 1 runs; take 2: cluster 1 walks. Matched take by take both
+  // would be perfect; with one mapping, cluster 1 is run or walk, not both.
+  const std::vector<std::vector<Segment>> results = {{{0, 10, 0}, {10, 20, 1}}, {{0, 10, 1}}};
+  const std::vector<std::vector<TruthSegment>> truths = {{{0, 10, "walk"}, {10, 20, "run"}}, {{0, 10, "walk"}}};
+  const Scores together = evaluateTogether(results, truths, {20, 10}, 120);
+  EXPECT_DOUBLE_EQ(together.accuracy, 20.0 / 30.0);
+  EXPECT_EQ(together.k, 2);
+  EXPECT_EQ(together.kTrue, 2);
+  EXPECT_THROW(evaluateTogether(results, truths, {20}, 120), std::invalid_argument);
+  // The same from a confusion matrix: clusters x labels.
+  EXPECT_DOUBLE_EQ(matchedAccuracy({10, 0, 10, 10}, 2, 2), 20.0 / 30.0);
+  EXPECT_DOUBLE_EQ(matchedAccuracy({}, 0, 0), 0.0);
+}

@@ -189,6 +189,19 @@ double median(std::vector<double> values) {
   return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
+double matchedAccuracy(const std::vector<double>& confusion, int clusters, int labels) {
+  if (clusters < 0 || labels < 0 || confusion.size() != std::size_t(clusters) * std::size_t(labels))
+    throw std::invalid_argument("matchedAccuracy: the confusion must be clusters x labels");
+  double total = 0;
+  for (double frames : confusion) total += frames;
+  if (!(total > 0)) return 0;
+  const std::vector<int> assigned = maximumAssignment(confusion, clusters, labels);
+  double matched = 0;
+  for (int c = 0; c < clusters; ++c)
+    if (assigned[std::size_t(c)] >= 0) matched += confusion[std::size_t(c) * std::size_t(labels) + std::size_t(assigned[std::size_t(c)])];
+  return matched / total;
+}
+
 Scores evaluateTogether(const std::vector<std::vector<Segment>>& results,
                         const std::vector<std::vector<TruthSegment>>& truths, const std::vector<int>& frames,
                         double fps) {

@@ -77,6 +77,11 @@ double median(std::vector<double> values);
 // how much each true cut was missed or hit, as boundary-error studies report it.
 Scores evaluate(const std::vector<Segment>& result, const std::vector<TruthSegment>& truth, int frames, double fps);
 
+// The accuracy of the best one-to-one mapping of result clusters to labels (Hungarian method):
+// confusion is row-major clusters x labels of shared frames; matched frames / all frames (0
+// when there are none).
+double matchedAccuracy(const std::vector<double>& confusion, int clusters, int labels);
+
 // Several takes scored as one: their frames one after another, so that one cluster-to-label
 // mapping (accuracy) holds for all of them; a cluster id means the same behaviour in every take
 // (a library's, library.h). Use its accuracy: its cuts count the seams between takes as cuts.

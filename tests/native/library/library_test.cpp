@@ -1,0 +1,159 @@
+// The behaviour library (library.h, library_file.h) on hand-made takes whose answer is known.
+#include "motionseg/library/library.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "motionseg/error.h"
+#include "motionseg/library/library_file.h"
+#include "pipeline_fixtures.h"
+
+namespace motionseg {
+namespace {
+
+constexpr double kFps = 60;
+constexpr int kPart = 240;  // 4 s a behaviour
+
+// A take of the given behaviours, 4 s each, with the true segments (cluster = index into names).
+TakeSegments take(const std::string& name, const std::vector<std::pair<test::Behaviour, std::string>>& parts,
+                  bool labelled) {
+  std::vector<std::pair<test::Behaviour, int>> sequence;
+  for (const auto& [behaviour, label] : parts) sequence.push_back({behaviour, kPart});
+  const Motion motion = test::sequence(kFps, sequence);
+  TakeSegments out;
+  out.take = {name, motion.frameCount, kFps};
+  out.context = describeTake(motion);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    auto it = std::find(names.begin(), names.end(), parts[i].second);
+    if (it == names.end()) it = names.insert(names.end(), parts[i].second);
+    out.segments.push_back({int(i) * kPart, int(i + 1) * kPart, int(it - names.begin())});
+  }
+  if (labelled) out.names = names;
+  return out;
+}
+
+// The behaviour of the segment that holds `frame` of take `t`.
+int behaviourAt(const Library& library, int t, int frame) {
+  for (const LibrarySegment& s : library.segments)
+    if (s.take == t && s.start <= frame && frame < s.end) return s.behaviour;
+  return -1;
+}
+
+TEST(Library, TakesSegmentedTogetherShareTheBehavioursTheyShare) {
+  // Two takes sharing walk and punch; the second also squats.
+  const std::vector<TakeSegments> takes = {
+      take("a", {{test::walk, "walk"}, {test::punch, "punch"}, {test::walk, "walk"}, {test::punch, "punch"}}, false),
+      take("b", {{test::squat, "squat"}, {test::punch, "punch"}, {test::walk, "walk"}, {test::squat, "squat"}},
+           false)};
+  const Library library = buildLibrary(takes);
+  ASSERT_EQ(library.behaviours.size(), 3u);
+  EXPECT_TRUE(std::isfinite(library.threshold));
+  const int walk = behaviourAt(library, 0, 10), punch = behaviourAt(library, 0, kPart + 10);
+  EXPECT_NE(walk, punch);
+  EXPECT_EQ(behaviourAt(library, 1, 2 * kPart + 10), walk);
+  EXPECT_EQ(behaviourAt(library, 1, kPart + 10), punch);
+  const int squat = behaviourAt(library, 1, 10);
+  EXPECT_NE(squat, walk);
+  EXPECT_NE(squat, punch);
+  for (const Behaviour& b : library.behaviours) {
+    EXPECT_TRUE(b.name.empty());
+    EXPECT_EQ(b.colour.size(), 7u);
+  }
+  // The same input, the same library.
+  EXPECT_EQ(libraryToJson(buildLibrary(takes)), libraryToJson(library));
+}
+
+TEST(Library, NamesCarryToANewTakeAndAnUnseenBehaviourIsUnknown) {
+  const std::vector<TakeSegments> takes = {
+      take("a", {{test::walk, "walk"}, {test::punch, "punch"}, {test::walk, "walk"}}, true),
+      take("b", {{test::punch, "punch"}, {test::walk, "walk"}, {test::punch, "punch"}}, true)};
+  const Library library = buildLibrary(takes);
+  ASSERT_EQ(library.behaviours.size(), 2u);
+  EXPECT_EQ(library.behaviours[0].name, "walk");
+  EXPECT_EQ(library.behaviours[1].name, "punch");
+  // A new take: walk, squat (never seen), punch.
+  const TakeSegments fresh = take("c", {{test::walk, "walk"}, {test::squat, "squat"}, {test::punch, "punch"}}, false);
+  const std::vector<NamedSegment> named = applyLibrary(library, fresh.context, fresh.segments);
+  ASSERT_EQ(named.size(), 3u);
+  EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "walk");
+  EXPECT_EQ(named[1].behaviour, -1);
+  EXPECT_GT(named[1].distance, library.threshold);
+  EXPECT_GE(named[1].nearest, 0);
+  EXPECT_EQ(behaviourLabel(library, named[2].behaviour), "punch");
+  EXPECT_LE(named[0].distance, library.threshold);
+  // Neighbours named alike are one segment.
+  const std::vector<Segment> halves = {{0, kPart / 2, 0}, {kPart / 2, kPart, 1}, {kPart, 3 * kPart, 2}};
+  const std::vector<NamedSegment> joined = applyLibrary(library, fresh.context, halves);
+  ASSERT_GE(joined.size(), 2u);
+  EXPECT_EQ(joined[0].end, kPart);
+  EXPECT_EQ(behaviourLabel(library, joined[0].behaviour), "walk");
+}
+
+TEST(Library, MixedLabelledAndUnlabelledTakesAreRefused) {
+  std::vector<TakeSegments> takes = {take("a", {{test::walk, "walk"}}, true), take("b", {{test::punch, "p"}}, false)};
+  EXPECT_THROW(buildLibrary(takes), InputError);
+  EXPECT_THROW(buildLibrary({}), InputError);
+}
+
+TEST(Library, MergedLibrariesJoinNamesAndLinkTheUnnamed) {
+  const Library walkPunch =
+      buildLibrary({take("a", {{test::walk, "walk"}, {test::punch, "punch"}, {test::walk, "walk"}}, true)});
+  const Library walkSquat =
+      buildLibrary({take("b", {{test::squat, "squat"}, {test::walk, "walk"}, {test::squat, "squat"}}, true)});
+  const Library merged = mergeLibraries(walkPunch, walkSquat);
+  ASSERT_EQ(merged.behaviours.size(), 3u);
+  std::vector<std::string> names;
+  for (const Behaviour& b : merged.behaviours) names.push_back(b.name);
+  EXPECT_EQ(std::count(names.begin(), names.end(), "walk"), 1);
+  EXPECT_EQ(merged.takes.size(), 2u);
+  EXPECT_EQ(merged.segments.size(), walkPunch.segments.size() + walkSquat.segments.size());
+  // Both takes' walks are the one "walk".
+  const int walk = behaviourAt(merged, 0, 10);
+  EXPECT_EQ(behaviourLabel(merged, walk), "walk");
+  EXPECT_EQ(behaviourAt(merged, 1, kPart + 10), walk);
+}
+
+TEST(LibraryFile, RoundTripsAndRefusesWhatItCannotRead) {
+  const Library library =
+      buildLibrary({take("a", {{test::walk, "walk"}, {test::punch, "punch"}, {test::walk, "walk"}}, true)});
+  const std::string text = libraryToJson(library).dump();
+  const Library read = libraryFromText(text, "lib.json");
+  EXPECT_EQ(libraryToJson(read), libraryToJson(library));
+  ASSERT_EQ(read.behaviours.size(), library.behaviours.size());
+  for (std::size_t b = 0; b < read.behaviours.size(); ++b) {
+    EXPECT_EQ(read.behaviours[b].moments.count, library.behaviours[b].moments.count);
+    EXPECT_TRUE(read.behaviours[b].moments.mean.isApprox(library.behaviours[b].moments.mean, 1e-12));
+  }
+  const auto message = [](const std::string& text) {
+    try {
+      libraryFromText(text, "lib.json");
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  nlohmann::json newer = libraryToJson(library);
+  newer["version"] = 2;
+  EXPECT_EQ(message(newer.dump()),
+            "lib.json:0: a library of version 2, written by a newer motionseg; this one reads version 1: update "
+            "motionseg or build the library again");
+  EXPECT_NE(message("{\"format\": \"something else\"}").find("not a library file"), std::string::npos);
+  EXPECT_EQ(message("{\n\"format\": \n").rfind("lib.json:3: not a library file", 0), 0u);
+  nlohmann::json broken = libraryToJson(library);
+  broken["segments"][1]["mean"][3] = "x";
+  EXPECT_EQ(message(broken.dump()), "lib.json:0: segments[1].mean[3]: expected a number");
+  broken = libraryToJson(library);
+  broken["segments"][0]["behaviour"] = 7;
+  EXPECT_EQ(message(broken.dump()), "lib.json:0: segments[0].behaviour: expected a whole number from 0 to 1");
+  broken = libraryToJson(library);
+  broken["rows"][0] = "another feature";
+  EXPECT_NE(message(broken.dump()).find("describes frames otherwise"), std::string::npos);
+  broken = libraryToJson(library);
+  broken.erase("threshold");
+  EXPECT_EQ(message(broken.dump()), "lib.json:0: library.threshold: missing");
+}
+
+}  // namespace
+}  // namespace motionseg
