@@ -56,6 +56,12 @@ ${wasmTable}
 // The headline: the first table (the scores by group) and the WebAssembly bar.
 const headline = tables.split('\n\n').find((paragraph) => paragraph.startsWith('| group |'));
 if (!headline) throw new Error('results.md has no table by group');
-block('bench', `${headline}\n\nEvery table (stages, additions left out, each sequence): [docs/benchmarks.md](docs/benchmarks.md).`);
+// And the behaviour library's scenarios (one vocabulary over many takes).
+const library = tables.split('\n\n').find((paragraph) => paragraph.startsWith('| library scenario |'));
+if (!library) throw new Error('results.md has no table of the library scenarios');
+block(
+  'bench',
+  `${headline}\n\nThe behaviour library ([docs/library.md](docs/library.md)):\n\n${library}\n\nEvery table (stages, additions left out, each sequence): [docs/benchmarks.md](docs/benchmarks.md).`,
+);
 block('bench-wasm', wasmTable);
 console.log('docs/benchmarks.md and README.md: benchmark tables updated');

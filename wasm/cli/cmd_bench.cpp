@@ -62,6 +62,8 @@
 #include "motionseg/report/report_segmentation.h"
 #include "motionseg/segmentation/parameters.h"
 #include "motionseg/synth/synth.h"
+#include "bench_library.h"
+#include "bench_sequences.h"
 #include "segment_options.h"
 
 namespace motionseg::cli {
@@ -79,11 +81,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
-
-struct Sequence {
-  Motion motion;
-  std::vector<TruthSegment> truth;
-};
 
 // Appends frames [from, to) of cut to joined. The cut's root is turned about the vertical (Y, as
 // in HDM05's ASF/AMC) and moved on the ground plane so that its first frame stands where, and
@@ -286,11 +283,15 @@ class Joiner {
   std::vector<std::pair<int, int> > parts_;  // joined frames [start, end) of each part
 };
 
+}  // namespace
+
 std::string requireString(const nlohmann::json& object, const char* key, const std::string& where) {
   if (!object.contains(key) || !object[key].is_string())
     throw InputError(where, 0, std::string("expected a string \"") + key + "\"");
   return object[key].get<std::string>();
 }
+
+namespace {
 
 // {"motion", "asf"?, "labels"}: a file pair under the data folder and its truth.
 Sequence loadAnnotated(const nlohmann::json& entry, const fs::path& data, const std::string& where) {
@@ -304,11 +305,8 @@ Sequence loadAnnotated(const nlohmann::json& entry, const fs::path& data, const 
   return sequence;
 }
 
-// Cut file name -> its row of a cuts_labels.csv (file,actor,label,frames,start_frame,end_frame).
-struct CutInfo {
-  std::string actor, label;
-  int start = 0, end = 0;
-};
+}  // namespace
+
 void readCutsCsv(const std::string& csvPath, std::map<std::string, CutInfo>& cuts) {
   const std::string text = readFile(csvPath);
   std::size_t position = 0;
@@ -329,6 +327,8 @@ void readCutsCsv(const std::string& csvPath, std::map<std::string, CutInfo>& cut
     cuts[fields[0]] = info;
   }
 }
+
+namespace {
 
 Sequence joinCuts(const nlohmann::json& join, std::uint32_t seed, const fs::path& data, const std::string& where) {
   const std::string asfPath = (data / requireString(join, "asf", where)).string();
@@ -389,6 +389,8 @@ Sequence joinTakes(const nlohmann::json& takes, const fs::path& data, const std:
   return std::move(joiner).finish(/*blendSeams=*/true);
 }
 
+}  // namespace
+
 Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const std::string& where, double& parseMs) {
   const auto started = Clock::now();
   Sequence sequence;
@@ -418,6 +420,8 @@ Sequence loadSequence(const nlohmann::json& entry, const fs::path& data, const s
   parseMs = msSince(started);
   return sequence;
 }
+
+namespace {
 
 // Runs one manifest entry (in the child process).
 nlohmann::json runSequence(const nlohmann::json& entry, const nlohmann::json& baseParams, const fs::path& data,
@@ -645,6 +649,7 @@ std::string markdown(const nlohmann::ordered_json& report) {
           fixed(t["aca"], 0) + " | " + fixed(t["total"], 0) + " | " + fixed(row["cpu_s"], 2) + " | " +
           fixed(row["peak_rss_mb"], 0) + " |\n";
   }
+  if (report.contains("library") && !report["library"].empty()) md += "\n" + libraryMarkdown(report["library"]);
   return md;
 }
 
@@ -769,7 +774,8 @@ int commandBench(const Args& args) {
     if (error) throw InputError(exportDir, 0, "cannot create the export folder: " + error.message());
   }
   nlohmann::json rows = nlohmann::json::array();
-  for (std::size_t index = 0; index < m.json["sequences"].size(); ++index) {
+  const bool librariesOnly = onlyGroup == "library";
+  for (std::size_t index = 0; index < m.json["sequences"].size() && !librariesOnly; ++index) {
     const nlohmann::json& entry = m.json["sequences"][index];
     const std::string where = m.path + " sequence " + std::to_string(index + 1);
     const std::string name = requireString(entry, "name", where);
@@ -777,7 +783,11 @@ int commandBench(const Args& args) {
     if ((!only.empty() && name != only) || (!onlyGroup.empty() && group != onlyGroup)) continue;
     rows.push_back(benchEntry(m, entry, where, name, group, quick, exportDir));
   }
-  if (rows.empty()) throw InputError("arguments", 0, "no sequence named '" + only + onlyGroup + "' in " + m.path);
+  // The behaviour library's scenarios: with the whole bench, --group library, or --only one of them.
+  const nlohmann::json libraries =
+      onlyGroup.empty() || librariesOnly ? benchLibrary(m.json, m.data, m.path, only) : nlohmann::json::array();
+  if (rows.empty() && libraries.empty())
+    throw InputError("arguments", 0, "no sequence named '" + only + onlyGroup + "' in " + m.path);
   char date[32];
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
@@ -790,7 +800,8 @@ int commandBench(const Args& args) {
                {"development", m.development},
                {"peak_memory", "ru_maxrss of a child process that runs only that sequence (load, pipeline, scoring)"},
                {"groups", summariseGroups(rows, m.development)},
-               {"sequences", rows}});
+               {"sequences", rows},
+               {"library", libraries}});
   return 0;
 }
 
