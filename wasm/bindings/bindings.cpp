@@ -24,6 +24,8 @@
 #include "motionseg/evaluation/metrics.h"
 #include "motionseg/io/bvh_writer.h"
 #include "motionseg/io/motion_io.h"
+#include "motionseg/library/library_file.h"
+#include "motionseg/report/report_library.h"
 #include "motionseg/model/kinematics.h"
 #include "motionseg/model/motion.h"
 #include "motionseg/report/report_motion.h"
@@ -274,6 +276,97 @@ val parseLabels(const std::string& csv, const std::string& name, int frames, con
   });
 }
 
+// A behaviour library built from takes added one by one (library.h buildLibrary), as `motionseg
+// library build` builds it: all takes segmented (addSegmented) or all labelled (addLabelled).
+class LibraryBuilderHandle {
+ public:
+  // segmentsJson: the take's segmentation, [{start, end, cluster}] (segment()'s `segments`).
+  val addSegmented(const MotionHandle& motion, const std::string& name, const std::string& segmentsJson) {
+    return guarded([&] {
+      TakeSegments take = describe(motion, name);
+      take.segments = segmentsFromJson(segmentsJson, "segments");
+      requireTiling(take.segments, motion.frameCount(), "segments");
+      takes_.push_back(std::move(take));
+      return val(int(takes_.size()));
+    });
+  }
+  // labelsCsv: the take's labels, as `--labels-pattern` reads them.
+  val addLabelled(const MotionHandle& motion, const std::string& name, const std::string& labelsCsv,
+                  const std::string& labelsName) {
+    return guarded([&] {
+      const std::vector<TruthSegment> truth = parseLabelsCsv(labelsCsv, labelsName);
+      requireLabelsCoverMotion(truth, labelsName, motion.frameCount(), motion.sourceName());
+      TakeSegments take = describe(motion, name);
+      take.segments = segmentsOfLabels(truth, take.names);
+      takes_.push_back(std::move(take));
+      return val(int(takes_.size()));
+    });
+  }
+  int takes() const { return int(takes_.size()); }
+  // The library file's text.
+  val build() const {
+    return guarded([&] { return jsString(dumpJson(libraryToJson(buildLibrary(takes_)))); });
+  }
+
+ private:
+  static TakeSegments describe(const MotionHandle& motion, const std::string& name) {
+    TakeSegments take;
+    take.take = {name, motion.frameCount(), motion.fps()};
+    take.context = describeTake(motion.motion());
+    return take;
+  }
+  std::vector<TakeSegments> takes_;
+};
+
+// One take named by a library (`segment --library`): {threshold, behaviours, segments}; with a
+// truth, also names: its scores (`eval --library`).
+val applyLibrary(const std::string& libraryText, const std::string& libraryName, const MotionHandle& motion,
+                 const std::string& segmentsJson, const std::string& truthCsv, const std::string& truthName) {
+  return guarded([&] {
+    const Library library = libraryFromText(libraryText, libraryName);
+    const std::vector<Segment> segments = segmentsFromJson(segmentsJson, "segments");
+    requireTiling(segments, motion.frameCount(), "segments");
+    const std::vector<NamedSegment> named = motionseg::applyLibrary(library, describeTake(motion.motion()), segments);
+    nlohmann::json out = namedSegmentsJson(library, named);
+    if (!truthCsv.empty()) {
+      const std::vector<TruthSegment> truth = parseLabelsCsv(truthCsv, truthName);
+      requireLabelsCoverMotion(truth, truthName, motion.frameCount(), motion.sourceName());
+      out["names"] = nameScoresJson(evaluateNames(namedStretches(library, named), truth, libraryNames(library)));
+    }
+    return jsString(dumpJson(out));
+  });
+}
+
+// `motionseg library show`: what a library holds.
+val librarySummary(const std::string& text, const std::string& name) {
+  return guarded([&] { return jsString(dumpJson(librarySummaryJson(libraryFromText(text, name)))); });
+}
+
+// `motionseg library merge`: two libraries as one (the file's text).
+val mergeLibraries(const std::string& aText, const std::string& aName, const std::string& bText,
+                   const std::string& bName) {
+  return guarded([&] {
+    return jsString(dumpJson(
+        libraryToJson(motionseg::mergeLibraries(libraryFromText(aText, aName), libraryFromText(bText, bName)))));
+  });
+}
+
+// The user's edits of a library (library.h): the file's text after the edit.
+val renameBehaviour(const std::string& text, const std::string& name, int behaviour, const std::string& newName) {
+  return guarded([&] {
+    Library library = libraryFromText(text, name);
+    motionseg::renameBehaviour(library, behaviour, newName);
+    return jsString(dumpJson(libraryToJson(library)));
+  });
+}
+val joinBehaviours(const std::string& text, const std::string& name, int keep, int other) {
+  return guarded([&] {
+    Library library = libraryFromText(text, name);
+    motionseg::joinBehaviours(library, keep, other);
+    return jsString(dumpJson(libraryToJson(library)));
+  });
+}
+
 // The built-in sample: the texts `motionseg synth` writes.
 // seedText: decimal digits, 0..2^64-1 (a string, since a JS number cannot hold every seed).
 // frames: 0 = the default length.
@@ -322,4 +415,15 @@ EMSCRIPTEN_BINDINGS(motionseg) {
   function("parseLabels", &parseLabels);
   function("synth", &synth);
   function("heapBytesInUse", &heapBytesInUse);
+  class_<LibraryBuilderHandle>("LibraryBuilder")
+      .constructor<>()
+      .function("addSegmented", &LibraryBuilderHandle::addSegmented)
+      .function("addLabelled", &LibraryBuilderHandle::addLabelled)
+      .function("takes", &LibraryBuilderHandle::takes)
+      .function("build", &LibraryBuilderHandle::build);
+  function("applyLibrary", &applyLibrary);
+  function("librarySummary", &librarySummary);
+  function("mergeLibraries", &mergeLibraries);
+  function("renameBehaviour", &renameBehaviour);
+  function("joinBehaviours", &joinBehaviours);
 }

@@ -15,8 +15,12 @@ addOnPostRun(function motionsegWrapBindings() {
       return unwrap(raw.apply(this, arguments));
     };
   }
-  ['defaultParams', 'checkParams', 'evaluate', 'parseLabels', 'synth'].forEach(function (name) {
+  ['defaultParams', 'checkParams', 'evaluate', 'parseLabels', 'synth', 'applyLibrary', 'librarySummary',
+    'mergeLibraries', 'renameBehaviour', 'joinBehaviours'].forEach(function (name) {
     throwing(Module, name);
+  });
+  ['addSegmented', 'addLabelled', 'build'].forEach(function (name) {
+    throwing(Module['LibraryBuilder'].prototype, name);
   });
   ['info', 'positionsJson', 'restHeight', 'worldPositions', 'clips'].forEach(function (name) {
     throwing(Module['Motion'].prototype, name);

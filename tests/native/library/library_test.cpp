@@ -157,3 +157,29 @@ TEST(LibraryFile, RoundTripsAndRefusesWhatItCannotRead) {
 
 }  // namespace
 }  // namespace motionseg
+
+namespace motionseg {
+namespace {
+
+TEST(Library, RenamedAndJoinedBehavioursHoldInEveryTake) {
+  Library library = buildLibrary({take("a", {{test::walk, "walk"}, {test::punch, "punch"}, {test::squat, "squat"}}, true),
+                                  take("b", {{test::punch, "punch"}, {test::walk, "walk"}}, true)});
+  ASSERT_EQ(library.behaviours.size(), 3u);
+  renameBehaviour(library, 1, "jab");
+  EXPECT_EQ(behaviourLabel(library, behaviourAt(library, 1, 10)), "jab");  // take b's punch too
+  EXPECT_THROW(renameBehaviour(library, 1, "walk"), InputError);
+  EXPECT_THROW(renameBehaviour(library, 5, "x"), InputError);
+  const double squatFrames = library.behaviours[2].moments.count, jabFrames = library.behaviours[1].moments.count;
+  joinBehaviours(library, 2, 1);  // jab into squat: squat keeps its name, and is id 1 now
+  ASSERT_EQ(library.behaviours.size(), 2u);
+  EXPECT_EQ(library.behaviours[1].name, "squat");
+  EXPECT_DOUBLE_EQ(library.behaviours[1].moments.count, squatFrames + jabFrames);
+  EXPECT_EQ(behaviourAt(library, 1, 10), 1);
+  EXPECT_EQ(behaviourAt(library, 0, 2 * kPart + 10), 1);
+  EXPECT_THROW(joinBehaviours(library, 1, 1), InputError);
+  // Joined ids survive the file.
+  EXPECT_EQ(libraryToJson(libraryFromText(libraryToJson(library).dump(), "x")), libraryToJson(library));
+}
+
+}  // namespace
+}  // namespace motionseg

@@ -260,6 +260,29 @@ Library mergeLibraries(const Library& a, const Library& b) {
   return out;
 }
 
+void renameBehaviour(Library& library, int behaviour, const std::string& name) {
+  if (behaviour < 0 || std::size_t(behaviour) >= library.behaviours.size())
+    throw InputError("library", 0, "no behaviour " + std::to_string(behaviour + 1) + " to rename");
+  for (std::size_t b = 0; b < library.behaviours.size(); ++b)
+    if (!name.empty() && int(b) != behaviour && library.behaviours[b].name == name)
+      throw InputError("library", 0, "a behaviour is already called \"" + name + "\": join the two instead");
+  library.behaviours[std::size_t(behaviour)].name = name;
+}
+
+void joinBehaviours(Library& library, int keep, int other) {
+  const int count = int(library.behaviours.size());
+  if (keep < 0 || other < 0 || keep >= count || other >= count || keep == other)
+    throw InputError("library", 0, "expected two different behaviours to join");
+  Behaviour& kept = library.behaviours[std::size_t(keep)];
+  if (kept.name.empty()) kept.name = library.behaviours[std::size_t(other)].name;
+  kept.moments.add(library.behaviours[std::size_t(other)].moments);
+  library.behaviours.erase(library.behaviours.begin() + other);
+  for (LibrarySegment& s : library.segments) {
+    if (s.behaviour == other) s.behaviour = keep;
+    if (s.behaviour > other) --s.behaviour;
+  }
+}
+
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
                                        const std::vector<Segment>& segments) {
   std::vector<NamedSegment> out;

@@ -14,9 +14,11 @@ import type {
   ClipOptions,
   ClipRange,
   LabelsCover,
+  LibrarySummary,
   MotionFile,
   MotionFrames,
   MotionInfo,
+  NamedTake,
   Scores,
   Segment,
   SegmentationResult,
@@ -135,6 +137,19 @@ export interface SegmentOptions {
   parseMs?: number;
 }
 
+/**
+ * A take to build a library from: its segmentation (segment()'s segments; the library links
+ * the takes' clusters) or its labels (one behaviour per label). All takes of one library are
+ * of one kind.
+ */
+export interface LibraryTake {
+  motion: Motion;
+  /** Shown in the library (a file name). */
+  name: string;
+  segments?: readonly Segment[];
+  labels?: { csv: RawText; name: string };
+}
+
 export class MotionsegModule {
   constructor(readonly raw: RawModule) {}
 
@@ -198,6 +213,50 @@ export class MotionsegModule {
 
   heapBytesInUse(): number {
     return this.raw.heapBytesInUse();
+  }
+
+  /** A behaviour library of the takes (`motionseg library build`): the library file's text. */
+  buildLibrary(takes: readonly LibraryTake[]): string {
+    const builder = new this.raw.LibraryBuilder();
+    try {
+      for (const take of takes) {
+        if (take.labels) builder.addLabelled(take.motion.raw, take.name, take.labels.csv, take.labels.name);
+        else builder.addSegmented(take.motion.raw, take.name, segmentsJson(take.segments ?? []));
+      }
+      return builder.build();
+    } finally {
+      builder.delete();
+    }
+  }
+
+  /** Names `segments` of a take with the library's behaviours; scored when a truth is given. */
+  applyLibrary(
+    library: { text: RawText; name: string },
+    motion: Motion,
+    segments: readonly Segment[],
+    truth?: { csv: RawText; name: string },
+  ): NamedTake {
+    return JSON.parse(
+      this.raw.applyLibrary(library.text, library.name, motion.raw, segmentsJson(segments), truth?.csv ?? '', truth?.name ?? ''),
+    ) as NamedTake;
+  }
+
+  librarySummary(text: RawText, name: string): LibrarySummary {
+    return JSON.parse(this.raw.librarySummary(text, name)) as LibrarySummary;
+  }
+
+  mergeLibraries(a: { text: RawText; name: string }, b: { text: RawText; name: string }): string {
+    return this.raw.mergeLibraries(a.text, a.name, b.text, b.name);
+  }
+
+  /** The library's text with a behaviour renamed ("" unnames it), for every take at once. */
+  renameBehaviour(text: RawText, name: string, behaviour: number, newName: string): string {
+    return this.raw.renameBehaviour(text, name, behaviour, newName);
+  }
+
+  /** The library's text with `other` joined into `keep` (ids after `other` move down by one). */
+  joinBehaviours(text: RawText, name: string, keep: number, other: number): string {
+    return this.raw.joinBehaviours(text, name, keep, other);
   }
 }
 

@@ -63,6 +63,15 @@ export interface RawTeaching {
   motionAmount: Float32Array;
 }
 
+export interface RawLibraryBuilder {
+  /** Returns the number of takes added. */
+  addSegmented(motion: RawMotion, name: string, segmentsJson: string): number;
+  addLabelled(motion: RawMotion, name: string, labelsCsv: RawText, labelsName: string): number;
+  takes(): number;
+  build(): string;
+  delete(): void;
+}
+
 export interface RawModule {
   Motion: { prototype: RawMotion };
   /**
@@ -104,6 +113,26 @@ export interface RawModule {
   synth(seed: string, frames: number): { bvh: string; labels: string };
   /** Bytes currently allocated by malloc (leak checks). */
   heapBytesInUse(): number;
+  /**
+   * A behaviour library built from takes added one by one (`motionseg library build`): every
+   * take segmented (addSegmented, segment()'s segments) or every take labelled (addLabelled, a
+   * labels CSV). build() returns the library file's text (docs/library.md). delete() it.
+   */
+  LibraryBuilder: new () => RawLibraryBuilder;
+  /**
+   * One take named by a library (`segment --library`): JSON {threshold, behaviours:[{id, name,
+   * label, colour}], segments:[{start, end, behaviour (null: unknown), label, nearest,
+   * distance}], names?: scores against truthCsv when it is not empty (`eval --library`)}.
+   */
+  applyLibrary(libraryText: RawText, libraryName: string, motion: RawMotion, segmentsJson: string, truthCsv: RawText, truthName: string): string;
+  /** `motionseg library show`: JSON {threshold, takes, behaviours:[{id, name, label, colour, segments, takes, seconds}]}. */
+  librarySummary(libraryText: RawText, libraryName: string): string;
+  /** `motionseg library merge`: the merged library's text. */
+  mergeLibraries(aText: RawText, aName: string, bText: RawText, bName: string): string;
+  /** The library's text with behaviour `behaviour` (0-based) renamed ("" unnames it). */
+  renameBehaviour(libraryText: RawText, libraryName: string, behaviour: number, name: string): string;
+  /** The library's text with `other` joined into `keep`; ids after `other` move down by one. */
+  joinBehaviours(libraryText: RawText, libraryName: string, keep: number, other: number): string;
   /** The wasm memory; its length grows (never shrinks) with ALLOW_MEMORY_GROWTH. */
   HEAP8: Int8Array;
 }

@@ -251,3 +251,47 @@ export interface MotionsegClient {
   cancel(): void;
   dispose(): void;
 }
+
+/** A behaviour of a library (docs/library.md), as its summary and a named take give it. */
+export interface LibraryBehaviour {
+  id: number;
+  /** null: not named yet (label is then "behaviour N"). */
+  name: string | null;
+  label: string;
+  colour: string;
+}
+
+/** `motionseg library show`. */
+export interface LibrarySummary {
+  /** null: no threshold (every segment is near enough). */
+  threshold: number | null;
+  takes: { name: string; frames: number; fps: number }[];
+  behaviours: (LibraryBehaviour & { segments: number; takes: number; seconds: number })[];
+}
+
+/** A take's segment named by a library: its behaviour (null: unknown), the nearest and how near. */
+export interface NamedSegment {
+  start: number;
+  end: number;
+  behaviour: number | null;
+  label: string;
+  nearest: number | null;
+  distance: number | null;
+}
+
+/** Names against the truth's labels (metrics.h evaluateNames). */
+export interface NameScores {
+  accuracy: number;
+  known_accuracy: number;
+  unknown_accuracy: number;
+  known_frames: number;
+  unknown_frames: number;
+}
+
+/** One take named by a library (`segment --library`; with a truth, `eval --library`'s names). */
+export interface NamedTake {
+  threshold: number | null;
+  behaviours: LibraryBehaviour[];
+  segments: NamedSegment[];
+  names?: NameScores;
+}

@@ -97,6 +97,13 @@ std::vector<Segment> segmentsOfLabels(const std::vector<TruthSegment>& truth, st
 // when their scales differ in length.
 Library mergeLibraries(const Library& a, const Library& b);
 
+// The user's edits, which apply to every take of the library. renameBehaviour: "" unnames it;
+// refused (InputError("library", 0, ...)) when another behaviour has the name (join them
+// instead) or the id is out of range. joinBehaviours: other's segments become keep's, other is
+// removed and the ids after it move down by one (an id id > other becomes id - 1).
+void renameBehaviour(Library& library, int behaviour, const std::string& name);
+void joinBehaviours(Library& library, int keep, int other);
+
 // The scaled moments of frames [start, end) of a take.
 Moments momentsOf(const TakeContext& take, const std::vector<double>& scale, int start, int end);
 
