@@ -2012,3 +2012,62 @@ cases.push({
     assert(await asked(next), 'closing asks: the edit cannot be kept');
   },
 });
+
+// #26: the behaviour library in the studio.
+cases.push({
+  name: '#26: takes segmented together share one vocabulary: a rename shows in both, the library is saved and names a third take',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
+    const dir = mkdtempSync(join(tmpdir(), 'motionseg-library-'));
+    try {
+      const take = async (name, seed) => {
+        const bvh = join(dir, `${name}.bvh`);
+        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, `${name}.csv`), '--seed', String(seed), '--frames', '2400']);
+        assert(made.status === 0, 'motionseg synth');
+        await page.getByTestId('file-input').setInputFiles(bvh);
+        await waitSegmented(page, `${name}.bvh`);
+      };
+      await take('second', 2);
+      await page.getByTestId('library-together').click();
+      await page.waitForFunction(() => /Behaviour library from 2 takes segmented together: \d+ behaviours/.test(document.getElementById('status').textContent));
+      const legend = async () => (await page.getByTestId('tier-library').textContent()).trim();
+      assert(/^Library: \d+ segments named /.test(await legend()), `the take shown has a library tier: ${await legend()}`);
+      // A behaviour the two takes share, renamed: its new name in both takes' tiers.
+      const shared = page.locator('[data-testid="library-rows"] tr').filter({ has: page.locator('td:nth-child(4)', { hasText: /^2$/ }) }).first();
+      assert((await shared.count()) === 1, 'the two takes share a behaviour');
+      await shared.getByTestId('library-name').fill('stroll');
+      await shared.getByTestId('library-name').press('Enter');
+      await page.waitForFunction(() => document.getElementById('tier-library').textContent.includes('stroll'));
+      await page.getByTestId('motion-select').selectOption({ index: 0 });
+      await page.waitForFunction(() => document.getElementById('tier-library').textContent.includes('stroll'));
+      // Its segments in both takes, listed.
+      await shared.getByRole('button', { name: 'Segments' }).click();
+      const listed = await page.getByTestId('library-segments').textContent();
+      assert(listed.includes('sample.bvh') && listed.includes('second.bvh'), `the shared behaviour's segments in both takes: ${listed}`);
+      // Undo brings the old name back; the library is saved as a file.
+      await page.getByTestId('library-undo').click();
+      await page.waitForFunction(() => !document.getElementById('tier-library').textContent.includes('stroll'));
+      await shared.getByTestId('library-name').fill('stroll');
+      await shared.getByTestId('library-name').press('Enter');
+      await page.waitForFunction(() => document.getElementById('tier-library').textContent.includes('stroll'));
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('library-save').click()]);
+      const saved = JSON.parse(readFileSync(await download.path(), 'utf8'));
+      assert(saved.format === 'motionseg behaviour library' && saved.version === 1, 'a library file');
+      assert(saved.behaviours.some((b) => b.name === 'stroll'), 'with the new name');
+      // A third take, named by the library; the CLI names it the same from the saved file.
+      await take('third', 3);
+      const library = join(dir, 'saved.json');
+      spawnSync('cp', [await download.path(), library]);
+      await page.getByTestId('library-apply').click();
+      await page.waitForFunction(() => /third\.bvh named by the library: \d+ segments, \d+ unknown/.test(document.getElementById('status').textContent));
+      const native = JSON.parse(spawnSync(cli, ['segment', join(dir, 'third.bvh'), '--library', library], { encoding: 'utf8', maxBuffer: 1 << 26 }).stdout);
+      const nativeNamed = native.library.segments.filter((s) => s.behaviour !== null).map((s) => s.label);
+      const shown = await legend();
+      assert(nativeNamed.every((label) => shown.includes(label)), `the studio names the third take as the CLI does: "${shown}" against ${nativeNamed}`);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  },
+});
+

@@ -9,10 +9,12 @@ import type {
   ClipOptions,
   ClipRange,
   LabelsCover,
+  LibrarySummary,
   LoadedMotion,
   MotionFile,
   FileKinds,
   MotionsegClient,
+  NamedTake,
   ParameterTable,
   Progress,
   Scores,
@@ -109,6 +111,20 @@ export class FakeClient implements MotionsegClient {
     };
     this.motions.set(motion.id, motion);
     return motion;
+  }
+
+  // The behaviour library is the core's (library.h): the fake, which has no core, refuses it.
+  async buildLibrary(): Promise<string> {
+    throw new Error('motionseg: the fake client has no behaviour library');
+  }
+  async applyLibrary(): Promise<NamedTake> {
+    throw new Error('motionseg: the fake client has no behaviour library');
+  }
+  async librarySummary(): Promise<LibrarySummary> {
+    throw new Error('motionseg: the fake client has no behaviour library');
+  }
+  async editLibrary(): Promise<string> {
+    throw new Error('motionseg: the fake client has no behaviour library');
   }
 
   /** The core's kinds (motion_io.h fileKindExtensions), as the fake's stand-in. */

@@ -8,12 +8,14 @@ import { currentEntry, Store } from './app/store';
 import { EditingController } from './controllers/editing';
 import { ExportController } from './controllers/export';
 import { bindKeyboard } from './controllers/keys';
+import { LibraryController } from './controllers/library';
 import { LoadingController } from './controllers/loading';
 import { bindTransport, PlaybackController } from './controllers/playback';
 import { SegmentationController } from './controllers/segmentation';
 import { SessionController } from './controllers/session';
 import { createStudio, element as $, errorMessage } from './controllers/studio';
 import { enableDrop, onFilesPicked } from './views/file-loading';
+import { LibraryPanel } from './views/library-panel';
 import { ParamsPanel } from './views/params-panel';
 import { TeachingPlots } from './views/plots';
 import { SegmentTable } from './views/segment-table';
@@ -112,7 +114,28 @@ async function start(): Promise<void> {
   click('undo-edits', () => editing.revert());
   bindKeyboard(playback, editing);
 
-  const view = new StudioView({ viewer, timeline, table, params, plots }, () => playback.startClock());
+  const library = new LibraryController(studio, segmentation);
+  const libraryPanel = new LibraryPanel({
+    rename: (behaviour, name) => serial(() => library.rename(behaviour, name)),
+    join: (keep, other) => serial(() => library.join(keep, other)),
+    select: (behaviour) => library.select(behaviour),
+    play: (motionId, start, end) => {
+      if (store.state.currentId !== motionId) loading.select(motionId);
+      playback.playRange(start, end, false);
+    },
+  });
+  click('library-together', () => serial(() => library.segmentTogether()));
+  click('library-labels', () => serial(() => library.fromLabels()));
+  click('library-apply', () => serial(() => library.applyToCurrent()));
+  click('library-save', () => library.save());
+  click('library-undo', () => serial(() => library.undo()));
+  onFilesPicked($<HTMLInputElement>('library-input'), (files) =>
+    serial(async () => {
+      for (const file of files) await library.load(await file.text(), file.name);
+    }),
+  );
+
+  const view = new StudioView({ viewer, timeline, table, params, plots, library: libraryPanel }, () => playback.startClock());
   store.subscribe((state, previous) => view.render(state, previous));
   params.reset();
   view.render(store.state, { ...store.state, errors: [''], status: '', busy: { task: '', stage: '', fraction: 0, cancellable: false } });

@@ -1,7 +1,8 @@
 // Application state and a minimal observable store. Views subscribe and redraw what changed
 // (they compare the fields they use by reference; every update replaces what it changes).
 
-import type { LoadedMotion, Scores, Segment, SegmentationResult, SegmentParams, TruthSegment } from '../core/types';
+import type { LoadedMotion, NamedSegment, Scores, Segment, SegmentationResult, SegmentParams, TruthSegment } from '../core/types';
+import type { LibraryState } from './library';
 import { colourSlots, type ColourSlots } from './colors';
 import { formatDuration } from './format';
 import type { EditHistory, EditSnapshot } from './edit-history';
@@ -51,6 +52,8 @@ export interface MotionEntry {
   edited: boolean;
   /** Undo and redo of the hand edits since the last segmentation (edit-history.ts). */
   history: EditHistory;
+  /** The take's segments named by the behaviour library (app/library.ts); none before it is built or applied. */
+  named?: NamedSegment[] | null;
 }
 
 export interface AnnotationTier {
@@ -80,6 +83,8 @@ export interface AppState {
   busy: { task: string; stage: string; fraction: number; cancellable: boolean } | null;
   status: string;
   errors: string[];
+  /** The behaviour library over the open takes (app/library.ts), once built or loaded. */
+  library: LibraryState | null;
 }
 
 export type Listener = (state: AppState, previous: AppState) => void;
@@ -99,6 +104,7 @@ export class Store {
       busy: null,
       status: 'Loading the sample…',
       errors: [],
+      library: null,
       ...initial,
     };
   }

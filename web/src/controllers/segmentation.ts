@@ -39,6 +39,8 @@ export class SegmentationController {
         scores: null,
         edited: false,
         history: emptyHistory(),
+        // Named for the segments it had: a library names the new ones when built or applied again.
+        named: null,
       }));
       const comparison = comparePaper && p.method !== 'paper' ? await this.runPaper(id, name, p, result) : '';
       store.set({ busy: null });

@@ -16,9 +16,13 @@ import type {
   ClipOptions,
   ClipRange,
   LabelsCover,
+  LibraryEdit,
+  LibrarySummary,
+  LibraryTakeRequest,
   LoadedMotion,
   MotionFile,
   MotionsegClient,
+  NamedTake,
   Progress,
   Scores,
   Segment,
@@ -163,6 +167,22 @@ class ProtocolClient implements MotionsegClient {
 
   parseLabels(csv: string, name: string, cover?: LabelsCover): Promise<TruthSegment[]> {
     return this.call({ type: 'parseLabels', csv, name, cover });
+  }
+
+  buildLibrary(takes: LibraryTakeRequest[]): Promise<string> {
+    return this.call({ type: 'buildLibrary', takes });
+  }
+
+  applyLibrary(library: string, libraryName: string, motionId: number, segments: Segment[]): Promise<NamedTake> {
+    return this.call({ type: 'applyLibrary', library, libraryName, motionId, segments });
+  }
+
+  librarySummary(library: string, libraryName: string): Promise<LibrarySummary> {
+    return this.call({ type: 'librarySummary', library, libraryName });
+  }
+
+  editLibrary(library: string, libraryName: string, edit: LibraryEdit): Promise<string> {
+    return this.call({ type: 'editLibrary', library, libraryName, edit });
   }
 
   clips(motionId: number, ranges: ClipRange[], options: ClipOptions, only?: number): Promise<ClipFile[]> {

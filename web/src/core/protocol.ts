@@ -2,7 +2,7 @@
 // carries an id; the worker answers it with exactly one 'result' or 'error', preceded by any
 // number of 'progress' messages for that id. Requests are handled one at a time, in order.
 
-import type { ClipOptions, ClipRange, LabelsCover, MotionFile, SegmentParams, Segment } from './types';
+import type { ClipOptions, ClipRange, LabelsCover, LibraryEdit, LibraryTakeRequest, MotionFile, SegmentParams, Segment } from './types';
 
 export type Request =
   | { id: number; type: 'init'; wasmModule?: WebAssembly.Module; wasmUrl?: string }
@@ -31,7 +31,11 @@ export type Request =
     }
   | { id: number; type: 'releaseMotion'; motionId: number }
   | { id: number; type: 'describeParameters' }
-  | { id: number; type: 'fileKinds' };
+  | { id: number; type: 'fileKinds' }
+  | { id: number; type: 'buildLibrary'; takes: LibraryTakeRequest[] }
+  | { id: number; type: 'applyLibrary'; library: string; libraryName: string; motionId: number; segments: Segment[] }
+  | { id: number; type: 'librarySummary'; library: string; libraryName: string }
+  | { id: number; type: 'editLibrary'; library: string; libraryName: string; edit: LibraryEdit };
 
 export type Reply =
   | { id: number; type: 'result'; value: unknown }

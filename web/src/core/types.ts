@@ -248,6 +248,13 @@ export interface MotionsegClient {
     extra: { name: string; text: string }[],
   ): Promise<Uint8Array<ArrayBuffer>>;
   releaseMotion(motionId: number): Promise<void>;
+  /** A behaviour library of loaded takes (docs/library.md): the library file's text. */
+  buildLibrary(takes: LibraryTakeRequest[]): Promise<string>;
+  /** A loaded take's segments named by a library. */
+  applyLibrary(library: string, libraryName: string, motionId: number, segments: Segment[]): Promise<NamedTake>;
+  librarySummary(library: string, libraryName: string): Promise<LibrarySummary>;
+  /** The library's text after a rename or a join (for every take at once). */
+  editLibrary(library: string, libraryName: string, edit: LibraryEdit): Promise<string>;
   cancel(): void;
   dispose(): void;
 }
@@ -295,3 +302,11 @@ export interface NamedTake {
   segments: NamedSegment[];
   names?: NameScores;
 }
+
+/** A loaded take to build a library from: its segmentation, or its labels CSV. */
+export type LibraryTakeRequest =
+  | { motionId: number; name: string; segments: Segment[] }
+  | { motionId: number; name: string; labelsCsv: string; labelsName: string };
+
+/** A user's edit of a library: a behaviour renamed ("" unnames it), or one joined into another. */
+export type LibraryEdit = { rename: { behaviour: number; name: string } } | { join: { keep: number; other: number } };

@@ -149,6 +149,38 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
       case 'describeParameters':
         post({ id, type: 'result', value: module.describeParameters() });
         return;
+      case 'buildLibrary':
+        post({
+          id,
+          type: 'result',
+          value: module.buildLibrary(
+            request.takes.map((t) => ({
+              motion: heldMotion(state, t.motionId),
+              name: t.name,
+              ...('segments' in t ? { segments: t.segments } : { labels: { csv: t.labelsCsv, name: t.labelsName } }),
+            })),
+          ),
+        });
+        return;
+      case 'applyLibrary':
+        post({
+          id,
+          type: 'result',
+          value: module.applyLibrary({ text: request.library, name: request.libraryName }, heldMotion(state, request.motionId), request.segments),
+        });
+        return;
+      case 'librarySummary':
+        post({ id, type: 'result', value: module.librarySummary(request.library, request.libraryName) });
+        return;
+      case 'editLibrary': {
+        const { library, libraryName, edit } = request;
+        const text =
+          'rename' in edit
+            ? module.renameBehaviour(library, libraryName, edit.rename.behaviour, edit.rename.name)
+            : module.joinBehaviours(library, libraryName, edit.join.keep, edit.join.other);
+        post({ id, type: 'result', value: text });
+        return;
+      }
       case 'releaseMotion':
         state.motions.get(request.motionId)?.dispose();
         state.motions.delete(request.motionId);

@@ -16,9 +16,11 @@ import {
   type AppState,
   type MotionEntry,
 } from '../app/store';
+import { libraryTier, type LibraryState } from '../app/library';
 import { gapsOf, segmentIndexAt } from '../app/timeline-model';
 import type { LoadedMotion, SegmentationResult, TruthSegment } from '../core/types';
 import { renderMetrics } from './metrics';
+import type { LibraryPanel } from './library-panel';
 import type { ParamsPanel } from './params-panel';
 import type { TeachingPlots } from './plots';
 import type { SegmentTable } from './segment-table';
@@ -31,6 +33,7 @@ export interface StudioViews {
   table: SegmentTable;
   params: ParamsPanel;
   plots: TeachingPlots;
+  library: LibraryPanel;
 }
 
 const $ = <T extends HTMLElement = HTMLElement>(id: string): T => document.getElementById(id) as T;
@@ -56,13 +59,17 @@ export class StudioView {
             frames: entry.motion.info.frames,
             fps: entry.motion.info.fps,
             view: state.view,
-            tiers: tiers(entry),
+            tiers: tiers(entry, state.library),
             playhead: state.playback.frame,
             hoverFrame: state.hoverFrame,
             range: state.playback.range,
           }
         : { frames: 0, fps: 30, view: state.view, tiers: [], playhead: 0, hoverFrame: null, range: null },
     );
+    if (state.library !== previous.library || state.motions !== previous.motions || state.currentId !== previous.currentId) {
+      this.views.library.render(state.library, state.motions, state.currentId);
+      renderLibraryLegend(entry, state.library);
+    }
     if (state.hoverFrame !== previous.hoverFrame) this.views.plots.highlight(state.hoverFrame);
     if (state.busy !== previous.busy || state.currentId !== previous.currentId)
       this.views.params.setBusy(state.busy, state.currentId !== null);
@@ -185,8 +192,8 @@ export class StudioView {
   }
 }
 
-/** The timeline's tiers: the result, CFSFDP's, the paper's and the truth, as far as there are. */
-function tiers(entry: MotionEntry): Tier[] {
+/** The timeline's tiers: the result, CFSFDP's, the paper's, the truth and the library's names, as far as there are. */
+function tiers(entry: MotionEntry, library: LibraryState | null): Tier[] {
   const colours = entryColours(entry);
   const out: Tier[] = [
     {
@@ -232,6 +239,8 @@ function tiers(entry: MotionEntry): Tier[] {
       scores: entry.scores?.final ?? null,
     });
   }
+  // The behaviour library's names for this take: the same colour and name in every take.
+  if (library && entry.named) out.push({ id: 'library', title: 'Library', slots: [], ...libraryTier(entry.named, library.summary) });
   // The annotation tiers an ELAN file brought, under the truth: one colour per label.
   entry.annotations.forEach((a, i) => {
     const labels = [...new Set(a.segments.map((s) => s.label))];
@@ -290,4 +299,16 @@ function renderTierLegend(entry: MotionEntry | null): void {
       ? `${annotations.map((a) => `${a.name} (${count(a.segments.length, 'annotation')})`).join(', ')}, from ${annotations[0].source}`
       : null,
   );
+}
+
+/** The library tier in words: what the take's segments are named. */
+function renderLibraryLegend(entry: MotionEntry | null, library: LibraryState | null): void {
+  const li = $('tier-library');
+  li.replaceChildren();
+  if (!entry?.named || !library) return;
+  const b = document.createElement('b');
+  b.textContent = 'Library: ';
+  const unknown = entry.named.filter((s) => s.behaviour === null).length;
+  const names = [...new Set(entry.named.filter((s) => s.behaviour !== null).map((s) => s.label))];
+  li.append(b, `${count(entry.named.length, 'segment')} named ${names.join(', ') || 'nothing'}${unknown ? `; ${unknown} unknown` : ''}`);
 }

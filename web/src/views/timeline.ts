@@ -30,11 +30,13 @@ import {
 
 export interface Tier {
   /** annotation-N: the N-th annotation tier read with an ELAN file (labelled stretches, like the truth). */
-  id: 'final' | 'initial' | 'paper' | 'truth' | `annotation-${number}`;
+  id: 'final' | 'initial' | 'paper' | 'truth' | 'library' | `annotation-${number}`;
   title: string;
   segments: readonly Segment[];
   /** Palette slot per cluster id. */
   slots: readonly number[];
+  /** Or a colour per cluster id (the behaviour library's own), which the slots then give way to. */
+  colours?: readonly string[];
   /** Display name per cluster id (labels for the truth). */
   names: readonly string[];
   /** Cuts can be dragged on this tier. */
@@ -262,7 +264,7 @@ export class Timeline {
       const x0 = x(s.start);
       const x1 = x(s.end);
       if (x1 < GUTTER || x0 > GUTTER + w) continue;
-      ctx.fillStyle = slotColour(tier.slots[s.cluster] ?? -1);
+      ctx.fillStyle = tier.colours?.[s.cluster] ?? slotColour(tier.slots[s.cluster] ?? -1);
       ctx.fillRect(x0, box.y, Math.max(1, x1 - x0), box.height);
       // Name inside the block when it fits.
       const name = tier.names[s.cluster] ?? '';
