@@ -2065,6 +2065,17 @@ cases.push({
       const nativeNamed = native.library.segments.filter((s) => s.behaviour !== null).map((s) => s.label);
       const shown = await legend();
       assert(nativeNamed.every((label) => shown.includes(label)), `the studio names the third take as the CLI does: "${shown}" against ${nativeNamed}`);
+      // The library is kept with the session: after a reload it names its takes again, the new name kept.
+      await page.waitForFunction(() => {
+        const state = document.getElementById('session-state');
+        return /^saved /.test(state.textContent) && state.dataset.pending === 'false';
+      });
+      await page.reload();
+      await page.waitForFunction(() => /behaviours over 3 takes|behaviours over 2 takes/.test(document.getElementById('library-summary').textContent), null, {
+        timeout: 120_000,
+      });
+      const restored = await page.getByTestId('library-rows').locator('input').evaluateAll((inputs) => inputs.map((i) => i.value));
+      assert(restored.includes('stroll'), `the renamed behaviour after a reload: ${restored}`);
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }

@@ -124,6 +124,7 @@ async function start(): Promise<void> {
       playback.playRange(start, end, false);
     },
   });
+  session.openLibrary = (text, name) => library.load(text, name);
   click('library-together', () => serial(() => library.segmentTogether()));
   click('library-labels', () => serial(() => library.fromLabels()));
   click('library-apply', () => serial(() => library.applyToCurrent()));

@@ -22,7 +22,14 @@ export function writeProject(session: SavedSession, files: (key: string) => Uint
   const entries: Record<string, Uint8Array> = {
     'project.json': strToU8(
       JSON.stringify(
-        { format: PROJECT_FORMAT, version: PROJECT_VERSION, savedAt: session.savedAt, current: session.current, motions: session.motions },
+        {
+          format: PROJECT_FORMAT,
+          version: PROJECT_VERSION,
+          savedAt: session.savedAt,
+          current: session.current,
+          motions: session.motions,
+          ...(session.library ? { library: session.library } : {}),
+        },
         null,
         1,
       ),
@@ -45,7 +52,7 @@ export function readProject(bytes: Uint8Array, fileName: string): { session: Sav
     throw refuse('not a motionseg project file (not a zip)');
   }
   if (!entries['project.json']) throw refuse('not a motionseg project file (no project.json)');
-  let doc: { format?: unknown; version?: unknown; savedAt?: unknown; current?: unknown; motions?: unknown };
+  let doc: { format?: unknown; version?: unknown; savedAt?: unknown; current?: unknown; motions?: unknown; library?: unknown };
   try {
     doc = JSON.parse(strFromU8(entries['project.json']));
   } catch {
@@ -54,7 +61,14 @@ export function readProject(bytes: Uint8Array, fileName: string): { session: Sav
   if (doc.format !== PROJECT_FORMAT) throw refuse('not a motionseg project file (its format is not motionseg-project)');
   if (typeof doc.version !== 'number' || doc.version > PROJECT_VERSION)
     throw refuse(`a project of a newer studio (version ${String(doc.version)}; this one reads ${PROJECT_VERSION})`);
-  const session = { version: SESSION_VERSION, savedAt: doc.savedAt, current: doc.current ?? null, motions: doc.motions } as SavedSession;
+  const session = {
+    version: SESSION_VERSION,
+    savedAt: doc.savedAt,
+    current: doc.current ?? null,
+    motions: doc.motions,
+    // The library's text is checked by the engine when it is opened.
+    ...(isLibrary(doc.library) ? { library: doc.library } : {}),
+  } as SavedSession;
   const problem = sessionProblem(session);
   if (problem) throw refuse(problem);
   const files = new Map<string, Uint8Array[]>();
@@ -65,4 +79,9 @@ export function readProject(bytes: Uint8Array, fileName: string): { session: Sav
     files.set(m.key, bytes);
   }
   return { session, files };
+}
+
+function isLibrary(value: unknown): value is { text: string; name: string } {
+  const v = value as { text?: unknown; name?: unknown } | null;
+  return typeof v === 'object' && v !== null && typeof v.text === 'string' && typeof v.name === 'string';
 }

@@ -46,6 +46,8 @@ export interface SavedSession {
   /** The key of the motion shown. */
   current: string | null;
   motions: SavedMotion[];
+  /** The behaviour library open (its file's text and name), when there is one. */
+  library?: { text: string; name: string };
 }
 
 const plainSegments = (segments: readonly Segment[]): Segment[] =>

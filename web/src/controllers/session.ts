@@ -81,7 +81,8 @@ export class SessionController {
     studio.store.subscribe((state, previous) => {
       // A new motion's files are kept at once (a dropped file may be moved or deleted later).
       if (state.motions.length > previous.motions.length) this.schedule(0);
-      else if (state.motions !== previous.motions || state.currentId !== previous.currentId) this.schedule();
+      else if (state.motions !== previous.motions || state.currentId !== previous.currentId || state.library !== previous.library)
+        this.schedule();
     });
     element('session-dismiss').addEventListener('click', () => this.showNotice(null));
     // Work that is not kept is not lost without a question: closing asks while a change is not
@@ -92,6 +93,9 @@ export class SessionController {
       e.returnValue = '';
     });
   }
+
+  /** Opens a kept behaviour library (the library controller's load), set by the page. */
+  openLibrary?: (text: string, name: string) => Promise<void>;
 
   /** Whether closing the page now would lose work: a change not written, and more than the untouched sample. */
   unsaved(): boolean {
@@ -148,6 +152,7 @@ export class SessionController {
       savedAt: Date.now(),
       current: motions.find((m) => m.entry.motion.id === state.currentId)?.key ?? null,
       motions: motions.map(({ entry, key }) => savedMotionOf(entry, key)),
+      ...(state.library ? { library: { text: state.library.text, name: state.library.name } } : {}),
     };
     return { motions, session };
   }
@@ -305,10 +310,19 @@ export class SessionController {
       }
     }
     if (current) this.loading.select(current.id);
+    // The library last, so that it names the takes it was built from as they are again.
+    if (saved.library && this.openLibrary) {
+      try {
+        await this.openLibrary(saved.library.text, saved.library.name);
+      } catch (e) {
+        lost.push(`the behaviour library (${errorMessage(e)})`);
+      }
+    }
     this.studio.finishStatus();
     const names = restored.map((r) => r.motion.files[r.motion.files.length - 1]);
     const what =
-      `${count(restored.length, 'motion')} (${names.join(', ')}) with their labels, edits and undo history.` +
+      `${count(restored.length, 'motion')} (${names.join(', ')}) with their labels, edits and undo history` +
+      (saved.library && !lost.some((l) => l.startsWith('the behaviour library')) ? ', and the behaviour library.' : '.') +
       (lost.length ? ` Not restored: ${lost.join('; ')}.` : '');
     this.showNotice(notice(new Date(saved.savedAt).toLocaleString(), what));
     return { restored: restored.length };
