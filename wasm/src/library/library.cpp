@@ -8,9 +8,6 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <set>
-#include <stdexcept>
-#include <cstdlib>
 
 #include "motionseg/error.h"
 #include "motionseg/model/key_joints.h"
@@ -89,8 +86,8 @@ std::vector<double> libraryScale(const std::vector<TakeSegments>& takes) {
 TakeContext describeTake(const Motion& motion) {
   FeatureOptions options;
   options.splices = SpliceOptions{};
-  const RawFeatures raw = extractRawFeatures(motion, resolveKeyJoints(motion), options);
   const KeyJoints keys = resolveKeyJoints(motion);
+  const RawFeatures raw = extractRawFeatures(motion, keys, options);
   Eigen::MatrixXd context = contextFeatures(raw, motion.fps, kLibraryContextSeconds);
   // Centre distances as fractions of their chain's length (the bones from the root to the key
   // joint's tip, stretched out), not of the body's height: performers of other proportions
@@ -203,7 +200,8 @@ Library mergeLibraries(const Library& a, const Library& b) {
   std::vector<int> group, takeOf;
   std::vector<Moments> moments;
   std::vector<std::string> names;
-  auto addLibrary = [&](const Library& lib, int groupOffset, int takeOffset) {
+  // which: 0 for a, 1 for b; a library's own behaviours are distinct (never linked together).
+  auto addLibrary = [&](const Library& lib, int which, int groupOffset, int takeOffset) {
     const Eigen::ArrayXd ratio = Eigen::Map<const Eigen::VectorXd>(lib.scale.data(), Eigen::Index(lib.scale.size()))
                                      .array() /
                                  Eigen::Map<const Eigen::VectorXd>(out.scale.data(), Eigen::Index(out.scale.size())).array();
@@ -224,13 +222,13 @@ Library mergeLibraries(const Library& a, const Library& b) {
         g = -1 - int(it - names.begin());  // named: joined by name below
       }
       group.push_back(g);
-      takeOf.push_back(groupOffset == 0 ? 0 : 1);  // which library: a library's behaviours are distinct
+      takeOf.push_back(which);
       moments.push_back(copy.moments);
       out.segments.push_back(std::move(copy));
     }
   };
-  addLibrary(a, 0, 0);
-  addLibrary(b, int(a.behaviours.size()), int(a.takes.size()));
+  addLibrary(a, 0, 0, 0);
+  addLibrary(b, 1, int(a.behaviours.size()), int(a.takes.size()));
   // Named behaviours first (in order of their names), then the unnamed in order of appearance.
   const int named = int(names.size());
   std::map<int, int> renumber;
@@ -306,12 +304,6 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
     out.push_back(named);
   }
   return out;
-}
-
-std::vector<Segment> namedAsSegments(const std::vector<NamedSegment>& named, int behaviours) {
-  std::vector<Segment> out;
-  for (const NamedSegment& n : named) out.push_back({n.start, n.end, n.behaviour >= 0 ? n.behaviour : behaviours});
-  return mergeSameClusterRuns(out);
 }
 
 std::string behaviourLabel(const Library& library, int behaviour) {

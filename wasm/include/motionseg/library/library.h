@@ -119,11 +119,6 @@ struct NamedSegment {
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
                                        const std::vector<Segment>& segments);
 
-// The named segments as a segmentation: cluster = behaviour, and each unknown segment a
-// cluster after the library's (one per take-local cluster it came from is not kept: one per
-// unknown segment).
-std::vector<Segment> namedAsSegments(const std::vector<NamedSegment>& named, int behaviours);
-
 // The name a behaviour shows: its own, else "behaviour N" (1-based); "unknown" for -1.
 std::string behaviourLabel(const Library& library, int behaviour);
 
