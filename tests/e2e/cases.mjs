@@ -483,7 +483,7 @@ export const cases = [
       assert(typeof doc.segments[0].start_s === 'number' && doc.fps > 0, 'the JSON has seconds and fps');
       // How it was made, and how it scored against the truth loaded then (its own CSV export).
       assert(
-        doc.made_by?.command === 'motionseg segment sample.bvh' && doc.made_by.edited_by_hand === false,
+        doc.made_by?.command === 'motionseg eval sample.bvh --labels sample-segments.csv' && doc.made_by.edited_by_hand === false,
         `made_by: ${JSON.stringify(doc.made_by)}`,
       );
       assert(
@@ -760,6 +760,11 @@ cases.push(
       assert(/^\d+\.\d %$/.test(accuracy), `the Paper row has an accuracy: ${accuracy}`);
       assert(JSON.stringify(await rowRanges(page)) === JSON.stringify(before), 'the result itself is unchanged');
       console.log(`    ${legend}; accuracy ${accuracy}`);
+      const status = await page.getByTestId('status').textContent();
+      assert(
+        new RegExp(`; the paper as published: \\d+ clusters?, ${accuracy.replace(' %', '')} % accurate$`).test(status),
+        `the status line names the comparison: ${status}`,
+      );
       // The method paper itself has nothing to compare with; unchecked, the tier goes.
       await page.locator('#param-method').selectOption('paper');
       assert(await page.getByTestId('compare-paper').isDisabled(), 'no comparison when the method is the paper');
@@ -2079,6 +2084,28 @@ cases.push({
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
+  },
+});
+
+cases.push({
+  name: '#27: an AMC no skeleton name fits takes the one with its bones, and a notice says which and why',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    const fixture = (name) => readFileSync(fileURLToPath(new URL(`../native/fixtures/${name}`, import.meta.url)));
+    // Two skeletons, neither a prefix of the take's name; only limbs.asf has the bones its frames name.
+    await page.getByTestId('file-input').setInputFiles([
+      { name: 'tiny.asf', mimeType: 'text/plain', buffer: fixture('tiny.asf') },
+      { name: 'limbs.asf', mimeType: 'text/plain', buffer: fixture('limbs.asf') },
+      { name: 'session_take.amc', mimeType: 'text/plain', buffer: fixture('limbs.amc') },
+    ]);
+    await page.waitForFunction(() => /session_take\.amc/.test(document.getElementById('motion-select').textContent));
+    const option = await page.locator('#motion-select option:checked').textContent();
+    assert(option.includes('session_take.amc + limbs.asf'), `read with limbs.asf: ${option}`);
+    const notice = (await page.locator('#session-notice-text').textContent()).trim();
+    assert(
+      notice === 'session_take.amc: read with limbs.asf, as it is the only skeleton with all 14 bones its frames name',
+      `the notice says which and why: ${notice}`,
+    );
   },
 });
 

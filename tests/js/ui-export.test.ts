@@ -63,6 +63,14 @@ describe('the command that makes a segmentation again', () => {
     );
     expect(segmentCommand(['x.bvh'], { ...defaults, method: 'paper' }, defaults)).toBe('motionseg segment x.bvh --method paper');
   });
+  it('scores against the labels file with eval when there is one', () => {
+    expect(segmentCommand(['86.asf', '86_01.amc'], defaults, defaults, '86_01_zhou.csv')).toBe(
+      'motionseg eval 86_01.amc --asf 86.asf --labels 86_01_zhou.csv',
+    );
+    expect(segmentCommand(['x.bvh'], { ...defaults, method: 'paper' }, defaults, "x's labels.csv")).toBe(
+      `motionseg eval x.bvh --labels 'x'\\''s labels.csv' --method paper`,
+    );
+  });
   it('quotes what a shell would split or expand', () => {
     expect(segmentCommand(["my take's 1.bvh"], defaults, defaults)).toBe(`motionseg segment 'my take'\\''s 1.bvh'`);
     expect(segmentCommand(['$HOME.bvh'], defaults, defaults)).toBe(`motionseg segment '$HOME.bvh'`);

@@ -1,5 +1,5 @@
 import { beforeAll, describe, expect, it } from 'vitest';
-import { planLoad as plan } from '../../web/src/app/file-plan';
+import { pairByContent, planLoad as plan } from '../../web/src/app/file-plan';
 import { kindByName, type FileKinds } from '../../web/src/core/types';
 import { module } from './wasm-support';
 
@@ -99,5 +99,43 @@ describe('planLoad', () => {
 
   it('rejects unknown files by name', () => {
     expect(planLoad([f('take.c3d')]).errors[0]).toMatch(/^take\.c3d: unsupported file type/);
+  });
+});
+
+describe('an AMC paired with its skeleton by content when no name fits (#27)', () => {
+  const asf = (bones: string[]) =>
+    `:version 1.10\n:name x\n:root\n   order TX TY TZ RX RY RZ\n:bonedata\n${bones
+      .map((b, i) => `  begin\n     id ${i + 1}\n     name ${b}\n     length 1\n  end\n`)
+      .join('')}:hierarchy\n  begin\n  end\n`;
+  const amc = (header: string, bones: string[]) => `${header}\n:FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\n${bones.map((b) => `${b} 1 2 3`).join('\n')}\n2\nroot 0 0 0 0 0 0\n`;
+  const people = { file: { name: 'people.asf' }, text: asf(['lfemur', 'rfemur']) };
+  const dog = { file: { name: 'dog.asf' }, text: asf(['lfemur', 'rfemur', 'tail']) };
+
+  it('the one its header names, else the only one with every bone of its first frame', () => {
+    expect(pairByContent(amc('#!OML:ASF F:\\VICON\\USERDATA\\people.ASF', ['lfemur']), [people, dog])).toEqual({
+      asf: people.file,
+      why: 'its header names people.ASF',
+    });
+    expect(pairByContent(amc('# Corresponding ASF file: S:\\data\\dog.asf', ['lfemur']), [people, dog])?.asf).toBe(dog.file);
+    expect(pairByContent(amc('# a comment', ['lfemur', 'tail']), [people, dog])).toEqual({
+      asf: dog.file,
+      why: 'it is the only skeleton with all 3 bones its frames name', // root too
+    });
+    // Both have its bones, or none does: no guess.
+    expect(pairByContent(amc('# a comment', ['lfemur']), [people, dog])).toBeNull();
+    expect(pairByContent(amc('# a comment', ['wing']), [people, dog])).toBeNull();
+  });
+
+  it('the plan uses it, says how, and refuses when content does not decide', () => {
+    const files = [{ name: 'people.asf' }, { name: 'dog.asf' }, { name: 'rex_01.amc' }, { name: 'ann_01.amc' }];
+    const planned = plan(files, kinds, null, (x) =>
+      x.name === 'rex_01.amc' ? { asf: files[1], why: 'it is the only skeleton with all 3 bones its frames name' } : null,
+    );
+    expect(planned.motions).toHaveLength(1);
+    expect(planned.motions[0].files.map((x) => x.name)).toEqual(['dog.asf', 'rex_01.amc']);
+    expect(planned.motions[0].pairing).toBe('rex_01.amc: read with dog.asf, as it is the only skeleton with all 3 bones its frames name');
+    expect(planned.errors).toEqual([
+      'ann_01.amc: several .asf skeletons were dropped and none has a name this file starts with, its header names none of them, and more than one has its bones; drop it with its own .asf',
+    ]);
   });
 });

@@ -16,8 +16,13 @@ export interface SegmentExport {
   names: readonly string[];
   /** How the segments were made, for the JSON: enough to make them again. */
   madeBy?: {
-    /** The CLI command that segments the same files with the same parameters (segmentCommand). */
+    /**
+     * The CLI command that segments the same files with the same parameters, and scores them
+     * against the same labels file when there is one (segmentCommand).
+     */
     command: string;
+    /** The same for the paper as published, when it was run for comparison. */
+    paperCommand?: string;
     /** The engine's parameters with its automatic values resolved (SegmentationResult.params). */
     params: Readonly<SegmentParams>;
     /** Hand edits since the engine's result: the segments are then the user's. */
@@ -31,12 +36,19 @@ const shellWord = (word: string) => (/^[\w.,/:=+-]+$/.test(word) ? word : `'${wo
 
 /**
  * `motionseg segment` on the take's files (an ASF/AMC pair: [asf, amc]) with the parameters that
- * differ from `defaults`, so the command stays short and still makes the same segmentation.
+ * differ from `defaults`, so the command stays short and still makes the same segmentation; with
+ * a labels file, `motionseg eval` with `--labels`, which makes it and scores it.
  */
-export function segmentCommand(files: readonly string[], params: Readonly<SegmentParams>, defaults: Readonly<SegmentParams>): string {
+export function segmentCommand(
+  files: readonly string[],
+  params: Readonly<SegmentParams>,
+  defaults: Readonly<SegmentParams>,
+  labels?: string,
+): string {
   const file = (name: string) => shellWord(name.startsWith('-') ? `./${name}` : name); // not a flag
-  const words = ['motionseg', 'segment', file(files[files.length - 1])];
+  const words = ['motionseg', labels ? 'eval' : 'segment', file(files[files.length - 1])];
   if (files.length > 1) words.push('--asf', file(files[0]));
+  if (labels) words.push('--labels', file(labels));
   for (const [key, value] of Object.entries(params) as [keyof SegmentParams, SegmentParams[keyof SegmentParams]][]) {
     if (value === undefined || value === defaults[key]) continue;
     words.push(`--${key}`, shellWord(String(value)));
@@ -92,7 +104,16 @@ export function segmentsToJson(doc: SegmentExport): string {
     frames: doc.frames,
     fps: doc.fps,
     frame_convention: '0-based, end exclusive, original frame numbering',
-    ...(doc.madeBy ? { made_by: { command: doc.madeBy.command, params: doc.madeBy.params, edited_by_hand: doc.madeBy.edited } } : {}),
+    ...(doc.madeBy
+      ? {
+          made_by: {
+            command: doc.madeBy.command,
+            ...(doc.madeBy.paperCommand ? { paper_command: doc.madeBy.paperCommand } : {}),
+            params: doc.madeBy.params,
+            edited_by_hand: doc.madeBy.edited,
+          },
+        }
+      : {}),
     ...(doc.scores
       ? { scores: { truth: doc.scores.truth, ...Object.fromEntries(stages.map(([stage, s]) => [stage, scoreSummary(s)])) } }
       : {}),

@@ -4,7 +4,7 @@
 import type { LoadedMotion, NamedSegment, Scores, Segment, SegmentationResult, SegmentParams, TruthSegment } from '../core/types';
 import type { LibraryState } from './library';
 import { colourSlots, type ColourSlots } from './colors';
-import { formatDuration } from './format';
+import { count, formatDuration } from './format';
 import type { EditHistory, EditSnapshot } from './edit-history';
 import { distinctLabels, truthAsSegments } from './export-format';
 import { defaultClusterNames } from './segment-edit';
@@ -219,5 +219,12 @@ export function statusText(entry: MotionEntry): string {
   const took = formatDuration(entry.result.timings_ms.total / 1000, 1);
   const n = entry.segments.length;
   const note = methodNote(entry.result.params);
-  return `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${took}${note ? `, ${note}` : ''}${entry.edited ? ' (edited)' : ''}`;
+  // A take left whole is said to be so: with an addition left out it can be the cause.
+  const whole = k === 1 && !entry.edited ? ` (nothing was cut${note ? `: try it with ${note.startsWith('without') ? 'every addition' : "motionseg's method"}` : ''})` : '';
+  const paper = entry.paper ? `; the paper as published: ${count(new Set(entry.paper.map((s) => s.cluster)).size, 'cluster')}` : '';
+  const paperScore = entry.paper && entry.scores?.paper ? `, ${(100 * entry.scores.paper.accuracy).toFixed(1)} % accurate` : '';
+  return (
+    `${n} segment${n === 1 ? '' : 's'}, ${k} cluster${k === 1 ? '' : 's'}, ${took}${note ? `, ${note}` : ''}` +
+    `${whole}${entry.edited ? ' (edited)' : ''}${paper}${paperScore}`
+  );
 }

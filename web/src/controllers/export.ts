@@ -45,7 +45,10 @@ export class ExportController {
       segments: compact.segments,
       names: compact.names,
       madeBy: {
-        command: segmentCommand(entry.files, entry.params, this.params.defaults()),
+        command: segmentCommand(entry.files, entry.params, this.params.defaults(), entry.truth?.name),
+        ...(entry.paper
+          ? { paperCommand: segmentCommand(entry.files, { ...entry.params, method: 'paper' }, this.params.defaults(), entry.truth?.name) }
+          : {}),
         params: entry.result.params,
         edited: entry.edited,
       },

@@ -1,11 +1,11 @@
 // Opening motions (files, drops, the built-in sample), their labels, and which motion is shown.
 
-import type { FileKinds, LoadedMotion } from '../core/types';
+import { kindByName, type FileKinds, type LoadedMotion } from '../core/types';
 import { eafLeftOut, readEaf, tierToFrames, truthTierOf } from '../app/eaf';
 import { parseSegmentsJson, truthToCsv } from '../app/export-format';
 import { count } from '../app/format';
 import { emptyHistory } from '../app/edit-history';
-import { planLoad } from '../app/file-plan';
+import { pairByContent, planLoad } from '../app/file-plan';
 import { fullView } from '../app/timeline-model';
 import type { AnnotationTier, MotionEntry } from '../app/store';
 import { readBytes, readText } from '../views/file-loading';
@@ -138,9 +138,23 @@ export class LoadingController {
   }
 
   /** Files picked or dropped: motions (an ASF with its AMC files, BVH), then labels, then segmenting. */
+  /**
+   * When several skeletons are dropped, what each AMC's own text says of its skeleton (file-plan.ts
+   * pairByContent): the ASFs read whole (a few kilobytes), each AMC's first 64 KB.
+   */
+  private async contentPairing(files: File[]): Promise<(amc: File) => { asf: File; why: string } | null> {
+    const kindOf = (f: File) => kindByName(this.kinds, f.name);
+    const asfs = files.filter((f) => kindOf(f) === 'asf');
+    if (asfs.length < 2) return () => null;
+    const skeletons = await Promise.all(asfs.map(async (file) => ({ file, text: await file.text() })));
+    const heads = new Map<File, string>();
+    for (const f of files) if (kindOf(f) === 'amc') heads.set(f, await f.slice(0, 65536).text());
+    return (amc) => pairByContent(heads.get(amc) ?? '', skeletons);
+  }
+
   async openFiles(files: File[]): Promise<void> {
     const { store, client, statusEl } = this.studio;
-    const plan = planLoad(files, this.kinds, this.rememberedSkeleton);
+    const plan = planLoad(files, this.kinds, this.rememberedSkeleton, await this.contentPairing(files));
     this.studio.showErrors(plan.errors);
     this.rememberedSkeleton = plan.skeleton;
     for (const project of plan.projects) {
@@ -178,6 +192,9 @@ export class LoadingController {
     store.set({ busy: null });
     const first = loaded.find((id): id is number => id !== null);
     if (first !== undefined) this.select(first);
+    // Skeletons paired by content, not by name: said, so that a wrong guess is seen.
+    const pairings = plan.motions.filter((m, i) => m.pairing && loaded[i] !== null).map((m) => m.pairing);
+    if (pairings.length) this.studio.notify(pairings.join('; '));
     // Labels dropped with motions go to the motion of their own name or to none (file-plan.ts);
     // those whose motions were not loaded are said in one line, not one per file.
     const unloaded: typeof plan.labels = [];
