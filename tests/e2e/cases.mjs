@@ -2109,3 +2109,48 @@ cases.push({
   },
 });
 
+cases.push({
+  name: "#27: tiers of one's own: the truth corrected with the result's rules, a tier made from the result, edited, undone, written to ELAN and kept",
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    const truthCount = async () => Number(/, (\d+) segments?,/.exec(await page.getByTestId('truth-tier').textContent())[1]);
+    const before = await truthCount();
+    // The truth: split at 3 s, the new stretch named, then undone.
+    await page.getByTestId('edit-tier').selectOption('truth');
+    await page.keyboard.press('Home');
+    for (let i = 0; i < 3; i++) await page.keyboard.press('Shift+ArrowRight');
+    await page.keyboard.press('s');
+    await page.waitForFunction((n) => new RegExp(`, ${n} segments,`).test(document.getElementById('tier-truth').textContent), before + 1);
+    assert((await rows(page)) > 0 && !(/\(edited\)/.test(await page.getByTestId('status').textContent())), 'the result is not what was edited');
+    const labels = async () => Number(/(\d+) labels?/.exec(await page.getByTestId('truth-tier').textContent())[1]);
+    const labelsBefore = await labels();
+    const label = page.getByTestId('tier-label');
+    await label.fill('corrected');
+    await label.press('Enter');
+    await page.waitForFunction((n) => new RegExp(`, ${n} labels`).test(document.getElementById('tier-truth').textContent), labelsBefore + 1);
+    await page.getByTestId('undo').click();
+    await page.getByTestId('undo').click();
+    await page.waitForFunction((n) => new RegExp(`, ${n} segments,`).test(document.getElementById('tier-truth').textContent), before);
+    // A tier of one's own from the result: shown, chosen for edits, a split on it goes there.
+    const results = await rows(page);
+    await page.getByTestId('new-tier').click();
+    await page.waitForFunction(() => /Tier 1 \(\d+ annotations?\)/.test(document.getElementById('tier-annotations').textContent));
+    assert((await page.getByTestId('edit-tier').inputValue()) === 'annotation-0', 'edits go to the new tier');
+    await page.keyboard.press('s');
+    await page.waitForFunction((n) => document.getElementById('tier-annotations').textContent.includes(`Tier 1 (${n} annotations)`), results + 1);
+    assert((await rows(page)) === results && (await truthCount()) === before, 'neither the result nor the truth changed');
+    // Written to ELAN with the result and the truth; kept with the session.
+    const [eaf] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-eaf').click()]);
+    const xml = readFileSync(await eaf.path(), 'utf8');
+    assert(xml.includes('TIER_ID="Tier 1"'), 'the ELAN file has the tier');
+    await page.waitForFunction(() => {
+      const state = document.getElementById('session-state');
+      return /^saved /.test(state.textContent) && state.dataset.pending === 'false';
+    });
+    await page.reload();
+    await page.waitForFunction((n) => document.getElementById('tier-annotations').textContent.includes(`Tier 1 (${n} annotations)`), results + 1, {
+      timeout: 120_000,
+    });
+  },
+});
+

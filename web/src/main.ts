@@ -112,6 +112,13 @@ async function start(): Promise<void> {
   click('undo', () => editing.step('undo'));
   click('redo', () => editing.step('redo'));
   click('undo-edits', () => editing.revert());
+  click('new-tier', () => editing.newTierFromResult());
+  $<HTMLSelectElement>('edit-tier').addEventListener('change', (e) =>
+    store.set({ editTier: (e.target as HTMLSelectElement).value as typeof store.state.editTier }),
+  );
+  $<HTMLInputElement>('tier-label').addEventListener('change', (e) =>
+    editing.labelAt(store.state.playback.frame, (e.target as HTMLInputElement).value),
+  );
   bindKeyboard(playback, editing);
 
   const library = new LibraryController(studio, segmentation);

@@ -5,12 +5,17 @@
 //
 // Pure (no DOM), so it can be tested in Node.
 
-import type { Segment } from '../core/types';
+import type { Segment, TruthSegment } from '../core/types';
 
 export interface EditSnapshot {
   segments: readonly Segment[];
   names: readonly string[];
   edited: boolean;
+  /**
+   * The labelled tiers a hand edit may change too (app/tier-edit.ts): the truth's stretches and
+   * each annotation tier's; absent in snapshots kept before they could be edited.
+   */
+  tiers?: { truth: readonly TruthSegment[] | null; annotations: readonly (readonly TruthSegment[])[] };
 }
 
 export interface EditHistory {
@@ -31,7 +36,11 @@ function sameSnapshot(a: EditSnapshot, b: EditSnapshot): boolean {
     a.segments.length === b.segments.length &&
     a.segments.every((s, i) => s.start === b.segments[i].start && s.end === b.segments[i].end && s.cluster === b.segments[i].cluster) &&
     a.names.length === b.names.length &&
-    a.names.every((n, i) => n === b.names[i])
+    a.names.every((n, i) => n === b.names[i]) &&
+    // An edit of a labelled tier makes new arrays; one that changed nothing returns them as they were.
+    a.tiers?.truth === b.tiers?.truth &&
+    (a.tiers?.annotations.length ?? 0) === (b.tiers?.annotations.length ?? 0) &&
+    (a.tiers?.annotations ?? []).every((t, i) => t === b.tiers?.annotations[i])
   );
 }
 

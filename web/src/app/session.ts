@@ -52,7 +52,17 @@ export interface SavedSession {
 
 const plainSegments = (segments: readonly Segment[]): Segment[] =>
   segments.map((s) => ({ start: s.start, end: s.end, cluster: s.cluster }));
-const plainSnapshot = (s: EditSnapshot): EditSnapshot => ({ segments: plainSegments(s.segments), names: [...s.names], edited: s.edited });
+const plainStretches = (stretches: readonly { start: number; end: number; label: string }[]) =>
+  stretches.map((t) => ({ start: t.start, end: t.end, label: t.label }));
+const plainSnapshot = (s: EditSnapshot): EditSnapshot => ({
+  segments: plainSegments(s.segments),
+  names: [...s.names],
+  edited: s.edited,
+  // The labelled tiers' edits undo after a reload too (absent in sessions saved before them).
+  ...(s.tiers
+    ? { tiers: { truth: s.tiers.truth ? plainStretches(s.tiers.truth) : null, annotations: s.tiers.annotations.map(plainStretches) } }
+    : {}),
+});
 
 /** What is kept of an entry whose files are stored under `key`. */
 export function savedMotionOf(entry: MotionEntry, key: string): SavedMotion {

@@ -6,7 +6,7 @@ import type { LibraryState } from './library';
 import { colourSlots, type ColourSlots } from './colors';
 import { count, formatDuration } from './format';
 import type { EditHistory, EditSnapshot } from './edit-history';
-import { distinctLabels, truthAsSegments } from './export-format';
+import { distinctLabels, truthAsSegments, truthToCsv } from './export-format';
 import { defaultClusterNames } from './segment-edit';
 import { initialPlayback, type PlaybackState } from './playback';
 import { fullView, type TimelineView } from './timeline-model';
@@ -85,6 +85,8 @@ export interface AppState {
   errors: string[];
   /** The behaviour library over the open takes (app/library.ts), once built or loaded. */
   library: LibraryState | null;
+  /** The tier hand edits apply to: the result ('final'), the truth, or an annotation tier of one's own. */
+  editTier: 'final' | 'truth' | `annotation-${number}`;
 }
 
 export type Listener = (state: AppState, previous: AppState) => void;
@@ -105,6 +107,7 @@ export class Store {
       status: 'Loading the sample…',
       errors: [],
       library: null,
+      editTier: 'final',
       ...initial,
     };
   }
@@ -136,12 +139,24 @@ export function currentEntry(state: AppState): MotionEntry | null {
 
 /** What an edit of `entry` may change, for its undo history. */
 export function snapshotOf(entry: MotionEntry): EditSnapshot {
-  return { segments: entry.segments, names: entry.names, edited: entry.edited };
+  return {
+    segments: entry.segments,
+    names: entry.names,
+    edited: entry.edited,
+    tiers: { truth: entry.truth?.segments ?? null, annotations: entry.annotations.map((a) => a.segments) },
+  };
 }
 
-/** `entry` showing `snapshot` (an undo or redo step). */
+/** `entry` showing `snapshot` (an undo or redo step); labelled tiers as the snapshot has them, where they still exist. */
 export function withSnapshot(entry: MotionEntry, snapshot: EditSnapshot): MotionEntry {
-  return { ...entry, segments: [...snapshot.segments], names: [...snapshot.names], edited: snapshot.edited };
+  const tiers = snapshot.tiers;
+  const truth =
+    entry.truth && tiers?.truth ? { ...entry.truth, segments: [...tiers.truth], csv: truthToCsv(tiers.truth) } : entry.truth;
+  // An annotation tier made after the snapshot goes with its undo; one it holds comes back.
+  const annotations = tiers
+    ? tiers.annotations.map((segments, i) => ({ ...(entry.annotations[i] ?? { name: `Tier ${i + 1}`, source: 'studio' }), segments: [...segments] }))
+    : entry.annotations;
+  return { ...entry, segments: [...snapshot.segments], names: [...snapshot.names], edited: snapshot.edited, truth, annotations };
 }
 
 /** Colour slots for the three tiers of an entry (see colors.ts). */

@@ -1,9 +1,13 @@
 // Hand edits of the result (dragged cuts, merges, splits, snaps, clusters changed or renamed,
-// reverting), each one step of the motion's undo history.
+// reverting), and of a labelled tier with the same rules (the truth, or a tier of one's own:
+// app/tier-edit.ts), each one step of the motion's undo history.
 
 import { historyAfterEdit, redoEdit, undoEdit, type EditSnapshot } from '../app/edit-history';
 import { coversExactly, mergeWithNext, moveCut, setCluster, snapCutsToStillness, splitAt } from '../app/segment-edit';
-import { currentEntry, snapshotOf, withSnapshot, type MotionEntry } from '../app/store';
+import { truthToCsv } from '../app/export-format';
+import { clusterNames, currentEntry, snapshotOf, withSnapshot, type AppState, type MotionEntry } from '../app/store';
+import { mergeStretchWithNext, moveStretchStart, relabelStretch, splitStretch, stretchIndexAt, stretchesFromResult } from '../app/tier-edit';
+import type { TruthSegment } from '../core/types';
 import { segmentIndexAt } from '../app/timeline-model';
 import type { SegmentationController } from './segmentation';
 import type { Studio } from './studio';
@@ -14,10 +18,26 @@ const SNAP_REACH_SECONDS = 0.25;
 const MIN_SEGMENT_SECONDS = 0.25;
 
 type Segments = MotionEntry['segments'];
+type EditTier = AppState['editTier'];
+
+/** The stretches of a labelled tier of the entry (the truth, or annotation tier N); null when it has none. */
+function tierStretches(entry: MotionEntry, tier: EditTier): readonly TruthSegment[] | null {
+  if (tier === 'truth') return entry.truth?.segments ?? null;
+  if (tier.startsWith('annotation-')) return entry.annotations[Number(tier.slice('annotation-'.length))]?.segments ?? null;
+  return null;
+}
+
+/** The entry with that labelled tier's stretches replaced (the truth's CSV, which is scored, with them). */
+function withTierStretches(entry: MotionEntry, tier: EditTier, stretches: TruthSegment[]): MotionEntry {
+  if (tier === 'truth' && entry.truth) return { ...entry, truth: { ...entry.truth, segments: stretches, csv: truthToCsv(stretches) } };
+  const i = Number(tier.slice('annotation-'.length));
+  return { ...entry, annotations: entry.annotations.map((a, k) => (k === i ? { ...a, segments: stretches } : a)) };
+}
 
 export class EditingController {
   // While a cut is dragged the segments follow the pointer; the drag is one edit when it ends.
   private dragStart: { segments: Segments; snapshot: EditSnapshot } | null = null;
+  private tierDragStart: { stretches: readonly TruthSegment[]; snapshot: EditSnapshot } | null = null;
 
   constructor(
     private readonly studio: Studio,
@@ -50,10 +70,48 @@ export class EditingController {
     this.edit((segments) => mergeWithNext(segments, index));
   }
 
-  /** Merges the segment under the frame with the next one. */
+  /** The tier edits go to: the result, or a labelled tier the entry has. */
+  private target(entry: MotionEntry): EditTier {
+    const tier = this.studio.store.state.editTier;
+    return tier !== 'final' && tierStretches(entry, tier) ? tier : 'final';
+  }
+
+  /** A change of the labelled tier edits go to, one step of the undo history. */
+  private editTier(change: (stretches: readonly TruthSegment[]) => TruthSegment[]): boolean {
+    const entry = currentEntry(this.studio.store.state);
+    if (!entry) return false;
+    const tier = this.target(entry);
+    const stretches = tierStretches(entry, tier);
+    if (tier === 'final' || !stretches) return false;
+    const changed = change(stretches);
+    const same = changed.length === stretches.length && changed.every((s, i) => s.start === stretches[i].start && s.end === stretches[i].end && s.label === stretches[i].label);
+    if (!same) this.record(entry.motion.id, (m) => withTierStretches(m, tier, changed));
+    return true;
+  }
+
+  /** Merges the segment under the frame with the next one (on the tier edits go to). */
   mergeAt(frame: number): void {
     const entry = currentEntry(this.studio.store.state);
-    if (entry) this.merge(segmentIndexAt(entry.segments, Math.floor(frame)));
+    if (!entry) return;
+    if (this.editTier((s) => mergeStretchWithNext(s, stretchIndexAt(s, Math.floor(frame))))) return;
+    this.merge(segmentIndexAt(entry.segments, Math.floor(frame)));
+  }
+
+  /** Names the stretch under the frame on the labelled tier edits go to. */
+  labelAt(frame: number, label: string): void {
+    this.editTier((s) => relabelStretch(s, stretchIndexAt(s, Math.floor(frame)), label));
+  }
+
+  /** A tier of one's own, the result's segments and names to start from; edits go to it then. */
+  newTierFromResult(): void {
+    const entry = currentEntry(this.studio.store.state);
+    if (!entry?.result) return;
+    const taken = new Set(entry.annotations.map((a) => a.name));
+    let n = 1;
+    while (taken.has(`Tier ${n}`)) n++;
+    const tier = { name: `Tier ${n}`, source: 'studio', segments: stretchesFromResult(entry.segments, clusterNames(entry)) };
+    this.record(entry.motion.id, (m) => ({ ...m, annotations: [...m.annotations, tier] }));
+    this.studio.store.set({ editTier: `annotation-${entry.annotations.length}` });
   }
 
   reassign(index: number, cluster: number): void {
@@ -61,6 +119,7 @@ export class EditingController {
   }
 
   split(frame: number): void {
+    if (this.editTier((s) => splitStretch(s, Math.floor(frame)))) return;
     this.edit((segments) => splitAt(segments, Math.floor(frame)));
   }
 
@@ -71,7 +130,10 @@ export class EditingController {
 
   dragCut(index: number, frame: number, done: boolean): void {
     const entry = currentEntry(this.studio.store.state);
-    if (!entry?.result) return;
+    if (!entry) return;
+    const tier = this.target(entry);
+    if (tier !== 'final') return this.dragTierCut(entry, tier, index, frame, done);
+    if (!entry.result) return;
     this.dragStart ??= { segments: entry.segments, snapshot: snapshotOf(entry) };
     const start = this.dragStart;
     const minLength = Math.max(1, Math.round(MIN_SEGMENT_SECONDS * this.studio.fps()));
@@ -84,6 +146,23 @@ export class EditingController {
     this.dragStart = null;
     // A cut dropped where it was picked up is no edit (and no undo step).
     this.record(entry.motion.id, (m) => ({ ...m, segments, edited: start.snapshot.edited || moved }), start.snapshot);
+  }
+
+  /** A cut of a labelled tier dragged: the stretches follow the pointer, one edit when it ends. */
+  private dragTierCut(entry: MotionEntry, tier: EditTier, index: number, frame: number, done: boolean): void {
+    const current = tierStretches(entry, tier)!;
+    this.tierDragStart ??= { stretches: current, snapshot: snapshotOf(entry) };
+    const start = this.tierDragStart;
+    const minLength = Math.max(1, Math.round(MIN_SEGMENT_SECONDS * this.studio.fps()));
+    const stretches = moveStretchStart(start.stretches, index, frame, minLength);
+    if (!done) {
+      this.studio.store.updateMotion(entry.motion.id, (m) => withTierStretches(m, tier, stretches));
+      return;
+    }
+    this.tierDragStart = null;
+    const moved = stretches.some((s, i) => s.start !== start.stretches[i].start);
+    // Dropped where it was picked up: the tier as it was (the same stretches), no undo step.
+    this.record(entry.motion.id, (m) => withTierStretches(m, tier, moved ? stretches : (start.stretches as TruthSegment[])), start.snapshot);
   }
 
   rename(cluster: number, name: string): void {

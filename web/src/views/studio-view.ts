@@ -40,6 +40,7 @@ const $ = <T extends HTMLElement = HTMLElement>(id: string): T => document.getEl
 
 export class StudioView {
   private shownEntry: MotionEntry | null = null;
+  private shownTierChoice: { entry: MotionEntry | null; tier: AppState['editTier'] | null } = { entry: null, tier: null };
   private shownMotion: LoadedMotion | null = null;
 
   /** startClock: called when playing starts, to keep the playback clock running. */
@@ -59,13 +60,16 @@ export class StudioView {
             frames: entry.motion.info.frames,
             fps: entry.motion.info.fps,
             view: state.view,
-            tiers: tiers(entry, state.library),
+            tiers: tiers(entry, state.library, state.editTier),
             playhead: state.playback.frame,
             hoverFrame: state.hoverFrame,
             range: state.playback.range,
           }
         : { frames: 0, fps: 30, view: state.view, tiers: [], playhead: 0, hoverFrame: null, range: null },
     );
+    if (entry !== this.shownTierChoice.entry || state.editTier !== this.shownTierChoice.tier) this.renderTierChoice(entry, state.editTier);
+    if (state.editTier !== 'final' && (state.playback.frame !== previous.playback.frame || entry !== previous.motions.find((m) => m.motion.id === state.currentId)))
+      this.renderTierLabel(entry, state.editTier, state.playback.frame);
     if (state.library !== previous.library || state.motions !== previous.motions || state.currentId !== previous.currentId) {
       this.views.library.render(state.library, state.motions, state.currentId);
       renderLibraryLegend(entry, state.library);
@@ -81,6 +85,28 @@ export class StudioView {
       $('error-list').replaceChildren(...state.errors.map((m) => Object.assign(document.createElement('li'), { textContent: m })));
       $('error').hidden = state.errors.length === 0;
     }
+  }
+
+  /** The Edit choice: the result, the truth and the take's own tiers; the label field for a labelled one. */
+  private renderTierChoice(entry: MotionEntry | null, tier: AppState['editTier']): void {
+    this.shownTierChoice = { entry, tier };
+    const select = $<HTMLSelectElement>('edit-tier');
+    const option = (value: string, text: string) => Object.assign(document.createElement('option'), { value, textContent: text, selected: value === tier });
+    select.replaceChildren(
+      option('final', 'Result'),
+      ...(entry?.truth ? [option('truth', 'Truth')] : []),
+      ...(entry?.annotations ?? []).map((a, i) => option(`annotation-${i}`, a.name)),
+    );
+    if (select.value !== tier) select.value = 'final';
+    $<HTMLButtonElement>('new-tier').disabled = !entry?.result;
+    $('tier-label').hidden = select.value === 'final';
+  }
+
+  private renderTierLabel(entry: MotionEntry | null, tier: AppState['editTier'], frame: number): void {
+    const input = $<HTMLInputElement>('tier-label');
+    if (document.activeElement === input || !entry) return;
+    const stretches = tier === 'truth' ? entry.truth?.segments : entry.annotations[Number(tier.slice(11))]?.segments;
+    input.value = stretches?.find((s) => s.start <= frame && frame < s.end)?.label ?? '';
   }
 
   private renderMotionList(state: AppState): void {
@@ -193,8 +219,11 @@ export class StudioView {
 }
 
 /** The timeline's tiers: the result, CFSFDP's, the paper's, the truth and the library's names, as far as there are. */
-function tiers(entry: MotionEntry, library: LibraryState | null): Tier[] {
+function tiers(entry: MotionEntry, library: LibraryState | null, editTier: AppState['editTier']): Tier[] {
   const colours = entryColours(entry);
+  // The tier edits go to: the one chosen, when the take has it; else the result.
+  const labelled = editTier === 'truth' ? Boolean(entry.truth) : editTier !== 'final' && Boolean(entry.annotations[Number(editTier.slice(11))]);
+  const edited = labelled ? editTier : 'final';
   const out: Tier[] = [
     {
       id: 'final',
@@ -202,7 +231,7 @@ function tiers(entry: MotionEntry, library: LibraryState | null): Tier[] {
       segments: entry.segments,
       slots: colours.final,
       names: clusterNames(entry),
-      editable: Boolean(entry.result),
+      editable: edited === 'final' && Boolean(entry.result),
       // Where each cut came from, until the user moves cuts themselves (without the
       // refinement nothing moved).
       acaSegments: entry.edited || !entry.result || !refined(entry.result.params) ? undefined : entry.result.aca.segments,
@@ -237,6 +266,7 @@ function tiers(entry: MotionEntry, library: LibraryState | null): Tier[] {
       slots: colours.truth,
       names: entry.scores?.final.labels ?? [...new Set(entry.truth.segments.map((t) => t.label))],
       scores: entry.scores?.final ?? null,
+      editable: edited === 'truth',
     });
   }
   // The behaviour library's names for this take: the same colour and name in every take.
@@ -251,6 +281,7 @@ function tiers(entry: MotionEntry, library: LibraryState | null): Tier[] {
       segments: a.segments.map((s) => ({ start: s.start, end: s.end, cluster: index.get(s.label)! })),
       slots: labels.map((_, k) => k),
       names: labels,
+      editable: edited === `annotation-${i}`,
     });
   });
   return out;
