@@ -2154,3 +2154,20 @@ cases.push({
   },
 });
 
+cases.push({
+  name: '#27: a note on a segment: on the Notes tier, in the JSON export, undone like any edit',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    const note = page.getByTestId('segment-note').nth(1);
+    await note.fill('feet slide here');
+    await note.press('Enter');
+    await page.waitForFunction(() => /Notes \(1 annotation\)/.test(document.getElementById('tier-annotations').textContent));
+    const [json] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-json').click()]);
+    const doc = JSON.parse(readFileSync(await json.path(), 'utf8'));
+    assert(doc.segments[1].note === 'feet slide here' && !('note' in doc.segments[0]), `the note in the JSON: ${JSON.stringify(doc.segments.slice(0, 2))}`);
+    await page.getByTestId('undo').click();
+    await page.waitForFunction(() => !/Notes/.test(document.getElementById('tier-annotations').textContent));
+    assert((await page.getByTestId('segment-note').nth(1).inputValue()) === '', 'undone, the note is gone');
+  },
+});
+

@@ -5,10 +5,13 @@ import { describe, expect, it } from 'vitest';
 import {
   mergeStretchWithNext,
   moveStretchStart,
+  noteOf,
+  notesTierIndex,
   relabelStretch,
   splitStretch,
   stretchIndexAt,
   stretchesFromResult,
+  withNote,
 } from '../../web/src/app/tier-edit';
 
 // walk 0-10, jump 10-20, a gap 20-25, walk 25-40.
@@ -49,5 +52,20 @@ describe('a labelled tier edited by hand', () => {
         ),
       ),
     ).toEqual(['0-5 cluster 2', '5-9 walk']);
+  });
+});
+
+describe('notes on segments', () => {
+  it('a note is the Notes stretch over exactly the segment; a new one replaces what overlapped it', () => {
+    const notes = withNote([], { start: 10, end: 20 }, ' check the hop ');
+    expect(notes).toEqual([{ start: 10, end: 20, label: 'check the hop' }]);
+    expect(noteOf(notes, { start: 10, end: 20 })).toBe('check the hop');
+    expect(noteOf(notes, { start: 10, end: 21 })).toBe('');
+    const both = withNote(notes, { start: 0, end: 10 }, 'first');
+    expect(both.map((n) => n.start)).toEqual([0, 10]);
+    // A segment moved over both: its note replaces them; an empty one removes it.
+    expect(withNote(both, { start: 5, end: 15 }, 'merged')).toEqual([{ start: 5, end: 15, label: 'merged' }]);
+    expect(withNote(both, { start: 10, end: 20 }, '  ')).toEqual([{ start: 0, end: 10, label: 'first' }]);
+    expect(notesTierIndex([{ name: 'Notes', source: 'elan.eaf' }, { name: 'Notes', source: 'studio' }])).toBe(1);
   });
 });

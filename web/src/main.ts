@@ -51,6 +51,7 @@ async function start(): Promise<void> {
     loop: (i) => withSegment(i, true),
     merge: (i) => editing.merge(i),
     rename: (cluster, name) => editing.rename(cluster, name),
+    note: (i, text) => editing.note(i, text),
     reassign: (i, cluster) => editing.reassign(i, cluster),
     exportClip: (i) => serial(() => exporting.clips(i)),
   });

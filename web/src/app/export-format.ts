@@ -14,6 +14,8 @@ export interface SegmentExport {
   segments: readonly Segment[];
   /** Display name per cluster; becomes the label column. */
   names: readonly string[];
+  /** Per segment its note ('' or absent: none); the JSON writes it as `note`. */
+  notes?: readonly string[];
   /** How the segments were made, for the JSON: enough to make them again. */
   madeBy?: {
     /**
@@ -117,13 +119,14 @@ export function segmentsToJson(doc: SegmentExport): string {
     ...(doc.scores
       ? { scores: { truth: doc.scores.truth, ...Object.fromEntries(stages.map(([stage, s]) => [stage, scoreSummary(s)])) } }
       : {}),
-    segments: doc.segments.map((s) => ({
+    segments: doc.segments.map((s, i) => ({
       start: s.start,
       end: s.end,
       cluster: s.cluster,
       label: doc.names[s.cluster] ?? `cluster ${s.cluster + 1}`,
       start_s: seconds(s.start, doc.fps),
       end_s: seconds(s.end, doc.fps),
+      ...(doc.notes?.[i] ? { note: doc.notes[i] } : {}),
     })),
   };
   return JSON.stringify(body, null, 2) + '\n';

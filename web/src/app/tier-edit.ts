@@ -51,3 +51,27 @@ export function relabelStretch(stretches: readonly TruthSegment[], index: number
 export function stretchesFromResult(segments: readonly Segment[], names: readonly string[]): TruthSegment[] {
   return segments.map((s) => ({ start: s.start, end: s.end, label: names[s.cluster] || `cluster ${s.cluster + 1}` }));
 }
+
+/** The tier notes are kept on: an annotation tier of its own, so that they show, undo, save and go to ELAN as one. */
+export const NOTES_TIER = 'Notes';
+
+/** The index of a take's Notes tier among its annotation tiers, or -1. */
+export function notesTierIndex(annotations: readonly { name: string; source: string }[]): number {
+  return annotations.findIndex((a) => a.name === NOTES_TIER && a.source === 'studio');
+}
+
+/** The note of a segment: the text of the notes stretch over exactly its frames ('' when none). */
+export function noteOf(notes: readonly TruthSegment[] | undefined, segment: { start: number; end: number }): string {
+  return notes?.find((n) => n.start === segment.start && n.end === segment.end)?.label ?? '';
+}
+
+/**
+ * The notes with `text` over the segment's frames: what overlapped them replaced, '' (or spaces)
+ * removing it; in frame order.
+ */
+export function withNote(notes: readonly TruthSegment[], segment: { start: number; end: number }, text: string): TruthSegment[] {
+  const kept = notes.filter((n) => n.end <= segment.start || n.start >= segment.end);
+  const note = text.trim();
+  if (note) kept.push({ start: segment.start, end: segment.end, label: note });
+  return kept.sort((a, b) => a.start - b.start);
+}

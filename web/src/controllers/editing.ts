@@ -6,7 +6,17 @@ import { historyAfterEdit, redoEdit, undoEdit, type EditSnapshot } from '../app/
 import { coversExactly, mergeWithNext, moveCut, setCluster, snapCutsToStillness, splitAt } from '../app/segment-edit';
 import { truthToCsv } from '../app/export-format';
 import { clusterNames, currentEntry, snapshotOf, withSnapshot, type AppState, type MotionEntry } from '../app/store';
-import { mergeStretchWithNext, moveStretchStart, relabelStretch, splitStretch, stretchIndexAt, stretchesFromResult } from '../app/tier-edit';
+import {
+  mergeStretchWithNext,
+  moveStretchStart,
+  NOTES_TIER,
+  notesTierIndex,
+  relabelStretch,
+  splitStretch,
+  stretchIndexAt,
+  stretchesFromResult,
+  withNote,
+} from '../app/tier-edit';
 import type { TruthSegment } from '../core/types';
 import { segmentIndexAt } from '../app/timeline-model';
 import type { SegmentationController } from './segmentation';
@@ -100,6 +110,19 @@ export class EditingController {
   /** Names the stretch under the frame on the labelled tier edits go to. */
   labelAt(frame: number, label: string): void {
     this.editTier((s) => relabelStretch(s, stretchIndexAt(s, Math.floor(frame)), label));
+  }
+
+  /** A note on result segment `index` (its frames on the Notes tier, made when first needed); '' removes it. */
+  note(index: number, text: string): void {
+    const entry = currentEntry(this.studio.store.state);
+    const segment = entry?.segments[index];
+    if (!entry || !segment) return;
+    this.record(entry.motion.id, (m) => {
+      const at = notesTierIndex(m.annotations);
+      const notes = withNote(at >= 0 ? m.annotations[at].segments : [], segment, text);
+      if (at >= 0) return { ...m, annotations: m.annotations.map((a, i) => (i === at ? { ...a, segments: notes } : a)) };
+      return notes.length ? { ...m, annotations: [...m.annotations, { name: NOTES_TIER, source: 'studio', segments: notes }] } : m;
+    });
   }
 
   /** A tier of one's own, the result's segments and names to start from; edits go to it then. */

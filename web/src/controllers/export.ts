@@ -10,6 +10,7 @@ import {
   type SegmentExport,
 } from '../app/export-format';
 import { compactClusters } from '../app/segment-edit';
+import { noteOf, notesTierIndex } from '../app/tier-edit';
 import { writeEaf } from '../app/eaf';
 import { clusterNames, currentEntry, paperNames, type MotionEntry } from '../app/store';
 import { downloadBlob, downloadText } from '../views/downloads';
@@ -44,6 +45,7 @@ export class ExportController {
       fps: entry.motion.info.fps,
       segments: compact.segments,
       names: compact.names,
+      notes: entry.segments.map((s) => noteOf(entry.annotations[notesTierIndex(entry.annotations)]?.segments, s)),
       madeBy: {
         command: segmentCommand(entry.files, entry.params, this.params.defaults(), entry.truth?.name),
         ...(entry.paper

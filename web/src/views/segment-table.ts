@@ -9,6 +9,8 @@ import { formatDuration } from '../app/format';
 
 export interface SegmentTableModel {
   segments: readonly Segment[];
+  /** Per segment its note ('' when none). */
+  notes?: readonly string[];
   names: readonly string[]; // display name per cluster id
   slots: readonly number[]; // palette slot per cluster id
   fps: number;
@@ -20,6 +22,8 @@ export interface SegmentTableCallbacks {
   loop(index: number): void;
   merge(index: number): void;
   rename(cluster: number, name: string): void;
+  /** The note of segment `index` set ('' removes it). */
+  note(index: number, text: string): void;
   reassign(index: number, cluster: number): void;
   exportClip(index: number): void;
 }
@@ -83,7 +87,7 @@ export class SegmentTable {
     cell(String(s.start)).dataset.field = 'start';
     cell(String(s.end)).dataset.field = 'end';
     cell(formatDuration((s.end - s.start) / model.fps));
-    tr.append(this.clusterCell(model, s, i, clusters), this.labelCell(model, s, i), this.actionsCell(model, i));
+    tr.append(this.clusterCell(model, s, i, clusters), this.labelCell(model, s, i), this.noteCell(model, i), this.actionsCell(model, i));
     // Clicking a row's numbers seeks to its start (the controls handle their own clicks).
     tr.addEventListener('click', (e) => {
       if ((e.target as HTMLElement).closest('button, input, select')) return;
@@ -131,6 +135,27 @@ export class SegmentTable {
       if (e.key === 'Enter') input.blur();
       if (e.key === 'Escape') {
         input.value = name;
+        input.blur();
+      }
+    });
+    td.append(input);
+    return td;
+  }
+
+  /** The segment's own note (kept on the Notes tier), set on Enter or when the field is left. */
+  private noteCell(model: SegmentTableModel, i: number): HTMLTableCellElement {
+    const note = model.notes?.[i] ?? '';
+    const td = document.createElement('td');
+    const input = Object.assign(document.createElement('input'), { type: 'text', value: note, placeholder: 'note' });
+    input.dataset.testid = 'segment-note';
+    input.setAttribute('aria-label', `Note on segment ${i + 1}`);
+    input.addEventListener('change', () => {
+      if (input.value.trim() !== note) this.callbacks.note(i, input.value);
+    });
+    input.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') input.blur();
+      if (e.key === 'Escape') {
+        input.value = note;
         input.blur();
       }
     });

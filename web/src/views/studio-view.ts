@@ -17,6 +17,7 @@ import {
   type MotionEntry,
 } from '../app/store';
 import { libraryTier, type LibraryState } from '../app/library';
+import { noteOf, notesTierIndex } from '../app/tier-edit';
 import { gapsOf, segmentIndexAt } from '../app/timeline-model';
 import type { LoadedMotion, SegmentationResult, TruthSegment } from '../core/types';
 import { renderMetrics } from './metrics';
@@ -141,7 +142,14 @@ export class StudioView {
     }
     if (entry) {
       const colours = entryColours(entry);
-      table.render({ segments: entry.segments, names: clusterNames(entry), slots: colours.final, fps: entry.motion.info.fps });
+      const notes = entry.annotations[notesTierIndex(entry.annotations)]?.segments;
+      table.render({
+        segments: entry.segments,
+        names: clusterNames(entry),
+        slots: colours.final,
+        fps: entry.motion.info.fps,
+        notes: entry.segments.map((s) => noteOf(notes, s)),
+      });
       plots.setModel(
         entry.result
           ? {
