@@ -192,3 +192,31 @@ TEST(MergeFixedSuccessions, ASpliceIsNoSuccession) {
   mergeFixedSuccessions(s, {8}, 2);
   EXPECT_EQ(s.size(), 3u);
 }
+
+// Two behaviours joined smoothly (hand-made frames: a plateau, a 10-frame ramp, another plateau,
+// each frame a little noisy), with the cut given 20 frames late and a one-off third cluster in
+// the second behaviour: decoded, the cut is within the ramp and the stray cluster is gone.
+TEST(DecodeByClusters, CutsWhereEachFrameBelongsAndDropsAStray) {
+  constexpr int n = 120;
+  Eigen::MatrixXd space(2, n);
+  for (int i = 0; i < n; ++i) {
+    const double t = std::clamp((i - 55) / 10.0, 0.0, 1.0);
+    const double wobble = 0.05 * std::sin(1.7 * i);
+    space.col(i) << t + wobble, 1 - t - wobble;
+  }
+  const std::vector<double> weights(n, 4.0);
+  std::vector<Segment> segments = {{0, 80, 0}, {80, 95, 1}, {95, 100, 2}, {100, n, 1}};
+  decodeByClusters(space, weights, 4, 0.25, 30, segments);
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_GE(segments[1].start, 55);
+  EXPECT_LE(segments[1].start, 65);
+  EXPECT_EQ(segments.back().end, n);
+  // A switch at a splice is free, and no window reaches across it: the plateau before the ramp,
+  // spliced at 30 and given there to a cluster of its own, keeps that cut.
+  std::vector<Segment> spliced = {{0, 30, 0}, {30, 60, 1}, {60, n, 2}};
+  for (int i = 0; i < 30; ++i) space.col(i) << 3.0, 3.0;
+  decodeByClusters(space, weights, 4, 0.25, 30, spliced, {30});
+  EXPECT_TRUE(tilesFrames(spliced, n));
+  ASSERT_GE(spliced.size(), 2u);
+  EXPECT_EQ(spliced[1].start, 30);
+}

@@ -134,6 +134,7 @@ const std::vector<AdditionInfo>& additionInfo() {
       {"refinement", "Cuts refined after ACA", &Additions::refinement},
       {"splices", "Splices (where the recording jumps) are cuts", &Additions::splices},
       {"time-scale", "Short actions: windows halved, cuts at the largest change", &Additions::timeScale},
+      {"decode", "Short actions: decoded frame by frame against their own clusters", &Additions::decode},
   };
   return table;
 }

@@ -89,6 +89,11 @@ constexpr double kShortActionChange = 0.1;
 // leaves uncertain.
 constexpr double kCutChangeSeconds = 0.25;
 constexpr double kCutChangeReachSeconds = 0.15;
+// On a take of short actions the behaviours are then decoded frame by frame against their own
+// clusters (decodeByClusters, refine.h): each reduced frame judged on its window of
+// +-kDecodeHalfWindowSeconds (half the cut window below: a few frames, shorter than the shortest
+// action), a switch costing what the frames' own misfit costs over kCutChangeSeconds.
+constexpr double kDecodeHalfWindowSeconds = kCutChangeSeconds / 2;
 // Two clusters in a fixed order are merged as phases of one behaviour when the order holds over at
 // least this many occurrences (mergeFixedSuccessions, refine.h).
 constexpr int kMinSuccessionRepeats = 2;
@@ -463,6 +468,14 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
   // A forced k is the user's count of behaviours: kept as given.
   if (additions.mergeTurns && params.clusters == 0)
     mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
+  // On a take of short actions, the behaviours decoded again frame by frame against their own
+  // clusters (a forced k is kept as given: the decoding may empty a cluster).
+  if (additions.decode && p.timeScale != 1 && params.clusters == 0) {
+    const int halfWindow = std::max(1, int(std::lround(kDecodeHalfWindowSeconds * fps / p.red.step)));
+    const double reducedRate = p.red.reducedCount() / (double(p.raw.centre.cols()) / fps);
+    decodeByClusters(refinementContext(p.raw, p.red, fps, additions, p.timeScale), p.red.weight, halfWindow,
+                     kCutChangeSeconds, reducedRate, behaviours, p.reducedSplices);
+  }
   // What decided a cut that is gone goes with it.
   evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
                                 [&](const CutEvidence& e) {

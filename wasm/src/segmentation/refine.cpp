@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
+
+#include "motionseg/segmentation/linking.h"
 
 namespace motionseg {
 
@@ -174,6 +177,75 @@ void mergeFixedSuccessions(std::vector<Segment>& segments, const std::vector<int
       merged = true;
     }
   }
+}
+
+void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& weights, int halfWindow,
+                      double switchSeconds, double rate, std::vector<Segment>& segments,
+                      const std::vector<int>& fixedCuts) {
+  const int n = int(space.cols());
+  if (n < 2 || segments.size() < 2 || int(weights.size()) != n) return;
+  Eigen::MatrixXd scaled = space;
+  for (Eigen::Index r = 0; r < scaled.rows(); ++r) {
+    const double mean = scaled.row(r).mean();
+    const double deviation = std::sqrt((scaled.row(r).array() - mean).square().mean());
+    if (deviation > 1e-12) scaled.row(r) /= deviation;
+  }
+  int k = 0;
+  for (const Segment& s : segments) k = std::max(k, s.cluster + 1);
+  std::vector<Moments> model(static_cast<std::size_t>(k));
+  for (const Segment& s : segments) model[std::size_t(s.cluster)].add(momentsOfColumns(scaled, weights, s.start, s.end));
+  // misfit[i * k + c]: frame i's window under cluster c, weighted by the frames it stands for.
+  std::vector<double> misfit(std::size_t(n) * std::size_t(k));
+  for (int i = 0; i < n; ++i) {
+    const auto next = std::upper_bound(fixedCuts.begin(), fixedCuts.end(), i);
+    const int pieceStart = next == fixedCuts.begin() ? 0 : *(next - 1), pieceEnd = next == fixedCuts.end() ? n : *next;
+    const Moments window =
+        momentsOfColumns(scaled, weights, std::max(pieceStart, i - halfWindow), std::min(pieceEnd, i + halfWindow + 1));
+    for (int c = 0; c < k; ++c) {
+      const double d = momentsDistance(window, model[std::size_t(c)]);
+      // A cluster with no frames left fits nothing.
+      misfit[std::size_t(i) * std::size_t(k) + std::size_t(c)] =
+          std::isfinite(d) ? d * d * weights[std::size_t(i)] : std::numeric_limits<double>::max() / 4;
+    }
+  }
+  double own = 0;
+  for (const Segment& s : segments)
+    for (int i = s.start; i < s.end; ++i) own += misfit[std::size_t(i) * std::size_t(k) + std::size_t(s.cluster)];
+  const double switchCost = own / (n / rate) * switchSeconds;
+  std::vector<double> total(misfit.begin(), misfit.begin() + k), step(static_cast<std::size_t>(k));
+  std::vector<int> from(std::size_t(n) * std::size_t(k), 0);
+  for (int i = 1; i < n; ++i) {
+    int best = 0;
+    for (int c = 1; c < k; ++c)
+      if (total[std::size_t(c)] < total[std::size_t(best)]) best = c;
+    const double cost = std::binary_search(fixedCuts.begin(), fixedCuts.end(), i) ? 0.0 : switchCost;
+    for (int c = 0; c < k; ++c) {
+      const bool switched = total[std::size_t(best)] + cost < total[std::size_t(c)];
+      from[std::size_t(i) * std::size_t(k) + std::size_t(c)] = switched ? best : c;
+      step[std::size_t(c)] = (switched ? total[std::size_t(best)] + cost : total[std::size_t(c)]) +
+                             misfit[std::size_t(i) * std::size_t(k) + std::size_t(c)];
+    }
+    total.swap(step);
+  }
+  int c = 0;
+  for (int x = 1; x < k; ++x)
+    if (total[std::size_t(x)] < total[std::size_t(c)]) c = x;
+  std::vector<int> state(static_cast<std::size_t>(n));
+  for (int i = n - 1; i >= 0; --i) {
+    state[std::size_t(i)] = c;
+    c = from[std::size_t(i) * std::size_t(k) + std::size_t(c)];
+  }
+  std::vector<Segment> decoded;
+  for (int i = 0; i < n; ++i) {
+    if (!decoded.empty() && decoded.back().cluster == state[std::size_t(i)] &&
+        !std::binary_search(fixedCuts.begin(), fixedCuts.end(), i)) {
+      decoded.back().end = i + 1;
+      continue;
+    }
+    decoded.push_back({i, i + 1, state[std::size_t(i)]});
+  }
+  segments = mergeSameClusterRuns(decoded);
+  renumberByAppearance(segments);
 }
 
 }  // namespace motionseg
