@@ -1207,7 +1207,7 @@ cases.push(
         assert(tiers.every(Boolean), `four tiers: ${tiers}`);
         // Working in the table scrolls the table, not the page.
         await page.locator('.table-wrap').evaluate((el) => (el.scrollTop = el.scrollHeight));
-        await page.getByTestId('segment-row').last().locator('input[type="text"]').focus();
+        await page.getByTestId('segment-row').last().getByTestId('segment-label').focus();
         assert((await page.evaluate(() => scrollY)) === 0, `the page did not scroll at ${width}x${height}`);
         // The teaching plots leave no empty slot in their grid: every point is in a plot or a gap between two.
         const holes = await page.evaluate(() => {
