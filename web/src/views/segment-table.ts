@@ -131,13 +131,7 @@ export class SegmentTable {
       if (value && value !== name) this.callbacks.rename(s.cluster, value);
       else input.value = name;
     });
-    input.addEventListener('keydown', (e) => {
-      if (e.key === 'Enter') input.blur();
-      if (e.key === 'Escape') {
-        input.value = name;
-        input.blur();
-      }
-    });
+    leaveOnEnter(input, name);
     td.append(input);
     return td;
   }
@@ -152,13 +146,7 @@ export class SegmentTable {
     input.addEventListener('change', () => {
       if (input.value.trim() !== note) this.callbacks.note(i, input.value);
     });
-    input.addEventListener('keydown', (e) => {
-      if (e.key === 'Enter') input.blur();
-      if (e.key === 'Escape') {
-        input.value = note;
-        input.blur();
-      }
-    });
+    leaveOnEnter(input, note);
     td.append(input);
     return td;
   }
@@ -199,6 +187,17 @@ export class SegmentTable {
       }
     }
   }
+}
+
+/** Enter leaves the field (its change then applies); Escape leaves it as it was. */
+function leaveOnEnter(input: HTMLInputElement, original: string): void {
+  input.addEventListener('keydown', (e) => {
+    if (e.key === 'Enter') input.blur();
+    if (e.key === 'Escape') {
+      input.value = original;
+      input.blur();
+    }
+  });
 }
 
 function button(text: string, label: string, onClick: () => void): HTMLButtonElement {
