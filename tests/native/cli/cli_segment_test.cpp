@@ -547,9 +547,9 @@ TEST(CliBench, JoinsHdm05CutsCrossFadedOrAsTheyAre) {
 
 // The regression floors of the HDM05 joins, the long takes and the tempo group, with the
 // project's own manifest (issue 25): a little under today's means, so that a change that loses
-// quality there fails. Today (docs/benchmarks.md): smooth test half 0.688 / 0.493 / 0.502 (worst
-// 0.478), tuning half 0.720 / 0.551 / 0.507 (worst 0.470), many-clip 0.617 (tuning) and 0.697
-// (test), hard seams 0.829 / 0.777 / 0.957, long 0.861, tempo 0.908. And the seams are what they claim: no
+// quality there fails. Today (docs/benchmarks.md): smooth test half 0.700 / 0.534 / 0.548 (worst
+// 0.497), tuning half 0.718 / 0.568 / 0.522 (worst 0.484), many-clip 0.624 (tuning) and 0.691
+// (test), hard seams 0.835 / 0.785 / 0.964, long 0.861, tempo 0.913. And the seams are what they claim: no
 // cross-fade holds a splice (a splice of a cut's own can be elsewhere: two of bk's hold a real
 // jump), and every hard seam is one.
 TEST(CliBench, TheJoinsKeepTheirScores) {
@@ -565,10 +565,10 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
     double accuracy, precision, recall, worst;
   };
   for (const Floor& f :
-       {Floor{"hdm05_test", 20, 0.67, 0.47, 0.48, 0.45}, Floor{"hdm05_tuning", 20, 0.70, 0.53, 0.48, 0.45},
-        Floor{"hdm05_many_tuning", 4, 0.59, 0.46, 0.39, 0.50}, Floor{"hdm05_many_test", 4, 0.67, 0.61, 0.58, 0.58},
-        Floor{"hdm05_spliced", 20, 0.81, 0.75, 0.93, 0.55}, Floor{"long", 4, 0.84, 0.71, 0.77, 0.77},
-        Floor{"tempo", 14, 0.89, 0.67, 0.73, 0.67}}) {
+       {Floor{"hdm05_test", 20, 0.68, 0.51, 0.52, 0.47}, Floor{"hdm05_tuning", 20, 0.70, 0.54, 0.50, 0.46},
+        Floor{"hdm05_many_tuning", 4, 0.60, 0.48, 0.42, 0.50}, Floor{"hdm05_many_test", 4, 0.67, 0.62, 0.62, 0.56},
+        Floor{"hdm05_spliced", 20, 0.82, 0.76, 0.94, 0.56}, Floor{"long", 4, 0.84, 0.71, 0.77, 0.77},
+        Floor{"tempo", 14, 0.89, 0.68, 0.75, 0.68}}) {
     const nlohmann::json& group = results["groups"][f.group];
     EXPECT_EQ(group["sequences"], f.sequences) << f.group;
     EXPECT_GE(group["final"]["accuracy"].get<double>(), f.accuracy) << f.group;

@@ -457,25 +457,25 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
   // A forced k is the user's count of behaviours: no cluster is absorbed away.
   const bool keepEveryCluster = params.clusters > 0;
   absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices, keepEveryCluster);
+  const Eigen::MatrixXd cutSpace = refinementContext(p.raw, p.red, fps, additions, p.timeScale);
   if (additions.refinement) {
-    refineCuts(refinementContext(p.raw, p.red, fps, additions, p.timeScale), p.red.weight, p.red.start,
-               kRefineReachSeconds * p.timeScale * rate, behaviours, &evidence, p.reducedSplices);
+    refineCuts(cutSpace, p.red.weight, p.red.start, kRefineReachSeconds * p.timeScale * rate, behaviours, &evidence,
+               p.reducedSplices);
     absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices, keepEveryCluster);
-    if (!p.cutChange.empty())
-      placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence,
-                        p.reducedSplices);
   }
-  // A forced k is the user's count of behaviours: kept as given.
-  if (additions.mergeTurns && params.clusters == 0)
-    mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
   // On a take of short actions, the behaviours decoded again frame by frame against their own
-  // clusters (a forced k is kept as given: the decoding may empty a cluster).
+  // clusters (a forced k is kept as given: the decoding may empty a cluster), then each cut placed
+  // at the largest change near it.
   if (additions.decode && p.timeScale != 1 && params.clusters == 0) {
     const int halfWindow = std::max(1, int(std::lround(kDecodeHalfWindowSeconds * fps / p.red.step)));
     const double reducedRate = p.red.reducedCount() / (double(p.raw.centre.cols()) / fps);
-    decodeByClusters(refinementContext(p.raw, p.red, fps, additions, p.timeScale), p.red.weight, halfWindow,
-                     kCutChangeSeconds, reducedRate, behaviours, p.reducedSplices);
+    decodeByClusters(cutSpace, p.red.weight, halfWindow, kCutChangeSeconds, reducedRate, behaviours, p.reducedSplices);
   }
+  if (additions.refinement && !p.cutChange.empty())
+    placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence, p.reducedSplices);
+  // A forced k is the user's count of behaviours: kept as given.
+  if (additions.mergeTurns && params.clusters == 0)
+    mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
   // What decided a cut that is gone goes with it.
   evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
                                 [&](const CutEvidence& e) {

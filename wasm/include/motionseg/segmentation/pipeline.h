@@ -12,9 +12,9 @@
 // one movement) merged, only when k is automatic (cfsfdp.h) -> ACA on the frame kernel with
 // segments of 1 to nmax reduced frames, none across a splice (aca.h) -> at the long time scale
 // behaviours under 1.5 s absorbed, cuts refined within one time scale on a context of half
-// of it, and on a take of short actions each cut placed at the largest change near it and the
-// behaviours decoded again frame by frame against their own clusters, post-steps that are not in
-// the paper (refine.h). `energy` is ACA's trace: it does not include the
+// of it, and on a take of short actions the behaviours decoded again frame by frame against
+// their own clusters and each cut placed at the largest change near it, post-steps that are not
+// in the paper (refine.h). `energy` is ACA's trace: it does not include the
 // refinement. What is not in the paper is an addition that SegmentationParams::additions can leave out (Additions
 // below; none of them: the paper).
 #pragma once

@@ -104,7 +104,7 @@ void mergeFixedSuccessions(std::vector<Segment>& segments, const std::vector<int
 // own clusters over switchSeconds, so it follows the take's own spread. Why: on a take of short
 // actions ACA's segments of one cluster are where its DTAK alignments fit; a frame's own window
 // says more about where one action gives way to the next, and finds cuts ACA left out (the
-// many-clip joins' recall 0.49 -> 0.61: docs/pipeline.md). segments: a partition of the
+// many-clip joins' recall 0.49 -> 0.65, the test half's 0.49 -> 0.55: docs/pipeline.md). segments: a partition of the
 // columns; the result is one too, ids renumbered by first appearance. rate: reduced frames per
 // second of the take (for switchSeconds).
 void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& weights, int halfWindow,
