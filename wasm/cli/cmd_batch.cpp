@@ -103,9 +103,7 @@ nlohmann::json runItem(const Item& item, const SegmentationParams& params, const
   try {
     std::vector<TruthSegment> truth;
     if (!item.labels.empty()) truth = parseLabelsCsv(readFile(item.labels), item.labels);
-    if (lowerExtension(item.motion) == ".amc" && item.asf.empty())
-      throw InputError(item.motion, 0, "no ASF found beside it: pass --asf or name one in a manifest");
-    const Motion motion = loadMotionFiles(item.motion, item.asf);
+    const Motion motion = loadTakeFile(item);
     const SegmentationResult result = segmentMotion(motion, params);
     // A cut of one action: its label covers the take.
     if (truth.empty() && !item.label.empty()) truth.push_back({0, result.frames, item.label});
@@ -284,10 +282,7 @@ int commandBatch(const Args& args) {
         "Exit 0 when every file was done, 2 when any failed (its line says why).");
     return 0;
   }
-  std::vector<std::string> known = kBatchFlags;
-  for (const ParameterInfo& p : parameterInfo()) known.push_back(p.name);
-  known.insert(known.end(), {"method", "without"});
-  requireKnownFlags(args, "batch", known);
+  requireKnownFlags(args, "batch", segmentingFlags(kBatchFlags));
   if (args.has("summary")) return summariseResults(args.positional);
   const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args, kBatchFlags));
   int jobs = args.has("jobs") ? args.getInt("jobs", 1) : availableCores();

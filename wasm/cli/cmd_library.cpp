@@ -37,22 +37,13 @@ const char* kLibraryUsage =
     "         without: each take segmented, their clusters linked into one set of behaviours\n"
     "         (--truth-pattern then scores them against labels with one mapping for all takes)\n"
     "         prints {threshold, takes, behaviours:[{id, name, label, colour, segments, takes, seconds}],\n"
-    "                 together?: scores of the takes as one, per_take: [{motion, k, scores?}]}\n"
+    "                 per_take: [{motion, k?, accuracy?}], together?: {accuracy, k, k_true}}\n"
     "       motionseg library merge LIB.json... --out LIB.json   (libraries of shards as one)\n"
     "       motionseg library show LIB.json\n"
     "the library file: docs/library.md\n";
 
-Motion loadTake(const TakeFile& take) {
-  if (lowerExtension(take.motion) == ".amc" && take.asf.empty())
-    throw InputError(take.motion, 0, "no ASF found beside it: pass --asf or name one in a manifest");
-  return loadMotionFiles(take.motion, take.asf);
-}
-
 int build(const Args& args) {
-  std::vector<std::string> known = kBuildFlags;
-  for (const ParameterInfo& p : parameterInfo()) known.push_back(p.name);
-  known.insert(known.end(), {"method", "without"});
-  requireKnownFlags(args, "library build", known);
+  requireKnownFlags(args, "library build", segmentingFlags(kBuildFlags));
   const std::string out = args.require("out");
   if (args.has("labels-pattern") && args.has("truth-pattern"))
     throw InputError("arguments", 0, "library build: give --labels-pattern (a named library) or --truth-pattern (scores), not both");
@@ -81,7 +72,7 @@ int build(const Args& args) {
     }
     std::vector<TruthSegment> truth;
     if (!labels.empty()) truth = parseLabelsCsv(readFile(labels), labels);
-    const Motion motion = loadTake(file);
+    const Motion motion = loadTakeFile(file);
     TakeSegments take;
     take.take = {file.motion, motion.frameCount, motion.fps};
     take.context = describeTake(motion);

@@ -31,6 +31,12 @@ nlohmann::json paramsJsonFromFlags(const Args& args, const std::vector<std::stri
   return params;
 }
 
+std::vector<std::string> segmentingFlags(std::vector<std::string> commandFlags) {
+  for (const ParameterInfo& p : parameterInfo()) commandFlags.push_back(p.name);
+  commandFlags.insert(commandFlags.end(), {"method", "without"});
+  return commandFlags;
+}
+
 ProgressFn progressBar(bool enabled) {
   if (!enabled) return {};
   auto last = std::make_shared<std::pair<std::string, int>>("", -1);

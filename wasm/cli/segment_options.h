@@ -19,6 +19,10 @@ namespace motionseg::cli {
 // paramsFromJson is the only place that checks them — the Node CLI does the same.
 nlohmann::json paramsJsonFromFlags(const Args& args, const std::vector<std::string>& commandFlags = {});
 
+// The flags a command that segments accepts: its own, every parameter's, method and without
+// (for requireKnownFlags).
+std::vector<std::string> segmentingFlags(std::vector<std::string> commandFlags);
+
 // A progress bar on stderr ("aca      [##########----------]  50%"), redrawn in place when the
 // stage or the whole percentage changes; the returned function is empty when !enabled.
 ProgressFn progressBar(bool enabled);

@@ -162,4 +162,10 @@ std::string labelsByPattern(const std::string& pattern, const std::string& motio
   return relativeTo(path.parent_path(), name);
 }
 
+Motion loadTakeFile(const TakeFile& take) {
+  if (lowerExtension(take.motion) == ".amc" && take.asf.empty())
+    throw InputError(take.motion, 0, "no ASF found beside it: pass --asf or name one in a manifest");
+  return loadMotionFiles(take.motion, take.asf);
+}
+
 }  // namespace motionseg::cli

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "args.h"
+#include "motionseg/model/motion.h"
 
 namespace motionseg::cli {
 
@@ -24,6 +25,9 @@ std::vector<TakeFile> collectTakeFiles(const Args& args, const char* command);
 // The labels file a pattern names for a motion: {stem} its file name without the extension,
 // relative to its folder ('{stem}_zhou.csv' -> dir/86_01_zhou.csv).
 std::string labelsByPattern(const std::string& pattern, const std::string& motion);
+
+// The take's motion loaded (with its ASF); InputError naming the AMC when no ASF was found for it.
+Motion loadTakeFile(const TakeFile& take);
 
 // The extension, lower case, with its dot (".amc").
 std::string lowerExtension(const std::filesystem::path& path);
