@@ -136,12 +136,10 @@ nlohmann::json together(Scenarios& s, const nlohmann::json& entry, const std::st
     alone += evaluate(t->result.segments, t->sequence.truth, t->result.frames, t->result.fps).accuracy;
   }
   const Library library = buildLibrary(parts);
-  std::vector<std::vector<Segment>> results(takes.size());
   std::vector<std::vector<TruthSegment>> truths;
   std::vector<int> frames;
-  for (const LibrarySegment& seg : library.segments) results[std::size_t(seg.take)].push_back({seg.start, seg.end, seg.behaviour});
   for (const Take* t : takes) truths.push_back(t->sequence.truth), frames.push_back(t->result.frames);
-  const Scores scores = evaluateTogether(results, truths, frames, takes.front()->result.fps);
+  const Scores scores = evaluateTogether(segmentsOfTakes(library), truths, frames, takes.front()->result.fps);
   return {{"accuracy", scores.accuracy}, {"alone_accuracy", alone / double(takes.size())},
           {"k", scores.k},               {"k_true", scores.kTrue}};
 }

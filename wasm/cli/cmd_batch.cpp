@@ -81,14 +81,8 @@ std::pair<int, int> parseShard(const Args& args) {
 // so that a summary can match the library's behaviours to the labels once for all files.
 nlohmann::json confusionJson(const std::vector<TruthSegment>& named, const std::vector<TruthSegment>& truth) {
   std::map<std::pair<std::string, std::string>, int> shared;
-  std::size_t n = 0;
-  for (const TruthSegment& t : truth) {
-    while (n < named.size() && named[n].end <= t.start) ++n;
-    for (std::size_t m = n; m < named.size() && named[m].start < t.end; ++m) {
-      const int frames = std::min(t.end, named[m].end) - std::max(t.start, named[m].start);
-      if (frames > 0) shared[{named[m].label.empty() ? "unknown" : named[m].label, t.label}] += frames;
-    }
-  }
+  for (const auto& [pair, frames] : sharedFrames(named, truth))
+    shared[{pair.first.empty() ? "unknown" : pair.first, pair.second}] += frames;
   nlohmann::json out = nlohmann::json::array();
   for (const auto& [pair, frames] : shared) out.push_back({pair.first, pair.second, frames});
   return out;

@@ -96,12 +96,9 @@ int build(const Args& args) {
   nlohmann::json report = librarySummaryJson(library);
   report["per_take"] = perTake;
   if (!named && !labelsPattern.empty()) {
-    std::vector<std::vector<Segment>> results(takes.size());
     std::vector<int> frames;
-    for (const LibrarySegment& s : library.segments)
-      results[std::size_t(s.take)].push_back({s.start, s.end, s.behaviour});
     for (const TakeSegments& t : takes) frames.push_back(t.take.frames);
-    const Scores together = evaluateTogether(results, truths, frames, takes.front().take.fps);
+    const Scores together = evaluateTogether(segmentsOfTakes(library), truths, frames, takes.front().take.fps);
     report["together"] = {{"accuracy", together.accuracy}, {"k", together.k}, {"k_true", together.kTrue}};
   }
   printJson(report);

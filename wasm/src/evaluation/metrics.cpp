@@ -224,21 +224,30 @@ Scores evaluateTogether(const std::vector<std::vector<Segment>>& results,
   return evaluate(result, truth, offset, fps);
 }
 
+std::map<std::pair<std::string, std::string>, int> sharedFrames(const std::vector<TruthSegment>& named,
+                                                                const std::vector<TruthSegment>& truth) {
+  std::map<std::pair<std::string, std::string>, int> shared;
+  std::size_t n = 0;
+  for (const TruthSegment& t : truth) {
+    while (n < named.size() && named[n].end <= t.start) ++n;
+    for (std::size_t m = n; m < named.size() && named[m].start < t.end; ++m) {
+      const int frames = std::min(t.end, named[m].end) - std::max(t.start, named[m].start);
+      if (frames > 0) shared[{named[m].label, t.label}] += frames;
+    }
+  }
+  return shared;
+}
+
 NameScores evaluateNames(const std::vector<TruthSegment>& named, const std::vector<TruthSegment>& truth,
                          const std::vector<std::string>& known) {
   NameScores scores;
+  const auto isKnown = [&](const std::string& label) { return std::find(known.begin(), known.end(), label) != known.end(); };
+  for (const TruthSegment& t : truth) (isKnown(t.label) ? scores.knownFrames : scores.unknownFrames) += t.end - t.start;
   double right = 0, knownRight = 0, unknownRight = 0;
-  std::size_t n = 0;
-  for (const TruthSegment& t : truth) {
-    const bool isKnown = std::find(known.begin(), known.end(), t.label) != known.end();
-    (isKnown ? scores.knownFrames : scores.unknownFrames) += t.end - t.start;
-    while (n < named.size() && named[n].end <= t.start) ++n;
-    for (std::size_t m = n; m < named.size() && named[m].start < t.end; ++m) {
-      const int shared = std::min(t.end, named[m].end) - std::max(t.start, named[m].start);
-      if (shared <= 0) continue;
-      if (isKnown && named[m].label == t.label) knownRight += shared;
-      if (!isKnown && named[m].label.empty()) unknownRight += shared;
-    }
+  for (const auto& [pair, frames] : sharedFrames(named, truth)) {
+    const auto& [name, label] = pair;
+    if (isKnown(label) && name == label) knownRight += frames;
+    if (!isKnown(label) && name.empty()) unknownRight += frames;
   }
   right = knownRight + unknownRight;
   const int labelled = scores.knownFrames + scores.unknownFrames;

@@ -258,6 +258,12 @@ Library mergeLibraries(const Library& a, const Library& b) {
   return out;
 }
 
+std::vector<std::vector<Segment>> segmentsOfTakes(const Library& library) {
+  std::vector<std::vector<Segment>> out(library.takes.size());
+  for (const LibrarySegment& s : library.segments) out[std::size_t(s.take)].push_back({s.start, s.end, s.behaviour});
+  return out;
+}
+
 void renameBehaviour(Library& library, int behaviour, const std::string& name) {
   if (behaviour < 0 || std::size_t(behaviour) >= library.behaviours.size())
     throw InputError("library", 0, "no behaviour " + std::to_string(behaviour + 1) + " to rename");

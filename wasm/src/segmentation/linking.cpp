@@ -47,6 +47,15 @@ void Moments::add(const Moments& other) {
   count = total;
 }
 
+Eigen::MatrixXd unitVarianceRows(Eigen::MatrixXd points) {
+  for (Eigen::Index r = 0; r < points.rows(); ++r) {
+    const double mean = points.row(r).mean();
+    const double deviation = std::sqrt((points.row(r).array() - mean).square().mean());
+    if (deviation > 1e-12) points.row(r) /= deviation;
+  }
+  return points;
+}
+
 Moments momentsOfColumns(const Eigen::MatrixXd& points, const std::vector<double>& weights, int start, int end) {
   Moments m;
   const Eigen::Index from = std::max<Eigen::Index>(0, start), to = std::min<Eigen::Index>(points.cols(), end);

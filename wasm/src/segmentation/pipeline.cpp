@@ -325,12 +325,7 @@ struct WindowSegmentation {
 // at unit variance over the take (the units linking.h compares in); segments over every point.
 std::vector<Segment> linkWindowClusters(const std::vector<WindowSegmentation>& parts, const Prepared& p,
                                         int targetClusters) {
-  Eigen::MatrixXd scaled = p.context;
-  for (Eigen::Index r = 0; r < scaled.rows(); ++r) {
-    const double mean = scaled.row(r).mean();
-    const double deviation = std::sqrt((scaled.row(r).array() - mean).square().mean());
-    if (deviation > 1e-12) scaled.row(r) /= deviation;
-  }
+  const Eigen::MatrixXd scaled = unitVarianceRows(p.context);
   std::vector<Moments> moments;
   std::vector<int> cluster, part;
   std::vector<Segment> linked;
@@ -457,7 +452,9 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
   // A forced k is the user's count of behaviours: no cluster is absorbed away.
   const bool keepEveryCluster = params.clusters > 0;
   absorbShortBehaviours(p.context, p.red.weight, minBehaviour, behaviours, p.reducedSplices, keepEveryCluster);
-  const Eigen::MatrixXd cutSpace = refinementContext(p.raw, p.red, fps, additions, p.timeScale);
+  const bool decode = additions.decode && p.timeScale != 1 && params.clusters == 0;
+  const Eigen::MatrixXd cutSpace =
+      additions.refinement || decode ? refinementContext(p.raw, p.red, fps, additions, p.timeScale) : Eigen::MatrixXd();
   if (additions.refinement) {
     refineCuts(cutSpace, p.red.weight, p.red.start, kRefineReachSeconds * p.timeScale * rate, behaviours, &evidence,
                p.reducedSplices);
@@ -466,7 +463,7 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
   // On a take of short actions, the behaviours decoded again frame by frame against their own
   // clusters (a forced k is kept as given: the decoding may empty a cluster), then each cut placed
   // at the largest change near it.
-  if (additions.decode && p.timeScale != 1 && params.clusters == 0) {
+  if (decode) {
     const int halfWindow = std::max(1, int(std::lround(kDecodeHalfWindowSeconds * fps / p.red.step)));
     const double reducedRate = p.red.reducedCount() / (double(p.raw.centre.cols()) / fps);
     decodeByClusters(cutSpace, p.red.weight, halfWindow, kCutChangeSeconds, reducedRate, behaviours, p.reducedSplices);

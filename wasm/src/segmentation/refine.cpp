@@ -184,12 +184,7 @@ void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& w
                       const std::vector<int>& fixedCuts) {
   const int n = int(space.cols());
   if (n < 2 || segments.size() < 2 || int(weights.size()) != n) return;
-  Eigen::MatrixXd scaled = space;
-  for (Eigen::Index r = 0; r < scaled.rows(); ++r) {
-    const double mean = scaled.row(r).mean();
-    const double deviation = std::sqrt((scaled.row(r).array() - mean).square().mean());
-    if (deviation > 1e-12) scaled.row(r) /= deviation;
-  }
+  const Eigen::MatrixXd scaled = unitVarianceRows(space);
   int k = 0;
   for (const Segment& s : segments) k = std::max(k, s.cluster + 1);
   std::vector<Moments> model(static_cast<std::size_t>(k));

@@ -1,7 +1,9 @@
 // Evaluation against ground truth (paper Section 8.2, Eqs. 18-21).
 #pragma once
+#include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "motionseg/evaluation/labels.h"
@@ -89,6 +91,11 @@ double matchedAccuracy(const std::vector<double>& confusion, int clusters, int l
 Scores evaluateTogether(const std::vector<std::vector<Segment>>& results,
                         const std::vector<std::vector<TruthSegment>>& truths, const std::vector<int>& frames,
                         double fps);
+
+// The frames each (name, label) pair shares: named's stretches (a result's names; "" where it
+// says unknown) against the truth's, both in frame order.
+std::map<std::pair<std::string, std::string>, int> sharedFrames(const std::vector<TruthSegment>& named,
+                                                                const std::vector<TruthSegment>& truth);
 
 // Names compared with the truth's labels directly, no matching: a library's result (library.h).
 // named: the result's stretches with their names ("" where the result says unknown); known: the

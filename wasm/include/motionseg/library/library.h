@@ -97,6 +97,10 @@ std::vector<Segment> segmentsOfLabels(const std::vector<TruthSegment>& truth, st
 // when their scales differ in length.
 Library mergeLibraries(const Library& a, const Library& b);
 
+// Each take's segments in the library, their cluster the behaviour (a take's own segmentation,
+// when the library was built from takes segmented together), in frame order.
+std::vector<std::vector<Segment>> segmentsOfTakes(const Library& library);
+
 // The user's edits, which apply to every take of the library. renameBehaviour: "" unnames it;
 // refused (InputError("library", 0, ...)) when another behaviour has the name (join them
 // instead) or the id is out of range. joinBehaviours: other's segments become keep's, other is

@@ -18,6 +18,10 @@ struct Moments {
   void add(const Moments& other);  // pooled with other's frames
 };
 
+// points with each row divided by its standard deviation over the columns (a row that never
+// changes left as it is): the units momentsDistance compares in.
+Eigen::MatrixXd unitVarianceRows(Eigen::MatrixXd points);
+
 // The moments of columns [start, end) of points, each column weighted (weights empty: 1 each);
 // empty (count 0) when the range holds none.
 Moments momentsOfColumns(const Eigen::MatrixXd& points, const std::vector<double>& weights, int start, int end);
