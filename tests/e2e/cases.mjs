@@ -35,16 +35,16 @@ async function openSample(page, baseUrl) {
  * beside the tests (`motionseg synth`), opened in the studio and segmented there; returns the
  * native CLI's own `segment` of it, to compare with.
  */
-async function openSynthTake(page, name, frames, timeout) {
+async function openSynthTake(page, name, frames, timeout, seed = 1, segmentArgs = []) {
   const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
   const dir = mkdtempSync(join(tmpdir(), `motionseg-${name}-`));
   try {
     const bvh = join(dir, `${name}.bvh`);
-    const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, `${name}.csv`), '--frames', String(frames)], {
+    const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, `${name}.csv`), '--frames', String(frames), '--seed', String(seed)], {
       encoding: 'utf8',
     });
     assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
-    const native = JSON.parse(spawnSync(cli, ['segment', bvh], { encoding: 'utf8', maxBuffer: 1 << 26 }).stdout);
+    const native = JSON.parse(spawnSync(cli, ['segment', bvh, ...segmentArgs], { encoding: 'utf8', maxBuffer: 1 << 26 }).stdout);
     await page.getByTestId('file-input').setInputFiles(bvh);
     await waitSegmented(page, `${name}.bvh`, timeout);
     return native;
@@ -2023,17 +2023,9 @@ cases.push({
   name: '#26: takes segmented together share one vocabulary: a rename shows in both, the library is saved and names a third take',
   async run({ page, baseUrl }) {
     await openSample(page, baseUrl);
-    const cli = fileURLToPath(new URL('../../build/native/motionseg', import.meta.url));
     const dir = mkdtempSync(join(tmpdir(), 'motionseg-library-'));
     try {
-      const take = async (name, seed) => {
-        const bvh = join(dir, `${name}.bvh`);
-        const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, `${name}.csv`), '--seed', String(seed), '--frames', '2400']);
-        assert(made.status === 0, 'motionseg synth');
-        await page.getByTestId('file-input').setInputFiles(bvh);
-        await waitSegmented(page, `${name}.bvh`);
-      };
-      await take('second', 2);
+      await openSynthTake(page, 'second', 2400, undefined, 2);
       await page.getByTestId('library-together').click();
       await page.waitForFunction(() => /Behaviour library from 2 takes segmented together: \d+ behaviours/.test(document.getElementById('status').textContent));
       const legend = async () => (await page.getByTestId('tier-library').textContent()).trim();
@@ -2061,12 +2053,11 @@ cases.push({
       assert(saved.format === 'motionseg behaviour library' && saved.version === 1, 'a library file');
       assert(saved.behaviours.some((b) => b.name === 'stroll'), 'with the new name');
       // A third take, named by the library; the CLI names it the same from the saved file.
-      await take('third', 3);
       const library = join(dir, 'saved.json');
       spawnSync('cp', [await download.path(), library]);
+      const native = await openSynthTake(page, 'third', 2400, undefined, 3, ['--library', library]);
       await page.getByTestId('library-apply').click();
       await page.waitForFunction(() => /third\.bvh named by the library: \d+ segments, \d+ unknown/.test(document.getElementById('status').textContent));
-      const native = JSON.parse(spawnSync(cli, ['segment', join(dir, 'third.bvh'), '--library', library], { encoding: 'utf8', maxBuffer: 1 << 26 }).stdout);
       const nativeNamed = native.library.segments.filter((s) => s.behaviour !== null).map((s) => s.label);
       const shown = await legend();
       assert(nativeNamed.every((label) => shown.includes(label)), `the studio names the third take as the CLI does: "${shown}" against ${nativeNamed}`);

@@ -159,6 +159,13 @@ export function withSnapshot(entry: MotionEntry, snapshot: EditSnapshot): Motion
   return { ...entry, segments: [...snapshot.segments], names: [...snapshot.names], edited: snapshot.edited, truth, annotations };
 }
 
+/** The stretches of a labelled tier of the entry (the truth, or annotation tier N); null when it has none (or for the result). */
+export function tierStretches(entry: MotionEntry, tier: AppState['editTier']): readonly TruthSegment[] | null {
+  if (tier === 'truth') return entry.truth?.segments ?? null;
+  if (tier.startsWith('annotation-')) return entry.annotations[Number(tier.slice('annotation-'.length))]?.segments ?? null;
+  return null;
+}
+
 /** Colour slots for the three tiers of an entry (see colors.ts). */
 export function entryColours(entry: MotionEntry): ColourSlots {
   const truthLabels = entry.truth ? (entry.scores?.final.labels ?? distinctLabels(entry.truth.segments)) : [];

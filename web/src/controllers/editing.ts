@@ -5,7 +5,7 @@
 import { historyAfterEdit, redoEdit, undoEdit, type EditSnapshot } from '../app/edit-history';
 import { coversExactly, mergeWithNext, moveCut, setCluster, snapCutsToStillness, splitAt } from '../app/segment-edit';
 import { truthToCsv } from '../app/export-format';
-import { clusterNames, currentEntry, snapshotOf, withSnapshot, type AppState, type MotionEntry } from '../app/store';
+import { clusterNames, currentEntry, snapshotOf, tierStretches, withSnapshot, type AppState, type MotionEntry } from '../app/store';
 import {
   mergeStretchWithNext,
   moveStretchStart,
@@ -29,13 +29,6 @@ const MIN_SEGMENT_SECONDS = 0.25;
 
 type Segments = MotionEntry['segments'];
 type EditTier = AppState['editTier'];
-
-/** The stretches of a labelled tier of the entry (the truth, or annotation tier N); null when it has none. */
-function tierStretches(entry: MotionEntry, tier: EditTier): readonly TruthSegment[] | null {
-  if (tier === 'truth') return entry.truth?.segments ?? null;
-  if (tier.startsWith('annotation-')) return entry.annotations[Number(tier.slice('annotation-'.length))]?.segments ?? null;
-  return null;
-}
 
 /** The entry with that labelled tier's stretches replaced (the truth's CSV, which is scored, with them). */
 function withTierStretches(entry: MotionEntry, tier: EditTier, stretches: TruthSegment[]): MotionEntry {

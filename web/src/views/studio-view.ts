@@ -11,6 +11,7 @@ import {
   initialNames,
   paperNames,
   refined,
+  tierStretches,
   truthCuts,
   truthTier,
   type AppState,
@@ -106,8 +107,7 @@ export class StudioView {
   private renderTierLabel(entry: MotionEntry | null, tier: AppState['editTier'], frame: number): void {
     const input = $<HTMLInputElement>('tier-label');
     if (document.activeElement === input || !entry) return;
-    const stretches = tier === 'truth' ? entry.truth?.segments : entry.annotations[Number(tier.slice(11))]?.segments;
-    input.value = stretches?.find((s) => s.start <= frame && frame < s.end)?.label ?? '';
+    input.value = tierStretches(entry, tier)?.find((s) => s.start <= frame && frame < s.end)?.label ?? '';
   }
 
   private renderMotionList(state: AppState): void {
@@ -230,8 +230,7 @@ export class StudioView {
 function tiers(entry: MotionEntry, library: LibraryState | null, editTier: AppState['editTier']): Tier[] {
   const colours = entryColours(entry);
   // The tier edits go to: the one chosen, when the take has it; else the result.
-  const labelled = editTier === 'truth' ? Boolean(entry.truth) : editTier !== 'final' && Boolean(entry.annotations[Number(editTier.slice(11))]);
-  const edited = labelled ? editTier : 'final';
+  const edited = tierStretches(entry, editTier) ? editTier : 'final';
   const out: Tier[] = [
     {
       id: 'final',
