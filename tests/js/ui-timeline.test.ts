@@ -182,6 +182,13 @@ describe('reduced frames', () => {
       ['root', 2],
       ['angular velocities', 2],
     ]);
+    // A take of short actions: the body-frame positions after the trunk's uprightness.
+    const positions = ['root speed', 'trunk uprightness', 'lwrist forward', 'lwrist sideways', 'lwrist up', 'rfoot up'];
+    expect(spaceGroups(positions).map((g) => [g.label, g.count])).toEqual([
+      ['root', 1],
+      ['trunk uprightness', 1],
+      ['body-frame positions', 4],
+    ]);
     expect(spaceGroups([])).toEqual([]);
   });
 });

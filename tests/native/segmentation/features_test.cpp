@@ -70,7 +70,40 @@ TEST(Features, InvariantToRootTranslationAndHeading) {
   EXPECT_LT(maxAbsDifference(a.centre, b.centre), 1e-9);
   EXPECT_LT(maxAbsDifference(a.rootVelocity, b.rootVelocity), 1e-9);
   EXPECT_LT(maxAbsDifference(a.jointVelocity, b.jointVelocity), 1e-9);
+  EXPECT_LT(maxAbsDifference(a.bodyPosition, b.bodyPosition), 1e-9);
   EXPECT_LT(maxAbsDifference(combineFeatures(a), combineFeatures(b)), 1e-9);
+}
+
+TEST(Features, BodyPositionsTellAHandHeldOutFromOneAtTheSide) {
+  // Frame 0 the rest T-pose; frame 1 the left arm turned to point forward (+Z: the fixture's
+  // left is +X and up +Y). The wrist's distance from the root hardly tells the two apart; its
+  // forward, sideways and up do.
+  Motion m = fixtureSkeleton(120, 2);
+  rotationAt(m, 1, kLHumerus) = aroundAxis(Eigen::Vector3d::UnitY(), -kPi / 2);
+  const RawFeatures raw = featuresOf(m);
+  ASSERT_EQ(raw.bodyPosition.rows(), kBodyPositionRows);
+  const double h = raw.bodyHeight;
+  constexpr int lwrist = 3 * 2, rwrist = 3 * 5;
+  EXPECT_NEAR(raw.bodyPosition(lwrist + 0, 0) * h, 0, 1e-9);   // forward
+  EXPECT_NEAR(raw.bodyPosition(lwrist + 1, 0) * h, 77, 1e-9);  // sideways
+  EXPECT_NEAR(raw.bodyPosition(lwrist + 2, 0) * h, 46, 1e-9);  // up
+  EXPECT_NEAR(raw.bodyPosition(lwrist + 0, 1) * h, 61, 1e-9);
+  EXPECT_NEAR(raw.bodyPosition(lwrist + 1, 1) * h, 16, 1e-9);
+  EXPECT_NEAR(raw.bodyPosition(lwrist + 2, 1) * h, 46, 1e-9);
+  // Sideways is a distance to either side: the right wrist of the T-pose mirrors the left.
+  EXPECT_NEAR(raw.bodyPosition(rwrist + 1, 0), raw.bodyPosition(lwrist + 1, 0), 1e-12);
+  // In the context they follow the behaviour rows, named, and the mirror maps them exactly.
+  const Eigen::MatrixXd context = contextFeatures(raw, 120, 0, true);
+  ASSERT_EQ(context.rows(), kPositionContextRows);
+  EXPECT_EQ(context(kContextRows + lwrist + 1, 1), raw.bodyPosition(lwrist + 1, 1));
+  EXPECT_EQ(context.topRows(kContextRows), contextFeatures(raw, 120, 0));
+  const std::vector<std::string> names = contextRowNames(true);
+  ASSERT_EQ(int(names.size()), kPositionContextRows);
+  EXPECT_EQ(names[std::size_t(kContextRows + lwrist + 1)], "lwrist sideways");
+  const std::vector<int> mirror = contextMirrorRows(true);
+  ASSERT_EQ(int(mirror.size()), kPositionContextRows);
+  EXPECT_EQ(mirror[std::size_t(kContextRows + lwrist + 2)], kContextRows + rwrist + 2);
+  for (int r = 0; r < kPositionContextRows; ++r) EXPECT_EQ(mirror[std::size_t(mirror[std::size_t(r)])], r) << r;
 }
 
 TEST(Features, IndependentOfUnitsAndFrameRate) {

@@ -492,11 +492,15 @@ TEST(Pipeline, TheTimeScaleFollowsTheTakesBehaviours) {
   EXPECT_EQ(r.timeScale, 1.0);
   EXPECT_GT(r.calmChange, 0.0);
   EXPECT_LT(r.calmChange, 0.1);
+  EXPECT_EQ(r.spaceRows, contextRowNames());
   options.frames = 1200;
   const SynthSample busy = synthesize(options);
   const SegmentationResult s = segmentMotion(busy.motion, {});
   EXPECT_EQ(s.timeScale, 0.5);
   EXPECT_GT(s.calmChange, 0.1);
+  // Short actions are told apart by where the hands and feet are too, not only how far.
+  EXPECT_EQ(s.spaceRows, contextRowNames(true));
+  EXPECT_EQ(s.space.size(), std::size_t(kPositionContextRows) * s.reducedStart.size());
   EXPECT_TRUE(std::any_of(s.segments.begin(), s.segments.end(),
                           [&](const Segment& b) { return b.end - b.start < 1.5 * busy.motion.fps; }));
   SegmentationParams without;

@@ -220,3 +220,26 @@ TEST(DecodeByClusters, CutsWhereEachFrameBelongsAndDropsAStray) {
   ASSERT_GE(spliced.size(), 2u);
   EXPECT_EQ(spliced[1].start, 30);
 }
+
+// Where the frames alone leave the cut anywhere (a stretch halfway between two behaviours, as
+// near the one as the other), the change statistic says where the motion turned: a cut is
+// cheapest at its peak, and the decoding cuts there, wherever in the stretch it is.
+TEST(DecodeByClusters, ACutGoesWhereTheMotionChanges) {
+  constexpr int n = 130;
+  Eigen::MatrixXd space(1, n);
+  for (int i = 0; i < n; ++i) space(0, i) = (i < 50 ? 0.0 : i < 80 ? 0.5 : 1.0) + 0.02 * std::sin(1.7 * i);
+  const std::vector<double> weights(n, 4.0);
+  const std::vector<Segment> given = {{0, 65, 0}, {65, n, 1}};
+  for (int peak : {52, 65, 78}) {
+    std::vector<double> change(n, 0.1);
+    change[std::size_t(peak)] = 1.0;  // the cut before reduced frame `peak`
+    std::vector<Segment> guided = given;
+    decodeByClusters(space, weights, 2, 0.25, 30, guided, {}, change);
+    ASSERT_EQ(guided.size(), 2u) << peak;
+    EXPECT_EQ(guided[1].start, peak);
+  }
+  // A profile of another length is a caller's bug.
+  std::vector<Segment> again = given;
+  EXPECT_THROW(decodeByClusters(space, weights, 2, 0.25, 30, again, {}, std::vector<double>(n - 1, 1.0)),
+               std::invalid_argument);
+}

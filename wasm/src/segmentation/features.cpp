@@ -91,6 +91,9 @@ RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys, cons
   raw.centre.resize(kCentreRows, frames);
   raw.rootVelocity.setZero(kRootVelocityRows, frames);
   raw.jointVelocity.setZero(kJointVelocityRows, frames);
+  raw.bodyPosition.resize(kBodyPositionRows, frames);
+  Eigen::Vector3d upward = Eigen::Vector3d::Zero();
+  upward[raw.verticalAxis] = 1;
 
   Eigen::MatrixXd rootPosition(3, frames);
   raw.poseStep.assign(std::size_t(frames), 0.0);
@@ -111,6 +114,17 @@ RawFeatures extractRawFeatures(const Motion& motion, const KeyJoints& keys, cons
     const Eigen::Vector3d trunk =
         0.5 * (pose.origins[keys.joint[0]] + pose.origins[keys.joint[3]]) - root;  // lhumerus, rhumerus
     if (trunk.norm() > 0) raw.upright[std::size_t(f)] = trunk[raw.verticalAxis] / trunk.norm();
+    // lhumerus + lfemur - rhumerus - rfemur: the left side, whichever way the root joint's axes point.
+    Eigen::Vector3d left = pose.origins[keys.joint[0]] + pose.origins[keys.joint[6]] - pose.origins[keys.joint[3]] -
+                           pose.origins[keys.joint[9]];
+    left[raw.verticalAxis] = 0;
+    if (left.norm() > 0) left.normalize();
+    const Eigen::Vector3d forward = left.cross(upward);
+    for (int k = 0; k < kKeyJointCount; ++k) {
+      raw.bodyPosition(3 * k, f) = relative[k].dot(forward);
+      raw.bodyPosition(3 * k + 1, f) = std::abs(relative[k].dot(left));
+      raw.bodyPosition(3 * k + 2, f) = relative[k][raw.verticalAxis];
+    }
     previous = relative;
     if (progress && (f & 511) == 511) progress(double(f + 1) / frames);
   }
@@ -174,27 +188,31 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight) {
   return out;
 }
 
-Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds) {
+Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds, bool positions) {
   const Eigen::Index frames = raw.centre.cols();
-  Eigen::MatrixXd x(kContextRows, frames);
+  Eigen::MatrixXd x(positions ? kPositionContextRows : kContextRows, frames);
   for (Eigen::Index f = 0; f < frames; ++f) {
     x.block<kCentreRows, 1>(0, f) = raw.centre.col(f);
     for (int k = 0; k < kKeyJointCount; ++k) x(kCentreRows + k, f) = raw.jointVelocity.block<3, 1>(3 * k, f).norm();
     x(kContextRows - 3, f) = raw.rootVelocity(0, f);
     x(kContextRows - 2, f) = std::abs(raw.rootVelocity(1, f));
     x(kContextRows - 1, f) = raw.upright[std::size_t(f)];
+    if (positions) x.block<kBodyPositionRows, 1>(kContextRows, f) = raw.bodyPosition.col(f);
   }
   const double rate = fps > 0 ? fps : 120.0;
   return boxFilter(x, std::max(0, int(std::lround(windowSeconds * rate))), raw.splices);
 }
 
-std::vector<std::string> contextRowNames() {
+std::vector<std::string> contextRowNames(bool positions) {
   std::vector<std::string> names;
   for (const char* joint : kKeyJointNames) names.push_back(std::string(joint) + " centre distance");
   for (const char* joint : kKeyJointNames) names.push_back(std::string(joint) + " speed");
   names.push_back("root speed");
   names.push_back("root vertical speed");
   names.push_back("trunk uprightness");
+  if (positions)
+    for (const char* joint : kKeyJointNames)
+      for (const char* axis : {" forward", " sideways", " up"}) names.push_back(std::string(joint) + axis);
   return names;
 }
 
@@ -208,7 +226,7 @@ std::vector<std::string> featureRowNames() {
   return names;
 }
 
-std::vector<int> contextMirrorRows() {
+std::vector<int> contextMirrorRows(bool positions) {
   // A key joint's mirror is the one whose name differs only in its l/r prefix.
   std::array<int, kKeyJointCount> mirrorJoint{};
   for (int k = 0; k < kKeyJointCount; ++k) {
@@ -217,11 +235,13 @@ std::vector<int> contextMirrorRows() {
     for (int m = 0; m < kKeyJointCount; ++m)
       if (name == kKeyJointNames[std::size_t(m)]) mirrorJoint[std::size_t(k)] = m;
   }
-  std::vector<int> rows(kContextRows);
-  for (int r = 0; r < kContextRows; ++r) rows[r] = r;
+  std::vector<int> rows(positions ? kPositionContextRows : kContextRows);
+  for (int r = 0; r < int(rows.size()); ++r) rows[r] = r;
   for (int k = 0; k < kKeyJointCount; ++k) {
     rows[k] = mirrorJoint[std::size_t(k)];                              // centre distance
     rows[kCentreRows + k] = kCentreRows + mirrorJoint[std::size_t(k)];  // angular speed
+    if (positions)                                                      // forward, sideways, up
+      for (int axis = 0; axis < 3; ++axis) rows[kContextRows + 3 * k + axis] = kContextRows + 3 * mirrorJoint[std::size_t(k)] + axis;
   }
   return rows;
 }

@@ -84,16 +84,20 @@ constexpr double kShortScale = 0.5;
 constexpr double kCalmQuantile = 0.25;
 constexpr double kShortActionChange = 0.1;
 // On a take of short actions, each refined cut then goes to the largest change within
-// kCutChangeReachSeconds of it, the change measured over +-kCutChangeSeconds (placeCutsAtChange,
-// refine.h): the shortest windows that hold a few frames, the reach what the +-0.25 s context
-// leaves uncertain.
-constexpr double kCutChangeSeconds = 0.25;
+// kCutChangeReachSeconds of it (placeCutsAtChange, refine.h), the change measured over
+// +-kCutChangeSeconds on each frame's own context rows with the body-frame positions
+// (features.h, no window; each row at unit variance): a few frames either side, shorter than
+// the shortest action; the reach what the +-0.25 s context leaves uncertain. Over +-0.25 s on
+// the frame features, as the round before measured it, the tuning half's cuts were found less
+// often (docs/pipeline.md).
+constexpr double kCutChangeSeconds = 0.1;
 constexpr double kCutChangeReachSeconds = 0.15;
 // On a take of short actions the behaviours are then decoded frame by frame against their own
 // clusters (decodeByClusters, refine.h): each reduced frame judged on its window of
-// +-kDecodeHalfWindowSeconds (half the cut window below: a few frames, shorter than the shortest
-// action), a switch costing what the frames' own misfit costs over kCutChangeSeconds.
-constexpr double kDecodeHalfWindowSeconds = kCutChangeSeconds / 2;
+// +-kDecodeHalfWindowSeconds (a few frames, shorter than the shortest action), a switch costing
+// what the frames' own misfit costs over kSwitchSeconds, less where the change is larger.
+constexpr double kDecodeHalfWindowSeconds = 0.125;
+constexpr double kSwitchSeconds = 0.25;
 // Two clusters in a fixed order are merged as phases of one behaviour when the order holds over at
 // least this many occurrences (mergeFixedSuccessions, refine.h).
 constexpr int kMinSuccessionRepeats = 2;
@@ -189,7 +193,8 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
   if (params.clusters == 0 && additions.mergeTurns) {
     // Mirrored rows are context rows: on the frame features there is no mirror test.
     if (additions.context)
-      segments = mergeMirroredAlternations(segments, points, contextMirrorRows(), pointWeights,
+      segments = mergeMirroredAlternations(segments, points, contextMirrorRows(points.rows() == kPositionContextRows),
+                                           pointWeights,
                                            kMaxHalfCycleSeconds * rate, kMirrorRatio, localPieceStarts);
   }
   if (decision) *decision = std::move(dp);
@@ -242,19 +247,20 @@ struct Prepared {
   std::vector<int> reducedSplices;  // the reduced frames that begin at a splice
   Eigen::MatrixXd context;          // normalised once over the take (cfsfdp.h normaliseRows)
   double timeScale = 1;             // 1, or kShortScale on a take of short actions
+  bool positions = false;           // the context has the body-frame positions (short actions)
   std::vector<double> cutChange;    // per reduced frame, the change at the cut before it (short
                                     // actions only; change.h, over +-kCutChangeSeconds)
 };
 
 // The change statistic over +-seconds at the cut before each block of `blocks`, the timing
-// reduction's even blocks before merging (splices bound the windows).
-std::vector<double> blockChange(const TimingReduction& blocks, const std::vector<int>& splices, double fps,
-                                double seconds, double sigma) {
+// reduction's even blocks before merging (splices bound the windows), on `points` (one column per block).
+std::vector<double> blockChange(const TimingReduction& blocks, const Eigen::MatrixXd& points,
+                                const std::vector<int>& splices, double fps, double seconds) {
   std::vector<int> pieceStarts;
   for (int f : splices)
     pieceStarts.push_back(int(std::lower_bound(blocks.start.begin(), blocks.start.end(), f) - blocks.start.begin()));
   const int window = int(std::lround(seconds * fps / blocks.step));
-  return changeProfile(blocks.features, window, sigma, pieceStarts);
+  return changeProfile(points, window, medianFrameDistance(points), pieceStarts);
 }
 
 // The take's time scale (1 or kShortScale) and, on a take of short actions, the change at each
@@ -263,11 +269,13 @@ void chooseTimeScale(const Eigen::MatrixXd& features, double fps, const Segmenta
                      SegmentationResult& result) {
   if (!params.additions.timeScale) return;
   const TimingReduction blocks = reduceTiming(features, fps, {params.downsample, 0.0, 1}, p.raw.splices);
-  const double sigma = medianFrameDistance(blocks.features);
-  result.calmChange = profileQuantile(blockChange(blocks, p.raw.splices, fps, kContextSeconds, sigma), kCalmQuantile);
+  result.calmChange =
+      profileQuantile(blockChange(blocks, blocks.features, p.raw.splices, fps, kContextSeconds), kCalmQuantile);
   if (!(result.calmChange > kShortActionChange)) return;
   p.timeScale = kShortScale;
-  const std::vector<double> change = blockChange(blocks, p.raw.splices, fps, kCutChangeSeconds, sigma);
+  p.positions = params.additions.context;
+  const Eigen::MatrixXd poses = unitVarianceRows(reduceColumns(blocks, contextFeatures(p.raw, fps, 0, true)));
+  const std::vector<double> change = blockChange(blocks, poses, p.raw.splices, fps, kCutChangeSeconds);
   // Every reduced frame begins where a block does.
   for (int start : p.red.start)
     p.cutChange.push_back(
@@ -304,10 +312,10 @@ Prepared prepare(const Motion& motion, const SegmentationParams& params, Segment
   result.reducedStart = p.red.start;
   result.reducedWeight = p.red.weight;
   const bool context = params.additions.context;
-  p.context =
-      normaliseRows(context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds * p.timeScale))
-                            : p.red.features);
-  result.spaceRows = context ? contextRowNames() : featureRowNames();
+  p.context = normaliseRows(
+      context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds * p.timeScale, p.positions))
+              : p.red.features);
+  result.spaceRows = context ? contextRowNames(p.positions) : featureRowNames();
   result.space.resize(std::size_t(p.context.rows()) * std::size_t(p.context.cols()));
   for (Eigen::Index row = 0; row < p.context.rows(); ++row)
     for (Eigen::Index r = 0; r < p.context.cols(); ++r)
@@ -466,7 +474,8 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
   if (decode) {
     const int halfWindow = std::max(1, int(std::lround(kDecodeHalfWindowSeconds * fps / p.red.step)));
     const double reducedRate = p.red.reducedCount() / (double(p.raw.centre.cols()) / fps);
-    decodeByClusters(cutSpace, p.red.weight, halfWindow, kCutChangeSeconds, reducedRate, behaviours, p.reducedSplices);
+    decodeByClusters(cutSpace, p.red.weight, halfWindow, kSwitchSeconds, reducedRate, behaviours, p.reducedSplices,
+                     p.cutChange);
   }
   if (additions.refinement && !p.cutChange.empty())
     placeCutsAtChange(p.cutChange, p.red.start, kCutChangeReachSeconds * rate, behaviours, &evidence, p.reducedSplices);

@@ -181,9 +181,11 @@ void mergeFixedSuccessions(std::vector<Segment>& segments, const std::vector<int
 
 void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& weights, int halfWindow,
                       double switchSeconds, double rate, std::vector<Segment>& segments,
-                      const std::vector<int>& fixedCuts) {
+                      const std::vector<int>& fixedCuts, const std::vector<double>& change) {
   const int n = int(space.cols());
   if (n < 2 || segments.size() < 2 || int(weights.size()) != n) return;
+  if (!change.empty() && int(change.size()) != n)
+    throw std::invalid_argument("decodeByClusters: one change value per reduced frame");
   const Eigen::MatrixXd scaled = unitVarianceRows(space);
   int k = 0;
   for (const Segment& s : segments) k = std::max(k, s.cluster + 1);
@@ -207,13 +209,27 @@ void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& w
   for (const Segment& s : segments)
     for (int i = s.start; i < s.end; ++i) own += misfit[std::size_t(i) * std::size_t(k) + std::size_t(s.cluster)];
   const double switchCost = own / (n / rate) * switchSeconds;
+  // Each cut's share of it: the median change over the change at that cut (1 without a profile,
+  // or where the take never changes).
+  std::vector<double> costScale(std::size_t(n), 1.0);
+  if (!change.empty()) {
+    std::vector<double> sorted = change;
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    const double median = sorted[std::size_t(n / 2)];
+    if (median > 0)
+      for (int i = 0; i < n; ++i)
+        costScale[std::size_t(i)] = change[std::size_t(i)] > 0 ? median / change[std::size_t(i)]
+                                                              : std::numeric_limits<double>::max() / 4;
+  }
   std::vector<double> total(misfit.begin(), misfit.begin() + k), step(static_cast<std::size_t>(k));
   std::vector<int> from(std::size_t(n) * std::size_t(k), 0);
   for (int i = 1; i < n; ++i) {
     int best = 0;
     for (int c = 1; c < k; ++c)
       if (total[std::size_t(c)] < total[std::size_t(best)]) best = c;
-    const double cost = std::binary_search(fixedCuts.begin(), fixedCuts.end(), i) ? 0.0 : switchCost;
+    const double cost = std::binary_search(fixedCuts.begin(), fixedCuts.end(), i)
+                            ? 0.0
+                            : switchCost * costScale[std::size_t(i)];
     for (int c = 0; c < k; ++c) {
       const bool switched = total[std::size_t(best)] + cost < total[std::size_t(c)];
       from[std::size_t(i) * std::size_t(k) + std::size_t(c)] = switched ? best : c;

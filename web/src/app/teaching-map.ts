@@ -44,7 +44,8 @@ export function ascendingOrder(values: ArrayLike<number>): number[] {
 /**
  * The rows of the clustered space (Teaching.spaceRows) in runs of one kind, for the plot's labels:
  * "<joint> centre distance" rows are "centre distances", "<joint> speed" "joint speeds",
- * "<joint> angular velocity x" "angular velocities", and "root …" rows "root".
+ * "<joint> angular velocity x" "angular velocities", "<joint> forward|sideways|up" "body-frame
+ * positions" (a take of short actions), and "root …" rows "root".
  */
 export function spaceGroups(rowNames: readonly string[]): { label: string; first: number; count: number }[] {
   const kind = (name: string) => {
@@ -52,6 +53,7 @@ export function spaceGroups(rowNames: readonly string[]): { label: string; first
     if (name.endsWith(' centre distance')) return 'centre distances';
     if (name.endsWith(' speed')) return 'joint speeds';
     if (/ angular velocity [xyz]$/.test(name)) return 'angular velocities';
+    if (/ (forward|sideways|up)$/.test(name)) return 'body-frame positions';
     return name;
   };
   const groups: { label: string; first: number; count: number }[] = [];

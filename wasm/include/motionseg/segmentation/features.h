@@ -28,6 +28,7 @@ constexpr int kCentreRows = kKeyJointCount;             // |tip_j - root| / heig
 constexpr int kRootVelocityRows = 2;                    // horizontal speed, vertical velocity
 constexpr int kJointVelocityRows = 3 * kKeyJointCount;  // log(r' r^-1) per second, per key joint
 constexpr int kFeatureRows = kCentreRows + kRootVelocityRows + kJointVelocityRows;
+constexpr int kBodyPositionRows = 3 * kKeyJointCount;  // forward, sideways, up per key joint
 
 struct RawFeatures {
   // kCentreRows x frames: distance from the root (joint 0 origin) to each key joint's tip
@@ -37,6 +38,13 @@ struct RawFeatures {
   // to the midpoint of the shoulders (the humerus key joints' origins): 1 standing, 0 lying,
   // negative upside down. Distances from the root alone do not tell lying from standing.
   std::vector<double> upright;
+  // kBodyPositionRows x frames: each key joint's tip relative to the root in the body's own
+  // frame, in rest-skeleton heights: forward, sideways (the distance to either side, so that
+  // left and right are each other's mirror image) and up. The body's frame: up is the vertical
+  // axis, sideways the horizontal direction from the right hip and shoulder to the left ones
+  // (the femur and humerus origins), forward the third. A centre distance says how far a hand is
+  // from the root, not whether it is raised or held out in front.
+  Eigen::MatrixXd bodyPosition;
   // kRootVelocityRows x frames: root horizontal speed and signed vertical velocity, in
   // heights per second (Eq. 1's root displacement, heading removed).
   Eigen::MatrixXd rootVelocity;
@@ -80,8 +88,10 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight = 
 // Behaviour context of each frame, for the density-peak clustering (cfsfdp.h): the means over
 // +-windowSeconds of the centre distances (12 rows), the key joints' angular speeds |omega|
 // (12 rows, rad/s), the root's horizontal speed and the magnitude of its vertical velocity
-// (heights/s) and the trunk's uprightness (RawFeatures::upright): kContextRows x frames. The
-// window never reaches across a splice (RawFeatures::splices).
+// (heights/s) and the trunk's uprightness (RawFeatures::upright): kContextRows x frames; with
+// `positions`, the means of the key joints' body-frame positions (RawFeatures::bodyPosition)
+// follow: kPositionContextRows. The window never reaches across a splice (RawFeatures::splices);
+// a window of 0 s gives each frame's own values.
 // Why not the frame features themselves: density peaks need each behaviour to be ONE compact
 // cloud. The frames of a cyclic behaviour (walking, clapping) lie on a loop in frame-feature
 // space, whose density has several arbitrary maxima, so one behaviour gets several centres
@@ -89,18 +99,21 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight = 
 // (about a second) collapses the loop to its centre; speeds replace signed velocities because
 // the signed mean over a cycle is about zero. ACA still works on the frame features.
 constexpr int kContextRows = 2 * kKeyJointCount + 3;
-Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds);
+constexpr int kPositionContextRows = kContextRows + kBodyPositionRows;
+Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds, bool positions = false);
 
 // What each row stands for, for display: "<joint> centre distance", "<joint> speed", "root speed",
-// "root vertical speed", "trunk uprightness" (kContextRows names); and of the combined feature (kFeatureRows names):
+// "root vertical speed", "trunk uprightness" (kContextRows names), with `positions` then
+// "<joint> forward|sideways|up" (kPositionContextRows names); and of the combined feature (kFeatureRows names):
 // "<joint> centre distance", "root horizontal speed", "root vertical velocity", "<joint> angular
 // velocity x|y|z".
-std::vector<std::string> contextRowNames();
+std::vector<std::string> contextRowNames(bool positions = false);
 std::vector<std::string> featureRowNames();
 
 // The performer's mirror image in context rows: mirror[r] is the row that row r becomes when
-// left and right swap (lhumerus <-> rhumerus, ...); the root's rows stay. kContextRows entries.
-std::vector<int> contextMirrorRows();
+// left and right swap (lhumerus <-> rhumerus, ...); the root's rows stay. kContextRows entries,
+// or kPositionContextRows with `positions`.
+std::vector<int> contextMirrorRows(bool positions = false);
 
 // Euclidean distance between columns i and j: the paper's frame distance.
 double frameDistance(const Eigen::MatrixXd& features, int i, int j);

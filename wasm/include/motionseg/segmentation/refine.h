@@ -100,15 +100,17 @@ void mergeFixedSuccessions(std::vector<Segment>& segments, const std::vector<int
 // variance over the take), each reduced frame's misfit to it the squared distance of the
 // window of +-halfWindow frames around it (inside its piece of recording) times its weight, and
 // the path through the clusters of least misfit plus a switching cost per cut (Viterbi; none at
-// a splice in fixedCuts). The switching cost is the frames' misfit in their
-// own clusters over switchSeconds, so it follows the take's own spread. Why: on a take of short
-// actions ACA's segments of one cluster are where its DTAK alignments fit; a frame's own window
-// says more about where one action gives way to the next, and finds cuts ACA left out (recall:
-// the many-clip joins' 0.49 -> 0.65, the test half's 0.49 -> 0.55; docs/pipeline.md).
+// a splice in fixedCuts). The switching cost is the frames' misfit in their own clusters over
+// switchSeconds, so it follows the take's own spread; given the change statistic (`change[r]` at
+// the cut before reduced frame r, as placeCutsAtChange takes it), a cut before r costs that
+// times the take's median change over change[r]: a cut is cheap where the motion changes and
+// dear where it flows on. Why: on a take of short actions ACA's segments of one cluster are
+// where its DTAK alignments fit; a frame's own window says more about where one action gives
+// way to the next, and finds cuts ACA left out (docs/pipeline.md).
 // segments: a partition of the columns; the result is one too, ids renumbered by first
 // appearance. rate: reduced frames per second of the take (for switchSeconds).
 void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& weights, int halfWindow,
                       double switchSeconds, double rate, std::vector<Segment>& segments,
-                      const std::vector<int>& fixedCuts = {});
+                      const std::vector<int>& fixedCuts = {}, const std::vector<double>& change = {});
 
 }  // namespace motionseg
