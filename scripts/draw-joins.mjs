@@ -157,26 +157,28 @@ if (args.includes('--halves')) {
 }
 const drawn = drawAll();
 // The behaviour library's benchmark of names carried to another actor (bench/README.md): a library
-// from actor bd's cuts of the tuning half, applied to actor bk's joins of the test half.
-function carryEntry() {
+// from actor bd's cuts of the tuning half, applied to actor bk's joins of one half: the tuning
+// half's to choose constants on, the test half's to report.
+function carryEntry(half) {
   const [tuning] = splitHalves(readCuts());
   return {
-    name: 'hdm05_bd_tuning_to_bk_test',
+    name: `hdm05_bd_tuning_to_bk_${half}`,
     kind: 'carry',
     build: {
       asf: 'hdm05_cuts_jointlearning/HDM_bd.asf',
       cuts_csv: kFolders.map((folder) => `${folder}/cuts_labels.csv`),
       cuts: tuning.filter((cut) => cut.actor === 'bd').map((cut) => cut.path),
     },
-    apply: drawn.filter((entry) => entry.group === 'hdm05_test' && entry.name.includes('_bk_')).map((entry) => entry.name),
+    apply: drawn.filter((entry) => entry.group === `hdm05_${half}` && entry.name.includes('_bk_')).map((entry) => entry.name),
   };
 }
-const carry = carryEntry();
+const carries = kHalves.map(carryEntry);
+const isCarry = (entry) => carries.some((carry) => carry.name === entry.name);
 const kept = manifest.sequences.filter((entry) => !kJoinGroup.test(entry.group ?? ''));
 if (args.includes('--check')) {
   const current = manifest.sequences.filter((entry) => kJoinGroup.test(entry.group ?? ''));
-  const currentCarry = (manifest.library ?? []).find((entry) => entry.name === carry.name);
-  if (JSON.stringify(current) !== JSON.stringify(drawn) || JSON.stringify(currentCarry) !== JSON.stringify(carry)) {
+  const currentCarries = (manifest.library ?? []).filter(isCarry);
+  if (JSON.stringify(current) !== JSON.stringify(drawn) || JSON.stringify(currentCarries) !== JSON.stringify(carries)) {
     console.error('draw-joins: bench/manifest.json does not hold the joins its seeds draw; run scripts/draw-joins.mjs');
     process.exit(1);
   }
@@ -187,8 +189,8 @@ if (args.includes('--check')) {
 const firstOther = kept.findIndex((entry) => entry.group === 'long' || entry.group === 'synth');
 const at = firstOther < 0 ? kept.length : firstOther;
 manifest.sequences = [...kept.slice(0, at), ...drawn, ...kept.slice(at)];
-const library = (manifest.library ?? []).filter((entry) => entry.name !== carry.name);
-manifest.library = [...library, carry];
+const library = (manifest.library ?? []).filter((entry) => !isCarry(entry));
+manifest.library = [...library, ...carries];
 manifest.join_split = {
   seed: kSplitSeed,
   joins_per_actor_and_half: kJoinsPerActorAndHalf,

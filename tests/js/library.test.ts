@@ -101,12 +101,15 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
         native.stderr.trim(),
       );
       const library = JSON.parse(m.buildLibrary([{ motion: one.motion, name: 'a', labels: { csv: one.labels, name: 'a.csv' } }]));
+      expect(() => m.librarySummary(JSON.stringify({ ...library, version: 1 }), 'old.json')).toThrow(
+        'old.json:0: a library of version 1, written by an older motionseg',
+      );
       library.version = 3;
       expect(() => m.librarySummary(JSON.stringify(library), 'new.json')).toThrow(
-        'new.json:0: a library of version 3, written by a newer motionseg; this one reads version 1',
+        'new.json:0: a library of version 3, written by a newer motionseg; this one reads version 2',
       );
       // Segments that do not tile the take are refused, not named.
-      expect(() => m.applyLibrary({ text: JSON.stringify({ ...library, version: 1 }), name: 'l' }, one.motion, [{ start: 0, end: 10, cluster: 0 }])).toThrow(
+      expect(() => m.applyLibrary({ text: JSON.stringify({ ...library, version: 2 }), name: 'l' }, one.motion, [{ start: 0, end: 10, cluster: 0 }])).toThrow(
         /segments/,
       );
     } finally {

@@ -7,6 +7,7 @@ import type { LibrarySummary } from '../../web/src/core/types';
 
 const summary: LibrarySummary = {
   threshold: 1.2,
+  nearest_ratio: 0.6,
   takes: [
     { name: 'a.bvh', frames: 30, fps: 10 },
     { name: 'b.bvh', frames: 20, fps: 10 },
@@ -40,8 +41,8 @@ describe('library in the studio', () => {
   test('the tier is in the library colours, unknown in grey after them', () => {
     const tier = libraryTier(
       [
-        { start: 0, end: 5, behaviour: 1, label: 'behaviour 2', nearest: 1, distance: 0.5 },
-        { start: 5, end: 9, behaviour: null, label: 'unknown', nearest: 0, distance: 3 },
+        { start: 0, end: 5, behaviour: 1, label: 'behaviour 2', nearest: 1, distance: 0.5, ratio: 0.4 },
+        { start: 5, end: 9, behaviour: null, label: 'unknown', nearest: 0, distance: 3, ratio: 0.95 },
       ],
       summary,
     );

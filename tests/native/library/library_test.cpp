@@ -79,16 +79,82 @@ TEST(Library, NamesCarryToANewTakeAndAnUnseenBehaviourIsUnknown) {
   ASSERT_EQ(named.size(), 3u);
   EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "walk");
   EXPECT_EQ(named[1].behaviour, -1);
-  EXPECT_GT(named[1].distance, library.threshold);
+  EXPECT_GT(named[1].distance, named[0].distance);
   EXPECT_GE(named[1].nearest, 0);
   EXPECT_EQ(behaviourLabel(library, named[2].behaviour), "punch");
-  EXPECT_LE(named[0].distance, library.threshold);
+  EXPECT_EQ(library.nearestRatio, 0);  // two behaviours: named by the threshold alone
   // Neighbours named alike are one segment.
   const std::vector<Segment> halves = {{0, kPart / 2, 0}, {kPart / 2, kPart, 1}, {kPart, 3 * kPart, 2}};
   const std::vector<NamedSegment> joined = applyLibrary(library, fresh.context, halves);
   ASSERT_GE(joined.size(), 2u);
   EXPECT_EQ(joined[0].end, kPart);
   EXPECT_EQ(behaviourLabel(library, joined[0].behaviour), "walk");
+}
+
+// A take whose frames are given: `pattern[r]` on row r plus a little deterministic noise, 100
+// frames a segment at 30 per second, one segment per pattern.
+TakeSegments handMade(const std::vector<Eigen::VectorXd>& patterns, const std::vector<std::string>& names) {
+  TakeSegments out;
+  constexpr int kFrames = 100;
+  const int count = int(patterns.size()) * kFrames;
+  out.take = {"hand-made", count, 30};
+  out.context.fps = 30;
+  out.context.frameCount = count;
+  out.context.context.resize(kLibraryRows, count);
+  for (int f = 0; f < count; ++f) {
+    out.context.frames.push_back(f);
+    for (int r = 0; r < kLibraryRows; ++r)
+      out.context.context(r, f) = patterns[std::size_t(f / kFrames)](r) + 0.3 * std::sin(1.7 * f + 2.3 * r);
+  }
+  std::vector<std::string> distinct;
+  for (std::size_t p = 0; p < patterns.size(); ++p) {
+    int id = int(p);
+    if (!names.empty()) {
+      auto it = std::find(distinct.begin(), distinct.end(), names[p]);
+      if (it == distinct.end()) it = distinct.insert(distinct.end(), names[p]);
+      id = int(it - distinct.begin());
+    }
+    out.segments.push_back({int(p) * kFrames, int(p + 1) * kFrames, id});
+  }
+  out.names = distinct;
+  return out;
+}
+
+TEST(Library, AnotherPerformerFartherFromEveryBehaviourIsStillNamed) {
+  // Three behaviours, each high on rows of its own, twice each.
+  // shift: added to rows 30-39, which none of the three moves.
+  const auto behaviour = [](int which, double shift) {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(kLibraryRows);
+    for (int r = which * 10; r < which * 10 + 10; ++r) v(r) += 4;
+    for (int r = 30; r < 40; ++r) v(r) += shift;
+    return v;
+  };
+  const std::vector<std::string> names = {"a", "b", "c", "a", "b", "c"};
+  const Library library = buildLibrary({handMade({behaviour(0, 0), behaviour(1, 0), behaviour(2, 0), behaviour(0, 0),
+                                                  behaviour(1, 0), behaviour(2, 0)}, names)});
+  ASSERT_EQ(library.behaviours.size(), 3u);
+  EXPECT_GT(library.nearestRatio, 0);
+  EXPECT_LT(library.nearestRatio, 1);
+  // The same behaviours as another performer does them: a few rows of theirs far off, so that
+  // each is beyond the threshold of its own behaviour, yet far nearer it than any other.
+  const TakeSegments other = handMade({behaviour(1, 2), behaviour(0, 2), behaviour(2, 2)}, {});
+  const std::vector<NamedSegment> named = applyLibrary(library, other.context, other.segments);
+  ASSERT_EQ(named.size(), 3u);
+  for (std::size_t s = 0; s < 3; ++s) {
+    EXPECT_GT(momentsDistance(momentsOf(other.context, library.scale, named[s].start, named[s].end),
+                              library.behaviours[std::size_t(named[s].nearest)].moments),
+              library.threshold);
+    EXPECT_LT(named[s].ratio, library.nearestRatio);
+  }
+  EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "b");
+  EXPECT_EQ(behaviourLabel(library, named[1].behaviour), "a");
+  EXPECT_EQ(behaviourLabel(library, named[2].behaviour), "c");
+  // Halfway between two behaviours is neither: no nearer one than the other.
+  const TakeSegments between = handMade({(behaviour(0, 0) + behaviour(1, 0)) / 2}, {});
+  const std::vector<NamedSegment> unsure = applyLibrary(library, between.context, between.segments);
+  ASSERT_EQ(unsure.size(), 1u);
+  EXPECT_EQ(unsure[0].behaviour, -1);
+  EXPECT_GT(unsure[0].ratio, 0.9);
 }
 
 TEST(Library, MixedLabelledAndUnlabelledTakesAreRefused) {
@@ -135,10 +201,14 @@ TEST(LibraryFile, RoundTripsAndRefusesWhatItCannotRead) {
     return std::string("accepted");
   };
   nlohmann::json newer = libraryToJson(library);
-  newer["version"] = 2;
+  newer["version"] = 3;
   EXPECT_EQ(message(newer.dump()),
-            "lib.json:0: a library of version 2, written by a newer motionseg; this one reads version 1: update "
+            "lib.json:0: a library of version 3, written by a newer motionseg; this one reads version 2: update "
             "motionseg or build the library again");
+  newer["version"] = 1;
+  EXPECT_EQ(message(newer.dump()),
+            "lib.json:0: a library of version 1, written by an older motionseg that described frames without the "
+            "body-frame positions this one names by: build it again from its takes");
   EXPECT_NE(message("{\"format\": \"something else\"}").find("not a library file"), std::string::npos);
   EXPECT_EQ(message("{\n\"format\": \n").rfind("lib.json:3: not a library file", 0), 0u);
   nlohmann::json broken = libraryToJson(library);

@@ -17,6 +17,10 @@
 namespace motionseg {
 namespace {
 
+// namingDistance's fraction of rows (library.h). Measured on the tuning half's carry
+// (docs/library.md): 0.5, 0.75 and 1 of the rows.
+constexpr double kNamingRowsKept = 0.75;
+
 // Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for
 // contexts that are means over a second.
 constexpr double kSampleRate = 30.0;
@@ -65,16 +69,16 @@ std::vector<std::vector<int>> everyBehaviour(std::size_t segments, int behaviour
 
 std::vector<double> libraryScale(const std::vector<TakeSegments>& takes) {
   // Pooled over every sampled frame of every take.
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(kContextRows), squares = Eigen::VectorXd::Zero(kContextRows);
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(kLibraryRows), squares = Eigen::VectorXd::Zero(kLibraryRows);
   double count = 0;
   for (const TakeSegments& t : takes) {
     sum += t.context.context.rowwise().sum();
     squares += t.context.context.array().square().matrix().rowwise().sum();
     count += double(t.context.context.cols());
   }
-  std::vector<double> scale(std::size_t(kContextRows), 1.0);
+  std::vector<double> scale(std::size_t(kLibraryRows), 1.0);
   if (count < 2) return scale;
-  for (int r = 0; r < kContextRows; ++r) {
+  for (int r = 0; r < kLibraryRows; ++r) {
     const double mean = sum(r) / count, variance = squares(r) / count - mean * mean;
     if (variance > 1e-12) scale[std::size_t(r)] = std::sqrt(variance);
   }
@@ -88,7 +92,7 @@ TakeContext describeTake(const Motion& motion) {
   options.splices = SpliceOptions{};
   const KeyJoints keys = resolveKeyJoints(motion);
   const RawFeatures raw = extractRawFeatures(motion, keys, options);
-  Eigen::MatrixXd context = contextFeatures(raw, motion.fps, kLibraryContextSeconds);
+  Eigen::MatrixXd context = contextFeatures(raw, motion.fps, kLibraryContextSeconds, kLibraryPositions);
   // Centre distances as fractions of their chain's length (the bones from the root to the key
   // joint's tip, stretched out), not of the body's height: performers of other proportions
   // then agree on a pose (an arm hanging straight is about 1 for everyone).
@@ -104,7 +108,7 @@ TakeContext describeTake(const Motion& motion) {
   take.fps = motion.fps;
   const int step = std::max(1, int(std::lround(motion.fps / kSampleRate)));
   for (int f = 0; f < take.frameCount; f += step) take.frames.push_back(f);
-  take.context.resize(kContextRows, Eigen::Index(take.frames.size()));
+  take.context.resize(kLibraryRows, Eigen::Index(take.frames.size()));
   for (std::size_t i = 0; i < take.frames.size(); ++i) take.context.col(Eigen::Index(i)) = context.col(take.frames[i]);
   return take;
 }
@@ -180,11 +184,12 @@ Library buildLibrary(const std::vector<TakeSegments>& takes) {
     for (std::size_t s = 0; s < group.size(); ++s) library.segments[s].behaviour = group[s];
   }
   poolBehaviours(library, names);
+  library.nearestRatio = learnNearestRatio(library);
   return library;
 }
 
 Library mergeLibraries(const Library& a, const Library& b) {
-  if (a.scale.size() != b.scale.size() || a.scale.size() != std::size_t(kContextRows))
+  if (a.scale.size() != b.scale.size() || a.scale.size() != std::size_t(kLibraryRows))
     throw InputError("library", 0, "the libraries describe frames differently (another number of context rows)");
   Library out;
   // The pooled scale: each library's frames at its own scale, weighted by their count.
@@ -255,6 +260,7 @@ Library mergeLibraries(const Library& a, const Library& b) {
   for (std::size_t s = 0; s < group.size(); ++s)
     if (group[s] < named) linkedNames[std::size_t(linked[s])] = names[std::size_t(group[s])];
   poolBehaviours(out, linkedNames);
+  out.nearestRatio = learnNearestRatio(out);
   return out;
 }
 
@@ -285,26 +291,72 @@ void joinBehaviours(Library& library, int keep, int other) {
     if (s.behaviour == other) s.behaviour = keep;
     if (s.behaviour > other) --s.behaviour;
   }
+  library.nearestRatio = learnNearestRatio(library);
+}
+
+double namingDistance(const Moments& segment, const Moments& behaviour) {
+  return momentsDistance(segment, behaviour, kNamingRowsKept);
+}
+
+namespace {
+// The nearest and the next nearest of behaviours, by namingDistance; `skip` left out.
+struct Nearest {
+  int behaviour = -1;
+  double distance = std::numeric_limits<double>::infinity(), next = std::numeric_limits<double>::infinity();
+  // 1 without a next: no nearer than anything else.
+  double ratio() const { return std::isfinite(next) && next > 0 ? distance / next : 1.0; }
+};
+Nearest nearestOf(const Moments& m, const std::vector<Behaviour>& behaviours, int skip = -1) {
+  Nearest n;
+  for (std::size_t b = 0; b < behaviours.size(); ++b) {
+    if (int(b) == skip) continue;
+    const double d = namingDistance(m, behaviours[b].moments);
+    if (d < n.distance) n.next = n.distance, n.distance = d, n.behaviour = int(b);
+    else if (d < n.next) n.next = d;
+  }
+  return n;
+}
+}  // namespace
+
+double learnNearestRatio(const Library& library) {
+  std::vector<SeparationSample> samples;
+  for (std::size_t s = 0; s < library.segments.size(); ++s) {
+    const LibrarySegment& segment = library.segments[s];
+    Moments rest;
+    for (std::size_t t = 0; t < library.segments.size(); ++t)
+      if (t != s && library.segments[t].behaviour == segment.behaviour) rest.add(library.segments[t].moments);
+    const Nearest others = nearestOf(segment.moments, library.behaviours, segment.behaviour);
+    const double own = namingDistance(segment.moments, rest);
+    if (std::isfinite(own) && std::isfinite(others.distance) && others.distance > 0)
+      samples.push_back({own / others.distance, segment.moments.count, true});
+    if (std::isfinite(others.next) && others.next > 0)
+      samples.push_back({others.distance / others.next, segment.moments.count, false});
+  }
+  const bool bothSides = std::any_of(samples.begin(), samples.end(), [](const SeparationSample& x) { return x.own; }) &&
+                         std::any_of(samples.begin(), samples.end(), [](const SeparationSample& x) { return !x.own; });
+  return bothSides ? bestSeparation(std::move(samples)) : 0.0;
 }
 
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
                                        const std::vector<Segment>& segments) {
   std::vector<NamedSegment> out;
   for (const Segment& s : segments) {
-    NamedSegment named{s.start, s.end, -1, -1, std::numeric_limits<double>::infinity()};
     const Moments m = momentsOf(take, library.scale, s.start, s.end);
-    for (std::size_t b = 0; b < library.behaviours.size(); ++b) {
-      const double d = momentsDistance(m, library.behaviours[b].moments);
-      if (d < named.distance) named.distance = d, named.nearest = int(b);
-    }
-    named.behaviour = named.nearest >= 0 && named.distance <= library.threshold ? named.nearest : -1;
+    const Nearest n = nearestOf(m, library.behaviours);
+    NamedSegment named{s.start, s.end, -1, n.behaviour, n.distance, n.ratio()};
+    // Within the distance that links behaviours, or clearly nearer than the next behaviour.
+    const bool near = n.behaviour >= 0 && (named.ratio < library.nearestRatio ||
+                                           momentsDistance(m, library.behaviours[std::size_t(n.behaviour)].moments) <= library.threshold);
+    named.behaviour = named.nearest >= 0 && near ? named.nearest : -1;
     if (!out.empty() && named.behaviour >= 0 && out.back().behaviour == named.behaviour) {
       // Joined: the distance of the two together.
       NamedSegment& last = out.back();
       Moments both = momentsOf(take, library.scale, last.start, last.end);
       both.add(m);
       last.end = named.end;
-      last.distance = momentsDistance(both, library.behaviours[std::size_t(named.behaviour)].moments);
+      const Nearest joined = nearestOf(both, library.behaviours);
+      last.distance = namingDistance(both, library.behaviours[std::size_t(named.behaviour)].moments);
+      if (joined.behaviour == named.behaviour) last.ratio = joined.ratio();
       continue;
     }
     out.push_back(named);

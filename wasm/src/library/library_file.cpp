@@ -54,9 +54,9 @@ class Reader {
     return value;
   }
   Eigen::VectorXd vector(const nlohmann::json& value, const std::string& path, double lo) const {
-    array(value, path, std::size_t(kContextRows));
-    Eigen::VectorXd v(kContextRows);
-    for (int r = 0; r < kContextRows; ++r) v(r) = number(value[std::size_t(r)], path + "[" + std::to_string(r) + "]", lo, 1e12);
+    array(value, path, std::size_t(kLibraryRows));
+    Eigen::VectorXd v(kLibraryRows);
+    for (int r = 0; r < kLibraryRows; ++r) v(r) = number(value[std::size_t(r)], path + "[" + std::to_string(r) + "]", lo, 1e12);
     return v;
   }
 
@@ -87,9 +87,10 @@ nlohmann::json libraryToJson(const Library& library) {
   return {{"format", kFormat},
           {"version", Library::kVersion},
           {"context_seconds", kLibraryContextSeconds},
-          {"rows", contextRowNames()},
+          {"rows", contextRowNames(kLibraryPositions)},
           {"scale", library.scale},
           {"threshold", std::isfinite(library.threshold) ? nlohmann::json(library.threshold) : nlohmann::json()},
+          {"nearest_ratio", library.nearestRatio},
           {"takes", takes},
           {"behaviours", behaviours},
           {"segments", segments}};
@@ -114,8 +115,13 @@ Library libraryFromText(std::string_view text, const std::string& fileName) {
                          ", written by a newer motionseg; this one reads version " +
                          std::to_string(Library::kVersion) + ": update motionseg or build the library again");
   if (version.get<long long>() < 1) read.fail("version", "expected 1 or more");
+  if (version.get<long long>() < Library::kVersion)
+    throw InputError(fileName, 0,
+                     "a library of version " + std::to_string(version.get<long long>()) +
+                         ", written by an older motionseg that described frames without the body-frame positions "
+                         "this one names by: build it again from its takes");
   const double seconds = read.number(read.field(json, "context_seconds", "library"), "context_seconds", 0, 1e6);
-  const std::vector<std::string> rows = contextRowNames();
+  const std::vector<std::string> rows = contextRowNames(kLibraryPositions);
   const nlohmann::json& rowsJson = read.array(read.field(json, "rows", "library"), "rows");
   if (seconds != kLibraryContextSeconds || rowsJson != nlohmann::json(rows))
     throw InputError(fileName, 0,
@@ -131,6 +137,7 @@ Library libraryFromText(std::string_view text, const std::string& fileName) {
   const nlohmann::json& threshold = read.field(json, "threshold", "library");
   library.threshold = threshold.is_null() ? std::numeric_limits<double>::infinity()
                                           : read.number(threshold, "threshold", 0, 1e12);
+  library.nearestRatio = read.number(read.field(json, "nearest_ratio", "library"), "nearest_ratio", 0, 1e12);
   const nlohmann::json& takes = read.array(read.field(json, "takes", "library"), "takes");
   for (std::size_t t = 0; t < takes.size(); ++t) {
     const std::string path = "takes[" + std::to_string(t) + "]";

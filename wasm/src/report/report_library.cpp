@@ -7,9 +7,7 @@
 namespace motionseg {
 namespace {
 
-nlohmann::json thresholdJson(const Library& library) {
-  return std::isfinite(library.threshold) ? nlohmann::json(library.threshold) : nlohmann::json();
-}
+nlohmann::json finiteOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
 nlohmann::json behaviourJson(const Library& library, int b) {
   const Behaviour& behaviour = library.behaviours[std::size_t(b)];
@@ -42,7 +40,10 @@ nlohmann::json librarySummaryJson(const Library& library) {
   }
   nlohmann::json takes = nlohmann::json::array();
   for (const LibraryTake& t : library.takes) takes.push_back({{"name", t.name}, {"frames", t.frames}, {"fps", t.fps}});
-  return {{"threshold", thresholdJson(library)}, {"takes", takes}, {"behaviours", behaviours}};
+  return {{"threshold", finiteOrNull(library.threshold)},
+          {"nearest_ratio", library.nearestRatio},
+          {"takes", takes},
+          {"behaviours", behaviours}};
 }
 
 nlohmann::json namedSegmentsJson(const Library& library, const std::vector<NamedSegment>& named) {
@@ -54,8 +55,12 @@ nlohmann::json namedSegmentsJson(const Library& library, const std::vector<Named
                         {"behaviour", n.behaviour >= 0 ? nlohmann::json(n.behaviour) : nlohmann::json()},
                         {"label", behaviourLabel(library, n.behaviour)},
                         {"nearest", n.nearest >= 0 ? nlohmann::json(n.nearest) : nlohmann::json()},
-                        {"distance", std::isfinite(n.distance) ? nlohmann::json(n.distance) : nlohmann::json()}});
-  return {{"threshold", thresholdJson(library)}, {"behaviours", behaviours}, {"segments", segments}};
+                        {"distance", finiteOrNull(n.distance)},
+                        {"ratio", n.ratio}});
+  return {{"threshold", finiteOrNull(library.threshold)},
+          {"nearest_ratio", library.nearestRatio},
+          {"behaviours", behaviours},
+          {"segments", segments}};
 }
 
 std::vector<TruthSegment> namedStretches(const Library& library, const std::vector<NamedSegment>& named) {

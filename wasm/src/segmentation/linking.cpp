@@ -19,11 +19,6 @@ constexpr double kVarianceFloor = 0.1;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-struct DistanceSample {
-  double distance, weight;
-  bool own;
-};
-
 int clusterCount(const std::vector<int>& cluster) {
   int count = 0;
   for (int c : cluster) count = std::max(count, c + 1);
@@ -71,13 +66,45 @@ Moments momentsOfColumns(const Eigen::MatrixXd& points, const std::vector<double
   return m;
 }
 
-double momentsDistance(const Moments& a, const Moments& b) {
+double momentsDistance(const Moments& a, const Moments& b, double rowsKept) {
   if (a.count <= 0 || b.count <= 0) return kInfinity;
   const Eigen::ArrayXd squaredGap = (a.mean - b.mean).array().square();
   const Eigen::ArrayXd aUnderB = (a.variance.array() + squaredGap) / (b.variance.array() + kVarianceFloor);
   const Eigen::ArrayXd bUnderA = (b.variance.array() + squaredGap) / (a.variance.array() + kVarianceFloor);
-  return std::sqrt((aUnderB.mean() + bUnderA.mean()) / 2);
+  Eigen::ArrayXd perRow = (aUnderB + bUnderA) / 2;
+  const Eigen::Index kept = std::clamp<Eigen::Index>(Eigen::Index(std::lround(rowsKept * double(perRow.size()))), 1, perRow.size());
+  if (kept == perRow.size()) return std::sqrt(perRow.mean());
+  // Sorted whole, so that the sum runs in one order on every standard library (native = WASM).
+  std::sort(perRow.data(), perRow.data() + perRow.size());
+  return std::sqrt(perRow.head(kept).mean());
 }
+
+double bestSeparation(std::vector<SeparationSample> samples) {
+  double ownTotal = 0, otherTotal = 0;
+  for (const SeparationSample& s : samples) (s.own ? ownTotal : otherTotal) += s.weight;
+  std::sort(samples.begin(), samples.end(), [](const SeparationSample& a, const SeparationSample& b) {
+    return a.value < b.value || (a.value == b.value && a.own > b.own);
+  });
+  if (ownTotal == 0 && otherTotal == 0) return kInfinity;
+  if (otherTotal == 0) return std::nextafter(samples.back().value, kInfinity);
+  if (ownTotal == 0) return samples.front().value / 2;
+  // The threshold after sample i rejects the own samples after it and accepts the other samples
+  // up to it; before every sample it rejects every own one.
+  double ownAfter = 1.0, otherBefore = 0.0, fewest = 1.0;
+  std::size_t bestAfter = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (samples[i].own)
+      ownAfter -= samples[i].weight / ownTotal;
+    else
+      otherBefore += samples[i].weight / otherTotal;
+    if (ownAfter + otherBefore < fewest - 1e-12) fewest = ownAfter + otherBefore, bestAfter = i + 1;
+  }
+  if (bestAfter == 0) return samples.front().value / 2;
+  if (bestAfter == samples.size()) return std::nextafter(samples.back().value, kInfinity);
+  const double below = samples[bestAfter - 1].value, above = samples[bestAfter].value;
+  return below > 0 ? std::sqrt(below * above) : above / 2;
+}
+
 
 double separatingThreshold(const std::vector<Moments>& segments, const std::vector<int>& cluster,
                            const std::vector<std::vector<int>>& comparedWith) {
@@ -90,7 +117,7 @@ double separatingThreshold(const std::vector<Moments>& segments, const std::vect
     models[std::size_t(cluster[s])].add(segments[s]);
     ++members[std::size_t(cluster[s])];
   }
-  std::vector<DistanceSample> samples;
+  std::vector<SeparationSample> samples;
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const int own = cluster[s];
     if (members[std::size_t(own)] >= 2) {
@@ -104,29 +131,7 @@ double separatingThreshold(const std::vector<Moments>& segments, const std::vect
       if (c != own) nearest = std::min(nearest, momentsDistance(segments[s], models[std::size_t(c)]));
     if (std::isfinite(nearest)) samples.push_back({nearest, segments[s].count, false});
   }
-  double ownTotal = 0, otherTotal = 0;
-  for (const DistanceSample& s : samples) (s.own ? ownTotal : otherTotal) += s.weight;
-  std::sort(samples.begin(), samples.end(), [](const DistanceSample& a, const DistanceSample& b) {
-    return a.distance < b.distance || (a.distance == b.distance && a.own > b.own);
-  });
-  if (ownTotal == 0 && otherTotal == 0) return kInfinity;
-  if (otherTotal == 0) return std::nextafter(samples.back().distance, kInfinity);
-  if (ownTotal == 0) return samples.front().distance / 2;
-  // The threshold after sample i rejects the own samples after it and accepts the other samples
-  // up to it; before every sample it rejects every own one.
-  double ownAfter = 1.0, otherBefore = 0.0, fewest = 1.0;
-  std::size_t bestAfter = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (samples[i].own)
-      ownAfter -= samples[i].weight / ownTotal;
-    else
-      otherBefore += samples[i].weight / otherTotal;
-    if (ownAfter + otherBefore < fewest - 1e-12) fewest = ownAfter + otherBefore, bestAfter = i + 1;
-  }
-  if (bestAfter == 0) return samples.front().distance / 2;
-  if (bestAfter == samples.size()) return std::nextafter(samples.back().distance, kInfinity);
-  const double below = samples[bestAfter - 1].distance, above = samples[bestAfter].distance;
-  return below > 0 ? std::sqrt(below * above) : above / 2;
+  return bestSeparation(std::move(samples));
 }
 
 std::vector<int> linkClusters(const std::vector<Moments>& segments, std::vector<int> cluster,

@@ -36,7 +36,7 @@ export function namedFromLibrary(text: string, summary: LibrarySummary, take: nu
       last.end = s.end;
       continue;
     }
-    out.push({ start: s.start, end: s.end, behaviour: s.behaviour, label: summary.behaviours[s.behaviour]?.label ?? '', nearest: s.behaviour, distance: null });
+    out.push({ start: s.start, end: s.end, behaviour: s.behaviour, label: summary.behaviours[s.behaviour]?.label ?? '', nearest: s.behaviour, distance: null, ratio: null });
   }
   return out;
 }

@@ -272,6 +272,8 @@ export interface LibraryBehaviour {
 export interface LibrarySummary {
   /** null: no threshold (every segment is near enough). */
   threshold: number | null;
+  /** A segment also named when its nearest behaviour is nearer than this times the next (0: by the threshold alone). */
+  nearest_ratio: number;
   takes: { name: string; frames: number; fps: number }[];
   behaviours: (LibraryBehaviour & { segments: number; takes: number; seconds: number })[];
 }
@@ -284,6 +286,8 @@ export interface NamedSegment {
   label: string;
   nearest: number | null;
   distance: number | null;
+  /** distance over the next nearest behaviour's (1 with one behaviour); null: not measured (the library's own takes). */
+  ratio: number | null;
 }
 
 /** Names against the truth's labels (metrics.h evaluateNames). */
@@ -298,6 +302,7 @@ export interface NameScores {
 /** One take named by a library (`segment --library`; with a truth, `eval --library`'s names). */
 export interface NamedTake {
   threshold: number | null;
+  nearest_ratio: number;
   behaviours: LibraryBehaviour[];
   segments: NamedSegment[];
   names?: NameScores;

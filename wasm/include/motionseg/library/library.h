@@ -18,6 +18,7 @@
 
 #include "motionseg/evaluation/labels.h"
 #include "motionseg/model/motion.h"
+#include "motionseg/segmentation/features.h"
 #include "motionseg/segmentation/linking.h"
 #include "motionseg/segmentation/segments.h"
 
@@ -27,11 +28,14 @@ namespace motionseg {
 // the 0.5-3 s actions of HDM05 are not averaged with their neighbours (the take's short time
 // scale, pipeline.h).
 constexpr double kLibraryContextSeconds = 0.5;
+// The library's rows: the behaviour context with the key joints' body-frame positions.
+constexpr bool kLibraryPositions = true;
+constexpr int kLibraryRows = kLibraryPositions ? kPositionContextRows : kContextRows;
 
 // The frames of one take as the library sees them: the context of every sampled original frame
 // (about 30 a second), in the context's own units (not yet scaled).
 struct TakeContext {
-  Eigen::MatrixXd context;  // kContextRows x sampled frames
+  Eigen::MatrixXd context;  // kLibraryRows x sampled frames
   std::vector<int> frames;  // the original frame of each column, ascending
   int frameCount = 0;       // the take's frames
   double fps = 0;
@@ -58,12 +62,19 @@ struct Behaviour {
 };
 
 struct Library {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
   std::vector<double> scale;  // per context row: the divisor of that row
-  // A segment farther than this from every behaviour is unknown. Learnt when built: the
-  // distance that best tells a segment's distance to its own behaviour (left out of it) from
-  // its distance to the nearest other one (linking.h separatingThreshold).
+  // Two behaviours nearer than this (momentsDistance) are one: the takes' clusters are linked by
+  // it when built unlabelled. Learnt when built: the distance that best tells a segment's
+  // distance to its own behaviour (left out of it) from its distance to the nearest other one
+  // (linking.h separatingThreshold).
   double threshold = 0;
+  // A segment is named by its nearest behaviour when within the threshold of it, or when that
+  // behaviour is nearer than nearestRatio times the next one (namingDistance): another performer
+  // is farther from every behaviour at once, and a ratio holds where a distance does not. Else
+  // it is unknown. Learnt when built, merged or joined (learnNearestRatio); 0: by the threshold
+  // alone.
+  double nearestRatio = 0;
   std::vector<LibraryTake> takes;
   std::vector<LibrarySegment> segments;
   std::vector<Behaviour> behaviours;
@@ -111,12 +122,25 @@ void joinBehaviours(Library& library, int keep, int other);
 // The scaled moments of frames [start, end) of a take.
 Moments momentsOf(const TakeContext& take, const std::vector<double>& scale, int start, int end);
 
+// The distance a segment is named by: momentsDistance over the three quarters of the rows where
+// the segment and the behaviour are nearest. Another performer differs from the library on a few
+// rows (how high a knee goes, how wide an arm swings), and those alone must not decide.
+double namingDistance(const Moments& segment, const Moments& behaviour);
+
+// Library::nearestRatio from the library's own segments (linking.h bestSeparation, weighted by
+// frames): a segment's namingDistance to its behaviour without it over its distance to the
+// nearest other behaviour (a behaviour the library knows), against its distance to the nearest
+// other over the next other's (its behaviour left out: one the library does not know).
+// 0 when either side has no sample (fewer than three behaviours, or none of two segments).
+double learnNearestRatio(const Library& library);
+
 // Each segment of a take given the nearest behaviour, or none.
 struct NamedSegment {
   int start = 0, end = 0;
   int behaviour = -1;  // index into Library::behaviours; -1: unknown
   int nearest = -1;    // the nearest behaviour, known or not (-1 when the library has none)
-  double distance = 0;  // to the nearest behaviour
+  double distance = 0;  // to the nearest behaviour (namingDistance)
+  double ratio = 1;     // that distance over the next nearest behaviour's (1 with one behaviour)
 };
 // segments: a partition of the take (segmentMotion's); neighbours given the same behaviour are
 // joined (unknown ones are not: each stays the take's own behaviour).

@@ -28,14 +28,23 @@ Moments momentsOfColumns(const Eigen::MatrixXd& points, const std::vector<double
 
 // sqrt((mean over rows of (v_a + (m_a - m_b)^2) / (v_b + floor) + the same with a and b
 // swapped) / 2), floor = kVarianceFloor: symmetric, 0 for two equal still clusters, infinite
-// when either is empty.
-double momentsDistance(const Moments& a, const Moments& b);
+// when either is empty. rowsKept < 1: the mean over that fraction of the rows only, those where
+// the two are nearest, so that a few rows cannot decide alone.
+double momentsDistance(const Moments& a, const Moments& b, double rowsKept = 1.0);
+
+// The value that best tells the own samples (to be accepted, below it) from the others (to be
+// rejected), each side weighted by its samples' weights and the two sides alike: the geometric
+// middle of the best gap. With one side only: just beyond the farthest own value, or half the
+// nearest other; neither: infinite.
+struct SeparationSample {
+  double value, weight;
+  bool own;
+};
+double bestSeparation(std::vector<SeparationSample> samples);
 
 // The distance that best tells a segment's distance to its own cluster without it (clusters of
 // two segments or more) from its distance to the nearest other cluster of those it is compared
-// with (comparedWith[s]: cluster ids), each side weighted by the segments' counts and the two
-// sides alike: the geometric middle of the best gap. With one side only: just beyond the
-// farthest own distance, or just before the nearest other; neither: infinite.
+// with (comparedWith[s]: cluster ids), weighted by the segments' counts (bestSeparation).
 double separatingThreshold(const std::vector<Moments>& segments, const std::vector<int>& cluster,
                            const std::vector<std::vector<int>>& comparedWith);
 
