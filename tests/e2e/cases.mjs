@@ -2050,7 +2050,7 @@ cases.push({
       await page.waitForFunction(() => document.getElementById('tier-library').textContent.includes('stroll'));
       const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('library-save').click()]);
       const saved = JSON.parse(readFileSync(await download.path(), 'utf8'));
-      assert(saved.format === 'motionseg behaviour library' && saved.version === 1, 'a library file');
+      assert(saved.format === 'motionseg behaviour library' && saved.version === 2, 'a library file');
       assert(saved.behaviours.some((b) => b.name === 'stroll'), 'with the new name');
       // A third take, named by the library; the CLI names it the same from the saved file.
       const library = join(dir, 'saved.json');
