@@ -1,6 +1,7 @@
-// End-to-end cases for tests/e2e/run.mjs. Each case gets a fresh page at 1280x720; the runner
-// fails a case that logged a console error. Cases with needsData read /work/shared/data in place
-// (never copied) and are skipped without it.
+// End-to-end cases for tests/e2e/run.mjs. Each case gets a fresh page at 1280x720 (the #27 cases
+// again at 1920x1080: run.mjs runsAtBothSizes); the runner fails a case that logged a console
+// error. Cases with needsData read /work/shared/data in place (never copied) and are skipped
+// without it.
 
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';

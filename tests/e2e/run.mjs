@@ -28,6 +28,10 @@ const dataDir = process.env.MOTIONSEG_DATA ?? resolve(repo, '../shared/data');
 const args = process.argv.slice(2);
 const flag = (name) => args.includes(name);
 const only = args.includes('--only') ? args[args.indexOf('--only') + 1] : null;
+// Every case runs at 1280x720 (the context's viewport); the studio-as-a-workplace cases (#27)
+// again at 1920x1080, unless a case sizes its own window (its name says "1280x720").
+const SECOND_SIZE = { width: 1920, height: 1080 };
+const runsAtBothSizes = (testCase) => testCase.name.startsWith('#27') && !testCase.name.includes('1280x720');
 
 function build() {
   console.log('e2e: building the studio (vite build)');
@@ -64,7 +68,9 @@ async function main() {
   let passed = 0;
   let failed = 0;
   let skipped = 0;
-  const selected = cases.filter((c) => !only || c.name.includes(only));
+  const selected = cases
+    .filter((c) => !only || c.name.includes(only))
+    .flatMap((c) => (runsAtBothSizes(c) ? [c, { ...c, name: `${c.name} [1920x1080]`, size: SECOND_SIZE }] : [c]));
   for (const testCase of selected) {
     if (testCase.needsData && !haveData) {
       skipped++;
@@ -72,6 +78,7 @@ async function main() {
       continue;
     }
     const page = await context.newPage();
+    if (testCase.size) await page.setViewportSize(testCase.size);
     // Every case starts from the sample: the session an earlier case left in the browser's
     // storage (one profile for the run) would be restored instead.
     const cdp = await context.newCDPSession(page);
