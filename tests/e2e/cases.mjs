@@ -2147,7 +2147,7 @@ cases.push({
 });
 
 cases.push({
-  name: '#27: a note on a segment: on the Notes tier, in the JSON export, undone like any edit',
+  name: '#27: a note on a segment of the result or of the truth: on the Notes tier, in the JSON and ELAN exports, undone like any edit',
   async run({ page, baseUrl }) {
     await openSample(page, baseUrl);
     const note = page.getByTestId('segment-note').nth(1);
@@ -2160,6 +2160,19 @@ cases.push({
     await page.getByTestId('undo').click();
     await page.waitForFunction(() => !/Notes/.test(document.getElementById('tier-annotations').textContent));
     assert((await page.getByTestId('segment-note').nth(1).inputValue()) === '', 'undone, the note is gone');
+    // A note on the truth's stretch under the playhead: over exactly that stretch's frames.
+    await page.getByTestId('edit-tier').selectOption('truth');
+    const truthNote = page.getByTestId('tier-note');
+    assert(await truthNote.isVisible(), 'the note field shows for the truth');
+    await truthNote.fill('the walk starts late');
+    await truthNote.press('Enter');
+    await page.waitForFunction(() => /Notes \(1 annotation\)/.test(document.getElementById('tier-annotations').textContent));
+    const [withTruthNote] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-eaf').click()]);
+    const eaf = readFileSync(await withTruthNote.path(), 'utf8');
+    assert(eaf.includes('the walk starts late'), 'the truth stretch\'s note is written to ELAN');
+    assert((await truthNote.inputValue()) === 'the walk starts late', 'the field shows the stretch\'s note');
+    await page.getByTestId('edit-tier').selectOption('final');
+    assert(await truthNote.isHidden(), 'no note field for the result (its table has one a segment)');
   },
 });
 

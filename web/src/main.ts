@@ -120,6 +120,9 @@ async function start(): Promise<void> {
   $<HTMLInputElement>('tier-label').addEventListener('change', (e) =>
     editing.labelAt(store.state.playback.frame, (e.target as HTMLInputElement).value),
   );
+  $<HTMLInputElement>('tier-note').addEventListener('change', (e) =>
+    editing.noteAt(store.state.playback.frame, (e.target as HTMLInputElement).value),
+  );
   bindKeyboard(playback, editing);
 
   const library = new LibraryController(studio, segmentation);

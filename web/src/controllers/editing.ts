@@ -105,14 +105,27 @@ export class EditingController {
     this.editTier((s) => relabelStretch(s, stretchIndexAt(s, Math.floor(frame)), label));
   }
 
-  /** A note on result segment `index` (its frames on the Notes tier, made when first needed); '' removes it. */
+  /** A note on result segment `index`; '' removes it. */
   note(index: number, text: string): void {
+    const segment = currentEntry(this.studio.store.state)?.segments[index];
+    if (segment) this.noteOver(segment, text);
+  }
+
+  /** A note on the stretch under the frame on the labelled tier edits go to; '' removes it. */
+  noteAt(frame: number, text: string): void {
     const entry = currentEntry(this.studio.store.state);
-    const segment = entry?.segments[index];
-    if (!entry || !segment) return;
+    const stretches = entry && tierStretches(entry, this.target(entry));
+    const stretch = stretches?.[stretchIndexAt(stretches, Math.floor(frame))];
+    if (stretch) this.noteOver(stretch, text);
+  }
+
+  /** The note over exactly these frames, on the Notes tier (made when first needed). */
+  private noteOver(frames: { start: number; end: number }, text: string): void {
+    const entry = currentEntry(this.studio.store.state);
+    if (!entry) return;
     this.record(entry.motion.id, (m) => {
       const at = notesTierIndex(m.annotations);
-      const notes = withNote(at >= 0 ? m.annotations[at].segments : [], segment, text);
+      const notes = withNote(at >= 0 ? m.annotations[at].segments : [], frames, text);
       if (at >= 0) return { ...m, annotations: m.annotations.map((a, i) => (i === at ? { ...a, segments: notes } : a)) };
       return notes.length ? { ...m, annotations: [...m.annotations, { name: NOTES_TIER, source: 'studio', segments: notes }] } : m;
     });

@@ -70,7 +70,12 @@ export class StudioView {
         : { frames: 0, fps: 30, view: state.view, tiers: [], playhead: 0, hoverFrame: null, range: null },
     );
     if (entry !== this.shownTierChoice.entry || state.editTier !== this.shownTierChoice.tier) this.renderTierChoice(entry, state.editTier);
-    if (state.editTier !== 'final' && (state.playback.frame !== previous.playback.frame || entry !== previous.motions.find((m) => m.motion.id === state.currentId)))
+    if (
+      state.editTier !== 'final' &&
+      (state.playback.frame !== previous.playback.frame ||
+        state.editTier !== previous.editTier ||
+        entry !== previous.motions.find((m) => m.motion.id === state.currentId))
+    )
       this.renderTierLabel(entry, state.editTier, state.playback.frame);
     if (state.library !== previous.library || state.motions !== previous.motions || state.currentId !== previous.currentId) {
       this.views.library.render(state.library, state.motions, state.currentId);
@@ -102,12 +107,18 @@ export class StudioView {
     if (select.value !== tier) select.value = 'final';
     $<HTMLButtonElement>('new-tier').disabled = !entry?.result;
     $('tier-label').hidden = select.value === 'final';
+    // The Notes tier's own stretches are notes: they are not noted again.
+    const notesTier = entry ? `annotation-${notesTierIndex(entry.annotations)}` : '';
+    $('tier-note').hidden = select.value === 'final' || select.value === notesTier;
   }
 
+  /** The label and the note of the stretch under the playhead on the tier being edited. */
   private renderTierLabel(entry: MotionEntry | null, tier: AppState['editTier'], frame: number): void {
-    const input = $<HTMLInputElement>('tier-label');
-    if (document.activeElement === input || !entry) return;
-    input.value = tierStretches(entry, tier)?.find((s) => s.start <= frame && frame < s.end)?.label ?? '';
+    if (!entry) return;
+    const stretch = tierStretches(entry, tier)?.find((s) => s.start <= frame && frame < s.end);
+    const label = $<HTMLInputElement>('tier-label'), note = $<HTMLInputElement>('tier-note');
+    if (document.activeElement !== label) label.value = stretch?.label ?? '';
+    if (document.activeElement !== note) note.value = stretch ? noteOf(entry.annotations[notesTierIndex(entry.annotations)]?.segments, stretch) : '';
   }
 
   private renderMotionList(state: AppState): void {
