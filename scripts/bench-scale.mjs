@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Time and peak memory of `segment` against the length of the take, natively and in Node:
-// synthetic takes of 1, 5, 10, 30 and 60 minutes at 120 fps (5-minute synth takes of seeds 1, 2,
+// synthetic takes of 1, 5, 10, 11, 30 and 60 minutes at 120 fps (5-minute synth takes of seeds 1, 2,
 // ... played one after the other; each seam is a splice, a cut of the pipeline), each segmented
 // once by build/native/motionseg and by bin/motionseg.cjs under GNU time (apt install time).
 // Writes docs/scale.md (generated) and prints the table. `npm run bench:scale`.
@@ -8,9 +8,9 @@
 // And in the studio (dist/, built by `npm run build`) in Debian's Chromium: the take given to
 // the file input of a freshly opened page, timed until the status says it is segmented, with
 // the peak resident memory of the page's renderer process (the module's memory and the file's
-// copies in JavaScript).
+// copies in JavaScript); then the page reloaded, timed until the session brings the take back.
 //
-//   node scripts/bench-scale.mjs [--minutes 1,5,10,30,60] [--no-node] [--no-browser]
+//   node scripts/bench-scale.mjs [--minutes 1,5,10,11,30,60] [--no-node] [--no-browser]
 import { spawnSync } from 'node:child_process';
 import { createWriteStream, existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -23,7 +23,8 @@ import { readmeBlock } from './readme-block.mjs';
 const repo = resolve(fileURLToPath(new URL('..', import.meta.url)));
 const native = join(repo, 'build/native/motionseg');
 const args = process.argv.slice(2);
-const minutes = (args.includes('--minutes') ? args[args.indexOf('--minutes') + 1] : '1,5,10,30,60').split(',').map(Number);
+// 11 minutes: a BVH of about 58 MB, near the 60 MB the studio's restore is held to (issue 27).
+const minutes = (args.includes('--minutes') ? args[args.indexOf('--minutes') + 1] : '1,5,10,11,30,60').split(',').map(Number);
 const withNode = !args.includes('--no-node');
 const dist = join(repo, 'dist');
 const withBrowser = !args.includes('--no-browser') && existsSync(chromiumPath) && existsSync(join(dist, 'index.html'));
@@ -136,7 +137,42 @@ async function measureBrowser(file) {
     if (pageErrors.length) return { error: pageErrors[0] };
     const mb = rendererPeakMb(profile);
     if (!mb) return { error: 'no renderer process of this profile found: its memory is unknown' };
-    return { seconds, mb, segments: Number(counts[1]), k: Number(counts[2]) };
+    // The session kept (IndexedDB: every open motion's segmentation stored, nothing pending), then
+    // the page reloaded: from the page being ready (its load event) to the take shown segmented again.
+    const kept = () =>
+      page.evaluate(
+        () =>
+          new Promise((resolve) => {
+            if (document.getElementById('session-state')?.dataset.pending !== 'false') return resolve(false);
+            const open = indexedDB.open('motionseg-studio');
+            open.onerror = () => resolve(false);
+            open.onsuccess = () => {
+              const db = open.result;
+              const count = db.transaction('results').objectStore('results').count();
+              count.onsuccess = () => resolve(count.result >= document.querySelectorAll('#motion-select option').length);
+              count.onerror = () => resolve(false);
+              count.transaction.oncomplete = () => db.close();
+            };
+          }),
+      );
+    for (const until = performance.now() + 300_000; !(await kept()); ) {
+      if (performance.now() > until) return { error: 'the session was not kept in 300 s' };
+      await page.waitForTimeout(250);
+    }
+    await page.reload({ waitUntil: 'load' });
+    const ready = performance.now();
+    const restored = await page
+      .waitForSelector(statusSelector(basename(file), ['done']), { timeout: 60_000 })
+      .then(() => true)
+      .catch(() => false);
+    const restoreSeconds = (performance.now() - ready) / 1000;
+    if (pageErrors.length) return { error: pageErrors[0] };
+    const restore = restored
+      ? { restoreSeconds }
+      : {
+          restoreError: `not back in 60 s: ${(await page.getByTestId('status').textContent()).trim()}; ${(await page.getByTestId('session-notice').textContent()).trim().replace(/\s+/g, ' ')}`,
+        };
+    return { seconds, mb, segments: Number(counts[1]), k: Number(counts[2]), ...restore };
   } catch (error) {
     return { error: String(error.message ?? error).split('\n')[0] };
   } finally {
@@ -190,15 +226,17 @@ const quality = (r) => {
 const lines = [
   '| minutes | frames | native s | native MB | native s per minute | native s, 4 KB pages | accuracy / precision / recall | k |' +
     (withNode ? ' Node s | Node MB | Node / native |' : '') +
-    (withBrowser ? ' studio s | studio MB |' : ''),
-  '|---:|---:|---:|---:|---:|---:|---:|---:|' + (withNode ? '---:|---:|---:|' : '') + (withBrowser ? '---:|---:|' : ''),
+    (withBrowser ? ' studio s | studio MB | studio restore s |' : ''),
+  '|---:|---:|---:|---:|---:|---:|---:|---:|' + (withNode ? '---:|---:|---:|' : '') + (withBrowser ? '---:|---:|---:|' : ''),
   ...rows.map(
     (r) =>
       `| ${r.minutes} | ${r.frames} | ${cell(r.native, 'seconds')} | ${cell(r.native, 'mb')} | ${perMinute(r.native, r.minutes)} | ${cell(r.smallPages, 'seconds')} | ${quality(r.native)}` +
       (withNode
         ? ` ${cell(r.node, 'seconds')} | ${cell(r.node, 'mb')} | ${r.node.error || r.native.error ? '–' : (r.node.seconds / r.native.seconds).toFixed(2) + '×'} |`
         : '') +
-      (withBrowser ? ` ${cell(r.browser, 'seconds')} | ${cell(r.browser, 'mb')} |` : ''),
+      (withBrowser
+        ? ` ${cell(r.browser, 'seconds')} | ${cell(r.browser, 'mb')} | ${r.browser.error ? '–' : (r.browser.restoreError ?? r.browser.restoreSeconds.toFixed(1))} |`
+        : ''),
   ),
 ];
 const table = lines.join('\n');
@@ -230,7 +268,10 @@ This machine: glibc ${glibc}, transparent huge pages "${hugePageMode}".
 "Studio" is the page in Debian's Chromium (headless): the file given to its file input, timed until the
 status says it is segmented (reading the file, the worker, the plots), and the peak resident memory of
 the page's renderer process, which holds WebAssembly's memory (at most 2 GB) and the file's copies in
-JavaScript; its segment and cluster counts are checked equal to native's.
+JavaScript; its segment and cluster counts are checked equal to native's. "Studio restore" is the
+same page reloaded once the session is kept: from the page being ready (its load event) to the take
+shown segmented again from the browser's storage (its bytes read and parsed again, its segmentation
+as it was).
 
 ${table}
 `,

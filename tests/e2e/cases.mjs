@@ -1681,6 +1681,21 @@ cases.push({
 });
 
 cases.push({
+  name: '#27: a take reloaded the moment it is segmented comes back: its files are kept at once, whatever changes follow',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    const native = await openSynthTake(page, 'quick', 7200);
+    await page.reload();
+    const notice = page.getByTestId('session-notice');
+    await notice.waitFor({ state: 'visible', timeout: 60_000 });
+    await waitSegmented(page, 'quick.bvh');
+    const text = await notice.textContent();
+    assert(/2 motions \(sample\.bvh, quick\.bvh\)/.test(text), `the notice: ${text}`);
+    assert((await rows(page)) === native.segments.length, `its segments after the reload: ${await rows(page)} of ${native.segments.length}`);
+  },
+});
+
+cases.push({
   name: '#27: a reload restores the session (three motions, their labels, edits and undo) with one notice; Clear session forgets it',
   async run({ page, baseUrl }) {
     await openSample(page, baseUrl);

@@ -241,7 +241,8 @@ std::vector<int> contextMirrorRows(bool positions) {
     rows[k] = mirrorJoint[std::size_t(k)];                              // centre distance
     rows[kCentreRows + k] = kCentreRows + mirrorJoint[std::size_t(k)];  // angular speed
     if (positions)                                                      // forward, sideways, up
-      for (int axis = 0; axis < 3; ++axis) rows[kContextRows + 3 * k + axis] = kContextRows + 3 * mirrorJoint[std::size_t(k)] + axis;
+      for (int axis = 0; axis < 3; ++axis)
+        rows[kContextRows + 3 * k + axis] = kContextRows + 3 * mirrorJoint[std::size_t(k)] + axis;
   }
   return rows;
 }

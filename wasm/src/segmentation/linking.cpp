@@ -72,7 +72,8 @@ double momentsDistance(const Moments& a, const Moments& b, double rowsKept) {
   const Eigen::ArrayXd aUnderB = (a.variance.array() + squaredGap) / (b.variance.array() + kVarianceFloor);
   const Eigen::ArrayXd bUnderA = (b.variance.array() + squaredGap) / (a.variance.array() + kVarianceFloor);
   Eigen::ArrayXd perRow = (aUnderB + bUnderA) / 2;
-  const Eigen::Index kept = std::clamp<Eigen::Index>(Eigen::Index(std::lround(rowsKept * double(perRow.size()))), 1, perRow.size());
+  const Eigen::Index kept =
+      std::clamp<Eigen::Index>(Eigen::Index(std::lround(rowsKept * double(perRow.size()))), 1, perRow.size());
   if (kept == perRow.size()) return std::sqrt(perRow.mean());
   // Sorted whole, so that the sum runs in one order on every standard library (native = WASM).
   std::sort(perRow.data(), perRow.data() + perRow.size());
@@ -104,7 +105,6 @@ double bestSeparation(std::vector<SeparationSample> samples) {
   const double below = samples[bestAfter - 1].value, above = samples[bestAfter].value;
   return below > 0 ? std::sqrt(below * above) : above / 2;
 }
-
 
 double separatingThreshold(const std::vector<Moments>& segments, const std::vector<int>& cluster,
                            const std::vector<std::vector<int>>& comparedWith) {

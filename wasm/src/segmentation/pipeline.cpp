@@ -194,8 +194,7 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
     // Mirrored rows are context rows: on the frame features there is no mirror test.
     if (additions.context)
       segments = mergeMirroredAlternations(segments, points, contextMirrorRows(points.rows() == kPositionContextRows),
-                                           pointWeights,
-                                           kMaxHalfCycleSeconds * rate, kMirrorRatio, localPieceStarts);
+                                           pointWeights, kMaxHalfCycleSeconds * rate, kMirrorRatio, localPieceStarts);
   }
   if (decision) *decision = std::move(dp);
   return segments;

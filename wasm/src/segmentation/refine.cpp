@@ -190,7 +190,8 @@ void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& w
   int k = 0;
   for (const Segment& s : segments) k = std::max(k, s.cluster + 1);
   std::vector<Moments> model(static_cast<std::size_t>(k));
-  for (const Segment& s : segments) model[std::size_t(s.cluster)].add(momentsOfColumns(scaled, weights, s.start, s.end));
+  for (const Segment& s : segments)
+    model[std::size_t(s.cluster)].add(momentsOfColumns(scaled, weights, s.start, s.end));
   // misfit[i * k + c]: frame i's window under cluster c, weighted by the frames it stands for.
   std::vector<double> misfit(std::size_t(n) * std::size_t(k));
   for (int i = 0; i < n; ++i) {
@@ -218,8 +219,8 @@ void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& w
     const double median = sorted[std::size_t(n / 2)];
     if (median > 0)
       for (int i = 0; i < n; ++i)
-        costScale[std::size_t(i)] = change[std::size_t(i)] > 0 ? median / change[std::size_t(i)]
-                                                              : std::numeric_limits<double>::max() / 4;
+        costScale[std::size_t(i)] =
+            change[std::size_t(i)] > 0 ? median / change[std::size_t(i)] : std::numeric_limits<double>::max() / 4;
   }
   std::vector<double> total(misfit.begin(), misfit.begin() + k), step(static_cast<std::size_t>(k));
   std::vector<int> from(std::size_t(n) * std::size_t(k), 0);
@@ -227,9 +228,8 @@ void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& w
     int best = 0;
     for (int c = 1; c < k; ++c)
       if (total[std::size_t(c)] < total[std::size_t(best)]) best = c;
-    const double cost = std::binary_search(fixedCuts.begin(), fixedCuts.end(), i)
-                            ? 0.0
-                            : switchCost * costScale[std::size_t(i)];
+    const double cost =
+        std::binary_search(fixedCuts.begin(), fixedCuts.end(), i) ? 0.0 : switchCost * costScale[std::size_t(i)];
     for (int c = 0; c < k; ++c) {
       const bool switched = total[std::size_t(best)] + cost < total[std::size_t(c)];
       from[std::size_t(i) * std::size_t(k) + std::size_t(c)] = switched ? best : c;

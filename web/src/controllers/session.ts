@@ -59,6 +59,8 @@ export class SessionController {
   private readonly keys = new Map<number, string>(); // motion id -> key of its files
   private readonly results = new Map<string, unknown>(); // key -> the result last written for it
   private timer = 0;
+  /** When the scheduled save is due (performance.now()). */
+  private due = 0;
   /** Nothing is saved before the stored session was read (or while it is restored or cleared). */
   private paused = true;
   /** A session of a newer studio is stored: it is not overwritten (until cleared). */
@@ -111,13 +113,22 @@ export class SessionController {
     return !isPristineSample(session, this.defaults());
   }
 
+  /**
+   * A save within `delay` ms. A later change never puts off a save already due sooner: a new
+   * motion's files are kept at once even while its segmentation's progress keeps changing the
+   * state, and a stream of changes is saved every SAVE_DELAY_MS, not only once it stops.
+   */
   private schedule(delay = SAVE_DELAY_MS): void {
     if (this.blocked) this.stored = false;
     if (this.paused || this.blocked) return;
     this.setPending(true);
     this.changes++;
+    const due = performance.now() + delay;
+    if (this.timer && this.due <= due) return;
     clearTimeout(this.timer);
+    this.due = due;
     this.timer = window.setTimeout(() => {
+      this.timer = 0;
       this.saving = this.saving.then(() => this.save()).catch((e) => this.failed(e));
     }, delay);
   }
@@ -376,6 +387,7 @@ export class SessionController {
     const { store, client } = this.studio;
     this.paused = true;
     clearTimeout(this.timer);
+    this.timer = 0;
     await this.saving.catch(() => {});
     const db = await this.db;
     if (db) {
