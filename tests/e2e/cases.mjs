@@ -1634,6 +1634,45 @@ cases.push({
 });
 
 cases.push({
+  name: '#27: the plots beside the timeline, both in sight without scrolling; the choice kept through a reload',
+  async run({ page, baseUrl }) {
+    await openSample(page, baseUrl);
+    const inSight = () =>
+      page.evaluate(() => {
+        const seen = (el) => {
+          const r = el.getBoundingClientRect();
+          return r.width > 0 && r.top >= 0 && r.bottom <= window.innerHeight + 1;
+        };
+        return {
+          timeline: seen(document.getElementById('timeline')),
+          decision: seen(document.getElementById('plot-decision')),
+          beside: Boolean(document.querySelector('.side .plots-section')),
+          width: document.getElementById('plot-decision').clientWidth,
+          canvas: document.querySelector('#plot-decision canvas')?.clientWidth ?? 0,
+        };
+      });
+    const before = await inSight();
+    assert(before.timeline && !before.decision && !before.beside, `below at first: ${JSON.stringify(before)}`);
+    await page.getByTestId('plots-place').click();
+    await page.waitForFunction(() => {
+      const el = document.getElementById('plot-decision');
+      return el.closest('.side') && Math.abs((el.querySelector('canvas')?.clientWidth ?? 0) - el.clientWidth) < 40;
+    });
+    const beside = await inSight();
+    assert(beside.beside && beside.timeline && beside.decision, `beside, the timeline and the decision graph both in sight: ${JSON.stringify(beside)}`);
+    // The timeline's hover still shows in the plots.
+    const box = await page.locator('#timeline').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.waitForFunction(() => document.querySelector('.plots')?.getAttribute('data-hover-frame'));
+    await page.reload();
+    await waitSegmented(page, 'sample.bvh');
+    assert((await inSight()).beside, 'the choice is kept through a reload');
+    await page.getByTestId('plots-place').click();
+    assert(!(await inSight()).beside, 'and back below');
+  },
+});
+
+cases.push({
   name: '#27: front, side and top camera presets; the root’s path drawn on the floor',
   async run({ page, baseUrl, artefacts }) {
     await openSample(page, baseUrl);

@@ -79,10 +79,10 @@ async function main() {
     }
     const page = await context.newPage();
     if (testCase.size) await page.setViewportSize(testCase.size);
-    // Every case starts from the sample: the session an earlier case left in the browser's
-    // storage (one profile for the run) would be restored instead.
+    // Every case starts from the sample and the defaults: the session and the choices an earlier
+    // case left in the browser's storage (one profile for the run) would be restored instead.
     const cdp = await context.newCDPSession(page);
-    await cdp.send('Storage.clearDataForOrigin', { origin: new URL(baseUrl).origin, storageTypes: 'indexeddb' });
+    await cdp.send('Storage.clearDataForOrigin', { origin: new URL(baseUrl).origin, storageTypes: 'indexeddb,local_storage' });
     await cdp.detach();
     const consoleErrors = [];
     page.on('console', (message) => {

@@ -17,6 +17,7 @@ import { createStudio, element as $, errorMessage } from './controllers/studio';
 import { enableDrop, onFilesPicked } from './views/file-loading';
 import { LibraryPanel } from './views/library-panel';
 import { ParamsPanel } from './views/params-panel';
+import { bindPlotsPlace } from './views/plots-place';
 import { TeachingPlots } from './views/plots';
 import { SegmentTable } from './views/segment-table';
 import { StudioView } from './views/studio-view';
@@ -80,6 +81,7 @@ async function start(): Promise<void> {
     },
     (frame) => playback.seekTo(frame),
   );
+  bindPlotsPlace();
 
   playback = new PlaybackController(studio);
   segmentation = new SegmentationController(studio, params);
