@@ -36,7 +36,7 @@ export class LibraryPanel {
     $('library-summary').textContent = library
       ? `${library.summary.behaviours.length} behaviours over ${library.summary.takes.length} takes` +
         (library.summary.threshold === null ? '' : ` · unknown beyond ${library.summary.threshold.toFixed(2)}`) +
-        (library.summary.nearest_ratio > 0 ? ` unless ${library.summary.nearest_ratio.toFixed(2)}× nearer than the next` : '')
+        (library.summary.nearest_ratio > 0 ? `, unless nearer than ${library.summary.nearest_ratio.toFixed(2)} × the next behaviour` : '')
       : 'No library yet: segment the open takes together, or learn one from their labels.';
     $('library-rows').replaceChildren(...(library?.summary.behaviours ?? []).map((b) => this.row(library!, b.id)));
     this.renderSegments(library, motions);
