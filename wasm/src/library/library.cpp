@@ -17,8 +17,8 @@
 namespace motionseg {
 namespace {
 
-// namingDistance's fraction of rows (library.h). Measured on the tuning half's carry
-// (docs/library.md): 0.5, 0.75 and 1 of the rows.
+// namingDistance's fraction of rows (library.h). Swept from 0.5 to 1 on the tuning half's carry
+// and subject 86's open set (docs/library.md): 0.6-0.75 hold the open set, 0.9 and 1 lose it.
 constexpr double kNamingRowsKept = 0.75;
 
 // Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for
@@ -347,7 +347,7 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
     // Within the distance that links behaviours, or clearly nearer than the next behaviour.
     const bool near = n.behaviour >= 0 && (named.ratio < library.nearestRatio ||
                                            momentsDistance(m, library.behaviours[std::size_t(n.behaviour)].moments) <= library.threshold);
-    named.behaviour = named.nearest >= 0 && near ? named.nearest : -1;
+    named.behaviour = near ? n.behaviour : -1;
     if (!out.empty() && named.behaviour >= 0 && out.back().behaviour == named.behaviour) {
       // Joined: the distance of the two together.
       NamedSegment& last = out.back();
