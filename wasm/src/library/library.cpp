@@ -355,8 +355,12 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
       both.add(m);
       last.end = named.end;
       const Nearest joined = nearestOf(both, library.behaviours);
-      last.distance = namingDistance(both, library.behaviours[std::size_t(named.behaviour)].moments);
-      if (joined.behaviour == named.behaviour) last.ratio = joined.ratio();
+      if (joined.behaviour == named.behaviour) {
+        last.distance = joined.distance;
+        last.ratio = joined.ratio();
+      } else {
+        last.distance = namingDistance(both, library.behaviours[std::size_t(named.behaviour)].moments);
+      }
       continue;
     }
     out.push_back(named);

@@ -60,6 +60,11 @@ export function notesTierIndex(annotations: readonly { name: string; source: str
   return annotations.findIndex((a) => a.name === NOTES_TIER && a.source === 'studio');
 }
 
+/** The stretches of a take's Notes tier (undefined when it has none). */
+export function notesOf(annotations: readonly { name: string; source: string; segments: readonly TruthSegment[] }[]): readonly TruthSegment[] | undefined {
+  return annotations[notesTierIndex(annotations)]?.segments;
+}
+
 /** The note of a segment: the text of the notes stretch over exactly its frames ('' when none). */
 export function noteOf(notes: readonly TruthSegment[] | undefined, segment: { start: number; end: number }): string {
   return notes?.find((n) => n.start === segment.start && n.end === segment.end)?.label ?? '';

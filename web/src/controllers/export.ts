@@ -10,7 +10,7 @@ import {
   type SegmentExport,
 } from '../app/export-format';
 import { compactClusters } from '../app/segment-edit';
-import { noteOf, notesTierIndex } from '../app/tier-edit';
+import { noteOf, notesOf } from '../app/tier-edit';
 import { writeEaf } from '../app/eaf';
 import { clusterNames, currentEntry, paperNames, type MotionEntry } from '../app/store';
 import { downloadBlob, downloadText } from '../views/downloads';
@@ -39,13 +39,14 @@ export class ExportController {
     if (!entry?.result) return null;
     // Cluster ids are renumbered 0..k-1 so the file has no gaps left by merges.
     const compact = compactClusters(entry.segments, clusterNames(entry));
+    const notes = notesOf(entry.annotations);
     const doc: SegmentExport = {
       motion: entry.motion.name,
       frames: entry.motion.info.frames,
       fps: entry.motion.info.fps,
       segments: compact.segments,
       names: compact.names,
-      notes: entry.segments.map((s) => noteOf(entry.annotations[notesTierIndex(entry.annotations)]?.segments, s)),
+      notes: entry.segments.map((s) => noteOf(notes, s)),
       madeBy: {
         command: segmentCommand(entry.files, entry.params, this.params.defaults(), entry.truth?.name),
         ...(entry.paper

@@ -18,7 +18,7 @@ import {
   type MotionEntry,
 } from '../app/store';
 import { libraryTier, type LibraryState } from '../app/library';
-import { noteOf, notesTierIndex } from '../app/tier-edit';
+import { noteOf, notesOf, notesTierIndex, stretchIndexAt } from '../app/tier-edit';
 import { gapsOf, segmentIndexAt } from '../app/timeline-model';
 import type { LoadedMotion, SegmentationResult, TruthSegment } from '../core/types';
 import { renderMetrics } from './metrics';
@@ -115,10 +115,11 @@ export class StudioView {
   /** The label and the note of the stretch under the playhead on the tier being edited. */
   private renderTierLabel(entry: MotionEntry | null, tier: AppState['editTier'], frame: number): void {
     if (!entry) return;
-    const stretch = tierStretches(entry, tier)?.find((s) => s.start <= frame && frame < s.end);
+    const stretches = tierStretches(entry, tier);
+    const stretch = stretches?.[stretchIndexAt(stretches, frame)];
     const label = $<HTMLInputElement>('tier-label'), note = $<HTMLInputElement>('tier-note');
     if (document.activeElement !== label) label.value = stretch?.label ?? '';
-    if (document.activeElement !== note) note.value = stretch ? noteOf(entry.annotations[notesTierIndex(entry.annotations)]?.segments, stretch) : '';
+    if (document.activeElement !== note) note.value = stretch ? noteOf(notesOf(entry.annotations), stretch) : '';
   }
 
   private renderMotionList(state: AppState): void {
@@ -153,7 +154,7 @@ export class StudioView {
     }
     if (entry) {
       const colours = entryColours(entry);
-      const notes = entry.annotations[notesTierIndex(entry.annotations)]?.segments;
+      const notes = notesOf(entry.annotations);
       table.render({
         segments: entry.segments,
         names: clusterNames(entry),
