@@ -135,6 +135,7 @@ const std::vector<AdditionInfo>& additionInfo() {
       {"splices", "Splices (where the recording jumps) are cuts", &Additions::splices},
       {"time-scale", "Short actions: windows halved, cuts at the largest change", &Additions::timeScale},
       {"decode", "Short actions: decoded frame by frame against their own clusters", &Additions::decode},
+      {"rest", "Short actions: a cut away from the poses the take returns to joins two phases", &Additions::rest},
   };
   return table;
 }

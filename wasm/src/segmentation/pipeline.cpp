@@ -16,6 +16,7 @@
 #include "motionseg/segmentation/dtak.h"
 #include "motionseg/segmentation/features.h"
 #include "motionseg/segmentation/linking.h"
+#include "motionseg/segmentation/recurrence.h"
 #include "motionseg/segmentation/reduction.h"
 #include "motionseg/segmentation/refine.h"
 
@@ -101,6 +102,14 @@ constexpr double kSwitchSeconds = 0.25;
 // Two clusters in a fixed order are merged as phases of one behaviour when the order holds over at
 // least this many occurrences (mergeFixedSuccessions, refine.h).
 constexpr int kMinSuccessionRepeats = 2;
+// On a take of short actions a cut is between two actions only where, within the placement's
+// reach of it (kCutChangeReachSeconds: where the cut is uncertain), the pose is one the take
+// returns to at least kMinRestRecurrence as often as to its rest pose, a pose counting as the
+// same within the kRestNearQuantile-quantile of the take's pose distances (poseRecurrence,
+// recurrence.h); else its two sides are phases of one action and become one. Chosen on the two
+// tuning groups, 0.1 and 0.2 of the swept 0.05-0.2 and 0.1-0.4 (docs/pipeline.md).
+constexpr double kRestNearQuantile = 0.1;
+constexpr double kMinRestRecurrence = 0.2;
 // The shortest behaviour ACA's result keeps at the long time scale (absorbShortBehaviours,
 // refine.h), unless it is a whole piece of recording between splices. At the short one every
 // behaviour ACA finds stays: 0, 0.25 and 0.5 s gave the tuning half the same result.
@@ -450,7 +459,8 @@ void traceInResultIds(const AcaResult& aca, const TimingReduction& red, int fram
 
 // Stage 6, after ACA: behaviours under the shortest absorbed, the cuts refined (then the
 // shortest again: a moved cut may leave one shorter; for short actions each cut then placed at
-// the largest change near it), phases in a fixed order merged, and what decided each cut.
+// the largest change near it), phases in a fixed order merged (for short actions, then those
+// away from rest), and what decided each cut.
 std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& params, double fps,
                                std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence) {
   const Additions& additions = params.additions;
@@ -481,6 +491,19 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
   // A forced k is the user's count of behaviours: kept as given.
   if (additions.mergeTurns && params.clusters == 0)
     mergeFixedSuccessions(behaviours, p.reducedSplices, kMinSuccessionRepeats);
+  // Then, on a take of short actions, the phases of one action joined where the body is away
+  // from the poses it returns to (each reduced frame's pose: its first original frame's).
+  if (additions.rest && p.timeScale != 1 && params.clusters == 0) {
+    const int n = p.red.reducedCount();
+    Eigen::MatrixXd poses(p.raw.bodyPosition.rows(), n);
+    std::vector<double> seconds(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      poses.col(i) = p.raw.bodyPosition.col(p.red.start[std::size_t(i)]);
+      seconds[std::size_t(i)] = p.red.start[std::size_t(i)] / fps;
+    }
+    joinPhasesAwayFromRest(poseRecurrence(poses, seconds, kRestNearQuantile), seconds, p.red.weight,
+                           kCutChangeReachSeconds, kMinRestRecurrence, behaviours, p.reducedSplices);
+  }
   // What decided a cut that is gone goes with it.
   evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
                                 [&](const CutEvidence& e) {

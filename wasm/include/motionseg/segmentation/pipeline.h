@@ -56,10 +56,12 @@ struct Additions {
                              // behaviours and has each cut placed at the largest change near it
   bool decode = true;        // a take of short actions is then decoded frame by frame against its
                              // own clusters (refine.h decodeByClusters); automatic k only
-  static Additions none() { return {false, false, false, false, false, false, false, false, false}; }
+  bool rest = true;          // a take of short actions: a cut where the pose seldom recurs joins
+                             // two phases of one action (recurrence.h); automatic k only
+  static Additions none() { return {false, false, false, false, false, false, false, false, false, false}; }
   bool operator==(const Additions& o) const {
     return context == o.context && countChecks == o.countChecks && mergeTurns == o.mergeTurns && windows == o.windows &&
-           minBehaviour == o.minBehaviour && refinement == o.refinement && splices == o.splices &&
+           minBehaviour == o.minBehaviour && refinement == o.refinement && splices == o.splices && rest == o.rest &&
            timeScale == o.timeScale && decode == o.decode;
   }
   bool operator!=(const Additions& o) const { return !(*this == o); }
