@@ -549,7 +549,7 @@ TEST(CliBench, JoinsHdm05CutsCrossFadedOrAsTheyAre) {
 // project's own manifest (issue 25): a little under today's means, so that a change that loses
 // quality there fails. Today (docs/benchmarks.md): smooth test half 0.770 / 0.670 / 0.577 (worst
 // 0.512), tuning half 0.821 / 0.772 / 0.716 (worst 0.677), many-clip 0.719 (tuning) and 0.714
-// (test), hard seams 0.871 / 0.832 / 0.987, long 0.861, tempo 0.912. And the seams are what they claim: no
+// (test), hard seams 0.871 / 0.832 / 0.987, long 0.873, tempo 0.912. And the seams are what they claim: no
 // cross-fade holds a splice (a splice of a cut's own can be elsewhere: two of bk's hold a real
 // jump), and every hard seam is one.
 TEST(CliBench, TheJoinsKeepTheirScores) {
@@ -567,7 +567,7 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
   for (const Floor& f :
        {Floor{"hdm05_test", 20, 0.75, 0.65, 0.55, 0.49}, Floor{"hdm05_tuning", 20, 0.80, 0.75, 0.69, 0.65},
         Floor{"hdm05_many_tuning", 4, 0.70, 0.73, 0.72, 0.62}, Floor{"hdm05_many_test", 4, 0.69, 0.74, 0.77, 0.61},
-        Floor{"hdm05_spliced", 20, 0.85, 0.81, 0.96, 0.62}, Floor{"long", 4, 0.84, 0.71, 0.77, 0.77},
+        Floor{"hdm05_spliced", 20, 0.85, 0.81, 0.96, 0.62}, Floor{"long", 4, 0.86, 0.70, 0.78, 0.81},
         Floor{"tempo", 14, 0.89, 0.68, 0.74, 0.68}}) {
     const nlohmann::json& group = results["groups"][f.group];
     EXPECT_EQ(group["sequences"], f.sequences) << f.group;

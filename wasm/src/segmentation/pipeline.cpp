@@ -337,11 +337,15 @@ struct WindowSegmentation {
   std::vector<Segment> segments;
 };
 
-// The windows' clusters linked into one set (linking.h linkParts), on the context with each row
-// at unit variance over the take (the units linking.h compares in); segments over every point.
+// The windows' clusters linked into one set (linking.h linkParts), on the context with the
+// body-frame positions, as a behaviour library links takes (library.h), each row at unit
+// variance over the take (the units linking.h compares in); segments over every point. Without
+// the positions, sitting, a kick, standing bent forward and a jog of the seven CMU trials chained
+// into one behaviour window by window (docs/pipeline.md).
 std::vector<Segment> linkWindowClusters(const std::vector<WindowSegmentation>& parts, const Prepared& p,
-                                        int targetClusters) {
-  const Eigen::MatrixXd scaled = unitVarianceRows(p.context);
+                                        int targetClusters, double fps) {
+  const Eigen::MatrixXd scaled = unitVarianceRows(
+      p.positions ? p.context : reduceColumns(p.red, contextFeatures(p.raw, fps, kContextSeconds * p.timeScale, true)));
   std::vector<Moments> moments;
   std::vector<int> cluster, part;
   std::vector<Segment> linked;
@@ -379,7 +383,7 @@ std::vector<Segment> windowedInitial(const Prepared& p, int windows, double rate
     parts.push_back(
         {first, initialSegmentation(p.context, p.red.weight, p.reducedSplices, first, last, seconds, rate, automatic)});
   }
-  std::vector<Segment> linked = linkWindowClusters(parts, p, params.clusters);
+  std::vector<Segment> linked = linkWindowClusters(parts, p, params.clusters, rate);
   // Windows with fewer clusters in all than a forced k cannot make it: the whole take's answer stays.
   if (params.clusters > 0 && distinctClusters(linked) != params.clusters) return {};
   windowStarts.clear();
