@@ -835,6 +835,25 @@ cases.push(
     },
   },
   {
+    name: 'a take of short actions: the change-and-rest plot shows the cut joined away from rest, as the CLI joined it',
+    async run({ page, baseUrl, artefacts }) {
+      await openSample(page, baseUrl);
+      const rest = page.getByTestId('plot-rest');
+      assert(/behaviours of seconds/.test(await rest.textContent()), `the 30 s sample is not one of short actions: ${await rest.textContent()}`);
+      // 15 s of the synthetic behaviours: short actions, and one cut of them lies away from rest.
+      const native = await openSynthTake(page, 'busy', 1800, 60000, 3);
+      assert(native.time_scale.seconds === 0.5 && native.rest.joined.length === 1, `the CLI joins one cut: ${JSON.stringify(native.rest)}`);
+      await page.waitForSelector('[data-testid="plot-rest"] .u-title');
+      const title = await rest.locator('.u-title').textContent();
+      assert(/^Change and rest: 1 cut joined$/.test(title), `the plot's title: ${title}`);
+      assert((await rest.getAttribute('data-joined')) === native.rest.joined.join(' '), 'the studio joined the cut the CLI joined');
+      const starts = (await rowRanges(page)).map((r) => r[0]);
+      assert(!starts.includes(native.rest.joined[0]), `a joined cut is no segment's start: ${starts}`);
+      assert(/cut joined/.test(await rest.locator('.line-legend').textContent()), 'the legend names the joined cut');
+      await rest.locator('xpath=..').screenshot({ path: join(artefacts, 'plot-rest-busy.png') });
+    },
+  },
+  {
     name: 'a take over 80 s long is segmented in windows, as Clusters and the weights plot say',
     async run({ page, baseUrl }) {
       await openSample(page, baseUrl);

@@ -327,6 +327,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     k: 2,
     segments,
     time_scale: { seconds: 1, calm_change: 0.05 },
+    rest: { joined: [], min_recurrence: 0 },
     splices: [],
     initial: { k: 2, windows: [0], segments: initial },
     aca: {
@@ -378,6 +379,8 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
       motionAmount: Float32Array.from({ length: frames }, (_, f) => 1 + Math.cos(f / 15)),
       spaceRows: ['root speed', 'root vertical speed'],
       space: Float32Array.from({ length: 2 * n }, (_, i) => (i % n) / n),
+      cutChange: new Float32Array(0),
+      restRecurrence: new Float32Array(0),
     },
   };
 }

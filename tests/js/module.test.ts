@@ -100,6 +100,8 @@ describe('declarations', () => {
         similarityFrames: Int32Array,
         space: Float32Array,
         motionAmount: Float32Array,
+        cutChange: Float32Array,
+        restRecurrence: Float32Array,
       };
       for (const [key, type] of Object.entries(expected))
         expect((t as unknown as Record<string, unknown>)[key], key).toBeInstanceOf(type as never);
@@ -120,6 +122,22 @@ describe('declarations', () => {
       expect(Math.min(...t.motionAmount)).toBeGreaterThanOrEqual(0);
       expect(t.centers.length).toBeGreaterThan(0);
       expect(t.inflection).toBeGreaterThan(0);
+      // Behaviours of seconds: no cut placed by the pose's change, none joined at rest.
+      expect(t.cutChange).toHaveLength(0);
+      expect(t.restRecurrence).toHaveLength(0);
+      // The same behaviours squeezed into 10 s are short actions: both per reduced frame.
+      const busy = m.load(m.synth(2, 1200).bvh, 'busy.bvh');
+      try {
+        const r = m.segment(busy);
+        expect(r.time_scale.seconds).toBe(0.5);
+        expect(r.teaching.cutChange).toHaveLength(r.teaching.reducedStart.length);
+        expect(r.teaching.restRecurrence).toHaveLength(r.teaching.reducedStart.length);
+        expect(Math.max(...r.teaching.restRecurrence)).toBe(1);
+        expect(r.rest.min_recurrence).toBeCloseTo(0.2);
+        for (const cut of r.rest.joined) expect(r.segments.map((s) => s.start)).not.toContain(cut);
+      } finally {
+        busy.dispose();
+      }
     } finally {
       motion.dispose();
     }

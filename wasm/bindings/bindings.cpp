@@ -233,6 +233,8 @@ val segment(const MotionHandle& handle, const std::string& paramsText, double pa
     teaching.set("spaceRows", spaceRows);
     teaching.set("space", float32Array(result.space));
     teaching.set("motionAmount", float32Array(result.motionAmount));
+    teaching.set("cutChange", float32Array(result.cutChange));
+    teaching.set("restRecurrence", float32Array(result.restRecurrence));
     out.set("teaching", teaching);
     return out;
   });

@@ -503,6 +503,20 @@ TEST(Pipeline, TheTimeScaleFollowsTheTakesBehaviours) {
   EXPECT_EQ(s.space.size(), std::size_t(kPositionContextRows) * s.reducedStart.size());
   EXPECT_TRUE(std::any_of(s.segments.begin(), s.segments.end(),
                           [&](const Segment& b) { return b.end - b.start < 1.5 * busy.motion.fps; }));
+  // What placed and joined its cuts is reported, per reduced frame; a joined cut is none of the
+  // result's.
+  EXPECT_EQ(s.cutChange.size(), s.reducedStart.size());
+  ASSERT_EQ(s.restRecurrence.size(), s.reducedStart.size());
+  EXPECT_EQ(*std::max_element(s.restRecurrence.begin(), s.restRecurrence.end()), 1.0f);
+  EXPECT_EQ(s.minRestRecurrence, 0.2);
+  for (int cut : s.restJoined)
+    EXPECT_TRUE(std::none_of(s.segments.begin(), s.segments.end(), [&](const Segment& b) { return b.start == cut; }));
+  EXPECT_TRUE(r.cutChange.empty() && r.restRecurrence.empty() && r.restJoined.empty());
+  SegmentationParams withoutRest;
+  withoutRest.additions.rest = false;
+  const SegmentationResult u = segmentMotion(busy.motion, withoutRest);
+  EXPECT_TRUE(u.restRecurrence.empty() && u.restJoined.empty());
+  EXPECT_GE(u.segments.size(), s.segments.size());
   SegmentationParams without;
   without.additions.timeScale = false;
   const SegmentationResult t = segmentMotion(busy.motion, without);

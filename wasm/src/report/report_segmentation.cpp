@@ -35,6 +35,7 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
           {"segments", segmentsJson(result.segments)},
           {"splices", result.splices},
           {"time_scale", {{"seconds", result.timeScale}, {"calm_change", result.calmChange}}},
+          {"rest", {{"joined", result.restJoined}, {"min_recurrence", result.minRestRecurrence}}},
           {"initial",
            {{"k", result.initialK},
             {"windows", result.initialWindows},

@@ -288,6 +288,7 @@ void chooseTimeScale(const Eigen::MatrixXd& features, double fps, const Segmenta
   for (int start : p.red.start)
     p.cutChange.push_back(
         change[std::size_t(std::lower_bound(blocks.start.begin(), blocks.start.end(), start) - blocks.start.begin())]);
+  result.cutChange.assign(p.cutChange.begin(), p.cutChange.end());
 }
 
 // Stages 1-3: key joints, features of every original frame, splices, timing reduction, and the
@@ -466,7 +467,8 @@ void traceInResultIds(const AcaResult& aca, const TimingReduction& red, int fram
 // the largest change near it), phases in a fixed order merged (for short actions, then those
 // away from rest), and what decided each cut.
 std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& params, double fps,
-                               std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence) {
+                               std::vector<Segment> behaviours, std::vector<CutEvidence>& evidence,
+                               SegmentationResult& result) {
   const Additions& additions = params.additions;
   const double rate = fps;
   const double minBehaviour = additions.minBehaviour && p.timeScale == 1 ? kMinBehaviourSeconds * rate : 0.0;
@@ -505,8 +507,13 @@ std::vector<Segment> postSteps(const Prepared& p, const SegmentationParams& para
       poses.col(i) = p.raw.bodyPosition.col(p.red.start[std::size_t(i)]);
       seconds[std::size_t(i)] = p.red.start[std::size_t(i)] / fps;
     }
-    joinPhasesAwayFromRest(poseRecurrence(poses, seconds, kRestNearQuantile), seconds, p.red.weight,
-                           kCutChangeReachSeconds, kMinRestRecurrence, behaviours, p.reducedSplices);
+    const std::vector<double> recurrence = poseRecurrence(poses, seconds, kRestNearQuantile);
+    std::vector<int> joined;
+    joinPhasesAwayFromRest(recurrence, seconds, p.red.weight, kCutChangeReachSeconds, kMinRestRecurrence, behaviours,
+                           p.reducedSplices, &joined);
+    result.restRecurrence.assign(recurrence.begin(), recurrence.end());
+    for (int r : joined) result.restJoined.push_back(p.red.start[std::size_t(r)]);
+    result.minRestRecurrence = kMinRestRecurrence;
   }
   // What decided a cut that is gone goes with it.
   evidence.erase(std::remove_if(evidence.begin(), evidence.end(),
@@ -589,7 +596,8 @@ void acaStage(const Prepared& p, const SegmentationParams& params, double fps, c
   result.energy = aca.energy;
   traceInResultIds(aca, p.red, result.frames, result);
   std::vector<CutEvidence> evidence;
-  const std::vector<Segment> behaviours = postSteps(p, params, fps, mergeSameClusterRuns(aca.segments), evidence);
+  const std::vector<Segment> behaviours =
+      postSteps(p, params, fps, mergeSameClusterRuns(aca.segments), evidence, result);
   reportBehaviours(behaviours, evidence, p.red, result);
   similarityGrid(kernel, p.red, result);
 }

@@ -64,12 +64,13 @@ std::vector<double> poseRecurrence(const Eigen::MatrixXd& poses, const std::vect
 
 void joinPhasesAwayFromRest(const std::vector<double>& recurrence, const std::vector<double>& seconds,
                             const std::vector<double>& weights, double reachSeconds, double minRecurrence,
-                            std::vector<Segment>& segments, const std::vector<int>& fixedCuts) {
+                            std::vector<Segment>& segments, const std::vector<int>& fixedCuts,
+                            std::vector<int>* joined) {
   const std::size_t n = recurrence.size();
   if (seconds.size() != n || weights.size() != n)
     throw std::invalid_argument("joinPhasesAwayFromRest: one time and weight per frame");
   if (segments.size() < 2) return;
-  std::vector<Segment> joined{segments.front()};
+  std::vector<Segment> kept{segments.front()};
   double heaviest = segmentWeight(segments.front(), weights);
   for (std::size_t s = 1; s < segments.size(); ++s) {
     const Segment& next = segments[s];
@@ -81,18 +82,19 @@ void joinPhasesAwayFromRest(const std::vector<double>& recurrence, const std::ve
     for (std::size_t i = std::size_t(next.start); !atRest && i < n && seconds[i] - cut <= reachSeconds; ++i)
       atRest = recurrence[i] >= minRecurrence;
     if (atRest) {
-      joined.push_back(next);
+      kept.push_back(next);
       heaviest = weight;
       continue;
     }
+    if (joined) joined->push_back(next.start);
     // The joined segment is its heaviest part's behaviour.
-    joined.back().end = next.end;
+    kept.back().end = next.end;
     if (weight > heaviest) {
-      joined.back().cluster = next.cluster;
+      kept.back().cluster = next.cluster;
       heaviest = weight;
     }
   }
-  segments = mergeSameClusterRuns(joined);
+  segments = mergeSameClusterRuns(kept);
 }
 
 }  // namespace motionseg

@@ -61,6 +61,8 @@ export interface RawTeaching {
   spaceRows: string[];
   space: Float32Array;
   motionAmount: Float32Array;
+  cutChange: Float32Array;
+  restRecurrence: Float32Array;
 }
 
 export interface RawLibraryBuilder {

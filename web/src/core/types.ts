@@ -74,6 +74,13 @@ export interface Teaching {
   space: Float32Array;
   /** How much the body moves at each original frame (the length of its velocity features); 0 at rest. */
   motionAmount: Float32Array;
+  /**
+   * A take of short actions only (else empty), per reduced frame: the change at the cut before it (squared
+   * MMD over ±0.1 s of the pose: where the decoding cuts cheaply and each cut is placed), and how often its
+   * pose recurs in the take, in [0, 1] (1: the rest pose). pipeline.h SegmentationResult.
+   */
+  cutChange: Float32Array;
+  restRecurrence: Float32Array;
 }
 
 export interface SegmentationResult {
@@ -89,6 +96,11 @@ export interface SegmentationResult {
    * calmest quarter of the frames (squared MMD; above 0.1: short actions). pipeline.h SegmentationResult.
    */
   time_scale: { seconds: number; calm_change: number };
+  /**
+   * Returns to rest (short actions): the cuts (original frames) joined because no frame within 0.15 s of
+   * them has a pose the take returns to min_recurrence as often as its rest pose (0: the rule did not run).
+   */
+  rest: { joined: number[]; min_recurrence: number };
   /** windows: the first frame of each window the initial segmentation was made in; more than one on a long take, their clusters linked. */
   initial: { k: number; windows: number[]; segments: Segment[] };
   /** ACA's result, behaviours under 1.5 s absorbed, before the cut refinement (neither in the paper): the same segments, cuts unmoved. */

@@ -54,6 +54,8 @@ function teachingBuffers(result: SegmentationResult): Transferable[] {
     t.similarityFrames,
     t.space,
     t.motionAmount,
+    t.cutChange,
+    t.restRecurrence,
   ].map((array) => array.buffer);
 }
 

@@ -44,6 +44,7 @@ export class TeachingPlots {
   private weights: uPlot | null = null;
   private energy: uPlot | null = null;
   private cut: uPlot | null = null;
+  private rest: uPlot | null = null;
   private shownCut = -1; // index into result.cut_decisions
   private decisionOrder: number[] = []; // plot index -> reduced frame (sorted by rho)
   private decisionPos: number[] = []; // decision point -> plot index
@@ -65,7 +66,7 @@ export class TeachingPlots {
   /** The plots in the page's #plot-decision, #plot-weights, ... elements. */
   static onPage(hover: (frame: number | null) => void, pickClusters: (k: number) => void, seek: (frame: number) => void): TeachingPlots {
     const el = (name: string) => document.getElementById(`plot-${name}`) as HTMLElement;
-    const names = ['decision', 'weights', 'similarity', 'energy', 'cut', 'space'] as const;
+    const names = ['decision', 'weights', 'similarity', 'energy', 'cut', 'rest', 'space'] as const;
     const els = Object.fromEntries(names.map((name) => [name, el(name)])) as Record<(typeof names)[number], HTMLElement>;
     return new TeachingPlots(els, hover, pickClusters, seek);
   }
@@ -77,6 +78,7 @@ export class TeachingPlots {
       similarity: HTMLElement;
       energy: HTMLElement;
       cut: HTMLElement;
+      rest: HTMLElement;
       space: HTMLElement;
     },
     private hoverCallback: (frame: number | null) => void,
@@ -143,6 +145,7 @@ export class TeachingPlots {
     this.decision?.redraw(false, false);
     this.weights?.redraw(false, false);
     if (frame !== null) this.showCut(this.nearestCut(frame));
+    this.rest?.redraw(false, false);
     this.drawSimilarity();
     this.drawSpace();
   }
@@ -157,6 +160,7 @@ export class TeachingPlots {
       [this.decision, this.els.decision],
       [this.weights, this.els.weights],
       [this.cut, this.els.cut],
+      [this.rest, this.els.rest],
     ] as const) {
       if (plot) plot.setSize(this.size(el));
     }
@@ -167,10 +171,10 @@ export class TeachingPlots {
   }
 
   private destroy(): void {
-    for (const p of [this.decision, this.weights, this.energy, this.cut]) p?.destroy();
-    this.decision = this.weights = this.energy = this.cut = null;
+    for (const p of [this.decision, this.weights, this.energy, this.cut, this.rest]) p?.destroy();
+    this.decision = this.weights = this.energy = this.cut = this.rest = null;
     this.shownCut = -1;
-    for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut]) el.replaceChildren();
+    for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut, this.els.rest]) el.replaceChildren();
     this.simImage = null;
   }
 
@@ -185,7 +189,7 @@ export class TeachingPlots {
     this.destroy();
     const model = this.model;
     if (!model) {
-      for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut])
+      for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut, this.els.rest])
         this.empty(el, 'Run a segmentation to see this plot.');
       this.drawSimilarity();
       this.buildSpaceImage(null);
@@ -197,6 +201,7 @@ export class TeachingPlots {
     this.buildWeights(t, model.result.initial);
     this.buildEnergy(t);
     this.showCut(0);
+    this.buildRest(model.result);
     this.buildSimilarityImage(t);
     this.drawSimilarity();
     this.buildSpaceImage(model.result);
@@ -508,6 +513,75 @@ export class TeachingPlots {
       ]),
     );
     this.hookNearest(this.cut, true, (x) => Math.round(this.cut!.posToVal(x, 'x')));
+  }
+
+  /**
+   * A take of short actions: over the take, the pose's change at each frame (scaled to its largest) and how
+   * often the pose recurs, with the least recurrence a cut needs near it; the result's cuts, the cuts joined
+   * for lying away from rest, and the ground truth's.
+   */
+  private buildRest(result: SegmentationResult): void {
+    const t = result.teaching;
+    const recurrence = t.restRecurrence ?? new Float32Array(0);
+    const change = t.cutChange ?? new Float32Array(0);
+    const n = t.reducedStart.length;
+    if (recurrence.length !== n || change.length !== n || n < 2) {
+      const why =
+        result.time_scale.seconds >= 1
+          ? 'A take of behaviours of seconds: its cuts are not placed by the pose’s change, and no phases are joined at rest.'
+          : 'The phases of one action are not joined in this run (the addition “rest” is left out, or k is forced).';
+      return this.empty(this.els.rest, why);
+    }
+    let most = 0;
+    for (const c of change) most = Math.max(most, c);
+    const xs = Array.from(t.reducedStart);
+    const scaled = Array.from(change, (c) => (most > 0 ? c / most : 0));
+    const joined = result.rest?.joined ?? [];
+    const threshold = result.rest?.min_recurrence ?? 0;
+    const opts: uPlot.Options = {
+      ...this.size(this.els.rest),
+      title: `Change and rest: ${joined.length} cut${joined.length === 1 ? '' : 's'} joined`,
+      legend: { show: false },
+      cursor: { points: { show: false }, drag: { x: false, y: false } },
+      scales: { x: { time: false }, y: { range: [0, 1.05] } },
+      axes: this.axes('frame', 'recurrence · change'),
+      series: [{}, { stroke: '#e69f00', width: 1 }, { stroke: '#009e73', width: 2 }],
+      hooks: {
+        draw: [
+          (u) => {
+            const ctx = u.ctx;
+            const y = u.valToPos(threshold, 'y', true);
+            ctx.save();
+            ctx.strokeStyle = '#009e73';
+            ctx.lineWidth = devicePixelRatio;
+            ctx.setLineDash([5, 4]);
+            ctx.beginPath();
+            ctx.moveTo(u.bbox.left, y);
+            ctx.lineTo(u.bbox.left + u.bbox.width, y);
+            ctx.stroke();
+            ctx.restore();
+            for (const cut of this.model?.truthCuts ?? []) verticalLine(u, cut, TRUTH, 1, true);
+            for (const s of (this.model?.segments ?? []).slice(1)) verticalLine(u, s.start, '#ffffff', 1, false);
+            for (const cut of joined) verticalLine(u, cut, '#ff8c69', 1.5, true);
+            if (this.hoverFrame !== null) verticalLine(u, this.hoverFrame, HOVER, 1.5, false);
+          },
+        ],
+      },
+    };
+    opts.height -= 2 * CUT_LEGEND_ROOM; // its legend takes two lines in a narrow column
+    this.els.rest.replaceChildren();
+    this.els.rest.dataset.joined = joined.join(' ');
+    this.rest = new uPlot(opts, [xs, scaled, Array.from(recurrence)] as uPlot.AlignedData, this.els.rest);
+    this.els.rest.append(
+      lineLegend([
+        { colour: '#009e73', text: 'recurrence' },
+        { colour: '#009e73', text: 'least at a cut', dashed: true },
+        { colour: '#e69f00', text: 'change' },
+        { colour: '#ff8c69', text: 'cut joined', dashed: true },
+        ...(this.model?.truthCuts?.length ? [{ colour: TRUTH, text: 'the ground truth’s', dashed: true }] : []),
+      ]),
+    );
+    this.hookNearest(this.rest, true, (x) => Math.round(this.rest!.posToVal(x, 'x')));
   }
 
   /** The colour of the (possibly edited) result's cluster at an original frame. */

@@ -114,6 +114,15 @@ struct SegmentationResult {
   double timeScale = 1;
   double calmChange = 0;
 
+  // On a take of short actions (else empty), per reduced frame: the change at the cut before it
+  // (change.h, over +-0.1 s on the pose rows: where the decoding's cuts are cheap and each cut is
+  // placed), and how often its pose recurs (recurrence.h, in [0, 1]); restJoined: the original
+  // frames of the cuts joined for lying away from rest (fewer than minRestRecurrence within
+  // 0.15 s; the addition Additions::rest).
+  std::vector<float> cutChange, restRecurrence;
+  std::vector<int> restJoined;
+  double minRestRecurrence = 0;
+
   // Timing reduction: reduced frame r stands for original frames
   // [reducedStart[r], reducedStart[r + 1]) (the last one ends at `frames`).
   std::vector<int> reducedStart;

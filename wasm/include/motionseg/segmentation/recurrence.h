@@ -32,9 +32,11 @@ std::vector<double> poseRecurrence(const Eigen::MatrixXd& poses, const std::vect
 // of it has a recurrence of at least minRecurrence joins its two segments into one, which takes the
 // cluster of the one with more weight (ties: the earlier); then neighbours of one cluster are
 // joined. Left to right. segments: a partition of the frames; recurrence and seconds: one per
-// frame; weights: the original frames each stands for.
+// frame; weights: the original frames each stands for. joined, if given, receives the frames of
+// the cuts that went.
 void joinPhasesAwayFromRest(const std::vector<double>& recurrence, const std::vector<double>& seconds,
                             const std::vector<double>& weights, double reachSeconds, double minRecurrence,
-                            std::vector<Segment>& segments, const std::vector<int>& fixedCuts = {});
+                            std::vector<Segment>& segments, const std::vector<int>& fixedCuts = {},
+                            std::vector<int>* joined = nullptr);
 
 }  // namespace motionseg
