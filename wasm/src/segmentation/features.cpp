@@ -8,6 +8,7 @@
 
 #include "model/fixed_order_math.h"
 #include "motionseg/model/kinematics.h"
+#include "motionseg/segmentation/reduction.h"
 #include "motionseg/segmentation/splices.h"
 
 namespace motionseg {
@@ -188,19 +189,43 @@ Eigen::MatrixXd combineFeatures(const RawFeatures& raw, double velocityWeight) {
   return out;
 }
 
+namespace {
+
+// Row `row` of the context at frame f, before its window's mean (contextFeatures).
+double contextValue(const RawFeatures& raw, int row, Eigen::Index f) {
+  if (row < kCentreRows) return raw.centre(row, f);
+  if (row < kCentreRows + kKeyJointCount) return raw.jointVelocity.block<3, 1>(3 * (row - kCentreRows), f).norm();
+  if (row == kContextRows - 3) return raw.rootVelocity(0, f);
+  if (row == kContextRows - 2) return std::abs(raw.rootVelocity(1, f));
+  if (row == kContextRows - 1) return raw.upright[std::size_t(f)];
+  return raw.bodyPosition(row - kContextRows, f);
+}
+
+int contextHalfWidth(double fps, double windowSeconds) {
+  return std::max(0, int(std::lround(windowSeconds * (fps > 0 ? fps : 120.0))));
+}
+
+}  // namespace
+
 Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds, bool positions) {
   const Eigen::Index frames = raw.centre.cols();
   Eigen::MatrixXd x(positions ? kPositionContextRows : kContextRows, frames);
-  for (Eigen::Index f = 0; f < frames; ++f) {
-    x.block<kCentreRows, 1>(0, f) = raw.centre.col(f);
-    for (int k = 0; k < kKeyJointCount; ++k) x(kCentreRows + k, f) = raw.jointVelocity.block<3, 1>(3 * k, f).norm();
-    x(kContextRows - 3, f) = raw.rootVelocity(0, f);
-    x(kContextRows - 2, f) = std::abs(raw.rootVelocity(1, f));
-    x(kContextRows - 1, f) = raw.upright[std::size_t(f)];
-    if (positions) x.block<kBodyPositionRows, 1>(kContextRows, f) = raw.bodyPosition.col(f);
+  for (Eigen::Index f = 0; f < frames; ++f)
+    for (int row = 0; row < int(x.rows()); ++row) x(row, f) = contextValue(raw, row, f);
+  return boxFilter(x, contextHalfWidth(fps, windowSeconds), raw.splices);
+}
+
+Eigen::MatrixXd reducedContextFeatures(const RawFeatures& raw, const TimingReduction& reduction, double fps,
+                                       double windowSeconds, bool positions) {
+  const Eigen::Index frames = raw.centre.cols();
+  const int rows = positions ? kPositionContextRows : kContextRows;
+  Eigen::MatrixXd out(rows, reduction.reducedCount());
+  Eigen::MatrixXd values(1, frames);
+  for (int row = 0; row < rows; ++row) {
+    for (Eigen::Index f = 0; f < frames; ++f) values(0, f) = contextValue(raw, row, f);
+    out.row(row) = reduceColumns(reduction, boxFilter(values, contextHalfWidth(fps, windowSeconds), raw.splices));
   }
-  const double rate = fps > 0 ? fps : 120.0;
-  return boxFilter(x, std::max(0, int(std::lround(windowSeconds * rate))), raw.splices);
+  return out;
 }
 
 std::vector<std::string> contextRowNames(bool positions) {

@@ -215,7 +215,7 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
 Eigen::MatrixXd refinementContext(const RawFeatures& raw, const TimingReduction& red, double fps,
                                   const Additions& additions, double timeScale) {
   return normaliseRows(additions.context
-                           ? reduceColumns(red, contextFeatures(raw, fps, kRefineContextSeconds * timeScale))
+                           ? reducedContextFeatures(raw, red, fps, kRefineContextSeconds * timeScale)
                            : red.features);
 }
 
@@ -282,7 +282,7 @@ void chooseTimeScale(const Eigen::MatrixXd& features, double fps, const Segmenta
   if (!(result.calmChange > kShortActionChange)) return;
   p.timeScale = kShortScale;
   p.positions = params.additions.context;
-  const Eigen::MatrixXd poses = unitVarianceRows(reduceColumns(blocks, contextFeatures(p.raw, fps, 0, true)));
+  const Eigen::MatrixXd poses = unitVarianceRows(reducedContextFeatures(p.raw, blocks, fps, 0, true));
   const std::vector<double> change = blockChange(blocks, poses, p.raw.splices, fps, kCutChangeSeconds);
   // Every reduced frame begins where a block does.
   for (int start : p.red.start)
@@ -322,7 +322,7 @@ Prepared prepare(const Motion& motion, const SegmentationParams& params, Segment
   result.reducedWeight = p.red.weight;
   const bool context = params.additions.context;
   p.context = normaliseRows(
-      context ? reduceColumns(p.red, contextFeatures(p.raw, motion.fps, kContextSeconds * p.timeScale, p.positions))
+      context ? reducedContextFeatures(p.raw, p.red, motion.fps, kContextSeconds * p.timeScale, p.positions)
               : p.red.features);
   result.spaceRows = context ? contextRowNames(p.positions) : featureRowNames();
   result.space.resize(std::size_t(p.context.rows()) * std::size_t(p.context.cols()));
@@ -346,7 +346,7 @@ struct WindowSegmentation {
 std::vector<Segment> linkWindowClusters(const std::vector<WindowSegmentation>& parts, const Prepared& p,
                                         int targetClusters, double fps) {
   const Eigen::MatrixXd scaled = unitVarianceRows(
-      p.positions ? p.context : reduceColumns(p.red, contextFeatures(p.raw, fps, kContextSeconds * p.timeScale, true)));
+      p.positions ? p.context : reducedContextFeatures(p.raw, p.red, fps, kContextSeconds * p.timeScale, true));
   std::vector<Moments> moments;
   std::vector<int> cluster, part;
   std::vector<Segment> linked;

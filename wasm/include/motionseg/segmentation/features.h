@@ -102,6 +102,14 @@ constexpr int kContextRows = 2 * kKeyJointCount + 3;
 constexpr int kPositionContextRows = kContextRows + kBodyPositionRows;
 Eigen::MatrixXd contextFeatures(const RawFeatures& raw, double fps, double windowSeconds, bool positions = false);
 
+// The same context averaged over each reduced frame of `reduction` (reduction.h reduceColumns:
+// column r the mean of its original frames), computed a row at a time: the same values, without
+// the take at the original rate (a 60-minute take's 63 rows would hold 218 MB, three times over
+// while they are filtered).
+struct TimingReduction;
+Eigen::MatrixXd reducedContextFeatures(const RawFeatures& raw, const TimingReduction& reduction, double fps,
+                                       double windowSeconds, bool positions = false);
+
 // What each row stands for, for display: "<joint> centre distance", "<joint> speed", "root speed",
 // "root vertical speed", "trunk uprightness" (kContextRows names), with `positions` then
 // "<joint> forward|sideways|up" (kPositionContextRows names); and of the combined feature (kFeatureRows names):
