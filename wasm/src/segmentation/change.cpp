@@ -11,13 +11,14 @@ namespace {
 constexpr int kMedianFrames = 400;
 }  // namespace
 
-double medianFrameDistance(const Eigen::MatrixXd& features) {
+double frameDistanceQuantile(const Eigen::MatrixXd& features, double q, int maxFrames) {
   const int n = int(features.cols());
-  if (n < 2) return 1;
-  const int stride = (n + kMedianFrames - 1) / kMedianFrames;
+  if (n < 2) return 0;
+  const int stride = (n + maxFrames - 1) / maxFrames;
   std::vector<int> columns;
   for (int j = 0; j < n; j += stride) columns.push_back(j);
   const int m = int(columns.size());
+  if (m < 2) return 0;
   const FrameDistances distances(features, columns);
   std::vector<double> all;
   std::vector<double> row(static_cast<std::size_t>(m));
@@ -26,9 +27,14 @@ double medianFrameDistance(const Eigen::MatrixXd& features) {
     distances.euclidean(i, i + 1, m, row.data());
     all.insert(all.end(), row.begin(), row.begin() + (m - i - 1));
   }
-  // The value at the middle rank is the same whichever way nth_element orders the rest.
-  std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(all.size() / 2), all.end());
-  const double median = all[all.size() / 2];
+  // The value at a rank is the same whichever way nth_element orders the rest.
+  const std::size_t rank = std::min(all.size() - 1, std::size_t(q * double(all.size())));
+  std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(rank), all.end());
+  return all[rank];
+}
+
+double medianFrameDistance(const Eigen::MatrixXd& features) {
+  const double median = frameDistanceQuantile(features, 0.5, kMedianFrames);
   return median > 1e-12 ? median : 1.0;
 }
 

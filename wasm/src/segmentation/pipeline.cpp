@@ -214,9 +214,8 @@ std::vector<Segment> initialSegmentation(const Eigen::MatrixXd& context, const s
 // normalised as CFSFDP's.
 Eigen::MatrixXd refinementContext(const RawFeatures& raw, const TimingReduction& red, double fps,
                                   const Additions& additions, double timeScale) {
-  return normaliseRows(additions.context
-                           ? reducedContextFeatures(raw, red, fps, kRefineContextSeconds * timeScale)
-                           : red.features);
+  return normaliseRows(additions.context ? reducedContextFeatures(raw, red, fps, kRefineContextSeconds * timeScale)
+                                         : red.features);
 }
 
 void validate(const SegmentationParams& p) {

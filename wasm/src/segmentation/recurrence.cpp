@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "motionseg/segmentation/change.h"
 #include "motionseg/segmentation/features.h"
 
 namespace motionseg {
@@ -27,21 +28,13 @@ std::vector<double> poseRecurrence(const Eigen::MatrixXd& poses, const std::vect
   const int m = int(sample.size());
   const FrameDistances toSample(poses, sample);
 
-  std::vector<double> pairs;
+  // The same frames frameDistanceQuantile compares.
+  const double near = frameDistanceQuantile(poses, nearQuantile, kRecurrenceSamples);
   std::vector<double> row(static_cast<std::size_t>(m));
-  pairs.reserve(std::size_t(m) * std::size_t(m - 1) / 2);
-  for (int i = 0; i + 1 < m; ++i) {
-    toSample.euclidean(i, i + 1, m, row.data());
-    pairs.insert(pairs.end(), row.begin(), row.begin() + (m - i - 1));
-  }
-  if (pairs.empty()) return recurrence;
-  // The value at a rank is the same whichever way nth_element orders the rest.
-  const std::size_t rank = std::min(pairs.size() - 1, std::size_t(nearQuantile * double(pairs.size())));
-  std::nth_element(pairs.begin(), pairs.begin() + std::ptrdiff_t(rank), pairs.end());
-  const double near = pairs[rank];
 
   std::vector<long long> stretch(static_cast<std::size_t>(m));
-  for (int j = 0; j < m; ++j) stretch[std::size_t(j)] = (long long)std::floor(seconds[std::size_t(sample[j])] / kStretchSeconds);
+  for (int j = 0; j < m; ++j)
+    stretch[std::size_t(j)] = (long long)std::floor(seconds[std::size_t(sample[j])] / kStretchSeconds);
   double most = 0;
   for (int i = 0; i < n; ++i) {
     toSample.euclideanFrom(poses.col(i).eval().data(), row.data());

@@ -21,6 +21,11 @@ namespace motionseg {
 // the data's own (so the statistic is free of the features' units). 1 when every frame is alike.
 double medianFrameDistance(const Eigen::MatrixXd& features);
 
+// The q-quantile (0 < q <= 1) of the distances between the frames (columns) of features, over at
+// most about maxFrames frames taken evenly through the take (every ceil(n / maxFrames)-th from the
+// first); 0 with fewer than two frames. medianFrameDistance is q = 0.5 over 400.
+double frameDistanceQuantile(const Eigen::MatrixXd& features, double q, int maxFrames);
+
 // profile[t] = squared MMD between columns [t - window, t) and [t, t + window) of features
 // (d x n, biased estimate, in [0, 2]) on the Gaussian kernel exp(-|x - y|^2 / (2 sigma^2)),
 // where both windows are whole and inside one piece of recording (pieceStarts: increasing columns
