@@ -155,7 +155,7 @@ async function measureBrowser(file) {
             };
           }),
       );
-    for (const until = performance.now() + 300_000; !(await kept()); ) {
+    for (const until = performance.now() + 300_000; !(await kept());) {
       if (performance.now() > until) return { error: 'the session was not kept in 300 s' };
       await page.waitForTimeout(250);
     }

@@ -41,9 +41,13 @@ async function openSynthTake(page, name, frames, timeout, seed = 1, segmentArgs 
   const dir = mkdtempSync(join(tmpdir(), `motionseg-${name}-`));
   try {
     const bvh = join(dir, `${name}.bvh`);
-    const made = spawnSync(cli, ['synth', '--out', bvh, '--labels', join(dir, `${name}.csv`), '--frames', String(frames), '--seed', String(seed)], {
-      encoding: 'utf8',
-    });
+    const made = spawnSync(
+      cli,
+      ['synth', '--out', bvh, '--labels', join(dir, `${name}.csv`), '--frames', String(frames), '--seed', String(seed)],
+      {
+        encoding: 'utf8',
+      },
+    );
     assert(made.status === 0, `motionseg synth failed: ${made.stderr}`);
     const native = JSON.parse(spawnSync(cli, ['segment', bvh, ...segmentArgs], { encoding: 'utf8', maxBuffer: 1 << 26 }).stdout);
     await page.getByTestId('file-input').setInputFiles(bvh);
@@ -839,7 +843,10 @@ cases.push(
     async run({ page, baseUrl, artefacts }) {
       await openSample(page, baseUrl);
       const rest = page.getByTestId('plot-rest');
-      assert(/behaviours of seconds/.test(await rest.textContent()), `the 30 s sample is not one of short actions: ${await rest.textContent()}`);
+      assert(
+        /behaviours of seconds/.test(await rest.textContent()),
+        `the 30 s sample is not one of short actions: ${await rest.textContent()}`,
+      );
       // 15 s of the synthetic behaviours: short actions, and one cut of them lies away from rest.
       const native = await openSynthTake(page, 'busy', 1800, 60000, 3);
       assert(native.time_scale.seconds === 0.5 && native.rest.joined.length === 1, `the CLI joins one cut: ${JSON.stringify(native.rest)}`);
@@ -1678,7 +1685,10 @@ cases.push({
       return el.closest('.side') && Math.abs((el.querySelector('canvas')?.clientWidth ?? 0) - el.clientWidth) < 40;
     });
     const beside = await inSight();
-    assert(beside.beside && beside.timeline && beside.decision, `beside, the timeline and the decision graph both in sight: ${JSON.stringify(beside)}`);
+    assert(
+      beside.beside && beside.timeline && beside.decision,
+      `beside, the timeline and the decision graph both in sight: ${JSON.stringify(beside)}`,
+    );
     // The timeline's hover still shows in the plots.
     const box = await page.locator('#timeline').boundingBox();
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
@@ -1749,7 +1759,10 @@ cases.push({
     await waitSegmented(page, 'quick.bvh');
     const text = await notice.textContent();
     assert(/2 motions \(sample\.bvh, quick\.bvh\)/.test(text), `the notice: ${text}`);
-    assert((await rows(page)) === native.segments.length, `its segments after the reload: ${await rows(page)} of ${native.segments.length}`);
+    assert(
+      (await rows(page)) === native.segments.length,
+      `its segments after the reload: ${await rows(page)} of ${native.segments.length}`,
+    );
   },
 });
 
@@ -2101,11 +2114,16 @@ cases.push({
     try {
       await openSynthTake(page, 'second', 2400, undefined, 2);
       await page.getByTestId('library-together').click();
-      await page.waitForFunction(() => /Behaviour library from 2 takes segmented together: \d+ behaviours/.test(document.getElementById('status').textContent));
+      await page.waitForFunction(() =>
+        /Behaviour library from 2 takes segmented together: \d+ behaviours/.test(document.getElementById('status').textContent),
+      );
       const legend = async () => (await page.getByTestId('tier-library').textContent()).trim();
       assert(/^Library: \d+ segments named /.test(await legend()), `the take shown has a library tier: ${await legend()}`);
       // A behaviour the two takes share, renamed: its new name in both takes' tiers.
-      const shared = page.locator('[data-testid="library-rows"] tr').filter({ has: page.locator('td:nth-child(4)', { hasText: /^2$/ }) }).first();
+      const shared = page
+        .locator('[data-testid="library-rows"] tr')
+        .filter({ has: page.locator('td:nth-child(4)', { hasText: /^2$/ }) })
+        .first();
       assert((await shared.count()) === 1, 'the two takes share a behaviour');
       await shared.getByTestId('library-name').fill('stroll');
       await shared.getByTestId('library-name').press('Enter');
@@ -2125,26 +2143,41 @@ cases.push({
       const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('library-save').click()]);
       const saved = JSON.parse(readFileSync(await download.path(), 'utf8'));
       assert(saved.format === 'motionseg behaviour library' && saved.version === 2, 'a library file');
-      assert(saved.behaviours.some((b) => b.name === 'stroll'), 'with the new name');
+      assert(
+        saved.behaviours.some((b) => b.name === 'stroll'),
+        'with the new name',
+      );
       // A third take, named by the library; the CLI names it the same from the saved file.
       const library = join(dir, 'saved.json');
       spawnSync('cp', [await download.path(), library]);
       const native = await openSynthTake(page, 'third', 2400, undefined, 3, ['--library', library]);
       await page.getByTestId('library-apply').click();
-      await page.waitForFunction(() => /third\.bvh named by the library: \d+ segments, \d+ unknown/.test(document.getElementById('status').textContent));
+      await page.waitForFunction(() =>
+        /third\.bvh named by the library: \d+ segments, \d+ unknown/.test(document.getElementById('status').textContent),
+      );
       const nativeNamed = native.library.segments.filter((s) => s.behaviour !== null).map((s) => s.label);
       const shown = await legend();
-      assert(nativeNamed.every((label) => shown.includes(label)), `the studio names the third take as the CLI does: "${shown}" against ${nativeNamed}`);
+      assert(
+        nativeNamed.every((label) => shown.includes(label)),
+        `the studio names the third take as the CLI does: "${shown}" against ${nativeNamed}`,
+      );
       // The library is kept with the session: after a reload it names its takes again, the new name kept.
       await page.waitForFunction(() => {
         const state = document.getElementById('session-state');
         return /^saved /.test(state.textContent) && state.dataset.pending === 'false';
       });
       await page.reload();
-      await page.waitForFunction(() => /behaviours over 3 takes|behaviours over 2 takes/.test(document.getElementById('library-summary').textContent), null, {
-        timeout: 120_000,
-      });
-      const restored = await page.getByTestId('library-rows').locator('input').evaluateAll((inputs) => inputs.map((i) => i.value));
+      await page.waitForFunction(
+        () => /behaviours over 3 takes|behaviours over 2 takes/.test(document.getElementById('library-summary').textContent),
+        null,
+        {
+          timeout: 120_000,
+        },
+      );
+      const restored = await page
+        .getByTestId('library-rows')
+        .locator('input')
+        .evaluateAll((inputs) => inputs.map((i) => i.value));
       assert(restored.includes('stroll'), `the renamed behaviour after a reload: ${restored}`);
     } finally {
       rmSync(dir, { recursive: true, force: true });
@@ -2186,13 +2219,19 @@ cases.push({
     for (let i = 0; i < 3; i++) await page.keyboard.press('Shift+ArrowRight');
     await page.keyboard.press('s');
     await page.waitForFunction((n) => new RegExp(`, ${n} segments,`).test(document.getElementById('tier-truth').textContent), before + 1);
-    assert((await rows(page)) > 0 && !(/\(edited\)/.test(await page.getByTestId('status').textContent())), 'the result is not what was edited');
+    assert(
+      (await rows(page)) > 0 && !/\(edited\)/.test(await page.getByTestId('status').textContent()),
+      'the result is not what was edited',
+    );
     const labels = async () => Number(/(\d+) labels?/.exec(await page.getByTestId('truth-tier').textContent())[1]);
     const labelsBefore = await labels();
     const label = page.getByTestId('tier-label');
     await label.fill('corrected');
     await label.press('Enter');
-    await page.waitForFunction((n) => new RegExp(`, ${n} labels`).test(document.getElementById('tier-truth').textContent), labelsBefore + 1);
+    await page.waitForFunction(
+      (n) => new RegExp(`, ${n} labels`).test(document.getElementById('tier-truth').textContent),
+      labelsBefore + 1,
+    );
     await page.getByTestId('undo').click();
     await page.getByTestId('undo').click();
     await page.waitForFunction((n) => new RegExp(`, ${n} segments,`).test(document.getElementById('tier-truth').textContent), before);
@@ -2202,7 +2241,10 @@ cases.push({
     await page.waitForFunction(() => /Tier 1 \(\d+ annotations?\)/.test(document.getElementById('tier-annotations').textContent));
     assert((await page.getByTestId('edit-tier').inputValue()) === 'annotation-0', 'edits go to the new tier');
     await page.keyboard.press('s');
-    await page.waitForFunction((n) => document.getElementById('tier-annotations').textContent.includes(`Tier 1 (${n} annotations)`), results + 1);
+    await page.waitForFunction(
+      (n) => document.getElementById('tier-annotations').textContent.includes(`Tier 1 (${n} annotations)`),
+      results + 1,
+    );
     assert((await rows(page)) === results && (await truthCount()) === before, 'neither the result nor the truth changed');
     // Written to ELAN with the result and the truth; kept with the session.
     const [eaf] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-eaf').click()]);
@@ -2213,9 +2255,13 @@ cases.push({
       return /^saved /.test(state.textContent) && state.dataset.pending === 'false';
     });
     await page.reload();
-    await page.waitForFunction((n) => document.getElementById('tier-annotations').textContent.includes(`Tier 1 (${n} annotations)`), results + 1, {
-      timeout: 120_000,
-    });
+    await page.waitForFunction(
+      (n) => document.getElementById('tier-annotations').textContent.includes(`Tier 1 (${n} annotations)`),
+      results + 1,
+      {
+        timeout: 120_000,
+      },
+    );
   },
 });
 
@@ -2229,7 +2275,10 @@ cases.push({
     await page.waitForFunction(() => /Notes \(1 annotation\)/.test(document.getElementById('tier-annotations').textContent));
     const [json] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-json').click()]);
     const doc = JSON.parse(readFileSync(await json.path(), 'utf8'));
-    assert(doc.segments[1].note === 'feet slide here' && !('note' in doc.segments[0]), `the note in the JSON: ${JSON.stringify(doc.segments.slice(0, 2))}`);
+    assert(
+      doc.segments[1].note === 'feet slide here' && !('note' in doc.segments[0]),
+      `the note in the JSON: ${JSON.stringify(doc.segments.slice(0, 2))}`,
+    );
     await page.getByTestId('undo').click();
     await page.waitForFunction(() => !/Notes/.test(document.getElementById('tier-annotations').textContent));
     assert((await page.getByTestId('segment-note').nth(1).inputValue()) === '', 'undone, the note is gone');
@@ -2242,10 +2291,9 @@ cases.push({
     await page.waitForFunction(() => /Notes \(1 annotation\)/.test(document.getElementById('tier-annotations').textContent));
     const [withTruthNote] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-eaf').click()]);
     const eaf = readFileSync(await withTruthNote.path(), 'utf8');
-    assert(eaf.includes('the walk starts late'), 'the truth stretch\'s note is written to ELAN');
-    assert((await truthNote.inputValue()) === 'the walk starts late', 'the field shows the stretch\'s note');
+    assert(eaf.includes('the walk starts late'), "the truth stretch's note is written to ELAN");
+    assert((await truthNote.inputValue()) === 'the walk starts late', "the field shows the stretch's note");
     await page.getByTestId('edit-tier').selectOption('final');
     assert(await truthNote.isHidden(), 'no note field for the result (its table has one a segment)');
   },
 });
-

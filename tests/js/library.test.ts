@@ -109,9 +109,9 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
         'new.json:0: a library of version 3, written by a newer motionseg; this one reads version 2',
       );
       // Segments that do not tile the take are refused, not named.
-      expect(() => m.applyLibrary({ text: JSON.stringify({ ...library, version: 2 }), name: 'l' }, one.motion, [{ start: 0, end: 10, cluster: 0 }])).toThrow(
-        /segments/,
-      );
+      expect(() =>
+        m.applyLibrary({ text: JSON.stringify({ ...library, version: 2 }), name: 'l' }, one.motion, [{ start: 0, end: 10, cluster: 0 }]),
+      ).toThrow(/segments/);
     } finally {
       dispose([one]);
     }

@@ -107,7 +107,8 @@ describe('an AMC paired with its skeleton by content when no name fits (#27)', (
     `:version 1.10\n:name x\n:root\n   order TX TY TZ RX RY RZ\n:bonedata\n${bones
       .map((b, i) => `  begin\n     id ${i + 1}\n     name ${b}\n     length 1\n  end\n`)
       .join('')}:hierarchy\n  begin\n  end\n`;
-  const amc = (header: string, bones: string[]) => `${header}\n:FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\n${bones.map((b) => `${b} 1 2 3`).join('\n')}\n2\nroot 0 0 0 0 0 0\n`;
+  const amc = (header: string, bones: string[]) =>
+    `${header}\n:FULLY-SPECIFIED\n:DEGREES\n1\nroot 0 0 0 0 0 0\n${bones.map((b) => `${b} 1 2 3`).join('\n')}\n2\nroot 0 0 0 0 0 0\n`;
   const people = { file: { name: 'people.asf' }, text: asf(['lfemur', 'rfemur']) };
   const dog = { file: { name: 'dog.asf' }, text: asf(['lfemur', 'rfemur', 'tail']) };
 

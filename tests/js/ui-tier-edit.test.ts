@@ -66,6 +66,11 @@ describe('notes on segments', () => {
     // A segment moved over both: its note replaces them; an empty one removes it.
     expect(withNote(both, { start: 5, end: 15 }, 'merged')).toEqual([{ start: 5, end: 15, label: 'merged' }]);
     expect(withNote(both, { start: 10, end: 20 }, '  ')).toEqual([{ start: 0, end: 10, label: 'first' }]);
-    expect(notesTierIndex([{ name: 'Notes', source: 'elan.eaf' }, { name: 'Notes', source: 'studio' }])).toBe(1);
+    expect(
+      notesTierIndex([
+        { name: 'Notes', source: 'elan.eaf' },
+        { name: 'Notes', source: 'studio' },
+      ]),
+    ).toBe(1);
   });
 });

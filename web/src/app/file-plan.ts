@@ -92,7 +92,9 @@ export function pairByContent<T extends { name: string }>(
     const has = asfBones(s.text);
     return bones.every((b) => has.has(b));
   });
-  return fitting.length === 1 ? { asf: fitting[0].file, why: `it is the only skeleton with all ${bones.length} bones its frames name` } : null;
+  return fitting.length === 1
+    ? { asf: fitting[0].file, why: `it is the only skeleton with all ${bones.length} bones its frames name` }
+    : null;
 }
 
 export function planLoad<T extends { name: string }>(

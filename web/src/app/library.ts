@@ -36,7 +36,15 @@ export function namedFromLibrary(text: string, summary: LibrarySummary, take: nu
       last.end = s.end;
       continue;
     }
-    out.push({ start: s.start, end: s.end, behaviour: s.behaviour, label: summary.behaviours[s.behaviour]?.label ?? '', nearest: s.behaviour, distance: null, ratio: null });
+    out.push({
+      start: s.start,
+      end: s.end,
+      behaviour: s.behaviour,
+      label: summary.behaviours[s.behaviour]?.label ?? '',
+      nearest: s.behaviour,
+      distance: null,
+      ratio: null,
+    });
   }
   return out;
 }
@@ -68,6 +76,7 @@ export function segmentsOfBehaviour(
   const rows = [];
   for (const take of takes)
     for (const s of take.named ?? [])
-      if (s.behaviour === behaviour) rows.push({ motionId: take.motionId, name: take.name, start: s.start, end: s.end, seconds: (s.end - s.start) / take.fps });
+      if (s.behaviour === behaviour)
+        rows.push({ motionId: take.motionId, name: take.name, start: s.start, end: s.end, seconds: (s.end - s.start) / take.fps });
   return rows;
 }

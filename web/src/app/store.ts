@@ -150,11 +150,13 @@ export function snapshotOf(entry: MotionEntry): EditSnapshot {
 /** `entry` showing `snapshot` (an undo or redo step); labelled tiers as the snapshot has them, where they still exist. */
 export function withSnapshot(entry: MotionEntry, snapshot: EditSnapshot): MotionEntry {
   const tiers = snapshot.tiers;
-  const truth =
-    entry.truth && tiers?.truth ? { ...entry.truth, segments: [...tiers.truth], csv: truthToCsv(tiers.truth) } : entry.truth;
+  const truth = entry.truth && tiers?.truth ? { ...entry.truth, segments: [...tiers.truth], csv: truthToCsv(tiers.truth) } : entry.truth;
   // An annotation tier made after the snapshot goes with its undo; one it holds comes back.
   const annotations = tiers
-    ? tiers.annotations.map((segments, i) => ({ ...(entry.annotations[i] ?? { name: `Tier ${i + 1}`, source: 'studio' }), segments: [...segments] }))
+    ? tiers.annotations.map((segments, i) => ({
+        ...(entry.annotations[i] ?? { name: `Tier ${i + 1}`, source: 'studio' }),
+        segments: [...segments],
+      }))
     : entry.annotations;
   return { ...entry, segments: [...snapshot.segments], names: [...snapshot.names], edited: snapshot.edited, truth, annotations };
 }
@@ -242,7 +244,10 @@ export function statusText(entry: MotionEntry): string {
   const n = entry.segments.length;
   const note = methodNote(entry.result.params);
   // A take left whole is said to be so: with an addition left out it can be the cause.
-  const whole = k === 1 && !entry.edited ? ` (nothing was cut${note ? `: try it with ${note.startsWith('without') ? 'every addition' : "motionseg's method"}` : ''})` : '';
+  const whole =
+    k === 1 && !entry.edited
+      ? ` (nothing was cut${note ? `: try it with ${note.startsWith('without') ? 'every addition' : "motionseg's method"}` : ''})`
+      : '';
   const paper = entry.paper ? `; the paper as published: ${count(new Set(entry.paper.map((s) => s.cluster)).size, 'cluster')}` : '';
   const paperScore = entry.paper && entry.scores?.paper ? `, ${(100 * entry.scores.paper.accuracy).toFixed(1)} % accurate` : '';
   return (

@@ -61,7 +61,9 @@ export function notesTierIndex(annotations: readonly { name: string; source: str
 }
 
 /** The stretches of a take's Notes tier (undefined when it has none). */
-export function notesOf(annotations: readonly { name: string; source: string; segments: readonly TruthSegment[] }[]): readonly TruthSegment[] | undefined {
+export function notesOf(
+  annotations: readonly { name: string; source: string; segments: readonly TruthSegment[] }[],
+): readonly TruthSegment[] | undefined {
   return annotations[notesTierIndex(annotations)]?.segments;
 }
 

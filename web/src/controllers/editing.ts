@@ -87,7 +87,9 @@ export class EditingController {
     const stretches = tierStretches(entry, tier);
     if (tier === 'final' || !stretches) return false;
     const changed = change(stretches);
-    const same = changed.length === stretches.length && changed.every((s, i) => s.start === stretches[i].start && s.end === stretches[i].end && s.label === stretches[i].label);
+    const same =
+      changed.length === stretches.length &&
+      changed.every((s, i) => s.start === stretches[i].start && s.end === stretches[i].end && s.label === stretches[i].label);
     if (!same) this.record(entry.motion.id, (m) => withTierStretches(m, tier, changed));
     return true;
   }
@@ -191,7 +193,11 @@ export class EditingController {
     this.tierDragStart = null;
     const moved = stretches.some((s, i) => s.start !== start.stretches[i].start);
     // Dropped where it was picked up: the tier as it was (the same stretches), no undo step.
-    this.record(entry.motion.id, (m) => withTierStretches(m, tier, moved ? stretches : (start.stretches as TruthSegment[])), start.snapshot);
+    this.record(
+      entry.motion.id,
+      (m) => withTierStretches(m, tier, moved ? stretches : (start.stretches as TruthSegment[])),
+      start.snapshot,
+    );
   }
 
   rename(cluster: number, name: string): void {

@@ -126,7 +126,14 @@ export interface RawModule {
    * label, colour}], segments:[{start, end, behaviour (null: unknown), label, nearest,
    * distance, ratio}], names?: scores against truthCsv when it is not empty (`eval --library`)}.
    */
-  applyLibrary(libraryText: RawText, libraryName: string, motion: RawMotion, segmentsJson: string, truthCsv: RawText, truthName: string): string;
+  applyLibrary(
+    libraryText: RawText,
+    libraryName: string,
+    motion: RawMotion,
+    segmentsJson: string,
+    truthCsv: RawText,
+    truthName: string,
+  ): string;
   /** `motionseg library show`: JSON {threshold, nearest_ratio, takes, behaviours:[{id, name, label, colour, segments, takes, seconds}]}. */
   librarySummary(libraryText: RawText, libraryName: string): string;
   /** `motionseg library merge`: the merged library's text. */

@@ -322,8 +322,7 @@ export interface NamedTake {
 
 /** A loaded take to build a library from: its segmentation, or its labels CSV. */
 export type LibraryTakeRequest =
-  | { motionId: number; name: string; segments: Segment[] }
-  | { motionId: number; name: string; labelsCsv: string; labelsName: string };
+  { motionId: number; name: string; segments: Segment[] } | { motionId: number; name: string; labelsCsv: string; labelsName: string };
 
 /** A user's edit of a library: a behaviour renamed ("" unnames it), or one joined into another. */
 export type LibraryEdit = { rename: { behaviour: number; name: string } } | { join: { keep: number; other: number } };

@@ -168,7 +168,11 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
         post({
           id,
           type: 'result',
-          value: module.applyLibrary({ text: request.library, name: request.libraryName }, heldMotion(state, request.motionId), request.segments),
+          value: module.applyLibrary(
+            { text: request.library, name: request.libraryName },
+            heldMotion(state, request.motionId),
+            request.segments,
+          ),
         });
         return;
       case 'librarySummary':

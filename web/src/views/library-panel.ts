@@ -24,7 +24,10 @@ export class LibraryPanel {
   render(library: LibraryState | null, motions: readonly MotionEntry[], currentId: number | null): void {
     const enabled = (id: string, on: boolean) => ($<HTMLButtonElement>(id).disabled = !on);
     enabled('library-together', motions.length > 0);
-    enabled('library-labels', motions.some((m) => m.truth));
+    enabled(
+      'library-labels',
+      motions.some((m) => m.truth),
+    );
     enabled('library-apply', Boolean(library && currentId !== null));
     enabled('library-save', Boolean(library));
     enabled('library-undo', Boolean(library?.undo.length));
@@ -63,7 +66,8 @@ export class LibraryPanel {
     join.setAttribute('aria-label', `Join ${b.label} into another behaviour`);
     join.append(Object.assign(document.createElement('option'), { value: '', textContent: 'join into…' }));
     for (const other of library.summary.behaviours)
-      if (other.id !== id) join.append(Object.assign(document.createElement('option'), { value: String(other.id), textContent: other.label }));
+      if (other.id !== id)
+        join.append(Object.assign(document.createElement('option'), { value: String(other.id), textContent: other.label }));
     join.addEventListener('change', () => {
       if (join.value !== '') this.callbacks.join(Number(join.value), id);
     });

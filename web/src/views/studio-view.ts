@@ -98,7 +98,8 @@ export class StudioView {
   private renderTierChoice(entry: MotionEntry | null, tier: AppState['editTier']): void {
     this.shownTierChoice = { entry, tier };
     const select = $<HTMLSelectElement>('edit-tier');
-    const option = (value: string, text: string) => Object.assign(document.createElement('option'), { value, textContent: text, selected: value === tier });
+    const option = (value: string, text: string) =>
+      Object.assign(document.createElement('option'), { value, textContent: text, selected: value === tier });
     select.replaceChildren(
       option('final', 'Result'),
       ...(entry?.truth ? [option('truth', 'Truth')] : []),
@@ -117,7 +118,8 @@ export class StudioView {
     if (!entry) return;
     const stretches = tierStretches(entry, tier);
     const stretch = stretches?.[stretchIndexAt(stretches, frame)];
-    const label = $<HTMLInputElement>('tier-label'), note = $<HTMLInputElement>('tier-note');
+    const label = $<HTMLInputElement>('tier-label'),
+      note = $<HTMLInputElement>('tier-note');
     if (document.activeElement !== label) label.value = stretch?.label ?? '';
     if (document.activeElement !== note) note.value = stretch ? noteOf(notesOf(entry.annotations), stretch) : '';
   }
