@@ -39,7 +39,9 @@ struct Take {
 class Scenarios {
  public:
   Scenarios(const nlohmann::json& manifest, fs::path data, std::string manifestPath)
-      : manifest_(manifest), data_(std::move(data)), path_(std::move(manifestPath)),
+      : manifest_(manifest),
+        data_(std::move(data)),
+        path_(std::move(manifestPath)),
         params_(paramsFromJson(manifest.value("params", nlohmann::json::object()))) {}
 
   // A sequence of the manifest by name, loaded afresh.
@@ -140,8 +142,10 @@ nlohmann::json together(Scenarios& s, const nlohmann::json& entry, const std::st
   std::vector<int> frames;
   for (const Take* t : takes) truths.push_back(t->sequence.truth), frames.push_back(t->result.frames);
   const Scores scores = evaluateTogether(segmentsOfTakes(library), truths, frames, takes.front()->result.fps);
-  return {{"accuracy", scores.accuracy}, {"alone_accuracy", alone / double(takes.size())},
-          {"k", scores.k},               {"k_true", scores.kTrue}};
+  return {{"accuracy", scores.accuracy},
+          {"alone_accuracy", alone / double(takes.size())},
+          {"k", scores.k},
+          {"k_true", scores.kTrue}};
 }
 
 nlohmann::json openSet(Scenarios& s, const nlohmann::json& entry, const std::string& where) {
@@ -154,7 +158,8 @@ nlohmann::json openSet(Scenarios& s, const nlohmann::json& entry, const std::str
       if (t != held) others.push_back(labelled(*t));
     const Library library = buildLibrary(others);
     const std::vector<NamedSegment> named = applyLibrary(library, held->context, held->result.segments);
-    const NameScores scores = evaluateNames(namedStretches(library, named), held->sequence.truth, libraryNames(library));
+    const NameScores scores =
+        evaluateNames(namedStretches(library, named), held->sequence.truth, libraryNames(library));
     each[held->name] = scores.accuracy;
     right += scores.accuracy;
     known += scores.knownAccuracy;
@@ -168,7 +173,8 @@ nlohmann::json carry(Scenarios& s, const nlohmann::json& entry, const std::strin
   const nlohmann::json& build = entry["build"];
   const fs::path asf = s.data() / requireString(build, "asf", where);
   std::map<std::string, Cut> byPath;
-  for (const Cut& cut : cutsOf(build["cuts_csv"], s.data(), where)) byPath[fs::path(cut.path).lexically_normal().string()] = cut;
+  for (const Cut& cut : cutsOf(build["cuts_csv"], s.data(), where))
+    byPath[fs::path(cut.path).lexically_normal().string()] = cut;
   std::vector<TakeSegments> cuts;
   for (const auto& path : build["cuts"]) {
     const std::string full = (s.data() / path.get<std::string>()).lexically_normal().string();
@@ -221,7 +227,8 @@ nlohmann::json speed(Scenarios& s, const nlohmann::json& entry, const std::strin
   if (!names.is_array()) throw InputError(where, 0, "expected \"sequences\": an array of names");
   const auto started = Clock::now();
   std::vector<TakeSegments> parts;
-  for (const Cut& cut : cuts) parts.push_back(cutTake(cut, fs::path(cut.path).parent_path() / ("HDM_" + cut.actor + ".asf")));
+  for (const Cut& cut : cuts)
+    parts.push_back(cutTake(cut, fs::path(cut.path).parent_path() / ("HDM_" + cut.actor + ".asf")));
   for (const auto& name : names) {
     Take take;
     take.name = name.get<std::string>();
@@ -242,7 +249,8 @@ nlohmann::json speed(Scenarios& s, const nlohmann::json& entry, const std::strin
     const SegmentationResult result = segmentMotion(target.sequence.motion, s.params());
     segmentMs.push_back(secondsSince(t) * 1000);
     t = Clock::now();
-    const std::vector<NamedSegment> named = applyLibrary(library, describeTake(target.sequence.motion), result.segments);
+    const std::vector<NamedSegment> named =
+        applyLibrary(library, describeTake(target.sequence.motion), result.segments);
     applyMs.push_back(secondsSince(t) * 1000);
   }
   std::sort(segmentMs.begin(), segmentMs.end());
@@ -281,11 +289,16 @@ nlohmann::json benchLibrary(const nlohmann::json& manifest, const std::filesyste
     const auto started = Clock::now();
     nlohmann::json row;
     try {
-      if (kind == "together") row = together(scenarios, entry, where);
-      else if (kind == "open_set") row = openSet(scenarios, entry, where);
-      else if (kind == "carry") row = carry(scenarios, entry, where);
-      else if (kind == "speed") row = speed(scenarios, entry, where);
-      else throw InputError(where, 0, "unknown library scenario kind '" + kind + "' (together, open_set, carry, speed)");
+      if (kind == "together")
+        row = together(scenarios, entry, where);
+      else if (kind == "open_set")
+        row = openSet(scenarios, entry, where);
+      else if (kind == "carry")
+        row = carry(scenarios, entry, where);
+      else if (kind == "speed")
+        row = speed(scenarios, entry, where);
+      else
+        throw InputError(where, 0, "unknown library scenario kind '" + kind + "' (together, open_set, carry, speed)");
     } catch (const InputError& error) {
       row = {{"error", error.what()}};
     }

@@ -20,7 +20,6 @@
 // prints the summary of their --out files together.
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <cctype>
 #include <charconv>
 #include <chrono>
@@ -31,6 +30,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -57,8 +57,8 @@ namespace fs = std::filesystem;
 
 using Item = TakeFile;
 
-const std::vector<std::string> kBatchFlags = {"list", "manifest", "out",     "jobs",   "shard",  "asf",
-                                              "labels-pattern", "data", "summary", "library"};
+const std::vector<std::string> kBatchFlags = {"list", "manifest",       "out",  "jobs",    "shard",
+                                              "asf",  "labels-pattern", "data", "summary", "library"};
 
 // "I/N": the I-th of every N files (1-based); {1, 1} when not given.
 std::pair<int, int> parseShard(const Args& args) {
@@ -225,8 +225,9 @@ int printSummary(std::FILE* to, const std::vector<nlohmann::json>& lines, std::s
   if (namedFiles > 0) {
     std::vector<double> confusion(resultIds.size() * labelIds.size(), 0.0);
     for (const auto& [r, l, frames] : shared) confusion[std::size_t(r) * labelIds.size() + std::size_t(l)] += frames;
-    std::fprintf(to, "; with the library, over the %d scored: named accuracy %.3f, accuracy with one mapping for all %.3f",
-                 namedFiles, named / namedFiles, matchedAccuracy(confusion, int(resultIds.size()), int(labelIds.size())));
+    std::fprintf(
+        to, "; with the library, over the %d scored: named accuracy %.3f, accuracy with one mapping for all %.3f",
+        namedFiles, named / namedFiles, matchedAccuracy(confusion, int(resultIds.size()), int(labelIds.size())));
   }
   std::fprintf(to, "; %s\n", ending.c_str());
   return failed;

@@ -50,6 +50,8 @@
 #include <vector>
 
 #include "args.h"
+#include "bench_library.h"
+#include "bench_sequences.h"
 #include "children.h"
 #include "manifest.h"
 #include "motionseg/clips/clips.h"
@@ -62,8 +64,6 @@
 #include "motionseg/report/report_segmentation.h"
 #include "motionseg/segmentation/parameters.h"
 #include "motionseg/synth/synth.h"
-#include "bench_library.h"
-#include "bench_sequences.h"
 #include "segment_options.h"
 
 namespace motionseg::cli {

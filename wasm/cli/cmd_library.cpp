@@ -27,8 +27,8 @@
 namespace motionseg::cli {
 namespace {
 
-const std::vector<std::string> kBuildFlags = {"list", "manifest", "asf", "labels-pattern", "truth-pattern", "data",
-                                              "out"};
+const std::vector<std::string> kBuildFlags = {"list",          "manifest", "asf", "labels-pattern",
+                                              "truth-pattern", "data",     "out"};
 
 const char* kLibraryUsage =
     "usage: motionseg library build PATH... [--list FILE] [--manifest FILE] [--asf ASF]\n"
@@ -46,7 +46,8 @@ int build(const Args& args) {
   requireKnownFlags(args, "library build", segmentingFlags(kBuildFlags));
   const std::string out = args.require("out");
   if (args.has("labels-pattern") && args.has("truth-pattern"))
-    throw InputError("arguments", 0, "library build: give --labels-pattern (a named library) or --truth-pattern (scores), not both");
+    throw InputError("arguments", 0,
+                     "library build: give --labels-pattern (a named library) or --truth-pattern (scores), not both");
   const SegmentationParams params = paramsFromJson(paramsJsonFromFlags(args, kBuildFlags));
   Args listing = args;
   listing.flags.erase("labels-pattern");

@@ -88,7 +88,8 @@ int commandSegment(const Args& args) {
     for (const AdditionInfo& a : additionInfo()) additions += std::string(additions.empty() ? "" : ", ") + a.name;
     std::printf(
         "usage: motionseg segment MOTION [--asf ASF] [--progress] [--library LIB.json [--csv NAMES.csv]]\n%s\n"
-        "prints {frames, fps, k, segments:[{start,end,cluster}], splices, time_scale, rest, initial, aca, cut_decisions,\n"
+        "prints {frames, fps, k, segments:[{start,end,cluster}], splices, time_scale, rest, initial, aca, "
+        "cut_decisions,\n"
         "        params, timings_ms, library?: {segments:[{start,end,behaviour,label,nearest,distance}]}}\n"
         "--library names each segment with the nearest behaviour of a library (unknown when none is near);\n"
         "--csv writes those names as a labels CSV\n",

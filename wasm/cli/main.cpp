@@ -35,10 +35,9 @@ int main(int argc, char** argv) {
   using namespace motionseg::cli;
   preferHugePages(argv);
   const std::map<std::string, std::function<int(const Args&)>> commands = {
-      {"info", commandInfo},       {"positions", commandPositions}, {"synth", commandSynth},
-      {"segment", commandSegment}, {"eval", commandEval},           {"clips", commandClips},
-      {"score", commandScore},     {"bench", commandBench},         {"batch", commandBatch},
-      {"library", commandLibrary}};
+      {"info", commandInfo},   {"positions", commandPositions}, {"synth", commandSynth}, {"segment", commandSegment},
+      {"eval", commandEval},   {"clips", commandClips},         {"score", commandScore}, {"bench", commandBench},
+      {"batch", commandBatch}, {"library", commandLibrary}};
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

@@ -135,11 +135,14 @@ std::vector<TakeFile> collectTakeFiles(const Args& args, const char* command) {
         lowerExtension(manifest) == ".json" ? readJsonManifest(manifest, args) : readCsvManifest(manifest);
     items.insert(items.end(), listed.begin(), listed.end());
   }
-  if (items.empty()) throw InputError("arguments", 0, std::string(command) + " expects files or folders, --list FILE or --manifest FILE");
-  std::stable_sort(items.begin(), items.end(), [](const TakeFile& a, const TakeFile& b) { return a.motion < b.motion; });
-  items.erase(
-      std::unique(items.begin(), items.end(), [](const TakeFile& a, const TakeFile& b) { return a.motion == b.motion; }),
-      items.end());
+  if (items.empty())
+    throw InputError("arguments", 0,
+                     std::string(command) + " expects files or folders, --list FILE or --manifest FILE");
+  std::stable_sort(items.begin(), items.end(),
+                   [](const TakeFile& a, const TakeFile& b) { return a.motion < b.motion; });
+  items.erase(std::unique(items.begin(), items.end(),
+                          [](const TakeFile& a, const TakeFile& b) { return a.motion == b.motion; }),
+              items.end());
   // The ASF and labels the manifest left open, by the rules above.
   const std::string pattern = args.get("labels-pattern");
   for (TakeFile& item : items) {

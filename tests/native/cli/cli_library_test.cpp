@@ -47,8 +47,8 @@ nlohmann::json lastLine(const std::string& out) {
 const std::string& namedLibrary() {
   static const std::string path = [] {
     const std::string lib = in("named.json");
-    const auto built = runCli({"library", "build", take("s1"), take("s2"), "--labels-pattern", "{stem}_labels.csv",
-                               "--out", lib});
+    const auto built =
+        runCli({"library", "build", take("s1"), take("s2"), "--labels-pattern", "{stem}_labels.csv", "--out", lib});
     EXPECT_EQ(built.exit, 0) << built.err;
     return lib;
   }();
@@ -80,8 +80,8 @@ TEST(CliLibrary, BuildsFromLabelsAndNamesANewTake) {
   const std::string written = slurp(csv);
   EXPECT_EQ(written.rfind("start_frame,end_frame,label", 0), 0u);
 
-  const auto scored = runCli({"eval", take("s3"), "--labels", (takes() / "s3_labels.csv").string(), "--library",
-                              namedLibrary()});
+  const auto scored =
+      runCli({"eval", take("s3"), "--labels", (takes() / "s3_labels.csv").string(), "--library", namedLibrary()});
   ASSERT_EQ(scored.exit, 0) << scored.err;
   const nlohmann::json names3 = nlohmann::json::parse(scored.out)["names"];
   // Every label of s3 is known to the library (the synthetic sample's eight behaviours).
@@ -122,8 +122,7 @@ TEST(CliLibrary, ABadOrNewerLibraryIsRefusedBeforeAnyWork) {
   std::ofstream(future) << newer.dump();
   refused = runCli({"eval", take("s3"), "--labels", (takes() / "s3_labels.csv").string(), "--library", future});
   EXPECT_EQ(refused.exit, 2);
-  EXPECT_NE(refused.err.find("a library of version 9, written by a newer motionseg"), std::string::npos)
-      << refused.err;
+  EXPECT_NE(refused.err.find("a library of version 9, written by a newer motionseg"), std::string::npos) << refused.err;
   refused = runCli({"batch", take("s3"), "--library", future});
   EXPECT_EQ(refused.exit, 2);
   EXPECT_NE(refused.err.find("version 9"), std::string::npos) << refused.err;
@@ -183,8 +182,9 @@ TEST(CliLibrary, Subject86TogetherAndOpenSetKeepTheirScores) {
     for (const std::string a : {"--asf", asf.c_str(), "--labels-pattern", "{stem}_zhou.csv", "--out", lib.c_str()})
       three.push_back(a);
     ASSERT_EQ(runCli(three).exit, 0);
-    const auto scored = runCli({"eval", amc(held), "--asf", asf, "--labels",
-                                motionseg::test::dataPath("cmu86_zhou_aca/86_" + held + "_zhou.csv"), "--library", lib});
+    const auto scored =
+        runCli({"eval", amc(held), "--asf", asf, "--labels",
+                motionseg::test::dataPath("cmu86_zhou_aca/86_" + held + "_zhou.csv"), "--library", lib});
     ASSERT_EQ(scored.exit, 0) << scored.err;
     right += nlohmann::json::parse(scored.out)["names"]["accuracy"].get<double>();
   }

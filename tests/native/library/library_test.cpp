@@ -45,8 +45,7 @@ TEST(Library, TakesSegmentedTogetherShareTheBehavioursTheyShare) {
   // Two takes sharing walk and punch; the second also squats.
   const std::vector<TakeSegments> takes = {
       take("a", {{test::walk, "walk"}, {test::punch, "punch"}, {test::walk, "walk"}, {test::punch, "punch"}}, false),
-      take("b", {{test::squat, "squat"}, {test::punch, "punch"}, {test::walk, "walk"}, {test::squat, "squat"}},
-           false)};
+      take("b", {{test::squat, "squat"}, {test::punch, "punch"}, {test::walk, "walk"}, {test::squat, "squat"}}, false)};
   const Library library = buildLibrary(takes);
   ASSERT_EQ(library.behaviours.size(), 3u);
   EXPECT_TRUE(std::isfinite(library.threshold));
@@ -130,8 +129,8 @@ TEST(Library, AnotherPerformerFartherFromEveryBehaviourIsStillNamed) {
     return v;
   };
   const std::vector<std::string> names = {"a", "b", "c", "a", "b", "c"};
-  const Library library = buildLibrary({handMade({behaviour(0, 0), behaviour(1, 0), behaviour(2, 0), behaviour(0, 0),
-                                                  behaviour(1, 0), behaviour(2, 0)}, names)});
+  const Library library = buildLibrary({handMade(
+      {behaviour(0, 0), behaviour(1, 0), behaviour(2, 0), behaviour(0, 0), behaviour(1, 0), behaviour(2, 0)}, names)});
   ASSERT_EQ(library.behaviours.size(), 3u);
   EXPECT_GT(library.nearestRatio, 0);
   EXPECT_LT(library.nearestRatio, 1);
@@ -232,8 +231,9 @@ namespace motionseg {
 namespace {
 
 TEST(Library, RenamedAndJoinedBehavioursHoldInEveryTake) {
-  Library library = buildLibrary({take("a", {{test::walk, "walk"}, {test::punch, "punch"}, {test::squat, "squat"}}, true),
-                                  take("b", {{test::punch, "punch"}, {test::walk, "walk"}}, true)});
+  Library library =
+      buildLibrary({take("a", {{test::walk, "walk"}, {test::punch, "punch"}, {test::squat, "squat"}}, true),
+                    take("b", {{test::punch, "punch"}, {test::walk, "walk"}}, true)});
   ASSERT_EQ(library.behaviours.size(), 3u);
   renameBehaviour(library, 1, "jab");
   EXPECT_EQ(behaviourLabel(library, behaviourAt(library, 1, 10)), "jab");  // take b's punch too

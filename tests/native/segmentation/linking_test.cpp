@@ -73,11 +73,12 @@ TEST(SeparatingThreshold, FallsBetweenOwnAndOtherDistances) {
   for (int s : {3, 4}) ten.add(segments[std::size_t(s)]);
   for (int s : {0, 1, 2}) otherNearest = std::min(otherNearest, momentsDistance(segments[std::size_t(s)], ten));
   for (int s : {3, 4}) otherNearest = std::min(otherNearest, momentsDistance(segments[std::size_t(s)], zero));
-  ownFarthest = std::max(momentsDistance(segments[0], [&] {
-                           Moments m = segments[1];
-                           m.add(segments[2]);
-                           return m;
-                         }()),
+  ownFarthest = std::max(momentsDistance(segments[0],
+                                         [&] {
+                                           Moments m = segments[1];
+                                           m.add(segments[2]);
+                                           return m;
+                                         }()),
                          momentsDistance(segments[3], segments[4]));
   EXPECT_GT(threshold, ownFarthest * 0.999);
   EXPECT_LT(threshold, otherNearest);

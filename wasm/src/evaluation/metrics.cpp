@@ -198,7 +198,8 @@ double matchedAccuracy(const std::vector<double>& confusion, int clusters, int l
   const std::vector<int> assigned = maximumAssignment(confusion, clusters, labels);
   double matched = 0;
   for (int c = 0; c < clusters; ++c)
-    if (assigned[std::size_t(c)] >= 0) matched += confusion[std::size_t(c) * std::size_t(labels) + std::size_t(assigned[std::size_t(c)])];
+    if (assigned[std::size_t(c)] >= 0)
+      matched += confusion[std::size_t(c) * std::size_t(labels) + std::size_t(assigned[std::size_t(c)])];
   return matched / total;
 }
 
@@ -241,7 +242,9 @@ std::map<std::pair<std::string, std::string>, int> sharedFrames(const std::vecto
 NameScores evaluateNames(const std::vector<TruthSegment>& named, const std::vector<TruthSegment>& truth,
                          const std::vector<std::string>& known) {
   NameScores scores;
-  const auto isKnown = [&](const std::string& label) { return std::find(known.begin(), known.end(), label) != known.end(); };
+  const auto isKnown = [&](const std::string& label) {
+    return std::find(known.begin(), known.end(), label) != known.end();
+  };
   for (const TruthSegment& t : truth) (isKnown(t.label) ? scores.knownFrames : scores.unknownFrames) += t.end - t.start;
   double right = 0, knownRight = 0, unknownRight = 0;
   for (const auto& [pair, frames] : sharedFrames(named, truth)) {

@@ -35,12 +35,18 @@ std::string colourOf(int index) {
   // HSL(h, 65 %, 50 %) to RGB.
   const double h = std::fmod(index * 137.508, 360.0) / 60.0, c = 0.65, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1));
   double r = 0, g = 0, b = 0;
-  if (h < 1) r = c, g = x;
-  else if (h < 2) r = x, g = c;
-  else if (h < 3) g = c, b = x;
-  else if (h < 4) g = x, b = c;
-  else if (h < 5) r = x, b = c;
-  else r = c, b = x;
+  if (h < 1)
+    r = c, g = x;
+  else if (h < 2)
+    r = x, g = c;
+  else if (h < 3)
+    g = c, b = x;
+  else if (h < 4)
+    g = x, b = c;
+  else if (h < 5)
+    r = x, b = c;
+  else
+    r = c, b = x;
   const double m = 0.5 - c / 2;
   char text[8];
   std::snprintf(text, sizeof text, "#%02x%02x%02x", int(std::lround((r + m) * 255)), int(std::lround((g + m) * 255)),
@@ -207,9 +213,9 @@ Library mergeLibraries(const Library& a, const Library& b) {
   std::vector<std::string> names;
   // which: 0 for a, 1 for b; a library's own behaviours are distinct (never linked together).
   auto addLibrary = [&](const Library& lib, int which, int groupOffset, int takeOffset) {
-    const Eigen::ArrayXd ratio = Eigen::Map<const Eigen::VectorXd>(lib.scale.data(), Eigen::Index(lib.scale.size()))
-                                     .array() /
-                                 Eigen::Map<const Eigen::VectorXd>(out.scale.data(), Eigen::Index(out.scale.size())).array();
+    const Eigen::ArrayXd ratio =
+        Eigen::Map<const Eigen::VectorXd>(lib.scale.data(), Eigen::Index(lib.scale.size())).array() /
+        Eigen::Map<const Eigen::VectorXd>(out.scale.data(), Eigen::Index(out.scale.size())).array();
     for (const LibraryTake& t : lib.takes) out.takes.push_back(t);
     for (const LibrarySegment& s : lib.segments) {
       LibrarySegment copy = s;
@@ -311,8 +317,10 @@ Nearest nearestOf(const Moments& m, const std::vector<Behaviour>& behaviours, in
   for (std::size_t b = 0; b < behaviours.size(); ++b) {
     if (int(b) == skip) continue;
     const double d = namingDistance(m, behaviours[b].moments);
-    if (d < n.distance) n.next = n.distance, n.distance = d, n.behaviour = int(b);
-    else if (d < n.next) n.next = d;
+    if (d < n.distance)
+      n.next = n.distance, n.distance = d, n.behaviour = int(b);
+    else if (d < n.next)
+      n.next = d;
   }
   return n;
 }
@@ -345,8 +353,9 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
     const Nearest n = nearestOf(m, library.behaviours);
     NamedSegment named{s.start, s.end, -1, n.behaviour, n.distance, n.ratio()};
     // Within the distance that links behaviours, or clearly nearer than the next behaviour.
-    const bool near = n.behaviour >= 0 && (named.ratio < library.nearestRatio ||
-                                           momentsDistance(m, library.behaviours[std::size_t(n.behaviour)].moments) <= library.threshold);
+    const bool near = n.behaviour >= 0 &&
+                      (named.ratio < library.nearestRatio ||
+                       momentsDistance(m, library.behaviours[std::size_t(n.behaviour)].moments) <= library.threshold);
     named.behaviour = near ? n.behaviour : -1;
     if (!out.empty() && named.behaviour >= 0 && out.back().behaviour == named.behaviour) {
       // Joined: the distance of the two together.

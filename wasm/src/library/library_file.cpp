@@ -35,13 +35,15 @@ class Reader {
   double number(const nlohmann::json& value, const std::string& path, double lo, double hi) const {
     if (!value.is_number()) fail(path, "expected a number");
     const double x = value.get<double>();
-    if (!std::isfinite(x) || x < lo || x > hi) fail(path, "expected a number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    if (!std::isfinite(x) || x < lo || x > hi)
+      fail(path, "expected a number from " + std::to_string(lo) + " to " + std::to_string(hi));
     return x;
   }
   int integer(const nlohmann::json& value, const std::string& path, long lo, long hi) const {
     if (!value.is_number_integer()) fail(path, "expected a whole number");
     const long long x = value.get<long long>();
-    if (x < lo || x > hi) fail(path, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    if (x < lo || x > hi)
+      fail(path, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
     return int(x);
   }
   std::string text(const nlohmann::json& value, const std::string& path) const {
@@ -50,13 +52,15 @@ class Reader {
   }
   const nlohmann::json& array(const nlohmann::json& value, const std::string& path, std::size_t size = 0) const {
     if (!value.is_array()) fail(path, "expected an array");
-    if (size && value.size() != size) fail(path, "expected " + std::to_string(size) + " entries, found " + std::to_string(value.size()));
+    if (size && value.size() != size)
+      fail(path, "expected " + std::to_string(size) + " entries, found " + std::to_string(value.size()));
     return value;
   }
   Eigen::VectorXd vector(const nlohmann::json& value, const std::string& path, double lo) const {
     array(value, path, std::size_t(kLibraryRows));
     Eigen::VectorXd v(kLibraryRows);
-    for (int r = 0; r < kLibraryRows; ++r) v(r) = number(value[std::size_t(r)], path + "[" + std::to_string(r) + "]", lo, 1e12);
+    for (int r = 0; r < kLibraryRows; ++r)
+      v(r) = number(value[std::size_t(r)], path + "[" + std::to_string(r) + "]", lo, 1e12);
     return v;
   }
 
@@ -112,8 +116,8 @@ Library libraryFromText(std::string_view text, const std::string& fileName) {
   if (version.get<long long>() > Library::kVersion)
     throw InputError(fileName, 0,
                      "a library of version " + std::to_string(version.get<long long>()) +
-                         ", written by a newer motionseg; this one reads version " +
-                         std::to_string(Library::kVersion) + ": update motionseg or build the library again");
+                         ", written by a newer motionseg; this one reads version " + std::to_string(Library::kVersion) +
+                         ": update motionseg or build the library again");
   if (version.get<long long>() < 1) read.fail("version", "expected 1 or more");
   if (version.get<long long>() < Library::kVersion)
     throw InputError(fileName, 0,
@@ -135,8 +139,8 @@ Library libraryFromText(std::string_view text, const std::string& fileName) {
     library.scale.push_back(s);
   }
   const nlohmann::json& threshold = read.field(json, "threshold", "library");
-  library.threshold = threshold.is_null() ? std::numeric_limits<double>::infinity()
-                                          : read.number(threshold, "threshold", 0, 1e12);
+  library.threshold =
+      threshold.is_null() ? std::numeric_limits<double>::infinity() : read.number(threshold, "threshold", 0, 1e12);
   library.nearestRatio = read.number(read.field(json, "nearest_ratio", "library"), "nearest_ratio", 0, 1e12);
   const nlohmann::json& takes = read.array(read.field(json, "takes", "library"), "takes");
   for (std::size_t t = 0; t < takes.size(); ++t) {
@@ -152,7 +156,8 @@ Library libraryFromText(std::string_view text, const std::string& fileName) {
     behaviour.name = read.text(read.field(behaviours[b], "name", path), path + ".name");
     behaviour.colour = read.text(read.field(behaviours[b], "colour", path), path + ".colour");
     const std::string& c = behaviour.colour;
-    if (c.size() != 7 || c[0] != '#' || !std::all_of(c.begin() + 1, c.end(), [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)); }))
+    if (c.size() != 7 || c[0] != '#' ||
+        !std::all_of(c.begin() + 1, c.end(), [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)); }))
       read.fail(path + ".colour", "expected a colour as #rrggbb");
     library.behaviours.push_back(std::move(behaviour));
   }

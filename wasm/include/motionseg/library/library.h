@@ -137,8 +137,8 @@ double learnNearestRatio(const Library& library);
 // Each segment of a take given the nearest behaviour, or none.
 struct NamedSegment {
   int start = 0, end = 0;
-  int behaviour = -1;  // index into Library::behaviours; -1: unknown
-  int nearest = -1;    // the nearest behaviour, known or not (-1 when the library has none)
+  int behaviour = -1;   // index into Library::behaviours; -1: unknown
+  int nearest = -1;     // the nearest behaviour, known or not (-1 when the library has none)
   double distance = 0;  // to the nearest behaviour (namingDistance)
   double ratio = 1;     // that distance over the next nearest behaviour's (1 with one behaviour)
 };
