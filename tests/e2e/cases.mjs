@@ -849,7 +849,7 @@ cases.push(
       );
       // 15 s of the synthetic behaviours: short actions, and one cut of them lies away from rest.
       const native = await openSynthTake(page, 'busy', 1800, 60000, 3);
-      assert(native.time_scale.seconds === 0.5 && native.rest.joined.length === 1, `the CLI joins one cut: ${JSON.stringify(native.rest)}`);
+      assert(native.time_scale.seconds < 1 && native.rest.joined.length === 1, `the CLI joins one cut: ${JSON.stringify(native.rest)}`);
       await page.waitForSelector('[data-testid="plot-rest"] .u-title');
       const title = await rest.locator('.u-title').textContent();
       assert(/^Change and rest: 1 cut joined$/.test(title), `the plot's title: ${title}`);
@@ -907,7 +907,7 @@ cases.push(
       assert(
         (await explain.getAttribute('class')).includes('short-actions') &&
           text.includes(`(${native.time_scale.calm_change.toFixed(2)}, above 0.1)`) &&
-          text.includes('±0.5 s'),
+          text.includes(`±${native.time_scale.seconds} s`),
         `the short take's note: "${text}"`,
       );
       await page.getByTestId('motion-select').selectOption({ index: 0 });

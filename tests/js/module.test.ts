@@ -129,7 +129,7 @@ describe('declarations', () => {
       const busy = m.load(m.synth(2, 1200).bvh, 'busy.bvh');
       try {
         const r = m.segment(busy);
-        expect(r.time_scale.seconds).toBe(0.5);
+        expect(r.time_scale.seconds).toBeCloseTo(0.45);
         expect(r.teaching.cutChange).toHaveLength(r.teaching.reducedStart.length);
         expect(r.teaching.restRecurrence).toHaveLength(r.teaching.reducedStart.length);
         expect(Math.max(...r.teaching.restRecurrence)).toBe(1);

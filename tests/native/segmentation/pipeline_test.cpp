@@ -496,7 +496,7 @@ TEST(Pipeline, TheTimeScaleFollowsTheTakesBehaviours) {
   options.frames = 1200;
   const SynthSample busy = synthesize(options);
   const SegmentationResult s = segmentMotion(busy.motion, {});
-  EXPECT_EQ(s.timeScale, 0.5);
+  EXPECT_DOUBLE_EQ(s.timeScale, 0.45);
   EXPECT_GT(s.calmChange, 0.1);
   // Short actions are told apart by where the hands and feet are too, not only how far.
   EXPECT_EQ(s.spaceRows, contextRowNames(true));
@@ -512,6 +512,9 @@ TEST(Pipeline, TheTimeScaleFollowsTheTakesBehaviours) {
   for (int cut : s.restJoined)
     EXPECT_TRUE(std::none_of(s.segments.begin(), s.segments.end(), [&](const Segment& b) { return b.start == cut; }));
   EXPECT_TRUE(r.cutChange.empty() && r.restRecurrence.empty() && r.restJoined.empty());
+  // ACA's cuts of the same behaviours still tile the take, however far the later steps moved
+  // or joined their neighbours.
+  expectPartition(s.acaSegments, s.frames);
   SegmentationParams withoutRest;
   withoutRest.additions.rest = false;
   const SegmentationResult u = segmentMotion(busy.motion, withoutRest);

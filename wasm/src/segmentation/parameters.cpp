@@ -125,7 +125,7 @@ const std::vector<ParameterInfo>& parameterInfo() {
 
 const std::vector<AdditionInfo>& additionInfo() {
   static const std::vector<AdditionInfo> table = {
-      {"context", "CFSFDP on the behaviour context (±1 s, ±0.5 s for short actions)", &Additions::context},
+      {"context", "CFSFDP on the behaviour context (±1 s, ±0.45 s for short actions)", &Additions::context},
       {"k-checks", "Checks on k (largest weight gap, splits)", &Additions::countChecks},
       {"merges", "Mirror-image clusters that take turns, or that follow in a fixed order, merged",
        &Additions::mergeTurns},
@@ -133,7 +133,7 @@ const std::vector<AdditionInfo>& additionInfo() {
       {"min-behaviour", "Behaviours under 1.5 s absorbed (not for short actions)", &Additions::minBehaviour},
       {"refinement", "Cuts refined after ACA", &Additions::refinement},
       {"splices", "Splices (where the recording jumps) are cuts", &Additions::splices},
-      {"time-scale", "Short actions: windows halved, cuts at the largest change", &Additions::timeScale},
+      {"time-scale", "Short actions: windows 0.45 times as long, cuts at the largest change", &Additions::timeScale},
       {"decode", "Short actions: decoded frame by frame against their own clusters", &Additions::decode},
       {"rest", "Short actions: a cut away from the poses the take returns to joins two phases", &Additions::rest},
   };

@@ -74,14 +74,15 @@ constexpr double kContextSeconds = 1.0;
 // not blurred by a second of the behaviour on the other side.
 constexpr double kRefineReachSeconds = 1.0;
 constexpr double kRefineContextSeconds = 0.5;
-// The take's time scale (the timeScale addition): every window above is this many times
-// shorter on a take of short actions, one whose calmest quarter of frames (kCalmQuantile)
+// The take's time scale (the timeScale addition): every window above is scaled by this on a
+// take of short actions, one whose calmest quarter of frames (kCalmQuantile)
 // still sees more than kShortActionChange of change between the second before and the second
 // after (change.h, over kContextSeconds). A take of behaviours lasting seconds (CMU 86 and 13:
 // 0.008-0.091) has long stretches whose two sides are one behaviour; a take of actions of
 // 0.5-3 s (the HDM05 joins of the tuning half: 0.11-0.26) has none, and a +-1 s context there
-// averages each action with its neighbours.
-constexpr double kShortScale = 0.5;
+// averages each action with its neighbours. Chosen on the two tuning groups: 0.5 until returns
+// to rest joined the phases of one action, 0.45 since (0.3-0.6 swept, docs/pipeline.md).
+constexpr double kShortScale = 0.45;
 constexpr double kCalmQuantile = 0.25;
 constexpr double kShortActionChange = 0.1;
 // On a take of short actions, each refined cut then goes to the largest change within
@@ -537,11 +538,17 @@ void reportBehaviours(const std::vector<Segment>& behaviours, std::vector<CutEvi
     result.cutDecisions.push_back(std::move(decision));
   }
   result.segments = toOriginal(behaviours, red, result.frames);
-  // ACA's result as the user sees it: the same behaviours, each cut where ACA put it.
+  // ACA's result as the user sees it: the same behaviours, each cut where ACA put it, kept
+  // between its neighbours (a later step may have moved or joined those: a cut ACA had beyond
+  // the next one would leave a segment running backwards).
   std::vector<Segment> unrefined = behaviours;
-  for (const CutEvidence& e : evidence)
-    for (std::size_t i = 1; i < unrefined.size(); ++i)
-      if (unrefined[i].start == e.cut) unrefined[i].start = unrefined[i - 1].end = e.aca;
+  for (std::size_t i = 1; i < unrefined.size(); ++i) {
+    const auto e = std::find_if(evidence.begin(), evidence.end(),
+                                [&](const CutEvidence& x) { return x.cut == behaviours[i].start; });
+    if (e == evidence.end()) continue;
+    const int cut = std::clamp(e->aca, unrefined[i - 1].start + 1, behaviours[i].end - 1);
+    unrefined[i].start = unrefined[i - 1].end = cut;
+  }
   result.acaSegments = toOriginal(unrefined, red, result.frames);
 }
 

@@ -91,7 +91,7 @@ export interface SegmentationResult {
   /** Frames where the recording jumps from one pose to another (clips joined one after another): each is a cut. */
   splices: number[];
   /**
-   * The take's time scale: the behaviour context's half-width in seconds (1, or 0.5 on a take of short
+   * The take's time scale: the behaviour context's half-width in seconds (1, or 0.45 on a take of short
    * actions), and what decided it: the change between the second before and the second after at the
    * calmest quarter of the frames (squared MMD; above 0.1: short actions). pipeline.h SegmentationResult.
    */

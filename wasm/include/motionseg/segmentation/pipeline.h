@@ -52,7 +52,7 @@ struct Additions {
   bool splices = true;       // a splice (splices.h) is a cut no segment, feature window or
                              // refinement reaches across
   bool timeScale = true;     // a take of short actions (change.h: its calmest frames still change
-                             // within a second) gets windows half as long, keeps its short
+                             // within a second) gets windows 0.45 times as long, keeps its short
                              // behaviours and has each cut placed at the largest change near it
   bool decode = true;        // a take of short actions is then decoded frame by frame against its
                              // own clusters (refine.h decodeByClusters); automatic k only
@@ -108,7 +108,7 @@ struct SegmentationResult {
                              // when the addition is left out
 
   // The take's time scale (Additions::timeScale): the behaviour context's half-width in seconds,
-  // 1 or 0.5 on a take of short actions; and what decided it, the change statistic (change.h,
+  // 1 or 0.45 on a take of short actions; and what decided it, the change statistic (change.h,
   // squared MMD in [0, 2]) between the second before and the second after at the calmest
   // quarter of the frames (0 when the addition is left out).
   double timeScale = 1;
