@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -545,7 +546,7 @@ TEST(CliBench, JoinsHdm05CutsCrossFadedOrAsTheyAre) {
   EXPECT_EQ(nlohmann::json::parse(seg.out)["splices"], nlohmann::json::array());
 }
 
-// The regression floors of the HDM05 joins, the long takes and the tempo group, with the
+// The regression floors of the HDM05 joins, the long takes, the tempo group and the library, with the
 // project's own manifest (issue 25): a little under today's means, so that a change that loses
 // quality there fails. Today (docs/benchmarks.md): smooth test half 0.770 / 0.702 / 0.661 (worst
 // 0.473), tuning half 0.826 / 0.768 / 0.757 (worst 0.592), many-clip 0.736 (tuning) and 0.728
@@ -575,6 +576,18 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
     EXPECT_GE(group["final"]["precision"].get<double>(), f.precision) << f.group;
     EXPECT_GE(group["final"]["recall"].get<double>(), f.recall) << f.group;
     EXPECT_GE(group["worst"]["accuracy"].get<double>(), f.worst) << f.group;
+  }
+  // The behaviour library's scenarios (issue 26; docs/library.md): subject 86's four trials
+  // together 0.963 and each named by the others 0.971; bd's cuts carried to bk's joins 0.650
+  // (tuning) and 0.625 (test), a left-out class unknown for 87 % and 90 % of its frames.
+  std::map<std::string, nlohmann::json> scenario;
+  for (const auto& s : results["library"]) scenario[s["name"].get<std::string>()] = s;
+  ASSERT_EQ(scenario.size(), 5u);
+  EXPECT_GE(scenario["cmu86_together"]["accuracy"].get<double>(), 0.95);
+  EXPECT_GE(scenario["cmu86_open_set"]["accuracy"].get<double>(), 0.95);
+  for (const char* carry : {"hdm05_bd_tuning_to_bk_tuning", "hdm05_bd_tuning_to_bk_test"}) {
+    EXPECT_GE(scenario[carry]["named_accuracy"].get<double>(), 0.6) << carry;
+    EXPECT_GE(scenario[carry]["left_out_unknown"].get<double>(), 0.8) << carry;
   }
   int smooth = 0, hard = 0;
   for (const auto& sequence : results["sequences"]) {

@@ -156,6 +156,30 @@ TEST(Library, AnotherPerformerFartherFromEveryBehaviourIsStillNamed) {
   EXPECT_GT(unsure[0].ratio, 0.9);
 }
 
+TEST(Library, ASegmentClearlyNearerOneBehaviourIsNamedHoweverTightTheLibrarysOwnRepetitions) {
+  // Three behaviours on rows of their own, each done twice alike: the library's own segments are
+  // far nearer their behaviour than any other performer's will be.
+  const auto behaviour = [](int which) {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(kLibraryRows);
+    for (int r = which * 10; r < which * 10 + 10; ++r) v(r) += 4;
+    return v;
+  };
+  const std::vector<std::string> names = {"a", "b", "c", "a", "b", "c"};
+  const Library library = buildLibrary(
+      {handMade({behaviour(0), behaviour(1), behaviour(2), behaviour(0), behaviour(1), behaviour(2)}, names)});
+  ASSERT_EQ(library.behaviours.size(), 3u);
+  // A third of the way from a to b: twice as near a as b, and nowhere near c.
+  const TakeSegments other = handMade({behaviour(0) + (behaviour(1) - behaviour(0)) / 3}, {});
+  const std::vector<NamedSegment> named = applyLibrary(library, other.context, other.segments);
+  ASSERT_EQ(named.size(), 1u);
+  EXPECT_LT(named[0].ratio, 0.8);
+  EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "a");
+  // Its behaviour left out, each of the library's segments is about as near the other two: a
+  // ratio near 1 is what a behaviour the library has not seen looks like.
+  EXPECT_GT(library.nearestRatio, 0.8);
+  EXPECT_LT(library.nearestRatio, 1);
+}
+
 TEST(Library, MixedLabelledAndUnlabelledTakesAreRefused) {
   std::vector<TakeSegments> takes = {take("a", {{test::walk, "walk"}}, true), take("b", {{test::punch, "p"}}, false)};
   EXPECT_THROW(buildLibrary(takes), InputError);

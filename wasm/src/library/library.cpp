@@ -21,6 +21,11 @@ namespace {
 // and subject 86's open set (docs/library.md): 0.6-0.75 hold the open set, 0.9 and 1 lose it.
 constexpr double kNamingRowsKept = 0.75;
 
+// The share of the library's own segments that may get a wrong name when their behaviour is left
+// out (learnNearestRatio): the rate of false names accepted for a behaviour the library has not
+// seen. Measured 0.05-0.3 on the tuning half's carry and subject 86's open set (docs/library.md).
+constexpr double kUnseenNamedShare = 0.1;
+
 // Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for
 // contexts that are means over a second.
 constexpr double kSampleRate = 30.0;
@@ -342,7 +347,22 @@ double learnNearestRatio(const Library& library) {
   }
   const bool bothSides = std::any_of(samples.begin(), samples.end(), [](const SeparationSample& x) { return x.own; }) &&
                          std::any_of(samples.begin(), samples.end(), [](const SeparationSample& x) { return !x.own; });
-  return bothSides ? bestSeparation(std::move(samples)) : 0.0;
+  if (!bothSides) return 0.0;
+  // The unseen side alone: the ratio under which kUnseenNamedShare of it (by frames) lies.
+  std::vector<SeparationSample> unseen;
+  double total = 0;
+  for (const SeparationSample& x : samples)
+    if (!x.own) unseen.push_back(x), total += x.weight;
+  std::sort(unseen.begin(), unseen.end(), [](const SeparationSample& a, const SeparationSample& b) {
+    return a.value < b.value || (a.value == b.value && a.weight < b.weight);
+  });
+  double below = 0, unseenRatio = unseen.back().value;
+  for (const SeparationSample& x : unseen)
+    if ((below += x.weight) >= kUnseenNamedShare * total) {
+      unseenRatio = x.value;
+      break;
+    }
+  return std::max(bestSeparation(std::move(samples)), unseenRatio);
 }
 
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
