@@ -213,6 +213,7 @@ nlohmann::json carry(Scenarios& s, const nlohmann::json& entry, const std::strin
     }
   }
   return {{"named_accuracy", named / double(targets.size())},
+          {"nearest_ratio", library.nearestRatio},
           {"left_out_unknown", leftOutFrames > 0 ? leftOutUnknown / leftOutFrames : 0.0},
           {"others_unknown", otherFrames > 0 ? otherUnknown / otherFrames : 0.0},
           {"cuts", cuts.size()},

@@ -579,15 +579,21 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
   }
   // The behaviour library's scenarios (issue 26; docs/library.md): subject 86's four trials
   // together 0.963 and each named by the others 0.971; bd's cuts carried to bk's joins 0.650
-  // (tuning) and 0.625 (test), a left-out class unknown for 87 % and 90 % of its frames.
+  // (tuning) and 0.625 (test), a left-out class unknown for 87 % and 90 % of its frames, the
+  // other classes' for 33 % and 37 %.
   std::map<std::string, nlohmann::json> scenario;
-  for (const auto& s : results["library"]) scenario[s["name"].get<std::string>()] = s;
+  for (const auto& s : results["library"]) {
+    ASSERT_FALSE(s.contains("error")) << s.dump();
+    scenario[s.at("name").get<std::string>()] = s;
+  }
   ASSERT_EQ(scenario.size(), 5u);
-  EXPECT_GE(scenario["cmu86_together"]["accuracy"].get<double>(), 0.95);
-  EXPECT_GE(scenario["cmu86_open_set"]["accuracy"].get<double>(), 0.95);
+  EXPECT_GE(scenario.at("cmu86_together").at("accuracy").get<double>(), 0.95);
+  EXPECT_GE(scenario.at("cmu86_open_set").at("accuracy").get<double>(), 0.95);
   for (const char* carry : {"hdm05_bd_tuning_to_bk_tuning", "hdm05_bd_tuning_to_bk_test"}) {
-    EXPECT_GE(scenario[carry]["named_accuracy"].get<double>(), 0.6) << carry;
-    EXPECT_GE(scenario[carry]["left_out_unknown"].get<double>(), 0.8) << carry;
+    const nlohmann::json& row = scenario.at(carry);
+    EXPECT_GE(row.at("named_accuracy").get<double>(), 0.6) << carry;
+    EXPECT_GE(row.at("left_out_unknown").get<double>(), 0.8) << carry;
+    EXPECT_LE(row.at("others_unknown").get<double>(), 0.45) << carry;
   }
   int smooth = 0, hard = 0;
   for (const auto& sequence : results["sequences"]) {

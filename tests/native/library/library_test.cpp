@@ -119,65 +119,80 @@ TakeSegments handMade(const std::vector<Eigen::VectorXd>& patterns, const std::v
   return out;
 }
 
+// Behaviour `which` of three, each high on ten rows of its own, as patterns for handMade.
+// shift: added to rows 30-39, which none of the three moves (another performer's few rows far
+// off). sharedWithFirst: that many of the first behaviour's rows the third one moves too, so that
+// the three are not equally far apart.
+Eigen::VectorXd rowsBehaviour(int which, double shift = 0, int sharedWithFirst = 0) {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(kLibraryRows);
+  for (int r = which * 10; r < which * 10 + 10; ++r) v(r) += 4;
+  if (which == 2)
+    for (int r = 0; r < sharedWithFirst; ++r) v(r) += 4;
+  for (int r = 30; r < 40; ++r) v(r) += shift;
+  return v;
+}
+
+// A library of the three behaviours, each done twice alike.
+Library threeBehaviours(int sharedWithFirst) {
+  std::vector<Eigen::VectorXd> patterns;
+  for (int repeat = 0; repeat < 2; ++repeat)
+    for (int which = 0; which < 3; ++which) patterns.push_back(rowsBehaviour(which, 0, sharedWithFirst));
+  return buildLibrary({handMade(patterns, {"a", "b", "c", "a", "b", "c"})});
+}
+
+double distanceToNearest(const Library& library, const TakeSegments& take, const NamedSegment& named) {
+  return momentsDistance(momentsOf(take.context, library.scale, named.start, named.end),
+                         library.behaviours[std::size_t(named.nearest)].moments);
+}
+
 TEST(Library, AnotherPerformerFartherFromEveryBehaviourIsStillNamed) {
-  // Three behaviours, each high on rows of its own, twice each.
-  // shift: added to rows 30-39, which none of the three moves.
-  const auto behaviour = [](int which, double shift) {
-    Eigen::VectorXd v = Eigen::VectorXd::Zero(kLibraryRows);
-    for (int r = which * 10; r < which * 10 + 10; ++r) v(r) += 4;
-    for (int r = 30; r < 40; ++r) v(r) += shift;
-    return v;
-  };
-  const std::vector<std::string> names = {"a", "b", "c", "a", "b", "c"};
-  const Library library = buildLibrary({handMade(
-      {behaviour(0, 0), behaviour(1, 0), behaviour(2, 0), behaviour(0, 0), behaviour(1, 0), behaviour(2, 0)}, names)});
+  // The third behaviour shares two rows with the first: a behaviour left out of this library is
+  // nearer one of the others than the next, and the ratio learnt is well under 1.
+  const int shared = 2;
+  const Library library = threeBehaviours(shared);
   ASSERT_EQ(library.behaviours.size(), 3u);
   EXPECT_GT(library.nearestRatio, 0);
-  EXPECT_LT(library.nearestRatio, 1);
+  EXPECT_LT(library.nearestRatio, 0.9);
   // The same behaviours as another performer does them: a few rows of theirs far off, so that
   // each is beyond the threshold of its own behaviour, yet far nearer it than any other.
-  const TakeSegments other = handMade({behaviour(1, 2), behaviour(0, 2), behaviour(2, 2)}, {});
+  const TakeSegments other =
+      handMade({rowsBehaviour(1, 2, shared), rowsBehaviour(0, 2, shared), rowsBehaviour(2, 2, shared)}, {});
   const std::vector<NamedSegment> named = applyLibrary(library, other.context, other.segments);
   ASSERT_EQ(named.size(), 3u);
   for (std::size_t s = 0; s < 3; ++s) {
-    EXPECT_GT(momentsDistance(momentsOf(other.context, library.scale, named[s].start, named[s].end),
-                              library.behaviours[std::size_t(named[s].nearest)].moments),
-              library.threshold);
+    EXPECT_GT(distanceToNearest(library, other, named[s]), library.threshold);
     EXPECT_LT(named[s].ratio, library.nearestRatio);
   }
   EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "b");
   EXPECT_EQ(behaviourLabel(library, named[1].behaviour), "a");
   EXPECT_EQ(behaviourLabel(library, named[2].behaviour), "c");
   // Halfway between two behaviours is neither: no nearer one than the other.
-  const TakeSegments between = handMade({(behaviour(0, 0) + behaviour(1, 0)) / 2}, {});
+  const TakeSegments between = handMade({(rowsBehaviour(0, 0, shared) + rowsBehaviour(1, 0, shared)) / 2}, {});
   const std::vector<NamedSegment> unsure = applyLibrary(library, between.context, between.segments);
   ASSERT_EQ(unsure.size(), 1u);
   EXPECT_EQ(unsure[0].behaviour, -1);
-  EXPECT_GT(unsure[0].ratio, 0.9);
+  EXPECT_GT(unsure[0].ratio, 0.95);
 }
 
 TEST(Library, ASegmentClearlyNearerOneBehaviourIsNamedHoweverTightTheLibrarysOwnRepetitions) {
-  // Three behaviours on rows of their own, each done twice alike: the library's own segments are
-  // far nearer their behaviour than any other performer's will be.
-  const auto behaviour = [](int which) {
-    Eigen::VectorXd v = Eigen::VectorXd::Zero(kLibraryRows);
-    for (int r = which * 10; r < which * 10 + 10; ++r) v(r) += 4;
-    return v;
-  };
-  const std::vector<std::string> names = {"a", "b", "c", "a", "b", "c"};
-  const Library library = buildLibrary(
-      {handMade({behaviour(0), behaviour(1), behaviour(2), behaviour(0), behaviour(1), behaviour(2)}, names)});
+  // Three behaviours equally far apart, each done twice alike: the library's own segments are far
+  // nearer their behaviour (against the next, about 0.3) than another performer's will be.
+  const Library library = threeBehaviours(0);
   ASSERT_EQ(library.behaviours.size(), 3u);
-  // A third of the way from a to b: twice as near a as b, and nowhere near c.
-  const TakeSegments other = handMade({behaviour(0) + (behaviour(1) - behaviour(0)) / 3}, {});
+  // Its behaviour left out, each of the library's segments is as near the other two: a ratio near
+  // 1 is what a behaviour the library has not seen looks like, and the ratio learnt is that.
+  EXPECT_GT(library.nearestRatio, 0.9);
+  // Another performer's a, two fifths of the way to b: beyond the threshold of every behaviour,
+  // and its ratio (about 0.7) above what the library's own repetitions alone would allow (about
+  // 0.56), yet clearly nearer a than b.
+  const Eigen::VectorXd a = rowsBehaviour(0, 2), b = rowsBehaviour(1, 2);
+  const TakeSegments other = handMade({a + 0.4 * (b - a)}, {});
   const std::vector<NamedSegment> named = applyLibrary(library, other.context, other.segments);
   ASSERT_EQ(named.size(), 1u);
+  EXPECT_GT(distanceToNearest(library, other, named[0]), library.threshold);
+  EXPECT_GT(named[0].ratio, 0.65);
   EXPECT_LT(named[0].ratio, 0.8);
   EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "a");
-  // Its behaviour left out, each of the library's segments is about as near the other two: a
-  // ratio near 1 is what a behaviour the library has not seen looks like.
-  EXPECT_GT(library.nearestRatio, 0.8);
-  EXPECT_LT(library.nearestRatio, 1);
 }
 
 TEST(Library, MixedLabelledAndUnlabelledTakesAreRefused) {

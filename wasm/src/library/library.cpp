@@ -21,9 +21,10 @@ namespace {
 // and subject 86's open set (docs/library.md): 0.6-0.75 hold the open set, 0.9 and 1 lose it.
 constexpr double kNamingRowsKept = 0.75;
 
-// The share of the library's own segments that may get a wrong name when their behaviour is left
-// out (learnNearestRatio): the rate of false names accepted for a behaviour the library has not
-// seen. Measured 0.05-0.3 on the tuning half's carry and subject 86's open set (docs/library.md).
+// The nearest ratio is at least the one under which at most this share (by frames) of the
+// library's own segments lie when their behaviour is left out (learnNearestRatio): the share of a
+// behaviour it has not seen that it names anyway. Swept 0.05-0.3 on the tuning half's carry and
+// subject 86's open set; 0.1 is the largest that keeps the open set (docs/library.md).
 constexpr double kUnseenNamedShare = 0.1;
 
 // Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for
@@ -348,7 +349,8 @@ double learnNearestRatio(const Library& library) {
   const bool bothSides = std::any_of(samples.begin(), samples.end(), [](const SeparationSample& x) { return x.own; }) &&
                          std::any_of(samples.begin(), samples.end(), [](const SeparationSample& x) { return !x.own; });
   if (!bothSides) return 0.0;
-  // The unseen side alone: the ratio under which kUnseenNamedShare of it (by frames) lies.
+  // The unseen side alone: its first ratio (in order) at which kUnseenNamedShare of its frames is
+  // reached; naming needs a ratio strictly under it. Under ten samples of like weight: the smallest.
   std::vector<SeparationSample> unseen;
   double total = 0;
   for (const SeparationSample& x : samples)

@@ -130,11 +130,13 @@ double namingDistance(const Moments& segment, const Moments& behaviour);
 // Library::nearestRatio from the library's own segments (linking.h bestSeparation, weighted by
 // frames): a segment's namingDistance to its behaviour without it over its distance to the
 // nearest other behaviour (a behaviour the library knows), against its distance to the nearest
-// other over the next other's (its behaviour left out: one the library does not know). At
-// least the ratio under which a tenth of that unseen side lies: another performer's right names
-// are farther than the library's own repetitions, while the unseen side, two other behaviours
-// compared, does not depend on who performs. 0 when either side has no sample (fewer than three
-// behaviours, or none of two segments).
+// other over the next other's (its behaviour left out: one the library does not know). At least
+// the ratio that names at most a tenth of that unseen side (by frames; under ten samples of like
+// weight, its smallest): the first side, a segment against its own repetitions, is tighter in
+// the library than another performer's right names are (HDM05: bd's cuts against bk's takes),
+// the second, two other behaviours compared, less so. Never below the best separation. 0 when
+// either side has no sample (fewer than three behaviours, or none of two segments). A library
+// file keeps the ratio it was saved with until it is built, merged or joined again.
 double learnNearestRatio(const Library& library);
 
 // Each segment of a take given the nearest behaviour, or none.
