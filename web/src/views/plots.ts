@@ -170,11 +170,16 @@ export class TeachingPlots {
     this.drawSpace();
   }
 
+  /** The elements of the plots drawn with uPlot (the similarity and the space are canvases of their own). */
+  private uplotEls(): HTMLElement[] {
+    return [this.els.decision, this.els.weights, this.els.energy, this.els.cut, this.els.rest];
+  }
+
   private destroy(): void {
     for (const p of [this.decision, this.weights, this.energy, this.cut, this.rest]) p?.destroy();
     this.decision = this.weights = this.energy = this.cut = this.rest = null;
     this.shownCut = -1;
-    for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut, this.els.rest]) el.replaceChildren();
+    for (const el of this.uplotEls()) el.replaceChildren();
     this.simImage = null;
   }
 
@@ -189,8 +194,7 @@ export class TeachingPlots {
     this.destroy();
     const model = this.model;
     if (!model) {
-      for (const el of [this.els.decision, this.els.weights, this.els.energy, this.els.cut, this.els.rest])
-        this.empty(el, 'Run a segmentation to see this plot.');
+      for (const el of this.uplotEls()) this.empty(el, 'Run a segmentation to see this plot.');
       this.drawSimilarity();
       this.buildSpaceImage(null);
       this.drawSpace();
@@ -549,17 +553,7 @@ export class TeachingPlots {
       hooks: {
         draw: [
           (u) => {
-            const ctx = u.ctx;
-            const y = u.valToPos(threshold, 'y', true);
-            ctx.save();
-            ctx.strokeStyle = '#009e73';
-            ctx.lineWidth = devicePixelRatio;
-            ctx.setLineDash([5, 4]);
-            ctx.beginPath();
-            ctx.moveTo(u.bbox.left, y);
-            ctx.lineTo(u.bbox.left + u.bbox.width, y);
-            ctx.stroke();
-            ctx.restore();
+            horizontalLine(u, threshold, '#009e73', 1, true);
             for (const cut of this.model?.truthCuts ?? []) verticalLine(u, cut, TRUTH, 1, true);
             for (const s of (this.model?.segments ?? []).slice(1)) verticalLine(u, s.start, '#ffffff', 1, false);
             for (const cut of joined) verticalLine(u, cut, '#ff8c69', 1.5, true);
@@ -935,6 +929,21 @@ function verticalLine(u: uPlot, x: number, colour: string, width: number, dashed
   ctx.stroke();
   ctx.restore();
   return px;
+}
+
+/** A line across the plotting area at y value `y` (width in CSS px). */
+function horizontalLine(u: uPlot, y: number, colour: string, width: number, dashed: boolean): void {
+  const ctx = u.ctx;
+  const py = u.valToPos(y, 'y', true);
+  ctx.save();
+  ctx.strokeStyle = colour;
+  ctx.lineWidth = width * devicePixelRatio;
+  ctx.setLineDash(dashed ? [5, 4] : []);
+  ctx.beginPath();
+  ctx.moveTo(u.bbox.left, py);
+  ctx.lineTo(u.bbox.left + u.bbox.width, py);
+  ctx.stroke();
+  ctx.restore();
 }
 
 /** Draws a ring around a data point (the hovered frame). */
