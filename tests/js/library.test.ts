@@ -104,13 +104,13 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       expect(() => m.librarySummary(JSON.stringify({ ...library, version: 1 }), 'old.json')).toThrow(
         'old.json:0: a library of version 1, written by an older motionseg',
       );
-      library.version = 3;
+      library.version = 4;
       expect(() => m.librarySummary(JSON.stringify(library), 'new.json')).toThrow(
-        'new.json:0: a library of version 3, written by a newer motionseg; this one reads version 2',
+        'new.json:0: a library of version 4, written by a newer motionseg; this one reads version 3',
       );
       // Segments that do not tile the take are refused, not named.
       expect(() =>
-        m.applyLibrary({ text: JSON.stringify({ ...library, version: 2 }), name: 'l' }, one.motion, [{ start: 0, end: 10, cluster: 0 }]),
+        m.applyLibrary({ text: JSON.stringify({ ...library, version: 3 }), name: 'l' }, one.motion, [{ start: 0, end: 10, cluster: 0 }]),
       ).toThrow(/segments/);
     } finally {
       dispose([one]);

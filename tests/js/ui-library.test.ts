@@ -8,6 +8,8 @@ import type { LibrarySummary } from '../../web/src/core/types';
 const summary: LibrarySummary = {
   threshold: 1.2,
   nearest_ratio: 0.6,
+  loose_ratio: 0.8,
+  loose_distance: 2.5,
   takes: [
     { name: 'a.bvh', frames: 30, fps: 10 },
     { name: 'b.bvh', frames: 20, fps: 10 },

@@ -320,8 +320,8 @@ class LibraryBuilderHandle {
   std::vector<TakeSegments> takes_;
 };
 
-// One take named by a library (`segment --library`): {threshold, nearest_ratio, behaviours, segments}; with a
-// truth, also names: its scores (`eval --library`).
+// One take named by a library (`segment --library`): {threshold, nearest_ratio, loose_ratio, loose_distance,
+// behaviours, segments}; with a truth, also names: its scores (`eval --library`).
 val applyLibrary(const std::string& libraryText, const std::string& libraryName, const MotionHandle& motion,
                  const std::string& segmentsJson, const std::string& truthCsv, const std::string& truthName) {
   return guarded([&] {

@@ -214,6 +214,8 @@ nlohmann::json carry(Scenarios& s, const nlohmann::json& entry, const std::strin
   }
   return {{"named_accuracy", named / double(targets.size())},
           {"nearest_ratio", library.nearestRatio},
+          {"loose_ratio", library.looseRatio},
+          {"loose_distance", library.looseDistance},
           {"left_out_unknown", leftOutFrames > 0 ? leftOutUnknown / leftOutFrames : 0.0},
           {"others_unknown", otherFrames > 0 ? otherUnknown / otherFrames : 0.0},
           {"cuts", cuts.size()},

@@ -195,6 +195,45 @@ TEST(Library, ASegmentClearlyNearerOneBehaviourIsNamedHoweverTightTheLibrarysOwn
   EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "a");
 }
 
+TEST(Library, ALooseRatioNamesOnlyWithinTheLibrarysOwnDistances) {
+  // Three equally spaced behaviours: a segment of the library's behaviour left out is about as
+  // near the other two, and the loose ratio is the ratio of the fortieth percentile of those.
+  Library library = threeBehaviours(2);
+  ASSERT_EQ(library.behaviours.size(), 3u);
+  EXPECT_GE(library.looseRatio, library.nearestRatio);
+  EXPECT_GE(library.looseDistance, library.threshold);
+  EXPECT_TRUE(std::isfinite(library.looseDistance));
+  // Two segments two fifths of the way from a to b, one with a few rows far off: both nearer a
+  // than b, the second farther from a. The rule set by hand so that both ratios fall between the
+  // nearest and the loose ratio and the loose distance between the two distances.
+  const Eigen::VectorXd a = rowsBehaviour(0, 0, 2), b = rowsBehaviour(1, 0, 2);
+  const TakeSegments take = handMade({a + 0.4 * (b - a), a + 0.4 * (b - a) + (rowsBehaviour(0, 3, 2) - a)}, {});
+  const std::vector<NamedSegment> unnamed = [&] {
+    Library strict = library;
+    strict.nearestRatio = 0.01, strict.threshold = 0.01, strict.looseRatio = strict.looseDistance = 0;
+    return applyLibrary(strict, take.context, take.segments);
+  }();
+  ASSERT_EQ(unnamed.size(), 2u);
+  const double nearDistance = distanceToNearest(library, take, unnamed[0]),
+               farDistance = distanceToNearest(library, take, unnamed[1]);
+  ASSERT_LT(nearDistance, farDistance);
+  EXPECT_EQ(unnamed[0].behaviour, -1);
+  EXPECT_EQ(unnamed[1].behaviour, -1);
+  library.nearestRatio = 0.01, library.threshold = 0.01;
+  library.looseRatio = std::max(unnamed[0].ratio, unnamed[1].ratio) + 0.01;
+  library.looseDistance = (nearDistance + farDistance) / 2;
+  const std::vector<NamedSegment> named = applyLibrary(library, take.context, take.segments);
+  ASSERT_EQ(named.size(), 2u);
+  EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "a");
+  EXPECT_EQ(named[1].behaviour, -1);
+  // And by the ratio alone it would be named (and joined to the first): the distance refuses it.
+  library.looseDistance = farDistance + 1;
+  const std::vector<NamedSegment> both = applyLibrary(library, take.context, take.segments);
+  ASSERT_EQ(both.size(), 1u);
+  EXPECT_EQ(behaviourLabel(library, both[0].behaviour), "a");
+  EXPECT_EQ(both[0].end, take.segments[1].end);
+}
+
 TEST(Library, MixedLabelledAndUnlabelledTakesAreRefused) {
   std::vector<TakeSegments> takes = {take("a", {{test::walk, "walk"}}, true), take("b", {{test::punch, "p"}}, false)};
   EXPECT_THROW(buildLibrary(takes), InputError);
@@ -239,10 +278,23 @@ TEST(LibraryFile, RoundTripsAndRefusesWhatItCannotRead) {
     return std::string("accepted");
   };
   nlohmann::json newer = libraryToJson(library);
-  newer["version"] = 3;
+  newer["version"] = 4;
   EXPECT_EQ(message(newer.dump()),
-            "lib.json:0: a library of version 3, written by a newer motionseg; this one reads version 2: update "
+            "lib.json:0: a library of version 4, written by a newer motionseg; this one reads version 3: update "
             "motionseg or build the library again");
+  // Version 2 had no loose ratio and distance: read, its naming learnt again from its segments.
+  nlohmann::json older = libraryToJson(library);
+  older["version"] = 2;
+  older.erase("loose_ratio");
+  older.erase("loose_distance");
+  older["nearest_ratio"] = 0.5;
+  const Library relearnt = libraryFromText(older.dump(), "lib.json");
+  EXPECT_EQ(relearnt.nearestRatio, library.nearestRatio);
+  EXPECT_EQ(relearnt.looseRatio, library.looseRatio);
+  EXPECT_EQ(relearnt.looseDistance, library.looseDistance);
+  nlohmann::json missing = libraryToJson(library);
+  missing.erase("loose_distance");
+  EXPECT_NE(message(missing.dump()).find("loose_distance"), std::string::npos);
   newer["version"] = 1;
   EXPECT_EQ(message(newer.dump()),
             "lib.json:0: a library of version 1, written by an older motionseg that described frames without the "

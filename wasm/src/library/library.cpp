@@ -22,10 +22,15 @@ namespace {
 constexpr double kNamingRowsKept = 0.75;
 
 // The nearest ratio is at least the one under which at most this share (by frames) of the
-// library's own segments lie when their behaviour is left out (learnNearestRatio): the share of a
+// library's own segments lie when their behaviour is left out (learnNaming): the share of a
 // behaviour it has not seen that it names anyway. Swept 0.05-0.3 on the tuning half's carry and
 // subject 86's open set; 0.1 is the largest that keeps the open set (docs/library.md).
 constexpr double kUnseenNamedShare = 0.1;
+// The loose ratio and distance (learnNaming): the share of a behaviour it has not seen that the
+// library would name by either alone. Together they name less of it: a far segment is not named
+// by a loose ratio. Swept 0.3-0.6 on the tuning half's carry and subject 86's open set; past 0.5
+// the open set's unknown frames get names (docs/library.md).
+constexpr double kLooseNamedShare = 0.4;
 
 // Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for
 // contexts that are means over a second.
@@ -196,7 +201,7 @@ Library buildLibrary(const std::vector<TakeSegments>& takes) {
     for (std::size_t s = 0; s < group.size(); ++s) library.segments[s].behaviour = group[s];
   }
   poolBehaviours(library, names);
-  library.nearestRatio = learnNearestRatio(library);
+  learnNaming(library);
   return library;
 }
 
@@ -272,7 +277,7 @@ Library mergeLibraries(const Library& a, const Library& b) {
   for (std::size_t s = 0; s < group.size(); ++s)
     if (group[s] < named) linkedNames[std::size_t(linked[s])] = names[std::size_t(group[s])];
   poolBehaviours(out, linkedNames);
-  out.nearestRatio = learnNearestRatio(out);
+  learnNaming(out);
   return out;
 }
 
@@ -303,7 +308,7 @@ void joinBehaviours(Library& library, int keep, int other) {
     if (s.behaviour == other) s.behaviour = keep;
     if (s.behaviour > other) --s.behaviour;
   }
-  library.nearestRatio = learnNearestRatio(library);
+  learnNaming(library);
 }
 
 double namingDistance(const Moments& segment, const Moments& behaviour) {
@@ -332,8 +337,28 @@ Nearest nearestOf(const Moments& m, const std::vector<Behaviour>& behaviours, in
 }
 }  // namespace
 
-double learnNearestRatio(const Library& library) {
-  std::vector<SeparationSample> samples;
+namespace {
+
+// The first value (in order) at which `share` of the samples' weight is reached; ties go lighter
+// first. samples: not empty.
+double weightedQuantile(std::vector<SeparationSample> samples, double share) {
+  std::sort(samples.begin(), samples.end(), [](const SeparationSample& a, const SeparationSample& b) {
+    return a.value < b.value || (a.value == b.value && a.weight < b.weight);
+  });
+  double total = 0, below = 0;
+  for (const SeparationSample& x : samples) total += x.weight;
+  for (const SeparationSample& x : samples)
+    if ((below += x.weight) >= share * total) return x.value;
+  return samples.back().value;
+}
+
+}  // namespace
+
+void learnNaming(Library& library) {
+  library.nearestRatio = library.looseRatio = library.looseDistance = 0;
+  // The library's own segments, each against its own behaviour (without it) and, its behaviour
+  // left out, as one the library has not seen: the nearest other's ratio and distance.
+  std::vector<SeparationSample> ratios, unseenRatios, unseenDistances;
   for (std::size_t s = 0; s < library.segments.size(); ++s) {
     const LibrarySegment& segment = library.segments[s];
     Moments rest;
@@ -341,30 +366,21 @@ double learnNearestRatio(const Library& library) {
       if (t != s && library.segments[t].behaviour == segment.behaviour) rest.add(library.segments[t].moments);
     const Nearest others = nearestOf(segment.moments, library.behaviours, segment.behaviour);
     const double own = namingDistance(segment.moments, rest);
+    const double weight = segment.moments.count;
     if (std::isfinite(own) && std::isfinite(others.distance) && others.distance > 0)
-      samples.push_back({own / others.distance, segment.moments.count, true});
-    if (std::isfinite(others.next) && others.next > 0)
-      samples.push_back({others.distance / others.next, segment.moments.count, false});
-  }
-  const bool bothSides = std::any_of(samples.begin(), samples.end(), [](const SeparationSample& x) { return x.own; }) &&
-                         std::any_of(samples.begin(), samples.end(), [](const SeparationSample& x) { return !x.own; });
-  if (!bothSides) return 0.0;
-  // The unseen side alone: its first ratio (in order) at which kUnseenNamedShare of its frames is
-  // reached; naming needs a ratio strictly under it. Under ten samples of like weight: the smallest.
-  std::vector<SeparationSample> unseen;
-  double total = 0;
-  for (const SeparationSample& x : samples)
-    if (!x.own) unseen.push_back(x), total += x.weight;
-  std::sort(unseen.begin(), unseen.end(), [](const SeparationSample& a, const SeparationSample& b) {
-    return a.value < b.value || (a.value == b.value && a.weight < b.weight);
-  });
-  double below = 0, unseenRatio = unseen.back().value;
-  for (const SeparationSample& x : unseen)
-    if ((below += x.weight) >= kUnseenNamedShare * total) {
-      unseenRatio = x.value;
-      break;
+      ratios.push_back({own / others.distance, weight, true});
+    if (std::isfinite(others.next) && others.next > 0) {
+      ratios.push_back({others.distance / others.next, weight, false});
+      unseenRatios.push_back({others.distance / others.next, weight, false});
+      unseenDistances.push_back(
+          {momentsDistance(segment.moments, library.behaviours[std::size_t(others.behaviour)].moments), weight, false});
     }
-  return std::max(bestSeparation(std::move(samples)), unseenRatio);
+  }
+  if (unseenRatios.empty() || unseenRatios.size() == ratios.size()) return;  // a side without samples
+  library.nearestRatio = std::max(bestSeparation(std::move(ratios)), weightedQuantile(unseenRatios, kUnseenNamedShare));
+  library.looseRatio = std::max(library.nearestRatio, weightedQuantile(unseenRatios, kLooseNamedShare));
+  const double distance = weightedQuantile(std::move(unseenDistances), kLooseNamedShare);
+  library.looseDistance = std::isfinite(library.threshold) ? std::max(library.threshold, distance) : distance;
 }
 
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
@@ -374,10 +390,12 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
     const Moments m = momentsOf(take, library.scale, s.start, s.end);
     const Nearest n = nearestOf(m, library.behaviours);
     NamedSegment named{s.start, s.end, -1, n.behaviour, n.distance, n.ratio()};
-    // Within the distance that links behaviours, or clearly nearer than the next behaviour.
-    const bool near = n.behaviour >= 0 &&
-                      (named.ratio < library.nearestRatio ||
-                       momentsDistance(m, library.behaviours[std::size_t(n.behaviour)].moments) <= library.threshold);
+    // Within the distance that links behaviours, or clearly nearer than the next behaviour, or
+    // nearer it and no farther than the library's segments are from behaviours not their own.
+    const double distance = n.behaviour >= 0 ? momentsDistance(m, library.behaviours[std::size_t(n.behaviour)].moments)
+                                             : std::numeric_limits<double>::infinity();
+    const bool near = n.behaviour >= 0 && (named.ratio < library.nearestRatio || distance <= library.threshold ||
+                                           (named.ratio < library.looseRatio && distance <= library.looseDistance));
     named.behaviour = near ? n.behaviour : -1;
     if (!out.empty() && named.behaviour >= 0 && out.back().behaviour == named.behaviour) {
       // Joined: the distance of the two together.

@@ -95,6 +95,8 @@ nlohmann::json libraryToJson(const Library& library) {
           {"scale", library.scale},
           {"threshold", std::isfinite(library.threshold) ? nlohmann::json(library.threshold) : nlohmann::json()},
           {"nearest_ratio", library.nearestRatio},
+          {"loose_ratio", library.looseRatio},
+          {"loose_distance", library.looseDistance},
           {"takes", takes},
           {"behaviours", behaviours},
           {"segments", segments}};
@@ -119,7 +121,9 @@ Library libraryFromText(std::string_view text, const std::string& fileName) {
                          ", written by a newer motionseg; this one reads version " + std::to_string(Library::kVersion) +
                          ": update motionseg or build the library again");
   if (version.get<long long>() < 1) read.fail("version", "expected 1 or more");
-  if (version.get<long long>() < Library::kVersion)
+  // Version 2 lacks the loose ratio and distance: learnt again from its segments when read.
+  const bool learnAgain = version.get<long long>() == 2;
+  if (version.get<long long>() < 2)
     throw InputError(fileName, 0,
                      "a library of version " + std::to_string(version.get<long long>()) +
                          ", written by an older motionseg that described frames without the body-frame positions "
@@ -142,6 +146,10 @@ Library libraryFromText(std::string_view text, const std::string& fileName) {
   library.threshold =
       threshold.is_null() ? std::numeric_limits<double>::infinity() : read.number(threshold, "threshold", 0, 1e12);
   library.nearestRatio = read.number(read.field(json, "nearest_ratio", "library"), "nearest_ratio", 0, 1e12);
+  if (!learnAgain) {
+    library.looseRatio = read.number(read.field(json, "loose_ratio", "library"), "loose_ratio", 0, 1e12);
+    library.looseDistance = read.number(read.field(json, "loose_distance", "library"), "loose_distance", 0, 1e12);
+  }
   const nlohmann::json& takes = read.array(read.field(json, "takes", "library"), "takes");
   for (std::size_t t = 0; t < takes.size(); ++t) {
     const std::string path = "takes[" + std::to_string(t) + "]";
@@ -178,6 +186,7 @@ Library libraryFromText(std::string_view text, const std::string& fileName) {
     library.behaviours[std::size_t(segment.behaviour)].moments.add(segment.moments);
     library.segments.push_back(std::move(segment));
   }
+  if (learnAgain) learnNaming(library);
   return library;
 }
 

@@ -42,6 +42,8 @@ nlohmann::json librarySummaryJson(const Library& library) {
   for (const LibraryTake& t : library.takes) takes.push_back({{"name", t.name}, {"frames", t.frames}, {"fps", t.fps}});
   return {{"threshold", finiteOrNull(library.threshold)},
           {"nearest_ratio", library.nearestRatio},
+          {"loose_ratio", library.looseRatio},
+          {"loose_distance", library.looseDistance},
           {"takes", takes},
           {"behaviours", behaviours}};
 }
@@ -59,6 +61,8 @@ nlohmann::json namedSegmentsJson(const Library& library, const std::vector<Named
                         {"ratio", n.ratio}});
   return {{"threshold", finiteOrNull(library.threshold)},
           {"nearest_ratio", library.nearestRatio},
+          {"loose_ratio", library.looseRatio},
+          {"loose_distance", library.looseDistance},
           {"behaviours", behaviours},
           {"segments", segments}};
 }

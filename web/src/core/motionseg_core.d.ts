@@ -122,7 +122,7 @@ export interface RawModule {
    */
   LibraryBuilder: new () => RawLibraryBuilder;
   /**
-   * One take named by a library (`segment --library`): JSON {threshold, nearest_ratio, behaviours:[{id, name,
+   * One take named by a library (`segment --library`): JSON {threshold, nearest_ratio, loose_ratio, loose_distance, behaviours:[{id, name,
    * label, colour}], segments:[{start, end, behaviour (null: unknown), label, nearest,
    * distance, ratio}], names?: scores against truthCsv when it is not empty (`eval --library`)}.
    */
@@ -134,7 +134,7 @@ export interface RawModule {
     truthCsv: RawText,
     truthName: string,
   ): string;
-  /** `motionseg library show`: JSON {threshold, nearest_ratio, takes, behaviours:[{id, name, label, colour, segments, takes, seconds}]}. */
+  /** `motionseg library show`: JSON {threshold, nearest_ratio, loose_ratio, loose_distance, takes, behaviours:[{id, name, label, colour, segments, takes, seconds}]}. */
   librarySummary(libraryText: RawText, libraryName: string): string;
   /** `motionseg library merge`: the merged library's text. */
   mergeLibraries(aText: RawText, aName: string, bText: RawText, bName: string): string;

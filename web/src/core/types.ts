@@ -286,6 +286,9 @@ export interface LibrarySummary {
   threshold: number | null;
   /** A segment also named when its nearest behaviour is nearer than this times the next (0: by the threshold alone). */
   nearest_ratio: number;
+  /** Also named when nearer than loose_ratio times the next and within loose_distance of it (0: not used). */
+  loose_ratio: number;
+  loose_distance: number;
   takes: { name: string; frames: number; fps: number }[];
   behaviours: (LibraryBehaviour & { segments: number; takes: number; seconds: number })[];
 }
@@ -315,6 +318,8 @@ export interface NameScores {
 export interface NamedTake {
   threshold: number | null;
   nearest_ratio: number;
+  loose_ratio: number;
+  loose_distance: number;
   behaviours: LibraryBehaviour[];
   segments: NamedSegment[];
   names?: NameScores;

@@ -39,7 +39,10 @@ export class LibraryPanel {
     $('library-summary').textContent = library
       ? `${library.summary.behaviours.length} behaviours over ${library.summary.takes.length} takes` +
         (library.summary.threshold === null ? '' : ` · unknown beyond ${library.summary.threshold.toFixed(2)}`) +
-        (library.summary.nearest_ratio > 0 ? `, unless nearer than ${library.summary.nearest_ratio.toFixed(2)} × the next behaviour` : '')
+        (library.summary.nearest_ratio > 0 ? `, unless nearer than ${library.summary.nearest_ratio.toFixed(2)} × the next behaviour` : '') +
+        (library.summary.loose_ratio > 0
+          ? ` (or ${library.summary.loose_ratio.toFixed(2)} × within ${library.summary.loose_distance.toFixed(2)})`
+          : '')
       : 'No library yet: segment the open takes together, or learn one from their labels.';
     $('library-rows').replaceChildren(...(library?.summary.behaviours ?? []).map((b) => this.row(library!, b.id)));
     this.renderSegments(library, motions);

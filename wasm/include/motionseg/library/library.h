@@ -62,7 +62,7 @@ struct Behaviour {
 };
 
 struct Library {
-  static constexpr int kVersion = 2;
+  static constexpr int kVersion = 3;
   std::vector<double> scale;  // per context row: the divisor of that row
   // Two behaviours nearer than this (momentsDistance) are one: the takes' clusters are linked by
   // it when built unlabelled. Learnt when built: the distance that best tells a segment's
@@ -71,10 +71,15 @@ struct Library {
   double threshold = 0;
   // A segment is named by its nearest behaviour when within the threshold of it, or when that
   // behaviour is nearer than nearestRatio times the next one (namingDistance): another performer
-  // is farther from every behaviour at once, and a ratio holds where a distance does not. Else
-  // it is unknown. Learnt when built, merged or joined (learnNearestRatio); 0: by the threshold
-  // alone.
+  // is farther from every behaviour at once, and a ratio holds where a distance does not. Learnt
+  // when built, merged or joined (learnNaming); 0: by the threshold alone.
   double nearestRatio = 0;
+  // Also named when nearer its nearest behaviour than looseRatio times the next one while no
+  // farther from it (momentsDistance) than looseDistance: a ratio that alone would name a
+  // behaviour the library has not seen too often, held to the distances at which the library's
+  // own segments lie from behaviours not their own. Learnt with nearestRatio; 0: not used. Else
+  // the segment is unknown.
+  double looseRatio = 0, looseDistance = 0;
   std::vector<LibraryTake> takes;
   std::vector<LibrarySegment> segments;
   std::vector<Behaviour> behaviours;
@@ -127,17 +132,18 @@ Moments momentsOf(const TakeContext& take, const std::vector<double>& scale, int
 // rows (how high a knee goes, how wide an arm swings), and those alone must not decide.
 double namingDistance(const Moments& segment, const Moments& behaviour);
 
-// Library::nearestRatio from the library's own segments (linking.h bestSeparation, weighted by
-// frames): a segment's namingDistance to its behaviour without it over its distance to the
-// nearest other behaviour (a behaviour the library knows), against its distance to the nearest
-// other over the next other's (its behaviour left out: one the library does not know). At least
-// the ratio that names at most a tenth of that unseen side (by frames; under ten samples of like
-// weight, its smallest): the first side, a segment against its own repetitions, is tighter in
-// the library than another performer's right names are (HDM05: bd's cuts against bk's takes),
-// the second, two other behaviours compared, less so. Never below the best separation. 0 when
-// either side has no sample (fewer than three behaviours, or none of two segments). A library
-// file keeps the ratio it was saved with until it is built, merged or joined again.
-double learnNearestRatio(const Library& library);
+// Library::nearestRatio, looseRatio and looseDistance from the library's own segments, weighted
+// by frames. The nearest ratio (linking.h bestSeparation): a segment's namingDistance to its
+// behaviour without it over its distance to the nearest other behaviour (a behaviour the library
+// knows), against its distance to the nearest other over the next other's (its behaviour left
+// out: one the library does not know); at least the ratio that names a tenth of that unseen side
+// (the first side, a segment against its own repetitions, is tighter in the library than another
+// performer's right names are: HDM05, bd's cuts against bk's takes). The loose ratio and distance:
+// the ratio and the distance to the nearest other (momentsDistance) that each name four tenths
+// of the unseen side, never under the nearest ratio and the threshold. All 0 when either side
+// has no sample (fewer than three behaviours, or none of two segments). A library file keeps
+// what it was saved with until it is built, merged or joined again.
+void learnNaming(Library& library);
 
 // Each segment of a take given the nearest behaviour, or none.
 struct NamedSegment {

@@ -1,10 +1,13 @@
 // The behaviour library's file (docs/library.md): JSON, versioned.
 //
-// {format: "motionseg behaviour library", version: 1, context_seconds, rows: [context row
-//  names], scale: [per row], threshold (null: none), takes: [{name, frames, fps}],
+// {format: "motionseg behaviour library", version: 3, context_seconds, rows: [context row
+//  names], scale: [per row], threshold (null: none), nearest_ratio, loose_ratio,
+//  loose_distance, takes: [{name, frames, fps}],
 //  behaviours: [{name, colour}], segments: [{take, start, end, behaviour, count, mean:[],
 //  variance:[]}]}. Frames are ORIGINAL frames, 0-based, end exclusive. A behaviour's model is
-// the pooled moments of its segments, computed when read, so it cannot disagree with them.
+// the pooled moments of its segments, computed when read, so it cannot disagree with them. A
+// file of version 2 (no loose_ratio, loose_distance) is read with its naming learnt again from
+// its segments (library.h learnNaming); version 1 is refused.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
