@@ -17,7 +17,10 @@
 // measured. A few
 // longer joins of 24-30 clips, drawn the same way (groups hdm05_many_tuning, hdm05_many_test),
 // ask what a short one does not: many behaviours, each met several times, in one take, as in a
-// whole capture session.
+// whole capture session. And 120 more short joins of the tuning half alone (group
+// hdm05_wide_tuning), drawn the same way from seeds of their own: twenty joins a half are too
+// few to choose constants on (a join's accuracy varies by 0.12; the pipeline tuned on
+// hdm05_tuning's 20 scored 0.826 there and 0.761 on these 120), so constants are chosen on these.
 // --check: exit 1 if the manifest's joins are not the ones these seeds draw.
 import { readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
@@ -28,6 +31,7 @@ const kJoinsPerActorAndHalf = 10;
 const kClips = [6, 10];
 const kManyJoinsPerActorAndHalf = 2;
 const kManyClips = [24, 30];
+const kWideJoinsPerActor = 60;
 const kFolders = ['hdm05_cuts_jointlearning', 'hdm05_cuts_extra'];
 const kActors = ['bd', 'bk'];
 const kHalves = ['tuning', 'test'];
@@ -114,9 +118,11 @@ function drawJoin(pool, seed, [fewest, most]) {
 function drawAll() {
   const halves = splitHalves(readCuts());
   const entries = [];
-  // kind: the short joins ('') or the long ones ('many_'), each its own run of seeds.
-  const draw = (kind, joins, clips, firstSeed) =>
-    kHalves.forEach((half, h) => {
+  // kind: the short joins (''), the long ones ('many_') or the tuning half's wider draw
+  // ('wide_'), each its own run of seeds.
+  const draw = (kind, joins, clips, firstSeed, which = kHalves) =>
+    which.forEach((half) => {
+      const h = kHalves.indexOf(half);
       kActors.forEach((actor, a) => {
         const pool = halves[h].filter((cut) => cut.actor === actor);
         for (let j = 0; j < joins; ++j) {
@@ -136,6 +142,7 @@ function drawAll() {
     });
   draw('', kJoinsPerActorAndHalf, kClips, 0);
   draw('many_', kManyJoinsPerActorAndHalf, kManyClips, 10000);
+  draw('wide_', kWideJoinsPerActor, kClips, 20000, ['tuning']);
   const spliced = entries
     .filter((entry) => entry.group === 'hdm05_test')
     .map((entry) => ({
@@ -147,7 +154,7 @@ function drawAll() {
   return [...entries, ...spliced];
 }
 
-const kJoinGroup = /^hdm05_((many_)?(tuning|test)|spliced)$/;
+const kJoinGroup = /^hdm05_((many_)?(tuning|test)|wide_tuning|spliced)$/;
 const manifest = JSON.parse(readFileSync(manifestPath, 'utf8'));
 // --halves: which cuts are in which half, {tuning: [{path, actor, label}], test: [...]}.
 if (args.includes('--halves')) {
@@ -197,6 +204,7 @@ manifest.join_split = {
   clips: kClips,
   many_joins_per_actor_and_half: kManyJoinsPerActorAndHalf,
   many_clips: kManyClips,
+  wide_joins_per_actor: kWideJoinsPerActor,
 };
 // One entry a line keeps the manifest readable and its diffs small.
 const lines = manifest.sequences.map((entry) => '    ' + JSON.stringify(entry));

@@ -549,7 +549,8 @@ TEST(CliBench, JoinsHdm05CutsCrossFadedOrAsTheyAre) {
 // The regression floors of the HDM05 joins, the long takes, the tempo group and the library, with the
 // project's own manifest (issue 25): a little under today's means, so that a change that loses
 // quality there fails. Today (docs/benchmarks.md): smooth test half 0.770 / 0.702 / 0.661 (worst
-// 0.473), tuning half 0.826 / 0.768 / 0.757 (worst 0.592), many-clip 0.736 (tuning) and 0.728
+// 0.473), tuning half 0.826 / 0.768 / 0.757 (worst 0.592), its wider draw of 120 joins 0.761 /
+// 0.735 / 0.655 (worst 0.420), many-clip 0.736 (tuning) and 0.728
 // (test), hard seams 0.881 / 0.814 / 0.993, long 0.873, tempo 0.907. And the seams are what they claim: no
 // cross-fade holds a splice (a splice of a cut's own can be elsewhere: two of bk's hold a real
 // jump), and every hard seam is one.
@@ -567,9 +568,9 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
   };
   for (const Floor& f :
        {Floor{"hdm05_test", 20, 0.75, 0.68, 0.64, 0.45}, Floor{"hdm05_tuning", 20, 0.81, 0.75, 0.74, 0.57},
-        Floor{"hdm05_many_tuning", 4, 0.72, 0.76, 0.73, 0.61}, Floor{"hdm05_many_test", 4, 0.70, 0.76, 0.78, 0.58},
-        Floor{"hdm05_spliced", 20, 0.86, 0.79, 0.97, 0.62}, Floor{"long", 4, 0.86, 0.70, 0.78, 0.81},
-        Floor{"tempo", 14, 0.89, 0.68, 0.75, 0.65}}) {
+        Floor{"hdm05_wide_tuning", 120, 0.75, 0.72, 0.64, 0.40}, Floor{"hdm05_many_tuning", 4, 0.72, 0.76, 0.73, 0.61},
+        Floor{"hdm05_many_test", 4, 0.70, 0.76, 0.78, 0.58}, Floor{"hdm05_spliced", 20, 0.86, 0.79, 0.97, 0.62},
+        Floor{"long", 4, 0.86, 0.70, 0.78, 0.81}, Floor{"tempo", 14, 0.89, 0.68, 0.75, 0.65}}) {
     const nlohmann::json& group = results["groups"][f.group];
     EXPECT_EQ(group["sequences"], f.sequences) << f.group;
     EXPECT_GE(group["final"]["accuracy"].get<double>(), f.accuracy) << f.group;
