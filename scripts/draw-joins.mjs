@@ -31,7 +31,7 @@ const kJoinsPerActorAndHalf = 10;
 const kClips = [6, 10];
 const kManyJoinsPerActorAndHalf = 2;
 const kManyClips = [24, 30];
-const kWideJoinsPerActor = 60;
+const kWideJoinsPerActor = 60; // under 100: an actor's seeds are 100 apart
 const kFolders = ['hdm05_cuts_jointlearning', 'hdm05_cuts_extra'];
 const kActors = ['bd', 'bk'];
 const kHalves = ['tuning', 'test'];
@@ -120,7 +120,8 @@ function drawAll() {
   const entries = [];
   // kind: the short joins (''), the long ones ('many_') or the tuning half's wider draw
   // ('wide_'), each its own run of seeds.
-  const draw = (kind, joins, clips, firstSeed, which = kHalves) =>
+  const draw = (kind, joins, clips, firstSeed, which = kHalves) => {
+    if (joins >= 100) throw new Error(`draw-joins: ${joins} joins an actor would reuse the next actor's seeds`);
     which.forEach((half) => {
       const h = kHalves.indexOf(half);
       kActors.forEach((actor, a) => {
@@ -140,6 +141,7 @@ function drawAll() {
         }
       });
     });
+  };
   draw('', kJoinsPerActorAndHalf, kClips, 0);
   draw('many_', kManyJoinsPerActorAndHalf, kManyClips, 10000);
   draw('wide_', kWideJoinsPerActor, kClips, 20000, ['tuning']);

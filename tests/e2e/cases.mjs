@@ -2142,7 +2142,7 @@ cases.push({
       await page.waitForFunction(() => document.getElementById('tier-library').textContent.includes('stroll'));
       const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('library-save').click()]);
       const saved = JSON.parse(readFileSync(await download.path(), 'utf8'));
-      assert(saved.format === 'motionseg behaviour library' && saved.version === 2, 'a library file');
+      assert(saved.format === 'motionseg behaviour library' && saved.version === 3, 'a library file');
       assert(
         saved.behaviours.some((b) => b.name === 'stroll'),
         'with the new name',

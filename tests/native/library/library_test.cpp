@@ -196,42 +196,47 @@ TEST(Library, ASegmentClearlyNearerOneBehaviourIsNamedHoweverTightTheLibrarysOwn
 }
 
 TEST(Library, ALooseRatioNamesOnlyWithinTheLibrarysOwnDistances) {
-  // Three equally spaced behaviours: a segment of the library's behaviour left out is about as
-  // near the other two, and the loose ratio is the ratio of the fortieth percentile of those.
+  // Three behaviours, the third sharing two rows with the first: left out in turn, each is nearer
+  // one of the other two than the next by a ratio of its own, and the loose pair is learnt from
+  // those ratios and distances.
   Library library = threeBehaviours(2);
   ASSERT_EQ(library.behaviours.size(), 3u);
-  EXPECT_GE(library.looseRatio, library.nearestRatio);
-  EXPECT_GE(library.looseDistance, library.threshold);
+  EXPECT_GT(library.looseRatio, library.nearestRatio);
+  EXPECT_GT(library.looseDistance, library.threshold);
   EXPECT_TRUE(std::isfinite(library.looseDistance));
-  // Two segments two fifths of the way from a to b, one with a few rows far off: both nearer a
-  // than b, the second farther from a. The rule set by hand so that both ratios fall between the
-  // nearest and the loose ratio and the loose distance between the two distances.
+  // Three segments, each a take of its own (so that none is joined to another): two fifths of the
+  // way from a to b; the same with a few rows far off (as near a by ratio, farther by distance);
+  // halfway from a to b (near a, but no nearer it than b).
   const Eigen::VectorXd a = rowsBehaviour(0, 0, 2), b = rowsBehaviour(1, 0, 2);
-  const TakeSegments take = handMade({a + 0.4 * (b - a), a + 0.4 * (b - a) + (rowsBehaviour(0, 3, 2) - a)}, {});
-  const std::vector<NamedSegment> unnamed = [&] {
-    Library strict = library;
-    strict.nearestRatio = 0.01, strict.threshold = 0.01, strict.looseRatio = strict.looseDistance = 0;
-    return applyLibrary(strict, take.context, take.segments);
-  }();
-  ASSERT_EQ(unnamed.size(), 2u);
-  const double nearDistance = distanceToNearest(library, take, unnamed[0]),
-               farDistance = distanceToNearest(library, take, unnamed[1]);
-  ASSERT_LT(nearDistance, farDistance);
-  EXPECT_EQ(unnamed[0].behaviour, -1);
-  EXPECT_EQ(unnamed[1].behaviour, -1);
+  const Eigen::VectorXd nearA = a + 0.4 * (b - a);
+  const std::vector<TakeSegments> takes = {handMade({nearA}, {}), handMade({nearA + rowsBehaviour(0, 3, 2) - a}, {}),
+                                           handMade({a + 0.5 * (b - a)}, {})};
+  // Named by the loose pair alone (the nearest ratio and the threshold set out of reach).
   library.nearestRatio = 0.01, library.threshold = 0.01;
-  library.looseRatio = std::max(unnamed[0].ratio, unnamed[1].ratio) + 0.01;
-  library.looseDistance = (nearDistance + farDistance) / 2;
-  const std::vector<NamedSegment> named = applyLibrary(library, take.context, take.segments);
-  ASSERT_EQ(named.size(), 2u);
-  EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "a");
-  EXPECT_EQ(named[1].behaviour, -1);
-  // And by the ratio alone it would be named (and joined to the first): the distance refuses it.
-  library.looseDistance = farDistance + 1;
-  const std::vector<NamedSegment> both = applyLibrary(library, take.context, take.segments);
-  ASSERT_EQ(both.size(), 1u);
-  EXPECT_EQ(behaviourLabel(library, both[0].behaviour), "a");
-  EXPECT_EQ(both[0].end, take.segments[1].end);
+  const auto applied = [&](const TakeSegments& take) {
+    const std::vector<NamedSegment> named = applyLibrary(library, take.context, take.segments);
+    EXPECT_EQ(named.size(), 1u);
+    return named.front();
+  };
+  library.looseRatio = library.looseDistance = 0;
+  std::vector<NamedSegment> before;
+  std::vector<double> distance;
+  for (const TakeSegments& take : takes) {
+    before.push_back(applied(take));
+    EXPECT_EQ(before.back().behaviour, -1);
+    distance.push_back(distanceToNearest(library, take, before.back()));
+  }
+  ASSERT_LT(distance[0], distance[1]);
+  ASSERT_LT(distance[2], distance[1]);
+  ASSERT_LT(std::max(before[0].ratio, before[1].ratio), before[2].ratio);
+  library.looseRatio = (std::max(before[0].ratio, before[1].ratio) + before[2].ratio) / 2;
+  library.looseDistance = (std::max(distance[0], distance[2]) + distance[1]) / 2;
+  EXPECT_EQ(behaviourLabel(library, applied(takes[0]).behaviour), "a");  // under both
+  EXPECT_EQ(applied(takes[1]).behaviour, -1);                            // too far
+  EXPECT_EQ(applied(takes[2]).behaviour, -1);                            // no nearer a than b
+  // The far one would be named by the ratio alone: the distance is what refuses it.
+  library.looseDistance = distance[1] + 1;
+  EXPECT_EQ(behaviourLabel(library, applied(takes[1]).behaviour), "a");
 }
 
 TEST(Library, MixedLabelledAndUnlabelledTakesAreRefused) {
@@ -282,16 +287,19 @@ TEST(LibraryFile, RoundTripsAndRefusesWhatItCannotRead) {
   EXPECT_EQ(message(newer.dump()),
             "lib.json:0: a library of version 4, written by a newer motionseg; this one reads version 3: update "
             "motionseg or build the library again");
-  // Version 2 had no loose ratio and distance: read, its naming learnt again from its segments.
-  nlohmann::json older = libraryToJson(library);
+  // Version 2 had no loose ratio and distance: read, its naming learnt again from its segments
+  // (three behaviours, so that there is a ratio to learn).
+  const Library three = threeBehaviours(2);
+  ASSERT_GT(three.looseRatio, 0);
+  nlohmann::json older = libraryToJson(three);
   older["version"] = 2;
   older.erase("loose_ratio");
   older.erase("loose_distance");
   older["nearest_ratio"] = 0.5;
   const Library relearnt = libraryFromText(older.dump(), "lib.json");
-  EXPECT_EQ(relearnt.nearestRatio, library.nearestRatio);
-  EXPECT_EQ(relearnt.looseRatio, library.looseRatio);
-  EXPECT_EQ(relearnt.looseDistance, library.looseDistance);
+  EXPECT_EQ(relearnt.nearestRatio, three.nearestRatio);
+  EXPECT_EQ(relearnt.looseRatio, three.looseRatio);
+  EXPECT_EQ(relearnt.looseDistance, three.looseDistance);
   nlohmann::json missing = libraryToJson(library);
   missing.erase("loose_distance");
   EXPECT_NE(message(missing.dump()).find("loose_distance"), std::string::npos);

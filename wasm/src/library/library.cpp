@@ -29,7 +29,8 @@ constexpr double kUnseenNamedShare = 0.1;
 // The loose ratio and distance (learnNaming): the share of a behaviour it has not seen that the
 // library would name by either alone. Together they name less of it: a far segment is not named
 // by a loose ratio. Swept 0.3-0.6 on the tuning half's carry and subject 86's open set: 0.4 and
-// 0.5 name alike, and at 0.6 the open set's unknown frames get names (docs/library.md).
+// 0.5 name as many frames right, and at 0.6 the open set's unknown frames get names
+// (docs/library.md).
 constexpr double kLooseNamedShare = 0.4;
 
 // Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for

@@ -9,6 +9,14 @@ namespace {
 
 nlohmann::json finiteOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
+// What names a segment (library.h Library): the threshold, the nearest ratio and the loose pair.
+nlohmann::json namingRuleJson(const Library& library) {
+  return {{"threshold", finiteOrNull(library.threshold)},
+          {"nearest_ratio", library.nearestRatio},
+          {"loose_ratio", library.looseRatio},
+          {"loose_distance", library.looseDistance}};
+}
+
 nlohmann::json behaviourJson(const Library& library, int b) {
   const Behaviour& behaviour = library.behaviours[std::size_t(b)];
   return {{"id", b},
@@ -40,12 +48,10 @@ nlohmann::json librarySummaryJson(const Library& library) {
   }
   nlohmann::json takes = nlohmann::json::array();
   for (const LibraryTake& t : library.takes) takes.push_back({{"name", t.name}, {"frames", t.frames}, {"fps", t.fps}});
-  return {{"threshold", finiteOrNull(library.threshold)},
-          {"nearest_ratio", library.nearestRatio},
-          {"loose_ratio", library.looseRatio},
-          {"loose_distance", library.looseDistance},
-          {"takes", takes},
-          {"behaviours", behaviours}};
+  nlohmann::json out = namingRuleJson(library);
+  out["takes"] = takes;
+  out["behaviours"] = behaviours;
+  return out;
 }
 
 nlohmann::json namedSegmentsJson(const Library& library, const std::vector<NamedSegment>& named) {
@@ -59,12 +65,10 @@ nlohmann::json namedSegmentsJson(const Library& library, const std::vector<Named
                         {"nearest", n.nearest >= 0 ? nlohmann::json(n.nearest) : nlohmann::json()},
                         {"distance", finiteOrNull(n.distance)},
                         {"ratio", n.ratio}});
-  return {{"threshold", finiteOrNull(library.threshold)},
-          {"nearest_ratio", library.nearestRatio},
-          {"loose_ratio", library.looseRatio},
-          {"loose_distance", library.looseDistance},
-          {"behaviours", behaviours},
-          {"segments", segments}};
+  nlohmann::json out = namingRuleJson(library);
+  out["behaviours"] = behaviours;
+  out["segments"] = segments;
+  return out;
 }
 
 std::vector<TruthSegment> namedStretches(const Library& library, const std::vector<NamedSegment>& named) {

@@ -280,8 +280,8 @@ export interface LibraryBehaviour {
   colour: string;
 }
 
-/** `motionseg library show`. */
-export interface LibrarySummary {
+/** What names a segment (library.h Library). */
+export interface NamingRule {
   /** null: no threshold (every segment is near enough). */
   threshold: number | null;
   /** A segment also named when its nearest behaviour is nearer than this times the next (0: by the threshold alone). */
@@ -289,6 +289,10 @@ export interface LibrarySummary {
   /** Also named when nearer than loose_ratio times the next and within loose_distance of it (0: not used). */
   loose_ratio: number;
   loose_distance: number;
+}
+
+/** `motionseg library show`. */
+export interface LibrarySummary extends NamingRule {
   takes: { name: string; frames: number; fps: number }[];
   behaviours: (LibraryBehaviour & { segments: number; takes: number; seconds: number })[];
 }
@@ -315,11 +319,7 @@ export interface NameScores {
 }
 
 /** One take named by a library (`segment --library`; with a truth, `eval --library`'s names). */
-export interface NamedTake {
-  threshold: number | null;
-  nearest_ratio: number;
-  loose_ratio: number;
-  loose_distance: number;
+export interface NamedTake extends NamingRule {
   behaviours: LibraryBehaviour[];
   segments: NamedSegment[];
   names?: NameScores;

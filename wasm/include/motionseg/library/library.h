@@ -142,7 +142,8 @@ double namingDistance(const Moments& segment, const Moments& behaviour);
 // the ratio and the distance to the nearest other (momentsDistance) that each name four tenths
 // of the unseen side, never under the nearest ratio and the threshold. All 0 when either side
 // has no sample (fewer than three behaviours, or none of two segments). A library file keeps
-// what it was saved with until it is built, merged or joined again.
+// what it was saved with until it is built, merged or joined again (one of version 2, without
+// the loose pair, is learnt again when read: library_file.h).
 void learnNaming(Library& library);
 
 // Each segment of a take given the nearest behaviour, or none.
