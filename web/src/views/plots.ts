@@ -915,35 +915,31 @@ function lineLegend(entries: { colour: string; text: string; dashed?: boolean }[
   return list;
 }
 
-/** A line across the plotting area at x value `x` (width in CSS px); returns its canvas x. */
-function verticalLine(u: uPlot, x: number, colour: string, width: number, dashed: boolean): number {
+/** A straight line from (x0, y0) to (x1, y1) in canvas px (width in CSS px). */
+function strokeLine(u: uPlot, x0: number, y0: number, x1: number, y1: number, colour: string, width: number, dashed: boolean): void {
   const ctx = u.ctx;
-  const px = u.valToPos(x, 'x', true);
   ctx.save();
   ctx.strokeStyle = colour;
   ctx.lineWidth = width * devicePixelRatio;
   ctx.setLineDash(dashed ? [5, 4] : []);
   ctx.beginPath();
-  ctx.moveTo(px, u.bbox.top);
-  ctx.lineTo(px, u.bbox.top + u.bbox.height);
+  ctx.moveTo(x0, y0);
+  ctx.lineTo(x1, y1);
   ctx.stroke();
   ctx.restore();
+}
+
+/** A line across the plotting area at x value `x` (width in CSS px); returns its canvas x. */
+function verticalLine(u: uPlot, x: number, colour: string, width: number, dashed: boolean): number {
+  const px = u.valToPos(x, 'x', true);
+  strokeLine(u, px, u.bbox.top, px, u.bbox.top + u.bbox.height, colour, width, dashed);
   return px;
 }
 
 /** A line across the plotting area at y value `y` (width in CSS px). */
 function horizontalLine(u: uPlot, y: number, colour: string, width: number, dashed: boolean): void {
-  const ctx = u.ctx;
   const py = u.valToPos(y, 'y', true);
-  ctx.save();
-  ctx.strokeStyle = colour;
-  ctx.lineWidth = width * devicePixelRatio;
-  ctx.setLineDash(dashed ? [5, 4] : []);
-  ctx.beginPath();
-  ctx.moveTo(u.bbox.left, py);
-  ctx.lineTo(u.bbox.left + u.bbox.width, py);
-  ctx.stroke();
-  ctx.restore();
+  strokeLine(u, u.bbox.left, py, u.bbox.left + u.bbox.width, py, colour, width, dashed);
 }
 
 /** Draws a ring around a data point (the hovered frame). */
