@@ -167,7 +167,8 @@ if (args.includes('--halves')) {
 const drawn = drawAll();
 // The behaviour library's benchmark of names carried to another actor (bench/README.md): a library
 // from actor bd's cuts of the tuning half, applied to actor bk's joins of one half: the tuning
-// half's to choose constants on, the test half's to report.
+// half's to choose constants on (and the 60 wide joins of bk, a larger draw of that half), the test
+// half's to report.
 function carryEntry(half) {
   const [tuning] = splitHalves(readCuts());
   return {
@@ -181,7 +182,7 @@ function carryEntry(half) {
     apply: drawn.filter((entry) => entry.group === `hdm05_${half}` && entry.name.includes('_bk_')).map((entry) => entry.name),
   };
 }
-const carries = kHalves.map(carryEntry);
+const carries = ['tuning', 'wide_tuning', 'test'].map(carryEntry);
 const isCarry = (entry) => carries.some((carry) => carry.name === entry.name);
 const kept = manifest.sequences.filter((entry) => !kJoinGroup.test(entry.group ?? ''));
 if (args.includes('--check')) {

@@ -195,6 +195,30 @@ TEST(Library, ASegmentClearlyNearerOneBehaviourIsNamedHoweverTightTheLibrarysOwn
   EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "a");
 }
 
+TEST(Library, ANamedSegmentHoldingTwoBehavioursIsCutWhereTheyChange) {
+  const Library library = threeBehaviours(0);
+  ASSERT_EQ(library.behaviours.size(), 3u);
+  // 200 frames of a, then 100 of b, given as one segment (as the take's own clusters might):
+  // nearer a than b as a whole, so named, and cut where b begins.
+  const TakeSegments other = handMade({rowsBehaviour(0), rowsBehaviour(0), rowsBehaviour(1)}, {});
+  const std::vector<NamedSegment> named = applyLibrary(library, other.context, {{0, 300, 0}});
+  ASSERT_EQ(named.size(), 2u);
+  EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "a");
+  EXPECT_EQ(behaviourLabel(library, named[1].behaviour), "b");
+  EXPECT_NEAR(named[0].end, 200, 3);
+  EXPECT_EQ(named[1].start, named[0].end);
+  EXPECT_EQ(named[1].end, 300);
+  // One behaviour's segments stay whole, and an unknown one is not cut: what is unknown is
+  // decided on the take's own segment.
+  const std::vector<NamedSegment> whole = applyLibrary(library, other.context, {{0, 200, 0}, {200, 300, 1}});
+  ASSERT_EQ(whole.size(), 2u);
+  EXPECT_EQ(whole[0].end, 200);
+  const TakeSegments between = handMade({(rowsBehaviour(0) + rowsBehaviour(1)) / 2, rowsBehaviour(0)}, {});
+  const std::vector<NamedSegment> unsure = applyLibrary(library, between.context, {{0, 100, 0}});
+  ASSERT_EQ(unsure.size(), 1u);
+  EXPECT_EQ(unsure[0].behaviour, -1);
+}
+
 TEST(Library, ALooseRatioNamesOnlyWithinTheLibrarysOwnDistances) {
   // Three behaviours, the third sharing two rows with the first: left out in turn, each is nearer
   // one of the other two than the next by a ratio of its own, and the loose pair is learnt from

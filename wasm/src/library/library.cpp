@@ -33,6 +33,12 @@ constexpr double kUnseenNamedShare = 0.1;
 // (docs/library.md).
 constexpr double kLooseNamedShare = 0.4;
 
+// A named segment is decoded against the library before it is named part by part
+// (applyLibrary): a switch of behaviour costs what a frame's misfit to its nearest behaviour
+// typically comes to over this long, the shortest of HDM05's actions. Swept 0.1-1 s on the
+// carries' tuning joins (docs/library.md): 0.5 best on both, 0.1 and 1 within 0.015.
+constexpr double kDecodeSwitchSeconds = 0.5;
+
 // Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for
 // contexts that are means over a second.
 constexpr double kSampleRate = 30.0;
@@ -384,26 +390,72 @@ void learnNaming(Library& library) {
   library.looseDistance = std::isfinite(library.threshold) ? std::max(library.threshold, distance) : distance;
 }
 
+namespace {
+
+// Frames [start, end) of a take given the nearest behaviour, or none (applyLibrary's rule).
+NamedSegment nameStretch(const Library& library, const TakeContext& take, int start, int end) {
+  const Moments m = momentsOf(take, library.scale, start, end);
+  const Nearest n = nearestOf(m, library.behaviours);
+  NamedSegment named{start, end, -1, n.behaviour, n.distance, n.ratio()};
+  // Within the distance that links behaviours, or clearly nearer than the next behaviour, or
+  // nearer it and no farther than the library's segments are from behaviours not their own.
+  const double distance = n.behaviour >= 0 ? momentsDistance(m, library.behaviours[std::size_t(n.behaviour)].moments)
+                                           : std::numeric_limits<double>::infinity();
+  const bool near = n.behaviour >= 0 && (named.ratio < library.nearestRatio || distance <= library.threshold ||
+                                         (named.ratio < library.looseRatio && distance <= library.looseDistance));
+  named.behaviour = near ? n.behaviour : -1;
+  return named;
+}
+
+// Where the library's behaviours change inside frames [start, end) of a take: its sampled frames
+// decoded against the behaviours (leastMisfitPath), each frame's misfit to a behaviour its
+// momentsDistance squared (the frame's context alone, over every row: naming's three quarters of
+// the rows cut as well, at five times the cost), a switch costing kDecodeSwitchSeconds of the
+// median misfit of a frame to its nearest behaviour. Original frames, ascending.
+std::vector<int> behaviourChanges(const Library& library, const TakeContext& take, int start, int end) {
+  const auto first = std::lower_bound(take.frames.begin(), take.frames.end(), start) - take.frames.begin();
+  const auto last = std::lower_bound(take.frames.begin(), take.frames.end(), end) - take.frames.begin();
+  const int n = int(last - first), k = int(library.behaviours.size());
+  if (n < 2 || k < 2 || take.fps <= 0) return {};
+  const Eigen::ArrayXd divisor =
+      Eigen::Map<const Eigen::VectorXd>(library.scale.data(), Eigen::Index(library.scale.size())).array();
+  std::vector<double> misfit(std::size_t(n) * std::size_t(k)), nearest(static_cast<std::size_t>(n));
+  Moments frame;
+  frame.count = 1;
+  frame.variance = Eigen::VectorXd::Zero(take.context.rows());
+  for (int i = 0; i < n; ++i) {
+    frame.mean = (take.context.col(first + i).array() / divisor).matrix();
+    double best = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < k; ++b) {
+      const double d = momentsDistance(frame, library.behaviours[std::size_t(b)].moments);
+      const double fit = std::isfinite(d) ? d * d : std::numeric_limits<double>::max() / 4;
+      misfit[std::size_t(i) * std::size_t(k) + std::size_t(b)] = fit;
+      best = std::min(best, fit);
+    }
+    nearest[std::size_t(i)] = best;
+  }
+  std::nth_element(nearest.begin(), nearest.begin() + n / 2, nearest.end());
+  const double samplesPerSecond = double(take.frames.size()) / (take.frameCount / take.fps);
+  const std::vector<double> cutCost(static_cast<std::size_t>(n),
+                                    kDecodeSwitchSeconds * samplesPerSecond * nearest[std::size_t(n / 2)]);
+  const std::vector<int> state = leastMisfitPath(misfit, k, cutCost);
+  std::vector<int> changes;
+  for (int i = 1; i < n; ++i)
+    if (state[std::size_t(i)] != state[std::size_t(i - 1)]) changes.push_back(take.frames[std::size_t(first + i)]);
+  return changes;
+}
+
+}  // namespace
+
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
                                        const std::vector<Segment>& segments) {
   std::vector<NamedSegment> out;
-  for (const Segment& s : segments) {
-    const Moments m = momentsOf(take, library.scale, s.start, s.end);
-    const Nearest n = nearestOf(m, library.behaviours);
-    NamedSegment named{s.start, s.end, -1, n.behaviour, n.distance, n.ratio()};
-    // Within the distance that links behaviours, or clearly nearer than the next behaviour, or
-    // nearer it and no farther than the library's segments are from behaviours not their own.
-    const double distance = n.behaviour >= 0 ? momentsDistance(m, library.behaviours[std::size_t(n.behaviour)].moments)
-                                             : std::numeric_limits<double>::infinity();
-    const bool near = n.behaviour >= 0 && (named.ratio < library.nearestRatio || distance <= library.threshold ||
-                                           (named.ratio < library.looseRatio && distance <= library.looseDistance));
-    named.behaviour = near ? n.behaviour : -1;
+  const auto add = [&](NamedSegment named) {
     if (!out.empty() && named.behaviour >= 0 && out.back().behaviour == named.behaviour) {
       // Joined: the distance of the two together.
       NamedSegment& last = out.back();
-      Moments both = momentsOf(take, library.scale, last.start, last.end);
-      both.add(m);
       last.end = named.end;
+      const Moments both = momentsOf(take, library.scale, last.start, last.end);
       const Nearest joined = nearestOf(both, library.behaviours);
       if (joined.behaviour == named.behaviour) {
         last.distance = joined.distance;
@@ -411,9 +463,28 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
       } else {
         last.distance = namingDistance(both, library.behaviours[std::size_t(named.behaviour)].moments);
       }
-      continue;
+      return;
     }
     out.push_back(named);
+  };
+  for (const Segment& s : segments) {
+    const NamedSegment named = nameStretch(library, take, s.start, s.end);
+    if (named.behaviour < 0) {
+      add(named);
+      continue;
+    }
+    // A named segment may hold two behaviours the take's own clusters did not tell apart: it is
+    // cut where the library's behaviours change and each part named alone; a part the library
+    // does not know alone keeps the segment's name (what is unknown is decided on the segment).
+    int from = s.start;
+    std::vector<int> ends = behaviourChanges(library, take, s.start, s.end);
+    ends.push_back(s.end);
+    for (int to : ends) {
+      NamedSegment part = nameStretch(library, take, from, to);
+      if (part.behaviour < 0) part = {from, to, named.behaviour, named.nearest, named.distance, named.ratio};
+      add(part);
+      from = to;
+    }
   }
   return out;
 }

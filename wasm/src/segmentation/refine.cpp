@@ -222,30 +222,11 @@ void decodeByClusters(const Eigen::MatrixXd& space, const std::vector<double>& w
         costScale[std::size_t(i)] =
             change[std::size_t(i)] > 0 ? median / change[std::size_t(i)] : std::numeric_limits<double>::max() / 4;
   }
-  std::vector<double> total(misfit.begin(), misfit.begin() + k), step(static_cast<std::size_t>(k));
-  std::vector<int> from(std::size_t(n) * std::size_t(k), 0);
-  for (int i = 1; i < n; ++i) {
-    int best = 0;
-    for (int c = 1; c < k; ++c)
-      if (total[std::size_t(c)] < total[std::size_t(best)]) best = c;
-    const double cost =
+  std::vector<double> cutCost(static_cast<std::size_t>(n));
+  for (int i = 1; i < n; ++i)
+    cutCost[std::size_t(i)] =
         std::binary_search(fixedCuts.begin(), fixedCuts.end(), i) ? 0.0 : switchCost * costScale[std::size_t(i)];
-    for (int c = 0; c < k; ++c) {
-      const bool switched = total[std::size_t(best)] + cost < total[std::size_t(c)];
-      from[std::size_t(i) * std::size_t(k) + std::size_t(c)] = switched ? best : c;
-      step[std::size_t(c)] = (switched ? total[std::size_t(best)] + cost : total[std::size_t(c)]) +
-                             misfit[std::size_t(i) * std::size_t(k) + std::size_t(c)];
-    }
-    total.swap(step);
-  }
-  int c = 0;
-  for (int x = 1; x < k; ++x)
-    if (total[std::size_t(x)] < total[std::size_t(c)]) c = x;
-  std::vector<int> state(static_cast<std::size_t>(n));
-  for (int i = n - 1; i >= 0; --i) {
-    state[std::size_t(i)] = c;
-    c = from[std::size_t(i) * std::size_t(k) + std::size_t(c)];
-  }
+  const std::vector<int> state = leastMisfitPath(misfit, k, cutCost);
   std::vector<Segment> decoded;
   for (int i = 0; i < n; ++i) {
     if (!decoded.empty() && decoded.back().cluster == state[std::size_t(i)] &&

@@ -26,6 +26,33 @@ void renumberByAppearance(std::vector<Segment>& segments) {
   }
 }
 
+std::vector<int> leastMisfitPath(const std::vector<double>& misfit, int k, const std::vector<double>& cutCost) {
+  const std::size_t n = cutCost.size(), states = std::size_t(k);
+  if (n == 0 || k < 1) return {};
+  std::vector<double> total(misfit.begin(), misfit.begin() + k), step(states);
+  std::vector<int> from(n * states, 0);
+  for (std::size_t i = 1; i < n; ++i) {
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < states; ++c)
+      if (total[c] < total[best]) best = c;
+    for (std::size_t c = 0; c < states; ++c) {
+      const bool switched = total[best] + cutCost[i] < total[c];
+      from[i * states + c] = switched ? int(best) : int(c);
+      step[c] = (switched ? total[best] + cutCost[i] : total[c]) + misfit[i * states + c];
+    }
+    total.swap(step);
+  }
+  int c = 0;
+  for (std::size_t x = 1; x < states; ++x)
+    if (total[x] < total[std::size_t(c)]) c = int(x);
+  std::vector<int> state(n);
+  for (std::size_t i = n; i-- > 0;) {
+    state[i] = c;
+    c = from[i * states + std::size_t(c)];
+  }
+  return state;
+}
+
 double segmentWeight(const Segment& segment, const std::vector<double>& weights) {
   if (weights.empty()) return double(segment.end - segment.start);
   double w = 0;

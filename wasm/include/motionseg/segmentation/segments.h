@@ -28,6 +28,12 @@ double segmentWeight(const Segment& segment, const std::vector<double>& weights)
 Eigen::MatrixXd clusterMeans(const Eigen::MatrixXd& points, const std::vector<double>& weights,
                              const std::vector<Segment>& segments);
 
+// The state of each of n frames on the path of least total misfit through k states, plus
+// cutCost[i] for every change of state just before frame i (Viterbi). misfit[i * k + c]: frame
+// i under state c; cutCost: n values (cutCost[0] unused). Ties keep the state, then take the
+// lowest state.
+std::vector<int> leastMisfitPath(const std::vector<double>& misfit, int k, const std::vector<double>& cutCost);
+
 // Whether segments tile [0, frames) in order, each non-empty with a cluster id >= 0; if not and
 // why is given, it receives what is wrong ("segment 2 [10, 8) does not continue ...").
 bool tilesFrames(const std::vector<Segment>& segments, int frames, std::string* why = nullptr);
