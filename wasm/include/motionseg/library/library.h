@@ -154,8 +154,11 @@ struct NamedSegment {
   double distance = 0;  // to the nearest behaviour (namingDistance)
   double ratio = 1;     // that distance over the next nearest behaviour's (1 with one behaviour)
 };
-// segments: a partition of the take (segmentMotion's); neighbours given the same behaviour are
-// joined (unknown ones are not: each stays the take's own behaviour).
+// segments: a partition of the take (segmentMotion's). A named segment is cut where the take,
+// decoded against the library's behaviours frame by frame, changes behaviour, and each part named
+// alone (a part unknown alone keeps the segment's name); an unknown segment stays whole. Then
+// neighbours given the same behaviour are joined (unknown ones are not: each stays the take's
+// own behaviour).
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
                                        const std::vector<Segment>& segments);
 
