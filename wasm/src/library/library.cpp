@@ -410,8 +410,8 @@ NamedSegment nameStretch(const Library& library, const TakeContext& take, int st
 // Where the library's behaviours change inside frames [start, end) of a take: its sampled frames
 // decoded against the behaviours (leastMisfitPath), each frame's misfit to a behaviour its
 // momentsDistance squared (the frame's context alone, over every row: naming's three quarters of
-// the rows cut as well, at five times the cost), a switch costing kDecodeSwitchSeconds of the
-// median misfit of a frame to its nearest behaviour. Original frames, ascending.
+// the rows found cuts no better at five times the cost), a switch costing kDecodeSwitchSeconds of
+// the median misfit of a frame to its nearest behaviour. Original frames, ascending.
 std::vector<int> behaviourChanges(const Library& library, const TakeContext& take, int start, int end) {
   const auto first = std::lower_bound(take.frames.begin(), take.frames.end(), start) - take.frames.begin();
   const auto last = std::lower_bound(take.frames.begin(), take.frames.end(), end) - take.frames.begin();
