@@ -61,7 +61,8 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       const libraryFile = path.join(scratch, 'apply.json');
       writeFileSync(libraryFile, library + '\n');
       const fresh = list[2];
-      const named = m.applyLibrary({ text: library, name: libraryFile }, fresh.motion, m.segment(fresh.motion).segments, {
+      const result = m.segment(fresh.motion);
+      const named = m.applyLibrary({ text: library, name: libraryFile }, fresh.motion, result.segments, result.initial.segments, {
         csv: fresh.labels,
         name: fresh.labelsName,
       });
@@ -75,7 +76,7 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       const walk = m.librarySummary(library, 'x').behaviours.find((b) => b.name === 'walk')!;
       const renamed = m.renameBehaviour(library, 'x', walk.id, 'stroll');
       expect(m.librarySummary(renamed, 'x').behaviours[walk.id].label).toBe('stroll');
-      const again = m.applyLibrary({ text: renamed, name: 'x' }, fresh.motion, m.segment(fresh.motion).segments);
+      const again = m.applyLibrary({ text: renamed, name: 'x' }, fresh.motion, result.segments, result.initial.segments);
       expect(again.segments.map((s) => s.label)).toEqual(named.segments.map((s) => (s.label === 'walk' ? 'stroll' : s.label)));
       expect(() => m.renameBehaviour(library, 'x', walk.id, 'jog')).toThrow('a behaviour is already called "jog"');
 
@@ -97,7 +98,7 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       writeFileSync(file, bad);
       const native = runNative(['segment', one.file, '--library', file]);
       expect(native.status).toBe(2);
-      expect(() => m.applyLibrary({ text: bad, name: file }, one.motion, [{ start: 0, end: 2400, cluster: 0 }])).toThrow(
+      expect(() => m.applyLibrary({ text: bad, name: file }, one.motion, [{ start: 0, end: 2400, cluster: 0 }], [])).toThrow(
         native.stderr.trim(),
       );
       const library = JSON.parse(m.buildLibrary([{ motion: one.motion, name: 'a', labels: { csv: one.labels, name: 'a.csv' } }]));
@@ -108,10 +109,13 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       expect(() => m.librarySummary(JSON.stringify(library), 'new.json')).toThrow(
         'new.json:0: a library of version 4, written by a newer motionseg; this one reads version 3',
       );
-      // Segments that do not tile the take are refused, not named.
+      // Segments that do not tile the take are refused, not named; so are finer ones.
+      const current = { text: JSON.stringify({ ...library, version: 3 }), name: 'l' };
+      expect(() => m.applyLibrary(current, one.motion, [{ start: 0, end: 10, cluster: 0 }], [])).toThrow(/segments/);
+      const frames = one.motion.frameCount;
       expect(() =>
-        m.applyLibrary({ text: JSON.stringify({ ...library, version: 3 }), name: 'l' }, one.motion, [{ start: 0, end: 10, cluster: 0 }]),
-      ).toThrow(/segments/);
+        m.applyLibrary(current, one.motion, [{ start: 0, end: frames, cluster: 0 }], [{ start: 0, end: 10, cluster: 0 }]),
+      ).toThrow(/finer/);
     } finally {
       dispose([one]);
     }

@@ -321,14 +321,19 @@ class LibraryBuilderHandle {
 };
 
 // One take named by a library (`segment --library`): {threshold, nearest_ratio, loose_ratio, loose_distance,
-// behaviours, segments}; with a truth, also names: its scores (`eval --library`).
+// behaviours, segments}; with a truth, also names: its scores (`eval --library`). finer: the
+// segmentation's initial segments ("[]": none).
 val applyLibrary(const std::string& libraryText, const std::string& libraryName, const MotionHandle& motion,
-                 const std::string& segmentsJson, const std::string& truthCsv, const std::string& truthName) {
+                 const std::string& segmentsJson, const std::string& finerJson, const std::string& truthCsv,
+                 const std::string& truthName) {
   return guarded([&] {
     const Library library = libraryFromText(libraryText, libraryName);
     const std::vector<Segment> segments = segmentsFromJson(segmentsJson, "segments");
     requireTiling(segments, motion.frameCount(), "segments");
-    const std::vector<NamedSegment> named = motionseg::applyLibrary(library, describeTake(motion.motion()), segments);
+    const std::vector<Segment> finer = segmentsFromJson(finerJson, "finer");
+    if (!finer.empty()) requireTiling(finer, motion.frameCount(), "finer");
+    const std::vector<NamedSegment> named =
+        motionseg::applyLibrary(library, describeTake(motion.motion()), segments, finer);
     nlohmann::json out = namedSegmentsJson(library, named);
     if (!truthCsv.empty()) {
       const std::vector<TruthSegment> truth = parseLabelsCsv(truthCsv, truthName);

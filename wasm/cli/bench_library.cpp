@@ -157,7 +157,8 @@ nlohmann::json openSet(Scenarios& s, const nlohmann::json& entry, const std::str
     for (const Take* t : takes)
       if (t != held) others.push_back(labelled(*t));
     const Library library = buildLibrary(others);
-    const std::vector<NamedSegment> named = applyLibrary(library, held->context, held->result.segments);
+    const std::vector<NamedSegment> named =
+        applyLibrary(library, held->context, held->result.segments, held->result.initialSegments);
     const NameScores scores =
         evaluateNames(namedStretches(library, named), held->sequence.truth, libraryNames(library));
     each[held->name] = scores.accuracy;
@@ -188,7 +189,8 @@ nlohmann::json carry(Scenarios& s, const nlohmann::json& entry, const std::strin
   const Library library = buildLibrary(cuts);
   double named = 0;
   for (const Take* t : targets) {
-    const std::vector<NamedSegment> n = applyLibrary(library, t->context, t->result.segments);
+    const std::vector<NamedSegment> n =
+        applyLibrary(library, t->context, t->result.segments, t->result.initialSegments);
     named += evaluateNames(namedStretches(library, n), t->sequence.truth, libraryNames(library)).accuracy;
   }
   // Each class left out in turn: how much of it comes out unknown, and how much of the rest.
@@ -201,7 +203,8 @@ nlohmann::json carry(Scenarios& s, const nlohmann::json& entry, const std::strin
       if (c.names[0] != left) rest.push_back(c);
     const Library without = buildLibrary(rest);
     for (const Take* t : targets) {
-      const std::vector<NamedSegment> n = applyLibrary(without, t->context, t->result.segments);
+      const std::vector<NamedSegment> n =
+          applyLibrary(without, t->context, t->result.segments, t->result.initialSegments);
       for (const TruthSegment& truth : t->sequence.truth)
         for (const NamedSegment& seg : n) {
           const int shared = std::min(truth.end, seg.end) - std::max(truth.start, seg.start);
@@ -253,7 +256,7 @@ nlohmann::json speed(Scenarios& s, const nlohmann::json& entry, const std::strin
     segmentMs.push_back(secondsSince(t) * 1000);
     t = Clock::now();
     const std::vector<NamedSegment> named =
-        applyLibrary(library, describeTake(target.sequence.motion), result.segments);
+        applyLibrary(library, describeTake(target.sequence.motion), result.segments, result.initialSegments);
     applyMs.push_back(secondsSince(t) * 1000);
   }
   std::sort(segmentMs.begin(), segmentMs.end());

@@ -119,7 +119,8 @@ nlohmann::json runItem(const Item& item, const SegmentationParams& params, const
       out["scores"] = kept;
     }
     if (library) {
-      const std::vector<NamedSegment> named = applyLibrary(*library, describeTake(motion), result.segments);
+      const std::vector<NamedSegment> named =
+          applyLibrary(*library, describeTake(motion), result.segments, result.initialSegments);
       out["library"] = namedSegmentsJson(*library, named)["segments"];
       if (!truth.empty()) {
         const std::vector<TruthSegment> stretches = namedStretches(*library, named);

@@ -106,7 +106,8 @@ int commandSegment(const Args& args) {
   SegmentedMotion run = loadAndSegment(args, "segment", kLibraryFlags);
   nlohmann::json out = segmentationJson(run.result, run.parseMs);
   if (library) {
-    const std::vector<NamedSegment> named = applyLibrary(*library, describeTake(run.motion), run.result.segments);
+    const std::vector<NamedSegment> named =
+        applyLibrary(*library, describeTake(run.motion), run.result.segments, run.result.initialSegments);
     out["library"] = namedSegmentsJson(*library, named);
     if (args.has("csv")) {
       std::vector<TruthSegment> stretches = namedStretches(*library, named);
@@ -141,7 +142,8 @@ int commandEval(const Args& args) {
   const Scores initial = evaluate(run.result.initialSegments, truth, run.result.frames, run.result.fps);
   nlohmann::json out = evaluationJson(final, initial);
   if (library) {
-    const std::vector<NamedSegment> named = applyLibrary(*library, describeTake(run.motion), run.result.segments);
+    const std::vector<NamedSegment> named =
+        applyLibrary(*library, describeTake(run.motion), run.result.segments, run.result.initialSegments);
     out["names"] = nameScoresJson(evaluateNames(namedStretches(*library, named), truth, libraryNames(*library)));
   }
   printJson(out);

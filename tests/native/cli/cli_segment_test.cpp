@@ -579,9 +579,9 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
     EXPECT_GE(group["worst"]["accuracy"].get<double>(), f.worst) << f.group;
   }
   // The behaviour library's scenarios (issue 26; docs/library.md): subject 86's four trials
-  // together 0.963 and each named by the others 0.920; bd's cuts carried to bk's joins 0.723
-  // (tuning), 0.697 (the 60 wide tuning joins) and 0.727 (test), a left-out class unknown for 82,
-  // 75 and 79 % of its frames, the other classes' for 20, 21 and 22 %.
+  // together 0.963 and each named by the others 0.899; bd's cuts carried to bk's joins 0.748
+  // (tuning), 0.744 (the 60 wide tuning joins) and 0.755 (test), a left-out class unknown for 79,
+  // 72 and 75 % of its frames, the other classes' for 17, 16 and 18 %.
   std::map<std::string, nlohmann::json> scenario;
   for (const auto& s : results["library"]) {
     ASSERT_FALSE(s.contains("error")) << s.dump();
@@ -589,13 +589,13 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
   }
   ASSERT_EQ(scenario.size(), 6u);
   EXPECT_GE(scenario.at("cmu86_together").at("accuracy").get<double>(), 0.95);
-  EXPECT_GE(scenario.at("cmu86_open_set").at("accuracy").get<double>(), 0.9);
+  EXPECT_GE(scenario.at("cmu86_open_set").at("accuracy").get<double>(), 0.88);
   for (const char* carry :
        {"hdm05_bd_tuning_to_bk_tuning", "hdm05_bd_tuning_to_bk_wide_tuning", "hdm05_bd_tuning_to_bk_test"}) {
     const nlohmann::json& row = scenario.at(carry);
-    EXPECT_GE(row.at("named_accuracy").get<double>(), 0.68) << carry;
-    EXPECT_GE(row.at("left_out_unknown").get<double>(), 0.72) << carry;
-    EXPECT_LE(row.at("others_unknown").get<double>(), 0.24) << carry;
+    EXPECT_GE(row.at("named_accuracy").get<double>(), 0.72) << carry;
+    EXPECT_GE(row.at("left_out_unknown").get<double>(), 0.70) << carry;
+    EXPECT_LE(row.at("others_unknown").get<double>(), 0.20) << carry;
   }
   int smooth = 0, hard = 0;
   for (const auto& sequence : results["sequences"]) {

@@ -74,7 +74,7 @@ TEST(Library, NamesCarryToANewTakeAndAnUnseenBehaviourIsUnknown) {
   EXPECT_EQ(library.behaviours[1].name, "punch");
   // A new take: walk, squat (never seen), punch.
   const TakeSegments fresh = take("c", {{test::walk, "walk"}, {test::squat, "squat"}, {test::punch, "punch"}}, false);
-  const std::vector<NamedSegment> named = applyLibrary(library, fresh.context, fresh.segments);
+  const std::vector<NamedSegment> named = applyLibrary(library, fresh.context, fresh.segments, {});
   ASSERT_EQ(named.size(), 3u);
   EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "walk");
   EXPECT_EQ(named[1].behaviour, -1);
@@ -84,7 +84,7 @@ TEST(Library, NamesCarryToANewTakeAndAnUnseenBehaviourIsUnknown) {
   EXPECT_EQ(library.nearestRatio, 0);  // two behaviours: named by the threshold alone
   // Neighbours named alike are one segment.
   const std::vector<Segment> halves = {{0, kPart / 2, 0}, {kPart / 2, kPart, 1}, {kPart, 3 * kPart, 2}};
-  const std::vector<NamedSegment> joined = applyLibrary(library, fresh.context, halves);
+  const std::vector<NamedSegment> joined = applyLibrary(library, fresh.context, halves, {});
   ASSERT_GE(joined.size(), 2u);
   EXPECT_EQ(joined[0].end, kPart);
   EXPECT_EQ(behaviourLabel(library, joined[0].behaviour), "walk");
@@ -157,7 +157,7 @@ TEST(Library, AnotherPerformerFartherFromEveryBehaviourIsStillNamed) {
   // each is beyond the threshold of its own behaviour, yet far nearer it than any other.
   const TakeSegments other =
       handMade({rowsBehaviour(1, 2, shared), rowsBehaviour(0, 2, shared), rowsBehaviour(2, 2, shared)}, {});
-  const std::vector<NamedSegment> named = applyLibrary(library, other.context, other.segments);
+  const std::vector<NamedSegment> named = applyLibrary(library, other.context, other.segments, {});
   ASSERT_EQ(named.size(), 3u);
   for (std::size_t s = 0; s < 3; ++s) {
     EXPECT_GT(distanceToNearest(library, other, named[s]), library.threshold);
@@ -168,7 +168,7 @@ TEST(Library, AnotherPerformerFartherFromEveryBehaviourIsStillNamed) {
   EXPECT_EQ(behaviourLabel(library, named[2].behaviour), "c");
   // Halfway between two behaviours is neither: no nearer one than the other.
   const TakeSegments between = handMade({(rowsBehaviour(0, 0, shared) + rowsBehaviour(1, 0, shared)) / 2}, {});
-  const std::vector<NamedSegment> unsure = applyLibrary(library, between.context, between.segments);
+  const std::vector<NamedSegment> unsure = applyLibrary(library, between.context, between.segments, {});
   ASSERT_EQ(unsure.size(), 1u);
   EXPECT_EQ(unsure[0].behaviour, -1);
   EXPECT_GT(unsure[0].ratio, 0.95);
@@ -187,7 +187,7 @@ TEST(Library, ASegmentClearlyNearerOneBehaviourIsNamedHoweverTightTheLibrarysOwn
   // 0.56), yet clearly nearer a than b.
   const Eigen::VectorXd a = rowsBehaviour(0, 2), b = rowsBehaviour(1, 2);
   const TakeSegments other = handMade({a + 0.4 * (b - a)}, {});
-  const std::vector<NamedSegment> named = applyLibrary(library, other.context, other.segments);
+  const std::vector<NamedSegment> named = applyLibrary(library, other.context, other.segments, {});
   ASSERT_EQ(named.size(), 1u);
   EXPECT_GT(distanceToNearest(library, other, named[0]), library.threshold);
   EXPECT_GT(named[0].ratio, 0.65);
@@ -201,22 +201,46 @@ TEST(Library, ANamedSegmentHoldingTwoBehavioursIsCutWhereTheyChange) {
   // 200 frames of a, then 100 of b, given as one segment (as the take's own clusters might):
   // nearer a than b as a whole, so named, and cut where b begins.
   const TakeSegments other = handMade({rowsBehaviour(0), rowsBehaviour(0), rowsBehaviour(1)}, {});
-  const std::vector<NamedSegment> named = applyLibrary(library, other.context, {{0, 300, 0}});
+  const std::vector<NamedSegment> named = applyLibrary(library, other.context, {{0, 300, 0}}, {});
   ASSERT_EQ(named.size(), 2u);
   EXPECT_EQ(behaviourLabel(library, named[0].behaviour), "a");
   EXPECT_EQ(behaviourLabel(library, named[1].behaviour), "b");
   EXPECT_NEAR(named[0].end, 200, 3);
   EXPECT_EQ(named[1].start, named[0].end);
   EXPECT_EQ(named[1].end, 300);
-  // One behaviour's segments stay whole, and an unknown one is not cut: what is unknown is
-  // decided on the take's own segment.
-  const std::vector<NamedSegment> whole = applyLibrary(library, other.context, {{0, 200, 0}, {200, 300, 1}});
+  // One behaviour's segments stay whole, and an unknown one is not cut by the library's decoding:
+  // what is unknown is decided on the take's own segments.
+  const std::vector<NamedSegment> whole = applyLibrary(library, other.context, {{0, 200, 0}, {200, 300, 1}}, {});
   ASSERT_EQ(whole.size(), 2u);
   EXPECT_EQ(whole[0].end, 200);
   const TakeSegments between = handMade({(rowsBehaviour(0) + rowsBehaviour(1)) / 2, rowsBehaviour(0)}, {});
-  const std::vector<NamedSegment> unsure = applyLibrary(library, between.context, {{0, 100, 0}});
+  const std::vector<NamedSegment> unsure = applyLibrary(library, between.context, {{0, 100, 0}}, {});
   ASSERT_EQ(unsure.size(), 1u);
   EXPECT_EQ(unsure[0].behaviour, -1);
+}
+
+TEST(Library, AnUnknownSegmentIsCutWhereTheTakesFinerSegmentsAreAndEachPartNamed) {
+  const int shared = 2;
+  const Library library = threeBehaviours(shared);
+  // a then b as one segment: as near one as the other, so unknown.
+  const TakeSegments other = handMade({rowsBehaviour(0, 0, shared), rowsBehaviour(1, 0, shared)}, {});
+  const std::vector<Segment> whole = {{0, 200, 0}}, finer = {{0, 100, 0}, {100, 200, 1}};
+  const std::vector<NamedSegment> alone = applyLibrary(library, other.context, whole, {});
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_EQ(alone[0].behaviour, -1);
+  // The take's finer segments part them: each part named.
+  const std::vector<NamedSegment> parted = applyLibrary(library, other.context, whole, finer);
+  ASSERT_EQ(parted.size(), 2u);
+  EXPECT_EQ(behaviourLabel(library, parted[0].behaviour), "a");
+  EXPECT_EQ(behaviourLabel(library, parted[1].behaviour), "b");
+  EXPECT_EQ(parted[0].end, 100);
+  // A behaviour the library has not seen stays unknown in every part.
+  Eigen::VectorXd unseen = Eigen::VectorXd::Zero(kLibraryRows);
+  for (int r = 40; r < 50; ++r) unseen(r) = 4;
+  const TakeSegments fresh = handMade({unseen, unseen}, {});
+  const std::vector<NamedSegment> still = applyLibrary(library, fresh.context, whole, finer);
+  EXPECT_EQ(still.size(), 2u);
+  for (const NamedSegment& s : still) EXPECT_EQ(s.behaviour, -1);
 }
 
 TEST(Library, ALooseRatioNamesOnlyWithinTheLibrarysOwnDistances) {
@@ -238,7 +262,7 @@ TEST(Library, ALooseRatioNamesOnlyWithinTheLibrarysOwnDistances) {
   // Named by the loose pair alone (the nearest ratio and the threshold set out of reach).
   library.nearestRatio = 0.01, library.threshold = 0.01;
   const auto applied = [&](const TakeSegments& take) {
-    const std::vector<NamedSegment> named = applyLibrary(library, take.context, take.segments);
+    const std::vector<NamedSegment> named = applyLibrary(library, take.context, take.segments, {});
     EXPECT_EQ(named.size(), 1u);
     return named.front();
   };

@@ -448,7 +448,7 @@ std::vector<int> behaviourChanges(const Library& library, const TakeContext& tak
 }  // namespace
 
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
-                                       const std::vector<Segment>& segments) {
+                                       const std::vector<Segment>& segments, const std::vector<Segment>& finer) {
   std::vector<NamedSegment> out;
   const auto add = [&](NamedSegment named) {
     if (!out.empty() && named.behaviour >= 0 && out.back().behaviour == named.behaviour) {
@@ -470,7 +470,15 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
   for (const Segment& s : segments) {
     const NamedSegment named = nameStretch(library, take, s.start, s.end);
     if (named.behaviour < 0) {
-      add(named);
+      // The take's own finer cuts may part two behaviours its later steps joined: each part is
+      // named alone.
+      int from = s.start;
+      for (const Segment& f : finer)
+        if (f.start > from && f.start < s.end) {
+          add(nameStretch(library, take, from, f.start));
+          from = f.start;
+        }
+      add(from == s.start ? named : nameStretch(library, take, from, s.end));
       continue;
     }
     // A named segment may hold two behaviours the take's own clusters did not tell apart: it is

@@ -53,7 +53,13 @@ export class LibraryController {
     if (!entry.result) await this.segmentation.run(entry.motion.id);
     const segmented = store.state.motions.find((m) => m.motion.id === entry.motion.id);
     if (!segmented?.result) return;
-    const named = await client.applyLibrary(library.text, library.name, segmented.motion.id, segmented.segments);
+    const named = await client.applyLibrary(
+      library.text,
+      library.name,
+      segmented.motion.id,
+      segmented.segments,
+      segmented.result.initial.segments,
+    );
     store.updateMotion(segmented.motion.id, (m) => ({ ...m, named: named.segments }));
     const unknown = named.segments.filter((s) => s.behaviour === null).length;
     store.set({
@@ -128,7 +134,10 @@ export class LibraryController {
       const take = libraryTakeIndex(library.summary, entry.motion.name);
       if (take >= 0) named.set(entry.motion.id, namedFromLibrary(library.text, library.summary, take));
       else if (entry.named && entry.result)
-        named.set(entry.motion.id, (await client.applyLibrary(library.text, library.name, entry.motion.id, entry.segments)).segments);
+        named.set(
+          entry.motion.id,
+          (await client.applyLibrary(library.text, library.name, entry.motion.id, entry.segments, entry.result.initial.segments)).segments,
+        );
       else named.set(entry.motion.id, null);
     }
     store.set({ library, motions: store.state.motions.map((m) => ({ ...m, named: named.get(m.motion.id) ?? null })) });

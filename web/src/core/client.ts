@@ -173,8 +173,8 @@ class ProtocolClient implements MotionsegClient {
     return this.call({ type: 'buildLibrary', takes });
   }
 
-  applyLibrary(library: string, libraryName: string, motionId: number, segments: Segment[]): Promise<NamedTake> {
-    return this.call({ type: 'applyLibrary', library, libraryName, motionId, segments });
+  applyLibrary(library: string, libraryName: string, motionId: number, segments: Segment[], finer: Segment[]): Promise<NamedTake> {
+    return this.call({ type: 'applyLibrary', library, libraryName, motionId, segments, finer });
   }
 
   librarySummary(library: string, libraryName: string): Promise<LibrarySummary> {

@@ -229,15 +229,28 @@ export class MotionsegModule {
     }
   }
 
-  /** Names `segments` of a take with the library's behaviours; scored when a truth is given. */
+  /**
+   * Names `segments` of a take with the library's behaviours; scored when a truth is given.
+   * `finer`: a finer partition of the take (the segmentation's `initial.segments`, or none), where
+   * an unknown segment is cut and each part named alone.
+   */
   applyLibrary(
     library: { text: RawText; name: string },
     motion: Motion,
     segments: readonly Segment[],
+    finer: readonly Segment[],
     truth?: { csv: RawText; name: string },
   ): NamedTake {
     return JSON.parse(
-      this.raw.applyLibrary(library.text, library.name, motion.raw, segmentsJson(segments), truth?.csv ?? '', truth?.name ?? ''),
+      this.raw.applyLibrary(
+        library.text,
+        library.name,
+        motion.raw,
+        segmentsJson(segments),
+        segmentsJson(finer),
+        truth?.csv ?? '',
+        truth?.name ?? '',
+      ),
     ) as NamedTake;
   }
 

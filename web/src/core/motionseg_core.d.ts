@@ -125,12 +125,14 @@ export interface RawModule {
    * One take named by a library (`segment --library`): JSON {threshold, nearest_ratio, loose_ratio, loose_distance, behaviours:[{id, name,
    * label, colour}], segments:[{start, end, behaviour (null: unknown), label, nearest,
    * distance, ratio}], names?: scores against truthCsv when it is not empty (`eval --library`)}.
+   * finerJson: the segmentation's initial segments ("[]": none).
    */
   applyLibrary(
     libraryText: RawText,
     libraryName: string,
     motion: RawMotion,
     segmentsJson: string,
+    finerJson: string,
     truthCsv: RawText,
     truthName: string,
   ): string;

@@ -33,7 +33,15 @@ export type Request =
   | { id: number; type: 'describeParameters' }
   | { id: number; type: 'fileKinds' }
   | { id: number; type: 'buildLibrary'; takes: LibraryTakeRequest[] }
-  | { id: number; type: 'applyLibrary'; library: string; libraryName: string; motionId: number; segments: Segment[] }
+  | {
+      id: number;
+      type: 'applyLibrary';
+      library: string;
+      libraryName: string;
+      motionId: number;
+      segments: Segment[];
+      finer: Segment[];
+    }
   | { id: number; type: 'librarySummary'; library: string; libraryName: string }
   | { id: number; type: 'editLibrary'; library: string; libraryName: string; edit: LibraryEdit };
 

@@ -262,8 +262,8 @@ export interface MotionsegClient {
   releaseMotion(motionId: number): Promise<void>;
   /** A behaviour library of loaded takes (docs/library.md): the library file's text. */
   buildLibrary(takes: LibraryTakeRequest[]): Promise<string>;
-  /** A loaded take's segments named by a library. */
-  applyLibrary(library: string, libraryName: string, motionId: number, segments: Segment[]): Promise<NamedTake>;
+  /** A loaded take's segments named by a library; finer: its segmentation's initial segments. */
+  applyLibrary(library: string, libraryName: string, motionId: number, segments: Segment[], finer: Segment[]): Promise<NamedTake>;
   librarySummary(library: string, libraryName: string): Promise<LibrarySummary>;
   /** The library's text after a rename or a join (for every take at once). */
   editLibrary(library: string, libraryName: string, edit: LibraryEdit): Promise<string>;

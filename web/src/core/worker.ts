@@ -172,6 +172,7 @@ export async function handleMessage(state: WorkerState, request: Request, post: 
             { text: request.library, name: request.libraryName },
             heldMotion(state, request.motionId),
             request.segments,
+            request.finer,
           ),
         });
         return;

@@ -154,13 +154,15 @@ struct NamedSegment {
   double distance = 0;  // to the nearest behaviour (namingDistance)
   double ratio = 1;     // that distance over the next nearest behaviour's (1 with one behaviour)
 };
-// segments: a partition of the take (segmentMotion's). A named segment is cut where the take,
-// decoded against the library's behaviours frame by frame, changes behaviour, and each part named
-// alone (a part unknown alone keeps the segment's name); an unknown segment stays whole. Then
-// neighbours given the same behaviour are joined (unknown ones are not: each stays the take's
-// own behaviour).
+// segments: a partition of the take (segmentMotion's `segments`). A named segment is cut where
+// the take, decoded against the library's behaviours frame by frame, changes behaviour, and each
+// part named alone (a part unknown alone keeps the segment's name). An unknown segment is cut
+// where `finer`, a finer partition of the same take, has a cut (segmentMotion's
+// `initialSegments`: its later steps join two behaviours the library may know apart), and each
+// part named alone. Then neighbours given the same behaviour are joined (unknown ones are not:
+// each stays the take's own behaviour).
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
-                                       const std::vector<Segment>& segments);
+                                       const std::vector<Segment>& segments, const std::vector<Segment>& finer);
 
 // The name a behaviour shows: its own, else "behaviour N" (1-based); "unknown" for -1.
 std::string behaviourLabel(const Library& library, int behaviour);
