@@ -469,27 +469,22 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
   };
   for (const Segment& s : segments) {
     const NamedSegment named = nameStretch(library, take, s.start, s.end);
-    if (named.behaviour < 0) {
-      // The take's own finer cuts may part two behaviours its later steps joined: each part is
-      // named alone.
-      int from = s.start;
-      for (const Segment& f : finer)
-        if (f.start > from && f.start < s.end) {
-          add(nameStretch(library, take, from, f.start));
-          from = f.start;
-        }
-      add(from == s.start ? named : nameStretch(library, take, from, s.end));
-      continue;
-    }
     // A named segment may hold two behaviours the take's own clusters did not tell apart: it is
-    // cut where the library's behaviours change and each part named alone; a part the library
-    // does not know alone keeps the segment's name (what is unknown is decided on the segment).
-    int from = s.start;
-    std::vector<int> ends = behaviourChanges(library, take, s.start, s.end);
+    // cut where the library's behaviours change, a part the library does not know alone keeping
+    // the segment's name (what is unknown is decided on the take's segments). An unknown one may
+    // hold two that the take's later steps joined: it is cut where its finer segments begin.
+    std::vector<int> ends;
+    if (named.behaviour >= 0)
+      ends = behaviourChanges(library, take, s.start, s.end);
+    else
+      for (const Segment& f : finer)
+        if (f.start > s.start && f.start < s.end) ends.push_back(f.start);
     ends.push_back(s.end);
+    int from = s.start;
     for (int to : ends) {
-      NamedSegment part = nameStretch(library, take, from, to);
-      if (part.behaviour < 0) part = {from, to, named.behaviour, named.nearest, named.distance, named.ratio};
+      NamedSegment part = ends.size() == 1 ? named : nameStretch(library, take, from, to);
+      if (part.behaviour < 0 && named.behaviour >= 0)
+        part = {from, to, named.behaviour, named.nearest, named.distance, named.ratio};
       add(part);
       from = to;
     }
