@@ -272,7 +272,8 @@ int commandBatch(const Args& args) {
         "fps, k, segments, scores?, seconds} (appended to --out, and a rerun skips the files done there), then a\n"
         "summary table; --shard I/N keeps every N-th file from the I-th of the list ordered by size, largest\n"
         "first, to split a list across machines or processes. --library names each file's segments with a\n"
-        "behaviour library's (library?, names?: their scores, confusion?: the frames of each name and label);\n"
+        "behaviour library's, as segment --library does (library?, names?: their scores, confusion?: the\n"
+        "frames of each name and label);\n"
         "the summary then adds the named accuracy and the accuracy with one mapping for all files.\n"
         "batch --summary RESULTS.jsonl... prints the summary of results files (one per shard, say).\n"
         "Exit 0 when every file was done, 2 when any failed (its line says why).");

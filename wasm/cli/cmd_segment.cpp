@@ -91,7 +91,8 @@ int commandSegment(const Args& args) {
         "prints {frames, fps, k, segments:[{start,end,cluster}], splices, time_scale, rest, initial, aca, "
         "cut_decisions,\n"
         "        params, timings_ms, library?: {segments:[{start,end,behaviour,label,nearest,distance}]}}\n"
-        "--library names each segment with the nearest behaviour of a library (unknown when none is near);\n"
+        "--library names each segment with the nearest behaviour of a library (unknown when none is near;\n"
+        "a segment that holds two behaviours is cut between them, docs/library.md);\n"
         "--csv writes those names as a labels CSV\n",
         parameterUsage("         ", 96).c_str());
     for (const ParameterInfo& p : parameterInfo()) std::printf("  --%-16s %s\n", p.name, p.help);

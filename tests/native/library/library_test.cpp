@@ -208,21 +208,17 @@ TEST(Library, ANamedSegmentHoldingTwoBehavioursIsCutWhereTheyChange) {
   EXPECT_NEAR(named[0].end, 200, 3);
   EXPECT_EQ(named[1].start, named[0].end);
   EXPECT_EQ(named[1].end, 300);
-  // One behaviour's segments stay whole, and an unknown one is not cut by the library's decoding:
-  // what is unknown is decided on the take's own segments.
+  // One behaviour's segments stay whole.
   const std::vector<NamedSegment> whole = applyLibrary(library, other.context, {{0, 200, 0}, {200, 300, 1}}, {});
   ASSERT_EQ(whole.size(), 2u);
   EXPECT_EQ(whole[0].end, 200);
-  const TakeSegments between = handMade({(rowsBehaviour(0) + rowsBehaviour(1)) / 2, rowsBehaviour(0)}, {});
-  const std::vector<NamedSegment> unsure = applyLibrary(library, between.context, {{0, 100, 0}}, {});
-  ASSERT_EQ(unsure.size(), 1u);
-  EXPECT_EQ(unsure[0].behaviour, -1);
 }
 
 TEST(Library, AnUnknownSegmentIsCutWhereTheTakesFinerSegmentsAreAndEachPartNamed) {
   const int shared = 2;
   const Library library = threeBehaviours(shared);
-  // a then b as one segment: as near one as the other, so unknown.
+  // a then b as one segment: as near one as the other, so unknown, and whole (the library's
+  // decoding does not cut an unknown segment).
   const TakeSegments other = handMade({rowsBehaviour(0, 0, shared), rowsBehaviour(1, 0, shared)}, {});
   const std::vector<Segment> whole = {{0, 200, 0}}, finer = {{0, 100, 0}, {100, 200, 1}};
   const std::vector<NamedSegment> alone = applyLibrary(library, other.context, whole, {});
@@ -234,13 +230,24 @@ TEST(Library, AnUnknownSegmentIsCutWhereTheTakesFinerSegmentsAreAndEachPartNamed
   EXPECT_EQ(behaviourLabel(library, parted[0].behaviour), "a");
   EXPECT_EQ(behaviourLabel(library, parted[1].behaviour), "b");
   EXPECT_EQ(parted[0].end, 100);
-  // A behaviour the library has not seen stays unknown in every part.
+  // A behaviour the library has not seen stays unknown in every part, and the parts are one again.
   Eigen::VectorXd unseen = Eigen::VectorXd::Zero(kLibraryRows);
   for (int r = 40; r < 50; ++r) unseen(r) = 4;
   const TakeSegments fresh = handMade({unseen, unseen}, {});
   const std::vector<NamedSegment> still = applyLibrary(library, fresh.context, whole, finer);
-  EXPECT_EQ(still.size(), 2u);
-  for (const NamedSegment& s : still) EXPECT_EQ(s.behaviour, -1);
+  ASSERT_EQ(still.size(), 1u);
+  EXPECT_EQ(still[0].behaviour, -1);
+  EXPECT_EQ(still[0].end, 200);
+  // An unknown part between two named ones stays apart from them.
+  const TakeSegments mixed = handMade({rowsBehaviour(0, 0, shared), unseen, unseen, rowsBehaviour(1, 0, shared)}, {});
+  const std::vector<NamedSegment> around =
+      applyLibrary(library, mixed.context, {{0, 400, 0}}, {{0, 100, 0}, {100, 200, 1}, {200, 300, 2}, {300, 400, 3}});
+  ASSERT_EQ(around.size(), 3u);
+  EXPECT_EQ(behaviourLabel(library, around[0].behaviour), "a");
+  EXPECT_EQ(around[1].behaviour, -1);
+  EXPECT_EQ(around[1].start, 100);
+  EXPECT_EQ(around[1].end, 300);
+  EXPECT_EQ(behaviourLabel(library, around[2].behaviour), "b");
 }
 
 TEST(Library, ALooseRatioNamesOnlyWithinTheLibrarysOwnDistances) {

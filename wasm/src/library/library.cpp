@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <utility>
 
 #include "motionseg/error.h"
 #include "motionseg/model/key_joints.h"
@@ -36,7 +37,8 @@ constexpr double kLooseNamedShare = 0.4;
 // A named segment is decoded against the library before it is named part by part
 // (applyLibrary): a switch of behaviour costs what a frame's misfit to its nearest behaviour
 // typically comes to over this long, the shortest of HDM05's actions. Swept 0.1-1 s on the
-// carries' tuning joins (docs/library.md): 0.5 best on both, 0.1 and 1 within 0.015.
+// carries' tuning joins (docs/library.md): 0.5 best on the 10, as good as 1 s on the 60, 0.1 and 1
+// within 0.015.
 constexpr double kDecodeSwitchSeconds = 0.5;
 
 // Frames a second the library samples: the timing reduction's rate (reduction.h), plenty for
@@ -137,18 +139,34 @@ TakeContext describeTake(const Motion& motion) {
   return take;
 }
 
+namespace {
+
+// The take's sampled columns that fall in frames [start, end): [first, second).
+std::pair<Eigen::Index, Eigen::Index> sampledColumns(const TakeContext& take, int start, int end) {
+  const auto column = [&](int frame) {
+    return Eigen::Index(std::lower_bound(take.frames.begin(), take.frames.end(), frame) - take.frames.begin());
+  };
+  return {column(start), column(end)};
+}
+
+// The library's scale as the divisor of a context column.
+Eigen::ArrayXd scaleDivisor(const std::vector<double>& scale) {
+  return Eigen::Map<const Eigen::VectorXd>(scale.data(), Eigen::Index(scale.size())).array();
+}
+
+}  // namespace
+
 Moments momentsOf(const TakeContext& take, const std::vector<double>& scale, int start, int end) {
   if (take.frames.empty()) return {};
-  const auto first = std::lower_bound(take.frames.begin(), take.frames.end(), start) - take.frames.begin();
-  const auto last = std::lower_bound(take.frames.begin(), take.frames.end(), end) - take.frames.begin();
-  // A segment shorter than the sampling step still has a frame: the one sampled at or before it.
-  Eigen::Index from = Eigen::Index(first), to = Eigen::Index(last);
+  auto [from, to] = sampledColumns(take, start, end);
+  // A segment shorter than the sampling step still has a frame: the first sampled at or after its
+  // start (the take's last, past it).
   if (to <= from) {
     from = std::max<Eigen::Index>(0, std::min<Eigen::Index>(from, Eigen::Index(take.frames.size()) - 1));
     to = from + 1;
   }
-  const Eigen::ArrayXd divisor = Eigen::Map<const Eigen::VectorXd>(scale.data(), Eigen::Index(scale.size())).array();
-  const Eigen::MatrixXd scaled = (take.context.middleCols(from, to - from).array().colwise() / divisor).matrix();
+  const Eigen::MatrixXd scaled =
+      (take.context.middleCols(from, to - from).array().colwise() / scaleDivisor(scale)).matrix();
   return momentsOfColumns(scaled, {}, 0, int(to - from));
 }
 
@@ -410,15 +428,14 @@ NamedSegment nameStretch(const Library& library, const TakeContext& take, int st
 // Where the library's behaviours change inside frames [start, end) of a take: its sampled frames
 // decoded against the behaviours (leastMisfitPath), each frame's misfit to a behaviour its
 // momentsDistance squared (the frame's context alone, over every row: naming's three quarters of
-// the rows found cuts no better at five times the cost), a switch costing kDecodeSwitchSeconds of
-// the median misfit of a frame to its nearest behaviour. Original frames, ascending.
+// the rows cut about as well at five times the cost), a switch costing kDecodeSwitchSeconds of
+// the median misfit of the stretch's frames to their nearest behaviour. Original frames,
+// ascending.
 std::vector<int> behaviourChanges(const Library& library, const TakeContext& take, int start, int end) {
-  const auto first = std::lower_bound(take.frames.begin(), take.frames.end(), start) - take.frames.begin();
-  const auto last = std::lower_bound(take.frames.begin(), take.frames.end(), end) - take.frames.begin();
+  const auto [first, last] = sampledColumns(take, start, end);
   const int n = int(last - first), k = int(library.behaviours.size());
-  if (n < 2 || k < 2 || take.fps <= 0) return {};
-  const Eigen::ArrayXd divisor =
-      Eigen::Map<const Eigen::VectorXd>(library.scale.data(), Eigen::Index(library.scale.size())).array();
+  if (n < 2 || k < 2 || !(take.fps > 0) || take.frameCount <= 0) return {};
+  const Eigen::ArrayXd divisor = scaleDivisor(library.scale);
   std::vector<double> misfit(std::size_t(n) * std::size_t(k)), nearest(static_cast<std::size_t>(n));
   Moments frame;
   frame.count = 1;
@@ -479,13 +496,22 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
     else
       for (const Segment& f : finer)
         if (f.start > s.start && f.start < s.end) ends.push_back(f.start);
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
     ends.push_back(s.end);
     int from = s.start;
+    bool unknownPart = false;  // out.back() is an unknown part of this segment
     for (int to : ends) {
       NamedSegment part = ends.size() == 1 ? named : nameStretch(library, take, from, to);
-      if (part.behaviour < 0 && named.behaviour >= 0)
-        part = {from, to, named.behaviour, named.nearest, named.distance, named.ratio};
-      add(part);
+      if (part.behaviour < 0 && named.behaviour >= 0) part.behaviour = named.behaviour;  // its own numbers
+      if (part.behaviour < 0 && unknownPart) {
+        // Unknown parts of one segment side by side are one stretch again.
+        const NamedSegment both = nameStretch(library, take, out.back().start, to);
+        out.back() = {both.start, both.end, -1, both.nearest, both.distance, both.ratio};
+      } else {
+        add(part);
+      }
+      unknownPart = part.behaviour < 0;
       from = to;
     }
   }

@@ -2,6 +2,7 @@
 #include "motionseg/segmentation/segments.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace motionseg {
 
@@ -29,6 +30,7 @@ void renumberByAppearance(std::vector<Segment>& segments) {
 std::vector<int> leastMisfitPath(const std::vector<double>& misfit, int k, const std::vector<double>& cutCost) {
   const std::size_t n = cutCost.size(), states = std::size_t(k);
   if (n == 0 || k < 1) return {};
+  if (misfit.size() != n * states) throw std::invalid_argument("leastMisfitPath: one misfit per frame and state");
   std::vector<double> total(misfit.begin(), misfit.begin() + k), step(states);
   std::vector<int> from(n * states, 0);
   for (std::size_t i = 1; i < n; ++i) {
