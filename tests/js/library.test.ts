@@ -73,6 +73,19 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       expect(named.names).toEqual(JSON.parse(scored.stdout).names);
       expect(named.names!.accuracy).toBeGreaterThan(0.45);
 
+      // A library of one take knows few of the third's behaviours: the unknown segments come out
+      // alike natively and in the module (the finer cuts passed as segment --library passes them).
+      const small = m.buildLibrary([
+        { motion: list[0].motion, name: list[0].file, labels: { csv: list[0].labels, name: list[0].labelsName } },
+      ]);
+      const smallFile = path.join(scratch, 'small.json');
+      writeFileSync(smallFile, small + '\n');
+      const partly = m.applyLibrary({ text: small, name: smallFile }, fresh.motion, result.segments, result.initial.segments);
+      expect(partly.segments.some((s) => s.behaviour === null)).toBe(true);
+      const nativePartly = runNative(['segment', fresh.file, '--library', smallFile]);
+      expect(nativePartly.status).toBe(0);
+      expect(partly.segments).toEqual(JSON.parse(nativePartly.stdout).library.segments);
+
       const walk = m.librarySummary(library, 'x').behaviours.find((b) => b.name === 'walk')!;
       const renamed = m.renameBehaviour(library, 'x', walk.id, 'stroll');
       expect(m.librarySummary(renamed, 'x').behaviours[walk.id].label).toBe('stroll');
