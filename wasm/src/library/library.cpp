@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -383,7 +384,7 @@ void learnNaming(Library& library) {
   library.nearestRatio = library.looseRatio = library.looseDistance = 0;
   // The library's own segments, each against its own behaviour (without it) and, its behaviour
   // left out, as one the library has not seen: the nearest other's ratio and distance.
-  std::vector<SeparationSample> ratios, unseenRatios, unseenDistances;
+  std::vector<SeparationSample> ratios, unseenDistances;
   for (std::size_t s = 0; s < library.segments.size(); ++s) {
     const LibrarySegment& segment = library.segments[s];
     Moments rest;
@@ -396,11 +397,14 @@ void learnNaming(Library& library) {
       ratios.push_back({own / others.distance, weight, true});
     if (std::isfinite(others.next) && others.next > 0) {
       ratios.push_back({others.distance / others.next, weight, false});
-      unseenRatios.push_back({others.distance / others.next, weight, false});
       unseenDistances.push_back(
           {momentsDistance(segment.moments, library.behaviours[std::size_t(others.behaviour)].moments), weight, false});
     }
   }
+  // The unseen side: the samples not of a segment against its own behaviour.
+  std::vector<SeparationSample> unseenRatios;
+  std::copy_if(ratios.begin(), ratios.end(), std::back_inserter(unseenRatios),
+               [](const SeparationSample& x) { return !x.own; });
   if (unseenRatios.empty() || unseenRatios.size() == ratios.size()) return;  // a side without samples
   library.nearestRatio = std::max(bestSeparation(std::move(ratios)), weightedQuantile(unseenRatios, kUnseenNamedShare));
   library.looseRatio = std::max(library.nearestRatio, weightedQuantile(unseenRatios, kLooseNamedShare));

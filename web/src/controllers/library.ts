@@ -4,7 +4,7 @@
 
 import { libraryTakeIndex, namedFromLibrary, type LibraryState } from '../app/library';
 import { currentEntry, type MotionEntry } from '../app/store';
-import type { LibraryEdit, LibraryTakeRequest } from '../core/types';
+import type { LibraryEdit, LibraryTakeRequest, Segment } from '../core/types';
 import { downloadText } from '../views/downloads';
 import type { SegmentationController } from './segmentation';
 import { errorMessage, type Studio } from './studio';
@@ -12,15 +12,11 @@ import { errorMessage, type Studio } from './studio';
 const DEFAULT_NAME = 'behaviours.library.json';
 
 /**
- * A segmented take's segments as the library names them, with the finer cuts it may cut an
- * unknown segment at (library.h applyLibrary): the engine's initial segments, unless the cuts
- * shown were edited by hand, when the user's segments stand as they are.
+ * The finer cuts the library may cut a take's unknown segment at (library.h applyLibrary): the
+ * engine's initial segments, unless the result was edited by hand, when the user's segments stand.
  */
-function namingInput(entry: MotionEntry & { result: NonNullable<MotionEntry['result']> }) {
-  const engine = entry.result.segments;
-  const edited =
-    entry.segments.length !== engine.length || entry.segments.some((s, i) => s.start !== engine[i].start || s.end !== engine[i].end);
-  return { segments: entry.segments, finer: edited ? [] : entry.result.initial.segments };
+function finerCuts(entry: MotionEntry): Segment[] {
+  return entry.edited || !entry.result ? [] : entry.result.initial.segments;
 }
 
 export class LibraryController {
@@ -65,8 +61,7 @@ export class LibraryController {
     if (!entry.result) await this.segmentation.run(entry.motion.id);
     const segmented = store.state.motions.find((m) => m.motion.id === entry.motion.id);
     if (!segmented?.result) return;
-    const { segments, finer } = namingInput({ ...segmented, result: segmented.result });
-    const named = await client.applyLibrary(library.text, library.name, segmented.motion.id, segments, finer);
+    const named = await client.applyLibrary(library.text, library.name, segmented.motion.id, segmented.segments, finerCuts(segmented));
     store.updateMotion(segmented.motion.id, (m) => ({ ...m, named: named.segments }));
     const unknown = named.segments.filter((s) => s.behaviour === null).length;
     store.set({
@@ -140,10 +135,12 @@ export class LibraryController {
     for (const entry of store.state.motions) {
       const take = libraryTakeIndex(library.summary, entry.motion.name);
       if (take >= 0) named.set(entry.motion.id, namedFromLibrary(library.text, library.summary, take));
-      else if (entry.named && entry.result) {
-        const { segments, finer } = namingInput({ ...entry, result: entry.result });
-        named.set(entry.motion.id, (await client.applyLibrary(library.text, library.name, entry.motion.id, segments, finer)).segments);
-      } else named.set(entry.motion.id, null);
+      else if (entry.named && entry.result)
+        named.set(
+          entry.motion.id,
+          (await client.applyLibrary(library.text, library.name, entry.motion.id, entry.segments, finerCuts(entry))).segments,
+        );
+      else named.set(entry.motion.id, null);
     }
     store.set({ library, motions: store.state.motions.map((m) => ({ ...m, named: named.get(m.motion.id) ?? null })) });
   }
