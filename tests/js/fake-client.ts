@@ -330,6 +330,7 @@ function fakeResult(frames: number, fps: number, params: SegmentParams): Segment
     rest: { joined: [], min_recurrence: 0 },
     splices: [],
     initial: { k: 2, windows: [0], segments: initial },
+    finer: initial,
     aca: {
       segments: segments.map((s, i) => (i === 1 ? { ...s, start: s.start - 12 } : i === 0 ? { ...s, end: s.end - 12 } : s)),
       trace: [0, 1, 2, 3].map((shift) =>

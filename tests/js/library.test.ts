@@ -62,7 +62,7 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       writeFileSync(libraryFile, library + '\n');
       const fresh = list[2];
       const result = m.segment(fresh.motion);
-      const named = m.applyLibrary({ text: library, name: libraryFile }, fresh.motion, result.segments, result.initial.segments, {
+      const named = m.applyLibrary({ text: library, name: libraryFile }, fresh.motion, result.segments, result.finer, {
         csv: fresh.labels,
         name: fresh.labelsName,
       });
@@ -80,7 +80,7 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       ]);
       const smallFile = path.join(scratch, 'small.json');
       writeFileSync(smallFile, small + '\n');
-      const partly = m.applyLibrary({ text: small, name: smallFile }, fresh.motion, result.segments, result.initial.segments);
+      const partly = m.applyLibrary({ text: small, name: smallFile }, fresh.motion, result.segments, result.finer);
       expect(partly.segments.some((s) => s.behaviour === null)).toBe(true);
       const nativePartly = runNative(['segment', fresh.file, '--library', smallFile]);
       expect(nativePartly.status).toBe(0);
@@ -89,7 +89,7 @@ describe.skipIf(!nativeCli)(`library (${nativeCli ? 'module and native CLI' : no
       const walk = m.librarySummary(library, 'x').behaviours.find((b) => b.name === 'walk')!;
       const renamed = m.renameBehaviour(library, 'x', walk.id, 'stroll');
       expect(m.librarySummary(renamed, 'x').behaviours[walk.id].label).toBe('stroll');
-      const again = m.applyLibrary({ text: renamed, name: 'x' }, fresh.motion, result.segments, result.initial.segments);
+      const again = m.applyLibrary({ text: renamed, name: 'x' }, fresh.motion, result.segments, result.finer);
       expect(again.segments.map((s) => s.label)).toEqual(named.segments.map((s) => (s.label === 'walk' ? 'stroll' : s.label)));
       expect(() => m.renameBehaviour(library, 'x', walk.id, 'jog')).toThrow('a behaviour is already called "jog"');
 

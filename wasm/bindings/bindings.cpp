@@ -322,7 +322,7 @@ class LibraryBuilderHandle {
 
 // One take named by a library (`segment --library`): {threshold, nearest_ratio, loose_ratio, loose_distance,
 // behaviours, segments}; with a truth, also names: its scores (`eval --library`). finer: the
-// segmentation's initial segments ("[]": none).
+// segmentation's finer segments ("[]": none).
 val applyLibrary(const std::string& libraryText, const std::string& libraryName, const MotionHandle& motion,
                  const std::string& segmentsJson, const std::string& finerJson, const std::string& truthCsv,
                  const std::string& truthName) {

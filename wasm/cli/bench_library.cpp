@@ -158,7 +158,7 @@ nlohmann::json openSet(Scenarios& s, const nlohmann::json& entry, const std::str
       if (t != held) others.push_back(labelled(*t));
     const Library library = buildLibrary(others);
     const std::vector<NamedSegment> named =
-        applyLibrary(library, held->context, held->result.segments, held->result.initialSegments);
+        applyLibrary(library, held->context, held->result.segments, held->result.finerSegments);
     const NameScores scores =
         evaluateNames(namedStretches(library, named), held->sequence.truth, libraryNames(library));
     each[held->name] = scores.accuracy;
@@ -189,8 +189,7 @@ nlohmann::json carry(Scenarios& s, const nlohmann::json& entry, const std::strin
   const Library library = buildLibrary(cuts);
   double named = 0;
   for (const Take* t : targets) {
-    const std::vector<NamedSegment> n =
-        applyLibrary(library, t->context, t->result.segments, t->result.initialSegments);
+    const std::vector<NamedSegment> n = applyLibrary(library, t->context, t->result.segments, t->result.finerSegments);
     named += evaluateNames(namedStretches(library, n), t->sequence.truth, libraryNames(library)).accuracy;
   }
   // Each class left out in turn: how much of it comes out unknown, and how much of the rest.
@@ -204,7 +203,7 @@ nlohmann::json carry(Scenarios& s, const nlohmann::json& entry, const std::strin
     const Library without = buildLibrary(rest);
     for (const Take* t : targets) {
       const std::vector<NamedSegment> n =
-          applyLibrary(without, t->context, t->result.segments, t->result.initialSegments);
+          applyLibrary(without, t->context, t->result.segments, t->result.finerSegments);
       for (const TruthSegment& truth : t->sequence.truth)
         for (const NamedSegment& seg : n) {
           const int shared = std::min(truth.end, seg.end) - std::max(truth.start, seg.start);
@@ -256,7 +255,7 @@ nlohmann::json speed(Scenarios& s, const nlohmann::json& entry, const std::strin
     segmentMs.push_back(secondsSince(t) * 1000);
     t = Clock::now();
     const std::vector<NamedSegment> named =
-        applyLibrary(library, describeTake(target.sequence.motion), result.segments, result.initialSegments);
+        applyLibrary(library, describeTake(target.sequence.motion), result.segments, result.finerSegments);
     applyMs.push_back(secondsSince(t) * 1000);
   }
   std::sort(segmentMs.begin(), segmentMs.end());

@@ -120,7 +120,7 @@ nlohmann::json runItem(const Item& item, const SegmentationParams& params, const
     }
     if (library) {
       const std::vector<NamedSegment> named =
-          applyLibrary(*library, describeTake(motion), result.segments, result.initialSegments);
+          applyLibrary(*library, describeTake(motion), result.segments, result.finerSegments);
       out["library"] = namedSegmentsJson(*library, named)["segments"];
       if (!truth.empty()) {
         const std::vector<TruthSegment> stretches = namedStretches(*library, named);

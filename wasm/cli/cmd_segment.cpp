@@ -108,7 +108,7 @@ int commandSegment(const Args& args) {
   nlohmann::json out = segmentationJson(run.result, run.parseMs);
   if (library) {
     const std::vector<NamedSegment> named =
-        applyLibrary(*library, describeTake(run.motion), run.result.segments, run.result.initialSegments);
+        applyLibrary(*library, describeTake(run.motion), run.result.segments, run.result.finerSegments);
     out["library"] = namedSegmentsJson(*library, named);
     if (args.has("csv")) {
       std::vector<TruthSegment> stretches = namedStretches(*library, named);
@@ -144,7 +144,7 @@ int commandEval(const Args& args) {
   nlohmann::json out = evaluationJson(final, initial);
   if (library) {
     const std::vector<NamedSegment> named =
-        applyLibrary(*library, describeTake(run.motion), run.result.segments, run.result.initialSegments);
+        applyLibrary(*library, describeTake(run.motion), run.result.segments, run.result.finerSegments);
     out["names"] = nameScoresJson(evaluateNames(namedStretches(*library, named), truth, libraryNames(*library)));
   }
   printJson(out);

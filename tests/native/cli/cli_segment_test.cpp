@@ -579,9 +579,9 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
     EXPECT_GE(group["worst"]["accuracy"].get<double>(), f.worst) << f.group;
   }
   // The behaviour library's scenarios (issue 26; docs/library.md): subject 86's four trials
-  // together 0.963 and each named by the others 0.899; bd's cuts carried to bk's joins 0.748
-  // (tuning), 0.744 (the 60 wide tuning joins) and 0.755 (test), a left-out class unknown for 79,
-  // 72 and 75 % of its frames, the other classes' for 17, 16 and 18 %.
+  // together 0.963 and each named by the others 0.899; bd's cuts carried to bk's joins 0.763
+  // (tuning), 0.755 (the 60 wide tuning joins) and 0.787 (test), a left-out class unknown for 77,
+  // 71 and 73 % of its frames, the other classes' for 14, 14 and 15 %.
   std::map<std::string, nlohmann::json> scenario;
   for (const auto& s : results["library"]) {
     ASSERT_FALSE(s.contains("error")) << s.dump();
@@ -593,9 +593,9 @@ TEST(CliBench, TheJoinsKeepTheirScores) {
   for (const char* carry :
        {"hdm05_bd_tuning_to_bk_tuning", "hdm05_bd_tuning_to_bk_wide_tuning", "hdm05_bd_tuning_to_bk_test"}) {
     const nlohmann::json& row = scenario.at(carry);
-    EXPECT_GE(row.at("named_accuracy").get<double>(), 0.72) << carry;
+    EXPECT_GE(row.at("named_accuracy").get<double>(), 0.74) << carry;
     EXPECT_GE(row.at("left_out_unknown").get<double>(), 0.70) << carry;
-    EXPECT_LE(row.at("others_unknown").get<double>(), 0.20) << carry;
+    EXPECT_LE(row.at("others_unknown").get<double>(), 0.17) << carry;
   }
   int smooth = 0, hard = 0;
   for (const auto& sequence : results["sequences"]) {

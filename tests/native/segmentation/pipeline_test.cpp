@@ -21,14 +21,15 @@ using namespace motionseg::test;
 
 namespace {
 
-void expectPartition(const std::vector<Segment>& segments, int frames) {
+// runsJoined: no two neighbours share a cluster.
+void expectPartition(const std::vector<Segment>& segments, int frames, bool runsJoined = true) {
   ASSERT_FALSE(segments.empty());
   int expected = 0;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     EXPECT_EQ(segments[i].start, expected);
     EXPECT_GT(segments[i].end, segments[i].start);
     EXPECT_GE(segments[i].cluster, 0);
-    if (i > 0) EXPECT_NE(segments[i].cluster, segments[i - 1].cluster);  // runs are joined
+    if (i > 0 && runsJoined) EXPECT_NE(segments[i].cluster, segments[i - 1].cluster);
     expected = segments[i].end;
   }
   EXPECT_EQ(expected, frames);
@@ -512,6 +513,24 @@ TEST(Pipeline, TheTimeScaleFollowsTheTakesBehaviours) {
   for (int cut : s.restJoined)
     EXPECT_TRUE(std::none_of(s.segments.begin(), s.segments.end(), [&](const Segment& b) { return b.start == cut; }));
   EXPECT_TRUE(r.cutChange.empty() && r.restRecurrence.empty() && r.restJoined.empty());
+  // The finer segments are the initial ones cut again where the pose change peaks, at every peak
+  // and nowhere else; at the long time scale they are the initial ones.
+  expectPartition(s.finerSegments, s.frames, false);
+  EXPECT_GT(s.finerSegments.size(), s.initialSegments.size());
+  for (const Segment& b : s.initialSegments)
+    EXPECT_TRUE(std::any_of(s.finerSegments.begin(), s.finerSegments.end(),
+                            [&](const Segment& f) { return f.start == b.start && f.cluster == b.cluster; }));
+  for (std::size_t i = 1; i + 1 < s.reducedStart.size(); ++i) {
+    const bool peak = s.cutChange[i] > s.cutChange[i - 1] && s.cutChange[i] >= s.cutChange[i + 1];
+    const bool initialCut = std::any_of(s.initialSegments.begin(), s.initialSegments.end(),
+                                        [&](const Segment& b) { return b.start == s.reducedStart[i]; });
+    const bool finerCut = std::any_of(s.finerSegments.begin(), s.finerSegments.end(),
+                                      [&](const Segment& f) { return f.start == s.reducedStart[i]; });
+    EXPECT_EQ(finerCut, peak || initialCut) << "reduced frame " << i;
+  }
+  ASSERT_EQ(r.finerSegments.size(), r.initialSegments.size());
+  for (std::size_t i = 0; i < r.finerSegments.size(); ++i)
+    EXPECT_EQ(r.finerSegments[i].start, r.initialSegments[i].start);
   // ACA's cuts of the same behaviours still tile the take, however far the later steps moved
   // or joined their neighbours.
   expectPartition(s.acaSegments, s.frames);

@@ -40,6 +40,7 @@ nlohmann::json segmentationJson(const SegmentationResult& result, double parseMs
            {{"k", result.initialK},
             {"windows", result.initialWindows},
             {"segments", segmentsJson(result.initialSegments)}}},
+          {"finer", segmentsJson(result.finerSegments)},
           {"aca", {{"segments", segmentsJson(result.acaSegments)}, {"trace", trace}}},
           {"cut_decisions", decisions},
           {"params", paramsToJson(result.params)},

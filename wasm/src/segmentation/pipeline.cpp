@@ -392,6 +392,24 @@ std::vector<Segment> windowedInitial(const Prepared& p, int windows, double rate
   return linked;
 }
 
+// segments cut again at each reduced frame whose cut's change (Prepared::cutChange) is a local
+// maximum: where one motion gives way to another, however short (no spacing, no threshold).
+std::vector<Segment> cutAtChangePeaks(const std::vector<Segment>& segments, const std::vector<double>& change,
+                                      const std::vector<int>& reducedStart) {
+  std::vector<Segment> out;
+  std::size_t r = 1;
+  for (const Segment& s : segments) {
+    int start = s.start;
+    for (; r + 1 < change.size() && reducedStart[r] < s.end; ++r)
+      if (reducedStart[r] > start && change[r] > change[r - 1] && change[r] >= change[r + 1]) {
+        out.push_back({start, reducedStart[r], s.cluster});
+        start = reducedStart[r];
+      }
+    out.push_back({start, s.end, s.cluster});
+  }
+  return out;
+}
+
 // Stage 4: the initial segmentation in reduced frames, and the whole take's decision graph.
 std::vector<Segment> initialStage(const Prepared& p, const SegmentationParams& params, double rate,
                                   SegmentationResult& result, const Report& report) {
@@ -648,6 +666,7 @@ SegmentationResult segmentMotion(const Motion& motion, const SegmentationParams&
   const std::vector<Segment> initial = initialStage(prepared, params, motion.fps, result, report);
   result.initialSegments = toOriginal(initial, prepared.red, result.frames);
   result.initialK = distinctClusters(result.initialSegments);
+  result.finerSegments = cutAtChangePeaks(result.initialSegments, prepared.cutChange, prepared.red.start);
   report("cfsfdp", 1);
   result.timings.cfsfdp = millisecondsSince(t);
 

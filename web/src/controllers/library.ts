@@ -13,10 +13,10 @@ const DEFAULT_NAME = 'behaviours.library.json';
 
 /**
  * The finer cuts the library may cut a take's unknown segment at (library.h applyLibrary): the
- * engine's initial segments, unless the result was edited by hand, when the user's segments stand.
+ * segmentation's finer segments, unless the result was edited by hand, when the user's segments stand.
  */
 function finerCuts(entry: MotionEntry): Segment[] {
-  return entry.edited || !entry.result ? [] : entry.result.initial.segments;
+  return entry.edited || !entry.result ? [] : entry.result.finer;
 }
 
 export class LibraryController {

@@ -231,7 +231,7 @@ export class MotionsegModule {
 
   /**
    * Names `segments` of a take with the library's behaviours; scored when a truth is given.
-   * `finer`: a finer partition of the take (the segmentation's `initial.segments`, or none), where
+   * `finer`: a finer partition of the take (the segmentation's `finer` segments, or none), where
    * an unknown segment is cut and each part named alone.
    */
   applyLibrary(

@@ -125,7 +125,7 @@ export interface RawModule {
    * One take named by a library (`segment --library`): JSON {threshold, nearest_ratio, loose_ratio, loose_distance, behaviours:[{id, name,
    * label, colour}], segments:[{start, end, behaviour (null: unknown), label, nearest,
    * distance, ratio}], names?: scores against truthCsv when it is not empty (`eval --library`)}.
-   * finerJson: the segmentation's initial segments ("[]": none).
+   * finerJson: the segmentation's finer segments ("[]": none).
    */
   applyLibrary(
     libraryText: RawText,

@@ -103,6 +103,8 @@ export interface SegmentationResult {
   rest: { joined: number[]; min_recurrence: number };
   /** windows: the first frame of each window the initial segmentation was made in; more than one on a long take, their clusters linked. */
   initial: { k: number; windows: number[]; segments: Segment[] };
+  /** The initial segments cut again at each local maximum of the pose change (short actions; else the same): where a library cuts an unknown segment. */
+  finer: Segment[];
   /** ACA's result, behaviours under 1.5 s absorbed, before the cut refinement (neither in the paper): the same segments, cuts unmoved. */
   aca: {
     segments: Segment[];
@@ -262,7 +264,7 @@ export interface MotionsegClient {
   releaseMotion(motionId: number): Promise<void>;
   /** A behaviour library of loaded takes (docs/library.md): the library file's text. */
   buildLibrary(takes: LibraryTakeRequest[]): Promise<string>;
-  /** A loaded take's segments named by a library; finer: its segmentation's initial segments. */
+  /** A loaded take's segments named by a library; finer: its segmentation's finer segments. */
   applyLibrary(library: string, libraryName: string, motionId: number, segments: Segment[], finer: Segment[]): Promise<NamedTake>;
   librarySummary(library: string, libraryName: string): Promise<LibrarySummary>;
   /** The library's text after a rename or a join (for every take at once). */

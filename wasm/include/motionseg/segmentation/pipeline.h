@@ -99,6 +99,11 @@ struct SegmentationResult {
   int initialK = 0;                  // clusters of the initial segmentation: CFSFDP's, after short
                                      // mirror-image clusters taking turns merged
   std::vector<Segment> initialSegments;
+  // The initial segments cut again where the pose changes most (each local maximum of cutChange
+  // below; the same segments at the long time scale): the finest cuts the segmentation offers,
+  // where a library may cut an unknown segment (library.h applyLibrary). Cluster ids: the
+  // initial ones.
+  std::vector<Segment> finerSegments;
   std::vector<int> initialWindows{0};  // first original frame of each window the initial
                                        // segmentation was made in: more than one on a long take,
                                        // their clusters linked (linking.h linkParts); the
