@@ -158,8 +158,8 @@ struct NamedSegment {
 // the take, decoded against the library's behaviours frame by frame, changes behaviour, and each
 // part named alone (a part unknown alone keeps the segment's name). An unknown segment is cut
 // where `finer`, a finer partition of the same take in frame order, has a cut (segmentMotion's
-// `finerSegments`: its later steps join two behaviours the library may know apart), and each
-// part named alone. Then neighbours given the same behaviour are joined (unknown ones are not:
+// `finerSegments`: the pipeline's later steps join behaviours the library may know apart), and
+// each part named alone. Then neighbours given the same behaviour are joined (unknown ones are not:
 // each stays the take's own behaviour).
 std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext& take,
                                        const std::vector<Segment>& segments, const std::vector<Segment>& finer);
