@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <utility>
 
 #include "motionseg/error.h"
@@ -503,21 +504,36 @@ std::vector<NamedSegment> applyLibrary(const Library& library, const TakeContext
     std::sort(ends.begin(), ends.end());
     ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
     ends.push_back(s.end);
+    // Unknown parts of one segment side by side are one stretch again, its numbers those of the
+    // whole stretch (named once, when the run ends).
+    std::optional<NamedSegment> unknownRun;
+    bool runJoined = false;
+    const auto endUnknownRun = [&] {
+      if (!unknownRun) return;
+      if (runJoined) {
+        unknownRun = nameStretch(library, take, unknownRun->start, unknownRun->end);
+        unknownRun->behaviour = -1;
+      }
+      out.push_back(*unknownRun);
+      unknownRun.reset();
+      runJoined = false;
+    };
     int from = s.start;
-    bool unknownPart = false;  // out.back() is an unknown part of this segment
     for (int to : ends) {
       NamedSegment part = ends.size() == 1 ? named : nameStretch(library, take, from, to);
       if (part.behaviour < 0 && named.behaviour >= 0) part.behaviour = named.behaviour;  // its own numbers
-      if (part.behaviour < 0 && unknownPart) {
-        // Unknown parts of one segment side by side are one stretch again.
-        const NamedSegment both = nameStretch(library, take, out.back().start, to);
-        out.back() = {both.start, both.end, -1, both.nearest, both.distance, both.ratio};
-      } else {
+      if (part.behaviour >= 0) {
+        endUnknownRun();
         add(part);
+      } else if (unknownRun) {
+        unknownRun->end = to;
+        runJoined = true;
+      } else {
+        unknownRun = part;
       }
-      unknownPart = part.behaviour < 0;
       from = to;
     }
+    endUnknownRun();
   }
   return out;
 }
